@@ -1,0 +1,132 @@
+//! Eigenvalues of a real state matrix: balance, then a real Schur form with
+//! a bounded number of QR iterations.
+//!
+//! nalgebra's `Schur::new` iterates without bound and its accuracy suffers on
+//! badly scaled SI matrices, so the matrix is first balanced
+//! (Parlett-Reinsch, powers of two, so it is exact) and the QR sweep is capped.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use std::fmt;
+
+/// Why an eigen solve failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EigenError {
+    /// The matrix has a NaN or infinite entry.
+    NotFinite,
+    /// The QR iteration did not converge within the cap.
+    NoConvergence { iterations: usize },
+}
+
+impl fmt::Display for EigenError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EigenError::NotFinite => write!(f, "the state matrix has a NaN or infinite entry"),
+            EigenError::NoConvergence { iterations } => {
+                write!(f, "the eigenvalue iteration did not converge in {iterations} sweeps")
+            }
+        }
+    }
+}
+
+impl std::error::Error for EigenError {}
+
+/// Cap on QR sweeps per eigenvalue (LAPACK uses 30 per eigenvalue as well).
+const SWEEPS_PER_EIGENVALUE: usize = 30;
+
+/// Balances `a` in place by a diagonal similarity with powers of two, so
+/// that each row and its column have comparable norms. Returns the scaling
+/// `d` with `a_balanced = D^-1 a D`.
+pub fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0; n];
+    const RADIX: f64 = 2.0;
+    let sqrdx = RADIX * RADIX;
+    let mut done = false;
+    let mut guard = 0;
+    while !done && guard < 100 {
+        guard += 1;
+        done = true;
+        for i in 0..n {
+            let mut r = 0.0;
+            let mut c = 0.0;
+            for j in 0..n {
+                if j != i {
+                    c += a[(j, i)].abs();
+                    r += a[(i, j)].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let s = c + r;
+            let mut g = r / RADIX;
+            let mut f = 1.0;
+            while c < g {
+                f *= RADIX;
+                c *= sqrdx;
+            }
+            g = r * RADIX;
+            while c > g {
+                f /= RADIX;
+                c /= sqrdx;
+            }
+            if (c + r) / f < 0.95 * s {
+                done = false;
+                let g = 1.0 / f;
+                d[i] *= f;
+                for j in 0..n {
+                    a[(i, j)] *= g;
+                }
+                for j in 0..n {
+                    a[(j, i)] *= f;
+                }
+            }
+        }
+    }
+    d
+}
+
+/// All eigenvalues of the real matrix `a` (1/s if `a` is a state matrix in
+/// 1/s), conjugate pairs adjacent, in no particular order.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>, EigenError> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(EigenError::NotFinite);
+    }
+    let n = a.nrows();
+    let mut b = a.clone();
+    balance(&mut b);
+    let max_iter = SWEEPS_PER_EIGENVALUE * n.max(1);
+    let schur = nalgebra::linalg::Schur::try_new(b, f64::EPSILON, max_iter)
+        .ok_or(EigenError::NoConvergence { iterations: max_iter })?;
+    let t = schur.unpack().1;
+    Ok(quasi_triangular_eigenvalues(&t))
+}
+
+/// Eigenvalues of a real quasi-upper-triangular matrix (1x1 and 2x2 blocks).
+fn quasi_triangular_eigenvalues(t: &DMatrix<f64>) -> Vec<Complex64> {
+    let n = t.nrows();
+    let mut out = Vec::with_capacity(n);
+    let mut i = 0;
+    while i < n {
+        if i + 1 < n && t[(i + 1, i)] != 0.0 {
+            let (p, q, r, s) = (t[(i, i)], t[(i, i + 1)], t[(i + 1, i)], t[(i + 1, i + 1)]);
+            let mean = 0.5 * (p + s);
+            let disc = 0.25 * (p - s) * (p - s) + q * r;
+            if disc < 0.0 {
+                let im = (-disc).sqrt();
+                out.push(Complex64::new(mean, im));
+                out.push(Complex64::new(mean, -im));
+            } else {
+                let root = disc.sqrt();
+                out.push(Complex64::new(mean + root, 0.0));
+                out.push(Complex64::new(mean - root, 0.0));
+            }
+            i += 2;
+        } else {
+            out.push(Complex64::new(t[(i, i)], 0.0));
+            i += 1;
+        }
+    }
+    out
+}

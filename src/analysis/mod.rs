@@ -1,0 +1,9 @@
+//! Analyses derived from the one state equation: linearisation, eigen
+//! analysis, sweeps and the critical boundary.
+
+pub mod assignment;
+pub mod eigen;
+pub mod linearise;
+pub mod modal;
+pub mod passive;
+pub mod sweep;

@@ -1,0 +1,173 @@
+//! The steady state for a requested P, Q (or P, V) at the PCC
+//! (MODEL.md section 5), and the equilibrium state vector of the closed loop.
+
+use super::error::ModelError;
+use super::params::{DelayKind, Params, PowerPoint};
+use super::scenario::OpSpec;
+use super::system::{InverterSystem, Setpoints, StateLayout};
+use super::Dynamics;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// The solved steady state, in physical terms (all pu unless stated).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OperatingPoint {
+    /// Grid reactance, pu.
+    pub zg: f64,
+    /// Active and reactive power from the PCC into the line, pu.
+    pub p: f64,
+    pub q: f64,
+    /// PCC voltage magnitude, pu.
+    pub v_pcc: f64,
+    /// PCC voltage angle against the infinite bus, rad.
+    pub delta: f64,
+    /// Line current magnitude, pu.
+    pub i_line: f64,
+    /// Inverter voltage magnitude, pu.
+    pub v_inv: f64,
+    /// Largest scaled residual `|f_i(x0)| / (scale_i w0)`.
+    pub residual: f64,
+}
+
+/// Largest residual accepted for an equilibrium, relative to
+/// `scale_i * w0` per state.
+pub const RESIDUAL_TOL: f64 = 1e-9;
+
+/// Solves the PCC voltage for the requested power flow, grid frame, V.
+fn pcc_voltage(p: &Params) -> Result<Complex64, ModelError> {
+    let b = &p.base;
+    let z = Complex64::new(p.line.rg, b.w0 * p.line.lg);
+    let e = b.vdq;
+    match p.op {
+        OpSpec::PQ { p: pp, q } => {
+            let s = Complex64::new(pp, q) * (b.sbase / b.kp);
+            let sz = s * z.conj();
+            let bq = -sz.im / e;
+            let disc = e * e - 4.0 * (bq * bq - sz.re);
+            if !(disc >= 0.0) {
+                let pmax = e * e / (2.0 * z.norm()) * b.kp / b.sbase;
+                return Err(ModelError::Infeasible {
+                    reason: format!(
+                        "P = {pp} pu, Q = {q} pu is beyond the static transfer limit of this line (Zg = {:.4} pu; P_max at Q = 0 is about {pmax:.3} pu)",
+                        p.zg()
+                    ),
+                });
+            }
+            let a = 0.5 * (e + disc.sqrt());
+            Ok(Complex64::new(a, bq))
+        }
+        OpSpec::PV { p: pp, v } => {
+            let vm = v * e;
+            let zn = z.norm();
+            let ps = pp * b.sbase / b.kp;
+            let arg = (ps * zn * zn - p.line.rg * vm * vm) / (e * vm * zn);
+            if !(arg.abs() <= 1.0) {
+                return Err(ModelError::Infeasible {
+                    reason: format!(
+                        "P = {pp} pu at V = {v} pu is beyond the static transfer limit of this line (Zg = {:.4} pu)",
+                        p.zg()
+                    ),
+                });
+            }
+            let d = p.line.rg.atan2(b.w0 * p.line.lg) + arg.asin();
+            Ok(Complex64::from_polar(vm, d))
+        }
+    }
+}
+
+/// Builds the closed-loop system at its operating point: setpoints frozen
+/// from the power flow and the equilibrium state `x0`, checked against
+/// `f(x0) = 0`.
+pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoint), ModelError> {
+    let b = params.base;
+    let f = params.filter;
+    let g = params.gains;
+    let w0 = b.w0;
+    let j = Complex64::i();
+    let z = Complex64::new(params.line.rg, w0 * params.line.lg);
+    let vc = pcc_voltage(params)?;
+    let ig = (vc - b.vdq) / z;
+    let il = ig + j * w0 * f.cf * vc;
+    let vi = vc + (f.rf + j * w0 * f.lf) * il;
+    let delta0 = vc.arg();
+    let rot = Complex64::from_polar(1.0, -delta0);
+    let (vc_c, il_c, vi_c, ig_c) = (vc * rot, il * rot, vi * rot, ig * rot);
+    let i_m = match params.p_meas {
+        PowerPoint::Pcc => ig_c,
+        PowerPoint::Inverter => il_c,
+    };
+    let s_m = vc_c * i_m.conj() * b.kp;
+    let setpoints =
+        Setpoints { id: il_c.re, iq: il_c.im, vd: vc_c.norm(), pset: s_m.re, qset: s_m.im, id0: il_c.re };
+
+    let layout = StateLayout::new(params);
+    let mut x = vec![0.0; layout.n];
+    x[layout.il] = il_c.re;
+    x[layout.il + 1] = il_c.im;
+    x[layout.vc] = vc_c.re;
+    x[layout.vc + 1] = vc_c.im;
+    if let (Some(u), DelayKind::Pade1 | DelayKind::Lag1) = (layout.u, params.delay) {
+        x[u] = vi_c.re;
+        x[u + 1] = vi_c.im;
+    }
+    // v* = v_i at equilibrium; the integrators hold what the P terms and the
+    // feed-forward and decoupling terms do not.
+    x[layout.gi] = vi_c.re - g.vff * vc_c.re + g.dec * w0 * f.lf * il_c.im;
+    x[layout.gi + 1] = vi_c.im - g.vff * vc_c.im - g.dec * w0 * f.lf * il_c.re;
+    if let Some(k) = layout.gv_d {
+        x[k] = il_c.re;
+    }
+    if let Some(k) = layout.gv_q {
+        x[k] = il_c.im;
+    }
+    x[layout.sync] = match params.mode.sync {
+        super::mode::SyncKind::Droop => w0,
+        super::mode::SyncKind::Pll => 0.0,
+    };
+    if let Some(k) = layout.w_pll {
+        x[k] = w0;
+    }
+    if let Some(k) = layout.qf {
+        x[k] = setpoints.qset;
+    }
+    if let Some(k) = layout.pf {
+        x[k] = setpoints.pset;
+    }
+    x[layout.delta] = delta0;
+    x[layout.ig] = ig.re;
+    x[layout.ig + 1] = ig.im;
+
+    let sys = InverterSystem { params: params.clone(), layout, setpoints };
+    let (residual, worst) = scaled_residual(&sys, &x);
+    if !(residual <= RESIDUAL_TOL) {
+        return Err(ModelError::Residual { max_scaled: residual, state: sys.layout.names[worst].to_string() });
+    }
+    let op = OperatingPoint {
+        zg: params.zg(),
+        p: setpoints.pset / b.sbase,
+        q: setpoints.qset / b.sbase,
+        v_pcc: vc.norm() / b.vdq,
+        delta: delta0,
+        i_line: ig.norm() / b.idq,
+        v_inv: vi.norm() / b.vdq,
+        residual,
+    };
+    Ok((sys, x, op))
+}
+
+/// `max_i |f_i(x)| / (scale_i w0)` and the state where it occurs.
+pub fn scaled_residual(sys: &InverterSystem, x: &[f64]) -> (f64, usize) {
+    let mut dx = vec![0.0; sys.dim()];
+    sys.rhs(x, &mut dx);
+    let scales = sys.layout.scales(&sys.params);
+    let w0 = sys.params.base.w0;
+    let mut worst: (f64, usize) = (0.0, 0);
+    for (i, (d, s)) in dx.iter().zip(&scales).enumerate() {
+        let r = d.abs() / (s * w0);
+        // A NaN residual wins and stays: it must never be hidden by a finite one.
+        if !worst.0.is_nan() && !(r <= worst.0) {
+            worst = (r, i);
+        }
+    }
+    worst
+}
