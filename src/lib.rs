@@ -25,6 +25,8 @@
 //! module (wasm32 only) is a thin layer over them.
 
 pub mod analysis;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 pub mod model;
 pub mod plot;
 

@@ -1,0 +1,26 @@
+//! `hvc`: the command-line front end. JSON on stdout, one-line errors on
+//! stderr with exit status 2.
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let Some(command) = argv.first() else {
+        eprintln!("{}", hvc::cli::USAGE);
+        return ExitCode::from(2);
+    };
+    if matches!(command.as_str(), "help" | "--help" | "-h") {
+        println!("{}", hvc::cli::USAGE);
+        return ExitCode::SUCCESS;
+    }
+    match hvc::cli::run(command, &argv[1..]) {
+        Ok(value) => {
+            println!("{}", serde_json::to_string_pretty(&value).expect("JSON values always serialise"));
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("hvc {command}: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

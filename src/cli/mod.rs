@@ -1,0 +1,196 @@
+//! The `hvc` command line: argument parsing shared by every command, the
+//! scenario loader, and one module per command. Every command returns a
+//! JSON value (printed on stdout by `main`) or a one-line error.
+
+pub mod eig;
+pub mod presets;
+pub mod sweep;
+
+use crate::model::error::ModelError;
+use crate::model::presets::preset;
+use crate::model::{Mode, Scenario};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// A one-line error for the user; `main` prints it and exits non-zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CliError(pub String);
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl From<ModelError> for CliError {
+    fn from(e: ModelError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+/// Parsed arguments of one command: positionals and `--flag value` pairs
+/// (a flag listed in `switches` takes no value).
+#[derive(Debug, Default)]
+pub struct Args {
+    pub positional: Vec<String>,
+    pub flags: BTreeMap<String, String>,
+}
+
+impl Args {
+    /// Parses `argv` (after the command name), accepting only `allowed`
+    /// flags (with a value) and `switches` (without).
+    pub fn parse(argv: &[String], allowed: &[&str], switches: &[&str]) -> Result<Args, CliError> {
+        let mut out = Args::default();
+        let mut it = argv.iter();
+        while let Some(a) = it.next() {
+            if let Some(name) = a.strip_prefix("--") {
+                let (name, inline) = match name.split_once('=') {
+                    Some((n, v)) => (n, Some(v.to_string())),
+                    None => (name, None),
+                };
+                if switches.contains(&name) {
+                    out.flags.insert(name.into(), String::new());
+                } else if allowed.contains(&name) {
+                    let v = match inline {
+                        Some(v) => v,
+                        None => it.next().cloned().ok_or_else(|| CliError(format!("--{name} needs a value")))?,
+                    };
+                    out.flags.insert(name.into(), v);
+                } else {
+                    let mut all: Vec<&str> = allowed.iter().chain(switches).copied().collect();
+                    all.sort_unstable();
+                    return Err(CliError(format!(
+                        "unknown option --{name} (this command takes: {})",
+                        all.iter().map(|s| format!("--{s}")).collect::<Vec<_>>().join(", ")
+                    )));
+                }
+            } else {
+                out.positional.push(a.clone());
+            }
+        }
+        Ok(out)
+    }
+
+    /// The value of `--name`, if given.
+    pub fn get(&self, name: &str) -> Option<&str> {
+        self.flags.get(name).map(|s| s.as_str())
+    }
+
+    /// Whether switch `--name` was given.
+    pub fn has(&self, name: &str) -> bool {
+        self.flags.contains_key(name)
+    }
+}
+
+/// Flags every scenario-reading command accepts.
+pub const SCENARIO_FLAGS: [&str; 2] = ["preset", "mode"];
+
+/// The scenario a command works on: a file (`FILE`, or `-` for stdin), or
+/// `--preset NAME [--mode MODE]`. `--mode` also overrides a file's mode.
+pub fn load_scenario(args: &Args) -> Result<Scenario, CliError> {
+    let mode = match args.get("mode") {
+        Some(m) => Some(parse_mode(m)?),
+        None => None,
+    };
+    match (args.positional.first(), args.get("preset")) {
+        (Some(_), Some(_)) => Err(CliError("give a scenario FILE or --preset NAME, not both".into())),
+        (None, Some(name)) => Ok(preset(name, mode.unwrap_or(Mode::GFL))?),
+        (Some(path), None) => {
+            let text = if path == "-" {
+                let mut s = String::new();
+                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+                    .map_err(|e| CliError(format!("cannot read stdin: {e}")))?;
+                s
+            } else {
+                std::fs::read_to_string(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))?
+            };
+            let mut sc = Scenario::from_json(&text).map_err(|e| CliError(format!("{path}: {e}")))?;
+            if let Some(m) = mode {
+                sc.mode = m;
+            }
+            Ok(sc)
+        }
+        (None, None) => Err(CliError("no scenario: give a FILE (or - for stdin) or --preset NAME".into())),
+    }
+}
+
+/// A mode name (`GFM`, `GFL`, `HYB_DROOP`, `HYB_PLL`) or `sync+d+q` such as
+/// `pll+voltage+voltage`.
+pub fn parse_mode(s: &str) -> Result<Mode, CliError> {
+    if let Some(m) = Mode::from_name(s) {
+        return Ok(m);
+    }
+    let parts: Vec<String> = s.split('+').map(|p| p.trim().to_ascii_lowercase()).collect();
+    if let [sync, d, q] = parts.as_slice() {
+        let json = format!("{{\"sync\":\"{sync}\",\"d_loop\":\"{d}\",\"q_loop\":\"{q}\"}}");
+        if let Ok(m) = serde_json::from_str::<Mode>(&json) {
+            return Ok(m);
+        }
+    }
+    Err(CliError(format!(
+        "--mode: unknown mode \"{s}\" (allowed: GFM, GFL, HYB_DROOP, HYB_PLL, or sync+d_loop+q_loop such as pll+voltage+current)"
+    )))
+}
+
+/// Parses a finite number, naming the option on failure.
+pub fn parse_number(what: &str, s: &str) -> Result<f64, CliError> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(CliError(format!("{what}: \"{s}\" is not a finite number"))),
+    }
+}
+
+/// `FROM:TO` or `FROM:TO:N` (N >= 2), Zg values in pu, both > 0.
+pub fn parse_range(what: &str, s: &str, default_n: usize) -> Result<(f64, f64, usize), CliError> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let (from, to, n) = match parts.as_slice() {
+        [a, b] => (parse_number(what, a)?, parse_number(what, b)?, default_n),
+        [a, b, n] => {
+            let n: usize = n
+                .trim()
+                .parse()
+                .map_err(|_| CliError(format!("{what}: point count \"{n}\" is not a whole number")))?;
+            (parse_number(what, a)?, parse_number(what, b)?, n)
+        }
+        _ => return Err(CliError(format!("{what}: expected FROM:TO or FROM:TO:N, got \"{s}\""))),
+    };
+    if !(from > 0.0 && to > 0.0 && from <= 100.0 && to <= 100.0) {
+        return Err(CliError(format!("{what}: Zg values must be in (0, 100] pu, got {from}:{to}")));
+    }
+    if !(2..=100_000).contains(&n) {
+        return Err(CliError(format!("{what}: point count must be between 2 and 100000, got {n}")));
+    }
+    Ok((from, to, n))
+}
+
+/// A complex number as `[re, im]`.
+pub fn c2(z: num_complex::Complex64) -> [f64; 2] {
+    [z.re, z.im]
+}
+
+/// Runs one command by name. `argv` holds the arguments after the name.
+pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError> {
+    match command {
+        "eig" => eig::run(argv),
+        "sweep" => sweep::run_sweep(argv),
+        "critical" => sweep::run_critical(argv),
+        "presets" => presets::run(argv),
+        _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
+    }
+}
+
+/// The usage text.
+pub const USAGE: &str = "\
+hvc: stability of grid-forming, grid-following and hybrid inverters
+
+usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]
+
+commands:
+  eig FILE                       operating point, states, eigenvalues, modes with participation
+  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu) with tracked branches and the critical Zg
+  critical FILE --zg FROM:TO     critical Zg (pu) by bisection to 1e-5 pu, or null
+  presets                        the named presets
+
+FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
+MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).
+Output is JSON on stdout; errors are one line on stderr with exit status 2.";
