@@ -1,0 +1,1 @@
+//! Virtual frequency scan (in progress).
