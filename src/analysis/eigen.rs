@@ -3,8 +3,10 @@
 //!
 //! nalgebra's `Schur::new` iterates without bound and its accuracy suffers on
 //! badly scaled SI matrices, so the matrix is first balanced
-//! (Parlett-Reinsch, powers of two, so it is exact) and the QR sweep is capped.
+//! (Parlett-Reinsch, powers of two, so it is exact) and every QR iteration
+//! here is capped.
 
+use super::hqr::{hessenberg, hessenberg_eigenvalues, MAX_SWEEPS_PER_EIGENVALUE};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::fmt;
@@ -31,72 +33,106 @@ impl fmt::Display for EigenError {
 
 impl std::error::Error for EigenError {}
 
-/// Cap on QR sweeps per eigenvalue (LAPACK uses 30 per eigenvalue as well).
-const SWEEPS_PER_EIGENVALUE: usize = 30;
-
-/// Balances `a` in place by a diagonal similarity with powers of two, so
-/// that each row and its column have comparable norms. Returns the scaling
-/// `d` with `a_balanced = D^-1 a D`.
-pub fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
-    let mut d = vec![1.0; n];
+/// Balances the row-major `n x n` matrix `a` in place by a diagonal
+/// similarity with powers of two (exact in floating point), so that each
+/// row and its column have comparable norms. Returns the scaling `d` with
+/// `a_balanced = D^-1 a D`.
+pub fn balance(a: &mut [f64], n: usize) -> Vec<f64> {
     const RADIX: f64 = 2.0;
-    let sqrdx = RADIX * RADIX;
-    let mut done = false;
-    let mut guard = 0;
-    while !done && guard < 100 {
-        guard += 1;
-        done = true;
+    const SQRDX: f64 = RADIX * RADIX;
+    let mut d = vec![1.0; n];
+    // Each pass scales by powers of two only when it reduces the norm by 5 %,
+    // so it terminates; the cap only guards against pathological input.
+    for _ in 0..100 {
+        let mut done = true;
         for i in 0..n {
             let mut r = 0.0;
             let mut c = 0.0;
             for j in 0..n {
                 if j != i {
-                    c += a[(j, i)].abs();
-                    r += a[(i, j)].abs();
+                    c += a[j * n + i].abs();
+                    r += a[i * n + j].abs();
                 }
             }
             if c == 0.0 || r == 0.0 {
                 continue;
             }
             let s = c + r;
-            let mut g = r / RADIX;
             let mut f = 1.0;
+            let g = r / RADIX;
             while c < g {
                 f *= RADIX;
-                c *= sqrdx;
+                c *= SQRDX;
             }
-            g = r * RADIX;
+            let g = r * RADIX;
             while c > g {
                 f /= RADIX;
-                c /= sqrdx;
+                c /= SQRDX;
             }
             if (c + r) / f < 0.95 * s {
                 done = false;
-                let g = 1.0 / f;
                 d[i] *= f;
+                let g = 1.0 / f;
                 for j in 0..n {
-                    a[(i, j)] *= g;
+                    a[i * n + j] *= g;
                 }
                 for j in 0..n {
-                    a[(j, i)] *= f;
+                    a[j * n + i] *= f;
                 }
             }
+        }
+        if done {
+            break;
         }
     }
     d
 }
 
+/// [`balance`] on an nalgebra matrix: `a` becomes `D^-1 a D`;
+/// returns `d`.
+pub fn balance_matrix(a: &mut DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut buf: Vec<f64> = a.transpose().as_slice().to_vec();
+    let d = balance(&mut buf, n);
+    *a = DMatrix::from_row_slice(n, n, &buf);
+    d
+}
+
 /// All eigenvalues of the real matrix `a` (1/s if `a` is a state matrix in
 /// 1/s), conjugate pairs adjacent, in no particular order.
+///
+/// Balancing, Hessenberg reduction and a capped Francis QR (see
+/// [`super::hqr`]); should that ever hit its cap, nalgebra's capped real
+/// Schur decomposition is tried before giving up.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>, EigenError> {
     if a.iter().any(|v| !v.is_finite()) {
         return Err(EigenError::NotFinite);
     }
     let n = a.nrows();
-    let mut b = a.clone();
-    balance(&mut b);
-    let max_iter = SWEEPS_PER_EIGENVALUE * n.max(1);
+    // nalgebra stores column-major, so this buffer read row-major is A^T,
+    // which has the same eigenvalues.
+    let mut buf: Vec<f64> = a.as_slice().to_vec();
+    balance(&mut buf, n);
+    hessenberg(&mut buf, n);
+    if let Some(e) = hessenberg_eigenvalues(&mut buf, n) {
+        if e.iter().all(|l| l.re.is_finite() && l.im.is_finite()) {
+            return Ok(e);
+        }
+    }
+    eigenvalues_schur(a)
+}
+
+/// The same through nalgebra's real Schur form (balanced, capped). Slower;
+/// kept as the fallback and as an independent check in tests.
+pub fn eigenvalues_schur(a: &DMatrix<f64>) -> Result<Vec<Complex64>, EigenError> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(EigenError::NotFinite);
+    }
+    let n = a.nrows();
+    let mut buf: Vec<f64> = a.transpose().as_slice().to_vec();
+    balance(&mut buf, n);
+    let b = DMatrix::from_row_slice(n, n, &buf);
+    let max_iter = MAX_SWEEPS_PER_EIGENVALUE * n.max(1);
     let schur = nalgebra::linalg::Schur::try_new(b, f64::EPSILON, max_iter)
         .ok_or(EigenError::NoConvergence { iterations: max_iter })?;
     let t = schur.unpack().1;

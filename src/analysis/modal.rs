@@ -114,8 +114,7 @@ pub fn modes(lin: &Linearisation, eigs: &[Complex64]) -> Vec<ModeInfo> {
         .map(|l| {
             let (freq_hz, natural_hz, damping) = mode_reading(l);
             let pf = participation(&lin.a_pu, l);
-            let mut named: Vec<(String, f64)> =
-                lin.system.layout.names.iter().map(|s| s.to_string()).zip(pf).collect();
+            let mut named: Vec<(String, f64)> = lin.system.layout.names.iter().map(|s| s.to_string()).zip(pf).collect();
             named.sort_by(|a, b| b.1.total_cmp(&a.1));
             ModeInfo { eigenvalue: [l.re, l.im], freq_hz, natural_hz, damping, participation: named }
         })
@@ -125,7 +124,5 @@ pub fn modes(lin: &Linearisation, eigs: &[Complex64]) -> Vec<ModeInfo> {
 /// The rightmost eigenvalue (largest real part; the one with `Im >= 0` of a
 /// pair).
 pub fn rightmost(eigs: &[Complex64]) -> Option<Complex64> {
-    eigs.iter()
-        .copied()
-        .max_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)))
+    eigs.iter().copied().max_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)))
 }

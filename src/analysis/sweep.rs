@@ -3,8 +3,8 @@
 //! Zg where stability first changes, found by bisection.
 
 use super::assignment::assign;
-use super::modal::{closed_loop_eigenvalues, linearise, modes, rightmost};
 use super::eigen::eigenvalues;
+use super::modal::{closed_loop_eigenvalues, linearise, modes, rightmost};
 use crate::model::error::ModelError;
 use crate::model::params::Params;
 use num_complex::Complex64;

@@ -97,8 +97,7 @@ pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoin
         PowerPoint::Inverter => il_c,
     };
     let s_m = vc_c * i_m.conj() * b.kp;
-    let setpoints =
-        Setpoints { id: il_c.re, iq: il_c.im, vd: vc_c.norm(), pset: s_m.re, qset: s_m.im, id0: il_c.re };
+    let setpoints = Setpoints { id: il_c.re, iq: il_c.im, vd: vc_c.norm(), pset: s_m.re, qset: s_m.im, id0: il_c.re };
 
     let layout = StateLayout::new(params);
     let mut x = vec![0.0; layout.n];

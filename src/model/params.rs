@@ -156,7 +156,8 @@ impl Params {
         let mp = if c.droop_units == "pu" { c.mp * base.w0 / base.sbase } else { c.mp };
         let mode = sc.mode;
         let named = mode.name();
-        let nq_applies = named.is_some_and(|n| c.nq_modes.iter().any(|m| Mode::from_name(m).and_then(|x| x.name()) == Some(n)));
+        let nq_applies =
+            named.is_some_and(|n| c.nq_modes.iter().any(|m| Mode::from_name(m).and_then(|x| x.name()) == Some(n)));
         // The HYB_PLL law variants act where they make sense: a PLL-synchronised
         // inverter with a voltage-controlled d axis (rv) and a
         // current-controlled q axis (kqp).

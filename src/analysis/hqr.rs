@@ -1,0 +1,219 @@
+//! Eigenvalues only, of a small dense real matrix: reduction to upper
+//! Hessenberg form by stabilised elementary similarity transforms, then the
+//! Francis double-shift QR iteration on the active block only.
+//!
+//! Why not nalgebra's Schur: it also accumulates the Schur vectors, which
+//! roughly doubles the work, and it iterates without bound unless asked. A
+//! sweep needs only the eigenvalues, thousands of times, so this routine does
+//! just that (about 10 n^3 flops in total), with a hard iteration cap.
+
+use num_complex::Complex64;
+
+/// QR sweeps allowed per eigenvalue before giving up (EISPACK's choice).
+pub const MAX_SWEEPS_PER_EIGENVALUE: usize = 30;
+
+/// Reduces the row-major `n x n` matrix `a` to upper Hessenberg form in
+/// place (eigenvalues preserved; entries below the subdiagonal zeroed).
+pub fn hessenberg(a: &mut [f64], n: usize) {
+    for m in 1..n.saturating_sub(1) {
+        // Pivot: the largest entry of column m-1 at or below row m.
+        let mut x: f64 = 0.0;
+        let mut piv = m;
+        for j in m..n {
+            if a[j * n + m - 1].abs() > x.abs() {
+                x = a[j * n + m - 1];
+                piv = j;
+            }
+        }
+        if piv != m {
+            for j in (m - 1)..n {
+                a.swap(piv * n + j, m * n + j);
+            }
+            for j in 0..n {
+                a.swap(j * n + piv, j * n + m);
+            }
+        }
+        if x != 0.0 {
+            for i in (m + 1)..n {
+                let mut y = a[i * n + m - 1];
+                if y != 0.0 {
+                    y /= x;
+                    a[i * n + m - 1] = 0.0;
+                    for j in m..n {
+                        a[i * n + j] -= y * a[m * n + j];
+                    }
+                    for j in 0..n {
+                        a[j * n + m] += y * a[j * n + i];
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[inline]
+fn sign(a: f64, b: f64) -> f64 {
+    if b >= 0.0 {
+        a.abs()
+    } else {
+        -a.abs()
+    }
+}
+
+/// All eigenvalues of the upper Hessenberg row-major `n x n` matrix `a`
+/// (destroyed). `None` if the iteration cap is hit.
+pub fn hessenberg_eigenvalues(a: &mut [f64], n: usize) -> Option<Vec<Complex64>> {
+    let at = |a: &[f64], i: usize, j: usize| a[i * n + j];
+    let mut out = vec![Complex64::new(0.0, 0.0); n];
+    let mut anorm = 0.0;
+    for i in 0..n {
+        for j in i.saturating_sub(1)..n {
+            anorm += a[i * n + j].abs();
+        }
+    }
+    let mut nn = n as isize - 1;
+    let mut t = 0.0;
+    while nn >= 0 {
+        let nu = nn as usize;
+        let mut its = 0;
+        loop {
+            // Look for a single small subdiagonal element.
+            let mut l = nu;
+            while l >= 1 {
+                let mut s = at(a, l - 1, l - 1).abs() + at(a, l, l).abs();
+                if s == 0.0 {
+                    s = anorm;
+                }
+                if at(a, l, l - 1).abs() + s == s {
+                    a[l * n + l - 1] = 0.0;
+                    break;
+                }
+                l -= 1;
+            }
+            let mut x = at(a, nu, nu);
+            if l == nu {
+                out[nu] = Complex64::new(x + t, 0.0);
+                nn -= 1;
+                break;
+            }
+            let mut y = at(a, nu - 1, nu - 1);
+            let mut w = at(a, nu, nu - 1) * at(a, nu - 1, nu);
+            if l == nu - 1 {
+                // A 2x2 block has converged.
+                let p = 0.5 * (y - x);
+                let q = p * p + w;
+                let mut z = q.abs().sqrt();
+                x += t;
+                if q >= 0.0 {
+                    z = p + sign(z, p);
+                    let r1 = x + z;
+                    let r2 = if z != 0.0 { x - w / z } else { r1 };
+                    out[nu - 1] = Complex64::new(r1, 0.0);
+                    out[nu] = Complex64::new(r2, 0.0);
+                } else {
+                    out[nu - 1] = Complex64::new(x + p, -z);
+                    out[nu] = Complex64::new(x + p, z);
+                }
+                nn -= 2;
+                break;
+            }
+            if its >= MAX_SWEEPS_PER_EIGENVALUE {
+                return None;
+            }
+            if its == 10 || its == 20 {
+                // Exceptional shift, to break a cycle.
+                t += x;
+                for i in 0..=nu {
+                    a[i * n + i] -= x;
+                }
+                let s = at(a, nu, nu - 1).abs() + at(a, nu - 1, nu - 2).abs();
+                x = 0.75 * s;
+                y = x;
+                w = -0.4375 * s * s;
+            }
+            its += 1;
+            // Form the double shift; look for two consecutive small
+            // subdiagonal elements.
+            let mut m = nu - 2;
+            let (mut p, mut q, mut r);
+            loop {
+                let z = at(a, m, m);
+                let r0 = x - z;
+                let s0 = y - z;
+                p = (r0 * s0 - w) / at(a, m + 1, m) + at(a, m, m + 1);
+                q = at(a, m + 1, m + 1) - z - r0 - s0;
+                r = at(a, m + 2, m + 1);
+                let s = p.abs() + q.abs() + r.abs();
+                p /= s;
+                q /= s;
+                r /= s;
+                if m == l {
+                    break;
+                }
+                let u = at(a, m, m - 1).abs() * (q.abs() + r.abs());
+                let v = p.abs() * (at(a, m - 1, m - 1).abs() + z.abs() + at(a, m + 1, m + 1).abs());
+                if u + v == v {
+                    break;
+                }
+                m -= 1;
+            }
+            for i in (m + 2)..=nu {
+                a[i * n + i - 2] = 0.0;
+                if i != m + 2 {
+                    a[i * n + i - 3] = 0.0;
+                }
+            }
+            // Double QR step on rows l..=nu and columns m..=nu.
+            let mut k = m;
+            while k < nu {
+                let mut xk = 0.0;
+                if k != m {
+                    p = at(a, k, k - 1);
+                    q = at(a, k + 1, k - 1);
+                    r = if k != nu - 1 { at(a, k + 2, k - 1) } else { 0.0 };
+                    xk = p.abs() + q.abs() + r.abs();
+                    if xk != 0.0 {
+                        p /= xk;
+                        q /= xk;
+                        r /= xk;
+                    }
+                }
+                let s = sign((p * p + q * q + r * r).sqrt(), p);
+                if s != 0.0 {
+                    if k == m {
+                        if l != m {
+                            a[k * n + k - 1] = -a[k * n + k - 1];
+                        }
+                    } else {
+                        a[k * n + k - 1] = -s * xk;
+                    }
+                    p += s;
+                    let (hx, hy, hz) = (p / s, q / s, r / s);
+                    q /= p;
+                    r /= p;
+                    for j in k..=nu {
+                        let mut pp = a[k * n + j] + q * a[(k + 1) * n + j];
+                        if k != nu - 1 {
+                            pp += r * a[(k + 2) * n + j];
+                            a[(k + 2) * n + j] -= pp * hz;
+                        }
+                        a[(k + 1) * n + j] -= pp * hy;
+                        a[k * n + j] -= pp * hx;
+                    }
+                    let mmin = if nu < k + 3 { nu } else { k + 3 };
+                    for i in l..=mmin {
+                        let mut pp = hx * a[i * n + k] + hy * a[i * n + k + 1];
+                        if k != nu - 1 {
+                            pp += hz * a[i * n + k + 2];
+                            a[i * n + k + 2] -= pp * r;
+                        }
+                        a[i * n + k + 1] -= pp * q;
+                        a[i * n + k] -= pp;
+                    }
+                }
+                k += 1;
+            }
+        }
+    }
+    Some(out)
+}
