@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# README command 2: install what is missing (pinned), then run every check.
+# Any failure fails the whole run (set -e). Everything runs offline after
+# setup: cargo --offline, trunk offline, chromium talks to 127.0.0.1 only.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup-tools.sh
+. scripts/env.sh
+export CARGO_NET_OFFLINE=true
+
+WASM=(--target wasm32-unknown-unknown --no-default-features)
+t0=$SECONDS
+step() { printf '\n==> [%3ss] %s\n' "$((SECONDS - t0))" "$*" >&2; }
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "cargo clippy, native, all targets, -D warnings"
+cargo clippy --all-targets -- -D warnings
+
+step "cargo clippy, wasm32, all targets, -D warnings"
+cargo clippy --all-targets "${WASM[@]}" -- -D warnings
+
+step "cargo test, native"
+cargo test
+
+step "wasm-bindgen-test in headless Chromium"
+cargo test "${WASM[@]}" --test web_canvas
+
+step "trunk build --release"
+trunk build --release
+
+step "end-to-end test of dist/ in headless Chromium"
+node tests/e2e/page.test.mjs
+
+step "all tests passed"
