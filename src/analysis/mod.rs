@@ -7,3 +7,8 @@ pub mod linearise;
 pub mod modal;
 pub mod passive;
 pub mod sweep;
+// Time domain: integrator, equilibrium after a step, runs, oscillation reading.
+pub mod equilibrium;
+pub mod integrator;
+pub mod oscillation;
+pub mod timedomain;

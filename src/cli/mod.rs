@@ -4,6 +4,7 @@
 
 pub mod eig;
 pub mod presets;
+pub mod sim;
 pub mod sweep;
 
 use crate::model::error::ModelError;
@@ -175,6 +176,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sweep" => sweep::run_sweep(argv),
         "critical" => sweep::run_critical(argv),
         "presets" => presets::run(argv),
+        "sim" => sim::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
 }
@@ -190,6 +192,9 @@ commands:
   sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu) with tracked branches and the critical Zg
   critical FILE --zg FROM:TO     critical Zg (pu) by bisection to 1e-5 pu, or null
   presets                        the named presets
+  sim FILE [--csv OUT]           time-domain run through step.Zg_to at step.t (or --power-step DP,
+                                 --reactive-step DQ, --voltage-step DV in pu): dominant oscillation of P,
+                                 divergence, linear prediction; waveforms as CSV (--dt S, --tol X, --T S)
 
 FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
 MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).

@@ -1,0 +1,101 @@
+//! A new equilibrium of a given closed loop, by Newton's method on
+//! `f(x) = 0` with the exact complex-step Jacobian (MODEL.md section 5: "in a
+//! time-domain step the references stay frozen and the new equilibrium is
+//! found by Newton on f(x) = 0").
+
+// `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::linearise::jacobian;
+use crate::model::error::ModelError;
+use crate::model::operating_point::{scaled_residual, OperatingPoint, RESIDUAL_TOL};
+use crate::model::system::InverterSystem;
+use crate::model::Dynamics;
+use num_complex::Complex64;
+
+/// Newton iterations before giving up.
+const MAX_ITER: usize = 40;
+
+/// The equilibrium of `sys` nearest (in Newton's sense) to `guess`, checked
+/// against the scaled residual [`RESIDUAL_TOL`]. A damped Newton step
+/// (halved until the scaled residual falls) keeps it from jumping to a
+/// far-away solution.
+pub fn find_equilibrium(sys: &InverterSystem, guess: &[f64]) -> Result<Vec<f64>, ModelError> {
+    let n = sys.dim();
+    if guess.len() != n || !guess.iter().all(|v| v.is_finite()) {
+        return Err(ModelError::NoEquilibrium { reason: "the starting state is not finite".into() });
+    }
+    let scales = sys.layout.scales(&sys.params);
+    let w0 = sys.params.base.w0;
+    let norm = |f: &[f64]| f.iter().zip(&scales).map(|(d, s)| (d / (s * w0)).abs()).fold(0.0, f64::max);
+    let mut x = guess.to_vec();
+    let mut f = vec![0.0; n];
+    sys.rhs(&x, &mut f);
+    let mut r = norm(&f);
+    for _ in 0..MAX_ITER {
+        if r <= 1e-3 * RESIDUAL_TOL {
+            break;
+        }
+        let j = jacobian(sys, &x);
+        let rhs = nalgebra::DVector::from_iterator(n, f.iter().map(|v| -v));
+        let Some(dx) = j.lu().solve(&rhs) else {
+            return Err(ModelError::NoEquilibrium { reason: "the Jacobian is singular".into() });
+        };
+        let mut lambda = 1.0;
+        let mut improved = false;
+        let mut xt = x.clone();
+        for _ in 0..30 {
+            for k in 0..n {
+                xt[k] = x[k] + lambda * dx[k];
+            }
+            sys.rhs(&xt, &mut f);
+            let rt = norm(&f);
+            if rt.is_finite() && rt < r {
+                x.copy_from_slice(&xt);
+                r = rt;
+                improved = true;
+                break;
+            }
+            lambda *= 0.5;
+        }
+        if !improved {
+            break;
+        }
+    }
+    let (res, worst) = scaled_residual(sys, &x);
+    if !(res <= RESIDUAL_TOL) {
+        return Err(ModelError::NoEquilibrium {
+            reason: format!(
+                "Newton's method stalled with scaled residual {res:.2e} in {} (the disturbed system may have no steady state)",
+                sys.layout.names[worst]
+            ),
+        });
+    }
+    Ok(x)
+}
+
+/// The physical reading of an equilibrium `x` of `sys` (all pu, angle rad),
+/// in the same form as the operating-point solver's.
+pub fn describe_equilibrium(sys: &InverterSystem, x: &[f64]) -> OperatingPoint {
+    let p = &sys.params;
+    let b = &p.base;
+    let l = &sys.layout;
+    let (pm, qm, _) = sys.power_and_frequency(x);
+    let vc_g = sys.pcc_voltage_grid(x);
+    let vc = Complex64::new(vc_g[0], vc_g[1]);
+    let (s, c) = x[l.delta].sin_cos();
+    let il_c = Complex64::new(x[l.il], x[l.il + 1]);
+    let il = il_c * Complex64::new(c, s);
+    let ig = Complex64::new(x[l.ig], x[l.ig + 1]);
+    let vi = vc + Complex64::new(p.filter.rf, b.w0 * p.filter.lf) * il;
+    OperatingPoint {
+        zg: p.zg(),
+        p: pm / b.sbase,
+        q: qm / b.sbase,
+        v_pcc: vc.norm() / b.vdq,
+        delta: vc.arg(),
+        i_line: ig.norm() / b.idq,
+        v_inv: vi.norm() / b.vdq,
+        residual: scaled_residual(sys, x).0,
+    }
+}

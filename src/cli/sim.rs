@@ -1,0 +1,98 @@
+//! `hvc sim`: a nonlinear time-domain run through the scenario's grid step
+//! (or a P, Q or V reference step), the dominant oscillation of P after it,
+//! the linear prediction, and the waveforms as CSV on request.
+
+use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::timedomain::{analyse, simulate, to_csv, Disturbance, SimError, SimOptions};
+use crate::model::Params;
+use serde_json::json;
+
+impl From<SimError> for CliError {
+    fn from(e: SimError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+/// Flags of `hvc sim` besides the scenario ones.
+const FLAGS: [&str; 10] =
+    ["csv", "zg", "zg-to", "t-step", "T", "dt", "tol", "power-step", "reactive-step", "voltage-step"];
+
+/// Runs `hvc sim` (see the module docs); JSON for stdout.
+pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
+    let allowed: Vec<&str> = SCENARIO_FLAGS.iter().chain(FLAGS.iter()).copied().collect();
+    let args = Args::parse(argv, &allowed, &[])?;
+    let mut sc = load_scenario(&args)?;
+    let num = |name: &str| -> Result<Option<f64>, CliError> {
+        args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
+    };
+    if let Some(z) = num("zg")? {
+        sc.zg = z;
+        sc.lg = None;
+    }
+    if let Some(z) = num("zg-to")? {
+        sc.step.zg_to = z;
+    }
+    if let Some(t) = num("t-step")? {
+        sc.step.t = t;
+    }
+    if let Some(t) = num("T")? {
+        sc.sim.t = t;
+    }
+    let params = Params::from_scenario(&sc)?;
+    let mut opts = SimOptions::from_scenario(&sc);
+    if let Some(dt) = num("dt")? {
+        opts.dt_out = dt;
+    }
+    if let Some(tol) = num("tol")? {
+        opts.tol = tol;
+    }
+    let steps = [
+        ("power-step", num("power-step")?.map(|dp_pu| Disturbance::PowerStep { dp_pu })),
+        ("reactive-step", num("reactive-step")?.map(|dq_pu| Disturbance::ReactiveStep { dq_pu })),
+        ("voltage-step", num("voltage-step")?.map(|dv_pu| Disturbance::VoltageStep { dv_pu })),
+    ];
+    let given: Vec<_> = steps.iter().filter(|(_, d)| d.is_some()).collect();
+    if given.len() > 1 {
+        return Err(CliError("give at most one of --power-step, --reactive-step, --voltage-step".into()));
+    }
+    if let Some((_, Some(d))) = given.first() {
+        if args.has("zg-to") {
+            return Err(CliError("--zg-to is the grid step; it cannot be combined with a reference step".into()));
+        }
+        opts.disturbance = *d;
+    }
+
+    let run = simulate(&params, &opts)?;
+    let rep = analyse(&run, &opts);
+    if let Some(path) = args.get("csv") {
+        std::fs::write(path, to_csv(&run.samples)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+    }
+    let dom = rep.oscillation.dominant;
+    Ok(json!({
+        "mode": sc.mode.to_string(),
+        "disturbance": rep.disturbance,
+        "t_step": opts.t_step,
+        "T": opts.t_end,
+        "dominant": dom.map(|d| json!({
+            "freq_hz": d.freq_hz, "sigma": d.sigma, "grows": d.grows, "damping": d.damping,
+            "amplitude_pu": d.amplitude, "energy_share": d.energy_share,
+        })),
+        "fft_peak_hz": rep.oscillation.fft_peak_hz,
+        "diverged": rep.diverged.is_some(),
+        "diverged_at": rep.diverged.map(|d| d.t),
+        "reason": rep.diverged.map(|d| d.reason.to_string()),
+        "divergence": rep.diverged,
+        "linear_prediction": rep.linear,
+        "operating_point_before": rep.before,
+        "operating_point_after": rep.after,
+        "operating_point_after_error": rep.after_error,
+        "oscillation_window_s": rep.oscillation.window,
+        "fitted_modes": rep.oscillation.modes.iter().take(8).collect::<Vec<_>>(),
+        "samples": run.samples.len(),
+        "dt_out": opts.dt_out,
+        "tol": opts.tol,
+        "integrator": run.stats,
+        "csv": args.get("csv"),
+        "units": {"freq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
+    }))
+}
