@@ -57,28 +57,39 @@ pub fn sweep(params: &Params, zgs: &[f64]) -> Sweep {
     Sweep { points, branches }
 }
 
-/// Follows branches: at each point the eigenvalues are permuted to match
-/// the previous point's by minimum total distance (relative to magnitude,
-/// so fast and slow modes weigh alike). A point that did not solve breaks
-/// the branches; they restart at the next solved point.
+/// Follows branches: at each point the eigenvalues are permuted to match a
+/// prediction from the previous points (linear extrapolation from the last
+/// two, or the last one at a branch start) by minimum total distance,
+/// relative to magnitude so fast and slow modes weigh alike. Extrapolating
+/// keeps two branches apart where they pass through the same point. A point
+/// that did not solve breaks the branches; they restart at the next solved
+/// point.
 pub fn track_branches(points: &[SweepPoint]) -> Vec<Branch> {
     let n = points.iter().filter_map(|p| p.eigenvalues.as_ref().ok().map(|e| e.len())).max().unwrap_or(0);
     let mut branches: Vec<Branch> = vec![Vec::with_capacity(points.len()); n];
-    let mut prev: Option<Vec<Complex64>> = None;
+    let mut last: Option<Vec<Complex64>> = None;
+    let mut before_last: Option<Vec<Complex64>> = None;
+    let mut predicted = vec![Complex64::new(0.0, 0.0); n];
     let mut cost = vec![0.0; n * n];
     for p in points {
         match &p.eigenvalues {
             Ok(e) if e.len() == n => {
-                let ordered = match &prev {
+                let ordered: Vec<Complex64> = match &last {
                     None => {
                         let mut e = e.clone();
                         e.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
                         e
                     }
-                    Some(last) => {
-                        for (i, a) in last.iter().enumerate() {
+                    Some(l1) => {
+                        for (k, pr) in predicted.iter_mut().enumerate() {
+                            *pr = match &before_last {
+                                Some(l0) => l1[k] * 2.0 - l0[k],
+                                None => l1[k],
+                            };
+                        }
+                        for (i, a) in predicted.iter().enumerate() {
                             for (j, b) in e.iter().enumerate() {
-                                cost[i * n + j] = (a - b).norm() / (1.0 + a.norm().min(b.norm()));
+                                cost[i * n + j] = (a - b).norm() / (1.0 + l1[i].norm().min(b.norm()));
                             }
                         }
                         assign(&cost, n).iter().map(|&j| e[j]).collect()
@@ -87,11 +98,13 @@ pub fn track_branches(points: &[SweepPoint]) -> Vec<Branch> {
                 for (b, l) in branches.iter_mut().zip(&ordered) {
                     b.push(Some(*l));
                 }
-                prev = Some(ordered);
+                before_last = last.take();
+                last = Some(ordered);
             }
             _ => {
                 branches.iter_mut().for_each(|b| b.push(None));
-                prev = None;
+                last = None;
+                before_last = None;
             }
         }
     }

@@ -1,0 +1,56 @@
+//! Branch tracking and sweeps.
+
+use hvc::analysis::sweep::{grid, sweep, track_branches, SweepPoint};
+use hvc::model::presets::preset;
+use hvc::model::{Mode, Params};
+use num_complex::Complex64;
+
+#[test]
+fn crossing_branches_are_followed_not_swapped() {
+    // Two straight lines through the same point at t = 0.5: one rises in
+    // imaginary part, one falls. Sorting by imaginary part would swap them at
+    // the crossing; following by distance keeps each on its line.
+    let points: Vec<SweepPoint> = grid(0.0, 1.0, 21)
+        .into_iter()
+        .map(|t| SweepPoint {
+            zg: t,
+            eigenvalues: Ok(vec![Complex64::new(-1.0 + 2.0 * t, 10.0 * t), Complex64::new(-1.0 + 2.0 * t, 10.0 - 10.0 * t)]),
+        })
+        .collect();
+    let b = track_branches(&points);
+    assert_eq!(b.len(), 2);
+    for branch in &b {
+        let first = branch[0].unwrap();
+        let last = branch[20].unwrap();
+        // Each branch moves monotonically in imaginary part across the crossing.
+        assert!((first.im - last.im).abs() > 9.0, "branch swapped: {first} -> {last}");
+    }
+}
+
+#[test]
+fn a_point_without_an_operating_point_breaks_branches_and_the_sweep_continues() {
+    let mut sc = preset("paper-demo", Mode::GFL).unwrap();
+    sc.op = hvc::model::scenario::OpSpec::PQ { p: 0.65, q: 0.0 };
+    // P_max = 1/(2 Zg): 0.65 pu is infeasible above Zg ~ 0.77.
+    let s = sweep(&Params::from_scenario(&sc).unwrap(), &grid(0.5, 0.9, 9));
+    assert!(s.points.iter().any(|p| p.eigenvalues.is_err()));
+    assert!(s.points.iter().any(|p| p.eigenvalues.is_ok()));
+    for (k, p) in s.points.iter().enumerate() {
+        let solved = p.eigenvalues.is_ok();
+        assert!(s.branches.iter().all(|b| b[k].is_some() == solved));
+    }
+}
+
+#[test]
+fn branches_are_continuous_along_the_paper_sweep() {
+    let params = Params::from_scenario(&preset("paper-demo", Mode::GFL).unwrap()).unwrap();
+    let s = sweep(&params, &grid(0.2, 0.9, 200));
+    for b in &s.branches {
+        for w in b.windows(2) {
+            let (a, c) = (w[0].unwrap(), w[1].unwrap());
+            // A step of 0.0035 pu moves no eigenvalue by more than a few % of
+            // its magnitude (a swap would jump across the plane).
+            assert!((a - c).norm() < 0.05 * (1.0 + a.norm()), "jump {a} -> {c}");
+        }
+    }
+}
