@@ -147,10 +147,8 @@ pub fn parse_range(what: &str, s: &str, default_n: usize) -> Result<(f64, f64, u
     let (from, to, n) = match parts.as_slice() {
         [a, b] => (parse_number(what, a)?, parse_number(what, b)?, default_n),
         [a, b, n] => {
-            let n: usize = n
-                .trim()
-                .parse()
-                .map_err(|_| CliError(format!("{what}: point count \"{n}\" is not a whole number")))?;
+            let n: usize =
+                n.trim().parse().map_err(|_| CliError(format!("{what}: point count \"{n}\" is not a whole number")))?;
             (parse_number(what, a)?, parse_number(what, b)?, n)
         }
         _ => return Err(CliError(format!("{what}: expected FROM:TO or FROM:TO:N, got \"{s}\""))),
@@ -189,7 +187,7 @@ usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]
 
 commands:
   eig FILE                       operating point, states, eigenvalues, modes with participation
-  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu) with tracked branches and the critical Zg
+  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu; or --scr FROM:TO:N) with tracked branches and the critical Zg
   critical FILE --zg FROM:TO     critical Zg (pu) by bisection to 1e-5 pu, or null
   presets                        the named presets
   sim FILE [--csv OUT]           time-domain run through step.Zg_to at step.t (or --power-step DP,

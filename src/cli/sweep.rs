@@ -1,4 +1,5 @@
-//! `hvc sweep` and `hvc critical`.
+//! `hvc sweep` and `hvc critical`, over Zg (`--zg`) or SCR (`--scr`,
+//! SCR = 1/Zg).
 
 use super::{c2, load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::sweep::{critical, grid, sweep};
@@ -8,33 +9,50 @@ use serde_json::json;
 /// Scan density of `hvc critical` before bisection.
 const CRITICAL_SCAN_POINTS: usize = 200;
 
+const FLAGS: [&str; 4] = [SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "scr"];
+
+/// The Zg values of the sweep, from `--zg FROM:TO[:N]` or `--scr FROM:TO[:N]`.
+fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, CliError> {
+    match (args.get("zg"), args.get("scr")) {
+        (Some(_), Some(_)) => Err(CliError("give --zg or --scr, not both".into())),
+        (Some(r), None) => {
+            let (from, to, n) = parse_range("--zg", r, default_n)?;
+            Ok(grid(from, to, n))
+        }
+        (None, Some(r)) => {
+            let (from, to, n) = parse_range("--scr", r, default_n)?;
+            Ok(grid(from, to, n).into_iter().map(|s| 1.0 / s).collect())
+        }
+        (None, None) => Err(CliError(format!("{command} needs --zg FROM:TO:N (pu) or --scr FROM:TO:N"))),
+    }
+}
+
 pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &[])?;
+    let args = Args::parse(argv, &FLAGS, &[])?;
     let sc = load_scenario(&args)?;
-    let range = args.get("zg").ok_or_else(|| CliError("sweep needs --zg FROM:TO:N".into()))?;
-    let (from, to, n) = parse_range("--zg", range, 100)?;
+    let zgs = zg_values(&args, "sweep", 100)?;
     let params = Params::from_scenario(&sc)?;
-    let s = sweep(&params, &grid(from, to, n));
+    let s = sweep(&params, &zgs);
     let points: Vec<_> = s
         .points
         .iter()
         .map(|p| match &p.eigenvalues {
-            Ok(e) => json!({"zg": p.zg, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()}),
-            Err(err) => json!({"zg": p.zg, "eigenvalues": null, "error": err.to_string()}),
+            Ok(e) => json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()}),
+            Err(err) => json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": null, "error": err.to_string()}),
         })
         .collect();
     let branches: Vec<Vec<Option<[f64; 2]>>> =
         s.branches.iter().map(|b| b.iter().map(|l| l.map(c2)).collect()).collect();
-    let crit = critical(&params, from, to, n.max(CRITICAL_SCAN_POINTS))?;
+    let (from, to) = (zgs[0], zgs[zgs.len() - 1]);
+    let crit = critical(&params, from, to, zgs.len().max(CRITICAL_SCAN_POINTS))?;
     Ok(json!({"mode": sc.mode.to_string(), "points": points, "branches": branches, "critical": crit}))
 }
 
 pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &[])?;
+    let args = Args::parse(argv, &FLAGS, &[])?;
     let sc = load_scenario(&args)?;
-    let range = args.get("zg").ok_or_else(|| CliError("critical needs --zg FROM:TO".into()))?;
-    let (from, to, n) = parse_range("--zg", range, CRITICAL_SCAN_POINTS)?;
+    let zgs = zg_values(&args, "critical", CRITICAL_SCAN_POINTS)?;
     let params = Params::from_scenario(&sc)?;
-    let crit = critical(&params, from, to, n)?;
+    let crit = critical(&params, zgs[0], zgs[zgs.len() - 1], zgs.len())?;
     Ok(json!({"mode": sc.mode.to_string(), "critical": crit}))
 }
