@@ -191,24 +191,40 @@ pub fn hessenberg_eigenvalues(a: &mut [f64], n: usize) -> Option<Vec<Complex64>>
                     let (hx, hy, hz) = (p / s, q / s, r / s);
                     q /= p;
                     r /= p;
-                    for j in k..=nu {
-                        let mut pp = a[k * n + j] + q * a[(k + 1) * n + j];
-                        if k != nu - 1 {
-                            pp += r * a[(k + 2) * n + j];
-                            a[(k + 2) * n + j] -= pp * hz;
+                    // Row modification, on row slices so the loop runs
+                    // without bounds checks.
+                    let (row0, rest) = a[k * n..].split_at_mut(n);
+                    let (row1, rest) = rest.split_at_mut(n);
+                    let (r0, r1) = (&mut row0[k..=nu], &mut row1[k..=nu]);
+                    if k != nu - 1 {
+                        let r2 = &mut rest[k..=nu];
+                        for ((x0, x1), x2) in r0.iter_mut().zip(r1.iter_mut()).zip(r2.iter_mut()) {
+                            let pp = *x0 + q * *x1 + r * *x2;
+                            *x2 -= pp * hz;
+                            *x1 -= pp * hy;
+                            *x0 -= pp * hx;
                         }
-                        a[(k + 1) * n + j] -= pp * hy;
-                        a[k * n + j] -= pp * hx;
+                    } else {
+                        for (x0, x1) in r0.iter_mut().zip(r1.iter_mut()) {
+                            let pp = *x0 + q * *x1;
+                            *x1 -= pp * hy;
+                            *x0 -= pp * hx;
+                        }
                     }
                     let mmin = if nu < k + 3 { nu } else { k + 3 };
-                    for i in l..=mmin {
-                        let mut pp = hx * a[i * n + k] + hy * a[i * n + k + 1];
+                    for row in a[l * n..(mmin + 1) * n].chunks_exact_mut(n) {
                         if k != nu - 1 {
-                            pp += hz * a[i * n + k + 2];
-                            a[i * n + k + 2] -= pp * r;
+                            let c = &mut row[k..k + 3];
+                            let pp = hx * c[0] + hy * c[1] + hz * c[2];
+                            c[2] -= pp * r;
+                            c[1] -= pp * q;
+                            c[0] -= pp;
+                        } else {
+                            let c = &mut row[k..k + 2];
+                            let pp = hx * c[0] + hy * c[1];
+                            c[1] -= pp * q;
+                            c[0] -= pp;
                         }
-                        a[i * n + k + 1] -= pp * q;
-                        a[i * n + k] -= pp;
                     }
                 }
                 k += 1;

@@ -89,7 +89,10 @@ pub fn track_branches(points: &[SweepPoint]) -> Vec<Branch> {
                         }
                         for (i, a) in predicted.iter().enumerate() {
                             for (j, b) in e.iter().enumerate() {
-                                cost[i * n + j] = (a - b).norm() / (1.0 + l1[i].norm().min(b.norm()));
+                                // sqrt of norm_sqr: hypot's overflow care is not
+                                // needed here and costs as much as the eigen solve.
+                                let mag = l1[i].norm_sqr().min(b.norm_sqr()).sqrt();
+                                cost[i * n + j] = (a - b).norm_sqr().sqrt() / (1.0 + mag);
                             }
                         }
                         assign(&cost, n).iter().map(|&j| e[j]).collect()
