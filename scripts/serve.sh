@@ -8,4 +8,4 @@ cd "$(dirname "$0")/.."
 . scripts/env.sh
 PORT=${PORT:-8080}
 echo "[serve] building, then serving at http://127.0.0.1:$PORT/  (Ctrl-C stops)" >&2
-exec trunk serve --release --address 127.0.0.1 --port "$PORT" --open=false
+exec trunk serve --release --address 127.0.0.1 --port "$PORT" --open=false --disable-address-lookup

@@ -54,7 +54,12 @@ fi
 #    (drives Debian's chromium; it never downloads a browser).
 if ! (cd tools && npm ls --depth=0 >/dev/null 2>&1) || [ ! -x tools/node_modules/.bin/wasm-opt ]; then
   log "installing npm tools (binaryen, playwright-core) from the npm registry"
-  (cd tools && npm ci --no-audit --no-fund --loglevel=error)
+  if [ -f tools/package-lock.json ]; then
+    (cd tools && npm ci --no-audit --no-fund --loglevel=error)
+  else
+    # First run ever: resolve the exact pins of package.json into a lock (commit it).
+    (cd tools && npm install --no-audit --no-fund --loglevel=error)
+  fi
 fi
 
 # 5. chromium and chromium-driver from Debian, installed together so their
@@ -74,4 +79,4 @@ fi
 
 # 6. The crates, so that trunk's offline build finds them.
 cargo fetch -q
-log "tools ready: $(trunk --version), $(wasm-bindgen --version), wasm-opt $(tools/node_modules/.bin/wasm-opt --version | head -1), chromium $cv"
+log "tools ready: $("$CARGO_BIN/trunk" --version), $("$CARGO_BIN/wasm-bindgen" --version), wasm-opt $(tools/node_modules/.bin/wasm-opt --version | head -1), chromium $cv"
