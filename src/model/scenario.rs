@@ -395,12 +395,14 @@ impl Scenario {
             ("ctrl.tau_pll", c.tau_pll),
             ("ctrl.nq", c.nq),
             ("ctrl.hpll.rv", c.hpll.rv),
-            ("ctrl.hpll.kqp", c.hpll.kqp),
         ] {
             nonneg(k, v, 1e9)?;
         }
         pos("ctrl.wf", c.wf, 1e7)?;
         pos("ctrl.hpll.wpf", c.hpll.wpf, 1e7)?;
+        // The sign of the power feedback is a design choice (which way the
+        // q current moves the angle), so both signs are allowed.
+        check("ctrl.hpll.kqp", c.hpll.kqp, c.hpll.kqp.abs() <= 1e3, "between -1000 and 1000 A/W")?;
         check("ctrl.vff", c.vff, (-10.0..=10.0).contains(&c.vff), "between -10 and 10")?;
         check("ctrl.dec", c.dec, (-10.0..=10.0).contains(&c.dec), "between -10 and 10")?;
         choice("ctrl.loop_units", &c.loop_units, &["SI", "pu"])?;

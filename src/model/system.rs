@@ -71,7 +71,7 @@ impl StateLayout {
             }
         };
         let qf = (p.gains.nq > 0.0).then(|| push("qf"));
-        let pf = (p.gains.kqp > 0.0).then(|| push("pf"));
+        let pf = (p.gains.kqp != 0.0).then(|| push("pf"));
         let delta = push("delta");
         let ig = push("i_gD");
         push("i_gQ");
