@@ -3,6 +3,7 @@
 //!
 //! Plots take plain data (numbers and labels) and know nothing of the model.
 
+pub mod lines;
 pub mod pole_map;
 
 use std::fmt;

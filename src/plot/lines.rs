@@ -1,0 +1,228 @@
+//! Line charts: several labelled series over a shared x axis, linear or
+//! logarithmic. Used for the admittance Bode plots and the time-domain
+//! waveforms; written once against plotters' `DrawingBackend`.
+
+use super::PlotError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineSeries {
+    /// Legend text.
+    pub label: String,
+    /// sRGB.
+    pub color: (u8, u8, u8),
+    /// `(x, y)` in the chart's units. Non-finite points split the curve
+    /// (a gap), they are never drawn.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed (for overlays such as the grid impedance or a prediction).
+    pub dashed: bool,
+}
+
+/// A chart: axes, labels and series.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineChart {
+    /// Title above the plot area (may be empty).
+    pub title: String,
+    /// Axis descriptions with units, e.g. "f (Hz)".
+    pub x_label: String,
+    pub y_label: String,
+    /// Logarithmic x axis (all x must then be > 0).
+    pub x_log: bool,
+    /// Logarithmic y axis (all y must then be > 0).
+    pub y_log: bool,
+    pub series: Vec<LineSeries>,
+    /// Device pixels per CSS pixel (1 for SVG).
+    pub pixel_ratio: f64,
+}
+
+const TEXT: RGBColor = RGBColor(40, 44, 52);
+const AXIS: RGBColor = RGBColor(90, 96, 110);
+
+fn backend<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
+    PlotError::Backend(e.to_string())
+}
+
+/// Data range of the finite points (x, y), padded a little for y.
+fn ranges(chart: &LineChart) -> Option<((f64, f64), (f64, f64))> {
+    let ok = |v: f64, log: bool| v.is_finite() && (!log || v > 0.0);
+    let mut xr = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut yr = (f64::INFINITY, f64::NEG_INFINITY);
+    for s in &chart.series {
+        for &(x, y) in &s.points {
+            if ok(x, chart.x_log) && ok(y, chart.y_log) {
+                xr = (xr.0.min(x), xr.1.max(x));
+                yr = (yr.0.min(y), yr.1.max(y));
+            }
+        }
+    }
+    if !(xr.0 <= xr.1) {
+        return None;
+    }
+    if xr.0 == xr.1 {
+        xr = if chart.x_log { (xr.0 / 2.0, xr.0 * 2.0) } else { (xr.0 - 1.0, xr.0 + 1.0) };
+    }
+    if chart.y_log {
+        if yr.0 == yr.1 {
+            yr = (yr.0 / 2.0, yr.0 * 2.0);
+        }
+        yr = (yr.0 / 1.3, yr.1 * 1.3);
+    } else {
+        let span = (yr.1 - yr.0).max(1e-9 * yr.1.abs().max(1e-12));
+        yr = (yr.0 - 0.06 * span, yr.1 + 0.06 * span);
+    }
+    Some((xr, yr))
+}
+
+/// A compact tick label: `0.1`, `25`, `1k`, `2.5e-4`.
+pub fn tick(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        return "0".into();
+    }
+    if (1e-3..1e4).contains(&a) {
+        let s = format!("{v:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        return s.to_string();
+    }
+    if (1e4..1e7).contains(&a) && (v / 1e3).fract().abs() < 1e-9 {
+        return format!("{}k", v / 1e3);
+    }
+    format!("{v:.1e}")
+}
+
+/// Draws `chart` onto `area`.
+pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart: &LineChart) -> Result<(), PlotError> {
+    let k = if chart.pixel_ratio.is_finite() { chart.pixel_ratio.clamp(0.5, 4.0) } else { 1.0 };
+    let px = |v: f64| (v * k).round().max(1.0) as u32;
+    let font = |size: f64| ("sans-serif", size * k).into_font();
+    area.fill(&WHITE).map_err(backend)?;
+    let Some(((x0, x1), (y0, y1))) = ranges(chart) else {
+        area.draw(&Text::new("no data to plot", (px(20.0) as i32, px(20.0) as i32), font(14.0).color(&TEXT)))
+            .map_err(backend)?;
+        return area.present().map_err(backend);
+    };
+    let mut builder = ChartBuilder::on(area);
+    builder.margin(px(12.0)).x_label_area_size(px(44.0)).y_label_area_size(px(64.0));
+    if !chart.title.is_empty() {
+        builder.caption(chart.title.as_str(), font(15.0).color(&TEXT));
+    }
+    macro_rules! draw_with {
+        ($chart:expr) => {{
+            let mut c = $chart;
+            c.configure_mesh()
+                .x_desc(chart.x_label.as_str())
+                .y_desc(chart.y_label.as_str())
+                .x_labels(8)
+                .y_labels(7)
+                .max_light_lines(1)
+                .x_label_formatter(&|v| tick(*v))
+                .y_label_formatter(&|v| tick(*v))
+                .label_style(font(12.0).color(&TEXT))
+                .axis_desc_style(font(13.0).color(&TEXT))
+                .bold_line_style(RGBColor(222, 225, 232).stroke_width(px(1.0)))
+                .light_line_style(RGBColor(241, 242, 246).stroke_width(px(1.0)))
+                .axis_style(AXIS.stroke_width(px(1.0)))
+                .draw()
+                .map_err(backend)?;
+            for s in &chart.series {
+                let color = RGBColor(s.color.0, s.color.1, s.color.2);
+                let style = color.stroke_width(px(if s.dashed { 1.5 } else { 2.0 }));
+                let ok = |x: f64, y: f64| x.is_finite() && y.is_finite() && (!chart.x_log || x > 0.0) && (!chart.y_log || y > 0.0);
+                // Split at non-finite points so a gap shows as a gap.
+                let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+                for &(x, y) in &s.points {
+                    if ok(x, y) {
+                        runs.last_mut().expect("never empty").push((x, y));
+                    } else if !runs.last().expect("never empty").is_empty() {
+                        runs.push(Vec::new());
+                    }
+                }
+                let mut first = true;
+                for run in runs.into_iter().filter(|r| !r.is_empty()) {
+                    let anno = if s.dashed {
+                        c.draw_series(DashedLineSeries::new(run, px(6.0), px(4.0), style)).map_err(backend)?
+                    } else {
+                        c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?
+                    };
+                    if first {
+                        anno.label(s.label.as_str()).legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + px(18.0) as i32, y)], style)
+                        });
+                        first = false;
+                    }
+                }
+            }
+            if chart.series.iter().any(|s| !s.label.is_empty()) {
+                c.configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .margin(px(8.0))
+                    .label_font(font(12.0).color(&TEXT))
+                    .background_style(WHITE.mix(0.9))
+                    .border_style(RGBColor(210, 214, 222))
+                    .draw()
+                    .map_err(backend)?;
+            }
+        }};
+    }
+    match (chart.x_log, chart.y_log) {
+        (false, false) => draw_with!(builder.build_cartesian_2d(x0..x1, y0..y1).map_err(backend)?),
+        (true, false) => draw_with!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1).map_err(backend)?),
+        (false, true) => draw_with!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale()).map_err(backend)?),
+        (true, true) => draw_with!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(backend)?),
+    }
+    area.present().map_err(backend)
+}
+
+/// Renders `chart` to an SVG document.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn line_chart_svg(chart: &LineChart, width: u32, height: u32) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let area = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw_line_chart(&area, chart)?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chart(points: Vec<(f64, f64)>, x_log: bool) -> LineChart {
+        LineChart {
+            title: "t".into(),
+            x_label: "f (Hz)".into(),
+            y_label: "|Y| (pu)".into(),
+            x_log,
+            y_log: false,
+            series: vec![LineSeries { label: "curve".into(), color: (200, 0, 0), points, dashed: false }],
+            pixel_ratio: 1.0,
+        }
+    }
+
+    #[test]
+    fn a_curve_is_drawn_as_a_path_with_its_legend() {
+        let svg = line_chart_svg(&chart((1..50).map(|i| (i as f64, (i as f64).sin())).collect(), true), 600, 400).unwrap();
+        assert!(svg.contains("<polyline") || svg.contains("<path"), "no path drawn");
+        assert!(svg.contains("curve") && svg.contains("f (Hz)"));
+    }
+
+    #[test]
+    fn non_finite_points_are_gaps_not_errors_and_empty_data_says_so() {
+        let svg = line_chart_svg(&chart(vec![(1.0, 1.0), (2.0, f64::NAN), (3.0, 2.0), (4.0, 1.0)], false), 300, 200);
+        assert!(svg.is_ok());
+        let empty = line_chart_svg(&chart(vec![], false), 300, 200).unwrap();
+        assert!(empty.contains("no data to plot"));
+    }
+
+    #[test]
+    fn ticks_are_compact() {
+        assert_eq!(tick(0.1), "0.1");
+        assert_eq!(tick(25.0), "25");
+        assert_eq!(tick(5000.0), "5000");
+        assert_eq!(tick(20000.0), "20k");
+        assert_eq!(tick(0.0), "0");
+    }
+}
