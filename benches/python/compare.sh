@@ -22,8 +22,8 @@
 #   bash benches/python/compare.sh
 # Environment knobs: N=400 RUNS=20 WARMUP=3 PRESET=paper-demo
 #   MODES="GFM GFL HYB_DROOP HYB_PLL" CHECK=1 (eigenvalue agreement first)
-#   CRITERION=0 (1: also run the native per-point criterion bench
-#   `cargo bench --bench eigen -- point/`, slow to build)
+#   CRITERION=1 (also run the native in-process criterion bench
+#   `cargo bench --bench eigen -- 'point/|sweep400/'`; 0 to skip)
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -34,7 +34,7 @@ WARMUP="${WARMUP:-3}"
 PRESET="${PRESET:-paper-demo}"
 MODES="${MODES:-GFM GFL HYB_DROOP HYB_PLL}"
 CHECK="${CHECK:-1}"
-CRITERION="${CRITERION:-0}"
+CRITERION="${CRITERION:-1}"
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 
 cd "$ROOT"
@@ -132,6 +132,19 @@ echo "  tracking and JSON). py us/pt, py-bat us: in-process, imports excluded."
 
 if [ "$CRITERION" = 1 ]; then
   echo
-  echo "== native per-point (criterion): cargo bench --bench eigen -- point/"
-  cargo bench --bench eigen -- point/ 2>&1 | grep -E "^point/|time:" || true
+  echo "native, in-process (criterion, benches/eigen.rs): one point, and a 400-point"
+  echo "sweep (operating point + Jacobian + eigenvalues + branch tracking) / 400:"
+  cargo bench --bench eigen -- 'point/|sweep400/' 2>/dev/null | "$PY" -c '
+import re, sys
+units = {"ns": 1e-3, "µs": 1.0, "us": 1.0, "ms": 1e3, "s": 1e6}
+for line in sys.stdin:
+    m = re.match(r"^(point|sweep400)/(\S+)\s+time:\s+\[\S+ \S+ ([\d.]+) (\S+) ", line)
+    if m:
+        us = float(m.group(3)) * units[m.group(4)]
+        if m.group(1) == "point":
+            print("  %-10s one point   %8.2f us" % (m.group(2), us))
+        else:
+            print("  %-10s sweep400/400 %7.2f us per point" % (m.group(2), us / 400))
+'
+  echo "load after criterion: $(uptime)"
 fi
