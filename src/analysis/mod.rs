@@ -1,11 +1,15 @@
 //! Analyses derived from the one state equation: linearisation, eigen
 //! analysis, sweeps and the critical boundary.
 
+pub mod admittance;
 pub mod assignment;
 pub mod eigen;
+pub mod gnc;
 pub mod linearise;
 pub mod modal;
 pub mod passive;
+pub mod port;
+pub mod scan;
 pub mod sweep;
 // Time domain: integrator, equilibrium after a step, runs, oscillation reading.
 pub mod equilibrium;

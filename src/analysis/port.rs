@@ -81,12 +81,11 @@ pub struct PortModel {
     pub a_scaled: DMatrix<f64>,
 }
 
+/// `(A, B, C)`: state (1/s), input and output matrices, SI.
+pub type StateSpace = (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>);
+
 /// `(A, B, C)` of a port device at `x0`, by complex step, SI.
-pub fn port_matrices<D: PortDevice>(
-    dev: &D,
-    x0: &[f64],
-    i0: [f64; 2],
-) -> Result<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>), PortError> {
+pub fn port_matrices<D: PortDevice>(dev: &D, x0: &[f64], i0: [f64; 2]) -> Result<StateSpace, PortError> {
     let n = dev.port_dim();
     if x0.len() != n || x0.iter().chain(&i0).any(|v| !v.is_finite()) {
         return Err(PortError::BadState { expected: n, got: x0.len() });

@@ -2,8 +2,11 @@
 //! scenario loader, and one module per command. Every command returns a
 //! JSON value (printed on stdout by `main`) or a one-line error.
 
+pub mod admittance;
 pub mod eig;
+pub mod gnc;
 pub mod presets;
+pub mod scan;
 pub mod sim;
 pub mod sweep;
 
@@ -175,6 +178,9 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "critical" => sweep::run_critical(argv),
         "presets" => presets::run(argv),
         "sim" => sim::run(argv),
+        "admittance" => admittance::run(argv),
+        "gnc" => gnc::run(argv),
+        "scan" => scan::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
 }
@@ -193,6 +199,13 @@ commands:
   sim FILE [--csv OUT]           time-domain run through step.Zg_to at step.t (or --power-step DP,
                                  --reactive-step DQ, --voltage-step DV in pu): dominant oscillation of P,
                                  divergence, linear prediction; waveforms as CSV (--dt S, --tol X, --T S)
+  admittance FILE [--freq F]     port admittance at the PCC (S and pu, PCC-voltage frame, Y+/Y-, Zg):
+                                 F = F1,F2,... or a log range FROM:TO:N in dq-frame Hz (default
+                                 0.1:5000:400; --mirror adds the negative frequencies)
+  scan FILE [--freq F]           virtual frequency scan of the nonlinear model (default 5,20,100,500 Hz;
+                                 --amplitude PU, --tol X) beside the state-space admittance
+  gnc FILE [--zg FROM:TO:N]      generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the
+                                 eigenvalue verdict; one point gives the eigenloci (--points N, --no-loci)
 
 FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
 MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).

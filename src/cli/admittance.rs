@@ -1,0 +1,100 @@
+//! `hvc admittance`: the port admittance of the device at the PCC over a
+//! list or log range of dq-frame frequencies.
+
+use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::admittance::{
+    device_admittance, log_grid, to_pu, AdmittancePoint, DEFAULT_F_MAX, DEFAULT_F_MIN, DEFAULT_POINTS,
+};
+use crate::model::Params;
+use nalgebra::Matrix2;
+use num_complex::Complex64;
+use serde_json::{json, Value};
+
+/// `F1,F2,...` (Hz, any sign) or a log range `FROM:TO[:N]` (Hz, both of one
+/// sign: `-5000:-0.1:400` gives negative frequencies).
+pub fn parse_freqs(s: &str) -> Result<Vec<f64>, CliError> {
+    if s.contains(':') {
+        let parts: Vec<&str> = s.split(':').collect();
+        let (a, b, n) = match parts.as_slice() {
+            [a, b] => (parse_number("--freq", a)?, parse_number("--freq", b)?, DEFAULT_POINTS),
+            [a, b, n] => {
+                let n: usize = n
+                    .trim()
+                    .parse()
+                    .map_err(|_| CliError(format!("--freq: point count \"{n}\" is not a whole number")))?;
+                (parse_number("--freq", a)?, parse_number("--freq", b)?, n)
+            }
+            _ => return Err(CliError(format!("--freq: expected F1,F2,... or FROM:TO[:N], got \"{s}\""))),
+        };
+        if !(1..=100_000).contains(&n) {
+            return Err(CliError(format!("--freq: point count must be 1..=100000, got {n}")));
+        }
+        let sign = if a < 0.0 && b < 0.0 { -1.0 } else { 1.0 };
+        let g = log_grid(sign * a, sign * b, n).map_err(|e| CliError(format!("--freq: {e}")))?;
+        Ok(g.into_iter().map(|f| sign * f).collect())
+    } else {
+        let f: Result<Vec<f64>, CliError> =
+            s.split(',').filter(|t| !t.trim().is_empty()).map(|t| parse_number("--freq", t)).collect();
+        let f = f?;
+        if f.is_empty() || f.len() > 100_000 {
+            return Err(CliError("--freq: give 1 to 100000 frequencies".into()));
+        }
+        Ok(f)
+    }
+}
+
+/// The frequencies of `--freq` (default `0.1:5000:400`), mirrored to
+/// negative frequencies too with `--mirror`.
+pub fn freqs_from_args(args: &Args) -> Result<Vec<f64>, CliError> {
+    let mut f = match args.get("freq") {
+        Some(s) => parse_freqs(s)?,
+        None => log_grid(DEFAULT_F_MIN, DEFAULT_F_MAX, DEFAULT_POINTS).map_err(|e| CliError(e.to_string()))?,
+    };
+    if args.has("mirror") {
+        let neg: Vec<f64> = f.iter().rev().map(|v| -v).collect();
+        f = neg.into_iter().chain(f).collect();
+    }
+    Ok(f)
+}
+
+/// A 2x2 complex matrix as `[[[re, im], [re, im]], [[re, im], [re, im]]]`.
+pub fn m2(m: &Matrix2<Complex64>) -> Value {
+    json!([[c2(m[(0, 0)]), c2(m[(0, 1)])], [c2(m[(1, 0)]), c2(m[(1, 1)])]])
+}
+
+fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
+    let ybase = 1.0 / zbase;
+    json!({
+        "f_hz": pt.f_hz,
+        "f_natural_hz": pt.f_natural_hz,
+        "y_dq": m2(&pt.y_dq),
+        "y_plus": c2(pt.y_plus),
+        "y_minus": c2(pt.y_minus),
+        "y_dq_pu": m2(&to_pu(&pt.y_dq, zbase)),
+        "y_plus_pu": c2(pt.y_plus / ybase),
+        "y_minus_pu": c2(pt.y_minus / ybase),
+        "zg_dq": m2(&pt.zg_dq),
+    })
+}
+
+pub fn run(argv: &[String]) -> Result<Value, CliError> {
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg"], &["mirror"])?;
+    let mut sc = load_scenario(&args)?;
+    if let Some(z) = args.get("zg") {
+        sc.zg = parse_number("--zg", z)?;
+        sc.lg = None;
+    }
+    let freqs = freqs_from_args(&args)?;
+    let params = Params::from_scenario(&sc)?;
+    let dev = device_admittance(&params).map_err(|e| CliError(e.to_string()))?;
+    let zbase = dev.base().zbase;
+    let points = dev.curve(&freqs).map_err(|e| CliError(e.to_string()))?;
+    Ok(json!({
+        "mode": sc.mode.to_string(),
+        "operating_point": dev.op,
+        "zbase_ohm": zbase,
+        "f0_hz": dev.base().f0,
+        "convention": "load (current into the device), PCC-voltage frame; y in S, *_pu in 1/Zbase; f_hz is the dq-frame frequency, f_natural_hz = f_hz + f0",
+        "points": points.iter().map(|p| point_json(p, zbase)).collect::<Vec<_>>(),
+    }))
+}

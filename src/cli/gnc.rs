@@ -1,0 +1,69 @@
+//! `hvc gnc`: the generalised Nyquist verdict (loop `L = Z Zg^-1`) next to
+//! the eigenvalue verdict, at one Zg or over a sweep.
+
+use super::{c2, load_scenario, parse_number, parse_range, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::gnc::{gnc, GncResult, DEFAULT_POINTS};
+use crate::analysis::modal::closed_loop_eigenvalues;
+use crate::analysis::sweep::grid;
+use crate::model::Params;
+use serde_json::{json, Value};
+use std::f64::consts::PI;
+
+fn summary(zg: f64, params: &Params, n: usize) -> Value {
+    let eig = closed_loop_eigenvalues(params).map(|e| e.iter().filter(|l| l.re > 0.0).count());
+    let g = gnc(params, n);
+    let eig_json = match &eig {
+        Ok(k) => json!({"stable": *k == 0, "rhp_poles": k}),
+        Err(e) => json!({"error": e.to_string()}),
+    };
+    let gnc_json = match &g {
+        Ok(r) => json!({"stable": r.stable, "P": r.p, "N": r.n, "Z": r.z, "sigma0": r.sigma0}),
+        Err(e) => json!({"error": e.to_string()}),
+    };
+    let agree = match (&eig, &g) {
+        (Ok(k), Ok(r)) => json!(r.stable == (*k == 0)),
+        _ => Value::Null,
+    };
+    json!({"zg": zg, "gnc": gnc_json, "eigen": eig_json, "agree": agree})
+}
+
+fn loci(r: &GncResult) -> Value {
+    // w >= 0 as computed, mirrored to w < 0 by conjugation (real dq model).
+    let neg = r.locus.iter().rev().filter(|p| p.w > 0.0).map(|p| (-p.w, p.eig.map(|e| e.conj()), p.f.conj()));
+    let pos = r.locus.iter().map(|p| (p.w, p.eig, p.f));
+    neg.chain(pos)
+        .map(|(w, e, f)| json!({"f_hz": w / (2.0 * PI), "eig": [c2(e[0]), c2(e[1])], "det_i_plus_l": c2(f)}))
+        .collect()
+}
+
+pub fn run(argv: &[String]) -> Result<Value, CliError> {
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "points"], &["no-loci"])?;
+    let sc = load_scenario(&args)?;
+    let n = match args.get("points") {
+        Some(s) => {
+            let v = parse_number("--points", s)?;
+            if !(8.0..=100_000.0).contains(&v) || v.fract() != 0.0 {
+                return Err(CliError(format!("--points: a whole number in 8..=100000, got {s}")));
+            }
+            v as usize
+        }
+        None => DEFAULT_POINTS,
+    };
+    let params = Params::from_scenario(&sc)?;
+    let loop_doc = "L(s) = Z(s) Zg(s)^-1; det(sI - A_cl) = det(sI - A) det(sI - A_g) det(I + L); Z = N + P, N = clockwise encirclements of -1 by eig L (of 0 by det(I + L)), P = RHP eigenvalues of the current-terminated device A";
+    if let Some(range) = args.get("zg") {
+        let (from, to, k) = parse_range("--zg", range, 50)?;
+        let points: Vec<Value> = grid(from, to, k).into_iter().map(|z| summary(z, &params.with_zg(z), n)).collect();
+        let all_agree = points.iter().all(|p| p["agree"] == json!(true));
+        return Ok(json!({"mode": sc.mode.to_string(), "loop": loop_doc, "points": points, "all_agree": all_agree}));
+    }
+    let mut out = summary(params.zg(), &params, n);
+    out["mode"] = json!(sc.mode.to_string());
+    out["loop"] = json!(loop_doc);
+    if !args.has("no-loci") {
+        let r = gnc(&params, n).map_err(|e| CliError(e.to_string()))?;
+        out["w_max"] = json!(r.w_max);
+        out["loci"] = loci(&r);
+    }
+    Ok(out)
+}
