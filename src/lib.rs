@@ -29,6 +29,8 @@ pub mod analysis;
 pub mod cli;
 pub mod model;
 pub mod plot;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod reproduce;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

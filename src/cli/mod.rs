@@ -6,6 +6,7 @@ pub mod admittance;
 pub mod eig;
 pub mod gnc;
 pub mod presets;
+pub mod reproduce;
 pub mod scan;
 pub mod sim;
 pub mod sweep;
@@ -181,6 +182,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "admittance" => admittance::run(argv),
         "gnc" => gnc::run(argv),
         "scan" => scan::run(argv),
+        "reproduce" => reproduce::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
 }
@@ -206,6 +208,8 @@ commands:
                                  --amplitude PU, --tol X) beside the state-space admittance
   gnc FILE [--zg FROM:TO:N]      generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the
                                  eigenvalue verdict; one point gives the eigenloci (--points N, --no-loci)
+
+  reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
 
 FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
 MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).

@@ -1,0 +1,123 @@
+//! The figures of the reproduction, drawn by the same plot code as the page.
+
+use super::claims::{Evidence, ModeEvidence};
+use super::FIGURE_DIR;
+use crate::analysis::admittance::{device_admittance, grid_impedance_dq, log_grid};
+use crate::analysis::modal::closed_loop_eigenvalues;
+use crate::analysis::sweep::grid;
+use crate::model::presets::paper_sweep;
+use crate::model::{ModelError, Params};
+use crate::plot::lines::{line_chart_svg, LineChart, LineSeries};
+use crate::plot::palette::{mode_color, GRID};
+use crate::plot::pole_map::{pole_map_svg, PoleMapData, PoleSeries};
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+const W: u32 = 760;
+const H: u32 = 460;
+
+fn plot_err(e: crate::plot::PlotError) -> ModelError {
+    ModelError::Eigen(format!("figure: {e}"))
+}
+
+/// Poles of `m` along its paper sweep, inside the zoom window
+/// (`re_min..re_max` 1/s, `|f| <= f_max` Hz). Points outside are left out,
+/// which is what a zoom shows.
+fn sweep_poles(m: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<PoleSeries, ModelError> {
+    let params = Params::from_scenario(&m.scenario)?;
+    let (from, to) = paper_sweep(m.mode);
+    let mut points = Vec::new();
+    for zg in grid(from, to, 36) {
+        if let Ok(e) = closed_loop_eigenvalues(&params.with_zg(zg)) {
+            points.extend(
+                e.iter().filter(|l| l.re >= re.0 && l.re <= re.1 && (l.im / TAU).abs() <= f_max).map(|l| (l.re, l.im)),
+            );
+        }
+    }
+    Ok(PoleSeries { label: format!("{} (Zg {from} -> {to} pu)", m.name), color: mode_color(m.name), points })
+}
+
+fn pole_figure(a: &ModeEvidence, b: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<String, ModelError> {
+    let data = PoleMapData { series: vec![sweep_poles(a, re, f_max)?, sweep_poles(b, re, f_max)?], pixel_ratio: 1.0 };
+    pole_map_svg(&data, W, H).map_err(plot_err)
+}
+
+fn p_after_step(m: &ModeEvidence, t_from: f64, t_to: f64) -> LineSeries {
+    let points = m.run.samples.iter().filter(|s| s.t >= t_from && s.t <= t_to).map(|s| (s.t, s.p)).collect();
+    let label = match &m.run.diverged {
+        Some(d) => format!("{} (diverges at {:.3} s)", m.name, d.t),
+        None => m.name.to_string(),
+    };
+    LineSeries { label, color: mode_color(m.name), points, dashed: false }
+}
+
+fn time_figure(a: &ModeEvidence, b: &ModeEvidence, t: (f64, f64), title: &str) -> Result<String, ModelError> {
+    let chart = LineChart {
+        title: title.into(),
+        x_label: "t (s)".into(),
+        y_label: "P (pu)".into(),
+        x_log: false,
+        y_log: false,
+        series: vec![p_after_step(a, t.0, t.1), p_after_step(b, t.0, t.1)],
+        pixel_ratio: 1.0,
+    };
+    line_chart_svg(&chart, W, H).map_err(plot_err)
+}
+
+fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
+    let freqs = log_grid(0.1, 5000.0, 240).map_err(|e| ModelError::Eigen(e.to_string()))?;
+    let mut series = Vec::new();
+    for m in &ev.modes[1] {
+        let params = Params::from_scenario(&m.scenario)?;
+        let dev = device_admittance(&params).map_err(|e| ModelError::Eigen(e.to_string()))?;
+        let curve = dev.curve(&freqs).map_err(|e| ModelError::Eigen(e.to_string()))?;
+        let zbase = params.base.zbase;
+        series.push(LineSeries {
+            label: format!("{} (Zg {} pu)", m.name, m.scenario.zg),
+            color: mode_color(m.name),
+            points: curve.iter().map(|p| (p.f_hz, p.y_plus.norm() * zbase)).collect(),
+            dashed: false,
+        });
+    }
+    // The grid for comparison: the complex-vector admittance 1/Zg+ of the
+    // PLL modes' line (Zg = 0.7 pu).
+    let pll = ev.get(1, "GFL");
+    let params = Params::from_scenario(&pll.scenario)?;
+    let zbase = params.base.zbase;
+    let grid_points = freqs
+        .iter()
+        .map(|&f| {
+            let z = grid_impedance_dq(&params.line, params.base.w0, Complex64::new(0.0, TAU * f));
+            // Zg+ = ((Zdd + Zqq) + j (Zqd - Zdq)) / 2 for this rotation-invariant matrix.
+            let zp = (z[(0, 0)] + z[(1, 1)]) * 0.5 + Complex64::i() * (z[(1, 0)] - z[(0, 1)]) * 0.5;
+            (f, zbase / zp.norm())
+        })
+        .collect();
+    series.push(LineSeries { label: "grid 1/|Zg+| (Zg 0.7 pu)".into(), color: GRID, points: grid_points, dashed: true });
+    let chart = LineChart {
+        title: "Port admittance |Y+|, paper-demo".into(),
+        x_label: "dq-frame frequency f (Hz); natural frame f + 50 Hz".into(),
+        y_label: "|Y+| (pu)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        pixel_ratio: 1.0,
+    };
+    line_chart_svg(&chart, W, H).map_err(plot_err)
+}
+
+/// Every figure, `(path, svg)`, paths relative to the document.
+pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
+    let path = |n: &str| format!("{FIGURE_DIR}/{n}");
+    let d = |n: &str| ev.get(1, n);
+    Ok(vec![
+        (path("poles_pll.svg"), pole_figure(d("GFL"), d("HYB_PLL"), (-80.0, 30.0), 60.0)?),
+        (path("poles_droop.svg"), pole_figure(d("GFM"), d("HYB_DROOP"), (-30.0, 10.0), 25.0)?),
+        (path("time_pll.svg"), time_figure(d("GFL"), d("HYB_PLL"), (0.95, 1.35), "Zg 0.7 -> 0.8 pu at t = 1 s, paper-demo")?),
+        (
+            path("time_droop.svg"),
+            time_figure(d("GFM"), d("HYB_DROOP"), (0.9, 3.0), "Zg 0.15 -> 0.14 pu at t = 1 s, paper-demo")?,
+        ),
+        (path("admittance.svg"), admittance_figure(ev)?),
+    ])
+}
