@@ -26,6 +26,9 @@ cargo clippy --lib --bins --tests --examples "${WASM[@]}" -- -D warnings
 step "cargo test, native"
 cargo test --no-fail-fast
 
+step "hvc reproduce --check (REPRODUCTION.md and its figures match the code)"
+cargo run -q --bin hvc -- reproduce --check >/dev/null
+
 step "wasm-bindgen-test in headless Chromium"
 cargo test "${WASM[@]}" --test web_canvas
 

@@ -24,6 +24,10 @@
 //! The `model` and `analysis` modules know nothing of the browser; the `web`
 //! module (wasm32 only) is a thin layer over them.
 
+// `!(x <= tol)` is used on purpose throughout: unlike `x > tol` it is also
+// true for NaN, so a NaN residual or range is rejected, never accepted.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod analysis;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

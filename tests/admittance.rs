@@ -1,5 +1,7 @@
 //! Port admittance: closed forms through the real code path, frame
 //! conventions, and consistency with the closed-loop eigenvalues.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::admittance::{
     complex_vector, device_admittance, grid_impedance_dq, log_grid, rotation, s_of, symmetric_log_grid, AdmittanceError,

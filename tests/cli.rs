@@ -1,4 +1,6 @@
 //! The `hvc` command line: JSON shapes and one-line errors.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::io::Write;
 use std::process::{Command, Stdio};
@@ -17,7 +19,11 @@ fn hvc(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
         drop(child.stdin.take());
     }
     let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 fn json(s: &str) -> serde_json::Value {
@@ -68,7 +74,8 @@ fn critical_is_null_when_stable_over_the_range() {
 
 #[test]
 fn scenario_files_and_stdin_are_read_and_presets_listed() {
-    let (code, out, err) = hvc(&["eig", "-"], Some(r#"{"mode": {"sync": "pll", "d_loop": "voltage", "q_loop": "voltage"}, "Zg": 0.3}"#));
+    let (code, out, err) =
+        hvc(&["eig", "-"], Some(r#"{"mode": {"sync": "pll", "d_loop": "voltage", "q_loop": "voltage"}, "Zg": 0.3}"#));
     assert_eq!(code, 0, "{err}");
     assert!(json(&out)["states"].as_array().unwrap().iter().any(|s| s == "gv_q"));
     let (code, out, _) = hvc(&["presets"], None);

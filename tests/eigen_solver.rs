@@ -1,5 +1,7 @@
 //! The eigenvalue solver against matrices with known spectra and against
 //! nalgebra's Schur decomposition.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::assignment::assign;
 use hvc::analysis::eigen::{eigenvalues, eigenvalues_schur};
@@ -89,7 +91,15 @@ fn random_matrices_agree_with_nalgebra_schur() {
 #[test]
 fn defective_and_degenerate_matrices_do_not_fail() {
     // A Jordan block, a zero matrix, a nilpotent shift and a permutation.
-    let jordan = DMatrix::from_fn(6, 6, |i, j| if i == j { -2.0 } else if j == i + 1 { 1.0 } else { 0.0 });
+    let jordan = DMatrix::from_fn(6, 6, |i, j| {
+        if i == j {
+            -2.0
+        } else if j == i + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
     for l in eigenvalues(&jordan).unwrap() {
         assert!((l - Complex64::new(-2.0, 0.0)).norm() < 1e-2);
     }

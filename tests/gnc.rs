@@ -1,4 +1,6 @@
 //! The generalised Nyquist verdict against the eigenvalue verdict.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::gnc::{gnc, GncError};
 use hvc::analysis::modal::closed_loop_eigenvalues;

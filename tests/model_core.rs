@@ -1,5 +1,7 @@
 //! The model core: operating point, Jacobian, closed-form limits and
 //! invariances that a wrong model or a wrong solver would break.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::linearise::{jacobian, jacobian_central_difference};
@@ -18,8 +20,11 @@ fn variants() -> Vec<(String, Scenario)> {
         ("DROOP+I+I", Mode { sync: hvc::model::SyncKind::Droop, ..Mode::GFL }),
         ("PLL+I+V", Mode { q_loop: hvc::model::AxisLoop::Voltage, ..Mode::GFL }),
     ];
-    let modes: Vec<(String, Mode)> =
-        Mode::PAPER.iter().map(|(n, m)| (n.to_string(), *m)).chain(extra.iter().map(|(n, m)| (n.to_string(), *m))).collect();
+    let modes: Vec<(String, Mode)> = Mode::PAPER
+        .iter()
+        .map(|(n, m)| (n.to_string(), *m))
+        .chain(extra.iter().map(|(n, m)| (n.to_string(), *m)))
+        .collect();
     type Tweak = fn(&mut Scenario);
     let tweaks: Vec<(&str, Tweak)> = vec![
         ("default", |_| {}),
@@ -283,7 +288,8 @@ fn scenario_round_trips_through_json() {
         let back = Scenario::from_json(&sc.to_json()).unwrap();
         assert_eq!(back, sc);
     }
-    let explicit = Scenario::from_json(r#"{"mode": {"sync": "droop", "d_loop": "current", "q_loop": "voltage"}}"#).unwrap();
+    let explicit =
+        Scenario::from_json(r#"{"mode": {"sync": "droop", "d_loop": "current", "q_loop": "voltage"}}"#).unwrap();
     assert_eq!(explicit.mode.d_loop, hvc::model::AxisLoop::Current);
     assert_eq!(Scenario::from_json(&explicit.to_json()).unwrap(), explicit);
 }

@@ -10,6 +10,8 @@
 //! In the dq frame rotating at w0 a complex-vector pole `s` appears as
 //! `s - j w0`, and the real 6x6 system also has its conjugate: the dq poles
 //! are `{s_k - j w0} U {conj(s_k) + j w0}`.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::assignment::assign;
 use hvc::analysis::passive::{paper_network, passive_poles};

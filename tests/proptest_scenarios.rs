@@ -1,5 +1,7 @@
 //! Random scenarios within the documented ranges never panic: each gives
 //! finite eigenvalues or a typed error.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::modal::closed_loop_eigenvalues;
 use hvc::model::scenario::OpSpec;

@@ -1,5 +1,7 @@
 //! MODEL.md section 11: reference values from an independent
 //! implementation. Critical Zg within 2e-3 pu, frequency within 1 %.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::modal::{closed_loop_eigenvalues, rightmost};
 use hvc::analysis::sweep::{critical, grid, sweep};

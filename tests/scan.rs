@@ -1,5 +1,7 @@
 //! The virtual frequency scan on the nonlinear model against the
 //! state-space admittance.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::admittance::device_admittance;
 use hvc::analysis::scan::{scan, ScanError, ScanOptions};

@@ -1,4 +1,6 @@
 //! Branch tracking and sweeps.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::sweep::{grid, sweep, track_branches, SweepPoint};
 use hvc::model::presets::preset;
@@ -14,7 +16,10 @@ fn crossing_branches_are_followed_not_swapped() {
         .into_iter()
         .map(|t| SweepPoint {
             zg: t,
-            eigenvalues: Ok(vec![Complex64::new(-1.0 + 2.0 * t, 10.0 * t), Complex64::new(-1.0 + 2.0 * t, 10.0 - 10.0 * t)]),
+            eigenvalues: Ok(vec![
+                Complex64::new(-1.0 + 2.0 * t, 10.0 * t),
+                Complex64::new(-1.0 + 2.0 * t, 10.0 - 10.0 * t),
+            ]),
         })
         .collect();
     let b = track_branches(&points);

@@ -1,6 +1,8 @@
 //! Time-domain runs: the integrator against analytic solutions and against
 //! itself, nonlinear runs against the linearisation, the paper's step
 //! responses, divergence detection, and the oscillation reading.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::integrator::{integrate, Flow, IntegratorOptions};
 use hvc::analysis::oscillation::{dominant_oscillation, fft_in_place, fft_peak, matrix_pencil};

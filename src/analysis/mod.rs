@@ -5,6 +5,7 @@ pub mod admittance;
 pub mod assignment;
 pub mod eigen;
 pub mod gnc;
+pub mod hqr;
 pub mod linearise;
 pub mod modal;
 pub mod passive;

@@ -192,6 +192,8 @@ impl Default for FilterSpec {
 }
 
 impl Default for CtrlSpec {
+    // wf = 6.2832 rad/s is the paper's table value (a 1 Hz filter), kept as written.
+    #[allow(clippy::approx_constant)]
     fn default() -> Self {
         CtrlSpec {
             kpi: 12.0,

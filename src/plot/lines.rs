@@ -129,7 +129,9 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
             for s in &chart.series {
                 let color = RGBColor(s.color.0, s.color.1, s.color.2);
                 let style = color.stroke_width(px(if s.dashed { 1.5 } else { 2.0 }));
-                let ok = |x: f64, y: f64| x.is_finite() && y.is_finite() && (!chart.x_log || x > 0.0) && (!chart.y_log || y > 0.0);
+                let ok = |x: f64, y: f64| {
+                    x.is_finite() && y.is_finite() && (!chart.x_log || x > 0.0) && (!chart.y_log || y > 0.0)
+                };
                 // Split at non-finite points so a gap shows as a gap.
                 let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
                 for &(x, y) in &s.points {
@@ -147,9 +149,8 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                         c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?
                     };
                     if first {
-                        anno.label(s.label.as_str()).legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + px(18.0) as i32, y)], style)
-                        });
+                        anno.label(s.label.as_str())
+                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + px(18.0) as i32, y)], style));
                         first = false;
                     }
                 }
@@ -170,7 +171,9 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
         (false, false) => draw_with!(builder.build_cartesian_2d(x0..x1, y0..y1).map_err(backend)?),
         (true, false) => draw_with!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1).map_err(backend)?),
         (false, true) => draw_with!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale()).map_err(backend)?),
-        (true, true) => draw_with!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(backend)?),
+        (true, true) => {
+            draw_with!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(backend)?)
+        }
     }
     area.present().map_err(backend)
 }
@@ -186,7 +189,7 @@ pub fn line_chart_svg(chart: &LineChart, width: u32, height: u32) -> Result<Stri
     Ok(svg)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 
@@ -204,7 +207,8 @@ mod tests {
 
     #[test]
     fn a_curve_is_drawn_as_a_path_with_its_legend() {
-        let svg = line_chart_svg(&chart((1..50).map(|i| (i as f64, (i as f64).sin())).collect(), true), 600, 400).unwrap();
+        let svg =
+            line_chart_svg(&chart((1..50).map(|i| (i as f64, (i as f64).sin())).collect(), true), 600, 400).unwrap();
         assert!(svg.contains("<polyline") || svg.contains("<path"), "no path drawn");
         assert!(svg.contains("curve") && svg.contains("f (Hz)"));
     }

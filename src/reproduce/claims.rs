@@ -45,6 +45,9 @@ pub struct Evidence {
     pub hyb_pll_rhp: Vec<(f64, Complex64)>,
     /// HYB_PLL variants at Zg 0.7: (description, rightmost eigenvalue).
     pub hyb_pll_variants: Vec<(String, Complex64)>,
+    /// Literal GFM: the first stability change below the paper's sweep
+    /// (Zg 0.2 -> 0.01 pu).
+    pub literal_gfm_crossing: Option<Critical>,
 }
 
 impl Evidence {
@@ -169,7 +172,9 @@ pub fn gather() -> Result<Evidence, ModelError> {
         demo_no_rv(s);
         s.ctrl.hpll.kqp = -0.02;
     })?);
-    Ok(Evidence { modes, hyb_pll_rhp, hyb_pll_variants })
+    let literal_gfm = Params::from_scenario(&preset("paper-literal", Mode::GFM)?)?;
+    let literal_gfm_crossing = critical(&literal_gfm, 0.2, 0.01, 400)?;
+    Ok(Evidence { modes, hyb_pll_rhp, hyb_pll_variants, literal_gfm_crossing })
 }
 
 fn hz(l: Complex64) -> f64 {
@@ -189,7 +194,11 @@ fn crit_text(m: &ModeEvidence) -> String {
         None => format!(
             "unstable throughout (rightmost eigenvalue {:.2}{} 1/s at the start)",
             m.start_rightmost.re,
-            if m.start_rightmost.im == 0.0 { ", real".to_string() } else { format!(" at {:.2} Hz", hz(m.start_rightmost)) }
+            if m.start_rightmost.im == 0.0 {
+                ", real".to_string()
+            } else {
+                format!(" at {:.2} Hz", hz(m.start_rightmost))
+            }
         ),
     }
 }
@@ -312,7 +321,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     ];
     for (name, step, paper, grows, fp) in rows {
         let (l, d) = (lit(name), demo(name));
-        let fft = |m: &ModeEvidence| m.report.oscillation.fft_peak_hz.map(|f| format!(" [{f:.2} Hz]")).unwrap_or_default();
+        let fft =
+            |m: &ModeEvidence| m.report.oscillation.fft_peak_hz.map(|f| format!(" [{f:.2} Hz]")).unwrap_or_default();
         let d_grows = d.run.diverged.is_some() || dominant(d).is_some_and(|x| x.grows);
         let d_f = dominant(d).map(|x| x.freq_hz);
         let verdict = if d_grows != grows {
@@ -326,7 +336,14 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
                 d_f.map(|f| format!("{f:.1} Hz vs {fp} Hz")).unwrap_or_else(|| "none found".into())
             )
         };
-        let _ = writeln!(s, "| {name}, {step} | {paper} | {}{} | {}{} | {verdict} |", run_text(l), fft(l), run_text(d), fft(d));
+        let _ = writeln!(
+            s,
+            "| {name}, {step} | {paper} | {}{} | {}{} | {verdict} |",
+            run_text(l),
+            fft(l),
+            run_text(d),
+            fft(d)
+        );
     }
     let _ = writeln!(
         s,
@@ -346,12 +363,17 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let _ = writeln!(s, "| mode | paper-literal |Y+| | paper-literal sigma_max | paper-demo |Y+| | paper-demo sigma_max |\n|---|---|---|---|---|");
     for (name, _) in Mode::PAPER {
         let (l, d) = (lit(name), demo(name));
-        let _ = writeln!(s, "| {name} | {:.3} | {:.3} | {:.3} | {:.3} |", l.y_plus_1hz, l.y_sigma_1hz, d.y_plus_1hz, d.y_sigma_1hz);
+        let _ = writeln!(
+            s,
+            "| {name} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            l.y_plus_1hz, l.y_sigma_1hz, d.y_plus_1hz, d.y_sigma_1hz
+        );
     }
     let _ = writeln!(s, "\n| relation (sigma_max at 1 Hz) | paper-literal | paper-demo |\n|---|---|---|");
     let rel = [("HYB_PLL", "GFM"), ("HYB_DROOP", "GFM"), ("GFM", "GFL"), ("HYB_PLL", "GFL"), ("HYB_DROOP", "GFL")];
     for (a, b) in rel {
-        let yes = |p: usize| if ev.get(p, a).y_sigma_1hz > ev.get(p, b).y_sigma_1hz { "holds" } else { "does not hold" };
+        let yes =
+            |p: usize| if ev.get(p, a).y_sigma_1hz > ev.get(p, b).y_sigma_1hz { "holds" } else { "does not hold" };
         let _ = writeln!(s, "| {a} > {b} | {} | {} |", yes(0), yes(1));
     }
     let _ = writeln!(s, "\n![Port admittance |Y+| of the four modes, paper-demo]({})\n", fig("admittance.svg"));
@@ -374,7 +396,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         let _ = writeln!(s, "| {name} | {} | {} |", note(lit(name)), note(demo(name)));
     }
     let width = |m: &ModeEvidence| m.scr_ranges.iter().map(|(lo, hi)| hi.ln() - lo.ln()).sum::<f64>();
-    let verdict = |p: usize, a: &str, b: &str| if width(ev.get(p, a)) > width(ev.get(p, b)) { "wider" } else { "not wider" };
+    let verdict =
+        |p: usize, a: &str, b: &str| if width(ev.get(p, a)) > width(ev.get(p, b)) { "wider" } else { "not wider" };
     let _ = writeln!(
         s,
         "\nStable range, in decades of SCR: HYB_PLL is {} than GFL with paper-demo ({} with paper-literal); \
@@ -404,7 +427,10 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         c.mp,
         100.0 * c.mp * l.scenario.base.sbase / (std::f64::consts::TAU * l.scenario.base.f0),
         paper_sweep(Mode::GFM).1,
-        "a much smaller Zg (see MODEL.md section 11: 0.0314 pu, ~1056 Hz)",
+        ev.literal_gfm_crossing
+            .as_ref()
+            .map(|c| format!("Zg = {:.4} pu, {:.0} Hz, a fast inner-loop mode", c.zg, c.freq_hz))
+            .unwrap_or_else(|| "no Zg above 0.01 pu".into()),
         lit("GFL").critical.as_ref().map(|c| format!("{:.4} pu", c.zg)).unwrap_or_else(|| "(none)".into()),
         lit("GFL").critical.as_ref().map(|c| format!("{:.2}", c.freq_hz)).unwrap_or_else(|| "-".into()),
         demo("GFL").critical.as_ref().map(|c| format!("{:.4} pu", c.zg)).unwrap_or_else(|| "(none)".into()),
@@ -421,9 +447,17 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
          | Zg (pu) | rightmost eigenvalue (1/s) |\n|---|---|"
     );
     for (zg, l) in &ev.hyb_pll_rhp {
-        let _ = writeln!(s, "| {zg:.1} | {:.3}{} |", l.re, if l.im == 0.0 { " (real)".to_string() } else { format!(" +- j{:.2}", l.im.abs()) });
+        let _ = writeln!(
+            s,
+            "| {zg:.1} | {:.3}{} |",
+            l.re,
+            if l.im == 0.0 { " (real)".to_string() } else { format!(" +- j{:.2}", l.im.abs()) }
+        );
     }
-    let _ = writeln!(s, "\nAt Zg = 0.7 pu, the cases that decide it:\n\n| case | rightmost eigenvalue (1/s) | stable |\n|---|---|---|");
+    let _ = writeln!(
+        s,
+        "\nAt Zg = 0.7 pu, the cases that decide it:\n\n| case | rightmost eigenvalue (1/s) | stable |\n|---|---|---|"
+    );
     for (label, l) in &ev.hyb_pll_variants {
         let _ = writeln!(
             s,

@@ -93,7 +93,12 @@ fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
             (f, zbase / zp.norm())
         })
         .collect();
-    series.push(LineSeries { label: "grid 1/|Zg+| (Zg 0.7 pu)".into(), color: GRID, points: grid_points, dashed: true });
+    series.push(LineSeries {
+        label: "grid 1/|Zg+| (Zg 0.7 pu)".into(),
+        color: GRID,
+        points: grid_points,
+        dashed: true,
+    });
     let chart = LineChart {
         title: "Port admittance |Y+|, paper-demo".into(),
         x_label: "dq-frame frequency f (Hz); natural frame f + 50 Hz".into(),
@@ -113,7 +118,10 @@ pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
     Ok(vec![
         (path("poles_pll.svg"), pole_figure(d("GFL"), d("HYB_PLL"), (-80.0, 30.0), 60.0)?),
         (path("poles_droop.svg"), pole_figure(d("GFM"), d("HYB_DROOP"), (-30.0, 10.0), 25.0)?),
-        (path("time_pll.svg"), time_figure(d("GFL"), d("HYB_PLL"), (0.95, 1.35), "Zg 0.7 -> 0.8 pu at t = 1 s, paper-demo")?),
+        (
+            path("time_pll.svg"),
+            time_figure(d("GFL"), d("HYB_PLL"), (0.95, 1.35), "Zg 0.7 -> 0.8 pu at t = 1 s, paper-demo")?,
+        ),
         (
             path("time_droop.svg"),
             time_figure(d("GFM"), d("HYB_DROOP"), (0.9, 3.0), "Zg 0.15 -> 0.14 pu at t = 1 s, paper-demo")?,
