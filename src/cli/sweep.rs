@@ -37,7 +37,9 @@ pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
         .points
         .iter()
         .map(|p| match &p.eigenvalues {
-            Ok(e) => json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()}),
+            Ok(e) => {
+                json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()})
+            }
             Err(err) => json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": null, "error": err.to_string()}),
         })
         .collect();
