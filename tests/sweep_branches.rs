@@ -59,3 +59,15 @@ fn branches_are_continuous_along_the_paper_sweep() {
         }
     }
 }
+
+#[test]
+fn critical_search_skips_infeasible_points_at_the_start_of_the_range() {
+    use hvc::analysis::sweep::critical;
+    let mut sc = preset("paper-demo", Mode::GFL).unwrap();
+    sc.op = hvc::model::scenario::OpSpec::PQ { p: 0.6, q: 0.0 };
+    // P = 0.6 pu has no operating point above Zg ~ 0.83; scanning down from
+    // 0.95 must still find the GFL boundary below that.
+    let c = critical(&Params::from_scenario(&sc).unwrap(), 0.95, 0.2, 150).unwrap().expect("a crossing");
+    assert!(c.zg < 0.83 && c.zg > 0.2, "{c:?}");
+    assert!(!c.loses_stability, "scanning downwards, stability is regained");
+}

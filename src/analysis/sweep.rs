@@ -137,12 +137,19 @@ fn is_stable(params: &Params, zg: f64) -> Option<bool> {
 
 /// Scans `n` points from `from` to `to`, then bisects the first change of
 /// stability. `None` when stability does not change over the solvable part
-/// of the range.
+/// of the range (the first run of points with an operating point).
 pub fn critical(params: &Params, from: f64, to: f64, n: usize) -> Result<Option<Critical>, ModelError> {
     let zgs = grid(from, to, n.max(2));
     let mut prev: Option<(f64, bool)> = None;
     for &zg in &zgs {
-        let Some(stable) = is_stable(params, zg) else { break };
+        // Points without an operating point before the first solvable one
+        // are skipped; after it, the scan stops at the feasibility edge.
+        let Some(stable) = is_stable(params, zg) else {
+            if prev.is_some() {
+                break;
+            }
+            continue;
+        };
         if let Some((z0, s0)) = prev {
             if s0 != stable {
                 return bisect(params, z0, s0, zg).map(Some);
