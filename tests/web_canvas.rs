@@ -1,5 +1,6 @@
-//! In headless Chromium (wasm-bindgen-test): the pole map draws onto a real
-//! canvas, and the Zg box rejects bad input with a sentence.
+//! In headless Chromium (wasm-bindgen-test): the pole map and the
+//! participation bars draw onto a real canvas; number boxes reject bad input
+//! with a sentence; the page state survives its URL.
 #![cfg(target_arch = "wasm32")]
 
 use hvc::plot::pole_map::{PoleMapData, PoleSeries};
@@ -84,4 +85,59 @@ fn zg_box_accepts_numbers_in_range_and_explains_everything_else() {
         let msg = parse_zg(bad).unwrap_err();
         assert!(msg.len() > 20 && msg.contains("pu"), "{bad:?} -> {msg}");
     }
+}
+
+#[wasm_bindgen_test]
+fn participation_bars_draw_in_the_mode_colour() {
+    use hvc::plot::bars::{draw_bar_chart, BarChart};
+    let canvas = new_canvas(320, 200);
+    let chart = BarChart {
+        title: "GFL".into(),
+        x_label: "participation factor".into(),
+        bars: vec![("delta".into(), 0.6), ("w_i".into(), 0.3)],
+        color: (230, 20, 20),
+        pixel_ratio: 1.0,
+    };
+    hvc::web::draw_on(&canvas, |area, _| draw_bar_chart(area, &chart)).expect("draws");
+    let px = pixels(&canvas);
+    let red = px.chunks(4).filter(|p| p[0] > 180 && p[1] < 90 && p[2] < 90).count();
+    assert!(red > 500, "bars drawn: {red} red pixels");
+}
+
+#[wasm_bindgen_test]
+fn number_boxes_explain_letters_negative_and_huge_values() {
+    use hvc::web::state::NUMS;
+    let kpi = NUMS.iter().find(|s| s.id == "kpi").unwrap();
+    assert_eq!(hvc::web::parse_number(" 12 ", kpi), Ok(12.0));
+    for (bad, want) in [("abc", "not a number"), ("-1", "negative"), ("1e30", "out of range"), ("", "Enter a value")] {
+        let msg = hvc::web::parse_number(bad, kpi).unwrap_err();
+        assert!(msg.contains(want) && msg.contains("kpi"), "{bad:?} -> {msg}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_page_state_survives_its_url() {
+    use hvc::web::state::PageState;
+    let mut st = PageState::from_preset("weak-grid").unwrap();
+    st.sc.zg = 0.55;
+    st.sc.ctrl.kpi = 10.0;
+    st.shown = [true, false, false, true];
+    st.bode = "qq".into();
+    let q = st.to_query();
+    assert!(q.starts_with("preset=weak-grid"), "{q}");
+    let (back, errors) = PageState::from_query(&format!("?{q}"));
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!(back, st);
+    let (_, errors) = PageState::from_query("?zg=abc&nope=1&modes=XYZ&preset=zzz");
+    assert_eq!(errors.len(), 4, "{errors:?}");
+}
+
+#[wasm_bindgen_test]
+fn log_sliders_map_both_ways() {
+    use hvc::web::state::Slider;
+    let s = Slider::Log { min: 0.1, max: 1e5, zero: true };
+    assert_eq!(s.value_at(0.0), 0.0);
+    assert_eq!(s.value_at(1000.0), 1e5);
+    let pos = s.pos_of(1278.0);
+    assert!((s.value_at(pos) / 1278.0 - 1.0).abs() < 0.02);
 }

@@ -3,6 +3,7 @@
 //!
 //! Plots take plain data (numbers and labels) and know nothing of the model.
 
+pub mod bars;
 pub mod lines;
 pub mod palette;
 pub mod pole_map;

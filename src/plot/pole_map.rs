@@ -36,7 +36,9 @@ pub struct PoleMapData {
 /// Plotted ranges: real axis in 1/s, imaginary axis in Hz.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoleMapRanges {
+    /// Real axis, 1/s.
     pub re: (f64, f64),
+    /// Imaginary axis over 2 pi, Hz.
     pub im_hz: (f64, f64),
 }
 
@@ -62,22 +64,7 @@ fn nice_ceil(v: f64) -> f64 {
 /// The ranges the map will use for `data`: the origin always in view, some
 /// right-half plane always visible, the imaginary axis symmetric.
 pub fn pole_map_ranges(data: &PoleMapData) -> PoleMapRanges {
-    let pts = data.series.iter().flat_map(|s| s.points.iter());
-    let (mut lo, mut hi, mut fmax) = (0.0f64, 0.0f64, 0.0f64);
-    for &(re, im) in pts {
-        lo = lo.min(re);
-        hi = hi.max(re);
-        fmax = fmax.max((im / TAU).abs());
-    }
-    let mut left = if lo < 0.0 { nice_ceil(-lo * 1.15) } else { 0.0 };
-    let mut right = if hi > 0.0 { nice_ceil(hi * 1.15) } else { 0.0 };
-    if left == 0.0 && right == 0.0 {
-        left = 1.0;
-    }
-    right = right.max(nice_ceil(0.3 * left));
-    left = left.max(0.3 * right);
-    let f = if fmax > 0.0 { nice_ceil(fmax * 1.1) } else { 1.0 };
-    PoleMapRanges { re: (-left, right), im_hz: (-f, f) }
+    ranges_for(data.series.iter().flat_map(|s| s.points.iter().copied()))
 }
 
 /// A tick label without trailing zeros: `-15`, `2.5`, `0.01`.
@@ -90,32 +77,211 @@ fn backend<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Pl
     PlotError::Backend(e.to_string())
 }
 
+/// A root locus: one eigenvalue branch followed over a Zg sweep, drawn as a
+/// thin line. Points are `(re, im)` in 1/s and rad/s; a non-finite point
+/// splits the line (a Zg where the operating point did not solve).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PoleLocus {
+    /// sRGB.
+    pub color: (u8, u8, u8),
+    pub points: Vec<(f64, f64)>,
+}
+
+/// What the interactive pole map adds to [`PoleMapData`]: loci, the poles
+/// at the current Zg (filled discs, listed in the legend), a selected pole
+/// (ringed) and an explicit zoom.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PoleMapExtras {
+    /// Loci, drawn first (under the poles).
+    pub loci: Vec<PoleLocus>,
+    /// Poles at the current Zg, one series per mode: filled discs.
+    pub current: Vec<PoleSeries>,
+    /// The selected pole `(re, im)` (1/s, rad/s), ringed.
+    pub selected: Option<(f64, f64)>,
+    /// Plotted ranges; `None`: fit everything (series, current and loci).
+    pub view: Option<PoleMapRanges>,
+    /// Which layers to draw (a page can cache the background).
+    pub layers: PoleMapLayers,
+}
+
+/// The pole map in two layers: the background (axes, shading, grid, loci,
+/// `series`) changes only with the loci and the zoom; the foreground
+/// (current poles, selection, legend) with every Zg. Drawing the foreground
+/// alone leaves what is already on the backend and lays the same axes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PoleMapLayers {
+    /// Both.
+    #[default]
+    All,
+    Background,
+    Foreground,
+}
+
+/// Where the plot landed on the backend, for hit-testing a pointer:
+/// the plotting area in backend pixels and the ranges it shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotFrame {
+    /// Left and right edge of the plotting area, backend pixels.
+    pub x_px: (i32, i32),
+    /// Top and bottom edge, backend pixels.
+    pub y_px: (i32, i32),
+    pub ranges: PoleMapRanges,
+}
+
+impl PlotFrame {
+    /// Backend pixel of an eigenvalue `(re, im)` (1/s, rad/s).
+    pub fn to_px(&self, re: f64, im: f64) -> (f64, f64) {
+        let (x0, x1) = self.ranges.re;
+        let (y0, y1) = self.ranges.im_hz;
+        let fx = (re - x0) / (x1 - x0);
+        let fy = (im / TAU - y0) / (y1 - y0);
+        (
+            self.x_px.0 as f64 + fx * (self.x_px.1 - self.x_px.0) as f64,
+            self.y_px.1 as f64 - fy * (self.y_px.1 - self.y_px.0) as f64,
+        )
+    }
+}
+
+/// The ranges that fit `points` (1/s, rad/s) as [`pole_map_ranges`] does.
+pub fn ranges_for(points: impl IntoIterator<Item = (f64, f64)>) -> PoleMapRanges {
+    let (mut lo, mut hi, mut fmax) = (0.0f64, 0.0f64, 0.0f64);
+    for (re, im) in points {
+        if re.is_finite() && im.is_finite() {
+            lo = lo.min(re);
+            hi = hi.max(re);
+            fmax = fmax.max((im / TAU).abs());
+        }
+    }
+    let mut left = if lo < 0.0 { nice_ceil(-lo * 1.15) } else { 0.0 };
+    let mut right = if hi > 0.0 { nice_ceil(hi * 1.15) } else { 0.0 };
+    if left == 0.0 && right == 0.0 {
+        left = 1.0;
+    }
+    right = right.max(nice_ceil(0.3 * left));
+    left = left.max(0.3 * right);
+    let f = if fmax > 0.0 { nice_ceil(fmax * 1.1) } else { 1.0 };
+    PoleMapRanges { re: (-left, right), im_hz: (-f, f) }
+}
+
+/// Clips the segment `a`-`b` to the box (Liang-Barsky); `None` if it
+/// misses.
+fn clip_segment(a: (f64, f64), b: (f64, f64), bx: (f64, f64, f64, f64)) -> Option<((f64, f64), (f64, f64))> {
+    let (xmin, xmax, ymin, ymax) = bx;
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [(-dx, a.0 - xmin), (dx, xmax - a.0), (-dy, a.1 - ymin), (dy, ymax - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then_some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+}
+
+/// Splits a polyline (x, y in plot units) into the runs inside the box.
+fn clipped_runs(points: &[(f64, f64)], bx: (f64, f64, f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut open = false;
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if !(a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()) {
+            open = false;
+            continue;
+        }
+        match clip_segment(a, b, bx) {
+            Some((p, q)) => {
+                let joins = open && runs.last().and_then(|r| r.last()).is_some_and(|l| *l == p);
+                if !joins {
+                    runs.push(vec![p]);
+                }
+                runs.last_mut().expect("just pushed").push(q);
+                open = q == b;
+            }
+            None => open = false,
+        }
+    }
+    runs
+}
+
 /// Draws the pole map of `data` onto `area` (any plotters backend).
 pub fn draw_pole_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, data: &PoleMapData) -> Result<(), PlotError> {
-    for s in &data.series {
+    draw_pole_map_with(area, data, &PoleMapExtras::default()).map(|_| ())
+}
+
+/// Draws the pole map with loci, current poles, a selection and a zoom;
+/// returns where the plotting area landed (for pointer hit-testing).
+pub fn draw_pole_map_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &PoleMapData,
+    extras: &PoleMapExtras,
+) -> Result<PlotFrame, PlotError> {
+    for s in data.series.iter().chain(&extras.current) {
         if s.points.iter().any(|(re, im)| !re.is_finite() || !im.is_finite()) {
             return Err(PlotError::NotFinite { series: s.label.clone() });
         }
     }
     let k = if data.pixel_ratio.is_finite() { data.pixel_ratio.clamp(0.5, 4.0) } else { 1.0 };
     let px = |v: f64| (v * k).round().max(1.0) as u32;
-    let font = |size: f64| ("sans-serif", size * k).into_font();
-    let r = pole_map_ranges(data);
+    let r = extras.view.unwrap_or_else(|| {
+        let pts = data.series.iter().chain(&extras.current).flat_map(|s| s.points.iter().copied());
+        let loci = extras.loci.iter().flat_map(|l| l.points.iter().copied());
+        ranges_for(pts.chain(loci))
+    });
     let (x0, x1) = r.re;
     let (y0, y1) = r.im_hz;
+    let inside = |re: f64, f: f64| re >= x0 && re <= x1 && f >= y0 && f <= y1;
+    let back = extras.layers != PoleMapLayers::Foreground;
+    let front = extras.layers != PoleMapLayers::Background;
 
-    area.fill(&WHITE).map_err(backend)?;
+    if back {
+        area.fill(&WHITE).map_err(backend)?;
+    }
     let mut chart = ChartBuilder::on(area)
-        .margin(px(16.0))
-        .x_label_area_size(px(48.0))
-        .y_label_area_size(px(68.0))
+        .margin(px(14.0))
+        .x_label_area_size(px(44.0))
+        .y_label_area_size(px(64.0))
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(backend)?;
+    if back {
+        draw_background(&mut chart, data, extras, k, inside)?;
+    }
+    if front {
+        draw_foreground(&mut chart, data, extras, k, inside)?;
+    }
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    area.present().map_err(backend)?;
+    Ok(PlotFrame { x_px: (xr.start, xr.end), y_px: (yr.start, yr.end), ranges: r })
+}
+
+type Chart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+fn draw_background<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    data: &PoleMapData,
+    extras: &PoleMapExtras,
+    k: f64,
+    inside: impl Fn(f64, f64) -> bool,
+) -> Result<(), PlotError> {
+    let px = |v: f64| (v * k).round().max(1.0) as u32;
+    let font = |size: f64| ("sans-serif", size * k).into_font();
+    let (xs, ys) = (chart.x_range(), chart.y_range());
+    let (x0, x1, y0, y1) = (xs.start, xs.end, ys.start, ys.end);
 
     // Right-half plane: unstable region.
-    chart
-        .draw_series(std::iter::once(Rectangle::new([(0.0, y0), (x1, y1)], UNSTABLE.mix(0.09).filled())))
-        .map_err(backend)?;
+    if x1 > 0.0 {
+        chart
+            .draw_series(std::iter::once(Rectangle::new([(0.0f64.max(x0), y0), (x1, y1)], UNSTABLE.mix(0.09).filled())))
+            .map_err(backend)?;
+    }
 
     chart
         .configure_mesh()
@@ -136,46 +302,125 @@ pub fn draw_pole_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, data: &P
 
     // The axes through the origin.
     let axis = AXIS.mix(0.8).stroke_width(px(1.0));
-    chart
-        .draw_series([
-            PathElement::new(vec![(0.0, y0), (0.0, y1)], axis),
-            PathElement::new(vec![(x0, 0.0), (x1, 0.0)], axis),
-        ])
-        .map_err(backend)?;
-    // Label the shaded region just below its top edge, centred.
-    chart
-        .draw_series(std::iter::once(
-            EmptyElement::at((x1 / 2.0, y1))
-                + Text::new(
-                    "unstable",
-                    (0, px(6.0) as i32),
-                    font(12.0).color(&UNSTABLE).pos(Pos::new(HPos::Center, VPos::Top)),
-                ),
-        ))
-        .map_err(backend)?;
+    let mut axes = Vec::new();
+    if x0 <= 0.0 && x1 >= 0.0 {
+        axes.push(PathElement::new(vec![(0.0, y0), (0.0, y1)], axis));
+    }
+    if y0 <= 0.0 && y1 >= 0.0 {
+        axes.push(PathElement::new(vec![(x0, 0.0), (x1, 0.0)], axis));
+    }
+    chart.draw_series(axes).map_err(backend)?;
+    if x1 > 0.0 {
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at(((x0.max(0.0) + x1) / 2.0, y1))
+                    + Text::new(
+                        "unstable",
+                        (0, px(6.0) as i32),
+                        font(12.0).color(&UNSTABLE).pos(Pos::new(HPos::Center, VPos::Top)),
+                    ),
+            ))
+            .map_err(backend)?;
+    }
+
+    // Loci under everything else, clipped to the view.
+    let bx = (x0, x1, y0, y1);
+    for l in &extras.loci {
+        let c = RGBColor(l.color.0, l.color.1, l.color.2);
+        let style = c.mix(0.55).stroke_width(px(1.3));
+        let pts: Vec<(f64, f64)> = l.points.iter().map(|&(re, im)| (re, im / TAU)).collect();
+        let runs = clipped_runs(&pts, bx);
+        chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, style))).map_err(backend)?;
+    }
 
     for s in &data.series {
         let c = RGBColor(s.color.0, s.color.1, s.color.2);
         let style = c.stroke_width(px(2.0));
         let size = px(6.0);
         chart
-            .draw_series(s.points.iter().map(move |&(re, im)| Cross::new((re, im / TAU), size, style)))
+            .draw_series(
+                s.points
+                    .iter()
+                    .filter(|&&(re, im)| inside(re, im / TAU))
+                    .map(move |&(re, im)| Cross::new((re, im / TAU), size, style)),
+            )
             .map_err(backend)?
             .label(s.label.as_str())
             .legend(move |(x, y)| Cross::new((x, y), size, style));
     }
+    if extras.layers == PoleMapLayers::All {
+        return Ok(());
+    }
+    // Background alone: the legend of `series` here (the foreground draws
+    // the legend of everything otherwise).
+    if !data.series.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .margin(px(8.0))
+            .label_font(font(13.0).color(&TEXT))
+            .background_style(WHITE.mix(0.92))
+            .border_style(RGBColor(210, 214, 222))
+            .draw()
+            .map_err(backend)?;
+    }
+    Ok(())
+}
 
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .margin(px(8.0))
-        .label_font(font(13.0).color(&TEXT))
-        .background_style(WHITE.mix(0.92))
-        .border_style(RGBColor(210, 214, 222))
-        .draw()
-        .map_err(backend)?;
+fn draw_foreground<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    data: &PoleMapData,
+    extras: &PoleMapExtras,
+    k: f64,
+    inside: impl Fn(f64, f64) -> bool,
+) -> Result<(), PlotError> {
+    let px = |v: f64| (v * k).round().max(1.0) as u32;
+    let font = |size: f64| ("sans-serif", size * k).into_font();
+    if extras.layers == PoleMapLayers::Foreground {
+        // The background legend entries are not known here; list `series`
+        // again so the legend stays complete.
+        for s in &data.series {
+            let c = RGBColor(s.color.0, s.color.1, s.color.2);
+            let style = c.stroke_width(px(2.0));
+            let size = px(6.0);
+            chart
+                .draw_series(std::iter::empty::<Cross<(f64, f64), u32>>())
+                .map_err(backend)?
+                .label(s.label.as_str())
+                .legend(move |(x, y)| Cross::new((x, y), size, style));
+        }
+    }
+    for s in &extras.current {
+        let c = RGBColor(s.color.0, s.color.1, s.color.2);
+        let size = px(4.5);
+        let edge = WHITE.stroke_width(px(1.0));
+        chart
+            .draw_series(s.points.iter().filter(|&&(re, im)| inside(re, im / TAU)).flat_map(move |&(re, im)| {
+                [Circle::new((re, im / TAU), size, c.filled()), Circle::new((re, im / TAU), size, edge)]
+            }))
+            .map_err(backend)?
+            .label(s.label.as_str())
+            .legend(move |(x, y)| Circle::new((x, y), size, c.filled()));
+    }
 
-    area.present().map_err(backend)?;
+    if let Some((re, im)) = extras.selected {
+        if inside(re, im / TAU) {
+            let ring = TEXT.stroke_width(px(2.0));
+            chart.draw_series(std::iter::once(Circle::new((re, im / TAU), px(9.0), ring))).map_err(backend)?;
+        }
+    }
+
+    if !data.series.is_empty() || !extras.current.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .margin(px(8.0))
+            .label_font(font(13.0).color(&TEXT))
+            .background_style(WHITE.mix(0.92))
+            .border_style(RGBColor(210, 214, 222))
+            .draw()
+            .map_err(backend)?;
+    }
     Ok(())
 }
 
@@ -224,6 +469,18 @@ mod tests {
         assert!(r.re.0 < 0.0 && r.re.1 >= 5.0);
         let r = pole_map_ranges(&data(vec![]));
         assert!(r.re.0 < 0.0 && r.re.1 > 0.0 && r.im_hz.1 > 0.0);
+    }
+
+    #[test]
+    fn segments_are_clipped_to_the_view() {
+        let bx = (-1.0, 1.0, -1.0, 1.0);
+        assert_eq!(clip_segment((-2.0, 0.0), (2.0, 0.0), bx), Some(((-1.0, 0.0), (1.0, 0.0))));
+        assert_eq!(clip_segment((2.0, 2.0), (3.0, 3.0), bx), None);
+        let runs = clipped_runs(&[(0.0, 0.0), (0.5, 0.0), (5.0, 0.0), (0.5, 0.5), (0.0, 0.5)], bx);
+        assert_eq!(runs.len(), 2, "{runs:?}");
+        assert_eq!(runs[0], vec![(0.0, 0.0), (0.5, 0.0), (1.0, 0.0)]);
+        let gap = clipped_runs(&[(0.0, 0.0), (f64::NAN, 0.0), (0.5, 0.5), (0.6, 0.6)], bx);
+        assert_eq!(gap, vec![vec![(0.5, 0.5), (0.6, 0.6)]]);
     }
 
     #[cfg(not(target_arch = "wasm32"))]

@@ -1,19 +1,170 @@
 //! Drawing plots onto an HTML canvas, sized in device pixels.
 
 use crate::plot::pole_map::{draw_pole_map, PoleMapData};
+use crate::plot::PlotError;
+use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters_backend::{BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind};
 use plotters_canvas::CanvasBackend;
-use wasm_bindgen::JsValue;
-use web_sys::HtmlCanvasElement;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+type CanvasErr = <CanvasBackend as DrawingBackend>::ErrorType;
+
+thread_local! {
+    /// Text extents by (font, text): plotters asks for the same labels on
+    /// every redraw.
+    static TEXT_SIZES: RefCell<HashMap<(String, String), (u32, u32)>> = RefCell::new(HashMap::new());
+}
+
+/// `plotters_canvas::CanvasBackend` with text measured by the canvas's own
+/// `measureText` (cached). Plotters' wasm font code measures text by adding
+/// a `<span>` to the page and reading its size, which forces a layout of
+/// the whole document for every tick label: that cost most of a redraw.
+pub struct FastCanvas {
+    inner: CanvasBackend,
+    ctx: CanvasRenderingContext2d,
+}
+
+impl FastCanvas {
+    /// The backend for `canvas`, if it has a 2D context.
+    pub fn new(canvas: &HtmlCanvasElement) -> Option<FastCanvas> {
+        let ctx = canvas.get_context("2d").ok()??.dyn_into::<CanvasRenderingContext2d>().ok()?;
+        Some(FastCanvas { inner: CanvasBackend::with_canvas_object(canvas.clone())?, ctx })
+    }
+}
+
+impl DrawingBackend for FastCanvas {
+    type ErrorType = CanvasErr;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.inner.get_size()
+    }
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.ensure_prepared()
+    }
+    fn present(&mut self) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.present()
+    }
+    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_pixel(point, color)
+    }
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_line(from, to, style)
+    }
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+    }
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_path(path, style)
+    }
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_circle(center, radius, style, fill)
+    }
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.fill_polygon(vert, style)
+    }
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        self.inner.draw_text(text, style, pos)
+    }
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<CanvasErr>> {
+        let font = format!("{} {}px {}", style.style().as_str(), style.size(), style.family().as_str());
+        let key = (font, text.to_string());
+        if let Some(v) = TEXT_SIZES.with(|c| c.borrow().get(&key).copied()) {
+            return Ok(v);
+        }
+        self.ctx.set_font(&key.0);
+        let size = match self.ctx.measure_text(text) {
+            Ok(m) => {
+                let h = m.font_bounding_box_ascent() + m.font_bounding_box_descent();
+                let h = if h.is_finite() && h > 0.0 { h } else { style.size() * 1.15 };
+                (m.width().ceil().max(0.0) as u32, h.ceil() as u32)
+            }
+            Err(_) => ((text.chars().count() as f64 * style.size() * 0.55) as u32, (style.size() * 1.15) as u32),
+        };
+        TEXT_SIZES.with(|c| {
+            let mut c = c.borrow_mut();
+            if c.len() > 4096 {
+                c.clear();
+            }
+            c.insert(key, size);
+        });
+        Ok(size)
+    }
+}
+
+thread_local! {
+    /// CSS sizes of the page's canvases by id, read once per layout change:
+    /// reading `clientWidth` after a DOM change forces a synchronous layout
+    /// of the page, which would cost every redraw.
+    static CSS_SIZES: RefCell<HashMap<String, (i32, i32)>> = RefCell::new(HashMap::new());
+}
+
+/// Forgets the cached canvas sizes (call on `resize`).
+pub fn forget_canvas_sizes() {
+    CSS_SIZES.with(|c| c.borrow_mut().clear());
+}
+
+fn css_size(canvas: &HtmlCanvasElement) -> (i32, i32) {
+    let id = canvas.id();
+    if id.is_empty() {
+        return (canvas.client_width(), canvas.client_height());
+    }
+    if let Some(v) = CSS_SIZES.with(|c| c.borrow().get(&id).copied()) {
+        return v;
+    }
+    let v = (canvas.client_width(), canvas.client_height());
+    if v.0 > 0 && v.1 > 0 {
+        CSS_SIZES.with(|c| c.borrow_mut().insert(id, v));
+    }
+    v
+}
 
 /// Sizes `canvas` to its CSS box times `devicePixelRatio` (so it is crisp)
-/// and draws the pole map of `data` on it. A canvas not laid out (zero CSS
-/// size) keeps its `width`/`height` attributes and is drawn at ratio 1.
-pub fn draw_pole_map_on_canvas(canvas: &HtmlCanvasElement, data: &PoleMapData) -> Result<(), JsValue> {
-    let (css_w, css_h) = (canvas.client_width(), canvas.client_height());
-    let ratio = if css_w > 0 && css_h > 0 {
+/// and returns the ratio. A canvas not laid out (zero CSS size) keeps its
+/// `width`/`height` attributes and gets ratio 1. The CSS size of a canvas
+/// with an id is cached until [`forget_canvas_sizes`].
+pub fn fit_canvas(canvas: &HtmlCanvasElement) -> f64 {
+    let (css_w, css_h) = css_size(canvas);
+    if css_w > 0 && css_h > 0 {
         let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0);
-        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr } else { 1.0 };
+        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr.min(4.0) } else { 1.0 };
         let (w, h) = ((css_w as f64 * dpr).round() as u32, (css_h as f64 * dpr).round() as u32);
         if canvas.width() != w || canvas.height() != h {
             canvas.set_width(w);
@@ -22,10 +173,34 @@ pub fn draw_pole_map_on_canvas(canvas: &HtmlCanvasElement, data: &PoleMapData) -
         dpr
     } else {
         1.0
-    };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone())
-        .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
+    }
+}
+
+/// Fits `canvas` and runs `draw` on its whole drawing area with the pixel
+/// ratio; the plot error becomes a JS string.
+pub fn draw_on<R>(
+    canvas: &HtmlCanvasElement,
+    draw: impl FnOnce(&DrawingArea<FastCanvas, Shift>, f64) -> Result<R, PlotError>,
+) -> Result<R, JsValue> {
+    let ratio = fit_canvas(canvas);
+    draw_raw(canvas, ratio, draw)
+}
+
+/// Runs `draw` on `canvas` as it is sized, with pixel ratio `ratio`.
+pub fn draw_raw<R>(
+    canvas: &HtmlCanvasElement,
+    ratio: f64,
+    draw: impl FnOnce(&DrawingArea<FastCanvas, Shift>, f64) -> Result<R, PlotError>,
+) -> Result<R, JsValue> {
+    let backend = FastCanvas::new(canvas).ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
     let area = backend.into_drawing_area();
-    let data = PoleMapData { pixel_ratio: ratio * data.pixel_ratio, ..data.clone() };
-    draw_pole_map(&area, &data).map_err(|e| JsValue::from_str(&e.to_string()))
+    draw(&area, ratio).map_err(|e| JsValue::from_str(&e.to_string()))
+}
+
+/// Sizes `canvas` by `devicePixelRatio` and draws the pole map of `data`.
+pub fn draw_pole_map_on_canvas(canvas: &HtmlCanvasElement, data: &PoleMapData) -> Result<(), JsValue> {
+    draw_on(canvas, |area, ratio| {
+        let data = PoleMapData { pixel_ratio: ratio * data.pixel_ratio, ..data.clone() };
+        draw_pole_map(area, &data)
+    })
 }

@@ -1,29 +1,38 @@
 //! The browser front end (wasm32 only): a thin layer that reads the
-//! controls, calls [`crate::analysis`] and draws with [`crate::plot`] on a
-//! canvas. No physics lives here.
+//! controls, calls [`crate::analysis`] and draws with [`crate::plot`] on
+//! canvases. No physics lives here.
 //!
-//! The page contract (what `www/index.html` provides and the end-to-end test
-//! reads):
-//! - `#zg` (range) and `#zg-number` (text box): Zg in pu, linked both ways;
-//! - `#pole-map` (canvas): redrawn on every `input` event; after each draw it
-//!   carries `data-zg` (the Zg used, pu), `data-poles` (JSON `[[re, im], ...]`,
-//!   1/s and rad/s) and `data-draws` (a redraw counter);
-//! - `#zg-error`: a sentence saying what is wrong with the input, or empty;
-//! - `#poles-body`, `#network-params`, `#scr`: readouts.
-//!
-//! `document.body` gets `data-ready="true"` once the page is wired up.
+//! The page contract (what `www/index.html` provides, [`app`] fills in and
+//! the end-to-end tests read):
+//! - every numeric control of [`state::NUMS`] is a range input `#{id}` with
+//!   a text box `#{id}-number` and a message `#{id}-error` (built into the
+//!   group containers `#g-grid`, `#g-op`, ...); `#zg` and `#scr` are linked;
+//! - selects of [`state::CHOICES`] by id, mode check boxes `#show-gfm`,
+//!   `#show-gfl`, `#show-hyb-droop`, `#show-hyb-pll`, `#preset`,
+//!   `#full-view`;
+//! - canvases `#pole-map` (`data-zg`, `data-poles` = JSON `{mode: [[re, im],
+//!   ...]}` in 1/s and rad/s, `data-loci-points`, `data-draws`), `#bode`
+//!   (`data-points`, `data-draws`), `#waveforms` (`data-state` pending / running /
+//!   done, `data-draws`), `#pf-chart` (`data-bars`);
+//! - `#readouts-body` rows with `data-mode`, `data-stable`, `data-crit-zg`,
+//!   `data-crit-f` (the first stability change in the sweep);
+//! - `document.body` gets `data-ready="true"` once wired up, and
+//!   `data-sync-ms` (the last synchronous recompute and redraw, ms).
 
 mod app;
 mod canvas;
+mod compute;
+mod dom;
 mod input;
+pub mod state;
 
-pub use canvas::draw_pole_map_on_canvas;
-pub use input::{parse_zg, ZG_DEFAULT, ZG_MAX, ZG_MIN};
+pub use canvas::{draw_on, draw_pole_map_on_canvas, fit_canvas, forget_canvas_sizes};
+pub use input::{parse_number, parse_zg, ZG_DEFAULT, ZG_MAX, ZG_MIN};
 
 use wasm_bindgen::prelude::*;
 
 /// Entry point, run once when the module loads. Wires up the page if it has
-/// the controls (`#zg`); does nothing elsewhere (e.g. under the
+/// the controls (`#g-grid`); does nothing elsewhere (e.g. under the
 /// wasm-bindgen-test harness).
 #[wasm_bindgen(start)]
 pub fn start() -> Result<(), JsValue> {
@@ -31,7 +40,7 @@ pub fn start() -> Result<(), JsValue> {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return Ok(());
     };
-    if document.get_element_by_id("zg").is_none() {
+    if document.get_element_by_id("g-grid").is_none() {
         return Ok(());
     }
     app::App::mount(&document)

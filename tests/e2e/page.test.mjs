@@ -2,50 +2,46 @@
 //
 //   node tests/e2e/page.test.mjs      (after `trunk build --release`)
 //
-// Serves dist/ on 127.0.0.1, drives the page with playwright-core (from
-// tools/node_modules, pinned; it uses Debian's /usr/bin/chromium and never
-// downloads a browser) and checks that:
-//  - the page loads with no console error, no failed request, no HTTP error
-//    and no request to anywhere but 127.0.0.1;
-//  - moving #zg (script and keyboard) redraws the plot;
-//  - the poles the page computed in WebAssembly equal the native ones
-//    (examples/passive_poles.rs), order-insensitive, relative tol 1e-9;
-//  - bad input in the number box gives a sentence, not a crash.
-// Writes a screenshot to target/e2e/page.png.
+// Serves dist/ on 127.0.0.1 and drives the page with playwright-core (from
+// tools/node_modules, pinned; Debian's /usr/bin/chromium, never a
+// download). Checks: every plot is drawn; #zg moves the pole map and the
+// readouts; paper-demo shows MODEL.md section 11's critical values; the
+// page's poles equal the native CLI's for the scenario the page exports;
+// bad entries are explained and the page keeps working; the URL round
+// trip; bad URL parameters; presets; export and import; the time-domain
+// run's newest request wins; HiDPI canvases; no console error, no request
+// leaving the site. Screenshots go to target/e2e/ (and to
+// docs/screenshots/ with UPDATE_SCREENSHOTS=1).
 
-import { createRequire } from 'node:module';
 import { spawnSync } from 'node:child_process';
-import http from 'node:http';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import assert from 'node:assert/strict';
-import { fileURLToPath } from 'node:url';
+import { serve, launch, ready, ROOT, DIST } from './lib.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const DIST = path.join(ROOT, 'dist');
 const OUT = path.join(ROOT, 'target', 'e2e');
-const require = createRequire(path.join(ROOT, 'tools', 'package.json'));
-const { chromium } = require('playwright-core');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const REL_TOL = 1e-9;
+const SHOTS = path.join(ROOT, 'docs', 'screenshots');
 
-// ---- native reference ------------------------------------------------------
-const ZGS = ['0.7', '1.3', '1.31', '0.25'];
-function nativePoles() {
-  // HVC_PASSIVE_POLES: a prebuilt examples/passive_poles binary (debugging).
-  const bin = process.env.HVC_PASSIVE_POLES;
-  const r = bin
-    ? spawnSync(bin, ZGS, { encoding: 'utf8' })
-    : spawnSync('cargo', ['run', '--offline', '--quiet', '--example', 'passive_poles', '--', ...ZGS],
-      { cwd: ROOT, encoding: 'utf8' });
-  if (r.status !== 0) throw new Error(`native passive_poles failed:\n${r.stderr}`);
-  return JSON.parse(r.stdout);
+const results = [];
+async function check(name, fn) {
+  try { await fn(); results.push([true, name]); console.log(`ok - ${name}`); }
+  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
 }
 
-/** Every page pole matches a distinct native pole within REL_TOL. */
-function assertSamePoles(page, native, what) {
-  assert.equal(page.length, native.length, `${what}: number of poles`);
+/** Native eigenvalues of a scenario file, from the CLI (`hvc eig -`). */
+function nativeEig(json) {
+  const bin = process.env.HVC_BIN;
+  const r = bin
+    ? spawnSync(bin, ['eig', '-'], { input: json, encoding: 'utf8' })
+    : spawnSync('cargo', ['run', '--offline', '--quiet', '--bin', 'hvc', '--', 'eig', '-'],
+      { cwd: ROOT, input: json, encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`native hvc eig failed:\n${r.stderr}`);
+  return JSON.parse(r.stdout).eigenvalues;
+}
+
+/** Every page eigenvalue matches a distinct native one (relative tol). */
+function assertSameEigs(page, native, tol, what) {
+  assert.equal(page.length, native.length, `${what}: number of eigenvalues`);
   const free = native.map(() => true);
   for (const [re, im] of page) {
     let best = -1, bestD = Infinity;
@@ -54,158 +50,313 @@ function assertSamePoles(page, native, what) {
       if (free[j] && d < bestD) { best = j; bestD = d; }
     });
     const [nr, ni] = native[best];
-    const scale = Math.max(Math.hypot(nr, ni), 1);
-    assert.ok(bestD <= REL_TOL * scale,
-      `${what}: page pole ${re}+j${im} vs native ${nr}+j${ni} (|diff| ${bestD})`);
+    assert.ok(bestD <= tol * Math.max(Math.hypot(nr, ni), 1), `${what}: page ${re}+j${im} vs native ${nr}+j${ni}`);
     free[best] = false;
   }
 }
 
-// ---- static server for dist/ -----------------------------------------------
-const TYPES = {
-  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
-  '.wasm': 'application/wasm', '.css': 'text/css; charset=utf-8', '.svg': 'image/svg+xml',
-  '.png': 'image/png', '.json': 'application/json',
-};
-function serve(dir) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://127.0.0.1');
-    let rel = decodeURIComponent(url.pathname);
-    if (rel.endsWith('/')) rel += 'index.html';
-    const file = path.join(dir, path.normalize(rel));
-    if (!file.startsWith(dir + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
-      res.writeHead(404, { 'content-type': 'text/plain' });
-      res.end('not found');
-      return;
-    }
-    res.writeHead(200, { 'content-type': TYPES[path.extname(file)] || 'application/octet-stream' });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
-// ---- the test ----------------------------------------------------------------
-const results = [];
-async function check(name, fn) {
-  try { await fn(); results.push([true, name]); console.log(`ok - ${name}`); }
-  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
-}
-
 async function main() {
   assert.ok(fs.existsSync(path.join(DIST, 'index.html')), 'dist/index.html missing: run `trunk build --release` first');
-  const native = nativePoles();
+  fs.mkdirSync(OUT, { recursive: true });
   const server = await serve(DIST);
   const origin = `http://127.0.0.1:${server.address().port}`;
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'hvc-e2e-profile-'));
-  const problems = [];
+  const { context, page, problems, close, watch } = await launch(origin, { width: 1280, height: 800 });
 
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: CHROMIUM,
-    headless: true,
-    viewport: { width: 1400, height: 900 },
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
+  const attr = (sel, name) => page.getAttribute(sel, name);
+  const snapshot = (id) => page.evaluate((id) => document.getElementById(id).toDataURL(), id);
+  const ink = (id) => page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0, colour = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] < 200 || d[i + 1] < 200 || d[i + 2] < 200) n++;
+      if (Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 60) colour++;
+    }
+    return { n, colour, w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight };
+  }, id);
+  const rows = () => page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#readouts-body tr[data-mode]')]
+    .map((r) => [r.dataset.mode, { ...r.dataset, text: r.innerText }])));
+  const setSlider = (id, value) => page.evaluate(({ id, value }) => {
+    const s = document.getElementById(id);
+    s.value = String(value);
+    s.dispatchEvent(new Event('input', { bubbles: true }));
+  }, { id, value });
+  const choosePreset = async (name) => {
+    await page.selectOption('#preset', name);
+    await ready(page);
+  };
+
   try {
-    await context.route('**/*', (route) => {
-      const u = route.request().url();
-      if (u.startsWith(origin + '/')) return route.continue();
-      problems.push(`request outside 127.0.0.1: ${u}`);
-      return route.abort();
-    });
-    const page = context.pages()[0] || await context.newPage();
-    page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-    page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-    page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
-
-    const attr = (name) => page.getAttribute('#pole-map', name);
-    const poles = async () => JSON.parse(await attr('data-poles'));
-    const snapshot = () => page.evaluate(() => document.getElementById('pole-map').toDataURL());
-    const waitZg = (zg) => page.waitForFunction(
-      (v) => document.getElementById('pole-map').dataset.zg === v, zg, { timeout: 10000 });
-
-    await check('page loads, wires up and draws the pole map', async () => {
+    await check('page loads, wires up and draws every plot (not blank)', async () => {
       await page.goto(origin + '/', { waitUntil: 'load' });
-      await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+      await ready(page);
       assert.match(await page.title(), /HVC explorer/);
-      assert.equal(await attr('data-zg'), '0.7');
-      const painted = await page.evaluate(() => {
-        const c = document.getElementById('pole-map');
-        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-        let ink = 0;
-        for (let i = 0; i < d.length; i += 4) if (d[i] < 200 || d[i + 1] < 200) ink++;
-        return { ink, w: c.width, h: c.height, cssW: c.clientWidth };
-      });
-      assert.ok(painted.w >= painted.cssW && painted.cssW > 300, `canvas sized: ${JSON.stringify(painted)}`);
-      assert.ok(painted.ink > 1000, `plot has ink: ${JSON.stringify(painted)}`);
-      assert.equal(await page.locator('#poles-body tr').count(), 6);
+      for (const id of ['pole-map', 'bode', 'waveforms', 'pf-chart']) {
+        const p = await ink(id);
+        assert.ok(p.cssW > 150 && p.w >= p.cssW, `${id} sized: ${JSON.stringify(p)}`);
+        assert.ok(p.n > 2000 && p.colour > 200, `${id} has axes and coloured data: ${JSON.stringify(p)}`);
+      }
+      assert.equal(Number(await attr('#pole-map', 'data-loci-points')) > 4 * 100 * 10, true, 'loci of four modes');
+      assert.equal(await attr('#bode', 'data-points'), '300');
+      assert.ok(Number(await attr('#pf-chart', 'data-bars')) > 0, 'participation bars');
+      assert.equal(Object.keys(await rows()).length, 4);
+      assert.equal((await page.locator('#td-notes li').count()), 4, 'a note per time-domain run');
     });
 
-    await check('default poles (Zg 0.7 pu) equal the native computation', async () => {
-      assertSamePoles(await poles(), native['0.7'], 'Zg 0.7');
+    await check('paper-demo: the readouts show MODEL.md section 11', async () => {
+      await choosePreset('paper-demo');
+      const r = await rows();
+      const near = (v, want, tol, what) => assert.ok(Math.abs(Number(v) - want) <= tol, `${what}: ${v} vs ${want}`);
+      near(r.GFL.critZg, 0.7436, 5e-4, 'GFL critical Zg');
+      near(r.GFL.critF, 38.91, 0.02, 'GFL frequency');
+      near(r.GFM.critZg, 0.1450, 5e-4, 'GFM critical Zg');
+      near(r.GFM.critF, 11.83, 0.02, 'GFM frequency');
+      assert.match(r.GFL.text, /0\.743\d pu/);
+      assert.match(r.GFM.text, /0\.14(49|50) pu/);
+      for (const m of ['HYB_DROOP', 'HYB_PLL']) {
+        assert.equal(r[m].critZg, '', `${m} has no boundary`);
+        assert.match(r[m].text, /stable throughout/);
+      }
     });
 
-    await check('moving #zg redraws the plot with the new poles', async () => {
-      const before = await snapshot();
-      const draws = Number(await attr('data-draws'));
-      await page.evaluate(() => {
-        const s = document.getElementById('zg');
-        s.value = '1.3';
-        s.dispatchEvent(new Event('input', { bubbles: true }));
-      });
-      await waitZg('1.3');
-      assert.ok(Number(await attr('data-draws')) > draws, 'redraw counter advanced');
-      assert.notEqual(await snapshot(), before, 'canvas pixels changed');
-      assert.equal(await page.inputValue('#zg-number'), '1.3', 'number box follows the slider');
-      assertSamePoles(await poles(), native['1.3'], 'Zg 1.3');
+    await check('the poles the page computed equal the native CLI for the exported scenario', async () => {
+      for (const [mode, i] of [['GFL', 1], ['HYB_DROOP', 2]]) {
+        const [dl] = await Promise.all([page.waitForEvent('download'),
+          page.click(`#readouts-body button[data-export-mode="${i}"]`)]);
+        const json = fs.readFileSync(await dl.path(), 'utf8');
+        assert.equal(JSON.parse(json).mode, mode);
+        const poles = JSON.parse(await attr('#pole-map', 'data-poles'))[mode];
+        assertSameEigs(poles, nativeEig(json), 1e-7, mode);
+      }
     });
 
-    await check('the keyboard moves #zg and redraws (real input events)', async () => {
-      const before = await snapshot();
+    await check('moving #zg changes the pole map and the readouts, loci stay', async () => {
+      const before = await snapshot('pole-map');
+      const r0 = await rows();
+      const draws = Number(await attr('#pole-map', 'data-draws'));
+      const loci = await attr('#pole-map', 'data-loci-points');
+      await setSlider('zg', '0.8');
+      assert.equal(await attr('#pole-map', 'data-zg'), '0.8');
+      assert.ok(Number(await attr('#pole-map', 'data-draws')) > draws);
+      assert.notEqual(await snapshot('pole-map'), before, 'pixels changed');
+      assert.equal(await page.inputValue('#zg-number'), '0.8', 'number box follows');
+      assert.equal(await page.inputValue('#scr-number'), '1.25', 'SCR linked');
+      const r1 = await rows();
+      assert.equal(r1.GFL.stable, 'false', 'GFL unstable above 0.7436 pu');
+      assert.equal(r0.GFL.stable, 'true');
+      assert.notEqual(r1.HYB_PLL.text, r0.HYB_PLL.text, 'readouts follow');
+      assert.equal(await attr('#pole-map', 'data-loci-points'), loci, 'loci unchanged by Zg');
+      assert.match(await page.textContent('#readouts-zg'), /0\.8 pu/);
+    });
+
+    await check('the keyboard and the SCR box move Zg too', async () => {
       await page.focus('#zg');
       await page.keyboard.press('ArrowRight');
-      await waitZg('1.31');
-      assert.notEqual(await snapshot(), before, 'canvas pixels changed');
-      assertSamePoles(await poles(), native['1.31'], 'Zg 1.31');
+      assert.equal(await attr('#pole-map', 'data-zg'), '0.801');
+      await page.fill('#scr-number', '2');
+      assert.equal(await attr('#pole-map', 'data-zg'), '0.5');
+      assert.equal(await page.inputValue('#zg-number'), '0.5');
     });
 
-    await check('bad input in the number box is explained in words, plot kept', async () => {
-      const draws = await attr('data-draws');
-      const cases = [['abc', /not a number/], ['NaN', /not a finite number/], ['-1', /positive/],
-        ['5', /outside the range/], ['', /Enter a value/]];
-      for (const [text, msg] of cases) {
-        await page.fill('#zg-number', text);
-        const err = await page.textContent('#zg-error');
-        assert.match(err, msg, `input ${JSON.stringify(text)} -> ${JSON.stringify(err)}`);
-        assert.equal(await page.getAttribute('#zg-number', 'aria-invalid'), 'true');
+    await check('a gain moves the loci and the boundary', async () => {
+      const r0 = (await rows()).GFL.critZg;
+      const loci = await snapshot('pole-map');
+      await page.fill('#kp-pll-number', '0.3');
+      const r1 = (await rows()).GFL.critZg;
+      assert.notEqual(r1, r0, `GFL boundary moved: ${r0} -> ${r1}`);
+      assert.notEqual(await snapshot('pole-map'), loci);
+      await page.fill('#kp-pll-number', '0.417');
+      assert.equal((await rows()).GFL.critZg, r0);
+    });
+
+    await check('letters, negative, huge and empty entries are explained; the page keeps working', async () => {
+      const cases = [['zg', 'abc', /not a number/], ['zg', '-1', /cannot be negative|out of range/], ['zg', '1e9', /out of range/],
+        ['kpi', 'twelve', /not a number/], ['kpi', '-3', /negative/], ['kpi', '1e30', /out of range/], ['kpi', 'NaN', /not a finite/],
+        ['p', '', /Enter a value/], ['td', '0', /out of range/]];
+      const draws = await attr('#pole-map', 'data-draws');
+      for (const [id, text, msg] of cases) {
+        await page.fill(`#${id}-number`, text);
+        const err = await page.textContent(`#${id}-error`);
+        assert.match(err, msg, `${id} ${JSON.stringify(text)} -> ${JSON.stringify(err)}`);
+        assert.equal(await page.getAttribute(`#${id}-number`, 'aria-invalid'), 'true');
       }
-      assert.equal(await attr('data-draws'), draws, 'no redraw on bad input');
-      assert.equal(await attr('data-zg'), '1.31', 'last good Zg kept');
+      assert.equal(await attr('#pole-map', 'data-draws'), draws, 'no redraw on bad input');
+      await page.fill('#kpi-number', '12');
+      assert.equal(await page.textContent('#kpi-error'), '');
+      await setSlider('zg', '0.6');
+      assert.equal(await attr('#pole-map', 'data-zg'), '0.6', 'still working');
     });
 
-    await check('typing a number moves the slider and redraws', async () => {
-      await page.fill('#zg-number', '0.25');
-      await waitZg('0.25');
-      assert.equal(await page.textContent('#zg-error'), '');
-      assert.equal(await page.inputValue('#zg'), '0.25', 'slider follows the number box');
-      assertSamePoles(await poles(), native['0.25'], 'Zg 0.25');
+    await check('an infeasible operating point is explained next to it, and the page recovers', async () => {
+      await page.fill('#p-number', '1.5');
+      const err = await page.textContent('#op-error');
+      assert.match(err, /no operating point/i, err);
+      assert.ok(Object.values(await rows()).some((r) => r.stable === 'error'));
+      await page.fill('#p-number', '0.5');
+      assert.equal(await page.textContent('#op-error'), '');
+      assert.equal(Object.values(await rows()).filter((r) => r.stable === 'error').length, 0);
     });
 
-    await check('screenshot written', async () => {
-      await page.fill('#zg-number', '0.7');
-      await waitZg('0.7');
-      fs.mkdirSync(OUT, { recursive: true });
-      await page.screenshot({ path: path.join(OUT, 'page.png'), fullPage: true });
+    await check('the time-domain run: progress, newest request wins', async () => {
+      await page.evaluate(() => {
+        const s = document.getElementById('zg');
+        for (const v of ['0.61', '0.62', '0.63', '0.64']) { s.value = v; s.dispatchEvent(new Event('input')); }
+      });
+      assert.notEqual(await attr('#waveforms', 'data-state'), 'done');
+      await ready(page);
+      assert.equal(await attr('#waveforms', 'data-zg'), '0.64', 'the last Zg was run');
+      assert.match(await page.textContent('#td-status'), /runs done/);
+      assert.equal(await page.locator('#td-notes li').count(), 4);
+    });
+
+    await check('a diverging run is reported in words', async () => {
+      await choosePreset('weak-grid');
+      const notes = await page.textContent('#td-notes');
+      assert.match(notes, /GFL: diverged at [\d.]+ s/);
+      const r = await rows();
+      assert.deepEqual(Object.keys(r), ['GFL', 'HYB_PLL']);
+      assert.equal(r.GFL.stable, 'false');
+      assert.equal(r.HYB_PLL.stable, 'true');
+      await choosePreset('strong-grid');
+      const s = await rows();
+      assert.deepEqual(Object.keys(s), ['GFM', 'HYB_DROOP']);
+      assert.equal(s.GFM.stable, 'false');
+      assert.equal(s.HYB_DROOP.stable, 'true');
+    });
+
+    await check('URL round trip restores the state', async () => {
+      await choosePreset('paper-demo');
+      await setSlider('zg', '0.55');
+      await page.fill('#kpi-number', '10');
+      await page.uncheck('#show-gfm');
+      await page.selectOption('#bode-entry', 'yp');
+      await page.selectOption('#op-kind', 'V');
+      await page.fill('#v-number', '1.02');
+      await page.check('#full-view');
+      await ready(page);
+      const url = page.url();
+      assert.match(url, /zg=0\.55/);
+      const want = await page.evaluate(() => ({
+        poles: document.getElementById('pole-map').dataset.poles,
+        rows: document.getElementById('readouts-body').innerText,
+      }));
+      const p2 = await context.newPage();
+      watch(p2);
+      await p2.goto(url);
+      await ready(p2);
+      assert.equal(await p2.inputValue('#zg-number'), '0.55');
+      assert.equal(await p2.inputValue('#kpi-number'), '10');
+      assert.equal(await p2.inputValue('#v-number'), '1.02');
+      assert.equal(await p2.isChecked('#show-gfm'), false);
+      assert.equal(await p2.isChecked('#full-view'), true);
+      assert.equal(await p2.inputValue('#bode-entry'), 'yp');
+      assert.equal(await p2.inputValue('#op-kind'), 'V');
+      const got = await p2.evaluate(() => ({
+        poles: document.getElementById('pole-map').dataset.poles,
+        rows: document.getElementById('readouts-body').innerText,
+      }));
+      assert.deepEqual(got, want);
+      await p2.reload();
+      await ready(p2);
+      assert.equal(await p2.inputValue('#zg-number'), '0.55', 'reload restores');
+      await p2.close();
+    });
+
+    await check('bad URL parameters give a message, never a crash', async () => {
+      const p3 = await context.newPage();
+      watch(p3);
+      await p3.goto(origin + '/?preset=nope&zg=abc&kpi=-4&modes=GFL,XYZ&bogus=1&dq=sideways');
+      await ready(p3);
+      const msg = await p3.textContent('#url-error');
+      for (const m of [/preset/, /zg/, /kpi/, /XYZ/, /bogus/, /dq/]) assert.match(msg, m, msg);
+      assert.equal(await p3.isVisible('#url-error'), true);
+      assert.equal(await p3.getAttribute('#pole-map', 'data-zg'), '0.7', 'defaults kept');
+      await p3.close();
+    });
+
+    await check('CSV and PNG exports of every plot', async () => {
+      for (const [id, head] of [['csv-pole', /^# poles/], ['csv-bode', /^mode,f_dq_hz/], ['csv-td', /^mode,t_s/], ['csv-pf', /^mode,re/]]) {
+        const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
+        const text = fs.readFileSync(await dl.path(), 'utf8');
+        assert.match(text, head, id);
+        assert.ok(text.split('\n').length > 5, `${id} has rows`);
+      }
+      for (const id of ['png-pole', 'png-bode', 'png-td', 'png-pf']) {
+        const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
+        const b = fs.readFileSync(await dl.path());
+        assert.equal(b.subarray(1, 4).toString(), 'PNG', id);
+      }
+    });
+
+    await check('importing a scenario file applies it; a bad file is explained', async () => {
+      const sc = { mode: 'HYB_PLL', Zg: 0.42, ctrl: { kpi: 9, kii: 1000, vff: 1, hpll: { rv: 20 } }, delay: { type: 'lag1', Td: 1e-4 } };
+      await page.setInputFiles('#import-file', { name: 'mine.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(sc)) });
+      await page.waitForFunction(() => document.getElementById('import-status').textContent.includes('Loaded'));
+      assert.equal(await page.inputValue('#zg-number'), '0.42');
+      assert.equal(await page.inputValue('#kpi-number'), '9');
+      assert.equal(await page.inputValue('#rv-number'), '20');
+      assert.equal(await page.inputValue('#delay-type'), 'lag1');
+      await page.setInputFiles('#import-file', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"ctrl": {"kpi": "x"}}') });
+      await page.waitForFunction(() => document.getElementById('import-error').textContent.length > 0);
+      assert.match(await page.textContent('#import-error'), /bad\.json was not loaded: ctrl\.kpi/);
+      assert.equal(await page.inputValue('#kpi-number'), '9', 'state kept');
+    });
+
+    await check('hover and click on a pole show its reading and participation', async () => {
+      await choosePreset('paper-demo');
+      const target = await page.evaluate(() => {
+        const c = document.getElementById('pole-map');
+        return { w: c.clientWidth, h: c.clientHeight };
+      });
+      const before = await page.textContent('#pole-info');
+      // Scan the plot until the reading changes (a pole was hit).
+      let changed = false;
+      for (let x = 0.3; x < 0.95 && !changed; x += 0.02) {
+        for (let y = 0.1; y < 0.9 && !changed; y += 0.04) {
+          await page.mouse.click(0, 0); // reset nothing, just move focus
+          const box = await page.locator('#pole-map').boundingBox();
+          await page.mouse.click(box.x + x * target.w, box.y + y * target.h);
+          changed = (await page.textContent('#pole-info')) !== before;
+        }
+      }
+      assert.ok(changed, 'a click selected another pole');
+      assert.match(await page.textContent('#pole-info'), /damping ratio/);
+      assert.ok(Number(await attr('#pf-chart', 'data-bars')) > 0);
+    });
+
+    await check('screenshots at 1280x800 and 1920x1080, and HiDPI canvases', async () => {
+      const copy = process.env.UPDATE_SCREENSHOTS === '1';
+      if (copy) fs.mkdirSync(SHOTS, { recursive: true });
+      await choosePreset('paper-demo');
+      await page.screenshot({ path: path.join(OUT, 'page-1280x800.png') });
+      if (copy) fs.copyFileSync(path.join(OUT, 'page-1280x800.png'), path.join(SHOTS, 'page-1280x800.png'));
+      await page.screenshot({ path: path.join(OUT, 'page-full.png'), fullPage: true });
+      if (copy) fs.copyFileSync(path.join(OUT, 'page-full.png'), path.join(SHOTS, 'page-full.png'));
+      const big = await launch(origin, { width: 1920, height: 1080, deviceScaleFactor: 2 });
+      try {
+        await big.page.goto(origin + '/?preset=weak-grid');
+        await ready(big.page);
+        const c = await big.page.evaluate(() => {
+          const e = document.getElementById('pole-map');
+          return { w: e.width, cw: e.clientWidth, h: e.height, ch: e.clientHeight, dpr: devicePixelRatio };
+        });
+        assert.equal(c.dpr, 2);
+        assert.equal(c.w, 2 * c.cw, `canvas width in device pixels: ${JSON.stringify(c)}`);
+        assert.equal(c.h, 2 * c.ch);
+        await big.page.screenshot({ path: path.join(OUT, 'page-1920x1080.png') });
+        if (copy) fs.copyFileSync(path.join(OUT, 'page-1920x1080.png'), path.join(SHOTS, 'page-1920x1080.png'));
+        assert.deepEqual(big.problems, []);
+      } finally {
+        await big.close();
+      }
     });
 
     await check('no console errors, failed or outside requests, HTTP errors', async () => {
       assert.deepEqual(problems, []);
     });
   } finally {
-    await context.close();
+    await close();
     server.close();
-    fs.rmSync(profile, { recursive: true, force: true });
   }
   const failed = results.filter(([ok]) => !ok).length;
   console.log(`\ne2e: ${results.length - failed} passed, ${failed} failed`);

@@ -1,0 +1,133 @@
+//! What the page asks of the core, per shown mode: the locus over the Zg
+//! sweep with its stability boundaries, the modal reading at the current Zg
+//! and the admittance curve. Only calls into [`crate::analysis`]; the one
+//! piece of glue here is bisecting every stability change of the sweep
+//! (the core's `critical` stops at the first).
+
+use crate::analysis::admittance::{device_admittance, AdmittancePoint};
+use crate::analysis::eigen::eigenvalues;
+use crate::analysis::modal::{closed_loop_eigenvalues, linearise, modes, rightmost, ModeInfo};
+use crate::analysis::sweep::{grid, sweep, Branch, CRITICAL_TOL};
+use crate::model::params::Params;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// A change of stability inside the sweep range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Crossing {
+    /// pu.
+    pub zg: f64,
+    /// Damped frequency of the crossing mode, Hz (dq frame).
+    pub freq_hz: f64,
+    /// `true`: unstable for Zg above `zg` (weaker grid); `false`: below.
+    pub unstable_above: bool,
+    /// Top participating states of the crossing mode.
+    pub states: Vec<(String, f64)>,
+}
+
+/// The locus of one mode over the sweep.
+#[derive(Clone, Debug, Default)]
+pub struct Locus {
+    /// Zg of each sweep point, ascending, pu.
+    pub zgs: Vec<f64>,
+    /// Eigenvalue branches (1/s), `None` where the point did not solve.
+    pub branches: Vec<Branch>,
+    /// Every stability change, ascending in Zg.
+    pub crossings: Vec<Crossing>,
+    /// Stability at each end (`None`: did not solve).
+    pub stable_ends: (Option<bool>, Option<bool>),
+    /// Sweep points that did not solve, and the first reason.
+    pub failed: usize,
+    pub first_error: Option<String>,
+}
+
+fn stable_at(params: &Params, zg: f64) -> Option<bool> {
+    closed_loop_eigenvalues(&params.with_zg(zg)).ok().and_then(|e| rightmost(&e)).map(|l| l.re < 0.0)
+}
+
+/// The locus over `n` points of `from..to` (any order; swept ascending),
+/// with every stability change bisected to [`CRITICAL_TOL`].
+pub fn locus(params: &Params, from: f64, to: f64, n: usize) -> Locus {
+    let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
+    let zgs = grid(lo, hi, n.max(2));
+    let sw = sweep(params, &zgs);
+    let stab: Vec<Option<bool>> = sw.points.iter().map(|p| p.max_re().map(|r| r < 0.0)).collect();
+    let failed = stab.iter().filter(|s| s.is_none()).count();
+    let first_error = sw.points.iter().find_map(|p| p.eigenvalues.as_ref().err().map(|e| e.to_string()));
+    let mut crossings = Vec::new();
+    for k in 1..zgs.len() {
+        let (Some(a), Some(b)) = (stab[k - 1], stab[k]) else { continue };
+        if a == b {
+            continue;
+        }
+        let (mut za, mut zb) = (zgs[k - 1], zgs[k]);
+        while zb - za > CRITICAL_TOL {
+            let zm = 0.5 * (za + zb);
+            match stable_at(params, zm) {
+                Some(s) if s == a => za = zm,
+                Some(_) => zb = zm,
+                None => break,
+            }
+        }
+        let z_unstable = if a { zb } else { za };
+        let (freq_hz, states) = match linearise(&params.with_zg(z_unstable))
+            .ok()
+            .and_then(|lin| eigenvalues(&lin.a_pu).ok().map(|e| modes(&lin, &e)))
+        {
+            Some(m) if !m.is_empty() => {
+                (m[0].eigenvalue[1].abs() / (2.0 * PI), m[0].participation.iter().take(4).cloned().collect())
+            }
+            _ => (f64::NAN, Vec::new()),
+        };
+        crossings.push(Crossing { zg: 0.5 * (za + zb), freq_hz, unstable_above: a, states });
+    }
+    Locus {
+        zgs,
+        branches: sw.branches,
+        crossings,
+        stable_ends: (stab.first().copied().flatten(), stab.last().copied().flatten()),
+        failed,
+        first_error,
+    }
+}
+
+/// The modal reading at one Zg.
+#[derive(Clone, Debug)]
+pub struct Now {
+    /// Every eigenvalue, 1/s.
+    pub eigs: Vec<Complex64>,
+    /// One per eigenvalue with `Im >= 0`, rightmost first, with participation.
+    pub modes: Vec<ModeInfo>,
+    /// Largest real part, 1/s.
+    pub max_re: f64,
+}
+
+impl Now {
+    /// Every eigenvalue in the open left half plane.
+    pub fn stable(&self) -> bool {
+        self.max_re < 0.0
+    }
+    /// The least-damped mode: smallest damping ratio (ties: rightmost).
+    pub fn least_damped(&self) -> Option<&ModeInfo> {
+        self.modes
+            .iter()
+            .min_by(|a, b| a.damping.total_cmp(&b.damping).then(b.eigenvalue[0].total_cmp(&a.eigenvalue[0])))
+    }
+}
+
+/// Eigenvalues and modes at the parameters' Zg; the error is a sentence.
+pub fn now(params: &Params) -> Result<Now, String> {
+    let lin = linearise(params).map_err(|e| e.to_string())?;
+    let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
+    let modes = modes(&lin, &eigs);
+    let max_re = rightmost(&eigs).map(|l| l.re).unwrap_or(f64::NAN);
+    Ok(Now { eigs, modes, max_re })
+}
+
+/// The device admittance over `freqs` (dq-frame Hz) at the parameters' Zg,
+/// with `Zbase` (ohm) for per-unit display.
+pub fn admittance(params: &Params, freqs: &[f64]) -> Result<(Vec<AdmittancePoint>, f64), String> {
+    let dev = device_admittance(params).map_err(|e| e.to_string())?;
+    let zbase = dev.base().zbase;
+    Ok((dev.curve(freqs).map_err(|e| e.to_string())?, zbase))
+}

@@ -1,0 +1,69 @@
+//! Small DOM helpers: element lookup, event handlers, timers, downloads.
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, Element, Event, HtmlAnchorElement};
+
+/// The element `#id` as type `T`, or a message naming it.
+pub fn by_id<T: JsCast>(document: &Document, id: &str) -> Result<T, JsValue> {
+    document
+        .get_element_by_id(id)
+        .ok_or_else(|| JsValue::from_str(&format!("the page has no #{id}")))?
+        .dyn_into::<T>()
+        .map_err(|_| JsValue::from_str(&format!("#{id} is not the expected kind of element")))
+}
+
+/// The element `#id`.
+pub fn el(document: &Document, id: &str) -> Result<Element, JsValue> {
+    by_id(document, id)
+}
+
+/// Attaches `f` to `event` on `target` for the life of the page.
+pub fn on(target: &web_sys::EventTarget, event: &str, f: impl Fn() + 'static) -> Result<(), JsValue> {
+    on_event(target, event, move |_| f())
+}
+
+/// Attaches `f(event)` to `event` on `target` for the life of the page.
+pub fn on_event(target: &web_sys::EventTarget, event: &str, f: impl Fn(Event) + 'static) -> Result<(), JsValue> {
+    let cb = Closure::<dyn FnMut(Event)>::new(f);
+    target.add_event_listener_with_callback(event, cb.as_ref().unchecked_ref())?;
+    cb.forget();
+    Ok(())
+}
+
+/// Runs `f` once after `ms` milliseconds.
+pub fn set_timeout(ms: i32, f: impl FnOnce() + 'static) {
+    let cb = Closure::once_into_js(f);
+    if let Some(w) = web_sys::window() {
+        let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), ms);
+    }
+}
+
+/// `performance.now()`, ms (0 where there is none).
+pub fn performance_now() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map(|p| p.now()).unwrap_or(0.0)
+}
+
+/// Offers `url` (a data: or blob: URL) as a download named `name`.
+pub fn download_data_url(doc: &Document, name: &str, url: &str) -> Result<(), JsValue> {
+    let a: HtmlAnchorElement = doc.create_element("a")?.dyn_into()?;
+    a.set_href(url);
+    a.set_download(name);
+    a.click();
+    Ok(())
+}
+
+/// Offers `text` as a download named `name` with MIME type `mime`.
+pub fn download_text(doc: &Document, name: &str, mime: &str, text: &str) -> Result<(), JsValue> {
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+    let res = download_data_url(doc, name, &url);
+    // Revoke after the click has been handled.
+    set_timeout(1000, move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    res
+}

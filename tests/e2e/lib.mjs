@@ -1,0 +1,81 @@
+// Shared by the end-to-end test and the benchmark: a static server for
+// dist/ on 127.0.0.1 and a headless Chromium (Debian's, via playwright-core
+// pinned in tools/) that records every console error, page error, failed
+// request, HTTP error and request leaving the site.
+
+import { createRequire } from 'node:module';
+import http from 'node:http';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const DIST = path.join(ROOT, 'dist');
+const require = createRequire(path.join(ROOT, 'tools', 'package.json'));
+const { chromium } = require('playwright-core');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
+  '.wasm': 'application/wasm', '.css': 'text/css; charset=utf-8', '.svg': 'image/svg+xml',
+  '.png': 'image/png', '.json': 'application/json',
+};
+
+/** Serves `dir` on 127.0.0.1 (a free port). */
+export function serve(dir = DIST) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let rel = decodeURIComponent(url.pathname);
+    if (rel.endsWith('/')) rel += 'index.html';
+    const file = path.join(dir, path.normalize(rel));
+    if (!file.startsWith(dir + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404, { 'content-type': 'text/plain' });
+      res.end('not found');
+      return;
+    }
+    res.writeHead(200, { 'content-type': TYPES[path.extname(file)] || 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+/** Starts the browser; `problems` collects everything that must not happen. */
+export async function launch(origin, { width = 1280, height = 800, deviceScaleFactor = 1 } = {}) {
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'hvc-e2e-profile-'));
+  const problems = [];
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width, height },
+    deviceScaleFactor,
+    acceptDownloads: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  await context.route('**/*', (route) => {
+    const u = route.request().url();
+    if (u.startsWith(origin + '/') || u.startsWith('blob:') || u.startsWith('data:')) return route.continue();
+    problems.push(`request outside 127.0.0.1: ${u}`);
+    return route.abort();
+  });
+  const page = context.pages()[0] || await context.newPage();
+  const watch = (p) => {
+    p.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+    p.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    p.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+    p.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  };
+  watch(page);
+  const close = async () => {
+    await context.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+  };
+  return { context, page, problems, close, watch };
+}
+
+/** Waits until the page is wired up and the time-domain runs are done. */
+export async function ready(page, timeout = 30000) {
+  await page.waitForSelector('body[data-ready="true"]', { timeout });
+  await page.waitForFunction(() => document.getElementById('waveforms').dataset.state === 'done', null, { timeout });
+}
