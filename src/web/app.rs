@@ -540,7 +540,7 @@ impl App {
                 poles_json
                     .insert(name.into(), serde_json::json!(points.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
                 extras.current.push(PoleSeries {
-                    label: format!("{name} at Zg = {} pu", fmt_num(st.sc.zg)),
+                    label: format!("{name}, Zg = {} pu", fmt_num(st.sc.zg)),
                     color: mode_color(name),
                     points,
                 });
@@ -1229,6 +1229,7 @@ impl App {
                 None => {}
             }
         }
+        clip_outliers(&mut series);
         let res = draw_on(&self.td, |area, ratio| {
             if series.is_empty() {
                 area.fill(&WHITE).map_err(|e| crate::plot::PlotError::Backend(e.to_string()))?;
@@ -1253,6 +1254,27 @@ impl App {
         self.set_html("td-notes", &notes.concat());
         let d: u64 = self.td.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
         let _ = self.td.set_attribute("data-draws", &(d + 1).to_string());
+    }
+}
+
+/// A diverging run swings far out before it stops; scale the axes to the
+/// bulk of the data (2nd to 98th percentile of all points, widened) and cut
+/// what leaves it, so the other modes stay readable.
+fn clip_outliers(series: &mut [LineSeries]) {
+    let mut ys: Vec<f64> = series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite()).collect();
+    if ys.len() < 50 {
+        return;
+    }
+    ys.sort_by(f64::total_cmp);
+    let (lo, hi) = (ys[ys.len() / 50], ys[ys.len() - 1 - ys.len() / 50]);
+    let span = (hi - lo).max(1e-3 * hi.abs().max(1e-6));
+    let (lo, hi) = (lo - 1.5 * span, hi + 1.5 * span);
+    for s in series.iter_mut() {
+        for p in s.points.iter_mut() {
+            if p.1 < lo || p.1 > hi {
+                p.1 = f64::NAN;
+            }
+        }
     }
 }
 

@@ -328,6 +328,8 @@ async function main() {
       const copy = process.env.UPDATE_SCREENSHOTS === '1';
       if (copy) fs.mkdirSync(SHOTS, { recursive: true });
       await choosePreset('paper-demo');
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.mouse.move(0, 0);
       await page.screenshot({ path: path.join(OUT, 'page-1280x800.png') });
       if (copy) fs.copyFileSync(path.join(OUT, 'page-1280x800.png'), path.join(SHOTS, 'page-1280x800.png'));
       await page.screenshot({ path: path.join(OUT, 'page-full.png'), fullPage: true });
