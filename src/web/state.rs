@@ -177,22 +177,34 @@ pub struct PageState {
 /// Points of every locus.
 pub const LOCUS_POINTS: usize = 100;
 
-/// Presets the page offers: `(value, label)`.
-pub const PAGE_PRESETS: [(&str, &str); 4] = [
+/// Presets the page offers: `(value, label)`. The `fig-*` ones open the
+/// views of the paper's figures that REPRODUCTION.md discusses.
+pub const PAGE_PRESETS: [(&str, &str); 7] = [
     ("paper-demo", "paper-demo: the paper's phenomena"),
     ("paper-literal", "paper-literal: the table read literally"),
     ("weak-grid", "weak grid (SCR 1.25): GFL fails, hybrid holds"),
     ("strong-grid", "strong grid (SCR 7.7): GFM fails, hybrid holds"),
+    ("fig-5-7", "Figs. 5 and 7: GFL vs HYB_PLL, Zg 0.2 -> 0.9, step 0.7 -> 0.8"),
+    ("fig-6-8", "Figs. 6 and 8: GFM vs HYB_DROOP, Zg 0.2 -> 0.14, step 0.15 -> 0.14"),
+    ("fig-2", "Fig. 2: port admittance Y+ of the four modes"),
 ];
 
 impl PageState {
     /// The state of a named page preset.
     pub fn from_preset(name: &str) -> Result<PageState, String> {
-        let (base, zg, zg_to, shown): (&str, f64, f64, [bool; 4]) = match name {
-            "paper-demo" => ("paper-demo", 0.7, 0.8, [true; 4]),
-            "paper-literal" => ("paper-literal", 0.7, 0.8, [true; 4]),
-            "weak-grid" => ("paper-demo", 0.8, 0.85, [false, true, false, true]),
-            "strong-grid" => ("paper-demo", 0.13, 0.12, [true, false, true, false]),
+        const ALL: [bool; 4] = [true; 4];
+        const PLL: [bool; 4] = [false, true, false, true];
+        const DROOP: [bool; 4] = [true, false, true, false];
+        const WIDE: (f64, f64) = (0.05, 0.95);
+        #[allow(clippy::type_complexity)]
+        let (base, zg, zg_to, shown, sweep, bode): (&str, f64, f64, [bool; 4], (f64, f64), &str) = match name {
+            "paper-demo" => ("paper-demo", 0.7, 0.8, ALL, WIDE, "dd"),
+            "paper-literal" => ("paper-literal", 0.7, 0.8, ALL, WIDE, "dd"),
+            "weak-grid" => ("paper-demo", 0.8, 0.85, PLL, WIDE, "dd"),
+            "strong-grid" => ("paper-demo", 0.13, 0.12, DROOP, WIDE, "dd"),
+            "fig-5-7" => ("paper-demo", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
+            "fig-6-8" => ("paper-demo", 0.15, 0.14, DROOP, (0.2, 0.14), "yp"),
+            "fig-2" => ("paper-demo", 0.7, 0.8, ALL, WIDE, "yp"),
             _ => {
                 let names: Vec<&str> = PAGE_PRESETS.iter().map(|p| p.0).collect();
                 return Err(format!("Unknown preset \u{201c}{name}\u{201d}; the page knows {}.", names.join(", ")));
@@ -212,8 +224,8 @@ impl PageState {
             q,
             v,
             shown,
-            sweep: (0.05, 0.95),
-            bode: "dd".into(),
+            sweep,
+            bode: bode.into(),
             signal: "p".into(),
             full_view: false,
         })

@@ -222,6 +222,21 @@ async function main() {
       assert.deepEqual(Object.keys(s), ['GFM', 'HYB_DROOP']);
       assert.equal(s.GFM.stable, 'false');
       assert.equal(s.HYB_DROOP.stable, 'true');
+      const near = (v, want, tol, what) => assert.ok(Math.abs(Number(v) - want) <= tol, `${what}: ${v} vs ${want}`);
+      // The figure views of REPRODUCTION.md: Fig. 6 shows GFM crossing in
+      // the paper's sweep 0.2 -> 0.14 and HYB_DROOP holding.
+      await choosePreset('fig-6-8');
+      const f = await rows();
+      assert.deepEqual(Object.keys(f), ['GFM', 'HYB_DROOP']);
+      assert.equal(f.GFM.stable, 'true');
+      near(f.GFM.critZg, 0.1450, 5e-4, 'Fig. 6: GFM critical Zg');
+      assert.equal(f.HYB_DROOP.stable, 'true');
+      assert.equal(f.HYB_DROOP.critZg, '', 'Fig. 6: HYB_DROOP has no boundary');
+      await choosePreset('fig-5-7');
+      const g = await rows();
+      assert.deepEqual(Object.keys(g), ['GFL', 'HYB_PLL']);
+      near(g.GFL.critZg, 0.7436, 5e-4, 'Fig. 5: GFL critical Zg');
+      assert.equal(g.HYB_PLL.critZg, '', 'Fig. 5: HYB_PLL has no boundary');
     });
 
     await check('URL round trip restores the state', async () => {
