@@ -71,3 +71,18 @@ fn critical_search_skips_infeasible_points_at_the_start_of_the_range() {
     assert!(c.zg < 0.83 && c.zg > 0.2, "{c:?}");
     assert!(!c.loses_stability, "scanning downwards, stability is regained");
 }
+
+#[test]
+fn every_crossing_of_a_sweep_is_found_and_the_first_equals_critical() {
+    use hvc::analysis::sweep::{critical, crossings};
+    let params = Params::from_scenario(&preset("paper-demo", Mode::GFL).unwrap()).unwrap();
+    let s = sweep(&params, &grid(0.2, 0.9, 60));
+    let all = crossings(&params, &s);
+    assert_eq!(all.len(), 1, "{all:?}");
+    let first = critical(&params, 0.2, 0.9, 60).unwrap().unwrap();
+    assert!((all[0].zg - first.zg).abs() < 2e-5 && all[0].loses_stability);
+    // The literal GFM sweep down to 0.01 pu crosses at ~0.031 pu (MODEL.md 11).
+    let lit = Params::from_scenario(&preset("paper-literal", Mode::GFM).unwrap()).unwrap();
+    let c = crossings(&lit, &sweep(&lit, &grid(0.2, 0.01, 120)));
+    assert!(c.iter().any(|c| (c.zg - 0.0314).abs() < 2e-3), "{c:?}");
+}

@@ -160,6 +160,19 @@ pub fn critical(params: &Params, from: f64, to: f64, n: usize) -> Result<Option<
     Ok(None)
 }
 
+/// Every change of stability between neighbouring solved points of a sweep
+/// (in the sweep's order), each bisected to [`CRITICAL_TOL`]. A change whose
+/// unstable side cannot be linearised is left out.
+pub fn crossings(params: &Params, s: &Sweep) -> Vec<Critical> {
+    let stable: Vec<Option<bool>> = s.points.iter().map(|p| p.max_re().map(|r| r < 0.0)).collect();
+    (1..stable.len())
+        .filter_map(|k| match (stable[k - 1], stable[k]) {
+            (Some(a), Some(b)) if a != b => bisect(params, s.points[k - 1].zg, a, s.points[k].zg).ok(),
+            _ => None,
+        })
+        .collect()
+}
+
 fn bisect(params: &Params, mut za: f64, sa: bool, mut zb: f64) -> Result<Critical, ModelError> {
     // Invariant: stability at za is sa, at zb it is !sa.
     while (zb - za).abs() > CRITICAL_TOL {

@@ -1,16 +1,13 @@
 //! What the page asks of the core, per shown mode: the locus over the Zg
 //! sweep with its stability boundaries, the modal reading at the current Zg
-//! and the admittance curve. Only calls into [`crate::analysis`]; the one
-//! piece of glue here is bisecting every stability change of the sweep
-//! (the core's `critical` stops at the first).
+//! and the admittance curve. Only calls into [`crate::analysis`].
 
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{closed_loop_eigenvalues, linearise, modes, rightmost, ModeInfo};
-use crate::analysis::sweep::{grid, sweep, Branch, CRITICAL_TOL};
+use crate::analysis::modal::{linearise, modes, rightmost, ModeInfo};
+use crate::analysis::sweep::{crossings as all_crossings, grid, sweep, Branch};
 use crate::model::params::Params;
 use num_complex::Complex64;
-use std::f64::consts::PI;
 
 /// A change of stability inside the sweep range.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,12 +38,8 @@ pub struct Locus {
     pub first_error: Option<String>,
 }
 
-fn stable_at(params: &Params, zg: f64) -> Option<bool> {
-    closed_loop_eigenvalues(&params.with_zg(zg)).ok().and_then(|e| rightmost(&e)).map(|l| l.re < 0.0)
-}
-
 /// The locus over `n` points of `from..to` (any order; swept ascending),
-/// with every stability change bisected to [`CRITICAL_TOL`].
+/// with every stability change bisected by the core.
 pub fn locus(params: &Params, from: f64, to: f64, n: usize) -> Locus {
     let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
     let zgs = grid(lo, hi, n.max(2));
@@ -54,33 +47,11 @@ pub fn locus(params: &Params, from: f64, to: f64, n: usize) -> Locus {
     let stab: Vec<Option<bool>> = sw.points.iter().map(|p| p.max_re().map(|r| r < 0.0)).collect();
     let failed = stab.iter().filter(|s| s.is_none()).count();
     let first_error = sw.points.iter().find_map(|p| p.eigenvalues.as_ref().err().map(|e| e.to_string()));
-    let mut crossings = Vec::new();
-    for k in 1..zgs.len() {
-        let (Some(a), Some(b)) = (stab[k - 1], stab[k]) else { continue };
-        if a == b {
-            continue;
-        }
-        let (mut za, mut zb) = (zgs[k - 1], zgs[k]);
-        while zb - za > CRITICAL_TOL {
-            let zm = 0.5 * (za + zb);
-            match stable_at(params, zm) {
-                Some(s) if s == a => za = zm,
-                Some(_) => zb = zm,
-                None => break,
-            }
-        }
-        let z_unstable = if a { zb } else { za };
-        let (freq_hz, states) = match linearise(&params.with_zg(z_unstable))
-            .ok()
-            .and_then(|lin| eigenvalues(&lin.a_pu).ok().map(|e| modes(&lin, &e)))
-        {
-            Some(m) if !m.is_empty() => {
-                (m[0].eigenvalue[1].abs() / (2.0 * PI), m[0].participation.iter().take(4).cloned().collect())
-            }
-            _ => (f64::NAN, Vec::new()),
-        };
-        crossings.push(Crossing { zg: 0.5 * (za + zb), freq_hz, unstable_above: a, states });
-    }
+    // Ascending in Zg, so "loses stability" means unstable above the crossing.
+    let crossings = all_crossings(params, &sw)
+        .into_iter()
+        .map(|c| Crossing { zg: c.zg, freq_hz: c.freq_hz, unstable_above: c.loses_stability, states: c.states })
+        .collect();
     Locus {
         zgs,
         branches: sw.branches,
