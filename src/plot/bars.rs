@@ -2,6 +2,7 @@
 //! share from 0 to 1), largest on top. Written once against plotters'
 //! `DrawingBackend`.
 
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -21,13 +22,6 @@ pub struct BarChart {
     pub color: (u8, u8, u8),
     /// Device pixels per CSS pixel (1 for SVG).
     pub pixel_ratio: f64,
-}
-
-const TEXT: RGBColor = RGBColor(40, 44, 52);
-const AXIS: RGBColor = RGBColor(90, 96, 110);
-
-fn backend<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
-    PlotError::Backend(e.to_string())
 }
 
 /// Draws `chart` onto `area`.
@@ -69,8 +63,8 @@ pub fn draw_bar_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart: 
         .x_label_formatter(&|v| super::lines::tick(*v))
         .label_style(font(12.0).color(&TEXT))
         .axis_desc_style(font(12.0).color(&TEXT))
-        .bold_line_style(RGBColor(222, 225, 232).stroke_width(px(1.0)))
-        .light_line_style(RGBColor(241, 242, 246).stroke_width(px(1.0)))
+        .bold_line_style(GRID_BOLD.stroke_width(px(1.0)))
+        .light_line_style(GRID_LIGHT.stroke_width(px(1.0)))
         .axis_style(AXIS.stroke_width(px(1.0)))
         .draw()
         .map_err(backend)?;

@@ -2,6 +2,7 @@
 //! logarithmic. Used for the admittance Bode plots and the time-domain
 //! waveforms; written once against plotters' `DrawingBackend`.
 
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -35,13 +36,6 @@ pub struct LineChart {
     pub series: Vec<LineSeries>,
     /// Device pixels per CSS pixel (1 for SVG).
     pub pixel_ratio: f64,
-}
-
-const TEXT: RGBColor = RGBColor(40, 44, 52);
-const AXIS: RGBColor = RGBColor(90, 96, 110);
-
-fn backend<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
-    PlotError::Backend(e.to_string())
 }
 
 /// Data range of the finite points (x, y), padded a little for y.
@@ -121,8 +115,8 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                 .y_label_formatter(&|v| tick(*v))
                 .label_style(font(12.0).color(&TEXT))
                 .axis_desc_style(font(13.0).color(&TEXT))
-                .bold_line_style(RGBColor(222, 225, 232).stroke_width(px(1.0)))
-                .light_line_style(RGBColor(241, 242, 246).stroke_width(px(1.0)))
+                .bold_line_style(GRID_BOLD.stroke_width(px(1.0)))
+                .light_line_style(GRID_LIGHT.stroke_width(px(1.0)))
                 .axis_style(AXIS.stroke_width(px(1.0)))
                 .draw()
                 .map_err(backend)?;
@@ -161,7 +155,7 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                     .margin(px(8.0))
                     .label_font(font(12.0).color(&TEXT))
                     .background_style(WHITE.mix(0.9))
-                    .border_style(RGBColor(210, 214, 222))
+                    .border_style(LEGEND_BORDER)
                     .draw()
                     .map_err(backend)?;
             }

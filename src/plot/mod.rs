@@ -7,6 +7,7 @@ pub mod bars;
 pub mod lines;
 pub mod palette;
 pub mod pole_map;
+pub mod style;
 
 use std::fmt;
 

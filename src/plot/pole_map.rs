@@ -5,6 +5,7 @@
 //! eigenvalues `(re, im)` with `re` in 1/s and `im` in rad/s; the conversion
 //! to Hz happens here, once.
 
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -42,8 +43,6 @@ pub struct PoleMapRanges {
     pub im_hz: (f64, f64),
 }
 
-const TEXT: RGBColor = RGBColor(40, 44, 52);
-const AXIS: RGBColor = RGBColor(90, 96, 110);
 const UNSTABLE: RGBColor = RGBColor(214, 69, 65);
 
 /// Smallest "nice" number (1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 times a power of
@@ -71,10 +70,6 @@ pub fn pole_map_ranges(data: &PoleMapData) -> PoleMapRanges {
 fn tick_label(v: f64) -> String {
     let s = format!("{:.6}", if v.abs() < 1e-9 { 0.0 } else { v });
     s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-fn backend<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
-    PlotError::Backend(e.to_string())
 }
 
 /// A root locus: one eigenvalue branch followed over a Zg sweep, drawn as a
@@ -294,8 +289,8 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
         .y_label_formatter(&|v| tick_label(*v))
         .label_style(font(13.0).color(&TEXT))
         .axis_desc_style(font(14.0).color(&TEXT))
-        .bold_line_style(RGBColor(222, 225, 232).stroke_width(px(1.0)))
-        .light_line_style(RGBColor(241, 242, 246).stroke_width(px(1.0)))
+        .bold_line_style(GRID_BOLD.stroke_width(px(1.0)))
+        .light_line_style(GRID_LIGHT.stroke_width(px(1.0)))
         .axis_style(AXIS.stroke_width(px(1.0)))
         .draw()
         .map_err(backend)?;
@@ -360,7 +355,7 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
             .margin(px(8.0))
             .label_font(font(13.0).color(&TEXT))
             .background_style(WHITE.mix(0.92))
-            .border_style(RGBColor(210, 214, 222))
+            .border_style(LEGEND_BORDER)
             .draw()
             .map_err(backend)?;
     }
@@ -417,7 +412,7 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
             .margin(px(8.0))
             .label_font(font(13.0).color(&TEXT))
             .background_style(WHITE.mix(0.92))
-            .border_style(RGBColor(210, 214, 222))
+            .border_style(LEGEND_BORDER)
             .draw()
             .map_err(backend)?;
     }
