@@ -1,0 +1,134 @@
+//! Rendering the Bode plot (`#bode`): the chosen admittance entry of every
+//! shown mode in pu, magnitude over phase, with the grid's 1/Zg for
+//! comparison, and its `data-points` / `data-draws` attributes.
+
+use super::{fmt_num, js_text, App};
+use crate::analysis::admittance::complex_vector;
+use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::plot::palette::{mode_color, GRID};
+use crate::web::canvas::draw_on;
+use nalgebra::Matrix2;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// Points of one curve.
+type Curve = Vec<(f64, f64)>;
+
+impl App {
+    /// Entry `which` of a 2x2 admittance in pu, or of its complex-vector form.
+    fn entry(y: &Matrix2<Complex64>, which: &str) -> Complex64 {
+        match which {
+            "dq" => y[(0, 1)],
+            "qd" => y[(1, 0)],
+            "qq" => y[(1, 1)],
+            "yp" => complex_vector(y).0,
+            "ym" => complex_vector(y).1,
+            _ => y[(0, 0)],
+        }
+    }
+
+    fn bode_series(&self) -> (Vec<LineSeries>, Vec<LineSeries>, String) {
+        let inner = self.inner.borrow();
+        let st = &inner.st;
+        let which = st.bode.as_str();
+        let (mut mag, mut phase) = (Vec::new(), Vec::new());
+        let mut errors = Vec::new();
+        let mut grid: Option<(Curve, Curve)> = None;
+        for (i, name, _) in st.shown_modes() {
+            match &inner.slots[i].bode {
+                Some(Ok((pts, zbase))) => {
+                    let y: Vec<(f64, Complex64)> = pts
+                        .iter()
+                        .map(|p| (p.f_hz, Self::entry(&(p.y_dq * Complex64::new(*zbase, 0.0)), which)))
+                        .collect();
+                    let color = mode_color(name);
+                    mag.push(LineSeries {
+                        label: name.into(),
+                        color,
+                        points: y.iter().map(|(f, v)| (*f, v.norm())).collect(),
+                        dashed: false,
+                    });
+                    phase.push(LineSeries {
+                        label: String::new(),
+                        color,
+                        points: y.iter().map(|(f, v)| (*f, v.arg() * 180.0 / PI)).collect(),
+                        dashed: false,
+                    });
+                    if grid.is_none() {
+                        // Grid admittance Zg^-1 in pu, same entry.
+                        let g: Vec<(f64, Complex64)> = pts
+                            .iter()
+                            .filter_map(|p| {
+                                (p.zg_dq / Complex64::new(*zbase, 0.0))
+                                    .try_inverse()
+                                    .map(|yg| (p.f_hz, Self::entry(&yg, which)))
+                            })
+                            .collect();
+                        grid = Some((
+                            g.iter().map(|(f, v)| (*f, if v.norm() > 1e-12 { v.norm() } else { f64::NAN })).collect(),
+                            g.iter()
+                                .map(|(f, v)| (*f, if v.norm() > 1e-12 { v.arg() * 180.0 / PI } else { f64::NAN }))
+                                .collect(),
+                        ));
+                    }
+                }
+                Some(Err(e)) => errors.push(format!("{name}: {e}.")),
+                None => {}
+            }
+        }
+        if let Some((gm, gp)) = grid {
+            let label = format!("grid 1/Zg (Zg = {} pu)", fmt_num(st.sc.zg));
+            if gm.iter().any(|p| p.1.is_finite()) {
+                mag.push(LineSeries { label: label.clone(), color: GRID, points: gm, dashed: false });
+                phase.push(LineSeries { label: String::new(), color: GRID, points: gp, dashed: false });
+            }
+        }
+        (mag, phase, errors.join(" "))
+    }
+
+    pub(super) fn draw_bode(&self) {
+        let (mag, phase, errors) = self.bode_series();
+        let which = self.inner.borrow().st.bode.clone();
+        let sym = match which.as_str() {
+            "yp" => "Y+".to_string(),
+            "ym" => "Y\u{2212}".to_string(),
+            w => format!("Y{w}"),
+        };
+        let n = mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
+        let res = draw_on(&self.bode, |area, ratio| {
+            let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+            draw_line_chart(
+                &top,
+                &LineChart {
+                    title: String::new(),
+                    x_label: String::new(),
+                    y_label: format!("|{sym}|  (pu)"),
+                    x_log: true,
+                    y_log: true,
+                    series: mag,
+                    pixel_ratio: ratio,
+                },
+            )?;
+            draw_line_chart(
+                &bottom,
+                &LineChart {
+                    title: String::new(),
+                    x_label: "f, dq frame  (Hz)".into(),
+                    y_label: format!("\u{2220}{sym}  (deg)"),
+                    x_log: true,
+                    y_log: false,
+                    series: phase,
+                    pixel_ratio: ratio,
+                },
+            )
+        });
+        let msg = match res {
+            Ok(()) => errors,
+            Err(e) => format!("The Bode plot could not be drawn: {}. {errors}", js_text(&e)),
+        };
+        self.set_text("bode-error", &msg);
+        let _ = self.bode.set_attribute("data-points", &n.to_string());
+        let d: u64 = self.bode.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
+        let _ = self.bode.set_attribute("data-draws", &(d + 1).to_string());
+    }
+}

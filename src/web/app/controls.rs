@@ -1,0 +1,144 @@
+//! Building the controls' DOM from [`super::super::state`]'s tables (one
+//! slider, text box and message per numeric control, the selects, the mode
+//! check boxes and the preset list) and writing the page state back into
+//! them. Kept apart from the event handlers so the page contract's ids live
+//! in one place.
+
+use super::{esc, fmt_num, hex, App};
+use crate::model::mode::Mode;
+use crate::plot::palette::mode_color;
+use crate::web::dom::el;
+use crate::web::state::{Affects, ChoiceSpec, Group, NumSpec, Slider, CHOICES, NUMS, PAGE_PRESETS};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlSelectElement};
+
+impl App {
+    /// Builds the controls into the page's containers (`#g-grid`, ...), the
+    /// mode check boxes into `#modes-list` and the presets into `#preset`.
+    pub(super) fn build_controls(doc: &Document) -> Result<(), JsValue> {
+        for (g, cid, title) in Group::ALL {
+            let Some(container) = doc.get_element_by_id(cid) else { continue };
+            let mut html = format!("<h3>{title}</h3>");
+            for c in CHOICES.iter().filter(|c| c.group == g && c.affects != Affects::View) {
+                html.push_str(&choice_html(c));
+            }
+            for s in NUMS.iter().filter(|s| s.group == g) {
+                html.push_str(&control_html(s));
+            }
+            container.set_inner_html(&html);
+        }
+        let modes: String = Mode::PAPER
+            .iter()
+            .enumerate()
+            .map(|(i, (n, m))| {
+                format!(
+                    "<label class=\"mode\"><input type=\"checkbox\" id=\"show-{id}\" data-mode=\"{i}\">\
+                     <span class=\"swatch\" style=\"background:{c}\"></span>{n} <small>{parts}</small></label>",
+                    id = n.to_ascii_lowercase().replace('_', "-"),
+                    c = hex(mode_color(n)),
+                    parts = format!("{:?} + {:?} + {:?}", m.sync, m.d_loop, m.q_loop).to_lowercase()
+                )
+            })
+            .collect();
+        el(doc, "modes-list")?.set_inner_html(&modes);
+        let presets: String = PAGE_PRESETS.iter().map(|(v, l)| format!("<option value=\"{v}\">{l}</option>")).collect();
+        el(doc, "preset")?.set_inner_html(&format!("{presets}<option value=\"custom\" disabled>custom</option>"));
+        Ok(())
+    }
+
+    pub(super) fn show_error(&self, id: &str, msg: &str) {
+        self.set_text(&format!("{id}-error"), msg);
+        if let Some(n) = self.input(&format!("{id}-number")) {
+            let _ = n.set_attribute("aria-invalid", if msg.is_empty() { "false" } else { "true" });
+        }
+    }
+
+    /// Writes the state into every control (all, or all but `skip`).
+    pub(super) fn refresh_controls(&self, skip: Option<&str>) {
+        let inner = self.inner.borrow();
+        let st = &inner.st;
+        for s in NUMS {
+            let v = (s.get)(st);
+            if skip != Some(s.id) {
+                if let Some(n) = self.input(&format!("{}-number", s.id)) {
+                    n.set_value(&fmt_num(v));
+                }
+                self.show_error(s.id, "");
+            }
+            if let Some(sl) = self.input(s.id) {
+                if skip != Some(s.id) || matches!(s.slider, Slider::Log { .. }) {
+                    sl.set_value(&fmt_num(s.slider.pos_of(v)));
+                }
+            }
+        }
+        for c in CHOICES {
+            if let Some(sel) = self.doc.get_element_by_id(c.id).and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) {
+                sel.set_value(&(c.get)(st));
+            }
+        }
+        for (i, (n, _)) in Mode::PAPER.iter().enumerate() {
+            if let Some(cb) = self.input(&format!("show-{}", n.to_ascii_lowercase().replace('_', "-"))) {
+                cb.set_checked(st.shown[i]);
+            }
+        }
+        if let Some(cb) = self.input("full-view") {
+            cb.set_checked(st.full_view);
+        }
+        if let Some(sel) = self.doc.get_element_by_id("preset").and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) {
+            sel.set_value(&st.preset);
+        }
+        // Only the operating-point quantity in use is shown; Td only with a delay.
+        for (id, hide) in [("row-q", st.op_v), ("row-v", !st.op_v)] {
+            if let Some(e) = self.doc.get_element_by_id(id) {
+                let _ = e.toggle_attribute_with_force("hidden", hide);
+            }
+        }
+        let no_delay = st.sc.delay.kind == "none";
+        for id in ["td", "td-number"] {
+            if let Some(e) = self.input(id) {
+                e.set_disabled(no_delay);
+            }
+        }
+    }
+
+    pub(super) fn refresh_linked(&self, from: &str) {
+        let inner = self.inner.borrow();
+        for s in NUMS.iter().filter(|s| (s.id == "zg" || s.id == "scr") && s.id != from) {
+            let v = (s.get)(&inner.st);
+            if let Some(n) = self.input(&format!("{}-number", s.id)) {
+                n.set_value(&fmt_num(v));
+            }
+            if let Some(sl) = self.input(s.id) {
+                sl.set_value(&fmt_num(s.slider.pos_of(v)));
+            }
+            self.show_error(s.id, "");
+        }
+    }
+}
+
+fn control_html(s: &NumSpec) -> String {
+    let (min, max, step) = s.slider.attrs();
+    let unit = if s.unit.is_empty() { String::new() } else { format!(" <span class=\"u\">({})</span>", s.unit) };
+    format!(
+        "<div class=\"ctl\" id=\"row-{id}\"><label for=\"{id}-number\">{label}{unit}</label>\
+         <div class=\"slider-row\"><input type=\"range\" id=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" \
+         aria-label=\"{name} slider\">\
+         <input type=\"text\" class=\"num\" id=\"{id}-number\" inputmode=\"decimal\" spellcheck=\"false\" \
+         autocomplete=\"off\" aria-describedby=\"{id}-error\"></div>\
+         <p class=\"error\" id=\"{id}-error\" role=\"alert\" aria-live=\"polite\"></p></div>",
+        id = s.id,
+        label = s.label,
+        name = esc(s.name),
+    )
+}
+
+fn choice_html(c: &ChoiceSpec) -> String {
+    let opts: String = c.options.iter().map(|(v, l)| format!("<option value=\"{v}\">{l}</option>")).collect();
+    format!(
+        "<div class=\"ctl choice\" id=\"row-{id}\"><label for=\"{id}\">{label}</label>\
+         <select id=\"{id}\">{opts}</select></div>",
+        id = c.id,
+        label = c.label
+    )
+}

@@ -1,0 +1,205 @@
+//! Event wiring: attaching every handler of the page (controls, mode check
+//! boxes, presets, pole-map pointer, readout and export buttons, file import,
+//! window resize) and the input handlers that update the page state and
+//! start the recompute. Parsing and validation of what is typed is here; the
+//! drawing it triggers is not.
+
+use super::fmt_num;
+use super::App;
+use crate::model::mode::Mode;
+use crate::web::canvas::forget_canvas_sizes;
+use crate::web::dom::{by_id, el, on, on_event};
+use crate::web::input::parse_number;
+use crate::web::state::{Affects, PageState, Slider, CHOICES, NUMS};
+use num_complex::Complex64;
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+
+impl App {
+    /// Attaches every event handler of the page to `app`.
+    pub(super) fn wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
+        for (k, s) in NUMS.iter().enumerate() {
+            let slider: HtmlInputElement = by_id(doc, s.id)?;
+            let a = app.clone();
+            on(&slider, "input", move || a.on_slider(k))?;
+            let number: HtmlInputElement = by_id(doc, &format!("{}-number", s.id))?;
+            let a = app.clone();
+            on(&number, "input", move || a.on_number(k))?;
+        }
+        for (k, c) in CHOICES.iter().enumerate() {
+            let sel: HtmlSelectElement = by_id(doc, c.id)?;
+            let a = app.clone();
+            on(&sel, "change", move || a.on_choice(k))?;
+        }
+        for i in 0..4 {
+            let id = format!("show-{}", Mode::PAPER[i].0.to_ascii_lowercase().replace('_', "-"));
+            let cb: HtmlInputElement = by_id(doc, &id)?;
+            let a = app.clone();
+            on(&cb, "change", move || a.on_mode_toggle(i))?;
+        }
+        let a = app.clone();
+        on(by_id::<HtmlInputElement>(doc, "full-view")?.as_ref(), "change", move || a.on_full_view())?;
+        let a = app.clone();
+        on(by_id::<HtmlSelectElement>(doc, "preset")?.as_ref(), "change", move || a.on_preset())?;
+        let a = app.clone();
+        on_event(&app.pole, "mousemove", move |e| a.on_pointer(e, false))?;
+        let a = app.clone();
+        on_event(&app.pole, "click", move |e| a.on_pointer(e, true))?;
+        let a = app.clone();
+        on_event(el(doc, "readouts-body")?.as_ref(), "click", move |e| a.on_readout_click(e))?;
+        for (id, what) in [
+            ("csv-pole", "pole"),
+            ("csv-bode", "bode"),
+            ("csv-td", "td"),
+            ("csv-pf", "pf"),
+            ("png-pole", "png-pole"),
+            ("png-bode", "png-bode"),
+            ("png-td", "png-td"),
+            ("png-pf", "png-pf"),
+            ("export-json", "json"),
+        ] {
+            let a = app.clone();
+            on(el(doc, id)?.as_ref(), "click", move || a.export(what))?;
+        }
+        let a = app.clone();
+        on(by_id::<HtmlInputElement>(doc, "import-file")?.as_ref(), "change", move || a.on_import())?;
+        let a = app.clone();
+        let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
+        on(&window, "resize", move || {
+            forget_canvas_sizes();
+            a.inner.borrow_mut().pf_key.clear();
+            a.redraw_all()
+        })?;
+        Ok(())
+    }
+
+    fn on_slider(&self, k: usize) {
+        let s = &NUMS[k];
+        let Some(sl) = self.input(s.id) else { return };
+        let pos: f64 = sl.value().parse().unwrap_or(0.0);
+        let v = match s.slider {
+            Slider::Lin { .. } => pos,
+            Slider::Log { .. } => s.slider.value_at(pos),
+        };
+        if let Some(n) = self.input(&format!("{}-number", s.id)) {
+            n.set_value(&fmt_num(v));
+        }
+        self.apply(k, v);
+    }
+
+    fn on_number(&self, k: usize) {
+        let s = &NUMS[k];
+        let Some(n) = self.input(&format!("{}-number", s.id)) else { return };
+        match parse_number(&n.value(), s) {
+            Ok(v) => {
+                if let Some(sl) = self.input(s.id) {
+                    sl.set_value(&fmt_num(s.slider.pos_of(v)));
+                }
+                self.apply(k, v);
+            }
+            Err(msg) => self.show_error(s.id, &msg),
+        }
+    }
+
+    /// Sets control `k` to `v` if the scenario stays valid, then updates.
+    fn apply(&self, k: usize, v: f64) {
+        let s = &NUMS[k];
+        {
+            let mut inner = self.inner.borrow_mut();
+            let mut st = inner.st.clone();
+            (s.set)(&mut st, v);
+            if let Err(e) = st.scenario(Mode::GFL).validate() {
+                drop(inner);
+                return self.show_error(s.id, &format!("Not applied: {e}."));
+            }
+            st.preset = if inner.st.preset == "custom" { "custom".into() } else { inner.st.preset.clone() };
+            inner.st = st;
+        }
+        self.show_error(s.id, "");
+        if s.id == "zg" || s.id == "scr" {
+            // Linked: write the other one.
+            self.refresh_linked(s.id);
+        }
+        self.recompute(s.affects);
+        self.schedule_deferred();
+    }
+
+    fn on_choice(&self, k: usize) {
+        let c = &CHOICES[k];
+        let Some(sel) = self.doc.get_element_by_id(c.id).and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) else {
+            return;
+        };
+        (c.set)(&mut self.inner.borrow_mut().st, &sel.value());
+        self.refresh_controls(None);
+        self.recompute(c.affects);
+        self.schedule_deferred();
+    }
+
+    fn on_mode_toggle(&self, i: usize) {
+        let id = format!("show-{}", Mode::PAPER[i].0.to_ascii_lowercase().replace('_', "-"));
+        let checked = self.input(&id).map(|c| c.checked()).unwrap_or(false);
+        self.inner.borrow_mut().st.shown[i] = checked;
+        self.recompute(Affects::Model);
+        self.schedule_deferred();
+    }
+
+    fn on_full_view(&self) {
+        let checked = self.input("full-view").map(|c| c.checked()).unwrap_or(false);
+        self.inner.borrow_mut().st.full_view = checked;
+        self.recompute(Affects::View);
+        self.schedule_deferred();
+    }
+
+    fn on_preset(&self) {
+        let Some(sel) = self.doc.get_element_by_id("preset").and_then(|e| e.dyn_into::<HtmlSelectElement>().ok())
+        else {
+            return;
+        };
+        match PageState::from_preset(&sel.value()) {
+            Ok(st) => {
+                let mut inner = self.inner.borrow_mut();
+                inner.st = st;
+                inner.selected = None;
+            }
+            Err(msg) => return self.set_text("preset-error", &msg),
+        }
+        self.set_text("preset-error", "");
+        self.refresh_controls(None);
+        self.recompute(Affects::Model);
+        self.schedule_deferred();
+    }
+
+    fn on_pointer(&self, e: web_sys::Event, click: bool) {
+        let Ok(me) = e.dyn_into::<MouseEvent>() else { return };
+        let ratio =
+            if self.pole.client_width() > 0 { self.pole.width() as f64 / self.pole.client_width() as f64 } else { 1.0 };
+        let (x, y) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
+        let hit = {
+            let inner = self.inner.borrow();
+            let Some(frame) = inner.frame else { return };
+            let mut best: Option<(f64, usize, Complex64)> = None;
+            for (i, _, _) in inner.st.shown_modes() {
+                if let Some(Ok(n)) = &inner.slots[i].now {
+                    for z in &n.eigs {
+                        let (px, py) = frame.to_px(z.re, z.im);
+                        let d = (px - x).hypot(py - y);
+                        if best.is_none_or(|b| d < b.0) {
+                            best = Some((d, i, *z));
+                        }
+                    }
+                }
+            }
+            best.filter(|b| b.0 <= (if click { 24.0 } else { 12.0 }) * ratio)
+        };
+        if let Some((_, i, z)) = hit {
+            let same = self.inner.borrow().selected == Some((i, z));
+            if !same {
+                self.inner.borrow_mut().selected = Some((i, z));
+                self.draw_pole_map();
+                self.draw_pole_info();
+            }
+        }
+    }
+}

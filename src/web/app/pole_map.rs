@@ -1,0 +1,194 @@
+//! Rendering the pole map and the selected pole: keeping the selection on
+//! its mode as Zg moves, drawing the map (a cached off-screen background of
+//! axes and loci, then the current poles on top) with its data attributes
+//! (`data-zg`, `data-poles`, `data-loci-points`, `data-view`), and the
+//! selected pole's reading and participation bars (`#pf-chart`).
+
+use super::{fmt_num, hex, js_text, App, Inner};
+use crate::model::mode::Mode;
+use crate::plot::bars::{draw_bar_chart, BarChart};
+use crate::plot::palette::{mode_color, GRID};
+use crate::plot::pole_map::{
+    draw_pole_map_with, ranges_for, PlotFrame, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleSeries,
+};
+use crate::web::canvas::{draw_on, draw_raw, fit_canvas};
+use num_complex::Complex64;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+impl App {
+    /// Keeps the selected pole on the same mode, moved to the nearest pole
+    /// at the new Zg; selects the least-damped pole of the first shown mode
+    /// when nothing (valid) is selected.
+    pub(super) fn keep_selection(&self) {
+        let mut inner = self.inner.borrow_mut();
+        let shown = inner.st.shown;
+        let pick = |inner: &Inner, i: usize, near: Option<Complex64>| -> Option<Complex64> {
+            let Some(Ok(n)) = &inner.slots[i].now else { return None };
+            match near {
+                Some(z) => n.eigs.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm())),
+                None => n.least_damped().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
+            }
+        };
+        let sel = match inner.selected {
+            Some((i, z)) if shown[i] => pick(&inner, i, Some(z)).map(|z| (i, z)),
+            _ => None,
+        };
+        inner.selected =
+            sel.or_else(|| (0..4).filter(|&i| shown[i]).find_map(|i| pick(&inner, i, None).map(|z| (i, z))));
+    }
+
+    pub(super) fn draw_pole_map(&self) {
+        let mut inner = self.inner.borrow_mut();
+        let inner = &mut *inner;
+        let st = &inner.st;
+        let mut extras = PoleMapExtras::default();
+        let mut dominant = Vec::new();
+        let mut poles_json = serde_json::Map::new();
+        let shown = st.shown_modes();
+        for &(i, name, _) in &shown {
+            if let Some(Ok(n)) = &inner.slots[i].now {
+                let points: Vec<(f64, f64)> = n.eigs.iter().map(|z| (z.re, z.im)).collect();
+                poles_json
+                    .insert(name.into(), serde_json::json!(points.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
+                extras.current.push(PoleSeries {
+                    label: format!("{name}, Zg = {} pu", fmt_num(st.sc.zg)),
+                    color: mode_color(name),
+                    points,
+                });
+                dominant.extend(n.modes.iter().take(4).map(|m| (m.eigenvalue[0], m.eigenvalue[1])));
+            }
+        }
+        let loci_points = || {
+            shown
+                .iter()
+                .filter_map(|&(i, _, _)| inner.slots[i].locus.as_ref())
+                .flat_map(|l| l.branches.iter().flat_map(|b| b.iter().flatten().map(|z| (z.re, z.im))))
+        };
+        let n_loci: usize = loci_points().count();
+        let view = if !st.full_view && !dominant.is_empty() {
+            let mut r = ranges_for(dominant.iter().copied());
+            // At least 10 1/s and 5 Hz, so a lone pole at the origin has room.
+            r.re.0 = r.re.0.min(-10.0);
+            r.re.1 = r.re.1.max(3.0);
+            r.im_hz.1 = r.im_hz.1.max(5.0);
+            r.im_hz.0 = -r.im_hz.1;
+            r
+        } else {
+            ranges_for(extras.current.iter().flat_map(|s| s.points.iter().copied()).chain(loci_points()))
+        };
+        extras.view = Some(view);
+        extras.selected = inner.selected.map(|(_, z)| (z.re, z.im));
+
+        let ratio = fit_canvas(&self.pole);
+        let (w, h) = (self.pole.width(), self.pole.height());
+        let key = format!("{view:?}|{w}x{h}|{ratio}|{}|{:?}", inner.loci_gen, st.shown);
+        let data = PoleMapData { series: vec![], pixel_ratio: ratio };
+        let mut res: Result<PlotFrame, JsValue> = Ok(PlotFrame { x_px: (0, 0), y_px: (0, 0), ranges: view });
+        if key != inner.bg_key {
+            let mut bg = extras.clone();
+            bg.layers = PoleMapLayers::Background;
+            for &(i, name, _) in &shown {
+                if let Some(l) = &inner.slots[i].locus {
+                    for b in &l.branches {
+                        bg.loci.push(PoleLocus {
+                            color: mode_color(name),
+                            points: b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect(),
+                        });
+                    }
+                }
+            }
+            self.pole_bg.set_width(w);
+            self.pole_bg.set_height(h);
+            res = draw_raw(&self.pole_bg, ratio, |area, _| draw_pole_map_with(area, &data, &bg));
+            inner.bg_key = if res.is_ok() { key } else { String::new() };
+        }
+        if res.is_ok() {
+            res = self
+                .pole
+                .get_context("2d")
+                .ok()
+                .flatten()
+                .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+                .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))
+                .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&self.pole_bg, 0.0, 0.0))
+                .and_then(|_| {
+                    extras.layers = PoleMapLayers::Foreground;
+                    draw_raw(&self.pole, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
+                });
+        }
+        match res {
+            Ok(frame) => {
+                inner.frame = Some(frame);
+                self.set_text("pole-error", "");
+            }
+            Err(e) => {
+                inner.bg_key = String::new();
+                self.set_text("pole-error", &format!("The pole map could not be drawn: {}.", js_text(&e)))
+            }
+        }
+        let st = &inner.st;
+        let _ = self.pole.set_attribute("data-zg", &fmt_num(st.sc.zg));
+        let _ = self.pole.set_attribute("data-poles", &serde_json::Value::Object(poles_json).to_string());
+        let _ = self.pole.set_attribute("data-loci-points", &n_loci.to_string());
+        let _ = self.pole.set_attribute("data-view", if st.full_view { "full" } else { "dominant" });
+    }
+
+    /// The selected pole: reading and participation bars.
+    pub(super) fn draw_pole_info(&self) {
+        let inner = self.inner.borrow();
+        let info = inner.selected.and_then(|(i, z)| {
+            let Some(Ok(n)) = &inner.slots[i].now else { return None };
+            let zc = Complex64::new(z.re, z.im.abs());
+            let m = n.modes.iter().min_by(|a, b| {
+                let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
+                let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
+                da.total_cmp(&db)
+            })?;
+            Some((i, m.clone()))
+        });
+        let (bars, title, color) = match &info {
+            Some((i, m)) => {
+                let name = Mode::PAPER[*i].0;
+                let [re, im] = m.eigenvalue;
+                let pm = if im.abs() > 0.0 { format!(" &plusmn; j{:.1}", im.abs()) } else { String::new() };
+                let verdict = if re < 0.0 { "stable" } else { "<b class=\"bad\">unstable</b>" };
+                self.set_html(
+                    "pole-info",
+                    &format!(
+                        "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>\
+                         <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
+                         <dt>damped frequency |Im &lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
+                         <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
+                         <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>",
+                        c = hex(mode_color(name)),
+                        f = m.freq_hz,
+                        fn_ = m.natural_hz,
+                        z = m.damping,
+                    ),
+                );
+                let bars: Vec<(String, f64)> = m.participation.iter().take(8).cloned().collect();
+                (bars, format!("{name}: participation at {:.2} Hz", m.freq_hz), mode_color(name))
+            }
+            None => {
+                self.set_html("pole-info", "<p class=\"help\">Point at or click a pole on the map.</p>");
+                (vec![], String::new(), GRID)
+            }
+        };
+        let _ = self.pf.set_attribute("data-bars", &bars.len().to_string());
+        // The chart shows two decimals: redraw only when those change.
+        let shown: Vec<String> = bars.iter().map(|(n, v)| format!("{n}:{v:.2}")).collect();
+        let key = format!("{title}|{}", shown.join(","));
+        drop(inner);
+        if self.inner.borrow().pf_key == key {
+            return;
+        }
+        self.inner.borrow_mut().pf_key = key;
+        let _ = draw_on(&self.pf, |area, ratio| {
+            draw_bar_chart(
+                area,
+                &BarChart { title, x_label: "participation factor".into(), bars, color, pixel_ratio: ratio },
+            )
+        });
+    }
+}

@@ -1,0 +1,106 @@
+//! The readouts table (`#readouts-body`): one row per shown mode with its
+//! verdict at the current Zg, least-damped mode, the stability changes over
+//! the sweep, and the `data-mode`, `data-stable`, `data-crit-zg` and
+//! `data-crit-f` attributes the tests read.
+
+use super::{esc, fmt_num, hex, App};
+use crate::plot::palette::mode_color;
+
+impl App {
+    pub(super) fn write_readouts(&self) {
+        let inner = self.inner.borrow();
+        let st = &inner.st;
+        let zg = st.sc.zg;
+        let mut rows = String::new();
+        let mut op_errors = Vec::new();
+        for (i, name, _) in st.shown_modes() {
+            let slot = &inner.slots[i];
+            let c = hex(mode_color(name));
+            let (verdict, stable_attr, least, states) = match &slot.now {
+                Some(Ok(n)) => {
+                    let v = if n.stable() {
+                        format!(
+                            "<span class=\"ok\">stable</span><br><small>max Re &lambda; = {:.2} 1/s</small>",
+                            n.max_re
+                        )
+                    } else {
+                        format!(
+                            "<span class=\"bad\">unstable</span><br><small>max Re &lambda; = {:+.2} 1/s</small>",
+                            n.max_re
+                        )
+                    };
+                    let (least, states) = match n.least_damped() {
+                        Some(m) => (
+                            format!("{:.2} Hz, &zeta; = {:.4}", m.freq_hz, m.damping),
+                            m.participation
+                                .iter()
+                                .take(3)
+                                .map(|(s, f)| format!("{} {:.2}", esc(s), f))
+                                .collect::<Vec<_>>()
+                                .join(", "),
+                        ),
+                        None => ("&ndash;".into(), String::new()),
+                    };
+                    (v, if n.stable() { "true" } else { "false" }, least, states)
+                }
+                Some(Err(e)) => {
+                    op_errors.push(format!("{name} at Zg = {} pu: {e}.", fmt_num(zg)));
+                    (format!("<span class=\"bad\">{}</span>", esc(e)), "error", "&ndash;".into(), String::new())
+                }
+                None => ("&ndash;".into(), "", "&ndash;".into(), String::new()),
+            };
+            let (crit, crit_zg, crit_f) = match &slot.locus {
+                Some(l) if !l.crossings.is_empty() => {
+                    let text: Vec<String> = l
+                        .crossings
+                        .iter()
+                        .map(|x| {
+                            format!(
+                                "unstable {} Z<sub>g</sub> = <b>{:.4} pu</b> (SCR {:.3}), {:.2} Hz",
+                                if x.unstable_above { "above" } else { "below" },
+                                x.zg,
+                                1.0 / x.zg,
+                                x.freq_hz
+                            )
+                        })
+                        .collect();
+                    (text.join("<br>"), format!("{:.6}", l.crossings[0].zg), format!("{:.4}", l.crossings[0].freq_hz))
+                }
+                Some(l) => {
+                    let (lo, hi) = (l.zgs.first().copied().unwrap_or(0.0), l.zgs.last().copied().unwrap_or(0.0));
+                    let t = match l.stable_ends.0.or(l.stable_ends.1) {
+                        Some(true) => format!("stable throughout {lo:.2}&ndash;{hi:.2} pu"),
+                        Some(false) => {
+                            format!("<span class=\"bad\">unstable throughout</span> {lo:.2}&ndash;{hi:.2} pu")
+                        }
+                        None => "no operating point in the range".into(),
+                    };
+                    let t = if l.failed > 0 {
+                        format!(
+                            "{t}<br><small title=\"{}\">{} of {} points have no operating point</small>",
+                            esc(l.first_error.as_deref().unwrap_or("")),
+                            l.failed,
+                            l.zgs.len()
+                        )
+                    } else {
+                        t
+                    };
+                    (t, String::new(), String::new())
+                }
+                None => ("&ndash;".into(), String::new(), String::new()),
+            };
+            rows.push_str(&format!(
+                "<tr data-mode=\"{name}\" data-stable=\"{stable_attr}\" data-crit-zg=\"{crit_zg}\" data-crit-f=\"{crit_f}\">\
+                 <th scope=\"row\"><span class=\"swatch\" style=\"background:{c}\"></span>{name}</th>\
+                 <td>{verdict}</td><td>{least}</td><td>{crit}</td><td><small>{states}</small></td>\
+                 <td><button type=\"button\" class=\"link\" data-export-mode=\"{i}\">JSON</button></td></tr>"
+            ));
+        }
+        if rows.is_empty() {
+            rows = "<tr><td colspan=\"6\" class=\"help\">No mode shown: tick one under &ldquo;Modes shown&rdquo;.</td></tr>".into();
+        }
+        self.set_html("readouts-body", &rows);
+        self.set_text("readouts-zg", &format!("{} pu (SCR {:.3})", fmt_num(zg), 1.0 / zg));
+        self.set_text("op-error", &op_errors.join(" "));
+    }
+}

@@ -1,0 +1,239 @@
+//! The time-domain run scheduling and plot: after the input settles (see
+//! [`DEFER_MS`]) the URL is written and one simulation per shown mode runs,
+//! each in its own timer slice so input and painting get in between; a newer
+//! request stops an older chain. Also the waveform plot (`#waveforms`, its
+//! `data-state` pending / running / done) and its notes.
+
+use super::{esc, fmt_num, hex, js_text, App};
+use crate::analysis::timedomain::{analyse, simulate, SimOptions, SimReport, SimRun};
+use crate::model::mode::Mode;
+use crate::model::params::Params;
+use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::plot::palette::mode_color;
+use crate::web::canvas::draw_on;
+use crate::web::dom::{performance_now, set_timeout};
+use plotters::prelude::*;
+use std::f64::consts::PI;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::HtmlElement;
+
+/// Idle time after the last input before the URL is written and the
+/// time-domain run starts, ms.
+const DEFER_MS: i32 = 150;
+
+impl App {
+    /// After [`DEFER_MS`] without input: write the URL and start the
+    /// time-domain runs. A newer input supersedes a pending one.
+    pub(super) fn schedule_deferred(&self) {
+        let gen = {
+            let mut inner = self.inner.borrow_mut();
+            inner.defer_gen += 1;
+            inner.td_gen += 1; // any running chain stops at its next slice
+            inner.defer_gen
+        };
+        self.set_text("td-status", "waiting for input to settle\u{2026}");
+        let _ = self.td.set_attribute("data-state", "pending");
+        set_timeout(DEFER_MS, move || {
+            let Some(app) = App::global() else { return };
+            if app.inner.borrow().defer_gen != gen {
+                return;
+            }
+            app.write_url();
+            app.start_td();
+        });
+    }
+
+    fn write_url(&self) {
+        let q = self.inner.borrow().st.to_query();
+        if let Some(w) = web_sys::window() {
+            if let Ok(h) = w.history() {
+                let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&format!("?{q}")));
+            }
+        }
+        if let Some(e) = self.doc.get_element_by_id("share-link").and_then(|e| e.dyn_into::<HtmlElement>().ok()) {
+            let _ = e.set_attribute("href", &format!("?{q}"));
+        }
+    }
+
+    fn start_td(&self) {
+        let (gen, todo) = {
+            let mut inner = self.inner.borrow_mut();
+            inner.td_gen += 1;
+            for s in inner.slots.iter_mut() {
+                s.td = None;
+            }
+            let _ = self.td.set_attribute("data-zg", &fmt_num(inner.st.sc.zg));
+            (inner.td_gen, inner.st.shown_modes().iter().map(|m| m.0).collect::<Vec<_>>())
+        };
+        self.draw_td();
+        self.td_slice(gen, todo, 0, performance_now());
+    }
+
+    /// One slice: one mode's run, then the next slice on a new timer tick
+    /// (so input events and painting get in between).
+    fn td_slice(&self, gen: u64, todo: Vec<usize>, k: usize, t0: f64) {
+        if self.inner.borrow().td_gen != gen {
+            return;
+        }
+        let n = todo.len();
+        if let Some(p) = self.doc.get_element_by_id("td-progress") {
+            let _ = p.set_attribute("max", &n.max(1).to_string());
+            let _ = p.set_attribute("value", &k.to_string());
+        }
+        if k >= n {
+            let ms = performance_now() - t0;
+            self.set_text(
+                "td-status",
+                &if n == 0 { "no mode shown".to_string() } else { format!("{n} runs done in {ms:.0} ms") },
+            );
+            let _ = self.td.set_attribute("data-state", "done");
+            let _ = self.td.set_attribute("data-ms", &format!("{ms:.1}"));
+            let _ = self.td.set_attribute("data-done-at", &format!("{:.1}", performance_now()));
+            return;
+        }
+        let i = todo[k];
+        let name = Mode::PAPER[i].0;
+        self.set_text("td-status", &format!("running {name} ({} of {n})\u{2026}", k + 1));
+        let _ = self.td.set_attribute("data-state", "running");
+        set_timeout(0, move || {
+            let Some(app) = App::global() else { return };
+            if app.inner.borrow().td_gen != gen {
+                return;
+            }
+            let sc = app.inner.borrow().st.scenario(Mode::PAPER[i].1);
+            let result = Params::from_scenario(&sc).map_err(|e| e.to_string()).and_then(|p| {
+                let opts = SimOptions::from_scenario(&sc);
+                simulate(&p, &opts).map_err(|e| e.to_string()).map(|run| {
+                    let rep = analyse(&run, &opts);
+                    (run, rep)
+                })
+            });
+            if app.inner.borrow().td_gen != gen {
+                return;
+            }
+            app.inner.borrow_mut().slots[i].td = Some(result);
+            app.draw_td();
+            app.td_slice(gen, todo, k + 1, t0);
+        });
+    }
+
+    pub(super) fn draw_td(&self) {
+        let inner = self.inner.borrow();
+        let st = &inner.st;
+        let (label, f): (&str, fn(&crate::analysis::timedomain::Sample) -> f64) = match st.signal.as_str() {
+            "q" => ("Q  (pu)", |s| s.q),
+            "v" => ("|v_c|  (pu)", |s| s.v_pcc),
+            "w" => ("\u{3c9}/2\u{3c0}  (Hz)", |s| s.w / (2.0 * PI)),
+            _ => ("P  (pu)", |s| s.p),
+        };
+        let mut series = Vec::new();
+        let mut notes = Vec::new();
+        for (i, name, _) in st.shown_modes() {
+            match &inner.slots[i].td {
+                Some(Ok((run, rep))) => {
+                    let stride = (run.samples.len() / 2500).max(1);
+                    let points: Vec<(f64, f64)> = run.samples.iter().step_by(stride).map(|s| (s.t, f(s))).collect();
+                    let lbl = match &run.diverged {
+                        Some(d) => format!("{name} (diverged at {:.3} s)", d.t),
+                        None => name.to_string(),
+                    };
+                    series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
+                    notes.push(td_note(name, run, rep));
+                }
+                Some(Err(e)) => {
+                    notes.push(format!("<li><b>{name}</b>: <span class=\"bad\">no run: {}</span></li>", esc(e)))
+                }
+                None => {}
+            }
+        }
+        clip_outliers(&mut series);
+        let res = draw_on(&self.td, |area, ratio| {
+            if series.is_empty() {
+                area.fill(&WHITE).map_err(|e| crate::plot::PlotError::Backend(e.to_string()))?;
+                return Ok(());
+            }
+            draw_line_chart(
+                area,
+                &LineChart {
+                    title: String::new(),
+                    x_label: "t  (s)".into(),
+                    y_label: label.into(),
+                    x_log: false,
+                    y_log: false,
+                    series,
+                    pixel_ratio: ratio,
+                },
+            )
+        });
+        if let Err(e) = res {
+            notes.push(format!("<li class=\"bad\">The waveform plot could not be drawn: {}.</li>", esc(&js_text(&e))));
+        }
+        self.set_html("td-notes", &notes.concat());
+        let d: u64 = self.td.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
+        let _ = self.td.set_attribute("data-draws", &(d + 1).to_string());
+    }
+}
+
+/// A diverging run swings far out before it stops; scale the axes to the
+/// bulk of the data (2nd to 98th percentile of all points, widened) and cut
+/// what leaves it, so the other modes stay readable.
+fn clip_outliers(series: &mut [LineSeries]) {
+    let mut ys: Vec<f64> = series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite()).collect();
+    if ys.len() < 50 {
+        return;
+    }
+    ys.sort_by(f64::total_cmp);
+    let (lo, hi) = (ys[ys.len() / 50], ys[ys.len() - 1 - ys.len() / 50]);
+    let span = (hi - lo).max(1e-3 * hi.abs().max(1e-6));
+    let (lo, hi) = (lo - 1.5 * span, hi + 1.5 * span);
+    for s in series.iter_mut() {
+        for p in s.points.iter_mut() {
+            if p.1 < lo || p.1 > hi {
+                p.1 = f64::NAN;
+            }
+        }
+    }
+}
+
+/// One line of the time-domain notes: what the run did, and what the
+/// linearisation after the step predicts.
+fn td_note(name: &str, run: &SimRun, rep: &SimReport) -> String {
+    let c = hex(mode_color(name));
+    let mut s = format!("<li><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b>: ");
+    match &run.diverged {
+        Some(d) => s.push_str(&format!(
+            "<span class=\"bad\">diverged at {:.3} s: {}</span>. ",
+            d.t,
+            esc(&d.reason.to_string())
+        )),
+        None => s.push_str("ran to the end. "),
+    }
+    match &rep.oscillation.dominant {
+        Some(d) => s.push_str(&format!(
+            "P oscillates at {:.2} Hz, {} (&sigma; = {:+.2} 1/s). ",
+            d.freq_hz,
+            if d.grows { "<span class=\"bad\">growing</span>" } else { "decaying" },
+            d.sigma
+        )),
+        None => s.push_str("No oscillation in P after the step. "),
+    }
+    match &rep.linear {
+        Some(l) => match (l.freq_hz, l.sigma) {
+            (Some(f), Some(sg)) => s.push_str(&format!(
+                "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}).",
+                if l.stable { "stable" } else { "unstable" }
+            )),
+            _ => s.push_str(&format!(
+                "Linear prediction: {} (no oscillatory mode).",
+                if l.stable { "stable" } else { "unstable" }
+            )),
+        },
+        None => s.push_str(&format!(
+            "No equilibrium after the step{}.",
+            rep.after_error.as_ref().map(|e| format!(": {}", esc(e))).unwrap_or_default()
+        )),
+    }
+    s.push_str("</li>");
+    s
+}
