@@ -349,15 +349,7 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
     // Background alone: the legend of `series` here (the foreground draws
     // the legend of everything otherwise).
     if !data.series.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .margin(px(8.0))
-            .label_font(font(13.0).color(&TEXT))
-            .background_style(WHITE.mix(0.92))
-            .border_style(LEGEND_BORDER)
-            .draw()
-            .map_err(backend)?;
+        draw_legend(chart, k)?;
     }
     Ok(())
 }
@@ -370,7 +362,6 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
     inside: impl Fn(f64, f64) -> bool,
 ) -> Result<(), PlotError> {
     let px = |v: f64| (v * k).round().max(1.0) as u32;
-    let font = |size: f64| ("sans-serif", size * k).into_font();
     if extras.layers == PoleMapLayers::Foreground {
         // The background legend entries are not known here; list `series`
         // again so the legend stays complete.
@@ -406,16 +397,23 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
     }
 
     if !data.series.is_empty() || !extras.current.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .margin(px(8.0))
-            .label_font(font(13.0).color(&TEXT))
-            .background_style(WHITE.mix(0.92))
-            .border_style(LEGEND_BORDER)
-            .draw()
-            .map_err(backend)?;
+        draw_legend(chart, k)?;
     }
+    Ok(())
+}
+
+/// The legend, lower left, in the map's style.
+fn draw_legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, k: f64) -> Result<(), PlotError> {
+    let px = |v: f64| (v * k).round().max(1.0) as u32;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .margin(px(8.0))
+        .label_font(("sans-serif", 13.0 * k).into_font().color(&TEXT))
+        .background_style(WHITE.mix(0.92))
+        .border_style(LEGEND_BORDER)
+        .draw()
+        .map_err(backend)?;
     Ok(())
 }
 
