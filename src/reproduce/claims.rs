@@ -358,9 +358,9 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         s,
         "The paper: near 0 Hz (the fundamental in the natural frame) the hybrids' port admittance is the largest, \
          HYB_PLL above GFM, GFM between HYB_DROOP and GFL, GFL far below the rest. The tool's magnitudes at 1 Hz \
-         (dq frame), in pu, as |Y+| and as the largest singular value of Y_dq:\n"
+         (dq frame), in pu, as `|Y+|` and as the largest singular value of Y_dq:\n"
     );
-    let _ = writeln!(s, "| mode | paper-literal |Y+| | paper-literal sigma_max | paper-demo |Y+| | paper-demo sigma_max |\n|---|---|---|---|---|");
+    let _ = writeln!(s, "| mode | paper-literal, \\|Y+\\| | paper-literal, sigma_max | paper-demo, \\|Y+\\| | paper-demo, sigma_max |\n|---|---|---|---|---|");
     for (name, _) in Mode::PAPER {
         let (l, d) = (lit(name), demo(name));
         let _ = writeln!(
