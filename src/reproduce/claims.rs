@@ -192,13 +192,9 @@ fn crit_text(m: &ModeEvidence) -> String {
         ),
         None if m.start_rightmost.re < 0.0 => "stable throughout".to_string(),
         None => format!(
-            "unstable throughout (rightmost eigenvalue {:.2}{} 1/s at the start)",
+            "unstable throughout (rightmost eigenvalue {:.2} 1/s, {}, at the sweep's start)",
             m.start_rightmost.re,
-            if m.start_rightmost.im == 0.0 {
-                ", real".to_string()
-            } else {
-                format!(" at {:.2} Hz", hz(m.start_rightmost))
-            }
+            if m.start_rightmost.im == 0.0 { "real".to_string() } else { format!("{:.2} Hz", hz(m.start_rightmost)) }
         ),
     }
 }
