@@ -18,10 +18,9 @@ cargo fmt --all -- --check
 step "cargo clippy, native, all targets, -D warnings"
 cargo clippy --all-targets -- -D warnings
 
-# Benches are native-only (criterion does not build for wasm32), so on wasm32
-# "all targets" means every target but the benches.
-step "cargo clippy, wasm32, lib + bins + tests + examples, -D warnings"
-cargo clippy --lib --bins --tests --examples "${WASM[@]}" -- -D warnings
+# The benches compile to empty programs on wasm32 (criterion is native-only).
+step "cargo clippy, wasm32, all targets, -D warnings"
+cargo clippy --all-targets "${WASM[@]}" -- -D warnings
 
 step "cargo test, native"
 cargo test --no-fail-fast
