@@ -141,3 +141,15 @@ fn log_sliders_map_both_ways() {
     let pos = s.pos_of(1278.0);
     assert!((s.value_at(pos) / 1278.0 - 1.0).abs() < 0.02);
 }
+
+#[wasm_bindgen_test]
+fn gain_units_follow_the_unit_choice() {
+    use hvc::web::state::{PageState, NUMS};
+    let mut st = PageState::from_preset("paper-demo").unwrap();
+    let kpi = NUMS.iter().find(|s| s.id == "kpi").unwrap();
+    let mp = NUMS.iter().find(|s| s.id == "mp").unwrap();
+    assert_eq!(kpi.unit_in(&st), "V/A");
+    st.sc.ctrl.loop_units = "pu".into();
+    assert_eq!(kpi.unit_in(&st), "pu");
+    assert_ne!(mp.unit_in(&st), "pu", "the droop has its own units choice");
+}

@@ -136,6 +136,25 @@ pub struct NumSpec {
     pub set: fn(&mut PageState, f64),
 }
 
+impl NumSpec {
+    /// The unit shown beside the control in state `st`: a gain reads "pu"
+    /// when its loop's gain units are set to pu (MODEL.md section 4), its
+    /// SI unit otherwise.
+    pub fn unit_in(&self, st: &PageState) -> &'static str {
+        let units = match self.id {
+            "kpi" | "kii" | "kpv" | "kiv" => &st.sc.ctrl.loop_units,
+            "kp-pll" | "ki-pll" => &st.sc.ctrl.pll_units,
+            "mp" => &st.sc.ctrl.droop_units,
+            _ => return self.unit,
+        };
+        if units == "pu" {
+            "pu"
+        } else {
+            self.unit
+        }
+    }
+}
+
 /// A choice control (select).
 #[derive(Clone, Copy, Debug)]
 pub struct ChoiceSpec {

@@ -167,6 +167,21 @@ async function main() {
       assert.notEqual(await snapshot('pole-map'), loci);
       await page.fill('#kp-pll-number', '0.417');
       assert.equal((await rows()).GFL.critZg, r0);
+      // Gain labels follow the units choice of their loop.
+      assert.equal(await page.textContent('#kpi-unit'), '(V/A)');
+      // (The choice sits in the collapsed "Advanced" group: set it as a user would after opening it.)
+      const units = (v) => page.evaluate((v) => {
+        const s = document.getElementById('loop-units');
+        s.value = v;
+        s.dispatchEvent(new Event('change', { bubbles: true }));
+      }, v);
+      await units('pu');
+      await ready(page);
+      assert.equal(await page.textContent('#kpi-unit'), '(pu)');
+      assert.equal(await page.textContent('#mp-unit'), '(rad/s per W)');
+      await units('SI');
+      await ready(page);
+      assert.equal(await page.textContent('#kpi-unit'), '(V/A)');
     });
 
     await check('letters, negative, huge and empty entries are explained; the page keeps working', async () => {

@@ -60,6 +60,11 @@ impl App {
         let st = &inner.st;
         for s in NUMS {
             let v = (s.get)(st);
+            if !s.unit.is_empty() {
+                if let Some(u) = self.doc.get_element_by_id(&format!("{}-unit", s.id)) {
+                    u.set_inner_html(&format!("({})", s.unit_in(st)));
+                }
+            }
             if skip != Some(s.id) {
                 if let Some(n) = self.input(&format!("{}-number", s.id)) {
                     n.set_value(&fmt_num(v));
@@ -119,7 +124,11 @@ impl App {
 
 fn control_html(s: &NumSpec) -> String {
     let (min, max, step) = s.slider.attrs();
-    let unit = if s.unit.is_empty() { String::new() } else { format!(" <span class=\"u\">({})</span>", s.unit) };
+    let unit = if s.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" <span class=\"u\" id=\"{}-unit\">({})</span>", s.id, s.unit)
+    };
     format!(
         "<div class=\"ctl\" id=\"row-{id}\"><label for=\"{id}-number\">{label}{unit}</label>\
          <div class=\"slider-row\"><input type=\"range\" id=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" \
