@@ -396,8 +396,9 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         |p: usize, a: &str, b: &str| if width(ev.get(p, a)) > width(ev.get(p, b)) { "wider" } else { "not wider" };
     let _ = writeln!(
         s,
-        "\nStable range, in decades of SCR: HYB_PLL is {} than GFL with paper-demo ({} with paper-literal); \
-         HYB_DROOP is {} than GFM with paper-demo ({} with paper-literal).\n",
+        "\nMeasured as the total width of the stable SCR intervals (in decades), HYB_PLL's range is {} than \
+         GFL's with paper-demo ({} with paper-literal), and HYB_DROOP's is {} than GFM's with paper-demo ({} \
+         with paper-literal).\n",
         verdict(1, "HYB_PLL", "GFL"),
         verdict(0, "HYB_PLL", "GFL"),
         verdict(1, "HYB_DROOP", "GFM"),
@@ -411,8 +412,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let _ = writeln!(
         s,
         "- The current PI `kpi = {}`, `kii = {}` has its zero at kii/kpi = {:.2} rad/s: over every frequency of \
-         interest the current loop is proportional only, so it neither tracks nor interacts with the PLL the way \
-         a ~500 Hz PI loop does.\n\
+         interest the current loop acts as a proportional loop only, with a steady-state error, unlike the \
+         ~530 Hz PI loop of paper-demo (kii = 1278).\n\
          - The P-w droop `mp = {:.4e}` rad/s per W is {:.3} % of w0 per pu of power, a very stiff droop: GFM stays \
          stable down to Zg = {} (it first crosses at {}).\n\
          - With the literal gains GFL loses stability only near Zg = {} at {} Hz, a slow PLL mode, not the \
@@ -425,7 +426,10 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         paper_sweep(Mode::GFM).1,
         ev.literal_gfm_crossing
             .as_ref()
-            .map(|c| format!("Zg = {:.4} pu, {:.0} Hz, a fast inner-loop mode", c.zg, c.freq_hz))
+            .map(|c| {
+                let states: Vec<&str> = c.states.iter().take(4).map(|(n, _)| n.as_str()).collect();
+                format!("Zg = {:.4} pu, {:.0} Hz, a mode of {}", c.zg, c.freq_hz, states.join(", "))
+            })
             .unwrap_or_else(|| "no Zg above 0.01 pu".into()),
         lit("GFL").critical.as_ref().map(|c| format!("{:.4} pu", c.zg)).unwrap_or_else(|| "(none)".into()),
         lit("GFL").critical.as_ref().map(|c| format!("{:.2}", c.freq_hz)).unwrap_or_else(|| "-".into()),
