@@ -412,15 +412,17 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let _ = writeln!(
         s,
         "- The current PI `kpi = {}`, `kii = {}` has its zero at kii/kpi = {:.2} rad/s: over every frequency of \
-         interest the current loop acts as a proportional loop only, with a steady-state error, unlike the \
-         ~530 Hz PI loop of paper-demo (kii = 1278).\n\
+         interest the current loop acts as a proportional loop only, unlike paper-demo's (kii = {} V/(A s), \
+         zero at {:.0} rad/s).\n\
          - The P-w droop `mp = {:.4e}` rad/s per W is {:.3} % of w0 per pu of power, a very stiff droop: GFM stays \
          stable down to Zg = {} (it first crosses at {}).\n\
          - With the literal gains GFL loses stability only near Zg = {} at {} Hz, a slow PLL mode, not the \
-         ~38 Hz oscillation of the paper; with the paper-demo gains it crosses at {} near 38.9 Hz as described.\n",
+         ~38 Hz oscillation of the paper; with the paper-demo gains it crosses at {} near {} Hz as described.\n",
         c.kpi,
         c.kii,
         c.kii / c.kpi,
+        demo("GFL").scenario.ctrl.kii,
+        demo("GFL").scenario.ctrl.kii / demo("GFL").scenario.ctrl.kpi,
         c.mp,
         100.0 * c.mp * l.scenario.base.sbase / (std::f64::consts::TAU * l.scenario.base.f0),
         paper_sweep(Mode::GFM).1,
@@ -434,6 +436,7 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         lit("GFL").critical.as_ref().map(|c| format!("{:.4} pu", c.zg)).unwrap_or_else(|| "(none)".into()),
         lit("GFL").critical.as_ref().map(|c| format!("{:.2}", c.freq_hz)).unwrap_or_else(|| "-".into()),
         demo("GFL").critical.as_ref().map(|c| format!("{:.4} pu", c.zg)).unwrap_or_else(|| "(none)".into()),
+        demo("GFL").critical.as_ref().map(|c| format!("{:.1}", c.freq_hz)).unwrap_or_else(|| "-".into()),
     );
     let _ = writeln!(s, "## 6. Why HYB_PLL as written is unstable whenever it exports power\n");
     let _ = writeln!(
