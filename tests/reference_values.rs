@@ -64,7 +64,7 @@ fn demo_hybrids_are_stable_throughout_the_paper_sweeps() {
         let (from, to) = paper_sweep(mode);
         let s = sweep(&params("paper-demo", mode), &grid(from, to, 141));
         for p in &s.points {
-            assert!(p.max_re().unwrap() < 0.0, "{mode} unstable at Zg {}", p.zg);
+            assert!(p.max_re().unwrap() < 0.0, "{mode} unstable at Zg {}", p.value);
         }
     }
 }

@@ -15,7 +15,7 @@ fn crossing_branches_are_followed_not_swapped() {
     let points: Vec<SweepPoint> = grid(0.0, 1.0, 21)
         .into_iter()
         .map(|t| SweepPoint {
-            zg: t,
+            value: t,
             eigenvalues: Ok(vec![
                 Complex64::new(-1.0 + 2.0 * t, 10.0 * t),
                 Complex64::new(-1.0 + 2.0 * t, 10.0 - 10.0 * t),

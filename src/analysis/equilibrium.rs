@@ -8,10 +8,9 @@
 
 use super::linearise::jacobian;
 use crate::model::error::ModelError;
-use crate::model::operating_point::{scaled_residual, OperatingPoint, RESIDUAL_TOL};
+use crate::model::operating_point::{scaled_residual, terminal, OperatingPoint, RESIDUAL_TOL};
 use crate::model::system::InverterSystem;
 use crate::model::Dynamics;
-use num_complex::Complex64;
 
 /// Newton iterations before giving up.
 const MAX_ITER: usize = 40;
@@ -77,25 +76,15 @@ pub fn find_equilibrium(sys: &InverterSystem, guess: &[f64]) -> Result<Vec<f64>,
 /// The physical reading of an equilibrium `x` of `sys` (all pu, angle rad),
 /// in the same form as the operating-point solver's.
 pub fn describe_equilibrium(sys: &InverterSystem, x: &[f64]) -> OperatingPoint {
-    let p = &sys.params;
-    let b = &p.base;
-    let l = &sys.layout;
-    let (pm, qm, _) = sys.power_and_frequency(x);
-    let vc_g = sys.pcc_voltage_grid(x);
-    let vc = Complex64::new(vc_g[0], vc_g[1]);
-    let (s, c) = x[l.delta].sin_cos();
-    let il_c = Complex64::new(x[l.il], x[l.il + 1]);
-    let il = il_c * Complex64::new(c, s);
-    let ig = Complex64::new(x[l.ig], x[l.ig + 1]);
-    let vi = vc + Complex64::new(p.filter.rf, b.w0 * p.filter.lf) * il;
+    let t = terminal(sys, x);
     OperatingPoint {
-        zg: p.zg(),
-        p: pm / b.sbase,
-        q: qm / b.sbase,
-        v_pcc: vc.norm() / b.vdq,
-        delta: vc.arg(),
-        i_line: ig.norm() / b.idq,
-        v_inv: vi.norm() / b.vdq,
+        zg: sys.params.zg(),
+        p: t.p,
+        q: t.q,
+        v_pcc: t.v_pcc,
+        delta: t.delta,
+        i_line: t.i_out,
+        v_inv: t.v_inv,
         residual: scaled_residual(sys, x).0,
     }
 }

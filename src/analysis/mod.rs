@@ -8,6 +8,7 @@ pub mod gnc;
 pub mod hqr;
 pub mod linearise;
 pub mod modal;
+pub mod network;
 pub mod passive;
 pub mod port;
 pub mod scan;

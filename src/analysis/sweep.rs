@@ -14,12 +14,41 @@ use std::f64::consts::PI;
 /// Bracket width at which the critical-Zg bisection stops, pu.
 pub const CRITICAL_TOL: f64 = 1e-5;
 
+/// Something whose eigenvalues can be computed at any value of one scalar
+/// parameter: the single-device model over Zg ([`ZgModel`]), or any
+/// scenario over a parameter path (`analysis::network::PathModel`). The
+/// sweep, its branch tracking and the stability boundaries are written once
+/// against this.
+pub trait SweepModel {
+    /// Eigenvalues (1/s) at parameter value `v`, or why there are none.
+    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, ModelError>;
+    /// The rightmost mode at `v`: its eigenvalue (`Im >= 0` of a pair) and
+    /// its top participating states.
+    fn rightmost_mode_at(&self, v: f64) -> Result<([f64; 2], Vec<(String, f64)>), ModelError>;
+}
+
+/// The single-device model over Zg (pu), the operating point re-solved at
+/// every value.
+pub struct ZgModel<'a>(pub &'a Params);
+
+impl SweepModel for ZgModel<'_> {
+    fn eigenvalues_at(&self, zg: f64) -> Result<Vec<Complex64>, ModelError> {
+        closed_loop_eigenvalues(&self.0.with_zg(zg))
+    }
+    fn rightmost_mode_at(&self, zg: f64) -> Result<([f64; 2], Vec<(String, f64)>), ModelError> {
+        let lin = linearise(&self.0.with_zg(zg))?;
+        let eigs = eigenvalues(&lin.a_pu)?;
+        let m = modes(&lin, &eigs).into_iter().next().ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;
+        Ok((m.eigenvalue, m.participation))
+    }
+}
+
 /// One point of a sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepPoint {
-    /// pu.
-    pub zg: f64,
-    /// Eigenvalues (1/s), or why there are none at this Zg.
+    /// The swept parameter's value (Zg in pu for a Zg sweep).
+    pub value: f64,
+    /// Eigenvalues (1/s), or why there are none at this value.
     pub eigenvalues: Result<Vec<Complex64>, ModelError>,
 }
 
@@ -51,8 +80,13 @@ pub fn grid(from: f64, to: f64, n: usize) -> Vec<f64> {
 
 /// Sweeps Zg over `zgs`, re-solving the operating point at each value.
 pub fn sweep(params: &Params, zgs: &[f64]) -> Sweep {
+    sweep_model(&ZgModel(params), zgs)
+}
+
+/// Sweeps any model over `values`, with tracked branches.
+pub fn sweep_model<M: SweepModel>(m: &M, values: &[f64]) -> Sweep {
     let points: Vec<SweepPoint> =
-        zgs.iter().map(|&zg| SweepPoint { zg, eigenvalues: closed_loop_eigenvalues(&params.with_zg(zg)) }).collect();
+        values.iter().map(|&value| SweepPoint { value, eigenvalues: m.eigenvalues_at(value) }).collect();
     let branches = track_branches(&points);
     Sweep { points, branches }
 }
@@ -114,7 +148,23 @@ pub fn track_branches(points: &[SweepPoint]) -> Vec<Branch> {
     branches
 }
 
-/// Where stability first changes along a sweep.
+/// Where stability first changes along a sweep of any parameter.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Crossing {
+    /// The parameter value (bisected to [`CRITICAL_TOL`] relative to the
+    /// range's scale).
+    pub value: f64,
+    /// Damped frequency of the crossing mode, Hz (dq frame).
+    pub freq_hz: f64,
+    /// The crossing eigenvalue just on the unstable side, `[re, im]` 1/s.
+    pub eigenvalue: [f64; 2],
+    /// `true` if the system becomes unstable in the sweep direction.
+    pub loses_stability: bool,
+    /// Top participating states of the crossing mode.
+    pub states: Vec<(String, f64)>,
+}
+
+/// Where stability first changes along a Zg sweep.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Critical {
     /// Critical Zg, pu (bisected to [`CRITICAL_TOL`]).
@@ -131,70 +181,101 @@ pub struct Critical {
     pub states: Vec<(String, f64)>,
 }
 
-fn is_stable(params: &Params, zg: f64) -> Option<bool> {
-    closed_loop_eigenvalues(&params.with_zg(zg)).ok().and_then(|e| rightmost(&e)).map(|l| l.re < 0.0)
+impl From<Crossing> for Critical {
+    fn from(c: Crossing) -> Critical {
+        Critical {
+            zg: c.value,
+            scr: 1.0 / c.value,
+            freq_hz: c.freq_hz,
+            eigenvalue: c.eigenvalue,
+            loses_stability: c.loses_stability,
+            states: c.states,
+        }
+    }
+}
+
+fn is_stable<M: SweepModel>(m: &M, v: f64) -> Option<bool> {
+    m.eigenvalues_at(v).ok().and_then(|e| rightmost(&e)).map(|l| l.re < 0.0)
 }
 
 /// Scans `n` points from `from` to `to`, then bisects the first change of
 /// stability. `None` when stability does not change over the solvable part
 /// of the range (the first run of points with an operating point).
 pub fn critical(params: &Params, from: f64, to: f64, n: usize) -> Result<Option<Critical>, ModelError> {
-    let zgs = grid(from, to, n.max(2));
+    Ok(critical_model(&ZgModel(params), from, to, n, CRITICAL_TOL)?.map(Critical::from))
+}
+
+/// The bisection tolerance of a sweep over `from..to` of any parameter:
+/// [`CRITICAL_TOL`] relative to the range's scale.
+pub fn relative_tol(from: f64, to: f64) -> f64 {
+    CRITICAL_TOL * from.abs().max(to.abs())
+}
+
+/// [`critical`] for any model; the bisection stops when the bracket is
+/// below `tol`.
+pub fn critical_model<M: SweepModel>(
+    m: &M,
+    from: f64,
+    to: f64,
+    n: usize,
+    tol: f64,
+) -> Result<Option<Crossing>, ModelError> {
+    let vs = grid(from, to, n.max(2));
     let mut prev: Option<(f64, bool)> = None;
-    for &zg in &zgs {
+    for &v in &vs {
         // Points without an operating point before the first solvable one
         // are skipped; after it, the scan stops at the feasibility edge.
-        let Some(stable) = is_stable(params, zg) else {
+        let Some(stable) = is_stable(m, v) else {
             if prev.is_some() {
                 break;
             }
             continue;
         };
-        if let Some((z0, s0)) = prev {
+        if let Some((v0, s0)) = prev {
             if s0 != stable {
-                return bisect(params, z0, s0, zg).map(Some);
+                return bisect(m, v0, s0, v, tol).map(Some);
             }
         }
-        prev = Some((zg, stable));
+        prev = Some((v, stable));
     }
     Ok(None)
 }
 
-/// Every change of stability between neighbouring solved points of a sweep
-/// (in the sweep's order), each bisected to [`CRITICAL_TOL`]. A change whose
-/// unstable side cannot be linearised is left out.
+/// Every change of stability between neighbouring solved points of a Zg
+/// sweep (in the sweep's order), each bisected to [`CRITICAL_TOL`]. A
+/// change whose unstable side cannot be linearised is left out.
 pub fn crossings(params: &Params, s: &Sweep) -> Vec<Critical> {
+    crossings_model(&ZgModel(params), s, CRITICAL_TOL).into_iter().map(Critical::from).collect()
+}
+
+/// [`crossings`] for any model, bisected to `tol`.
+pub fn crossings_model<M: SweepModel>(m: &M, s: &Sweep, tol: f64) -> Vec<Crossing> {
     let stable: Vec<Option<bool>> = s.points.iter().map(|p| p.max_re().map(|r| r < 0.0)).collect();
     (1..stable.len())
         .filter_map(|k| match (stable[k - 1], stable[k]) {
-            (Some(a), Some(b)) if a != b => bisect(params, s.points[k - 1].zg, a, s.points[k].zg).ok(),
+            (Some(a), Some(b)) if a != b => bisect(m, s.points[k - 1].value, a, s.points[k].value, tol).ok(),
             _ => None,
         })
         .collect()
 }
 
-fn bisect(params: &Params, mut za: f64, sa: bool, mut zb: f64) -> Result<Critical, ModelError> {
-    // Invariant: stability at za is sa, at zb it is !sa.
-    while (zb - za).abs() > CRITICAL_TOL {
-        let zm = 0.5 * (za + zb);
-        match is_stable(params, zm) {
-            Some(s) if s == sa => za = zm,
-            Some(_) => zb = zm,
+fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) -> Result<Crossing, ModelError> {
+    // Invariant: stability at va is sa, at vb it is !sa.
+    while (vb - va).abs() > tol {
+        let vm = 0.5 * (va + vb);
+        match is_stable(m, vm) {
+            Some(s) if s == sa => va = vm,
+            Some(_) => vb = vm,
             None => break,
         }
     }
-    let z_unstable = if sa { zb } else { za };
-    let lin = linearise(&params.with_zg(z_unstable))?;
-    let eigs = eigenvalues(&lin.a_pu)?;
-    let all = modes(&lin, &eigs);
-    let crossing = all.first().cloned().ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;
-    let zg = 0.5 * (za + zb);
-    Ok(Critical {
-        zg,
-        scr: 1.0 / zg,
-        freq_hz: crossing.eigenvalue[1].abs() / (2.0 * PI),
-        eigenvalue: crossing.eigenvalue,
+    let v_unstable = if sa { vb } else { va };
+    let (eigenvalue, participation) = m.rightmost_mode_at(v_unstable)?;
+    Ok(Crossing {
+        value: 0.5 * (va + vb),
+        freq_hz: eigenvalue[1].abs() / (2.0 * PI),
+        eigenvalue,
         loses_stability: sa,
-        states: crossing.participation.into_iter().take(4).collect(),
+        states: participation.into_iter().take(4).collect(),
     })
 }

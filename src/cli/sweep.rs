@@ -38,9 +38,9 @@ pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
         .iter()
         .map(|p| match &p.eigenvalues {
             Ok(e) => {
-                json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()})
+                json!({"zg": p.value, "scr": 1.0 / p.value, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()})
             }
-            Err(err) => json!({"zg": p.zg, "scr": 1.0 / p.zg, "eigenvalues": null, "error": err.to_string()}),
+            Err(err) => json!({"zg": p.value, "scr": 1.0 / p.value, "eigenvalues": null, "error": err.to_string()}),
         })
         .collect();
     let branches: Vec<Vec<Option<[f64; 2]>>> =

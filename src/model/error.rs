@@ -20,6 +20,14 @@ pub enum ModelError {
     NoEquilibrium { reason: String },
     /// The eigen solver failed.
     Eigen(String),
+    /// A network scenario is inconsistent (unknown or duplicate names, a
+    /// floating bus without C, an island, mixed conventions); `key` names
+    /// the place (`lines.L2.to`, `devices.inv1.bus`).
+    Network { key: String, message: String },
+    /// The network power flow has no solution from a flat start (beyond the
+    /// transfer limit, a singular Jacobian or no convergence); `devices`
+    /// names the devices whose injections could not be met.
+    PowerFlow { devices: Vec<String>, reason: String },
 }
 
 impl fmt::Display for ModelError {
@@ -45,6 +53,14 @@ impl fmt::Display for ModelError {
             ),
             ModelError::NoEquilibrium { reason } => write!(f, "no equilibrium found: {reason}"),
             ModelError::Eigen(m) => write!(f, "eigen analysis failed: {m}"),
+            ModelError::Network { key, message } => write!(f, "{key}: {message}"),
+            ModelError::PowerFlow { devices, reason } => {
+                if devices.is_empty() {
+                    write!(f, "no power-flow solution: {reason}")
+                } else {
+                    write!(f, "no power-flow solution for {}: {reason}", devices.join(", "))
+                }
+            }
         }
     }
 }

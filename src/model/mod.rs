@@ -3,6 +3,7 @@
 
 pub mod error;
 pub mod mode;
+pub mod network;
 pub mod operating_point;
 pub mod params;
 pub mod passive;

@@ -80,13 +80,42 @@ fn pcc_voltage(p: &Params) -> Result<Complex64, ModelError> {
 /// `f(x0) = 0`.
 pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoint), ModelError> {
     let b = params.base;
+    let z = Complex64::new(params.line.rg, b.w0 * params.line.lg);
+    let vc = pcc_voltage(params)?;
+    let ig = (vc - b.vdq) / z;
+    let (sys, x) = init_device(params, vc, ig);
+    let (residual, worst) = scaled_residual(&sys, &x);
+    if !(residual <= RESIDUAL_TOL) {
+        return Err(ModelError::Residual { max_scaled: residual, state: sys.layout.names[worst].to_string() });
+    }
+    let t = terminal(&sys, &x);
+    let op = OperatingPoint {
+        zg: params.zg(),
+        p: t.p,
+        q: t.q,
+        v_pcc: t.v_pcc,
+        delta: t.delta,
+        i_line: t.i_out,
+        v_inv: t.v_inv,
+        residual,
+    };
+    Ok((sys, x, op))
+}
+
+/// A device's steady state from its terminal quantities alone: the PCC
+/// voltage `vc` and the current `ig` it sends into the network (both grid
+/// frame, dq V and A). Frame on `vc` (MODEL.md section 5), references
+/// frozen from these quantities, integrators at whatever makes the
+/// device's `f` zero. Returns the system and its state in the
+/// single-device layout (device states, then `ig` as the line current).
+/// This is the device's own initialisation: the single-device solver and
+/// the network solver both call it.
+pub fn init_device(params: &Params, vc: Complex64, ig: Complex64) -> (InverterSystem, Vec<f64>) {
+    let b = params.base;
     let f = params.filter;
     let g = params.gains;
     let w0 = b.w0;
     let j = Complex64::i();
-    let z = Complex64::new(params.line.rg, w0 * params.line.lg);
-    let vc = pcc_voltage(params)?;
-    let ig = (vc - b.vdq) / z;
     let il = ig + j * w0 * f.cf * vc;
     let vi = vc + (f.rf + j * w0 * f.lf) * il;
     let delta0 = vc.arg();
@@ -135,23 +164,47 @@ pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoin
     x[layout.delta] = delta0;
     x[layout.ig] = ig.re;
     x[layout.ig + 1] = ig.im;
+    (InverterSystem { params: params.clone(), layout, setpoints }, x)
+}
 
-    let sys = InverterSystem { params: params.clone(), layout, setpoints };
-    let (residual, worst) = scaled_residual(&sys, &x);
-    if !(residual <= RESIDUAL_TOL) {
-        return Err(ModelError::Residual { max_scaled: residual, state: sys.layout.names[worst].to_string() });
-    }
-    let op = OperatingPoint {
-        zg: params.zg(),
-        p: setpoints.pset / b.sbase,
-        q: setpoints.qset / b.sbase,
+/// A device's terminal reading at state `x` (single-device layout: the
+/// last two entries are the current it sends out, grid frame), pu of its
+/// own base.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Terminal {
+    /// Active and reactive power at the measurement point, pu.
+    pub p: f64,
+    pub q: f64,
+    /// PCC voltage magnitude, pu.
+    pub v_pcc: f64,
+    /// PCC voltage angle against the grid frame, rad.
+    pub delta: f64,
+    /// Magnitude of the current sent into the network, pu.
+    pub i_out: f64,
+    /// Inverter voltage magnitude, pu.
+    pub v_inv: f64,
+}
+
+/// The terminal reading of a device at `x` (see [`Terminal`]).
+pub fn terminal(sys: &InverterSystem, x: &[f64]) -> Terminal {
+    let p = &sys.params;
+    let b = &p.base;
+    let l = &sys.layout;
+    let (pm, qm, _) = sys.power_and_frequency(x);
+    let vc_g = sys.pcc_voltage_grid(x);
+    let vc = Complex64::new(vc_g[0], vc_g[1]);
+    let (s, c) = x[l.delta].sin_cos();
+    let il = Complex64::new(x[l.il], x[l.il + 1]) * Complex64::new(c, s);
+    let ig = Complex64::new(x[l.ig], x[l.ig + 1]);
+    let vi = vc + Complex64::new(p.filter.rf, b.w0 * p.filter.lf) * il;
+    Terminal {
+        p: pm / b.sbase,
+        q: qm / b.sbase,
         v_pcc: vc.norm() / b.vdq,
-        delta: delta0,
-        i_line: ig.norm() / b.idq,
+        delta: vc.arg(),
+        i_out: ig.norm() / b.idq,
         v_inv: vi.norm() / b.vdq,
-        residual,
-    };
-    Ok((sys, x, op))
+    }
 }
 
 /// `max_i |f_i(x)| / (scale_i w0)` and the state where it occurs.

@@ -47,8 +47,17 @@ pub fn filter_rhs<T: Scalar>(f: &Filter, il: [T; 2], vc: [T; 2], vi: [T; 2], ig:
 /// voltage `vc` in the grid frame.
 #[inline]
 pub fn line_rhs<T: Scalar>(line: &GridLine, w0: f64, vdq: f64, vc: [T; 2], ig: [T; 2]) -> [T; 2] {
+    branch_rhs(line, w0, vc, [T::cst(vdq), T::cst(0.0)], ig)
+}
+
+/// Time derivatives of the current `[i_D, i_Q]` of an RL branch from a node
+/// at voltage `v_from` to one at `v_to` (both grid frame, V), current
+/// positive from -> to: `L di/dt = v_from - v_to - R i + w0 L J i`. The one
+/// line equation of the single-device model and of every network line.
+#[inline]
+pub fn branch_rhs<T: Scalar>(line: &GridLine, w0: f64, v_from: [T; 2], v_to: [T; 2], i: [T; 2]) -> [T; 2] {
     [
-        (vc[0] - vdq - ig[0] * line.rg + ig[1] * (w0 * line.lg)) / line.lg,
-        (vc[1] - ig[1] * line.rg - ig[0] * (w0 * line.lg)) / line.lg,
+        ((v_from[0] - v_to[0]) - i[0] * line.rg + i[1] * (w0 * line.lg)) / line.lg,
+        ((v_from[1] - v_to[1]) - i[1] * line.rg - i[0] * (w0 * line.lg)) / line.lg,
     ]
 }

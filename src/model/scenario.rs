@@ -293,18 +293,18 @@ impl<'de> Deserialize<'de> for OpSpec {
     }
 }
 
-fn de_op<'de, D: Deserializer<'de>>(d: D) -> Result<OpSpec, D::Error> {
+pub(crate) fn de_op<'de, D: Deserializer<'de>>(d: D) -> Result<OpSpec, D::Error> {
     OpSpec::deserialize(d)
 }
 
-fn ser_mode<S: Serializer>(m: &Mode, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn ser_mode<S: Serializer>(m: &Mode, s: S) -> Result<S::Ok, S::Error> {
     match m.name() {
         Some(n) => s.serialize_str(n),
         None => m.serialize(s),
     }
 }
 
-fn de_mode<'de, D: Deserializer<'de>>(d: D) -> Result<Mode, D::Error> {
+pub(crate) fn de_mode<'de, D: Deserializer<'de>>(d: D) -> Result<Mode, D::Error> {
     let v = serde_json::Value::deserialize(d)?;
     match &v {
         serde_json::Value::String(name) => Mode::from_name(name).ok_or_else(|| {

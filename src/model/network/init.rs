@@ -1,0 +1,179 @@
+//! The network's operating point: the power flow, then each device's
+//! states from its own PCC voltage and current ([`init_device`]), floating
+//! bus voltages and line currents from the solution, and the check that
+//! the whole `f(x0)` is zero.
+
+use super::powerflow::{power_flow, PowerFlow};
+use super::resolve::{BusKind, NetworkParams};
+use super::system::{NetBus, NetworkSystem};
+use crate::model::error::ModelError;
+use crate::model::operating_point::{init_device, terminal, Terminal, RESIDUAL_TOL};
+use crate::model::system::Setpoints;
+use crate::model::Dynamics;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// A device's steady state in the network.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DeviceOperatingPoint {
+    pub name: String,
+    pub bus: String,
+    /// Its terminal reading, pu of its own rating (`i_out`: the current it
+    /// sends into the network).
+    #[serde(flatten)]
+    pub terminal: Terminal,
+}
+
+/// A bus's steady state.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BusOperatingPoint {
+    pub name: String,
+    /// pu.
+    pub v: f64,
+    /// rad, against the infinite bus.
+    pub angle: f64,
+}
+
+/// A line's steady state.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LineOperatingPoint {
+    pub name: String,
+    /// Active and reactive power into the line at its `from` end, pu of the
+    /// system base.
+    pub p_from: f64,
+    pub q_from: f64,
+    /// Current magnitude, pu of the system base.
+    pub i: f64,
+}
+
+/// The solved network.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NetworkOperatingPoint {
+    pub devices: Vec<DeviceOperatingPoint>,
+    pub buses: Vec<BusOperatingPoint>,
+    pub lines: Vec<LineOperatingPoint>,
+    /// Largest power-flow mismatch, pu.
+    pub mismatch: f64,
+    /// Largest scaled residual `|f_i(x0)| / (scale_i w0)`.
+    pub residual: f64,
+}
+
+/// Builds the network's closed loop at its operating point: power flow,
+/// device initialisations, and the check `max |f(x0)|` of the whole chain.
+pub fn solve_network(np: &NetworkParams) -> Result<(NetworkSystem, Vec<f64>, NetworkOperatingPoint), ModelError> {
+    let pf = power_flow(np)?;
+    let (sys, x) = build(np, &pf);
+    let (residual, worst) = network_residual(&sys, &x);
+    if !(residual <= RESIDUAL_TOL) {
+        return Err(ModelError::Residual { max_scaled: residual, state: sys.names[worst].clone() });
+    }
+    let op = describe(&sys, &x, pf.mismatch, residual);
+    Ok((sys, x, op))
+}
+
+/// The system and its equilibrium state from a solved power flow.
+fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
+    let b = &np.base;
+    let (vdq, idq) = (b.vdq, b.idq);
+    let mut devices = vec![];
+    let mut dev_x = vec![];
+    for d in &np.devices {
+        let vc = pf.v[d.bus] * vdq;
+        let ig = pf.i_inj[d.bus] * idq;
+        let (sys, x) = init_device(&d.params, vc, ig);
+        devices.push(sys);
+        dev_x.push(x);
+    }
+    let buses: Vec<NetBus> =
+        np.buses.iter().map(|x| NetBus { name: x.name.clone(), kind: x.kind, c: x.c, g: x.g, offset: None }).collect();
+    let lines = np.lines.iter().map(|l| (l.name.clone(), l.from, l.to, l.line)).collect();
+    let sys = NetworkSystem::assemble(
+        *b,
+        np.v_grid,
+        devices,
+        np.devices.iter().map(|d| d.name.clone()).collect(),
+        buses,
+        lines,
+        np.devices.iter().map(|d| d.bus).collect(),
+    );
+    let mut x = vec![0.0; sys.n];
+    for (d, xd) in sys.devices.iter().zip(&dev_x) {
+        x[d.offset..d.offset + d.n].copy_from_slice(&xd[..d.n]);
+    }
+    for (k, bus) in sys.buses.iter().enumerate() {
+        if let Some(o) = bus.offset {
+            let v = pf.v[k] * vdq;
+            x[o] = v.re;
+            x[o + 1] = v.im;
+        }
+    }
+    for l in &sys.lines {
+        let z = Complex64::new(l.line.rg, b.w0 * l.line.lg);
+        let i = (pf.v[l.from] - pf.v[l.to]) * vdq / z;
+        x[l.offset] = i.re;
+        x[l.offset + 1] = i.im;
+    }
+    (sys, x)
+}
+
+/// `max_i |f_i(x)| / (scale_i w0)` and the state where it occurs.
+pub fn network_residual(sys: &NetworkSystem, x: &[f64]) -> (f64, usize) {
+    let mut dx = vec![0.0; sys.n];
+    sys.rhs(x, &mut dx);
+    let w0 = sys.base.w0;
+    let mut worst: (f64, usize) = (0.0, 0);
+    for (i, (d, s)) in dx.iter().zip(&sys.scales).enumerate() {
+        let r = d.abs() / (s * w0);
+        if !worst.0.is_nan() && !(r <= worst.0) {
+            worst = (r, i);
+        }
+    }
+    worst
+}
+
+/// The physical reading of a network state `x`.
+pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) -> NetworkOperatingPoint {
+    let b = &sys.base;
+    let v = sys.bus_voltages(x);
+    let devices = (0..sys.devices.len())
+        .map(|k| {
+            let d = &sys.devices[k];
+            let xd = sys.device_state(k, x);
+            DeviceOperatingPoint {
+                name: d.name.clone(),
+                bus: sys.buses[d.bus].name.clone(),
+                terminal: terminal(&d.sys, &xd),
+            }
+        })
+        .collect();
+    let buses = sys
+        .buses
+        .iter()
+        .zip(&v)
+        .map(|(bus, v)| {
+            let z = Complex64::new(v[0], v[1]) / b.vdq;
+            BusOperatingPoint { name: bus.name.clone(), v: z.norm(), angle: z.arg() }
+        })
+        .collect();
+    let lines = sys
+        .lines
+        .iter()
+        .map(|l| {
+            let i = Complex64::new(x[l.offset], x[l.offset + 1]) / b.idq;
+            let vf = Complex64::new(v[l.from][0], v[l.from][1]) / b.vdq;
+            let s = vf * i.conj();
+            LineOperatingPoint { name: l.name.clone(), p_from: s.re, q_from: s.im, i: i.norm() }
+        })
+        .collect();
+    NetworkOperatingPoint { devices, buses, lines, mismatch, residual }
+}
+
+/// The setpoints of every device (in device order), for freezing.
+pub fn setpoints(sys: &NetworkSystem) -> Vec<Setpoints> {
+    sys.devices.iter().map(|d| d.sys.setpoints).collect()
+}
+
+/// Whether bus `k` of the network holds a device.
+pub fn is_device_bus(sys: &NetworkSystem, k: usize) -> bool {
+    matches!(sys.buses[k].kind, BusKind::Device(_))
+}

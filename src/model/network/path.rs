@@ -1,0 +1,263 @@
+//! Parameter paths: a name for every scalar a sweep, a map, a sensitivity
+//! or a step can move. In a network, `lines.L1.Zg`, `buses.B0.C`,
+//! `grid.V`, `devices.inv2.ctrl.kpv`, `devices.inv1.S`,
+//! `devices.inv1.op.P`; in a single-device scenario `Zg`, `Rg`,
+//! `ctrl.kpv`, `filter.Cf`, `op.P`, `delay.Td`. The single-device paths
+//! are the device part of the network ones.
+
+use super::spec::{DeviceSpec, NetworkSpec, DEFAULT_RG};
+use crate::model::error::ModelError;
+use crate::model::scenario::{CtrlSpec, DelaySpec, FilterSpec, OpSpec, Scenario};
+
+fn unknown(path: &str, why: &str) -> ModelError {
+    ModelError::Network { key: path.into(), message: format!("not a parameter path ({why})") }
+}
+
+/// Controller keys that hold numbers, in the scenario's order.
+pub const CTRL_KEYS: [&str; 15] = [
+    "kpi", "kii", "kpv", "kiv", "kp_pll", "ki_pll", "mp", "wf", "tau_pll", "vff", "dec", "nq", "hpll.rv", "hpll.kqp",
+    "hpll.wpf",
+];
+
+fn ctrl_field<'a>(c: &'a mut CtrlSpec, key: &str) -> Option<&'a mut f64> {
+    Some(match key {
+        "kpi" => &mut c.kpi,
+        "kii" => &mut c.kii,
+        "kpv" => &mut c.kpv,
+        "kiv" => &mut c.kiv,
+        "kp_pll" => &mut c.kp_pll,
+        "ki_pll" => &mut c.ki_pll,
+        "mp" => &mut c.mp,
+        "wf" => &mut c.wf,
+        "tau_pll" => &mut c.tau_pll,
+        "vff" => &mut c.vff,
+        "dec" => &mut c.dec,
+        "nq" => &mut c.nq,
+        "hpll.rv" => &mut c.hpll.rv,
+        "hpll.kqp" => &mut c.hpll.kqp,
+        "hpll.wpf" => &mut c.hpll.wpf,
+        _ => return None,
+    })
+}
+
+/// The device part shared by single-device scenarios and network devices:
+/// `filter.*`, `ctrl.*`, `delay.Td`, `op.P|Q|V`.
+fn device_field<'a>(
+    filter: &'a mut FilterSpec,
+    ctrl: &'a mut CtrlSpec,
+    delay: &'a mut DelaySpec,
+    op: &'a mut OpSpec,
+    rest: &str,
+) -> Option<&'a mut f64> {
+    let (head, tail) = rest.split_once('.')?;
+    match head {
+        "filter" => Some(match tail {
+            "Lf" => &mut filter.lf,
+            "Rf" => &mut filter.rf,
+            "Cf" => &mut filter.cf,
+            _ => return None,
+        }),
+        "ctrl" => ctrl_field(ctrl, tail),
+        "delay" if tail == "Td" => Some(&mut delay.td),
+        "op" => match (op, tail) {
+            (OpSpec::PQ { p, .. } | OpSpec::PV { p, .. }, "P") => Some(p),
+            (OpSpec::PQ { q, .. }, "Q") => Some(q),
+            (OpSpec::PV { v, .. }, "V") => Some(v),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The numeric keys of the device part, as paths relative to the device.
+pub fn device_keys(op: &OpSpec) -> Vec<String> {
+    let mut keys: Vec<String> = ["filter.Lf", "filter.Rf", "filter.Cf"].iter().map(|s| s.to_string()).collect();
+    keys.extend(CTRL_KEYS.iter().map(|k| format!("ctrl.{k}")));
+    keys.push("delay.Td".into());
+    keys.push("op.P".into());
+    keys.push(match op {
+        OpSpec::PQ { .. } => "op.Q".into(),
+        OpSpec::PV { .. } => "op.V".into(),
+    });
+    keys
+}
+
+impl Scenario {
+    /// The number at a single-device path (`Zg`, `ctrl.kpv`, `op.P`, ...).
+    pub fn param_mut(&mut self, path: &str) -> Result<&mut f64, ModelError> {
+        match path {
+            "Zg" => {
+                self.lg = None;
+                return Ok(&mut self.zg);
+            }
+            "Rg" => {
+                self.rg_pu = None;
+                return Ok(&mut self.rg);
+            }
+            "Lg" => return Ok(self.lg.get_or_insert(0.0)),
+            "Rg_pu" => return Ok(self.rg_pu.get_or_insert(0.0)),
+            "base.Vg" => return Ok(&mut self.base.vg),
+            "base.Sbase" => return Ok(&mut self.base.sbase),
+            "base.f0" => return Ok(&mut self.base.f0),
+            "step.t" => return Ok(&mut self.step.t),
+            "step.Zg_to" => return Ok(&mut self.step.zg_to),
+            "sim.T" => return Ok(&mut self.sim.t),
+            _ => {}
+        }
+        device_field(&mut self.filter, &mut self.ctrl, &mut self.delay, &mut self.op, path).ok_or_else(|| {
+            unknown(path, "single-device paths: Zg, Lg, Rg, Rg_pu, base.*, filter.*, ctrl.*, delay.Td, op.P|Q|V")
+        })
+    }
+
+    /// Sets a single-device path and re-validates.
+    pub fn set_param(&mut self, path: &str, value: f64) -> Result<(), ModelError> {
+        *self.param_mut(path)? = value;
+        self.validate()
+    }
+
+    /// Reads a single-device path.
+    pub fn get_param(&self, path: &str) -> Result<f64, ModelError> {
+        if path == "Zg" && self.lg.is_some() {
+            return Ok(self.lg.unwrap_or(0.0) / crate::model::params::Base::from_scenario(self).lbase);
+        }
+        let mut c = self.clone();
+        c.param_mut(path).map(|v| *v)
+    }
+}
+
+/// A single-device path in its one-device-network form (`Zg` ->
+/// `lines.line.Zg`, `ctrl.kpv` -> `devices.inv.ctrl.kpv`); network paths
+/// pass through.
+pub fn network_path(path: &str) -> String {
+    let top = ["devices.", "lines.", "buses.", "grid.", "base."];
+    if top.iter().any(|t| path.starts_with(t)) {
+        return path.to_string();
+    }
+    match path {
+        "Zg" | "Lg" | "Rg" | "Rg_pu" => format!("lines.{}.{path}", super::spec::SINGLE_LINE),
+        _ => format!("devices.{}.{path}", super::spec::SINGLE_DEVICE),
+    }
+}
+
+fn device_mut<'a>(d: &'a mut DeviceSpec, rest: &str, sbase: f64) -> Option<&'a mut f64> {
+    match rest {
+        "S" => Some(d.s.get_or_insert(sbase)),
+        "S_ref" => Some(d.s_ref.get_or_insert(sbase)),
+        _ => device_field(&mut d.filter, &mut d.ctrl, &mut d.delay, &mut d.op, rest),
+    }
+}
+
+impl NetworkSpec {
+    /// The number at a network path, for writing. Single-device paths
+    /// (`Zg`, `ctrl.kpv`) are read as [`network_path`] maps them.
+    pub fn param_mut(&mut self, path: &str) -> Result<&mut f64, ModelError> {
+        let full = network_path(path);
+        let parts: Vec<&str> = full.splitn(3, '.').collect();
+        let sbase = self.base.sbase;
+        match parts.as_slice() {
+            ["grid", "V"] => Ok(&mut self.grid.v),
+            ["base", "Vg"] => Ok(&mut self.base.vg),
+            ["base", "Sbase"] => Ok(&mut self.base.sbase),
+            ["base", "f0"] => Ok(&mut self.base.f0),
+            ["lines", name, key] => {
+                let l = self
+                    .lines
+                    .iter_mut()
+                    .find(|l| l.name == *name)
+                    .ok_or_else(|| unknown(path, &format!("no line \"{name}\"")))?;
+                match *key {
+                    "Zg" => {
+                        l.lg = None;
+                        Ok(l.zg.get_or_insert(0.0))
+                    }
+                    "Lg" => {
+                        l.zg = None;
+                        Ok(l.lg.get_or_insert(0.0))
+                    }
+                    "Rg" => {
+                        l.rg_pu = None;
+                        Ok(l.rg.get_or_insert(DEFAULT_RG))
+                    }
+                    "Rg_pu" => {
+                        l.rg = None;
+                        Ok(l.rg_pu.get_or_insert(0.0))
+                    }
+                    _ => Err(unknown(path, "line keys: Zg, Lg, Rg, Rg_pu")),
+                }
+            }
+            ["buses", name, key] => {
+                let b = self
+                    .buses
+                    .iter_mut()
+                    .find(|b| b.name == *name)
+                    .ok_or_else(|| unknown(path, &format!("no buses[] entry \"{name}\"")))?;
+                match *key {
+                    "C" => Ok(&mut b.c),
+                    "G" => Ok(&mut b.g),
+                    _ => Err(unknown(path, "bus keys: C, G")),
+                }
+            }
+            ["devices", name, rest] => {
+                let d = self
+                    .devices
+                    .iter_mut()
+                    .find(|d| d.name == *name)
+                    .ok_or_else(|| unknown(path, &format!("no device \"{name}\"")))?;
+                device_mut(d, rest, sbase).ok_or_else(|| {
+                    unknown(path, "device keys: S, S_ref, filter.*, ctrl.*, delay.Td, op.P|Q|V (as its op has)")
+                })
+            }
+            _ => Err(unknown(path, "paths start with lines., buses., devices., grid. or base.")),
+        }
+    }
+
+    /// Sets a path and re-validates the whole network.
+    pub fn set_param(&mut self, path: &str, value: f64) -> Result<(), ModelError> {
+        *self.param_mut(path)? = value;
+        self.validate()
+    }
+
+    /// A copy with one path set, validated.
+    pub fn with_param(&self, path: &str, value: f64) -> Result<NetworkSpec, ModelError> {
+        let mut s = self.clone();
+        s.set_param(path, value)?;
+        Ok(s)
+    }
+
+    /// Reads a path (a line given by `Lg` reads its `Zg` in pu and back).
+    pub fn get_param(&self, path: &str) -> Result<f64, ModelError> {
+        let full = network_path(path);
+        if let ["lines", name, "Zg"] = full.splitn(3, '.').collect::<Vec<_>>().as_slice() {
+            if let Some(l) = self.line(name) {
+                if let Some(lg) = l.lg {
+                    let sc = Scenario { base: self.base.clone(), ..Scenario::default() };
+                    return Ok(lg / crate::model::params::Base::from_scenario(&sc).lbase);
+                }
+            }
+        }
+        let mut c = self.clone();
+        c.param_mut(path).map(|v| *v)
+    }
+
+    /// Every scalar path of the network: each line's Zg and Rg, each
+    /// buses[] entry's C and G, the grid voltage, and each device's
+    /// rating, filter, gains, delay and set-points.
+    pub fn param_paths(&self) -> Vec<String> {
+        let mut out = vec!["grid.V".to_string()];
+        for l in &self.lines {
+            out.push(format!("lines.{}.Zg", l.name));
+            out.push(format!("lines.{}.Rg", l.name));
+        }
+        for b in &self.buses {
+            if b.c > 0.0 {
+                out.push(format!("buses.{}.C", b.name));
+            }
+            out.push(format!("buses.{}.G", b.name));
+        }
+        for d in &self.devices {
+            out.push(format!("devices.{}.S", d.name));
+            out.extend(device_keys(&d.op).into_iter().map(|k| format!("devices.{}.{k}", d.name)));
+        }
+        out
+    }
+}

@@ -1,0 +1,1 @@
+//! Network presets (filled in below).
