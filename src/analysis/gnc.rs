@@ -180,14 +180,25 @@ pub fn gnc(params: &Params, n_points: usize) -> Result<GncResult, GncError> {
 /// The GNC check of an already linearised device.
 pub fn gnc_device(dev: &DeviceAdmittance, n_points: usize) -> Result<GncResult, GncError> {
     let poles = open_loop_poles(dev)?;
-    let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
-    let sigma0 = contour_shift(&poles, 1e-8 * scale);
-    let p = poles.iter().filter(|l| l.re > sigma0).count();
     let mut ws = Workspace::default();
+    gnc_count(&poles, n_points, |s| loop_gain(dev, s, &mut ws))
+}
+
+/// The count for any loop: `poles` are the open-loop poles of `L` (1/s),
+/// `loop_at(s)` gives `L(s)` and `det(I + L(s))`, `None` where it cannot
+/// be evaluated. The device-and-line check and the network check at a bus
+/// (`L = Z_device Y_rest`) both use it.
+pub fn gnc_count<E>(poles: &[Complex64], n_points: usize, mut loop_at: E) -> Result<GncResult, GncError>
+where
+    E: FnMut(Complex64) -> Option<(Matrix2<Complex64>, Complex64)>,
+{
+    let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
+    let sigma0 = contour_shift(poles, 1e-8 * scale);
+    let p = poles.iter().filter(|l| l.re > sigma0).count();
     let mut eval = |w: f64| -> Result<LocusPoint, GncError> {
         let s = Complex64::new(sigma0, w);
         let bad = |reason: &str| GncError::Inconclusive { s: [s.re, s.im], reason: reason.into() };
-        let (l, f) = loop_gain(dev, s, &mut ws).ok_or_else(|| bad("an open-loop pole sits on the contour"))?;
+        let (l, f) = loop_at(s).ok_or_else(|| bad("an open-loop pole sits on the contour"))?;
         if f.norm() == 0.0 {
             return Err(bad("det(I + L) = 0: a closed-loop pole sits on the contour"));
         }

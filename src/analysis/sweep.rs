@@ -162,6 +162,8 @@ pub struct Crossing {
     pub loses_stability: bool,
     /// Top participating states of the crossing mode.
     pub states: Vec<(String, f64)>,
+    /// The end of the final bracket on the unstable side.
+    pub unstable_value: f64,
 }
 
 /// Where stability first changes along a Zg sweep.
@@ -277,5 +279,6 @@ fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) ->
         eigenvalue,
         loses_stability: sa,
         states: participation.into_iter().take(4).collect(),
+        unstable_value: v_unstable,
     })
 }

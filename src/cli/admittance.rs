@@ -78,7 +78,15 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
 }
 
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg"], &["mirror"])?;
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"], &["mirror"])?;
+    let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
+    if let Some(spec) = super::network::load_network(&args, wants_bus)? {
+        if args.get("zg").is_some() {
+            return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));
+        }
+        let freqs = if args.get("freq").is_some() { freqs_from_args(&args)? } else { super::network::default_freqs()? };
+        return super::network::admittance(&spec, &args, &freqs);
+    }
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
         sc.zg = parse_number("--zg", z)?;

@@ -7,7 +7,13 @@ use crate::model::Params;
 use serde_json::json;
 
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &[])?;
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &["network"])?;
+    if let Some(spec) = super::network::load_network(&args, args.has("network"))? {
+        if args.get("zg").is_some() {
+            return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));
+        }
+        return super::network::eig(&spec);
+    }
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
         sc.zg = parse_number("--zg", z)?;

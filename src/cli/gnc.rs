@@ -37,8 +37,12 @@ fn loci(r: &GncResult) -> Value {
 }
 
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "points"], &["no-loci"])?;
-    let sc = load_scenario(&args)?;
+    let args = Args::parse(
+        argv,
+        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "points", "bus", "param", "from", "to", "n"],
+        &["no-loci"],
+    )?;
+    let network_only = args.get("bus").is_some() || args.get("param").is_some();
     let n = match args.get("points") {
         Some(s) => {
             let v = parse_number("--points", s)?;
@@ -49,6 +53,10 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         }
         None => DEFAULT_POINTS,
     };
+    if let Some(spec) = super::network::load_network(&args, network_only)? {
+        return super::network::gnc(&spec, &args, n);
+    }
+    let sc = load_scenario(&args)?;
     let params = Params::from_scenario(&sc)?;
     let loop_doc = "L(s) = Z(s) Zg(s)^-1; det(sI - A_cl) = det(sI - A) det(sI - A_g) det(I + L); Z = N + P, N = clockwise encirclements of -1 by eig L (of 0 by det(I + L)), P = RHP eigenvalues of the current-terminated device A";
     if let Some(range) = args.get("zg") {

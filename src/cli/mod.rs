@@ -5,6 +5,7 @@
 pub mod admittance;
 pub mod eig;
 pub mod gnc;
+pub mod network;
 pub mod presets;
 pub mod reproduce;
 pub mod scan;

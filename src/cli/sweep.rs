@@ -9,7 +9,21 @@ use serde_json::json;
 /// Scan density of `hvc critical` before bisection.
 const CRITICAL_SCAN_POINTS: usize = 200;
 
-const FLAGS: [&str; 4] = [SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "scr"];
+const FLAGS: [&str; 8] = [SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "scr", "param", "from", "to", "n"];
+
+/// The network form, when the input is a network or `--param` is given.
+fn network_form(args: &Args) -> Result<Option<crate::model::network::NetworkSpec>, CliError> {
+    let spec = super::network::load_network(args, args.get("param").is_some())?;
+    if spec.is_some() && args.get("param").is_none() {
+        return Err(CliError(
+            "a network sweep needs --param PATH --from A --to B [--n N] (e.g. --param lines.L1.Zg)".into(),
+        ));
+    }
+    if spec.is_some() && (args.get("zg").is_some() || args.get("scr").is_some()) {
+        return Err(CliError("give --param, or --zg/--scr (single-device sugar), not both".into()));
+    }
+    Ok(spec)
+}
 
 /// The Zg values of the sweep, from `--zg FROM:TO[:N]` or `--scr FROM:TO[:N]`.
 fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, CliError> {
@@ -29,6 +43,9 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 
 pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let args = Args::parse(argv, &FLAGS, &[])?;
+    if let Some(spec) = network_form(&args)? {
+        return super::network::sweep(&spec, &args);
+    }
     let sc = load_scenario(&args)?;
     let zgs = zg_values(&args, "sweep", 100)?;
     let params = Params::from_scenario(&sc)?;
@@ -52,6 +69,9 @@ pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
 
 pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let args = Args::parse(argv, &FLAGS, &[])?;
+    if let Some(spec) = network_form(&args)? {
+        return super::network::critical(&spec, &args);
+    }
     let sc = load_scenario(&args)?;
     let zgs = zg_values(&args, "critical", CRITICAL_SCAN_POINTS)?;
     let params = Params::from_scenario(&sc)?;

@@ -5,5 +5,6 @@
 //! the GNC verdict at a bus, and time-domain runs.
 
 pub mod modal;
+pub mod port;
 
 pub use modal::{linearise_network, network_eigenvalues, network_modes, NetLinearisation, NetMode, PathModel};

@@ -213,8 +213,21 @@ impl Dynamics for NetworkSystem {
     }
 
     fn rhs<T: Scalar>(&self, x: &[T], dx: &mut [T]) {
+        self.rhs_with(x, dx, None);
+    }
+}
+
+impl NetworkSystem {
+    /// `f(x)` with, optionally, the voltage of one bus imposed from outside
+    /// (`(bus, v)`, grid frame V): the rest of the system seen from that
+    /// bus, whose port input is that voltage. The bus's own states (its
+    /// device's or its shunt C's) are then computed but meaningless.
+    pub fn rhs_with<T: Scalar>(&self, x: &[T], dx: &mut [T], imposed: Option<(usize, [T; 2])>) {
         let w0 = self.base.w0;
-        let v = self.bus_voltages(x);
+        let mut v = self.bus_voltages(x);
+        if let Some((b, vb)) = imposed {
+            v[b] = vb;
+        }
         let inj = self.injections(x, &v);
         let zero = [T::cst(0.0), T::cst(0.0)];
         for d in &self.devices {
