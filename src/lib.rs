@@ -31,6 +31,7 @@
 pub mod analysis;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod csv;
 pub mod model;
 pub mod plot;
 #[cfg(not(target_arch = "wasm32"))]

@@ -7,7 +7,7 @@
 use hvc::analysis::integrator::{integrate, Flow, IntegratorOptions};
 use hvc::analysis::oscillation::{dominant_oscillation, fft_in_place, fft_peak, matrix_pencil};
 use hvc::analysis::timedomain::{
-    analyse, simulate, to_csv, Disturbance, DivergenceReason, SimError, SimOptions, SimReport, SimRun, DEFAULT_TOL,
+    analyse, simulate, Disturbance, DivergenceReason, SimError, SimOptions, SimReport, SimRun, DEFAULT_TOL,
 };
 use hvc::model::presets::preset;
 use hvc::model::{Dynamics, Mode, Params, Scalar};
@@ -342,7 +342,7 @@ fn csv_has_a_unit_header_and_one_row_per_sample() {
     o.t_step = 0.05;
     let (r, _) = run(&p, &o);
     assert_eq!(r.samples.len(), 201);
-    let csv = to_csv(&r.samples);
+    let csv = hvc::csv::samples_to_csv(&r.samples);
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
     assert!(header.starts_with("t_s,P_pu,Q_pu,Vpcc_pu,w_rad_s"));

@@ -3,7 +3,8 @@
 //! the linear prediction, and the waveforms as CSV on request.
 
 use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::timedomain::{analyse, simulate, to_csv, Disturbance, SimError, SimOptions};
+use crate::analysis::timedomain::{analyse, simulate, Disturbance, SimError, SimOptions};
+use crate::csv::samples_to_csv;
 use crate::model::Params;
 use serde_json::json;
 
@@ -65,7 +66,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let run = simulate(&params, &opts)?;
     let rep = analyse(&run, &opts);
     if let Some(path) = args.get("csv") {
-        std::fs::write(path, to_csv(&run.samples)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+        std::fs::write(path, samples_to_csv(&run.samples)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
     }
     let dom = rep.oscillation.dominant;
     Ok(json!({

@@ -5,7 +5,7 @@
 
 use super::{js_text, App};
 use crate::analysis::admittance::complex_vector;
-use crate::analysis::timedomain::to_csv;
+use crate::csv::samples_to_csv;
 use crate::model::mode::Mode;
 use crate::model::scenario::Scenario;
 use crate::web::dom::{download_data_url, download_text};
@@ -118,7 +118,7 @@ impl App {
         let mut s = String::new();
         for (i, name, _) in inner.st.shown_modes() {
             if let Some(Ok((run, _))) = &inner.slots[i].td {
-                let csv = to_csv(&run.samples);
+                let csv = samples_to_csv(&run.samples);
                 let mut lines = csv.lines();
                 if s.is_empty() {
                     if let Some(h) = lines.next() {
