@@ -15,13 +15,37 @@ impl From<SimError> for CliError {
 }
 
 /// Flags of `hvc sim` besides the scenario ones.
-const FLAGS: [&str; 10] =
-    ["csv", "zg", "zg-to", "t-step", "T", "dt", "tol", "power-step", "reactive-step", "voltage-step"];
+const FLAGS: [&str; 13] = [
+    "csv",
+    "zg",
+    "zg-to",
+    "t-step",
+    "T",
+    "dt",
+    "tol",
+    "power-step",
+    "reactive-step",
+    "voltage-step",
+    "param",
+    "to",
+    "trip",
+];
 
 /// Runs `hvc sim` (see the module docs); JSON for stdout.
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let allowed: Vec<&str> = SCENARIO_FLAGS.iter().chain(FLAGS.iter()).copied().collect();
     let args = Args::parse(argv, &allowed, &[])?;
+    let network_only = args.get("param").is_some() || args.get("trip").is_some();
+    if let Some(spec) = super::network::load_network(&args, network_only)? {
+        for f in ["zg", "zg-to", "power-step", "reactive-step", "voltage-step"] {
+            if args.get(f).is_some() {
+                return Err(CliError(format!(
+                    "--{f} applies to single-device runs; use --param PATH --to V or --trip LINE"
+                )));
+            }
+        }
+        return super::network::sim(&spec, &args);
+    }
     let mut sc = load_scenario(&args)?;
     let num = |name: &str| -> Result<Option<f64>, CliError> {
         args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
@@ -66,7 +90,8 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let run = simulate(&params, &opts)?;
     let rep = analyse(&run, &opts);
     if let Some(path) = args.get("csv") {
-        std::fs::write(path, samples_to_csv(&run.samples)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+        std::fs::write(path, samples_to_csv(&run.samples))
+            .map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
     }
     let dom = rep.oscillation.dominant;
     Ok(json!({

@@ -103,4 +103,3 @@ pub fn post_disturbance_system(
         }
     }
 }
-

@@ -98,4 +98,3 @@ impl Divergence {
         Divergence { t, reason }
     }
 }
-

@@ -125,7 +125,7 @@ pub struct SimRun {
     pub stats: Stats,
 }
 
-fn check_options(o: &SimOptions) -> Result<(), SimError> {
+pub(crate) fn check_options(o: &SimOptions) -> Result<(), SimError> {
     let bad = |name, value, expected| Err(SimError::BadOption { name, value, expected });
     if !(o.t_end > 0.0 && o.t_end <= 60.0) {
         return bad("sim.T", o.t_end, "in (0, 60] s");
@@ -284,4 +284,3 @@ pub fn simulate(params: &Params, opts: &SimOptions) -> Result<SimRun, SimError> 
         stats,
     })
 }
-

@@ -1,1 +1,474 @@
-//! Network runs (below).
+//! Nonlinear runs of a network (MODEL.md section 12): from the operating
+//! point, through a step of any parameter path (references frozen; a step
+//! of a device's `op` re-dispatches that device) or a line switched out,
+//! with per-device waveforms (P, Q, |v|, omega) and divergence checks that
+//! name the device.
+
+// `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::{DivergenceReason, Limits, SimError, DEFAULT_DT_OUT, DEFAULT_TOL};
+use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
+use crate::analysis::linearise::jacobian;
+use crate::analysis::modal::{rightmost, scale_to_pu};
+use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::model::error::ModelError;
+use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
+use crate::model::network::path::network_path;
+use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
+use crate::model::operating_point::RESIDUAL_TOL;
+use crate::model::system::StateLayout;
+use crate::model::Dynamics;
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// What happens at the step of a network run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind")]
+pub enum NetDisturbance {
+    /// Nothing (the run must stay at its equilibrium).
+    None,
+    /// A parameter path moved to `to`.
+    Param { path: String, to: f64 },
+    /// A line switched out: its current drops to zero and stays there.
+    Trip { line: String },
+}
+
+/// Settings of a network run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NetSimOptions {
+    /// s.
+    pub t_end: f64,
+    /// s.
+    pub t_step: f64,
+    pub disturbance: NetDisturbance,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Integrator tolerance (relative; absolute in pu of each state's scale).
+    pub tol: f64,
+    /// Divergence bounds, applied to every device on its own base.
+    pub limits: Limits,
+}
+
+impl NetSimOptions {
+    /// The scenario's `step` and `sim.T`, default output grid and tolerance.
+    pub fn from_spec(spec: &NetworkSpec) -> NetSimOptions {
+        let (t_step, disturbance) = match &spec.step {
+            None => (spec.sim.t, NetDisturbance::None),
+            Some(st) => match (&st.param, st.to, &st.trip) {
+                (Some(p), Some(to), _) => (st.t, NetDisturbance::Param { path: network_path(p), to }),
+                (_, _, Some(l)) => (st.t, NetDisturbance::Trip { line: l.clone() }),
+                _ => (st.t, NetDisturbance::None),
+            },
+        };
+        NetSimOptions {
+            t_end: spec.sim.t,
+            t_step,
+            disturbance,
+            dt_out: DEFAULT_DT_OUT,
+            tol: DEFAULT_TOL,
+            limits: Limits::default(),
+        }
+    }
+}
+
+/// One device at one output time, pu of its own rating.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DeviceSample {
+    pub p: f64,
+    pub q: f64,
+    /// `|v_c|`, pu.
+    pub v: f64,
+    /// Controller frequency, rad/s.
+    pub w: f64,
+}
+
+/// One output time.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NetSample {
+    /// s.
+    pub t: f64,
+    /// In device order.
+    pub devices: Vec<DeviceSample>,
+}
+
+/// When, where and why a network run diverged.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NetDivergence {
+    /// s.
+    pub t: f64,
+    /// The device whose limit tripped (`None`: the whole state, e.g. the
+    /// integrator's step collapsed).
+    pub device: Option<String>,
+    pub reason: DivergenceReason,
+}
+
+impl std::fmt::Display for NetDivergence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.device {
+            Some(d) => write!(f, "{d} at t = {:.4} s: {}", self.t, self.reason),
+            None => write!(f, "t = {:.4} s: {}", self.t, self.reason),
+        }
+    }
+}
+
+/// A finished network run.
+#[derive(Clone, Debug)]
+pub struct NetSimRun {
+    /// Device names, the order of every sample's `devices`.
+    pub devices: Vec<String>,
+    pub samples: Vec<NetSample>,
+    pub diverged: Option<NetDivergence>,
+    pub before: NetworkOperatingPoint,
+    pub pre_system: NetworkSystem,
+    pub post_system: NetworkSystem,
+    pub x0: Vec<f64>,
+    pub x_end: Vec<f64>,
+    pub t_last: f64,
+    pub stats: Stats,
+}
+
+/// The system after the disturbance: the same states, references frozen
+/// (but for an `op` step, which re-dispatches its device).
+pub fn post_disturbance_network(
+    spec: &NetworkSpec,
+    pre: &NetworkSystem,
+    d: &NetDisturbance,
+) -> Result<NetworkSystem, SimError> {
+    let mut post = pre.clone();
+    match d {
+        NetDisturbance::None => {}
+        NetDisturbance::Trip { line } => {
+            let l = post.lines.iter_mut().find(|l| &l.name == line).ok_or_else(|| {
+                SimError::Model(ModelError::Network {
+                    key: "step.trip".into(),
+                    message: format!("line \"{line}\" is not in service in this network"),
+                })
+            })?;
+            l.active = false;
+        }
+        NetDisturbance::Param { path, to } => {
+            let new_spec = spec.with_param(path, *to).map_err(SimError::Model)?;
+            let np = NetworkParams::from_spec(&new_spec)?;
+            let same = np.devices.len() == pre.devices.len()
+                && np.lines.len() == pre.lines.len()
+                && np.buses.len() == pre.buses.len();
+            if !same {
+                return Err(SimError::Model(ModelError::Network {
+                    key: "step.param".into(),
+                    message: "the step changes which parts are in service; step a value instead".into(),
+                }));
+            }
+            post.v_grid = np.v_grid;
+            for (k, dev) in post.devices.iter_mut().enumerate() {
+                let p = np.devices[k].params.clone();
+                if StateLayout::new(&p) != dev.sys.layout {
+                    return Err(SimError::Model(ModelError::Network {
+                        key: "step.param".into(),
+                        message: format!(
+                            "the step changes the states of {} (a part switched on or off); start from a nonzero value instead",
+                            dev.name
+                        ),
+                    }));
+                }
+                dev.sys.params = p;
+            }
+            for (l, p) in post.lines.iter_mut().zip(&np.lines) {
+                l.line = p.line;
+            }
+            for (b, p) in post.buses.iter_mut().zip(&np.buses) {
+                b.c = p.c;
+                b.g = p.g;
+            }
+            // A set-point step re-dispatches its device: its references
+            // become those of the power flow with the new request.
+            if let Some(name) = path.strip_prefix("devices.").and_then(|r| r.split_once(".op.")).map(|(n, _)| n) {
+                let (sys1, _, _) = solve_network(&np)?;
+                let k = post.device_index(name).expect("the path names a live device");
+                post.devices[k].sys.setpoints = sys1.devices[k].sys.setpoints;
+            }
+        }
+    }
+    Ok(post)
+}
+
+fn device_samples(sys: &NetworkSystem, x: &[f64]) -> Vec<DeviceSample> {
+    let v = sys.bus_voltages(x);
+    let inj = sys.injections(x, &v);
+    sys.devices
+        .iter()
+        .map(|d| {
+            let mut xd = x[d.offset..d.offset + d.n].to_vec();
+            xd.extend_from_slice(&inj[d.bus].unwrap_or([0.0, 0.0]));
+            let (p, q, w) = d.sys.power_and_frequency(&xd);
+            let b = &d.sys.params.base;
+            DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
+        })
+        .collect()
+}
+
+/// The first device (in order) beyond a limit, and why.
+fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)> {
+    if !x.iter().all(|v| v.is_finite()) {
+        return Some((None, DivergenceReason::NonFinite));
+    }
+    let v = sys.bus_voltages(x);
+    let inj = sys.injections(x, &v);
+    for (k, d) in sys.devices.iter().enumerate() {
+        let l = &d.sys.layout;
+        let b = &d.sys.params.base;
+        let xs = &x[d.offset..d.offset + d.n];
+        let ig = inj[d.bus].unwrap_or([0.0, 0.0]);
+        let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
+        let il = xs[l.il].hypot(xs[l.il + 1]) / b.idq;
+        let igm = ig[0].hypot(ig[1]) / b.idq;
+        let mut xd = xs.to_vec();
+        xd.extend_from_slice(&ig);
+        let (_, _, w) = d.sys.power_and_frequency(&xd);
+        let dw = w - b.w0;
+        let ddelta = xs[l.delta] - delta0[k];
+        let reason = if vm > lim.v_max_pu {
+            Some(DivergenceReason::Overvoltage { v_pu: vm })
+        } else if il > lim.i_max_pu || igm > lim.i_max_pu {
+            Some(DivergenceReason::Overcurrent { i_pu: il.max(igm), line: igm >= il })
+        } else if dw.abs() > lim.dw_max {
+            Some(DivergenceReason::FrequencyExcursion { dw })
+        } else if ddelta.abs() > lim.slip_max {
+            Some(DivergenceReason::PoleSlip { ddelta })
+        } else {
+            None
+        };
+        if let Some(r) = reason {
+            return Some((Some(d.name.clone()), r));
+        }
+    }
+    None
+}
+
+/// Runs a network from its operating point through `opts.disturbance` at
+/// `opts.t_step`. A diverging run is a result (samples to the divergence,
+/// and where and why); bad settings and a missing operating point are
+/// errors.
+pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetSimRun, SimError> {
+    super::check_options(&super::SimOptions {
+        t_end: opts.t_end,
+        t_step: opts.t_step,
+        disturbance: super::Disturbance::None,
+        dt_out: opts.dt_out,
+        tol: opts.tol,
+        limits: opts.limits,
+    })?;
+    let np = NetworkParams::from_spec(spec)?;
+    let (sys0, x0, before) = solve_network(&np)?;
+    let sys1 = post_disturbance_network(spec, &sys0, &opts.disturbance)?;
+    let iopts = IntegratorOptions::with_scales(opts.tol, &sys0.scales);
+    let n_out = (opts.t_end / opts.dt_out + 1e-9).floor() as usize + 1;
+    let delta0: Vec<f64> = sys0.devices.iter().map(|d| x0[d.offset + d.sys.layout.delta]).collect();
+    let mut samples = Vec::with_capacity(n_out);
+    samples.push(NetSample { t: 0.0, devices: device_samples(&sys0, &x0) });
+    let mut diverged: Option<NetDivergence> = None;
+    let mut stats = Stats::default();
+    let mut y = x0.clone();
+    let mut t = 0.0;
+    let mut t_last = 0.0;
+    let mut next_k = 1;
+    let mut buf = vec![0.0; x0.len()];
+    let t_switch = opts.t_step.min(opts.t_end);
+    for (phase, t_to) in [(0, t_switch), (1, opts.t_end)] {
+        if t_to <= t || diverged.is_some() {
+            continue;
+        }
+        let sys = if phase == 0 { &sys0 } else { &sys1 };
+        if phase == 1 {
+            // A tripped line's current drops to zero at the switch.
+            for l in sys.lines.iter().filter(|l| !l.active) {
+                y[l.offset] = 0.0;
+                y[l.offset + 1] = 0.0;
+            }
+        }
+        let eps = 1e-9 * opts.dt_out;
+        let result = integrate(sys, t, &y, t_to, &iopts, |r| {
+            while next_k < n_out {
+                let tk = next_k as f64 * opts.dt_out;
+                if tk > r.t1 + eps {
+                    break;
+                }
+                r.interpolate(tk, &mut buf);
+                samples.push(NetSample { t: tk, devices: device_samples(sys, &buf) });
+                next_k += 1;
+            }
+            t_last = r.t1;
+            match check(sys, r.y1, &delta0, &opts.limits) {
+                Some((device, reason)) => {
+                    diverged = Some(NetDivergence { t: r.t1, device, reason });
+                    Flow::Stop
+                }
+                None => Flow::Continue,
+            }
+        });
+        match result {
+            Ok(out) => {
+                stats += out.stats;
+                y = out.y;
+                t = out.t;
+            }
+            Err(e) => {
+                let (te, reason) = match e {
+                    IntegratorError::StepSizeCollapse { h, t } => (t, DivergenceReason::StepSizeCollapse { h }),
+                    IntegratorError::StepLimit { t, .. } => (t, DivergenceReason::StepLimit),
+                    IntegratorError::NonFiniteStart => (t_last, DivergenceReason::NonFinite),
+                    IntegratorError::BadOption { .. } => return Err(SimError::Integrator(e)),
+                };
+                diverged = Some(NetDivergence { t: te, device: None, reason });
+            }
+        }
+    }
+    Ok(NetSimRun {
+        devices: sys0.devices.iter().map(|d| d.name.clone()).collect(),
+        samples,
+        diverged,
+        before,
+        pre_system: sys0,
+        post_system: sys1,
+        x_end: y,
+        x0,
+        t_last,
+        stats,
+    })
+}
+
+/// A new equilibrium of a network system near `guess` (references frozen),
+/// by damped Newton on the evolving states.
+pub fn find_network_equilibrium(sys: &NetworkSystem, guess: &[f64]) -> Result<Vec<f64>, ModelError> {
+    let act = sys.active_states();
+    let w0 = sys.base.w0;
+    let norm = |f: &[f64]| act.iter().map(|&i| (f[i] / (sys.scales[i] * w0)).abs()).fold(0.0, f64::max);
+    let mut x = guess.to_vec();
+    for l in sys.lines.iter().filter(|l| !l.active) {
+        x[l.offset] = 0.0;
+        x[l.offset + 1] = 0.0;
+    }
+    let mut f = vec![0.0; sys.n];
+    sys.rhs(&x, &mut f);
+    let mut r = norm(&f);
+    for _ in 0..40 {
+        if r <= 1e-3 * RESIDUAL_TOL {
+            break;
+        }
+        let j = jacobian(sys, &x);
+        let m = act.len();
+        let jr = DMatrix::from_fn(m, m, |a, b| j[(act[a], act[b])]);
+        let rhs = nalgebra::DVector::from_iterator(m, act.iter().map(|&i| -f[i]));
+        let Some(dx) = jr.lu().solve(&rhs) else {
+            return Err(ModelError::NoEquilibrium { reason: "the Jacobian is singular".into() });
+        };
+        let mut lambda = 1.0;
+        let mut improved = false;
+        for _ in 0..30 {
+            let mut xt = x.clone();
+            for (a, &i) in act.iter().enumerate() {
+                xt[i] += lambda * dx[a];
+            }
+            sys.rhs(&xt, &mut f);
+            let rt = norm(&f);
+            if rt.is_finite() && rt < r {
+                x = xt;
+                r = rt;
+                improved = true;
+                break;
+            }
+            lambda *= 0.5;
+        }
+        if !improved {
+            break;
+        }
+    }
+    if !(r <= RESIDUAL_TOL) {
+        return Err(ModelError::NoEquilibrium {
+            reason: format!(
+                "Newton's method stalled with scaled residual {r:.2e} (the disturbed network may have no steady state)"
+            ),
+        });
+    }
+    Ok(x)
+}
+
+/// Eigenvalues of `sys` linearised at `x`, over the evolving states (1/s).
+pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Complex64>, ModelError> {
+    let act = sys.active_states();
+    let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
+    let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);
+    Ok(crate::analysis::eigen::eigenvalues(&ar)?)
+}
+
+/// The dominant oscillation of one device's P after the step.
+#[derive(Clone, Debug, Serialize)]
+pub struct DeviceOscillation {
+    pub device: String,
+    pub oscillation: OscillationReport,
+}
+
+/// Everything read from a network run.
+#[derive(Clone, Debug, Serialize)]
+pub struct NetSimReport {
+    pub disturbance: NetDisturbance,
+    /// s.
+    pub t_step: f64,
+    pub before: NetworkOperatingPoint,
+    /// The equilibrium after the step, if Newton finds one.
+    pub after: Option<NetworkOperatingPoint>,
+    pub after_error: Option<String>,
+    /// Rightmost eigenvalue there, `[re, im]` 1/s.
+    pub linear_rightmost: Option<[f64; 2]>,
+    /// Whether every eigenvalue there is in the left half plane.
+    pub linear_stable: Option<bool>,
+    /// Per device, the dominant oscillation of its P after the step.
+    pub oscillations: Vec<DeviceOscillation>,
+    pub diverged: Option<NetDivergence>,
+    pub stats: Stats,
+}
+
+/// Reads a finished network run (see [`NetSimReport`]); the window starts
+/// 50 ms after the step, as for a single device.
+pub fn analyse_network(run: &NetSimRun, opts: &NetSimOptions) -> NetSimReport {
+    let (after, after_error, lin) = match find_network_equilibrium(&run.post_system, &run.x0) {
+        Ok(x) => {
+            let (res, _) = network_residual(&run.post_system, &x);
+            let eig = network_eigenvalues_at(&run.post_system, &x).ok();
+            (Some(describe(&run.post_system, &x, 0.0, res)), None, eig)
+        }
+        Err(e) => (None, Some(e.to_string()), None),
+    };
+    let t_last = run.samples.last().map_or(0.0, |s| s.t);
+    let skip = (0.25 * (t_last - opts.t_step)).clamp(0.0, 0.05);
+    let t_from = opts.t_step + skip;
+    let win: Vec<&NetSample> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
+    let t0 = win.first().map_or(t_from, |s| s.t);
+    let oscillations = run
+        .devices
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let y: Vec<f64> = win.iter().map(|s| s.devices[k].p).collect();
+            let base = after.as_ref().map(|a| a.devices[k].terminal.p);
+            DeviceOscillation {
+                device: name.clone(),
+                oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2),
+            }
+        })
+        .collect();
+    let r = lin.as_ref().and_then(|e| rightmost(e));
+    NetSimReport {
+        disturbance: opts.disturbance.clone(),
+        t_step: opts.t_step,
+        before: run.before.clone(),
+        after,
+        after_error,
+        linear_rightmost: r.map(|l| [l.re, l.im]),
+        linear_stable: lin.map(|e| e.iter().all(|l| l.re < 0.0)),
+        oscillations,
+        diverged: run.diverged.clone(),
+        stats: run.stats,
+    }
+}

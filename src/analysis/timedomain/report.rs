@@ -1,10 +1,10 @@
 //! Reading a finished run: the equilibrium after the step, the linear
 //! prediction there and the dominant oscillation of P.
 
-use super::{SimOptions, SimRun};
 use super::disturbance::Disturbance;
 use super::divergence::Divergence;
 use super::sample::Sample;
+use super::{SimOptions, SimRun};
 use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
 use crate::analysis::integrator::Stats;
 use crate::model::error::ModelError;
@@ -86,7 +86,8 @@ pub fn analyse(run: &SimRun, opts: &SimOptions) -> SimReport {
     let win: Vec<&Sample> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
     let y: Vec<f64> = win.iter().map(|s| s.p).collect();
     let t0 = win.first().map_or(t_from, |s| s.t);
-    let oscillation = crate::analysis::oscillation::dominant_oscillation(&y, opts.dt_out, t0, after.as_ref().map(|o| o.p), 0.2);
+    let oscillation =
+        crate::analysis::oscillation::dominant_oscillation(&y, opts.dt_out, t0, after.as_ref().map(|o| o.p), 0.2);
     SimReport {
         disturbance: opts.disturbance,
         t_step: opts.t_step,
@@ -99,4 +100,3 @@ pub fn analyse(run: &SimRun, opts: &SimOptions) -> SimReport {
         stats: run.stats,
     }
 }
-

@@ -71,4 +71,3 @@ pub fn sample(sys: &InverterSystem, t: f64, x: &[f64]) -> Sample {
         vc_abc: abc(vc * rot),
     }
 }
-

@@ -1,0 +1,91 @@
+//! Network runs: the one-device network runs exactly as the single-device
+//! model, a small step's oscillation is the rightmost eigenvalue, a
+//! diverging run names the device, a trip switches a line out.
+
+use hvc::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance, NetSimOptions};
+use hvc::analysis::timedomain::{simulate, SimOptions};
+use hvc::model::network::presets::network_preset;
+use hvc::model::network::NetworkSpec;
+use hvc::model::presets::preset;
+use hvc::model::{Mode, Params};
+use std::f64::consts::PI;
+
+#[test]
+fn one_device_network_run_equals_the_single_device_run() {
+    for mode in [Mode::GFM, Mode::GFL, Mode::HYB_DROOP, Mode::HYB_PLL] {
+        let sc = preset("paper-demo", mode).unwrap();
+        let single = simulate(&Params::from_scenario(&sc).unwrap(), &SimOptions::from_scenario(&sc)).unwrap();
+        let spec = NetworkSpec::from_single(&sc);
+        let opts = NetSimOptions::from_spec(&spec);
+        assert_eq!(opts.disturbance, NetDisturbance::Param { path: "lines.line.Zg".into(), to: sc.step.zg_to });
+        let net = simulate_network(&spec, &opts).unwrap();
+        assert_eq!(single.samples.len(), net.samples.len(), "{mode}");
+        assert_eq!(single.diverged.is_some(), net.diverged.is_some(), "{mode}");
+        let d = single
+            .samples
+            .iter()
+            .zip(&net.samples)
+            .map(|(a, b)| {
+                (a.p - b.devices[0].p).abs().max((a.q - b.devices[0].q).abs()).max((a.w - b.devices[0].w).abs())
+            })
+            .fold(0.0, f64::max);
+        assert!(d < 1e-9, "{mode}: {d:e}");
+    }
+}
+
+#[test]
+fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
+    // The feeder just past its boundary: a slowly growing 21 Hz mode.
+    let spec = network_preset("net-feeder").unwrap().with_param("devices.gfm.S", 800.0).unwrap();
+    let mut opts = NetSimOptions::from_spec(&spec);
+    opts.disturbance = NetDisturbance::Param { path: "lines.Lfeed.Zg".into(), to: 0.701 };
+    opts.t_end = 4.0;
+    let run = simulate_network(&spec, &opts).unwrap();
+    assert!(run.diverged.is_none());
+    let rep = analyse_network(&run, &opts);
+    let l = rep.linear_rightmost.unwrap();
+    assert!(l[0] > 0.0, "{l:?}");
+    let f_lin = l[1].abs() / (2.0 * PI);
+    for o in &rep.oscillations {
+        let dom = o.oscillation.dominant.unwrap();
+        assert!((dom.freq_hz - f_lin).abs() < 0.01 * f_lin, "{}: {} Hz vs {f_lin} Hz", o.device, dom.freq_hz);
+        assert!(dom.grows && (dom.sigma - l[0]).abs() < 0.15 * l[0].abs() + 0.05, "{}: {dom:?} vs {l:?}", o.device);
+    }
+}
+
+#[test]
+fn a_diverging_network_run_stops_and_names_the_device() {
+    let spec = network_preset("net-feeder").unwrap();
+    let mut opts = NetSimOptions::from_spec(&spec);
+    opts.disturbance = NetDisturbance::Param { path: "devices.gfm.S".into(), to: 250.0 };
+    opts.t_end = 4.0;
+    let run = simulate_network(&spec, &opts).unwrap();
+    let d = run.diverged.clone().expect("the weakened pair diverges");
+    assert!(d.t > 1.0 && d.t < 4.0, "{d:?}");
+    let who = d.device.clone().expect("a device is named");
+    assert!(who == "gfl" || who == "gfm", "{d:?}");
+    assert!(d.to_string().starts_with(&who));
+    assert!(run.samples.last().unwrap().t <= d.t + 1e-9);
+}
+
+#[test]
+fn a_line_trip_switches_the_line_out_and_the_ring_settles() {
+    let spec = network_preset("net-ring").unwrap();
+    let opts = NetSimOptions::from_spec(&spec);
+    assert_eq!(opts.disturbance, NetDisturbance::Trip { line: "L31".into() });
+    let run = simulate_network(&spec, &opts).unwrap();
+    assert!(run.diverged.is_none());
+    let k = run.post_system.lines.iter().position(|l| l.name == "L31").unwrap();
+    let o = run.post_system.lines[k].offset;
+    assert_eq!((run.x_end[o], run.x_end[o + 1]), (0.0, 0.0));
+    let rep = analyse_network(&run, &opts);
+    assert_eq!(rep.linear_stable, Some(true));
+    let after = rep.after.unwrap();
+    let line = after.lines.iter().find(|l| l.name == "L31").unwrap();
+    assert_eq!(line.i, 0.0);
+    // The run ends at the new equilibrium: every device's P within 1e-3 pu.
+    let last = run.samples.last().unwrap();
+    for (k, d) in after.devices.iter().enumerate() {
+        assert!((last.devices[k].p - d.terminal.p).abs() < 1e-3, "{}", d.name);
+    }
+}
