@@ -7,6 +7,7 @@ use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::linearise::{jacobian, jacobian_central_difference};
 use hvc::analysis::modal::{linearise, scale_to_pu};
 use hvc::model::operating_point::{scaled_residual, solve};
+use hvc::model::options::{DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 use hvc::model::presets::preset;
 use hvc::model::scenario::OpSpec;
 use hvc::model::{Dynamics, Mode, ModelError, Params, Scalar, Scenario};
@@ -28,21 +29,21 @@ fn variants() -> Vec<(String, Scenario)> {
     type Tweak = fn(&mut Scenario);
     let tweaks: Vec<(&str, Tweak)> = vec![
         ("default", |_| {}),
-        ("amp dq", |s| s.ctrl.dq = "amp".into()),
-        ("ph_rms", |s| s.base.vg_kind = "ph_rms".into()),
-        ("ph_peak", |s| s.base.vg_kind = "ph_peak".into()),
-        ("p_meas inv", |s| s.ctrl.p_meas = "inv".into()),
-        ("lag1", |s| s.delay.kind = "lag1".into()),
-        ("no delay", |s| s.delay.kind = "none".into()),
+        ("amp dq", |s| s.ctrl.dq = DqKind::Amp),
+        ("ph_rms", |s| s.base.vg_kind = VgKind::PhRms),
+        ("ph_peak", |s| s.base.vg_kind = VgKind::PhPeak),
+        ("p_meas inv", |s| s.ctrl.p_meas = PowerPoint::Inverter),
+        ("lag1", |s| s.delay.kind = DelayKind::Lag1),
+        ("no delay", |s| s.delay.kind = DelayKind::None),
         ("vff+dec", |s| {
             s.ctrl.vff = 1.0;
             s.ctrl.dec = 1.0
         }),
-        ("series PI", |s| s.ctrl.pi_form = "series".into()),
+        ("series PI", |s| s.ctrl.pi_form = PiForm::Series),
         ("pu gains", |s| {
-            s.ctrl.loop_units = "pu".into();
-            s.ctrl.pll_units = "pu".into();
-            s.ctrl.droop_units = "pu".into();
+            s.ctrl.loop_units = Units::Pu;
+            s.ctrl.pll_units = Units::Pu;
+            s.ctrl.droop_units = Units::Pu;
             s.ctrl.kpi = 0.45;
             s.ctrl.kpv = 2.7;
             s.ctrl.mp = 0.01;
@@ -180,7 +181,7 @@ fn lag_delay_in_the_limit_of_no_current_feedback_gives_minus_one_over_td() {
     sc.ctrl.kpi = 0.0;
     sc.ctrl.kii = 0.0;
     sc.ctrl.vff = 0.0;
-    sc.delay.kind = "lag1".into();
+    sc.delay.kind = DelayKind::Lag1;
     let td = sc.delay.td;
     let e = spectrum(&Params::from_scenario(&sc).unwrap());
     let hits = e.iter().filter(|l| (**l - Complex64::new(-1.0 / td, 0.0)).norm() < 1e-6 / td).count();

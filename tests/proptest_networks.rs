@@ -4,10 +4,10 @@
 //! path setter.
 #![cfg(not(target_arch = "wasm32"))]
 
+use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::network::modal::{linearise_network, network_modes};
 use hvc::analysis::network::port::cut_at_bus;
 use hvc::analysis::timedomain::network::{simulate_network, NetDisturbance, NetSimOptions};
-use hvc::analysis::eigen::eigenvalues;
 use hvc::model::network::NetworkSpec;
 use proptest::prelude::*;
 
@@ -26,7 +26,16 @@ struct Dev {
 }
 
 fn dev() -> impl Strategy<Value = Dev> {
-    (0usize..4, 200.0f64..4000.0, -0.8f64..0.8, -0.4f64..0.4, any::<bool>(), 0.9f64..1.1, any::<bool>(), prop::bool::weighted(0.9))
+    (
+        0usize..4,
+        200.0f64..4000.0,
+        -0.8f64..0.8,
+        -0.4f64..0.4,
+        any::<bool>(),
+        0.9f64..1.1,
+        any::<bool>(),
+        prop::bool::weighted(0.9),
+    )
         .prop_map(|(mode, s, p, q, pv, v, literal, in_service)| Dev { mode, s, p, q, pv, v, literal, in_service })
 }
 

@@ -4,6 +4,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::modal::closed_loop_eigenvalues;
+use hvc::model::options::{DelayKind, DqKind, PiForm, PowerPoint};
 use hvc::model::scenario::OpSpec;
 use hvc::model::{AxisLoop, Mode, Params, Scenario, SyncKind};
 use proptest::prelude::*;
@@ -37,10 +38,10 @@ prop_compose! {
         c.mp = mp; c.wf = wf; c.vff = vff; c.dec = dec; c.nq = nq; c.tau_pll = tau;
         c.hpll.rv = rv; c.hpll.kqp = kqp;
         c.nq_modes = vec!["GFM".into(), "HYB_DROOP".into(), "HYB_PLL".into()];
-        if dq_amp { c.dq = "amp".into(); }
-        if p_inv { c.p_meas = "inv".into(); }
-        if series { c.pi_form = "series".into(); }
-        sc.delay.kind = ["pade1", "lag1", "none"][delay].into();
+        if dq_amp { c.dq = DqKind::Amp; }
+        if p_inv { c.p_meas = PowerPoint::Inverter; }
+        if series { c.pi_form = PiForm::Series; }
+        sc.delay.kind = [DelayKind::Pade1, DelayKind::Lag1, DelayKind::None][delay];
         sc.delay.td = td;
         sc.op = if pv { OpSpec::PV { p, v } } else { OpSpec::PQ { p, q } };
         sc

@@ -149,7 +149,7 @@ fn gain_units_follow_the_unit_choice() {
     let kpi = NUMS.iter().find(|s| s.id == "kpi").unwrap();
     let mp = NUMS.iter().find(|s| s.id == "mp").unwrap();
     assert_eq!(kpi.unit_in(&st), "V/A");
-    st.sc.ctrl.loop_units = "pu".into();
+    st.sc.ctrl.loop_units = hvc::model::options::Units::Pu;
     assert_eq!(kpi.unit_in(&st), "pu");
     assert_ne!(mp.unit_in(&st), "pu", "the droop has its own units choice");
 }

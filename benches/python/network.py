@@ -48,10 +48,12 @@ Readings of MODEL.md where it leaves a choice (section 12 unless noted):
   * a device bus's shunt G is part of the network: its current is in the
     device's i_g and in the power "from its PCC into the network" (P, Q, V
     specified at the PCC, the G load included);
-  * the bus of an out-of-service device is a bus without a device: if an
-    in-service line touches it, it needs C > 0 (it is then floating); a
-    floating bus no in-service line touches is dropped (no states); a grid-bus
-    shunt is an error;
+  * the bus of an out-of-service device is a bus without a device: a line
+    whose only connection there is that bus (one line, no C) is open-ended and
+    carries nothing (dropped, repeatedly); if two or more in-service lines
+    meet there it needs C > 0 (it is then floating), else an error; a
+    floating bus no in-service line touches is dropped (no states); a
+    grid-bus shunt is an error;
   * power flow: PV buses start at their V setpoint, the rest flat at grid V;
     V of a PV device is pu of the rated Vdq, not of grid V;
   * state scaling for D^-1 A D: device currents on the device's base
@@ -559,6 +561,7 @@ class Network:
         # devices
         self.devices = []
         dev_bus = {}
+        off_bus = set()  # buses of out-of-service devices
         for i, d in enumerate(devs_raw):
             n = d.get("name")
             if not isinstance(n, str):
@@ -577,6 +580,7 @@ class Network:
                 raise ScenarioError(f"devices.{n}.in_service: expected true or false")
             dev = Device(d, base, f"devices.{n}")
             if not ins:
+                off_bus.add(bus)
                 continue
             if bus in dev_bus:
                 raise ScenarioError(f"devices.{n}.bus: bus {bus!r} already has device "
@@ -615,6 +619,20 @@ class Network:
                 raise ScenarioError(f"{w}.in_service: expected true or false")
             if ins:
                 self.lines.append(dict(name=n, f=l["from"], t=l["to"], L=L, R=R))
+        # a line whose only other end is the bus of an out-of-service device
+        # (no C there, one line) is open-ended and carries nothing: drop it
+        open_bus = {b for b in off_bus - set(dev_bus) if self.bus_C.get(b, 0.0) <= 0}
+        while True:
+            deg = {}
+            for ln in self.lines:
+                for b in (ln["f"], ln["t"]):
+                    deg[b] = deg.get(b, 0) + 1
+            dead = [ln for ln in self.lines
+                    if (ln["f"] in open_bus and deg[ln["f"]] == 1)
+                    or (ln["t"] in open_bus and deg[ln["t"]] == 1)]
+            if not dead:
+                break
+            self.lines = [ln for ln in self.lines if ln not in dead]
         # active buses: grid, device buses, floating buses touched by a line
         touched = {b for ln in self.lines for b in (ln["f"], ln["t"])}
         order = [self.grid_bus] + [d.bus for d in self.devices]

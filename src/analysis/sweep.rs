@@ -14,6 +14,10 @@ use std::f64::consts::PI;
 /// Bracket width at which the critical-Zg bisection stops, pu.
 pub const CRITICAL_TOL: f64 = 1e-5;
 
+/// A mode's eigenvalue `[re, im]` (1/s) and its participating states,
+/// largest first.
+pub type ModeReading = ([f64; 2], Vec<(String, f64)>);
+
 /// Something whose eigenvalues can be computed at any value of one scalar
 /// parameter: the single-device model over Zg ([`ZgModel`]), or any
 /// scenario over a parameter path (`analysis::network::PathModel`). The
@@ -24,7 +28,7 @@ pub trait SweepModel {
     fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, ModelError>;
     /// The rightmost mode at `v`: its eigenvalue (`Im >= 0` of a pair) and
     /// its top participating states.
-    fn rightmost_mode_at(&self, v: f64) -> Result<([f64; 2], Vec<(String, f64)>), ModelError>;
+    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, ModelError>;
 }
 
 /// The single-device model over Zg (pu), the operating point re-solved at
@@ -35,7 +39,7 @@ impl SweepModel for ZgModel<'_> {
     fn eigenvalues_at(&self, zg: f64) -> Result<Vec<Complex64>, ModelError> {
         closed_loop_eigenvalues(&self.0.with_zg(zg))
     }
-    fn rightmost_mode_at(&self, zg: f64) -> Result<([f64; 2], Vec<(String, f64)>), ModelError> {
+    fn rightmost_mode_at(&self, zg: f64) -> Result<ModeReading, ModelError> {
         let lin = linearise(&self.0.with_zg(zg))?;
         let eigs = eigenvalues(&lin.a_pu)?;
         let m = modes(&lin, &eigs).into_iter().next().ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;

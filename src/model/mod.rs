@@ -5,6 +5,7 @@ pub mod error;
 pub mod mode;
 pub mod network;
 pub mod operating_point;
+pub mod options;
 pub mod params;
 pub mod passive;
 pub mod plant;

@@ -3,6 +3,7 @@
 
 use super::error::ModelError;
 use super::mode::{AxisLoop, Mode, SyncKind};
+use super::options::{DqKind, PiForm, Units, VgKind};
 use super::plant::{Filter, GridLine};
 use super::scenario::{OpSpec, Scenario};
 use std::f64::consts::PI;
@@ -41,25 +42,7 @@ impl Base {
     }
 }
 
-/// Modulation-delay approximation, per axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DelayKind {
-    /// First-order Pade: `du/dt = (2/Td)(v* - u)`, `v_i = 2u - v*`.
-    Pade1,
-    /// First-order lag: `du/dt = (v* - u)/Td`, `v_i = u`.
-    Lag1,
-    /// No delay: `v_i = v*`.
-    None,
-}
-
-/// Where the measured power is taken.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PowerPoint {
-    /// With the line current `i_g` (power into the line at the PCC).
-    Pcc,
-    /// With the inverter-side current `i_l`.
-    Inverter,
-}
+pub use super::options::{DelayKind, PowerPoint};
 
 /// Controller gains in SI, parallel PI form, after unit conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -116,12 +99,15 @@ impl Base {
     /// Base quantities from the scenario's `base` and `ctrl.dq`.
     pub fn from_scenario(sc: &Scenario) -> Base {
         let b = &sc.base;
-        let v_ll = match b.vg_kind.as_str() {
-            "ph_rms" => b.vg * 3f64.sqrt(),
-            "ph_peak" => b.vg * 1.5f64.sqrt(),
-            _ => b.vg,
+        let v_ll = match b.vg_kind {
+            VgKind::PhRms => b.vg * 3f64.sqrt(),
+            VgKind::PhPeak => b.vg * 1.5f64.sqrt(),
+            VgKind::LlRms => b.vg,
         };
-        let (vdq, kp) = if sc.ctrl.dq == "amp" { (v_ll * (2.0f64 / 3.0).sqrt(), 1.5) } else { (v_ll, 1.0) };
+        let (vdq, kp) = match sc.ctrl.dq {
+            DqKind::Amp => (v_ll * (2.0f64 / 3.0).sqrt(), 1.5),
+            DqKind::Pow => (v_ll, 1.0),
+        };
         let w0 = 2.0 * PI * b.f0;
         let zbase = v_ll * v_ll / b.sbase;
         Base { v_ll, sbase: b.sbase, f0: b.f0, w0, zbase, lbase: zbase / w0, vdq, kp, idq: b.sbase / (kp * vdq) }
@@ -138,22 +124,22 @@ impl Params {
         let rg = sc.rg_pu.map(|r| r * base.zbase).unwrap_or(sc.rg);
         // Unit conversion first, then the PI form (MODEL.md section 4).
         let (mut kpi, mut kii, mut kpv, mut kiv) = (c.kpi, c.kii, c.kpv, c.kiv);
-        if c.loop_units == "pu" {
+        if c.loop_units == Units::Pu {
             kpi *= base.zbase;
             kii *= base.zbase;
             kpv /= base.zbase;
             kiv /= base.zbase;
         }
-        if c.pi_form == "series" {
+        if c.pi_form == PiForm::Series {
             kii *= kpi;
             kiv *= kpv;
         }
         let (mut kp_pll, mut ki_pll) = (c.kp_pll, c.ki_pll);
-        if c.pll_units == "pu" {
+        if c.pll_units == Units::Pu {
             kp_pll *= base.w0 / base.vdq;
             ki_pll *= base.w0 / base.vdq;
         }
-        let mp = if c.droop_units == "pu" { c.mp * base.w0 / base.sbase } else { c.mp };
+        let mp = if c.droop_units == Units::Pu { c.mp * base.w0 / base.sbase } else { c.mp };
         let mode = sc.mode;
         let named = mode.name();
         let nq_applies =
@@ -179,11 +165,7 @@ impl Params {
             kqp: if hpll_like && mode.q_loop == AxisLoop::Current { c.hpll.kqp } else { 0.0 },
             wpf: c.hpll.wpf,
         };
-        let delay = match sc.delay.kind.as_str() {
-            "lag1" => DelayKind::Lag1,
-            "none" => DelayKind::None,
-            _ => DelayKind::Pade1,
-        };
+        let delay = sc.delay.kind;
         Ok(Params {
             mode,
             base,
@@ -192,7 +174,7 @@ impl Params {
             gains,
             delay,
             td: sc.delay.td,
-            p_meas: if c.p_meas == "inv" { PowerPoint::Inverter } else { PowerPoint::Pcc },
+            p_meas: c.p_meas,
             op: sc.op,
         })
     }

@@ -53,7 +53,7 @@ pub fn preset(name: &str, mode: Mode) -> Result<Scenario, ModelError> {
             c.nq = 0.005353;
             c.nq_modes = vec!["GFM".into(), "HYB_DROOP".into()];
             c.hpll.rv = 30.0;
-            sc.delay.kind = "pade1".into();
+            sc.delay.kind = crate::model::options::DelayKind::Pade1;
             sc.delay.td = 7.5e-5;
             sc.op = OpSpec::PQ { p: 0.5, q: 0.0 };
         }

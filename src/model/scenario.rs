@@ -4,6 +4,7 @@
 
 use super::error::ModelError;
 use super::mode::Mode;
+use super::options::{DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -47,7 +48,7 @@ pub struct BaseSpec {
     pub vg: f64,
     /// `ll_rms` (line-line RMS), `ph_rms` or `ph_peak`.
     #[serde(rename = "Vg_kind")]
-    pub vg_kind: String,
+    pub vg_kind: VgKind,
     /// Base power, VA.
     #[serde(rename = "Sbase")]
     pub sbase: f64,
@@ -85,13 +86,13 @@ pub struct CtrlSpec {
     pub ki_pll: f64,
     pub mp: f64,
     pub wf: f64,
-    pub loop_units: String,
-    pub pll_units: String,
-    pub droop_units: String,
+    pub loop_units: Units,
+    pub pll_units: Units,
+    pub droop_units: Units,
     /// `pow` (power invariant) or `amp` (amplitude invariant).
-    pub dq: String,
+    pub dq: DqKind,
     /// `pcc` (line current) or `inv` (inverter-side current).
-    pub p_meas: String,
+    pub p_meas: PowerPoint,
     /// PLL output filter time constant, s (0: none).
     pub tau_pll: f64,
     /// Voltage feed-forward gain in the current loop (0 or 1 typically).
@@ -99,7 +100,7 @@ pub struct CtrlSpec {
     /// Cross-coupling decoupling gain (0 or 1 typically).
     pub dec: f64,
     /// `parallel` (kp + ki/s) or `series` (kp (1 + ki/s)).
-    pub pi_form: String,
+    pub pi_form: PiForm,
     /// Q-V droop, V/var (0: off).
     pub nq: f64,
     /// Modes the Q-V droop applies to.
@@ -125,7 +126,7 @@ pub struct HpllSpec {
 pub struct DelaySpec {
     /// `pade1`, `lag1` or `none`.
     #[serde(rename = "type")]
-    pub kind: String,
+    pub kind: DelayKind,
     /// s.
     #[serde(rename = "Td")]
     pub td: f64,
@@ -181,7 +182,7 @@ impl Default for Scenario {
 
 impl Default for BaseSpec {
     fn default() -> Self {
-        BaseSpec { vg: 200.0, vg_kind: "ll_rms".into(), sbase: 1500.0, f0: 50.0 }
+        BaseSpec { vg: 200.0, vg_kind: VgKind::LlRms, sbase: 1500.0, f0: 50.0 }
     }
 }
 
@@ -204,15 +205,15 @@ impl Default for CtrlSpec {
             ki_pll: 12.0,
             mp: 1.5708e-4,
             wf: 6.2832,
-            loop_units: "SI".into(),
-            pll_units: "SI".into(),
-            droop_units: "SI".into(),
-            dq: "pow".into(),
-            p_meas: "pcc".into(),
+            loop_units: Units::Si,
+            pll_units: Units::Si,
+            droop_units: Units::Si,
+            dq: DqKind::Pow,
+            p_meas: PowerPoint::Pcc,
             tau_pll: 0.0,
             vff: 0.0,
             dec: 0.0,
-            pi_form: "parallel".into(),
+            pi_form: PiForm::Parallel,
             nq: 0.0,
             nq_modes: vec!["GFM".into(), "HYB_DROOP".into()],
             hpll: HpllSpec::default(),
@@ -228,7 +229,7 @@ impl Default for HpllSpec {
 
 impl Default for DelaySpec {
     fn default() -> Self {
-        DelaySpec { kind: "pade1".into(), td: 1.5e-4 }
+        DelaySpec { kind: DelayKind::Pade1, td: 1.5e-4 }
     }
 }
 
@@ -361,13 +362,6 @@ impl Scenario {
         fn nonneg(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
             check(key, v, (0.0..=max).contains(&v), &format!(">= 0 and <= {max}"))
         }
-        fn choice(key: &str, v: &str, allowed: &[&str]) -> Result<(), ModelError> {
-            if allowed.contains(&v) {
-                Ok(())
-            } else {
-                Err(ModelError::UnknownChoice { key: key.into(), value: v.into(), allowed: allowed.join(", ") })
-            }
-        }
         if self.lg.is_none() {
             pos("Zg", self.zg, 100.0)?;
         }
@@ -379,7 +373,6 @@ impl Scenario {
             nonneg("Rg_pu", r, 100.0)?;
         }
         pos("base.Vg", self.base.vg, 1e7)?;
-        choice("base.Vg_kind", &self.base.vg_kind, &["ll_rms", "ph_rms", "ph_peak"])?;
         pos("base.Sbase", self.base.sbase, 1e10)?;
         pos("base.f0", self.base.f0, 1e4)?;
         pos("filter.Lf", self.filter.lf, 100.0)?;
@@ -407,12 +400,6 @@ impl Scenario {
         check("ctrl.hpll.kqp", c.hpll.kqp, c.hpll.kqp.abs() <= 1e3, "between -1000 and 1000 A/W")?;
         check("ctrl.vff", c.vff, (-10.0..=10.0).contains(&c.vff), "between -10 and 10")?;
         check("ctrl.dec", c.dec, (-10.0..=10.0).contains(&c.dec), "between -10 and 10")?;
-        choice("ctrl.loop_units", &c.loop_units, &["SI", "pu"])?;
-        choice("ctrl.pll_units", &c.pll_units, &["SI", "pu"])?;
-        choice("ctrl.droop_units", &c.droop_units, &["SI", "pu"])?;
-        choice("ctrl.dq", &c.dq, &["pow", "amp"])?;
-        choice("ctrl.p_meas", &c.p_meas, &["pcc", "inv"])?;
-        choice("ctrl.pi_form", &c.pi_form, &["parallel", "series"])?;
         for m in &c.nq_modes {
             if Mode::from_name(m).is_none() {
                 return Err(ModelError::UnknownChoice {
@@ -422,8 +409,7 @@ impl Scenario {
                 });
             }
         }
-        choice("delay.type", &self.delay.kind, &["pade1", "lag1", "none"])?;
-        if self.delay.kind != "none" {
+        if self.delay.kind != DelayKind::None {
             pos("delay.Td", self.delay.td, 0.1)?;
         }
         match self.op {

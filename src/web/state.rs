@@ -4,6 +4,7 @@
 
 use super::input::parse_number;
 use crate::model::mode::Mode;
+use crate::model::options::{Choice, DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 use crate::model::presets::preset;
 use crate::model::scenario::{OpSpec, Scenario};
 
@@ -147,7 +148,7 @@ impl NumSpec {
             "mp" => &st.sc.ctrl.droop_units,
             _ => return self.unit,
         };
-        if units == "pu" {
+        if *units == Units::Pu {
             "pu"
         } else {
             self.unit
@@ -933,74 +934,106 @@ pub const CHOICES: &[ChoiceSpec] = &[
     ChoiceSpec {
         id: "delay-type",
         label: "Approximation",
-        options: &[("pade1", "first-order Pad\u{e9}"), ("lag1", "first-order lag"), ("none", "none")],
+        options: DelayKind::CHOICES,
         group: Group::Delay,
         affects: Affects::Model,
-        get: |s| s.sc.delay.kind.clone(),
-        set: |s, v| s.sc.delay.kind = v.into(),
+        get: |s| s.sc.delay.kind.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = DelayKind::parse(v) {
+                s.sc.delay.kind = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "dq",
         label: "dq transform",
-        options: &[("pow", "power invariant"), ("amp", "amplitude invariant")],
+        options: DqKind::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.dq.clone(),
-        set: |s, v| s.sc.ctrl.dq = v.into(),
+        get: |s| s.sc.ctrl.dq.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = DqKind::parse(v) {
+                s.sc.ctrl.dq = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "p-meas",
         label: "Power measured with",
-        options: &[("pcc", "line current (PCC)"), ("inv", "inverter current")],
+        options: PowerPoint::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.p_meas.clone(),
-        set: |s, v| s.sc.ctrl.p_meas = v.into(),
+        get: |s| s.sc.ctrl.p_meas.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = PowerPoint::parse(v) {
+                s.sc.ctrl.p_meas = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "pi-form",
         label: "PI form",
-        options: &[("parallel", "parallel kp + ki/s"), ("series", "series kp(1 + ki/s)")],
+        options: PiForm::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.pi_form.clone(),
-        set: |s, v| s.sc.ctrl.pi_form = v.into(),
+        get: |s| s.sc.ctrl.pi_form.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = PiForm::parse(v) {
+                s.sc.ctrl.pi_form = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "loop-units",
         label: "Loop gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.loop_units.clone(),
-        set: |s, v| s.sc.ctrl.loop_units = v.into(),
+        get: |s| s.sc.ctrl.loop_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.loop_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "pll-units",
         label: "PLL gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.pll_units.clone(),
-        set: |s, v| s.sc.ctrl.pll_units = v.into(),
+        get: |s| s.sc.ctrl.pll_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.pll_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "droop-units",
         label: "Droop gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.droop_units.clone(),
-        set: |s, v| s.sc.ctrl.droop_units = v.into(),
+        get: |s| s.sc.ctrl.droop_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.droop_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "vg-kind",
         label: "V<sub>g</sub> is",
-        options: &[("ll_rms", "line-line RMS"), ("ph_rms", "phase RMS"), ("ph_peak", "phase peak")],
+        options: VgKind::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.base.vg_kind.clone(),
-        set: |s, v| s.sc.base.vg_kind = v.into(),
+        get: |s| s.sc.base.vg_kind.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = VgKind::parse(v) {
+                s.sc.base.vg_kind = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "bode-entry",

@@ -6,7 +6,7 @@
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{mode_reading, participation, rightmost, scale_to_pu};
-use crate::analysis::sweep::SweepModel;
+use crate::analysis::sweep::{ModeReading, SweepModel};
 use crate::model::error::ModelError;
 use crate::model::network::init::solve_network;
 use crate::model::network::{NetworkOperatingPoint, NetworkParams, NetworkSpec, NetworkSystem, Owner};
@@ -115,7 +115,7 @@ impl SweepModel for PathModel<'_> {
     fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, ModelError> {
         network_eigenvalues(&self.at(v)?)
     }
-    fn rightmost_mode_at(&self, v: f64) -> Result<([f64; 2], Vec<(String, f64)>), ModelError> {
+    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, ModelError> {
         let lin = linearise_network(&self.at(v)?)?;
         let eigs = eigenvalues(&lin.a_pu)?;
         let r = rightmost(&eigs).ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;

@@ -4,6 +4,7 @@
 
 use super::spec::{prefix, NetworkSpec, DEFAULT_RG};
 use crate::model::error::ModelError;
+use crate::model::options::{PiForm, Units};
 use crate::model::params::{Base, Params};
 use crate::model::plant::GridLine;
 use crate::model::scenario::{CtrlSpec, FilterSpec, OpSpec, Scenario};
@@ -144,8 +145,8 @@ pub fn scale_design(filter: &mut FilterSpec, ctrl: &mut CtrlSpec, n: f64) {
     filter.lf *= n;
     filter.rf *= n;
     filter.cf /= n;
-    let parallel = ctrl.pi_form != "series";
-    if ctrl.loop_units != "pu" {
+    let parallel = ctrl.pi_form == PiForm::Parallel;
+    if ctrl.loop_units == Units::Si {
         ctrl.kpi *= n;
         ctrl.kpv /= n;
         if parallel {
@@ -153,7 +154,7 @@ pub fn scale_design(filter: &mut FilterSpec, ctrl: &mut CtrlSpec, n: f64) {
             ctrl.kiv /= n;
         }
     }
-    if ctrl.droop_units != "pu" {
+    if ctrl.droop_units == Units::Si {
         ctrl.mp *= n;
     }
     ctrl.nq *= n;

@@ -397,7 +397,7 @@ impl NetworkSpec {
                 ));
             }
         }
-        let dq = self.devices.first().map(|d| d.ctrl.dq.clone());
+        let dq = self.devices.first().map(|d| d.ctrl.dq);
         for d in &self.devices {
             let key = format!("devices.{}", d.name);
             if d.bus == grid {
@@ -410,13 +410,13 @@ impl NetworkSpec {
                     format!("bus \"{}\" already holds device \"{}\" (at most one device per bus)", d.bus, other.name),
                 ));
             }
-            if dq.as_deref() != Some(d.ctrl.dq.as_str()) {
+            if dq != Some(d.ctrl.dq) {
                 return Err(net_err(
                     format!("{key}.ctrl.dq"),
                     format!(
                         "\"{}\" differs from the first device's \"{}\": all devices share one dq convention",
                         d.ctrl.dq,
-                        dq.clone().unwrap_or_default()
+                        dq.map(|x| x.to_string()).unwrap_or_default()
                     ),
                 ));
             }

@@ -105,10 +105,10 @@ impl NetworkSystem {
         for (k, (sys, name)) in devices.into_iter().zip(names).enumerate() {
             let nd = sys.layout.n - 2;
             let s = sys.layout.scales(&sys.params);
-            for i in 0..nd {
-                state_names.push(format!("{name}.{}", sys.layout.names[i]));
+            for (state, scale) in sys.layout.names.iter().zip(&s).take(nd) {
+                state_names.push(format!("{name}.{state}"));
                 owners.push(Owner::Device(k));
-                scales.push(s[i]);
+                scales.push(*scale);
             }
             devs.push(NetDevice { name, bus: device_bus[k], offset: n, n: nd, sys });
             n += nd;

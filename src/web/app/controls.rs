@@ -99,7 +99,7 @@ impl App {
                 let _ = e.toggle_attribute_with_force("hidden", hide);
             }
         }
-        let no_delay = st.sc.delay.kind == "none";
+        let no_delay = st.sc.delay.kind == crate::model::options::DelayKind::None;
         for id in ["td", "td-number"] {
             if let Some(e) = self.input(id) {
                 e.set_disabled(no_delay);
