@@ -82,7 +82,7 @@ fn scenario_files_and_stdin_are_read_and_presets_listed() {
     assert_eq!(code, 0);
     let names: Vec<String> =
         json(&out)["presets"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap().to_string()).collect();
-    assert_eq!(names, ["paper-literal", "paper-demo"]);
+    assert_eq!(names, ["paper-literal", "paper-demo", "hyb-pll-fig2"]);
 }
 
 #[test]

@@ -12,7 +12,7 @@ pub struct Preset {
 }
 
 /// Every preset the tool knows.
-pub const PRESETS: [Preset; 2] = [
+pub const PRESETS: [Preset; 3] = [
     Preset {
         name: "paper-literal",
         description: "the paper's parameter table read literally (MODEL.md section 9 defaults)",
@@ -20,6 +20,10 @@ pub const PRESETS: [Preset; 2] = [
     Preset {
         name: "paper-demo",
         description: "gains chosen so the paper's phenomena appear: current loop ~530 Hz, voltage loop ~131 Hz, PLL ~27 Hz, 0.96 % P-w droop, 4 % Q-V droop, HYB_PLL virtual resistance 30 ohm",
+    },
+    Preset {
+        name: "hyb-pll-fig2",
+        description: "paper-demo with a HYB_PLL setting (MODEL.md section 10) that meets both the stability claim and the Fig. 2 ordering: kpv 0.054 A/V, kiv 38 A/(V s), rv 0.86 ohm, kqp -0.0046 A/W, wpf 390 rad/s on HYB_PLL only; rv and kqp are laws the paper does not have",
     },
 ];
 
@@ -39,6 +43,20 @@ pub fn preset(name: &str, mode: Mode) -> Result<Scenario, ModelError> {
     let mut sc = Scenario { mode, ..Scenario::default() };
     match name {
         "paper-literal" => {}
+        // paper-demo, with HYB_PLL's own voltage PI (the paper gives none for
+        // it) and a small rv plus power feedback; the other modes are
+        // paper-demo unchanged.
+        "hyb-pll-fig2" => {
+            let mut sc = preset("paper-demo", mode)?;
+            if mode == Mode::HYB_PLL {
+                sc.ctrl.kpv = 0.054;
+                sc.ctrl.kiv = 38.0;
+                sc.ctrl.hpll.rv = 0.86;
+                sc.ctrl.hpll.kqp = -0.0046;
+                sc.ctrl.hpll.wpf = 390.0;
+            }
+            return Ok(sc);
+        }
         "paper-demo" => {
             let c = &mut sc.ctrl;
             c.kpi = 12.0;

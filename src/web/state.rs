@@ -198,7 +198,7 @@ pub const LOCUS_POINTS: usize = 100;
 
 /// Presets the page offers: `(value, label)`. The `fig-*` ones open the
 /// views of the paper's figures that REPRODUCTION.md discusses.
-pub const PAGE_PRESETS: [(&str, &str); 7] = [
+pub const PAGE_PRESETS: [(&str, &str); 8] = [
     ("paper-demo", "paper-demo: the paper's phenomena"),
     ("paper-literal", "paper-literal: the table read literally"),
     ("weak-grid", "weak grid (SCR 1.25): GFL fails, hybrid holds"),
@@ -206,6 +206,7 @@ pub const PAGE_PRESETS: [(&str, &str); 7] = [
     ("fig-5-7", "Figs. 5 and 7: GFL vs HYB_PLL, Zg 0.2 -> 0.9, step 0.7 -> 0.8"),
     ("fig-6-8", "Figs. 6 and 8: GFM vs HYB_DROOP, Zg 0.2 -> 0.14, step 0.15 -> 0.14"),
     ("fig-2", "Fig. 2: port admittance Y+ of the four modes"),
+    ("hyb-pll-fig2", "hyb-pll-fig2: HYB_PLL stable over 0.2 -> 0.9 and above GFM in Fig. 2 (GFL vs HYB_PLL)"),
 ];
 
 impl PageState {
@@ -224,12 +225,18 @@ impl PageState {
             "fig-5-7" => ("paper-demo", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
             "fig-6-8" => ("paper-demo", 0.15, 0.14, DROOP, (0.2, 0.14), "yp"),
             "fig-2" => ("paper-demo", 0.7, 0.8, ALL, WIDE, "yp"),
+            // HYB_PLL's own voltage PI: only the PLL modes are shown (GFL has
+            // no voltage loop, so it is paper-demo's GFL).
+            "hyb-pll-fig2" => ("hyb-pll-fig2", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
             _ => {
                 let names: Vec<&str> = PAGE_PRESETS.iter().map(|p| p.0).collect();
                 return Err(format!("Unknown preset \u{201c}{name}\u{201d}; the page knows {}.", names.join(", ")));
             }
         };
-        let mut sc = preset(base, Mode::GFL).map_err(|e| e.to_string())?;
+        // The page holds one parameter set for every shown mode; a preset
+        // with per-mode values is read as HYB_PLL's.
+        let seed = if base == "hyb-pll-fig2" { Mode::HYB_PLL } else { Mode::GFL };
+        let mut sc = preset(base, seed).map_err(|e| e.to_string())?;
         sc.zg = zg;
         sc.step.zg_to = zg_to;
         let (q, v, op_v) = match sc.op {
