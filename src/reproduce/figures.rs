@@ -1,11 +1,11 @@
 //! The figures of the reproduction, drawn by the same plot code as the page.
 
-use super::claims::{Evidence, ModeEvidence};
+use super::evidence::{Evidence, ModeEvidence};
+use super::table::{CANDIDATE, FIG2_ZG};
 use super::FIGURE_DIR;
 use crate::analysis::admittance::{device_admittance, grid_impedance_dq, log_grid};
 use crate::analysis::modal::closed_loop_eigenvalues;
 use crate::analysis::sweep::grid;
-use crate::model::presets::paper_sweep;
 use crate::model::{ModelError, Params};
 use crate::plot::lines::{line_chart_svg, LineChart, LineSeries};
 use crate::plot::palette::{mode_color, GRID};
@@ -25,7 +25,7 @@ fn plot_err(e: crate::plot::PlotError) -> ModelError {
 /// which is what a zoom shows.
 fn sweep_poles(m: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<PoleSeries, ModelError> {
     let params = Params::from_scenario(&m.scenario)?;
-    let (from, to) = paper_sweep(m.mode);
+    let (from, to) = m.sweep;
     let mut points = Vec::new();
     for zg in grid(from, to, 36) {
         if let Ok(e) = closed_loop_eigenvalues(&params.with_zg(zg)) {
@@ -64,25 +64,30 @@ fn time_figure(a: &ModeEvidence, b: &ModeEvidence, t: (f64, f64), title: &str) -
     line_chart_svg(&chart, W, H).map_err(plot_err)
 }
 
+fn admittance_series(m: &ModeEvidence, freqs: &[f64], dashed: bool) -> Result<LineSeries, ModelError> {
+    let params = Params::from_scenario(&m.scenario)?.with_zg(FIG2_ZG);
+    let dev = device_admittance(&params).map_err(|e| ModelError::Eigen(e.to_string()))?;
+    let curve = dev.curve(freqs).map_err(|e| ModelError::Eigen(e.to_string()))?;
+    let zbase = params.base.zbase;
+    let label = if dashed { format!("{} ({})", m.name, m.preset) } else { m.name.to_string() };
+    Ok(LineSeries {
+        label,
+        color: mode_color(m.name),
+        points: curve.iter().map(|p| (p.f_hz, p.y_plus.norm() * zbase)).collect(),
+        dashed,
+    })
+}
+
 fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
     let freqs = log_grid(0.1, 5000.0, 240).map_err(|e| ModelError::Eigen(e.to_string()))?;
     let mut series = Vec::new();
-    for m in &ev.modes[1] {
-        let params = Params::from_scenario(&m.scenario)?;
-        let dev = device_admittance(&params).map_err(|e| ModelError::Eigen(e.to_string()))?;
-        let curve = dev.curve(&freqs).map_err(|e| ModelError::Eigen(e.to_string()))?;
-        let zbase = params.base.zbase;
-        series.push(LineSeries {
-            label: format!("{} (Zg {} pu)", m.name, m.scenario.zg),
-            color: mode_color(m.name),
-            points: curve.iter().map(|p| (p.f_hz, p.y_plus.norm() * zbase)).collect(),
-            dashed: false,
-        });
+    for (name, _) in crate::model::Mode::PAPER {
+        series.push(admittance_series(ev.get("paper-demo", name), &freqs, false)?);
     }
+    series.push(admittance_series(ev.get(CANDIDATE, "HYB_PLL"), &freqs, true)?);
     // The grid for comparison: the complex-vector admittance 1/Zg+ of the
-    // PLL modes' line (Zg = 0.7 pu).
-    let pll = ev.get(1, "GFL");
-    let params = Params::from_scenario(&pll.scenario)?;
+    // line at the same Zg.
+    let params = Params::from_scenario(&ev.get("paper-demo", "GFL").scenario)?.with_zg(FIG2_ZG);
     let zbase = params.base.zbase;
     let grid_points = freqs
         .iter()
@@ -94,13 +99,13 @@ fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
         })
         .collect();
     series.push(LineSeries {
-        label: "grid 1/|Zg+| (Zg 0.7 pu)".into(),
+        label: format!("grid 1/|Zg+| (Zg {FIG2_ZG} pu)"),
         color: GRID,
         points: grid_points,
         dashed: true,
     });
     let chart = LineChart {
-        title: "Port admittance |Y+|, paper-demo".into(),
+        title: format!("Port admittance |Y+| at Zg {FIG2_ZG} pu, paper-demo and {CANDIDATE}"),
         x_label: "dq-frame frequency f (Hz); natural frame f + 50 Hz".into(),
         y_label: "|Y+| (pu)".into(),
         x_log: true,
@@ -111,10 +116,34 @@ fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
     line_chart_svg(&chart, W, H).map_err(plot_err)
 }
 
+/// Rightmost real part along each mode's paper sweep, paper-demo (and the
+/// candidate's HYB_PLL), against Zg.
+fn margin_figure(ev: &Evidence) -> Result<String, ModelError> {
+    let series_of = |m: &ModeEvidence, dashed: bool| LineSeries {
+        label: if dashed { format!("{} ({})", m.name, m.preset) } else { m.name.to_string() },
+        color: mode_color(m.name),
+        points: m.profile.iter().filter_map(|(z, r)| r.map(|r| (*z, r))).collect(),
+        dashed,
+    };
+    let mut series: Vec<LineSeries> =
+        crate::model::Mode::PAPER.iter().map(|(n, _)| series_of(ev.get("paper-demo", n), false)).collect();
+    series.push(series_of(ev.get(CANDIDATE, "HYB_PLL"), true));
+    let chart = LineChart {
+        title: "Rightmost real part along the paper's sweeps, paper-demo".into(),
+        x_label: "Zg (pu)".into(),
+        y_label: "max Re lambda (1/s)".into(),
+        x_log: false,
+        y_log: false,
+        series,
+        pixel_ratio: 1.0,
+    };
+    line_chart_svg(&chart, W, H).map_err(plot_err)
+}
+
 /// Every figure, `(path, svg)`, paths relative to the document.
 pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
     let path = |n: &str| format!("{FIGURE_DIR}/{n}");
-    let d = |n: &str| ev.get(1, n);
+    let d = |n: &str| ev.get("paper-demo", n);
     Ok(vec![
         (path("poles_pll.svg"), pole_figure(d("GFL"), d("HYB_PLL"), (-80.0, 30.0), 60.0)?),
         (path("poles_droop.svg"), pole_figure(d("GFM"), d("HYB_DROOP"), (-30.0, 10.0), 25.0)?),
@@ -127,5 +156,6 @@ pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
             time_figure(d("GFM"), d("HYB_DROOP"), (0.9, 3.0), "Zg 0.15 -> 0.14 pu at t = 1 s, paper-demo")?,
         ),
         (path("admittance.svg"), admittance_figure(ev)?),
+        (path("margin.svg"), margin_figure(ev)?),
     ])
 }

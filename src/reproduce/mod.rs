@@ -1,10 +1,16 @@
 //! `hvc reproduce`: the paper's claims, one by one, with the tool's numbers
-//! under both presets, a verdict and the figures, written as
-//! `REPRODUCTION.md` plus SVG files. Every number comes from the code; the
-//! text around them is fixed. `--check` regenerates in memory and compares.
+//! under each preset, a verdict and the figures, written as
+//! `REPRODUCTION.md` plus SVG files. What is claimed ([`table`]) is kept apart
+//! from what is computed ([`evidence`]), how it is judged ([`verdict`]) and
+//! how it is written ([`render`]); the paper's numbers live in the table
+//! only. Every other number comes from the code when it runs. `--check`
+//! regenerates in memory and compares.
 
-mod claims;
+pub mod evidence;
 mod figures;
+mod render;
+pub mod table;
+pub mod verdict;
 
 use crate::model::ModelError;
 
@@ -21,8 +27,8 @@ pub const FIGURE_DIR: &str = "docs/figures";
 
 /// Builds the whole document.
 pub fn build() -> Result<Reproduction, ModelError> {
-    let evidence = claims::gather()?;
+    let evidence = evidence::gather()?;
     let figures = figures::all(&evidence)?;
-    let markdown = claims::markdown(&evidence, &figures);
+    let markdown = render::markdown(&evidence, &figures);
     Ok(Reproduction { markdown, figures })
 }

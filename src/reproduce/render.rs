@@ -1,0 +1,587 @@
+//! The Markdown of REPRODUCTION.md: fixed sentences around the numbers of
+//! [`super::evidence`] and the verdicts of [`super::verdict`], in the order
+//! of [`super::table::CLAIMS`]. No number of the paper is written here; they
+//! come from the table.
+
+use super::evidence::{Evidence, ModeEvidence, Variant, PRESETS};
+use super::table::{self, claim, Claim, Kind, CLAIMS};
+use super::verdict::{applies, crit_text, hz, independent, judge, resonance, y_plus_abs, Outcome, Verdict};
+use crate::model::presets::preset;
+use crate::model::{Mode, Scenario};
+use num_complex::Complex64;
+use serde_json::Value;
+use std::fmt::Write;
+
+/// Every verdict with what it means, for the key.
+const KEY: [(Verdict, &str); 12] = [
+    (Verdict::Reproduced, "the tool finds it with a preset that was not tuned to it"),
+    (
+        Verdict::MatchedByCalibration,
+        "the tool finds it, but the preset was chosen to produce it: agreement by construction, not a prediction",
+    ),
+    (
+        Verdict::FrequencyDiffers { calibrated: false },
+        "the instability or the decay is there, its frequency is outside the tolerance",
+    ),
+    (
+        Verdict::FrequencyDiffers { calibrated: true },
+        "the same, for a behaviour the preset was tuned to produce",
+    ),
+    (Verdict::HoldsInPart, "holds over part of the sweep or band only (the ranges are given)"),
+    (Verdict::MetricDependent, "holds in one admittance metric (\\|Y+\\| or sigma_max) and not in the other"),
+    (Verdict::NotReproduced, "the tool's numbers contradict it"),
+    (Verdict::OutOfScope, "a hardware result the tool cannot test"),
+    (Verdict::NotModelled, "the model has no part for it; what the tool reports instead is given"),
+    (Verdict::PaperInconsistent, "the paper contradicts itself"),
+    (Verdict::PaperOmits, "the paper does not give what the model needs"),
+    (Verdict::NoEffect, "a difference of set-up that the tool shows to have no effect"),
+];
+
+fn esc(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+/// Leaves of a JSON value as `path = value`.
+fn leaves(v: &Value, path: &str, out: &mut Vec<(String, Value)>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                leaves(x, &if path.is_empty() { k.clone() } else { format!("{path}.{k}") }, out);
+            }
+        }
+        _ => out.push((path.to_string(), v.clone())),
+    }
+}
+
+/// Every key where `b` differs from `a`, as `key a -> b`; the mode and the
+/// per-mode Zg/step defaults are left out.
+fn departures(a: &Scenario, b: &Scenario) -> Vec<String> {
+    let parse = |s: &Scenario| serde_json::from_str::<Value>(&s.to_json()).expect("scenario JSON");
+    let (mut la, mut lb) = (Vec::new(), Vec::new());
+    leaves(&parse(a), "", &mut la);
+    leaves(&parse(b), "", &mut lb);
+    lb.iter()
+        .filter(|(k, _)| k != "mode")
+        .filter_map(|(k, vb)| {
+            let va = la.iter().find(|(ka, _)| ka == k).map(|x| &x.1);
+            (va != Some(vb)).then(|| {
+                let show = |v: Option<&Value>| v.map(|v| v.to_string()).unwrap_or_else(|| "-".into());
+                format!("`{k}` {} -> {}", show(va), show(Some(vb)))
+            })
+        })
+        .collect()
+}
+
+/// The union of the departures over the four modes, in first-seen order.
+fn departures_all(a: &str, b: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (_, mode) in Mode::PAPER {
+        let (sa, sb) = (preset(a, mode).expect("preset"), preset(b, mode).expect("preset"));
+        for d in departures(&sa, &sb) {
+            if !out.contains(&d) {
+                out.push(d);
+            }
+        }
+    }
+    out
+}
+
+fn outcomes(c: &Claim, ev: &Evidence) -> Vec<(&'static str, Option<Outcome>)> {
+    PRESETS.iter().map(|p| (*p, applies(c, p).then(|| judge(c, p, ev)))).collect()
+}
+
+fn paper_value(c: &Claim) -> String {
+    let sweep = |s: (f64, f64)| format!("Zg {} -> {} pu", s.0, s.1);
+    match c.kind {
+        Kind::LosesStability { sweep: s, freq_hz } => format!("{}: unstable, about {freq_hz} Hz", sweep(s)),
+        Kind::StableThroughout { sweep: s } => format!("{}: stable throughout", sweep(s)),
+        Kind::Step { step, grows, freq_hz } => format!(
+            "Zg {} -> {} pu: {}, about {freq_hz} Hz",
+            step.zg_from,
+            step.zg_to,
+            if grows { "grows" } else { "decays" }
+        ),
+        Kind::AdmittanceAbove { other, band } => {
+            format!("{} above {other} near 0 Hz (read as {}-{} Hz)", c.mode, band.0, band.1)
+        }
+        Kind::PositiveDamping { band } => format!("Re Y+ > 0 near 0 Hz (read as {}-{} Hz)", band.0, band.1),
+        Kind::MarginLarger { other, sweep: s } => format!("margin larger than {other}'s, {}", sweep(s)),
+        Kind::WiderScrRange { other } => format!("stable SCR range wider than {other}'s"),
+        Kind::AxisCharacter { band } => format!("d voltage-like, q current-like ({}-{} Hz)", band.0, band.1),
+        _ => String::new(),
+    }
+}
+
+/// A detail table: one row per claim and preset judged.
+fn claims_table(s: &mut String, ids: &[&str], ev: &Evidence) {
+    let _ = writeln!(s, "| claim (paper) | preset | the tool's numbers | verdict |\n|---|---|---|---|");
+    for id in ids {
+        let c = claim(id);
+        let mut first = true;
+        for (p, o) in outcomes(c, ev) {
+            let Some(o) = o else { continue };
+            let head = if first {
+                let who = if c.mode.is_empty() { String::new() } else { format!("**{}**, ", c.mode) };
+                let value = paper_value(c);
+                let value = if value.is_empty() { String::new() } else { format!(" ({})", esc(&value)) };
+                format!("{who}{}: {}{value}", c.figure, esc(c.text))
+            } else {
+                String::new()
+            };
+            first = false;
+            let _ = writeln!(s, "| {head} | {p} | {} | **{}** |", o.measured, esc(&o.label()));
+        }
+    }
+    s.push('\n');
+}
+
+fn eig_text(l: Complex64, digits: usize) -> String {
+    if l.im == 0.0 {
+        format!("{:.3} (real)", l.re)
+    } else {
+        format!("{:.3} +- j{:.digits$} ({:.2} Hz)", l.re, l.im.abs(), hz(l))
+    }
+}
+
+fn variant_row(s: &mut String, v: &Variant) {
+    let e = |r: &Result<Complex64, String>| r.as_ref().map(|l| eig_text(*l, 1)).unwrap_or_else(|e| e.clone());
+    let sweep = if v.stable_throughout {
+        format!(
+            "stable throughout (rightmost real part at most {:.2} 1/s)",
+            v.worst.map(|w| w.1).unwrap_or(f64::NAN)
+        )
+    } else {
+        let w = v.worst.map(|(z, r)| format!("; worst {r:+.2} 1/s at Zg {z:.3}")).unwrap_or_default();
+        match &v.critical {
+            Some(c) => format!(
+                "{} at Zg {:.4} pu, {:.2} Hz{w}",
+                if c.loses_stability { "loses stability" } else { "regains stability" },
+                c.zg,
+                c.freq_hz
+            ),
+            None => format!("unstable throughout{w}"),
+        }
+    };
+    let _ = writeln!(
+        s,
+        "| {} | {} | {} | {} | {} | **{}** |",
+        v.label,
+        e(&v.at_from),
+        e(&v.at_to),
+        sweep,
+        v.step_text,
+        if v.is_cure() { "yes" } else { "no" }
+    );
+}
+
+fn band_row(s: &mut String, m: &ModeEvidence) {
+    let span = |f: &dyn Fn(&super::evidence::BandPoint) -> f64| {
+        m.band.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+    };
+    let yp = span(&|p| p.y_plus.norm());
+    let sg = span(&|p| p.sigma);
+    let re = span(&|p| p.y_plus.re);
+    let res = resonance(&m.band)
+        .map(|(f, peak, med)| format!("peak {peak:.1} pu at {f:.2} Hz (median {med:.2})"))
+        .unwrap_or_else(|| "none".into());
+    let _ = writeln!(
+        s,
+        "| {} | {} | {:.3}-{:.3} | {:.3}-{:.3} | {:+.3} to {:+.3} | {res} |",
+        m.name, m.preset, yp.0, yp.1, sg.0, sg.1, re.0, re.1
+    );
+}
+
+/// Writes the document.
+pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
+    let mut s = String::new();
+    let fig = |name: &str| figures.iter().find(|(p, _)| p.ends_with(name)).map(|(p, _)| p.clone()).unwrap_or_default();
+    let demo = |n: &str| ev.get("paper-demo", n);
+    let lit = |n: &str| ev.get("paper-literal", n);
+    let cand = table::CANDIDATE;
+    let (pll, droop) = (table::PLL_STEP, table::DROOP_STEP);
+
+    let _ = writeln!(
+        s,
+        "# Reproducing the paper\n\n\
+         Generated by `hvc reproduce` from the model in this repository; `hvc reproduce --check` (run by the test \
+         command) fails if this file or its figures no longer match the code. Every number below is computed when \
+         the command runs; the paper's own numbers come from one table of claims in `src/reproduce/table.rs` \
+         (figure, mode, sweep or step, the paper's value, tolerance, kind of check), which drives both the \
+         computations and this text.\n\n\
+         Frequencies of eigenvalues are dq-frame damped frequencies `|Im lambda|/2pi` (dq 0 Hz is the 50 Hz \
+         fundamental). The PLL modes run the paper's step Zg {} -> {} pu, the droop modes {} -> {} pu, at \
+         t = {} s of a {} s run. Frequencies are compared with a tolerance of {:.0} %.\n",
+        pll.zg_from,
+        pll.zg_to,
+        droop.zg_from,
+        droop.zg_to,
+        demo("GFL").scenario.step.t,
+        demo("GFL").scenario.sim.t,
+        100.0 * claim("fig5-gfl").tolerance
+    );
+
+    // Presets.
+    let _ = writeln!(s, "## The parameter sets\n");
+    let calibrated_for = |p: &str| -> String {
+        let ids: Vec<String> = CLAIMS
+            .iter()
+            .filter(|c| c.calibrated_by.contains(&p))
+            .map(|c| format!("{} {} ({})", c.mode, c.figure, c.id))
+            .collect();
+        ids.join(", ")
+    };
+    let _ = writeln!(
+        s,
+        "- **paper-literal**: the paper's tables read literally (MODEL.md section 9 defaults). The table gives no \
+         voltage PI for HYB_PLL, so HYB_PLL uses GFM's.\n\
+         - **paper-demo**: gains chosen so that the phenomena the paper describes appear. It departs from the \
+         paper's text in every one of these keys (paper-literal -> paper-demo, SI units): {}. That is: every \
+         tabulated gain but kpi, a voltage feed-forward `vff = 1` where eq. (3) has none, a shorter delay, a Q-V \
+         droop on the droop modes (the paper tabulates none) and a d-axis virtual resistance `hpll.rv` on HYB_PLL, \
+         a law the paper does not have (MODEL.md section 10). Its values were tuned to: {}. Agreement there is \
+         **matched by calibration**, not predicted. Its droop and voltage gains are shared with HYB_DROOP, which \
+         they were not tuned for.\n\
+         - **{cand}**: paper-demo with HYB_PLL's own voltage PI (the paper gives none for HYB_PLL, so a per-mode \
+         value is legitimate) and two laws the paper does not have, found by an independent calculation to meet \
+         HYB_PLL's stability claim and its Fig. 2 ordering together (MODEL.md section 10). Its keys on HYB_PLL \
+         (paper-demo -> {cand}): {}. The other modes are paper-demo's, so this column is shown for HYB_PLL's claims \
+         only. Tuned to: {}.\n",
+        departures_all("paper-literal", "paper-demo").join(", "),
+        calibrated_for("paper-demo"),
+        departures(&preset("paper-demo", Mode::HYB_PLL).expect("preset"), &preset(cand, Mode::HYB_PLL).expect("preset"))
+            .join(", "),
+        calibrated_for(cand),
+    );
+
+    // Key and summary.
+    let _ = writeln!(s, "## Verdicts\n");
+    for (v, meaning) in KEY {
+        let _ = writeln!(s, "- **{v}**: {meaning}.");
+    }
+    let _ = writeln!(
+        s,
+        "\nA HYB_PLL verdict that rests on `hpll.rv` or `hpll.kqp` says so: without one of them HYB_PLL has no \
+         stable exporting operating point (section 6).\n\n\
+         Every claim, one line each (details in the sections below):\n\n\
+         | claim | where | paper-literal | paper-demo | {cand} |\n|---|---|---|---|---|"
+    );
+    for c in CLAIMS {
+        let cells: Vec<String> = outcomes(c, ev)
+            .into_iter()
+            .map(|(_, o)| match o {
+                Some(o) => esc(&o.label()),
+                None if independent(c) => "".into(),
+                None => "(= paper-demo)".into(),
+            })
+            .collect();
+        let what = if c.mode.is_empty() { esc(c.text) } else { format!("{}: {}", c.mode, esc(c.text)) };
+        let _ = writeln!(s, "| {what} | {} | {} |", c.figure, cells.join(" | "));
+    }
+    s.push('\n');
+
+    // 1. Figs. 5 and 6.
+    let _ = writeln!(s, "## 1. Small-signal stability along the paper's Zg sweeps (Figs. 5 and 6)\n");
+    claims_table(&mut s, &["fig5-gfl", "fig5-hyb-pll", "fig6-gfm", "fig6-hyb-droop"], ev);
+    let _ = writeln!(
+        s,
+        "![PLL modes: pole maps along the sweep]({})\n\n![Droop modes: pole maps along the sweep]({})\n",
+        fig("poles_pll.svg"),
+        fig("poles_droop.svg")
+    );
+
+    // 2. Margins and SCR ranges.
+    let _ = writeln!(s, "## 2. \"The stability margin is increased and the stable SCR range is expanded\"\n");
+    let _ = writeln!(
+        s,
+        "The margin is read as the rightmost real part of the spectrum at each of {} points of the paper's sweep: \
+         the hybrid's margin is larger where its rightmost real part lies left of the conventional mode's.\n",
+        demo("GFL").profile.len()
+    );
+    claims_table(&mut s, &["margin-pll", "margin-droop", "scr-pll", "scr-droop"], ev);
+    let _ = writeln!(s, "![Rightmost real part along the sweeps]({})\n", fig("margin.svg"));
+    let _ = writeln!(
+        s,
+        "Stable SCR intervals (SCR scanned from 50 down to 0.5, 301 points):\n\n| mode | paper-literal | paper-demo | {cand} |\n|---|---|---|---|"
+    );
+    for (name, _) in Mode::PAPER {
+        let note = |m: &ModeEvidence| {
+            let r = if m.scr_ranges.is_empty() {
+                "none".to_string()
+            } else {
+                m.scr_ranges.iter().map(|(lo, hi)| format!("{lo:.2} to {hi:.2}")).collect::<Vec<_>>().join(", ")
+            };
+            match m.scr_infeasible_below {
+                Some(scr) => format!("{r} (no operating point below SCR {scr:.2})"),
+                None => r,
+            }
+        };
+        let c = if name == "HYB_PLL" { note(ev.get(cand, name)) } else { "(= paper-demo)".into() };
+        let _ = writeln!(s, "| {name} | {} | {} | {c} |", note(lit(name)), note(demo(name)));
+    }
+    s.push('\n');
+
+    // 3. Steps.
+    let _ = writeln!(s, "## 3. Time-domain grid steps (Figs. 7 and 8)\n");
+    let _ = writeln!(
+        s,
+        "The dominant oscillation of P after the step, by matrix pencil on the nonlinear run (FFT peak in brackets). \
+         A run that diverges while the linearisation after the step is stable is a large-signal loss of \
+         synchronism, not the oscillatory growth the paper shows, and is not counted as reproducing it.\n"
+    );
+    claims_table(&mut s, &["fig7-gfl", "fig7-hyb-pll", "fig8-gfm", "fig8-hyb-droop"], ev);
+    let _ = writeln!(
+        s,
+        "![PLL modes: P after the grid step]({})\n\n![Droop modes: P after the grid step]({})\n",
+        fig("time_pll.svg"),
+        fig("time_droop.svg")
+    );
+
+    // 4. Fig. 2.
+    let (b0, b1) = table::LOW_BAND;
+    let _ = writeln!(s, "## 4. Port admittance near 0 Hz (Fig. 2)\n");
+    let _ = writeln!(
+        s,
+        "Fig. 2 states no line impedance; the device admittance depends on it through the operating point. All \
+         four modes are compared at one Zg, {} pu, and re-checked at {} pu. \"Around 0 Hz\" is read as the \
+         dq-frame band {b0}-{b1} Hz ({} log-spaced frequencies; natural frame {}-{} Hz), and each relation is \
+         judged in two metrics, `|Y+|` and the largest singular value sigma_max of Y_dq (pu); where they disagree \
+         the verdict says so.\n",
+        table::FIG2_ZG,
+        table::FIG2_ZG_ALT,
+        demo("GFM").band.len(),
+        50.0 + b0,
+        50.0 + b1
+    );
+    let _ = writeln!(
+        s,
+        "| mode | preset | \\|Y+\\| (pu) | sigma_max (pu) | Re Y+ (pu) | resonance in the band |\n|---|---|---|---|---|---|"
+    );
+    for p in PRESETS {
+        for (name, _) in Mode::PAPER {
+            if p == cand && name != "HYB_PLL" {
+                continue;
+            }
+            band_row(&mut s, ev.get(p, name));
+        }
+    }
+    s.push('\n');
+    claims_table(
+        &mut s,
+        &[
+            "fig2-hyb-pll-gfm",
+            "fig2-hyb-droop-gfm",
+            "fig2-gfm-gfl",
+            "fig2-hyb-pll-gfl",
+            "fig2-hyb-droop-gfl",
+            "fig2-hyb-pll-damping",
+        ],
+        ev,
+    );
+    let _ = writeln!(s, "![Port admittance |Y+| of the four modes]({})\n", fig("admittance.svg"));
+
+    // 5. Axes.
+    let _ = writeln!(s, "## 5. Thevenin d axis, Norton q axis (eqs. (1)-(3))\n");
+    let _ = writeln!(
+        s,
+        "A voltage-controlled axis should look stiff from the grid (a large admittance), a current-controlled one \
+         soft. The test: over {b0}-{b1} Hz at Zg {} pu, `|Ydd|` (PCC-voltage frame) above the line's own admittance \
+         `1/|Rg + j Zg|` (d voltage-like), `|Yqq|` below it (q current-like).\n",
+        table::FIG2_ZG
+    );
+    claims_table(&mut s, &["axes-hyb-droop", "axes-hyb-pll"], ev);
+
+    // 6. HYB_PLL as written.
+    let _ = writeln!(s, "## 6. Why HYB_PLL as written is unstable whenever it exports power, and what cures it\n");
+    let _ = writeln!(
+        s,
+        "HYB_PLL fixes the d-axis voltage and the q-axis current, and its PLL aligns the frame with the PCC \
+         voltage. No loop acts on active power, so only the q current and the d voltage, through the line, fix \
+         the operating angle. MODEL.md argues quasi-statically that the exporting equilibrium then has a real \
+         right-half-plane eigenvalue whatever the gains. The tool's eigenvalues check it rather than assume it.\n\n\
+         Rightmost eigenvalue of HYB_PLL with the literal gains across the paper's sweep:\n\n\
+         | Zg (pu) | rightmost eigenvalue (1/s) |\n|---|---|"
+    );
+    for (zg, l) in &ev.hyb_pll_rhp {
+        let _ = writeln!(s, "| {zg:.1} | {} |", eig_text(*l, 2));
+    }
+    let _ = writeln!(
+        s,
+        "\nA variant counts as a cure only if it is stable at every point of the sweep Zg {} -> {} pu and its \
+         step {} -> {} pu decays:\n\n\
+         | variant | rightmost at Zg {} (1/s) | rightmost at Zg {} (1/s) | over the sweep | the step | cure |\n\
+         |---|---|---|---|---|---|",
+        table::PLL_SWEEP.0,
+        table::PLL_SWEEP.1,
+        pll.zg_from,
+        pll.zg_to,
+        pll.zg_from,
+        pll.zg_to
+    );
+    for v in &ev.variants {
+        variant_row(&mut s, v);
+    }
+    let cures: Vec<&str> = ev.variants.iter().filter(|v| v.is_cure()).map(|v| v.label.as_str()).collect();
+    let local: Vec<&str> = ev
+        .variants
+        .iter()
+        .filter(|v| !v.is_cure() && v.at_from.as_ref().is_ok_and(|l| l.re < 0.0))
+        .map(|v| v.label.as_str())
+        .collect();
+    let _ = writeln!(
+        s,
+        "\nCures over the whole sweep and the step: {}. Stable at Zg {} only, so not cures: {}.\n",
+        if cures.is_empty() { "none".into() } else { cures.join("; ") },
+        pll.zg_from,
+        if local.is_empty() { "none".into() } else { local.join("; ") }
+    );
+    let _ = writeln!(
+        s,
+        "Importing instead of exporting (P = {:.1} pu), over the same sweep:\n\n| case | over the sweep |\n|---|---|",
+        -lit("HYB_PLL").scenario.op.p()
+    );
+    for (label, crit, starts) in &ev.importing {
+        let t = match crit {
+            Some(c) => format!(
+                "{} at Zg {:.4} pu, {:.2} Hz",
+                if c.loses_stability { "loses stability" } else { "regains stability" },
+                c.zg,
+                c.freq_hz
+            ),
+            None if *starts => "stable throughout".into(),
+            None => "unstable throughout".into(),
+        };
+        let _ = writeln!(s, "| {label} | {t} |");
+    }
+    let holds: Vec<&str> = ev
+        .importing
+        .iter()
+        .filter(|(_, c, st)| c.is_none() && *st)
+        .map(|(l, _, _)| l.as_str())
+        .collect();
+    let _ = writeln!(
+        s,
+        "\n\"Stable when importing\" holds for: {}; not for the other gain sets.\n",
+        if holds.is_empty() { "none".into() } else { holds.join("; ") }
+    );
+
+    // 7. Candidate.
+    let c = ev.get(cand, "HYB_PLL");
+    let g = demo("GFM");
+    let _ = writeln!(s, "## 7. The {cand} setting: HYB_PLL stable and above GFM in Fig. 2\n");
+    let (cb0, cb1) = table::CANDIDATE_BAND;
+    let in_band = |m: &ModeEvidence| -> Vec<(f64, f64, f64)> {
+        m.band.iter().filter(|p| p.f_hz >= cb0 * 0.999 && p.f_hz <= cb1 * 1.001).map(|p| (p.f_hz, y_plus_abs(p), p.y_plus.re)).collect()
+    };
+    let (cy, gy) = (in_band(c), in_band(g));
+    let span = |v: &[(f64, f64, f64)], k: usize| {
+        v.iter().map(|x| if k == 1 { x.1 } else { x.2 }).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+    };
+    let step_f = super::evidence::dominant(&c.report).map(|d| d.freq_hz);
+    let paper_f = claim("fig7-hyb-pll").freq_hz().unwrap_or(f64::NAN);
+    let _ = writeln!(
+        s,
+        "With {cand}, HYB_PLL is {} over Zg {} -> {} pu. At Zg {} pu, over {cb0}-{cb1} Hz, its `|Y+|` is {:.2}-{:.2} pu \
+         against GFM's {:.2}-{:.2} pu (paper-demo), with Re Y+ between {:.3} and {:.3} pu. Its limits: the ordering \
+         `|Y+|` above GFM's {} (searched from {b0} to 100 Hz); the step oscillation is {} against the \
+         paper's {paper_f} Hz, so that frequency is still not matched; and it rests on `hpll.rv` and `hpll.kqp`, \
+         laws the paper does not have. Being tuned to these two claims, its agreement with them is matched by \
+         calibration.\n",
+        crit_text(c),
+        table::PLL_SWEEP.0,
+        table::PLL_SWEEP.1,
+        table::FIG2_ZG,
+        span(&cy, 1).0,
+        span(&cy, 1).1,
+        span(&gy, 1).0,
+        span(&gy, 1).1,
+        span(&cy, 2).0,
+        span(&cy, 2).1,
+        ev.candidate_order_fails
+            .map(|(a, b)| format!("first fails between {a:.2} and {b:.2} Hz"))
+            .unwrap_or_else(|| "holds throughout".into()),
+        step_f.map(|f| format!("{f:.2} Hz")).unwrap_or_else(|| "not found".into()),
+    );
+    let _ = writeln!(
+        s,
+        "Robustness: each of its five HYB_PLL parameters moved by -20 % and +20 %, the rest kept. Columns as in \
+         section 6, then the smallest ratio of its `|Y+|` to GFM's and the smallest Re Y+ over {cb0}-{cb1} Hz at \
+         Zg {} pu.\n\n\
+         | variant | rightmost at Zg {} (1/s) | rightmost at Zg {} (1/s) | over the sweep | the step | cure | min \\|Y+\\|/\\|Y+ GFM\\| | min Re Y+ (pu) |\n\
+         |---|---|---|---|---|---|---|---|",
+        table::FIG2_ZG,
+        pll.zg_from,
+        pll.zg_to
+    );
+    for r in &ev.robustness {
+        let mut row = String::new();
+        variant_row(&mut row, &r.variant);
+        let _ = writeln!(s, "{} {:.3} | {:+.3} |", row.trim_end(), r.min_ratio, r.min_re);
+    }
+    let all_hold = ev.robustness.iter().all(|r| r.variant.is_cure() && r.min_ratio > 1.0 && r.min_re > 0.0);
+    let failing: Vec<&str> = ev
+        .robustness
+        .iter()
+        .filter(|r| !(r.variant.is_cure() && r.min_ratio > 1.0 && r.min_re > 0.0))
+        .map(|r| r.label.as_str())
+        .collect();
+    let _ = writeln!(
+        s,
+        "\n{}\n",
+        if all_hold {
+            format!("All ten moves keep both claims (stable over the sweep and the step, `|Y+|` above GFM's with Re Y+ > 0 over {cb0}-{cb1} Hz).")
+        } else {
+            format!("Moves that lose a claim: {}.", failing.join(", "))
+        }
+    );
+
+    // 8. Literal table.
+    let l = lit("GFL");
+    let cl = &l.scenario.ctrl;
+    let _ = writeln!(s, "## 8. Why the literal table does not show the claimed instabilities\n");
+    let _ = writeln!(
+        s,
+        "- The current PI `kpi = {}`, `kii = {}` has its zero at kii/kpi = {:.2} rad/s: over every frequency of \
+         interest the current loop acts as a proportional loop only, unlike paper-demo's (kii = {} V/(A s), \
+         zero at {:.0} rad/s).\n\
+         - The P-w droop `mp = {:.4e}` rad/s per W is {:.3} % of w0 per pu of power, a very stiff droop: GFM stays \
+         stable down to Zg = {} ({}).\n\
+         - With the literal gains GFL loses stability only at {}, not with the oscillation of the paper; with the \
+         paper-demo gains it crosses at {}.\n",
+        cl.kpi,
+        cl.kii,
+        cl.kii / cl.kpi,
+        demo("GFL").scenario.ctrl.kii,
+        demo("GFL").scenario.ctrl.kii / demo("GFL").scenario.ctrl.kpi,
+        cl.mp,
+        100.0 * cl.mp * l.scenario.base.sbase / (std::f64::consts::TAU * l.scenario.base.f0),
+        table::DROOP_SWEEP.1,
+        ev.literal_gfm_crossing
+            .as_ref()
+            .map(|c| {
+                let states: Vec<&str> = c.states.iter().take(4).map(|(n, _)| n.as_str()).collect();
+                format!("it first crosses at Zg = {:.4} pu, {:.0} Hz, a mode of {}", c.zg, c.freq_hz, states.join(", "))
+            })
+            .unwrap_or_else(|| "no crossing above Zg 0.01 pu".into()),
+        l.critical.as_ref().map(|c| format!("Zg = {:.4} pu, {:.2} Hz", c.zg, c.freq_hz)).unwrap_or_else(|| "no Zg of the sweep".into()),
+        demo("GFL")
+            .critical
+            .as_ref()
+            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz, by calibration", c.zg, c.freq_hz))
+            .unwrap_or_else(|| "no Zg of the sweep".into()),
+    );
+
+    // 9. The rest.
+    let _ = writeln!(s, "## 9. What the tool cannot test, and the paper's own slips\n");
+    claims_table(
+        &mut s,
+        &["experiments", "overcurrent", "fig7-caption", "fig8-caption", "line-labels", "voltage-pi", "step-time"],
+        ev,
+    );
+    let _ = writeln!(
+        s,
+        "The experiments are out of scope because the tool models the paper's averaged system (ideal DC link, no \
+         switching, no sensors, no limiter), not the platform; since the paper reports the same frequencies for \
+         its experiments as for its simulations, the simulation rows above carry the comparison.\n"
+    );
+    s
+}
