@@ -108,7 +108,26 @@ fn paper_value(c: &Claim) -> String {
         Kind::MarginLarger { other, sweep: s } => format!("margin larger than {other}'s, {}", sweep(s)),
         Kind::WiderScrRange { other } => format!("stable SCR range wider than {other}'s"),
         Kind::AxisCharacter { band } => format!("d voltage-like, q current-like ({}-{} Hz)", band.0, band.1),
-        _ => String::new(),
+        Kind::Experiment { experiment, rating_w, .. } => format!(
+            "{:.1} kW platform: {} Hz",
+            rating_w / 1000.0,
+            experiment.iter().map(|f| f.to_string()).collect::<Vec<_>>().join(", ")
+        ),
+        Kind::CaptionScr { step_of } => {
+            let st = claim(step_of).step().expect("a step claim");
+            format!(
+                "SCR {} from {} to {}",
+                if st.caption_says_decrease { "decreases" } else { "increases" },
+                st.caption_scr.0,
+                st.caption_scr.1
+            )
+        }
+        Kind::LineLabels { strong_h, weak_h } => {
+            format!("strong grid Lg = {:.0} mH, weak grid Lg = {:.0} mH", strong_h * 1e3, weak_h * 1e3)
+        }
+        Kind::VoltagePiGiven { modes } => format!("kpv, kiv given for {} only", modes.join(" and ")),
+        Kind::StepTime { step_of } => format!("step at t = {} s", claim(step_of).step().expect("a step claim").t_paper),
+        Kind::Overcurrent { .. } => String::new(),
     }
 }
 
@@ -274,7 +293,9 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
                 None => "(= paper-demo)".into(),
             })
             .collect();
-        let what = if c.mode.is_empty() { esc(c.text) } else { format!("{}: {}", c.mode, esc(c.text)) };
+        let value = paper_value(c);
+        let text = if value.is_empty() { c.text.to_string() } else { format!("{} ({value})", c.text) };
+        let what = if c.mode.is_empty() { esc(&text) } else { format!("{}: {}", c.mode, esc(&text)) };
         let _ = writeln!(s, "| {what} | {} | {} |", c.figure, cells.join(" | "));
     }
     s.push('\n');

@@ -466,14 +466,18 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             Outcome::new(
                 v,
                 format!(
-                    "\\|Ydd\\| {:.3}-{:.3} pu ({}), \\|Yqq\\| {:.3}-{:.3} pu ({}), against the line's {:.3} pu",
+                    "\\|Ydd\\| {:.3}-{:.3} pu ({}), \\|Yqq\\| {:.3}-{:.3} pu ({}), against the line's {:.3} pu{}",
                     d.0,
                     d.1,
                     if d_voltage { "voltage-like".to_string() } else { format!("not voltage-like on {} Hz", ranges_text(&d_where, 2)) },
                     q.0,
                     q.1,
                     if q_current { "current-like".to_string() } else { format!("not current-like on {} Hz", ranges_text(&q_where, 2)) },
-                    e.y_line
+                    e.y_line,
+                    e.at_fig2
+                        .filter(|l| l.re >= 0.0)
+                        .map(|l| format!("; the closed loop is unstable at this Zg (rightmost {:+.2} 1/s)", l.re))
+                        .unwrap_or_default()
                 ),
             )
         }
@@ -515,16 +519,20 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             let (s0, s1) = (1.0 / step.zg_from, 1.0 / step.zg_to);
             let (c0, c1) = step.caption_scr;
             let close = |a: f64, b: f64| (a / b - 1.0).abs() <= c.tolerance;
-            let ok = close(s0, c0) && close(s1, c1) && (s1 > s0) == (c1 > c0) && (c.text.contains("decreases") == (c1 < c0));
+            let says_fall = step.caption_says_decrease;
+            let ok = close(s0, c0) && close(s1, c1) && (s1 > s0) == (c1 > c0) && says_fall == (c1 < c0);
             Outcome::new(
                 if ok { Verdict::PaperConsistent } else { Verdict::PaperInconsistent },
                 format!(
-                    "Zg {} -> {} pu is SCR {:.2} -> {:.2} (SCR {}); the caption's {} -> {} {}",
+                    "Zg {} -> {} pu is SCR {:.2} -> {:.2} (SCR {}); the caption calls {} -> {} a {}, and {} -> {} {}",
                     step.zg_from,
                     step.zg_to,
                     s0,
                     s1,
                     if s1 > s0 { "rises" } else { "falls" },
+                    c0,
+                    c1,
+                    if says_fall { "decrease" } else { "increase" },
                     c0,
                     c1,
                     if c1 > c0 { "is a rise" } else { "is a fall" }
