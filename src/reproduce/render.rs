@@ -227,9 +227,10 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
          the command runs; the paper's own numbers come from one table of claims in `src/reproduce/table.rs` \
          (figure, mode, sweep or step, the paper's value, tolerance, kind of check), which drives both the \
          computations and this text.\n\n\
-         Frequencies of eigenvalues are dq-frame damped frequencies `|Im lambda|/2pi` (dq 0 Hz is the 50 Hz \
+         Frequencies of eigenvalues are dq-frame damped frequencies `|Im lambda|/2pi` (dq 0 Hz is the {} Hz \
          fundamental). The PLL modes run the paper's step Zg {} -> {} pu, the droop modes {} -> {} pu, at \
          t = {} s of a {} s run. Frequencies are compared with a tolerance of {:.0} %.\n",
+        demo("GFL").scenario.base.f0,
         pll.zg_from,
         pll.zg_to,
         droop.zg_from,
@@ -370,8 +371,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         table::FIG2_ZG,
         table::FIG2_ZG_ALT,
         demo("GFM").band.len(),
-        50.0 + b0,
-        50.0 + b1
+        demo("GFM").scenario.base.f0 + b0,
+        demo("GFM").scenario.base.f0 + b1
     );
     let _ = writeln!(
         s,

@@ -1,0 +1,223 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! The reproduction (issue 11): the claim table, the verdict rules, and the
+//! physics behind the new verdicts (the HYB_PLL candidate, the cures that
+//! hold only locally, the virtual resistance making the d axis current-like).
+
+use hvc::analysis::modal::{closed_loop_eigenvalues, rightmost};
+use hvc::analysis::sweep::{critical, grid};
+use hvc::model::presets::{paper_sweep, preset};
+use hvc::model::scenario::OpSpec;
+use hvc::model::{Mode, Params};
+use hvc::reproduce::evidence::{band, gather, variant, BandPoint, PRESETS};
+use hvc::reproduce::table::{claim, Kind, CANDIDATE, CLAIMS, FIG2_ZG, LOW_BAND};
+use hvc::reproduce::verdict::{applies, judge, relation_verdict, Verdict};
+use num_complex::Complex64;
+use std::sync::OnceLock;
+
+fn evidence() -> &'static hvc::reproduce::evidence::Evidence {
+    static EV: OnceLock<hvc::reproduce::evidence::Evidence> = OnceLock::new();
+    EV.get_or_init(|| gather().expect("the reproduction's evidence computes"))
+}
+
+fn max_re(params: &Params, zg: f64) -> f64 {
+    rightmost(&closed_loop_eigenvalues(&params.with_zg(zg)).unwrap()).unwrap().re
+}
+
+#[test]
+fn the_table_agrees_with_the_presets_and_references_only_its_own_rows() {
+    let mut ids: Vec<&str> = CLAIMS.iter().map(|c| c.id).collect();
+    ids.sort();
+    ids.dedup();
+    assert_eq!(ids.len(), CLAIMS.len(), "claim ids are unique");
+    for c in CLAIMS {
+        if let Some(m) = Mode::from_name(c.mode) {
+            if let Some(sweep) = c.sweep() {
+                assert_eq!(sweep, paper_sweep(m), "{}: the table's sweep is the presets' sweep", c.id);
+            }
+            if let Some(step) = c.step() {
+                let sc = preset("paper-demo", m).unwrap();
+                assert_eq!((step.zg_from, step.zg_to), (sc.zg, sc.step.zg_to), "{}: the presets' step", c.id);
+            }
+        }
+        match c.kind {
+            Kind::Experiment { simulated, .. } => {
+                for id in simulated {
+                    assert!(claim(id).freq_hz().is_some(), "{id} gives a frequency");
+                }
+            }
+            Kind::Overcurrent { step_of } | Kind::CaptionScr { step_of } | Kind::StepTime { step_of } => {
+                assert!(claim(step_of).step().is_some(), "{step_of} has a step");
+            }
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn the_paper_numbers_appear_in_the_table_only() {
+    // Every number of the paper the table holds, as it would be typed.
+    let paper = ["38.8", "11.29", "38.1", "39.4", "11.08", "4.4", "95", "0.095", "0.011", "1500", "1.5 kW"];
+    for (name, src) in [
+        ("render.rs", include_str!("../src/reproduce/render.rs")),
+        ("verdict.rs", include_str!("../src/reproduce/verdict.rs")),
+        ("evidence.rs", include_str!("../src/reproduce/evidence.rs")),
+        ("figures.rs", include_str!("../src/reproduce/figures.rs")),
+    ] {
+        for n in paper {
+            let hit = src.match_indices(n).any(|(i, _)| {
+                let before = src[..i].chars().last().unwrap_or(' ');
+                let after = src[i + n.len()..].chars().next().unwrap_or(' ');
+                !before.is_ascii_digit() && before != '.' && !after.is_ascii_digit()
+            });
+            assert!(!hit, "{name} writes the paper's number {n}; it belongs in table.rs");
+        }
+    }
+}
+
+fn flat_band(values: &[(f64, f64)]) -> Vec<BandPoint> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(k, &(yp, sg))| BandPoint {
+            f_hz: 0.1 * (k + 1) as f64,
+            y_plus: Complex64::new(yp, 0.0),
+            sigma: sg,
+            ydd: sg,
+            yqq: yp,
+        })
+        .collect()
+}
+
+#[test]
+fn an_admittance_relation_names_the_metric_and_the_part_of_the_band_where_it_holds() {
+    let b = flat_band(&[(1.0, 1.0); 4]);
+    let (v, _, _) = relation_verdict(&flat_band(&[(2.0, 2.0); 4]), &b, 1.0);
+    assert_eq!(v, Verdict::Reproduced);
+    let (v, _, _) = relation_verdict(&flat_band(&[(0.5, 2.0); 4]), &b, 1.0);
+    assert_eq!(v, Verdict::MetricDependent, "above in sigma_max only");
+    let (v, yp, _) = relation_verdict(&flat_band(&[(0.5, 0.5), (2.0, 2.0), (2.0, 2.0), (0.5, 0.5)]), &b, 1.0);
+    assert_eq!(v, Verdict::HoldsInPart);
+    assert_eq!(yp.len(), 1);
+    assert!((yp[0].0 - 0.2).abs() < 1e-12 && (yp[0].1 - 0.3).abs() < 1e-12, "{yp:?}");
+    let (v, _, _) = relation_verdict(&flat_band(&[(0.5, 0.5); 4]), &b, 1.0);
+    assert_eq!(v, Verdict::NotReproduced);
+}
+
+#[test]
+fn no_verdict_says_reproduced_where_the_preset_was_tuned_to_the_claim() {
+    let ev = evidence();
+    let mut calibrated_seen = 0;
+    for c in CLAIMS {
+        for p in PRESETS {
+            if !applies(c, p) {
+                continue;
+            }
+            let o = judge(c, p, ev);
+            if c.calibrated_by.contains(&p) {
+                calibrated_seen += 1;
+                assert_ne!(o.verdict, Verdict::Reproduced, "{} under {p}: {}", c.id, o.measured);
+                assert_ne!(o.verdict, Verdict::FrequencyDiffers { calibrated: false }, "{} under {p}", c.id);
+            }
+            if c.mode == "HYB_PLL" && p != "paper-literal" && !matches!(c.kind, Kind::VoltagePiGiven { .. }) {
+                assert!(o.label().contains("a law the paper does not have"), "{} under {p}: {}", c.id, o.label());
+            }
+        }
+    }
+    assert!(calibrated_seen >= 6, "the GFL and GFM boundaries and steps are calibrated");
+    // The calibrated boundaries do match: paper-demo's GFL and GFM.
+    for id in ["fig5-gfl", "fig6-gfm"] {
+        assert_eq!(judge(claim(id), "paper-demo", ev).verdict, Verdict::MatchedByCalibration, "{id}");
+    }
+}
+
+#[test]
+fn every_claim_has_a_row_in_the_document() {
+    let doc = hvc::reproduce::build().unwrap();
+    for c in CLAIMS {
+        assert!(doc.markdown.contains(c.text), "{} has no row", c.id);
+    }
+    assert!(!doc.markdown.contains("****"), "an empty bold mode");
+}
+
+#[test]
+fn the_candidate_is_stable_over_the_sweep_and_above_gfm_with_positive_damping_at_low_frequency() {
+    let cand = Params::from_scenario(&preset(CANDIDATE, Mode::HYB_PLL).unwrap()).unwrap();
+    let (from, to) = paper_sweep(Mode::HYB_PLL);
+    for zg in grid(from, to, 36) {
+        assert!(max_re(&cand, zg) < -10.0, "candidate at Zg {zg}: {}", max_re(&cand, zg));
+    }
+    let gfm_sc = preset(CANDIDATE, Mode::GFM).unwrap();
+    assert_eq!(gfm_sc.to_json(), preset("paper-demo", Mode::GFM).unwrap().to_json(), "GFM stays paper-demo");
+    let gfm = Params::from_scenario(&gfm_sc).unwrap();
+    let (c, g) = (band(&cand, FIG2_ZG, (0.1, 1.0)).unwrap(), band(&gfm, FIG2_ZG, (0.1, 1.0)).unwrap());
+    for (a, b) in c.iter().zip(&g) {
+        assert!(a.y_plus.norm() > 1.3 * b.y_plus.norm(), "at {} Hz: {} vs {}", a.f_hz, a.y_plus, b.y_plus);
+        assert!(a.y_plus.re > 0.0, "positive damping at {} Hz: {}", a.f_hz, a.y_plus);
+    }
+    // Its limit: the ordering does not last; by 20 Hz GFM is above again.
+    let (c, g) = (band(&cand, FIG2_ZG, (10.0, 20.0)).unwrap(), band(&gfm, FIG2_ZG, (10.0, 20.0)).unwrap());
+    assert!(c.last().unwrap().y_plus.norm() < g.last().unwrap().y_plus.norm());
+}
+
+#[test]
+fn a_virtual_resistance_makes_the_hybrid_d_axis_a_resistor_not_a_voltage_source() {
+    // With rv, Vd_ref = Vd - rv (i_ld - Id0): where the voltage loop is stiff
+    // the d axis is a resistance rv, |Ydd| = Zbase / rv in pu.
+    let sc = preset("paper-demo", Mode::HYB_PLL).unwrap();
+    let p = Params::from_scenario(&sc).unwrap();
+    let b = band(&p, FIG2_ZG, LOW_BAND).unwrap();
+    let expected = p.base.zbase / sc.ctrl.hpll.rv;
+    for pt in &b {
+        assert!((pt.ydd / expected - 1.0).abs() < 0.02, "at {} Hz |Ydd| {} vs Zbase/rv {}", pt.f_hz, pt.ydd, expected);
+    }
+    // Without rv (the literal gains) the d axis is stiff: far above 1/rv.
+    let lit = Params::from_scenario(&preset("paper-literal", Mode::HYB_PLL).unwrap()).unwrap();
+    assert!(band(&lit, FIG2_ZG, LOW_BAND).unwrap().iter().all(|pt| pt.ydd > 5.0));
+}
+
+#[test]
+fn a_cure_that_is_stable_at_the_start_only_is_not_a_cure() {
+    let mut sc = preset("paper-demo", Mode::HYB_PLL).unwrap();
+    sc.ctrl.hpll.rv = 0.0;
+    sc.ctrl.hpll.kqp = -0.02;
+    let v = variant("kqp -0.02", sc).unwrap();
+    assert!(v.at_from.as_ref().unwrap().re < 0.0, "stable at Zg 0.7");
+    assert!(v.at_to.as_ref().unwrap().re > 0.0, "unstable at Zg 0.8");
+    assert!(!v.stable_throughout && !v.is_cure());
+    let c = v.critical.expect("a crossing in the sweep");
+    assert!(c.loses_stability && c.zg > 0.7 && c.zg < 0.8, "{c:?}");
+    // The paper-demo rv = 30 ohm holds over the sweep and the step.
+    let v = variant("rv 30", preset("paper-demo", Mode::HYB_PLL).unwrap()).unwrap();
+    assert!(v.is_cure(), "{}", v.step_text);
+}
+
+#[test]
+fn hyb_pll_without_rv_is_unstable_when_importing_with_the_demo_gains_but_not_with_the_literal_ones() {
+    let import = |name: &str, rv: Option<f64>| {
+        let mut sc = preset(name, Mode::HYB_PLL).unwrap();
+        if let Some(rv) = rv {
+            sc.ctrl.hpll.rv = rv;
+        }
+        sc.op = OpSpec::PQ { p: -0.5, q: 0.0 };
+        Params::from_scenario(&sc).unwrap()
+    };
+    let lit = import("paper-literal", None);
+    assert!(critical(&lit, 0.2, 0.9, 141).unwrap().is_none() && max_re(&lit, 0.2) < 0.0);
+    // MODEL.md section 11 (independent implementation): 0.648 pu, 108.7 Hz.
+    let c = critical(&import("paper-demo", Some(0.0)), 0.2, 0.9, 141).unwrap().expect("a crossing");
+    assert!((c.zg - 0.648).abs() < 2e-3 && (c.freq_hz / 108.7 - 1.0).abs() < 0.01, "{c:?}");
+}
+
+#[test]
+fn an_unstable_starting_equilibrium_drifts_before_the_step_and_is_not_read_as_a_decay() {
+    let ev = evidence();
+    let v = ev.variants.iter().find(|v| v.label == "demo gains without rv").unwrap();
+    assert!(v.at_from.as_ref().unwrap().re > 10.0);
+    assert_eq!(v.step_fails, Some(true), "{}", v.step_text);
+    assert!(v.step_text.contains("drifts"), "{}", v.step_text);
+    assert!(!v.step_text.contains("decays"), "{}", v.step_text);
+    // The stable paper-demo modes stay at rest before their step.
+    for name in ["GFM", "GFL", "HYB_DROOP", "HYB_PLL"] {
+        assert!(ev.get("paper-demo", name).step.pre_drift < 1e-6, "{name}");
+    }
+}
