@@ -205,8 +205,9 @@ pub fn run_text(m: &ModeEvidence) -> String {
         }
     });
     let fft = m.report.oscillation.fft_peak_hz.map(|f| format!(" [FFT {f:.2} Hz]")).unwrap_or_default();
+    let grows = dominant(&m.report).is_some_and(|d| d.grows);
     let rest = match m.step.why_not() {
-        Some(w) if m.run.diverged.is_none() => format!("; {w}"),
+        Some(w) if m.run.diverged.is_none() && !grows => format!("; {w}"),
         Some(_) => String::new(),
         None => "; settles at the new equilibrium".into(),
     };
