@@ -50,9 +50,16 @@ pub struct StepOutcome {
     /// [`END_WINDOW`] s, pu.
     pub end_p: f64,
     pub end_spread: f64,
+    /// Largest `|P - P_after|` after the step, pu.
+    pub max_dev: f64,
+    pub diverged: bool,
     /// No divergence, no drift before the step, and the run ends at rest at
+    /// the new equilibrium, or (a slow mode) the linearisation after the step
+    /// is stable and P has closed more than half of its largest distance to
     /// the new equilibrium.
     pub settles: bool,
+    /// Settles by the second rule: still on its way at the end of the run.
+    pub slow: bool,
 }
 
 /// Window at the end of a run over which "at rest" is judged, s.
@@ -73,20 +80,51 @@ fn step_outcome(run: &SimRun, report: &SimReport, t_step: f64) -> StepOutcome {
         (None, Some(e)) => Err(e.clone()),
         (None, None) => Err("not computed".into()),
     };
-    let settles = run.diverged.is_none()
-        && pre_drift < REST_PU
-        && hi - lo < REST_PU
-        && after_p.as_ref().is_ok_and(|p| (end_p - p).abs() < REST_PU);
-    StepOutcome { pre_drift, after_p, end_p, end_spread: hi - lo, settles }
+    let max_dev = match &after_p {
+        Ok(pa) => run.samples.iter().filter(|s| s.t >= t_step).map(|s| (s.p - pa).abs()).fold(0.0, f64::max),
+        Err(_) => f64::NAN,
+    };
+    let clean = run.diverged.is_none() && pre_drift < REST_PU;
+    let end_dev = after_p.as_ref().map(|p| (end_p - p).abs()).unwrap_or(f64::NAN);
+    let at_rest = clean && hi - lo < REST_PU && end_dev < REST_PU;
+    let linear_stable = report.linear.as_ref().is_some_and(|l| l.stable);
+    let slow = !at_rest && clean && linear_stable && end_dev < 0.5 * max_dev;
+    StepOutcome {
+        pre_drift,
+        after_p,
+        end_p,
+        end_spread: hi - lo,
+        max_dev,
+        diverged: run.diverged.is_some(),
+        settles: at_rest || slow,
+        slow,
+    }
 }
 
 impl StepOutcome {
+    /// How a settling run settles, as a clause.
+    pub fn settle_text(&self) -> String {
+        match (&self.after_p, self.slow) {
+            (Ok(p), true) => format!(
+                ", approaches the new equilibrium slowly (P {:.3} pu at the end, {:.3} pu at the equilibrium, from a largest distance of {:.3} pu)",
+                self.end_p, p, self.max_dev
+            ),
+            _ => ", settles at the new equilibrium".into(),
+        }
+    }
+
     /// Why the run does not count as settling, if it does not.
     pub fn why_not(&self) -> Option<String> {
         if self.settles {
             return None;
         }
         let mut r = Vec::new();
+        if self.diverged {
+            if let Err(e) = &self.after_p {
+                r.push(format!("with the references frozen there is no equilibrium after the step ({e})"));
+            }
+            return (!r.is_empty()).then(|| r.join("; "));
+        }
         if self.pre_drift >= REST_PU {
             r.push(format!(
                 "the equilibrium before the step is unstable (P drifts by {:.3} pu before the step)",
@@ -378,9 +416,10 @@ pub fn variant(label: &str, sc: Scenario) -> Result<Variant, ModelError> {
                 (None, None) if out.settles => "no oscillation found".into(),
                 (None, None) => "does not diverge".into(),
             };
-            match out.why_not() {
-                Some(w) => text = format!("{text}; {w}"),
-                None => text.push_str(", settles at the new equilibrium"),
+            if out.settles {
+                text.push_str(&out.settle_text());
+            } else if let Some(w) = out.why_not() {
+                text = format!("{text}; {w}");
             }
             (Some(fails), text)
         }

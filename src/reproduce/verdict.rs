@@ -206,10 +206,13 @@ pub fn run_text(m: &ModeEvidence) -> String {
     });
     let fft = m.report.oscillation.fft_peak_hz.map(|f| format!(" [FFT {f:.2} Hz]")).unwrap_or_default();
     let grows = dominant(&m.report).is_some_and(|d| d.grows);
-    let rest = match m.step.why_not() {
-        Some(w) if m.run.diverged.is_none() && !grows => format!("; {w}"),
-        Some(_) => String::new(),
-        None => "; settles at the new equilibrium".into(),
+    let rest = if m.step.settles {
+        format!(";{}", m.step.settle_text().trim_start_matches(','))
+    } else {
+        match m.step.why_not() {
+            Some(w) if !grows => format!("; {w}"),
+            _ => String::new(),
+        }
     };
     let body = match (&m.run.diverged, dom) {
         (Some(d), dom) => {
