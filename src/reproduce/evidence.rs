@@ -548,9 +548,8 @@ pub fn gather() -> Result<Evidence, ModelError> {
         let wide = (LOW_BAND.0, 100.0);
         let c = band(&Params::from_scenario(&preset(table::CANDIDATE, Mode::HYB_PLL)?)?, FIG2_ZG, wide)?;
         let g = band(&Params::from_scenario(&ev.get("paper-demo", "GFM").scenario)?, FIG2_ZG, wide)?;
-        ev.candidate_order_fails = (1..c.len())
-            .find(|&k| c[k].y_plus.norm() <= g[k].y_plus.norm())
-            .map(|k| (c[k - 1].f_hz, c[k].f_hz));
+        ev.candidate_order_fails =
+            (1..c.len()).find(|&k| c[k].y_plus.norm() <= g[k].y_plus.norm()).map(|k| (c[k - 1].f_hz, c[k].f_hz));
     }
     ev.robustness = gather_robustness(ev.get("paper-demo", "GFM"))?;
     if let Some(Kind::LineLabels { strong_h, weak_h }) =

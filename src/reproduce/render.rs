@@ -23,10 +23,7 @@ const KEY: [(Verdict, &str); 12] = [
         Verdict::FrequencyDiffers { calibrated: false },
         "the instability or the decay is there, its frequency is outside the tolerance",
     ),
-    (
-        Verdict::FrequencyDiffers { calibrated: true },
-        "the same, for a behaviour the preset was tuned to produce",
-    ),
+    (Verdict::FrequencyDiffers { calibrated: true }, "the same, for a behaviour the preset was tuned to produce"),
     (Verdict::HoldsInPart, "holds over part of the sweep or band only (the ranges are given)"),
     (Verdict::MetricDependent, "holds in one admittance metric (\\|Y+\\| or sigma_max) and not in the other"),
     (Verdict::NotReproduced, "the tool's numbers contradict it"),
@@ -165,10 +162,7 @@ fn eig_text(l: Complex64, digits: usize) -> String {
 fn variant_row(s: &mut String, v: &Variant) {
     let e = |r: &Result<Complex64, String>| r.as_ref().map(|l| eig_text(*l, 1)).unwrap_or_else(|e| e.clone());
     let sweep = if v.stable_throughout {
-        format!(
-            "stable throughout (rightmost real part at most {:.2} 1/s)",
-            v.worst.map(|w| w.1).unwrap_or(f64::NAN)
-        )
+        format!("stable throughout (rightmost real part at most {:.2} 1/s)", v.worst.map(|w| w.1).unwrap_or(f64::NAN))
     } else {
         let w = v.worst.map(|(z, r)| format!("; worst {r:+.2} 1/s at Zg {z:.3}")).unwrap_or_default();
         match &v.critical {
@@ -268,8 +262,11 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
          only. Tuned to: {}.\n",
         departures_all("paper-literal", "paper-demo").join(", "),
         calibrated_for("paper-demo"),
-        departures(&preset("paper-demo", Mode::HYB_PLL).expect("preset"), &preset(cand, Mode::HYB_PLL).expect("preset"))
-            .join(", "),
+        departures(
+            &preset("paper-demo", Mode::HYB_PLL).expect("preset"),
+            &preset(cand, Mode::HYB_PLL).expect("preset")
+        )
+        .join(", "),
         calibrated_for(cand),
     );
 
@@ -474,12 +471,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         };
         let _ = writeln!(s, "| {label} | {t} |");
     }
-    let holds: Vec<&str> = ev
-        .importing
-        .iter()
-        .filter(|(_, c, st)| c.is_none() && *st)
-        .map(|(l, _, _)| l.as_str())
-        .collect();
+    let holds: Vec<&str> =
+        ev.importing.iter().filter(|(_, c, st)| c.is_none() && *st).map(|(l, _, _)| l.as_str()).collect();
     let _ = writeln!(
         s,
         "\n\"Stable when importing\" holds for: {}; not for the other gain sets.\n",
@@ -492,11 +485,17 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let _ = writeln!(s, "## 7. The {cand} setting: HYB_PLL stable and above GFM in Fig. 2\n");
     let (cb0, cb1) = table::CANDIDATE_BAND;
     let in_band = |m: &ModeEvidence| -> Vec<(f64, f64, f64)> {
-        m.band.iter().filter(|p| p.f_hz >= cb0 * 0.999 && p.f_hz <= cb1 * 1.001).map(|p| (p.f_hz, y_plus_abs(p), p.y_plus.re)).collect()
+        m.band
+            .iter()
+            .filter(|p| p.f_hz >= cb0 * 0.999 && p.f_hz <= cb1 * 1.001)
+            .map(|p| (p.f_hz, y_plus_abs(p), p.y_plus.re))
+            .collect()
     };
     let (cy, gy) = (in_band(c), in_band(g));
     let span = |v: &[(f64, f64, f64)], k: usize| {
-        v.iter().map(|x| if k == 1 { x.1 } else { x.2 }).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+        v.iter()
+            .map(|x| if k == 1 { x.1 } else { x.2 })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
     };
     let step_f = super::evidence::dominant(&c.report).map(|d| d.freq_hz);
     let paper_f = claim("fig7-hyb-pll").freq_hz().unwrap_or(f64::NAN);
@@ -584,7 +583,10 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
                 format!("it first crosses at Zg = {:.4} pu, {:.0} Hz, a mode of {}", c.zg, c.freq_hz, states.join(", "))
             })
             .unwrap_or_else(|| "no crossing above Zg 0.01 pu".into()),
-        l.critical.as_ref().map(|c| format!("Zg = {:.4} pu, {:.2} Hz", c.zg, c.freq_hz)).unwrap_or_else(|| "no Zg of the sweep".into()),
+        l.critical
+            .as_ref()
+            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz", c.zg, c.freq_hz))
+            .unwrap_or_else(|| "no Zg of the sweep".into()),
         demo("GFL")
             .critical
             .as_ref()

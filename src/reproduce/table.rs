@@ -87,8 +87,10 @@ const F_TOL: f64 = 0.05;
 /// The sweeps and steps of the paper (Figs. 5-8).
 pub const PLL_SWEEP: (f64, f64) = (0.2, 0.9);
 pub const DROOP_SWEEP: (f64, f64) = (0.2, 0.14);
-pub const PLL_STEP: Step = Step { zg_from: 0.7, zg_to: 0.8, caption_scr: (1.4, 1.2), caption_says_decrease: true, t_paper: 5.0 };
-pub const DROOP_STEP: Step = Step { zg_from: 0.15, zg_to: 0.14, caption_scr: (6.0, 7.0), caption_says_decrease: true, t_paper: 5.0 };
+pub const PLL_STEP: Step =
+    Step { zg_from: 0.7, zg_to: 0.8, caption_scr: (1.4, 1.2), caption_says_decrease: true, t_paper: 5.0 };
+pub const DROOP_STEP: Step =
+    Step { zg_from: 0.15, zg_to: 0.14, caption_scr: (6.0, 7.0), caption_says_decrease: true, t_paper: 5.0 };
 
 /// "Around 0 Hz" in Fig. 2, read as a band of dq-frame frequencies (Hz).
 pub const LOW_BAND: (f64, f64) = (0.1, 5.0);

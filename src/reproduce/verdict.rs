@@ -16,7 +16,9 @@ pub enum Verdict {
     MatchedByCalibration,
     /// The behaviour (instability, decay) is there; the frequency is outside
     /// the tolerance. `calibrated`: the behaviour itself was tuned for.
-    FrequencyDiffers { calibrated: bool },
+    FrequencyDiffers {
+        calibrated: bool,
+    },
     /// Holds over part of the sweep or band only.
     HoldsInPart,
     /// Holds in one admittance metric and not in the other.
@@ -259,8 +261,12 @@ pub fn resonance(b: &[BandPoint]) -> Option<(f64, f64, f64)> {
     (interior && y_plus_abs(peak) > 3.0 * median).then_some((peak.f_hz, y_plus_abs(peak), median))
 }
 
-/// The admittance relation `a > b` over the band: a verdict from both metrics.
-pub fn relation_verdict(a: &[BandPoint], b: &[BandPoint], factor: f64) -> (Verdict, Vec<(f64, f64)>, Vec<(f64, f64)>) {
+/// Frequency ranges `(lo, hi)` in Hz (or Zg ranges in pu).
+pub type Ranges = Vec<(f64, f64)>;
+
+/// The admittance relation `a > b` over the band: a verdict from both
+/// metrics, and the ranges where it holds in `|Y+|` and in sigma_max.
+pub fn relation_verdict(a: &[BandPoint], b: &[BandPoint], factor: f64) -> (Verdict, Ranges, Ranges) {
     let yp = compare(a, b, y_plus_abs, factor);
     let sg = compare(a, b, sigma, factor);
     let all = |v: &[(f64, bool)]| v.iter().all(|x| x.1);
@@ -460,8 +466,10 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             let q = span(e.band.iter().map(|p| p.yqq));
             let d_voltage = d.0 > c.tolerance * e.y_line;
             let q_current = q.1 * c.tolerance < e.y_line;
-            let d_where = intervals(&e.band.iter().map(|p| (p.f_hz, p.ydd <= c.tolerance * e.y_line)).collect::<Vec<_>>());
-            let q_where = intervals(&e.band.iter().map(|p| (p.f_hz, p.yqq * c.tolerance >= e.y_line)).collect::<Vec<_>>());
+            let d_where =
+                intervals(&e.band.iter().map(|p| (p.f_hz, p.ydd <= c.tolerance * e.y_line)).collect::<Vec<_>>());
+            let q_where =
+                intervals(&e.band.iter().map(|p| (p.f_hz, p.yqq * c.tolerance >= e.y_line)).collect::<Vec<_>>());
             let v = match (d_voltage, q_current) {
                 (true, true) => found(c, preset),
                 (false, false) => Verdict::NotReproduced,
@@ -473,10 +481,18 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
                     "\\|Ydd\\| {:.3}-{:.3} pu ({}), \\|Yqq\\| {:.3}-{:.3} pu ({}), against the line's {:.3} pu{}",
                     d.0,
                     d.1,
-                    if d_voltage { "voltage-like".to_string() } else { format!("not voltage-like on {} Hz", ranges_text(&d_where, 2)) },
+                    if d_voltage {
+                        "voltage-like".to_string()
+                    } else {
+                        format!("not voltage-like on {} Hz", ranges_text(&d_where, 2))
+                    },
                     q.0,
                     q.1,
-                    if q_current { "current-like".to_string() } else { format!("not current-like on {} Hz", ranges_text(&q_where, 2)) },
+                    if q_current {
+                        "current-like".to_string()
+                    } else {
+                        format!("not current-like on {} Hz", ranges_text(&q_where, 2))
+                    },
                     e.y_line,
                     e.at_fig2
                         .filter(|l| l.re >= 0.0)
