@@ -229,6 +229,10 @@ pub struct Evidence {
     pub literal_gfm_crossing: Option<Critical>,
     /// The candidate with each parameter moved by -20 % and +20 %.
     pub robustness: Vec<Robustness>,
+    /// With the demo gains and no power feedback, the smallest `hpll.rv`
+    /// (ohm, to 0.05 ohm) at which HYB_PLL is stable over the whole sweep,
+    /// searched up to paper-demo's value.
+    pub rv_min: Option<f64>,
     /// The first frequency (Hz) from 0.1 to 100 Hz at which the candidate's
     /// HYB_PLL `|Y+|` is no longer above paper-demo's GFM (at [`FIG2_ZG`]),
     /// with the frequency before it.
@@ -489,6 +493,34 @@ fn gather_importing() -> Result<Vec<(String, Option<Critical>, bool)>, ModelErro
     Ok(out)
 }
 
+fn stable_over_sweep(sc: &Scenario) -> Result<bool, ModelError> {
+    let (sweep, _) = paper_sweep_step(Mode::HYB_PLL);
+    let params = Params::from_scenario(sc)?;
+    Ok(rightmost_at(&params, sweep.0).is_ok_and(|l| l.re < 0.0) && critical(&params, sweep.0, sweep.1, SCAN)?.is_none())
+}
+
+fn rv_min() -> Result<Option<f64>, ModelError> {
+    let hi_rv = preset("paper-demo", Mode::HYB_PLL)?.ctrl.hpll.rv;
+    let with = |rv: f64| -> Result<bool, ModelError> {
+        let mut sc = demo_without_rv()?;
+        sc.ctrl.hpll.rv = rv;
+        stable_over_sweep(&sc)
+    };
+    if !with(hi_rv)? {
+        return Ok(None);
+    }
+    let (mut lo, mut hi) = (0.0, hi_rv);
+    while hi - lo > 0.05 {
+        let mid = 0.5 * (lo + hi);
+        if with(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(Some(hi))
+}
+
 /// The candidate's five parameters, each moved by -20 % and +20 %.
 fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, ModelError> {
     type Edit = fn(&mut Scenario, f64);
@@ -543,7 +575,9 @@ pub fn gather() -> Result<Evidence, ModelError> {
         robustness: Vec::new(),
         line_labels: None,
         candidate_order_fails: None,
+        rv_min: None,
     };
+    ev.rv_min = rv_min()?;
     {
         let wide = (LOW_BAND.0, 100.0);
         let c = band(&Params::from_scenario(&preset(table::CANDIDATE, Mode::HYB_PLL)?)?, FIG2_ZG, wide)?;

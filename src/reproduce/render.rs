@@ -453,6 +453,15 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         pll.zg_from,
         if local.is_empty() { "none".into() } else { local.join("; ") }
     );
+    if let Some(rv) = ev.rv_min {
+        let _ = writeln!(
+            s,
+            "With the demo gains and no power feedback, `hpll.rv` must be at least {rv:.2} ohm for HYB_PLL to be \
+             stable over the whole sweep (bisected, assuming stability does not return below it); a smaller rv can \
+             hold at Zg {} pu and still fail further along the sweep (the rv rows of the table above).\n",
+            pll.zg_from
+        );
+    }
     let _ = writeln!(
         s,
         "Importing instead of exporting (P = {:.1} pu), over the same sweep:\n\n| case | over the sweep |\n|---|---|",
