@@ -221,3 +221,22 @@ fn an_unstable_starting_equilibrium_drifts_before_the_step_and_is_not_read_as_a_
         assert!(ev.get("paper-demo", name).step.pre_drift < 1e-6, "{name}");
     }
 }
+
+#[test]
+fn the_smallest_rv_that_holds_over_the_sweep_is_a_boundary_of_the_sweep_verdict() {
+    let ev = evidence();
+    let rv = ev.rv_min.expect("paper-demo's rv holds");
+    let mut sc = preset("paper-demo", Mode::HYB_PLL).unwrap();
+    assert!(rv > 11.0 && rv < sc.ctrl.hpll.rv, "{rv}");
+    let (from, to) = paper_sweep(Mode::HYB_PLL);
+    let holds = |sc: &hvc::model::Scenario| {
+        let p = Params::from_scenario(sc).unwrap();
+        max_re(&p, from) < 0.0 && critical(&p, from, to, 141).unwrap().is_none()
+    };
+    sc.ctrl.hpll.rv = rv + 0.1;
+    assert!(holds(&sc), "just above rv_min");
+    sc.ctrl.hpll.rv = rv - 0.5;
+    assert!(!holds(&sc), "below rv_min");
+    // Below it the system is still stable where the step starts: a local cure.
+    assert!(max_re(&Params::from_scenario(&sc).unwrap(), 0.7) < 0.0);
+}

@@ -24,7 +24,7 @@ const KEY: [(Verdict, &str); 12] = [
         "the instability or the decay is there, its frequency is outside the tolerance",
     ),
     (Verdict::FrequencyDiffers { calibrated: true }, "the same, for a behaviour the preset was tuned to produce"),
-    (Verdict::HoldsInPart, "holds over part of the sweep or band only (the ranges are given)"),
+    (Verdict::HoldsInPart, "holds for part of the sweep, the band or the modes only (which part is given)"),
     (Verdict::MetricDependent, "holds in one admittance metric (\\|Y+\\| or sigma_max) and not in the other"),
     (Verdict::NotReproduced, "the tool's numbers contradict it"),
     (Verdict::OutOfScope, "a hardware result the tool cannot test"),

@@ -622,7 +622,7 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
                 )
             };
             Outcome::new(
-                Verdict::NoEffect,
+                if unstable.is_empty() { Verdict::NoEffect } else { Verdict::HoldsInPart },
                 format!(
                     "the paper steps at {} s, the tool at {} s: each run starts at its equilibrium; where that is stable, P moves by at most {:.1e} pu before the step, so the step time does not matter{rest}",
                     step.t_paper, t_tool, worst
