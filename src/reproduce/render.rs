@@ -286,7 +286,7 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         let cells: Vec<String> = outcomes(c, ev)
             .into_iter()
             .map(|(_, o)| match o {
-                Some(o) => esc(&o.label()),
+                Some(o) => esc(&o.short_label()),
                 None if independent(c) => "".into(),
                 None => "(= paper-demo)".into(),
             })

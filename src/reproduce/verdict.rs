@@ -85,7 +85,19 @@ impl Outcome {
 
     /// The verdict as the document prints it.
     pub fn label(&self) -> String {
-        match &self.needs_law {
+        self.label_with(self.needs_law.clone())
+    }
+
+    /// The verdict with only the names of the laws, for the summary.
+    pub fn short_label(&self) -> String {
+        let names = self.needs_law.as_ref().map(|l| {
+            l.split(", ").filter_map(|x| x.split(" = ").next()).map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
+        });
+        self.label_with(names)
+    }
+
+    fn label_with(&self, law: Option<String>) -> String {
+        match &law {
             Some(l) if self.verdict.supports() || matches!(self.verdict, Verdict::FrequencyDiffers { .. }) => {
                 format!("{}; needs a law the paper does not have ({l})", self.verdict)
             }
