@@ -21,7 +21,7 @@ const SCAN: usize = 141;
 /// Points of the rightmost-real-part profile along a sweep.
 const PROFILE: usize = 71;
 /// Frequencies of the low-frequency admittance band (log-spaced).
-const BAND_POINTS: usize = 49;
+const BAND_POINTS: usize = 401;
 
 /// The admittance at one frequency, pu.
 #[derive(Clone, Copy, Debug)]
