@@ -206,7 +206,7 @@ pub const PAGE_PRESETS: [(&str, &str); 8] = [
     ("fig-5-7", "Figs. 5 and 7: GFL vs HYB_PLL, Zg 0.2 -> 0.9, step 0.7 -> 0.8"),
     ("fig-6-8", "Figs. 6 and 8: GFM vs HYB_DROOP, Zg 0.2 -> 0.14, step 0.15 -> 0.14"),
     ("fig-2", "Fig. 2: port admittance Y+ of the four modes"),
-    ("hyb-pll-fig2", "hyb-pll-fig2: HYB_PLL stable over 0.2 -> 0.9 and above GFM in Fig. 2 (GFL vs HYB_PLL)"),
+    ("hyb-pll-fig2", "hyb-pll-fig2: HYB_PLL stable over 0.2 -> 0.9 with |Y+| above GFM's at 0.1-5 Hz (PLL modes)"),
 ];
 
 impl PageState {
@@ -226,7 +226,9 @@ impl PageState {
             "fig-6-8" => ("paper-demo", 0.15, 0.14, DROOP, (0.2, 0.14), "yp"),
             "fig-2" => ("paper-demo", 0.7, 0.8, ALL, WIDE, "yp"),
             // HYB_PLL's own voltage PI: only the PLL modes are shown (GFL has
-            // no voltage loop, so it is paper-demo's GFL).
+            // no voltage loop, so it is paper-demo's GFL). A droop mode ticked
+            // here takes HYB_PLL's voltage PI; paper-demo's GFM is the one
+            // REPRODUCTION.md compares against.
             "hyb-pll-fig2" => ("hyb-pll-fig2", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
             _ => {
                 let names: Vec<&str> = PAGE_PRESETS.iter().map(|p| p.0).collect();
