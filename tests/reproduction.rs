@@ -56,7 +56,10 @@ fn the_table_agrees_with_the_presets_and_references_only_its_own_rows() {
 #[test]
 fn the_paper_numbers_appear_in_the_table_only() {
     // Every number of the paper the table holds, as it would be typed.
-    let paper = ["38.8", "11.29", "38.1", "39.4", "11.08", "4.4", "95", "0.095", "0.011", "1500", "1.5 kW"];
+    let paper = [
+        "38.8", "11.29", "38.1", "39.4", "11.08", "4.4", "95", "0.095", "0.011", "1500", "1.5 kW", "0.7", "0.8", "0.9",
+        "0.15", "0.14",
+    ];
     for (name, src) in [
         ("render.rs", include_str!("../src/reproduce/render.rs")),
         ("verdict.rs", include_str!("../src/reproduce/verdict.rs")),

@@ -521,6 +521,9 @@ fn rv_min() -> Result<Option<f64>, ModelError> {
     Ok(Some(hi))
 }
 
+/// The relative move of each candidate parameter in the robustness check.
+pub const ROBUSTNESS: f64 = 0.2;
+
 /// The candidate's five parameters, each moved by -20 % and +20 %.
 fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, ModelError> {
     type Edit = fn(&mut Scenario, f64);
@@ -534,7 +537,7 @@ fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, ModelError> 
     let gfm_band = band(&Params::from_scenario(&gfm.scenario)?, FIG2_ZG, table::CANDIDATE_BAND)?;
     let mut out = Vec::new();
     for (name, edit) in params {
-        for k in [0.8, 1.2] {
+        for k in [1.0 - ROBUSTNESS, 1.0 + ROBUSTNESS] {
             let mut sc = preset(table::CANDIDATE, Mode::HYB_PLL)?;
             edit(&mut sc, k);
             let label = format!("{name} {:+.0} %", 100.0 * (k - 1.0));
@@ -560,7 +563,8 @@ pub fn gather() -> Result<Evidence, ModelError> {
     }
     let literal = Params::from_scenario(&preset("paper-literal", Mode::HYB_PLL)?)?;
     let mut hyb_pll_rhp = Vec::new();
-    for zg in grid(0.2, 0.9, 8) {
+    let (pll_sweep, _) = paper_sweep_step(Mode::HYB_PLL);
+    for zg in grid(pll_sweep.0, pll_sweep.1, 8) {
         hyb_pll_rhp.push((zg, rightmost_at(&literal, zg)?));
     }
     let literal_gfm = Params::from_scenario(&preset("paper-literal", Mode::GFM)?)?;

@@ -1,7 +1,7 @@
 //! The figures of the reproduction, drawn by the same plot code as the page.
 
 use super::evidence::{Evidence, ModeEvidence};
-use super::table::{CANDIDATE, FIG2_ZG};
+use super::table::{Step, CANDIDATE, DROOP_STEP, FIG2_ZG, PLL_STEP};
 use super::FIGURE_DIR;
 use crate::analysis::admittance::{device_admittance, grid_impedance_dq, log_grid};
 use crate::analysis::modal::closed_loop_eigenvalues;
@@ -42,7 +42,9 @@ fn pole_figure(a: &ModeEvidence, b: &ModeEvidence, re: (f64, f64), f_max: f64) -
     pole_map_svg(&data, W, H).map_err(plot_err)
 }
 
+/// P from `t_from` to `t_to` seconds relative to the step.
 fn p_after_step(m: &ModeEvidence, t_from: f64, t_to: f64) -> LineSeries {
+    let (t_from, t_to) = (m.scenario.step.t + t_from, m.scenario.step.t + t_to);
     let points = m.run.samples.iter().filter(|s| s.t >= t_from && s.t <= t_to).map(|s| (s.t, s.p)).collect();
     let label = match &m.run.diverged {
         Some(d) => format!("{} (diverges at {:.3} s)", m.name, d.t),
@@ -140,6 +142,10 @@ fn margin_figure(ev: &Evidence) -> Result<String, ModelError> {
     line_chart_svg(&chart, W, H).map_err(plot_err)
 }
 
+fn title(step: Step, m: &ModeEvidence) -> String {
+    format!("Zg {} -> {} pu at t = {} s, paper-demo", step.zg_from, step.zg_to, m.scenario.step.t)
+}
+
 /// Every figure, `(path, svg)`, paths relative to the document.
 pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
     let path = |n: &str| format!("{FIGURE_DIR}/{n}");
@@ -147,14 +153,8 @@ pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
     Ok(vec![
         (path("poles_pll.svg"), pole_figure(d("GFL"), d("HYB_PLL"), (-80.0, 30.0), 60.0)?),
         (path("poles_droop.svg"), pole_figure(d("GFM"), d("HYB_DROOP"), (-30.0, 10.0), 25.0)?),
-        (
-            path("time_pll.svg"),
-            time_figure(d("GFL"), d("HYB_PLL"), (0.95, 1.35), "Zg 0.7 -> 0.8 pu at t = 1 s, paper-demo")?,
-        ),
-        (
-            path("time_droop.svg"),
-            time_figure(d("GFM"), d("HYB_DROOP"), (0.9, 3.0), "Zg 0.15 -> 0.14 pu at t = 1 s, paper-demo")?,
-        ),
+        (path("time_pll.svg"), time_figure(d("GFL"), d("HYB_PLL"), (-0.05, 0.35), &title(PLL_STEP, d("GFL")))?),
+        (path("time_droop.svg"), time_figure(d("GFM"), d("HYB_DROOP"), (-0.1, 2.0), &title(DROOP_STEP, d("GFM")))?),
         (path("admittance.svg"), admittance_figure(ev)?),
         (path("margin.svg"), margin_figure(ev)?),
     ])
