@@ -448,7 +448,8 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         .collect();
     let _ = writeln!(
         s,
-        "\nCures over the whole sweep and the step: {}. Stable at Zg {} only, so not cures: {}.\n",
+        "\nCures over the whole sweep and the step: {}. Stable at Zg {} but not over the whole sweep and the step, so \
+         not cures: {}.\n",
         if cures.is_empty() { "none".into() } else { cures.join("; ") },
         pll.zg_from,
         if local.is_empty() { "none".into() } else { local.join("; ") }
@@ -548,19 +549,43 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         let _ = writeln!(s, "{} {:.3} | {:+.3} |", row.trim_end(), r.min_ratio, r.min_re);
     }
     let all_hold = ev.robustness.iter().all(|r| r.variant.is_cure() && r.min_ratio > 1.0 && r.min_re > 0.0);
-    let failing: Vec<&str> = ev
+    let failing: Vec<String> = ev
         .robustness
         .iter()
         .filter(|r| !(r.variant.is_cure() && r.min_ratio > 1.0 && r.min_re > 0.0))
-        .map(|r| r.label.as_str())
+        .map(|r| {
+            let v = &r.variant;
+            let mut lost = Vec::new();
+            if !v.stable_throughout {
+                lost.push("stability over the sweep");
+            }
+            if v.step_fails != Some(false) {
+                lost.push("the step");
+            }
+            if r.min_ratio <= 1.0 {
+                lost.push("the ordering");
+            }
+            if r.min_re <= 0.0 {
+                lost.push("positive damping");
+            }
+            format!("{} (loses {})", r.label, lost.join(", "))
+        })
         .collect();
     let _ = writeln!(
         s,
         "\n{}\n",
         if all_hold {
-            format!("All ten moves keep both claims (stable over the sweep and the step, `|Y+|` above GFM's with Re Y+ > 0 over {cb0}-{cb1} Hz).")
+            format!(
+                "All {} moves keep both claims (stable over the sweep and the step, `|Y+|` above GFM's with Re Y+ > 0 over {cb0}-{cb1} Hz).",
+                ev.robustness.len()
+            )
         } else {
-            format!("Moves that lose a claim: {}.", failing.join(", "))
+            format!(
+                "{} of the {} moves keep both claims; the others: {}.",
+                ev.robustness.len() - failing.len(),
+                ev.robustness.len(),
+                failing.join(", ")
+            )
         }
     );
 
