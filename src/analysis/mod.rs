@@ -4,6 +4,7 @@
 pub mod admittance;
 pub mod assignment;
 pub mod eigen;
+pub mod error;
 pub mod gnc;
 pub mod hqr;
 pub mod linearise;

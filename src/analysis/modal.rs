@@ -3,6 +3,7 @@
 //! participation factors.
 
 use super::eigen::eigenvalues;
+use super::error::AnalysisError;
 use super::linearise::jacobian;
 use crate::model::error::ModelError;
 use crate::model::operating_point::{solve, OperatingPoint};
@@ -54,7 +55,7 @@ pub fn scale_to_pu(a: &DMatrix<f64>, scales: &[f64]) -> DMatrix<f64> {
 }
 
 /// Eigenvalues of the closed loop at `params` (1/s).
-pub fn closed_loop_eigenvalues(params: &Params) -> Result<Vec<Complex64>, ModelError> {
+pub fn closed_loop_eigenvalues(params: &Params) -> Result<Vec<Complex64>, AnalysisError> {
     let lin = linearise(params)?;
     Ok(eigenvalues(&lin.a_pu)?)
 }

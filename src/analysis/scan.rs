@@ -59,6 +59,8 @@ impl Default for ScanOptions {
 pub enum ScanError {
     /// No operating point or model.
     Model(ModelError),
+    /// The eigenvalues of the closed loop could not be computed.
+    Analysis(String),
     /// The closed loop is not asymptotically stable: no periodic steady
     /// state to measure. Carries the largest real part, 1/s.
     Unstable { max_re: f64 },
@@ -76,6 +78,7 @@ impl fmt::Display for ScanError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ScanError::Model(e) => write!(f, "{e}"),
+            ScanError::Analysis(e) => write!(f, "{e}"),
             ScanError::Unstable { max_re } => write!(
                 f,
                 "the closed loop is unstable (max Re lambda = {max_re:.4} 1/s): no periodic steady state to scan"
@@ -184,7 +187,7 @@ pub fn scan(params: &Params, freqs: &[f64], opts: &ScanOptions) -> Result<Vec<Sc
         }
     }
     let (sys, x0, op) = solve(params)?;
-    let eigs = closed_loop_eigenvalues(params)?;
+    let eigs = closed_loop_eigenvalues(params).map_err(|e| ScanError::Analysis(e.to_string()))?;
     let max_re = eigs.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
     if max_re.is_nan() || max_re >= 0.0 {
         return Err(ScanError::Unstable { max_re });

@@ -4,8 +4,8 @@
 
 use super::assignment::assign;
 use super::eigen::eigenvalues;
+use super::error::AnalysisError;
 use super::modal::{closed_loop_eigenvalues, linearise, modes, rightmost};
-use crate::model::error::ModelError;
 use crate::model::params::Params;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -25,10 +25,10 @@ pub type ModeReading = ([f64; 2], Vec<(String, f64)>);
 /// against this.
 pub trait SweepModel {
     /// Eigenvalues (1/s) at parameter value `v`, or why there are none.
-    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, ModelError>;
+    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, AnalysisError>;
     /// The rightmost mode at `v`: its eigenvalue (`Im >= 0` of a pair) and
     /// its top participating states.
-    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, ModelError>;
+    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, AnalysisError>;
 }
 
 /// The single-device model over Zg (pu), the operating point re-solved at
@@ -36,13 +36,13 @@ pub trait SweepModel {
 pub struct ZgModel<'a>(pub &'a Params);
 
 impl SweepModel for ZgModel<'_> {
-    fn eigenvalues_at(&self, zg: f64) -> Result<Vec<Complex64>, ModelError> {
+    fn eigenvalues_at(&self, zg: f64) -> Result<Vec<Complex64>, AnalysisError> {
         closed_loop_eigenvalues(&self.0.with_zg(zg))
     }
-    fn rightmost_mode_at(&self, zg: f64) -> Result<ModeReading, ModelError> {
+    fn rightmost_mode_at(&self, zg: f64) -> Result<ModeReading, AnalysisError> {
         let lin = linearise(&self.0.with_zg(zg))?;
         let eigs = eigenvalues(&lin.a_pu)?;
-        let m = modes(&lin, &eigs).into_iter().next().ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;
+        let m = modes(&lin, &eigs).into_iter().next().ok_or(AnalysisError::NoEigenvalues)?;
         Ok((m.eigenvalue, m.participation))
     }
 }
@@ -53,7 +53,7 @@ pub struct SweepPoint {
     /// The swept parameter's value (Zg in pu for a Zg sweep).
     pub value: f64,
     /// Eigenvalues (1/s), or why there are none at this value.
-    pub eigenvalues: Result<Vec<Complex64>, ModelError>,
+    pub eigenvalues: Result<Vec<Complex64>, AnalysisError>,
 }
 
 impl SweepPoint {
@@ -207,7 +207,7 @@ fn is_stable<M: SweepModel>(m: &M, v: f64) -> Option<bool> {
 /// Scans `n` points from `from` to `to`, then bisects the first change of
 /// stability. `None` when stability does not change over the solvable part
 /// of the range (the first run of points with an operating point).
-pub fn critical(params: &Params, from: f64, to: f64, n: usize) -> Result<Option<Critical>, ModelError> {
+pub fn critical(params: &Params, from: f64, to: f64, n: usize) -> Result<Option<Critical>, AnalysisError> {
     Ok(critical_model(&ZgModel(params), from, to, n, CRITICAL_TOL)?.map(Critical::from))
 }
 
@@ -225,7 +225,7 @@ pub fn critical_model<M: SweepModel>(
     to: f64,
     n: usize,
     tol: f64,
-) -> Result<Option<Crossing>, ModelError> {
+) -> Result<Option<Crossing>, AnalysisError> {
     let vs = grid(from, to, n.max(2));
     let mut prev: Option<(f64, bool)> = None;
     for &v in &vs {
@@ -265,7 +265,7 @@ pub fn crossings_model<M: SweepModel>(m: &M, s: &Sweep, tol: f64) -> Vec<Crossin
         .collect()
 }
 
-fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) -> Result<Crossing, ModelError> {
+fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) -> Result<Crossing, AnalysisError> {
     // Invariant: stability at va is sa, at vb it is !sa.
     while (vb - va).abs() > tol {
         let vm = 0.5 * (va + vb);

@@ -28,6 +28,12 @@ impl fmt::Display for CliError {
     }
 }
 
+impl From<crate::analysis::error::AnalysisError> for CliError {
+    fn from(e: crate::analysis::error::AnalysisError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
 impl From<ModelError> for CliError {
     fn from(e: ModelError) -> Self {
         CliError(e.to_string())

@@ -18,8 +18,6 @@ pub enum ModelError {
     Residual { max_scaled: f64, state: String },
     /// Newton's method for a new equilibrium did not converge.
     NoEquilibrium { reason: String },
-    /// The eigen solver failed.
-    Eigen(String),
     /// A network scenario is inconsistent (unknown or duplicate names, a
     /// floating bus without C, an island, mixed conventions); `key` names
     /// the place (`lines.L2.to`, `devices.inv1.bus`).
@@ -52,7 +50,6 @@ impl fmt::Display for ModelError {
                 "the operating point does not satisfy f(x0) = 0 (scaled residual {max_scaled:.2e} in {state})"
             ),
             ModelError::NoEquilibrium { reason } => write!(f, "no equilibrium found: {reason}"),
-            ModelError::Eigen(m) => write!(f, "eigen analysis failed: {m}"),
             ModelError::Network { key, message } => write!(f, "{key}: {message}"),
             ModelError::PowerFlow { devices, reason } => {
                 if devices.is_empty() {
@@ -66,9 +63,3 @@ impl fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
-
-impl From<crate::analysis::eigen::EigenError> for ModelError {
-    fn from(e: crate::analysis::eigen::EigenError) -> Self {
-        ModelError::Eigen(e.to_string())
-    }
-}

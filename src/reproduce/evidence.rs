@@ -4,12 +4,13 @@
 
 use super::table::{self, Kind, CLAIMS, FIG2_ZG, FIG2_ZG_ALT, LOW_BAND};
 use crate::analysis::admittance::{device_admittance, log_grid, to_pu};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::{closed_loop_eigenvalues, rightmost};
 use crate::analysis::sweep::{critical, grid, Critical};
 use crate::analysis::timedomain::{analyse, simulate, SimOptions, SimReport, SimRun};
 use crate::model::presets::preset;
 use crate::model::scenario::OpSpec;
-use crate::model::{Mode, ModelError, Params, Scenario};
+use crate::model::{Mode, Params, Scenario};
 use num_complex::Complex64;
 
 /// The presets compared, in column order; the last is the HYB_PLL candidate
@@ -249,8 +250,8 @@ impl Evidence {
     }
 }
 
-fn err(e: impl std::fmt::Display) -> ModelError {
-    ModelError::Eigen(e.to_string())
+fn err(e: impl std::fmt::Display) -> AnalysisError {
+    AnalysisError::Failed(e.to_string())
 }
 
 pub fn largest_singular_value(y: &nalgebra::Matrix2<Complex64>) -> f64 {
@@ -261,9 +262,9 @@ pub fn largest_singular_value(y: &nalgebra::Matrix2<Complex64>) -> f64 {
     (0.5 * (a + d) + (0.25 * (a - d) * (a - d) + b * b).sqrt()).sqrt()
 }
 
-fn rightmost_at(params: &Params, zg: f64) -> Result<Complex64, ModelError> {
+fn rightmost_at(params: &Params, zg: f64) -> Result<Complex64, AnalysisError> {
     let e = closed_loop_eigenvalues(&params.with_zg(zg))?;
-    rightmost(&e).ok_or_else(|| ModelError::Eigen("empty spectrum".into()))
+    rightmost(&e).ok_or_else(|| AnalysisError::Failed("empty spectrum".into()))
 }
 
 /// `(Zg, rightmost real part)` at `n` points of the sweep.
@@ -272,7 +273,7 @@ pub fn profile(params: &Params, sweep: (f64, f64), n: usize) -> Vec<(f64, Option
 }
 
 /// The low-frequency admittance band of `params` at `zg`.
-pub fn band(params: &Params, zg: f64, lo_hi: (f64, f64)) -> Result<Vec<BandPoint>, ModelError> {
+pub fn band(params: &Params, zg: f64, lo_hi: (f64, f64)) -> Result<Vec<BandPoint>, AnalysisError> {
     let p = params.with_zg(zg);
     let freqs = log_grid(lo_hi.0, lo_hi.1, BAND_POINTS).map_err(err)?;
     let dev = device_admittance(&p).map_err(err)?;
@@ -344,13 +345,13 @@ fn paper_sweep_step(mode: Mode) -> ((f64, f64), table::Step) {
 }
 
 /// Runs the paper's step on a scenario; `(run, report)`.
-fn run_step(sc: &Scenario, step: table::Step) -> Result<(SimRun, SimReport), ModelError> {
+fn run_step(sc: &Scenario, step: table::Step) -> Result<(SimRun, SimReport), AnalysisError> {
     let mut sc = sc.clone();
     sc.zg = step.zg_from;
     sc.step.zg_to = step.zg_to;
     let params = Params::from_scenario(&sc)?;
     let opts = SimOptions::from_scenario(&sc);
-    let run = simulate(&params, &opts).map_err(|e| ModelError::NoEquilibrium { reason: e.to_string() })?;
+    let run = simulate(&params, &opts).map_err(|e| AnalysisError::Failed(e.to_string()))?;
     let report = analyse(&run, &opts);
     Ok((run, report))
 }
@@ -360,7 +361,7 @@ pub fn dominant(report: &SimReport) -> Option<&crate::analysis::oscillation::Dom
     report.oscillation.dominant.as_ref().filter(|d| d.amplitude.abs() > 1e-6)
 }
 
-fn gather_mode(preset_name: &'static str, name: &'static str, mode: Mode) -> Result<ModeEvidence, ModelError> {
+fn gather_mode(preset_name: &'static str, name: &'static str, mode: Mode) -> Result<ModeEvidence, AnalysisError> {
     let scenario = preset(preset_name, mode)?;
     let params = Params::from_scenario(&scenario)?;
     let (sweep, step) = paper_sweep_step(mode);
@@ -394,7 +395,7 @@ fn gather_mode(preset_name: &'static str, name: &'static str, mode: Mode) -> Res
 }
 
 /// A HYB_PLL scenario checked over the sweep and the step.
-pub fn variant(label: &str, sc: Scenario) -> Result<Variant, ModelError> {
+pub fn variant(label: &str, sc: Scenario) -> Result<Variant, AnalysisError> {
     let (sweep, step) = paper_sweep_step(Mode::HYB_PLL);
     let params = Params::from_scenario(&sc)?;
     let prof = profile(&params, sweep, PROFILE);
@@ -442,13 +443,13 @@ pub fn variant(label: &str, sc: Scenario) -> Result<Variant, ModelError> {
     })
 }
 
-fn demo_without_rv() -> Result<Scenario, ModelError> {
+fn demo_without_rv() -> Result<Scenario, AnalysisError> {
     let mut s = preset("paper-demo", Mode::HYB_PLL)?;
     s.ctrl.hpll.rv = 0.0;
     Ok(s)
 }
 
-fn gather_variants() -> Result<Vec<Variant>, ModelError> {
+fn gather_variants() -> Result<Vec<Variant>, AnalysisError> {
     let lit = || preset("paper-literal", Mode::HYB_PLL);
     let mut v = Vec::new();
     v.push(variant("literal gains (paper-literal)", lit()?)?);
@@ -476,7 +477,7 @@ fn gather_variants() -> Result<Vec<Variant>, ModelError> {
     Ok(v)
 }
 
-fn gather_importing() -> Result<Vec<(String, Option<Critical>, bool)>, ModelError> {
+fn gather_importing() -> Result<Vec<(String, Option<Critical>, bool)>, AnalysisError> {
     let (sweep, _) = paper_sweep_step(Mode::HYB_PLL);
     let mut out = Vec::new();
     let cases: [(&str, Scenario); 3] = [
@@ -493,15 +494,15 @@ fn gather_importing() -> Result<Vec<(String, Option<Critical>, bool)>, ModelErro
     Ok(out)
 }
 
-fn stable_over_sweep(sc: &Scenario) -> Result<bool, ModelError> {
+fn stable_over_sweep(sc: &Scenario) -> Result<bool, AnalysisError> {
     let (sweep, _) = paper_sweep_step(Mode::HYB_PLL);
     let params = Params::from_scenario(sc)?;
     Ok(rightmost_at(&params, sweep.0).is_ok_and(|l| l.re < 0.0) && critical(&params, sweep.0, sweep.1, SCAN)?.is_none())
 }
 
-fn rv_min() -> Result<Option<f64>, ModelError> {
+fn rv_min() -> Result<Option<f64>, AnalysisError> {
     let hi_rv = preset("paper-demo", Mode::HYB_PLL)?.ctrl.hpll.rv;
-    let with = |rv: f64| -> Result<bool, ModelError> {
+    let with = |rv: f64| -> Result<bool, AnalysisError> {
         let mut sc = demo_without_rv()?;
         sc.ctrl.hpll.rv = rv;
         stable_over_sweep(&sc)
@@ -525,7 +526,7 @@ fn rv_min() -> Result<Option<f64>, ModelError> {
 pub const ROBUSTNESS: f64 = 0.2;
 
 /// The candidate's five parameters, each moved by -20 % and +20 %.
-fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, ModelError> {
+fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, AnalysisError> {
     type Edit = fn(&mut Scenario, f64);
     let params: [(&str, Edit); 5] = [
         ("kpv", |s, k| s.ctrl.kpv *= k),
@@ -552,7 +553,7 @@ fn gather_robustness(gfm: &ModeEvidence) -> Result<Vec<Robustness>, ModelError> 
 }
 
 /// Runs every analysis the document needs.
-pub fn gather() -> Result<Evidence, ModelError> {
+pub fn gather() -> Result<Evidence, AnalysisError> {
     let mut modes = Vec::new();
     for p in PRESETS {
         let mut row = Vec::new();

@@ -4,9 +4,10 @@ use super::evidence::{Evidence, ModeEvidence};
 use super::table::{Step, CANDIDATE, DROOP_STEP, FIG2_ZG, PLL_STEP};
 use super::FIGURE_DIR;
 use crate::analysis::admittance::{device_admittance, grid_impedance_dq, log_grid};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::closed_loop_eigenvalues;
 use crate::analysis::sweep::grid;
-use crate::model::{ModelError, Params};
+use crate::model::Params;
 use crate::plot::lines::{line_chart_svg, LineChart, LineSeries};
 use crate::plot::palette::{mode_color, GRID};
 use crate::plot::pole_map::{pole_map_svg, PoleMapData, PoleSeries};
@@ -16,14 +17,14 @@ use std::f64::consts::TAU;
 const W: u32 = 760;
 const H: u32 = 460;
 
-fn plot_err(e: crate::plot::PlotError) -> ModelError {
-    ModelError::Eigen(format!("figure: {e}"))
+fn plot_err(e: crate::plot::PlotError) -> AnalysisError {
+    AnalysisError::Failed(format!("figure: {e}"))
 }
 
 /// Poles of `m` along its paper sweep, inside the zoom window
 /// (`re_min..re_max` 1/s, `|f| <= f_max` Hz). Points outside are left out,
 /// which is what a zoom shows.
-fn sweep_poles(m: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<PoleSeries, ModelError> {
+fn sweep_poles(m: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<PoleSeries, AnalysisError> {
     let params = Params::from_scenario(&m.scenario)?;
     let (from, to) = m.sweep;
     let mut points = Vec::new();
@@ -37,7 +38,7 @@ fn sweep_poles(m: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<PoleSerie
     Ok(PoleSeries { label: format!("{} (Zg {from} -> {to} pu)", m.name), color: mode_color(m.name), points })
 }
 
-fn pole_figure(a: &ModeEvidence, b: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<String, ModelError> {
+fn pole_figure(a: &ModeEvidence, b: &ModeEvidence, re: (f64, f64), f_max: f64) -> Result<String, AnalysisError> {
     let data = PoleMapData { series: vec![sweep_poles(a, re, f_max)?, sweep_poles(b, re, f_max)?], pixel_ratio: 1.0 };
     pole_map_svg(&data, W, H).map_err(plot_err)
 }
@@ -53,7 +54,7 @@ fn p_after_step(m: &ModeEvidence, t_from: f64, t_to: f64) -> LineSeries {
     LineSeries { label, color: mode_color(m.name), points, dashed: false }
 }
 
-fn time_figure(a: &ModeEvidence, b: &ModeEvidence, t: (f64, f64), title: &str) -> Result<String, ModelError> {
+fn time_figure(a: &ModeEvidence, b: &ModeEvidence, t: (f64, f64), title: &str) -> Result<String, AnalysisError> {
     let chart = LineChart {
         title: title.into(),
         x_label: "t (s)".into(),
@@ -66,10 +67,10 @@ fn time_figure(a: &ModeEvidence, b: &ModeEvidence, t: (f64, f64), title: &str) -
     line_chart_svg(&chart, W, H).map_err(plot_err)
 }
 
-fn admittance_series(m: &ModeEvidence, freqs: &[f64], dashed: bool) -> Result<LineSeries, ModelError> {
+fn admittance_series(m: &ModeEvidence, freqs: &[f64], dashed: bool) -> Result<LineSeries, AnalysisError> {
     let params = Params::from_scenario(&m.scenario)?.with_zg(FIG2_ZG);
-    let dev = device_admittance(&params).map_err(|e| ModelError::Eigen(e.to_string()))?;
-    let curve = dev.curve(freqs).map_err(|e| ModelError::Eigen(e.to_string()))?;
+    let dev = device_admittance(&params).map_err(|e| AnalysisError::Failed(e.to_string()))?;
+    let curve = dev.curve(freqs).map_err(|e| AnalysisError::Failed(e.to_string()))?;
     let zbase = params.base.zbase;
     let label = if dashed { format!("{} ({})", m.name, m.preset) } else { m.name.to_string() };
     Ok(LineSeries {
@@ -80,8 +81,8 @@ fn admittance_series(m: &ModeEvidence, freqs: &[f64], dashed: bool) -> Result<Li
     })
 }
 
-fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
-    let freqs = log_grid(0.1, 5000.0, 240).map_err(|e| ModelError::Eigen(e.to_string()))?;
+fn admittance_figure(ev: &Evidence) -> Result<String, AnalysisError> {
+    let freqs = log_grid(0.1, 5000.0, 240).map_err(|e| AnalysisError::Failed(e.to_string()))?;
     let mut series = Vec::new();
     for (name, _) in crate::model::Mode::PAPER {
         series.push(admittance_series(ev.get("paper-demo", name), &freqs, false)?);
@@ -120,7 +121,7 @@ fn admittance_figure(ev: &Evidence) -> Result<String, ModelError> {
 
 /// Rightmost real part along each mode's paper sweep, paper-demo (and the
 /// candidate's HYB_PLL), against Zg.
-fn margin_figure(ev: &Evidence) -> Result<String, ModelError> {
+fn margin_figure(ev: &Evidence) -> Result<String, AnalysisError> {
     let series_of = |m: &ModeEvidence, dashed: bool| LineSeries {
         label: if dashed { format!("{} ({})", m.name, m.preset) } else { m.name.to_string() },
         color: mode_color(m.name),
@@ -147,7 +148,7 @@ fn title(step: Step, m: &ModeEvidence) -> String {
 }
 
 /// Every figure, `(path, svg)`, paths relative to the document.
-pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, ModelError> {
+pub fn all(ev: &Evidence) -> Result<Vec<(String, String)>, AnalysisError> {
     let path = |n: &str| format!("{FIGURE_DIR}/{n}");
     let d = |n: &str| ev.get("paper-demo", n);
     Ok(vec![

@@ -12,7 +12,7 @@ mod render;
 pub mod table;
 pub mod verdict;
 
-use crate::model::ModelError;
+use crate::analysis::error::AnalysisError;
 
 /// The generated document: the Markdown text and the figures it links.
 pub struct Reproduction {
@@ -26,7 +26,7 @@ pub struct Reproduction {
 pub const FIGURE_DIR: &str = "docs/figures";
 
 /// Builds the whole document.
-pub fn build() -> Result<Reproduction, ModelError> {
+pub fn build() -> Result<Reproduction, AnalysisError> {
     let evidence = evidence::gather()?;
     let figures = figures::all(&evidence)?;
     let markdown = render::markdown(&evidence, &figures);

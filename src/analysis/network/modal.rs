@@ -4,6 +4,7 @@
 //! parameter path.
 
 use crate::analysis::eigen::eigenvalues;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{mode_reading, participation, rightmost, scale_to_pu};
 use crate::analysis::sweep::{ModeReading, SweepModel};
@@ -42,7 +43,7 @@ pub fn linearise_params(np: &NetworkParams) -> Result<NetLinearisation, ModelErr
 }
 
 /// Eigenvalues of a network scenario (1/s).
-pub fn network_eigenvalues(spec: &NetworkSpec) -> Result<Vec<Complex64>, ModelError> {
+pub fn network_eigenvalues(spec: &NetworkSpec) -> Result<Vec<Complex64>, AnalysisError> {
     let lin = linearise_network(spec)?;
     Ok(eigenvalues(&lin.a_pu)?)
 }
@@ -112,13 +113,13 @@ impl PathModel<'_> {
 }
 
 impl SweepModel for PathModel<'_> {
-    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, ModelError> {
+    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, AnalysisError> {
         network_eigenvalues(&self.at(v)?)
     }
-    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, ModelError> {
+    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, AnalysisError> {
         let lin = linearise_network(&self.at(v)?)?;
         let eigs = eigenvalues(&lin.a_pu)?;
-        let r = rightmost(&eigs).ok_or_else(|| ModelError::Eigen("no eigenvalues".into()))?;
+        let r = rightmost(&eigs).ok_or(AnalysisError::NoEigenvalues)?;
         let m = network_mode(&lin, Complex64::new(r.re, r.im.abs()));
         Ok((m.eigenvalue, m.participation))
     }

@@ -8,6 +8,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{DivergenceReason, Limits, SimError, DEFAULT_DT_OUT, DEFAULT_TOL};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{rightmost, scale_to_pu};
@@ -395,7 +396,7 @@ pub fn find_network_equilibrium(sys: &NetworkSystem, guess: &[f64]) -> Result<Ve
 }
 
 /// Eigenvalues of `sys` linearised at `x`, over the evolving states (1/s).
-pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Complex64>, ModelError> {
+pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
     let act = sys.active_states();
     let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
     let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);

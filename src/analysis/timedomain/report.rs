@@ -6,8 +6,8 @@ use super::divergence::Divergence;
 use super::sample::Sample;
 use super::{SimOptions, SimRun};
 use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;
-use crate::model::error::ModelError;
 use crate::model::operating_point::OperatingPoint;
 use crate::model::system::InverterSystem;
 use serde::Serialize;
@@ -32,11 +32,11 @@ pub struct LinearPrediction {
 }
 
 /// The eigenvalues of `sys` linearised at `x` (1/s).
-pub fn linear_prediction(sys: &InverterSystem, x: &[f64]) -> Result<LinearPrediction, ModelError> {
+pub fn linear_prediction(sys: &InverterSystem, x: &[f64]) -> Result<LinearPrediction, AnalysisError> {
     let a = crate::analysis::linearise::jacobian(sys, x);
     let a_pu = crate::analysis::modal::scale_to_pu(&a, &sys.layout.scales(&sys.params));
     let eigs = crate::analysis::eigen::eigenvalues(&a_pu)?;
-    let r = crate::analysis::modal::rightmost(&eigs).ok_or(ModelError::Eigen("no eigenvalues".into()))?;
+    let r = crate::analysis::modal::rightmost(&eigs).ok_or(AnalysisError::NoEigenvalues)?;
     let osc = eigs.iter().copied().filter(|l| l.im > 2.0 * PI * 0.05).max_by(|a, b| a.re.total_cmp(&b.re));
     Ok(LinearPrediction {
         rightmost: [r.re, r.im],
