@@ -1,0 +1,72 @@
+//! Network speed: one sweep point (power flow, Jacobian, eigenvalues) of
+//! the four-device ring (GFL, GFM, HYB_DROOP, HYB_PLL: the `net-ring`
+//! preset with its fourth unit in service, 68 states), its parts, and a
+//! 100-point sweep over the feed reactance with branch tracking; plus the
+//! eigen solve alone on the one-, two- and four-device networks, for the
+//! cost against `10 n^3`.
+//!
+//! criterion is native-only; on wasm32 this bench is an empty program.
+
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use criterion::{black_box, criterion_group, Criterion};
+    use hvc::analysis::eigen::eigenvalues;
+    use hvc::analysis::linearise::jacobian;
+    use hvc::analysis::network::modal::{linearise_network, network_eigenvalues, PathModel};
+    use hvc::analysis::sweep::{grid, sweep_model};
+    use hvc::model::network::init::solve_network;
+    use hvc::model::network::powerflow::power_flow;
+    use hvc::model::network::presets::network_preset;
+    use hvc::model::network::{NetworkParams, NetworkSpec};
+
+    /// The bench network: `net-ring` with all four units in service.
+    pub fn ring4() -> NetworkSpec {
+        let mut spec = network_preset("net-ring").unwrap();
+        for d in &mut spec.devices {
+            d.in_service = true;
+        }
+        spec
+    }
+
+    fn bench(c: &mut Criterion) {
+        let spec = ring4();
+        let np = NetworkParams::from_spec(&spec).unwrap();
+        let lin = linearise_network(&spec).unwrap();
+        assert_eq!(lin.system.n, 68);
+        c.bench_function("network4/point", |b| b.iter(|| network_eigenvalues(black_box(&spec))));
+        c.bench_function("network4/resolve", |b| b.iter(|| NetworkParams::from_spec(black_box(&spec))));
+        c.bench_function("network4/power_flow", |b| b.iter(|| power_flow(black_box(&np))));
+        let (sys, x0, _) = solve_network(&np).unwrap();
+        c.bench_function("network4/jacobian", |b| b.iter(|| jacobian(black_box(&sys), black_box(&x0))));
+        c.bench_function("network4/eigenvalues_only", |b| b.iter(|| eigenvalues(black_box(&lin.a_pu))));
+        let n = lin.system.n;
+        c.bench_function("network4/balance_hessenberg_only", |b| {
+            b.iter(|| {
+                let mut buf = lin.a_pu.as_slice().to_vec();
+                hvc::analysis::eigen::balance(&mut buf, n);
+                hvc::analysis::hqr::hessenberg(&mut buf, n);
+                buf
+            })
+        });
+        let m = PathModel { spec: &spec, path: "lines.Lfeed.Zg" };
+        let zs = grid(0.1, 0.6, 100);
+        c.bench_function("network4/sweep100", |b| b.iter(|| sweep_model(black_box(&m), black_box(&zs))));
+        for name in ["net-single", "net-feeder"] {
+            let l = linearise_network(&network_preset(name).unwrap()).unwrap();
+            let n = l.system.n;
+            c.bench_function(&format!("eigenvalues_only/{name}/n{n}"), |b| b.iter(|| eigenvalues(black_box(&l.a_pu))));
+        }
+    }
+
+    criterion_group! {
+        name = benches;
+        config = Criterion::default().sample_size(20).warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
+        targets = bench
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+criterion::criterion_main!(native::benches);
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}
