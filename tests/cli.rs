@@ -107,3 +107,95 @@ fn bad_input_exits_non_zero_with_one_line_naming_the_key_or_cause() {
         assert!(out.is_empty());
     }
 }
+
+#[test]
+fn network_files_and_presets_work_through_every_network_command() {
+    let net = hvc::model::network::presets::network_preset("net-feeder").unwrap().to_json();
+    // eig reads a network from stdin too, with participation by device.
+    let (code, out, err) = hvc(&["eig", "-"], Some(&net));
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    let n = v["states"].as_array().unwrap().len();
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), n);
+    assert_eq!(v["stable"], serde_json::json!(true));
+    let by_dev: f64 = v["participation_by_device"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).sum();
+    assert!((by_dev - 1.0).abs() < 1e-9);
+    // The critical GFM rating, and the same through a single call of sweep.
+    let (code, out, err) =
+        hvc(&["critical", "--preset", "net-feeder", "--param", "devices.gfm.S", "--from", "200", "--to", "3000"], None);
+    assert_eq!(code, 0, "{err}");
+    let c = &json(&out)["critical"];
+    assert!((c["value"].as_f64().unwrap() - 844.4).abs() < 1.0, "{c}");
+    assert_eq!(c["participation_by_device"][0][0], "gfm");
+    let (code, out, _) = hvc(
+        &["sweep", "--preset", "net-feeder", "--param", "devices.gfm.S", "--from", "500", "--to", "1500", "--n", "11"],
+        None,
+    );
+    assert_eq!(code, 0);
+    assert_eq!(json(&out)["points"].as_array().unwrap().len(), 11);
+    // Device and rest admittance at a bus, GNC there, and a run.
+    let (code, out, err) =
+        hvc(&["admittance", "--preset", "net-feeder", "--bus", "B1", "--rest", "B1", "--freq", "1,10"], None);
+    assert_eq!(code, 0, "{err}");
+    let p = &json(&out)["points"][1];
+    assert!(p["device"]["y_plus_pu"].is_array() && p["rest"]["y_plus_pu"].is_array());
+    let (code, out, err) = hvc(&["gnc", "--preset", "net-feeder", "--bus", "B2"], None);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json(&out)["agree"], serde_json::json!(true));
+    let (code, out, err) =
+        hvc(&["sim", "--preset", "net-feeder", "--param", "devices.gfm.S", "--to", "250", "--T", "4"], None);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert!(v["report"]["diverged"]["device"].is_string(), "{v}");
+}
+
+#[test]
+fn a_single_device_file_takes_any_parameter_path() {
+    let (code, out, err) = hvc(
+        &["critical", "--preset", "paper-demo", "--mode", "GFL", "--param", "Zg", "--from", "0.2", "--to", "0.9"],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let c = &json(&out)["critical"];
+    assert_eq!(json(&out)["param"], "lines.line.Zg");
+    assert!((c["value"].as_f64().unwrap() - 0.7436).abs() < 2e-4, "{c}");
+}
+
+#[test]
+fn network_errors_are_one_line_naming_the_key() {
+    let cases = [
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL"}], "lines": [{"name": "l", "from": "b", "to": "B9", "Zg": 0.5}]}"#,
+            "lines.l.to: unknown bus \"B9\"",
+        ),
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL"}, {"name": "a", "bus": "c", "mode": "GFM"}], "lines": []}"#,
+            "duplicate device name",
+        ),
+        (
+            r#"{"buses": [{"name": "F"}], "devices": [{"name": "a", "bus": "b", "mode": "GFL"}], "lines": [{"name": "l", "from": "b", "to": "F", "Zg": 0.5}]}"#,
+            "buses.F.C",
+        ),
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL"}, {"name": "c", "bus": "d", "mode": "GFM"}], "lines": [{"name": "l", "from": "b", "to": "grid", "Zg": 0.5}]}"#,
+            "no path to the grid bus",
+        ),
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL", "ctrl": {"dq": "amp"}}, {"name": "c", "bus": "d", "mode": "GFM"}], "lines": [{"name": "l", "from": "b", "to": "grid", "Zg": 0.5}, {"name": "m", "from": "d", "to": "grid", "Zg": 0.5}]}"#,
+            "devices.c.ctrl.dq",
+        ),
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL", "ctrl": {"kpx": 1}}], "lines": []}"#,
+            "devices[0].ctrl.kpx: unknown field `kpx`",
+        ),
+        (
+            r#"{"devices": [{"name": "a", "bus": "b", "mode": "GFL", "op": {"P": 5}}], "lines": [{"name": "l", "from": "b", "to": "grid", "Zg": 0.9}]}"#,
+            "no power-flow solution for a",
+        ),
+    ];
+    for (text, want) in cases {
+        let (code, _, err) = hvc(&["eig", "-"], Some(text));
+        assert_eq!(code, 2, "{text}");
+        assert!(err.contains(want) && err.trim().lines().count() == 1, "{want}: {err}");
+    }
+}

@@ -108,14 +108,7 @@ pub fn load_scenario(args: &Args) -> Result<Scenario, CliError> {
         (Some(_), Some(_)) => Err(CliError("give a scenario FILE or --preset NAME, not both".into())),
         (None, Some(name)) => Ok(preset(name, mode.unwrap_or(Mode::GFL))?),
         (Some(path), None) => {
-            let text = if path == "-" {
-                let mut s = String::new();
-                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
-                    .map_err(|e| CliError(format!("cannot read stdin: {e}")))?;
-                s
-            } else {
-                std::fs::read_to_string(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))?
-            };
+            let text = read_source(path)?;
             let mut sc = Scenario::from_json(&text).map_err(|e| CliError(format!("{path}: {e}")))?;
             if let Some(m) = mode {
                 sc.mode = m;
@@ -124,6 +117,24 @@ pub fn load_scenario(args: &Args) -> Result<Scenario, CliError> {
         }
         (None, None) => Err(CliError("no scenario: give a FILE (or - for stdin) or --preset NAME".into())),
     }
+}
+
+/// The text of a scenario source: a file, or `-` for stdin. Stdin is read
+/// once and kept, so the network and single-device loaders may both look.
+pub fn read_source(path: &str) -> Result<String, CliError> {
+    static STDIN: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
+    if path == "-" {
+        return STDIN
+            .get_or_init(|| {
+                let mut s = String::new();
+                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+                    .map(|_| s)
+                    .map_err(|e| format!("cannot read stdin: {e}"))
+            })
+            .clone()
+            .map_err(CliError);
+    }
+    std::fs::read_to_string(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))
 }
 
 /// A mode name (`GFM`, `GFL`, `HYB_DROOP`, `HYB_PLL`) or `sync+d+q` such as

@@ -15,17 +15,6 @@ use crate::model::network::NetworkSpec;
 use num_complex::Complex64;
 use serde_json::{json, Value};
 
-fn read_input(path: &str) -> Result<String, CliError> {
-    if path == "-" {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
-            .map_err(|e| CliError(format!("cannot read stdin: {e}")))?;
-        Ok(s)
-    } else {
-        std::fs::read_to_string(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))
-    }
-}
-
 /// The network a command works on, if it works on one: a network file, a
 /// network preset, or (when `force`) a single-device scenario as its
 /// one-device network. `None`: use the single-device path.
@@ -39,14 +28,12 @@ pub fn load_network(args: &Args, force: bool) -> Result<Option<NetworkSpec>, Cli
         }
     }
     if let (Some(path), None) = (args.positional.first(), args.get("preset")) {
-        if path != "-" {
-            let text = read_input(path)?;
-            if NetworkSpec::is_network_json(&text) {
-                if args.get("mode").is_some() {
-                    return Err(CliError("--mode does not apply to a network file (each device has its own)".into()));
-                }
-                return NetworkSpec::from_json(&text).map(Some).map_err(|e| CliError(format!("{path}: {e}")));
+        let text = super::read_source(path)?;
+        if NetworkSpec::is_network_json(&text) {
+            if args.get("mode").is_some() {
+                return Err(CliError("--mode does not apply to a network file (each device has its own)".into()));
             }
+            return NetworkSpec::from_json(&text).map(Some).map_err(|e| CliError(format!("{path}: {e}")));
         }
     }
     if force {

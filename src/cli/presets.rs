@@ -25,5 +25,12 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
             json!({"name": p.name, "description": p.description, "modes": modes})
         })
         .collect();
-    Ok(json!({ "presets": list }))
+    let networks: Vec<_> = crate::model::network::presets::NETWORK_PRESETS
+        .iter()
+        .map(|p| {
+            json!({"name": p.name, "description": p.description,
+                        "locus": {"param": p.locus.0, "from": p.locus.1, "to": p.locus.2}})
+        })
+        .collect();
+    Ok(json!({ "presets": list, "network_presets": networks }))
 }
