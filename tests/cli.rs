@@ -49,7 +49,8 @@ fn eig_reports_operating_point_states_eigenvalues_and_modes() {
 
 #[test]
 fn sweep_runs_downwards_and_reports_branches_and_the_critical_point() {
-    let (code, out, err) = hvc(&["sweep", "--preset", "paper-demo", "--mode", "GFM", "--zg", "0.2:0.14:31"], None);
+    let (code, out, err) =
+        hvc(&["sweep", "--preset", "paper-demo", "--mode", "GFM", "--zg", "0.2:0.14:31", "--branches"], None);
     assert_eq!(code, 0, "{err}");
     let v = json(&out);
     let pts = v["points"].as_array().unwrap();
@@ -58,6 +59,13 @@ fn sweep_runs_downwards_and_reports_branches_and_the_critical_point() {
     assert!((pts[30]["zg"].as_f64().unwrap() - 0.14).abs() < 1e-12);
     assert_eq!(v["branches"][0].as_array().unwrap().len(), 31);
     assert!((v["critical"]["zg"].as_f64().unwrap() - 0.145).abs() < 2e-3);
+    // Without --branches the eigenvalues are written once; a dense sweep
+    // reads its critical value off its own points, equal to `hvc critical`.
+    let (_, out, _) = hvc(&["sweep", "--preset", "paper-demo", "--mode", "GFM", "--zg", "0.2:0.14:400"], None);
+    let dense = json(&out);
+    assert!(dense.get("branches").is_none());
+    let (_, out, _) = hvc(&["critical", "--preset", "paper-demo", "--mode", "GFM", "--zg", "0.2:0.14:400"], None);
+    assert_eq!(dense["critical"], json(&out)["critical"]);
 }
 
 #[test]

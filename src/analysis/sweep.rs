@@ -247,6 +247,29 @@ pub fn critical_model<M: SweepModel>(
     Ok(None)
 }
 
+/// [`critical_model`] read off an already computed sweep: the same scan
+/// rule (points without an operating point before the first solvable one
+/// are skipped, the scan stops at the feasibility edge after it) on the
+/// sweep's own points, so a sweep and its critical value cost one pass.
+pub fn critical_from_sweep<M: SweepModel>(m: &M, s: &Sweep, tol: f64) -> Result<Option<Crossing>, AnalysisError> {
+    let mut prev: Option<(f64, bool)> = None;
+    for p in &s.points {
+        let Some(stable) = p.max_re().map(|r| r < 0.0) else {
+            if prev.is_some() {
+                break;
+            }
+            continue;
+        };
+        if let Some((v0, s0)) = prev {
+            if s0 != stable {
+                return bisect(m, v0, s0, p.value, tol).map(Some);
+            }
+        }
+        prev = Some((p.value, stable));
+    }
+    Ok(None)
+}
+
 /// Every change of stability between neighbouring solved points of a Zg
 /// sweep (in the sweep's order), each bisected to [`CRITICAL_TOL`]. A
 /// change whose unstable side cannot be linearised is left out.

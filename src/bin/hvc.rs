@@ -13,11 +13,9 @@ fn main() -> ExitCode {
         println!("{}", hvc::cli::USAGE);
         return ExitCode::SUCCESS;
     }
-    match hvc::cli::run(command, &argv[1..]) {
-        Ok(value) => {
-            println!("{}", serde_json::to_string_pretty(&value).expect("JSON values always serialise"));
-            ExitCode::SUCCESS
-        }
+    let stdout = std::io::stdout();
+    match hvc::cli::run_to(command, &argv[1..], &mut stdout.lock()) {
+        Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("hvc {command}: {e}");
             ExitCode::from(2)

@@ -193,7 +193,11 @@ pub fn c2(z: num_complex::Complex64) -> [f64; 2] {
 pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError> {
     match command {
         "eig" => eig::run(argv),
-        "sweep" => sweep::run_sweep(argv),
+        "sweep" => {
+            let mut buf = Vec::new();
+            sweep::run_sweep_to(argv, &mut buf)?;
+            serde_json::from_slice(&buf).map_err(|e| CliError(format!("sweep output: {e}")))
+        }
         "critical" => sweep::run_critical(argv),
         "presets" => presets::run(argv),
         "sim" => sim::run(argv),
@@ -205,6 +209,19 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
     }
 }
 
+/// Runs one command and writes its JSON to `out`: pretty for most
+/// commands, streamed compact for `sweep` (its output is large).
+pub fn run_to(command: &str, argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    let io = |e: std::io::Error| CliError(format!("cannot write the output: {e}"));
+    if command == "sweep" {
+        sweep::run_sweep_to(argv, out)?;
+        return writeln!(out).map_err(io);
+    }
+    let v = run(command, argv)?;
+    let text = serde_json::to_string_pretty(&v).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
+    writeln!(out, "{text}").map_err(io)
+}
+
 /// The usage text.
 pub const USAGE: &str = "\
 hvc: stability of grid-forming, grid-following and hybrid inverters
@@ -213,7 +230,8 @@ usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]
 
 commands:
   eig FILE                       operating point, states, eigenvalues, modes with participation
-  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu; or --scr FROM:TO:N) with tracked branches and the critical Zg
+  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu; or --scr FROM:TO:N) and the critical Zg (--branches: the tracked
+                                 branches too); networks and any path: --param PATH --from A --to B --n N
   critical FILE --zg FROM:TO     critical Zg (pu) by bisection to 1e-5 pu, or null
   presets                        the named presets
   sim FILE [--csv OUT]           time-domain run through step.Zg_to at step.t (or --power-step DP,

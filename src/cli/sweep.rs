@@ -1,9 +1,13 @@
 //! `hvc sweep` and `hvc critical`, over Zg (`--zg`) or SCR (`--scr`,
 //! SCR = 1/Zg).
 
-use super::{c2, load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::sweep::{critical, grid, sweep};
+use super::{load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::sweep::{
+    critical, critical_from_sweep, grid, sweep, Branch, Critical, SweepPoint, ZgModel, CRITICAL_TOL,
+};
 use crate::model::Params;
+use num_complex::Complex64;
+use serde::{Serialize, Serializer};
 use serde_json::json;
 
 /// Scan density of `hvc critical` before bisection.
@@ -41,30 +45,81 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
     }
 }
 
-pub fn run_sweep(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &FLAGS, &[])?;
+/// `hvc sweep`, written straight to `out` as compact JSON (no `Value`
+/// tree: a 4000-point sweep is megabytes). Branches only with
+/// `--branches` (they repeat every eigenvalue in another order).
+pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    let args = Args::parse(argv, &FLAGS, &["branches"])?;
     if let Some(spec) = network_form(&args)? {
-        return super::network::sweep(&spec, &args);
+        let v = super::network::sweep(&spec, &args)?;
+        return serde_json::to_writer(out, &v).map_err(|e| CliError(format!("cannot write the output: {e}")));
     }
     let sc = load_scenario(&args)?;
     let zgs = zg_values(&args, "sweep", 100)?;
     let params = Params::from_scenario(&sc)?;
     let s = sweep(&params, &zgs);
-    let points: Vec<_> = s
-        .points
-        .iter()
-        .map(|p| match &p.eigenvalues {
-            Ok(e) => {
-                json!({"zg": p.value, "scr": 1.0 / p.value, "eigenvalues": e.iter().map(|l| c2(*l)).collect::<Vec<_>>()})
-            }
-            Err(err) => json!({"zg": p.value, "scr": 1.0 / p.value, "eigenvalues": null, "error": err.to_string()}),
-        })
-        .collect();
-    let branches: Vec<Vec<Option<[f64; 2]>>> =
-        s.branches.iter().map(|b| b.iter().map(|l| l.map(c2)).collect()).collect();
-    let (from, to) = (zgs[0], zgs[zgs.len() - 1]);
-    let crit = critical(&params, from, to, zgs.len().max(CRITICAL_SCAN_POINTS))?;
-    Ok(json!({"mode": sc.mode.to_string(), "points": points, "branches": branches, "critical": crit}))
+    let model = ZgModel(&params);
+    // The critical value from the sweep's own points when they are dense
+    // enough for the scan rule of `hvc critical`; else that denser scan.
+    let crit: Option<Critical> = if zgs.len() >= CRITICAL_SCAN_POINTS {
+        critical_from_sweep(&model, &s, CRITICAL_TOL)?.map(Critical::from)
+    } else {
+        critical(&params, zgs[0], zgs[zgs.len() - 1], CRITICAL_SCAN_POINTS)?
+    };
+    let out_json = SweepOut {
+        mode: sc.mode.to_string(),
+        points: s.points.iter().map(|p| PointOut::new(p)).collect(),
+        branches: args.has("branches").then_some(Branches(&s.branches)),
+        critical: crit,
+    };
+    let mut w = std::io::BufWriter::new(out);
+    serde_json::to_writer(&mut w, &out_json).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
+    std::io::Write::flush(&mut w).map_err(|e| CliError(format!("cannot write the output: {e}")))
+}
+
+/// A list of eigenvalues written as `[[re, im], ...]` without a copy.
+struct Eigs<'a>(&'a [Complex64]);
+
+impl Serialize for Eigs<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.iter().map(|l| [l.re, l.im]))
+    }
+}
+
+struct Branches<'a>(&'a [Branch]);
+
+impl Serialize for Branches<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.iter().map(|b| b.iter().map(|l| l.map(|l| [l.re, l.im])).collect::<Vec<_>>()))
+    }
+}
+
+#[derive(Serialize)]
+struct PointOut<'a> {
+    zg: f64,
+    scr: f64,
+    eigenvalues: Option<Eigs<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+}
+
+impl<'a> PointOut<'a> {
+    fn new(p: &'a SweepPoint) -> PointOut<'a> {
+        let (eigenvalues, error) = match &p.eigenvalues {
+            Ok(e) => (Some(Eigs(e)), None),
+            Err(e) => (None, Some(e.to_string())),
+        };
+        PointOut { zg: p.value, scr: 1.0 / p.value, eigenvalues, error }
+    }
+}
+
+#[derive(Serialize)]
+struct SweepOut<'a> {
+    mode: String,
+    points: Vec<PointOut<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    branches: Option<Branches<'a>>,
+    critical: Option<Critical>,
 }
 
 pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
