@@ -238,6 +238,32 @@ impl App {
     }
 }
 
+/// Per-mode messages, each distinct message said once: the modes that share
+/// a message are named together ("GFM and GFL"), and when every one of the
+/// `shown` modes fails for the same reason they are "every shown mode".
+/// Returns `(who, message)` in the order the messages first appear.
+fn say_once(errors: &[(&str, String)], shown: usize) -> Vec<(String, String)> {
+    let mut groups: Vec<(Vec<&str>, &str)> = Vec::new();
+    for (name, msg) in errors {
+        match groups.iter_mut().find(|g| g.1 == msg.as_str()) {
+            Some(g) => g.0.push(name),
+            None => groups.push((vec![name], msg.as_str())),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(names, msg)| {
+            let who = match names.as_slice() {
+                [one] => one.to_string(),
+                _ if names.len() == shown => format!("Every shown mode ({})", names.join(", ")),
+                [init @ .., last] => format!("{} and {last}", init.join(", ")),
+                [] => String::new(),
+            };
+            (who, msg.to_string())
+        })
+        .collect()
+}
+
 fn js_text(e: &JsValue) -> String {
     e.as_string().unwrap_or_else(|| format!("{e:?}"))
 }

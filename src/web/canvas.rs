@@ -136,9 +136,35 @@ thread_local! {
     static CSS_SIZES: RefCell<HashMap<String, (i32, i32)>> = RefCell::new(HashMap::new());
 }
 
-/// Forgets the cached canvas sizes (call on `resize`).
+thread_local! {
+    /// The page's `--plot-scale` (see [`plot_scale`]), read once per layout.
+    static PLOT_SCALE: RefCell<Option<f64>> = const { RefCell::new(None) };
+}
+
+/// Forgets the cached canvas sizes and plot scale (call on `resize`).
 pub fn forget_canvas_sizes() {
     CSS_SIZES.with(|c| c.borrow_mut().clear());
+    PLOT_SCALE.with(|c| *c.borrow_mut() = None);
+}
+
+/// How much larger than normal the plots draw their text and lines: the CSS
+/// custom property `--plot-scale` of the root element (1 when absent or not
+/// a number in 0.5..=3). The stylesheet raises it for the projector layout.
+pub fn plot_scale() -> f64 {
+    if let Some(v) = PLOT_SCALE.with(|c| *c.borrow()) {
+        return v;
+    }
+    let v = web_sys::window()
+        .and_then(|w| {
+            let root = w.document()?.document_element()?;
+            let css = w.get_computed_style(&root).ok()??;
+            css.get_property_value("--plot-scale").ok()
+        })
+        .and_then(|s| s.trim().parse::<f64>().ok())
+        .filter(|v| (0.5..=3.0).contains(v))
+        .unwrap_or(1.0);
+    PLOT_SCALE.with(|c| *c.borrow_mut() = Some(v));
+    v
 }
 
 fn css_size(canvas: &HtmlCanvasElement) -> (i32, i32) {
@@ -177,12 +203,12 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> f64 {
 }
 
 /// Fits `canvas` and runs `draw` on its whole drawing area with the pixel
-/// ratio; the plot error becomes a JS string.
+/// ratio times [`plot_scale`]; the plot error becomes a JS string.
 pub fn draw_on<R>(
     canvas: &HtmlCanvasElement,
     draw: impl FnOnce(&DrawingArea<FastCanvas, Shift>, f64) -> Result<R, PlotError>,
 ) -> Result<R, JsValue> {
-    let ratio = fit_canvas(canvas);
+    let ratio = fit_canvas(canvas) * plot_scale();
     draw_raw(canvas, ratio, draw)
 }
 
@@ -200,6 +226,7 @@ pub fn draw_raw<R>(
 /// Sizes `canvas` by `devicePixelRatio` and draws the pole map of `data`.
 pub fn draw_pole_map_on_canvas(canvas: &HtmlCanvasElement, data: &PoleMapData) -> Result<(), JsValue> {
     draw_on(canvas, |area, ratio| {
+        // `ratio` includes plot_scale().
         let data = PoleMapData { pixel_ratio: ratio * data.pixel_ratio, ..data.clone() };
         draw_pole_map(area, &data)
     })

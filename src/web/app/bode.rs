@@ -2,7 +2,7 @@
 //! shown mode in pu, magnitude over phase, with the grid's 1/Zg for
 //! comparison, and its `data-points` / `data-draws` attributes.
 
-use super::{fmt_num, js_text, App};
+use super::{fmt_num, js_text, say_once, App};
 use crate::analysis::admittance::complex_vector;
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::{mode_color, GRID};
@@ -72,7 +72,7 @@ impl App {
                         ));
                     }
                 }
-                Some(Err(e)) => errors.push(format!("{name}: {e}.")),
+                Some(Err(e)) => errors.push((name, e.clone())),
                 None => {}
             }
         }
@@ -83,6 +83,8 @@ impl App {
                 phase.push(LineSeries { label: String::new(), color: GRID, points: gp, dashed: false });
             }
         }
+        let errors: Vec<String> =
+            say_once(&errors, st.shown_modes().len()).iter().map(|(who, e)| format!("{who}: {e}.")).collect();
         (mag, phase, errors.join(" "))
     }
 

@@ -43,10 +43,20 @@ impl App {
         on(by_id::<HtmlInputElement>(doc, "full-view")?.as_ref(), "change", move || a.on_full_view())?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "preset")?.as_ref(), "change", move || a.on_preset())?;
+        // Pointer events cover mouse, pen and touch alike: a press picks the
+        // nearest pole, hovering (or dragging a finger across) reads the pole
+        // under it.
         let a = app.clone();
-        on_event(&app.pole, "mousemove", move |e| a.on_pointer(e, false))?;
+        on_event(&app.pole, "pointermove", move |e| a.on_pointer(e, false))?;
         let a = app.clone();
-        on_event(&app.pole, "click", move |e| a.on_pointer(e, true))?;
+        on_event(&app.pole, "pointerdown", move |e| a.on_pointer(e, true))?;
+        // The controls drawer of the narrow layouts (the stylesheet shows the
+        // button only there).
+        for id in ["controls-toggle", "controls-close"] {
+            let a = app.clone();
+            let toggle = id == "controls-toggle";
+            on(el(doc, id)?.as_ref(), "click", move || a.set_drawer(toggle && !a.drawer_open()))?;
+        }
         let a = app.clone();
         on_event(el(doc, "readouts-body")?.as_ref(), "click", move |e| a.on_readout_click(e))?;
         for (id, what) in [
@@ -171,8 +181,32 @@ impl App {
         self.schedule_deferred();
     }
 
+    fn drawer_open(&self) -> bool {
+        self.doc.body().is_some_and(|b| b.class_list().contains("drawer-open"))
+    }
+
+    /// Opens or closes the controls drawer (narrow layouts).
+    fn set_drawer(&self, open: bool) {
+        if let Some(b) = self.doc.body() {
+            let _ = b.class_list().toggle_with_force("drawer-open", open);
+        }
+        if let Some(t) = self.doc.get_element_by_id("controls-toggle") {
+            let _ = t.set_attribute("aria-expanded", if open { "true" } else { "false" });
+        }
+    }
+
     fn on_pointer(&self, e: web_sys::Event, click: bool) {
+        // A finger covers more than a mouse pointer: a wider catch radius.
+        let touch = js_sys::Reflect::get(&e, &JsValue::from_str("pointerType"))
+            .ok()
+            .and_then(|v| v.as_string())
+            .is_some_and(|t| t == "touch" || t == "pen");
         let Ok(me) = e.dyn_into::<MouseEvent>() else { return };
+        let reach = match (touch, click) {
+            (true, _) => 36.0,
+            (false, true) => 24.0,
+            (false, false) => 12.0,
+        };
         let ratio =
             if self.pole.client_width() > 0 { self.pole.width() as f64 / self.pole.client_width() as f64 } else { 1.0 };
         let (x, y) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
@@ -191,7 +225,7 @@ impl App {
                     }
                 }
             }
-            best.filter(|b| b.0 <= (if click { 24.0 } else { 12.0 }) * ratio)
+            best.filter(|b| b.0 <= reach * ratio)
         };
         if let Some((_, i, z)) = hit {
             let same = self.inner.borrow().selected == Some((i, z));

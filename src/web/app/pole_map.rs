@@ -11,7 +11,7 @@ use crate::plot::palette::{mode_color, GRID};
 use crate::plot::pole_map::{
     draw_pole_map_with, ranges_for, PlotFrame, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleSeries,
 };
-use crate::web::canvas::{draw_on, draw_raw, fit_canvas};
+use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use num_complex::Complex64;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -80,7 +80,7 @@ impl App {
         extras.view = Some(view);
         extras.selected = inner.selected.map(|(_, z)| (z.re, z.im));
 
-        let ratio = fit_canvas(&self.pole);
+        let ratio = fit_canvas(&self.pole) * plot_scale();
         let (w, h) = (self.pole.width(), self.pole.height());
         let key = format!("{view:?}|{w}x{h}|{ratio}|{}|{:?}", inner.loci_gen, st.shown);
         let data = PoleMapData { series: vec![], pixel_ratio: ratio };

@@ -3,7 +3,7 @@
 //! the sweep, and the `data-mode`, `data-stable`, `data-crit-zg` and
 //! `data-crit-f` attributes the tests read.
 
-use super::{esc, fmt_num, hex, App};
+use super::{esc, fmt_num, hex, say_once, App};
 use crate::plot::palette::mode_color;
 
 impl App {
@@ -12,8 +12,18 @@ impl App {
         let st = &inner.st;
         let zg = st.sc.zg;
         let mut rows = String::new();
-        let mut op_errors = Vec::new();
-        for (i, name, _) in st.shown_modes() {
+        let shown = st.shown_modes();
+        let op_errors: Vec<(&str, String)> = shown
+            .iter()
+            .filter_map(|&(i, name, _)| match &inner.slots[i].now {
+                Some(Err(e)) => Some((name, e.clone())),
+                _ => None,
+            })
+            .collect();
+        let said = say_once(&op_errors, shown.len());
+        // Every shown mode failed for one reason: one cell spanning the rows.
+        let one_reason = shown.len() > 1 && said.len() == 1 && op_errors.len() == shown.len();
+        for (row, &(i, name, _)) in shown.iter().enumerate() {
             let slot = &inner.slots[i];
             let c = hex(mode_color(name));
             let (verdict, stable_attr, least, states) = match &slot.now {
@@ -44,7 +54,6 @@ impl App {
                     (v, if n.stable() { "true" } else { "false" }, least, states)
                 }
                 Some(Err(e)) => {
-                    op_errors.push(format!("{name} at Zg = {} pu: {e}.", fmt_num(zg)));
                     (format!("<span class=\"bad\">{}</span>", esc(e)), "error", "&ndash;".into(), String::new())
                 }
                 None => ("&ndash;".into(), "", "&ndash;".into(), String::new()),
@@ -89,11 +98,22 @@ impl App {
                 }
                 None => ("&ndash;".into(), String::new(), String::new()),
             };
+            let verdict_cell = match (one_reason, row) {
+                (false, _) => format!("<td data-label=\"at this Zg\">{verdict}</td>"),
+                (true, 0) => format!(
+                    "<td data-label=\"at this Zg\" rowspan=\"{}\" class=\"one-reason\"><span class=\"bad\">{}: {}</span></td>",
+                    shown.len(),
+                    esc(&said[0].0),
+                    esc(&said[0].1)
+                ),
+                (true, _) => String::new(),
+            };
             rows.push_str(&format!(
                 "<tr data-mode=\"{name}\" data-stable=\"{stable_attr}\" data-crit-zg=\"{crit_zg}\" data-crit-f=\"{crit_f}\">\
                  <th scope=\"row\"><span class=\"swatch\" style=\"background:{c}\"></span>{name}</th>\
-                 <td>{verdict}</td><td>{least}</td><td>{crit}</td><td><small>{states}</small></td>\
-                 <td><button type=\"button\" class=\"link\" data-export-mode=\"{i}\">JSON</button></td></tr>"
+                 {verdict_cell}<td data-label=\"least damped\">{least}</td>\
+                 <td data-label=\"boundary\">{crit}</td><td data-label=\"top states\"><small>{states}</small></td>\
+                 <td data-label=\"scenario\"><button type=\"button\" class=\"link\" data-export-mode=\"{i}\">JSON</button></td></tr>"
             ));
         }
         if rows.is_empty() {
@@ -101,6 +121,8 @@ impl App {
         }
         self.set_html("readouts-body", &rows);
         self.set_text("readouts-zg", &format!("{} pu (SCR {:.3})", fmt_num(zg), 1.0 / zg));
-        self.set_text("op-error", &op_errors.join(" "));
+        let op_text: Vec<String> =
+            said.iter().map(|(who, msg)| format!("{who} at Zg = {} pu: {msg}.", fmt_num(zg))).collect();
+        self.set_text("op-error", &op_text.join(" "));
     }
 }

@@ -4,7 +4,7 @@
 //! request stops an older chain. Also the waveform plot (`#waveforms`, its
 //! `data-state` pending / running / done) and its notes.
 
-use super::{esc, fmt_num, hex, js_text, App};
+use super::{esc, fmt_num, hex, js_text, say_once, App};
 use crate::analysis::timedomain::{analyse, simulate, SimOptions, SimReport, SimRun};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
@@ -129,6 +129,7 @@ impl App {
         };
         let mut series = Vec::new();
         let mut notes = Vec::new();
+        let mut failed = Vec::new();
         for (i, name, _) in st.shown_modes() {
             match &inner.slots[i].td {
                 Some(Ok((run, rep))) => {
@@ -141,11 +142,12 @@ impl App {
                     series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
                     notes.push(td_note(name, run, rep));
                 }
-                Some(Err(e)) => {
-                    notes.push(format!("<li><b>{name}</b>: <span class=\"bad\">no run: {}</span></li>", esc(e)))
-                }
+                Some(Err(e)) => failed.push((name, e.clone())),
                 None => {}
             }
+        }
+        for (who, e) in say_once(&failed, st.shown_modes().len()) {
+            notes.push(format!("<li><b>{}</b>: <span class=\"bad\">no run: {}</span></li>", esc(&who), esc(&e)));
         }
         clip_outliers(&mut series);
         let res = draw_on(&self.td, |area, ratio| {
