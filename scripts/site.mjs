@@ -130,8 +130,9 @@ function build() {
 
   let glue = read(glueName).toString('utf8');
   if (/^\s*import\s/m.test(glue)) fail(`${glueName} imports other modules (snippets?): the inliner does not handle that.`);
-  const def = glue.match(/^export default (\w+);?\s*$/m);
-  if (!def) fail(`${glueName} has no \`export default <init>;\` line (wasm-bindgen --target web glue expected).`);
+  // The init function: `export { initSync, __wbg_init as default };` (or `export default __wbg_init;`).
+  const def = glue.match(/^export\s*\{[^}]*?\b(\w+)\s+as\s+default\b[^}]*\}/m) || glue.match(/^export default (\w+);?\s*$/m);
+  if (!def) fail(`${glueName} exports no default init function (wasm-bindgen --target web glue expected).`);
   if (/<\/script/i.test(glue)) glue = glue.replace(/<\/script/gi, '<\\/script');
   const wasmBytes = read(wasmName);
   const gz = zlib.gzipSync(wasmBytes, { level: 9 });
@@ -203,7 +204,7 @@ function check() {
   if (stale.length) {
     fail(`${rel} is out of date: ${stale.join(', ')} changed since it was built. Rebuild it with ${REBUILD} and commit ${rel}.`);
   }
-  console.error(`[site] ${rel} is up to date (built from these ${SOURCES.join(', ')}).`);
+  console.error(`[site] ${rel} is up to date (same ${SOURCES.join(', ')} as this checkout).`);
 }
 
 const cmd = process.argv[2];

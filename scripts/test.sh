@@ -37,4 +37,13 @@ trunk build --release
 step "end-to-end test of dist/ in headless Chromium"
 node tests/e2e/page.test.mjs
 
+# site/hvc-explorer.html must be built from these sources (git object ids
+# of src/, www/, Cargo.toml, ... recorded in the file); the message says how
+# to rebuild it (./scripts/build-site.sh).
+step "site/hvc-explorer.html is up to date"
+node scripts/site.mjs check
+
+step "end-to-end test of site/hvc-explorer.html from file:// in headless Chromium"
+node tests/e2e/site.test.mjs
+
 step "all tests passed"

@@ -40,27 +40,39 @@ export function serve(dir = DIST) {
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
 }
 
-/** Starts the browser; `problems` collects everything that must not happen. */
-export async function launch(origin, { width = 1280, height = 800, deviceScaleFactor = 1 } = {}) {
+/** Starts the browser; `problems` collects everything that must not happen.
+ *  `allow(url)` says which requests are fine (default: `origin` and
+ *  blob:/data: URLs); `requests` lists every request the pages made. */
+export async function launch(origin, {
+  width = 1280, height = 800, deviceScaleFactor = 1, isMobile = false, hasTouch = false,
+  allow = (u) => u.startsWith(origin + '/') || u.startsWith('blob:') || u.startsWith('data:'),
+} = {}) {
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'hvc-e2e-profile-'));
   const problems = [];
+  const requests = [];
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     headless: true,
     viewport: { width, height },
     deviceScaleFactor,
+    isMobile,
+    hasTouch,
     acceptDownloads: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--no-first-run'],
   });
   await context.route('**/*', (route) => {
     const u = route.request().url();
-    if (u.startsWith(origin + '/') || u.startsWith('blob:') || u.startsWith('data:')) return route.continue();
-    problems.push(`request outside 127.0.0.1: ${u}`);
+    if (allow(u)) return route.continue();
+    problems.push(`request outside ${origin}: ${u}`);
     return route.abort();
   });
   const page = context.pages()[0] || await context.newPage();
   const watch = (p) => {
+    p.on('request', (r) => {
+      requests.push(r.url());
+      if (!allow(r.url())) problems.push(`request not allowed: ${r.url().slice(0, 200)}`);
+    });
     p.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
     p.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
     p.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
@@ -71,7 +83,7 @@ export async function launch(origin, { width = 1280, height = 800, deviceScaleFa
     await context.close();
     fs.rmSync(profile, { recursive: true, force: true });
   };
-  return { context, page, problems, close, watch };
+  return { context, page, problems, requests, close, watch };
 }
 
 /** Waits until the page is wired up and the time-domain runs are done. */
