@@ -210,6 +210,8 @@ async function main() {
           const l = await layout(p);
           assert.equal(l.controlsShown, true);
           assert.ok(l.controls.y >= s.height * 0.4, `a bottom sheet: top at ${l.controls.y}`);
+          assert.ok(l.pole.y >= l.header.h - 1 && l.pole.y + l.pole.h <= l.controls.y + 1,
+            `the pole map in sight above the sheet: ${JSON.stringify(l.pole)}, sheet at ${l.controls.y}`);
           await p.screenshot({ path: path.join(OUT, `site-${s.name}-drawer.png`) });
           if (copy) fs.copyFileSync(path.join(OUT, `site-${s.name}-drawer.png`), path.join(SHOTS, `page-${s.name}-drawer.png`));
           // Drag the #zg slider with touch events (CDP), left to right.

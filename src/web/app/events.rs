@@ -193,6 +193,14 @@ impl App {
         if let Some(t) = self.doc.get_element_by_id("controls-toggle") {
             let _ = t.set_attribute("aria-expanded", if open { "true" } else { "false" });
         }
+        // On a phone the drawer is a bottom sheet over the lower half: bring
+        // the pole map up under the header so a slider and the poles it moves
+        // are both in sight (the stylesheet sets the pole map's scroll margin).
+        let phone =
+            web_sys::window().and_then(|w| w.inner_width().ok()).and_then(|v| v.as_f64()).is_some_and(|w| w <= 600.0);
+        if open && phone {
+            self.pole.scroll_into_view();
+        }
     }
 
     fn on_pointer(&self, e: web_sys::Event, click: bool) {
