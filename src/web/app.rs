@@ -66,6 +66,18 @@ struct Inner {
     freqs: Vec<f64>,
 }
 
+impl Inner {
+    /// `e`, a failure of mode `i` in a plot, or a pointer to the readouts
+    /// when it is the failure they already give (no operating point), so the
+    /// page says it in one place.
+    fn seen_in_readouts(&self, i: usize, e: &str) -> String {
+        match &self.slots[i].now {
+            Some(Err(op)) if op == e => "no operating point here (the readouts say why)".into(),
+            _ => e.to_string(),
+        }
+    }
+}
+
 pub struct App {
     doc: Document,
     pole: HtmlCanvasElement,

@@ -12,8 +12,8 @@
 // controls open in a drawer and a finger moves the Zg slider and picks a
 // pole; the same file served over http works too. No console error, and
 // no request other than the file itself and data:/blob: URLs. Screenshots
-// go to target/e2e/site-*.png (and the four sizes to docs/screenshots/
-// with UPDATE_SCREENSHOTS=1).
+// go to target/e2e/site-*.png (and the phone, its drawer and the projector
+// to docs/screenshots/ with UPDATE_SCREENSHOTS=1).
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -200,7 +200,8 @@ async function main() {
         b.page.mouse.move(0, 0).catch(() => {});
         const file = path.join(OUT, `site-${s.name}.png`);
         await b.page.screenshot({ path: file });
-        if (copy && s.name !== '768x1024') fs.copyFileSync(file, path.join(SHOTS, `page-${s.name}.png`));
+        // The desktop sizes go to docs/ from page.test.mjs; the phone and the projector from here.
+        if (copy && ['390x844', '1024x768'].includes(s.name)) fs.copyFileSync(file, path.join(SHOTS, `page-${s.name}.png`));
       });
       if (s.hasTouch && s.width <= 600) {
         await check(`${s.name}: the drawer opens; a finger drags the Zg slider and picks a pole`, async () => {

@@ -72,7 +72,7 @@ impl App {
                         ));
                     }
                 }
-                Some(Err(e)) => errors.push((name, e.clone())),
+                Some(Err(e)) => errors.push((name, inner.seen_in_readouts(i, e))),
                 None => {}
             }
         }

@@ -142,7 +142,7 @@ impl App {
                     series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
                     notes.push(td_note(name, run, rep));
                 }
-                Some(Err(e)) => failed.push((name, e.clone())),
+                Some(Err(e)) => failed.push((name, inner.seen_in_readouts(i, e))),
                 None => {}
             }
         }
