@@ -202,7 +202,8 @@ function check() {
   const now = sourceHashes();
   const stale = SOURCES.filter((p) => recorded[p] !== now[p]);
   if (stale.length) {
-    fail(`${rel} is out of date: ${stale.join(', ')} changed since it was built. Rebuild it with ${REBUILD} and commit ${rel}.`);
+    const what = stale.length > 1 ? `${stale.slice(0, -1).join(', ')} and ${stale[stale.length - 1]}` : stale[0];
+    fail(`${rel} is out of date: ${what} changed since it was built. Rebuild it with ${REBUILD} and commit ${rel}.`);
   }
   console.error(`[site] ${rel} is up to date (same ${SOURCES.join(', ')} as this checkout).`);
 }
