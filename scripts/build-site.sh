@@ -3,7 +3,7 @@
 # file:// with nothing installed: `trunk build --release` into dist/, then
 # scripts/site.mjs inlines dist/ into the one file and records the hashes of
 # the sources it was built from (scripts/test.sh checks them). Commit
-# site/hvc-explorer.html afterwards. Warm (target/ built): about 15 s.
+# site/hvc-explorer.html afterwards. Warm (target/ built): 20-40 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup-tools.sh
