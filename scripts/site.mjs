@@ -139,8 +139,9 @@ function build() {
   const b64 = gz.toString('base64');
 
   const sources = sourceHashes();
-  const commit = (() => { try { return git(['rev-parse', 'HEAD']); } catch { return ''; } })();
-  const meta = { built_by: REBUILD, sources, commit_at_build: commit, wasm_bytes: wasmBytes.length, wasm_gzip_bytes: gz.length };
+  // No commit id or date: the same sources give the same file, so a rebuild
+  // with nothing changed leaves git clean.
+  const meta = { built_by: REBUILD, sources, wasm_bytes: wasmBytes.length, wasm_gzip_bytes: gz.length };
 
   const loader = `<script type="module">
 // ---- wasm-bindgen glue (${path.basename(glueName)}), inlined by scripts/site.mjs ----

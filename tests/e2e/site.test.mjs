@@ -233,6 +233,9 @@ async function main() {
           assert.ok(Number(zg1) > Number(zg0) && Number(zg1) < 0.9, `a little to the right: ${zg0} -> ${zg1}`);
           await p.tap('#controls-close');
           assert.equal((await layout(p)).controlsShown, false, 'Done closes the drawer');
+          await p.tap('#controls-toggle');
+          await p.keyboard.press('Escape');
+          assert.equal((await layout(p)).controlsShown, false, 'Escape closes the drawer');
           // Tap poles until the reading changes.
           await ready(p);
           await p.evaluate(() => window.scrollTo(0, 0));

@@ -58,6 +58,13 @@ impl App {
             on(el(doc, id)?.as_ref(), "click", move || a.set_drawer(toggle && !a.drawer_open()))?;
         }
         let a = app.clone();
+        on_event(doc.as_ref(), "keydown", move |e| {
+            let key = js_sys::Reflect::get(&e, &JsValue::from_str("key")).ok().and_then(|k| k.as_string());
+            if key.as_deref() == Some("Escape") && a.drawer_open() {
+                a.set_drawer(false);
+            }
+        })?;
+        let a = app.clone();
         on_event(el(doc, "readouts-body")?.as_ref(), "click", move |e| a.on_readout_click(e))?;
         for (id, what) in [
             ("csv-pole", "pole"),
