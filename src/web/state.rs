@@ -4,6 +4,7 @@
 
 use super::input::parse_number;
 use crate::model::mode::Mode;
+use crate::model::options::{Choice, DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 use crate::model::presets::preset;
 use crate::model::scenario::{OpSpec, Scenario};
 
@@ -147,7 +148,7 @@ impl NumSpec {
             "mp" => &st.sc.ctrl.droop_units,
             _ => return self.unit,
         };
-        if units == "pu" {
+        if *units == Units::Pu {
             "pu"
         } else {
             self.unit
@@ -198,7 +199,7 @@ pub const LOCUS_POINTS: usize = 100;
 
 /// Presets the page offers: `(value, label)`. The `fig-*` ones open the
 /// views of the paper's figures that REPRODUCTION.md discusses.
-pub const PAGE_PRESETS: [(&str, &str); 7] = [
+pub const PAGE_PRESETS: [(&str, &str); 8] = [
     ("paper-demo", "paper-demo: the paper's phenomena"),
     ("paper-literal", "paper-literal: the table read literally"),
     ("weak-grid", "weak grid (SCR 1.25): GFL fails, hybrid holds"),
@@ -206,6 +207,7 @@ pub const PAGE_PRESETS: [(&str, &str); 7] = [
     ("fig-5-7", "Figs. 5 and 7: GFL vs HYB_PLL, Zg 0.2 -> 0.9, step 0.7 -> 0.8"),
     ("fig-6-8", "Figs. 6 and 8: GFM vs HYB_DROOP, Zg 0.2 -> 0.14, step 0.15 -> 0.14"),
     ("fig-2", "Fig. 2: port admittance Y+ of the four modes"),
+    ("hyb-pll-fig2", "hyb-pll-fig2: HYB_PLL stable over 0.2 -> 0.9 with |Y+| above GFM's at 0.1-5 Hz (PLL modes)"),
 ];
 
 impl PageState {
@@ -224,12 +226,20 @@ impl PageState {
             "fig-5-7" => ("paper-demo", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
             "fig-6-8" => ("paper-demo", 0.15, 0.14, DROOP, (0.2, 0.14), "yp"),
             "fig-2" => ("paper-demo", 0.7, 0.8, ALL, WIDE, "yp"),
+            // HYB_PLL's own voltage PI: only the PLL modes are shown (GFL has
+            // no voltage loop, so it is paper-demo's GFL). A droop mode ticked
+            // here takes HYB_PLL's voltage PI; paper-demo's GFM is the one
+            // REPRODUCTION.md compares against.
+            "hyb-pll-fig2" => ("hyb-pll-fig2", 0.7, 0.8, PLL, (0.2, 0.9), "yp"),
             _ => {
                 let names: Vec<&str> = PAGE_PRESETS.iter().map(|p| p.0).collect();
                 return Err(format!("Unknown preset \u{201c}{name}\u{201d}; the page knows {}.", names.join(", ")));
             }
         };
-        let mut sc = preset(base, Mode::GFL).map_err(|e| e.to_string())?;
+        // The page holds one parameter set for every shown mode; a preset
+        // with per-mode values is read as HYB_PLL's.
+        let seed = if base == "hyb-pll-fig2" { Mode::HYB_PLL } else { Mode::GFL };
+        let mut sc = preset(base, seed).map_err(|e| e.to_string())?;
         sc.zg = zg;
         sc.step.zg_to = zg_to;
         let (q, v, op_v) = match sc.op {
@@ -933,74 +943,106 @@ pub const CHOICES: &[ChoiceSpec] = &[
     ChoiceSpec {
         id: "delay-type",
         label: "Approximation",
-        options: &[("pade1", "first-order Pad\u{e9}"), ("lag1", "first-order lag"), ("none", "none")],
+        options: DelayKind::CHOICES,
         group: Group::Delay,
         affects: Affects::Model,
-        get: |s| s.sc.delay.kind.clone(),
-        set: |s, v| s.sc.delay.kind = v.into(),
+        get: |s| s.sc.delay.kind.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = DelayKind::parse(v) {
+                s.sc.delay.kind = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "dq",
         label: "dq transform",
-        options: &[("pow", "power invariant"), ("amp", "amplitude invariant")],
+        options: DqKind::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.dq.clone(),
-        set: |s, v| s.sc.ctrl.dq = v.into(),
+        get: |s| s.sc.ctrl.dq.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = DqKind::parse(v) {
+                s.sc.ctrl.dq = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "p-meas",
         label: "Power measured with",
-        options: &[("pcc", "line current (PCC)"), ("inv", "inverter current")],
+        options: PowerPoint::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.p_meas.clone(),
-        set: |s, v| s.sc.ctrl.p_meas = v.into(),
+        get: |s| s.sc.ctrl.p_meas.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = PowerPoint::parse(v) {
+                s.sc.ctrl.p_meas = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "pi-form",
         label: "PI form",
-        options: &[("parallel", "parallel kp + ki/s"), ("series", "series kp(1 + ki/s)")],
+        options: PiForm::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.pi_form.clone(),
-        set: |s, v| s.sc.ctrl.pi_form = v.into(),
+        get: |s| s.sc.ctrl.pi_form.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = PiForm::parse(v) {
+                s.sc.ctrl.pi_form = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "loop-units",
         label: "Loop gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.loop_units.clone(),
-        set: |s, v| s.sc.ctrl.loop_units = v.into(),
+        get: |s| s.sc.ctrl.loop_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.loop_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "pll-units",
         label: "PLL gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.pll_units.clone(),
-        set: |s, v| s.sc.ctrl.pll_units = v.into(),
+        get: |s| s.sc.ctrl.pll_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.pll_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "droop-units",
         label: "Droop gain units",
-        options: &[("SI", "SI"), ("pu", "pu")],
+        options: Units::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.ctrl.droop_units.clone(),
-        set: |s, v| s.sc.ctrl.droop_units = v.into(),
+        get: |s| s.sc.ctrl.droop_units.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = Units::parse(v) {
+                s.sc.ctrl.droop_units = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "vg-kind",
         label: "V<sub>g</sub> is",
-        options: &[("ll_rms", "line-line RMS"), ("ph_rms", "phase RMS"), ("ph_peak", "phase peak")],
+        options: VgKind::CHOICES,
         group: Group::Advanced,
         affects: Affects::Model,
-        get: |s| s.sc.base.vg_kind.clone(),
-        set: |s, v| s.sc.base.vg_kind = v.into(),
+        get: |s| s.sc.base.vg_kind.as_str().into(),
+        set: |s, v| {
+            if let Some(x) = VgKind::parse(v) {
+                s.sc.base.vg_kind = x;
+            }
+        },
     },
     ChoiceSpec {
         id: "bode-entry",
