@@ -158,7 +158,7 @@ impl App {
                     &format!(
                         "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>\
                          <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
-                         <dt>damped frequency |Im &lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
+                         <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
                          <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
                          <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>",
                         c = hex(mode_color(name)),
