@@ -66,6 +66,18 @@ struct Inner {
     freqs: Vec<f64>,
 }
 
+impl Inner {
+    /// `e`, a failure of mode `i` in a plot, or a pointer to the readouts
+    /// when it is the failure they already give (no operating point), so the
+    /// page says it in one place.
+    fn seen_in_readouts(&self, i: usize, e: &str) -> String {
+        match &self.slots[i].now {
+            Some(Err(op)) if op == e => "no operating point here (the readouts say why)".into(),
+            _ => e.to_string(),
+        }
+    }
+}
+
 pub struct App {
     doc: Document,
     pole: HtmlCanvasElement,
@@ -236,6 +248,32 @@ impl App {
         inner.draws += 1;
         let _ = self.pole.set_attribute("data-draws", &inner.draws.to_string());
     }
+}
+
+/// Per-mode messages, each distinct message said once: the modes that share
+/// a message are named together ("GFM and GFL"), and when every one of the
+/// `shown` modes fails for the same reason they are "every shown mode".
+/// Returns `(who, message)` in the order the messages first appear.
+fn say_once(errors: &[(&str, String)], shown: usize) -> Vec<(String, String)> {
+    let mut groups: Vec<(Vec<&str>, &str)> = Vec::new();
+    for (name, msg) in errors {
+        match groups.iter_mut().find(|g| g.1 == msg.as_str()) {
+            Some(g) => g.0.push(name),
+            None => groups.push((vec![name], msg.as_str())),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(names, msg)| {
+            let who = match names.as_slice() {
+                [one] => one.to_string(),
+                _ if names.len() == shown => format!("Every shown mode ({})", names.join(", ")),
+                [init @ .., last] => format!("{} and {last}", init.join(", ")),
+                [] => String::new(),
+            };
+            (who, msg.to_string())
+        })
+        .collect()
 }
 
 fn js_text(e: &JsValue) -> String {
