@@ -15,6 +15,7 @@ pub const MAX_SWEEPS_PER_EIGENVALUE: usize = 30;
 /// Reduces the row-major `n x n` matrix `a` to upper Hessenberg form in
 /// place (eigenvalues preserved; entries below the subdiagonal zeroed).
 pub fn hessenberg(a: &mut [f64], n: usize) {
+    let mut ys: Vec<f64> = Vec::with_capacity(n);
     for m in 1..n.saturating_sub(1) {
         // Pivot: the largest entry of column m-1 at or below row m.
         let mut x: f64 = 0.0;
@@ -34,17 +35,35 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
             }
         }
         if x != 0.0 {
+            // The similarity L^-1 A L, L = I + sum_i y_i e_i e_m^T: all row
+            // operations first (contiguous), then column m gains
+            // sum_i y_i a[:, i], one dot product per row (contiguous too).
+            // Left and right multiplications commute, so this is the same
+            // transform as interleaving them, at a fraction of the strided
+            // memory traffic.
+            let mut any = false;
             for i in (m + 1)..n {
                 let mut y = a[i * n + m - 1];
                 if y != 0.0 {
                     y /= x;
+                    any = true;
+                    a[i * n + m - 1] = y;
+                    let (top, rest) = a.split_at_mut(i * n);
+                    let row_m = &top[m * n + m..m * n + n];
+                    for (t, &r) in rest[m..n].iter_mut().zip(row_m) {
+                        *t -= y * r;
+                    }
+                } else {
                     a[i * n + m - 1] = 0.0;
-                    for j in m..n {
-                        a[i * n + j] -= y * a[m * n + j];
-                    }
-                    for j in 0..n {
-                        a[j * n + m] += y * a[j * n + i];
-                    }
+                }
+            }
+            if any {
+                ys.clear();
+                ys.extend((m + 1..n).map(|i| std::mem::replace(&mut a[i * n + m - 1], 0.0)));
+                for j in 0..n {
+                    let row = &a[j * n + m + 1..j * n + n];
+                    let acc: f64 = row.iter().zip(&ys).map(|(r, y)| r * y).sum();
+                    a[j * n + m] += acc;
                 }
             }
         }
