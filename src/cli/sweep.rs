@@ -68,7 +68,7 @@ pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(),
     };
     let out_json = SweepOut {
         mode: sc.mode.to_string(),
-        points: s.points.iter().map(|p| PointOut::new(p)).collect(),
+        points: s.points.iter().map(PointOut::new).collect(),
         branches: args.has("branches").then_some(Branches(&s.branches)),
         critical: crit,
     };
