@@ -187,3 +187,42 @@ fn power_flow_balances_every_bus_of_a_meshed_network_with_pq_and_pv_devices() {
     let hyb = lin.op.devices.iter().find(|d| d.name == "hyb").unwrap();
     assert!((hyb.terminal.p + 0.2).abs() < 1e-9 && hyb.terminal.q.abs() < 1e-9, "{hyb:?}");
 }
+
+#[test]
+fn an_out_of_service_device_is_the_same_as_no_device() {
+    // Its bus with a shunt C becomes a floating bus; without one, the line
+    // that ends there carries nothing.
+    let with = |flag: &str, bus_c: &str| {
+        parse(&format!(
+            r#"{{"buses": [{bus_c}],
+                "devices": [{{"name": "a", "bus": "B1", "mode": "GFL", "preset": "paper-demo"}},
+                            {{"name": "b", "bus": "B2", "mode": "GFM", "preset": "paper-demo", "in_service": {flag}}}],
+                "lines": [{{"name": "L1", "from": "B1", "to": "grid", "Zg": 0.5}},
+                          {{"name": "L2", "from": "B2", "to": "B1", "Zg": 0.1}}]}}"#
+        ))
+    };
+    let floating = parse(
+        r#"{"buses": [{"name": "B2", "C": 2e-5}],
+            "devices": [{"name": "a", "bus": "B1", "mode": "GFL", "preset": "paper-demo"}],
+            "lines": [{"name": "L1", "from": "B1", "to": "grid", "Zg": 0.5}, {"name": "L2", "from": "B2", "to": "B1", "Zg": 0.1}]}"#,
+    );
+    let a = sorted(net_eigs(&with("false", r#"{"name": "B2", "C": 2e-5}"#)));
+    let b = sorted(net_eigs(&floating));
+    assert_eq!(a.len(), b.len());
+    assert!(contained(&a, &b) < 1e-12);
+    let alone = parse(
+        r#"{"devices": [{"name": "a", "bus": "B1", "mode": "GFL", "preset": "paper-demo"}],
+            "lines": [{"name": "L1", "from": "B1", "to": "grid", "Zg": 0.5}]}"#,
+    );
+    let (c, d) = (sorted(net_eigs(&with("false", ""))), sorted(net_eigs(&alone)));
+    assert_eq!(c.len(), d.len());
+    assert!(contained(&c, &d) < 1e-12);
+    // With the device in service, the C at its bus is an error naming it.
+    let e = NetworkSpec::from_json(
+        r#"{"buses": [{"name": "B2", "C": 2e-5}],
+            "devices": [{"name": "a", "bus": "B1", "mode": "GFL"}, {"name": "b", "bus": "B2", "mode": "GFM"}],
+            "lines": [{"name": "L1", "from": "B1", "to": "grid", "Zg": 0.5}, {"name": "L2", "from": "B2", "to": "B1", "Zg": 0.1}]}"#,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("buses.B2.C:"), "{e}");
+}

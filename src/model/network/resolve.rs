@@ -111,6 +111,9 @@ pub(crate) fn topology(spec: &NetworkSpec) -> Result<(Vec<String>, Vec<usize>), 
         }
     }
     let island: Vec<&str> = live.iter().zip(&reached).filter(|(_, r)| !**r).map(|(b, _)| b.as_str()).collect();
+    // Buses with a device out of service and no shunt C: dead (see above).
+    let dead: Vec<&str> =
+        spec.devices.iter().filter(|d| !d.in_service && !live.contains(&d.bus)).map(|d| d.bus.as_str()).collect();
     if let Some(first) = island.first() {
         let what = spec
             .devices
@@ -126,7 +129,14 @@ pub(crate) fn topology(spec: &NetworkSpec) -> Result<(Vec<String>, Vec<usize>), 
                 island.join(", "),
                 if island.len() > 1 { "have" } else { "has" },
                 if island.len() > 1 { "them" } else { "it" },
-            ),
+            ) + &if dead.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " (bus {} carries nothing: its device is out of service and it has no shunt C in buses[])",
+                    dead.join(", ")
+                )
+            },
         });
     }
     Ok((live, lines))

@@ -384,10 +384,12 @@ impl NetworkSpec {
                 }
             }
             let has_device = self.devices.iter().any(|d| d.bus == b.name);
-            if has_device && b.c > 0.0 {
+            // A C at the bus of a device out of service makes that bus
+            // floating; with the device in service its capacitor is Cf.
+            if self.devices.iter().any(|d| d.bus == b.name && d.in_service) && b.c > 0.0 {
                 return Err(net_err(
                     format!("{key}.C"),
-                    "a device bus takes no shunt C (its capacitor is the device's filter.Cf)",
+                    "a bus with a device in service takes no shunt C (its capacitor is the device's filter.Cf); take the C out, or the device out of service",
                 ));
             }
             if !has_device && !(b.c > 0.0) {
