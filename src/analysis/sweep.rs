@@ -133,7 +133,23 @@ pub fn track_branches(points: &[SweepPoint]) -> Vec<Branch> {
                                 cost[i * n + j] = (a - b).norm_sqr().sqrt() / (1.0 + mag);
                             }
                         }
-                        assign(&cost, n).iter().map(|&j| e[j]).collect()
+                        // When every row's cheapest column is a different
+                        // one, taking them is the optimal assignment (each
+                        // row pays its minimum): O(n^2) instead of the
+                        // Hungarian method's O(n^3), the usual case between
+                        // close sweep points.
+                        let mut best: Vec<usize> = (0..n)
+                            .map(|i| {
+                                let row = &cost[i * n..(i + 1) * n];
+                                (0..n).fold(0, |b, j| if row[j] < row[b] { j } else { b })
+                            })
+                            .collect();
+                        let mut taken = vec![false; n];
+                        let distinct = best.iter().all(|&j| !std::mem::replace(&mut taken[j], true));
+                        if !distinct {
+                            best = assign(&cost, n);
+                        }
+                        best.iter().map(|&j| e[j]).collect()
                     }
                 };
                 for (b, l) in branches.iter_mut().zip(&ordered) {
@@ -288,14 +304,60 @@ pub fn crossings_model<M: SweepModel>(m: &M, s: &Sweep, tol: f64) -> Vec<Crossin
         .collect()
 }
 
+fn max_re_at<M: SweepModel>(m: &M, v: f64) -> Option<f64> {
+    m.eigenvalues_at(v).ok().and_then(|e| rightmost(&e)).map(|l| l.re).filter(|r| r.is_finite())
+}
+
+/// Narrows a stability change between `va` (stable iff `sa`) and `vb` to a
+/// bracket no wider than `tol`. The rightmost real part is continuous along
+/// the path, so a regula-falsi step on it (Illinois variant: the end that
+/// stays is down-weighted) converges in a handful of solves where halving
+/// needs about twenty; every third step is a plain halving if the bracket
+/// has not halved since, and a secant point within `tol/4` of an end is
+/// pushed to `tol/2` inside, so the bracket closes from both sides.
 fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) -> Result<Crossing, AnalysisError> {
     // Invariant: stability at va is sa, at vb it is !sa.
-    while (vb - va).abs() > tol {
-        let vm = 0.5 * (va + vb);
-        match is_stable(m, vm) {
-            Some(s) if s == sa => va = vm,
-            Some(_) => vb = vm,
-            None => break,
+    let (mut fa, mut fb) = (max_re_at(m, va), max_re_at(m, vb));
+    let mut last_side = 0i8;
+    let mut width_before = (vb - va).abs();
+    let mut step = 0u32;
+    while (vb - va).abs() > tol && step < 200 {
+        step += 1;
+        let width = (vb - va).abs();
+        let halve = step % 3 == 0 && width > 0.5 * width_before;
+        if step % 3 == 0 {
+            width_before = width;
+        }
+        let mid = 0.5 * (va + vb);
+        let mut vm = match (fa, fb) {
+            (Some(a), Some(b)) if !halve && a != b => vb - b * (vb - va) / (b - a),
+            _ => mid,
+        };
+        let (lo, hi) = (va.min(vb), va.max(vb));
+        if !(vm > lo && vm < hi) {
+            vm = mid;
+        }
+        let nudge = (0.5 * tol).min(0.25 * width);
+        if vm - lo < 0.25 * tol {
+            vm = lo + nudge;
+        } else if hi - vm < 0.25 * tol {
+            vm = hi - nudge;
+        }
+        let Some(fm) = max_re_at(m, vm) else { break };
+        if (fm < 0.0) == sa {
+            va = vm;
+            fa = Some(fm);
+            if last_side == -1 {
+                fb = fb.map(|f| 0.5 * f);
+            }
+            last_side = -1;
+        } else {
+            vb = vm;
+            fb = Some(fm);
+            if last_side == 1 {
+                fa = fa.map(|f| 0.5 * f);
+            }
+            last_side = 1;
         }
     }
     let v_unstable = if sa { vb } else { va };

@@ -91,26 +91,33 @@ fn crossing_json(spec: &NetworkSpec, path: &str, c: &Crossing) -> Value {
            "loses_stability": c.loses_stability, "states": c.states, "participation_by_device": by_device})
 }
 
-/// `hvc sweep --param` on a network.
-pub fn sweep(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
+/// `hvc sweep --param` on a network, as compact JSON text (a sweep is
+/// large: no `Value` tree for the points). Branches with `--branches`.
+pub fn sweep(spec: &NetworkSpec, args: &Args) -> Result<String, CliError> {
     let (path, from, to, n) = param_range(args, 100)?;
     spec.get_param(&path)?;
     let model = PathModel { spec, path: &path };
     let s = sweep_model(&model, &grid(from, to, n));
-    let points: Vec<Value> = s
-        .points
-        .iter()
-        .map(|p| match &p.eigenvalues {
-            Ok(e) => json!({"value": p.value, "eigenvalues": eig_list(e)}),
-            Err(err) => json!({"value": p.value, "eigenvalues": null, "error": err.to_string()}),
-        })
-        .collect();
-    let branches: Vec<Vec<Option<[f64; 2]>>> =
-        s.branches.iter().map(|b| b.iter().map(|l| l.map(c2)).collect()).collect();
     let cross: Vec<Value> =
         crossings_model(&model, &s, relative_tol(from, to)).iter().map(|c| crossing_json(spec, &path, c)).collect();
-    Ok(json!({"param": path, "points": points, "branches": branches,
-              "critical": cross.first().cloned().unwrap_or(Value::Null), "crossings": cross}))
+    let out = NetSweepOut {
+        param: &path,
+        points: s.points.iter().map(super::sweep::PointOut::new_value).collect(),
+        branches: args.has("branches").then_some(super::sweep::Branches(&s.branches)),
+        critical: cross.first().cloned().unwrap_or(Value::Null),
+        crossings: cross,
+    };
+    serde_json::to_string(&out).map_err(|e| CliError(format!("cannot write the output: {e}")))
+}
+
+#[derive(serde::Serialize)]
+struct NetSweepOut<'a> {
+    param: &'a str,
+    points: Vec<super::sweep::PointOut<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    branches: Option<super::sweep::Branches<'a>>,
+    critical: Value,
+    crossings: Vec<Value>,
 }
 
 /// `hvc critical --param` on a network.

@@ -51,8 +51,8 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
     let args = Args::parse(argv, &FLAGS, &["branches"])?;
     if let Some(spec) = network_form(&args)? {
-        let v = super::network::sweep(&spec, &args)?;
-        return serde_json::to_writer(out, &v).map_err(|e| CliError(format!("cannot write the output: {e}")));
+        let text = super::network::sweep(&spec, &args)?;
+        return out.write_all(text.as_bytes()).map_err(|e| CliError(format!("cannot write the output: {e}")));
     }
     let sc = load_scenario(&args)?;
     let zgs = zg_values(&args, "sweep", 100)?;
@@ -86,7 +86,7 @@ impl Serialize for Eigs<'_> {
     }
 }
 
-struct Branches<'a>(&'a [Branch]);
+pub(crate) struct Branches<'a>(pub(crate) &'a [Branch]);
 
 impl Serialize for Branches<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -95,21 +95,30 @@ impl Serialize for Branches<'_> {
 }
 
 #[derive(Serialize)]
-struct PointOut<'a> {
-    zg: f64,
-    scr: f64,
+pub(crate) struct PointOut<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    zg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scr: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    value: Option<f64>,
     eigenvalues: Option<Eigs<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
 }
 
 impl<'a> PointOut<'a> {
-    fn new(p: &'a SweepPoint) -> PointOut<'a> {
+    pub(crate) fn new(p: &'a SweepPoint) -> PointOut<'a> {
         let (eigenvalues, error) = match &p.eigenvalues {
             Ok(e) => (Some(Eigs(e)), None),
             Err(e) => (None, Some(e.to_string())),
         };
-        PointOut { zg: p.value, scr: 1.0 / p.value, eigenvalues, error }
+        PointOut { zg: Some(p.value), scr: Some(1.0 / p.value), value: None, eigenvalues, error }
+    }
+
+    /// A point of a parameter-path sweep: `value` instead of `zg`, `scr`.
+    pub(crate) fn new_value(p: &'a SweepPoint) -> PointOut<'a> {
+        PointOut { zg: None, scr: None, value: Some(p.value), ..PointOut::new(p) }
     }
 }
 

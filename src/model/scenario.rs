@@ -356,11 +356,19 @@ impl Scenario {
                 Err(ModelError::OutOfRange { key: key.into(), value: v, expected: expected.into() })
             }
         }
+        // The expected range is put in words only on failure: validation
+        // runs at every point of a parameter sweep.
         fn pos(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
-            check(key, v, v > 0.0 && v <= max, &format!("> 0 and <= {max}"))
+            if v.is_finite() && v > 0.0 && v <= max {
+                return Ok(());
+            }
+            check(key, v, false, &format!("> 0 and <= {max}"))
         }
         fn nonneg(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
-            check(key, v, (0.0..=max).contains(&v), &format!(">= 0 and <= {max}"))
+            if v.is_finite() && (0.0..=max).contains(&v) {
+                return Ok(());
+            }
+            check(key, v, false, &format!(">= 0 and <= {max}"))
         }
         if self.lg.is_none() {
             pos("Zg", self.zg, 100.0)?;

@@ -135,10 +135,13 @@ pub fn network_residual(sys: &NetworkSystem, x: &[f64]) -> (f64, usize) {
 pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) -> NetworkOperatingPoint {
     let b = &sys.base;
     let v = sys.bus_voltages(x);
-    let devices = (0..sys.devices.len())
-        .map(|k| {
-            let d = &sys.devices[k];
-            let xd = sys.device_state(k, x);
+    let inj = sys.injections(x, &v);
+    let devices = sys
+        .devices
+        .iter()
+        .map(|d| {
+            let mut xd = x[d.offset..d.offset + d.n].to_vec();
+            xd.extend_from_slice(&inj[d.bus].unwrap_or([0.0, 0.0]));
             DeviceOperatingPoint {
                 name: d.name.clone(),
                 bus: sys.buses[d.bus].name.clone(),

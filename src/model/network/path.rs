@@ -211,10 +211,11 @@ impl NetworkSpec {
         }
     }
 
-    /// Sets a path and re-validates the whole network.
+    /// Sets a path and re-validates what a value can break (the parts and
+    /// the topology; the step was checked when the file was read).
     pub fn set_param(&mut self, path: &str, value: f64) -> Result<(), ModelError> {
         *self.param_mut(path)? = value;
-        self.validate()
+        self.validate_network()
     }
 
     /// A copy with one path set, validated.

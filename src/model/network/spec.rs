@@ -323,8 +323,17 @@ impl NetworkSpec {
         }
     }
 
-    /// Checks names, references, ranges and the topology, naming the key.
+    /// Checks names, references, ranges, the topology and the step,
+    /// naming the key.
     pub fn validate(&self) -> Result<(), ModelError> {
+        self.validate_network()?;
+        self.validate_step()?;
+        let sim = Scenario { sim: self.sim.clone(), ..Scenario::default() };
+        sim.validate()
+    }
+
+    /// Names, references and ranges of every part.
+    fn validate_parts(&self) -> Result<(), ModelError> {
         let base_sc = Scenario { base: self.base.clone(), ..Scenario::default() };
         base_sc.validate()?;
         let gv = self.grid.v;
@@ -463,6 +472,19 @@ impl NetworkSpec {
                 (None, None) => {}
             }
         }
+        Ok(())
+    }
+
+    /// The checks of [`NetworkSpec::validate`] without the step: what a
+    /// parameter change can break (a sweep runs it at every point).
+    pub fn validate_network(&self) -> Result<(), ModelError> {
+        self.validate_parts()?;
+        super::resolve::topology(self)?;
+        Ok(())
+    }
+
+    /// The step: a valid path and value, or a known line.
+    fn validate_step(&self) -> Result<(), ModelError> {
         if let Some(st) = &self.step {
             if !(st.t.is_finite() && (0.0..=1e3).contains(&st.t)) {
                 return Err(ModelError::OutOfRange {
@@ -473,9 +495,7 @@ impl NetworkSpec {
             }
             match (&st.param, st.to, &st.trip) {
                 (Some(p), Some(v), None) => {
-                    let mut probe = self.clone();
-                    probe.step = None;
-                    probe.set_param(p, v).map_err(|e| net_err("step.param", e.to_string()))?;
+                    self.with_param(p, v).map_err(|e| net_err("step.param", e.to_string()))?;
                 }
                 (None, None, Some(t)) => {
                     if self.line(t).is_none() {
@@ -485,9 +505,6 @@ impl NetworkSpec {
                 _ => return Err(net_err("step", "give {\"t\", \"param\", \"to\"} or {\"t\", \"trip\": LINE}")),
             }
         }
-        let sim = Scenario { sim: self.sim.clone(), ..Scenario::default() };
-        sim.validate()?;
-        super::resolve::topology(self)?;
         Ok(())
     }
 }
