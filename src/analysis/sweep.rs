@@ -324,8 +324,8 @@ fn bisect<M: SweepModel>(m: &M, mut va: f64, sa: bool, mut vb: f64, tol: f64) ->
     while (vb - va).abs() > tol && step < 200 {
         step += 1;
         let width = (vb - va).abs();
-        let halve = step % 3 == 0 && width > 0.5 * width_before;
-        if step % 3 == 0 {
+        let halve = step.is_multiple_of(3) && width > 0.5 * width_before;
+        if step.is_multiple_of(3) {
             width_before = width;
         }
         let mid = 0.5 * (va + vb);
