@@ -20,13 +20,39 @@ const MAX_ITER: usize = 40;
 /// (halved until the scaled residual falls) keeps it from jumping to a
 /// far-away solution.
 pub fn find_equilibrium(sys: &InverterSystem, guess: &[f64]) -> Result<Vec<f64>, ModelError> {
+    let scales = sys.layout.scales(&sys.params);
+    let all: Vec<usize> = (0..sys.dim()).collect();
+    let x = damped_newton(sys, &scales, sys.params.base.w0, &all, guess)?;
+    let (res, worst) = scaled_residual(sys, &x);
+    if !(res <= RESIDUAL_TOL) {
+        return Err(ModelError::NoEquilibrium {
+            reason: format!(
+                "Newton's method stalled with scaled residual {res:.2e} in {} (the disturbed system may have no steady state)",
+                sys.layout.names[worst]
+            ),
+        });
+    }
+    Ok(x)
+}
+
+/// Damped Newton on `f(x) = 0` over the states `active` (the others are
+/// held), residuals scaled by `scales_i w0`; stops at `1e-3` of
+/// [`RESIDUAL_TOL`] or when a halved step no longer helps. The caller
+/// checks the final residual. Shared by the single-device and the network
+/// equilibria.
+pub fn damped_newton<D: Dynamics>(
+    sys: &D,
+    scales: &[f64],
+    w0: f64,
+    active: &[usize],
+    guess: &[f64],
+) -> Result<Vec<f64>, ModelError> {
     let n = sys.dim();
     if guess.len() != n || !guess.iter().all(|v| v.is_finite()) {
         return Err(ModelError::NoEquilibrium { reason: "the starting state is not finite".into() });
     }
-    let scales = sys.layout.scales(&sys.params);
-    let w0 = sys.params.base.w0;
-    let norm = |f: &[f64]| f.iter().zip(&scales).map(|(d, s)| (d / (s * w0)).abs()).fold(0.0, f64::max);
+    let norm = |f: &[f64]| active.iter().map(|&i| (f[i] / (scales[i] * w0)).abs()).fold(0.0, f64::max);
+    let m = active.len();
     let mut x = guess.to_vec();
     let mut f = vec![0.0; n];
     sys.rhs(&x, &mut f);
@@ -36,16 +62,17 @@ pub fn find_equilibrium(sys: &InverterSystem, guess: &[f64]) -> Result<Vec<f64>,
             break;
         }
         let j = jacobian(sys, &x);
-        let rhs = nalgebra::DVector::from_iterator(n, f.iter().map(|v| -v));
-        let Some(dx) = j.lu().solve(&rhs) else {
+        let jr = if m == n { j } else { nalgebra::DMatrix::from_fn(m, m, |a, b| j[(active[a], active[b])]) };
+        let rhs = nalgebra::DVector::from_iterator(m, active.iter().map(|&i| -f[i]));
+        let Some(dx) = jr.lu().solve(&rhs) else {
             return Err(ModelError::NoEquilibrium { reason: "the Jacobian is singular".into() });
         };
         let mut lambda = 1.0;
         let mut improved = false;
         let mut xt = x.clone();
         for _ in 0..30 {
-            for k in 0..n {
-                xt[k] = x[k] + lambda * dx[k];
+            for (a, &k) in active.iter().enumerate() {
+                xt[k] = x[k] + lambda * dx[a];
             }
             sys.rhs(&xt, &mut f);
             let rt = norm(&f);
@@ -61,30 +88,11 @@ pub fn find_equilibrium(sys: &InverterSystem, guess: &[f64]) -> Result<Vec<f64>,
             break;
         }
     }
-    let (res, worst) = scaled_residual(sys, &x);
-    if !(res <= RESIDUAL_TOL) {
-        return Err(ModelError::NoEquilibrium {
-            reason: format!(
-                "Newton's method stalled with scaled residual {res:.2e} in {} (the disturbed system may have no steady state)",
-                sys.layout.names[worst]
-            ),
-        });
-    }
     Ok(x)
 }
 
 /// The physical reading of an equilibrium `x` of `sys` (all pu, angle rad),
 /// in the same form as the operating-point solver's.
 pub fn describe_equilibrium(sys: &InverterSystem, x: &[f64]) -> OperatingPoint {
-    let t = terminal(sys, x);
-    OperatingPoint {
-        zg: sys.params.zg(),
-        p: t.p,
-        q: t.q,
-        v_pcc: t.v_pcc,
-        delta: t.delta,
-        i_line: t.i_out,
-        v_inv: t.v_inv,
-        residual: scaled_residual(sys, x).0,
-    }
+    OperatingPoint::from_terminal(sys.params.zg(), &terminal(sys, x), scaled_residual(sys, x).0)
 }

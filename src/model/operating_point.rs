@@ -29,6 +29,14 @@ pub struct OperatingPoint {
     pub residual: f64,
 }
 
+impl OperatingPoint {
+    /// The reading of a device on a line of `zg` pu from its terminal
+    /// quantities.
+    pub fn from_terminal(zg: f64, t: &Terminal, residual: f64) -> OperatingPoint {
+        OperatingPoint { zg, p: t.p, q: t.q, v_pcc: t.v_pcc, delta: t.delta, i_line: t.i_out, v_inv: t.v_inv, residual }
+    }
+}
+
 /// Largest residual accepted for an equilibrium, relative to
 /// `scale_i * w0` per state.
 pub const RESIDUAL_TOL: f64 = 1e-9;
@@ -88,17 +96,7 @@ pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoin
     if !(residual <= RESIDUAL_TOL) {
         return Err(ModelError::Residual { max_scaled: residual, state: sys.layout.names[worst].to_string() });
     }
-    let t = terminal(&sys, &x);
-    let op = OperatingPoint {
-        zg: params.zg(),
-        p: t.p,
-        q: t.q,
-        v_pcc: t.v_pcc,
-        delta: t.delta,
-        i_line: t.i_out,
-        v_inv: t.v_inv,
-        residual,
-    };
+    let op = OperatingPoint::from_terminal(params.zg(), &terminal(&sys, &x), residual);
     Ok((sys, x, op))
 }
 

@@ -8,6 +8,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{DivergenceReason, Limits, SimError, DEFAULT_DT_OUT, DEFAULT_TOL};
+use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
 use crate::analysis::linearise::jacobian;
@@ -343,48 +344,15 @@ pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetS
 /// by damped Newton on the evolving states.
 pub fn find_network_equilibrium(sys: &NetworkSystem, guess: &[f64]) -> Result<Vec<f64>, ModelError> {
     let act = sys.active_states();
-    let w0 = sys.base.w0;
-    let norm = |f: &[f64]| act.iter().map(|&i| (f[i] / (sys.scales[i] * w0)).abs()).fold(0.0, f64::max);
-    let mut x = guess.to_vec();
+    let mut start = guess.to_vec();
     for l in sys.lines.iter().filter(|l| !l.active) {
-        x[l.offset] = 0.0;
-        x[l.offset + 1] = 0.0;
+        start[l.offset] = 0.0;
+        start[l.offset + 1] = 0.0;
     }
+    let x = damped_newton(sys, &sys.scales, sys.base.w0, &act, &start)?;
     let mut f = vec![0.0; sys.n];
     sys.rhs(&x, &mut f);
-    let mut r = norm(&f);
-    for _ in 0..40 {
-        if r <= 1e-3 * RESIDUAL_TOL {
-            break;
-        }
-        let j = jacobian(sys, &x);
-        let m = act.len();
-        let jr = DMatrix::from_fn(m, m, |a, b| j[(act[a], act[b])]);
-        let rhs = nalgebra::DVector::from_iterator(m, act.iter().map(|&i| -f[i]));
-        let Some(dx) = jr.lu().solve(&rhs) else {
-            return Err(ModelError::NoEquilibrium { reason: "the Jacobian is singular".into() });
-        };
-        let mut lambda = 1.0;
-        let mut improved = false;
-        for _ in 0..30 {
-            let mut xt = x.clone();
-            for (a, &i) in act.iter().enumerate() {
-                xt[i] += lambda * dx[a];
-            }
-            sys.rhs(&xt, &mut f);
-            let rt = norm(&f);
-            if rt.is_finite() && rt < r {
-                x = xt;
-                r = rt;
-                improved = true;
-                break;
-            }
-            lambda *= 0.5;
-        }
-        if !improved {
-            break;
-        }
-    }
+    let r = act.iter().map(|&i| (f[i] / (sys.scales[i] * sys.base.w0)).abs()).fold(0.0, f64::max);
     if !(r <= RESIDUAL_TOL) {
         return Err(ModelError::NoEquilibrium {
             reason: format!(
