@@ -51,6 +51,16 @@ mod native {
         let m = PathModel { spec: &spec, path: "lines.Lfeed.Zg" };
         let zs = grid(0.1, 0.6, 100);
         c.bench_function("network4/sweep100", |b| b.iter(|| sweep_model(black_box(&m), black_box(&zs))));
+        let single =
+            NetworkSpec::from_single(&hvc::model::presets::preset("paper-demo", hvc::model::Mode::GFL).unwrap());
+        let xa = hvc::analysis::map::MapAxis { path: "lines.line.Zg".into(), values: grid(0.2, 0.9, 100) };
+        let ya = hvc::analysis::map::MapAxis { path: "devices.inv.ctrl.kp_pll".into(), values: grid(0.1, 1.0, 100) };
+        let mut g = c.benchmark_group("map");
+        g.sample_size(10);
+        g.bench_function("100x100/GFL", |b| {
+            b.iter(|| hvc::analysis::map::stability_map(black_box(&single), xa.clone(), ya.clone()))
+        });
+        g.finish();
         for name in ["net-single", "net-feeder"] {
             let l = linearise_network(&network_preset(name).unwrap()).unwrap();
             let n = l.system.n;

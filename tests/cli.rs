@@ -207,3 +207,18 @@ fn network_errors_are_one_line_naming_the_key() {
         assert!(err.contains(want) && err.trim().lines().count() == 1, "{want}: {err}");
     }
 }
+
+#[test]
+fn map_gives_a_grid_of_max_re_with_infeasible_cells_marked() {
+    let (code, out, err) =
+        hvc(&["map", "--preset", "paper-demo", "--mode", "GFM", "--x", "Zg:0.1:0.8:8", "--y", "op.P:0.2:1.2:3"], None);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["x"].as_array().unwrap().len(), 8);
+    assert_eq!(v["max_re"].as_array().unwrap().len(), 3);
+    assert_eq!(v["x_param"], "lines.line.Zg");
+    assert!(v["max_re"][2][7].is_null() && v["feasible"][2][7] == serde_json::json!(false));
+    let (code, _, err) = hvc(&["map", "--preset", "paper-demo", "--x", "Zg:0.1:0.8:8", "--y", "Zg:0.2:0.3:2"], None);
+    assert_eq!(code, 2);
+    assert!(err.contains("two different"), "{err}");
+}

@@ -8,6 +8,7 @@ pub mod error;
 pub mod gnc;
 pub mod hqr;
 pub mod linearise;
+pub mod map;
 pub mod modal;
 pub mod network;
 pub mod passive;

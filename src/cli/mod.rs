@@ -5,6 +5,7 @@
 pub mod admittance;
 pub mod eig;
 pub mod gnc;
+pub mod map;
 pub mod network;
 pub mod presets;
 pub mod reproduce;
@@ -203,6 +204,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sim" => sim::run(argv),
         "admittance" => admittance::run(argv),
         "gnc" => gnc::run(argv),
+        "map" => map::run(argv),
         "scan" => scan::run(argv),
         "reproduce" => reproduce::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
@@ -244,6 +246,9 @@ commands:
                                  --amplitude PU, --tol X) beside the state-space admittance
   gnc FILE [--zg FROM:TO:N]      generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the
                                  eigenvalue verdict; one point gives the eigenloci (--points N, --no-loci)
+
+  map FILE --x PATH:A:B:N --y PATH:A:B:N   stability map over two parameter paths (max Re, min damping,
+                                 feasible per cell; e.g. --x Zg:0.2:0.9:100 --y ctrl.kpv:0.01:0.05:100)
 
   reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
 
