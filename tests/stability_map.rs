@@ -64,3 +64,27 @@ fn infeasible_cells_are_marked_not_coloured() {
     assert!(infeasible > 0 && m.feasible[0].iter().all(|f| *f), "{:?}", m.feasible);
     assert!(!m.feasible[2][7], "P 1.2 pu at Zg 0.8 pu has no operating point");
 }
+
+#[test]
+fn robust_range_edges_are_where_some_point_of_the_range_loses_stability() {
+    use hvc::analysis::map::robust_range;
+    use hvc::analysis::network::modal::network_eigenvalues;
+    let spec = NetworkSpec::from_single(&preset("paper-demo", Mode::GFL).unwrap());
+    let p = MapAxis { path: "devices.inv.ctrl.kp_pll".into(), values: grid(0.1, 1.5, 29) };
+    let over = MapAxis { path: "lines.line.Zg".into(), values: grid(0.1, 0.7, 30) };
+    let r = robust_range(&spec, &p, &over, 1e-6);
+    assert_eq!(r.len(), 1, "{r:?}");
+    let [lo, hi] = r[0];
+    assert!(lo > 0.1 && hi < 1.5 && lo < 0.417 && hi > 0.417, "paper-demo's kp_pll 0.417 is inside: {r:?}");
+    let all_stable = |kp: f64| {
+        let s = spec.with_param("devices.inv.ctrl.kp_pll", kp).unwrap();
+        over.values.iter().all(|&z| {
+            let e = network_eigenvalues(&s.with_param("lines.line.Zg", z).unwrap()).unwrap();
+            e.iter().all(|l| l.re < 0.0)
+        })
+    };
+    for (edge, inside) in [(lo, 1.0), (hi, -1.0)] {
+        assert!(all_stable(edge + inside * 1e-4), "just inside {edge}");
+        assert!(!all_stable(edge - inside * 1e-4), "just outside {edge}");
+    }
+}

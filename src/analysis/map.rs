@@ -54,3 +54,57 @@ pub fn stability_map(spec: &NetworkSpec, x: MapAxis, y: MapAxis) -> StabilityMap
     }
     StabilityMap { x, y, max_re, min_damping, feasible }
 }
+
+/// Whether the scenario at `p = vp` is stable at every point of the `over`
+/// axis (an infeasible point counts as not stable: a design must hold over
+/// the whole range).
+fn stable_over(spec: &NetworkSpec, p_path: &str, vp: f64, over: &MapAxis) -> bool {
+    let Ok(s) = spec.with_param(p_path, vp) else { return false };
+    over.values.iter().all(|&q| {
+        s.with_param(&over.path, q)
+            .ok()
+            .and_then(|c| network_eigenvalues(&c).ok())
+            .and_then(|e| rightmost(&e))
+            .is_some_and(|r| r.re < 0.0)
+    })
+}
+
+/// A robust range: the intervals of parameter `p` (scanned over `p.values`,
+/// edges bisected to `tol`) over which the system is stable for every
+/// value of the `over` axis, e.g. the kpv range that keeps GFL stable for
+/// every SCR from 1.3 to 10. Each interval is `[lo, hi]`; an interval that
+/// reaches an end of the scan is open there (the scan end is reported).
+pub fn robust_range(spec: &NetworkSpec, p: &MapAxis, over: &MapAxis, tol: f64) -> Vec<[f64; 2]> {
+    let ok: Vec<bool> = p.values.iter().map(|&v| stable_over(spec, &p.path, v, over)).collect();
+    let edge = |mut a: f64, mut b: f64, sa: bool| {
+        // Invariant: robustly stable at a iff sa, at b iff !sa.
+        while (b - a).abs() > tol {
+            let m = 0.5 * (a + b);
+            if stable_over(spec, &p.path, m, over) == sa {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        0.5 * (a + b)
+    };
+    let mut out = vec![];
+    let mut start: Option<f64> = None;
+    for k in 0..p.values.len() {
+        let v = p.values[k];
+        match (ok[k], start) {
+            (true, None) => {
+                start = Some(if k == 0 { v } else { edge(p.values[k - 1], v, false) });
+            }
+            (false, Some(s)) => {
+                out.push([s, edge(p.values[k - 1], v, true)]);
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&last)) = (start, p.values.last()) {
+        out.push([s, last]);
+    }
+    out
+}

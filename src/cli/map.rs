@@ -42,3 +42,28 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         "layout": "max_re[iy][ix] at (x[ix], y[iy]); null where infeasible",
     }))
 }
+
+/// `hvc robust --param PATH:A:B:N --over PATH:C:D:M`: the intervals of the
+/// first parameter over which the system is stable for every value of the
+/// second.
+pub fn run_robust(argv: &[String]) -> Result<Value, CliError> {
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "param", "over"], &[])?;
+    let spec = load_network(&args, true)?.expect("forced");
+    let p = axis("--param", args.get("param").ok_or_else(|| CliError("robust needs --param PATH:FROM:TO:N".into()))?)?;
+    let over = axis("--over", args.get("over").ok_or_else(|| CliError("robust needs --over PATH:FROM:TO:N".into()))?)?;
+    if p.path == over.path {
+        return Err(CliError("--param and --over must be two different parameters".into()));
+    }
+    for q in [&p.path, &over.path] {
+        spec.get_param(q)?;
+    }
+    let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
+    let tol = crate::analysis::sweep::relative_tol(a, b).max(1e-12);
+    let ranges = crate::analysis::map::robust_range(&spec, &p, &over, tol);
+    Ok(json!({
+        "param": p.path, "over": over.path,
+        "over_range": [over.values[0], over.values[over.values.len() - 1]], "over_points": over.values.len(),
+        "scan": [a, b], "robust_ranges": ranges,
+        "meaning": "stable (every eigenvalue in the left half plane) at every value of `over` in its range; an interval at an end of the scan may go on beyond it",
+    }))
+}

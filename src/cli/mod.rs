@@ -205,6 +205,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "admittance" => admittance::run(argv),
         "gnc" => gnc::run(argv),
         "map" => map::run(argv),
+        "robust" => map::run_robust(argv),
         "scan" => scan::run(argv),
         "reproduce" => reproduce::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
@@ -249,6 +250,9 @@ commands:
 
   map FILE --x PATH:A:B:N --y PATH:A:B:N   stability map over two parameter paths (max Re, min damping,
                                  feasible per cell; e.g. --x Zg:0.2:0.9:100 --y ctrl.kpv:0.01:0.05:100)
+
+  robust FILE --param PATH:A:B:N --over PATH:C:D:M   the intervals of one parameter that keep the system
+                                 stable for every value of another (e.g. --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30)
 
   reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
 
