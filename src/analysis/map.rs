@@ -90,9 +90,8 @@ pub fn robust_range(spec: &NetworkSpec, p: &MapAxis, over: &MapAxis, tol: f64) -
     };
     let mut out = vec![];
     let mut start: Option<f64> = None;
-    for k in 0..p.values.len() {
-        let v = p.values[k];
-        match (ok[k], start) {
+    for (k, (&v, &stable)) in p.values.iter().zip(&ok).enumerate() {
+        match (stable, start) {
             (true, None) => {
                 start = Some(if k == 0 { v } else { edge(p.values[k - 1], v, false) });
             }
