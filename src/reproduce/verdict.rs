@@ -457,8 +457,12 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             Outcome::new(
                 v,
                 format!(
-                    "rightmost real part left of {other}'s on Zg {} pu; at the sweep's ends (Zg {} and {}): {}, {} 1/s",
-                    ranges_text(&r, 3),
+                    "rightmost real part left of {other}'s {}; at the sweep's ends (Zg {} and {}): {}, {} 1/s",
+                    if r.is_empty() {
+                        "nowhere on the sweep".to_string()
+                    } else {
+                        format!("on Zg {} pu", ranges_text(&r, 3))
+                    },
                     a.sweep.0,
                     a.sweep.1,
                     ends(a),
