@@ -11,9 +11,11 @@
 //
 // What goes in: Trunk's dist/index.html with the stylesheet as a <style>,
 // the favicon as a data: URL, the wasm-bindgen JS glue as an inline
-// <script type="module">, and the .wasm gzip-compressed and base64-encoded
-// in that script, unpacked with DecompressionStream and handed to the
-// glue's init as bytes. Nothing is fetched: Chromium blocks module scripts
+// <script type="module" data-hvc-glue> (between //@hvc-glue-begin and
+// //@hvc-glue-end: the page's Web Worker is made from the same text), and
+// the .wasm gzip-compressed and base64-encoded in that script, unpacked with
+// DecompressionStream and handed to the glue's init as bytes (the worker
+// gets the compiled module from the page). Nothing is fetched: Chromium blocks module scripts
 // and fetch() from file:// pages, and the file works the same when served.
 //
 // Freshness: the file records the git object ids of the sources it was
@@ -143,9 +145,15 @@ function build() {
   // with nothing changed leaves git clean.
   const meta = { built_by: REBUILD, sources, wasm_bytes: wasmBytes.length, wasm_gzip_bytes: gz.length };
 
-  const loader = `<script type="module">
+  // The page's Web Worker runs the same glue: the page reads it from this
+  // script between the two markers (src/web/app/offload.rs), so it is in the
+  // file once and nothing is fetched.
+  if (/^\/\/@hvc-glue-(begin|end)/m.test(glue)) fail(`${glueName} contains the glue markers.`);
+  const loader = `<script type="module" data-hvc-glue>
 // ---- wasm-bindgen glue (${path.basename(glueName)}), inlined by scripts/site.mjs ----
+//@hvc-glue-begin
 ${glue.trim()}
+//@hvc-glue-end
 // ---- start: the wasm (${wasmBytes.length} bytes, gzip + base64 below) from this file, no fetch ----
 const HVC_WASM_GZ = "${b64}";
 (async () => {
@@ -180,7 +188,7 @@ ${SOURCES.map((p) => `    ${p.padEnd(17)} ${sources[p]}`).join('\n')}
   if (!html.includes(banner)) fail('dist/index.html does not start with <!doctype html>.');
 
   // Nothing may point at dist/ any more.
-  const left = html.replace(/<script type="module">[\s\S]*?<\/script>/, '').match(/\s(?:href|src)\s*=\s*["'](?!data:|#|\?|https?:)[^"']+["']/gi);
+  const left = html.replace(/<script type="module" data-hvc-glue>[\s\S]*?<\/script>/, '').match(/\s(?:href|src)\s*=\s*["'](?!data:|#|\?|https?:)[^"']+["']/gi);
   if (left) fail(`references to other files left in the page: ${left.join(', ')}`);
 
   fs.mkdirSync(path.dirname(OUT), { recursive: true });

@@ -15,21 +15,24 @@ mod bode;
 mod controls;
 mod events;
 mod export;
+mod offload;
 mod pole_map;
 mod readouts;
 mod timedomain;
 
 use super::compute::{admittance, locus, now, Locus, Now};
 use super::dom::{by_id, el, performance_now};
+use super::jobs::TdResult;
 use super::state::{Affects, PageState, LOCUS_POINTS};
 use crate::analysis::admittance::{log_grid, AdmittancePoint};
-use crate::analysis::timedomain::{SimReport, SimRun};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
 use crate::plot::pole_map::PlotFrame;
 use num_complex::Complex64;
+use offload::Offload;
 use std::cell::RefCell;
 use std::rc::Rc;
+pub(super) use timedomain::td_note;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlCanvasElement, HtmlInputElement};
@@ -45,7 +48,7 @@ struct Slot {
     locus: Option<Rc<Locus>>,
     now: Option<Result<Now, String>>,
     bode: Option<Result<(Vec<AdmittancePoint>, f64), String>>,
-    td: Option<Result<(SimRun, SimReport), String>>,
+    td: Option<Result<TdResult, String>>,
 }
 
 struct Inner {
@@ -62,7 +65,8 @@ struct Inner {
     /// Last participation chart drawn (skip identical redraws).
     pf_key: String,
     defer_gen: u64,
-    td_gen: u64,
+    /// The worker and its jobs.
+    off: Offload,
     freqs: Vec<f64>,
 }
 
@@ -138,7 +142,7 @@ impl App {
                 bg_key: String::new(),
                 pf_key: String::new(),
                 defer_gen: 0,
-                td_gen: 0,
+                off: Offload::default(),
                 freqs: log_grid(1.0, 5000.0, BODE_POINTS).unwrap_or_default(),
             }),
         });
@@ -150,7 +154,11 @@ impl App {
         Self::wire(&app, doc)?;
 
         app.refresh_controls(None);
-        app.recompute(Affects::Model);
+        // The first loci here, so the first complete draw has them; every
+        // later one comes from the worker.
+        app.recompute_with(Affects::Model, true);
+        let _ = app.pole.set_attribute("data-loci-state", "done");
+        app.start_worker();
         app.schedule_deferred();
         if let Some(body) = doc.body() {
             body.set_attribute("data-ready", "true")?;
@@ -176,8 +184,14 @@ impl App {
     }
 
     /// Recomputes what `affects` invalidates for every shown mode, then
-    /// redraws the synchronous plots and readouts.
+    /// redraws the synchronous plots and readouts; new loci are asked of the
+    /// worker (the old ones stay drawn until they arrive).
     fn recompute(&self, affects: Affects) {
+        self.recompute_with(affects, false)
+    }
+
+    /// [`Self::recompute`], with the loci computed here when `sync_loci`.
+    fn recompute_with(&self, affects: Affects, sync_loci: bool) {
         let t0 = performance_now();
         if matches!(affects, Affects::Zg | Affects::Model) {
             let mut inner = self.inner.borrow_mut();
@@ -190,7 +204,7 @@ impl App {
                     continue;
                 }
                 let params = Params::from_scenario(&inner.st.scenario(*mode)).map_err(|e| e.to_string());
-                if slot.key != key || slot.locus.is_none() {
+                if slot.key != key && (sync_loci || params.is_err()) {
                     slot.locus = params
                         .as_ref()
                         .ok()
@@ -201,6 +215,9 @@ impl App {
                 slot.now = Some(params.as_ref().map_err(|e| e.clone()).and_then(now));
                 slot.bode = Some(params.as_ref().map_err(|e| e.clone()).and_then(|p| admittance(p, &inner.freqs)));
             }
+        }
+        if affects == Affects::Model && !sync_loci {
+            self.request_loci();
         }
         let t1 = performance_now();
         if affects != Affects::TimeDomain {

@@ -24,7 +24,9 @@ mod canvas;
 mod compute;
 mod dom;
 mod input;
+mod jobs;
 pub mod state;
+mod worker;
 
 pub use canvas::{draw_on, draw_pole_map_on_canvas, fit_canvas, forget_canvas_sizes};
 pub use input::{parse_number, parse_zg, ZG_DEFAULT, ZG_MAX, ZG_MIN};

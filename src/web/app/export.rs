@@ -117,7 +117,7 @@ impl App {
         let inner = self.inner.borrow();
         let mut s = String::new();
         for (i, name, _) in inner.st.shown_modes() {
-            if let Some(Ok((run, _))) = &inner.slots[i].td {
+            if let Some(Ok(run)) = &inner.slots[i].td {
                 let csv = samples_to_csv(&run.samples);
                 let mut lines = csv.lines();
                 if s.is_empty() {

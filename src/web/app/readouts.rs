@@ -13,6 +13,7 @@ impl App {
         let zg = st.sc.zg;
         let mut rows = String::new();
         let shown = st.shown_modes();
+        let model_key = st.model_key();
         let op_errors: Vec<(&str, String)> = shown
             .iter()
             .filter_map(|&(i, name, _)| match &inner.slots[i].now {
@@ -108,8 +109,13 @@ impl App {
                 ),
                 (true, _) => String::new(),
             };
+            // A locus for an older model stays shown until the worker's new
+            // one arrives: say so.
+            let pending = slot.locus.is_some() && slot.key != model_key;
+            let crit =
+                if pending { format!("<small class=\"pending\">updating&hellip;</small><br>{crit}") } else { crit };
             rows.push_str(&format!(
-                "<tr data-mode=\"{name}\" data-stable=\"{stable_attr}\" data-crit-zg=\"{crit_zg}\" data-crit-f=\"{crit_f}\">\
+                "<tr data-mode=\"{name}\" data-crit-pending=\"{pending}\" data-stable=\"{stable_attr}\" data-crit-zg=\"{crit_zg}\" data-crit-f=\"{crit_f}\">\
                  <th scope=\"row\"><span class=\"swatch\" style=\"background:{c}\"></span>{name}</th>\
                  {verdict_cell}<td data-label=\"least damped\">{least}</td>\
                  <td data-label=\"boundary\">{crit}</td><td data-label=\"top states\"><small>{states}</small></td>\

@@ -1,17 +1,15 @@
 //! The time-domain run scheduling and plot: after the input settles (see
-//! [`DEFER_MS`]) the URL is written and one simulation per shown mode runs,
-//! each in its own timer slice so input and painting get in between; a newer
-//! request stops an older chain. Also the waveform plot (`#waveforms`, its
+//! [`DEFER_MS`]) the URL is written and the runs of the shown modes are
+//! asked of the worker (one job, one slice per mode, see [`super::offload`]);
+//! any newer input cancels the job under way. Also the waveform plot (`#waveforms`, its
 //! `data-state` pending / running / done) and its notes.
 
-use super::{esc, fmt_num, hex, js_text, say_once, App};
-use crate::analysis::timedomain::{analyse, simulate, SimOptions, SimReport, SimRun};
-use crate::model::mode::Mode;
-use crate::model::params::Params;
+use super::{esc, hex, js_text, say_once, App};
+use crate::analysis::timedomain::{SimReport, SimRun};
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::mode_color;
 use crate::web::canvas::draw_on;
-use crate::web::dom::{performance_now, set_timeout};
+use crate::web::dom::set_timeout;
 use plotters::prelude::*;
 use std::f64::consts::PI;
 use wasm_bindgen::prelude::*;
@@ -29,9 +27,10 @@ impl App {
         let gen = {
             let mut inner = self.inner.borrow_mut();
             inner.defer_gen += 1;
-            inner.td_gen += 1; // any running chain stops at its next slice
             inner.defer_gen
         };
+        // The runs under way are for an older state: the worker drops them.
+        self.cancel_job("td");
         self.set_text("td-status", "waiting for input to settle\u{2026}");
         let _ = self.td.set_attribute("data-state", "pending");
         set_timeout(DEFER_MS, move || {
@@ -40,7 +39,7 @@ impl App {
                 return;
             }
             app.write_url();
-            app.start_td();
+            app.request_td();
         });
     }
 
@@ -54,68 +53,6 @@ impl App {
         if let Some(e) = self.doc.get_element_by_id("share-link").and_then(|e| e.dyn_into::<HtmlElement>().ok()) {
             let _ = e.set_attribute("href", &format!("?{q}"));
         }
-    }
-
-    fn start_td(&self) {
-        let (gen, todo) = {
-            let mut inner = self.inner.borrow_mut();
-            inner.td_gen += 1;
-            for s in inner.slots.iter_mut() {
-                s.td = None;
-            }
-            let _ = self.td.set_attribute("data-zg", &fmt_num(inner.st.sc.zg));
-            (inner.td_gen, inner.st.shown_modes().iter().map(|m| m.0).collect::<Vec<_>>())
-        };
-        self.draw_td();
-        self.td_slice(gen, todo, 0, performance_now());
-    }
-
-    /// One slice: one mode's run, then the next slice on a new timer tick
-    /// (so input events and painting get in between).
-    fn td_slice(&self, gen: u64, todo: Vec<usize>, k: usize, t0: f64) {
-        if self.inner.borrow().td_gen != gen {
-            return;
-        }
-        let n = todo.len();
-        if let Some(p) = self.doc.get_element_by_id("td-progress") {
-            let _ = p.set_attribute("max", &n.max(1).to_string());
-            let _ = p.set_attribute("value", &k.to_string());
-        }
-        if k >= n {
-            let ms = performance_now() - t0;
-            self.set_text(
-                "td-status",
-                &if n == 0 { "no mode shown".to_string() } else { format!("{n} runs done in {ms:.0} ms") },
-            );
-            let _ = self.td.set_attribute("data-state", "done");
-            let _ = self.td.set_attribute("data-ms", &format!("{ms:.1}"));
-            let _ = self.td.set_attribute("data-done-at", &format!("{:.1}", performance_now()));
-            return;
-        }
-        let i = todo[k];
-        let name = Mode::PAPER[i].0;
-        self.set_text("td-status", &format!("running {name} ({} of {n})\u{2026}", k + 1));
-        let _ = self.td.set_attribute("data-state", "running");
-        set_timeout(0, move || {
-            let Some(app) = App::global() else { return };
-            if app.inner.borrow().td_gen != gen {
-                return;
-            }
-            let sc = app.inner.borrow().st.scenario(Mode::PAPER[i].1);
-            let result = Params::from_scenario(&sc).map_err(|e| e.to_string()).and_then(|p| {
-                let opts = SimOptions::from_scenario(&sc);
-                simulate(&p, &opts).map_err(|e| e.to_string()).map(|run| {
-                    let rep = analyse(&run, &opts);
-                    (run, rep)
-                })
-            });
-            if app.inner.borrow().td_gen != gen {
-                return;
-            }
-            app.inner.borrow_mut().slots[i].td = Some(result);
-            app.draw_td();
-            app.td_slice(gen, todo, k + 1, t0);
-        });
     }
 
     pub(super) fn draw_td(&self) {
@@ -132,15 +69,15 @@ impl App {
         let mut failed = Vec::new();
         for (i, name, _) in st.shown_modes() {
             match &inner.slots[i].td {
-                Some(Ok((run, rep))) => {
+                Some(Ok(run)) => {
                     let stride = (run.samples.len() / 2500).max(1);
                     let points: Vec<(f64, f64)> = run.samples.iter().step_by(stride).map(|s| (s.t, f(s))).collect();
-                    let lbl = match &run.diverged {
-                        Some(d) => format!("{name} (diverged at {:.3} s)", d.t),
+                    let lbl = match run.diverged_at {
+                        Some(t) => format!("{name} (diverged at {t:.3} s)"),
                         None => name.to_string(),
                     };
                     series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
-                    notes.push(td_note(name, run, rep));
+                    notes.push(run.note.clone());
                 }
                 Some(Err(e)) => failed.push((name, inner.seen_in_readouts(i, e))),
                 None => {}
@@ -200,7 +137,7 @@ fn clip_outliers(series: &mut [LineSeries]) {
 
 /// One line of the time-domain notes: what the run did, and what the
 /// linearisation after the step predicts.
-fn td_note(name: &str, run: &SimRun, rep: &SimReport) -> String {
+pub(crate) fn td_note(name: &str, run: &SimRun, rep: &SimReport) -> String {
     let c = hex(mode_color(name));
     let mut s = format!("<li><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b>: ");
     match &run.diverged {
