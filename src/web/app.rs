@@ -46,6 +46,8 @@ struct Slot {
     /// `model_key` the locus was computed for.
     key: String,
     locus: Option<Rc<Locus>>,
+    /// The worker job the locus came from (0: computed on the page).
+    locus_job: f64,
     now: Option<Result<Now, String>>,
     bode: Option<Result<(Vec<AdmittancePoint>, f64), String>>,
     td: Option<Result<TdResult, String>>,

@@ -86,8 +86,10 @@ export async function launch(origin, {
   return { context, page, problems, requests, close, watch };
 }
 
-/** Waits until the page is wired up and the time-domain runs are done. */
+/** Waits until the page is wired up, the worker's loci are in and the
+ *  time-domain runs are done. */
 export async function ready(page, timeout = 30000) {
   await page.waitForSelector('body[data-ready="true"]', { timeout });
+  await page.waitForFunction(() => document.getElementById('pole-map').dataset.lociState === 'done', null, { timeout });
   await page.waitForFunction(() => document.getElementById('waveforms').dataset.state === 'done', null, { timeout });
 }

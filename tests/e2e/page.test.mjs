@@ -162,10 +162,12 @@ async function main() {
       const r0 = (await rows()).GFL.critZg;
       const loci = await snapshot('pole-map');
       await page.fill('#kp-pll-number', '0.3');
+      await ready(page);
       const r1 = (await rows()).GFL.critZg;
       assert.notEqual(r1, r0, `GFL boundary moved: ${r0} -> ${r1}`);
       assert.notEqual(await snapshot('pole-map'), loci);
       await page.fill('#kp-pll-number', '0.417');
+      await ready(page);
       assert.equal((await rows()).GFL.critZg, r0);
       // Gain labels follow the units choice of their loop.
       assert.equal(await page.textContent('#kpi-unit'), '(V/A)');
@@ -182,6 +184,125 @@ async function main() {
       await units('SI');
       await ready(page);
       assert.equal(await page.textContent('#kpi-unit'), '(V/A)');
+    });
+
+    // The Web Worker (issue 13): behaviour, not time. `data-test-worker-delay`
+    // on <body> makes every slice of every worker job last at least that
+    // many ms (a slow worker); the page records which job each mode's locus
+    // on screen came from (`#pole-map[data-loci-jobs]`).
+    const lociJobs = () => page.evaluate(() => Object.fromEntries(
+      (document.getElementById('pole-map').dataset.lociJobs || '').split(',').filter(Boolean).map((p) => p.split(':'))));
+    const slow = (ms) => page.evaluate((ms) => { document.body.dataset.testWorkerDelay = String(ms); }, ms);
+    /** Watches #pole-map[data-loci-jobs] and the pole map's draws from now on. */
+    const watchLoci = () => page.evaluate(() => {
+      window.__seenLociJobs = [];
+      window.__lociObserver?.disconnect();
+      window.__lociObserver = new MutationObserver(() => window.__seenLociJobs.push(document.getElementById('pole-map').dataset.lociJobs));
+      window.__lociObserver.observe(document.getElementById('pole-map'), { attributes: true, attributeFilter: ['data-loci-jobs'] });
+    });
+    const seenLoci = () => page.evaluate(() => window.__seenLociJobs.flatMap((v) => v.split(',').map((p) => Number(p.split(':')[1]))));
+    const kpiPos = (pos) => setSlider('kpi', String(pos));
+    const posted = async () => Number(await attr('#pole-map', 'data-loci-posted'));
+
+    await check('a gain change: its loci arrive from the worker and replace the old ones', async () => {
+      await ready(page);
+      assert.equal(await page.getAttribute('body', 'data-worker'), 'ready', 'the worker runs');
+      const before = await rows();
+      const results0 = Number(await page.getAttribute('body', 'data-job-results') || 0);
+      await page.evaluate(() => {
+        const s = document.getElementById('kpi');
+        s.value = '700';
+        s.dispatchEvent(new Event('input', { bubbles: true }));
+        // Right after the input the poles are new, the loci not yet.
+        window.__afterInput = { state: document.getElementById('pole-map').dataset.lociState,
+          pending: document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critPending };
+      });
+      const after = await page.evaluate(() => window.__afterInput);
+      assert.deepEqual(after, { state: 'pending', pending: 'true' }, 'loci pending after the input, old ones marked');
+      const id = await posted();
+      await ready(page);
+      const jobs = await lociJobs();
+      for (const m of ['GFM', 'GFL', 'HYB_DROOP', 'HYB_PLL']) assert.equal(Number(jobs[m]), id, `${m} locus from job ${id}`);
+      const r = await rows();
+      assert.notEqual(r.GFL.critZg, before.GFL.critZg, 'the boundary moved');
+      assert.equal(r.GFL.critPending, 'false');
+      assert.equal(Number(await page.getAttribute('body', 'data-job-results')) - results0 >= 4, true, 'four loci from the worker');
+      // The worker's loci equal the page's own (a fresh load computes them on the page).
+      const url = page.url();
+      const p2 = await context.newPage();
+      watch(p2);
+      await p2.goto(url.includes('kpi=') ? url : url + '&kpi=' + await page.inputValue('#kpi-number'));
+      await ready(p2);
+      const own = await p2.evaluate(() => document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critZg);
+      await p2.close();
+      assert.equal(own, r.GFL.critZg, 'worker and page agree');
+    });
+
+    await check('a newer input cancels an older worker job', async () => {
+      await ready(page);
+      await slow(250);
+      const cancelled0 = Number(await page.getAttribute('body', 'data-jobs-cancelled') || 0);
+      await watchLoci();
+      await kpiPos(710);
+      const older = await posted();
+      await page.waitForTimeout(60);
+      await kpiPos(720);
+      const newer = await posted();
+      assert.ok(newer > older);
+      await ready(page);
+      await slow(0);
+      assert.ok(Number(await page.getAttribute('body', 'data-jobs-cancelled')) > cancelled0, 'the older job was cancelled');
+      const jobs = await lociJobs();
+      for (const m of ['GFM', 'GFL', 'HYB_DROOP', 'HYB_PLL']) assert.equal(Number(jobs[m]), newer, `${m} from the newer job`);
+      assert.ok(!(await seenLoci()).includes(older), 'nothing of the older job was drawn');
+    });
+
+    await check('stale results are never drawn', async () => {
+      await ready(page);
+      // Each slice takes 300 ms and the worker cannot hear the newer input
+      // while it runs one: the older job's first result reaches the page
+      // after the state changed, and the page drops it.
+      await slow(300);
+      const stale0 = Number(await page.getAttribute('body', 'data-stale-dropped') || 0);
+      await watchLoci();
+      await kpiPos(730);
+      const older = await posted();
+      await page.waitForTimeout(100);
+      await kpiPos(740);
+      const newer = await posted();
+      await ready(page);
+      await slow(0);
+      assert.ok(Number(await page.getAttribute('body', 'data-stale-dropped')) > stale0, 'a stale result arrived and was dropped');
+      const seen = await seenLoci();
+      assert.ok(!seen.includes(older), `no locus of job ${older} drawn (saw ${[...new Set(seen)]})`);
+      assert.ok(seen.includes(newer));
+    });
+
+    await check('the page keeps working while the worker is slow; progress shows after 200 ms', async () => {
+      await ready(page);
+      await slow(700);
+      await kpiPos(750);
+      const id = await posted();
+      assert.equal(await page.isVisible('#loci-status'), false, 'no progress at once');
+      await page.waitForTimeout(350);
+      assert.equal(await page.isVisible('#loci-status'), true, 'progress after 200 ms');
+      assert.match(await page.textContent('#loci-status-text'), /of 4 modes/);
+      // Meanwhile every synchronous view follows the input.
+      for (const v of ['0.45', '0.5', '0.55']) {
+        const poles = await attr('#pole-map', 'data-poles');
+        await setSlider('zg', v);
+        assert.equal(await attr('#pole-map', 'data-zg'), v);
+        assert.notEqual(await attr('#pole-map', 'data-poles'), poles, 'poles moved');
+        assert.match(await page.textContent('#readouts-zg'), new RegExp(v));
+        assert.ok(Number(await page.getAttribute('body', 'data-sync-ms')) < 200, 'input handled on time');
+      }
+      assert.equal(await attr('#pole-map', 'data-loci-state'), 'pending');
+      await ready(page);
+      await slow(0);
+      assert.equal(Number(await attr('#pole-map', 'data-loci-job')), id);
+      assert.equal(await page.isVisible('#loci-status'), false, 'progress gone');
+      await kpiPos(742);
+      await ready(page);
     });
 
     await check('letters, negative, huge and empty entries are explained; the page keeps working', async () => {

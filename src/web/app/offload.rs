@@ -457,6 +457,7 @@ impl App {
                     let slot = &mut inner.slots[i];
                     slot.locus = decode_locus(&data, &meta).ok().map(Rc::new);
                     slot.key = key;
+                    slot.locus_job = get_f64(msg, "id");
                     inner.loci_gen += 1;
                     if let Some(c) = inner.off.loci.as_mut() {
                         c.got += 1;
@@ -473,6 +474,17 @@ impl App {
         self.write_job_stats();
         match kind {
             "loci" => {
+                // Which job each mode's locus on screen came from (the tests
+                // watch this: a stale job's never shows up).
+                let jobs: Vec<String> = {
+                    let inner = self.inner.borrow();
+                    Mode::PAPER
+                        .iter()
+                        .enumerate()
+                        .map(|(i, m)| format!("{}:{}", m.0, inner.slots[i].locus_job))
+                        .collect()
+                };
+                let _ = self.pole.set_attribute("data-loci-jobs", &jobs.join(","));
                 self.set_loci_progress(k, n);
                 self.draw_pole_map();
                 self.write_readouts();
@@ -557,6 +569,7 @@ impl App {
             modes,
         );
         let _ = self.pole.set_attribute("data-loci-state", "pending");
+        let _ = self.pole.set_attribute("data-loci-posted", &id.to_string());
         self.set_loci_progress(0.0, n as f64);
         set_timeout(PROGRESS_AFTER_MS, move || {
             let Some(app) = App::global() else { return };
