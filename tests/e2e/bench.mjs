@@ -1,16 +1,31 @@
 // Browser benchmark of the built site (not run by scripts/test.sh: tests do
-// not time). `node tests/e2e/bench.mjs` after `trunk build --release`.
+// not time). `node tests/e2e/bench.mjs` after `trunk build --release`;
+// `RUNS=1` for a quick look (default 3 runs, each in a fresh browser),
+// `LONG=0` skips the long-use run.
 //
-// Measures, in headless Chromium with performance.now():
-//  - slider input -> every synchronous plot redrawn (pole map with four
-//    modes' 100-point loci, participation bars, 300-frequency Bode,
-//    readouts), over 60 moves of #zg: median and p95. The `input` handler
-//    runs the whole recompute and redraw synchronously, so the time around
-//    dispatchEvent is the time to the last canvas call;
-//  - the same for 60 moves of #kpi (a gain: loci and critical values are
-//    recomputed too);
-//  - navigation start -> first complete draw (body data-ready), and to the
-//    time-domain runs done;
+// Measures, in headless Chromium at 1280x800, DPR 1, paper-demo with all
+// four modes (100-point loci, 300-frequency Bode), with performance.now()
+// around dispatchEvent (the handler recomputes and redraws every
+// synchronous plot before it returns; loci and time-domain runs follow from
+// the worker):
+//  - zg_drag: 60 moves 0.30 -> 0.89 pu, one per animation frame;
+//  - zg_jumps: 200 jumps to random positions across the whole slider
+//    (0.01-2 pu, infeasible values beyond the transfer limit included), one
+//    per frame; zg_jumps_burst: the same, four per frame;
+//  - kpi_moves: 200 random positions across the whole kpi slider, one per
+//    frame (a gain: the loci follow from the worker);
+//  - every_control: 8 random jumps of every slider of the page, one per frame;
+//  - presets: 50 preset changes, one per frame;
+//  - worker_busy: 10 gain moves each followed by the worker's loci and
+//    time-domain runs; the longest main-thread task meanwhile (Long Tasks
+//    API: tasks over 50 ms; and the longest gap of a MessageChannel
+//    heartbeat, which sees shorter ones too);
+//  - long_use: 5000 slider moves (zg drag, zg jumps, kpi, kii, kpv moves)
+//    with a preset change every 100: move times of the first and the last
+//    500, the main wasm memory (memory.buffer.byteLength) at start, after
+//    the first 50 moves and at the end, DOM nodes and event listeners
+//    (CDP, after a forced GC) before and after;
+//  - navigation start -> first complete draw, and to the runs done;
 //  - the wasm size, raw and gzip.
 
 import { serve, launch, ready, DIST } from './lib.mjs';
@@ -19,68 +34,230 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import os from 'node:os';
 
+const RUNS = Number(process.env.RUNS || 3);
+const LONG = process.env.LONG !== '0';
+
 const stats = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
-  const q = (p) => s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)];
+  const q = (p) => s[Math.min(s.length - 1, Math.max(0, Math.ceil(p * s.length) - 1))];
   return { n: s.length, median: q(0.5), p95: q(0.95), max: s[s.length - 1] };
 };
 
+/** A fixed pseudo-random sequence in [0, 1) (the same every run). */
+function rng(seed) {
+  let x = seed >>> 0;
+  return () => {
+    x = (Math.imul(x, 1664525) + 1013904223) >>> 0;
+    return x / 2 ** 32;
+  };
+}
+
+async function oneRun(origin) {
+  const { page, problems, close } = await launch(origin, { width: 1280, height: 800 });
+  await page.addInitScript(() => {
+    addEventListener('TrunkApplicationStarted', (e) => { window.__hvcWasm = e.detail.wasm; });
+    window.__longTasks = [];
+    try {
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__longTasks.push(e.duration); })
+        .observe({ type: 'longtask', buffered: true });
+    } catch { /* no Long Tasks API */ }
+  });
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const domCounts = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    const { metrics } = await cdp.send('Performance.getMetrics');
+    const m = Object.fromEntries(metrics.map((x) => [x.name, x.value]));
+    return { nodes: m.Nodes, listeners: m.JSEventListeners };
+  };
+  try {
+    const loads = [];
+    for (let k = 0; k < 3; k++) {
+      await page.goto(origin + '/?preset=paper-demo', { waitUntil: 'load' });
+      await ready(page);
+      loads.push(await page.evaluate(() => {
+        const nav = performance.getEntriesByType('navigation')[0];
+        return { firstDraw: Number(document.body.dataset.readyAt) - nav.startTime, tdDone: Number(document.getElementById('waveforms').dataset.doneAt) - nav.startTime };
+      }));
+    }
+    await page.waitForFunction(() => document.body.dataset.worker === 'ready');
+    // `steps`: [id, value] pairs (id "preset" is a <select>); `perFrame`
+    // inputs between animation frames. Returns the time of each dispatch.
+    const play = (steps, perFrame = 1) => page.evaluate(({ steps, perFrame }) => new Promise((resolve) => {
+      const out = [];
+      let k = 0;
+      const step = () => {
+        for (let j = 0; j < perFrame; j++) {
+          if (k >= steps.length) return resolve(out);
+          const [id, v] = steps[k++];
+          const el = document.getElementById(id);
+          const t0 = performance.now();
+          el.value = String(v);
+          el.dispatchEvent(new Event(el.tagName === 'SELECT' ? 'change' : 'input', { bubbles: true }));
+          out.push(performance.now() - t0);
+        }
+        requestAnimationFrame(step);
+      };
+      requestAnimationFrame(step);
+    }), { steps, perFrame });
+    const settle = () => ready(page, 60000);
+    const r = rng(13);
+
+    // Zg: 0.30 .. 0.89 pu in 60 steps (all four modes feasible and shown).
+    const zgs = Array.from({ length: 60 }, (_, i) => ['zg', (0.3 + 0.01 * i).toFixed(3)]);
+    await play(zgs.slice(0, 5)); // warm-up
+    const zgDrag = stats(await play(zgs));
+    const jumps = () => Array.from({ length: 200 }, () => ['zg', (0.01 + 1.99 * r()).toFixed(3)]);
+    const zgJumps = stats(await play(jumps()));
+    const zgBurst = stats(await play(jumps(), 4));
+    await settle();
+    // kpi is a log slider (positions 0..1000).
+    const kpiMoves = stats(await play(Array.from({ length: 200 }, () => ['kpi', Math.round(1000 * r())])));
+    await settle();
+    const sliders = await page.evaluate(() => [...document.querySelectorAll('input[type=range]')].map((s) => [s.id, Number(s.min), Number(s.max)]));
+    const every = [];
+    for (const [id, lo, hi] of sliders) for (let k = 0; k < 8; k++) every.push([id, (lo + (hi - lo) * r()).toPrecision(6)]);
+    const everyControl = stats(await play(every));
+    await play([['preset', 'paper-demo']]);
+    await settle();
+    const presetNames = await page.evaluate(() => [...document.querySelectorAll('#preset option')].map((o) => o.value).filter((v) => v !== 'custom'));
+    const presets = stats(await play(Array.from({ length: 50 }, (_, k) => ['preset', presetNames[(k + 1) % presetNames.length]])));
+    await play([['preset', 'paper-demo']]);
+    await settle();
+
+    // The longest main-thread task while the worker computes.
+    const busy = await page.evaluate(async () => {
+      window.__longTasks.length = 0;
+      let last = performance.now(), maxGap = 0, on = true;
+      const ch = new MessageChannel();
+      ch.port1.onmessage = () => {
+        const t = performance.now();
+        maxGap = Math.max(maxGap, t - last);
+        last = t;
+        if (on) ch.port2.postMessage(0);
+      };
+      ch.port2.postMessage(0);
+      const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 5); });
+      const pole = document.getElementById('pole-map'), td = document.getElementById('waveforms');
+      const times = [];
+      for (let k = 0; k < 10; k++) {
+        const s = document.getElementById('kpi');
+        const t0 = performance.now();
+        s.value = String(700 + 7 * k);
+        s.dispatchEvent(new Event('input', { bubbles: true }));
+        await wait(() => pole.dataset.lociState === 'done');
+        const tLoci = performance.now() - t0;
+        await wait(() => td.dataset.state === 'done');
+        times.push([tLoci, performance.now() - t0]);
+      }
+      on = false;
+      return { longTasks: window.__longTasks.slice(), maxGap, times };
+    });
+    const workerBusy = {
+      long_tasks_over_50ms: busy.longTasks.length,
+      longest_task_ms: busy.longTasks.length ? Math.max(...busy.longTasks) : 0,
+      heartbeat_max_gap_ms: busy.maxGap,
+      input_to_loci_ms: stats(busy.times.map((t) => t[0])),
+      input_to_runs_done_ms: stats(busy.times.map((t) => t[1])),
+    };
+
+    let longUse = null;
+    if (LONG) {
+      const mem = () => page.evaluate(() => window.__hvcWasm.memory.buffer.byteLength);
+      const dom0 = await domCounts();
+      const mem0 = await mem();
+      const steps = [];
+      let drag = 0.3;
+      for (let k = 0; k < 5000; k++) {
+        if (k % 100 === 99) steps.push(['preset', presetNames[(k / 100 | 0) % presetNames.length]]);
+        switch (k % 5) {
+          case 0: drag = drag >= 0.89 ? 0.3 : drag + 0.01; steps.push(['zg', drag.toFixed(3)]); break;
+          case 1: steps.push(['zg', (0.01 + 1.99 * r()).toFixed(3)]); break;
+          case 2: steps.push(['kpi', Math.round(1000 * r())]); break;
+          case 3: steps.push(['kii', Math.round(1000 * r())]); break;
+          default: steps.push(['kpv', Math.round(1000 * r())]); break;
+        }
+      }
+      const first = await play(steps.slice(0, 50));
+      const memHigh = await mem();
+      const rest = await play(steps.slice(50));
+      await play([['preset', 'paper-demo']]);
+      await settle();
+      const memEnd = await mem();
+      const dom1 = await domCounts();
+      const all = first.concat(rest);
+      const moves = all.filter((_, k) => steps[k][0] !== 'preset');
+      const f500 = stats(moves.slice(0, 500)), l500 = stats(moves.slice(-500));
+      longUse = {
+        moves: moves.length,
+        preset_changes: steps.length - moves.length,
+        first_500_ms: f500,
+        last_500_ms: l500,
+        p95_last_over_first: l500.p95 / f500.p95,
+        wasm_memory_bytes: { start: mem0, after_50_moves: memHigh, end: memEnd },
+        dom: { before: dom0, after: dom1 },
+      };
+    }
+    const info = await page.evaluate(() => ({
+      dpr: devicePixelRatio,
+      loci: document.getElementById('pole-map').dataset.lociPoints,
+      bode: document.getElementById('bode').dataset.points,
+      modes: document.querySelectorAll('#readouts-body tr').length,
+      worker: document.body.dataset.worker,
+      stale_dropped: document.body.dataset.staleDropped,
+      jobs_cancelled: document.body.dataset.jobsCancelled,
+    }));
+    return {
+      page: info,
+      zg_drag_ms: zgDrag,
+      zg_jumps_ms: zgJumps,
+      zg_jumps_burst_ms: zgBurst,
+      kpi_moves_ms: kpiMoves,
+      every_control_ms: { ...everyControl, sliders: sliders.length },
+      preset_change_ms: presets,
+      worker_busy: workerBusy,
+      long_use: longUse,
+      load_ms: { first_complete_draw: stats(loads.map((l) => l.firstDraw)), time_domain_done: stats(loads.map((l) => l.tdDone)) },
+      problems: problems.filter((p) => !/integrity/.test(p)),
+    };
+  } finally {
+    await close();
+  }
+}
+
 const server = await serve(DIST);
 const origin = `http://127.0.0.1:${server.address().port}`;
-const { page, problems, close } = await launch(origin, { width: 1280, height: 800 });
 try {
-  const loads = [];
-  for (let k = 0; k < 3; k++) {
-    await page.goto(origin + '/?preset=paper-demo', { waitUntil: 'load' });
-    await ready(page);
-    loads.push(await page.evaluate(() => {
-      const nav = performance.getEntriesByType('navigation')[0];
-      return { firstDraw: Number(document.body.dataset.readyAt) - nav.startTime, tdDone: Number(document.getElementById('waveforms').dataset.doneAt) - nav.startTime };
-    }));
+  const runs = [];
+  for (let k = 0; k < RUNS; k++) {
+    const t0 = Date.now();
+    runs.push(await oneRun(origin));
+    console.error(`[bench] run ${k + 1} of ${RUNS} in ${((Date.now() - t0) / 1000).toFixed(0)} s, load ${os.loadavg()[0].toFixed(2)}`);
   }
-  // One move per animation frame, as a drag delivers them: the browser
-  // paints between moves, so each move pays for its own drawing only.
-  const move = (id, values) => page.evaluate(({ id, values }) => new Promise((resolve) => {
-    const s = document.getElementById(id);
-    const out = [];
-    let k = 0;
-    const step = () => {
-      if (k >= values.length) return resolve(out);
-      const t0 = performance.now();
-      s.value = String(values[k++]);
-      s.dispatchEvent(new Event('input', { bubbles: true }));
-      out.push(performance.now() - t0);
-      requestAnimationFrame(step);
-    };
-    requestAnimationFrame(step);
-  }), { id, values });
-  // Zg: 0.30 .. 0.89 pu in 60 steps (all four modes feasible and shown).
-  const zgs = Array.from({ length: 60 }, (_, i) => (0.3 + 0.01 * i).toFixed(3));
-  await move('zg', zgs.slice(0, 5)); // warm-up
-  const zg = stats(await move('zg', zgs));
-  // kpi is a log slider (positions 0..1000): 60 positions around 12 V/A.
-  const kpis = Array.from({ length: 60 }, (_, i) => 740 + i);
-  const kpi = stats(await move('kpi', kpis));
-  const info = await page.evaluate(() => ({
-    dpr: devicePixelRatio,
-    loci: document.getElementById('pole-map').dataset.lociPoints,
-    bode: document.getElementById('bode').dataset.points,
-    modes: document.querySelectorAll('#readouts-body tr').length,
-  }));
   const wasm = fs.readdirSync(DIST).find((f) => f.endsWith('.wasm'));
   const raw = fs.readFileSync(path.join(DIST, wasm));
   const gz = zlib.gzipSync(raw, { level: 9 });
-  const r = {
-    machine: `${os.cpus().length} x ${os.cpus()[0].model}, ${os.platform()} ${os.release()}`,
-    page: info,
-    zg_move_ms: zg,
-    kpi_move_ms: kpi,
-    load_ms: { first_complete_draw: stats(loads.map((l) => l.firstDraw)), time_domain_done: stats(loads.map((l) => l.tdDone)) },
-    wasm: { file: wasm, raw_bytes: raw.length, gzip_bytes: gz.length },
-    problems,
+  // One line per figure: median and p95 of each run.
+  const pick = (f) => runs.map((r) => { const s = f(r); return s ? `${s.median.toFixed(1)}/${s.p95.toFixed(1)}` : '-'; }).join('  ');
+  const summary = {
+    'zg drag (median/p95 per run)': pick((r) => r.zg_drag_ms),
+    'zg jumps, one per frame': pick((r) => r.zg_jumps_ms),
+    'zg jumps, four per frame': pick((r) => r.zg_jumps_burst_ms),
+    'kpi moves over the whole range': pick((r) => r.kpi_moves_ms),
+    'every slider, random jumps': pick((r) => r.every_control_ms),
+    'preset changes': pick((r) => r.preset_change_ms),
+    'longest task while the worker computes (long tasks > 50 ms; heartbeat max gap)': runs.map((r) => `${r.worker_busy.long_tasks_over_50ms} (${r.worker_busy.longest_task_ms.toFixed(0)} ms); ${r.worker_busy.heartbeat_max_gap_ms.toFixed(1)} ms`).join('  '),
+    'long use: first 500 / last 500 (median/p95)': runs.map((r) => r.long_use ? `${r.long_use.first_500_ms.median.toFixed(1)}/${r.long_use.first_500_ms.p95.toFixed(1)} -> ${r.long_use.last_500_ms.median.toFixed(1)}/${r.long_use.last_500_ms.p95.toFixed(1)}` : '-').join('  '),
+    'long use: wasm memory start / after 50 / end (bytes)': runs.map((r) => r.long_use ? Object.values(r.long_use.wasm_memory_bytes).join('/') : '-').join('  '),
+    'long use: DOM nodes, listeners before -> after': runs.map((r) => r.long_use ? `${r.long_use.dom.before.nodes},${r.long_use.dom.before.listeners} -> ${r.long_use.dom.after.nodes},${r.long_use.dom.after.listeners}` : '-').join('  '),
   };
-  console.log(JSON.stringify(r, (k, v) => (typeof v === 'number' ? Math.round(v * 100) / 100 : v), 2));
+  const out = {
+    machine: `${os.cpus().length} x ${os.cpus()[0].model}, ${os.platform()} ${os.release()}`,
+    summary,
+    runs,
+    wasm: { file: wasm, raw_bytes: raw.length, gzip_bytes: gz.length },
+  };
+  console.log(JSON.stringify(out, (k, v) => (typeof v === 'number' ? Math.round(v * 100) / 100 : v), 2));
 } finally {
-  await close();
   server.close();
 }
