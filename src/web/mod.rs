@@ -16,8 +16,22 @@
 //!   done, `data-draws`), `#pf-chart` (`data-bars`);
 //! - `#readouts-body` rows with `data-mode`, `data-stable`, `data-crit-zg`,
 //!   `data-crit-f` (the first stability change in the sweep);
+//! - `#pole-map` also has `data-loci-state` (pending while the worker
+//!   computes new loci, done), `data-loci-posted` (the newest loci job's id),
+//!   `data-loci-job` (the job whose loci are complete on screen) and
+//!   `data-loci-jobs` (`GFM:id,GFL:id,...`: where each mode's locus came
+//!   from); `#loci-status` (a progress bar, shown when a loci job runs past
+//!   200 ms); readout rows `data-crit-pending` (the boundary shown is for an
+//!   older model and is being recomputed);
 //! - `document.body` gets `data-ready="true"` once wired up, and
-//!   `data-sync-ms` (the last synchronous recompute and redraw, ms).
+//!   `data-sync-ms` (the last synchronous recompute and redraw, ms),
+//!   `data-worker` (starting / ready / inline: the jobs run on the page,
+//!   `data-worker-why` says why), `data-stale-dropped`,
+//!   `data-jobs-cancelled`, `data-job-results` (counters); tests may set
+//!   `data-test-worker-delay` (ms per job slice: a slow worker).
+//!
+//! Heavy work runs in a Web Worker made from the same wasm module
+//! ([`worker`], [`jobs`], and `app/offload.rs` for the page's side).
 
 mod app;
 mod canvas;

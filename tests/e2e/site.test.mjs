@@ -3,7 +3,8 @@
 //
 //   node tests/e2e/site.test.mjs      (after ./scripts/build-site.sh)
 //
-// Checks: every plot drawn; #zg moves the pole map; a time-domain run
+// Checks: every plot drawn; the Web Worker starts from the file and a gain
+// change's loci come from it; #zg moves the pole map; a time-domain run
 // completes; CSV, PNG and JSON exports and the import work; the URL keeps
 // the state over a reload; an error every shown mode shares is said once;
 // each screen size (phone 390x844 with touch, tablet, projector 1024x768,
@@ -94,6 +95,27 @@ async function main() {
       await allDrawn(page);
       assert.equal(await page.locator('#readouts-body tr[data-mode]').count(), 4);
       assert.equal(await page.locator('#td-notes li').count(), 4, 'a note per time-domain run');
+    });
+
+    await check('the Web Worker starts from the file (Blob URL, no fetch) and computes a gain change\'s loci', async () => {
+      await page.waitForFunction(() => document.body.dataset.worker === 'ready', null, { timeout: 10000 });
+      const crit = () => page.evaluate(() => document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critZg);
+      const before = await crit();
+      const state = await page.evaluate(() => {
+        const s = document.getElementById('kpi');
+        s.value = '700';
+        s.dispatchEvent(new Event('input', { bubbles: true }));
+        return document.getElementById('pole-map').dataset.lociState;
+      });
+      assert.equal(state, 'pending', 'the loci are asked of the worker');
+      const id = await page.getAttribute('#pole-map', 'data-loci-posted');
+      await ready(page);
+      assert.equal(await page.getAttribute('#pole-map', 'data-loci-job'), id);
+      assert.match(await page.getAttribute('#pole-map', 'data-loci-jobs'), new RegExp(`GFL:${id}`));
+      assert.notEqual(await crit(), before, 'the boundary moved');
+      assert.equal(await page.getAttribute('body', 'data-worker'), 'ready', 'still the worker, not the fallback');
+      await page.fill('#kpi-number', '12');
+      await ready(page);
     });
 
     await check('moving #zg changes the pole map; the time-domain run completes for the new Zg', async () => {
