@@ -126,6 +126,16 @@ fn pump() {
     if job.finished() {
         let m = message("done", &job.kind, job.id, &job.key);
         let _ = js_sys::Reflect::set(&m, &"ms".into(), &(now() - t0).into());
+        // The worker's own wasm memory, bytes (the page shows it for the
+        // long-use benchmark).
+        let mem = wasm_bindgen::memory()
+            .dyn_into::<js_sys::WebAssembly::Memory>()
+            .ok()
+            .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
+            .map(|b| b.byte_length() as f64);
+        if let Some(mem) = mem {
+            let _ = js_sys::Reflect::set(&m, &"memory".into(), &mem.into());
+        }
         post(&m.into(), None);
     } else {
         QUEUE.with(|q| q.borrow_mut().jobs.insert(0, job));

@@ -23,7 +23,8 @@
 //  - long_use: 5000 slider moves (zg drag, zg jumps, kpi, kii, kpv moves)
 //    with a preset change every 100: move times of the first and the last
 //    500, the main wasm memory (memory.buffer.byteLength) at start, after
-//    the first 50 moves and at the end, DOM nodes and event listeners
+//    the first 50 moves and at the end (and the worker's, as it last
+//    reported it), DOM nodes and event listeners
 //    (CDP, after a forced GC) before and after;
 //  - navigation start -> first complete draw, and to the runs done;
 //  - the wasm size, raw and gzip.
@@ -164,6 +165,8 @@ async function oneRun(origin) {
     let longUse = null;
     if (LONG) {
       const mem = () => page.evaluate(() => window.__hvcWasm.memory.buffer.byteLength);
+      const wmem = () => page.evaluate(() => Number(document.body.dataset.workerMemory));
+      const wmem0 = await wmem();
       const dom0 = await domCounts();
       const mem0 = await mem();
       const steps = [];
@@ -184,6 +187,7 @@ async function oneRun(origin) {
       await play([['preset', 'paper-demo']]);
       await settle();
       const memEnd = await mem();
+      const wmemEnd = await wmem();
       const dom1 = await domCounts();
       const all = first.concat(rest);
       const moves = all.filter((_, k) => steps[k][0] !== 'preset');
@@ -195,6 +199,7 @@ async function oneRun(origin) {
         last_500_ms: l500,
         p95_last_over_first: l500.p95 / f500.p95,
         wasm_memory_bytes: { start: mem0, after_50_moves: memHigh, end: memEnd },
+        worker_wasm_memory_bytes: { start: wmem0, end: wmemEnd },
         dom: { before: dom0, after: dom1 },
       };
     }
@@ -249,6 +254,7 @@ try {
     'longest task while the worker computes (long tasks > 50 ms; heartbeat max gap)': runs.map((r) => `${r.worker_busy.long_tasks_over_50ms} (${r.worker_busy.longest_task_ms.toFixed(0)} ms); ${r.worker_busy.heartbeat_max_gap_ms.toFixed(1)} ms`).join('  '),
     'long use: first 500 / last 500 (median/p95)': runs.map((r) => r.long_use ? `${r.long_use.first_500_ms.median.toFixed(1)}/${r.long_use.first_500_ms.p95.toFixed(1)} -> ${r.long_use.last_500_ms.median.toFixed(1)}/${r.long_use.last_500_ms.p95.toFixed(1)}` : '-').join('  '),
     'long use: wasm memory start / after 50 / end (bytes)': runs.map((r) => r.long_use ? Object.values(r.long_use.wasm_memory_bytes).join('/') : '-').join('  '),
+    'long use: worker wasm memory start / end (bytes)': runs.map((r) => r.long_use ? Object.values(r.long_use.worker_wasm_memory_bytes).join('/') : '-').join('  '),
     'long use: DOM nodes, listeners before -> after': runs.map((r) => r.long_use ? `${r.long_use.dom.before.nodes},${r.long_use.dom.before.listeners} -> ${r.long_use.dom.after.nodes},${r.long_use.dom.after.listeners}` : '-').join('  '),
   };
   const out = {

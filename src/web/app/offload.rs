@@ -386,6 +386,12 @@ impl App {
         let ty = get_str(&msg, "type");
         let kind = get_str(&msg, "kind");
         let id = get_f64(&msg, "id");
+        let mem = get_f64(&msg, "memory");
+        if mem.is_finite() {
+            if let Some(b) = self.doc.body() {
+                let _ = b.set_attribute("data-worker-memory", &mem.to_string());
+            }
+        }
         match ty.as_str() {
             "ready" => {
                 let jobs: Vec<Job> = {
