@@ -59,6 +59,8 @@ struct Inner {
     /// Selected pole: mode index and eigenvalue (1/s).
     selected: Option<(usize, Complex64)>,
     frame: Option<PlotFrame>,
+    /// The pole map's view while it follows the poles (kept while they fit).
+    held_view: Option<crate::plot::pole_map::PoleMapRanges>,
     draws: u64,
     /// Bumped whenever a locus is recomputed (the pole map's background).
     loci_gen: u64,
@@ -139,6 +141,7 @@ impl App {
                 slots: Default::default(),
                 selected: None,
                 frame: None,
+                held_view: None,
                 draws: 0,
                 loci_gen: 0,
                 bg_key: String::new(),

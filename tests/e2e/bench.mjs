@@ -12,8 +12,9 @@
 //  - zg_jumps: 200 jumps to random positions across the whole slider
 //    (0.01-2 pu, infeasible values beyond the transfer limit included), one
 //    per frame; zg_jumps_burst: the same, four per frame;
-//  - kpi_moves: 200 random positions across the whole kpi slider, one per
-//    frame (a gain: the loci follow from the worker);
+//  - kpi_drag: the kpi slider dragged from one end to the other (200 moves),
+//    kpi_moves: 200 random positions across it, one per frame (a gain: the
+//    loci follow from the worker);
 //  - every_control: 8 random jumps of every slider of the page, one per frame;
 //  - presets: 50 preset changes, one per frame;
 //  - worker_busy: 10 gain moves each followed by the worker's loci and
@@ -113,6 +114,8 @@ async function oneRun(origin) {
     const zgBurst = stats(await play(jumps(), 4));
     await settle();
     // kpi is a log slider (positions 0..1000).
+    const kpiDrag = stats(await play(Array.from({ length: 200 }, (_, i) => ['kpi', 5 * i])));
+    await settle();
     const kpiMoves = stats(await play(Array.from({ length: 200 }, () => ['kpi', Math.round(1000 * r())])));
     await settle();
     const sliders = await page.evaluate(() => [...document.querySelectorAll('input[type=range]')].map((s) => [s.id, Number(s.min), Number(s.max)]));
@@ -217,6 +220,7 @@ async function oneRun(origin) {
       zg_drag_ms: zgDrag,
       zg_jumps_ms: zgJumps,
       zg_jumps_burst_ms: zgBurst,
+      kpi_drag_ms: kpiDrag,
       kpi_moves_ms: kpiMoves,
       every_control_ms: { ...everyControl, sliders: sliders.length },
       preset_change_ms: presets,
@@ -248,7 +252,8 @@ try {
     'zg drag (median/p95 per run)': pick((r) => r.zg_drag_ms),
     'zg jumps, one per frame': pick((r) => r.zg_jumps_ms),
     'zg jumps, four per frame': pick((r) => r.zg_jumps_burst_ms),
-    'kpi moves over the whole range': pick((r) => r.kpi_moves_ms),
+    'kpi drag across the whole range': pick((r) => r.kpi_drag_ms),
+    'kpi jumps over the whole range': pick((r) => r.kpi_moves_ms),
     'every slider, random jumps': pick((r) => r.every_control_ms),
     'preset changes': pick((r) => r.preset_change_ms),
     'longest task while the worker computes (long tasks > 50 ms; heartbeat max gap)': runs.map((r) => `${r.worker_busy.long_tasks_over_50ms} (${r.worker_busy.longest_task_ms.toFixed(0)} ms); ${r.worker_busy.heartbeat_max_gap_ms.toFixed(1)} ms`).join('  '),

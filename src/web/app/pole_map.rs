@@ -9,7 +9,8 @@ use crate::model::mode::Mode;
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::palette::{mode_color, GRID};
 use crate::plot::pole_map::{
-    draw_pole_map_with, ranges_for, PlotFrame, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleSeries,
+    draw_pole_map_with, ranges_for, PlotFrame, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleMapRanges,
+    PoleSeries,
 };
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use num_complex::Complex64;
@@ -73,10 +74,17 @@ impl App {
             r.re.1 = r.re.1.max(3.0);
             r.im_hz.1 = r.im_hz.1.max(5.0);
             r.im_hz.0 = -r.im_hz.1;
-            r
+            // Hold the view while the poles stay inside it and fill at least
+            // half of it each way: the axes do not jump about during a drag
+            // (and the cached background with the loci is not redrawn).
+            match inner.held_view {
+                Some(h) if holds(&h, &r) => h,
+                _ => r,
+            }
         } else {
             ranges_for(extras.current.iter().flat_map(|s| s.points.iter().copied()).chain(loci_points()))
         };
+        inner.held_view = (!st.full_view && !dominant.is_empty()).then_some(view);
         extras.view = Some(view);
         extras.selected = inner.selected.map(|(_, z)| (z.re, z.im));
 
@@ -191,4 +199,12 @@ impl App {
             )
         });
     }
+}
+
+/// Whether the held view `h` still suits the view `r` the poles ask for:
+/// `r` lies inside `h` and spans at least half of it on both axes.
+fn holds(h: &PoleMapRanges, r: &PoleMapRanges) -> bool {
+    let inside = h.re.0 <= r.re.0 && r.re.1 <= h.re.1 && r.im_hz.1 <= h.im_hz.1;
+    let fills = (r.re.1 - r.re.0) >= 0.5 * (h.re.1 - h.re.0) && r.im_hz.1 >= 0.5 * h.im_hz.1;
+    inside && fills
 }
