@@ -305,6 +305,26 @@ async function main() {
       await ready(page);
     });
 
+    await check('without a worker (none can be made) the page computes loci and runs itself', async () => {
+      const p2 = await context.newPage();
+      watch(p2);
+      await p2.addInitScript(() => {
+        window.Worker = function () { throw new Error('no workers here'); };
+        console.warn = () => {}; // the page says why it computes on its own
+      });
+      await p2.goto(origin + '/?preset=paper-demo');
+      await ready(p2);
+      assert.equal(await p2.getAttribute('body', 'data-worker'), 'inline');
+      assert.match(await p2.getAttribute('body', 'data-worker-why'), /no workers here/);
+      const crit = () => p2.evaluate(() => document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critZg);
+      const before = await crit();
+      await p2.fill('#kp-pll-number', '0.3');
+      await ready(p2);
+      assert.notEqual(await crit(), before, 'the boundary moved');
+      assert.match(await p2.textContent('#td-status'), /runs done/);
+      await p2.close();
+    });
+
     await check('letters, negative, huge and empty entries are explained; the page keeps working', async () => {
       const cases = [['zg', 'abc', /not a number/], ['zg', '-1', /cannot be negative|out of range/], ['zg', '1e9', /out of range/],
         ['kpi', 'twelve', /not a number/], ['kpi', '-3', /negative/], ['kpi', '1e30', /out of range/], ['kpi', 'NaN', /not a finite/],

@@ -226,7 +226,10 @@ impl App {
                 self.inner.borrow_mut().off.backend = Backend::Starting(Some(w));
                 self.set_worker_attr("starting");
             }
-            Err(e) => self.worker_failed(&format!("no worker: {}", super::js_text(&e))),
+            Err(e) => {
+                let msg = get_str(&e, "message");
+                self.worker_failed(&format!("no worker: {}", if msg.is_empty() { super::js_text(&e) } else { msg }))
+            }
         }
     }
 
