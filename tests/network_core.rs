@@ -226,3 +226,18 @@ fn an_out_of_service_device_is_the_same_as_no_device() {
     .unwrap_err();
     assert!(e.to_string().starts_with("buses.B2.C:"), "{e}");
 }
+
+#[test]
+fn a_network_with_every_device_out_of_service_is_a_typed_error_not_a_panic() {
+    // Found by proptest_networks: with no states left, the integrator and
+    // the eigenvector solves met empty matrices.
+    let spec = parse(
+        r#"{"devices": [{"name": "a", "bus": "B1", "mode": "GFM", "in_service": false}],
+            "lines": [{"name": "L1", "from": "B1", "to": "grid", "Zg": 0.5}]}"#,
+    );
+    let e = NetworkParams::from_spec(&spec).unwrap_err();
+    assert!(e.to_string().starts_with("devices: no device is in service"), "{e}");
+    assert!(linearise_network(&spec).is_err());
+    let opts = hvc::analysis::timedomain::network::NetSimOptions::from_spec(&spec);
+    assert!(hvc::analysis::timedomain::network::simulate_network(&spec, &opts).is_err());
+}

@@ -217,6 +217,12 @@ impl NetworkParams {
                 LineParams { name: l.name.clone(), from: pos(&l.from), to: pos(&l.to), line: GridLine { lg, rg } }
             })
             .collect();
+        if devices.is_empty() && !buses.iter().any(|b| b.kind == BusKind::Floating) {
+            return Err(ModelError::Network {
+                key: "devices".into(),
+                message: "no device is in service and no floating bus remains: the network has no states to analyse (put a device in service)".into(),
+            });
+        }
         let out_of_service = spec.devices.iter().filter(|d| !d.in_service).map(|d| d.name.clone()).collect();
         Ok(NetworkParams { base, v_grid: spec.grid.v * base.vdq, buses, devices, lines, out_of_service })
     }
