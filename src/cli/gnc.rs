@@ -9,17 +9,25 @@ use crate::model::Params;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 
-fn summary(zg: f64, params: &Params, n: usize) -> Value {
-    let eig = closed_loop_eigenvalues(params).map(|e| e.iter().filter(|l| l.re > 0.0).count());
-    let g = gnc(params, n);
-    let eig_json = match &eig {
+/// The eigenvalue verdict (count of RHP eigenvalues) and the GNC verdict
+/// as JSON, each or its error.
+pub(crate) fn verdicts_json(eig: &Result<usize, String>, g: &Result<GncResult, String>) -> (Value, Value) {
+    let eig_json = match eig {
         Ok(k) => json!({"stable": *k == 0, "rhp_poles": k}),
-        Err(e) => json!({"error": e.to_string()}),
+        Err(e) => json!({"error": e}),
     };
-    let gnc_json = match &g {
+    let gnc_json = match g {
         Ok(r) => json!({"stable": r.stable, "P": r.p, "N": r.n, "Z": r.z, "sigma0": r.sigma0}),
-        Err(e) => json!({"error": e.to_string()}),
+        Err(e) => json!({"error": e}),
     };
+    (eig_json, gnc_json)
+}
+
+fn summary(zg: f64, params: &Params, n: usize) -> Value {
+    let eig =
+        closed_loop_eigenvalues(params).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
+    let g = gnc(params, n).map_err(|e| e.to_string());
+    let (eig_json, gnc_json) = verdicts_json(&eig, &g);
     let agree = match (&eig, &g) {
         (Ok(k), Ok(r)) => json!(r.stable == (*k == 0)),
         _ => Value::Null,

@@ -7,6 +7,7 @@ use super::{parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::map::{stability_map, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
+use crate::model::network::NetworkSpec;
 use serde_json::{json, Value};
 
 /// `PATH:A:B:N` with 2 <= N <= 1000.
@@ -23,17 +24,32 @@ fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
     Ok(MapAxis { path: network_path(path), values: grid(a, b, n) })
 }
 
-pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "x", "y"], &[])?;
+/// The scenario (as a network) and two different, existing parameter axes
+/// given by the flags `names`.
+fn scenario_and_axes(
+    argv: &[String],
+    command: &str,
+    names: [&str; 2],
+) -> Result<(NetworkSpec, MapAxis, MapAxis), CliError> {
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], names[0], names[1]], &[])?;
     let spec = load_network(&args, true)?.expect("forced");
-    let x = axis("--x", args.get("x").ok_or_else(|| CliError("map needs --x PATH:FROM:TO:N".into()))?)?;
-    let y = axis("--y", args.get("y").ok_or_else(|| CliError("map needs --y PATH:FROM:TO:N".into()))?)?;
-    if x.path == y.path {
-        return Err(CliError("--x and --y must be two different parameters".into()));
+    let mut axes = Vec::with_capacity(2);
+    for name in names {
+        let flag = format!("--{name}");
+        let text = args.get(name).ok_or_else(|| CliError(format!("{command} needs {flag} PATH:FROM:TO:N")))?;
+        let a = axis(&flag, text)?;
+        spec.get_param(&a.path)?;
+        axes.push(a);
     }
-    for p in [&x.path, &y.path] {
-        spec.get_param(p)?;
+    let (b, a) = (axes.pop().expect("two axes"), axes.pop().expect("two axes"));
+    if a.path == b.path {
+        return Err(CliError(format!("--{} and --{} must be two different parameters", names[0], names[1])));
     }
+    Ok((spec, a, b))
+}
+
+pub fn run(argv: &[String]) -> Result<Value, CliError> {
+    let (spec, x, y) = scenario_and_axes(argv, "map", ["x", "y"])?;
     let m = stability_map(&spec, x, y);
     Ok(json!({
         "x_param": m.x.path, "y_param": m.y.path,
@@ -47,16 +63,7 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
 /// first parameter over which the system is stable for every value of the
 /// second.
 pub fn run_robust(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "param", "over"], &[])?;
-    let spec = load_network(&args, true)?.expect("forced");
-    let p = axis("--param", args.get("param").ok_or_else(|| CliError("robust needs --param PATH:FROM:TO:N".into()))?)?;
-    let over = axis("--over", args.get("over").ok_or_else(|| CliError("robust needs --over PATH:FROM:TO:N".into()))?)?;
-    if p.path == over.path {
-        return Err(CliError("--param and --over must be two different parameters".into()));
-    }
-    for q in [&p.path, &over.path] {
-        spec.get_param(q)?;
-    }
+    let (spec, p, over) = scenario_and_axes(argv, "robust", ["param", "over"])?;
     let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
     let tol = crate::analysis::sweep::relative_tol(a, b).max(1e-12);
     let ranges = crate::analysis::map::robust_range(&spec, &p, &over, tol);

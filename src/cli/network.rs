@@ -180,17 +180,10 @@ pub fn gnc(spec: &NetworkSpec, args: &Args, n_points: usize) -> Result<Value, Cl
             Ok(l) => l,
             Err(e) => return json!({"error": e.to_string()}),
         };
-        let eig = eigenvalues(&lin.a_pu).map(|e| e.iter().filter(|l| l.re > 0.0).count());
+        let eig = eigenvalues(&lin.a_pu).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
         let g =
             cut_at_bus(&lin, bus).map_err(|e| e.to_string()).and_then(|c| c.gnc(n_points).map_err(|e| e.to_string()));
-        let eig_json = match &eig {
-            Ok(k) => json!({"stable": *k == 0, "rhp_poles": k}),
-            Err(e) => json!({"error": e.to_string()}),
-        };
-        let gnc_json = match &g {
-            Ok(r) => json!({"stable": r.stable, "P": r.p, "N": r.n, "Z": r.z, "sigma0": r.sigma0}),
-            Err(e) => json!({"error": e}),
-        };
+        let (eig_json, gnc_json) = super::gnc::verdicts_json(&eig, &g);
         let agree = match (&eig, &g) {
             (Ok(k), Ok(r)) => json!(r.stable == (*k == 0) && r.z == *k as i64),
             _ => Value::Null,

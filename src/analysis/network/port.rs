@@ -135,7 +135,7 @@ pub fn cut_at_bus(lin: &NetLinearisation, name: &str) -> Result<BusCut, Admittan
     let v = sys.bus_voltages(&lin.x0)[bus];
     let device = match sys.buses[bus].kind {
         BusKind::Device(k) => {
-            let xd = sys.device_state(k, &lin.x0);
+            let xd = sys.device_states(&lin.x0).0.swap_remove(k);
             let d = &sys.devices[k];
             Some(PortModel::from_device(&d.sys, &xd[..d.n], [xd[d.n], xd[d.n + 1]])?)
         }

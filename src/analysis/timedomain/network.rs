@@ -196,14 +196,12 @@ pub fn post_disturbance_network(
 }
 
 fn device_samples(sys: &NetworkSystem, x: &[f64]) -> Vec<DeviceSample> {
-    let v = sys.bus_voltages(x);
-    let inj = sys.injections(x, &v);
+    let (states, v) = sys.device_states(x);
     sys.devices
         .iter()
-        .map(|d| {
-            let mut xd = x[d.offset..d.offset + d.n].to_vec();
-            xd.extend_from_slice(&inj[d.bus].unwrap_or([0.0, 0.0]));
-            let (p, q, w) = d.sys.power_and_frequency(&xd);
+        .zip(&states)
+        .map(|(d, xd)| {
+            let (p, q, w) = d.sys.power_and_frequency(xd);
             let b = &d.sys.params.base;
             DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
         })
@@ -215,21 +213,16 @@ fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option
     if !x.iter().all(|v| v.is_finite()) {
         return Some((None, DivergenceReason::NonFinite));
     }
-    let v = sys.bus_voltages(x);
-    let inj = sys.injections(x, &v);
-    for (k, d) in sys.devices.iter().enumerate() {
+    let (states, v) = sys.device_states(x);
+    for (k, (d, xd)) in sys.devices.iter().zip(&states).enumerate() {
         let l = &d.sys.layout;
         let b = &d.sys.params.base;
-        let xs = &x[d.offset..d.offset + d.n];
-        let ig = inj[d.bus].unwrap_or([0.0, 0.0]);
         let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
-        let il = xs[l.il].hypot(xs[l.il + 1]) / b.idq;
-        let igm = ig[0].hypot(ig[1]) / b.idq;
-        let mut xd = xs.to_vec();
-        xd.extend_from_slice(&ig);
-        let (_, _, w) = d.sys.power_and_frequency(&xd);
+        let il = xd[l.il].hypot(xd[l.il + 1]) / b.idq;
+        let igm = xd[d.n].hypot(xd[d.n + 1]) / b.idq;
+        let (_, _, w) = d.sys.power_and_frequency(xd);
         let dw = w - b.w0;
-        let ddelta = xs[l.delta] - delta0[k];
+        let ddelta = xd[l.delta] - delta0[k];
         let reason = if vm > lim.v_max_pu {
             Some(DivergenceReason::Overvoltage { v_pu: vm })
         } else if il > lim.i_max_pu || igm > lim.i_max_pu {

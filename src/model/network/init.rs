@@ -4,11 +4,10 @@
 //! the whole `f(x0)` is zero.
 
 use super::powerflow::{power_flow, PowerFlow};
-use super::resolve::{BusKind, NetworkParams};
+use super::resolve::NetworkParams;
 use super::system::{NetBus, NetworkSystem};
 use crate::model::error::ModelError;
 use crate::model::operating_point::{init_device, terminal, Terminal, RESIDUAL_TOL};
-use crate::model::system::Setpoints;
 use crate::model::Dynamics;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -134,19 +133,15 @@ pub fn network_residual(sys: &NetworkSystem, x: &[f64]) -> (f64, usize) {
 /// The physical reading of a network state `x`.
 pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) -> NetworkOperatingPoint {
     let b = &sys.base;
-    let v = sys.bus_voltages(x);
-    let inj = sys.injections(x, &v);
+    let (states, v) = sys.device_states(x);
     let devices = sys
         .devices
         .iter()
-        .map(|d| {
-            let mut xd = x[d.offset..d.offset + d.n].to_vec();
-            xd.extend_from_slice(&inj[d.bus].unwrap_or([0.0, 0.0]));
-            DeviceOperatingPoint {
-                name: d.name.clone(),
-                bus: sys.buses[d.bus].name.clone(),
-                terminal: terminal(&d.sys, &xd),
-            }
+        .zip(&states)
+        .map(|(d, xd)| DeviceOperatingPoint {
+            name: d.name.clone(),
+            bus: sys.buses[d.bus].name.clone(),
+            terminal: terminal(&d.sys, xd),
         })
         .collect();
     let buses = sys
@@ -169,14 +164,4 @@ pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) ->
         })
         .collect();
     NetworkOperatingPoint { devices, buses, lines, mismatch, residual }
-}
-
-/// The setpoints of every device (in device order), for freezing.
-pub fn setpoints(sys: &NetworkSystem) -> Vec<Setpoints> {
-    sys.devices.iter().map(|d| d.sys.setpoints).collect()
-}
-
-/// Whether bus `k` of the network holds a device.
-pub fn is_device_bus(sys: &NetworkSystem, k: usize) -> bool {
-    matches!(sys.buses[k].kind, BusKind::Device(_))
 }

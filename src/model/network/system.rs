@@ -178,15 +178,22 @@ impl NetworkSystem {
         inj
     }
 
-    /// The states of device `k` with the current it sends into the network
-    /// appended: the single-device layout its own methods read.
-    pub fn device_state(&self, k: usize, x: &[f64]) -> Vec<f64> {
-        let d = &self.devices[k];
+    /// Every device's states with the current it sends into the network
+    /// appended (the single-device layout its own methods read), from one
+    /// pass over the buses and lines; also the bus voltages (grid frame, V).
+    pub fn device_states(&self, x: &[f64]) -> (Vec<Vec<f64>>, Vec<[f64; 2]>) {
         let v = self.bus_voltages(x);
-        let ig = self.injections(x, &v)[d.bus].unwrap_or([0.0, 0.0]);
-        let mut xd = x[d.offset..d.offset + d.n].to_vec();
-        xd.extend_from_slice(&ig);
-        xd
+        let inj = self.injections(x, &v);
+        let states = self
+            .devices
+            .iter()
+            .map(|d| {
+                let mut xd = x[d.offset..d.offset + d.n].to_vec();
+                xd.extend_from_slice(&inj[d.bus].unwrap_or([0.0, 0.0]));
+                xd
+            })
+            .collect();
+        (states, v)
     }
 
     /// Index of a device by name.
