@@ -21,8 +21,10 @@
 //! `MODEL.md` (power-invariant dq transform by default, grid frame aligned
 //! with the infinite bus, frequencies of dq-frame quantities in Hz).
 //!
-//! The `model` and `analysis` modules know nothing of the browser; the `web`
-//! module (wasm32 only) is a thin layer over them.
+//! The `model` and `analysis` modules know nothing of the browser; `page`
+//! holds the page's state, control catalogue and URL form as plain data
+//! (native, unit-tested); the `web` module (wasm32 only) is a thin layer of
+//! DOM wiring over them.
 
 // `!(x <= tol)` is used on purpose throughout: unlike `x > tol` it is also
 // true for NaN, so a NaN residual or range is rejected, never accepted.
@@ -33,6 +35,7 @@ pub mod analysis;
 pub mod cli;
 pub mod csv;
 pub mod model;
+pub mod page;
 pub mod plot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod reproduce;

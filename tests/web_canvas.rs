@@ -4,7 +4,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use hvc::plot::pole_map::{PoleMapData, PoleSeries};
-use hvc::web::{draw_pole_map_on_canvas, parse_zg};
+use hvc::web::draw_pole_map_on_canvas;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -78,16 +78,6 @@ fn a_nan_pole_is_reported_not_panicked() {
 }
 
 #[wasm_bindgen_test]
-fn zg_box_accepts_numbers_in_range_and_explains_everything_else() {
-    assert_eq!(parse_zg(" 0.7 "), Ok(0.7));
-    assert_eq!(parse_zg("2"), Ok(2.0));
-    for bad in ["", "abc", "0,7", "NaN", "inf", "-0.5", "0", "2.5", "1e9"] {
-        let msg = parse_zg(bad).unwrap_err();
-        assert!(msg.len() > 20 && msg.contains("pu"), "{bad:?} -> {msg}");
-    }
-}
-
-#[wasm_bindgen_test]
 fn participation_bars_draw_in_the_mode_colour() {
     use hvc::plot::bars::{draw_bar_chart, BarChart};
     let canvas = new_canvas(320, 200);
@@ -104,52 +94,3 @@ fn participation_bars_draw_in_the_mode_colour() {
     assert!(red > 500, "bars drawn: {red} red pixels");
 }
 
-#[wasm_bindgen_test]
-fn number_boxes_explain_letters_negative_and_huge_values() {
-    use hvc::web::state::NUMS;
-    let kpi = NUMS.iter().find(|s| s.id == "kpi").unwrap();
-    assert_eq!(hvc::web::parse_number(" 12 ", kpi), Ok(12.0));
-    for (bad, want) in [("abc", "not a number"), ("-1", "negative"), ("1e30", "out of range"), ("", "Enter a value")] {
-        let msg = hvc::web::parse_number(bad, kpi).unwrap_err();
-        assert!(msg.contains(want) && msg.contains("kpi"), "{bad:?} -> {msg}");
-    }
-}
-
-#[wasm_bindgen_test]
-fn the_page_state_survives_its_url() {
-    use hvc::web::state::PageState;
-    let mut st = PageState::from_preset("weak-grid").unwrap();
-    st.sc.zg = 0.55;
-    st.sc.ctrl.kpi = 10.0;
-    st.shown = [true, false, false, true];
-    st.bode = "qq".into();
-    let q = st.to_query();
-    assert!(q.starts_with("preset=weak-grid"), "{q}");
-    let (back, errors) = PageState::from_query(&format!("?{q}"));
-    assert!(errors.is_empty(), "{errors:?}");
-    assert_eq!(back, st);
-    let (_, errors) = PageState::from_query("?zg=abc&nope=1&modes=XYZ&preset=zzz");
-    assert_eq!(errors.len(), 4, "{errors:?}");
-}
-
-#[wasm_bindgen_test]
-fn log_sliders_map_both_ways() {
-    use hvc::web::state::Slider;
-    let s = Slider::Log { min: 0.1, max: 1e5, zero: true };
-    assert_eq!(s.value_at(0.0), 0.0);
-    assert_eq!(s.value_at(1000.0), 1e5);
-    let pos = s.pos_of(1278.0);
-    assert!((s.value_at(pos) / 1278.0 - 1.0).abs() < 0.02);
-}
-
-#[wasm_bindgen_test]
-fn gain_units_follow_the_unit_choice() {
-    use hvc::web::state::{PageState, NUMS};
-    let mut st = PageState::from_preset("paper-demo").unwrap();
-    let kpi = NUMS.iter().find(|s| s.id == "kpi").unwrap();
-    let mp = NUMS.iter().find(|s| s.id == "mp").unwrap();
-    assert_eq!(kpi.unit_in(&st), "V/A");
-    st.sc.ctrl.loop_units = hvc::model::options::Units::Pu;
-    assert_eq!(kpi.unit_in(&st), "pu");
-    assert_ne!(mp.unit_in(&st), "pu", "the droop has its own units choice");
-}

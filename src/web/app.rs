@@ -23,7 +23,8 @@ mod timedomain;
 use super::compute::{admittance, locus, now, Locus, Now};
 use super::dom::{by_id, el, performance_now};
 use super::jobs::TdResult;
-use super::state::{Affects, PageState, LOCUS_POINTS};
+use crate::page::catalogue::Affects;
+use crate::page::state::{PageState, LOCUS_POINTS};
 use crate::analysis::admittance::{log_grid, AdmittancePoint};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
@@ -99,7 +100,7 @@ pub struct App {
 
 /// Shortest decimal that reads back as `v`, rounded to 6 significant digits.
 fn fmt_num(v: f64) -> String {
-    format!("{}", super::state::round_sig(v, 6))
+    format!("{}", crate::page::catalogue::round_sig(v, 6))
 }
 
 fn hex((r, g, b): (u8, u8, u8)) -> String {

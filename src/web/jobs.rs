@@ -27,6 +27,16 @@ use wasm_bindgen::JsCast;
 /// Numbers per time-domain sample in a result (every field of [`Sample`]).
 const SAMPLE_F64: usize = 21;
 
+/// Priority of a kind: lower runs first (what the user is looking at
+/// first: loci, then maps and network work, time-domain runs last).
+pub fn rank(kind: &str) -> u8 {
+    match kind {
+        "loci" | "net-loci" => 0,
+        "td" | "net-td" => 2,
+        _ => 1,
+    }
+}
+
 /// What a job computes.
 #[derive(Clone, Debug)]
 pub enum Spec {

@@ -4,10 +4,10 @@
 //!
 //! The page contract (what `www/index.html` provides, [`app`] fills in and
 //! the end-to-end tests read):
-//! - every numeric control of [`state::NUMS`] is a range input `#{id}` with
+//! - every numeric control of [`crate::page::catalogue::NUMS`] is a range input `#{id}` with
 //!   a text box `#{id}-number` and a message `#{id}-error` (built into the
 //!   group containers `#g-grid`, `#g-op`, ...); `#zg` and `#scr` are linked;
-//! - selects of [`state::CHOICES`] by id, mode check boxes `#show-gfm`,
+//! - selects of [`crate::page::catalogue::CHOICES`] by id, mode check boxes `#show-gfm`,
 //!   `#show-gfl`, `#show-hyb-droop`, `#show-hyb-pll`, `#preset`,
 //!   `#full-view`;
 //! - canvases `#pole-map` (`data-zg`, `data-poles` = JSON `{mode: [[re, im],
@@ -37,13 +37,10 @@ mod app;
 mod canvas;
 mod compute;
 mod dom;
-mod input;
 mod jobs;
-pub mod state;
 mod worker;
 
 pub use canvas::{draw_on, draw_pole_map_on_canvas, fit_canvas, forget_canvas_sizes};
-pub use input::{parse_number, parse_zg, ZG_DEFAULT, ZG_MAX, ZG_MIN};
 
 use wasm_bindgen::prelude::*;
 

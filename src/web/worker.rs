@@ -7,7 +7,7 @@
 //! is posted for it). Loci jobs go before time-domain runs: the pole map is
 //! what the user is looking at.
 
-use super::jobs::{get_f64, get_str, message, Job};
+use super::jobs::{get_f64, get_str, message, rank, Job};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use wasm_bindgen::prelude::*;
@@ -89,15 +89,6 @@ fn schedule() {
     }
     let cb = Closure::once_into_js(pump);
     let _ = s.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), 0);
-}
-
-/// Priority of a kind: lower runs first.
-fn rank(kind: &str) -> u8 {
-    match kind {
-        "loci" => 0,
-        "td" => 2,
-        _ => 1,
-    }
 }
 
 /// Drops superseded jobs, runs one slice of the most urgent one, and comes

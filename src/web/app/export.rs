@@ -9,7 +9,7 @@ use crate::csv::samples_to_csv;
 use crate::model::mode::Mode;
 use crate::model::scenario::Scenario;
 use crate::web::dom::{download_data_url, download_text};
-use crate::web::state::Affects;
+use crate::page::catalogue::Affects;
 use num_complex::Complex64;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;

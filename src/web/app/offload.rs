@@ -31,6 +31,7 @@ use super::{fmt_num, App};
 use crate::model::mode::Mode;
 use crate::web::dom::{performance_now, set_timeout};
 use crate::web::jobs::{decode_locus, decode_td, get_f64, get_str, result_data, Job, Spec};
+use std::collections::BTreeMap;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -77,8 +78,8 @@ pub(super) struct Current {
 pub(super) struct Offload {
     pub backend: Backend,
     next_id: f64,
-    pub loci: Option<Current>,
-    pub td: Option<Current>,
+    /// The page's current job of each kind (`loci`, `td`, ...).
+    pub current: BTreeMap<String, Current>,
     /// Jobs waiting to run on the page ([`Backend::Inline`]).
     inline: Vec<Job>,
     inline_scheduled: bool,
@@ -92,8 +93,7 @@ impl Default for Offload {
         Offload {
             backend: Backend::Starting(None),
             next_id: 1.0,
-            loci: None,
-            td: None,
+            current: BTreeMap::new(),
             inline: Vec::new(),
             inline_scheduled: false,
             stale_dropped: 0,
@@ -242,7 +242,7 @@ impl App {
                 w.terminate();
             }
             off.backend = Backend::Inline(why.to_string());
-            [&off.loci, &off.td].into_iter().flatten().filter(|c| !c.done).map(|c| c.job.clone()).collect()
+            off.current.values().filter(|c| !c.done).map(|c| c.job.clone()).collect()
         };
         web_sys::console::warn_1(&format!("HVC explorer: {why}; computing on the page instead.").into());
         self.set_worker_attr("inline");
@@ -281,13 +281,7 @@ impl App {
         };
         let job = Job { kind: kind.into(), id, key, spec, modes, delay_ms: self.test_delay(), next: 0 };
         let cur = Current { job: job.clone(), posted_at: performance_now(), got: 0, done: false };
-        {
-            let mut inner = self.inner.borrow_mut();
-            match kind {
-                "loci" => inner.off.loci = Some(cur),
-                _ => inner.off.td = Some(cur),
-            }
-        }
+        self.inner.borrow_mut().off.current.insert(kind.to_string(), cur);
         self.submit(job);
         id
     }
@@ -296,11 +290,7 @@ impl App {
     pub(super) fn cancel_job(&self, kind: &str) {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
-        let cur = match kind {
-            "loci" => off.loci.take(),
-            _ => off.td.take(),
-        };
-        let Some(cur) = cur else { return };
+        let Some(cur) = off.current.remove(kind) else { return };
         if cur.done {
             return;
         }
@@ -343,7 +333,7 @@ impl App {
             let mut inner = self.inner.borrow_mut();
             inner.off.inline_scheduled = false;
             let q = &mut inner.off.inline;
-            let best = (0..q.len()).min_by_key(|&i| if q[i].kind == "loci" { 0 } else { 1 });
+            let best = (0..q.len()).min_by_key(|&i| crate::web::jobs::rank(&q[i].kind));
             best.map(|i| q.remove(i))
         };
         let Some(mut job) = job else { return };
@@ -380,7 +370,8 @@ impl App {
         let inner = self.inner.borrow();
         match kind {
             "loci" => inner.st.model_key(),
-            _ => td_key(&inner.st),
+            "td" => td_key(&inner.st),
+            _ => self.other_key_now(&inner, kind),
         }
     }
 
@@ -403,7 +394,7 @@ impl App {
                     if let Backend::Starting(Some(w)) = &off.backend {
                         off.backend = Backend::Worker(w.clone());
                     }
-                    [&off.loci, &off.td].into_iter().flatten().filter(|c| !c.done).map(|c| c.job.clone()).collect()
+                    off.current.values().filter(|c| !c.done).map(|c| c.job.clone()).collect()
                 };
                 self.set_worker_attr("ready");
                 for j in jobs {
@@ -418,8 +409,7 @@ impl App {
             "result" | "done" => {
                 let fresh = {
                     let inner = self.inner.borrow();
-                    let cur = if kind == "loci" { &inner.off.loci } else { &inner.off.td };
-                    cur.as_ref().is_some_and(|c| c.job.id == id && !c.done)
+                    inner.off.current.get(&kind).is_some_and(|c| c.job.id == id && !c.done)
                 } && get_str(&msg, "key") == self.key_now(&kind);
                 if !fresh {
                     if ty == "result" {
@@ -450,6 +440,14 @@ impl App {
 
     /// A fresh result: into its mode's slot, then redraw what shows it.
     fn take_result(&self, kind: &str, msg: &JsValue) {
+        if let Some(c) = self.inner.borrow_mut().off.current.get_mut(kind) {
+            c.got += 1;
+        }
+        if kind != "loci" && kind != "td" {
+            self.inner.borrow_mut().off.results += 1;
+            self.write_job_stats();
+            return self.other_result(kind, msg);
+        }
         let i = get_f64(msg, "mode") as usize;
         if i >= Mode::PAPER.len() {
             return;
@@ -468,16 +466,8 @@ impl App {
                     slot.key = key;
                     slot.locus_job = get_f64(msg, "id");
                     inner.loci_gen += 1;
-                    if let Some(c) = inner.off.loci.as_mut() {
-                        c.got += 1;
-                    }
                 }
-                _ => {
-                    inner.slots[i].td = Some(decode_td(&data, &meta));
-                    if let Some(c) = inner.off.td.as_mut() {
-                        c.got += 1;
-                    }
-                }
+                _ => inner.slots[i].td = Some(decode_td(&data, &meta)),
             }
         }
         self.write_job_stats();
@@ -503,7 +493,7 @@ impl App {
                     let _ = p.set_attribute("max", &n.max(1.0).to_string());
                     let _ = p.set_attribute("value", &k.to_string());
                 }
-                let next = self.inner.borrow().off.td.as_ref().and_then(|c| c.job.modes.get(k as usize).map(|m| m.0));
+                let next = self.inner.borrow().off.current.get("td").and_then(|c| c.job.modes.get(k as usize).map(|m| m.0));
                 if let Some(j) = next {
                     self.set_text("td-status", &format!("running {} ({} of {n})\u{2026}", Mode::PAPER[j].0, k + 1.0));
                 }
@@ -515,8 +505,7 @@ impl App {
     fn job_done(&self, kind: &str) {
         let (ms, n, id) = {
             let mut inner = self.inner.borrow_mut();
-            let cur = if kind == "loci" { inner.off.loci.as_mut() } else { inner.off.td.as_mut() };
-            let Some(c) = cur else { return };
+            let Some(c) = inner.off.current.get_mut(kind) else { return };
             c.done = true;
             (performance_now() - c.posted_at, c.job.slices(), c.job.id)
         };
@@ -531,7 +520,8 @@ impl App {
                 // The background now shows the final loci; readouts too.
                 self.write_readouts();
             }
-            _ => self.td_finished(n, ms),
+            "td" => self.td_finished(n, ms),
+            _ => self.other_done(kind, ms),
         }
     }
 
@@ -558,7 +548,7 @@ impl App {
                 .filter(|&(i, _, _)| inner.slots[i].key != key)
                 .map(|(i, _, m)| (i, serde_json::to_string(&inner.st.scenario(m)).unwrap_or_default()))
                 .collect();
-            if let Some(c) = &inner.off.loci {
+            if let Some(c) = inner.off.current.get("loci") {
                 if c.job.key == key && modes.iter().all(|m| c.job.modes.iter().any(|j| j.0 == m.0)) {
                     return; // already on its way
                 }
@@ -574,7 +564,7 @@ impl App {
         let id = self.post_job(
             "loci",
             key,
-            Spec::Loci { from: sweep.0, to: sweep.1, n: crate::web::state::LOCUS_POINTS },
+            Spec::Loci { from: sweep.0, to: sweep.1, n: crate::page::state::LOCUS_POINTS },
             modes,
         );
         let _ = self.pole.set_attribute("data-loci-state", "pending");
@@ -582,7 +572,7 @@ impl App {
         self.set_loci_progress(0.0, n as f64);
         set_timeout(PROGRESS_AFTER_MS, move || {
             let Some(app) = App::global() else { return };
-            let running = app.inner.borrow().off.loci.as_ref().is_some_and(|c| c.job.id == id && !c.done);
+            let running = app.inner.borrow().off.current.get("loci").is_some_and(|c| c.job.id == id && !c.done);
             if running {
                 if let Some(s) = app.doc.get_element_by_id("loci-status") {
                     let _ = s.toggle_attribute_with_force("hidden", false);
@@ -595,7 +585,7 @@ impl App {
     /// unless the runs on screen are already for this state.
     pub(super) fn request_td(&self) {
         let key = self.key_now("td");
-        let same = self.inner.borrow().off.td.as_ref().is_some_and(|c| c.job.key == key && c.done);
+        let same = self.inner.borrow().off.current.get("td").is_some_and(|c| c.job.key == key && c.done);
         let modes: Vec<(usize, String)> = {
             let inner = self.inner.borrow();
             let _ = self.td.set_attribute("data-zg", &fmt_num(inner.st.sc.zg));
@@ -609,7 +599,7 @@ impl App {
         if same {
             let (n, ms) = {
                 let inner = self.inner.borrow();
-                let c = inner.off.td.as_ref().expect("checked");
+                let c = inner.off.current.get("td").expect("checked");
                 (c.job.slices(), f64::NAN)
             };
             return self.td_finished(n, ms);
@@ -656,6 +646,29 @@ impl App {
 
 /// The state a time-domain run is for: the whole scenario (Zg, step, run
 /// length included) and the shown modes.
-fn td_key(st: &crate::web::state::PageState) -> String {
+fn td_key(st: &crate::page::state::PageState) -> String {
     format!("{}|{:?}", serde_json::to_string(&st.sc).unwrap_or_default(), st.shown)
+}
+
+/// Kinds other than the four-mode view's `loci` and `td` belong to the
+/// other views; these route them.
+impl App {
+    fn other_key_now(&self, inner: &super::Inner, kind: &str) -> String {
+        match kind {
+            "net-loci" | "net-td" => inner.net.key_now(kind),
+            _ => String::new(),
+        }
+    }
+
+    fn other_result(&self, kind: &str, msg: &JsValue) {
+        if kind.starts_with("net-") {
+            self.net_result(kind, msg);
+        }
+    }
+
+    fn other_done(&self, kind: &str, ms: f64) {
+        if kind.starts_with("net-") {
+            self.net_done(kind, ms);
+        }
+    }
 }

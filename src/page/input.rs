@@ -33,7 +33,7 @@ pub fn parse_zg(text: &str) -> Result<f64, String> {
 
 /// Parses the text of a control's number box: a finite number within the
 /// control's range. The error is a sentence naming the control and its unit.
-pub fn parse_number(text: &str, spec: &super::state::NumSpec) -> Result<f64, String> {
+pub fn parse_number(text: &str, spec: &super::catalogue::NumSpec) -> Result<f64, String> {
     let t = text.trim();
     let unit = if spec.unit_text.is_empty() { String::new() } else { format!(" {}", spec.unit_text) };
     let example = (spec.get)(&super::state::PageState::default_page());

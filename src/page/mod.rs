@@ -1,0 +1,9 @@
+//! What the page holds and how it reads and writes it, without the browser:
+//! the control catalogue, the page state, its URL form and the parsing of
+//! typed numbers. Compiled and unit-tested natively; `web/` only wires these
+//! to the DOM.
+
+pub mod catalogue;
+pub mod input;
+pub mod state;
+pub mod url;
