@@ -15,6 +15,7 @@ mod bode;
 mod controls;
 mod events;
 mod export;
+mod net;
 mod offload;
 mod pole_map;
 mod readouts;
@@ -73,6 +74,9 @@ struct Inner {
     /// The worker and its jobs.
     off: Offload,
     freqs: Vec<f64>,
+    /// The network view, and whether it is the one shown.
+    net: net::NetView,
+    view_network: bool,
 }
 
 impl Inner {
@@ -129,7 +133,7 @@ impl App {
         Self::build_controls(doc)?;
 
         let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (st, url_errors) = PageState::from_query(&search);
+        let (network_view, st, net, url_errors) = net::from_query(&search);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -150,6 +154,8 @@ impl App {
                 defer_gen: 0,
                 off: Offload::default(),
                 freqs: log_grid(1.0, 5000.0, BODE_POINTS).unwrap_or_default(),
+                net,
+                view_network: false,
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
@@ -158,6 +164,7 @@ impl App {
         url_error.toggle_attribute_with_force("hidden", url_errors.is_empty())?;
 
         Self::wire(&app, doc)?;
+        Self::net_wire(&app, doc)?;
 
         app.refresh_controls(None);
         // The first loci here, so the first complete draw has them; every
@@ -166,6 +173,9 @@ impl App {
         let _ = app.pole.set_attribute("data-loci-state", "done");
         app.start_worker();
         app.schedule_deferred();
+        if network_view {
+            app.set_view("network");
+        }
         if let Some(body) = doc.body() {
             body.set_attribute("data-ready", "true")?;
             body.set_attribute("data-ready-at", &format!("{:.1}", performance_now()))?;

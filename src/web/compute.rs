@@ -5,7 +5,7 @@
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::{linearise, modes, rightmost, ModeInfo};
-use crate::analysis::sweep::{crossings as all_crossings, grid, sweep, Branch};
+use crate::analysis::sweep::{crossings_model, grid, sweep_model, CRITICAL_TOL, Branch, SweepModel, ZgModel};
 use crate::model::params::Params;
 use num_complex::Complex64;
 
@@ -41,16 +41,22 @@ pub struct Locus {
 /// The locus over `n` points of `from..to` (any order; swept ascending),
 /// with every stability change bisected by the core.
 pub fn locus(params: &Params, from: f64, to: f64, n: usize) -> Locus {
+    locus_model(&ZgModel(params), from, to, n, CRITICAL_TOL)
+}
+
+/// [`locus`] over any swept parameter, crossings bisected to `tol` (`zgs` then holds its values): a
+/// network's line reactance, a device gain, a rating.
+pub fn locus_model<M: SweepModel>(m: &M, from: f64, to: f64, n: usize, tol: f64) -> Locus {
     let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
     let zgs = grid(lo, hi, n.max(2));
-    let sw = sweep(params, &zgs);
+    let sw = sweep_model(m, &zgs);
     let stab: Vec<Option<bool>> = sw.points.iter().map(|p| p.max_re().map(|r| r < 0.0)).collect();
     let failed = stab.iter().filter(|s| s.is_none()).count();
     let first_error = sw.points.iter().find_map(|p| p.eigenvalues.as_ref().err().map(|e| e.to_string()));
-    // Ascending in Zg, so "loses stability" means unstable above the crossing.
-    let crossings = all_crossings(params, &sw)
+    // Ascending, so "loses stability" means unstable above the crossing.
+    let crossings = crossings_model(m, &sw, tol)
         .into_iter()
-        .map(|c| Crossing { zg: c.zg, freq_hz: c.freq_hz, unstable_above: c.loses_stability, states: c.states })
+        .map(|c| Crossing { zg: c.value, freq_hz: c.freq_hz, unstable_above: c.loses_stability, states: c.states })
         .collect();
     Locus {
         zgs,

@@ -15,7 +15,11 @@
 //! variant with its own slices and decoder; the queue, the cancellation and
 //! the staleness check do not change.
 
-use super::compute::{locus, Crossing, Locus};
+use super::compute::{locus, locus_model, Crossing, Locus};
+use crate::analysis::network::modal::PathModel;
+use crate::analysis::sweep::relative_tol;
+use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetSimOptions};
+use crate::model::network::NetworkSpec;
 use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
 use crate::model::params::Params;
 use crate::model::scenario::Scenario;
@@ -44,6 +48,11 @@ pub enum Spec {
     Loci { from: f64, to: f64, n: usize },
     /// The time-domain run of each mode's scenario.
     Td,
+    /// A network's locus over `n` points of parameter `path` from `from` to
+    /// `to`, and its stability boundaries (one slice: the network).
+    NetLoci { path: String, from: f64, to: f64, n: usize },
+    /// A network's run through its `step` (one slice).
+    NetTd,
 }
 
 /// One job: a kind, an id (increasing; a newer job of the same kind
@@ -101,7 +110,13 @@ impl Job {
                 set(&o, "to", to);
                 set(&o, "n", n as f64);
             }
-            Spec::Td => {}
+            Spec::NetLoci { ref path, from, to, n } => {
+                set(&o, "path", path.as_str());
+                set(&o, "from", from);
+                set(&o, "to", to);
+                set(&o, "n", n as f64);
+            }
+            Spec::Td | Spec::NetTd => {}
         }
         let idx = Array::new();
         let scs = Array::new();
@@ -121,6 +136,13 @@ impl Job {
         let spec = match kind.as_str() {
             "loci" => Spec::Loci { from: get_f64(v, "from"), to: get_f64(v, "to"), n: get_f64(v, "n") as usize },
             "td" => Spec::Td,
+            "net-loci" => Spec::NetLoci {
+                path: get_str(v, "path"),
+                from: get_f64(v, "from"),
+                to: get_f64(v, "to"),
+                n: get_f64(v, "n") as usize,
+            },
+            "net-td" => Spec::NetTd,
             k => return Err(format!("unknown job kind {k:?}")),
         };
         let idx: Array = get(v, "modes").dyn_into().map_err(|_| "job without modes".to_string())?;
@@ -160,14 +182,10 @@ impl Job {
         let (i, sc_json) = self.modes.get(self.next)?.clone();
         self.next += 1;
         let t0 = now();
-        let sc = Scenario::from_json(&sc_json).map_err(|e| e.to_string());
-        let (data, meta) = match (&self.spec, sc) {
-            (_, Err(e)) => (Vec::new(), serde_json::json!({ "error": e }).to_string()),
-            (Spec::Loci { from, to, n }, Ok(sc)) => match Params::from_scenario(&sc) {
-                Ok(p) => encode_locus(&locus(&p, *from, *to, *n)),
-                Err(e) => (Vec::new(), serde_json::json!({ "error": e.to_string() }).to_string()),
-            },
-            (Spec::Td, Ok(sc)) => encode_td(&sc),
+        let (data, meta) = match &self.spec {
+            Spec::NetLoci { path, from, to, n } => net_locus(&sc_json, path, *from, *to, *n),
+            Spec::NetTd => net_td(&sc_json),
+            _ => self.mode_slice(&sc_json),
         };
         // The slow-worker test hook: busy, as a long computation would be.
         while self.delay_ms > 0.0 && now() - t0 < self.delay_ms {}
@@ -182,6 +200,110 @@ impl Job {
         set(&o, "ms", now() - t0);
         Some((o.into(), Array::of1(&arr.buffer())))
     }
+
+    /// One mode's slice of a `loci` or `td` job.
+    fn mode_slice(&self, sc_json: &str) -> (Vec<f64>, String) {
+        let sc = Scenario::from_json(sc_json).map_err(|e| e.to_string());
+        match (&self.spec, sc) {
+            (_, Err(e)) => (Vec::new(), serde_json::json!({ "error": e }).to_string()),
+            (Spec::Loci { from, to, n }, Ok(sc)) => match Params::from_scenario(&sc) {
+                Ok(p) => encode_locus(&locus(&p, *from, *to, *n)),
+                Err(e) => (Vec::new(), serde_json::json!({ "error": e.to_string() }).to_string()),
+            },
+            (Spec::Td, Ok(sc)) => encode_td(&sc),
+            (Spec::NetLoci { .. } | Spec::NetTd, Ok(_)) => (Vec::new(), r#"{"error":"not a mode job"}"#.into()),
+        }
+    }
+}
+
+/// A network's locus over one parameter path, encoded as a mode's locus
+/// (`zgs` holding the parameter's values).
+fn net_locus(spec_json: &str, path: &str, from: f64, to: f64, n: usize) -> (Vec<f64>, String) {
+    match NetworkSpec::from_json(spec_json) {
+        Err(e) => (Vec::new(), serde_json::json!({ "error": e.to_string() }).to_string()),
+        Ok(spec) => {
+            let m = PathModel { spec: &spec, path };
+            encode_locus(&locus_model(&m, from, to, n, relative_tol(from, to)))
+        }
+    }
+}
+
+/// A network run: `[n_devices, then per sample t and per device p, q, |v|,
+/// omega]`, the device names, where it stopped and what the run shows as
+/// JSON.
+fn net_td(spec_json: &str) -> (Vec<f64>, String) {
+    let run = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string()).and_then(|spec| {
+        let opts = NetSimOptions::from_spec(&spec);
+        simulate_network(&spec, &opts).map_err(|e| e.to_string()).map(|run| {
+            let rep = analyse_network(&run, &opts);
+            (run, rep)
+        })
+    });
+    match run {
+        Err(e) => (Vec::new(), serde_json::json!({ "error": e }).to_string()),
+        Ok((run, rep)) => {
+            let nd = run.devices.len();
+            let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));
+            d.push(nd as f64);
+            for s in &run.samples {
+                d.push(s.t);
+                for x in &s.devices {
+                    d.extend_from_slice(&[x.p, x.q, x.v, x.w]);
+                }
+            }
+            let osc: Vec<_> = rep
+                .oscillations
+                .iter()
+                .map(|o| serde_json::json!({"device": o.device, "osc": o.oscillation}))
+                .collect();
+            let meta = serde_json::json!({
+                "devices": run.devices,
+                "diverged": run.diverged.as_ref().map(|d| d.to_string()),
+                "diverged_at": run.diverged.as_ref().map(|d| d.t),
+                "diverged_device": run.diverged.as_ref().and_then(|d| d.device.clone()),
+                "linear_stable": rep.linear_stable,
+                "linear_rightmost": rep.linear_rightmost,
+                "after_error": rep.after_error,
+                "oscillations": osc,
+                "t_step": rep.t_step,
+            });
+            (d, meta.to_string())
+        }
+    }
+}
+
+/// A network run as the page shows it.
+#[derive(Clone, Debug)]
+pub struct NetTdResult {
+    pub devices: Vec<String>,
+    pub t: Vec<f64>,
+    /// `[device][sample] = [p, q, |v|, omega]` (pu of the device's rating,
+    /// rad/s).
+    pub series: Vec<Vec<[f64; 4]>>,
+    pub meta: serde_json::Value,
+}
+
+/// The run of a `net-td` result, or its error.
+pub fn decode_net_td(data: &[f64], meta: &str) -> Result<NetTdResult, String> {
+    let m: serde_json::Value = serde_json::from_str(meta).map_err(|e| e.to_string())?;
+    if let Some(e) = m.get("error").and_then(|e| e.as_str()) {
+        return Err(e.to_string());
+    }
+    let devices: Vec<String> = serde_json::from_value(m["devices"].clone()).unwrap_or_default();
+    let nd = data.first().copied().unwrap_or(0.0) as usize;
+    if nd != devices.len() {
+        return Err("a malformed network run from the worker".into());
+    }
+    let mut t = Vec::new();
+    let mut series = vec![Vec::new(); nd];
+    for c in data.get(1..).unwrap_or(&[]).chunks_exact(1 + 4 * nd) {
+        t.push(c[0]);
+        for (k, s) in series.iter_mut().enumerate() {
+            let b = 1 + 4 * k;
+            s.push([c[b], c[b + 1], c[b + 2], c[b + 3]]);
+        }
+    }
+    Ok(NetTdResult { devices, t, series, meta: m })
 }
 
 /// A locus as numbers (`[n_zg, zg..., n_branches, per branch its n_zg (re,

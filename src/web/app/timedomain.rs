@@ -43,8 +43,15 @@ impl App {
         });
     }
 
-    fn write_url(&self) {
-        let q = self.inner.borrow().st.to_query();
+    pub(super) fn write_url(&self) {
+        let q = {
+            let inner = self.inner.borrow();
+            if inner.view_network {
+                inner.net.to_query()
+            } else {
+                inner.st.to_query()
+            }
+        };
         if let Some(w) = web_sys::window() {
             if let Ok(h) = w.history() {
                 let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&format!("?{q}")));

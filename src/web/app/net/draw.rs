@@ -1,0 +1,488 @@
+//! Rendering the network view: the pole map (loci over the locus
+//! parameter, poles coloured by the device that takes most part in each),
+//! the selected pole's reading with participation by device and by state,
+//! the admittances at the chosen bus, the waveforms per device and the
+//! readouts.
+
+use super::super::{esc, fmt_num, hex, js_text, App};
+use super::{NetNow, NetView};
+use crate::analysis::admittance::complex_vector;
+use crate::analysis::network::modal::{NetMode, NETWORK_OWNER};
+use crate::plot::bars::{draw_bar_chart, BarChart};
+use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::plot::palette::GRID;
+use crate::plot::pole_map::{draw_pole_map_with, ranges_for, PoleLocus, PoleMapData, PoleMapExtras, PoleSeries};
+use crate::web::canvas::{draw_on, fit_canvas, plot_scale, draw_raw};
+use nalgebra::Matrix2;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use wasm_bindgen::JsCast;
+use web_sys::HtmlCanvasElement;
+
+/// The device (or `network`) that takes most part in a mode.
+pub fn dominant(m: &NetMode) -> &str {
+    m.participation_by_device.first().map(|p| p.0.as_str()).unwrap_or(NETWORK_OWNER)
+}
+
+/// A label for an owner: the device's name and mode, or "lines and buses".
+fn owner_label(net: &NetView, name: &str) -> String {
+    match net.spec.device(name) {
+        Some(d) => format!("{name} ({})", super::mode_name(d.mode)),
+        None => "lines and buses".into(),
+    }
+}
+
+/// Entry `which` of a 2x2 admittance, or of its complex-vector form.
+fn entry(y: &Matrix2<Complex64>, which: &str) -> Complex64 {
+    match which {
+        "dd" => y[(0, 0)],
+        "dq" => y[(0, 1)],
+        "qd" => y[(1, 0)],
+        "qq" => y[(1, 1)],
+        "ym" => complex_vector(y).1,
+        _ => complex_vector(y).0,
+    }
+}
+
+impl App {
+    pub(super) fn net_canvas(&self, id: &str) -> Option<HtmlCanvasElement> {
+        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
+    }
+
+    pub(super) fn net_draw_pole_map(&self) {
+        let Some(canvas) = self.net_canvas("net-pole-map") else { return };
+        let mut inner = self.inner.borrow_mut();
+        let net = &mut inner.net;
+        let mut extras = PoleMapExtras::default();
+        let mut poles_json = serde_json::Map::new();
+        let mut dominant_pts = Vec::new();
+        let mut legend_owner: Vec<String> = Vec::new();
+        if let Some(Ok(now)) = &net.now {
+            // One series per owner, in device order, so the legend reads
+            // like the diagram.
+            let owners: Vec<String> = net
+                .spec
+                .devices
+                .iter()
+                .map(|d| d.name.clone())
+                .chain(std::iter::once(NETWORK_OWNER.to_string()))
+                .collect();
+            let owner_of = |z: Complex64| -> String {
+                now.nearest(z).map(|m| dominant(m).to_string()).unwrap_or_else(|| NETWORK_OWNER.into())
+            };
+            let mut per: Vec<Vec<(f64, f64)>> = vec![Vec::new(); owners.len()];
+            for z in &now.eigs {
+                let o = owner_of(*z);
+                let k = owners.iter().position(|x| *x == o).unwrap_or(owners.len() - 1);
+                per[k].push((z.re, z.im));
+            }
+            for (k, pts) in per.into_iter().enumerate() {
+                if pts.is_empty() {
+                    continue;
+                }
+                poles_json.insert(owners[k].clone(), serde_json::json!(pts.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
+                legend_owner.push(owners[k].clone());
+                extras.current.push(PoleSeries {
+                    label: owner_label(net, &owners[k]),
+                    color: net.color_of(&owners[k]),
+                    points: pts,
+                });
+            }
+            dominant_pts.extend(now.modes.iter().take(6).map(|m| (m.eigenvalue[0], m.eigenvalue[1])));
+            dominant_pts.extend(now.modes.iter().take(6).map(|m| (m.eigenvalue[0], -m.eigenvalue[1])));
+            // Loci: each branch in the colour of the pole it passes nearest
+            // to at the current value.
+            if let Some((_, l)) = &net.loci {
+                for b in &l.branches {
+                    let pts: Vec<(f64, f64)> = b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect();
+                    let near = b
+                        .iter()
+                        .flatten()
+                        .flat_map(|z| now.eigs.iter().map(move |e| ((e - z).norm(), *e)))
+                        .min_by(|a, b| a.0.total_cmp(&b.0))
+                        .map(|p| p.1);
+                    let color = near.map(|e| net.color_of(&owner_of(e))).unwrap_or(GRID);
+                    extras.loci.push(PoleLocus { color, points: pts });
+                }
+            }
+        }
+        let n_loci: usize = extras.loci.iter().map(|l| l.points.iter().filter(|p| p.0.is_finite()).count()).sum();
+        let mut view = ranges_for(dominant_pts.iter().copied());
+        view.re.0 = view.re.0.min(-10.0);
+        view.re.1 = view.re.1.max(3.0);
+        view.im_hz.1 = view.im_hz.1.max(5.0);
+        view.im_hz.0 = -view.im_hz.1;
+        extras.view = Some(view);
+        extras.selected = net.selected.map(|z| (z.re, z.im));
+        let ratio = fit_canvas(&canvas) * plot_scale();
+        let data = PoleMapData { series: vec![], pixel_ratio: ratio };
+        let res = draw_raw(&canvas, ratio, |area, _| draw_pole_map_with(area, &data, &extras));
+        match res {
+            Ok(frame) => {
+                net.frame = Some(frame);
+                let err = match &net.now {
+                    Some(Err(e)) => format!("No operating point: {e}."),
+                    _ => String::new(),
+                };
+                drop(inner);
+                self.set_text("net-pole-error", &err);
+            }
+            Err(e) => {
+                drop(inner);
+                self.set_text("net-pole-error", &format!("The pole map could not be drawn: {}.", js_text(&e)));
+            }
+        }
+        let inner = self.inner.borrow();
+        let net = &inner.net;
+        let _ = canvas.set_attribute("data-poles", &serde_json::Value::Object(poles_json).to_string());
+        let _ = canvas.set_attribute("data-loci-points", &n_loci.to_string());
+        let _ = canvas.set_attribute("data-param", &net.path);
+        let _ = canvas.set_attribute("data-value", &fmt_num(net.value()));
+        let _ = canvas.set_attribute("data-owners", &legend_owner.join(","));
+    }
+
+    /// The selected pole's reading and its participation by device.
+    pub(super) fn net_draw_pole_info(&self) {
+        let Some(pf) = self.net_canvas("net-pf") else { return };
+        let inner = self.inner.borrow();
+        let net = &inner.net;
+        let mode = match (&net.now, net.selected) {
+            (Some(Ok(now)), Some(z)) => now.nearest(z).cloned(),
+            _ => None,
+        };
+        let (bars, title, color) = match &mode {
+            Some(m) => {
+                let [re, im] = m.eigenvalue;
+                let owner = dominant(m).to_string();
+                let pm = if im.abs() > 0.0 { format!(" &plusmn; j{:.1}", im.abs()) } else { String::new() };
+                let verdict = if re < 0.0 { "stable" } else { "<b class=\"bad\">unstable</b>" };
+                let states: String = m
+                    .participation
+                    .iter()
+                    .take(5)
+                    .map(|(s, p)| format!("{} {:.0}&nbsp;%", esc(s), 100.0 * p))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                let html = format!(
+                    "<p><span class=\"swatch\" style=\"background:{c}\"></span>pole led by <b>{o}</b>, {verdict}</p>\
+                     <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
+                     <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
+                     <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
+                     <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd>\
+                     <dt>top states</dt><dd class=\"states\">{states}</dd></dl>",
+                    c = hex(net.color_of(&owner)),
+                    o = esc(&owner_label(net, &owner)),
+                    f = m.freq_hz,
+                    fn_ = m.natural_hz,
+                    z = m.damping,
+                );
+                let bars: Vec<(String, f64)> = m
+                    .participation_by_device
+                    .iter()
+                    .filter(|(_, p)| *p > 0.0005)
+                    .map(|(n, p)| (if n == NETWORK_OWNER { "lines, buses".to_string() } else { n.clone() }, *p))
+                    .collect();
+                drop(inner);
+                self.set_html("net-pole-info", &html);
+                let inner = self.inner.borrow();
+                (bars, format!("participation by device at {:.2} Hz", m.freq_hz), inner.net.color_of(&owner))
+            }
+            None => {
+                drop(inner);
+                self.set_html("net-pole-info", "<p class=\"help\">Point at or click a pole on the map.</p>");
+                (vec![], String::new(), GRID)
+            }
+        };
+        let _ = pf.set_attribute("data-bars", &bars.len().to_string());
+        let _ = pf.set_attribute(
+            "data-devices",
+            &bars.iter().map(|(n, p)| format!("{n}:{p:.3}")).collect::<Vec<_>>().join(","),
+        );
+        let _ = draw_on(&pf, |area, ratio| {
+            draw_bar_chart(
+                area,
+                &BarChart { title, x_label: "participation factor".into(), bars, color, pixel_ratio: ratio },
+            )
+        });
+    }
+
+    pub(super) fn net_draw_bode(&self) {
+        let Some(canvas) = self.net_canvas("net-bode") else { return };
+        let inner = self.inner.borrow();
+        let net = &inner.net;
+        let which = net.entry.clone();
+        let (mut mag, mut phase) = (Vec::new(), Vec::new());
+        let mut err = String::new();
+        match &net.bode {
+            Some(Ok((pts, zbase))) => {
+                let dev_color = net
+                    .spec
+                    .devices
+                    .iter()
+                    .find(|d| d.bus == net.bus && d.in_service)
+                    .map(|d| (d.name.clone(), net.color_of(&d.name)));
+                let zb = Complex64::new(*zbase, 0.0);
+                let mut push = |label: String, color, ys: Vec<(f64, Complex64)>| {
+                    mag.push(LineSeries { label, color, points: ys.iter().map(|(f, v)| (*f, v.norm())).collect(), dashed: false });
+                    phase.push(LineSeries {
+                        label: String::new(),
+                        color,
+                        points: ys.iter().map(|(f, v)| (*f, v.arg() * 180.0 / PI)).collect(),
+                        dashed: false,
+                    });
+                };
+                if let Some((name, c)) = dev_color {
+                    let ys: Vec<(f64, Complex64)> =
+                        pts.iter().filter_map(|p| p.y_device.map(|y| (p.f_hz, entry(&(y * zb), &which)))).collect();
+                    push(format!("{name} (device at {})", net.bus), c, ys);
+                }
+                let ys: Vec<(f64, Complex64)> = pts.iter().map(|p| (p.f_hz, entry(&(p.y_rest * zb), &which))).collect();
+                push(format!("rest of the system seen from {}", net.bus), GRID, ys);
+            }
+            Some(Err(e)) => err = format!("No admittance at bus {}: {e}.", net.bus),
+            None => {}
+        }
+        drop(inner);
+        let sym = match which.as_str() {
+            "yp" => "Y+".to_string(),
+            "ym" => "Y\u{2212}".to_string(),
+            w => format!("Y{w}"),
+        };
+        let n = mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
+        let res = draw_on(&canvas, |area, ratio| {
+            let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+            draw_line_chart(
+                &top,
+                &LineChart {
+                    title: String::new(),
+                    x_label: String::new(),
+                    y_label: format!("|{sym}|  (pu)"),
+                    x_log: true,
+                    y_log: true,
+                    series: mag,
+                    pixel_ratio: ratio,
+                },
+            )?;
+            draw_line_chart(
+                &bottom,
+                &LineChart {
+                    title: String::new(),
+                    x_label: "f, dq frame  (Hz)".into(),
+                    y_label: format!("\u{2220}{sym}  (deg)"),
+                    x_log: true,
+                    y_log: false,
+                    series: phase,
+                    pixel_ratio: ratio,
+                },
+            )
+        });
+        if let Err(e) = res {
+            err = format!("The Bode plot could not be drawn: {}. {err}", js_text(&e));
+        }
+        self.set_text("net-bode-error", &err);
+        let _ = canvas.set_attribute("data-points", &n.to_string());
+        let d: u64 = canvas.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
+        let _ = canvas.set_attribute("data-draws", &(d + 1).to_string());
+    }
+
+    pub(super) fn net_draw_td(&self) {
+        let Some(canvas) = self.net_canvas("net-waveforms") else { return };
+        let inner = self.inner.borrow();
+        let net = &inner.net;
+        let k = match net.signal.as_str() {
+            "q" => 1,
+            "v" => 2,
+            "w" => 3,
+            _ => 0,
+        };
+        let y_label = ["P  (pu of its rating)", "Q  (pu of its rating)", "|v|  (pu)", "\u{03c9}/2\u{03c0}  (Hz)"][k];
+        let mut series = Vec::new();
+        let mut notes = Vec::new();
+        match &net.td {
+            Some(Ok(r)) => {
+                for (d, s) in r.devices.iter().zip(&r.series) {
+                    let pts: Vec<(f64, f64)> = r
+                        .t
+                        .iter()
+                        .zip(s)
+                        .map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] }))
+                        .collect();
+                    series.push(LineSeries { label: d.clone(), color: net.color_of(d), points: pts, dashed: false });
+                }
+                let m = &r.meta;
+                if let Some(why) = m["diverged"].as_str() {
+                    notes.push(format!("<li class=\"bad\">The run stopped: {}.</li>", esc(why)));
+                }
+                if let Some(osc) = m["oscillations"].as_array() {
+                    for o in osc {
+                        let dev = o["device"].as_str().unwrap_or("");
+                        let f = o["osc"]["freq_hz"].as_f64();
+                        let s = o["osc"]["decay"].as_f64().or_else(|| o["osc"]["sigma"].as_f64());
+                        if let (Some(f), Some(s)) = (f, s) {
+                            if f.is_finite() && s.is_finite() {
+                                notes.push(format!(
+                                    "<li><span class=\"swatch\" style=\"background:{}\"></span>{}: P oscillates at {f:.1} Hz, {} {:.2} 1/s</li>",
+                                    hex(net.color_of(dev)),
+                                    esc(dev),
+                                    if s < 0.0 { "decaying at" } else { "growing at" },
+                                    s.abs()
+                                ));
+                            }
+                        }
+                    }
+                }
+                match m["linear_stable"].as_bool() {
+                    Some(true) => notes.push("<li>After the step the network has a stable equilibrium.</li>".into()),
+                    Some(false) => notes.push("<li class=\"bad\">After the step the equilibrium is unstable.</li>".into()),
+                    None => {
+                        if let Some(e) = m["after_error"].as_str() {
+                            notes.push(format!("<li>No equilibrium after the step: {}.</li>", esc(e)));
+                        }
+                    }
+                }
+            }
+            Some(Err(e)) => notes.push(format!("<li class=\"bad\">No run: {}.</li>", esc(e))),
+            None => {}
+        }
+        drop(inner);
+        let res = draw_on(&canvas, |area, ratio| {
+            draw_line_chart(
+                area,
+                &LineChart {
+                    title: String::new(),
+                    x_label: "t  (s)".into(),
+                    y_label: y_label.into(),
+                    x_log: false,
+                    y_log: false,
+                    series,
+                    pixel_ratio: ratio,
+                },
+            )
+        });
+        if let Err(e) = res {
+            notes.push(format!("<li class=\"bad\">The plot could not be drawn: {}</li>", esc(&js_text(&e))));
+        }
+        self.set_html("net-td-notes", &notes.join(""));
+        let d: u64 = canvas.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
+        let _ = canvas.set_attribute("data-draws", &(d + 1).to_string());
+    }
+
+    /// Stable or not, the least-damped mode, the boundary of the locus
+    /// parameter in its range.
+    pub(super) fn net_write_readouts(&self) {
+        let inner = self.inner.borrow();
+        let net = &inner.net;
+        let mut rows = Vec::new();
+        let (stable, html) = match &net.now {
+            Some(Ok(now)) => (Some(now.max_re < 0.0), Self::net_now_html(net, now)),
+            Some(Err(e)) => (None, format!("<p class=\"bad\">No operating point: {}.</p>", esc(e))),
+            None => (None, String::new()),
+        };
+        rows.push(html);
+        let loci_fresh = net.loci.as_ref().is_some_and(|l| l.0 == net.loci_key());
+        let (crit_value, crit_f) = match &net.loci {
+            Some((_, l)) => {
+                let pending = if loci_fresh { "" } else { " <span class=\"help\">(updating\u{2026})</span>" };
+                let name = esc(&net.path);
+                let body = if l.crossings.is_empty() {
+                    match l.stable_ends {
+                        (Some(true), Some(true)) => format!("stable over the whole range of {name}"),
+                        (Some(false), Some(false)) => format!("unstable over the whole range of {name}"),
+                        _ => match &l.first_error {
+                            Some(e) => format!("no boundary found in the range of {name} ({} points without an operating point: {})", l.failed, esc(e)),
+                            None => format!("no change of stability in the range of {name}"),
+                        },
+                    }
+                } else {
+                    l.crossings
+                        .iter()
+                        .map(|c| {
+                            let devices = devices_of(&c.states);
+                            format!(
+                                "<b>{name} = {}</b> (unstable {} it), a {:.1} Hz mode of {}",
+                                fmt_num(c.zg),
+                                if c.unstable_above { "above" } else { "below" },
+                                c.freq_hz,
+                                esc(&devices)
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                };
+                rows.push(format!(
+                    "<p><b>Boundary</b> of {name} in {} .. {}: {body}{pending}</p>",
+                    fmt_num(net.range.0.min(net.range.1)),
+                    fmt_num(net.range.0.max(net.range.1))
+                ));
+                let c = l.crossings.first();
+                (c.map(|c| fmt_num(c.zg)).unwrap_or_default(), c.map(|c| format!("{:.3}", c.freq_hz)).unwrap_or_default())
+            }
+            None => {
+                rows.push("<p class=\"help\">Boundary: computing the locus\u{2026}</p>".into());
+                (String::new(), String::new())
+            }
+        };
+        drop(inner);
+        self.set_html("net-readouts", &rows.join(""));
+        if let Some(e) = self.doc.get_element_by_id("net-readouts") {
+            let _ = e.set_attribute("data-stable", &stable.map(|s| s.to_string()).unwrap_or_else(|| "none".into()));
+            let _ = e.set_attribute("data-crit", &crit_value);
+            let _ = e.set_attribute("data-crit-f", &crit_f);
+            let _ = e.set_attribute("data-crit-pending", if loci_fresh_now(self) { "false" } else { "true" });
+        }
+    }
+
+    fn net_now_html(net: &NetView, now: &NetNow) -> String {
+        let verdict = if now.max_re < 0.0 {
+            format!("<b class=\"good\">stable</b> (rightmost real part {:.2} 1/s)", now.max_re)
+        } else {
+            format!("<b class=\"bad\">unstable</b> (rightmost real part +{:.2} 1/s)", now.max_re)
+        };
+        let least = now
+            .least_damped()
+            .map(|m| {
+                let devs: Vec<String> = m
+                    .participation_by_device
+                    .iter()
+                    .take(3)
+                    .filter(|(_, p)| *p >= 0.05)
+                    .map(|(n, p)| format!("{} {:.0}&nbsp;%", esc(&owner_label(net, n)), 100.0 * p))
+                    .collect();
+                format!(
+                    "<p><b>Least-damped mode</b>: &lambda; = {:.2} &plusmn; j{:.1} 1/s, {:.2} Hz, &zeta; = {:.3}; {}</p>",
+                    m.eigenvalue[0],
+                    m.eigenvalue[1].abs(),
+                    m.freq_hz,
+                    m.damping,
+                    devs.join(", ")
+                )
+            })
+            .unwrap_or_default();
+        format!(
+            "<p><b>At {} = {}</b>: {verdict}; {} states.</p>{least}",
+            esc(&net.path),
+            fmt_num(net.value()),
+            now.eigs.len()
+        )
+    }
+}
+
+fn loci_fresh_now(app: &App) -> bool {
+    let inner = app.inner.borrow();
+    inner.net.loci.as_ref().is_some_and(|l| l.0 == inner.net.loci_key())
+}
+
+/// The devices a crossing's top states belong to (`device.state` names),
+/// with their summed share.
+pub fn devices_of(states: &[(String, f64)]) -> String {
+    let mut sums: Vec<(String, f64)> = Vec::new();
+    for (s, p) in states {
+        let dev = s.split('.').next().unwrap_or(s).to_string();
+        match sums.iter_mut().find(|x| x.0 == dev) {
+            Some(x) => x.1 += p,
+            None => sums.push((dev, *p)),
+        }
+    }
+    sums.sort_by(|a, b| b.1.total_cmp(&a.1));
+    sums.iter().take(3).map(|(d, p)| format!("{d} {:.0} %", 100.0 * p)).collect::<Vec<_>>().join(", ")
+}

@@ -1,0 +1,509 @@
+//! The network view (`#view` = `network`): several inverters on one small
+//! network. The state is a [`NetView`] inside the page's one `Inner`, so the
+//! view shares the page's worker, URL and canvases machinery with the
+//! four-mode view; the physics is the network core's
+//! ([`crate::model::network`], [`crate::analysis::network`]).
+//!
+//! On every input the poles at the current value of the locus parameter,
+//! their readings and the admittances at the chosen bus are recomputed
+//! here; the locus over the parameter's range (with its stability
+//! boundaries) and the time-domain run go to the worker (`net-loci`,
+//! `net-td`; newest request wins).
+//!
+//! Child modules: [`draw`] renders the pole map, the pole reading, the Bode
+//! plot, the waveforms and the readouts; [`controls`] builds and wires the
+//! view's controls.
+
+mod controls;
+mod diagram;
+mod draw;
+
+use super::App;
+use crate::analysis::eigen::eigenvalues;
+use crate::analysis::network::modal::{linearise_network, network_modes, NetMode};
+use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
+use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
+use crate::model::network::{NetworkOperatingPoint, NetworkSpec};
+use crate::page::catalogue::round_sig;
+use crate::plot::palette::device_color;
+use crate::plot::pole_map::PlotFrame;
+use crate::web::compute::Locus;
+use crate::web::dom::{performance_now, set_timeout};
+use crate::web::jobs::{decode_locus, decode_net_td, get_f64, get_str, result_data, NetTdResult, Spec};
+use num_complex::Complex64;
+use std::rc::Rc;
+use wasm_bindgen::JsValue;
+
+/// Points of the network locus.
+pub const NET_LOCUS_POINTS: usize = 100;
+/// Frequencies of the bus Bode plot (log-spaced, 0.5 Hz to 2 kHz).
+const NET_BODE_POINTS: usize = 120;
+
+/// What the time-domain run does at its step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NetStep {
+    /// The locus parameter moves to this value.
+    Param(f64),
+    /// This line is switched out.
+    Trip(String),
+}
+
+/// The reading at the current value: poles, modes, the operating point.
+pub struct NetNow {
+    pub eigs: Vec<Complex64>,
+    /// One per eigenvalue with `Im >= 0`, rightmost first.
+    pub modes: Vec<NetMode>,
+    pub op: NetworkOperatingPoint,
+    pub max_re: f64,
+}
+
+impl NetNow {
+    /// The least-damped mode: smallest damping ratio (ties: rightmost).
+    pub fn least_damped(&self) -> Option<&NetMode> {
+        self.modes
+            .iter()
+            .min_by(|a, b| a.damping.total_cmp(&b.damping).then(b.eigenvalue[0].total_cmp(&a.eigenvalue[0])))
+    }
+    /// The mode nearest `z` (either sign of Im).
+    pub fn nearest(&self, z: Complex64) -> Option<&NetMode> {
+        let zc = Complex64::new(z.re, z.im.abs());
+        self.modes.iter().min_by(|a, b| {
+            let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
+            let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
+            da.total_cmp(&db)
+        })
+    }
+}
+
+/// The network view's state and results.
+pub struct NetView {
+    /// Whether the view has been shown (its results computed) yet.
+    pub live: bool,
+    /// The preset the network started from (`custom` after an import).
+    pub preset: String,
+    /// The last good network.
+    pub spec: NetworkSpec,
+    /// The locus parameter's path and range.
+    pub path: String,
+    pub range: (f64, f64),
+    pub step: NetStep,
+    /// The bus of the Bode plot.
+    pub bus: String,
+    /// Bode entry: `yp`, `ym`, `dd`, `dq`, `qd`, `qq`.
+    pub entry: String,
+    /// Time-domain signal: `p`, `q`, `v`, `w`.
+    pub signal: String,
+    /// The selected pole (1/s).
+    pub selected: Option<Complex64>,
+    /// What the editor shows: `device:NAME`, `line:NAME`, `bus:NAME`, or
+    /// nothing.
+    pub editing: Option<String>,
+    pub now: Option<Result<NetNow, String>>,
+    pub loci: Option<(String, Rc<Locus>)>,
+    /// The admittances at `bus` and the system's impedance base (ohm).
+    pub bode: Option<Result<(Vec<BusAdmittancePoint>, f64), String>>,
+    pub td: Option<Result<NetTdResult, String>>,
+    pub frame: Option<PlotFrame>,
+    pub freqs: Vec<f64>,
+    pub draws: u64,
+    pub defer_gen: u64,
+}
+
+impl Default for NetView {
+    fn default() -> Self {
+        let p = &NETWORK_PRESETS[1];
+        let spec = network_preset(p.name).expect("the shipped presets parse");
+        let mut v = NetView {
+            live: false,
+            preset: p.name.into(),
+            spec,
+            path: String::new(),
+            range: (0.0, 1.0),
+            step: NetStep::Param(0.0),
+            bus: String::new(),
+            entry: "yp".into(),
+            signal: "p".into(),
+            selected: None,
+            editing: None,
+            now: None,
+            loci: None,
+            bode: None,
+            td: None,
+            frame: None,
+            freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
+            draws: 0,
+            defer_gen: 0,
+        };
+        v.adopt_preset_settings(p.name);
+        v
+    }
+}
+
+impl NetView {
+    /// The preset's locus parameter, step and a bus with a device.
+    pub fn adopt_preset_settings(&mut self, name: &str) {
+        if let Some(p) = NETWORK_PRESETS.iter().find(|p| p.name == name) {
+            self.path = p.locus.0.into();
+            self.range = (p.locus.1, p.locus.2);
+        } else {
+            self.path = self.spec.param_paths().into_iter().find(|p| p.starts_with("lines.")).unwrap_or_default();
+            let v = self.value();
+            self.range = (v * 0.5, v * 1.5);
+        }
+        self.step = match self.spec.step.as_ref().and_then(|s| s.trip.clone()) {
+            Some(l) => NetStep::Trip(l),
+            None => NetStep::Param(
+                self.spec.step.as_ref().and_then(|s| s.to).unwrap_or_else(|| round_sig(self.value() * 1.1, 3)),
+            ),
+        };
+        self.bus = self.spec.devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
+        self.selected = None;
+        self.editing = None;
+        self.loci = None;
+        self.td = None;
+    }
+
+    /// The current value of the locus parameter (NaN if the path is gone).
+    pub fn value(&self) -> f64 {
+        self.spec.get_param(&self.path).unwrap_or(f64::NAN)
+    }
+
+    /// The network the run and the export use: the spec with its step.
+    pub fn spec_with_step(&self) -> NetworkSpec {
+        let mut s = self.spec.clone();
+        let t = s.step.as_ref().map(|st| st.t).unwrap_or(1.0);
+        s.step = Some(match &self.step {
+            NetStep::Param(to) => crate::model::network::spec::NetStepSpec {
+                t,
+                param: Some(self.path.clone()),
+                to: Some(*to),
+                trip: None,
+            },
+            NetStep::Trip(l) => {
+                crate::model::network::spec::NetStepSpec { t, param: None, to: None, trip: Some(l.clone()) }
+            }
+        });
+        s
+    }
+
+    /// What the loci depend on: the network with the parameter's own value
+    /// blanked, the path and the range.
+    pub fn loci_key(&self) -> String {
+        let mut s = self.spec.clone();
+        s.step = None;
+        if let Ok(v) = s.param_mut(&self.path) {
+            *v = 0.0;
+        }
+        format!("{}|{}|{}|{}", s.to_json(), self.path, self.range.0, self.range.1)
+    }
+
+    /// What a run depends on: the whole network and its step.
+    pub fn td_key(&self) -> String {
+        self.spec_with_step().to_json()
+    }
+
+    pub fn key_now(&self, kind: &str) -> String {
+        match kind {
+            "net-loci" => self.loci_key(),
+            _ => self.td_key(),
+        }
+    }
+
+    /// The colour of device `name` (its mode's hue, shaded by how many
+    /// devices of that mode come before it); grey for the network.
+    pub fn color_of(&self, name: &str) -> (u8, u8, u8) {
+        let Some(k) = self.spec.devices.iter().position(|d| d.name == name) else {
+            return crate::plot::palette::NETWORK;
+        };
+        let mode = self.spec.devices[k].mode;
+        let nth = self.spec.devices[..k].iter().filter(|d| d.mode == mode).count();
+        device_color(mode_name(mode), nth)
+    }
+
+    /// Recomputes the poles, modes and bus admittances at the current value.
+    pub fn compute_now(&mut self) {
+        let lin = linearise_network(&self.spec).map_err(|e| e.to_string());
+        let now = lin.as_ref().map_err(|e| e.clone()).and_then(|lin| {
+            let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
+            let modes = network_modes(lin, &eigs);
+            let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+            Ok(NetNow { eigs, modes, op: lin.op.clone(), max_re })
+        });
+        self.bode = Some(match &lin {
+            Err(e) => Err(e.clone()),
+            Ok(lin) => {
+                cut_at_bus(lin, &self.bus)
+                    .and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase)))
+                    .map_err(|e| e.to_string())
+            }
+        });
+        self.now = Some(now);
+    }
+}
+
+/// The paper name of a mode.
+pub fn mode_name(m: crate::model::mode::Mode) -> &'static str {
+    crate::model::mode::Mode::PAPER.iter().find(|(_, x)| *x == m).map(|(n, _)| *n).unwrap_or("mode")
+}
+
+/// Idle time after the last input before the URL is written and the run
+/// starts, ms.
+const DEFER_MS: i32 = 150;
+/// A loci job running longer than this shows its progress, ms.
+const PROGRESS_AFTER_MS: i32 = 200;
+
+impl App {
+    /// Shows view `view` (`modes` or `network`) and writes the URL.
+    pub(super) fn set_view(&self, view: &str) {
+        let net = view == "network";
+        if let Some(e) = self.doc.get_element_by_id("modes-view") {
+            let _ = e.toggle_attribute_with_force("hidden", net);
+        }
+        if let Some(e) = self.doc.get_element_by_id("net-view") {
+            let _ = e.toggle_attribute_with_force("hidden", !net);
+        }
+        if let Some(b) = self.doc.body() {
+            let _ = b.set_attribute("data-view", if net { "network" } else { "modes" });
+        }
+        if let Some(sel) = self.doc.get_element_by_id("view") {
+            let _ = js_sys::Reflect::set(&sel, &"value".into(), &JsValue::from_str(if net { "network" } else { "modes" }));
+        }
+        self.inner.borrow_mut().view_network = net;
+        if net {
+            let first = !std::mem::replace(&mut self.inner.borrow_mut().net.live, true);
+            crate::web::canvas::forget_canvas_sizes();
+            if first {
+                self.net_refresh_controls();
+            }
+            self.net_recompute(true);
+        } else {
+            crate::web::canvas::forget_canvas_sizes();
+            self.redraw_all();
+        }
+        self.write_url();
+    }
+
+    /// Recomputes the network view (the loci too when `model` changed) and
+    /// redraws; the run follows once the input settles.
+    pub(super) fn net_recompute(&self, model: bool) {
+        let t0 = performance_now();
+        self.inner.borrow_mut().net.compute_now();
+        let t1 = performance_now();
+        if model {
+            self.net_request_loci();
+        }
+        self.net_keep_selection();
+        self.net_redraw();
+        if let Some(body) = self.doc.body() {
+            let _ = body.set_attribute("data-net-compute-ms", &format!("{:.3}", t1 - t0));
+            let _ = body.set_attribute("data-net-sync-ms", &format!("{:.3}", performance_now() - t0));
+        }
+        self.net_schedule_deferred();
+    }
+
+    pub(super) fn net_redraw(&self) {
+        self.net_draw_diagram();
+        self.net_draw_pole_map();
+        self.net_draw_pole_info();
+        self.net_draw_bode();
+        self.net_write_readouts();
+        let mut inner = self.inner.borrow_mut();
+        inner.net.draws += 1;
+        if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+            let _ = c.set_attribute("data-draws", &inner.net.draws.to_string());
+        }
+    }
+
+    /// Keeps the selected pole on its mode (nearest pole now); the
+    /// least-damped one when nothing is selected.
+    fn net_keep_selection(&self) {
+        let mut inner = self.inner.borrow_mut();
+        let net = &mut inner.net;
+        let Some(Ok(now)) = &net.now else { return };
+        net.selected = match net.selected {
+            Some(z) => now.eigs.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm())),
+            None => now.least_damped().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
+        };
+    }
+
+    fn net_request_loci(&self) {
+        let (key, json, path, range) = {
+            let inner = self.inner.borrow();
+            let n = &inner.net;
+            let key = n.loci_key();
+            if n.loci.as_ref().is_some_and(|l| l.0 == key) {
+                return;
+            }
+            if inner.off.current.get("net-loci").is_some_and(|c| c.job.key == key && !c.done) {
+                return; // already on its way
+            }
+            let mut s = n.spec.clone();
+            s.step = None;
+            (key, s.to_json(), n.path.clone(), n.range)
+        };
+        let id = self.post_job(
+            "net-loci",
+            key,
+            Spec::NetLoci { path, from: range.0, to: range.1, n: NET_LOCUS_POINTS },
+            vec![(0, json)],
+        );
+        if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+            let _ = c.set_attribute("data-loci-state", "pending");
+            let _ = c.set_attribute("data-loci-posted", &id.to_string());
+        }
+        self.set_text("net-loci-status-text", "locus and boundaries\u{2026}");
+        set_timeout(PROGRESS_AFTER_MS, move || {
+            let Some(app) = App::global() else { return };
+            let running = app.inner.borrow().off.current.get("net-loci").is_some_and(|c| c.job.id == id && !c.done);
+            if running {
+                if let Some(s) = app.doc.get_element_by_id("net-loci-status") {
+                    let _ = s.toggle_attribute_with_force("hidden", false);
+                }
+            }
+        });
+    }
+
+    /// After [`DEFER_MS`] without input: the URL, then the run.
+    fn net_schedule_deferred(&self) {
+        let gen = {
+            let mut inner = self.inner.borrow_mut();
+            inner.net.defer_gen += 1;
+            inner.net.defer_gen
+        };
+        self.cancel_job("net-td");
+        self.set_text("net-td-status", "waiting for input to settle\u{2026}");
+        if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
+            let _ = c.set_attribute("data-state", "pending");
+        }
+        set_timeout(DEFER_MS, move || {
+            let Some(app) = App::global() else { return };
+            if app.inner.borrow().net.defer_gen != gen {
+                return;
+            }
+            app.write_url();
+            app.net_request_td();
+        });
+    }
+
+    fn net_request_td(&self) {
+        let key = self.inner.borrow().net.td_key();
+        let same = self.inner.borrow().off.current.get("net-td").is_some_and(|c| c.job.key == key && c.done)
+            && self.inner.borrow().net.td.is_some();
+        if same {
+            self.set_text("net-td-status", "run done (unchanged)");
+            if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
+                let _ = c.set_attribute("data-state", "done");
+            }
+            return;
+        }
+        self.inner.borrow_mut().net.td = None;
+        self.net_draw_td();
+        let json = self.inner.borrow().net.spec_with_step().to_json();
+        self.set_text("net-td-status", "running\u{2026}");
+        if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
+            let _ = c.set_attribute("data-state", "running");
+        }
+        self.post_job("net-td", key, Spec::NetTd, vec![(0, json)]);
+    }
+
+    /// A fresh `net-loci` or `net-td` result.
+    pub(super) fn net_result(&self, kind: &str, msg: &JsValue) {
+        let data = result_data(msg);
+        let meta = get_str(msg, "meta");
+        let key = get_str(msg, "key");
+        match kind {
+            "net-loci" => {
+                let l = decode_locus(&data, &meta).unwrap_or_else(|e| Locus { first_error: Some(e), ..Default::default() });
+                self.inner.borrow_mut().net.loci = Some((key, Rc::new(l)));
+                if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+                    let _ = c.set_attribute("data-loci-job", &get_f64(msg, "id").to_string());
+                }
+                self.net_draw_pole_map();
+                self.net_write_readouts();
+            }
+            _ => {
+                self.inner.borrow_mut().net.td = Some(decode_net_td(&data, &meta));
+                self.net_draw_td();
+            }
+        }
+    }
+
+    pub(super) fn net_done(&self, kind: &str, ms: f64) {
+        match kind {
+            "net-loci" => {
+                if let Some(s) = self.doc.get_element_by_id("net-loci-status") {
+                    let _ = s.toggle_attribute_with_force("hidden", true);
+                }
+                if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+                    let _ = c.set_attribute("data-loci-state", "done");
+                    let _ = c.set_attribute("data-loci-ms", &format!("{ms:.1}"));
+                }
+            }
+            _ => {
+                self.set_text("net-td-status", &format!("run done in {ms:.0} ms"));
+                if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
+                    let _ = c.set_attribute("data-state", "done");
+                    let _ = c.set_attribute("data-ms", &format!("{ms:.1}"));
+                }
+            }
+        }
+    }
+}
+
+/// Reads the page's URL: `view=network` and the network view's keys, or
+/// the four-mode view's query. Returns whether the network view is shown,
+/// both views' states and a sentence for every parameter that could not be
+/// used.
+pub fn from_query(search: &str) -> (bool, crate::page::state::PageState, NetView, Vec<String>) {
+    use crate::page::state::PageState;
+    let q = search.strip_prefix('?').unwrap_or(search);
+    let is_view = |kv: &&str| kv.starts_with("view=");
+    let view = q.split('&').find(is_view).map(|kv| crate::page::url::decode(&kv[5..])).unwrap_or_default();
+    let rest: Vec<&str> = q.split('&').filter(|kv| !is_view(kv)).collect();
+    let mut errors = Vec::new();
+    match view.as_str() {
+        "network" => {
+            let (net_view, errs) = NetView::from_query(&rest.join("&"));
+            (true, PageState::default_page(), net_view, errs)
+        }
+        v => {
+            if !v.is_empty() && v != "modes" {
+                errors.push(format!("URL parameter view: \u{201c}{v}\u{201d} is not modes or network; showing modes."));
+            }
+            let (st, errs) = PageState::from_query(&rest.join("&"));
+            errors.extend(errs);
+            (false, st, NetView::default(), errors)
+        }
+    }
+}
+
+impl NetView {
+    /// INTERIM codec: preset, path, range, value.
+    pub fn from_query(q: &str) -> (NetView, Vec<String>) {
+        let mut v = NetView::default();
+        let mut errors = Vec::new();
+        let pairs: Vec<(String, String)> = q
+            .split('&')
+            .filter(|kv| !kv.is_empty())
+            .map(|kv| {
+                let (k, x) = kv.split_once('=').unwrap_or((kv, ""));
+                (crate::page::url::decode(k), crate::page::url::decode(x))
+            })
+            .collect();
+        if let Some((_, p)) = pairs.iter().find(|(k, _)| k == "net") {
+            match network_preset(p) {
+                Ok(spec) => {
+                    v.spec = spec;
+                    v.preset = p.clone();
+                    v.adopt_preset_settings(p);
+                }
+                Err(e) => errors.push(format!("URL parameter net: {e}")),
+            }
+        }
+        (v, errors)
+    }
+
+    pub fn to_query(&self) -> String {
+        format!("view=network&net={}", self.preset)
+    }
+}
