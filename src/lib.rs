@@ -33,6 +33,7 @@ pub mod analysis;
 pub mod cli;
 pub mod csv;
 pub mod model;
+pub mod page;
 pub mod plot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod reproduce;

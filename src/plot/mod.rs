@@ -4,6 +4,7 @@
 //! Plots take plain data (numbers and labels) and know nothing of the model.
 
 pub mod bars;
+pub mod diagram;
 pub mod lines;
 pub mod palette;
 pub mod pole_map;
