@@ -210,9 +210,11 @@ const OUT: RGBColor = RGBColor(172, 176, 184);
 const BAR: RGBColor = RGBColor(40, 44, 52);
 
 /// Estimated width of `s` in a sans-serif font of `size` px (the layout
-/// must not depend on a backend's font metrics).
+/// must not depend on a backend's font metrics). plotters renders a font
+/// of size `s` at `s / 1.24` px.
 fn text_w(s: &str, size: f64) -> f64 {
-    s.chars().map(|c| if c.is_ascii_uppercase() || c == 'm' || c == 'w' { 0.68 } else { 0.53 }).sum::<f64>() * size
+    s.chars().map(|c| if c.is_ascii_uppercase() || c == 'm' || c == 'w' { 0.68 } else { 0.55 }).sum::<f64>() * size
+        / 1.24
 }
 
 /// A number with at most `dec` decimals, trailing zeros dropped.
@@ -342,7 +344,8 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     let margin = 10.0 * k;
     let slot = ((w - 2.0 * margin) / n_slots as f64).clamp(1.0, 190.0 * k);
     let x_left = margin + ((w - 2.0 * margin) - slot * n_slots as f64).max(0.0) / 2.0;
-    let font = (slot / 9.0).clamp(8.5 * k, 12.0 * k);
+    // plotters writes text at 1/1.24 of the size asked for.
+    let font = (slot / 7.5).clamp(10.5 * k, 14.5 * k);
     let bar_w = (slot * 0.66).max(18.0 * k);
     let bar_h = 5.0 * k;
     let centre = |slot_i: usize| x_left + slot * (slot_i as f64 + 0.5);
@@ -377,7 +380,14 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     let pad = 4.0 * k;
     let mut spans: Vec<(usize, f64, f64)> = (0..data.lines.len())
         .filter(|&li| attach[li].iter().all(|x| x.is_finite()))
-        .map(|li| (li, attach[li][0].min(attach[li][1]), attach[li][0].max(attach[li][1])))
+        .map(|li| {
+            let (x0, x1) = (attach[li][0].min(attach[li][1]), attach[li][0].max(attach[li][1]));
+            // The label (centred over the span) takes lane room too.
+            let l = &data.lines[li];
+            let half = 0.5 * text_w(&line_text(l.xg_pu), font * 0.92).max(text_w(&l.name, font * 0.85)) + 2.0 * k;
+            let c = 0.5 * (x0 + x1);
+            (li, x0.min(c - half), x1.max(c + half))
+        })
         .collect();
     spans.sort_by(|a, b| (a.2 - a.1).total_cmp(&(b.2 - b.1)).then(a.0.cmp(&b.0)));
     let mut lanes: Vec<Vec<(f64, f64)>> = vec![];
@@ -409,7 +419,8 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     let top = margin + ((avail - need) / 2.0).max(0.0);
     let bar_y = top + lanes.len() as f64 * lane_pitch + name_h;
 
-    let bar_rect = |s: usize| Rect { x0: centre(s) - bar_w / 2.0, y0: bar_y, x1: centre(s) + bar_w / 2.0, y1: bar_y + bar_h };
+    let bar_rect =
+        |s: usize| Rect { x0: centre(s) - bar_w / 2.0, y0: bar_y, x1: centre(s) + bar_w / 2.0, y1: bar_y + bar_h };
     let place = |s: usize, name: &str, detail: String| BusPlace {
         name: name.to_string(),
         bar: bar_rect(s),
@@ -505,18 +516,7 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     } else {
         None
     };
-    DiagramLayout {
-        width,
-        height,
-        k,
-        font,
-        grid,
-        grid_symbol,
-        buses,
-        lines,
-        devices,
-        empty_note,
-    }
+    DiagramLayout { width, height, k, font, grid, grid_symbol, buses, lines, devices, empty_note }
 }
 
 /// The element at backend pixel `(x, y)`: devices first, then lines,
@@ -685,8 +685,12 @@ pub fn draw_diagram<DB: DrawingBackend>(
         let fill = if d.in_service { c.mix(0.14) } else { WHITE.mix(1.0) };
         area.draw(&Circle::new(ipt(d.center), d.radius.round() as i32, fill.filled())).map_err(backend)?;
         if d.in_service {
-            area.draw(&Circle::new(ipt(d.center), d.radius.round() as i32, c.stroke_width(sw(if on { 3.0 } else { 2.0 }))))
-                .map_err(backend)?;
+            area.draw(&Circle::new(
+                ipt(d.center),
+                d.radius.round() as i32,
+                c.stroke_width(sw(if on { 3.0 } else { 2.0 })),
+            ))
+            .map_err(backend)?;
         } else {
             let n = 16;
             for i in (0..n).step_by(2) {

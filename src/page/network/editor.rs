@@ -106,21 +106,45 @@ pub enum Edit {
     AddLine(NewLine),
     RemoveLine(String),
     /// A floating bus: shunt C (F) and G (S).
-    AddBus { name: String, c: f64, g: f64 },
+    AddBus {
+        name: String,
+        c: f64,
+        g: f64,
+    },
     /// Removes the buses[] entry and, when the bus then exists no more,
     /// the lines that end there.
     RemoveBus(String),
     /// A number at a parameter path (`devices.gfm.S`, `lines.L1.Zg`).
-    Set { path: String, value: f64 },
+    Set {
+        path: String,
+        value: f64,
+    },
     /// The text of a number box at a parameter path: parsed here, so
     /// letters are a typed error.
-    SetText { path: String, text: String },
+    SetText {
+        path: String,
+        text: String,
+    },
     /// A device's operating point form and values (PQ or PV).
-    SetOp { device: String, op: OpSpec },
-    SetMode { device: String, mode: Mode },
-    InService { element: Element, name: String, on: bool },
+    SetOp {
+        device: String,
+        op: OpSpec,
+    },
+    SetMode {
+        device: String,
+        mode: Mode,
+    },
+    InService {
+        element: Element,
+        name: String,
+        on: bool,
+    },
     /// Renames a device, line or bus everywhere it is referred to.
-    Rename { element: Element, from: String, to: String },
+    Rename {
+        element: Element,
+        from: String,
+        to: String,
+    },
 }
 
 impl Edit {
@@ -395,7 +419,8 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
         Edit::AddDevice(nd) => {
             let field = format!("devices.{}.name", nd.name);
             check_new_name(spec.device(&nd.name).is_some(), "device", &nd.name, field)?;
-            let sc = preset(&nd.preset, nd.mode).map_err(|e| from_model(&e, spec, &format!("devices.{}.preset", nd.name)))?;
+            let sc = preset(&nd.preset, nd.mode)
+                .map_err(|e| from_model(&e, spec, &format!("devices.{}.preset", nd.name)))?;
             if let Some(l) = &nd.connect {
                 check_new_name(spec.line(&l.name).is_some(), "line", &l.name, format!("lines.{}.name", l.name))?;
             }
@@ -520,7 +545,8 @@ fn rename(spec: &mut NetworkSpec, element: Element, from: &str, to: &str) -> Res
     match element {
         Element::Device => {
             check_new_name(spec.device(to).is_some(), "device", to, field.clone())?;
-            let d = spec.devices.iter_mut().find(|d| d.name == from).ok_or_else(|| unknown_name("device", from, field))?;
+            let d =
+                spec.devices.iter_mut().find(|d| d.name == from).ok_or_else(|| unknown_name("device", from, field))?;
             d.name = to.to_string();
             if let Some(p) = spec.step.as_mut().and_then(|s| s.param.as_mut()) {
                 repath(p, "devices");
