@@ -105,11 +105,13 @@ pub enum Edit {
     RemoveDevice(String),
     AddLine(NewLine),
     RemoveLine(String),
-    /// A floating bus: shunt C (F) and G (S).
+    /// A floating bus: shunt C (F) and G (S), with the line that connects
+    /// it (a bus without one is an island).
     AddBus {
         name: String,
         c: f64,
         g: f64,
+        connect: Option<NewLine>,
     },
     /// Removes the buses[] entry and, when the bus then exists no more,
     /// the lines that end there.
@@ -468,10 +470,14 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 .ok_or_else(|| unknown_name("line", name, format!("lines.{name}")))?;
             spec.lines.remove(k);
         }
-        Edit::AddBus { name, c, g } => {
+        Edit::AddBus { name, c, g, connect } => {
             let taken = bus_exists(spec, name);
             check_new_name(taken, "bus", name, format!("buses.{name}.name"))?;
             spec.buses.push(BusSpec { name: name.clone(), c: *c, g: *g });
+            if let Some(l) = connect {
+                check_new_name(spec.line(&l.name).is_some(), "line", &l.name, format!("lines.{}.name", l.name))?;
+                spec.lines.push(new_line(l));
+            }
         }
         Edit::RemoveBus(name) => {
             let k = spec
@@ -679,7 +685,10 @@ mod tests {
         assert_eq!((x.kind.clone(), x.field.as_str()), (EditErrorKind::OutOfRange, "lines.L1.Zg"));
         let x = rejects(&mut ed, Edit::Set { path: "devices.gfm.ctrl.kpx".into(), value: 1.0 });
         assert_eq!(x.kind, EditErrorKind::UnknownName);
-        let x = rejects(&mut ed, Edit::AddBus { name: "F".into(), c: 0.0, g: 0.0 });
+        let x = rejects(
+            &mut ed,
+            Edit::AddBus { name: "F".into(), c: 0.0, g: 0.0, connect: Some(line("LF", "F", "B0", 0.1)) },
+        );
         assert_eq!((x.kind.clone(), x.field.as_str()), (EditErrorKind::Invalid, "buses.F.C"), "{x}");
         let x = rejects(&mut ed, Edit::Set { path: "devices.gfm.S".into(), value: f64::NAN });
         assert_eq!(x.kind, EditErrorKind::NotANumber);
@@ -712,7 +721,8 @@ mod tests {
         assert!(ed.operating_point().is_some());
         ed.apply(&Edit::RemoveBus("B0".into())).unwrap();
         assert!(ed.spec().lines.is_empty() && ed.operating_point().is_none());
-        let all_or_none = [Edit::AddBus { name: "X".into(), c: 1e-5, g: 0.0 }, Edit::RemoveLine("nope".into())];
+        let all_or_none =
+            [Edit::AddBus { name: "X".into(), c: 1e-5, g: 0.0, connect: None }, Edit::RemoveLine("nope".into())];
         assert!(ed.apply_all(&all_or_none).is_err());
         assert!(ed.spec().buses.is_empty());
     }
