@@ -4,8 +4,8 @@
 //! ([`readouts`]). Everything here is plain Rust over the model and the
 //! analyses; nothing touches the DOM.
 
-// pub mod catalogue;
+pub mod catalogue;
 pub mod diagram_data;
 pub mod editor;
-// pub mod readouts;
+pub mod readouts;
 // pub mod url;
