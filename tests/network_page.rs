@@ -81,3 +81,77 @@ fn the_feeder_built_by_edits_finds_the_gfm_rating_that_stabilises_the_gfl_plant(
     let s = 0.5 * (lo + hi);
     assert!((s - 844.4).abs() < 1.0, "boundary at {s} VA");
 }
+
+mod url_round_trip {
+    use hvc::model::network::presets::{network_preset, NETWORK_PRESETS};
+    use hvc::page::network::url::{base64url_decode, decode, encode, NetUrlState, NetView};
+    use hvc::plot::diagram::DiagramHit;
+    use proptest::prelude::*;
+
+    prop_compose! {
+        fn state()(
+            preset in 0usize..3,
+            sets in prop::collection::vec((0usize..1000, 0.5f64..2.0), 0..4),
+            toggles in prop::collection::vec(0usize..100, 0..2),
+            drop_last_device in any::<bool>(),
+            locus in prop::option::of((0usize..1000, -3.0f64..3.0, -3.0f64..3.0)),
+            sel in 0usize..5,
+        ) -> Option<NetUrlState> {
+            let mut spec = network_preset(NETWORK_PRESETS[preset].name).unwrap();
+            let paths = spec.param_paths();
+            for (i, f) in sets {
+                let p = &paths[i % paths.len()];
+                let v = spec.get_param(p).unwrap();
+                let v = if v == 0.0 { f - 1.0 } else { v * f };
+                if spec.set_param(p, v).is_err() {
+                    return None;
+                }
+            }
+            for t in toggles {
+                let k = t % spec.devices.len();
+                spec.devices[k].in_service = !spec.devices[k].in_service;
+            }
+            if drop_last_device && spec.devices.len() > 1 {
+                spec.devices.pop();
+            }
+            if spec.validate().is_err() {
+                return None;
+            }
+            let paths = spec.param_paths();
+            let view = NetView {
+                locus: locus.map(|(i, a, b)| (paths[i % paths.len()].clone(), a, b)),
+                bus: Some(spec.devices[0].bus.clone()),
+                selected: match sel {
+                    0 => None,
+                    1 => Some(DiagramHit::Grid),
+                    2 => Some(DiagramHit::Device(spec.devices[0].name.clone())),
+                    3 => Some(DiagramHit::Line(spec.lines[0].name.clone())),
+                    _ => Some(DiagramHit::Bus(spec.devices[0].bus.clone())),
+                },
+            };
+            Some(NetUrlState { spec, view })
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        #[test]
+        fn a_link_reopens_the_same_view(s in state()) {
+            if let Some(s) = s {
+                let q = encode(&s);
+                prop_assert!(q.len() < 4000, "{} chars", q.len());
+                prop_assert_eq!(decode(&q).unwrap(), s);
+            }
+        }
+
+        #[test]
+        fn garbage_never_panics(q in "[a-z=&%:,.0-9A-Z_+-]{0,80}", b in prop::collection::vec(any::<u8>(), 0..60)) {
+            let _ = decode(&q);
+            let _ = decode(&format!("net=net-feeder&{q}"));
+            let text = String::from_utf8_lossy(&b).to_string();
+            let _ = base64url_decode(&text);
+            let _ = decode(&format!("spec={}", hvc::page::network::url::base64url_encode(&b)));
+        }
+    }
+}

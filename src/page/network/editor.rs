@@ -707,7 +707,7 @@ mod tests {
         assert_eq!(s.step.as_ref().unwrap().param.as_deref(), Some("lines.feed.Zg"));
         assert!(s.buses.iter().any(|b| b.name == "hub") && s.device("former").is_some());
         // The same network: the same operating point.
-        let before = feeder().operating_point().unwrap().devices[0].terminal.clone();
+        let before = feeder().operating_point().unwrap().devices[0].terminal;
         assert_eq!(ed.operating_point().unwrap().devices[0].terminal, before);
     }
 

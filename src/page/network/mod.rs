@@ -8,4 +8,4 @@ pub mod catalogue;
 pub mod diagram_data;
 pub mod editor;
 pub mod readouts;
-// pub mod url;
+pub mod url;
