@@ -73,7 +73,11 @@ pub struct StabilityReadout {
 /// The readout of a linearised network.
 pub fn stability(lin: &NetLinearisation) -> Result<StabilityReadout, AnalysisError> {
     let eigs = eigenvalues(&lin.a_pu)?;
-    let modes = network_modes(lin, &eigs);
+    stability_of_modes(&network_modes(lin, &eigs))
+}
+
+/// The readout of modes already read ([`network_modes`]: rightmost first).
+pub fn stability_of_modes(modes: &[NetMode]) -> Result<StabilityReadout, AnalysisError> {
     let right = modes.first().ok_or(AnalysisError::NoEigenvalues)?;
     let least =
         modes.iter().filter(|m| m.eigenvalue[1] > 1e-6).min_by(|a, b| a.damping.total_cmp(&b.damping)).unwrap_or(right);

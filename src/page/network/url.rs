@@ -329,8 +329,9 @@ fn pairs(key: &str, s: &str) -> Result<Vec<(String, String)>, UrlError> {
         .collect()
 }
 
-/// Keys of other views that share the URL and are skipped here.
-pub const SHARED_KEYS: [&str; 1] = ["view"];
+/// Keys of the page that share the URL and are skipped here: the view, and
+/// the network view's run and display settings (read by the page).
+pub const SHARED_KEYS: [&str; 4] = ["view", "step", "signal", "entry"];
 
 /// Reads a query string (with or without `?`). Every key must be one of
 /// this view's (or [`SHARED_KEYS`]), at most once; the scenario is

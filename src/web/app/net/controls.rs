@@ -5,7 +5,8 @@
 
 use super::super::{fmt_num, App};
 use super::NetStep;
-use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
+use crate::model::network::presets::NETWORK_PRESETS;
+use crate::page::network::editor::{Edit, NetworkEditor};
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
@@ -60,7 +61,8 @@ impl App {
         if let Some(s) = self.net_select("net-preset") {
             let mut opts: Vec<(String, String)> =
                 NETWORK_PRESETS.iter().map(|p| (p.name.to_string(), p.name.to_string())).collect();
-            if !NETWORK_PRESETS.iter().any(|p| p.name == net.preset) {
+            opts.push(("empty".into(), "empty: build your own".into()));
+            if !opts.iter().any(|p| p.0 == net.preset) {
                 opts.push((net.preset.clone(), format!("{} (edited)", net.preset)));
             }
             s.set_inner_html(&options_html(&opts, &net.preset));
@@ -70,17 +72,23 @@ impl App {
             .iter()
             .find(|p| p.name == net.preset)
             .map(|p| p.description.to_string())
-            .unwrap_or_else(|| "Your own network (edited or imported).".into());
-        let paths: Vec<(String, String)> = net.spec.param_paths().into_iter().map(|p| (p.clone(), p)).collect();
+            .unwrap_or_else(|| {
+                if net.preset == "empty" {
+                    "The infinite bus alone: add devices, lines and buses with the buttons below, then click them in the diagram to edit them.".into()
+                } else {
+                    "Your own network (edited or imported).".into()
+                }
+            });
+        let paths: Vec<(String, String)> = net.spec().param_paths().into_iter().map(|p| (p.clone(), p)).collect();
         let lines: Vec<(String, String)> =
-            net.spec.lines.iter().filter(|l| l.in_service).map(|l| (l.name.clone(), l.name.clone())).collect();
+            net.spec().lines.iter().filter(|l| l.in_service).map(|l| (l.name.clone(), l.name.clone())).collect();
         let buses: Vec<(String, String)> = net
-            .spec
+            .spec()
             .devices
             .iter()
             .filter(|d| d.in_service)
             .map(|d| (d.bus.clone(), format!("{} ({})", d.bus, d.name)))
-            .chain(net.spec.buses.iter().filter(|b| b.c > 0.0).map(|b| (b.name.clone(), format!("{} (floating)", b.name))))
+            .chain(net.spec().buses.iter().filter(|b| b.c > 0.0).map(|b| (b.name.clone(), format!("{} (floating)", b.name))))
             .collect();
         let (path, range, value, step, bus, entry, signal) = (
             net.path.clone(),
@@ -219,11 +227,12 @@ impl App {
 
     /// Loads a network preset.
     pub(in super::super) fn net_load_preset(&self, name: &str) {
-        match network_preset(name) {
-            Ok(spec) => {
+        let ed = if name == "empty" { Ok(NetworkEditor::empty()) } else { NetworkEditor::from_preset(name) };
+        match ed {
+            Ok(ed) => {
                 {
                     let mut inner = self.inner.borrow_mut();
-                    inner.net.spec = spec;
+                    inner.net.ed = ed;
                     inner.net.preset = name.into();
                     inner.net.adopt_preset_settings(name);
                 }
@@ -236,7 +245,7 @@ impl App {
 
     /// Puts another parameter on the slider, with a range around its value.
     fn net_set_path(&self, path: &str) {
-        let v = self.inner.borrow().net.spec.get_param(path);
+        let v = self.inner.borrow().net.spec().get_param(path);
         match v {
             Ok(v) => {
                 {
@@ -288,25 +297,17 @@ impl App {
     /// says why next to the box and keeps the last good network.
     fn net_apply_value(&self, v: f64) {
         let res = {
-            let inner = self.inner.borrow();
-            let net = &inner.net;
-            net.spec.with_param(&net.path, v)
+            let mut inner = self.inner.borrow_mut();
+            let net = &mut inner.net;
+            let path = net.path.clone();
+            net.ed.apply(&Edit::Set { path, value: v })
         };
         match res {
-            Ok(spec) => {
-                self.inner.borrow_mut().net.spec = spec;
+            Ok(()) => {
                 self.set_text("net-value-error", "");
                 self.net_recompute(false);
-                let ok = matches!(self.inner.borrow().net.now, Some(Ok(_)));
-                if !ok {
-                    let why = match &self.inner.borrow().net.now {
-                        Some(Err(e)) => e.clone(),
-                        _ => String::new(),
-                    };
-                    self.set_text("net-value-error", &format!("No operating point at this value: {why}."));
-                }
             }
-            Err(e) => self.set_text("net-value-error", &format!("{e}.")),
+            Err(e) => self.set_text("net-value-error", &format!("{}; the last good value is kept.", e.message)),
         }
     }
 
@@ -441,12 +442,15 @@ impl App {
     /// Loads a network file (or a single-device file as its one-device
     /// network), or says what is wrong with it.
     pub fn net_import_text(&self, name: &str, text: &str) {
-        match NetworkSpec::from_json(text).and_then(|s| s.validate_network().map(|_| s)) {
-            Ok(spec) => {
+        let ed = NetworkSpec::from_json(text)
+            .map_err(|e| e.to_string())
+            .and_then(|spec| NetworkEditor::new(spec).map_err(|e| e.message));
+        match ed {
+            Ok(ed) => {
                 {
                     let mut inner = self.inner.borrow_mut();
                     let stem = name.trim_end_matches(".json").to_string();
-                    inner.net.spec = spec;
+                    inner.net.ed = ed;
                     inner.net.preset = if stem.is_empty() { "custom".into() } else { stem };
                     let p = inner.net.preset.clone();
                     inner.net.adopt_preset_settings(&p);

@@ -26,7 +26,7 @@ pub fn dominant(m: &NetMode) -> &str {
 
 /// A label for an owner: the device's name and mode, or "lines and buses".
 fn owner_label(net: &NetView, name: &str) -> String {
-    match net.spec.device(name) {
+    match net.spec().device(name) {
         Some(d) => format!("{name} ({})", super::mode_name(d.mode)),
         None => "lines and buses".into(),
     }
@@ -61,7 +61,7 @@ impl App {
             // One series per owner, in device order, so the legend reads
             // like the diagram.
             let owners: Vec<String> = net
-                .spec
+                .spec()
                 .devices
                 .iter()
                 .map(|d| d.name.clone())
@@ -216,7 +216,7 @@ impl App {
         match &net.bode {
             Some(Ok((pts, zbase))) => {
                 let dev_color = net
-                    .spec
+                    .spec()
                     .devices
                     .iter()
                     .find(|d| d.bus == net.bus && d.in_service)

@@ -20,10 +20,13 @@ mod draw;
 
 use super::App;
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::network::modal::{linearise_network, network_modes, NetMode};
+use crate::analysis::network::modal::{linearise_network, network_modes, NetLinearisation, NetMode};
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
-use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
-use crate::model::network::{NetworkOperatingPoint, NetworkSpec};
+use crate::model::network::presets::NETWORK_PRESETS;
+use crate::model::network::NetworkSpec;
+use crate::page::network::editor::{has_states, NetworkEditor};
+use crate::page::network::url::{decode, encode, NetUrlState, NetView as UrlView};
+use crate::plot::diagram::DiagramHit;
 use crate::page::catalogue::round_sig;
 use crate::plot::palette::device_color;
 use crate::plot::pole_map::PlotFrame;
@@ -50,10 +53,10 @@ pub enum NetStep {
 
 /// The reading at the current value: poles, modes, the operating point.
 pub struct NetNow {
+    pub lin: NetLinearisation,
     pub eigs: Vec<Complex64>,
     /// One per eigenvalue with `Im >= 0`, rightmost first.
     pub modes: Vec<NetMode>,
-    pub op: NetworkOperatingPoint,
     pub max_re: f64,
 }
 
@@ -81,8 +84,8 @@ pub struct NetView {
     pub live: bool,
     /// The preset the network started from (`custom` after an import).
     pub preset: String,
-    /// The last good network.
-    pub spec: NetworkSpec,
+    /// The last good network (every edit goes through it).
+    pub ed: NetworkEditor,
     /// The locus parameter's path and range.
     pub path: String,
     pub range: (f64, f64),
@@ -95,9 +98,8 @@ pub struct NetView {
     pub signal: String,
     /// The selected pole (1/s).
     pub selected: Option<Complex64>,
-    /// What the editor shows: `device:NAME`, `line:NAME`, `bus:NAME`, or
-    /// nothing.
-    pub editing: Option<String>,
+    /// What the editor shows (a device, line or bus), or nothing.
+    pub editing: Option<DiagramHit>,
     pub now: Option<Result<NetNow, String>>,
     pub loci: Option<(String, Rc<Locus>)>,
     /// The admittances at `bus` and the system's impedance base (ohm).
@@ -112,11 +114,11 @@ pub struct NetView {
 impl Default for NetView {
     fn default() -> Self {
         let p = &NETWORK_PRESETS[1];
-        let spec = network_preset(p.name).expect("the shipped presets parse");
+        let ed = NetworkEditor::from_preset(p.name).unwrap_or_else(|_| NetworkEditor::empty());
         let mut v = NetView {
             live: false,
             preset: p.name.into(),
-            spec,
+            ed,
             path: String::new(),
             range: (0.0, 1.0),
             step: NetStep::Param(0.0),
@@ -140,23 +142,28 @@ impl Default for NetView {
 }
 
 impl NetView {
+    /// The last good network.
+    pub fn spec(&self) -> &NetworkSpec {
+        self.ed.spec()
+    }
+
     /// The preset's locus parameter, step and a bus with a device.
     pub fn adopt_preset_settings(&mut self, name: &str) {
         if let Some(p) = NETWORK_PRESETS.iter().find(|p| p.name == name) {
             self.path = p.locus.0.into();
             self.range = (p.locus.1, p.locus.2);
         } else {
-            self.path = self.spec.param_paths().into_iter().find(|p| p.starts_with("lines.")).unwrap_or_default();
+            self.path = self.spec().param_paths().into_iter().find(|p| p.starts_with("lines.")).unwrap_or_default();
             let v = self.value();
             self.range = (v * 0.5, v * 1.5);
         }
-        self.step = match self.spec.step.as_ref().and_then(|s| s.trip.clone()) {
+        self.step = match self.spec().step.as_ref().and_then(|s| s.trip.clone()) {
             Some(l) => NetStep::Trip(l),
             None => NetStep::Param(
-                self.spec.step.as_ref().and_then(|s| s.to).unwrap_or_else(|| round_sig(self.value() * 1.1, 3)),
+                self.spec().step.as_ref().and_then(|s| s.to).unwrap_or_else(|| round_sig(self.value() * 1.1, 3)),
             ),
         };
-        self.bus = self.spec.devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
+        self.bus = self.spec().devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
         self.selected = None;
         self.editing = None;
         self.loci = None;
@@ -165,12 +172,12 @@ impl NetView {
 
     /// The current value of the locus parameter (NaN if the path is gone).
     pub fn value(&self) -> f64 {
-        self.spec.get_param(&self.path).unwrap_or(f64::NAN)
+        self.spec().get_param(&self.path).unwrap_or(f64::NAN)
     }
 
     /// The network the run and the export use: the spec with its step.
     pub fn spec_with_step(&self) -> NetworkSpec {
-        let mut s = self.spec.clone();
+        let mut s = self.spec().clone();
         let t = s.step.as_ref().map(|st| st.t).unwrap_or(1.0);
         s.step = Some(match &self.step {
             NetStep::Param(to) => crate::model::network::spec::NetStepSpec {
@@ -189,7 +196,7 @@ impl NetView {
     /// What the loci depend on: the network with the parameter's own value
     /// blanked, the path and the range.
     pub fn loci_key(&self) -> String {
-        let mut s = self.spec.clone();
+        let mut s = self.spec().clone();
         s.step = None;
         if let Ok(v) = s.param_mut(&self.path) {
             *v = 0.0;
@@ -212,32 +219,41 @@ impl NetView {
     /// The colour of device `name` (its mode's hue, shaded by how many
     /// devices of that mode come before it); grey for the network.
     pub fn color_of(&self, name: &str) -> (u8, u8, u8) {
-        let Some(k) = self.spec.devices.iter().position(|d| d.name == name) else {
+        let Some(k) = self.spec().devices.iter().position(|d| d.name == name) else {
             return crate::plot::palette::NETWORK;
         };
-        let mode = self.spec.devices[k].mode;
-        let nth = self.spec.devices[..k].iter().filter(|d| d.mode == mode).count();
+        let mode = self.spec().devices[k].mode;
+        let nth = self.spec().devices[..k].iter().filter(|d| d.mode == mode).count();
         device_color(mode_name(mode), nth)
     }
 
     /// Recomputes the poles, modes and bus admittances at the current value.
     pub fn compute_now(&mut self) {
-        let lin = linearise_network(&self.spec).map_err(|e| e.to_string());
-        let now = lin.as_ref().map_err(|e| e.clone()).and_then(|lin| {
-            let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
-            let modes = network_modes(lin, &eigs);
-            let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
-            Ok(NetNow { eigs, modes, op: lin.op.clone(), max_re })
-        });
-        self.bode = Some(match &lin {
-            Err(e) => Err(e.clone()),
-            Ok(lin) => {
-                cut_at_bus(lin, &self.bus)
-                    .and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase)))
-                    .map_err(|e| e.to_string())
+        if !has_states(self.spec()) {
+            let why = "the network has no device in service yet: add one (Add device) or pick a preset".to_string();
+            self.bode = Some(Err(why.clone()));
+            self.now = Some(Err(why));
+            return;
+        }
+        let lin = match linearise_network(self.spec()) {
+            Ok(l) => l,
+            Err(e) => {
+                self.bode = Some(Err(e.to_string()));
+                self.now = Some(Err(e.to_string()));
+                return;
             }
+        };
+        self.bode = Some(
+            cut_at_bus(&lin, &self.bus).and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase))).map_err(|e| e.to_string()),
+        );
+        self.now = Some(match eigenvalues(&lin.a_pu) {
+            Ok(eigs) => {
+                let modes = network_modes(&lin, &eigs);
+                let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+                Ok(NetNow { lin, eigs, modes, max_re })
+            }
+            Err(e) => Err(e.to_string()),
         });
-        self.now = Some(now);
     }
 }
 
@@ -334,10 +350,19 @@ impl App {
             if n.loci.as_ref().is_some_and(|l| l.0 == key) {
                 return;
             }
+            if n.path.is_empty() || !has_states(n.spec()) {
+                drop(inner);
+                self.cancel_job("net-loci");
+                self.inner.borrow_mut().net.loci = None;
+                if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+                    let _ = c.set_attribute("data-loci-state", "done");
+                }
+                return;
+            }
             if inner.off.current.get("net-loci").is_some_and(|c| c.job.key == key && !c.done) {
                 return; // already on its way
             }
-            let mut s = n.spec.clone();
+            let mut s = n.spec().clone();
             s.step = None;
             (key, s.to_json(), n.path.clone(), n.range)
         };
@@ -478,10 +503,27 @@ pub fn from_query(search: &str) -> (bool, crate::page::state::PageState, NetView
 }
 
 impl NetView {
-    /// INTERIM codec: preset, path, range, value.
+    /// The view from the network part of the page's query (see
+    /// [`crate::page::network::url`]; `step`, `signal` and `entry` are read
+    /// here). Anything unusable is a sentence, and the default network is
+    /// shown instead.
     pub fn from_query(q: &str) -> (NetView, Vec<String>) {
         let mut v = NetView::default();
         let mut errors = Vec::new();
+        let state = match decode(q) {
+            Ok(s) => s,
+            Err(e) => {
+                errors.push(format!("The network in the URL could not be read ({e}); showing {}.", v.preset));
+                return (v, errors);
+            }
+        };
+        let ed = match NetworkEditor::new(state.spec) {
+            Ok(ed) => ed,
+            Err(e) => {
+                errors.push(format!("The network in the URL is not usable ({}); showing {}.", e.message, v.preset));
+                return (v, errors);
+            }
+        };
         let pairs: Vec<(String, String)> = q
             .split('&')
             .filter(|kv| !kv.is_empty())
@@ -490,20 +532,60 @@ impl NetView {
                 (crate::page::url::decode(k), crate::page::url::decode(x))
             })
             .collect();
-        if let Some((_, p)) = pairs.iter().find(|(k, _)| k == "net") {
-            match network_preset(p) {
-                Ok(spec) => {
-                    v.spec = spec;
-                    v.preset = p.clone();
-                    v.adopt_preset_settings(p);
+        let get = |k: &str| pairs.iter().find(|(a, _)| a == k).map(|(_, b)| b.clone());
+        v.ed = ed;
+        v.preset = get("net").unwrap_or_else(|| "custom".into());
+        let p = v.preset.clone();
+        v.adopt_preset_settings(&p);
+        if let Some((path, from, to)) = state.view.locus {
+            v.path = path;
+            v.range = (from, to);
+        }
+        if let Some(b) = state.view.bus {
+            v.bus = b;
+        }
+        v.editing = state.view.selected;
+        match get("step").as_deref().map(|s| s.split_once(':').unwrap_or((s, ""))) {
+            None => {}
+            Some(("trip", l)) if v.spec().line(l).is_some() => v.step = NetStep::Trip(l.to_string()),
+            Some(("to", x)) if x.parse::<f64>().is_ok_and(f64::is_finite) => {
+                v.step = NetStep::Param(x.parse().unwrap_or(0.0))
+            }
+            Some((a, b)) => errors.push(format!(
+                "URL parameter step: \u{201c}{a}:{b}\u{201d} is neither to:VALUE nor trip:LINE of this network; kept the preset's."
+            )),
+        }
+        let checks: [(&str, &[&str]); 2] = [("signal", &["p", "q", "v", "w"]), ("entry", &["yp", "ym", "dd", "dq", "qd", "qq"])];
+        for (key, allowed) in checks {
+            if let Some(x) = get(key) {
+                if allowed.contains(&x.as_str()) {
+                    if key == "signal" {
+                        v.signal = x;
+                    } else {
+                        v.entry = x;
+                    }
+                } else {
+                    errors.push(format!("URL parameter {key}: \u{201c}{x}\u{201d} is not one of {}.", allowed.join(", ")));
                 }
-                Err(e) => errors.push(format!("URL parameter net: {e}")),
             }
         }
         (v, errors)
     }
 
+    /// The network view as a query string (without `?`).
     pub fn to_query(&self) -> String {
-        format!("view=network&net={}", self.preset)
+        let state = NetUrlState {
+            spec: self.spec().clone(),
+            view: UrlView {
+                locus: Some((self.path.clone(), self.range.0, self.range.1)),
+                bus: (!self.bus.is_empty()).then(|| self.bus.clone()),
+                selected: self.editing.clone(),
+            },
+        };
+        let step = match &self.step {
+            NetStep::Param(to) => format!("to:{to}"),
+            NetStep::Trip(l) => format!("trip:{}", crate::page::network::url::pct_encode(l)),
+        };
+        format!("view=network&{}&step={step}&signal={}&entry={}", encode(&state), self.signal, self.entry)
     }
 }
