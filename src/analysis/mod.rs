@@ -4,6 +4,7 @@
 pub mod admittance;
 pub mod assignment;
 pub mod eigen;
+pub mod eigvec;
 pub mod error;
 pub mod gnc;
 pub mod hqr;
@@ -14,6 +15,7 @@ pub mod network;
 pub mod passive;
 pub mod port;
 pub mod scan;
+pub mod sensitivity;
 pub mod sweep;
 // Time domain: integrator, equilibrium after a step, runs, oscillation reading.
 pub mod equilibrium;

@@ -10,6 +10,7 @@ pub mod network;
 pub mod presets;
 pub mod reproduce;
 pub mod scan;
+pub mod sensitivity;
 pub mod sim;
 pub mod sweep;
 
@@ -207,6 +208,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "map" => map::run(argv),
         "robust" => map::run_robust(argv),
         "scan" => scan::run(argv),
+        "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
@@ -253,6 +255,9 @@ commands:
 
   robust FILE --param PATH:A:B:N --over PATH:C:D:M   the intervals of one parameter that keep the system
                                  stable for every value of another (e.g. --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30)
+
+  sensitivity FILE [--top K]     d lambda/dp and p d lambda/dp of the K least-damped modes (default 3) to every
+                                 parameter path, ranked by |Re| with the direction that damps the mode
 
   reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
 

@@ -1,0 +1,54 @@
+//! `hvc sensitivity FILE|--preset P [--mode M] [--top K]`: the
+//! sensitivities of the K least-damped modes (default 3) to every parameter
+//! path of the scenario (see [`crate::analysis::sensitivity`]). A network
+//! file or preset reports network paths (`devices.inv1.ctrl.kpv`,
+//! `lines.L1.Zg`), a single-device scenario single-device paths (`Zg`,
+//! `ctrl.kpv`, `op.P`).
+
+use super::network::load_network;
+use super::{load_scenario, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::sensitivity::{least_damped_sensitivities, scenario_least_damped_sensitivities, ModeSensitivity};
+use serde_json::{json, Value};
+
+/// The method in one sentence, written into the output.
+pub const METHOD: &str = "d lambda/dp = w^H (dA/dp) v / (w^H v) with w, v the left and right eigenvectors at the nominal point, dA/dp by fourth-order differences of the exact (complex-step) Jacobian along the re-solved operating point (power flow and device initialisation at each p); scaled = p d lambda/dp, the change for a 100 % change of p";
+
+/// `--top K`, 1 <= K <= 1000 (default 3).
+fn top(args: &Args) -> Result<usize, CliError> {
+    match args.get("top") {
+        None => Ok(3),
+        Some(s) => s
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|k| (1..=1000).contains(k))
+            .ok_or_else(|| CliError(format!("--top: a whole number in 1..=1000, got \"{s}\""))),
+    }
+}
+
+fn mode_json(m: &ModeSensitivity) -> Value {
+    json!({
+        "lambda": m.lambda,
+        "f_hz": m.f_hz,
+        "damping": m.damping,
+        "condition": m.condition,
+        "sensitivities": m.sensitivities,
+        "ranking": m.ranked(),
+        "skipped": m.skipped,
+    })
+}
+
+pub fn run(argv: &[String]) -> Result<Value, CliError> {
+    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "top"], &[])?;
+    let k = top(&args)?;
+    let (network, modes) = match load_network(&args, false)? {
+        Some(spec) => (true, least_damped_sensitivities(&spec, k)?),
+        None => (false, scenario_least_damped_sensitivities(&load_scenario(&args)?, k)?),
+    };
+    Ok(json!({
+        "network": network,
+        "method": METHOD,
+        "modes_chosen": "the K least-damped modes: one per conjugate pair (Im >= 0), damping ratio -Re/|lambda| ascending, ties by Re descending",
+        "modes": modes.iter().map(mode_json).collect::<Vec<_>>(),
+    }))
+}
