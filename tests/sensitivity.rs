@@ -433,3 +433,28 @@ mod cli {
         }
     }
 }
+
+#[test]
+fn a_scenario_re_solved_as_itself_equals_its_one_device_network() {
+    // scenario_sensitivities re-solves single-device paths with the
+    // single-device operating point; network_sensitivities on the same
+    // scenario's one-device network re-solves everything by power flow.
+    for mode in [Mode::GFM, Mode::GFL, Mode::HYB_DROOP, Mode::HYB_PLL] {
+        let (sc, spec) = single("paper-demo", mode);
+        let l = least_damped(&network_eigenvalues(&spec).unwrap(), 2);
+        let a = scenario_sensitivities(&sc, &l).unwrap();
+        let b = network_sensitivities(&spec, &l).unwrap();
+        for (ma, mb) in a.iter().zip(&b) {
+            assert_eq!(ma.lambda, mb.lambda);
+            assert_eq!(ma.sensitivities.len(), mb.sensitivities.len());
+            for (x, y) in ma.sensitivities.iter().zip(&mb.sensitivities) {
+                assert_eq!(x.param, single_device_path(&y.param));
+                assert_eq!(x.stencil, y.stencil);
+                let (dx, dy) = (c(x.d_lambda), c(y.d_lambda));
+                let scale = if x.value != 0.0 { x.value.abs() } else { 1.0 };
+                let tol = 1e-7 * dy.norm() + 1e-9 * c(ma.lambda).norm() / scale;
+                assert!((dx - dy).norm() <= tol, "{mode} {}: {dx} vs {dy}", x.param);
+            }
+        }
+    }
+}

@@ -51,8 +51,9 @@ use super::network::modal::linearise_network;
 use crate::model::error::ModelError;
 use crate::model::network::init::solve_network;
 use crate::model::network::spec::{SINGLE_DEVICE, SINGLE_LINE};
-use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
-use crate::model::{Dynamics, Scenario};
+use crate::model::network::{NetworkParams, NetworkSpec};
+use crate::model::operating_point::solve;
+use crate::model::{Dynamics, Params, Scenario};
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt;
@@ -235,7 +236,7 @@ struct Scratch {
 }
 
 /// `J u` at `x0` by one complex step along `u`.
-fn jac_times(sys: &NetworkSystem, x0: &[f64], u: &[f64], sc: &mut Scratch, out: &mut [f64]) {
+fn jac_times<D: Dynamics>(sys: &D, x0: &[f64], u: &[f64], sc: &mut Scratch, out: &mut [f64]) {
     for ((xc, &x), &ui) in sc.x.iter_mut().zip(x0).zip(u) {
         *xc = Complex64::new(x, CSTEP * ui);
     }
@@ -246,7 +247,7 @@ fn jac_times(sys: &NetworkSystem, x0: &[f64], u: &[f64], sc: &mut Scratch, out: 
 }
 
 /// `s_k = l_k J v_k` for every target at a solved point.
-fn project(sys: &NetworkSystem, x0: &[f64], targets: &[Target]) -> Vec<Complex64> {
+fn project<D: Dynamics>(sys: &D, x0: &[f64], targets: &[Target]) -> Vec<Complex64> {
     let n = x0.len();
     let mut sc = Scratch { x: vec![Complex64::new(0.0, 0.0); n], f: vec![Complex64::new(0.0, 0.0); n] };
     let (mut jr, mut ji) = (vec![0.0; n], vec![0.0; n]);
@@ -262,11 +263,49 @@ fn project(sys: &NetworkSystem, x0: &[f64], targets: &[Target]) -> Vec<Complex64
 
 /// The nominal point: the (normalised) scenario, its state names, the
 /// targets and their projections there.
+///
+/// A single-device scenario is also kept as such: its one-device network
+/// has the same states in the same order and units and the same equation
+/// (src/model/network/system.rs), and the single-device operating point
+/// (closed-form PCC voltage, then the same device initialisation) costs a
+/// tenth of the network's (power flow by Newton, assembly, state names), so
+/// every path the single-device scenario has is re-solved that way; `S`
+/// and `grid.V`, which it has not, go through the network.
 struct Nominal {
     spec: NetworkSpec,
     names: Vec<String>,
     targets: Vec<Target>,
     s0: Vec<Complex64>,
+    single: Option<SingleNominal>,
+}
+
+/// The single-device form of the nominal point.
+struct SingleNominal {
+    sc: Scenario,
+    names: Vec<&'static str>,
+    s0: Vec<Complex64>,
+}
+
+/// The single-device scenario with `Lg` written as `Zg` and `Rg_pu` as
+/// `Rg` (ohm), as [`normalise`] does for a network.
+fn normalise_single(sc: &Scenario) -> Result<Scenario, ModelError> {
+    let mut s = sc.clone();
+    if s.lg.is_some() {
+        s.zg = sc.get_param("Zg")?;
+        s.lg = None;
+    }
+    if let Some(r) = s.rg_pu {
+        s.rg = r * crate::model::params::Base::from_scenario(sc).zbase;
+        s.rg_pu = None;
+    }
+    Ok(s)
+}
+
+/// The single-device path of a one-device network path, if the
+/// single-device scenario has it (`S` and `grid.V` it has not).
+fn scenario_path(path: &str) -> Option<String> {
+    let p = single_device_path(path);
+    (p != "S" && p != path).then_some(p)
 }
 
 /// The scenario with every line's `Lg` written as `Zg` and `Rg_pu` as `Rg`
@@ -291,7 +330,9 @@ fn normalise(spec: &NetworkSpec) -> Result<NetworkSpec, ModelError> {
 }
 
 impl Nominal {
-    fn new(spec: &NetworkSpec, lambdas: &[Complex64]) -> Result<Nominal, AnalysisError> {
+    /// `single`: the single-device scenario `spec` is the one-device
+    /// network of (already normalised).
+    fn new(spec: &NetworkSpec, single: Option<Scenario>, lambdas: &[Complex64]) -> Result<Nominal, AnalysisError> {
         let spec = normalise(spec)?;
         let lin = linearise_network(&spec)?;
         let eigs = eigenvalues(&lin.a_pu)?;
@@ -301,7 +342,9 @@ impl Nominal {
         let mut targets = Vec::with_capacity(lambdas.len());
         for &want in lambdas {
             if !(want.re.is_finite() && want.im.is_finite()) {
-                return Err(AnalysisError::Failed(format!("sensitivity: the selected eigenvalue {want} is not finite")));
+                return Err(AnalysisError::Failed(format!(
+                    "sensitivity: the selected eigenvalue {want} is not finite"
+                )));
             }
             // Snap to the nearest eigenvalue of the nominal matrix.
             let lambda = eigs
@@ -313,24 +356,68 @@ impl Nominal {
             targets.push(Target::new(&pair, &lin.system.scales));
         }
         let s0 = project(&lin.system, &lin.x0, &targets);
-        Ok(Nominal { spec, names: lin.system.names, targets, s0 })
+        let single = match single {
+            Some(sc) => {
+                let (sys, x0, _) = solve(&Params::from_scenario(&sc)?)?;
+                if sys.layout.n != lin.system.n {
+                    return Err(AnalysisError::Failed(format!(
+                        "sensitivity: the single-device model has {} states, its one-device network {}",
+                        sys.layout.n, lin.system.n
+                    )));
+                }
+                let s0 = project(&sys, &x0, &targets);
+                Some(SingleNominal { sc, names: sys.layout.names, s0 })
+            }
+            None => None,
+        };
+        Ok(Nominal { spec, names: lin.system.names, targets, s0, single })
     }
 
-    /// The projections at `path = value`, operating point re-solved.
-    fn at(&self, path: &str, value: f64) -> Result<Vec<Complex64>, SkipReason> {
+    /// The projections at `path = value`, operating point re-solved, and
+    /// whether the single-device form computed them.
+    fn at(&self, path: &str, value: f64) -> Result<(Vec<Complex64>, bool), SkipReason> {
+        if let (Some(single), Some(p)) = (&self.single, scenario_path(path)) {
+            let mut sc = single.sc.clone();
+            *sc.param_mut(&p).map_err(SkipReason::Model)? = value;
+            // Params::from_scenario validates the whole scenario.
+            let params = Params::from_scenario(&sc).map_err(SkipReason::Model)?;
+            let (sys, x0, _) = solve(&params).map_err(SkipReason::Model)?;
+            if sys.layout.names != single.names {
+                return Err(SkipReason::Structure { nominal: single.names.len(), perturbed: sys.layout.n });
+            }
+            return Ok((project(&sys, &x0, &self.targets), true));
+        }
         let spec = self.spec.with_param(path, value).map_err(SkipReason::Model)?;
         let np = NetworkParams::from_spec(&spec).map_err(SkipReason::Model)?;
         let (sys, x0, _) = solve_network(&np).map_err(SkipReason::Model)?;
         if sys.names != self.names {
             return Err(SkipReason::Structure { nominal: self.names.len(), perturbed: sys.names.len() });
         }
-        Ok(project(&sys, &x0, &self.targets))
+        Ok((project(&sys, &x0, &self.targets), false))
     }
 
     /// The projections at `p0 + k h` for each `k`, stopping at the first
-    /// failure.
-    fn stencil_points(&self, path: &str, p0: f64, h: f64, ks: &[f64]) -> Result<Vec<Vec<Complex64>>, SkipReason> {
-        ks.iter().map(|k| self.at(path, p0 + k * h)).collect()
+    /// failure, and the nominal projections of the form that computed
+    /// them (for the one-sided stencils).
+    fn stencil_points(
+        &self,
+        path: &str,
+        p0: f64,
+        h: f64,
+        ks: &[f64],
+    ) -> Result<(Vec<Vec<Complex64>>, &[Complex64]), SkipReason> {
+        let mut single = false;
+        let mut out = Vec::with_capacity(ks.len());
+        for k in ks {
+            let (s, by_single) = self.at(path, p0 + k * h)?;
+            single = by_single;
+            out.push(s);
+        }
+        let s0 = match (&self.single, single) {
+            (Some(sn), true) => &sn.s0,
+            _ => &self.s0,
+        };
+        Ok((out, s0))
     }
 
     /// `d s_k / dp` for every target: central, else forward, else backward.
@@ -338,7 +425,7 @@ impl Nominal {
         let h = if p0 != 0.0 { REL_STEP * p0.abs() } else { ABS_STEP };
         let nt = self.targets.len();
         let central = match self.stencil_points(path, p0, h, &[-2.0, -1.0, 1.0, 2.0]) {
-            Ok(s) => {
+            Ok((s, _)) => {
                 let d = (0..nt).map(|t| (s[0][t] - 8.0 * s[1][t] + 8.0 * s[2][t] - s[3][t]) / (12.0 * h)).collect();
                 return Ok((d, Stencil::Central, h));
             }
@@ -348,10 +435,10 @@ impl Nominal {
         for (sign, stencil) in [(1.0, Stencil::Forward), (-1.0, Stencil::Backward)] {
             let hs = sign * h;
             match self.stencil_points(path, p0, hs, &[1.0, 2.0, 3.0, 4.0]) {
-                Ok(s) => {
+                Ok((s, s0)) => {
                     let d = (0..nt)
                         .map(|t| {
-                            (-25.0 * self.s0[t] + 48.0 * s[0][t] - 36.0 * s[1][t] + 16.0 * s[2][t] - 3.0 * s[3][t])
+                            (-25.0 * s0[t] + 48.0 * s[0][t] - 36.0 * s[1][t] + 16.0 * s[2][t] - 3.0 * s[3][t])
                                 / (12.0 * hs)
                         })
                         .collect();
@@ -385,11 +472,8 @@ impl Nominal {
 /// a selected eigenvalue is not finite, or its eigenvectors cannot be
 /// computed. A parameter that cannot be differentiated is not an error: it
 /// is listed in [`ModeSensitivity::skipped`].
-pub fn network_sensitivities(
-    spec: &NetworkSpec,
-    lambdas: &[Complex64],
-) -> Result<Vec<ModeSensitivity>, AnalysisError> {
-    sensitivities_named(spec, lambdas, &|p: &str| p.to_string())
+pub fn network_sensitivities(spec: &NetworkSpec, lambdas: &[Complex64]) -> Result<Vec<ModeSensitivity>, AnalysisError> {
+    sensitivities_named(spec, None, lambdas, &|p: &str| p.to_string())
 }
 
 /// The same for a single-device scenario (as its one-device network),
@@ -398,7 +482,8 @@ pub fn network_sensitivities(
 /// `grid.V` keeps its network name). Every name is accepted by
 /// [`crate::model::network::path::network_path`], so `hvc map` takes it.
 pub fn scenario_sensitivities(sc: &Scenario, lambdas: &[Complex64]) -> Result<Vec<ModeSensitivity>, AnalysisError> {
-    sensitivities_named(&NetworkSpec::from_single(sc), lambdas, &single_device_path)
+    let sc = normalise_single(sc)?;
+    sensitivities_named(&NetworkSpec::from_single(&sc), Some(sc), lambdas, &single_device_path)
 }
 
 /// A one-device network path in single-device form: `lines.line.Zg` ->
@@ -418,17 +503,19 @@ pub fn least_damped_sensitivities(spec: &NetworkSpec, k: usize) -> Result<Vec<Mo
 /// The `k` least-damped modes of a single-device scenario and their
 /// sensitivities (single-device names).
 pub fn scenario_least_damped_sensitivities(sc: &Scenario, k: usize) -> Result<Vec<ModeSensitivity>, AnalysisError> {
-    let spec = NetworkSpec::from_single(sc);
+    let sc = normalise_single(sc)?;
+    let spec = NetworkSpec::from_single(&sc);
     let lambdas = least_damped(&super::network::modal::network_eigenvalues(&spec)?, k);
-    sensitivities_named(&spec, &lambdas, &single_device_path)
+    sensitivities_named(&spec, Some(sc), &lambdas, &single_device_path)
 }
 
 fn sensitivities_named(
     spec: &NetworkSpec,
+    single: Option<Scenario>,
     lambdas: &[Complex64],
     name: &dyn Fn(&str) -> String,
 ) -> Result<Vec<ModeSensitivity>, AnalysisError> {
-    let nominal = Nominal::new(spec, lambdas)?;
+    let nominal = Nominal::new(spec, single, lambdas)?;
     let mut out: Vec<ModeSensitivity> = nominal
         .targets
         .iter()
