@@ -516,6 +516,9 @@ fn sensitivities_named(
     name: &dyn Fn(&str) -> String,
 ) -> Result<Vec<ModeSensitivity>, AnalysisError> {
     let nominal = Nominal::new(spec, single, lambdas)?;
+    if lambdas.is_empty() {
+        return Ok(vec![]);
+    }
     let mut out: Vec<ModeSensitivity> = nominal
         .targets
         .iter()
