@@ -105,3 +105,19 @@ fn garbage_urls_never_panic_and_keep_a_valid_scenario() {
         st.scenario(Mode::GFL).validate().unwrap_or_else(|e| panic!("{q:?}: {e}"));
     }
 }
+
+#[test]
+fn sliders_never_panic_on_nan_or_reversed_ranges() {
+    use hvc::page::catalogue::Slider;
+    for s in [
+        Slider::Lin { min: f64::NAN, max: f64::NAN, step: 1.0 },
+        Slider::Lin { min: 2.0, max: 1.0, step: 1.0 },
+        Slider::Log { min: f64::NAN, max: 1.0, zero: false },
+        Slider::Log { min: 0.0, max: -1.0, zero: true },
+    ] {
+        for v in [f64::NAN, 0.5, -1.0, f64::INFINITY] {
+            let p = s.pos_of(v);
+            assert!(p.is_finite() || v.is_nan(), "{s:?} {v} -> {p}");
+        }
+    }
+}

@@ -57,9 +57,17 @@ impl Slider {
     /// Value -> range-input position.
     pub fn pos_of(&self, v: f64) -> f64 {
         match *self {
-            Slider::Lin { min, max, .. } => v.clamp(min, max),
+            // `clamp` panics on a NaN or reversed range: never here.
+            Slider::Lin { min, max, .. } if min <= max => v.clamp(min, max),
+            Slider::Lin { min, .. } => {
+                if min.is_finite() {
+                    min
+                } else {
+                    0.0
+                }
+            }
             Slider::Log { min, max, .. } => {
-                if !(v > 0.0) {
+                if !(v > 0.0 && min > 0.0 && max > min) {
                     return 0.0;
                 }
                 ((v.ln() - min.ln()) / (max.ln() - min.ln()) * LOG_STEPS).clamp(0.0, LOG_STEPS).round()

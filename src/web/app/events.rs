@@ -88,7 +88,11 @@ impl App {
         on(&window, "resize", move || {
             forget_canvas_sizes();
             a.inner.borrow_mut().pf_key.clear();
-            a.redraw_all()
+            if a.inner.borrow().view_network {
+                a.net_redraw_everything();
+            } else {
+                a.redraw_all()
+            }
         })?;
         Ok(())
     }

@@ -42,6 +42,9 @@ pub fn parse_value(text: &str, what: &str) -> Result<f64, String> {
 /// is positive and spans a decade or more.
 pub fn value_slider(range: (f64, f64)) -> Slider {
     let (lo, hi) = (range.0.min(range.1), range.0.max(range.1));
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Slider::Lin { min: 0.0, max: 1.0, step: 0.001 };
+    }
     if lo > 0.0 && hi / lo >= 10.0 {
         Slider::Log { min: lo, max: hi, zero: false }
     } else {

@@ -91,7 +91,13 @@ impl App {
         };
         let spec = net.spec().clone();
         let op = net.ed.operating_point().cloned();
+        let (w, h) = (canvas.client_width(), canvas.client_height());
+        let key = format!("{}|{:?}|{highlight:?}|{w}x{h}", spec.to_json(), op.as_ref().map(|o| format!("{o:?}")));
+        if key == net.diagram_key {
+            return;
+        }
         drop(inner);
+        self.inner.borrow_mut().net.diagram_key = key;
         let res = draw_on(&canvas, |area, ratio| {
             let data = diagram_data(&spec, op.as_ref(), highlight.clone(), PowerUnits::Pu, ratio);
             draw_diagram(area, &data)
@@ -170,7 +176,7 @@ impl App {
                         );
                         h += &select("mode", "Mode", &modes_opts(), mode_name(d.mode));
                         h += &format!(
-                            "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label></div>",
+                            "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
                             if d.in_service { " checked" } else { "" }
                         );
                         h += &field("S", "Rating S (VA)", &fmt_num(spec.rating(d)));
@@ -220,7 +226,7 @@ impl App {
                             esc(&l.to)
                         );
                         h += &format!(
-                            "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label></div>",
+                            "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
                             if l.in_service { " checked" } else { "" }
                         );
                         h += &field("Zg", "Reactance X<sub>g</sub> (pu)", &fmt_num(spec.get_param(&format!("lines.{n}.Zg")).unwrap_or(f64::NAN)));
@@ -281,6 +287,7 @@ impl App {
                     h += &field("bus", "At bus (a new name makes a new bus)", &fresh("B", &bus_names));
                     h += &select("connect", "connected to", &buses, &to);
                     h += &field("Zg", "through a line of X<sub>g</sub> (pu)", "0.05");
+                    h += &field("Rg", "and R<sub>g</sub> (&Omega;)", "0.05");
                     h += &field("S", "Rating S (VA)", "1000");
                     h += &field("op.P", "P (pu of its rating)", "0");
                     h += &field("op.Q", "Q (pu)", "0");
@@ -311,6 +318,7 @@ impl App {
                     h += &field("G", "Shunt G (S)", "0");
                     h += &select("connect", "connected to", &buses, &spec.grid.bus);
                     h += &field("Zg", "through a line of X<sub>g</sub> (pu)", "0.5");
+                    h += &field("Rg", "and R<sub>g</sub> (&Omega;)", "0.33");
                     h += "<div class=\"buttons\"><button type=\"button\" data-act=\"add-bus\" id=\"ed-add\">Add the bus</button>\
                           <button type=\"button\" data-act=\"close\">Cancel</button></div>";
                     h
@@ -491,7 +499,15 @@ impl App {
             k => Ok(Edit::SetText { path: format!("{group}.{name}.{k}"), text: self.ed_value(k) }),
         };
         let ok = match edit {
-            Ok(ed) => self.net_apply_edit(ed),
+            Ok(ed) => {
+                let toggled = if let Edit::InService { on, .. } = &ed { Some(*on) } else { None };
+                let ok = self.net_apply_edit(ed);
+                // A refused switch shows the state that was kept.
+                if let (false, Some(on), Some(c)) = (ok, toggled, t.dyn_ref::<HtmlInputElement>()) {
+                    c.set_checked(!on);
+                }
+                ok
+            }
             Err(e) => {
                 self.net_show_edit_error(&e);
                 false
@@ -564,7 +580,7 @@ impl App {
                                     from: bus.clone(),
                                     to: connect_to,
                                     zg: self.ed_number("Zg", &format!("devices.{name}.bus"))?,
-                                    rg: 0.05,
+                                    rg: self.ed_number("Rg", &format!("devices.{name}.bus"))?,
                                 })
                             };
                             Edit::AddDevice(NewDevice {
@@ -599,7 +615,7 @@ impl App {
                                     from: name.clone(),
                                     to: self.ed_value("connect"),
                                     zg: self.ed_number("Zg", &format!("buses.{name}.Zg"))?,
-                                    rg: 0.05,
+                                    rg: self.ed_number("Rg", &format!("buses.{name}.Rg"))?,
                                 }),
                             }
                         }

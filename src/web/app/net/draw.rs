@@ -168,8 +168,8 @@ impl App {
                      <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
                      <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
                      <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
-                     <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd>\
-                     <dt>top states</dt><dd class=\"states\">{states}</dd></dl>",
+                     <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>\
+                     <p class=\"help states\">top states: {states}</p>",
                     c = hex(net.color_of(&owner)),
                     o = esc(&owner_label(net, &owner)),
                     f = m.freq_hz,

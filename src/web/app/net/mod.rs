@@ -109,6 +109,12 @@ pub struct NetView {
     pub freqs: Vec<f64>,
     pub draws: u64,
     pub defer_gen: u64,
+    /// Where the last synchronous recompute spent its time (ms).
+    pub timing: String,
+    /// Bumped by every recompute (a pending admittance update is stale).
+    pub bode_gen: u64,
+    /// What the diagram on screen shows (skip identical redraws).
+    pub diagram_key: String,
 }
 
 impl Default for NetView {
@@ -135,6 +141,9 @@ impl Default for NetView {
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
             draws: 0,
             defer_gen: 0,
+            timing: String::new(),
+            bode_gen: 0,
+            diagram_key: String::new(),
         };
         v.adopt_preset_settings(p.name);
         v
@@ -155,13 +164,19 @@ impl NetView {
         } else {
             self.path = self.spec().param_paths().into_iter().find(|p| p.starts_with("lines.")).unwrap_or_default();
             let v = self.value();
-            self.range = (v * 0.5, v * 1.5);
+            self.range = if v.is_finite() { controls::default_range(&self.path, v) } else { (0.0, 1.0) };
         }
-        self.step = match self.spec().step.as_ref().and_then(|s| s.trip.clone()) {
-            Some(l) => NetStep::Trip(l),
-            None => NetStep::Param(
-                self.spec().step.as_ref().and_then(|s| s.to).unwrap_or_else(|| round_sig(self.value() * 1.1, 3)),
-            ),
+        // The preset's own step where it moves the locus parameter or trips
+        // a line; otherwise the parameter 10 % down.
+        let st = self.spec().step.clone();
+        self.step = match st {
+            Some(s) if s.trip.is_some() => NetStep::Trip(s.trip.unwrap_or_default()),
+            Some(s) if s.param.as_deref().map(crate::model::network::path::network_path).as_deref()
+                == Some(self.path.as_str()) && s.to.is_some() =>
+            {
+                NetStep::Param(s.to.unwrap_or(0.0))
+            }
+            _ => NetStep::Param(round_sig(self.value() * 0.9, 3)),
         };
         self.bus = self.spec().devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
         self.selected = None;
@@ -227,7 +242,20 @@ impl NetView {
         device_color(mode_name(mode), nth)
     }
 
-    /// Recomputes the poles, modes and bus admittances at the current value.
+    /// The admittances at the chosen bus, from the linearisation of
+    /// [`Self::compute_now`].
+    pub fn compute_bode(&mut self) {
+        let bode = match &self.now {
+            Some(Ok(now)) => cut_at_bus(&now.lin, &self.bus)
+                .and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase)))
+                .map_err(|e| e.to_string()),
+            Some(Err(e)) => Err(e.clone()),
+            None => return,
+        };
+        self.bode = Some(bode);
+    }
+
+    /// Recomputes the poles and modes at the current value.
     pub fn compute_now(&mut self) {
         if !has_states(self.spec()) {
             let why = "the network has no device in service yet: add one (Add device) or pick a preset".to_string();
@@ -243,12 +271,13 @@ impl NetView {
                 return;
             }
         };
-        self.bode = Some(
-            cut_at_bus(&lin, &self.bus).and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase))).map_err(|e| e.to_string()),
-        );
+        let t1 = performance_now();
+        let t0 = t1;
         self.now = Some(match eigenvalues(&lin.a_pu) {
             Ok(eigs) => {
+                let t2 = performance_now();
                 let modes = network_modes(&lin, &eigs);
+                self.timing = format!("lin {:.2} eig {:.2} modes {:.2}", t1 - t0, t2 - t1, performance_now() - t2);
                 let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
                 Ok(NetNow { lin, eigs, modes, max_re })
             }
@@ -290,6 +319,10 @@ impl App {
             crate::web::canvas::forget_canvas_sizes();
             if first {
                 self.net_refresh_controls();
+                // A link may name the element being edited.
+                if self.inner.borrow().net.editing.is_some() {
+                    self.net_show_editor();
+                }
             }
             self.net_recompute(true);
         } else {
@@ -310,24 +343,70 @@ impl App {
         }
         self.net_keep_selection();
         self.net_redraw();
+        // The admittances follow in the next task: the poles and readouts
+        // are on screen first.
+        let gen = {
+            let mut inner = self.inner.borrow_mut();
+            inner.net.bode_gen += 1;
+            inner.net.bode_gen
+        };
+        set_timeout(0, move || {
+            let Some(app) = App::global() else { return };
+            if app.inner.borrow().net.bode_gen != gen {
+                return;
+            }
+            let t = performance_now();
+            app.inner.borrow_mut().net.compute_bode();
+            app.net_draw_bode();
+            if let Some(body) = app.doc.body() {
+                let _ = body.set_attribute("data-net-bode-ms", &format!("{:.3}", performance_now() - t));
+            }
+        });
         if let Some(body) = self.doc.body() {
             let _ = body.set_attribute("data-net-compute-ms", &format!("{:.3}", t1 - t0));
+            let _ = body.set_attribute("data-net-compute-parts", &self.inner.borrow().net.timing);
             let _ = body.set_attribute("data-net-sync-ms", &format!("{:.3}", performance_now() - t0));
         }
         self.net_schedule_deferred();
     }
 
     pub(super) fn net_redraw(&self) {
+        let mut t = [performance_now(); 6];
         self.net_draw_diagram();
+        t[1] = performance_now();
         self.net_draw_pole_map();
+        t[2] = performance_now();
         self.net_draw_pole_info();
-        self.net_draw_bode();
+        t[3] = performance_now();
+        t[4] = performance_now();
         self.net_write_readouts();
+        t[5] = performance_now();
+        if let Some(body) = self.doc.body() {
+            let _ = body.set_attribute(
+                "data-net-draw-ms",
+                &format!(
+                    "diagram {:.2} pole {:.2} info {:.2} - {:.2} readouts {:.2}",
+                    t[1] - t[0],
+                    t[2] - t[1],
+                    t[3] - t[2],
+                    t[4] - t[3],
+                    t[5] - t[4]
+                ),
+            );
+        }
         let mut inner = self.inner.borrow_mut();
         inner.net.draws += 1;
         if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
             let _ = c.set_attribute("data-draws", &inner.net.draws.to_string());
         }
+    }
+
+    /// Every plot of the view, as it is (after a resize).
+    pub(super) fn net_redraw_everything(&self) {
+        self.inner.borrow_mut().net.diagram_key.clear();
+        self.net_redraw();
+        self.net_draw_bode();
+        self.net_draw_td();
     }
 
     /// Keeps the selected pole on its mode (nearest pole now); the
@@ -336,9 +415,10 @@ impl App {
         let mut inner = self.inner.borrow_mut();
         let net = &mut inner.net;
         let Some(Ok(now)) = &net.now else { return };
+        // The rightmost pole by default: the one that decides stability.
         net.selected = match net.selected {
             Some(z) => now.eigs.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm())),
-            None => now.least_damped().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
+            None => now.modes.first().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
         };
     }
 
@@ -510,6 +590,10 @@ impl NetView {
     pub fn from_query(q: &str) -> (NetView, Vec<String>) {
         let mut v = NetView::default();
         let mut errors = Vec::new();
+        let names_network = q.split('&').any(|kv| kv.starts_with("net=") || kv.starts_with("spec="));
+        if !names_network {
+            return (v, errors);
+        }
         let state = match decode(q) {
             Ok(s) => s,
             Err(e) => {

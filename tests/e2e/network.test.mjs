@@ -1,0 +1,281 @@
+// End-to-end test of the network view of the built site (dist/) in
+// headless Chromium.
+//
+//   node tests/e2e/network.test.mjs      (after `trunk build --release`)
+//
+// Checks: every network preset draws every plot; a network built from the
+// empty one through the page (a bus, a GFL and a GFM unit) finds the GFM
+// rating at which the GFL plant becomes stable, and its link reopens the
+// same view; adding a device and moving one of its gains moves the poles;
+// the poles shown equal `hvc eig` of the network the page exports; another
+// locus parameter redraws the loci; bad edits (unknown bus, island,
+// letters, infeasible operating point) are explained next to their field and
+// the page keeps working; no console error, no request leaving the site.
+// Screenshots go to target/e2e/ (and docs/screenshots/ with
+// UPDATE_SCREENSHOTS=1).
+
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import assert from 'node:assert/strict';
+import { serve, launch, ROOT, DIST } from './lib.mjs';
+
+const OUT = path.join(ROOT, 'target', 'e2e');
+const SHOTS = path.join(ROOT, 'docs', 'screenshots');
+const results = [];
+async function check(name, fn) {
+  try { await fn(); results.push([true, name]); console.log(`ok - ${name}`); }
+  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
+}
+
+function nativeEig(json) {
+  const bin = process.env.HVC_BIN;
+  const r = bin
+    ? spawnSync(bin, ['eig', '-'], { input: json, encoding: 'utf8' })
+    : spawnSync('cargo', ['run', '--offline', '--quiet', '--bin', 'hvc', '--', 'eig', '-'],
+      { cwd: ROOT, input: json, encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`native hvc eig failed:\n${r.stderr}`);
+  return JSON.parse(r.stdout).eigenvalues;
+}
+
+function assertSameEigs(page, native, tol, what) {
+  assert.equal(page.length, native.length, `${what}: number of eigenvalues`);
+  const free = native.map(() => true);
+  for (const [re, im] of page) {
+    let best = -1, bestD = Infinity;
+    native.forEach(([nr, ni], j) => {
+      const d = Math.hypot(re - nr, im - ni);
+      if (free[j] && d < bestD) { best = j; bestD = d; }
+    });
+    const [nr, ni] = native[best];
+    assert.ok(bestD <= tol * Math.max(Math.hypot(nr, ni), 1), `${what}: page ${re}+j${im} vs native ${nr}+j${ni}`);
+    free[best] = false;
+  }
+}
+
+/** Every pole the page shows, from `#net-pole-map[data-poles]`. */
+async function poles(page) {
+  const d = JSON.parse(await page.getAttribute('#net-pole-map', 'data-poles') || '{}');
+  return Object.values(d).flat();
+}
+
+/** Waits until the loci and the run are done for the state shown. */
+async function settled(page, timeout = 30000) {
+  await page.waitForSelector('body[data-ready="true"]', { timeout });
+  await page.waitForFunction(() => document.body.dataset.view === 'network', null, { timeout });
+  await page.waitForFunction(() => {
+    const p = document.getElementById('net-pole-map').dataset;
+    const w = document.getElementById('net-waveforms').dataset;
+    return p.lociState === 'done' && w.state === 'done';
+  }, null, { timeout });
+}
+
+async function setBox(page, sel, value) {
+  await page.fill(sel, String(value));
+  await page.dispatchEvent(sel, 'change');
+}
+
+/** Opens an add form and fills it; `fields` maps editor keys to values. */
+async function addVia(page, button, fields) {
+  await page.click(button);
+  for (const [k, v] of Object.entries(fields)) {
+    const id = `#ed-${k.replace('.', '-')}`;
+    const tag = await page.$eval(id, (e) => e.tagName);
+    if (tag === 'SELECT') await page.selectOption(id, String(v)); else await page.fill(id, String(v));
+  }
+  await page.click('#ed-add');
+}
+
+async function main() {
+  assert.ok(fs.existsSync(path.join(DIST, 'index.html')), 'dist/index.html missing: run `trunk build --release` first');
+  fs.mkdirSync(OUT, { recursive: true });
+  const server = await serve();
+  const origin = `http://127.0.0.1:${server.address().port}`;
+  const { page, problems, close } = await launch(origin);
+  try {
+    await page.goto(`${origin}/index.html`);
+    await page.waitForSelector('body[data-ready="true"]');
+
+    await check('#view switches to the network view and back; both are in the URL', async () => {
+      await page.selectOption('#view', 'network');
+      await settled(page);
+      assert.match(page.url(), /view=network/);
+      assert.ok(await page.isVisible('#diagram'));
+      assert.ok(!(await page.isVisible('#pole-map')));
+      await page.selectOption('#view', 'modes');
+      await page.waitForFunction(() => document.body.dataset.view === 'modes');
+      await page.waitForFunction(() => !location.search.includes('view=network'));
+      assert.ok(await page.isVisible('#pole-map'));
+      await page.selectOption('#view', 'network');
+      await settled(page);
+    });
+
+    const presets = await page.$$eval('#net-preset option', (os) => os.map((o) => o.value).filter((v) => v.startsWith('net-')));
+    await check(`each network preset draws every plot (${presets.join(', ')})`, async () => {
+      assert.ok(presets.length >= 3, `${presets}`);
+      for (const p of presets) {
+        await page.selectOption('#net-preset', p);
+        await settled(page);
+        const a = await page.evaluate(() => {
+          const d = (id) => document.getElementById(id).dataset;
+          return {
+            diagram: +d('diagram').draws, devices: +d('diagram').devices,
+            poles: Object.values(JSON.parse(d('net-pole-map').poles || '{}')).flat().length,
+            loci: +d('net-pole-map').lociPoints, bode: +d('net-bode').points, pf: +d('net-pf').bars,
+            td: +d('net-waveforms').draws, text: document.getElementById('net-readouts').textContent,
+            params: document.getElementById('locus-param').options.length,
+          };
+        });
+        assert.ok(a.diagram > 0 && a.devices > 0, `${p}: diagram ${JSON.stringify(a)}`);
+        assert.ok(a.poles > 10 && a.loci > 100, `${p}: poles/loci ${JSON.stringify(a)}`);
+        assert.ok(a.bode > 50 && a.pf > 0 && a.td > 0, `${p}: bode/pf/td ${JSON.stringify(a)}`);
+        assert.match(a.text, /stable|unstable/);
+        assert.ok(a.params > 10, `${p}: locus parameters`);
+        await page.screenshot({ path: path.join(OUT, `network-${p}.png`), fullPage: true });
+      }
+    });
+
+    await check('the poles shown equal hvc eig of the exported network (1e-7 relative)', async () => {
+      await page.selectOption('#net-preset', 'net-ring');
+      await settled(page);
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#net-export-json')]);
+      const file = path.join(OUT, 'network-export.json');
+      await dl.saveAs(file);
+      const json = fs.readFileSync(file, 'utf8');
+      assertSameEigs(await poles(page), nativeEig(json), 1e-7, 'net-ring');
+    });
+
+    await check('another locus parameter redraws the loci', async () => {
+      const before = await page.getAttribute('#net-pole-map', 'data-loci-job');
+      await page.selectOption('#locus-param', 'devices.gfm.ctrl.kpv');
+      await page.waitForFunction((b) => {
+        const d = document.getElementById('net-pole-map').dataset;
+        return d.param === 'devices.gfm.ctrl.kpv' && d.lociState === 'done' && d.lociJob !== b;
+      }, before);
+      assert.ok(+(await page.getAttribute('#net-pole-map', 'data-loci-points')) > 100);
+      assert.match(await page.textContent('#net-readouts'), /devices\.gfm\.ctrl\.kpv/);
+    });
+
+    await check('from the empty network to the GFL + GFM feeder through the page; the GFM rating that stabilises it; its link', async () => {
+      await page.selectOption('#net-preset', 'empty');
+      await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '0');
+      assert.match(await page.textContent('#net-readouts'), /no device/);
+      await addVia(page, '#net-add-bus', { name: 'B0', C: '1e-5', G: '0', connect: 'grid', Zg: '0.7', Rg: '0.33' });
+      await page.waitForFunction(() => document.getElementById('net-edit-error').textContent === '');
+      await addVia(page, '#net-add-device', { name: 'gfl', mode: 'GFL', bus: 'B1', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1500', 'op.P': '0.5', 'op.Q': '0' });
+      await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '1');
+      await settled(page);
+      // The GFL plant alone on the weak feeder is unstable.
+      assert.equal(await page.getAttribute('#net-readouts', 'data-stable'), 'false');
+      await addVia(page, '#net-add-device', { name: 'gfm', mode: 'GFM', bus: 'B2', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1000', 'op.P': '0', 'op.Q': '0' });
+      await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '2');
+      await page.selectOption('#locus-param', 'devices.gfm.S');
+      await setBox(page, '#net-from', 200);
+      await setBox(page, '#net-to', 3000);
+      await settled(page);
+      await page.waitForFunction(() => document.getElementById('net-readouts').dataset.critPending === 'false');
+      const crit = +(await page.getAttribute('#net-readouts', 'data-crit'));
+      // net-feeder's boundary with a fixed 0.05 pu connection: 0.844 kVA.
+      assert.ok(Math.abs(crit - 844.4) < 2, `boundary ${crit} VA`);
+      assert.equal(await page.getAttribute('#net-readouts', 'data-stable'), 'true');
+      const url = page.url();
+      const before = await poles(page);
+      await page.goto(url);
+      await settled(page);
+      assert.equal(await page.$eval('#locus-param', (s) => s.value), 'devices.gfm.S');
+      assertSameEigs(await poles(page), before, 1e-9, 'after the link');
+      await page.screenshot({ path: path.join(OUT, 'network-built-1280x800.png') });
+    });
+
+    await check('adding a device and moving one of its gains changes the poles', async () => {
+      await addVia(page, '#net-add-device', { name: 'hyb', mode: 'HYB_PLL', bus: 'B3', connect: 'B0', Zg: '0.1', Rg: '0.1', S: '500', 'op.P': '0.2', 'op.Q': '0' });
+      await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '3');
+      const n3 = (await poles(page)).length;
+      const before = JSON.stringify(await poles(page));
+      // The editor of the new device is open: move its kpv slider.
+      await page.$eval('#ed-g-kpv', (s) => { s.value = String(Math.min(+s.max, +s.value + 80)); s.dispatchEvent(new Event('input', { bubbles: true })); });
+      await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before);
+      assert.equal((await poles(page)).length, n3);
+      assert.notEqual(JSON.stringify(await poles(page)), before);
+    });
+
+    await check('bad edits say why next to their field and the last good network is kept', async () => {
+      const good = JSON.stringify(await poles(page));
+      const say = async (sel) => page.waitForFunction((s) => document.querySelector(s)?.textContent.length > 10, sel);
+      // Letters in a number box.
+      await page.click('#net-add-line');
+      await page.fill('#ed-Zg', 'abc');
+      await page.click('#ed-add');
+      await say('#ed-Zg-error');
+      assert.match(await page.textContent('#ed-Zg-error'), /not a number/);
+      // An unknown bus.
+      await page.fill('#ed-Zg', '0.1');
+      await page.fill('#ed-from', 'B1');
+      await page.fill('#ed-to', 'nowhere');
+      await page.click('#ed-add');
+      await page.waitForFunction(() => /nowhere/.test(document.getElementById('net-editor').textContent + document.getElementById('net-edit-error').textContent));
+      // An island: a floating bus connected to nothing but itself.
+      await page.click('#net-add-bus');
+      await page.fill('#ed-name', 'Bx');
+      await page.$eval('#ed-connect', (s) => { const o = document.createElement('option'); o.value = 'Bx'; o.textContent = 'Bx'; s.append(o); s.value = 'Bx'; });
+      await page.click('#ed-add');
+      await page.waitForFunction(() => /two different buses/.test(document.getElementById('net-editor').textContent + document.getElementById('net-edit-error').textContent));
+      // An island: the feeder line out of service (its editor opened by the link's sel=).
+      const url = page.url().replace(/&sel=[^&]*/, '') + '&sel=l:LB0_1';
+      await page.goto(url);
+      await settled(page);
+      await page.waitForSelector('#ed-in-service');
+      await page.click('#ed-in-service');
+      await page.waitForFunction(() => /island/.test(document.getElementById('net-editor').textContent + document.getElementById('net-edit-error').textContent));
+      assert.equal(await page.$eval('#ed-in-service', (c) => c.checked), true, 'the box shows the state kept');
+      assert.equal(JSON.stringify(await poles(page)), good, 'an island keeps the last good network');
+      // An infeasible operating point: far more power than the feeder carries.
+      await addVia(page, '#net-add-device', { name: 'big', mode: 'GFL', bus: 'B9', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1500', 'op.P': '6', 'op.Q': '0' });
+      await page.waitForFunction(() => {
+        const t = document.getElementById('net-editor').textContent + document.getElementById('net-edit-error').textContent;
+        return /power flow|operating point|infeasible|converge/i.test(t);
+      });
+      assert.equal(JSON.stringify(await poles(page)), good, 'the poles stay those of the last good network');
+      assert.equal(await page.getAttribute('#diagram', 'data-devices'), '3');
+      // Still working: the value slider moves the poles.
+      await page.$eval('#net-value', (s) => { s.value = String(+s.value - 50); s.dispatchEvent(new Event('input', { bubbles: true })); });
+      await page.waitForFunction((g) => document.getElementById('net-pole-map').dataset.poles !== g, good);
+    });
+
+    await check('a broken network link is explained and the default network shown', async () => {
+      await page.goto(`${origin}/index.html?view=network&net=net-nowhere`);
+      await settled(page);
+      assert.match(await page.textContent('#url-error'), /network in the URL/);
+      assert.ok((await poles(page)).length > 10);
+    });
+
+    await check('screenshots at 1280x800 and 1920x1080', async () => {
+      const copy = process.env.UPDATE_SCREENSHOTS === '1';
+      for (const [w, h] of [[1280, 800], [1920, 1080]]) {
+        const big = await launch(origin, { width: w, height: h });
+        try {
+          await big.page.goto(`${origin}/index.html?view=network&net=net-ring`);
+          await settled(big.page);
+          const f = path.join(OUT, `network-${w}x${h}.png`);
+          await big.page.screenshot({ path: f });
+          if (copy) fs.copyFileSync(f, path.join(SHOTS, `network-${w}x${h}.png`));
+          assert.deepEqual(big.problems, []);
+        } finally {
+          await big.close();
+        }
+      }
+    });
+
+    await check('no console errors, failed or outside requests, HTTP errors', async () => {
+      assert.deepEqual(problems, []);
+    });
+  } finally {
+    await close();
+    server.close();
+  }
+  const failed = results.filter(([ok]) => !ok).length;
+  console.log(`\nnetwork e2e: ${results.length - failed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
