@@ -88,8 +88,19 @@ impl App {
                     points: pts,
                 });
             }
-            dominant_pts.extend(now.modes.iter().take(6).map(|m| (m.eigenvalue[0], m.eigenvalue[1])));
-            dominant_pts.extend(now.modes.iter().take(6).map(|m| (m.eigenvalue[0], -m.eigenvalue[1])));
+            // The view follows the rightmost control-band modes (below
+            // 300 Hz; the lines' own LC resonances sit far above) and any
+            // unstable one.
+            let view_modes: Vec<&NetMode> = now
+                .modes
+                .iter()
+                .filter(|m| m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0)
+                .take(6)
+                .collect();
+            for m in view_modes {
+                dominant_pts.push((m.eigenvalue[0], m.eigenvalue[1]));
+                dominant_pts.push((m.eigenvalue[0], -m.eigenvalue[1]));
+            }
             // Loci: each branch in the colour of the pole it passes nearest
             // to at the current value.
             if let Some((_, l)) = &net.loci {
@@ -180,7 +191,7 @@ impl App {
                     .participation_by_device
                     .iter()
                     .filter(|(_, p)| *p > 0.0005)
-                    .map(|(n, p)| (if n == NETWORK_OWNER { "lines, buses".to_string() } else { n.clone() }, *p))
+                    .map(|(n, p)| (if n == NETWORK_OWNER { "network".to_string() } else { n.clone() }, *p))
                     .collect();
                 drop(inner);
                 self.set_html("net-pole-info", &html);

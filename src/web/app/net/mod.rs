@@ -343,8 +343,8 @@ impl App {
         }
         self.net_keep_selection();
         self.net_redraw();
-        // The admittances follow in the next task: the poles and readouts
-        // are on screen first.
+        // The admittances and the diagram follow in the next task: the
+        // poles and readouts are on screen first.
         let gen = {
             let mut inner = self.inner.borrow_mut();
             inner.net.bode_gen += 1;
@@ -358,6 +358,7 @@ impl App {
             let t = performance_now();
             app.inner.borrow_mut().net.compute_bode();
             app.net_draw_bode();
+            app.net_draw_diagram();
             if let Some(body) = app.doc.body() {
                 let _ = body.set_attribute("data-net-bode-ms", &format!("{:.3}", performance_now() - t));
             }
@@ -372,7 +373,6 @@ impl App {
 
     pub(super) fn net_redraw(&self) {
         let mut t = [performance_now(); 6];
-        self.net_draw_diagram();
         t[1] = performance_now();
         self.net_draw_pole_map();
         t[2] = performance_now();
@@ -405,6 +405,7 @@ impl App {
     pub(super) fn net_redraw_everything(&self) {
         self.inner.borrow_mut().net.diagram_key.clear();
         self.net_redraw();
+        self.net_draw_diagram();
         self.net_draw_bode();
         self.net_draw_td();
     }
@@ -418,7 +419,12 @@ impl App {
         // The rightmost pole by default: the one that decides stability.
         net.selected = match net.selected {
             Some(z) => now.eigs.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm())),
-            None => now.modes.first().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
+            None => now
+                .modes
+                .iter()
+                .find(|m| m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0)
+                .or(now.modes.first())
+                .map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
         };
     }
 
