@@ -67,42 +67,188 @@ pub fn mode_reading(l: Complex64) -> (f64, f64, f64) {
     (l.im.abs() / (2.0 * PI), mag / (2.0 * PI), damping)
 }
 
-/// Eigenvector of `m` (already `A - lambda I`, or its transpose) by two steps
-/// of inverse iteration with a complex LU. The shift is nudged off the exact
-/// eigenvalue so the factorisation is not exactly singular.
-fn inverse_iteration(m: &DMatrix<Complex64>) -> Vec<Complex64> {
-    let n = m.nrows();
-    let lu = m.clone().lu();
-    let mut v = nalgebra::DVector::from_fn(n, |i, _| Complex64::new(1.0 + 0.1 * i as f64, 0.05 * i as f64));
+/// The fixed start vector of the inverse iteration.
+fn start_vector(n: usize) -> Vec<Complex64> {
+    (0..n).map(|i| Complex64::new(1.0 + 0.1 * i as f64, 0.05 * i as f64)).collect()
+}
+
+/// `H - shift I` for an upper Hessenberg `h`, factored as `E (H - shift I) = U`
+/// with `E` the product of adjacent-row swaps and eliminations (partial
+/// pivoting between rows `k` and `k + 1` only): O(n^2).
+struct HessLu {
+    n: usize,
+    /// Row-major `U` (upper triangular; entries below the diagonal unused).
+    u: Vec<Complex64>,
+    /// Multiplier of step `k` (row `k + 1` -= `mult[k]` row `k`, after the
+    /// optional swap).
+    mult: Vec<Complex64>,
+    swap: Vec<bool>,
+    /// A zero pivot: the solves fail, as nalgebra's LU solve does.
+    singular: bool,
+}
+
+impl HessLu {
+    /// `h` is row-major and upper Hessenberg.
+    fn new(h: &[f64], n: usize, shift: Complex64) -> Self {
+        let zero = Complex64::new(0.0, 0.0);
+        let mut u: Vec<Complex64> = h.iter().map(|&x| Complex64::new(x, 0.0)).collect();
+        for i in 0..n {
+            u[i * n + i] -= shift;
+        }
+        let mut mult = vec![zero; n.saturating_sub(1)];
+        let mut swap = vec![false; n.saturating_sub(1)];
+        for k in 0..n.saturating_sub(1) {
+            let (top, rest) = u.split_at_mut((k + 1) * n);
+            let row_k = &mut top[k * n..k * n + n];
+            let row_k1 = &mut rest[..n];
+            if row_k1[k].norm_sqr() > row_k[k].norm_sqr() {
+                row_k[k..].swap_with_slice(&mut row_k1[k..]);
+                swap[k] = true;
+            }
+            let sub = row_k1[k];
+            if sub != zero {
+                let m = sub / row_k[k];
+                mult[k] = m;
+                row_k1[k] = zero;
+                for (t, &r) in row_k1[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
+                    *t -= m * r;
+                }
+            }
+        }
+        let singular = (0..n).any(|i| u[i * n + i] == zero);
+        HessLu { n, u, mult, swap, singular }
+    }
+
+    /// Solves `(H - shift I) x = b` in place; false if singular.
+    fn solve(&self, b: &mut [Complex64]) -> bool {
+        if self.singular {
+            return false;
+        }
+        let n = self.n;
+        for k in 0..n.saturating_sub(1) {
+            if self.swap[k] {
+                b.swap(k, k + 1);
+            }
+            let bk = b[k];
+            b[k + 1] -= self.mult[k] * bk;
+        }
+        for i in (0..n).rev() {
+            let row = &self.u[i * n..i * n + n];
+            let acc: Complex64 = row[i + 1..].iter().zip(&b[i + 1..]).map(|(r, x)| r * x).sum();
+            b[i] = (b[i] - acc) / row[i];
+        }
+        true
+    }
+
+    /// Solves `(H - shift I)^T x = b` (plain transpose) in place; false if
+    /// singular.
+    fn solve_transpose(&self, b: &mut [Complex64]) -> bool {
+        if self.singular {
+            return false;
+        }
+        let n = self.n;
+        // U^T y = b, column-oriented so rows of U are read contiguously.
+        for j in 0..n {
+            let row = &self.u[j * n..j * n + n];
+            let yj = b[j] / row[j];
+            b[j] = yj;
+            for (t, r) in b[j + 1..].iter_mut().zip(&row[j + 1..]) {
+                *t -= r * yj;
+            }
+        }
+        // x = E^T y, E = L_{n-2} P_{n-2} ... L_0 P_0.
+        for k in (0..n.saturating_sub(1)).rev() {
+            let bk1 = b[k + 1];
+            b[k] -= self.mult[k] * bk1;
+            if self.swap[k] {
+                b.swap(k, k + 1);
+            }
+        }
+        true
+    }
+}
+
+/// Three steps of inverse iteration from `v`, normalising each step; a
+/// failed solve or a non-finite or zero norm leaves `v` as it was.
+fn iterate(v: &mut [Complex64], solve: impl Fn(&mut [Complex64]) -> bool) {
+    let mut w = v.to_vec();
     for _ in 0..3 {
-        if let Some(w) = lu.solve(&v) {
-            let norm = w.norm();
+        w.copy_from_slice(v);
+        if solve(&mut w) {
+            let norm = w.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
             if norm.is_finite() && norm > 0.0 {
-                v = w / Complex64::new(norm, 0.0);
+                let s = Complex64::new(norm, 0.0);
+                for (t, x) in v.iter_mut().zip(&w) {
+                    *t = x / s;
+                }
             }
         }
     }
-    v.iter().copied().collect()
 }
 
-/// Participation factors of eigenvalue `lambda` of `a`: `|l_k r_k|`
-/// normalised to sum 1, with `r`, `l` right and left eigenvectors.
-pub fn participation(a: &DMatrix<f64>, lambda: Complex64) -> Vec<f64> {
-    let n = a.nrows();
-    let eps = Complex64::new(1e-10 * (1.0 + lambda.norm()), 1e-10 * (1.0 + lambda.norm()));
-    let shift = lambda + eps;
-    let m = DMatrix::from_fn(n, n, |i, j| {
-        Complex64::new(a[(i, j)], 0.0) - if i == j { shift } else { Complex64::new(0.0, 0.0) }
-    });
-    let r = inverse_iteration(&m);
-    let l = inverse_iteration(&m.transpose());
-    let p: Vec<f64> = r.iter().zip(&l).map(|(rk, lk)| (rk * lk).norm()).collect();
+/// `|l_k r_k|` normalised to sum 1 (all zeros if the sum is zero or not
+/// finite).
+fn normalised_products(r: &[Complex64], l: &[Complex64]) -> Vec<f64> {
+    let p: Vec<f64> = r.iter().zip(l).map(|(rk, lk)| (rk * lk).norm()).collect();
     let sum: f64 = p.iter().sum();
     if sum > 0.0 && sum.is_finite() {
         p.iter().map(|v| v / sum).collect()
     } else {
-        vec![0.0; n]
+        vec![0.0; r.len()]
     }
+}
+
+/// Participation factors of each eigenvalue in `lambdas` of `a`: `|l_k r_k|`
+/// normalised to sum 1, with `r`, `l` right and left eigenvectors, one
+/// vector per eigenvalue in the order given.
+///
+/// `a` is reduced once to upper Hessenberg form `H = Q^T A Q` (Householder,
+/// `Q` orthogonal); per eigenvalue, three steps of inverse iteration on
+/// `H - lambda I` with one O(n^2) Hessenberg LU give the right vector and,
+/// by the transposed solve through the same factors, the left one; both map
+/// back by `Q`. The start vector is the old one taken into `H`'s basis, so
+/// the iterates are those of inverse iteration on `A` itself. The shift is
+/// nudged off the exact eigenvalue so the factorisation is not exactly
+/// singular. O(n^3) once plus O(n^2) per eigenvalue.
+pub fn participations(a: &DMatrix<f64>, lambdas: &[Complex64]) -> Vec<Vec<f64>> {
+    let n = a.nrows();
+    if n == 0 || a.ncols() != n {
+        return vec![vec![0.0; n]; lambdas.len()];
+    }
+    let (q, h) = nalgebra::linalg::Hessenberg::new(a.clone()).unpack();
+    // Row-major H, zero below the subdiagonal.
+    let h_rows: Vec<f64> = (0..n * n).map(|k| if k / n > k % n + 1 { 0.0 } else { h[(k / n, k % n)] }).collect();
+    let v0 = start_vector(n);
+    // Q^T v0.
+    let v0_h: Vec<Complex64> = (0..n).map(|j| (0..n).map(|i| v0[i] * q[(i, j)]).sum::<Complex64>()).collect();
+    let to_a = |vh: &[Complex64]| -> Vec<Complex64> {
+        let mut out = vec![Complex64::new(0.0, 0.0); n];
+        for (j, &x) in vh.iter().enumerate() {
+            for (o, &qij) in out.iter_mut().zip(q.column(j).iter()) {
+                *o += x * qij;
+            }
+        }
+        out
+    };
+    lambdas
+        .iter()
+        .map(|&lambda| {
+            let eps = Complex64::new(1e-10 * (1.0 + lambda.norm()), 1e-10 * (1.0 + lambda.norm()));
+            let lu = HessLu::new(&h_rows, n, lambda + eps);
+            let mut rh = v0_h.clone();
+            iterate(&mut rh, |b| lu.solve(b));
+            let mut lh = v0_h.clone();
+            iterate(&mut lh, |b| lu.solve_transpose(b));
+            normalised_products(&to_a(&rh), &to_a(&lh))
+        })
+        .collect()
+}
+
+/// Participation factors of eigenvalue `lambda` of `a`: `|l_k r_k|`
+/// normalised to sum 1, with `r`, `l` right and left eigenvectors. One
+/// eigenvalue of [`participations`].
+pub fn participation(a: &DMatrix<f64>, lambda: Complex64) -> Vec<f64> {
+    participations(a, &[lambda]).pop().unwrap_or_default()
 }
 
 /// The full modal reading: one entry per eigenvalue with `Im >= 0` (a
@@ -110,11 +256,12 @@ pub fn participation(a: &DMatrix<f64>, lambda: Complex64) -> Vec<f64> {
 pub fn modes(lin: &Linearisation, eigs: &[Complex64]) -> Vec<ModeInfo> {
     let mut picked: Vec<Complex64> = eigs.iter().copied().filter(|l| l.im >= 0.0).collect();
     picked.sort_by(|a, b| b.re.total_cmp(&a.re));
+    let pfs = participations(&lin.a_pu, &picked);
     picked
         .into_iter()
-        .map(|l| {
+        .zip(pfs)
+        .map(|(l, pf)| {
             let (freq_hz, natural_hz, damping) = mode_reading(l);
-            let pf = participation(&lin.a_pu, l);
             let mut named: Vec<(String, f64)> = lin.system.layout.names.iter().map(|s| s.to_string()).zip(pf).collect();
             named.sort_by(|a, b| b.1.total_cmp(&a.1));
             ModeInfo { eigenvalue: [l.re, l.im], freq_hz, natural_hz, damping, participation: named }

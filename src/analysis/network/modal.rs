@@ -6,7 +6,7 @@
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::linearise::jacobian;
-use crate::analysis::modal::{mode_reading, participation, rightmost, scale_to_pu};
+use crate::analysis::modal::{mode_reading, participation, participations, rightmost, scale_to_pu};
 use crate::analysis::sweep::{ModeReading, SweepModel};
 use crate::model::error::ModelError;
 use crate::model::network::init::solve_network;
@@ -86,13 +86,18 @@ pub fn by_device(sys: &NetworkSystem, pf: &[f64]) -> Vec<(String, f64)> {
 pub fn network_modes(lin: &NetLinearisation, eigs: &[Complex64]) -> Vec<NetMode> {
     let mut picked: Vec<Complex64> = eigs.iter().copied().filter(|l| l.im >= 0.0).collect();
     picked.sort_by(|a, b| b.re.total_cmp(&a.re));
-    picked.into_iter().map(|l| network_mode(lin, l)).collect()
+    let pfs = participations(&lin.a_pu, &picked);
+    picked.into_iter().zip(pfs).map(|(l, pf)| mode_with(lin, l, pf)).collect()
 }
 
 /// The reading of one eigenvalue `l` of a linearised network.
 pub fn network_mode(lin: &NetLinearisation, l: Complex64) -> NetMode {
+    mode_with(lin, l, participation(&lin.a_pu, l))
+}
+
+/// The reading of eigenvalue `l` with its participation factors `pf`.
+fn mode_with(lin: &NetLinearisation, l: Complex64, pf: Vec<f64>) -> NetMode {
     let (freq_hz, natural_hz, damping) = mode_reading(l);
-    let pf = participation(&lin.a_pu, l);
     let participation_by_device = by_device(&lin.system, &pf);
     let mut named: Vec<(String, f64)> = lin.system.names.iter().cloned().zip(pf).collect();
     named.sort_by(|a, b| b.1.total_cmp(&a.1));
