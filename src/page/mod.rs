@@ -5,6 +5,7 @@
 //! Compiled and unit-tested natively; `web/` only wires these to the DOM.
 
 pub mod catalogue;
+pub mod design;
 pub mod input;
 pub mod network;
 pub mod state;

@@ -8,6 +8,7 @@ pub mod diagram;
 pub mod lines;
 pub mod palette;
 pub mod pole_map;
+pub mod stability_map;
 pub mod style;
 
 use std::fmt;

@@ -13,6 +13,7 @@
 
 mod bode;
 mod controls;
+mod design;
 mod events;
 mod export;
 mod net;
@@ -77,6 +78,8 @@ struct Inner {
     /// The network view, and whether it is the one shown.
     net: net::NetView,
     view_network: bool,
+    /// The design aids (ranked parameters, stability map, robust range).
+    design: design::DesignView,
 }
 
 impl Inner {
@@ -156,6 +159,7 @@ impl App {
                 freqs: log_grid(1.0, 5000.0, BODE_POINTS).unwrap_or_default(),
                 net,
                 view_network: false,
+                design: Default::default(),
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
@@ -165,6 +169,7 @@ impl App {
 
         Self::wire(&app, doc)?;
         Self::net_wire(&app, doc)?;
+        Self::design_wire(&app, doc)?;
 
         app.refresh_controls(None);
         // The first loci here, so the first complete draw has them; every
@@ -234,6 +239,9 @@ impl App {
         }
         if affects == Affects::Model && !sync_loci {
             self.request_loci();
+        }
+        if matches!(affects, Affects::Zg | Affects::Model) {
+            self.request_map();
         }
         let t1 = performance_now();
         if affects != Affects::TimeDomain {

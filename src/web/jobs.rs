@@ -53,6 +53,12 @@ pub enum Spec {
     NetLoci { path: String, from: f64, to: f64, n: usize },
     /// A network's run through its `step` (one slice).
     NetTd,
+    /// A stability map (`crate::page::design::MapRequest` as JSON, over the
+    /// one scenario in `modes`): a coarse slice, then slices of rows.
+    Map(String),
+    /// A robust range (`crate::page::design::RobustRequest` as JSON; one
+    /// slice).
+    Robust(String),
 }
 
 /// One job: a kind, an id (increasing; a newer job of the same kind
@@ -116,6 +122,7 @@ impl Job {
                 set(&o, "to", to);
                 set(&o, "n", n as f64);
             }
+            Spec::Map(ref r) | Spec::Robust(ref r) => set(&o, "req", r.as_str()),
             Spec::Td | Spec::NetTd => {}
         }
         let idx = Array::new();
@@ -143,6 +150,8 @@ impl Job {
                 n: get_f64(v, "n") as usize,
             },
             "net-td" => Spec::NetTd,
+            "map" => Spec::Map(get_str(v, "req")),
+            "robust" => Spec::Robust(get_str(v, "req")),
             k => return Err(format!("unknown job kind {k:?}")),
         };
         let idx: Array = get(v, "modes").dyn_into().map_err(|_| "job without modes".to_string())?;
@@ -166,7 +175,10 @@ impl Job {
 
     /// Slices in all.
     pub fn slices(&self) -> usize {
-        self.modes.len()
+        match &self.spec {
+            Spec::Map(r) if !self.modes.is_empty() => crate::page::design::map_job_slices(r),
+            _ => self.modes.len(),
+        }
     }
 
     /// Whether every slice is done.
@@ -179,12 +191,19 @@ impl Job {
     /// with `meta` a JSON string (`{"error": ...}` when the mode failed).
     /// The second value is what to transfer.
     pub fn step(&mut self, now: impl Fn() -> f64) -> Option<(JsValue, Array)> {
-        let (i, sc_json) = self.modes.get(self.next)?.clone();
+        // A map's slices are of its one scenario.
+        let at = if matches!(self.spec, Spec::Map(_)) { 0 } else { self.next };
+        if self.finished() {
+            return None;
+        }
+        let (i, sc_json) = self.modes.get(at)?.clone();
         self.next += 1;
         let t0 = now();
         let (data, meta) = match &self.spec {
             Spec::NetLoci { path, from, to, n } => net_locus(&sc_json, path, *from, *to, *n),
             Spec::NetTd => net_td(&sc_json),
+            Spec::Map(r) => crate::page::design::map_job_slice(r, &sc_json, self.next - 1),
+            Spec::Robust(r) => crate::page::design::robust_job(r, &sc_json),
             _ => self.mode_slice(&sc_json),
         };
         // The slow-worker test hook: busy, as a long computation would be.
@@ -211,7 +230,9 @@ impl Job {
                 Err(e) => (Vec::new(), serde_json::json!({ "error": e.to_string() }).to_string()),
             },
             (Spec::Td, Ok(sc)) => encode_td(&sc),
-            (Spec::NetLoci { .. } | Spec::NetTd, Ok(_)) => (Vec::new(), r#"{"error":"not a mode job"}"#.into()),
+            (Spec::NetLoci { .. } | Spec::NetTd | Spec::Map(_) | Spec::Robust(_), Ok(_)) => {
+                (Vec::new(), r#"{"error":"not a mode job"}"#.into())
+            }
         }
     }
 }

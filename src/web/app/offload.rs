@@ -656,6 +656,7 @@ impl App {
     fn other_key_now(&self, inner: &super::Inner, kind: &str) -> String {
         match kind {
             "net-loci" | "net-td" => inner.net.key_now(kind),
+            "map" | "robust" => self.design_key_now(inner, kind),
             _ => String::new(),
         }
     }
@@ -664,11 +665,19 @@ impl App {
         if kind.starts_with("net-") {
             self.net_result(kind, msg);
         }
+        match kind {
+            "map" => self.map_result(msg),
+            "robust" => self.robust_result(msg),
+            _ => {}
+        }
     }
 
     fn other_done(&self, kind: &str, ms: f64) {
         if kind.starts_with("net-") {
             self.net_done(kind, ms);
+        }
+        if kind == "map" {
+            self.map_done(ms);
         }
     }
 }

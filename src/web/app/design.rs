@@ -1,0 +1,674 @@
+//! Design aids of the four-mode view (issue 14): the selected pole's
+//! ranked parameters (`#pole-sens`, beside its participation bars), the
+//! stability map card (`#stability-map`, computed in the worker as `map`
+//! jobs: a coarse grid, then slices of rows, each drawn as it comes) and the
+//! robust range of the map's y parameter (`#map-robust`, a `robust` job).
+//!
+//! Data attributes for the tests: `#stability-map` has `data-state`
+//! (pending / running / done / error), `data-cells-done` (cells of the full
+//! grid computed and drawn), `data-cells`, `data-coarse` (whether the coarse
+//! pass is drawn), `data-job` (the job whose cells are on screen),
+//! `data-posted` (the newest map job), `data-x`, `data-y` (control ids),
+//! `data-mode`, `data-current` (`x,y`), `data-segments` (boundary
+//! segments drawn), `data-coarse-ms`, `data-full-ms` (from the request);
+//! `#pole-sens` has `data-key` (`mode|re|im` of the pole ranked),
+//! `data-ms` (the computation), `data-top` (the top parameter's path) and
+//! one `li[data-param][data-re]` per ranked parameter; `#map-robust` has
+//! `data-state` and `data-ranges` (JSON, control units).
+
+use super::{esc, fmt_num, App, Inner};
+use crate::analysis::sensitivity::scenario_sensitivities;
+use crate::model::mode::Mode;
+use crate::page::catalogue::{Affects, NUMS};
+use crate::page::design::{
+    axis_params, default_request, default_y, page_name, param_by_id, request_for, robust_sentence, MapRequest,
+    MapSlice, RobustRequest, ROBUST_OVER, ROBUST_SCAN,
+};
+use crate::page::input::parse_number;
+use crate::plot::stability_map::{draw_stability_map, zero_contour, ColourBy, MapCell, MapFrame, StabilityMapPlot};
+use crate::web::canvas::draw_on;
+use crate::web::dom::{by_id, el, on, on_event, performance_now};
+use crate::web::jobs::{get_f64, get_str, result_data, Spec};
+use num_complex::Complex64;
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement, MouseEvent};
+
+/// Ranked parameters shown per pole.
+const TOP: usize = 6;
+
+/// One computed row of the full map: max Re and min damping per cell.
+type MapRow = (Vec<Option<f64>>, Vec<Option<f64>>);
+
+/// The design aids' state on the page.
+#[derive(Default)]
+pub(super) struct DesignView {
+    /// The map asked for (None until the page has a state).
+    pub req: Option<MapRequest>,
+    /// Whether the user chose the axes or typed a range (else they follow
+    /// the shown modes and the sweep).
+    custom_x: bool,
+    custom_y: bool,
+    pub colour_by: Option<ColourBy>,
+    /// The map on screen: its key, job, and cells.
+    key: String,
+    job: f64,
+    coarse: Option<MapSlice>,
+    rows: Vec<Option<MapRow>>,
+    cells_done: usize,
+    frame: Option<MapFrame>,
+    robust_key: String,
+    /// The ranking on screen: its key.
+    sens_key: String,
+}
+
+impl App {
+    fn map_canvas(&self) -> Option<HtmlCanvasElement> {
+        self.doc.get_element_by_id("stability-map").and_then(|e| e.dyn_into().ok())
+    }
+
+    fn select(&self, id: &str) -> Option<HtmlSelectElement> {
+        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
+    }
+
+    /// Fills the map card's selects and attaches its handlers.
+    pub(super) fn design_wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
+        let Some(canvas) = doc.get_element_by_id("stability-map") else { return Ok(()) };
+        for id in ["map-mode", "map-x", "map-y", "map-metric"] {
+            let a = app.clone();
+            let id2 = id.to_string();
+            on(by_id::<HtmlSelectElement>(doc, id)?.as_ref(), "change", move || a.on_map_select(&id2))?;
+        }
+        for id in ["map-x-from", "map-x-to", "map-y-from", "map-y-to"] {
+            let a = app.clone();
+            on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.on_map_range())?;
+        }
+        let a = app.clone();
+        on_event(&canvas, "pointerdown", move |e| a.on_map_click(e))?;
+        let a = app.clone();
+        on_event(el(doc, "pole-sens")?.as_ref(), "click", move |e| a.on_sens_click(e))?;
+        Ok(())
+    }
+
+    /// The request the page's state calls for: the user's choices, kept
+    /// valid (a shown mode, axes that apply, Zg over the sweep).
+    fn map_request_now(inner: &mut Inner) -> MapRequest {
+        let st = &inner.st;
+        let d = &mut inner.design;
+        let mut req = d.req.clone().unwrap_or_else(|| default_request(st));
+        if !st.shown[req.mode] {
+            let def = default_request(st);
+            req.mode = def.mode;
+            if !d.custom_y {
+                req.y = def.y;
+            }
+        }
+        let applies = |id: &str| axis_params(st).iter().any(|p| p.id == id);
+        if !applies(&req.x.id) {
+            req.x = request_for(st, req.mode, "zg", &req.y.id).x;
+            d.custom_x = false;
+        }
+        if !applies(&req.y.id) {
+            req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
+            d.custom_y = false;
+        }
+        let follow = request_for(st, req.mode, &req.x.id, &req.y.id);
+        if req.x.id == "zg" && !d.custom_x {
+            req.x = follow.x.clone();
+        }
+        if req.y.id == "zg" && !d.custom_y {
+            req.y = follow.y;
+        }
+        d.req = Some(req.clone());
+        req
+    }
+
+    /// The key the page's state has now for a design job `kind`.
+    pub(super) fn design_key_now(&self, inner: &Inner, kind: &str) -> String {
+        let Some(req) = &inner.design.req else { return String::new() };
+        match kind {
+            "map" => req.key(&inner.st),
+            _ => robust_request(inner, req).key(&inner.st),
+        }
+    }
+
+    /// Asks the worker for the map (and the robust range) the state calls
+    /// for, unless the one on screen or on its way is for it.
+    pub(super) fn request_map(&self) {
+        let Some(canvas) = self.map_canvas() else { return };
+        let (req, key, sc) = {
+            let mut inner = self.inner.borrow_mut();
+            let req = Self::map_request_now(&mut inner);
+            (req.clone(), req.key(&inner.st), req.scenario(&inner.st))
+        };
+        self.write_map_controls(&req);
+        if let Err(e) = req.check() {
+            self.set_text("map-error", &e);
+            let _ = canvas.set_attribute("data-state", "error");
+            self.cancel_job("map");
+            self.cancel_job("robust");
+            return;
+        }
+        self.set_text("map-error", "");
+        let same = {
+            let inner = self.inner.borrow();
+            inner.design.key == key || inner.off.current.get("map").is_some_and(|c| c.job.key == key)
+        };
+        if !same {
+            {
+                let mut inner = self.inner.borrow_mut();
+                let d = &mut inner.design;
+                d.key = key.clone();
+                d.job = 0.0;
+                d.coarse = None;
+                d.rows = vec![None; req.y.n];
+                d.cells_done = 0;
+            }
+            let json = serde_json::to_string(&req).unwrap_or_default();
+            let id = self.post_job("map", key, Spec::Map(json), vec![(req.mode, sc.to_json())]);
+            let _ = canvas.set_attribute("data-posted", &id.to_string());
+            let _ = canvas.set_attribute("data-state", "pending");
+            let _ = canvas.set_attribute("data-cells-done", "0");
+            let _ = canvas.set_attribute("data-coarse", "false");
+            self.set_map_status(0, req.x.n * req.y.n);
+        }
+        self.request_robust(&req);
+        self.draw_map();
+    }
+
+    fn request_robust(&self, req: &MapRequest) {
+        let (rr, key, sc) = {
+            let inner = self.inner.borrow();
+            let rr = robust_request(&inner, req);
+            let key = rr.key(&inner.st);
+            (rr, key, req.scenario(&inner.st))
+        };
+        let same = {
+            let inner = self.inner.borrow();
+            inner.design.robust_key == key || inner.off.current.get("robust").is_some_and(|c| c.job.key == key)
+        };
+        if same {
+            return;
+        }
+        self.inner.borrow_mut().design.robust_key = String::new();
+        let target = el(&self.doc, "map-robust");
+        if rr.p.id == "zg" {
+            self.cancel_job("robust");
+            self.set_text("map-robust", "Robust range: the map's y parameter is Zg itself, which the robust range runs over; choose another y parameter.");
+            if let Ok(t) = target {
+                let _ = t.set_attribute("data-state", "none");
+            }
+            return;
+        }
+        self.set_text("map-robust", "Robust range: computing\u{2026}");
+        if let Ok(t) = target {
+            let _ = t.set_attribute("data-state", "pending");
+        }
+        let json = serde_json::to_string(&rr).unwrap_or_default();
+        self.post_job("robust", key, Spec::Robust(json), vec![(rr.mode, sc.to_json())]);
+    }
+
+    /// Writes the request into the map card's selects and boxes.
+    fn write_map_controls(&self, req: &MapRequest) {
+        let inner = self.inner.borrow();
+        let st = &inner.st;
+        if let Some(s) = self.select("map-mode") {
+            let html: String =
+                st.shown_modes().iter().map(|(i, name, _)| format!("<option value=\"{i}\">{name}</option>")).collect();
+            if s.inner_html() != html {
+                s.set_inner_html(&html);
+            }
+            s.set_value(&req.mode.to_string());
+        }
+        let opts: String = axis_params(st)
+            .iter()
+            .map(|p| {
+                let n = p.num();
+                let unit = n.unit_in(st);
+                let unit = if unit.is_empty() { String::new() } else { format!(" ({unit})") };
+                format!("<option value=\"{}\">{}{unit}</option>", p.id, n.name)
+            })
+            .collect();
+        for (id, a) in [("map-x", &req.x), ("map-y", &req.y)] {
+            if let Some(s) = self.select(id) {
+                if s.inner_html() != opts {
+                    s.set_inner_html(&opts);
+                }
+                s.set_value(&a.id);
+            }
+        }
+        if let Some(s) = self.select("map-metric") {
+            s.set_value(if inner.design.colour_by == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
+        }
+        for (id, v) in
+            [("map-x-from", req.x.from), ("map-x-to", req.x.to), ("map-y-from", req.y.from), ("map-y-to", req.y.to)]
+        {
+            if let Some(i) = self.input(id) {
+                if self.doc.active_element().map(|a| a.id()) != Some(id.to_string()) {
+                    i.set_value(&fmt_num(v));
+                }
+            }
+        }
+    }
+
+    fn on_map_select(&self, id: &str) {
+        let Some(v) = self.select(id).map(|s| s.value()) else { return };
+        {
+            let mut inner = self.inner.borrow_mut();
+            let mut req = Self::map_request_now(&mut inner);
+            let st = &inner.st;
+            match id {
+                "map-mode" => {
+                    let Ok(m) = v.parse::<usize>() else { return };
+                    req.mode = m.min(Mode::PAPER.len() - 1);
+                    if !inner.design.custom_y {
+                        req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
+                    }
+                }
+                "map-x" => {
+                    req.x = request_for(st, req.mode, &v, &req.y.id).x;
+                    inner.design.custom_x = v != "zg";
+                }
+                "map-y" => {
+                    req.y = request_for(st, req.mode, &req.x.id, &v).y;
+                    inner.design.custom_y = true;
+                }
+                _ => {
+                    inner.design.colour_by = Some(if v == "zeta" { ColourBy::MinDamping } else { ColourBy::MaxRe });
+                }
+            }
+            inner.design.req = Some(req);
+        }
+        if id == "map-metric" {
+            return self.draw_map();
+        }
+        self.request_map();
+    }
+
+    fn on_map_range(&self) {
+        let read = |id: &str, ax: &str| -> Result<f64, String> {
+            let text = self.input(id).map(|i| i.value()).unwrap_or_default();
+            match param_by_id(ax) {
+                Some(p) => parse_number(&text, p.num()),
+                None => Err("no such parameter".into()),
+            }
+        };
+        let req = {
+            let mut inner = self.inner.borrow_mut();
+            Self::map_request_now(&mut inner)
+        };
+        let vals = (
+            read("map-x-from", &req.x.id),
+            read("map-x-to", &req.x.id),
+            read("map-y-from", &req.y.id),
+            read("map-y-to", &req.y.id),
+        );
+        match vals {
+            (Ok(a), Ok(b), Ok(c), Ok(d)) => {
+                let mut r = req.clone();
+                r.x.from = a;
+                r.x.to = b;
+                r.y.from = c;
+                r.y.to = d;
+                if let Err(e) = r.check() {
+                    return self.set_text("map-error", &e);
+                }
+                {
+                    let mut inner = self.inner.borrow_mut();
+                    inner.design.custom_x |= r.x != req.x;
+                    inner.design.custom_y |= r.y != req.y;
+                    inner.design.req = Some(r);
+                }
+                self.request_map();
+            }
+            (Err(e), ..) | (_, Err(e), ..) | (_, _, Err(e), _) | (.., Err(e)) => self.set_text("map-error", &e),
+        }
+    }
+
+    /// A click on the map sets both controls to the point clicked.
+    fn on_map_click(&self, e: web_sys::Event) {
+        let (Some(canvas), Ok(me)) = (self.map_canvas(), e.dyn_into::<MouseEvent>()) else { return };
+        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
+        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
+        let (frame, req) = {
+            let inner = self.inner.borrow();
+            (inner.design.frame, inner.design.req.clone())
+        };
+        let (Some(frame), Some(req)) = (frame, req) else { return };
+        let Some((x, y)) = frame.value_at(px, py) else { return };
+        self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+    }
+
+    /// Sets controls by id (each value rounded to 4 significant digits and
+    /// kept in its control's range), if the scenario stays valid; then
+    /// everything redraws and the URL follows.
+    pub(super) fn set_controls(&self, values: &[(&str, f64)]) {
+        let mut affects = Affects::View;
+        {
+            let mut inner = self.inner.borrow_mut();
+            let mut st = inner.st.clone();
+            for &(id, v) in values {
+                let Some(n) = NUMS.iter().find(|n| n.id == id) else { continue };
+                let v = crate::page::catalogue::round_sig(v, 4).clamp(n.min, n.max);
+                (n.set)(&mut st, v);
+                affects = match (affects, n.affects) {
+                    (_, Affects::Model) | (Affects::Model, _) => Affects::Model,
+                    (_, a) => a,
+                };
+            }
+            if let Err(e) = st.scenario(Mode::GFL).validate() {
+                drop(inner);
+                return self.set_text("map-error", &format!("Not applied: {e}."));
+            }
+            inner.st = st;
+        }
+        self.set_text("map-error", "");
+        self.refresh_controls(None);
+        self.recompute(affects);
+        self.schedule_deferred();
+    }
+
+    /// A fresh map slice: into the grid, then redraw.
+    pub(super) fn map_result(&self, msg: &JsValue) {
+        let meta = get_str(msg, "meta");
+        let m: serde_json::Value = serde_json::from_str(&meta).unwrap_or_default();
+        let canvas = self.map_canvas();
+        if let Some(e) = m.get("error").and_then(|e| e.as_str()) {
+            self.set_text("map-error", &format!("The map could not be computed: {e}"));
+            if let Some(c) = &canvas {
+                let _ = c.set_attribute("data-state", "error");
+            }
+            return;
+        }
+        let slice = match MapSlice::decode(&result_data(msg)) {
+            Ok(s) => s,
+            Err(e) => return self.set_text("map-error", &e),
+        };
+        let id = get_f64(msg, "id");
+        let (coarse_ms, done, total) = {
+            let mut inner = self.inner.borrow_mut();
+            let posted = inner.off.current.get("map").map_or(f64::NAN, |c| c.posted_at);
+            let d = &mut inner.design;
+            d.job = id;
+            let coarse = slice.coarse;
+            if coarse {
+                d.coarse = Some(slice);
+            } else {
+                for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
+                    if let Some(slot) = d.rows.get_mut(slice.row0 + k) {
+                        if slot.is_none() {
+                            d.cells_done += r.len();
+                        }
+                        *slot = Some((r, z));
+                    }
+                }
+            }
+            let total = d.rows.len() * d.req.as_ref().map_or(0, |r| r.x.n);
+            (coarse.then(|| performance_now() - posted), d.cells_done, total)
+        };
+        if let Some(c) = &canvas {
+            let _ = c.set_attribute("data-state", "running");
+            let _ = c.set_attribute("data-job", &id.to_string());
+            let _ = c.set_attribute("data-cells-done", &done.to_string());
+            if let Some(ms) = coarse_ms {
+                let _ = c.set_attribute("data-coarse", "true");
+                let _ = c.set_attribute("data-coarse-ms", &format!("{ms:.1}"));
+            }
+        }
+        self.set_map_status(done, total);
+        self.draw_map();
+    }
+
+    pub(super) fn map_done(&self, ms: f64) {
+        if let Some(c) = self.map_canvas() {
+            let _ = c.set_attribute("data-state", "done");
+            let _ = c.set_attribute("data-full-ms", &format!("{ms:.1}"));
+        }
+        let (done, total) = {
+            let inner = self.inner.borrow();
+            (inner.design.cells_done, inner.design.rows.len() * inner.design.req.as_ref().map_or(0, |r| r.x.n))
+        };
+        if let Some(p) = self.doc.get_element_by_id("map-progress") {
+            let _ = p.toggle_attribute_with_force("hidden", true);
+        }
+        self.set_text("map-status-text", &format!("{done} of {total} cells in {ms:.0} ms"));
+    }
+
+    fn set_map_status(&self, done: usize, total: usize) {
+        if let Some(p) = self.doc.get_element_by_id("map-progress") {
+            let _ = p.toggle_attribute_with_force("hidden", false);
+            let _ = p.set_attribute("max", &total.max(1).to_string());
+            let _ = p.set_attribute("value", &done.to_string());
+        }
+        let text = if done == 0 {
+            "computing the coarse map\u{2026}".to_string()
+        } else {
+            format!("{done} of {total} cells\u{2026}")
+        };
+        self.set_text("map-status-text", &text);
+    }
+
+    /// A fresh robust range.
+    pub(super) fn robust_result(&self, msg: &JsValue) {
+        let meta = get_str(msg, "meta");
+        let m: serde_json::Value = serde_json::from_str(&meta).unwrap_or_default();
+        let target = el(&self.doc, "map-robust");
+        let (text, ranges, key) = {
+            let inner = self.inner.borrow();
+            let Some(req) = &inner.design.req else { return };
+            let rr = robust_request(&inner, req);
+            let key = rr.key(&inner.st);
+            match m.get("error").and_then(|e| e.as_str()) {
+                Some(e) => (format!("Robust range: {e}"), String::new(), key),
+                None => {
+                    let d = result_data(msg);
+                    let r: Vec<[f64; 2]> = d.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+                    let (name, unit) = param_by_id(&rr.p.id)
+                        .map(|p| (p.num().name.to_string(), p.num().unit_text.to_string()))
+                        .unwrap_or_default();
+                    let mode = Mode::PAPER[rr.mode].0;
+                    let s = robust_sentence(&name, &unit, mode, rr.over, &r, (rr.p.from, rr.p.to));
+                    (format!("Robust range: {s}"), serde_json::json!(r).to_string(), key)
+                }
+            }
+        };
+        self.inner.borrow_mut().design.robust_key = key;
+        self.set_text("map-robust", &text);
+        if let Ok(t) = target {
+            let _ = t.set_attribute("data-state", "done");
+            let _ = t.set_attribute("data-ranges", &ranges);
+        }
+    }
+
+    /// Draws the map on screen: full rows where computed, the coarse grid
+    /// (nearest cell) elsewhere, pending where neither is in.
+    pub(super) fn draw_map(&self) {
+        let Some(canvas) = self.map_canvas() else { return };
+        let plot = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            let Some(req) = &d.req else { return };
+            let (xs, ys) = (req.x.values(), req.y.values());
+            let near = |i: usize, n: usize, c: usize| {
+                if n < 2 || c < 2 {
+                    0
+                } else {
+                    ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
+                }
+            };
+            let cell = |r: Option<f64>, z: Option<f64>| match (r, z) {
+                (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
+                _ => MapCell::Infeasible,
+            };
+            let cells: Vec<Vec<MapCell>> = (0..ys.len())
+                .map(|iy| match d.rows.get(iy).and_then(|r| r.as_ref()) {
+                    Some((r, z)) => (0..xs.len()).map(|ix| cell(r[ix], z[ix])).collect(),
+                    None => match &d.coarse {
+                        Some(c) => {
+                            let cy = near(iy, ys.len(), c.ny);
+                            (0..xs.len())
+                                .map(|ix| {
+                                    let cx = near(ix, xs.len(), c.nx);
+                                    cell(c.max_re[cy][cx], c.min_damping[cy][cx])
+                                })
+                                .collect()
+                        }
+                        None => vec![MapCell::Pending; xs.len()],
+                    },
+                })
+                .collect();
+            let label = |id: &str| {
+                param_by_id(id)
+                    .map(|p| {
+                        let n = p.num();
+                        let u = n.unit_in(&inner.st).replace("&Omega;", "\u{3a9}").replace("&mu;", "\u{b5}");
+                        if u.is_empty() {
+                            n.name.to_string()
+                        } else {
+                            format!("{} ({u})", n.name)
+                        }
+                    })
+                    .unwrap_or_else(|| id.to_string())
+            };
+            let cur = |id: &str| param_by_id(id).map_or(f64::NAN, |p| (p.num().get)(&inner.st));
+            StabilityMapPlot {
+                title: format!(
+                    "{}: stability over {} and {}",
+                    Mode::PAPER[req.mode].0,
+                    label(&req.x.id),
+                    label(&req.y.id)
+                ),
+                x_label: label(&req.x.id),
+                y_label: label(&req.y.id),
+                xs,
+                ys,
+                cells,
+                colour_by: d.colour_by.unwrap_or(ColourBy::MaxRe),
+                current: Some((cur(&req.x.id), cur(&req.y.id))),
+                pixel_ratio: 1.0,
+            }
+        };
+        let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
+            MapCell::Value { max_re, .. } => Some(max_re),
+            _ => None,
+        })
+        .len();
+        let res = draw_on(&canvas, |area, ratio| {
+            draw_stability_map(area, &StabilityMapPlot { pixel_ratio: ratio, ..plot.clone() })
+        });
+        match res {
+            Ok(f) => self.inner.borrow_mut().design.frame = Some(f),
+            Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
+        }
+        let inner = self.inner.borrow();
+        if let Some(req) = &inner.design.req {
+            let _ = canvas.set_attribute("data-x", &req.x.id);
+            let _ = canvas.set_attribute("data-y", &req.y.id);
+            let _ = canvas.set_attribute("data-mode", Mode::PAPER[req.mode].0);
+            let _ = canvas.set_attribute("data-cells", &(req.x.n * req.y.n).to_string());
+            let _ = canvas.set_attribute("data-x-range", &format!("{},{}", fmt_num(req.x.from), fmt_num(req.x.to)));
+            let _ = canvas.set_attribute("data-y-range", &format!("{},{}", fmt_num(req.y.from), fmt_num(req.y.to)));
+        }
+        if let Some((x, y)) = plot.current {
+            let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
+        }
+        let _ = canvas.set_attribute("data-segments", &segments.to_string());
+    }
+
+    /// The selected pole's parameters, ranked by how far a 100 % raise
+    /// moves its real part; computed here (a few ms) only when the pole or
+    /// the model changes.
+    pub(super) fn draw_pole_sens(&self) {
+        let Some(target) = self.doc.get_element_by_id("pole-sens") else { return };
+        let (key, sc, z, name) = {
+            let inner = self.inner.borrow();
+            let Some((i, z)) = inner.selected else {
+                drop(inner);
+                self.inner.borrow_mut().design.sens_key.clear();
+                target.set_inner_html("");
+                let _ = target.set_attribute("data-key", "");
+                return;
+            };
+            let z = Complex64::new(z.re, z.im.abs());
+            let key = format!("{}|{}|{i}|{:.9e}|{:.9e}", inner.st.model_key(), inner.st.sc.zg, z.re, z.im);
+            if key == inner.design.sens_key {
+                return;
+            }
+            (key, inner.st.scenario(Mode::PAPER[i].1), z, Mode::PAPER[i].0)
+        };
+        let t0 = performance_now();
+        let res = scenario_sensitivities(&sc, &[z]);
+        let ms = performance_now() - t0;
+        let html = match res.as_ref().map(|v| v.first()) {
+            Err(e) => {
+                format!("<p class=\"error\">The sensitivities could not be computed: {}.</p>", esc(&e.to_string()))
+            }
+            Ok(None) => {
+                "<p class=\"error\">The sensitivities could not be computed: no mode near this pole.</p>".into()
+            }
+            Ok(Some(m)) => {
+                let ranked = m.ranked();
+                let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
+                let items: Vec<String> = ranked
+                    .iter()
+                    .filter(|r| r.re_scaled.is_finite() && r.re_scaled.abs() > 1e-6 * big.max(1e-9))
+                    .take(TOP)
+                    .map(|r| {
+                        let (label, control) = page_name(&r.param);
+                        let verb = if r.re_scaled < 0.0 { "raise" } else { "lower" };
+                        let text = format!("<b>{verb} {}</b>: damps this mode", esc(&label));
+                        let body = match control {
+                            Some(id) => format!(
+                                "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {} control\">{text}</button>",
+                                esc(&label)
+                            ),
+                            None => format!("<span title=\"scenario path\">{text}</span>"),
+                        };
+                        format!(
+                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v:+.3} 1/s</span></li>",
+                            p = esc(&r.param),
+                            c = control.unwrap_or(""),
+                            re = r.re_scaled,
+                            v = r.re_scaled,
+                        )
+                    })
+                    .collect();
+                format!(
+                    "<p class=\"sens-h\"><b>What moves this {name} pole</b> (Re of p&thinsp;d&lambda;/dp: the shift of \
+                     its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{}</ol>",
+                    items.join("")
+                )
+            }
+        };
+        target.set_inner_html(&html);
+        let top = res.ok().and_then(|v| v.first().and_then(|m| m.ranked().first().map(|r| r.param.clone())));
+        let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
+        let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
+        let _ = target.set_attribute("data-top", &top.unwrap_or_default());
+        self.inner.borrow_mut().design.sens_key = key;
+    }
+
+    /// A ranked parameter clicked: bring its control into view and focus it.
+    fn on_sens_click(&self, e: web_sys::Event) {
+        let Some(t) = e.target().and_then(|t| t.dyn_into::<web_sys::Element>().ok()) else { return };
+        let Some(b) = t.closest("[data-focus]").ok().flatten() else { return };
+        let Some(id) = b.get_attribute("data-focus") else { return };
+        let Some(n) = self.doc.get_element_by_id(&format!("{id}-number")) else { return };
+        if let Ok(Some(d)) = n.closest("details") {
+            let _ = d.set_attribute("open", "");
+        }
+        n.scroll_into_view();
+        if let Ok(h) = n.dyn_into::<web_sys::HtmlElement>() {
+            let _ = h.focus();
+        }
+    }
+}
+
+/// The robust range the map's request calls for: its y parameter over the
+/// y range, for every Zg of the sweep.
+fn robust_request(inner: &Inner, req: &MapRequest) -> RobustRequest {
+    let mut p = req.y.clone();
+    p.n = ROBUST_SCAN;
+    RobustRequest { mode: req.mode, p, over: inner.st.sweep, over_n: ROBUST_OVER }
+}
