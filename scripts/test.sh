@@ -37,6 +37,9 @@ trunk build --release
 step "end-to-end test of dist/ in headless Chromium"
 node tests/e2e/page.test.mjs
 
+step "end-to-end test of the design aids (ranked parameters, stability map, robust range) in headless Chromium"
+node tests/e2e/design.test.mjs
+
 # site/hvc-explorer.html must be built from these sources (git object ids
 # of src/, www/, Cargo.toml, ... recorded in the file); the message says how
 # to rebuild it (./scripts/build-site.sh).

@@ -52,6 +52,9 @@ pub struct StabilityMapPlot {
     pub colour_by: ColourBy,
     /// The current values of both parameters.
     pub current: Option<(f64, f64)>,
+    /// The boundary of the map before the last change of the model (same
+    /// axes), drawn dotted, so the user sees how far it moved.
+    pub previous: Vec<[(f64, f64); 2]>,
     /// Device pixels per CSS pixel (1 for SVG).
     pub pixel_ratio: f64,
 }
@@ -213,6 +216,7 @@ fn round2(v: f64) -> f64 {
 const INFEASIBLE: RGBColor = RGBColor(196, 198, 204);
 const HATCH: RGBColor = RGBColor(120, 124, 134);
 const PENDING: RGBColor = RGBColor(238, 239, 243);
+const PREVIOUS: RGBColor = RGBColor(60, 60, 60);
 
 fn edges(v: &[f64]) -> Vec<f64> {
     // Cell edges: midpoints, the ends at the first and last point.
@@ -253,7 +257,7 @@ pub fn draw_stability_map<DB: DrawingBackend>(
         return Err(PlotError::NotFinite { series: "map grid".into() });
     }
     let (w, _) = area.dim_in_pixel();
-    let legend_w = px(150.0).min(w / 3);
+    let legend_w = px(170.0).min(w / 3);
     let (main, legend) = area.split_horizontally(w - legend_w);
     let (xr, yr) = (range(&plot.xs), range(&plot.ys));
     let mut builder = ChartBuilder::on(&main);
@@ -316,6 +320,12 @@ pub fn draw_stability_map<DB: DrawingBackend>(
         .map_err(backend)?;
     let seg = zero_contour(&plot.xs, &plot.ys, |ix, iy| plot.cells[iy][ix].max_re());
     c.draw_series(seg.iter().map(|s| PathElement::new(s.to_vec(), BLACK.stroke_width(px(2.0))))).map_err(backend)?;
+    // The previous boundary: a dot per segment (one cell long), a dotted line.
+    c.draw_series(plot.previous.iter().map(|s| {
+        let m = (0.5 * (s[0].0 + s[1].0), 0.5 * (s[0].1 + s[1].1));
+        Circle::new(m, px(1.6), PREVIOUS.filled())
+    }))
+    .map_err(backend)?;
     let mut outside = false;
     if let Some((x, y)) = plot.current {
         if x.is_finite() && y.is_finite() && (xr.0..=xr.1).contains(&x) && (yr.0..=yr.1).contains(&y) {
@@ -335,7 +345,7 @@ pub fn draw_stability_map<DB: DrawingBackend>(
     // Legend: the colour bar, then the swatches.
     let lx = px(8.0) as i32;
     let top = px(28.0) as i32;
-    let bar_h = (frame.y_px.1 - frame.y_px.0 - px(150.0) as i32).max(px(60.0) as i32);
+    let bar_h = (frame.y_px.1 - frame.y_px.0 - px(190.0) as i32).max(px(50.0) as i32);
     let bar_w = px(14.0) as i32;
     let title = if plot.colour_by == ColourBy::MaxRe { "max Re \u{03bb} (1/s)" } else { "min \u{03b6}" };
     legend.draw(&Text::new(title, (lx, top - px(18.0) as i32), font(12.0).color(&TEXT))).map_err(backend)?;
@@ -365,7 +375,7 @@ pub fn draw_stability_map<DB: DrawingBackend>(
     }
     let side = |t: &str, y: i32| Text::new(t.to_string(), (lx, y), font(11.0).color(&TEXT));
     let mut y = top + bar_h + px(10.0) as i32;
-    legend.draw(&side("blue: stable, red: unstable", y)).map_err(backend)?;
+    legend.draw(&side("blue stable, red unstable", y)).map_err(backend)?;
     y += px(20.0) as i32;
     let sw = px(14.0) as i32;
     // Infeasible swatch, hatched.
@@ -396,6 +406,24 @@ pub fn draw_stability_map<DB: DrawingBackend>(
     legend
         .draw(&Text::new("boundary: max Re = 0", (lx + sw + px(6.0) as i32, y), font(11.0).color(&TEXT)))
         .map_err(backend)?;
+    if !plot.previous.is_empty() {
+        y += px(22.0) as i32;
+        for d in 0..4 {
+            let cx = lx + d * sw / 3;
+            legend.draw(&Circle::new((cx, y + sw / 2), px(1.6), PREVIOUS.filled())).map_err(backend)?;
+        }
+        legend
+            .draw(&Text::new("boundary before", (lx + sw + px(6.0) as i32, y), font(11.0).color(&TEXT)))
+            .map_err(backend)?;
+        legend
+            .draw(&Text::new(
+                "the last change",
+                (lx + sw + px(6.0) as i32, y + px(13.0) as i32),
+                font(11.0).color(&TEXT),
+            ))
+            .map_err(backend)?;
+        y += px(10.0) as i32;
+    }
     y += px(22.0) as i32;
     let r = px(6.0) as i32;
     legend
@@ -439,6 +467,7 @@ mod tests {
             cells,
             colour_by: ColourBy::MaxRe,
             current: Some((0.3, 0.5)),
+            previous: vec![],
             pixel_ratio: 1.0,
         }
     }
@@ -501,6 +530,9 @@ mod tests {
         d.current = Some((5.0, 5.0));
         let svg = stability_map_svg(&d, 640, 400).unwrap();
         assert!(svg.contains("min \u{03b6}") && svg.contains("now (off the map)"));
+        assert!(!svg.contains("boundary before"));
+        d.previous = vec![[(0.1, 0.1), (0.2, 0.2)]];
+        assert!(stability_map_svg(&d, 640, 400).unwrap().contains("boundary before"));
     }
 
     fn draw_frame(p: &StabilityMapPlot) -> MapFrame {

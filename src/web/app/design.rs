@@ -58,6 +58,9 @@ pub(super) struct DesignView {
     rows: Vec<Option<MapRow>>,
     cells_done: usize,
     frame: Option<MapFrame>,
+    /// The boundary of the last complete map, and the axes it was over.
+    prev: Vec<Option<MapRow>>,
+    prev_axes: String,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
@@ -159,6 +162,16 @@ impl App {
             {
                 let mut inner = self.inner.borrow_mut();
                 let d = &mut inner.design;
+                // Keep the boundary of the complete map on screen to show
+                // how far the new one moved (same axes only).
+                let axes = axes_of(&req);
+                let complete = !d.rows.is_empty() && d.rows.iter().all(|r| r.is_some());
+                if complete && d.prev_axes == axes {
+                    d.prev = std::mem::take(&mut d.rows);
+                } else if d.prev_axes != axes {
+                    d.prev.clear();
+                }
+                d.prev_axes = axes;
                 d.key = key.clone();
                 d.job = 0.0;
                 d.coarse = None;
@@ -168,6 +181,7 @@ impl App {
             let json = serde_json::to_string(&req).unwrap_or_default();
             let id = self.post_job("map", key, Spec::Map(json), vec![(req.mode, sc.to_json())]);
             let _ = canvas.set_attribute("data-posted", &id.to_string());
+            let _ = canvas.set_attribute("data-job", "");
             let _ = canvas.set_attribute("data-state", "pending");
             let _ = canvas.set_attribute("data-cells-done", "0");
             let _ = canvas.set_attribute("data-coarse", "false");
@@ -546,6 +560,13 @@ impl App {
                 cells,
                 colour_by: d.colour_by.unwrap_or(ColourBy::MaxRe),
                 current: Some((cur(&req.x.id), cur(&req.y.id))),
+                previous: if d.prev.len() == req.y.n {
+                    zero_contour(&req.x.values(), &req.y.values(), |ix, iy| {
+                        d.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
+                    })
+                } else {
+                    vec![]
+                },
                 pixel_ratio: 1.0,
             }
         };
@@ -558,7 +579,14 @@ impl App {
             draw_stability_map(area, &StabilityMapPlot { pixel_ratio: ratio, ..plot.clone() })
         });
         match res {
-            Ok(f) => self.inner.borrow_mut().design.frame = Some(f),
+            Ok(f) => {
+                let v = format!(
+                    "{},{},{},{},{},{},{},{}",
+                    f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
+                );
+                let _ = canvas.set_attribute("data-frame", &v);
+                self.inner.borrow_mut().design.frame = Some(f)
+            }
             Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
         }
         let inner = self.inner.borrow();
@@ -574,6 +602,55 @@ impl App {
             let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
         }
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
+        drop(inner);
+        self.write_boundary_line();
+    }
+
+    /// `#map-boundary`: where the boundary crosses the row of the current
+    /// y value, now and before the last change.
+    fn write_boundary_line(&self) {
+        let text = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            let Some(req) = &d.req else { return };
+            let Some(p) = param_by_id(&req.y.id) else { return };
+            let Some(px) = param_by_id(&req.x.id) else { return };
+            let y = (p.num().get)(&inner.st);
+            let ys = req.y.values();
+            let xs = req.x.values();
+            let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
+            if !(lo..=hi).contains(&y) || ys.len() < 2 {
+                String::new()
+            } else {
+                let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
+                let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
+                    let r = rows.get(iy)?.as_ref()?;
+                    Some(row_crossings(&xs, &r.0))
+                };
+                let f = |v: &[f64]| {
+                    if v.is_empty() {
+                        "none in the map's range".to_string()
+                    } else {
+                        v.iter()
+                            .map(|x| fmt_num(crate::page::catalogue::round_sig(*x, 3)))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    }
+                };
+                let (yn, xn, xu) = (p.num().name, px.num().name, px.num().unit_text);
+                match (at(&d.rows), at(&d.prev)) {
+                    (Some(now), Some(before)) => format!(
+                        "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
+                        fmt_num(ys[iy]),
+                        f(&now),
+                        f(&before)
+                    ),
+                    (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {} {xu}.", fmt_num(ys[iy]), f(&now)),
+                    _ => String::new(),
+                }
+            }
+        };
+        self.set_text("map-boundary", &text);
     }
 
     /// The selected pole's parameters, ranked by how far a 100 % raise
@@ -581,6 +658,16 @@ impl App {
     /// the model changes.
     pub(super) fn draw_pole_sens(&self) {
         let Some(target) = self.doc.get_element_by_id("pole-sens") else { return };
+        // Where the pole map's plotting area is (backend pixels and its
+        // ranges, 1/s and Hz), so tests can click a given pole.
+        if let Some(f) = self.inner.borrow().frame {
+            let r = f.ranges;
+            let v = format!(
+                "{},{},{},{},{},{},{},{}",
+                f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, r.re.0, r.re.1, r.im_hz.0, r.im_hz.1
+            );
+            let _ = self.pole.set_attribute("data-frame", &v);
+        }
         let (key, sc, z, name) = {
             let inner = self.inner.borrow();
             let Some((i, z)) = inner.selected else {
@@ -626,11 +713,11 @@ impl App {
                             None => format!("<span title=\"scenario path\">{text}</span>"),
                         };
                         format!(
-                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v:+.3} 1/s</span></li>",
+                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v} 1/s</span></li>",
                             p = esc(&r.param),
                             c = control.unwrap_or(""),
                             re = r.re_scaled,
-                            v = r.re_scaled,
+                            v = format!("{:+}", crate::page::catalogue::round_sig(r.re_scaled, 3)),
                         )
                     })
                     .collect();
@@ -663,6 +750,25 @@ impl App {
             let _ = h.focus();
         }
     }
+}
+
+/// Where `max_re` changes sign along a row (linear between neighbours).
+fn row_crossings(xs: &[f64], row: &[Option<f64>]) -> Vec<f64> {
+    let mut out = vec![];
+    for k in 1..xs.len().min(row.len()) {
+        if let (Some(a), Some(b)) = (row[k - 1], row[k]) {
+            if (a < 0.0) != (b < 0.0) {
+                out.push(xs[k - 1] + a / (a - b) * (xs[k] - xs[k - 1]));
+            }
+        }
+    }
+    out
+}
+
+/// The axes and mode of a request: a new map over the same ones shows the
+/// previous boundary.
+fn axes_of(r: &MapRequest) -> String {
+    format!("{}|{:?}|{:?}", r.mode, r.x, r.y)
 }
 
 /// The robust range the map's request calls for: its y parameter over the
