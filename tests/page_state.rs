@@ -62,7 +62,6 @@ fn zg_box_accepts_numbers_in_range_and_explains_everything_else() {
     }
 }
 
-
 #[test]
 fn every_page_preset_survives_its_url_and_is_a_valid_scenario() {
     use hvc::page::state::{PageState, PAGE_PRESETS};
@@ -87,11 +86,17 @@ fn every_control_reads_back_what_it_sets_and_its_slider_covers_its_default() {
         assert!(v >= s.min && v <= s.max, "{}: default {v} outside [{}, {}]", s.id, s.min, s.max);
         // A value inside the range, different from the default where possible.
         let target = if v == s.max { s.min } else { (v + s.max) / 2.0 };
-        let target = if let Slider::Log { .. } = s.slider { hvc::page::catalogue::round_sig(target, 3) } else { target };
+        let target =
+            if let Slider::Log { .. } = s.slider { hvc::page::catalogue::round_sig(target, 3) } else { target };
         let mut st = st0.clone();
         (s.set)(&mut st, target);
         if s.id != "scr" {
-            assert!(((s.get)(&st) - target).abs() <= 1e-12 * target.abs().max(1.0), "{}: set {target}, got {}", s.id, (s.get)(&st));
+            assert!(
+                ((s.get)(&st) - target).abs() <= 1e-12 * target.abs().max(1.0),
+                "{}: set {target}, got {}",
+                s.id,
+                (s.get)(&st)
+            );
         }
     }
 }
@@ -100,7 +105,21 @@ fn every_control_reads_back_what_it_sets_and_its_slider_covers_its_default() {
 fn garbage_urls_never_panic_and_keep_a_valid_scenario() {
     use hvc::model::mode::Mode;
     use hvc::page::state::PageState;
-    for q in ["", "?", "&&&", "=", "preset", "zg=%", "zg=%zz", "kpi=1e400", "modes=,,,", "full=", "%E2%80", "preset=%00", "zg=0.7&zg=abc"] {
+    for q in [
+        "",
+        "?",
+        "&&&",
+        "=",
+        "preset",
+        "zg=%",
+        "zg=%zz",
+        "kpi=1e400",
+        "modes=,,,",
+        "full=",
+        "%E2%80",
+        "preset=%00",
+        "zg=0.7&zg=abc",
+    ] {
         let (st, _) = PageState::from_query(q);
         st.scenario(Mode::GFL).validate().unwrap_or_else(|e| panic!("{q:?}: {e}"));
     }

@@ -93,4 +93,3 @@ fn participation_bars_draw_in_the_mode_colour() {
     let red = px.chunks(4).filter(|p| p[0] > 180 && p[1] < 90 && p[2] < 90).count();
     assert!(red > 500, "bars drawn: {red} red pixels");
 }
-

@@ -151,4 +151,3 @@ impl PageState {
         format!("{}|{}|{}", sc.to_json(), self.sweep.0, self.sweep.1)
     }
 }
-

@@ -732,7 +732,7 @@ pub fn diagram_svg(data: &DiagramData, width: u32, height: u32) -> Result<String
     Ok(svg)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 

@@ -5,7 +5,7 @@
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::{linearise, modes, rightmost, ModeInfo};
-use crate::analysis::sweep::{crossings_model, grid, sweep_model, CRITICAL_TOL, Branch, SweepModel, ZgModel};
+use crate::analysis::sweep::{crossings_model, grid, sweep_model, Branch, SweepModel, ZgModel, CRITICAL_TOL};
 use crate::model::params::Params;
 use num_complex::Complex64;
 

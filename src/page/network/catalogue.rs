@@ -102,50 +102,6 @@ pub fn locus_params(spec: &NetworkSpec, known: &dyn Fn(&str) -> Option<KnownPara
         .collect()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
-
-    #[test]
-    fn every_path_has_a_label_a_range_and_its_value() {
-        let spec = network_preset("net-feeder").unwrap();
-        let menu = locus_params(&spec, &|_| None);
-        assert_eq!(menu.len(), spec.param_paths().len());
-        let get = |p: &str| menu.iter().find(|m| m.path == p).unwrap();
-        let l1 = get("lines.L1.Zg");
-        assert_eq!((l1.title().as_str(), l1.value), ("Line L1: Xg (pu)", 0.05));
-        assert_eq!((l1.range.from, l1.range.to), (0.01, 1.0));
-        let s = get("devices.gfm.S");
-        assert_eq!(s.title(), "gfm (GFM): rating S (VA)");
-        assert_eq!((s.range.from, s.range.to, s.value), (100.0, 3000.0, 1000.0));
-        let kpv = get("devices.gfm.ctrl.kpv");
-        assert_eq!(kpv.label, "gfm (GFM): kpv");
-        assert!(kpv.range.log && kpv.range.from < kpv.value && kpv.value < kpv.range.to);
-        // The single-device catalogue's ranges win where it has them.
-        let known = |k: &str| {
-            (k == "ctrl.kpv")
-                .then(|| KnownParam { range: SliderRange { from: 1e-4, to: 1.0, log: true }, unit: "A/V".into() })
-        };
-        let menu = locus_params(&spec, &known);
-        let kpv = menu.iter().find(|m| m.path == "devices.gfl.ctrl.kpv").unwrap();
-        assert_eq!((kpv.unit.as_str(), kpv.range.from), ("A/V", 1e-4));
-        // Every preset's own locus parameter is on the menu.
-        for p in NETWORK_PRESETS {
-            let spec = network_preset(p.name).unwrap();
-            assert!(locus_params(&spec, &|_| None).iter().any(|m| m.path == p.locus.0), "{}", p.name);
-        }
-    }
-
-    #[test]
-    fn ranges_around_a_value() {
-        assert_eq!(around(2.0), SliderRange { from: 0.2, to: 20.0, log: true });
-        assert_eq!(around(-0.5), SliderRange { from: -5.0, to: 5.0, log: false });
-        assert_eq!(around(0.0), SliderRange { from: 0.0, to: 1.0, log: false });
-        assert_eq!(around(f64::NAN), SliderRange { from: 0.0, to: 1.0, log: false });
-    }
-}
-
 /// The single-device page's controls that are device parameters: the
 /// control id, the device key it sets, and the factor from the key's SI
 /// value to the control's display unit (`delay.Td` in s is shown in us).
@@ -195,5 +151,49 @@ fn si_unit(display: &str) -> String {
         "mH" => "H".into(),
         "uF" => "F".into(),
         u => u.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
+
+    #[test]
+    fn every_path_has_a_label_a_range_and_its_value() {
+        let spec = network_preset("net-feeder").unwrap();
+        let menu = locus_params(&spec, &|_| None);
+        assert_eq!(menu.len(), spec.param_paths().len());
+        let get = |p: &str| menu.iter().find(|m| m.path == p).unwrap();
+        let l1 = get("lines.L1.Zg");
+        assert_eq!((l1.title().as_str(), l1.value), ("Line L1: Xg (pu)", 0.05));
+        assert_eq!((l1.range.from, l1.range.to), (0.01, 1.0));
+        let s = get("devices.gfm.S");
+        assert_eq!(s.title(), "gfm (GFM): rating S (VA)");
+        assert_eq!((s.range.from, s.range.to, s.value), (100.0, 3000.0, 1000.0));
+        let kpv = get("devices.gfm.ctrl.kpv");
+        assert_eq!(kpv.label, "gfm (GFM): kpv");
+        assert!(kpv.range.log && kpv.range.from < kpv.value && kpv.value < kpv.range.to);
+        // The single-device catalogue's ranges win where it has them.
+        let known = |k: &str| {
+            (k == "ctrl.kpv")
+                .then(|| KnownParam { range: SliderRange { from: 1e-4, to: 1.0, log: true }, unit: "A/V".into() })
+        };
+        let menu = locus_params(&spec, &known);
+        let kpv = menu.iter().find(|m| m.path == "devices.gfl.ctrl.kpv").unwrap();
+        assert_eq!((kpv.unit.as_str(), kpv.range.from), ("A/V", 1e-4));
+        // Every preset's own locus parameter is on the menu.
+        for p in NETWORK_PRESETS {
+            let spec = network_preset(p.name).unwrap();
+            assert!(locus_params(&spec, &|_| None).iter().any(|m| m.path == p.locus.0), "{}", p.name);
+        }
+    }
+
+    #[test]
+    fn ranges_around_a_value() {
+        assert_eq!(around(2.0), SliderRange { from: 0.2, to: 20.0, log: true });
+        assert_eq!(around(-0.5), SliderRange { from: -5.0, to: 5.0, log: false });
+        assert_eq!(around(0.0), SliderRange { from: 0.0, to: 1.0, log: false });
+        assert_eq!(around(f64::NAN), SliderRange { from: 0.0, to: 1.0, log: false });
     }
 }

@@ -6,10 +6,10 @@
 
 use super::{esc, fmt_num, hex, App};
 use crate::model::mode::Mode;
-use crate::plot::palette::mode_color;
-use crate::web::dom::el;
 use crate::page::catalogue::{Affects, ChoiceSpec, Group, NumSpec, Slider, CHOICES, NUMS};
 use crate::page::state::PAGE_PRESETS;
+use crate::plot::palette::mode_color;
+use crate::web::dom::el;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlSelectElement};

@@ -713,11 +713,11 @@ impl App {
                             None => format!("<span title=\"scenario path\">{text}</span>"),
                         };
                         format!(
-                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v} 1/s</span></li>",
+                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v:+} 1/s</span></li>",
                             p = esc(&r.param),
                             c = control.unwrap_or(""),
                             re = r.re_scaled,
-                            v = format!("{:+}", crate::page::catalogue::round_sig(r.re_scaled, 3)),
+                            v = crate::page::catalogue::round_sig(r.re_scaled, 3),
                         )
                     })
                     .collect();

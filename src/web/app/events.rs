@@ -7,11 +7,11 @@
 use super::fmt_num;
 use super::App;
 use crate::model::mode::Mode;
+use crate::page::catalogue::{Affects, Slider, CHOICES, NUMS};
+use crate::page::input::parse_number;
+use crate::page::state::PageState;
 use crate::web::canvas::forget_canvas_sizes;
 use crate::web::dom::{by_id, el, on, on_event};
-use crate::page::input::parse_number;
-use crate::page::catalogue::{Affects, Slider, CHOICES, NUMS};
-use crate::page::state::PageState;
 use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;

@@ -493,7 +493,8 @@ impl App {
                     let _ = p.set_attribute("max", &n.max(1.0).to_string());
                     let _ = p.set_attribute("value", &k.to_string());
                 }
-                let next = self.inner.borrow().off.current.get("td").and_then(|c| c.job.modes.get(k as usize).map(|m| m.0));
+                let next =
+                    self.inner.borrow().off.current.get("td").and_then(|c| c.job.modes.get(k as usize).map(|m| m.0));
                 if let Some(j) = next {
                     self.set_text("td-status", &format!("running {} ({} of {n})\u{2026}", Mode::PAPER[j].0, k + 1.0));
                 }

@@ -6,9 +6,9 @@
 use super::super::{fmt_num, App};
 use super::NetStep;
 use crate::model::network::presets::NETWORK_PRESETS;
-use crate::page::network::editor::{Edit, NetworkEditor};
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
+use crate::page::network::editor::{Edit, NetworkEditor};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -91,7 +91,13 @@ impl App {
             .iter()
             .filter(|d| d.in_service)
             .map(|d| (d.bus.clone(), format!("{} ({})", d.bus, d.name)))
-            .chain(net.spec().buses.iter().filter(|b| b.c > 0.0).map(|b| (b.name.clone(), format!("{} (floating)", b.name))))
+            .chain(
+                net.spec()
+                    .buses
+                    .iter()
+                    .filter(|b| b.c > 0.0)
+                    .map(|b| (b.name.clone(), format!("{} (floating)", b.name))),
+            )
             .collect();
         let (path, range, value, step, bus, entry, signal) = (
             net.path.clone(),
@@ -348,8 +354,11 @@ impl App {
             Ok(NetStep::Trip(line))
         } else {
             let path = self.inner.borrow().net.path.clone();
-            parse_value(&self.input("net-step-to").map(|i| i.value()).unwrap_or_default(), &format!("{path} after the step"))
-                .map(NetStep::Param)
+            parse_value(
+                &self.input("net-step-to").map(|i| i.value()).unwrap_or_default(),
+                &format!("{path} after the step"),
+            )
+            .map(NetStep::Param)
         };
         match step {
             Ok(s) => {

@@ -127,8 +127,9 @@ impl App {
         on_event(&canvas, "pointerdown", move |e| {
             let Some(me) = e.dyn_ref::<web_sys::MouseEvent>() else { return };
             let dpr = c2.width() as f64 / c2.client_width().max(1) as f64;
-            let hit = LAYOUT
-                .with(|l| l.borrow().as_ref().and_then(|l| hit_test(l, me.offset_x() as f64 * dpr, me.offset_y() as f64 * dpr)));
+            let hit = LAYOUT.with(|l| {
+                l.borrow().as_ref().and_then(|l| hit_test(l, me.offset_x() as f64 * dpr, me.offset_y() as f64 * dpr))
+            });
             if let Some(h) = hit {
                 if h != DiagramHit::Grid {
                     a.inner.borrow_mut().net.editing = Some(h);
@@ -169,11 +170,8 @@ impl App {
                             OpSpec::PQ { q, .. } => ("PQ", fmt_num(q)),
                             OpSpec::PV { v, .. } => ("PV", fmt_num(v)),
                         };
-                        let mut h = format!(
-                            "<h3>Device {} <span class=\"help\">at bus {}</span></h3>",
-                            esc(n),
-                            esc(&d.bus)
-                        );
+                        let mut h =
+                            format!("<h3>Device {} <span class=\"help\">at bus {}</span></h3>", esc(n), esc(&d.bus));
                         h += &select("mode", "Mode", &modes_opts(), mode_name(d.mode));
                         h += &format!(
                             "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
@@ -187,7 +185,11 @@ impl App {
                             kind,
                         );
                         h += &field("op.P", "P (pu of its rating)", &fmt_num(d.op.p()));
-                        h += &field(if kind == "PQ" { "op.Q" } else { "op.V" }, if kind == "PQ" { "Q (pu)" } else { "|V| (pu)" }, &second);
+                        h += &field(
+                            if kind == "PQ" { "op.Q" } else { "op.V" },
+                            if kind == "PQ" { "Q (pu)" } else { "|V| (pu)" },
+                            &second,
+                        );
                         h += "<h3>Gains and filter</h3>";
                         for (id, key, scale) in DEVICE_CONTROLS.iter() {
                             if key.starts_with("op.") {
@@ -229,8 +231,16 @@ impl App {
                             "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
                             if l.in_service { " checked" } else { "" }
                         );
-                        h += &field("Zg", "Reactance X<sub>g</sub> (pu)", &fmt_num(spec.get_param(&format!("lines.{n}.Zg")).unwrap_or(f64::NAN)));
-                        h += &field("Rg", "Resistance R<sub>g</sub> (&Omega;)", &fmt_num(spec.get_param(&format!("lines.{n}.Rg")).unwrap_or(f64::NAN)));
+                        h += &field(
+                            "Zg",
+                            "Reactance X<sub>g</sub> (pu)",
+                            &fmt_num(spec.get_param(&format!("lines.{n}.Zg")).unwrap_or(f64::NAN)),
+                        );
+                        h += &field(
+                            "Rg",
+                            "Resistance R<sub>g</sub> (&Omega;)",
+                            &fmt_num(spec.get_param(&format!("lines.{n}.Rg")).unwrap_or(f64::NAN)),
+                        );
                         h += "<div class=\"buttons\"><button type=\"button\" data-act=\"remove\">Remove this line</button>\
                               <button type=\"button\" data-act=\"close\">Close</button></div>";
                         h
@@ -265,15 +275,16 @@ impl App {
         let html = {
             let inner = self.inner.borrow();
             let spec = inner.net.spec();
-            let buses: Vec<(String, String)> = std::iter::once((spec.grid.bus.clone(), format!("{} (infinite bus)", spec.grid.bus)))
-                .chain(spec.devices.iter().map(|d| (d.bus.clone(), d.bus.clone())))
-                .chain(spec.buses.iter().map(|b| (b.name.clone(), b.name.clone())))
-                .fold(Vec::new(), |mut v: Vec<(String, String)>, b| {
-                    if !v.iter().any(|x| x.0 == b.0) {
-                        v.push(b);
-                    }
-                    v
-                });
+            let buses: Vec<(String, String)> =
+                std::iter::once((spec.grid.bus.clone(), format!("{} (infinite bus)", spec.grid.bus)))
+                    .chain(spec.devices.iter().map(|d| (d.bus.clone(), d.bus.clone())))
+                    .chain(spec.buses.iter().map(|b| (b.name.clone(), b.name.clone())))
+                    .fold(Vec::new(), |mut v: Vec<(String, String)>, b| {
+                        if !v.iter().any(|x| x.0 == b.0) {
+                            v.push(b);
+                        }
+                        v
+                    });
             let names: Vec<String> = spec.devices.iter().map(|d| d.name.clone()).collect();
             let lines: Vec<String> = spec.lines.iter().map(|l| l.name.clone()).collect();
             let mut bus_names: Vec<String> = buses.iter().map(|b| b.0.clone()).collect();
@@ -357,9 +368,13 @@ impl App {
     }
 
     fn net_after_edit(&self, res: Result<(), EditError>) -> bool {
-        for e in self.doc.query_selector_all("#net-editor p.error").ok().into_iter().flat_map(|l| {
-            (0..l.length()).filter_map(move |i| l.item(i))
-        }) {
+        for e in self
+            .doc
+            .query_selector_all("#net-editor p.error")
+            .ok()
+            .into_iter()
+            .flat_map(|l| (0..l.length()).filter_map(move |i| l.item(i)))
+        {
             e.set_text_content(Some(""));
         }
         match res {
@@ -373,7 +388,8 @@ impl App {
                         net.adopt_preset_settings(&p);
                     }
                     if !net.spec().devices.iter().any(|d| d.bus == net.bus && d.in_service) {
-                        net.bus = net.spec().devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
+                        net.bus =
+                            net.spec().devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
                     }
                     if !net.preset.ends_with("(edited)") && net.preset != "custom" {
                         net.preset = format!("{} (edited)", net.preset);
@@ -398,7 +414,9 @@ impl App {
             for i in 0..list.length() {
                 let Some(n) = list.item(i).and_then(|n| n.dyn_into::<web_sys::Element>().ok()) else { continue };
                 let key = n.get_attribute("data-key").unwrap_or_default();
-                if (e.field == key || e.field.ends_with(&format!(".{key}"))) && best.as_ref().is_none_or(|b| key.len() > b.0) {
+                if (e.field == key || e.field.ends_with(&format!(".{key}")))
+                    && best.as_ref().is_none_or(|b| key.len() > b.0)
+                {
                     best = Some((key.len(), n.id()));
                 }
             }
@@ -427,12 +445,17 @@ impl App {
             let sid = format!("ed-g-{g}");
             let v = if t.id() == sid {
                 // The slider: its position to a value, shown in the box.
-                let pos: f64 = t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default().parse().unwrap_or(0.0);
+                let pos: f64 =
+                    t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default().parse().unwrap_or(0.0);
                 let v = match ns.slider {
                     crate::page::catalogue::Slider::Lin { .. } => pos,
                     s => s.value_at(pos),
                 };
-                if let Some(b) = self.doc.get_element_by_id(&format!("{sid}-number")).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()) {
+                if let Some(b) = self
+                    .doc
+                    .get_element_by_id(&format!("{sid}-number"))
+                    .and_then(|b| b.dyn_into::<HtmlInputElement>().ok())
+                {
                     b.set_value(&fmt_num(v));
                 }
                 Ok(v)
@@ -441,7 +464,9 @@ impl App {
                     return; // the box applies on change (Enter or leaving it)
                 }
                 let r = parse_number(&t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default(), &path);
-                if let (Ok(v), Some(s)) = (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok())) {
+                if let (Ok(v), Some(s)) =
+                    (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()))
+                {
                     s.set_value(&ns.slider.pos_of(*v).to_string());
                 }
                 r
@@ -489,7 +514,9 @@ impl App {
                     let op = match (kind.as_str(), second_key, cur) {
                         ("PV", None, _) => OpSpec::PV { p, v: 1.0 },
                         ("PQ", None, _) => OpSpec::PQ { p, q: 0.0 },
-                        (_, Some("op.V"), _) => OpSpec::PV { p, v: self.ed_number("op.V", &format!("devices.{name}.op.V"))? },
+                        (_, Some("op.V"), _) => {
+                            OpSpec::PV { p, v: self.ed_number("op.V", &format!("devices.{name}.op.V"))? }
+                        }
                         _ => OpSpec::PQ { p, q: self.ed_number("op.Q", &format!("devices.{name}.op.Q"))? },
                     };
                     Ok(Edit::SetOp { device: name.clone(), op })
@@ -525,7 +552,9 @@ impl App {
                 self.set_text(error_id, "");
                 self.net_recompute(true);
             }
-            Err(e) => self.set_text(error_id, &format!("{}. The last good network is kept.", e.message.trim_end_matches('.'))),
+            Err(e) => {
+                self.set_text(error_id, &format!("{}. The last good network is kept.", e.message.trim_end_matches('.')))
+            }
         }
     }
 
@@ -569,12 +598,15 @@ impl App {
                             let exists = {
                                 let inner = self.inner.borrow();
                                 let s = inner.net.spec();
-                                s.buses.iter().any(|b| b.name == bus) || s.devices.iter().any(|d| d.bus == bus) || s.grid.bus == bus
+                                s.buses.iter().any(|b| b.name == bus)
+                                    || s.devices.iter().any(|d| d.bus == bus)
+                                    || s.grid.bus == bus
                             };
                             let connect = if exists {
                                 None
                             } else {
-                                let taken: Vec<String> = self.inner.borrow().net.spec().lines.iter().map(|l| l.name.clone()).collect();
+                                let taken: Vec<String> =
+                                    self.inner.borrow().net.spec().lines.iter().map(|l| l.name.clone()).collect();
                                 Some(NewLine {
                                     name: fresh(&format!("L{bus}_"), &taken),
                                     from: bus.clone(),
@@ -605,7 +637,8 @@ impl App {
                             rg: self.ed_number("Rg", &format!("lines.{name}.Rg"))?,
                         }),
                         _ => {
-                            let taken: Vec<String> = self.inner.borrow().net.spec().lines.iter().map(|l| l.name.clone()).collect();
+                            let taken: Vec<String> =
+                                self.inner.borrow().net.spec().lines.iter().map(|l| l.name.clone()).collect();
                             Edit::AddBus {
                                 name: name.clone(),
                                 c: self.ed_number("C", &format!("buses.{name}.C"))?,

@@ -12,7 +12,7 @@ use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::GRID;
 use crate::plot::pole_map::{draw_pole_map_with, ranges_for, PoleLocus, PoleMapData, PoleMapExtras, PoleSeries};
-use crate::web::canvas::{draw_on, fit_canvas, plot_scale, draw_raw};
+use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -80,7 +80,8 @@ impl App {
                 if pts.is_empty() {
                     continue;
                 }
-                poles_json.insert(owners[k].clone(), serde_json::json!(pts.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
+                poles_json
+                    .insert(owners[k].clone(), serde_json::json!(pts.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
                 legend_owner.push(owners[k].clone());
                 extras.current.push(PoleSeries {
                     label: owner_label(net, &owners[k]),
@@ -91,12 +92,8 @@ impl App {
             // The view follows the rightmost control-band modes (below
             // 300 Hz; the lines' own LC resonances sit far above) and any
             // unstable one.
-            let view_modes: Vec<&NetMode> = now
-                .modes
-                .iter()
-                .filter(|m| m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0)
-                .take(6)
-                .collect();
+            let view_modes: Vec<&NetMode> =
+                now.modes.iter().filter(|m| m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0).take(6).collect();
             for m in view_modes {
                 dominant_pts.push((m.eigenvalue[0], m.eigenvalue[1]));
                 dominant_pts.push((m.eigenvalue[0], -m.eigenvalue[1]));
@@ -105,7 +102,8 @@ impl App {
             // to at the current value.
             if let Some((_, l)) = &net.loci {
                 for b in &l.branches {
-                    let pts: Vec<(f64, f64)> = b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect();
+                    let pts: Vec<(f64, f64)> =
+                        b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect();
                     let near = b
                         .iter()
                         .flatten()
@@ -234,7 +232,12 @@ impl App {
                     .map(|d| (d.name.clone(), net.color_of(&d.name)));
                 let zb = Complex64::new(*zbase, 0.0);
                 let mut push = |label: String, color, ys: Vec<(f64, Complex64)>| {
-                    mag.push(LineSeries { label, color, points: ys.iter().map(|(f, v)| (*f, v.norm())).collect(), dashed: false });
+                    mag.push(LineSeries {
+                        label,
+                        color,
+                        points: ys.iter().map(|(f, v)| (*f, v.norm())).collect(),
+                        dashed: false,
+                    });
                     phase.push(LineSeries {
                         label: String::new(),
                         color,
@@ -312,12 +315,8 @@ impl App {
         match &net.td {
             Some(Ok(r)) => {
                 for (d, s) in r.devices.iter().zip(&r.series) {
-                    let pts: Vec<(f64, f64)> = r
-                        .t
-                        .iter()
-                        .zip(s)
-                        .map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] }))
-                        .collect();
+                    let pts: Vec<(f64, f64)> =
+                        r.t.iter().zip(s).map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] })).collect();
                     series.push(LineSeries { label: d.clone(), color: net.color_of(d), points: pts, dashed: false });
                 }
                 let m = &r.meta;
@@ -344,7 +343,9 @@ impl App {
                 }
                 match m["linear_stable"].as_bool() {
                     Some(true) => notes.push("<li>After the step the network has a stable equilibrium.</li>".into()),
-                    Some(false) => notes.push("<li class=\"bad\">After the step the equilibrium is unstable.</li>".into()),
+                    Some(false) => {
+                        notes.push("<li class=\"bad\">After the step the equilibrium is unstable.</li>".into())
+                    }
                     None => {
                         if let Some(e) = m["after_error"].as_str() {
                             notes.push(format!("<li>No equilibrium after the step: {}.</li>", esc(e)));
@@ -400,7 +401,11 @@ impl App {
                         (Some(true), Some(true)) => format!("stable over the whole range of {name}"),
                         (Some(false), Some(false)) => format!("unstable over the whole range of {name}"),
                         _ => match &l.first_error {
-                            Some(e) => format!("no boundary found in the range of {name} ({} points without an operating point: {})", l.failed, esc(e)),
+                            Some(e) => format!(
+                                "no boundary found in the range of {name} ({} points without an operating point: {})",
+                                l.failed,
+                                esc(e)
+                            ),
                             None => format!("no change of stability in the range of {name}"),
                         },
                     }
@@ -426,7 +431,10 @@ impl App {
                     fmt_num(net.range.0.max(net.range.1))
                 ));
                 let c = l.crossings.first();
-                (c.map(|c| fmt_num(c.zg)).unwrap_or_default(), c.map(|c| format!("{:.3}", c.freq_hz)).unwrap_or_default())
+                (
+                    c.map(|c| fmt_num(c.zg)).unwrap_or_default(),
+                    c.map(|c| format!("{:.3}", c.freq_hz)).unwrap_or_default(),
+                )
             }
             None => {
                 rows.push("<p class=\"help\">Boundary: computing the locus\u{2026}</p>".into());

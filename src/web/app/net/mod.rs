@@ -24,10 +24,10 @@ use crate::analysis::network::modal::{linearise_network, network_modes, NetLinea
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
+use crate::page::catalogue::round_sig;
 use crate::page::network::editor::{has_states, NetworkEditor};
 use crate::page::network::url::{decode, encode, NetUrlState, NetView as UrlView};
 use crate::plot::diagram::DiagramHit;
-use crate::page::catalogue::round_sig;
 use crate::plot::palette::device_color;
 use crate::plot::pole_map::PlotFrame;
 use crate::web::compute::Locus;
@@ -171,8 +171,10 @@ impl NetView {
         let st = self.spec().step.clone();
         self.step = match st {
             Some(s) if s.trip.is_some() => NetStep::Trip(s.trip.unwrap_or_default()),
-            Some(s) if s.param.as_deref().map(crate::model::network::path::network_path).as_deref()
-                == Some(self.path.as_str()) && s.to.is_some() =>
+            Some(s)
+                if s.param.as_deref().map(crate::model::network::path::network_path).as_deref()
+                    == Some(self.path.as_str())
+                    && s.to.is_some() =>
             {
                 NetStep::Param(s.to.unwrap_or(0.0))
             }
@@ -311,7 +313,8 @@ impl App {
             let _ = b.set_attribute("data-view", if net { "network" } else { "modes" });
         }
         if let Some(sel) = self.doc.get_element_by_id("view") {
-            let _ = js_sys::Reflect::set(&sel, &"value".into(), &JsValue::from_str(if net { "network" } else { "modes" }));
+            let _ =
+                js_sys::Reflect::set(&sel, &"value".into(), &JsValue::from_str(if net { "network" } else { "modes" }));
         }
         self.inner.borrow_mut().view_network = net;
         if net {
@@ -524,7 +527,8 @@ impl App {
         let key = get_str(msg, "key");
         match kind {
             "net-loci" => {
-                let l = decode_locus(&data, &meta).unwrap_or_else(|e| Locus { first_error: Some(e), ..Default::default() });
+                let l =
+                    decode_locus(&data, &meta).unwrap_or_else(|e| Locus { first_error: Some(e), ..Default::default() });
                 self.inner.borrow_mut().net.loci = Some((key, Rc::new(l)));
                 if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
                     let _ = c.set_attribute("data-loci-job", &get_f64(msg, "id").to_string());
@@ -645,7 +649,8 @@ impl NetView {
                 "URL parameter step: \u{201c}{a}:{b}\u{201d} is neither to:VALUE nor trip:LINE of this network; kept the preset's."
             )),
         }
-        let checks: [(&str, &[&str]); 2] = [("signal", &["p", "q", "v", "w"]), ("entry", &["yp", "ym", "dd", "dq", "qd", "qq"])];
+        let checks: [(&str, &[&str]); 2] =
+            [("signal", &["p", "q", "v", "w"]), ("entry", &["yp", "ym", "dd", "dq", "qd", "qq"])];
         for (key, allowed) in checks {
             if let Some(x) = get(key) {
                 if allowed.contains(&x.as_str()) {
@@ -655,7 +660,10 @@ impl NetView {
                         v.entry = x;
                     }
                 } else {
-                    errors.push(format!("URL parameter {key}: \u{201c}{x}\u{201d} is not one of {}.", allowed.join(", ")));
+                    errors.push(format!(
+                        "URL parameter {key}: \u{201c}{x}\u{201d} is not one of {}.",
+                        allowed.join(", ")
+                    ));
                 }
             }
         }
