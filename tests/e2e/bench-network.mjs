@@ -44,12 +44,12 @@ for (let r = 0; r < rounds; r++) {
       loci.push(+d.lociMs);
     }
     obs.disconnect();
-    return { sync, bode, loci, long, parts: document.body.dataset.netComputeParts, draw: document.body.dataset.netDrawMs };
+    return { bg: document.getElementById("net-pole-map").dataset.bgDraws, sync, bode, loci, long, parts: document.body.dataset.netComputeParts, draw: document.body.dataset.netDrawMs };
   });
   out.push(res);
   console.log(`round ${r + 1}: slider sync median ${q(res.sync, 0.5)} ms, p95 ${q(res.sync, 0.95)} ms; admittances next task median ${q(res.bode, 0.5)} ms;`
     + ` locus in the worker median ${q(res.loci, 0.5)} ms (max ${Math.max(...res.loci)}); longest main-thread task while it ran ${Math.max(0, ...res.long)} ms;`
-    + ` last split: ${res.parts}; ${res.draw}; problems ${JSON.stringify(problems)}`);
+    + ` bg draws ${res.bg}; last split: ${res.parts}; ${res.draw}; problems ${JSON.stringify(problems)}`);
   await close();
 }
 const all = (k) => out.flatMap((o) => o[k]);

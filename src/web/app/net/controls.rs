@@ -230,6 +230,20 @@ impl App {
         on(el(doc, "net-export-json")?.as_ref(), "click", move || a.net_export_json())?;
         let a = app.clone();
         on(by_id::<HtmlInputElement>(doc, "net-import-file")?.as_ref(), "change", move || a.net_on_import())?;
+        for id in [
+            "csv-net-pole",
+            "png-net-pole",
+            "csv-net-pf",
+            "png-net-pf",
+            "csv-net-bode",
+            "png-net-bode",
+            "csv-net-td",
+            "png-net-td",
+            "png-diagram",
+        ] {
+            let a = app.clone();
+            on(el(doc, id)?.as_ref(), "click", move || a.net_export(id))?;
+        }
         Self::net_wire_editor(app, doc)?;
         Ok(())
     }

@@ -11,7 +11,9 @@ use crate::analysis::network::modal::{NetMode, NETWORK_OWNER};
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::GRID;
-use crate::plot::pole_map::{draw_pole_map_with, ranges_for, PoleLocus, PoleMapData, PoleMapExtras, PoleSeries};
+use crate::plot::pole_map::{
+    draw_pole_map_with, ranges_for, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleSeries,
+};
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
@@ -121,11 +123,46 @@ impl App {
         view.re.1 = view.re.1.max(3.0);
         view.im_hz.1 = view.im_hz.1.max(5.0);
         view.im_hz.0 = -view.im_hz.1;
+        // Hold the view while the poles stay inside it and fill half of it:
+        // the axes keep still during a drag and the cached background
+        // (axes, loci) is reused.
+        let view = match net.held_view {
+            Some(h) if holds_loosely(&h, &view) => h,
+            _ => view,
+        };
+        net.held_view = Some(view);
         extras.view = Some(view);
         extras.selected = net.selected.map(|z| (z.re, z.im));
         let ratio = fit_canvas(&canvas) * plot_scale();
         let data = PoleMapData { series: vec![], pixel_ratio: ratio };
-        let res = draw_raw(&canvas, ratio, |area, _| draw_pole_map_with(area, &data, &extras));
+        let (w, h) = (canvas.width(), canvas.height());
+        let loci_key = net.loci.as_ref().map(|l| l.0.clone()).unwrap_or_default();
+        let key = format!("{view:?}|{w}x{h}|{ratio}|{}|{}|{loci_key}", extras.loci.len(), n_loci);
+        let mut res: Result<crate::plot::pole_map::PlotFrame, wasm_bindgen::JsValue> =
+            Ok(crate::plot::pole_map::PlotFrame { x_px: (0, 0), y_px: (0, 0), ranges: view });
+        if key != net.bg_key {
+            let mut bg = extras.clone();
+            bg.layers = PoleMapLayers::Background;
+            net.bg.set_width(w);
+            net.bg.set_height(h);
+            res = draw_raw(&net.bg, ratio, |area, _| draw_pole_map_with(area, &data, &bg));
+            net.bg_key = if res.is_ok() { key } else { String::new() };
+            net.bg_draws += 1;
+        }
+        extras.loci.clear();
+        if res.is_ok() {
+            res = canvas
+                .get_context("2d")
+                .ok()
+                .flatten()
+                .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+                .ok_or_else(|| wasm_bindgen::JsValue::from_str("the canvas has no 2D context"))
+                .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&net.bg, 0.0, 0.0))
+                .and_then(|_| {
+                    extras.layers = PoleMapLayers::Foreground;
+                    draw_raw(&canvas, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
+                });
+        }
         match res {
             Ok(frame) => {
                 net.frame = Some(frame);
@@ -148,6 +185,7 @@ impl App {
         let _ = canvas.set_attribute("data-param", &net.path);
         let _ = canvas.set_attribute("data-value", &fmt_num(net.value()));
         let _ = canvas.set_attribute("data-owners", &legend_owner.join(","));
+        let _ = canvas.set_attribute("data-bg-draws", &net.bg_draws.to_string());
     }
 
     /// The selected pole's reading and its participation by device.
@@ -484,6 +522,16 @@ impl App {
             now.eigs.len()
         )
     }
+}
+
+/// Whether the held view `h` still suits the view `r` the poles ask for:
+/// `r` inside `h` and spanning at least a quarter of it each way. Looser
+/// than the four-mode view's: a network's many poles shift the asked view
+/// at every step, and every change of view redraws the loci.
+fn holds_loosely(h: &crate::plot::pole_map::PoleMapRanges, r: &crate::plot::pole_map::PoleMapRanges) -> bool {
+    let inside = h.re.0 <= r.re.0 && r.re.1 <= h.re.1 && r.im_hz.1 <= h.im_hz.1;
+    let fills = (r.re.1 - r.re.0) >= 0.25 * (h.re.1 - h.re.0) && r.im_hz.1 >= 0.25 * h.im_hz.1;
+    inside && fills
 }
 
 fn loci_fresh_now(app: &App) -> bool {

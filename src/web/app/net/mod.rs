@@ -17,6 +17,7 @@
 mod controls;
 mod diagram;
 mod draw;
+mod export;
 
 use super::App;
 use crate::analysis::eigen::eigenvalues;
@@ -115,6 +116,12 @@ pub struct NetView {
     pub bode_gen: u64,
     /// What the diagram on screen shows (skip identical redraws).
     pub diagram_key: String,
+    /// The pole map's held view, its off-screen background (axes, loci)
+    /// and what that shows.
+    pub held_view: Option<crate::plot::pole_map::PoleMapRanges>,
+    pub bg: web_sys::HtmlCanvasElement,
+    pub bg_key: String,
+    pub bg_draws: u64,
 }
 
 impl Default for NetView {
@@ -144,6 +151,10 @@ impl Default for NetView {
             timing: String::new(),
             bode_gen: 0,
             diagram_key: String::new(),
+            held_view: None,
+            bg: offscreen_canvas(),
+            bg_key: String::new(),
+            bg_draws: 0,
         };
         v.adopt_preset_settings(p.name);
         v
@@ -286,6 +297,16 @@ impl NetView {
             Err(e) => Err(e.to_string()),
         });
     }
+}
+
+/// A canvas that is never attached to the page.
+fn offscreen_canvas() -> web_sys::HtmlCanvasElement {
+    use wasm_bindgen::JsCast;
+    web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.create_element("canvas").ok())
+        .and_then(|e| e.dyn_into().ok())
+        .unwrap_or_else(|| wasm_bindgen::JsValue::NULL.unchecked_into())
 }
 
 /// The paper name of a mode.
