@@ -117,6 +117,7 @@ fn infeasible_cells_are_grey_in_the_page_map() {
         cells,
         colour_by: ColourBy::MaxRe,
         current: None,
+        current_legend_only: false,
         previous: vec![],
         pixel_ratio: 1.0,
     };

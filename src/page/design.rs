@@ -549,8 +549,8 @@ mod tests {
         for k in 1..req.slices() {
             let s = req.run_slice(&sc, k).unwrap();
             assert_eq!(MapSlice::decode(&s.encode()).unwrap(), s);
-            for r in s.row0..s.row0 + s.max_re.len() {
-                rows[r] += 1;
+            for n in rows.iter_mut().skip(s.row0).take(s.max_re.len()) {
+                *n += 1;
             }
         }
         assert!(rows.iter().all(|&n| n == 1), "{rows:?}");

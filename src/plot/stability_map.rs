@@ -52,6 +52,9 @@ pub struct StabilityMapPlot {
     pub colour_by: ColourBy,
     /// The current values of both parameters.
     pub current: Option<(f64, f64)>,
+    /// Only the legend's "now" entry (the marker itself is left to the
+    /// caller, which draws it over a cached image of the rest).
+    pub current_legend_only: bool,
     /// The boundary of the map before the last change of the model (same
     /// axes), drawn dotted, so the user sees how far it moved.
     pub previous: Vec<[(f64, f64); 2]>,
@@ -288,7 +291,7 @@ pub fn draw_stability_map<DB: DrawingBackend>(
     });
     let scale = Scale::new(values, plot.colour_by == ColourBy::MaxRe);
     let (ex, ey) = (edges(&plot.xs), edges(&plot.ys));
-    let mut rects = Vec::with_capacity(nx * ny);
+    let mut rects: Vec<(RGBColor, usize, f64, f64)> = Vec::with_capacity(nx * ny);
     let mut hatch = Vec::new();
     for (iy, row) in plot.cells.iter().enumerate() {
         for (ix, cell) in row.iter().enumerate() {
@@ -308,13 +311,24 @@ pub fn draw_stability_map<DB: DrawingBackend>(
                     let t = scale.t(v);
                     // Damping: negative is unstable (red), so flip the sign.
                     let t = if plot.colour_by == ColourBy::MaxRe { t } else { -t };
+                    // 40 shades a side (the eye sees no more), so that
+                    // neighbours of one shade become one rectangle.
+                    let t = if t == 0.0 { 0.0 } else { t.signum() * ((t.abs() * 40.0).ceil() / 40.0) };
                     let (r, g, b) = diverging(t);
                     RGBColor(r, g, b)
                 }
             };
-            rects.push(Rectangle::new([(x0, y0), (x1, y1)], colour.filled()));
+            // A run of one colour along the row is one rectangle.
+            match rects.last_mut() {
+                Some((c, ry, _, rx1)) if *c == colour && *ry == iy && ix > 0 => *rx1 = x1,
+                _ => rects.push((colour, iy, x0, x1)),
+            }
         }
     }
+    let rects: Vec<_> = rects
+        .into_iter()
+        .map(|(colour, iy, x0, x1)| Rectangle::new([(x0, ey[iy]), (x1, ey[iy + 1])], colour.filled()))
+        .collect();
     c.draw_series(rects).map_err(backend)?;
     c.draw_series(hatch.into_iter().map(|s| PathElement::new(s.to_vec(), HATCH.stroke_width(px(1.0)))))
         .map_err(backend)?;
@@ -328,14 +342,15 @@ pub fn draw_stability_map<DB: DrawingBackend>(
     .map_err(backend)?;
     let mut outside = false;
     if let Some((x, y)) = plot.current {
-        if x.is_finite() && y.is_finite() && (xr.0..=xr.1).contains(&x) && (yr.0..=yr.1).contains(&y) {
+        let inside = x.is_finite() && y.is_finite() && (xr.0..=xr.1).contains(&x) && (yr.0..=yr.1).contains(&y);
+        if inside && !plot.current_legend_only {
             let r = px(6.0) as i32;
             c.draw_series([EmptyElement::at((x, y))
                 + Circle::new((0, 0), r, WHITE.filled())
                 + Circle::new((0, 0), r, BLACK.stroke_width(px(2.0)))
                 + Circle::new((0, 0), (r / 3).max(1), BLACK.filled())])
                 .map_err(backend)?;
-        } else {
+        } else if !inside {
             outside = true;
         }
     }
@@ -467,6 +482,7 @@ mod tests {
             cells,
             colour_by: ColourBy::MaxRe,
             current: Some((0.3, 0.5)),
+            current_legend_only: false,
             previous: vec![],
             pixel_ratio: 1.0,
         }

@@ -21,6 +21,10 @@
 //    time-domain runs; the longest main-thread task meanwhile (Long Tasks
 //    API: tasks over 50 ms; and the longest gap of a MessageChannel
 //    heartbeat, which sees shorter ones too);
+//  - stability_map: six map requests (100x100, GFL over Zg and kp_pll)
+//    after an axis-range change (worker otherwise idle) and six after a
+//    gain move (the loci job goes first): request -> coarse grid drawn,
+//    -> full grid drawn, and the longest main-thread task meanwhile;
 //  - long_use: 5000 slider moves (zg drag, zg jumps, kpi, kii, kpv moves)
 //    with a preset change every 100: move times of the first and the last
 //    500, the main wasm memory (memory.buffer.byteLength) at start, after
@@ -165,6 +169,61 @@ async function oneRun(origin) {
       input_to_runs_done_ms: stats(busy.times.map((t) => t[1])),
     };
 
+    // The stability map (issue 14): request -> coarse grid drawn -> full
+    // grid drawn, with the worker otherwise idle (an axis range changed)
+    // and after a gain move (the loci go first); the longest main-thread
+    // task meanwhile (Long Tasks API; MessageChannel heartbeat).
+    const mapBench = async (how) => page.evaluate(async (how) => {
+      const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 2); });
+      const m = document.getElementById('stability-map');
+      const pole = document.getElementById('pole-map'), td = document.getElementById('waveforms');
+      const idle = () => m.dataset.state === 'done' && m.dataset.job === m.dataset.posted
+        && pole.dataset.lociState === 'done' && td.dataset.state === 'done';
+      await wait(idle);
+      window.__longTasks.length = 0;
+      let last = performance.now(), maxGap = 0, on = true;
+      const ch = new MessageChannel();
+      ch.port1.onmessage = () => {
+        const t = performance.now();
+        maxGap = Math.max(maxGap, t - last);
+        last = t;
+        if (on) ch.port2.postMessage(0);
+      };
+      ch.port2.postMessage(0);
+      const times = [];
+      for (let k = 0; k < 6; k++) {
+        const t0 = performance.now();
+        if (how === 'axis') {
+          const i = document.getElementById('map-y-to');
+          i.value = String(0.8 + 0.01 * (k % 2 ? 1 : 2) + 0.001 * k);
+          i.dispatchEvent(new Event('change', { bubbles: true }));
+        } else {
+          const s = document.getElementById('kii-number');
+          s.value = String(1200 + 10 * k);
+          s.dispatchEvent(new Event('input', { bubbles: true }));
+        }
+        const id = m.dataset.posted;
+        await wait(() => m.dataset.job === id && m.dataset.coarse === 'true');
+        const tc = performance.now() - t0;
+        await wait(() => m.dataset.job === id && m.dataset.state === 'done');
+        times.push([tc, performance.now() - t0, Number(m.dataset.cellsDone)]);
+        await wait(idle);
+      }
+      on = false;
+      return { longTasks: window.__longTasks.slice(), maxGap, times };
+    }, how);
+    const mapStats = (b) => ({
+      coarse_visible_ms: stats(b.times.map((t) => t[0])),
+      full_ms: stats(b.times.map((t) => t[1])),
+      cells: b.times[0][2],
+      long_tasks_over_50ms: b.longTasks.length,
+      longest_task_ms: b.longTasks.length ? Math.max(...b.longTasks) : 0,
+      heartbeat_max_gap_ms: b.maxGap,
+    });
+    const stabilityMap = { axis_change: mapStats(await mapBench('axis')), after_gain_move: mapStats(await mapBench('gain')) };
+    await play([['preset', 'paper-demo']]);
+    await settle();
+
     let longUse = null;
     if (LONG) {
       const mem = () => page.evaluate(() => window.__hvcWasm.memory.buffer.byteLength);
@@ -225,6 +284,7 @@ async function oneRun(origin) {
       every_control_ms: { ...everyControl, sliders: sliders.length },
       preset_change_ms: presets,
       worker_busy: workerBusy,
+      stability_map: stabilityMap,
       long_use: longUse,
       load_ms: { first_complete_draw: stats(loads.map((l) => l.firstDraw)), time_domain_done: stats(loads.map((l) => l.tdDone)) },
       problems: problems.filter((p) => !/integrity/.test(p)),
@@ -257,6 +317,9 @@ try {
     'every slider, random jumps': pick((r) => r.every_control_ms),
     'preset changes': pick((r) => r.preset_change_ms),
     'longest task while the worker computes (long tasks > 50 ms; heartbeat max gap)': runs.map((r) => `${r.worker_busy.long_tasks_over_50ms} (${r.worker_busy.longest_task_ms.toFixed(0)} ms); ${r.worker_busy.heartbeat_max_gap_ms.toFixed(1)} ms`).join('  '),
+    'stability map 100x100 after an axis change: coarse visible / full (median/p95 ms)': runs.map((r) => `${r.stability_map.axis_change.coarse_visible_ms.median.toFixed(0)}/${r.stability_map.axis_change.coarse_visible_ms.p95.toFixed(0)} ; ${r.stability_map.axis_change.full_ms.median.toFixed(0)}/${r.stability_map.axis_change.full_ms.p95.toFixed(0)}`).join('  '),
+    'stability map after a gain move (loci first): coarse visible / full (median/p95 ms)': runs.map((r) => `${r.stability_map.after_gain_move.coarse_visible_ms.median.toFixed(0)}/${r.stability_map.after_gain_move.coarse_visible_ms.p95.toFixed(0)} ; ${r.stability_map.after_gain_move.full_ms.median.toFixed(0)}/${r.stability_map.after_gain_move.full_ms.p95.toFixed(0)}`).join('  '),
+    'longest main-thread task while the map computes (long tasks > 50 ms; heartbeat max gap)': runs.map((r) => ['axis_change', 'after_gain_move'].map((k) => `${r.stability_map[k].long_tasks_over_50ms} (${r.stability_map[k].longest_task_ms.toFixed(0)} ms); ${r.stability_map[k].heartbeat_max_gap_ms.toFixed(1)} ms`).join(' | ')).join('  '),
     'long use: first 500 / last 500 (median/p95)': runs.map((r) => r.long_use ? `${r.long_use.first_500_ms.median.toFixed(1)}/${r.long_use.first_500_ms.p95.toFixed(1)} -> ${r.long_use.last_500_ms.median.toFixed(1)}/${r.long_use.last_500_ms.p95.toFixed(1)}` : '-').join('  '),
     'long use: wasm memory start / after 50 / end (bytes)': runs.map((r) => r.long_use ? Object.values(r.long_use.wasm_memory_bytes).join('/') : '-').join('  '),
     'long use: worker wasm memory start / end (bytes)': runs.map((r) => r.long_use ? Object.values(r.long_use.worker_wasm_memory_bytes).join('/') : '-').join('  '),

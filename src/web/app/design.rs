@@ -26,7 +26,7 @@ use crate::page::design::{
 };
 use crate::page::input::parse_number;
 use crate::plot::stability_map::{draw_stability_map, zero_contour, ColourBy, MapCell, MapFrame, StabilityMapPlot};
-use crate::web::canvas::draw_on;
+use crate::web::canvas::{draw_raw, fit_canvas, plot_scale};
 use crate::web::dom::{by_id, el, on, on_event, performance_now};
 use crate::web::jobs::{get_f64, get_str, result_data, Spec};
 use num_complex::Complex64;
@@ -58,6 +58,11 @@ pub(super) struct DesignView {
     rows: Vec<Option<MapRow>>,
     cells_done: usize,
     frame: Option<MapFrame>,
+    /// Bumped whenever the cells or the request change (the cached image).
+    version: u64,
+    /// What the cached image shows, and the image.
+    bg_key: String,
+    bg: Option<HtmlCanvasElement>,
     /// The boundary of the last complete map, and the axes it was over.
     prev: Vec<Option<MapRow>>,
     prev_axes: String,
@@ -177,6 +182,7 @@ impl App {
                 d.coarse = None;
                 d.rows = vec![None; req.y.n];
                 d.cells_done = 0;
+                d.version += 1;
             }
             let json = serde_json::to_string(&req).unwrap_or_default();
             let id = self.post_job("map", key, Spec::Map(json), vec![(req.mode, sc.to_json())]);
@@ -405,6 +411,7 @@ impl App {
             let posted = inner.off.current.get("map").map_or(f64::NAN, |c| c.posted_at);
             let d = &mut inner.design;
             d.job = id;
+            d.version += 1;
             let coarse = slice.coarse;
             if coarse {
                 d.coarse = Some(slice);
@@ -560,6 +567,7 @@ impl App {
                 cells,
                 colour_by: d.colour_by.unwrap_or(ColourBy::MaxRe),
                 current: Some((cur(&req.x.id), cur(&req.y.id))),
+                current_legend_only: false,
                 previous: if d.prev.len() == req.y.n {
                     zero_contour(&req.x.values(), &req.y.values(), |ix, iy| {
                         d.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
@@ -575,9 +583,8 @@ impl App {
             _ => None,
         })
         .len();
-        let res = draw_on(&canvas, |area, ratio| {
-            draw_stability_map(area, &StabilityMapPlot { pixel_ratio: ratio, ..plot.clone() })
-        });
+        let t0 = performance_now();
+        let res = self.draw_map_cached(&canvas, &plot);
         match res {
             Ok(f) => {
                 let v = format!(
@@ -602,8 +609,77 @@ impl App {
             let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
         }
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
+        let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
         drop(inner);
         self.write_boundary_line();
+    }
+
+    /// Draws `plot` but its marker from a cached image (redrawn when the
+    /// cells, the request, the colouring, the size or whether the current
+    /// point is on the map change), then the marker over it: moving a
+    /// control redraws only the marker.
+    fn draw_map_cached(&self, canvas: &HtmlCanvasElement, plot: &StabilityMapPlot) -> Result<MapFrame, JsValue> {
+        let ratio = fit_canvas(canvas) * plot_scale();
+        let (w, h) = (canvas.width(), canvas.height());
+        let inside = |f: &MapFrame, (x, y): (f64, f64)| {
+            x.is_finite() && y.is_finite() && (f.x.0..=f.x.1).contains(&x) && (f.y.0..=f.y.1).contains(&y)
+        };
+        let (key, frame, bg) = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            let on_map = match (d.frame, plot.current) {
+                (Some(f), Some(c)) => inside(&f, c),
+                _ => false,
+            };
+            let key = format!("{}|{w}x{h}|{ratio}|{:?}|{on_map}|{}", d.version, plot.colour_by, d.key);
+            (key, d.frame, d.bg.clone())
+        };
+        let bg = match bg {
+            Some(b) => b,
+            None => {
+                let b: HtmlCanvasElement = self.doc.create_element("canvas")?.dyn_into()?;
+                self.inner.borrow_mut().design.bg = Some(b.clone());
+                b
+            }
+        };
+        let mut frame = frame;
+        if self.inner.borrow().design.bg_key != key || frame.is_none() {
+            bg.set_width(w);
+            bg.set_height(h);
+            let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
+            let f = draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?;
+            frame = Some(f);
+            let mut inner = self.inner.borrow_mut();
+            inner.design.bg_key = key;
+            inner.design.frame = frame;
+        }
+        let frame = frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
+        let ctx = canvas
+            .get_context("2d")?
+            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+            .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
+        ctx.clear_rect(0.0, 0.0, w as f64, h as f64);
+        ctx.draw_image_with_html_canvas_element(&bg, 0.0, 0.0)?;
+        if let Some((x, y)) = plot.current.filter(|&c| inside(&frame, c)) {
+            let px =
+                frame.x_px.0 as f64 + (x - frame.x.0) / (frame.x.1 - frame.x.0) * (frame.x_px.1 - frame.x_px.0) as f64;
+            let py =
+                frame.y_px.1 as f64 - (y - frame.y.0) / (frame.y.1 - frame.y.0) * (frame.y_px.1 - frame.y_px.0) as f64;
+            let k = ratio.clamp(0.5, 4.0);
+            let r = (6.0 * k).round();
+            ctx.begin_path();
+            ctx.arc(px, py, r, 0.0, std::f64::consts::TAU)?;
+            ctx.set_fill_style_str("#ffffff");
+            ctx.fill();
+            ctx.set_line_width((2.0 * k).round());
+            ctx.set_stroke_style_str("#000000");
+            ctx.stroke();
+            ctx.begin_path();
+            ctx.arc(px, py, (r / 3.0).max(1.0), 0.0, std::f64::consts::TAU)?;
+            ctx.set_fill_style_str("#000000");
+            ctx.fill();
+        }
+        Ok(frame)
     }
 
     /// `#map-boundary`: where the boundary crosses the row of the current
@@ -641,11 +717,15 @@ impl App {
                 match (at(&d.rows), at(&d.prev)) {
                     (Some(now), Some(before)) => format!(
                         "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
-                        fmt_num(ys[iy]),
+                        fmt_num(crate::page::catalogue::round_sig(ys[iy], 3)),
                         f(&now),
                         f(&before)
                     ),
-                    (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {} {xu}.", fmt_num(ys[iy]), f(&now)),
+                    (Some(now), None) => format!(
+                        "Boundary at {yn} = {}: {xn} = {} {xu}.",
+                        fmt_num(crate::page::catalogue::round_sig(ys[iy], 3)),
+                        f(&now)
+                    ),
                     _ => String::new(),
                 }
             }
@@ -717,7 +797,7 @@ impl App {
                             p = esc(&r.param),
                             c = control.unwrap_or(""),
                             re = r.re_scaled,
-                            v = format!("{:+}", crate::page::catalogue::round_sig(r.re_scaled, 3)),
+                            v = signed(crate::page::catalogue::round_sig(r.re_scaled, 3)),
                         )
                     })
                     .collect();
@@ -749,6 +829,15 @@ impl App {
         if let Ok(h) = n.dyn_into::<web_sys::HtmlElement>() {
             let _ = h.focus();
         }
+    }
+}
+
+/// `v` with its sign: `+12.3`, `-4`.
+fn signed(v: f64) -> String {
+    if v > 0.0 {
+        format!("+{v}")
+    } else {
+        format!("{v}")
     }
 }
 
