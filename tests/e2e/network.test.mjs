@@ -145,6 +145,28 @@ async function main() {
       assertSameEigs(await poles(page), nativeEig(json), 1e-7, 'net-ring');
     });
 
+    await check('CSV and PNG of every plot of the view', async () => {
+      const get = async (id) => {
+        const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
+        const f = path.join(OUT, `dl-${id}`);
+        await dl.saveAs(f);
+        return fs.readFileSync(f);
+      };
+      const csv = (await get('csv-net-pole')).toString();
+      assert.equal(csv.split('\n').filter((l) => l.startsWith('pole,')).length, (await poles(page)).length);
+      assert.ok(csv.split('\n').filter((l) => l.startsWith('locus,')).length > 100);
+      assert.match((await get('csv-net-pf')).toString(), /^# pole/);
+      assert.ok((await get('csv-net-bode')).toString().split('\n').length > 100);
+      const td = (await get('csv-net-td')).toString();
+      assert.match(td.split('\n')[0], /gfl_p_pu.*gfm_p_pu.*hpll_p_pu/);
+      assert.ok(td.split('\n').length > 100);
+      for (const id of ['png-diagram', 'png-net-pole', 'png-net-pf', 'png-net-bode', 'png-net-td']) {
+        const png = await get(id);
+        assert.equal(png.subarray(1, 4).toString(), 'PNG', id);
+        assert.ok(png.length > 5000, `${id}: ${png.length} bytes`);
+      }
+    });
+
     await check('another locus parameter redraws the loci', async () => {
       const before = await page.getAttribute('#net-pole-map', 'data-loci-job');
       await page.selectOption('#locus-param', 'devices.gfm.ctrl.kpv');
@@ -197,6 +219,12 @@ async function main() {
       await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before);
       assert.equal((await poles(page)).length, n3);
       assert.notEqual(JSON.stringify(await poles(page)), before);
+      // A line between two device buses: two more states, other poles.
+      const before2 = JSON.stringify(await poles(page));
+      await addVia(page, '#net-add-line', { name: 'L12', from: 'B1', to: 'B2', Zg: '0.2', Rg: '0.2' });
+      await page.waitForFunction(() => document.getElementById('diagram').dataset.lines === '5');
+      await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before2);
+      assert.equal((await poles(page)).length, n3 + 2, 'a line adds its two current states');
     });
 
     await check('bad edits say why next to their field and the last good network is kept', async () => {

@@ -8,6 +8,7 @@ use super::NetStep;
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
+use crate::page::network::catalogue::{known_from_catalogue, locus_params};
 use crate::page::network::editor::{Edit, NetworkEditor};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
@@ -82,7 +83,8 @@ impl App {
                     "Your own network (edited or imported).".into()
                 }
             });
-        let paths: Vec<(String, String)> = net.spec().param_paths().into_iter().map(|p| (p.clone(), p)).collect();
+        let paths: Vec<(String, String)> =
+            locus_params(net.spec(), &known_from_catalogue).into_iter().map(|p| (p.path.clone(), p.title())).collect();
         let lines: Vec<(String, String)> =
             net.spec().lines.iter().filter(|l| l.in_service).map(|l| (l.name.clone(), l.name.clone())).collect();
         let buses: Vec<(String, String)> = net
@@ -275,7 +277,7 @@ impl App {
                     let mut inner = self.inner.borrow_mut();
                     let net = &mut inner.net;
                     net.path = path.into();
-                    net.range = default_range(path, v);
+                    net.range = locus_range(net.spec(), path);
                     if let NetStep::Param(_) = net.step {
                         net.step = NetStep::Param(round_sig(if v != 0.0 { v * 1.1 } else { 0.1 }, 3));
                     }
@@ -490,15 +492,12 @@ impl App {
     }
 }
 
-/// A locus range for parameter `path` at value `v`: line reactances over
-/// 0.01..1 pu, anything else from half to twice its value (0..1 at 0).
-pub fn default_range(path: &str, v: f64) -> (f64, f64) {
-    if path.ends_with(".Zg") {
-        return (0.01_f64.min(v), 1.0_f64.max(v));
-    }
-    if v == 0.0 {
-        return (0.0, 1.0);
-    }
-    let (a, b) = (v * 0.5, v * 2.0);
-    (round_sig(a.min(b), 3), round_sig(a.max(b), 3))
+/// The catalogue's default range of the locus parameter `path` (half to
+/// twice a value it does not know).
+pub fn locus_range(spec: &NetworkSpec, path: &str) -> (f64, f64) {
+    locus_params(spec, &known_from_catalogue)
+        .into_iter()
+        .find(|p| p.path == path)
+        .map(|p| (p.range.from, p.range.to))
+        .unwrap_or((0.0, 1.0))
 }

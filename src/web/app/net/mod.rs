@@ -175,7 +175,7 @@ impl NetView {
         } else {
             self.path = self.spec().param_paths().into_iter().find(|p| p.starts_with("lines.")).unwrap_or_default();
             let v = self.value();
-            self.range = if v.is_finite() { controls::default_range(&self.path, v) } else { (0.0, 1.0) };
+            self.range = if v.is_finite() { controls::locus_range(self.spec(), &self.path) } else { (0.0, 1.0) };
         }
         // The preset's own step where it moves the locus parameter or trips
         // a line; otherwise the parameter 10 % down.
