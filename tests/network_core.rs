@@ -241,3 +241,25 @@ fn a_network_with_every_device_out_of_service_is_a_typed_error_not_a_panic() {
     let opts = hvc::analysis::timedomain::network::NetSimOptions::from_spec(&spec);
     assert!(hvc::analysis::timedomain::network::simulate_network(&spec, &opts).is_err());
 }
+
+#[test]
+fn a_line_path_reads_the_equivalent_of_the_other_form_and_round_trips() {
+    use hvc::analysis::network::modal::network_eigenvalues;
+    use hvc::model::network::presets::network_preset;
+    let spec = network_preset("net-feeder").unwrap();
+    let (zg, rg) = (spec.get_param("lines.L1.Zg").unwrap(), spec.get_param("lines.L1.Rg").unwrap());
+    let (lg, rg_pu) = (spec.get_param("lines.L1.Lg").unwrap(), spec.get_param("lines.L1.Rg_pu").unwrap());
+    assert!(lg > 0.0 && rg_pu > 0.0, "the other forms read as equivalents, not defaults: {lg} {rg_pu}");
+    // The same line written in the other forms.
+    let other = spec.with_param("lines.L1.Lg", lg).unwrap().with_param("lines.L1.Rg_pu", rg_pu).unwrap();
+    assert!((other.get_param("lines.L1.Zg").unwrap() / zg - 1.0).abs() < 1e-12);
+    assert!((other.get_param("lines.L1.Rg").unwrap() / rg - 1.0).abs() < 1e-12);
+    let sorted = |s: &hvc::model::network::NetworkSpec| {
+        let mut v: Vec<(f64, f64)> = network_eigenvalues(s).unwrap().iter().map(|z| (z.re, z.im)).collect();
+        v.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        v
+    };
+    for (x, y) in sorted(&spec).iter().zip(&sorted(&other)) {
+        assert!((x.0 - y.0).abs() + (x.1 - y.1).abs() <= 1e-9 * (1.0 + x.0.abs() + x.1.abs()), "{x:?} vs {y:?}");
+    }
+}

@@ -160,6 +160,13 @@ impl NetworkSpec {
             ["base", "Sbase"] => Ok(&mut self.base.sbase),
             ["base", "f0"] => Ok(&mut self.base.f0),
             ["lines", name, key] => {
+                // A line given in the other form reads as its equivalent
+                // (Zg of an Lg line, Rg of an Rg_pu line), so that reading
+                // and then writing a path never changes the line.
+                let base = {
+                    let sc = Scenario { base: self.base.clone(), ..Scenario::default() };
+                    crate::model::params::Base::from_scenario(&sc)
+                };
                 let l = self
                     .lines
                     .iter_mut()
@@ -167,20 +174,20 @@ impl NetworkSpec {
                     .ok_or_else(|| unknown(path, &format!("no line \"{name}\"")))?;
                 match *key {
                     "Zg" => {
-                        l.lg = None;
-                        Ok(l.zg.get_or_insert(0.0))
+                        let eq = l.lg.take().map(|lg| base.zg_from_lg(lg)).unwrap_or(0.0);
+                        Ok(l.zg.get_or_insert(eq))
                     }
                     "Lg" => {
-                        l.zg = None;
-                        Ok(l.lg.get_or_insert(0.0))
+                        let eq = l.zg.take().map(|zg| base.lg_from_zg(zg)).unwrap_or(0.0);
+                        Ok(l.lg.get_or_insert(eq))
                     }
                     "Rg" => {
-                        l.rg_pu = None;
-                        Ok(l.rg.get_or_insert(DEFAULT_RG))
+                        let eq = l.rg_pu.take().map(|r| r * base.zbase).unwrap_or(DEFAULT_RG);
+                        Ok(l.rg.get_or_insert(eq))
                     }
                     "Rg_pu" => {
-                        l.rg = None;
-                        Ok(l.rg_pu.get_or_insert(0.0))
+                        let eq = l.rg.take().unwrap_or(DEFAULT_RG) / base.zbase;
+                        Ok(l.rg_pu.get_or_insert(eq))
                     }
                     _ => Err(unknown(path, "line keys: Zg, Lg, Rg, Rg_pu")),
                 }
