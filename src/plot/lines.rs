@@ -172,6 +172,43 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
     area.present().map_err(backend)
 }
 
+/// A Bode plot: `|sym|` (log-log, upper half of `area`) over its phase in
+/// degrees (lower half), against dq-frame frequency in Hz. `mag` and
+/// `phase` hold the same curves in the same order (phase labels empty).
+pub fn draw_bode<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sym: &str,
+    mag: Vec<LineSeries>,
+    phase: Vec<LineSeries>,
+    pixel_ratio: f64,
+) -> Result<(), PlotError> {
+    let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    draw_line_chart(
+        &top,
+        &LineChart {
+            title: String::new(),
+            x_label: String::new(),
+            y_label: format!("|{sym}|  (pu)"),
+            x_log: true,
+            y_log: true,
+            series: mag,
+            pixel_ratio,
+        },
+    )?;
+    draw_line_chart(
+        &bottom,
+        &LineChart {
+            title: String::new(),
+            x_label: "f, dq frame  (Hz)".into(),
+            y_label: format!("\u{2220}{sym}  (deg)"),
+            x_log: true,
+            y_log: false,
+            series: phase,
+            pixel_ratio,
+        },
+    )
+}
+
 /// Renders `chart` to an SVG document.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn line_chart_svg(chart: &LineChart, width: u32, height: u32) -> Result<String, PlotError> {

@@ -67,3 +67,24 @@ pub fn download_text(doc: &Document, name: &str, mime: &str, text: &str) -> Resu
     });
     res
 }
+
+/// Reads the file chosen in `input` as text and hands `(name, text)` to
+/// `done`; clears the input so the same file can be chosen again. The error
+/// is a sentence.
+pub fn read_chosen_file(
+    input: &web_sys::HtmlInputElement,
+    done: impl FnOnce(String, String) + 'static,
+) -> Result<(), String> {
+    use wasm_bindgen::JsCast;
+    let Some(file) = input.files().and_then(|f| f.get(0)) else { return Ok(()) };
+    let reader = web_sys::FileReader::new().map_err(|_| "This browser cannot read files.".to_string())?;
+    let r2 = reader.clone();
+    let name = file.name();
+    let cb = wasm_bindgen::closure::Closure::once_into_js(move || {
+        let text = r2.result().ok().and_then(|v| v.as_string()).unwrap_or_default();
+        done(name, text);
+    });
+    reader.set_onload(Some(cb.unchecked_ref()));
+    input.set_value("");
+    reader.read_as_text(&file).map_err(|_| "The file could not be read.".to_string())
+}

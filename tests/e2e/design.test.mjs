@@ -18,16 +18,12 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import assert from 'node:assert/strict';
-import { serve, launch, ready, ROOT, DIST } from './lib.mjs';
+import { serve, launch, ready, ROOT, DIST, checklist } from './lib.mjs';
 
 const OUT = path.join(ROOT, 'target', 'e2e');
 const SHOTS = path.join(ROOT, 'docs', 'screenshots');
 
-const results = [];
-async function check(name, fn) {
-  try { await fn(); results.push([true, name]); console.log(`ok - ${name}`); }
-  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
-}
+const { check, finish } = checklist();
 
 const mapData = (page) => page.evaluate(() => ({ ...document.getElementById('stability-map').dataset }));
 
@@ -297,9 +293,7 @@ async function main() {
     await close();
     server.close();
   }
-  const failed = results.filter(([ok]) => !ok).length;
-  console.log(`\ne2e design: ${results.length - failed} passed, ${failed} failed`);
-  process.exit(failed ? 1 : 0);
+  finish('e2e design');
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

@@ -4,6 +4,8 @@
 // request, HTTP error and request leaving the site.
 
 import { createRequire } from 'node:module';
+import { spawnSync } from 'node:child_process';
+import assert from 'node:assert/strict';
 import http from 'node:http';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -92,4 +94,50 @@ export async function ready(page, timeout = 30000) {
   await page.waitForSelector('body[data-ready="true"]', { timeout });
   await page.waitForFunction(() => document.getElementById('pole-map').dataset.lociState === 'done', null, { timeout });
   await page.waitForFunction(() => document.getElementById('waveforms').dataset.state === 'done', null, { timeout });
+}
+
+/** A TAP-like checklist: `check(name, fn)` runs one check and prints
+ *  `ok`/`not ok` with its time; `finish(label)` prints the count and exits
+ *  non-zero on any failure. */
+export function checklist() {
+  const results = [];
+  const check = async (name, fn) => {
+    const t = Date.now();
+    try { await fn(); results.push([true, name]); console.log(`ok - ${name} (${Date.now() - t} ms)`); }
+    catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
+  };
+  const finish = (label) => {
+    const failed = results.filter(([ok]) => !ok).length;
+    console.log(`\n${label}: ${results.length - failed} passed, ${failed} failed`);
+    process.exit(failed ? 1 : 0);
+  };
+  return { check, finish };
+}
+
+/** Native eigenvalues of a scenario or network file, from the CLI
+ *  (`hvc eig -`; `HVC_BIN` names a built binary, else `cargo run`). */
+export function nativeEig(json) {
+  const bin = process.env.HVC_BIN;
+  const r = bin
+    ? spawnSync(bin, ['eig', '-'], { input: json, encoding: 'utf8' })
+    : spawnSync('cargo', ['run', '--offline', '--quiet', '--bin', 'hvc', '--', 'eig', '-'],
+      { cwd: ROOT, input: json, encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`native hvc eig failed:\n${r.stderr}`);
+  return JSON.parse(r.stdout).eigenvalues;
+}
+
+/** Every page eigenvalue matches a distinct native one (relative tol). */
+export function assertSameEigs(page, native, tol, what) {
+  assert.equal(page.length, native.length, `${what}: number of eigenvalues`);
+  const free = native.map(() => true);
+  for (const [re, im] of page) {
+    let best = -1, bestD = Infinity;
+    native.forEach(([nr, ni], j) => {
+      const d = Math.hypot(re - nr, im - ni);
+      if (free[j] && d < bestD) { best = j; bestD = d; }
+    });
+    const [nr, ni] = native[best];
+    assert.ok(bestD <= tol * Math.max(Math.hypot(nr, ni), 1), `${what}: page ${re}+j${im} vs native ${nr}+j${ni}`);
+    free[best] = false;
+  }
 }

@@ -14,44 +14,16 @@
 // Screenshots go to target/e2e/ (and docs/screenshots/ with
 // UPDATE_SCREENSHOTS=1).
 
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import assert from 'node:assert/strict';
-import { serve, launch, ROOT, DIST } from './lib.mjs';
+import { serve, launch, ROOT, DIST, checklist, nativeEig, assertSameEigs } from './lib.mjs';
 
 const OUT = path.join(ROOT, 'target', 'e2e');
 const SHOTS = path.join(ROOT, 'docs', 'screenshots');
-const results = [];
-async function check(name, fn) {
-  try { await fn(); results.push([true, name]); console.log(`ok - ${name}`); }
-  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
-}
+const { check, finish } = checklist();
 
-function nativeEig(json) {
-  const bin = process.env.HVC_BIN;
-  const r = bin
-    ? spawnSync(bin, ['eig', '-'], { input: json, encoding: 'utf8' })
-    : spawnSync('cargo', ['run', '--offline', '--quiet', '--bin', 'hvc', '--', 'eig', '-'],
-      { cwd: ROOT, input: json, encoding: 'utf8' });
-  if (r.status !== 0) throw new Error(`native hvc eig failed:\n${r.stderr}`);
-  return JSON.parse(r.stdout).eigenvalues;
-}
 
-function assertSameEigs(page, native, tol, what) {
-  assert.equal(page.length, native.length, `${what}: number of eigenvalues`);
-  const free = native.map(() => true);
-  for (const [re, im] of page) {
-    let best = -1, bestD = Infinity;
-    native.forEach(([nr, ni], j) => {
-      const d = Math.hypot(re - nr, im - ni);
-      if (free[j] && d < bestD) { best = j; bestD = d; }
-    });
-    const [nr, ni] = native[best];
-    assert.ok(bestD <= tol * Math.max(Math.hypot(nr, ni), 1), `${what}: page ${re}+j${im} vs native ${nr}+j${ni}`);
-    free[best] = false;
-  }
-}
 
 /** Every pole the page shows, from `#net-pole-map[data-poles]`. */
 async function poles(page) {
@@ -301,9 +273,7 @@ async function main() {
     await close();
     server.close();
   }
-  const failed = results.filter(([ok]) => !ok).length;
-  console.log(`\nnetwork e2e: ${results.length - failed} passed, ${failed} failed`);
-  process.exit(failed ? 1 : 0);
+  finish('network e2e');
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

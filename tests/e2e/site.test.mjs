@@ -20,7 +20,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import assert from 'node:assert/strict';
-import { serve, launch, ready, ROOT } from './lib.mjs';
+import { serve, launch, ready, ROOT, checklist } from './lib.mjs';
 
 const SITE = path.join(ROOT, 'site', 'hvc-explorer.html');
 const OUT = path.join(ROOT, 'target', 'e2e');
@@ -29,12 +29,7 @@ const FILE_URL = pathToFileURL(SITE).href;
 const fromFile = (u) => u === FILE_URL || u.startsWith(FILE_URL + '?') || u.startsWith(FILE_URL + '#')
   || u.startsWith('blob:') || u.startsWith('data:');
 
-const results = [];
-async function check(name, fn) {
-  const t = Date.now();
-  try { await fn(); results.push([true, name]); console.log(`ok - ${name} (${Date.now() - t} ms)`); }
-  catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
-}
+const { check, finish } = checklist();
 
 const ink = (page, id) => page.evaluate((id) => {
   const c = document.getElementById(id);
@@ -300,9 +295,7 @@ async function main() {
     server.close();
   }
 
-  const failed = results.filter(([ok]) => !ok).length;
-  console.log(`\nsite e2e: ${results.length - failed} passed, ${failed} failed`);
-  process.exit(failed ? 1 : 0);
+  finish('site e2e');
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

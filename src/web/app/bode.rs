@@ -4,7 +4,7 @@
 
 use super::{fmt_num, js_text, say_once, App};
 use crate::analysis::admittance::complex_vector;
-use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::plot::lines::{draw_bode, LineSeries};
 use crate::plot::palette::{mode_color, GRID};
 use crate::web::canvas::draw_on;
 use nalgebra::Matrix2;
@@ -97,33 +97,7 @@ impl App {
             w => format!("Y{w}"),
         };
         let n = mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
-        let res = draw_on(&self.bode, |area, ratio| {
-            let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
-            draw_line_chart(
-                &top,
-                &LineChart {
-                    title: String::new(),
-                    x_label: String::new(),
-                    y_label: format!("|{sym}|  (pu)"),
-                    x_log: true,
-                    y_log: true,
-                    series: mag,
-                    pixel_ratio: ratio,
-                },
-            )?;
-            draw_line_chart(
-                &bottom,
-                &LineChart {
-                    title: String::new(),
-                    x_label: "f, dq frame  (Hz)".into(),
-                    y_label: format!("\u{2220}{sym}  (deg)"),
-                    x_log: true,
-                    y_log: false,
-                    series: phase,
-                    pixel_ratio: ratio,
-                },
-            )
-        });
+        let res = draw_on(&self.bode, |area, ratio| draw_bode(area, &sym, mag, phase, ratio));
         let msg = match res {
             Ok(()) => errors,
             Err(e) => format!("The Bode plot could not be drawn: {}. {errors}", js_text(&e)),

@@ -11,7 +11,6 @@ use crate::model::scenario::Scenario;
 use crate::page::catalogue::Affects;
 use crate::web::dom::{download_data_url, download_text};
 use num_complex::Complex64;
-use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::Element;
 
@@ -157,24 +156,14 @@ impl App {
 
     pub(super) fn on_import(&self) {
         let Some(input) = self.input("import-file") else { return };
-        let Some(file) = input.files().and_then(|f| f.get(0)) else { return };
-        let reader = match web_sys::FileReader::new() {
-            Ok(r) => r,
-            Err(_) => return self.set_text("import-error", "This browser cannot read files."),
-        };
-        let r2 = reader.clone();
-        let name = file.name();
-        let cb = Closure::once_into_js(move || {
-            let text = r2.result().ok().and_then(|v| v.as_string()).unwrap_or_default();
+        let read = crate::web::dom::read_chosen_file(&input, |name, text| {
             if let Some(app) = App::global() {
                 app.import_text(&name, &text);
             }
         });
-        reader.set_onload(Some(cb.unchecked_ref()));
-        if reader.read_as_text(&file).is_err() {
-            self.set_text("import-error", "The file could not be read.");
+        if let Err(msg) = read {
+            self.set_text("import-error", &msg);
         }
-        input.set_value("");
     }
 
     /// Applies a scenario file's text, or says what is wrong with it.

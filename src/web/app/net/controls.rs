@@ -448,23 +448,14 @@ impl App {
 
     fn net_on_import(&self) {
         let Some(input) = self.input("net-import-file") else { return };
-        let Some(file) = input.files().and_then(|f| f.get(0)) else { return };
-        let Ok(reader) = web_sys::FileReader::new() else {
-            return self.set_text("net-import-error", "This browser cannot read files.");
-        };
-        let r2 = reader.clone();
-        let name = file.name();
-        let cb = Closure::once_into_js(move || {
-            let text = r2.result().ok().and_then(|v| v.as_string()).unwrap_or_default();
+        let read = crate::web::dom::read_chosen_file(&input, |name, text| {
             if let Some(app) = App::global() {
                 app.net_import_text(&name, &text);
             }
         });
-        reader.set_onload(Some(cb.unchecked_ref()));
-        if reader.read_as_text(&file).is_err() {
-            self.set_text("net-import-error", "The file could not be read.");
+        if let Err(msg) = read {
+            self.set_text("net-import-error", &msg);
         }
-        input.set_value("");
     }
 
     /// Loads a network file (or a single-device file as its one-device

@@ -9,7 +9,7 @@ use super::{NetNow, NetView};
 use crate::analysis::admittance::complex_vector;
 use crate::analysis::network::modal::{NetMode, NETWORK_OWNER};
 use crate::plot::bars::{draw_bar_chart, BarChart};
-use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::plot::lines::{draw_bode, draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::GRID;
 use crate::plot::pole_map::{
     draw_pole_map_with, ranges_for, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleSeries,
@@ -301,33 +301,7 @@ impl App {
             w => format!("Y{w}"),
         };
         let n = mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
-        let res = draw_on(&canvas, |area, ratio| {
-            let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
-            draw_line_chart(
-                &top,
-                &LineChart {
-                    title: String::new(),
-                    x_label: String::new(),
-                    y_label: format!("|{sym}|  (pu)"),
-                    x_log: true,
-                    y_log: true,
-                    series: mag,
-                    pixel_ratio: ratio,
-                },
-            )?;
-            draw_line_chart(
-                &bottom,
-                &LineChart {
-                    title: String::new(),
-                    x_label: "f, dq frame  (Hz)".into(),
-                    y_label: format!("\u{2220}{sym}  (deg)"),
-                    x_log: true,
-                    y_log: false,
-                    series: phase,
-                    pixel_ratio: ratio,
-                },
-            )
-        });
+        let res = draw_on(&canvas, |area, ratio| draw_bode(area, &sym, mag, phase, ratio));
         if let Err(e) = res {
             err = format!("The Bode plot could not be drawn: {}. {err}", js_text(&e));
         }
