@@ -30,6 +30,19 @@
 //!   `data-jobs-cancelled`, `data-job-results` (counters); tests may set
 //!   `data-test-worker-delay` (ms per job slice: a slow worker).
 //!
+//! - the network view (`#view` = `network`, `body[data-view]`): `#net-preset`,
+//!   `#locus-param`, `#net-value` (+ `-number`), `#net-from`, `#net-to`,
+//!   `#net-bus`, `#net-entry`, `#net-signal`, `#net-step-kind`, the editor
+//!   `#net-editor` (fields `#ed-{key}`, errors `#ed-{key}-error`, buttons
+//!   with `data-act`; `#net-edit-error` for what names no field); canvases
+//!   `#diagram` (`data-devices`, `data-lines`, `data-highlight`),
+//!   `#net-pole-map` (`data-poles` = JSON `{device: [[re, im], ...]}`,
+//!   `data-param`, `data-value`, `data-loci-state`, `data-loci-job`,
+//!   `data-loci-points`), `#net-pf`, `#net-bode` (`data-points`),
+//!   `#net-waveforms` (`data-state`); `#net-readouts` (`data-stable`,
+//!   `data-crit`, `data-crit-f`, `data-crit-pending`); `body` gets
+//!   `data-net-sync-ms` and `data-net-bode-ms`.
+//!
 //! Heavy work runs in a Web Worker made from the same wasm module
 //! ([`worker`], [`jobs`], and `app/offload.rs` for the page's side).
 
