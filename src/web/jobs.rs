@@ -17,6 +17,7 @@
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use crate::analysis::network::modal::PathModel;
+use crate::analysis::sensitivity::network_sensitivities;
 use crate::analysis::sweep::relative_tol;
 use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetSimOptions};
 use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
@@ -59,6 +60,9 @@ pub enum Spec {
     /// A robust range (`crate::page::design::RobustRequest` as JSON; one
     /// slice).
     Robust(String),
+    /// The parameters ranked by how much they move the network's
+    /// eigenvalue `(re, im)` (1/s, rad/s) (one slice).
+    NetSens { re: f64, im: f64 },
 }
 
 /// One job: a kind, an id (increasing; a newer job of the same kind
@@ -123,6 +127,10 @@ impl Job {
                 set(&o, "n", n as f64);
             }
             Spec::Map(ref r) | Spec::Robust(ref r) => set(&o, "req", r.as_str()),
+            Spec::NetSens { re, im } => {
+                set(&o, "re", re);
+                set(&o, "im", im);
+            }
             Spec::Td | Spec::NetTd => {}
         }
         let idx = Array::new();
@@ -150,6 +158,7 @@ impl Job {
                 n: get_f64(v, "n") as usize,
             },
             "net-td" => Spec::NetTd,
+            "net-sens" => Spec::NetSens { re: get_f64(v, "re"), im: get_f64(v, "im") },
             "map" => Spec::Map(get_str(v, "req")),
             "robust" => Spec::Robust(get_str(v, "req")),
             k => return Err(format!("unknown job kind {k:?}")),
@@ -202,6 +211,7 @@ impl Job {
         let (data, meta) = match &self.spec {
             Spec::NetLoci { path, from, to, n } => net_locus(&sc_json, path, *from, *to, *n),
             Spec::NetTd => net_td(&sc_json),
+            Spec::NetSens { re, im } => net_sens(&sc_json, Complex64::new(*re, *im)),
             Spec::Map(r) => crate::page::design::map_job_slice(r, &sc_json, self.next - 1),
             Spec::Robust(r) => crate::page::design::robust_job(r, &sc_json),
             _ => self.mode_slice(&sc_json),
@@ -230,7 +240,7 @@ impl Job {
                 Err(e) => (Vec::new(), serde_json::json!({ "error": e.to_string() }).to_string()),
             },
             (Spec::Td, Ok(sc)) => encode_td(&sc),
-            (Spec::NetLoci { .. } | Spec::NetTd | Spec::Map(_) | Spec::Robust(_), Ok(_)) => {
+            (Spec::NetLoci { .. } | Spec::NetTd | Spec::NetSens { .. } | Spec::Map(_) | Spec::Robust(_), Ok(_)) => {
                 (Vec::new(), r#"{"error":"not a mode job"}"#.into())
             }
         }
@@ -291,6 +301,29 @@ fn net_td(spec_json: &str) -> (Vec<f64>, String) {
             (d, meta.to_string())
         }
     }
+}
+
+/// The parameters of a network ranked by how much they move eigenvalue
+/// `lambda`: `{"lambda": [re, im], "ranked": [{param, re_scaled,
+/// direction}], "skipped": n}` (the top ten).
+fn net_sens(spec_json: &str, lambda: Complex64) -> (Vec<f64>, String) {
+    let res = NetworkSpec::from_json(spec_json)
+        .map_err(|e| e.to_string())
+        .and_then(|spec| network_sensitivities(&spec, &[lambda]).map_err(|e| e.to_string()));
+    let meta = match res.as_ref().map(|m| m.first()) {
+        Ok(Some(m)) => {
+            let ranked: Vec<_> = m
+                .ranked()
+                .into_iter()
+                .take(10)
+                .map(|r| serde_json::json!({"param": r.param, "re_scaled": r.re_scaled, "direction": r.direction}))
+                .collect();
+            serde_json::json!({"lambda": m.lambda, "ranked": ranked, "skipped": m.skipped.len()})
+        }
+        Ok(None) => serde_json::json!({"error": "no mode to rank parameters for"}),
+        Err(e) => serde_json::json!({ "error": e }),
+    };
+    (Vec::new(), meta.to_string())
 }
 
 /// A network run as the page shows it.

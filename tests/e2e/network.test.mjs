@@ -139,6 +139,27 @@ async function main() {
       }
     });
 
+    await check('the selected pole ranks the parameters that move it, and the top one moves it as predicted', async () => {
+      await page.selectOption('#net-preset', 'net-feeder');
+      await settled(page);
+      await page.waitForFunction(() => document.querySelectorAll('#net-pole-sens li').length >= 3, null, { timeout: 30000 });
+      const top = await page.$eval('#net-pole-sens li', (li) => ({ param: li.dataset.param, re: +li.dataset.re }));
+      assert.match(top.param, /^(devices|lines|buses|grid)\./, top.param);
+      const sel = async () => (await page.getAttribute('#net-pole-map', 'data-selected')).split(',').map(Number);
+      const [re0] = await sel();
+      await page.selectOption('#locus-param', top.param);
+      await settled(page);
+      const v = +(await page.inputValue('#net-value-number'));
+      const before = await page.getAttribute('#net-pole-map', 'data-poles');
+      await page.fill('#net-value-number', String(v * 1.01));
+      await page.dispatchEvent('#net-value-number', 'input');
+      await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before);
+      const [re1] = await sel();
+      const predicted = 0.01 * top.re;
+      assert.ok(Math.abs(re1 - re0 - predicted) <= 0.2 * Math.abs(predicted) + 1e-3,
+        `${top.param} +1 %: Re moved ${re1 - re0}, predicted ${predicted}`);
+    });
+
     await check('another locus parameter redraws the loci', async () => {
       const before = await page.getAttribute('#net-pole-map', 'data-loci-job');
       await page.selectOption('#locus-param', 'devices.gfm.ctrl.kpv');

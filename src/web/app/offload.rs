@@ -656,7 +656,7 @@ fn td_key(st: &crate::page::state::PageState) -> String {
 impl App {
     fn other_key_now(&self, inner: &super::Inner, kind: &str) -> String {
         match kind {
-            "net-loci" | "net-td" => inner.net.key_now(kind),
+            "net-loci" | "net-td" | "net-sens" => inner.net.key_now(kind),
             "map" | "robust" => self.design_key_now(inner, kind),
             _ => String::new(),
         }

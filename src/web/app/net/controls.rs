@@ -434,6 +434,9 @@ impl App {
                 self.net_draw_pole_map();
                 self.net_draw_pole_info();
                 self.net_draw_diagram();
+                if press {
+                    self.net_request_sens();
+                }
             }
         }
     }

@@ -186,10 +186,15 @@ impl App {
         let _ = canvas.set_attribute("data-value", &fmt_num(net.value()));
         let _ = canvas.set_attribute("data-owners", &legend_owner.join(","));
         let _ = canvas.set_attribute("data-bg-draws", &net.bg_draws.to_string());
+        let _ = canvas.set_attribute(
+            "data-selected",
+            &net.selected.map(|z| format!("{},{}", z.re, z.im.abs())).unwrap_or_default(),
+        );
     }
 
     /// The selected pole's reading and its participation by device.
     pub(super) fn net_draw_pole_info(&self) {
+        self.net_draw_sens();
         let Some(pf) = self.net_canvas("net-pf") else { return };
         let inner = self.inner.borrow();
         let net = &inner.net;
@@ -506,6 +511,48 @@ fn holds_loosely(h: &crate::plot::pole_map::PoleMapRanges, r: &crate::plot::pole
     let inside = h.re.0 <= r.re.0 && r.re.1 <= h.re.1 && r.im_hz.1 <= h.im_hz.1;
     let fills = (r.re.1 - r.re.0) >= 0.25 * (h.re.1 - h.re.0) && r.im_hz.1 >= 0.25 * h.im_hz.1;
     inside && fills
+}
+
+impl App {
+    /// The ranked parameters of the selected pole, when the ranking is for
+    /// it (else "computing" or nothing).
+    pub(super) fn net_draw_sens(&self) {
+        let html = {
+            let inner = self.inner.borrow();
+            let net = &inner.net;
+            let key = net.sens_key();
+            match &net.sens {
+                _ if key.is_empty() => String::new(),
+                Some((k, Ok(v))) if *k == key => {
+                    let items: String = v["ranked"]
+                        .as_array()
+                        .map(|a| {
+                            a.iter()
+                                .take(6)
+                                .map(|r| {
+                                    let re = r["re_scaled"].as_f64().unwrap_or(f64::NAN);
+                                    format!(
+                                        "<li data-param=\"{}\" data-re=\"{re}\">{} <span class=\"sens-v\">{:+} 1/s</span></li>",
+                                        esc(r["param"].as_str().unwrap_or("")),
+                                        esc(r["direction"].as_str().unwrap_or("")),
+                                        crate::page::catalogue::round_sig(re, 3)
+                                    )
+                                })
+                                .collect()
+                        })
+                        .unwrap_or_default();
+                    format!(
+                        "<p class=\"sens-h\"><b>What moves this pole</b> (Re of p d&lambda;/dp: the shift of its real part for a +100 % change)</p><ol class=\"sens-list\">{items}</ol>"
+                    )
+                }
+                Some((k, Err(e))) if *k == key => {
+                    format!("<p class=\"help\">No ranking for this pole: {}.</p>", esc(e))
+                }
+                _ => "<p class=\"help\">Ranking the parameters that move this pole\u{2026}</p>".into(),
+            }
+        };
+        self.set_html("net-pole-sens", &html);
+    }
 }
 
 fn loci_fresh_now(app: &App) -> bool {

@@ -106,6 +106,9 @@ pub struct NetView {
     /// The admittances at `bus` and the system's impedance base (ohm).
     pub bode: Option<Result<(Vec<BusAdmittancePoint>, f64), String>>,
     pub td: Option<Result<NetTdResult, String>>,
+    /// The ranked parameters of the selected pole (worker job `net-sens`):
+    /// the key they are for and the result's JSON.
+    pub sens: Option<(String, Result<serde_json::Value, String>)>,
     pub frame: Option<PlotFrame>,
     pub freqs: Vec<f64>,
     pub draws: u64,
@@ -144,6 +147,7 @@ impl Default for NetView {
             loci: None,
             bode: None,
             td: None,
+            sens: None,
             frame: None,
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
             draws: 0,
@@ -237,9 +241,19 @@ impl NetView {
         self.spec_with_step().to_json()
     }
 
+    /// What the ranking of the selected pole depends on: the network and
+    /// the pole.
+    pub fn sens_key(&self) -> String {
+        match self.selected {
+            Some(z) => format!("{}|{:.9e}|{:.9e}", self.spec().to_json(), z.re, z.im.abs()),
+            None => String::new(),
+        }
+    }
+
     pub fn key_now(&self, kind: &str) -> String {
         match kind {
             "net-loci" => self.loci_key(),
+            "net-sens" => self.sens_key(),
             _ => self.td_key(),
         }
     }
@@ -516,6 +530,7 @@ impl App {
                 return;
             }
             app.write_url();
+            app.net_request_sens();
             app.net_request_td();
         });
     }
@@ -557,6 +572,15 @@ impl App {
                 self.net_draw_pole_map();
                 self.net_write_readouts();
             }
+            "net-sens" => {
+                let v: Result<serde_json::Value, String> = serde_json::from_str(&meta).map_err(|e| e.to_string());
+                let v = v.and_then(|v| match v.get("error").and_then(|e| e.as_str()) {
+                    Some(e) => Err(e.to_string()),
+                    None => Ok(v),
+                });
+                self.inner.borrow_mut().net.sens = Some((key, v));
+                self.net_draw_sens();
+            }
             _ => {
                 self.inner.borrow_mut().net.td = Some(decode_net_td(&data, &meta));
                 self.net_draw_td();
@@ -564,8 +588,37 @@ impl App {
         }
     }
 
+    /// Asks the worker which parameters move the selected pole (unless the
+    /// ranking shown is already for it).
+    pub(super) fn net_request_sens(&self) {
+        let (key, json, z) = {
+            let inner = self.inner.borrow();
+            let n = &inner.net;
+            let key = n.sens_key();
+            let Some(z) = n.selected else { return };
+            if n.sens.as_ref().is_some_and(|s| s.0 == key) || !matches!(n.now, Some(Ok(_))) {
+                return;
+            }
+            if inner.off.current.get("net-sens").is_some_and(|c| c.job.key == key && !c.done) {
+                return;
+            }
+            (key, n.spec().to_json(), z)
+        };
+        if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
+            let _ = e.set_attribute("data-state", "pending");
+        }
+        self.net_draw_sens();
+        self.post_job("net-sens", key, Spec::NetSens { re: z.re, im: z.im.abs() }, vec![(0, json)]);
+    }
+
     pub(super) fn net_done(&self, kind: &str, ms: f64) {
         match kind {
+            "net-sens" => {
+                if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
+                    let _ = e.set_attribute("data-state", "done");
+                    let _ = e.set_attribute("data-ms", &format!("{ms:.1}"));
+                }
+            }
             "net-loci" => {
                 if let Some(s) = self.doc.get_element_by_id("net-loci-status") {
                     let _ = s.toggle_attribute_with_force("hidden", true);
