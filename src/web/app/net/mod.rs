@@ -580,6 +580,11 @@ impl App {
                 });
                 self.inner.borrow_mut().net.sens = Some((key, v));
                 self.net_draw_sens();
+                // The worker's own time for the ranking (`data-ms` on done
+                // also counts the wait behind loci and runs).
+                if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
+                    let _ = e.set_attribute("data-compute-ms", &format!("{:.1}", get_f64(msg, "ms")));
+                }
             }
             _ => {
                 self.inner.borrow_mut().net.td = Some(decode_net_td(&data, &meta));
