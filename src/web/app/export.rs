@@ -89,23 +89,7 @@ impl App {
             if let Some(Ok((pts, zbase))) = &inner.slots[i].bode {
                 for p in pts {
                     let y = p.y_dq * Complex64::new(*zbase, 0.0);
-                    let (yp, ym) = complex_vector(&y);
-                    s.push_str(&format!(
-                        "{name},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                        p.f_hz,
-                        y[(0, 0)].re,
-                        y[(0, 0)].im,
-                        y[(0, 1)].re,
-                        y[(0, 1)].im,
-                        y[(1, 0)].re,
-                        y[(1, 0)].im,
-                        y[(1, 1)].re,
-                        y[(1, 1)].im,
-                        yp.re,
-                        yp.im,
-                        ym.re,
-                        ym.im
-                    ));
+                    s.push_str(&format!("{name},{},{}\n", p.f_hz, admittance_fields(&y)));
                 }
             }
         }
@@ -183,4 +167,15 @@ impl App {
             }
         }
     }
+}
+
+/// The CSV fields of a 2x2 admittance: `Ydd, Ydq, Yqd, Yqq, Y+, Y-`, each
+/// as real and imaginary part.
+pub(super) fn admittance_fields(y: &nalgebra::Matrix2<Complex64>) -> String {
+    let (yp, ym) = complex_vector(y);
+    [y[(0, 0)], y[(0, 1)], y[(1, 0)], y[(1, 1)], yp, ym]
+        .iter()
+        .map(|z| format!("{},{}", z.re, z.im))
+        .collect::<Vec<_>>()
+        .join(",")
 }

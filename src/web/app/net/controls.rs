@@ -67,7 +67,7 @@ impl App {
                 NETWORK_PRESETS.iter().map(|p| (p.name.to_string(), p.name.to_string())).collect();
             opts.push(("empty".into(), "empty: build your own".into()));
             if !opts.iter().any(|p| p.0 == net.preset) {
-                opts.push((net.preset.clone(), format!("{} (edited)", net.preset)));
+                opts.push((net.preset.clone(), net.preset.clone()));
             }
             s.set_inner_html(&options_html(&opts, &net.preset));
             s.set_value(&net.preset);
@@ -396,14 +396,10 @@ impl App {
                         }
                     }
                 }
-                self.net_schedule_deferred_pub();
+                self.net_schedule_deferred();
             }
             Err(msg) => self.set_text("net-step-to-error", &msg),
         }
-    }
-
-    pub(in super::super) fn net_schedule_deferred_pub(&self) {
-        self.net_schedule_deferred();
     }
 
     /// A press picks the nearest pole; hovering reads the pole under it.

@@ -395,7 +395,7 @@ impl App {
                         net.preset = format!("{} (edited)", net.preset);
                     }
                 }
-                self.net_refresh_controls_keep_editor();
+                self.net_refresh_controls();
                 self.net_recompute(true);
                 true
             }
@@ -556,11 +556,6 @@ impl App {
                 self.set_text(error_id, &format!("{}. The last good network is kept.", e.message.trim_end_matches('.')))
             }
         }
-    }
-
-    /// Refreshes the view's controls but keeps the editor as it is.
-    fn net_refresh_controls_keep_editor(&self) {
-        self.net_refresh_controls();
     }
 
     fn net_on_editor_action(&self, act: &str) {

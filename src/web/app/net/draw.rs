@@ -8,6 +8,7 @@ use super::super::{esc, fmt_num, hex, js_text, App};
 use super::{NetNow, NetView};
 use crate::analysis::admittance::complex_vector;
 use crate::analysis::network::modal::{NetMode, NETWORK_OWNER};
+use crate::page::network::readouts::{stability_of_modes, who};
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::lines::{draw_bode, draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::GRID;
@@ -24,6 +25,25 @@ use web_sys::HtmlCanvasElement;
 /// The device (or `network`) that takes most part in a mode.
 pub fn dominant(m: &NetMode) -> &str {
     m.participation_by_device.first().map(|p| p.0.as_str()).unwrap_or(NETWORK_OWNER)
+}
+
+/// The loci over the locus parameter, each branch in the colour of the
+/// device leading the pole it passes nearest to at the current value.
+fn locus_lines(net: &NetView) -> Vec<PoleLocus> {
+    let (Some(Ok(now)), Some((_, l))) = (&net.now, &net.loci) else { return Vec::new() };
+    l.branches
+        .iter()
+        .map(|b| {
+            let near = b
+                .iter()
+                .flatten()
+                .flat_map(|z| now.eigs.iter().map(move |e| ((e - z).norm(), *e)))
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|p| p.1);
+            let color = near.and_then(|e| now.nearest(e)).map(|m| net.color_of(dominant(m))).unwrap_or(GRID);
+            PoleLocus { color, points: b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect() }
+        })
+        .collect()
 }
 
 /// A label for an owner: the device's name and mode, or "lines and buses".
@@ -100,24 +120,9 @@ impl App {
                 dominant_pts.push((m.eigenvalue[0], m.eigenvalue[1]));
                 dominant_pts.push((m.eigenvalue[0], -m.eigenvalue[1]));
             }
-            // Loci: each branch in the colour of the pole it passes nearest
-            // to at the current value.
-            if let Some((_, l)) = &net.loci {
-                for b in &l.branches {
-                    let pts: Vec<(f64, f64)> =
-                        b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect();
-                    let near = b
-                        .iter()
-                        .flatten()
-                        .flat_map(|z| now.eigs.iter().map(move |e| ((e - z).norm(), *e)))
-                        .min_by(|a, b| a.0.total_cmp(&b.0))
-                        .map(|p| p.1);
-                    let color = near.map(|e| net.color_of(&owner_of(e))).unwrap_or(GRID);
-                    extras.loci.push(PoleLocus { color, points: pts });
-                }
-            }
         }
-        let n_loci: usize = extras.loci.iter().map(|l| l.points.iter().filter(|p| p.0.is_finite()).count()).sum();
+        let n_loci: usize =
+            net.loci.as_ref().map_or(0, |(_, l)| l.branches.iter().map(|b| b.iter().flatten().count()).sum());
         let mut view = ranges_for(dominant_pts.iter().copied());
         view.re.0 = view.re.0.min(-10.0);
         view.re.1 = view.re.1.max(3.0);
@@ -137,19 +142,25 @@ impl App {
         let data = PoleMapData { series: vec![], pixel_ratio: ratio };
         let (w, h) = (canvas.width(), canvas.height());
         let loci_key = net.loci.as_ref().map(|l| l.0.clone()).unwrap_or_default();
-        let key = format!("{view:?}|{w}x{h}|{ratio}|{}|{}|{loci_key}", extras.loci.len(), n_loci);
+        let key = format!("{view:?}|{w}x{h}|{ratio}|{loci_key}");
         let mut res: Result<crate::plot::pole_map::PlotFrame, wasm_bindgen::JsValue> =
             Ok(crate::plot::pole_map::PlotFrame { x_px: (0, 0), y_px: (0, 0), ranges: view });
+        if net.bg.is_none() {
+            net.bg = self.doc.create_element("canvas").ok().and_then(|e| e.dyn_into().ok());
+        }
+        let Some(bg_canvas) = net.bg.clone() else { return };
         if key != net.bg_key {
+            // The loci only when the background is redrawn: a value move
+            // keeps them.
             let mut bg = extras.clone();
+            bg.loci = locus_lines(net);
             bg.layers = PoleMapLayers::Background;
-            net.bg.set_width(w);
-            net.bg.set_height(h);
-            res = draw_raw(&net.bg, ratio, |area, _| draw_pole_map_with(area, &data, &bg));
+            bg_canvas.set_width(w);
+            bg_canvas.set_height(h);
+            res = draw_raw(&bg_canvas, ratio, |area, _| draw_pole_map_with(area, &data, &bg));
             net.bg_key = if res.is_ok() { key } else { String::new() };
             net.bg_draws += 1;
         }
-        extras.loci.clear();
         if res.is_ok() {
             res = canvas
                 .get_context("2d")
@@ -157,7 +168,7 @@ impl App {
                 .flatten()
                 .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
                 .ok_or_else(|| wasm_bindgen::JsValue::from_str("the canvas has no 2D context"))
-                .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&net.bg, 0.0, 0.0))
+                .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&bg_canvas, 0.0, 0.0))
                 .and_then(|_| {
                     extras.layers = PoleMapLayers::Foreground;
                     draw_raw(&canvas, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
@@ -464,7 +475,7 @@ impl App {
             let _ = e.set_attribute("data-stable", &stable.map(|s| s.to_string()).unwrap_or_else(|| "none".into()));
             let _ = e.set_attribute("data-crit", &crit_value);
             let _ = e.set_attribute("data-crit-f", &crit_f);
-            let _ = e.set_attribute("data-crit-pending", if loci_fresh_now(self) { "false" } else { "true" });
+            let _ = e.set_attribute("data-crit-pending", if loci_fresh { "false" } else { "true" });
         }
     }
 
@@ -474,23 +485,17 @@ impl App {
         } else {
             format!("<b class=\"bad\">unstable</b> (rightmost real part +{:.2} 1/s)", now.max_re)
         };
-        let least = now
-            .least_damped()
-            .map(|m| {
-                let devs: Vec<String> = m
-                    .participation_by_device
-                    .iter()
-                    .take(3)
-                    .filter(|(_, p)| *p >= 0.05)
-                    .map(|(n, p)| format!("{} {:.0}&nbsp;%", esc(&owner_label(net, n)), 100.0 * p))
-                    .collect();
+        // The least-damped oscillatory mode, as the readouts module reads it.
+        let least = stability_of_modes(&now.modes)
+            .map(|r| {
+                let m = &r.least_damped;
                 format!(
                     "<p><b>Least-damped mode</b>: &lambda; = {:.2} &plusmn; j{:.1} 1/s, {:.2} Hz, &zeta; = {:.3}; {}</p>",
                     m.eigenvalue[0],
                     m.eigenvalue[1].abs(),
                     m.freq_hz,
                     m.damping,
-                    devs.join(", ")
+                    esc(&who(&m.devices))
                 )
             })
             .unwrap_or_default();
@@ -555,11 +560,6 @@ impl App {
     }
 }
 
-fn loci_fresh_now(app: &App) -> bool {
-    let inner = app.inner.borrow();
-    inner.net.loci.as_ref().is_some_and(|l| l.0 == inner.net.loci_key())
-}
-
 /// The devices a crossing's top states belong to (`device.state` names),
 /// with their summed share.
 pub fn devices_of(states: &[(String, f64)]) -> String {
@@ -572,5 +572,6 @@ pub fn devices_of(states: &[(String, f64)]) -> String {
         }
     }
     sums.sort_by(|a, b| b.1.total_cmp(&a.1));
-    sums.iter().take(3).map(|(d, p)| format!("{d} {:.0} %", 100.0 * p)).collect::<Vec<_>>().join(", ")
+    sums.truncate(3);
+    who(&sums)
 }

@@ -2,9 +2,9 @@
 //! pole's participation, the bus admittances and the waveforms, and a PNG
 //! of every canvas.
 
+use super::super::export::admittance_fields;
 use super::super::{js_text, App};
 use super::draw::dominant;
-use crate::analysis::admittance::complex_vector;
 use crate::web::dom::{download_data_url, download_text};
 use num_complex::Complex64;
 use std::fmt::Write;
@@ -95,25 +95,7 @@ impl App {
             let zb = Complex64::new(*zbase, 0.0);
             for p in pts {
                 let mut row = |who: &str, y: nalgebra::Matrix2<Complex64>| {
-                    let y = y * zb;
-                    let (yp, ym) = complex_vector(&y);
-                    let _ = writeln!(
-                        s,
-                        "{},{who},{},{},{},{},{},{},{},{},{},{},{},{}",
-                        p.f_hz,
-                        y[(0, 0)].re,
-                        y[(0, 0)].im,
-                        y[(0, 1)].re,
-                        y[(0, 1)].im,
-                        y[(1, 0)].re,
-                        y[(1, 0)].im,
-                        y[(1, 1)].re,
-                        y[(1, 1)].im,
-                        yp.re,
-                        yp.im,
-                        ym.re,
-                        ym.im
-                    );
+                    let _ = writeln!(s, "{},{who},{}", p.f_hz, admittance_fields(&(y * zb)));
                 };
                 if let Some(y) = p.y_device {
                     row("device", y);

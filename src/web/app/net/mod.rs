@@ -62,12 +62,6 @@ pub struct NetNow {
 }
 
 impl NetNow {
-    /// The least-damped mode: smallest damping ratio (ties: rightmost).
-    pub fn least_damped(&self) -> Option<&NetMode> {
-        self.modes
-            .iter()
-            .min_by(|a, b| a.damping.total_cmp(&b.damping).then(b.eigenvalue[0].total_cmp(&a.eigenvalue[0])))
-    }
     /// The mode nearest `z` (either sign of Im).
     pub fn nearest(&self, z: Complex64) -> Option<&NetMode> {
         let zc = Complex64::new(z.re, z.im.abs());
@@ -122,7 +116,7 @@ pub struct NetView {
     /// The pole map's held view, its off-screen background (axes, loci)
     /// and what that shows.
     pub held_view: Option<crate::plot::pole_map::PoleMapRanges>,
-    pub bg: web_sys::HtmlCanvasElement,
+    pub bg: Option<web_sys::HtmlCanvasElement>,
     pub bg_key: String,
     pub bg_draws: u64,
 }
@@ -156,7 +150,7 @@ impl Default for NetView {
             bode_gen: 0,
             diagram_key: String::new(),
             held_view: None,
-            bg: offscreen_canvas(),
+            bg: None,
             bg_key: String::new(),
             bg_draws: 0,
         };
@@ -299,28 +293,17 @@ impl NetView {
             }
         };
         let t1 = performance_now();
-        let t0 = t1;
         self.now = Some(match eigenvalues(&lin.a_pu) {
             Ok(eigs) => {
                 let t2 = performance_now();
                 let modes = network_modes(&lin, &eigs);
-                self.timing = format!("lin {:.2} eig {:.2} modes {:.2}", t1 - t0, t2 - t1, performance_now() - t2);
+                self.timing = format!("eig {:.2} modes {:.2}", t2 - t1, performance_now() - t2);
                 let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
                 Ok(NetNow { lin, eigs, modes, max_re })
             }
             Err(e) => Err(e.to_string()),
         });
     }
-}
-
-/// A canvas that is never attached to the page.
-fn offscreen_canvas() -> web_sys::HtmlCanvasElement {
-    use wasm_bindgen::JsCast;
-    web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.create_element("canvas").ok())
-        .and_then(|e| e.dyn_into().ok())
-        .unwrap_or_else(|| wasm_bindgen::JsValue::NULL.unchecked_into())
 }
 
 /// The paper name of a mode.
@@ -410,26 +393,17 @@ impl App {
     }
 
     pub(super) fn net_redraw(&self) {
-        let mut t = [performance_now(); 6];
-        t[1] = performance_now();
+        let mut t = [performance_now(); 4];
         self.net_draw_pole_map();
-        t[2] = performance_now();
+        t[1] = performance_now();
         self.net_draw_pole_info();
-        t[3] = performance_now();
-        t[4] = performance_now();
+        t[2] = performance_now();
         self.net_write_readouts();
-        t[5] = performance_now();
+        t[3] = performance_now();
         if let Some(body) = self.doc.body() {
             let _ = body.set_attribute(
                 "data-net-draw-ms",
-                &format!(
-                    "diagram {:.2} pole {:.2} info {:.2} - {:.2} readouts {:.2}",
-                    t[1] - t[0],
-                    t[2] - t[1],
-                    t[3] - t[2],
-                    t[4] - t[3],
-                    t[5] - t[4]
-                ),
+                &format!("pole {:.2} info {:.2} readouts {:.2}", t[1] - t[0], t[2] - t[1], t[3] - t[2]),
             );
         }
         let mut inner = self.inner.borrow_mut();
