@@ -20,8 +20,9 @@ pub enum ModelError {
     NoEquilibrium { reason: String },
     /// A network scenario is inconsistent (unknown or duplicate names, a
     /// floating bus without C, an island, mixed conventions); `key` names
-    /// the place (`lines.L2.to`, `devices.inv1.bus`).
-    Network { key: String, message: String },
+    /// the place (`lines.L2.to`, `devices.inv1.bus`), `problem` what is
+    /// wrong there.
+    Network { key: String, problem: NetworkProblem },
     /// The network power flow has no solution from a flat start (beyond the
     /// transfer limit, a singular Jacobian or no convergence); `devices`
     /// names the devices whose injections could not be met.
@@ -50,7 +51,7 @@ impl fmt::Display for ModelError {
                 "the operating point does not satisfy f(x0) = 0 (scaled residual {max_scaled:.2e} in {state})"
             ),
             ModelError::NoEquilibrium { reason } => write!(f, "no equilibrium found: {reason}"),
-            ModelError::Network { key, message } => write!(f, "{key}: {message}"),
+            ModelError::Network { key, problem } => write!(f, "{key}: {problem}"),
             ModelError::PowerFlow { devices, reason } => {
                 if devices.is_empty() {
                     write!(f, "no power-flow solution: {reason}")
@@ -63,3 +64,205 @@ impl fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+impl ModelError {
+    /// A network error at `key`.
+    pub fn network(key: impl Into<String>, problem: NetworkProblem) -> ModelError {
+        ModelError::Network { key: key.into(), problem }
+    }
+
+    /// The error with `key.` (`devices.NAME`) put in front of the key it
+    /// names: a device's own checks name keys relative to the device.
+    pub fn under(self, key: &str) -> ModelError {
+        match self {
+            ModelError::OutOfRange { key: k, value, expected } => {
+                ModelError::OutOfRange { key: format!("{key}.{k}"), value, expected }
+            }
+            ModelError::UnknownChoice { key: k, value, allowed } => {
+                ModelError::UnknownChoice { key: format!("{key}.{k}"), value, allowed }
+            }
+            ModelError::Parse { path, message } => ModelError::Parse { path: format!("{key}.{path}"), message },
+            ModelError::Infeasible { reason } => ModelError::Infeasible { reason: format!("{key}: {reason}") },
+            other => other,
+        }
+    }
+}
+
+/// The three kinds of named network parts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    Device,
+    Line,
+    Bus,
+}
+
+impl Part {
+    /// The word a sentence uses for it (`device`, `line`, `bus`).
+    pub fn noun(self) -> &'static str {
+        match self {
+            Part::Device => "device",
+            Part::Line => "line",
+            Part::Bus => "bus",
+        }
+    }
+}
+
+/// What is wrong with a network scenario at the key a
+/// [`ModelError::Network`] names. The sentence a user reads is this
+/// type's `Display`; code decides by variant and reads the fields.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NetworkProblem {
+    /// A device block's `preset` is not a string.
+    PresetNotAName,
+    /// A device block's `preset` is not a preset (the preset lookup's
+    /// error).
+    Preset(Box<ModelError>),
+    /// A device, line or bus name that is empty, longer than 64
+    /// characters or holds a '.' (parameter paths split at dots).
+    UnusableName { name: String },
+    /// Two parts of one kind share a name.
+    Duplicate { part: Part, name: String },
+    /// A `buses[]` entry for the grid bus.
+    ShuntAtGridBus { grid: String },
+    /// A shunt C at a bus whose device is in service (the device's filter
+    /// capacitor is that bus's C).
+    ShuntCAtDeviceBus { bus: String },
+    /// A bus without a device and without C > 0.
+    FloatingBusWithoutC { bus: String },
+    /// A device placed on the infinite bus.
+    DeviceOnGridBus { grid: String },
+    /// A second device on a bus (`holder` is the one already there).
+    BusTaken { bus: String, holder: String },
+    /// A device's dq convention differs from the first device's.
+    MixedDq { dq: String, first: String },
+    /// A line end names a bus that is neither the grid bus, a device bus
+    /// nor a `buses[]` entry.
+    UnknownBus { bus: String },
+    /// A line from a bus to itself.
+    LineToItself,
+    /// Two keys that give the same quantity (`Zg` and `Lg`, `Rg` and
+    /// `Rg_pu`) are both given.
+    BothGiven { one: &'static str, other: &'static str },
+    /// A line with neither `Zg` nor `Lg`.
+    NoLineImpedance,
+    /// Live buses without a path to the grid bus (`buses`, in bus order);
+    /// `dead` are buses of devices out of service without a shunt C, which
+    /// carry nothing and so cut their lines.
+    Island { buses: Vec<String>, grid: String, dead: Vec<String> },
+    /// Nothing in service and no floating bus: no states.
+    NoStates,
+    /// A parameter path that names nothing; `hint` says what exists.
+    NotAPath { hint: PathHint },
+    /// The step's parameter is rejected (the error of setting it).
+    StepParam(Box<ModelError>),
+    /// The step trips a line the network does not have.
+    UnknownLine { line: String },
+    /// A step that is neither a parameter step nor a line trip.
+    StepShape,
+    /// The step trips a line that is out of service.
+    LineNotInService { line: String },
+    /// A parameter step that takes parts in or out of service.
+    StepChangesParts,
+    /// A parameter step that switches a part of `device` on or off (its
+    /// states change).
+    StepChangesStates { device: String },
+}
+
+/// Why a parameter path names nothing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PathHint {
+    /// Not a single-device path.
+    SingleDevice,
+    /// The network path does not start with a known group.
+    Group,
+    NoLine { name: String },
+    LineKey,
+    NoBus { name: String },
+    BusKey,
+    NoDevice { name: String },
+    DeviceKey,
+}
+
+impl fmt::Display for PathHint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PathHint::SingleDevice => {
+                write!(f, "single-device paths: Zg, Lg, Rg, Rg_pu, base.*, filter.*, ctrl.*, delay.Td, op.P|Q|V")
+            }
+            PathHint::Group => write!(f, "paths start with lines., buses., devices., grid. or base."),
+            PathHint::NoLine { name } => write!(f, "no line \"{name}\""),
+            PathHint::LineKey => write!(f, "line keys: Zg, Lg, Rg, Rg_pu"),
+            PathHint::NoBus { name } => write!(f, "no buses[] entry \"{name}\""),
+            PathHint::BusKey => write!(f, "bus keys: C, G"),
+            PathHint::NoDevice { name } => write!(f, "no device \"{name}\""),
+            PathHint::DeviceKey => {
+                write!(f, "device keys: S, S_ref, filter.*, ctrl.*, delay.Td, op.P|Q|V (as its op has)")
+            }
+        }
+    }
+}
+
+impl fmt::Display for NetworkProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use NetworkProblem as P;
+        match self {
+            P::PresetNotAName => write!(f, "expected a preset name (a string)"),
+            P::Preset(e) | P::StepParam(e) => write!(f, "{e}"),
+            P::UnusableName { name } => write!(f, "\"{name}\" is not a usable name (1 to 64 characters, no '.')"),
+            P::Duplicate { part, name } => write!(f, "duplicate {} name \"{name}\"", part.noun()),
+            P::ShuntAtGridBus { grid } => write!(f, "\"{grid}\" is the grid bus; it takes no shunt"),
+            P::ShuntCAtDeviceBus { .. } => write!(
+                f,
+                "a bus with a device in service takes no shunt C (its capacitor is the device's filter.Cf); take the C out, or the device out of service"
+            ),
+            P::FloatingBusWithoutC { .. } => {
+                write!(f, "a bus without a device is floating and needs a shunt C > 0 (F)")
+            }
+            P::DeviceOnGridBus { grid } => write!(f, "a device cannot sit on the grid bus \"{grid}\""),
+            P::BusTaken { bus, holder } => {
+                write!(f, "bus \"{bus}\" already holds device \"{holder}\" (at most one device per bus)")
+            }
+            P::MixedDq { dq, first } => {
+                write!(f, "\"{dq}\" differs from the first device's \"{first}\": all devices share one dq convention")
+            }
+            P::UnknownBus { bus } => {
+                write!(f, "unknown bus \"{bus}\" (buses are the grid bus, device buses and buses[] entries)")
+            }
+            P::LineToItself => write!(f, "a line needs two different buses"),
+            P::BothGiven { one, other } => write!(f, "give {one} or {other}, not both"),
+            P::NoLineImpedance => write!(f, "a line needs Zg (pu) or Lg (H)"),
+            P::Island { buses, grid, dead } => {
+                let many = buses.len() > 1;
+                write!(
+                    f,
+                    "bus{} {} {} no path to the grid bus \"{grid}\" (an island): connect {} with a line in service",
+                    if many { "es" } else { "" },
+                    buses.join(", "),
+                    if many { "have" } else { "has" },
+                    if many { "them" } else { "it" },
+                )?;
+                if !dead.is_empty() {
+                    write!(
+                        f,
+                        " (bus {} carries nothing: its device is out of service and it has no shunt C in buses[])",
+                        dead.join(", ")
+                    )?;
+                }
+                Ok(())
+            }
+            P::NoStates => write!(
+                f,
+                "no device is in service and no floating bus remains: the network has no states to analyse (put a device in service)"
+            ),
+            P::NotAPath { hint } => write!(f, "not a parameter path ({hint})"),
+            P::UnknownLine { line } => write!(f, "unknown line \"{line}\""),
+            P::StepShape => write!(f, "give {{\"t\", \"param\", \"to\"}} or {{\"t\", \"trip\": LINE}}"),
+            P::LineNotInService { line } => write!(f, "line \"{line}\" is not in service in this network"),
+            P::StepChangesParts => write!(f, "the step changes which parts are in service; step a value instead"),
+            P::StepChangesStates { device } => write!(
+                f,
+                "the step changes the states of {device} (a part switched on or off); start from a nonzero value instead"
+            ),
+        }
+    }
+}

@@ -14,7 +14,7 @@ use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOp
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{rightmost, scale_to_pu};
 use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
-use crate::model::error::ModelError;
+use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
@@ -143,10 +143,10 @@ pub fn post_disturbance_network(
         NetDisturbance::None => {}
         NetDisturbance::Trip { line } => {
             let l = post.lines.iter_mut().find(|l| &l.name == line).ok_or_else(|| {
-                SimError::Model(ModelError::Network {
-                    key: "step.trip".into(),
-                    message: format!("line \"{line}\" is not in service in this network"),
-                })
+                SimError::Model(ModelError::network(
+                    "step.trip",
+                    NetworkProblem::LineNotInService { line: line.clone() },
+                ))
             })?;
             l.active = false;
         }
@@ -157,22 +157,16 @@ pub fn post_disturbance_network(
                 && np.lines.len() == pre.lines.len()
                 && np.buses.len() == pre.buses.len();
             if !same {
-                return Err(SimError::Model(ModelError::Network {
-                    key: "step.param".into(),
-                    message: "the step changes which parts are in service; step a value instead".into(),
-                }));
+                return Err(SimError::Model(ModelError::network("step.param", NetworkProblem::StepChangesParts)));
             }
             post.v_grid = np.v_grid;
             for (k, dev) in post.devices.iter_mut().enumerate() {
                 let p = np.devices[k].params.clone();
                 if StateLayout::new(&p) != dev.sys.layout {
-                    return Err(SimError::Model(ModelError::Network {
-                        key: "step.param".into(),
-                        message: format!(
-                            "the step changes the states of {} (a part switched on or off); start from a nonzero value instead",
-                            dev.name
-                        ),
-                    }));
+                    return Err(SimError::Model(ModelError::network(
+                        "step.param",
+                        NetworkProblem::StepChangesStates { device: dev.name.clone() },
+                    )));
                 }
                 dev.sys.params = p;
             }

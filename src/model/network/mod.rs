@@ -13,9 +13,11 @@ pub mod init;
 pub mod path;
 pub mod powerflow;
 pub mod presets;
+pub mod read;
 pub mod resolve;
 pub mod spec;
 pub mod system;
+pub mod validate;
 
 pub use init::{solve_network, NetworkOperatingPoint};
 pub use resolve::{BusKind, NetworkParams};

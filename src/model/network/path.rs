@@ -6,11 +6,11 @@
 //! are the device part of the network ones.
 
 use super::spec::{DeviceSpec, NetworkSpec, DEFAULT_RG};
-use crate::model::error::ModelError;
+use crate::model::error::{ModelError, NetworkProblem, PathHint};
 use crate::model::scenario::{CtrlSpec, DelaySpec, FilterSpec, OpSpec, Scenario};
 
-fn unknown(path: &str, why: &str) -> ModelError {
-    ModelError::Network { key: path.into(), message: format!("not a parameter path ({why})") }
+fn unknown(path: &str, hint: PathHint) -> ModelError {
+    ModelError::network(path, NetworkProblem::NotAPath { hint })
 }
 
 /// Controller keys that hold numbers, in the scenario's order.
@@ -105,7 +105,7 @@ impl Scenario {
             _ => {}
         }
         device_field(&mut self.filter, &mut self.ctrl, &mut self.delay, &mut self.op, path).ok_or_else(|| {
-            unknown(path, "single-device paths: Zg, Lg, Rg, Rg_pu, base.*, filter.*, ctrl.*, delay.Td, op.P|Q|V")
+            unknown(path, PathHint::SingleDevice)
         })
     }
 
@@ -171,7 +171,7 @@ impl NetworkSpec {
                     .lines
                     .iter_mut()
                     .find(|l| l.name == *name)
-                    .ok_or_else(|| unknown(path, &format!("no line \"{name}\"")))?;
+                    .ok_or_else(|| unknown(path, PathHint::NoLine { name: name.to_string() }))?;
                 match *key {
                     "Zg" => {
                         let eq = l.lg.take().map(|lg| base.zg_from_lg(lg)).unwrap_or(0.0);
@@ -189,7 +189,7 @@ impl NetworkSpec {
                         let eq = l.rg.take().unwrap_or(DEFAULT_RG) / base.zbase;
                         Ok(l.rg_pu.get_or_insert(eq))
                     }
-                    _ => Err(unknown(path, "line keys: Zg, Lg, Rg, Rg_pu")),
+                    _ => Err(unknown(path, PathHint::LineKey)),
                 }
             }
             ["buses", name, key] => {
@@ -197,11 +197,11 @@ impl NetworkSpec {
                     .buses
                     .iter_mut()
                     .find(|b| b.name == *name)
-                    .ok_or_else(|| unknown(path, &format!("no buses[] entry \"{name}\"")))?;
+                    .ok_or_else(|| unknown(path, PathHint::NoBus { name: name.to_string() }))?;
                 match *key {
                     "C" => Ok(&mut b.c),
                     "G" => Ok(&mut b.g),
-                    _ => Err(unknown(path, "bus keys: C, G")),
+                    _ => Err(unknown(path, PathHint::BusKey)),
                 }
             }
             ["devices", name, rest] => {
@@ -209,12 +209,12 @@ impl NetworkSpec {
                     .devices
                     .iter_mut()
                     .find(|d| d.name == *name)
-                    .ok_or_else(|| unknown(path, &format!("no device \"{name}\"")))?;
+                    .ok_or_else(|| unknown(path, PathHint::NoDevice { name: name.to_string() }))?;
                 device_mut(d, rest, sbase).ok_or_else(|| {
-                    unknown(path, "device keys: S, S_ref, filter.*, ctrl.*, delay.Td, op.P|Q|V (as its op has)")
+                    unknown(path, PathHint::DeviceKey)
                 })
             }
-            _ => Err(unknown(path, "paths start with lines., buses., devices., grid. or base.")),
+            _ => Err(unknown(path, PathHint::Group)),
         }
     }
 

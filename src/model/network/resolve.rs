@@ -2,8 +2,8 @@
 //! devices, each device's parameters on its own base with its design
 //! scaled to its rating.
 
-use super::spec::{prefix, NetworkSpec, DEFAULT_RG};
-use crate::model::error::ModelError;
+use super::spec::{NetworkSpec, DEFAULT_RG};
+use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::options::{PiForm, Units};
 use crate::model::params::{Base, Params};
 use crate::model::plant::GridLine;
@@ -121,23 +121,14 @@ pub(crate) fn topology(spec: &NetworkSpec) -> Result<(Vec<String>, Vec<usize>), 
             .find(|d| d.in_service && d.bus == *first)
             .map(|d| format!("devices.{}.bus", d.name))
             .unwrap_or_else(|| format!("buses.{first}"));
-        return Err(ModelError::Network {
-            key: what,
-            message: format!(
-                "bus{} {} {} no path to the grid bus \"{grid}\" (an island): connect {} with a line in service",
-                if island.len() > 1 { "es" } else { "" },
-                island.join(", "),
-                if island.len() > 1 { "have" } else { "has" },
-                if island.len() > 1 { "them" } else { "it" },
-            ) + &if dead.is_empty() {
-                String::new()
-            } else {
-                format!(
-                    " (bus {} carries nothing: its device is out of service and it has no shunt C in buses[])",
-                    dead.join(", ")
-                )
+        return Err(ModelError::network(
+            what,
+            NetworkProblem::Island {
+                buses: island.iter().map(|b| b.to_string()).collect(),
+                grid,
+                dead: dead.iter().map(|b| b.to_string()).collect(),
             },
-        });
+        ));
     }
     Ok((live, lines))
 }
@@ -198,7 +189,7 @@ impl NetworkParams {
             let key = format!("devices.{}", d.name);
             let mut sc = spec.device_scenario(d);
             scale_design(&mut sc.filter, &mut sc.ctrl, spec.rating_ref(d) / spec.rating(d));
-            let params = Params::from_scenario(&sc).map_err(|e| prefix(e, &key))?;
+            let params = Params::from_scenario(&sc).map_err(|e| e.under(&key))?;
             let bus = live.iter().position(|b| b == &d.bus).expect("in-service device buses are live");
             buses[bus].kind = BusKind::Device(devices.len());
             devices.push(DeviceParams { name: d.name.clone(), bus, params });
@@ -218,10 +209,7 @@ impl NetworkParams {
             })
             .collect();
         if devices.is_empty() && !buses.iter().any(|b| b.kind == BusKind::Floating) {
-            return Err(ModelError::Network {
-                key: "devices".into(),
-                message: "no device is in service and no floating bus remains: the network has no states to analyse (put a device in service)".into(),
-            });
+            return Err(ModelError::network("devices", NetworkProblem::NoStates));
         }
         let out_of_service = spec.devices.iter().filter(|d| !d.in_service).map(|d| d.name.clone()).collect();
         Ok(NetworkParams { base, v_grid: spec.grid.v * base.vdq, buses, devices, lines, out_of_service })

@@ -4,7 +4,7 @@
 //! state or is rejected with an [`EditError`] that names the cause and the
 //! field it belongs to, the state kept as it was.
 
-use crate::model::error::ModelError;
+use crate::model::error::{ModelError, NetworkProblem as P};
 use crate::model::mode::Mode;
 use crate::model::network::init::solve_network;
 use crate::model::network::presets::network_preset;
@@ -201,14 +201,6 @@ pub fn parse_number(text: &str, field: &str) -> Result<f64, EditError> {
     }
 }
 
-/// Island buses out of the core's sentence ("bus B1 has no path ..." /
-/// "buses B1, B2 have no path ...").
-fn island_buses(message: &str) -> Option<Vec<String>> {
-    let rest = message.strip_prefix("buses ").or_else(|| message.strip_prefix("bus "))?;
-    let end = rest.find(" has no path").or_else(|| rest.find(" have no path"))?;
-    Some(rest[..end].split(", ").map(str::to_string).collect())
-}
-
 /// `devices[1].name` -> `devices.NAME.name` (the core names list entries
 /// by index while parsing and by name afterwards).
 fn by_name(spec: &NetworkSpec, key: &str) -> String {
@@ -233,20 +225,32 @@ fn by_name(spec: &NetworkSpec, key: &str) -> String {
 pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditError {
     let message = e.to_string();
     match e {
-        ModelError::Network { key, message: m } => {
+        ModelError::Network { key, problem } => {
             let field = by_name(spec, key);
-            let kind = if m.starts_with("unknown bus") {
-                EditErrorKind::UnknownBus
-            } else if let Some(buses) = m.contains("(an island)").then(|| island_buses(m)).flatten() {
-                EditErrorKind::Island { buses }
-            } else if m.starts_with("duplicate") || m.contains("already holds device") {
-                EditErrorKind::Duplicate
-            } else if m.starts_with("not a parameter path") {
-                EditErrorKind::UnknownName
-            } else {
-                EditErrorKind::Invalid
+            let kind = match problem {
+                P::UnknownBus { .. } => EditErrorKind::UnknownBus,
+                P::Island { buses, .. } => EditErrorKind::Island { buses: buses.clone() },
+                P::Duplicate { .. } | P::BusTaken { .. } => EditErrorKind::Duplicate,
+                P::NotAPath { .. } | P::UnknownLine { .. } => EditErrorKind::UnknownName,
+                P::PresetNotAName
+                | P::Preset(_)
+                | P::UnusableName { .. }
+                | P::ShuntAtGridBus { .. }
+                | P::ShuntCAtDeviceBus { .. }
+                | P::FloatingBusWithoutC { .. }
+                | P::DeviceOnGridBus { .. }
+                | P::MixedDq { .. }
+                | P::LineToItself
+                | P::BothGiven { .. }
+                | P::NoLineImpedance
+                | P::NoStates
+                | P::StepParam(_)
+                | P::StepShape
+                | P::LineNotInService { .. }
+                | P::StepChangesParts
+                | P::StepChangesStates { .. } => EditErrorKind::Invalid,
             };
-            let message = if field != *key { format!("{field}: {m}") } else { message };
+            let message = if field != *key { format!("{field}: {problem}") } else { message };
             EditError { kind, field, message }
         }
         ModelError::OutOfRange { key, .. } => err(EditErrorKind::OutOfRange, by_name(spec, key), message),
@@ -264,9 +268,15 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
             };
             err(EditErrorKind::Infeasible { devices: devices.clone() }, field, message)
         }
-        ModelError::Infeasible { .. } | ModelError::Residual { .. } | ModelError::NoEquilibrium { .. } => {
-            let devices = spec.devices.iter().filter(|d| message.contains(&d.name)).map(|d| d.name.clone()).collect();
+        ModelError::Residual { state, .. } => {
+            // Network state names are `OWNER.state` (`inv1.i_ld`); the
+            // owner, when a device, is the one whose equilibrium failed.
+            let owner = state.split_once('.').map_or(state.as_str(), |(o, _)| o);
+            let devices = spec.devices.iter().filter(|d| d.name == owner).map(|d| d.name.clone()).collect();
             err(EditErrorKind::Infeasible { devices }, fallback, message)
+        }
+        ModelError::Infeasible { .. } | ModelError::NoEquilibrium { .. } => {
+            err(EditErrorKind::Infeasible { devices: vec![] }, fallback, message)
         }
     }
 }
@@ -427,11 +437,8 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 check_new_name(spec.line(&l.name).is_some(), "line", &l.name, format!("lines.{}.name", l.name))?;
             }
             if let Some(other) = spec.devices.iter().find(|d| d.bus == nd.bus) {
-                return Err(err(
-                    EditErrorKind::Duplicate,
-                    format!("devices.{}.bus", nd.name),
-                    format!("bus \"{}\" already holds device \"{}\" (at most one device per bus)", nd.bus, other.name),
-                ));
+                let taken = P::BusTaken { bus: nd.bus.clone(), holder: other.name.clone() };
+                return Err(err(EditErrorKind::Duplicate, format!("devices.{}.bus", nd.name), taken.to_string()));
             }
             spec.devices.push(DeviceSpec {
                 name: nd.name.clone(),

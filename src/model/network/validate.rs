@@ -1,0 +1,162 @@
+//! The checks of a network's parts and topology: names, references,
+//! ranges, one device per bus, one dq convention, every live bus connected
+//! to the grid bus. What a parameter change can break; the step and the run
+//! length are checked when a file is read ([`super::read`]).
+
+use super::resolve::topology;
+use super::spec::NetworkSpec;
+use crate::model::error::{ModelError, NetworkProblem as P, Part};
+use crate::model::scenario::Scenario;
+
+impl NetworkSpec {
+    /// Names, references and ranges of every part.
+    fn validate_parts(&self) -> Result<(), ModelError> {
+        let base_sc = Scenario { base: self.base.clone(), ..Scenario::default() };
+        base_sc.validate()?;
+        let gv = self.grid.v;
+        if !(gv.is_finite() && gv > 0.1 && gv <= 3.0) {
+            return Err(ModelError::OutOfRange {
+                key: "grid.V".into(),
+                value: gv,
+                expected: "between 0.1 and 3 pu".into(),
+            });
+        }
+        let grid = self.grid.bus.as_str();
+        let name_ok = |key: String, n: &str| -> Result<(), ModelError> {
+            if n.trim().is_empty() || n.len() > 64 || n.contains('.') {
+                Err(ModelError::network(key, P::UnusableName { name: n.to_string() }))
+            } else {
+                Ok(())
+            }
+        };
+        name_ok("grid.bus".into(), grid)?;
+        let mut seen: Vec<&str> = vec![];
+        for (i, d) in self.devices.iter().enumerate() {
+            name_ok(format!("devices[{i}].name"), &d.name)?;
+            if seen.contains(&d.name.as_str()) {
+                return Err(ModelError::network(format!("devices[{i}].name"), P::Duplicate { part: Part::Device, name: d.name.clone() }));
+            }
+            seen.push(&d.name);
+        }
+        let mut seen_lines: Vec<&str> = vec![];
+        for (i, l) in self.lines.iter().enumerate() {
+            name_ok(format!("lines[{i}].name"), &l.name)?;
+            if seen_lines.contains(&l.name.as_str()) {
+                return Err(ModelError::network(format!("lines[{i}].name"), P::Duplicate { part: Part::Line, name: l.name.clone() }));
+            }
+            seen_lines.push(&l.name);
+        }
+        let mut seen_buses: Vec<&str> = vec![];
+        for (i, b) in self.buses.iter().enumerate() {
+            name_ok(format!("buses[{i}].name"), &b.name)?;
+            if b.name == grid {
+                return Err(ModelError::network(format!("buses[{i}].name"), P::ShuntAtGridBus { grid: grid.to_string() }));
+            }
+            if seen_buses.contains(&b.name.as_str()) {
+                return Err(ModelError::network(format!("buses[{i}].name"), P::Duplicate { part: Part::Bus, name: b.name.clone() }));
+            }
+            seen_buses.push(&b.name);
+            let key = format!("buses.{}", b.name);
+            for (k, v, max) in [("C", b.c, 1.0), ("G", b.g, 1e6)] {
+                if !(v.is_finite() && (0.0..=max).contains(&v)) {
+                    return Err(ModelError::OutOfRange {
+                        key: format!("{key}.{k}"),
+                        value: v,
+                        expected: format!(">= 0 and <= {max}"),
+                    });
+                }
+            }
+            let has_device = self.devices.iter().any(|d| d.bus == b.name);
+            // A C at the bus of a device out of service makes that bus
+            // floating; with the device in service its capacitor is Cf.
+            if self.devices.iter().any(|d| d.bus == b.name && d.in_service) && b.c > 0.0 {
+                return Err(ModelError::network(format!("{key}.C"), P::ShuntCAtDeviceBus { bus: b.name.clone() }));
+            }
+            if !has_device && !(b.c > 0.0) {
+                return Err(ModelError::network(format!("{key}.C"), P::FloatingBusWithoutC { bus: b.name.clone() }));
+            }
+        }
+        let dq = self.devices.first().map(|d| d.ctrl.dq);
+        for d in &self.devices {
+            let key = format!("devices.{}", d.name);
+            if d.bus == grid {
+                return Err(ModelError::network(format!("{key}.bus"), P::DeviceOnGridBus { grid: grid.to_string() }));
+            }
+            name_ok(format!("{key}.bus"), &d.bus)?;
+            if let Some(other) = self.devices.iter().find(|o| o.bus == d.bus && o.name != d.name) {
+                return Err(ModelError::network(
+                    format!("{key}.bus"),
+                    P::BusTaken { bus: d.bus.clone(), holder: other.name.clone() },
+                ));
+            }
+            if dq != Some(d.ctrl.dq) {
+                return Err(ModelError::network(
+                    format!("{key}.ctrl.dq"),
+                    P::MixedDq { dq: d.ctrl.dq.to_string(), first: dq.map(|x| x.to_string()).unwrap_or_default() },
+                ));
+            }
+            for (k, v) in [("S", d.s), ("S_ref", d.s_ref)] {
+                if let Some(v) = v {
+                    if !(v.is_finite() && v > 0.0 && v <= 1e10) {
+                        return Err(ModelError::OutOfRange {
+                            key: format!("{key}.{k}"),
+                            value: v,
+                            expected: "> 0 and <= 1e10 VA".into(),
+                        });
+                    }
+                }
+            }
+            self.device_scenario(d).validate().map_err(|e| e.under(&key))?;
+        }
+        let known =
+            |b: &str| b == grid || self.devices.iter().any(|d| d.bus == b) || self.buses.iter().any(|x| x.name == b);
+        for l in &self.lines {
+            let key = format!("lines.{}", l.name);
+            for (end, b) in [("from", &l.from), ("to", &l.to)] {
+                if !known(b) {
+                    return Err(ModelError::network(format!("{key}.{end}"), P::UnknownBus { bus: b.clone() }));
+                }
+            }
+            if l.from == l.to {
+                return Err(ModelError::network(format!("{key}.to"), P::LineToItself));
+            }
+            match (l.zg, l.lg) {
+                (Some(_), Some(_)) => return Err(ModelError::network(format!("{key}.Lg"), P::BothGiven { one: "Zg", other: "Lg" })),
+                (None, None) => return Err(ModelError::network(format!("{key}.Zg"), P::NoLineImpedance)),
+                (Some(z), None) => pos(&format!("{key}.Zg"), z, 100.0)?,
+                (None, Some(lg)) => pos(&format!("{key}.Lg"), lg, 100.0)?,
+            }
+            match (l.rg, l.rg_pu) {
+                (Some(_), Some(_)) => return Err(ModelError::network(format!("{key}.Rg_pu"), P::BothGiven { one: "Rg", other: "Rg_pu" })),
+                (Some(r), None) => nonneg(&format!("{key}.Rg"), r, 1e4)?,
+                (None, Some(r)) => nonneg(&format!("{key}.Rg_pu"), r, 100.0)?,
+                (None, None) => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// The checks of [`NetworkSpec::validate`] without the step: what a
+    /// parameter change can break (a sweep runs it at every point).
+    pub fn validate_network(&self) -> Result<(), ModelError> {
+        self.validate_parts()?;
+        topology(self)?;
+        Ok(())
+    }
+}
+
+fn pos(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        Ok(())
+    } else {
+        Err(ModelError::OutOfRange { key: key.into(), value: v, expected: format!("> 0 and <= {max}") })
+    }
+}
+
+fn nonneg(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
+    if v.is_finite() && (0.0..=max).contains(&v) {
+        Ok(())
+    } else {
+        Err(ModelError::OutOfRange { key: key.into(), value: v, expected: format!(">= 0 and <= {max}") })
+    }
+}
