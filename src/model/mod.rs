@@ -1,6 +1,7 @@
 //! The physical model: parameters, control parts, the state equation and the
 //! operating point. Pure Rust, SI units inside.
 
+pub mod dynamics;
 pub mod error;
 pub mod mode;
 pub mod network;
@@ -14,6 +15,7 @@ pub mod scalar;
 pub mod scenario;
 pub mod system;
 
+pub use dynamics::Dynamics;
 pub use error::ModelError;
 pub use mode::{AxisLoop, Mode, SyncKind};
 pub use operating_point::OperatingPoint;
@@ -21,13 +23,3 @@ pub use params::Params;
 pub use scalar::Scalar;
 pub use scenario::Scenario;
 pub use system::InverterSystem;
-
-/// A set of autonomous ODEs `dx/dt = f(x)`, written once, generic over the
-/// number type so that plain evaluation and the complex-step Jacobian share
-/// the same code.
-pub trait Dynamics {
-    /// Number of states.
-    fn dim(&self) -> usize;
-    /// Writes `f(x)` into `dx` (both of length `dim()`).
-    fn rhs<T: Scalar>(&self, x: &[T], dx: &mut [T]);
-}
