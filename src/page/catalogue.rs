@@ -4,6 +4,7 @@
 //! [`PageState`]; the browser layer builds the DOM from it.
 
 use super::state::PageState;
+use crate::model::mode::{AxisLoop, Mode, SyncKind};
 use crate::model::options::{Choice, DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 
 /// What a control's value changes (which caches it invalidates).
@@ -103,6 +104,27 @@ pub enum Group {
 }
 
 impl Group {
+    /// Whether the controls of this group act in a device of `mode`,
+    /// decided by the mode's parts (not its name, so that every legal
+    /// combination gets the gains it has): the voltage loop where an axis
+    /// is voltage-controlled, the PLL where the PLL synchronises, the
+    /// droops where the droop does (Q-V droop only with a voltage-controlled
+    /// d axis, where its `nq` acts), the HYB_PLL law (rv, kqp, wpf) on a
+    /// PLL with a voltage-controlled d axis. Groups that are not device
+    /// parameters (grid, operating point, sweep, step) apply to none.
+    pub fn applies_to(self, mode: Mode) -> bool {
+        let voltage_d = mode.d_loop == AxisLoop::Voltage;
+        match self {
+            Group::Current | Group::Delay | Group::Advanced => true,
+            Group::Voltage => voltage_d || mode.q_loop == AxisLoop::Voltage,
+            Group::Pll => mode.sync == SyncKind::Pll,
+            Group::Droop => mode.sync == SyncKind::Droop,
+            Group::QvDroop => mode.sync == SyncKind::Droop && voltage_d,
+            Group::HybPll => mode.sync == SyncKind::Pll && voltage_d,
+            Group::Grid | Group::Operating | Group::Sweep | Group::Step => false,
+        }
+    }
+
     /// Every group in page order: id of its container and its heading (HTML).
     pub const ALL: [(Group, &'static str, &'static str); 12] = [
         (Group::Grid, "g-grid", "Grid"),
@@ -800,3 +822,45 @@ pub const CHOICES: &[ChoiceSpec] = &[
         set: |s, v| s.signal = v.into(),
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn groups_of(mode: Mode) -> Vec<Group> {
+        Group::ALL.iter().map(|(g, _, _)| *g).filter(|g| g.applies_to(mode)).collect()
+    }
+
+    #[test]
+    fn a_pll_device_with_voltage_loops_on_both_axes_gets_its_pll_and_voltage_gains() {
+        let pll_vv = Mode { sync: SyncKind::Pll, d_loop: AxisLoop::Voltage, q_loop: AxisLoop::Voltage };
+        assert_eq!(pll_vv.name(), None, "a combination the paper does not name");
+        let g = groups_of(pll_vv);
+        assert!(g.contains(&Group::Pll) && g.contains(&Group::Voltage), "{g:?}");
+        // Its d axis is voltage-controlled on a PLL: the HYB_PLL law's rv acts.
+        assert!(g.contains(&Group::HybPll), "{g:?}");
+        assert!(!g.contains(&Group::Droop) && !g.contains(&Group::QvDroop), "{g:?}");
+    }
+
+    #[test]
+    fn a_droop_device_with_current_loops_gets_droop_gains_and_no_voltage_gains() {
+        let droop_ii = Mode { sync: SyncKind::Droop, d_loop: AxisLoop::Current, q_loop: AxisLoop::Current };
+        let g = groups_of(droop_ii);
+        assert!(g.contains(&Group::Droop) && g.contains(&Group::Current), "{g:?}");
+        assert!(!g.contains(&Group::Voltage) && !g.contains(&Group::Pll) && !g.contains(&Group::QvDroop), "{g:?}");
+    }
+
+    #[test]
+    fn the_paper_modes_get_the_groups_their_headings_name() {
+        use Group::*;
+        let expect = [
+            (Mode::GFM, vec![Current, Voltage, Droop, QvDroop, Delay, Advanced]),
+            (Mode::GFL, vec![Current, Pll, Delay, Advanced]),
+            (Mode::HYB_DROOP, vec![Current, Voltage, Droop, QvDroop, Delay, Advanced]),
+            (Mode::HYB_PLL, vec![Current, Voltage, Pll, HybPll, Delay, Advanced]),
+        ];
+        for (mode, groups) in expect {
+            assert_eq!(groups_of(mode), groups, "{mode}");
+        }
+    }
+}
