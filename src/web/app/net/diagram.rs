@@ -9,7 +9,7 @@ use super::super::{esc, fmt_num, js_text, App};
 use super::mode_name;
 use crate::model::mode::Mode;
 use crate::model::scenario::OpSpec;
-use crate::page::catalogue::{Group, NUMS};
+use crate::page::catalogue::NUMS;
 use crate::page::network::catalogue::DEVICE_CONTROLS;
 use crate::page::network::diagram_data::diagram_data;
 use crate::page::network::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
@@ -26,22 +26,6 @@ use web_sys::{Document, HtmlElement, HtmlInputElement, HtmlSelectElement};
 thread_local! {
     /// Where the diagram put each element, for clicks.
     static LAYOUT: RefCell<Option<DiagramLayout>> = const { RefCell::new(None) };
-}
-
-/// Whether controls of `group` act in `mode`.
-fn group_applies(group: Group, mode: Mode) -> bool {
-    let name = mode_name(mode);
-    let droop = name == "GFM" || name == "HYB_DROOP";
-    let pll = name == "GFL" || name == "HYB_PLL";
-    match group {
-        Group::Current | Group::Delay => true,
-        Group::Voltage => name != "GFL",
-        Group::Pll => pll,
-        Group::Droop | Group::QvDroop => droop,
-        Group::HybPll => name == "HYB_PLL",
-        Group::Advanced => true,
-        _ => false,
-    }
 }
 
 /// A text box with its label, error line and `data-key` (the path suffix
@@ -196,7 +180,7 @@ impl App {
                                 continue;
                             }
                             let Some(ns) = NUMS.iter().find(|s| s.id == *id) else { continue };
-                            if !group_applies(ns.group, d.mode) {
+                            if !ns.group.applies_to(d.mode) {
                                 continue;
                             }
                             let v = spec.get_param(&format!("devices.{n}.{key}")).unwrap_or(f64::NAN) * scale;
