@@ -184,6 +184,96 @@ impl NumSpec {
     }
 }
 
+/// A page control that is a scenario parameter: its id in [`NUMS`], the
+/// single-device scenario path it sets, and `per_si`, the control's units
+/// per SI unit of the path (the page shows Lf in mH: 1e3; Cf in uF and Td
+/// in us: 1e6), so that `shown = per_si * SI` and `SI = shown / per_si`.
+/// The one table of this fact: the map axes, the sensitivities' names and
+/// the network editor's device gains all read it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamControl {
+    pub id: &'static str,
+    pub path: &'static str,
+    pub per_si: f64,
+}
+
+const fn pc(id: &'static str, path: &'static str, per_si: f64) -> ParamControl {
+    ParamControl { id, path, per_si }
+}
+
+/// Every page control that is a model parameter, in page order. (SCR is
+/// Zg's reciprocal and left out: the map's Zg axis covers it.)
+pub const PARAM_CONTROLS: [ParamControl; 24] = [
+    pc("zg", "Zg", 1.0),
+    pc("rg", "Rg", 1.0),
+    pc("p", "op.P", 1.0),
+    pc("q", "op.Q", 1.0),
+    pc("v", "op.V", 1.0),
+    pc("kpi", "ctrl.kpi", 1.0),
+    pc("kii", "ctrl.kii", 1.0),
+    pc("kpv", "ctrl.kpv", 1.0),
+    pc("kiv", "ctrl.kiv", 1.0),
+    pc("kp-pll", "ctrl.kp_pll", 1.0),
+    pc("ki-pll", "ctrl.ki_pll", 1.0),
+    pc("tau-pll", "ctrl.tau_pll", 1.0),
+    pc("mp", "ctrl.mp", 1.0),
+    pc("wf", "ctrl.wf", 1.0),
+    pc("nq", "ctrl.nq", 1.0),
+    pc("rv", "ctrl.hpll.rv", 1.0),
+    pc("kqp", "ctrl.hpll.kqp", 1.0),
+    pc("wpf", "ctrl.hpll.wpf", 1.0),
+    pc("td", "delay.Td", 1e6),
+    pc("vff", "ctrl.vff", 1.0),
+    pc("dec", "ctrl.dec", 1.0),
+    pc("lf", "filter.Lf", 1e3),
+    pc("rf", "filter.Rf", 1.0),
+    pc("cf", "filter.Cf", 1e6),
+];
+
+impl ParamControl {
+    /// The control's catalogue entry.
+    pub fn num(&self) -> &'static NumSpec {
+        NUMS.iter().find(|n| n.id == self.id).expect("every parameter control is a page control")
+    }
+
+    /// Whether the control applies in state `st` (Q with a PQ operating
+    /// point, V with a PV one).
+    pub fn applies(&self, st: &PageState) -> bool {
+        match self.id {
+            "q" => !st.op_v,
+            "v" => st.op_v,
+            _ => true,
+        }
+    }
+
+    /// A value in the control's units as the path's SI value.
+    pub fn si_of(&self, shown: f64) -> f64 {
+        shown / self.per_si
+    }
+
+    /// The path's SI value in the control's units.
+    pub fn shown_of(&self, si: f64) -> f64 {
+        si * self.per_si
+    }
+
+    /// Whether the path is a device key (`ctrl.kpv`, `filter.Cf`,
+    /// `delay.Td`, `op.P`), the same relative to a network device, rather
+    /// than the single-device line (`Zg`, `Rg`).
+    pub fn is_device_key(&self) -> bool {
+        !matches!(self.path, "Zg" | "Rg")
+    }
+}
+
+/// The parameter control of control `id`.
+pub fn param_by_id(id: &str) -> Option<&'static ParamControl> {
+    PARAM_CONTROLS.iter().find(|p| p.id == id)
+}
+
+/// The parameter control at single-device path `path`.
+pub fn param_by_path(path: &str) -> Option<&'static ParamControl> {
+    PARAM_CONTROLS.iter().find(|p| p.path == path)
+}
+
 /// A choice control (select).
 #[derive(Clone, Copy, Debug)]
 pub struct ChoiceSpec {

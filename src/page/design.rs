@@ -1,6 +1,6 @@
-//! Design aids of the four-mode view (issue 14), without the browser: which
-//! page controls are model parameters and at which scenario path (with the
-//! factor from the control's unit to the scenario's), the stability map's
+//! Design aids of the four-mode view (issue 14), without the browser: the
+//! page controls that are model parameters (the catalogue's
+//! [`PARAM_CONTROLS`]) as map axes, the stability map's
 //! request and its progressive plan (a coarse grid first, then slices of
 //! rows of the full grid), the robust-range request, and the page's names
 //! for the paths the sensitivities rank.
@@ -8,7 +8,8 @@
 //! The worker runs [`MapRequest::run_slice`] and [`RobustRequest::run`]; the
 //! page builds the requests from its [`PageState`] and draws the slices.
 
-use super::catalogue::{NumSpec, NUMS};
+pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
+use super::catalogue::PARAM_CONTROLS;
 use super::state::PageState;
 use crate::analysis::map::{robust_range, stability_map, MapAxis};
 use crate::analysis::sweep::grid;
@@ -17,80 +18,9 @@ use crate::model::scenario::{OpSpec, Scenario};
 use crate::model::Mode;
 use serde::{Deserialize, Serialize};
 
-/// A page control that is a model parameter: its id in
-/// [`NUMS`], its single-device scenario path, and `scale` such that
-/// `scenario value = scale * control value` (the page shows Lf in mH, Cf in
-/// uF, Td in us).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DesignParam {
-    pub id: &'static str,
-    pub path: &'static str,
-    pub scale: f64,
-}
-
-const fn dp(id: &'static str, path: &'static str, scale: f64) -> DesignParam {
-    DesignParam { id, path, scale }
-}
-
-/// Every page control that is a model parameter, in page order. (SCR is
-/// Zg's reciprocal and left out: the map's Zg axis covers it.)
-pub const DESIGN_PARAMS: [DesignParam; 24] = [
-    dp("zg", "Zg", 1.0),
-    dp("rg", "Rg", 1.0),
-    dp("p", "op.P", 1.0),
-    dp("q", "op.Q", 1.0),
-    dp("v", "op.V", 1.0),
-    dp("kpi", "ctrl.kpi", 1.0),
-    dp("kii", "ctrl.kii", 1.0),
-    dp("kpv", "ctrl.kpv", 1.0),
-    dp("kiv", "ctrl.kiv", 1.0),
-    dp("kp-pll", "ctrl.kp_pll", 1.0),
-    dp("ki-pll", "ctrl.ki_pll", 1.0),
-    dp("tau-pll", "ctrl.tau_pll", 1.0),
-    dp("mp", "ctrl.mp", 1.0),
-    dp("wf", "ctrl.wf", 1.0),
-    dp("nq", "ctrl.nq", 1.0),
-    dp("rv", "ctrl.hpll.rv", 1.0),
-    dp("kqp", "ctrl.hpll.kqp", 1.0),
-    dp("wpf", "ctrl.hpll.wpf", 1.0),
-    dp("td", "delay.Td", 1e-6),
-    dp("vff", "ctrl.vff", 1.0),
-    dp("dec", "ctrl.dec", 1.0),
-    dp("lf", "filter.Lf", 1e-3),
-    dp("rf", "filter.Rf", 1.0),
-    dp("cf", "filter.Cf", 1e-6),
-];
-
-impl DesignParam {
-    /// The control's catalogue entry.
-    pub fn num(&self) -> &'static NumSpec {
-        NUMS.iter().find(|n| n.id == self.id).expect("every design parameter is a page control")
-    }
-
-    /// Whether the control applies in state `st` (Q with a PQ operating
-    /// point, V with a PV one).
-    pub fn applies(&self, st: &PageState) -> bool {
-        match self.id {
-            "q" => !st.op_v,
-            "v" => st.op_v,
-            _ => true,
-        }
-    }
-}
-
-/// The design parameter of control `id`.
-pub fn param_by_id(id: &str) -> Option<&'static DesignParam> {
-    DESIGN_PARAMS.iter().find(|p| p.id == id)
-}
-
-/// The design parameter at single-device path `path`.
-pub fn param_by_path(path: &str) -> Option<&'static DesignParam> {
-    DESIGN_PARAMS.iter().find(|p| p.path == path)
-}
-
 /// The controls a map axis can take in state `st`.
-pub fn axis_params(st: &PageState) -> Vec<&'static DesignParam> {
-    DESIGN_PARAMS.iter().filter(|p| p.applies(st)).collect()
+pub fn axis_params(st: &PageState) -> Vec<&'static ParamControl> {
+    PARAM_CONTROLS.iter().filter(|p| p.applies(st)).collect()
 }
 
 /// How the page names a sensitivity's parameter: the control's plain name
@@ -115,7 +45,7 @@ pub fn default_y(mode: Mode) -> &'static str {
 
 /// A default range around a control's value `v`: `v/4 .. 2v` for a
 /// positive value, the slider's range otherwise.
-pub fn default_range(p: &DesignParam, v: f64) -> (f64, f64) {
+pub fn default_range(p: &ParamControl, v: f64) -> (f64, f64) {
     let n = p.num();
     if v > 0.0 && v.is_finite() {
         let lo = super::catalogue::round_sig(v / 4.0, 2).max(n.min);
@@ -153,14 +83,14 @@ impl AxisReq {
         grid(self.from, self.to, self.n)
     }
 
-    fn param(&self) -> Result<&'static DesignParam, String> {
+    fn param(&self) -> Result<&'static ParamControl, String> {
         param_by_id(&self.id).ok_or_else(|| format!("\u{201c}{}\u{201d} is not a model parameter of the page", self.id))
     }
 
     /// The map axis in scenario units over `n` points.
     fn axis(&self, n: usize) -> Result<MapAxis, String> {
         let p = self.param()?;
-        Ok(MapAxis { path: p.path.into(), values: grid(self.from, self.to, n).iter().map(|v| v * p.scale).collect() })
+        Ok(MapAxis { path: p.path.into(), values: grid(self.from, self.to, n).iter().map(|&v| p.si_of(v)).collect() })
     }
 
     /// Checks the range: finite, distinct ends inside the control's range.
@@ -369,12 +299,12 @@ impl RobustRequest {
         let p = self.p.param()?;
         let scan = self.p.axis(self.p.n)?;
         let over = MapAxis { path: "Zg".into(), values: grid(a.min(b), a.max(b), self.over_n.max(2)) };
-        let tol = 1e-3 * (self.p.to - self.p.from).abs() * p.scale;
+        let tol = p.si_of(1e-3 * (self.p.to - self.p.from).abs());
         let mut scan = scan;
         if scan.values.first() > scan.values.last() {
             scan.values.reverse();
         }
-        Ok(robust_range(&spec, &scan, &over, tol).into_iter().map(|[lo, hi]| [lo / p.scale, hi / p.scale]).collect())
+        Ok(robust_range(&spec, &scan, &over, tol).into_iter().map(|[lo, hi]| [p.shown_of(lo), p.shown_of(hi)]).collect())
     }
 }
 
@@ -508,14 +438,14 @@ mod tests {
                 let sc = st.scenario(Mode::GFL);
                 let page = (n.get)(&st);
                 let model = sc.get_param(p.path).unwrap();
-                assert!((page * p.scale - model).abs() <= 1e-9 * model.abs().max(1e-12), "{}: {page} vs {model}", p.id);
+                assert!((p.si_of(page) - model).abs() <= 1e-9 * model.abs().max(1e-12), "{}: {page} vs {model}", p.id);
                 // Setting the control is setting the path.
                 let mut st2 = st.clone();
                 let v = if page > 0.0 { page * 1.37 } else { 0.5 };
                 (n.set)(&mut st2, v);
                 let got = st2.scenario(Mode::GFL).get_param(p.path).unwrap();
                 assert!(
-                    (got - v * p.scale).abs() <= 1e-9 * got.abs().max(1e-12),
+                    (got - p.si_of(v)).abs() <= 1e-9 * got.abs().max(1e-12),
                     "{}: set {v}, path reads {got}",
                     p.id
                 );

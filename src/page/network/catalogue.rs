@@ -7,6 +7,7 @@
 //! place); otherwise a decade each side of the current value.
 
 use crate::model::network::NetworkSpec;
+use crate::page::catalogue::{ParamControl, Slider, PARAM_CONTROLS};
 
 /// A range on the slider.
 #[derive(Clone, Debug, PartialEq)]
@@ -102,45 +103,24 @@ pub fn locus_params(spec: &NetworkSpec, known: &dyn Fn(&str) -> Option<KnownPara
         .collect()
 }
 
-/// The single-device page's controls that are device parameters: the
-/// control id, the device key it sets, and the factor from the key's SI
-/// value to the control's display unit (`delay.Td` in s is shown in us).
-pub const DEVICE_CONTROLS: [(&str, &str, f64); 21] = [
-    ("kpi", "ctrl.kpi", 1.0),
-    ("kii", "ctrl.kii", 1.0),
-    ("kpv", "ctrl.kpv", 1.0),
-    ("kiv", "ctrl.kiv", 1.0),
-    ("kp-pll", "ctrl.kp_pll", 1.0),
-    ("ki-pll", "ctrl.ki_pll", 1.0),
-    ("tau-pll", "ctrl.tau_pll", 1.0),
-    ("mp", "ctrl.mp", 1.0),
-    ("wf", "ctrl.wf", 1.0),
-    ("nq", "ctrl.nq", 1.0),
-    ("rv", "ctrl.hpll.rv", 1.0),
-    ("kqp", "ctrl.hpll.kqp", 1.0),
-    ("wpf", "ctrl.hpll.wpf", 1.0),
-    ("td", "delay.Td", 1e6),
-    ("vff", "ctrl.vff", 1.0),
-    ("dec", "ctrl.dec", 1.0),
-    ("lf", "filter.Lf", 1e3),
-    ("rf", "filter.Rf", 1.0),
-    ("cf", "filter.Cf", 1e6),
-    ("p", "op.P", 1.0),
-    ("q", "op.Q", 1.0),
-];
+/// The single-device page's controls that are device parameters (the
+/// catalogue's [`PARAM_CONTROLS`] less the single-device line), with the
+/// device key each sets.
+pub fn device_controls() -> impl Iterator<Item = &'static ParamControl> {
+    PARAM_CONTROLS.iter().filter(|c| c.is_device_key())
+}
 
 /// What the single-device catalogue knows of device key `key`: its slider
 /// range and unit, in the key's own (SI) unit. The lookup
 /// [`locus_params`] takes.
 pub fn known_from_catalogue(key: &str) -> Option<KnownParam> {
-    use crate::page::catalogue::{Slider, NUMS};
-    let (id, _, scale) = DEVICE_CONTROLS.iter().find(|c| c.1 == key)?;
-    let spec = NUMS.iter().find(|s| s.id == *id)?;
+    let c = device_controls().find(|c| c.path == key)?;
+    let spec = c.num();
     let range = match spec.slider {
-        Slider::Lin { min, max, .. } => SliderRange { from: min / scale, to: max / scale, log: false },
-        Slider::Log { min, max, .. } => SliderRange { from: min / scale, to: max / scale, log: true },
+        Slider::Lin { min, max, .. } => SliderRange { from: c.si_of(min), to: c.si_of(max), log: false },
+        Slider::Log { min, max, .. } => SliderRange { from: c.si_of(min), to: c.si_of(max), log: true },
     };
-    let unit = if *scale == 1.0 { spec.unit_text.to_string() } else { si_unit(spec.unit_text) };
+    let unit = if c.per_si == 1.0 { spec.unit_text.to_string() } else { si_unit(spec.unit_text) };
     Some(KnownParam { range, unit })
 }
 
