@@ -56,7 +56,9 @@ fn gain_units_follow_the_unit_choice() {
 fn zg_box_accepts_numbers_in_range_and_explains_everything_else() {
     assert_eq!(hvc::page::input::parse_zg(" 0.7 "), Ok(0.7));
     assert_eq!(hvc::page::input::parse_zg("2"), Ok(2.0));
-    for bad in ["", "abc", "0,7", "NaN", "inf", "-0.5", "0", "2.5", "1e9"] {
+    // A decimal comma is read as in every page box (issue 18).
+    assert_eq!(hvc::page::input::parse_zg("0,7"), Ok(0.7));
+    for bad in ["", "abc", "0,7,1", "1,000.5", "NaN", "inf", "-0.5", "0", "2.5", "1e9"] {
         let msg = hvc::page::input::parse_zg(bad).unwrap_err();
         assert!(msg.len() > 20 && msg.contains("pu"), "{bad:?} -> {msg}");
     }

@@ -175,11 +175,17 @@ pub enum PathHint {
     SingleDevice,
     /// The network path does not start with a known group.
     Group,
-    NoLine { name: String },
+    NoLine {
+        name: String,
+    },
     LineKey,
-    NoBus { name: String },
+    NoBus {
+        name: String,
+    },
     BusKey,
-    NoDevice { name: String },
+    NoDevice {
+        name: String,
+    },
     DeviceKey,
 }
 

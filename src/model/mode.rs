@@ -57,6 +57,16 @@ impl Mode {
         let key = name.trim().to_ascii_uppercase().replace('-', "_");
         Mode::PAPER.iter().find(|(n, _)| *n == key).map(|(_, m)| *m)
     }
+
+    /// Its place in [`Mode::PAPER`], if it is a paper mode.
+    pub fn paper_index(&self) -> Option<usize> {
+        Mode::PAPER.iter().position(|(_, m)| m == self)
+    }
+
+    /// The paper modes' names for a sentence: "GFM, GFL, HYB_DROOP, HYB_PLL".
+    pub fn paper_names() -> String {
+        Mode::PAPER.map(|(n, _)| n).join(", ")
+    }
 }
 
 impl fmt::Display for Mode {
@@ -65,5 +75,25 @@ impl fmt::Display for Mode {
             Some(n) => write!(f, "{n}"),
             None => write!(f, "{:?}+{:?}+{:?}", self.sync, self.d_loop, self.q_loop),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_lookups_agree_for_every_paper_mode() {
+        for (i, (name, mode)) in Mode::PAPER.iter().enumerate() {
+            assert_eq!(mode.name(), Some(*name));
+            assert_eq!(Mode::from_name(name), Some(*mode));
+            assert_eq!(Mode::from_name(&name.to_lowercase().replace('_', "-")), Some(*mode));
+            assert_eq!(mode.paper_index(), Some(i));
+        }
+        let pll_vv = Mode { sync: SyncKind::Pll, d_loop: AxisLoop::Voltage, q_loop: AxisLoop::Voltage };
+        assert_eq!((pll_vv.name(), pll_vv.paper_index()), (None, None));
+        assert_eq!(pll_vv.to_string(), "Pll+Voltage+Voltage");
+        assert_eq!(Mode::from_name("PLL_VV"), None);
+        assert_eq!(Mode::paper_names(), "GFM, GFL, HYB_DROOP, HYB_PLL");
     }
 }

@@ -310,7 +310,8 @@ pub(crate) fn de_mode<'de, D: Deserializer<'de>>(d: D) -> Result<Mode, D::Error>
     match &v {
         serde_json::Value::String(name) => Mode::from_name(name).ok_or_else(|| {
             D::Error::custom(format!(
-                "unknown mode \"{name}\" (allowed: GFM, GFL, HYB_DROOP, HYB_PLL, or {{\"sync\", \"d_loop\", \"q_loop\"}})"
+                "unknown mode \"{name}\" (allowed: {}, or {{\"sync\", \"d_loop\", \"q_loop\"}})",
+                Mode::paper_names()
             ))
         }),
         serde_json::Value::Object(_) => {

@@ -8,8 +8,8 @@
 //! The worker runs [`MapRequest::run_slice`] and [`RobustRequest::run`]; the
 //! page builds the requests from its [`PageState`] and draws the slices.
 
-pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::catalogue::PARAM_CONTROLS;
+pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::state::PageState;
 use crate::analysis::map::{robust_range, stability_map, MapAxis};
 use crate::analysis::sweep::grid;
@@ -304,7 +304,10 @@ impl RobustRequest {
         if scan.values.first() > scan.values.last() {
             scan.values.reverse();
         }
-        Ok(robust_range(&spec, &scan, &over, tol).into_iter().map(|[lo, hi]| [p.shown_of(lo), p.shown_of(hi)]).collect())
+        Ok(robust_range(&spec, &scan, &over, tol)
+            .into_iter()
+            .map(|[lo, hi]| [p.shown_of(lo), p.shown_of(hi)])
+            .collect())
     }
 }
 
@@ -444,11 +447,7 @@ mod tests {
                 let v = if page > 0.0 { page * 1.37 } else { 0.5 };
                 (n.set)(&mut st2, v);
                 let got = st2.scenario(Mode::GFL).get_param(p.path).unwrap();
-                assert!(
-                    (got - p.si_of(v)).abs() <= 1e-9 * got.abs().max(1e-12),
-                    "{}: set {v}, path reads {got}",
-                    p.id
-                );
+                assert!((got - p.si_of(v)).abs() <= 1e-9 * got.abs().max(1e-12), "{}: set {v}, path reads {got}", p.id);
                 assert!(op_has(&sc, p.path));
             }
         }

@@ -135,7 +135,7 @@ impl PageState {
                 self.op_v = true;
             }
         }
-        if let Some(i) = Mode::PAPER.iter().position(|(_, m)| *m == sc.mode) {
+        if let Some(i) = sc.mode.paper_index() {
             self.shown[i] = true;
         }
         self.preset = "custom".into();

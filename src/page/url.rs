@@ -3,7 +3,7 @@
 //! becomes a sentence naming the URL parameter.
 
 use super::catalogue::{CHOICES, NUMS};
-use super::input::parse_number;
+use super::input::{parse_control, Decimal};
 use super::state::PageState;
 use crate::model::mode::Mode;
 
@@ -77,7 +77,7 @@ impl PageState {
                 continue;
             }
             if let Some(s) = NUMS.iter().find(|s| s.id == k) {
-                match parse_number(v, s) {
+                match parse_control(v, s, Decimal::Point) {
                     Ok(x) => (s.set)(&mut st, x),
                     Err(msg) => errors.push(format!("URL parameter {k}: {msg}")),
                 }
@@ -85,12 +85,13 @@ impl PageState {
                 let mut shown = [false; 4];
                 let mut ok = true;
                 for name in v.split(',').filter(|n| !n.is_empty() && *n != "none") {
-                    match Mode::PAPER.iter().position(|(n, _)| n.eq_ignore_ascii_case(name)) {
+                    match Mode::from_name(name).and_then(|m| m.paper_index()) {
                         Some(i) => shown[i] = true,
                         None => {
                             ok = false;
                             errors.push(format!(
-                                "URL parameter modes: \u{201c}{name}\u{201d} is not a mode (GFM, GFL, HYB_DROOP, HYB_PLL)."
+                                "URL parameter modes: \u{201c}{name}\u{201d} is not a mode ({}).",
+                                Mode::paper_names()
                             ));
                         }
                     }

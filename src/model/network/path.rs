@@ -104,9 +104,8 @@ impl Scenario {
             "sim.T" => return Ok(&mut self.sim.t),
             _ => {}
         }
-        device_field(&mut self.filter, &mut self.ctrl, &mut self.delay, &mut self.op, path).ok_or_else(|| {
-            unknown(path, PathHint::SingleDevice)
-        })
+        device_field(&mut self.filter, &mut self.ctrl, &mut self.delay, &mut self.op, path)
+            .ok_or_else(|| unknown(path, PathHint::SingleDevice))
     }
 
     /// Sets a single-device path and re-validates.
@@ -210,9 +209,7 @@ impl NetworkSpec {
                     .iter_mut()
                     .find(|d| d.name == *name)
                     .ok_or_else(|| unknown(path, PathHint::NoDevice { name: name.to_string() }))?;
-                device_mut(d, rest, sbase).ok_or_else(|| {
-                    unknown(path, PathHint::DeviceKey)
-                })
+                device_mut(d, rest, sbase).ok_or_else(|| unknown(path, PathHint::DeviceKey))
             }
             _ => Err(unknown(path, PathHint::Group)),
         }

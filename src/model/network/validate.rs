@@ -34,7 +34,10 @@ impl NetworkSpec {
         for (i, d) in self.devices.iter().enumerate() {
             name_ok(format!("devices[{i}].name"), &d.name)?;
             if seen.contains(&d.name.as_str()) {
-                return Err(ModelError::network(format!("devices[{i}].name"), P::Duplicate { part: Part::Device, name: d.name.clone() }));
+                return Err(ModelError::network(
+                    format!("devices[{i}].name"),
+                    P::Duplicate { part: Part::Device, name: d.name.clone() },
+                ));
             }
             seen.push(&d.name);
         }
@@ -42,7 +45,10 @@ impl NetworkSpec {
         for (i, l) in self.lines.iter().enumerate() {
             name_ok(format!("lines[{i}].name"), &l.name)?;
             if seen_lines.contains(&l.name.as_str()) {
-                return Err(ModelError::network(format!("lines[{i}].name"), P::Duplicate { part: Part::Line, name: l.name.clone() }));
+                return Err(ModelError::network(
+                    format!("lines[{i}].name"),
+                    P::Duplicate { part: Part::Line, name: l.name.clone() },
+                ));
             }
             seen_lines.push(&l.name);
         }
@@ -50,10 +56,16 @@ impl NetworkSpec {
         for (i, b) in self.buses.iter().enumerate() {
             name_ok(format!("buses[{i}].name"), &b.name)?;
             if b.name == grid {
-                return Err(ModelError::network(format!("buses[{i}].name"), P::ShuntAtGridBus { grid: grid.to_string() }));
+                return Err(ModelError::network(
+                    format!("buses[{i}].name"),
+                    P::ShuntAtGridBus { grid: grid.to_string() },
+                ));
             }
             if seen_buses.contains(&b.name.as_str()) {
-                return Err(ModelError::network(format!("buses[{i}].name"), P::Duplicate { part: Part::Bus, name: b.name.clone() }));
+                return Err(ModelError::network(
+                    format!("buses[{i}].name"),
+                    P::Duplicate { part: Part::Bus, name: b.name.clone() },
+                ));
             }
             seen_buses.push(&b.name);
             let key = format!("buses.{}", b.name);
@@ -121,13 +133,17 @@ impl NetworkSpec {
                 return Err(ModelError::network(format!("{key}.to"), P::LineToItself));
             }
             match (l.zg, l.lg) {
-                (Some(_), Some(_)) => return Err(ModelError::network(format!("{key}.Lg"), P::BothGiven { one: "Zg", other: "Lg" })),
+                (Some(_), Some(_)) => {
+                    return Err(ModelError::network(format!("{key}.Lg"), P::BothGiven { one: "Zg", other: "Lg" }))
+                }
                 (None, None) => return Err(ModelError::network(format!("{key}.Zg"), P::NoLineImpedance)),
                 (Some(z), None) => pos(&format!("{key}.Zg"), z, 100.0)?,
                 (None, Some(lg)) => pos(&format!("{key}.Lg"), lg, 100.0)?,
             }
             match (l.rg, l.rg_pu) {
-                (Some(_), Some(_)) => return Err(ModelError::network(format!("{key}.Rg_pu"), P::BothGiven { one: "Rg", other: "Rg_pu" })),
+                (Some(_), Some(_)) => {
+                    return Err(ModelError::network(format!("{key}.Rg_pu"), P::BothGiven { one: "Rg", other: "Rg_pu" }))
+                }
                 (Some(r), None) => nonneg(&format!("{key}.Rg"), r, 1e4)?,
                 (None, Some(r)) => nonneg(&format!("{key}.Rg_pu"), r, 100.0)?,
                 (None, None) => {}

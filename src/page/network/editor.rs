@@ -12,6 +12,7 @@ use crate::model::network::spec::{BusSpec, DeviceSpec, GridSpec, LineSpec};
 use crate::model::network::{NetworkOperatingPoint, NetworkParams, NetworkSpec};
 use crate::model::presets::preset;
 use crate::model::scenario::{BaseSpec, OpSpec, SimSpec};
+use crate::page::input::{read_number, BadNumber, Decimal};
 use std::fmt;
 
 /// What kind of mistake an edit made.
@@ -181,24 +182,19 @@ fn err(kind: EditErrorKind, field: impl Into<String>, message: impl Into<String>
     EditError { kind, field: field.into(), message: message.into() }
 }
 
-/// Reads a number box: decimal or exponent notation, surrounding blanks
-/// allowed, a decimal comma accepted; anything else (letters, empty,
-/// `inf`, `NaN`) is [`EditErrorKind::NotANumber`] for `field`.
+/// Reads a number box as every page box does ([`read_number`] with a
+/// decimal comma); anything else (letters, empty, `inf`, `NaN`) is
+/// [`EditErrorKind::NotANumber`] for `field`.
 pub fn parse_number(text: &str, field: &str) -> Result<f64, EditError> {
-    let t = text.trim().replace(',', ".");
-    let ok = !t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || "+-.eE".contains(c));
-    match t.parse::<f64>() {
-        Ok(v) if ok && v.is_finite() => Ok(v),
-        _ => Err(err(
-            EditErrorKind::NotANumber,
-            field,
-            if t.is_empty() {
-                format!("{field}: enter a number")
-            } else {
+    read_number(text, Decimal::PointOrComma).map_err(|why| {
+        let message = match why {
+            BadNumber::Empty => format!("{field}: enter a number"),
+            BadNumber::NotANumber | BadNumber::NotFinite => {
                 format!("{field}: \"{}\" is not a number (letters are not allowed; e.g. 0.05 or 1e-5)", text.trim())
-            },
-        )),
-    }
+            }
+        };
+        err(EditErrorKind::NotANumber, field, message)
+    })
 }
 
 /// `devices[1].name` -> `devices.NAME.name` (the core names list entries

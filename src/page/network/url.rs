@@ -15,6 +15,7 @@ use crate::model::network::presets::{network_preset, NETWORK_PRESETS};
 use crate::model::network::spec::DeviceSpec;
 use crate::model::network::NetworkSpec;
 use crate::model::presets::preset;
+use crate::page::input::{read_number, Decimal};
 use crate::plot::diagram::DiagramHit;
 use serde_json::Value;
 use std::fmt;
@@ -308,11 +309,9 @@ fn malformed(key: &str, why: impl Into<String>) -> UrlError {
     UrlError::Malformed { key: key.into(), why: why.into() }
 }
 
+/// A URL number: dot-decimal only (`,` separates the URL's values).
 fn number(key: &str, s: &str) -> Result<f64, UrlError> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(malformed(key, format!("\"{s}\" is not a number"))),
-    }
+    read_number(s, Decimal::Point).map_err(|_| malformed(key, format!("\"{s}\" is not a number")))
 }
 
 /// `a:x,b:y` with percent-encoded names.
