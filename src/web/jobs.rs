@@ -464,7 +464,7 @@ fn encode_td(sc: &Scenario) -> (Vec<f64>, String) {
 }
 
 fn td_note_for(sc: &Scenario, run: &SimRun, rep: &SimReport) -> String {
-    let name = crate::model::mode::Mode::PAPER.iter().find(|(_, m)| *m == sc.mode).map(|(n, _)| *n).unwrap_or("mode");
+    let name = sc.mode.name().unwrap_or("mode");
     super::app::td_note(name, run, rep)
 }
 

@@ -8,6 +8,7 @@ use super::NetStep;
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
+use crate::page::input::{read_number, BadNumber, Decimal};
 use crate::page::network::catalogue::{known_from_catalogue, locus_params};
 use crate::page::network::editor::{Edit, NetworkEditor};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
@@ -29,13 +30,15 @@ fn options_html(opts: &[(String, String)], selected: &str) -> String {
 /// A finite number from a box, or a sentence naming `what`.
 pub fn parse_value(text: &str, what: &str) -> Result<f64, String> {
     let t = text.trim();
-    if t.is_empty() {
-        return Err(format!("Enter a value for {what}."));
-    }
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("\u{201c}{t}\u{201d} is not a finite number; enter {what} as a number.")),
-        Err(_) => Err(format!("\u{201c}{t}\u{201d} is not a number; enter {what} as a number, for example 0.5.")),
+    match read_number(t, Decimal::PointOrComma) {
+        Ok(v) => Ok(v),
+        Err(BadNumber::Empty) => Err(format!("Enter a value for {what}.")),
+        Err(BadNumber::NotFinite) => {
+            Err(format!("\u{201c}{t}\u{201d} is not a finite number; enter {what} as a number."))
+        }
+        Err(BadNumber::NotANumber) => {
+            Err(format!("\u{201c}{t}\u{201d} is not a number; enter {what} as a number, for example 0.5."))
+        }
     }
 }
 

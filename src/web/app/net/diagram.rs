@@ -9,8 +9,7 @@ use super::super::{esc, fmt_num, js_text, App};
 use super::mode_name;
 use crate::model::mode::Mode;
 use crate::model::scenario::OpSpec;
-use crate::page::catalogue::NUMS;
-use crate::page::network::catalogue::DEVICE_CONTROLS;
+use crate::page::network::catalogue::device_controls;
 use crate::page::network::diagram_data::diagram_data;
 use crate::page::network::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
 use crate::page::network::readouts::top_element;
@@ -175,15 +174,16 @@ impl App {
                             &second,
                         );
                         h += "<h3>Gains and filter</h3>";
-                        for (id, key, scale) in DEVICE_CONTROLS.iter() {
+                        for c in device_controls() {
+                            let (id, key) = (c.id, c.path);
                             if key.starts_with("op.") {
                                 continue;
                             }
-                            let Some(ns) = NUMS.iter().find(|s| s.id == *id) else { continue };
+                            let ns = c.num();
                             if !ns.group.applies_to(d.mode) {
                                 continue;
                             }
-                            let v = spec.get_param(&format!("devices.{n}.{key}")).unwrap_or(f64::NAN) * scale;
+                            let v = c.shown_of(spec.get_param(&format!("devices.{n}.{key}")).unwrap_or(f64::NAN));
                             let (min, max, step) = ns.slider.attrs();
                             let unit = if ns.unit_text.is_empty() { String::new() } else { format!(" ({})", ns.unit) };
                             let sid = format!("ed-g-{id}");
@@ -422,8 +422,8 @@ impl App {
         // Add forms apply on their button only.
         let Some(hit) = editing else { return };
         if let Some(g) = t.get_attribute("data-gain") {
-            let Some((_, key, scale)) = DEVICE_CONTROLS.iter().find(|c| c.0 == g) else { return };
-            let Some(ns) = NUMS.iter().find(|s| s.id == g) else { return };
+            let Some(c) = device_controls().find(|c| c.id == g) else { return };
+            let (key, ns) = (c.path, c.num());
             let DiagramHit::Device(n) = &hit else { return };
             let path = format!("devices.{n}.{key}");
             let sid = format!("ed-g-{g}");
@@ -455,7 +455,7 @@ impl App {
                 }
                 r
             };
-            let res = v.and_then(|v| self.inner.borrow_mut().net.ed.apply(&Edit::Set { path, value: v / scale }));
+            let res = v.and_then(|v| self.inner.borrow_mut().net.ed.apply(&Edit::Set { path, value: c.si_of(v) }));
             self.net_after_edit_inline(res, &format!("{sid}-number-error"));
             return;
         }
@@ -479,8 +479,8 @@ impl App {
                 };
                 Ok(Edit::InService { element, name: name.clone(), on })
             }
-            "mode" => match Mode::PAPER.iter().find(|(n, _)| *n == self.ed_value("mode")) {
-                Some((_, m)) => Ok(Edit::SetMode { device: name.clone(), mode: *m }),
+            "mode" => match Mode::from_name(&self.ed_value("mode")) {
+                Some(m) => Ok(Edit::SetMode { device: name.clone(), mode: m }),
                 None => return,
             },
             "op.kind" | "op.P" | "op.Q" | "op.V" => {

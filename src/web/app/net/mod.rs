@@ -26,6 +26,7 @@ use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
+use crate::page::input::{read_number, Decimal};
 use crate::page::network::editor::{has_states, NetworkEditor};
 use crate::page::network::url::{decode, encode, NetUrlState, NetView as UrlView};
 use crate::plot::diagram::DiagramHit;
@@ -308,7 +309,7 @@ impl NetView {
 
 /// The paper name of a mode.
 pub fn mode_name(m: crate::model::mode::Mode) -> &'static str {
-    crate::model::mode::Mode::PAPER.iter().find(|(_, x)| *x == m).map(|(n, _)| *n).unwrap_or("mode")
+    m.name().unwrap_or("mode")
 }
 
 /// Idle time after the last input before the URL is written and the run
@@ -695,8 +696,8 @@ impl NetView {
         match get("step").as_deref().map(|s| s.split_once(':').unwrap_or((s, ""))) {
             None => {}
             Some(("trip", l)) if v.spec().line(l).is_some() => v.step = NetStep::Trip(l.to_string()),
-            Some(("to", x)) if x.parse::<f64>().is_ok_and(f64::is_finite) => {
-                v.step = NetStep::Param(x.parse().unwrap_or(0.0))
+            Some(("to", x)) if read_number(x, Decimal::Point).is_ok() => {
+                v.step = NetStep::Param(read_number(x, Decimal::Point).unwrap_or(0.0))
             }
             Some((a, b)) => errors.push(format!(
                 "URL parameter step: \u{201c}{a}:{b}\u{201d} is neither to:VALUE nor trip:LINE of this network; kept the preset's."
