@@ -136,8 +136,8 @@ def scan(src, f, with_tests):
     text = strip_comments_and_strings(raw)
     # Scopes: inline `mod name {` blocks change what `super::`/`self::` mean.
     token = re.compile(
-        r"(#\[cfg\(test\)\]\s*)?(?:pub(?:\([^)]*\))?\s+)?mod\s+(" + IDENT + r")\s*\{"
-        r"|(pub(?:\([^)]*\))?\s+)?use\s+([^;]+);"
+        r"(#\[cfg\(test\)\]\s*)?(?:\bpub(?:\([^)]*\))?\s+)?\bmod\s+(" + IDENT + r")\s*\{"
+        r"|(\bpub(?:\([^)]*\))?\s+)?\buse\s+([^;]+);"
         r"|\{|\}"
         r"|\b((?:crate|super|self)(?:::" + IDENT + r")+)"
     )
@@ -169,7 +169,8 @@ def scan(src, f, with_tests):
         if skip_until is not None:
             continue
         if m.group(4) is not None:
-            is_pub = bool(m.group(3)) and not m.group(3).startswith("pub(")
+            # `pub(crate) use` re-exports inside the crate as well.
+            is_pub = bool(m.group(3))
             for segs in expand_use_tree(m.group(4)):
                 f.refs.append((line, mod, segs, is_pub and mod == f.module))
         elif m.group(5):

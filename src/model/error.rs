@@ -272,3 +272,69 @@ impl fmt::Display for NetworkProblem {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(key: &str, problem: NetworkProblem) -> String {
+        ModelError::network(key, problem).to_string()
+    }
+
+    #[test]
+    fn network_errors_read_as_the_sentences_users_know() {
+        let island = NetworkProblem::Island {
+            buses: vec!["B1".into(), "B2".into()],
+            grid: "grid".into(),
+            dead: vec!["B3".into()],
+        };
+        assert_eq!(
+            at("devices.gfl.bus", island),
+            "devices.gfl.bus: buses B1, B2 have no path to the grid bus \"grid\" (an island): connect them with a line \
+             in service (bus B3 carries nothing: its device is out of service and it has no shunt C in buses[])"
+        );
+        let one = NetworkProblem::Island { buses: vec!["B7".into()], grid: "grid".into(), dead: vec![] };
+        assert_eq!(
+            at("buses.B7", one),
+            "buses.B7: bus B7 has no path to the grid bus \"grid\" (an island): connect it with a line in service"
+        );
+        assert_eq!(
+            at("lines.L9.to", NetworkProblem::UnknownBus { bus: "nowhere".into() }),
+            "lines.L9.to: unknown bus \"nowhere\" (buses are the grid bus, device buses and buses[] entries)"
+        );
+        assert_eq!(
+            at("lines[1].name", NetworkProblem::Duplicate { part: Part::Line, name: "L1".into() }),
+            "lines[1].name: duplicate line name \"L1\""
+        );
+        assert_eq!(
+            at("devices.g5.bus", NetworkProblem::BusTaken { bus: "B1".into(), holder: "gfl".into() }),
+            "devices.g5.bus: bus \"B1\" already holds device \"gfl\" (at most one device per bus)"
+        );
+        assert_eq!(
+            at("devices.x.ctrl.kpx", NetworkProblem::NotAPath { hint: PathHint::NoDevice { name: "x".into() } }),
+            "devices.x.ctrl.kpx: not a parameter path (no device \"x\")"
+        );
+        assert_eq!(
+            at("step", NetworkProblem::StepShape),
+            "step: give {\"t\", \"param\", \"to\"} or {\"t\", \"trip\": LINE}"
+        );
+        assert_eq!(
+            at("lines.L1.Lg", NetworkProblem::BothGiven { one: "Zg", other: "Lg" }),
+            "lines.L1.Lg: give Zg or Lg, not both"
+        );
+        // A wrapped error reads as itself after the key.
+        let inner = ModelError::OutOfRange { key: "lines.L1.Zg".into(), value: -1.0, expected: "> 0".into() };
+        assert_eq!(
+            at("step.param", NetworkProblem::StepParam(Box::new(inner))),
+            "step.param: lines.L1.Zg: -1 is out of range (> 0)"
+        );
+    }
+
+    #[test]
+    fn a_device_error_moves_under_the_device_key() {
+        let e = ModelError::OutOfRange { key: "ctrl.kpv".into(), value: -1.0, expected: "> 0".into() };
+        assert_eq!(e.under("devices.inv2").to_string(), "devices.inv2.ctrl.kpv: -1 is out of range (> 0)");
+        let n = ModelError::network("lines.L1.to", NetworkProblem::LineToItself);
+        assert_eq!(n.clone().under("devices.inv2"), n, "network keys are already whole paths");
+    }
+}
