@@ -16,6 +16,7 @@ file, with the edges inside it and a line where each edge is made) and exits
 1 if there is any, 0 if none.
 
 Usage: scripts/import-cycles.py [--with-tests] [SRC_DIR]   (default: src)
+       scripts/import-cycles.py --self-test   (checks the script on small trees)
 """
 
 import os
@@ -198,9 +199,13 @@ def absolute(scope, segs, modules):
 
 
 def main():
+    if "--self-test" in sys.argv:
+        return self_test()
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    with_tests = "--with-tests" in sys.argv
-    src = args[0] if args else "src"
+    return report(args[0] if args else "src", "--with-tests" in sys.argv)
+
+
+def report(src, with_tests, out=print):
     files = {}
     for root, _, names in os.walk(src):
         for name in sorted(names):
@@ -257,16 +262,72 @@ def main():
     cycles = sccs(sorted({f.rel for f in files.values()}), graph)
     cycles = [c for c in cycles if len(c) > 1]
     if not cycles:
-        print("no file-level import cycles in " + src)
+        out("no file-level import cycles in " + src)
         return 0
     for c in sorted(cycles, key=lambda c: sorted(c)):
         members = set(c)
-        print("cycle: " + ", ".join(sorted(members)))
+        out("cycle: " + ", ".join(sorted(members)))
         for (a, b), line in sorted(edges.items()):
             if a in members and b in members:
-                print(f"  {a}:{line} -> {b}")
-    print(f"{len(cycles)} cycle(s)")
+                out(f"  {a}:{line} -> {b}")
+    out(f"{len(cycles)} cycle(s)")
     return 1
+
+
+def self_test():
+    """Small trees with a known answer: a cycle through `super::` and an
+    inline path, a facade mod.rs whose children use each other through it
+    (no cycle), a cycle only a test module makes, and paths in comments and
+    strings (ignored)."""
+    import tempfile
+
+    cases = [
+        (
+            "cycle",
+            {
+                "lib.rs": "pub mod a;\n",
+                "a/mod.rs": "pub mod x;\npub mod y;\n",
+                "a/x.rs": "use super::y::Y;\npub struct X;\n",
+                "a/y.rs": "pub struct Y;\nfn f() -> crate::a::x::X { crate::a::x::X }\n",
+            },
+            1,
+        ),
+        (
+            "facade",
+            {
+                "lib.rs": "pub mod a;\n",
+                "a/mod.rs": "pub mod x;\npub mod y;\npub use x::X;\npub use y::Y;\n",
+                "a/x.rs": "pub struct X;\n",
+                "a/y.rs": "use super::X; // crate::a::y\npub struct Y;\nconst S: &str = \"super::y\";\n",
+            },
+            0,
+        ),
+        (
+            "test-only",
+            {
+                "lib.rs": "pub mod x;\npub mod y;\n",
+                "x.rs": "pub struct X;\n#[cfg(test)]\nmod tests {\n    use crate::y::Y;\n}\n",
+                "y.rs": "use crate::x::X;\npub struct Y;\n",
+            },
+            0,
+        ),
+    ]
+    failed = 0
+    for name, tree, want in cases:
+        with tempfile.TemporaryDirectory() as d:
+            for rel, text in tree.items():
+                os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
+                with open(os.path.join(d, rel), "w", encoding="utf-8") as f:
+                    f.write(text)
+            got = report(d, False, out=lambda _: None)
+            if got != want:
+                print(f"self-test {name}: exit {got}, expected {want}")
+                failed += 1
+            if name == "test-only" and report(d, True, out=lambda _: None) != 1:
+                print("self-test test-only: --with-tests should find the cycle")
+                failed += 1
+    print("self-test: " + ("ok" if not failed else f"{failed} failure(s)"))
+    return 1 if failed else 0
 
 
 def sccs(nodes, graph):
