@@ -1,7 +1,10 @@
 //! Several devices on one network (MODEL.md section 12): the scenario
-//! format, its resolution into SI parameters, the power flow, the one
-//! network state equation and its operating point, parameter paths and
-//! the shipped network presets.
+//! format ([`spec`]: types only), reading a file ([`read`]) and its checks
+//! ([`validate`]), its resolution into SI parameters ([`resolve`]), the
+//! power flow, the one network state equation and its operating point,
+//! parameter paths ([`path`]) and the shipped network presets. The files
+//! depend on each other one way: `spec` <- `resolve` <- `validate` <-
+//! `path` <- `read`.
 //!
 //! A device is the single-device model's device part
 //! ([`crate::model::InverterSystem`]): it owns its states, its equation

@@ -170,6 +170,24 @@ mod tests {
     }
 
     #[test]
+    fn device_gains_carry_the_page_ranges_in_si_units() {
+        // Td: the page's slider is 5..2000 us, the device key is in s.
+        let td = known_from_catalogue("delay.Td").unwrap();
+        assert_eq!((td.unit.as_str(), td.range.log), ("s", true));
+        assert!((td.range.from - 5e-6).abs() < 1e-18 && (td.range.to - 2e-3).abs() < 1e-15, "{td:?}");
+        let lf = known_from_catalogue("filter.Lf").unwrap();
+        assert_eq!(lf.unit, "H");
+        let kpv = known_from_catalogue("ctrl.kpv").unwrap();
+        assert_eq!(kpv.unit, crate::page::catalogue::param_by_id("kpv").unwrap().num().unit_text);
+        // The single-device line is no device key.
+        assert!(known_from_catalogue("Zg").is_none() && device_controls().all(|c| c.path != "Rg"));
+        // A value shown in the control's units and back.
+        for c in device_controls() {
+            assert!((c.si_of(c.shown_of(0.0123)) / 0.0123 - 1.0).abs() < 1e-15, "{}", c.id);
+        }
+    }
+
+    #[test]
     fn ranges_around_a_value() {
         assert_eq!(around(2.0), SliderRange { from: 0.2, to: 20.0, log: true });
         assert_eq!(around(-0.5), SliderRange { from: -5.0, to: 5.0, log: false });
