@@ -91,8 +91,11 @@ impl ModelError {
 /// The three kinds of named network parts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Part {
+    /// An inverter (`devices[]`).
     Device,
+    /// An RL line (`lines[]`).
     Line,
+    /// A bus (the grid bus, a device bus or a `buses[]` entry).
     Bus,
 }
 
@@ -175,17 +178,17 @@ pub enum PathHint {
     SingleDevice,
     /// The network path does not start with a known group.
     Group,
-    NoLine {
-        name: String,
-    },
+    /// `lines.NAME.*` names no line.
+    NoLine { name: String },
+    /// Not a line key (Zg, Lg, Rg, Rg_pu).
     LineKey,
-    NoBus {
-        name: String,
-    },
+    /// `buses.NAME.*` names no `buses[]` entry.
+    NoBus { name: String },
+    /// Not a bus key (C, G).
     BusKey,
-    NoDevice {
-        name: String,
-    },
+    /// `devices.NAME.*` names no device.
+    NoDevice { name: String },
+    /// Not a device key (or an op key its operating point lacks).
     DeviceKey,
 }
 
