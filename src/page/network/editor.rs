@@ -89,13 +89,10 @@ pub struct NewDevice {
     pub connect: Option<NewLine>,
 }
 
-/// Which kind of element an edit names.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Element {
-    Device,
-    Line,
-    Bus,
-}
+/// Which kind of element an edit names: the model's own
+/// [`Part`](crate::model::error::Part), so
+/// that an edit and a core error name parts alike.
+pub use crate::model::error::Part as Element;
 
 /// One edit of the network.
 #[derive(Clone, Debug, PartialEq)]
@@ -528,7 +525,7 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                     return Err(err(EditErrorKind::Invalid, field, "a bus has no service flag (take its lines out)"))
                 }
             };
-            *slot.ok_or_else(|| unknown_name(&group(*element)[..group(*element).len() - 1], name, field))? = *on;
+            *slot.ok_or_else(|| unknown_name(element.noun(), name, field))? = *on;
         }
         Edit::Rename { element, from, to } => rename(spec, *element, from, to)?,
     }
