@@ -207,7 +207,9 @@ def main():
 
 def report(src, with_tests, out=print):
     files = {}
-    for root, _, names in os.walk(src):
+    for root, dirs, names in os.walk(src):
+        if os.path.normpath(root) == os.path.normpath(src) and "bin" in dirs:
+            dirs.remove("bin")  # src/bin/*: binaries, each its own crate
         for name in sorted(names):
             if name.endswith(".rs"):
                 f = File(src, os.path.join(root, name))
