@@ -4,6 +4,7 @@
 //! [`PageState`]; the browser layer builds the DOM from it.
 
 use super::state::PageState;
+use crate::model::mode::{AxisLoop, Mode, SyncKind};
 use crate::model::options::{Choice, DelayKind, DqKind, PiForm, PowerPoint, Units, VgKind};
 
 /// What a control's value changes (which caches it invalidates).
@@ -103,6 +104,27 @@ pub enum Group {
 }
 
 impl Group {
+    /// Whether the controls of this group act in a device of `mode`,
+    /// decided by the mode's parts (not its name, so that every legal
+    /// combination gets the gains it has): the voltage loop where an axis
+    /// is voltage-controlled, the PLL where the PLL synchronises, the
+    /// droops where the droop does (Q-V droop only with a voltage-controlled
+    /// d axis, where its `nq` acts), the HYB_PLL law (rv, kqp, wpf) on a
+    /// PLL with a voltage-controlled d axis. Groups that are not device
+    /// parameters (grid, operating point, sweep, step) apply to none.
+    pub fn applies_to(self, mode: Mode) -> bool {
+        let voltage_d = mode.d_loop == AxisLoop::Voltage;
+        match self {
+            Group::Current | Group::Delay | Group::Advanced => true,
+            Group::Voltage => voltage_d || mode.q_loop == AxisLoop::Voltage,
+            Group::Pll => mode.sync == SyncKind::Pll,
+            Group::Droop => mode.sync == SyncKind::Droop,
+            Group::QvDroop => mode.sync == SyncKind::Droop && voltage_d,
+            Group::HybPll => mode.sync == SyncKind::Pll && voltage_d,
+            Group::Grid | Group::Operating | Group::Sweep | Group::Step => false,
+        }
+    }
+
     /// Every group in page order: id of its container and its heading (HTML).
     pub const ALL: [(Group, &'static str, &'static str); 12] = [
         (Group::Grid, "g-grid", "Grid"),
@@ -160,6 +182,96 @@ impl NumSpec {
             self.unit
         }
     }
+}
+
+/// A page control that is a scenario parameter: its id in [`NUMS`], the
+/// single-device scenario path it sets, and `per_si`, the control's units
+/// per SI unit of the path (the page shows Lf in mH: 1e3; Cf in uF and Td
+/// in us: 1e6), so that `shown = per_si * SI` and `SI = shown / per_si`.
+/// The one table of this fact: the map axes, the sensitivities' names and
+/// the network editor's device gains all read it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamControl {
+    pub id: &'static str,
+    pub path: &'static str,
+    pub per_si: f64,
+}
+
+const fn pc(id: &'static str, path: &'static str, per_si: f64) -> ParamControl {
+    ParamControl { id, path, per_si }
+}
+
+/// Every page control that is a model parameter, in page order. (SCR is
+/// Zg's reciprocal and left out: the map's Zg axis covers it.)
+pub const PARAM_CONTROLS: [ParamControl; 24] = [
+    pc("zg", "Zg", 1.0),
+    pc("rg", "Rg", 1.0),
+    pc("p", "op.P", 1.0),
+    pc("q", "op.Q", 1.0),
+    pc("v", "op.V", 1.0),
+    pc("kpi", "ctrl.kpi", 1.0),
+    pc("kii", "ctrl.kii", 1.0),
+    pc("kpv", "ctrl.kpv", 1.0),
+    pc("kiv", "ctrl.kiv", 1.0),
+    pc("kp-pll", "ctrl.kp_pll", 1.0),
+    pc("ki-pll", "ctrl.ki_pll", 1.0),
+    pc("tau-pll", "ctrl.tau_pll", 1.0),
+    pc("mp", "ctrl.mp", 1.0),
+    pc("wf", "ctrl.wf", 1.0),
+    pc("nq", "ctrl.nq", 1.0),
+    pc("rv", "ctrl.hpll.rv", 1.0),
+    pc("kqp", "ctrl.hpll.kqp", 1.0),
+    pc("wpf", "ctrl.hpll.wpf", 1.0),
+    pc("td", "delay.Td", 1e6),
+    pc("vff", "ctrl.vff", 1.0),
+    pc("dec", "ctrl.dec", 1.0),
+    pc("lf", "filter.Lf", 1e3),
+    pc("rf", "filter.Rf", 1.0),
+    pc("cf", "filter.Cf", 1e6),
+];
+
+impl ParamControl {
+    /// The control's catalogue entry.
+    pub fn num(&self) -> &'static NumSpec {
+        NUMS.iter().find(|n| n.id == self.id).expect("every parameter control is a page control")
+    }
+
+    /// Whether the control applies in state `st` (Q with a PQ operating
+    /// point, V with a PV one).
+    pub fn applies(&self, st: &PageState) -> bool {
+        match self.id {
+            "q" => !st.op_v,
+            "v" => st.op_v,
+            _ => true,
+        }
+    }
+
+    /// A value in the control's units as the path's SI value.
+    pub fn si_of(&self, shown: f64) -> f64 {
+        shown / self.per_si
+    }
+
+    /// The path's SI value in the control's units.
+    pub fn shown_of(&self, si: f64) -> f64 {
+        si * self.per_si
+    }
+
+    /// Whether the path is a device key (`ctrl.kpv`, `filter.Cf`,
+    /// `delay.Td`, `op.P`), the same relative to a network device, rather
+    /// than the single-device line (`Zg`, `Rg`).
+    pub fn is_device_key(&self) -> bool {
+        !matches!(self.path, "Zg" | "Rg")
+    }
+}
+
+/// The parameter control of control `id`.
+pub fn param_by_id(id: &str) -> Option<&'static ParamControl> {
+    PARAM_CONTROLS.iter().find(|p| p.id == id)
+}
+
+/// The parameter control at single-device path `path`.
+pub fn param_by_path(path: &str) -> Option<&'static ParamControl> {
+    PARAM_CONTROLS.iter().find(|p| p.path == path)
 }
 
 /// A choice control (select).
@@ -800,3 +912,45 @@ pub const CHOICES: &[ChoiceSpec] = &[
         set: |s, v| s.signal = v.into(),
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn groups_of(mode: Mode) -> Vec<Group> {
+        Group::ALL.iter().map(|(g, _, _)| *g).filter(|g| g.applies_to(mode)).collect()
+    }
+
+    #[test]
+    fn a_pll_device_with_voltage_loops_on_both_axes_gets_its_pll_and_voltage_gains() {
+        let pll_vv = Mode { sync: SyncKind::Pll, d_loop: AxisLoop::Voltage, q_loop: AxisLoop::Voltage };
+        assert_eq!(pll_vv.name(), None, "a combination the paper does not name");
+        let g = groups_of(pll_vv);
+        assert!(g.contains(&Group::Pll) && g.contains(&Group::Voltage), "{g:?}");
+        // Its d axis is voltage-controlled on a PLL: the HYB_PLL law's rv acts.
+        assert!(g.contains(&Group::HybPll), "{g:?}");
+        assert!(!g.contains(&Group::Droop) && !g.contains(&Group::QvDroop), "{g:?}");
+    }
+
+    #[test]
+    fn a_droop_device_with_current_loops_gets_droop_gains_and_no_voltage_gains() {
+        let droop_ii = Mode { sync: SyncKind::Droop, d_loop: AxisLoop::Current, q_loop: AxisLoop::Current };
+        let g = groups_of(droop_ii);
+        assert!(g.contains(&Group::Droop) && g.contains(&Group::Current), "{g:?}");
+        assert!(!g.contains(&Group::Voltage) && !g.contains(&Group::Pll) && !g.contains(&Group::QvDroop), "{g:?}");
+    }
+
+    #[test]
+    fn the_paper_modes_get_the_groups_their_headings_name() {
+        use Group::*;
+        let expect = [
+            (Mode::GFM, vec![Current, Voltage, Droop, QvDroop, Delay, Advanced]),
+            (Mode::GFL, vec![Current, Pll, Delay, Advanced]),
+            (Mode::HYB_DROOP, vec![Current, Voltage, Droop, QvDroop, Delay, Advanced]),
+            (Mode::HYB_PLL, vec![Current, Voltage, Pll, HybPll, Delay, Advanced]),
+        ];
+        for (mode, groups) in expect {
+            assert_eq!(groups_of(mode), groups, "{mode}");
+        }
+    }
+}
