@@ -4,7 +4,7 @@
 //! 100-point sweep over the feed reactance with branch tracking; plus the
 //! eigen solve alone on the one-, two- and four-device networks, for the
 //! cost against `10 n^3`; and the modal reading with participation factors
-//! (`network_modes`) of the four-device ring and of `net-ring` as shipped.
+//! (`modes`) of the four-device ring and of `net-ring` as shipped.
 //!
 //! criterion is native-only; on wasm32 this bench is an empty program.
 
@@ -13,7 +13,8 @@ mod native {
     use criterion::{black_box, criterion_group, Criterion};
     use hvc::analysis::eigen::eigenvalues;
     use hvc::analysis::linearise::jacobian;
-    use hvc::analysis::network::modal::{linearise_network, network_eigenvalues, network_modes, PathModel};
+    use hvc::analysis::modal::modes;
+    use hvc::analysis::network::modal::{linearise_network, network_eigenvalues, PathModel};
     use hvc::analysis::sweep::{grid, sweep_model};
     use hvc::model::network::init::solve_network;
     use hvc::model::network::powerflow::power_flow;
@@ -52,11 +53,11 @@ mod native {
         // The modal reading (participation of every mode with Im >= 0) of
         // the 68-state ring and of the `net-ring` preset as shipped.
         let eigs = eigenvalues(&lin.a_pu).unwrap();
-        c.bench_function("network4/modes", |b| b.iter(|| network_modes(black_box(&lin), black_box(&eigs))));
+        c.bench_function("network4/modes", |b| b.iter(|| modes(black_box(&lin), black_box(&eigs))));
         let ring = linearise_network(&network_preset("net-ring").unwrap()).unwrap();
         let ring_eigs = eigenvalues(&ring.a_pu).unwrap();
         c.bench_function(&format!("net-ring/modes/n{}", ring.system.n), |b| {
-            b.iter(|| network_modes(black_box(&ring), black_box(&ring_eigs)))
+            b.iter(|| modes(black_box(&ring), black_box(&ring_eigs)))
         });
         let m = PathModel { spec: &spec, path: "lines.Lfeed.Zg" };
         let zs = grid(0.1, 0.6, 100);

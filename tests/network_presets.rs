@@ -5,7 +5,8 @@
 
 use hvc::analysis::admittance::device_admittance;
 use hvc::analysis::eigen::eigenvalues;
-use hvc::analysis::network::modal::{linearise_network, network_modes, PathModel};
+use hvc::analysis::modal::modes;
+use hvc::analysis::network::modal::{linearise_network, PathModel};
 use hvc::analysis::network::port::cut_at_bus;
 use hvc::analysis::port::{inverse2, Workspace};
 use hvc::analysis::sweep::{critical_model, crossings_model, grid, relative_tol, sweep_model};
@@ -18,7 +19,7 @@ use num_complex::Complex64;
 fn rightmost(spec: &NetworkSpec) -> (Complex64, Vec<(String, f64)>) {
     let lin = linearise_network(spec).unwrap();
     let e = eigenvalues(&lin.a_pu).unwrap();
-    let m = network_modes(&lin, &e).remove(0);
+    let m = modes(&lin, &e).remove(0);
     (Complex64::new(m.eigenvalue[0], m.eigenvalue[1]), m.participation_by_device)
 }
 

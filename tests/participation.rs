@@ -5,8 +5,8 @@
 //! the factors sum to 1.
 
 use hvc::analysis::eigen::eigenvalues;
-use hvc::analysis::modal::{linearise, modes, participation, participations};
-use hvc::analysis::network::modal::{linearise_network, network_mode, network_modes};
+use hvc::analysis::modal::{linearise, mode, modes, participation, participations};
+use hvc::analysis::network::modal::linearise_network;
 use hvc::model::network::presets::network_preset;
 use hvc::model::presets::preset;
 use hvc::model::{Mode, Params};
@@ -108,9 +108,9 @@ fn matches_reference_on_network_presets() {
         let lin = linearise_network(&spec).unwrap();
         check_matrix(label, &lin.a_pu);
         let eigs = eigenvalues(&lin.a_pu).unwrap();
-        for m in network_modes(&lin, &eigs) {
+        for m in modes(&lin, &eigs) {
             let l = Complex64::new(m.eigenvalue[0], m.eigenvalue[1]);
-            assert_eq!(m, network_mode(&lin, l), "{label}: network_mode differs at {l}");
+            assert_eq!(m, mode(&lin, l), "{label}: mode differs at {l}");
             let old = reference_participation(&lin.a_pu, l);
             for (name, p) in &m.participation {
                 let k = lin.system.names.iter().position(|s| s == name).unwrap();

@@ -5,7 +5,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::eigen::eigenvalues;
-use hvc::analysis::network::modal::{linearise_network, network_modes};
+use hvc::analysis::modal::modes;
+use hvc::analysis::network::modal::linearise_network;
 use hvc::analysis::network::port::cut_at_bus;
 use hvc::analysis::timedomain::network::{simulate_network, NetDisturbance, NetSimOptions};
 use hvc::model::network::NetworkSpec;
@@ -100,7 +101,7 @@ proptest! {
                 let e = eigenvalues(&lin.a_pu);
                 if let Ok(e) = e {
                     prop_assert!(e.iter().all(|l| l.re.is_finite() && l.im.is_finite()));
-                    let m = network_modes(&lin, &e);
+                    let m = modes(&lin, &e);
                     for x in m.iter().take(3) {
                         let s: f64 = x.participation_by_device.iter().map(|p| p.1).sum();
                         prop_assert!((s - 1.0).abs() < 1e-6 || s == 0.0);

@@ -3,6 +3,7 @@
 
 pub mod admittance;
 pub mod assignment;
+pub mod compat;
 pub mod eigen;
 pub mod eigvec;
 pub mod error;

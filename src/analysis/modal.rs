@@ -1,18 +1,22 @@
-//! Small-signal analysis of the closed loop at its operating point:
+//! Small-signal analysis of a closed loop at its operating point, written
+//! once for every [`SmallSignalSystem`] (the single device and a network):
 //! the state matrix, eigenvalues, right and left eigenvectors and
-//! participation factors.
+//! participation factors, by state and summed per device.
 
 use super::eigen::eigenvalues;
 use super::error::AnalysisError;
 use super::linearise::jacobian;
 use crate::model::error::ModelError;
-use crate::model::operating_point::{solve, OperatingPoint};
-use crate::model::params::Params;
+use crate::model::small_signal::{Operating, Owner, SmallSignalSystem, SystemParams};
 use crate::model::system::InverterSystem;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::f64::consts::PI;
+
+/// The name participation of line and floating-bus states (and the single
+/// device's line current) is summed under.
+pub const NETWORK_OWNER: &str = "network";
 
 /// One eigenvalue with its reading.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -27,25 +31,30 @@ pub struct ModeInfo {
     pub damping: f64,
     /// `(state, factor)`, factors summing to 1, largest first.
     pub participation: Vec<(String, f64)>,
+    /// `(device, factor)` summed over each device's states, and
+    /// [`NETWORK_OWNER`] for lines and floating buses (the single device's
+    /// line current); largest first.
+    pub participation_by_device: Vec<(String, f64)>,
 }
 
-/// A linearised closed loop.
+/// A linearised closed loop: the single device (the default) or a network.
 #[derive(Clone, Debug)]
-pub struct Linearisation {
-    pub system: InverterSystem,
+pub struct Linearisation<S: SmallSignalSystem = InverterSystem> {
+    pub system: S,
+    /// The operating point, SI states.
     pub x0: Vec<f64>,
-    pub op: OperatingPoint,
+    pub op: S::OperatingPoint,
     /// State matrix in per-unit states: `D^-1 A D`, D the state scales. Same
     /// eigenvalues as the SI matrix, far better conditioned.
     pub a_pu: DMatrix<f64>,
 }
 
 /// Solves the operating point and linearises there.
-pub fn linearise(params: &Params) -> Result<Linearisation, ModelError> {
-    let (system, x0, op) = solve(params)?;
+pub fn linearise<P: SystemParams>(params: &P) -> Result<Linearisation<P::System>, ModelError> {
+    let (system, x0, op): (P::System, Vec<f64>, Operating<P>) = params.solve()?;
     let a = jacobian(&system, &x0);
-    let scales = system.layout.scales(&system.params);
-    Ok(Linearisation { a_pu: scale_to_pu(&a, &scales), system, x0, op })
+    let a_pu = scale_to_pu(&a, &system.state_scales());
+    Ok(Linearisation { a_pu, system, x0, op })
 }
 
 /// `D^-1 A D` for `D = diag(scales)`.
@@ -55,7 +64,7 @@ pub fn scale_to_pu(a: &DMatrix<f64>, scales: &[f64]) -> DMatrix<f64> {
 }
 
 /// Eigenvalues of the closed loop at `params` (1/s).
-pub fn closed_loop_eigenvalues(params: &Params) -> Result<Vec<Complex64>, AnalysisError> {
+pub fn closed_loop_eigenvalues<P: SystemParams>(params: &P) -> Result<Vec<Complex64>, AnalysisError> {
     let lin = linearise(params)?;
     Ok(eigenvalues(&lin.a_pu)?)
 }
@@ -253,20 +262,41 @@ pub fn participation(a: &DMatrix<f64>, lambda: Complex64) -> Vec<f64> {
 
 /// The full modal reading: one entry per eigenvalue with `Im >= 0` (a
 /// conjugate pair appears once), rightmost first.
-pub fn modes(lin: &Linearisation, eigs: &[Complex64]) -> Vec<ModeInfo> {
+pub fn modes<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Vec<ModeInfo> {
     let mut picked: Vec<Complex64> = eigs.iter().copied().filter(|l| l.im >= 0.0).collect();
     picked.sort_by(|a, b| b.re.total_cmp(&a.re));
     let pfs = participations(&lin.a_pu, &picked);
-    picked
-        .into_iter()
-        .zip(pfs)
-        .map(|(l, pf)| {
-            let (freq_hz, natural_hz, damping) = mode_reading(l);
-            let mut named: Vec<(String, f64)> = lin.system.layout.names.iter().map(|s| s.to_string()).zip(pf).collect();
-            named.sort_by(|a, b| b.1.total_cmp(&a.1));
-            ModeInfo { eigenvalue: [l.re, l.im], freq_hz, natural_hz, damping, participation: named }
-        })
-        .collect()
+    picked.into_iter().zip(pfs).map(|(l, pf)| mode_with(&lin.system, l, pf)).collect()
+}
+
+/// The reading of one eigenvalue `l` of a linearised system.
+pub fn mode<S: SmallSignalSystem>(lin: &Linearisation<S>, l: Complex64) -> ModeInfo {
+    mode_with(&lin.system, l, participation(&lin.a_pu, l))
+}
+
+/// The reading of eigenvalue `l` with its participation factors `pf`.
+fn mode_with<S: SmallSignalSystem>(sys: &S, l: Complex64, pf: Vec<f64>) -> ModeInfo {
+    let (freq_hz, natural_hz, damping) = mode_reading(l);
+    let participation_by_device = by_device(sys, &pf);
+    let mut named: Vec<(String, f64)> = sys.state_names().iter().cloned().zip(pf).collect();
+    named.sort_by(|a, b| b.1.total_cmp(&a.1));
+    ModeInfo { eigenvalue: [l.re, l.im], freq_hz, natural_hz, damping, participation: named, participation_by_device }
+}
+
+/// Participation factors `pf` (one per state) summed per owner: each device
+/// by name, then [`NETWORK_OWNER`]; largest first.
+pub fn by_device<S: SmallSignalSystem>(sys: &S, pf: &[f64]) -> Vec<(String, f64)> {
+    let mut sums: Vec<(String, f64)> = sys.device_names().into_iter().map(|d| (d, 0.0)).collect();
+    sums.push((NETWORK_OWNER.into(), 0.0));
+    let last = sums.len() - 1;
+    for (o, p) in sys.owners().iter().zip(pf) {
+        match o {
+            Owner::Device(k) => sums[*k].1 += p,
+            Owner::Network => sums[last].1 += p,
+        }
+    }
+    sums.sort_by(|a, b| b.1.total_cmp(&a.1));
+    sums
 }
 
 /// The rightmost eigenvalue (largest real part; the one with `Im >= 0` of a

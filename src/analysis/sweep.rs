@@ -5,8 +5,9 @@
 use super::assignment::assign;
 use super::eigen::eigenvalues;
 use super::error::AnalysisError;
-use super::modal::{closed_loop_eigenvalues, linearise, modes, rightmost};
+use super::modal::{closed_loop_eigenvalues, linearise, mode, rightmost};
 use crate::model::params::Params;
+use crate::model::small_signal::SystemParams;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -40,11 +41,19 @@ impl SweepModel for ZgModel<'_> {
         closed_loop_eigenvalues(&self.0.with_zg(zg))
     }
     fn rightmost_mode_at(&self, zg: f64) -> Result<ModeReading, AnalysisError> {
-        let lin = linearise(&self.0.with_zg(zg))?;
-        let eigs = eigenvalues(&lin.a_pu)?;
-        let m = modes(&lin, &eigs).into_iter().next().ok_or(AnalysisError::NoEigenvalues)?;
-        Ok((m.eigenvalue, m.participation))
+        rightmost_mode_of(&self.0.with_zg(zg))
     }
+}
+
+/// The rightmost mode of the system `params` build (its eigenvalue with
+/// `Im >= 0` and its participating states, largest first): what every
+/// [`SweepModel`] reports at a boundary.
+pub fn rightmost_mode_of<P: SystemParams>(params: &P) -> Result<ModeReading, AnalysisError> {
+    let lin = linearise(params)?;
+    let eigs = eigenvalues(&lin.a_pu)?;
+    let r = rightmost(&eigs).ok_or(AnalysisError::NoEigenvalues)?;
+    let m = mode(&lin, Complex64::new(r.re, r.im.abs()));
+    Ok((m.eigenvalue, m.participation))
 }
 
 /// One point of a sweep.

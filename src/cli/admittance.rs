@@ -2,9 +2,12 @@
 //! list or log range of dq-frame frequencies.
 
 use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::admittance::AdmittanceError;
 use crate::analysis::admittance::{
     device_admittance, log_grid, to_pu, AdmittancePoint, DEFAULT_F_MAX, DEFAULT_F_MIN, DEFAULT_POINTS,
 };
+use crate::analysis::network::{linearise_network, port::cut_at_bus};
+use crate::model::network::NetworkSpec;
 use crate::model::Params;
 use nalgebra::Matrix2;
 use num_complex::Complex64;
@@ -80,12 +83,12 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"], &["mirror"])?;
     let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
-    if let Some(spec) = super::network::load_network(&args, wants_bus)? {
+    if let Some(spec) = super::input::load_network(&args, wants_bus)? {
         if args.get("zg").is_some() {
             return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));
         }
-        let freqs = if args.get("freq").is_some() { freqs_from_args(&args)? } else { super::network::default_freqs()? };
-        return super::network::admittance(&spec, &args, &freqs);
+        let freqs = if args.get("freq").is_some() { freqs_from_args(&args)? } else { network_default_freqs()? };
+        return network(&spec, &args, &freqs);
     }
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
@@ -105,4 +108,48 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         "convention": "load (current into the device), PCC-voltage frame; y in S, *_pu in 1/Zbase; f_hz is the dq-frame frequency, f_natural_hz = f_hz + f0",
         "points": points.iter().map(|p| point_json(p, zbase)).collect::<Vec<_>>(),
     }))
+}
+
+/// `hvc admittance --bus B | --rest B` on a network: the device at bus B
+/// at its PCC, or the rest of the system seen from B (or both), in the
+/// bus-voltage frame, S and pu of the system base.
+fn network(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
+    let (bus, want_dev, want_rest) = match (args.get("bus"), args.get("rest")) {
+        (Some(b), None) => (b, true, false),
+        (None, Some(b)) => (b, false, true),
+        (Some(a), Some(b)) if a == b => (a, true, true),
+        (Some(_), Some(_)) => return Err(CliError("--bus and --rest must name the same bus".into())),
+        (None, None) => return Err(CliError("a network admittance needs --bus B (device) or --rest B".into())),
+    };
+    let lin = linearise_network(spec)?;
+    let cut = cut_at_bus(&lin, bus).map_err(|e: AdmittanceError| CliError(e.to_string()))?;
+    if want_dev && cut.device.is_none() {
+        return Err(CliError(format!("bus {bus} has no device (use --rest {bus} for the rest of the system)")));
+    }
+    let curve = cut.curve(freqs).map_err(|e| CliError(e.to_string()))?;
+    let zb = Complex64::new(cut.zbase, 0.0);
+    let points: Vec<Value> = curve
+        .iter()
+        .map(|p| {
+            let mut o = json!({"f_hz": p.f_hz});
+            if want_dev {
+                let y = p.y_device.expect("device present");
+                let (yp, ym) = p.device_pm.expect("device present");
+                o["device"] = json!({"y_dq_S": m2(&y), "y_dq_pu": m2(&(y * zb)), "y_plus_pu": c2(yp * zb), "y_minus_pu": c2(ym * zb)});
+            }
+            if want_rest {
+                let (yp, ym) = p.rest_pm;
+                o["rest"] = json!({"y_dq_S": m2(&p.y_rest), "y_dq_pu": m2(&(p.y_rest * zb)), "y_plus_pu": c2(yp * zb), "y_minus_pu": c2(ym * zb)});
+            }
+            o
+        })
+        .collect();
+    Ok(
+        json!({"bus": bus, "frame": "steady-state voltage of the bus", "convention": "current into the device (device) or into the rest of the system (rest)", "pu_base": "system Zbase", "points": points}),
+    )
+}
+
+/// The default frequencies of a network admittance (dq Hz).
+fn network_default_freqs() -> Result<Vec<f64>, CliError> {
+    log_grid(0.1, 5000.0, 400).map_err(|e| CliError(e.to_string()))
 }

@@ -1,34 +1,50 @@
-//! `hvc eig`: operating point, states, eigenvalues and modes.
+//! `hvc eig`: operating point, states, eigenvalues and modes, of a single
+//! device or a network through the one modal analysis.
 
 use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{linearise, modes};
-use crate::model::Params;
-use serde_json::json;
+use crate::analysis::modal::{linearise, modes, Linearisation};
+use crate::model::network::NetworkSpec;
+use crate::model::{Params, SmallSignalSystem};
+use serde_json::{json, Value};
 
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &["network"])?;
-    if let Some(spec) = super::network::load_network(&args, args.has("network"))? {
+    if let Some(spec) = super::input::load_network(&args, args.has("network"))? {
         if args.get("zg").is_some() {
             return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));
         }
-        return super::network::eig(&spec);
+        return network(&spec);
     }
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
         sc.zg = parse_number("--zg", z)?;
         sc.lg = None;
     }
-    let params = Params::from_scenario(&sc)?;
-    let lin = linearise(&params)?;
+    let mut out = reading(&linearise(&Params::from_scenario(&sc)?)?)?;
+    out["mode"] = json!(sc.mode.to_string());
+    Ok(out)
+}
+
+/// `hvc eig` on a network: the reading, flagged as a network, with the
+/// rightmost mode's participation by device.
+fn network(spec: &NetworkSpec) -> Result<Value, CliError> {
+    let mut out = reading(&crate::analysis::network::linearise_network(spec)?)?;
+    let by_device = out["modes"].get(0).map(|m| m["participation_by_device"].clone()).unwrap_or(json!([]));
+    out["network"] = json!(true);
+    out["participation_by_device"] = by_device;
+    Ok(out)
+}
+
+/// What `hvc eig` reports of any linearised system: operating point,
+/// states, eigenvalues, stability and the modes.
+fn reading<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Result<Value, CliError> {
     let eigs = eigenvalues(&lin.a_pu).map_err(|e| CliError(e.to_string()))?;
-    let stable = eigs.iter().all(|l| l.re < 0.0);
     Ok(json!({
-        "mode": sc.mode.to_string(),
         "operating_point": lin.op,
-        "states": lin.system.layout.names,
+        "states": lin.system.state_names(),
         "eigenvalues": eigs.iter().map(|l| c2(*l)).collect::<Vec<_>>(),
-        "stable": stable,
-        "modes": modes(&lin, &eigs),
+        "stable": eigs.iter().all(|l| l.re < 0.0),
+        "modes": modes(lin, &eigs),
     }))
 }

@@ -1,17 +1,21 @@
 //! `hvc gnc`: the generalised Nyquist verdict (loop `L = Z Zg^-1`) next to
 //! the eigenvalue verdict, at one Zg or over a sweep.
 
+use super::input::param_range;
 use super::{c2, load_scenario, parse_number, parse_range, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::eigen::eigenvalues;
 use crate::analysis::gnc::{gnc, GncResult, DEFAULT_POINTS};
 use crate::analysis::modal::closed_loop_eigenvalues;
+use crate::analysis::network::{linearise_network, port::cut_at_bus};
 use crate::analysis::sweep::grid;
+use crate::model::network::NetworkSpec;
 use crate::model::Params;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 
 /// The eigenvalue verdict (count of RHP eigenvalues) and the GNC verdict
 /// as JSON, each or its error.
-pub(crate) fn verdicts_json(eig: &Result<usize, String>, g: &Result<GncResult, String>) -> (Value, Value) {
+fn verdicts_json(eig: &Result<usize, String>, g: &Result<GncResult, String>) -> (Value, Value) {
     let eig_json = match eig {
         Ok(k) => json!({"stable": *k == 0, "rhp_poles": k}),
         Err(e) => json!({"error": e}),
@@ -61,8 +65,8 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         }
         None => DEFAULT_POINTS,
     };
-    if let Some(spec) = super::network::load_network(&args, network_only)? {
-        return super::network::gnc(&spec, &args, n);
+    if let Some(spec) = super::input::load_network(&args, network_only)? {
+        return network(&spec, &args, n);
     }
     let sc = load_scenario(&args)?;
     let params = Params::from_scenario(&sc)?;
@@ -81,5 +85,46 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         out["w_max"] = json!(r.w_max);
         out["loci"] = loci(&r);
     }
+    Ok(out)
+}
+
+/// `hvc gnc --bus B` on a network, at one point or over `--param`.
+fn network(spec: &NetworkSpec, args: &Args, n_points: usize) -> Result<Value, CliError> {
+    let bus = args.get("bus").ok_or_else(|| CliError("a network GNC needs --bus B (a device bus)".into()))?;
+    let summary = |s: &NetworkSpec| -> Value {
+        let lin = match linearise_network(s) {
+            Ok(l) => l,
+            Err(e) => return json!({"error": e.to_string()}),
+        };
+        let eig = eigenvalues(&lin.a_pu).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
+        let g =
+            cut_at_bus(&lin, bus).map_err(|e| e.to_string()).and_then(|c| c.gnc(n_points).map_err(|e| e.to_string()));
+        let (eig_json, gnc_json) = verdicts_json(&eig, &g);
+        let agree = match (&eig, &g) {
+            (Ok(k), Ok(r)) => json!(r.stable == (*k == 0) && r.z == *k as i64),
+            _ => Value::Null,
+        };
+        json!({"gnc": gnc_json, "eigen": eig_json, "agree": agree})
+    };
+    let doc = "L(s) = Z_device(s) Y_rest(s) at the bus; det(sI - A) = det(sI - A_dev) det(sI - A_rest) det(I + L); Z = N + P, P = RHP eigenvalues of A_dev and A_rest";
+    if args.get("param").is_some() {
+        let (path, from, to, n) = param_range(args, 50)?;
+        let points: Vec<Value> = grid(from, to, n)
+            .into_iter()
+            .map(|v| {
+                let mut o = match spec.with_param(&path, v) {
+                    Ok(s) => summary(&s),
+                    Err(e) => json!({"error": e.to_string()}),
+                };
+                o["value"] = json!(v);
+                o
+            })
+            .collect();
+        let all_agree = points.iter().all(|p| p["agree"] == json!(true));
+        return Ok(json!({"bus": bus, "loop": doc, "param": path, "points": points, "all_agree": all_agree}));
+    }
+    let mut out = summary(spec);
+    out["bus"] = json!(bus);
+    out["loop"] = json!(doc);
     Ok(out)
 }

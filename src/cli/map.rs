@@ -2,7 +2,7 @@
 //! `--x PATH:A:B:N --y PATH:A:B:N`, of any scenario (a single-device one is
 //! mapped as its one-device network; `Zg`, `ctrl.kpv` are paths).
 
-use super::network::load_network;
+use super::input::load_network;
 use super::{parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::map::{stability_map, MapAxis};
 use crate::analysis::sweep::grid;

@@ -5,8 +5,8 @@
 pub mod admittance;
 pub mod eig;
 pub mod gnc;
+pub mod input;
 pub mod map;
-pub mod network;
 pub mod presets;
 pub mod reproduce;
 pub mod scan;

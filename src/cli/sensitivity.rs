@@ -5,7 +5,7 @@
 //! `lines.L1.Zg`), a single-device scenario single-device paths (`Zg`,
 //! `ctrl.kpv`, `op.P`).
 
-use super::network::load_network;
+use super::input::load_network;
 use super::{load_scenario, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::sensitivity::{least_damped_sensitivities, scenario_least_damped_sensitivities, ModeSensitivity};
 use serde_json::{json, Value};

@@ -5,8 +5,10 @@
 use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::timedomain::{analyse, simulate, Disturbance, SimError, SimOptions};
 use crate::csv::samples_to_csv;
+use crate::model::network::path::network_path;
+use crate::model::network::NetworkSpec;
 use crate::model::Params;
-use serde_json::json;
+use serde_json::{json, Value};
 
 impl From<SimError> for CliError {
     fn from(e: SimError) -> Self {
@@ -36,7 +38,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let allowed: Vec<&str> = SCENARIO_FLAGS.iter().chain(FLAGS.iter()).copied().collect();
     let args = Args::parse(argv, &allowed, &[])?;
     let network_only = args.get("param").is_some() || args.get("trip").is_some();
-    if let Some(spec) = super::network::load_network(&args, network_only)? {
+    if let Some(spec) = super::input::load_network(&args, network_only)? {
         for f in ["zg", "zg-to", "power-step", "reactive-step", "voltage-step"] {
             if args.get(f).is_some() {
                 return Err(CliError(format!(
@@ -44,7 +46,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
                 )));
             }
         }
-        return super::network::sim(&spec, &args);
+        return network(&spec, &args);
     }
     let mut sc = load_scenario(&args)?;
     let num = |name: &str| -> Result<Option<f64>, CliError> {
@@ -121,4 +123,57 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
         "csv": args.get("csv"),
         "units": {"freq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
     }))
+}
+
+/// `hvc sim` on a network: the scenario's step (or `--param PATH --to V`,
+/// `--trip LINE`, at `--t-step`), the report, and per-device waveforms as
+/// CSV on request.
+fn network(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
+    use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance, NetSimOptions};
+    let num = |name: &str| -> Result<Option<f64>, CliError> {
+        args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
+    };
+    let mut spec = spec.clone();
+    if let Some(t) = num("T")? {
+        spec.sim.t = t;
+    }
+    let mut opts = NetSimOptions::from_spec(&spec);
+    match (args.get("param"), num("to")?, args.get("trip")) {
+        (Some(p), Some(to), None) => {
+            spec.get_param(p)?;
+            opts.disturbance = NetDisturbance::Param { path: network_path(p), to };
+        }
+        (None, None, Some(l)) => opts.disturbance = NetDisturbance::Trip { line: l.into() },
+        (None, None, None) => {}
+        _ => return Err(CliError("give --param PATH --to V, or --trip LINE (not both)".into())),
+    }
+    if let Some(t) = num("t-step")? {
+        opts.t_step = t;
+    }
+    if let Some(dt) = num("dt")? {
+        opts.dt_out = dt;
+    }
+    if let Some(tol) = num("tol")? {
+        opts.tol = tol;
+    }
+    let run = simulate_network(&spec, &opts)?;
+    let report = analyse_network(&run, &opts);
+    if let Some(path) = args.get("csv") {
+        let mut s = String::from("t_s");
+        for d in &run.devices {
+            s.push_str(&format!(",{d}.P_pu,{d}.Q_pu,{d}.V_pu,{d}.w_rad_s"));
+        }
+        s.push('\n');
+        for x in &run.samples {
+            s.push_str(&format!("{:.9e}", x.t));
+            for d in &x.devices {
+                s.push_str(&format!(",{:.9e},{:.9e},{:.9e},{:.9e}", d.p, d.q, d.v, d.w));
+            }
+            s.push('\n');
+        }
+        std::fs::write(path, s).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+    }
+    let diverged_text = run.diverged.as_ref().map(|d| d.to_string());
+    Ok(json!({"network": true, "options": opts, "report": report, "diverged_text": diverged_text,
+              "samples": run.samples.len(), "t_last": run.t_last}))
 }

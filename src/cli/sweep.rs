@@ -1,14 +1,19 @@
 //! `hvc sweep` and `hvc critical`, over Zg (`--zg`) or SCR (`--scr`,
 //! SCR = 1/Zg).
 
+use super::input::param_range;
 use super::{load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::modal::mode;
+use crate::analysis::network::{linearise_network, PathModel};
 use crate::analysis::sweep::{
-    critical, critical_from_sweep, grid, sweep, Branch, Critical, SweepPoint, ZgModel, CRITICAL_TOL,
+    critical, critical_from_sweep, critical_model, crossings_model, grid, relative_tol, sweep, sweep_model, Branch,
+    Critical, Crossing, SweepPoint, ZgModel, CRITICAL_TOL,
 };
+use crate::model::network::NetworkSpec;
 use crate::model::Params;
 use num_complex::Complex64;
 use serde::{Serialize, Serializer};
-use serde_json::json;
+use serde_json::{json, Value};
 
 /// Scan density of `hvc critical` before bisection.
 const CRITICAL_SCAN_POINTS: usize = 200;
@@ -16,8 +21,8 @@ const CRITICAL_SCAN_POINTS: usize = 200;
 const FLAGS: [&str; 8] = [SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "scr", "param", "from", "to", "n"];
 
 /// The network form, when the input is a network or `--param` is given.
-fn network_form(args: &Args) -> Result<Option<crate::model::network::NetworkSpec>, CliError> {
-    let spec = super::network::load_network(args, args.get("param").is_some())?;
+fn network_form(args: &Args) -> Result<Option<NetworkSpec>, CliError> {
+    let spec = super::input::load_network(args, args.get("param").is_some())?;
     if spec.is_some() && args.get("param").is_none() {
         return Err(CliError(
             "a network sweep needs --param PATH --from A --to B [--n N] (e.g. --param lines.L1.Zg)".into(),
@@ -51,7 +56,7 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
     let args = Args::parse(argv, &FLAGS, &["branches"])?;
     if let Some(spec) = network_form(&args)? {
-        let text = super::network::sweep(&spec, &args)?;
+        let text = network_sweep(&spec, &args)?;
         return out.write_all(text.as_bytes()).map_err(|e| CliError(format!("cannot write the output: {e}")));
     }
     let sc = load_scenario(&args)?;
@@ -86,7 +91,7 @@ impl Serialize for Eigs<'_> {
     }
 }
 
-pub(crate) struct Branches<'a>(pub(crate) &'a [Branch]);
+struct Branches<'a>(&'a [Branch]);
 
 impl Serialize for Branches<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -95,7 +100,7 @@ impl Serialize for Branches<'_> {
 }
 
 #[derive(Serialize)]
-pub(crate) struct PointOut<'a> {
+struct PointOut<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     zg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -108,7 +113,7 @@ pub(crate) struct PointOut<'a> {
 }
 
 impl<'a> PointOut<'a> {
-    pub(crate) fn new(p: &'a SweepPoint) -> PointOut<'a> {
+    fn new(p: &'a SweepPoint) -> PointOut<'a> {
         let (eigenvalues, error) = match &p.eigenvalues {
             Ok(e) => (Some(Eigs(e)), None),
             Err(e) => (None, Some(e.to_string())),
@@ -117,7 +122,7 @@ impl<'a> PointOut<'a> {
     }
 
     /// A point of a parameter-path sweep: `value` instead of `zg`, `scr`.
-    pub(crate) fn new_value(p: &'a SweepPoint) -> PointOut<'a> {
+    fn new_value(p: &'a SweepPoint) -> PointOut<'a> {
         PointOut { zg: None, scr: None, value: Some(p.value), ..PointOut::new(p) }
     }
 }
@@ -134,11 +139,61 @@ struct SweepOut<'a> {
 pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let args = Args::parse(argv, &FLAGS, &[])?;
     if let Some(spec) = network_form(&args)? {
-        return super::network::critical(&spec, &args);
+        return network_critical(&spec, &args);
     }
     let sc = load_scenario(&args)?;
     let zgs = zg_values(&args, "critical", CRITICAL_SCAN_POINTS)?;
     let params = Params::from_scenario(&sc)?;
     let crit = critical(&params, zgs[0], zgs[zgs.len() - 1], zgs.len())?;
     Ok(json!({"mode": sc.mode.to_string(), "critical": crit}))
+}
+
+/// The crossing with its devices: participation summed per device at the
+/// unstable side.
+fn crossing_json(spec: &NetworkSpec, path: &str, c: &Crossing) -> Value {
+    let by_device = spec
+        .with_param(path, c.unstable_value)
+        .ok()
+        .and_then(|s| linearise_network(&s).ok())
+        .map(|lin| mode(&lin, Complex64::new(c.eigenvalue[0], c.eigenvalue[1].abs())).participation_by_device);
+    json!({"param": path, "value": c.value, "freq_hz": c.freq_hz, "eigenvalue": c.eigenvalue,
+           "loses_stability": c.loses_stability, "states": c.states, "participation_by_device": by_device})
+}
+
+/// `hvc sweep --param` on a network, as compact JSON text (a sweep is
+/// large: no `Value` tree for the points). Branches with `--branches`.
+fn network_sweep(spec: &NetworkSpec, args: &Args) -> Result<String, CliError> {
+    let (path, from, to, n) = param_range(args, 100)?;
+    spec.get_param(&path)?;
+    let model = PathModel { spec, path: &path };
+    let s = sweep_model(&model, &grid(from, to, n));
+    let cross: Vec<Value> =
+        crossings_model(&model, &s, relative_tol(from, to)).iter().map(|c| crossing_json(spec, &path, c)).collect();
+    let out = NetSweepOut {
+        param: &path,
+        points: s.points.iter().map(PointOut::new_value).collect(),
+        branches: args.has("branches").then_some(Branches(&s.branches)),
+        critical: cross.first().cloned().unwrap_or(Value::Null),
+        crossings: cross,
+    };
+    serde_json::to_string(&out).map_err(|e| CliError(format!("cannot write the output: {e}")))
+}
+
+#[derive(serde::Serialize)]
+struct NetSweepOut<'a> {
+    param: &'a str,
+    points: Vec<PointOut<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    branches: Option<Branches<'a>>,
+    critical: Value,
+    crossings: Vec<Value>,
+}
+
+/// `hvc critical --param` on a network.
+fn network_critical(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
+    let (path, from, to, n) = param_range(args, 200)?;
+    spec.get_param(&path)?;
+    let model = PathModel { spec, path: &path };
+    let c = critical_model(&model, from, to, n, relative_tol(from, to))?;
+    Ok(json!({"param": path, "critical": c.map(|c| crossing_json(spec, &path, &c))}))
 }

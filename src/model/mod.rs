@@ -12,6 +12,7 @@ pub mod plant;
 pub mod presets;
 pub mod scalar;
 pub mod scenario;
+pub mod small_signal;
 pub mod system;
 
 pub use error::ModelError;
@@ -20,6 +21,7 @@ pub use operating_point::OperatingPoint;
 pub use params::Params;
 pub use scalar::Scalar;
 pub use scenario::Scenario;
+pub use small_signal::{Owner, SmallSignalSystem, SystemParams};
 pub use system::InverterSystem;
 
 /// A set of autonomous ODEs `dx/dt = f(x)`, written once, generic over the

@@ -12,10 +12,10 @@
 //! network `Y_rest = Zg^-1` and this is the device-and-line check of
 //! `analysis::gnc`.
 
-use super::modal::NetLinearisation;
 use crate::analysis::admittance::{complex_vector, rotation, s_of, AdmittanceError};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::gnc::{gnc_count, GncError, GncResult};
+use crate::analysis::modal::Linearisation;
 use crate::analysis::port::{det2, PortDevice, PortError, PortModel, Workspace};
 use crate::model::network::{BusKind, NetworkSystem};
 use crate::model::Scalar;
@@ -119,7 +119,7 @@ pub struct BusCut {
 }
 
 /// Cuts a linearised network at bus `name`.
-pub fn cut_at_bus(lin: &NetLinearisation, name: &str) -> Result<BusCut, AdmittanceError> {
+pub fn cut_at_bus(lin: &Linearisation<NetworkSystem>, name: &str) -> Result<BusCut, AdmittanceError> {
     let sys = &lin.system;
     let bus = sys.bus_index(name).ok_or_else(|| AdmittanceError::BadGrid {
         reason: format!(

@@ -1,0 +1,55 @@
+//! Where a command's system comes from: a single-device scenario (a file,
+//! `-`, or `--preset NAME [--mode MODE]`) or a network (a network file, a
+//! network preset, or a single-device file read as its one-device network
+//! when a network-only option such as `--param`, `--bus`, `--rest` is
+//! given), and the `--param PATH --from A --to B [--n N]` range of the
+//! commands that walk a parameter path.
+
+use super::{load_scenario, parse_number, Args, CliError};
+use crate::model::network::path::network_path;
+use crate::model::network::presets::{is_network_preset, network_preset};
+use crate::model::network::NetworkSpec;
+
+/// The network a command works on, if it works on one: a network file, a
+/// network preset, or (when `force`) a single-device scenario as its
+/// one-device network. `None`: use the single-device path.
+pub fn load_network(args: &Args, force: bool) -> Result<Option<NetworkSpec>, CliError> {
+    if let Some(name) = args.get("preset") {
+        if is_network_preset(name) {
+            if args.get("mode").is_some() {
+                return Err(CliError("--mode does not apply to a network preset (each device has its own)".into()));
+            }
+            return Ok(Some(network_preset(name)?));
+        }
+    }
+    if let (Some(path), None) = (args.positional.first(), args.get("preset")) {
+        let text = super::read_source(path)?;
+        if NetworkSpec::is_network_json(&text) {
+            if args.get("mode").is_some() {
+                return Err(CliError("--mode does not apply to a network file (each device has its own)".into()));
+            }
+            return NetworkSpec::from_json(&text).map(Some).map_err(|e| CliError(format!("{path}: {e}")));
+        }
+    }
+    if force {
+        return Ok(Some(NetworkSpec::from_single(&load_scenario(args)?)));
+    }
+    Ok(None)
+}
+
+/// `--param PATH --from A --to B [--n N]`.
+pub fn param_range(args: &Args, default_n: usize) -> Result<(String, f64, f64, usize), CliError> {
+    let path = args.get("param").ok_or_else(|| CliError("give --param PATH --from A --to B".into()))?;
+    let from = parse_number("--from", args.get("from").ok_or_else(|| CliError("--param needs --from A".into()))?)?;
+    let to = parse_number("--to", args.get("to").ok_or_else(|| CliError("--param needs --to B".into()))?)?;
+    let n = match args.get("n") {
+        Some(s) => s
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (2..=100_000).contains(n))
+            .ok_or_else(|| CliError(format!("--n: a whole number in 2..=100000, got \"{s}\"")))?,
+        None => default_n,
+    };
+    Ok((network_path(path), from, to, n))
+}
