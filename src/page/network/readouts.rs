@@ -3,10 +3,11 @@
 //! the boundary of the locus parameter in its range, and the element of
 //! the diagram that takes most part in a pole.
 
+use crate::analysis::compat::{network_mode, network_modes, NetLinearisation, NetMode};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::error::AnalysisError;
-use crate::analysis::network::modal::{network_mode, NetLinearisation, NetMode, PathModel, NETWORK_OWNER};
-use crate::analysis::network::{linearise_network, network_modes};
+use crate::analysis::network::linearise_network;
+use crate::analysis::network::modal::{PathModel, NETWORK_OWNER};
 use crate::analysis::sweep::{crossings_model, grid, relative_tol, sweep_model};
 use crate::model::network::NetworkSpec;
 use crate::plot::diagram::DiagramHit;

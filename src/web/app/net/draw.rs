@@ -7,7 +7,8 @@
 use super::super::{esc, fmt_num, hex, js_text, App};
 use super::{NetNow, NetView};
 use crate::analysis::admittance::complex_vector;
-use crate::analysis::network::modal::{NetMode, NETWORK_OWNER};
+use crate::analysis::compat::NetMode;
+use crate::analysis::network::modal::NETWORK_OWNER;
 use crate::page::network::readouts::{stability_of_modes, who};
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::lines::{draw_bode, draw_line_chart, LineChart, LineSeries};

@@ -20,8 +20,9 @@ mod draw;
 mod export;
 
 use super::App;
+use crate::analysis::compat::{network_modes, NetLinearisation, NetMode};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::network::modal::{linearise_network, network_modes, NetLinearisation, NetMode};
+use crate::analysis::network::modal::linearise_network;
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
