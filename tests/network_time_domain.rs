@@ -2,7 +2,7 @@
 //! model, a small step's oscillation is the rightmost eigenvalue, a
 //! diverging run names the device, a trip switches a line out.
 
-use hvc::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance, NetSimOptions};
+use hvc::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance};
 use hvc::analysis::timedomain::{simulate, SimOptions};
 use hvc::model::network::presets::network_preset;
 use hvc::model::network::NetworkSpec;
@@ -16,7 +16,7 @@ fn one_device_network_run_equals_the_single_device_run() {
         let sc = preset("paper-demo", mode).unwrap();
         let single = simulate(&Params::from_scenario(&sc).unwrap(), &SimOptions::from_scenario(&sc)).unwrap();
         let spec = NetworkSpec::from_single(&sc);
-        let opts = NetSimOptions::from_spec(&spec);
+        let opts = SimOptions::from_spec(&spec);
         assert_eq!(opts.disturbance, NetDisturbance::Param { path: "lines.line.Zg".into(), to: sc.step.zg_to });
         let net = simulate_network(&spec, &opts).unwrap();
         assert_eq!(single.samples.len(), net.samples.len(), "{mode}");
@@ -37,7 +37,7 @@ fn one_device_network_run_equals_the_single_device_run() {
 fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
     // The feeder just past its boundary: a slowly growing 21 Hz mode.
     let spec = network_preset("net-feeder").unwrap().with_param("devices.gfm.S", 800.0).unwrap();
-    let mut opts = NetSimOptions::from_spec(&spec);
+    let mut opts = SimOptions::from_spec(&spec);
     opts.disturbance = NetDisturbance::Param { path: "lines.Lfeed.Zg".into(), to: 0.701 };
     opts.t_end = 4.0;
     let run = simulate_network(&spec, &opts).unwrap();
@@ -56,7 +56,7 @@ fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
 #[test]
 fn a_diverging_network_run_stops_and_names_the_device() {
     let spec = network_preset("net-feeder").unwrap();
-    let mut opts = NetSimOptions::from_spec(&spec);
+    let mut opts = SimOptions::from_spec(&spec);
     opts.disturbance = NetDisturbance::Param { path: "devices.gfm.S".into(), to: 250.0 };
     opts.t_end = 4.0;
     let run = simulate_network(&spec, &opts).unwrap();
@@ -71,7 +71,7 @@ fn a_diverging_network_run_stops_and_names_the_device() {
 #[test]
 fn a_line_trip_switches_the_line_out_and_the_ring_settles() {
     let spec = network_preset("net-ring").unwrap();
-    let opts = NetSimOptions::from_spec(&spec);
+    let opts = SimOptions::from_spec(&spec);
     assert_eq!(opts.disturbance, NetDisturbance::Trip { line: "L31".into() });
     let run = simulate_network(&spec, &opts).unwrap();
     assert!(run.diverged.is_none());

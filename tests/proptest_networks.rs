@@ -8,7 +8,8 @@ use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::modal::modes;
 use hvc::analysis::network::modal::linearise_network;
 use hvc::analysis::network::port::cut_at_bus;
-use hvc::analysis::timedomain::network::{simulate_network, NetDisturbance, NetSimOptions};
+use hvc::analysis::timedomain::network::{simulate_network, NetDisturbance};
+use hvc::analysis::timedomain::SimOptions;
 use hvc::model::network::NetworkSpec;
 use proptest::prelude::*;
 
@@ -114,7 +115,7 @@ proptest! {
                         let _ = c.gnc(16);
                     }
                 }
-                let mut opts = NetSimOptions::from_spec(&spec);
+                let mut opts = SimOptions::from_spec(&spec);
                 opts.dt_out = 1e-3;
                 if let Ok(run) = simulate_network(&spec, &opts) {
                     prop_assert!(run.samples.iter().all(|s| s.devices.iter().all(|d| d.p.is_finite())));
@@ -137,7 +138,7 @@ proptest! {
         if let Ok(s) = spec.with_param(known[pick], value) {
             let _ = linearise_network(&s);
         }
-        let mut o = NetSimOptions::from_spec(&spec);
+        let mut o = SimOptions::from_spec(&spec);
         o.disturbance = NetDisturbance::Param { path: known[pick].to_string(), to: value };
         o.t_end = 0.02;
         o.t_step = 0.01;

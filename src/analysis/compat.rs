@@ -2,7 +2,9 @@
 //! written against them (the page and web views being rewritten in
 //! parallel) compiles until the merge. To be removed at the merge of
 //! issue 18: use [`crate::analysis::modal`]'s `Linearisation<S>`,
-//! `ModeInfo`, `modes` and `mode` directly.
+//! `ModeInfo`, `modes` and `mode`, and
+//! [`crate::analysis::timedomain`]'s `SimRun<S>`, `SimOptions<D>`,
+//! `Divergence` directly.
 
 use crate::analysis::modal::{Linearisation, ModeInfo};
 use crate::model::network::NetworkSystem;
@@ -15,3 +17,15 @@ pub type NetLinearisation = Linearisation<NetworkSystem>;
 pub type NetMode = ModeInfo;
 
 pub use crate::analysis::modal::{mode as network_mode, modes as network_modes};
+
+/// Old name of `SimOptions<NetDisturbance>`.
+pub type NetSimOptions = crate::analysis::timedomain::SimOptions<crate::analysis::timedomain::network::NetDisturbance>;
+
+/// Old name of `SimRun<NetworkSystem>`.
+pub type NetSimRun = crate::analysis::timedomain::SimRun<NetworkSystem>;
+
+/// Old name of the one [`crate::analysis::timedomain::Divergence`].
+pub type NetDivergence = crate::analysis::timedomain::Divergence;
+
+/// Old name of [`crate::analysis::timedomain::network::DeviceSamples`].
+pub type NetSample = crate::analysis::timedomain::network::DeviceSamples;

@@ -107,8 +107,8 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
         })),
         "fft_peak_hz": rep.oscillation.fft_peak_hz,
         "diverged": rep.diverged.is_some(),
-        "diverged_at": rep.diverged.map(|d| d.t),
-        "reason": rep.diverged.map(|d| d.reason.to_string()),
+        "diverged_at": rep.diverged.as_ref().map(|d| d.t),
+        "reason": rep.diverged.as_ref().map(|d| d.reason.to_string()),
         "divergence": rep.diverged,
         "linear_prediction": rep.linear,
         "operating_point_before": rep.before,
@@ -129,7 +129,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
 /// `--trip LINE`, at `--t-step`), the report, and per-device waveforms as
 /// CSV on request.
 fn network(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
-    use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance, NetSimOptions};
+    use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance};
     let num = |name: &str| -> Result<Option<f64>, CliError> {
         args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
     };
@@ -137,7 +137,7 @@ fn network(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
     if let Some(t) = num("T")? {
         spec.sim.t = t;
     }
-    let mut opts = NetSimOptions::from_spec(&spec);
+    let mut opts = SimOptions::from_spec(&spec);
     match (args.get("param"), num("to")?, args.get("trip")) {
         (Some(p), Some(to), None) => {
             spec.get_param(p)?;

@@ -83,18 +83,31 @@ impl fmt::Display for DivergenceReason {
     }
 }
 
-/// When and why a run diverged.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+/// When, where and why a run diverged (a single device's run is a
+/// one-device run: its device is named as in its one-device network).
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Divergence {
     /// s.
     pub t: f64,
+    /// The device whose limit tripped (`None`: the whole state, e.g. the
+    /// integrator's step collapsed or a state became non-finite).
+    pub device: Option<String>,
     /// Why.
     pub reason: DivergenceReason,
 }
 
 impl Divergence {
-    /// A divergence record.
+    /// A divergence of the whole state (no one device to blame).
     pub fn new(t: f64, reason: DivergenceReason) -> Divergence {
-        Divergence { t, reason }
+        Divergence { t, device: None, reason }
+    }
+}
+
+impl fmt::Display for Divergence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.device {
+            Some(d) => write!(f, "{d} at t = {:.4} s: {}", self.t, self.reason),
+            None => write!(f, "t = {:.4} s: {}", self.t, self.reason),
+        }
     }
 }

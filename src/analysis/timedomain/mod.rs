@@ -26,22 +26,25 @@ pub use sample::{sample, Sample};
 
 use super::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats, StepRecord};
 use crate::model::error::ModelError;
-use crate::model::operating_point::{solve, OperatingPoint};
+use crate::model::operating_point::solve;
 use crate::model::params::Params;
 use crate::model::scenario::Scenario;
+use crate::model::network::spec::SINGLE_DEVICE;
+use crate::model::small_signal::SmallSignalSystem;
 use crate::model::system::InverterSystem;
 use serde::Serialize;
 use std::fmt;
 
-/// Settings of one run.
+/// Settings of one run, of a single device (the default: its disturbances
+/// are [`Disturbance`]) or of a network (`SimOptions<NetDisturbance>`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct SimOptions {
+pub struct SimOptions<D = Disturbance> {
     /// Run length, s.
     pub t_end: f64,
     /// Time of the disturbance, s (at or beyond `t_end`: none happens).
     pub t_step: f64,
     /// What happens at `t_step`.
-    pub disturbance: Disturbance,
+    pub disturbance: D,
     /// Output sample interval, s.
     pub dt_out: f64,
     /// Integrator tolerance: relative, and absolute in pu of each state's
@@ -102,19 +105,34 @@ impl From<ModelError> for SimError {
     }
 }
 
-/// A finished run.
+/// A system that can be run in the time domain: what one output sample of
+/// it holds. The single device records its full state reading
+/// ([`Sample`]); a network each device's P, Q, |v| and frequency
+/// ([`network::DeviceSamples`]).
+pub trait Simulated: SmallSignalSystem {
+    /// One output sample.
+    type Sample: Clone + std::fmt::Debug + PartialEq + Serialize;
+}
+
+impl Simulated for InverterSystem {
+    type Sample = Sample;
+}
+
+/// A finished run of a single device (the default) or a network.
 #[derive(Clone, Debug)]
-pub struct SimRun {
+pub struct SimRun<S: Simulated = InverterSystem> {
+    /// Device names (the single device: its one-device network's name).
+    pub devices: Vec<String>,
     /// Samples `k dt_out`, `k = 0, 1, ...` up to `t_end` or the divergence.
-    pub samples: Vec<Sample>,
+    pub samples: Vec<S::Sample>,
     /// `Some` if the run stopped early.
     pub diverged: Option<Divergence>,
     /// The operating point the run starts from.
-    pub before: OperatingPoint,
+    pub before: S::OperatingPoint,
     /// The system before the disturbance.
-    pub pre_system: InverterSystem,
+    pub pre_system: S,
     /// The system after it (new line or new setpoints).
-    pub post_system: InverterSystem,
+    pub post_system: S,
     /// Initial state (an equilibrium of `pre_system`).
     pub x0: Vec<f64>,
     /// State at the last accepted step.
@@ -125,7 +143,7 @@ pub struct SimRun {
     pub stats: Stats,
 }
 
-pub(crate) fn check_options(o: &SimOptions) -> Result<(), SimError> {
+pub(crate) fn check_options<D>(o: &SimOptions<D>) -> Result<(), SimError> {
     let bad = |name, value, expected| Err(SimError::BadOption { name, value, expected });
     if !(o.t_end > 0.0 && o.t_end <= 60.0) {
         return bad("sim.T", o.t_end, "in (0, 60] s");
@@ -186,7 +204,10 @@ impl Recorder {
         self.x_last.copy_from_slice(r.y1);
         match self.check(sys, r.y1) {
             Some(reason) => {
-                self.diverged = Some(Divergence::new(r.t1, reason));
+                // A limit names the device, as in its one-device network; a
+                // non-finite state is the whole state's.
+                let device = (reason != DivergenceReason::NonFinite).then(|| SINGLE_DEVICE.to_string());
+                self.diverged = Some(Divergence { t: r.t1, device, reason });
                 Flow::Stop
             }
             None => Flow::Continue,
@@ -273,6 +294,7 @@ pub fn simulate(params: &Params, opts: &SimOptions) -> Result<SimRun, SimError> 
         }
     }
     Ok(SimRun {
+        devices: vec![SINGLE_DEVICE.into()],
         samples: rec.samples,
         diverged: rec.diverged,
         before,

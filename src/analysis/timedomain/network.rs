@@ -7,7 +7,7 @@
 // `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{DivergenceReason, Limits, SimError, DEFAULT_DT_OUT, DEFAULT_TOL};
+use super::{Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
@@ -37,25 +37,9 @@ pub enum NetDisturbance {
     Trip { line: String },
 }
 
-/// Settings of a network run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct NetSimOptions {
-    /// s.
-    pub t_end: f64,
-    /// s.
-    pub t_step: f64,
-    pub disturbance: NetDisturbance,
-    /// Output interval, s.
-    pub dt_out: f64,
-    /// Integrator tolerance (relative; absolute in pu of each state's scale).
-    pub tol: f64,
-    /// Divergence bounds, applied to every device on its own base.
-    pub limits: Limits,
-}
-
-impl NetSimOptions {
+impl SimOptions<NetDisturbance> {
     /// The scenario's `step` and `sim.T`, default output grid and tolerance.
-    pub fn from_spec(spec: &NetworkSpec) -> NetSimOptions {
+    pub fn from_spec(spec: &NetworkSpec) -> SimOptions<NetDisturbance> {
         let (t_step, disturbance) = match &spec.step {
             None => (spec.sim.t, NetDisturbance::None),
             Some(st) => match (&st.param, st.to, &st.trip) {
@@ -64,7 +48,7 @@ impl NetSimOptions {
                 _ => (st.t, NetDisturbance::None),
             },
         };
-        NetSimOptions {
+        SimOptions {
             t_end: spec.sim.t,
             t_step,
             disturbance,
@@ -86,49 +70,17 @@ pub struct DeviceSample {
     pub w: f64,
 }
 
-/// One output time.
+/// One output time of a network run: every device's sample.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct NetSample {
+pub struct DeviceSamples {
     /// s.
     pub t: f64,
     /// In device order.
     pub devices: Vec<DeviceSample>,
 }
 
-/// When, where and why a network run diverged.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct NetDivergence {
-    /// s.
-    pub t: f64,
-    /// The device whose limit tripped (`None`: the whole state, e.g. the
-    /// integrator's step collapsed).
-    pub device: Option<String>,
-    pub reason: DivergenceReason,
-}
-
-impl std::fmt::Display for NetDivergence {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match &self.device {
-            Some(d) => write!(f, "{d} at t = {:.4} s: {}", self.t, self.reason),
-            None => write!(f, "t = {:.4} s: {}", self.t, self.reason),
-        }
-    }
-}
-
-/// A finished network run.
-#[derive(Clone, Debug)]
-pub struct NetSimRun {
-    /// Device names, the order of every sample's `devices`.
-    pub devices: Vec<String>,
-    pub samples: Vec<NetSample>,
-    pub diverged: Option<NetDivergence>,
-    pub before: NetworkOperatingPoint,
-    pub pre_system: NetworkSystem,
-    pub post_system: NetworkSystem,
-    pub x0: Vec<f64>,
-    pub x_end: Vec<f64>,
-    pub t_last: f64,
-    pub stats: Stats,
+impl Simulated for NetworkSystem {
+    type Sample = DeviceSamples;
 }
 
 /// The system after the disturbance: the same states, references frozen
@@ -245,15 +197,8 @@ fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option
 /// `opts.t_step`. A diverging run is a result (samples to the divergence,
 /// and where and why); bad settings and a missing operating point are
 /// errors.
-pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetSimRun, SimError> {
-    super::check_options(&super::SimOptions {
-        t_end: opts.t_end,
-        t_step: opts.t_step,
-        disturbance: super::Disturbance::None,
-        dt_out: opts.dt_out,
-        tol: opts.tol,
-        limits: opts.limits,
-    })?;
+pub fn simulate_network(spec: &NetworkSpec, opts: &SimOptions<NetDisturbance>) -> Result<SimRun<NetworkSystem>, SimError> {
+    super::check_options(opts)?;
     let np = NetworkParams::from_spec(spec)?;
     let (sys0, x0, before) = solve_network(&np)?;
     let sys1 = post_disturbance_network(spec, &sys0, &opts.disturbance)?;
@@ -261,8 +206,8 @@ pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetS
     let n_out = (opts.t_end / opts.dt_out + 1e-9).floor() as usize + 1;
     let delta0: Vec<f64> = sys0.devices.iter().map(|d| x0[d.offset + d.sys.layout.delta]).collect();
     let mut samples = Vec::with_capacity(n_out);
-    samples.push(NetSample { t: 0.0, devices: device_samples(&sys0, &x0) });
-    let mut diverged: Option<NetDivergence> = None;
+    samples.push(DeviceSamples { t: 0.0, devices: device_samples(&sys0, &x0) });
+    let mut diverged: Option<Divergence> = None;
     let mut stats = Stats::default();
     let mut y = x0.clone();
     let mut t = 0.0;
@@ -290,13 +235,13 @@ pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetS
                     break;
                 }
                 r.interpolate(tk, &mut buf);
-                samples.push(NetSample { t: tk, devices: device_samples(sys, &buf) });
+                samples.push(DeviceSamples { t: tk, devices: device_samples(sys, &buf) });
                 next_k += 1;
             }
             t_last = r.t1;
             match check(sys, r.y1, &delta0, &opts.limits) {
                 Some((device, reason)) => {
-                    diverged = Some(NetDivergence { t: r.t1, device, reason });
+                    diverged = Some(Divergence { t: r.t1, device, reason });
                     Flow::Stop
                 }
                 None => Flow::Continue,
@@ -315,11 +260,11 @@ pub fn simulate_network(spec: &NetworkSpec, opts: &NetSimOptions) -> Result<NetS
                     IntegratorError::NonFiniteStart => (t_last, DivergenceReason::NonFinite),
                     IntegratorError::BadOption { .. } => return Err(SimError::Integrator(e)),
                 };
-                diverged = Some(NetDivergence { t: te, device: None, reason });
+                diverged = Some(Divergence { t: te, device: None, reason });
             }
         }
     }
-    Ok(NetSimRun {
+    Ok(SimRun {
         devices: sys0.devices.iter().map(|d| d.name.clone()).collect(),
         samples,
         diverged,
@@ -387,13 +332,13 @@ pub struct NetSimReport {
     pub linear_stable: Option<bool>,
     /// Per device, the dominant oscillation of its P after the step.
     pub oscillations: Vec<DeviceOscillation>,
-    pub diverged: Option<NetDivergence>,
+    pub diverged: Option<Divergence>,
     pub stats: Stats,
 }
 
 /// Reads a finished network run (see [`NetSimReport`]); the window starts
 /// 50 ms after the step, as for a single device.
-pub fn analyse_network(run: &NetSimRun, opts: &NetSimOptions) -> NetSimReport {
+pub fn analyse_network(run: &SimRun<NetworkSystem>, opts: &SimOptions<NetDisturbance>) -> NetSimReport {
     let (after, after_error, lin) = match find_network_equilibrium(&run.post_system, &run.x0) {
         Ok(x) => {
             let (res, _) = network_residual(&run.post_system, &x);
@@ -405,7 +350,7 @@ pub fn analyse_network(run: &NetSimRun, opts: &NetSimOptions) -> NetSimReport {
     let t_last = run.samples.last().map_or(0.0, |s| s.t);
     let skip = (0.25 * (t_last - opts.t_step)).clamp(0.0, 0.05);
     let t_from = opts.t_step + skip;
-    let win: Vec<&NetSample> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
+    let win: Vec<&DeviceSamples> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
     let t0 = win.first().map_or(t_from, |s| s.t);
     let oscillations = run
         .devices

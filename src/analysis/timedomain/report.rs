@@ -96,7 +96,7 @@ pub fn analyse(run: &SimRun, opts: &SimOptions) -> SimReport {
         after_error,
         linear,
         oscillation,
-        diverged: run.diverged,
+        diverged: run.diverged.clone(),
         stats: run.stats,
     }
 }
