@@ -19,7 +19,7 @@ use super::compute::{locus, locus_model, Crossing, Locus};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
 use crate::analysis::sweep::relative_tol;
-use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetSimOptions};
+use crate::analysis::timedomain::network::{analyse_network, simulate_network};
 use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
@@ -264,7 +264,7 @@ fn net_locus(spec_json: &str, path: &str, from: f64, to: f64, n: usize) -> (Vec<
 /// JSON.
 fn net_td(spec_json: &str) -> (Vec<f64>, String) {
     let run = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string()).and_then(|spec| {
-        let opts = NetSimOptions::from_spec(&spec);
+        let opts = SimOptions::from_spec(&spec);
         simulate_network(&spec, &opts).map_err(|e| e.to_string()).map(|run| {
             let rep = analyse_network(&run, &opts);
             (run, rep)
