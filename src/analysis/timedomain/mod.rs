@@ -26,10 +26,10 @@ pub use sample::{sample, Sample};
 
 use super::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats, StepRecord};
 use crate::model::error::ModelError;
+use crate::model::network::spec::SINGLE_DEVICE;
 use crate::model::operating_point::solve;
 use crate::model::params::Params;
 use crate::model::scenario::Scenario;
-use crate::model::network::spec::SINGLE_DEVICE;
 use crate::model::small_signal::SmallSignalSystem;
 use crate::model::system::InverterSystem;
 use serde::Serialize;

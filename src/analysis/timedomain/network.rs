@@ -7,7 +7,9 @@
 // `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
+use super::{
+    Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL,
+};
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
@@ -197,7 +199,10 @@ fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option
 /// `opts.t_step`. A diverging run is a result (samples to the divergence,
 /// and where and why); bad settings and a missing operating point are
 /// errors.
-pub fn simulate_network(spec: &NetworkSpec, opts: &SimOptions<NetDisturbance>) -> Result<SimRun<NetworkSystem>, SimError> {
+pub fn simulate_network(
+    spec: &NetworkSpec,
+    opts: &SimOptions<NetDisturbance>,
+) -> Result<SimRun<NetworkSystem>, SimError> {
     super::check_options(opts)?;
     let np = NetworkParams::from_spec(spec)?;
     let (sys0, x0, before) = solve_network(&np)?;
