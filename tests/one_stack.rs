@@ -91,3 +91,23 @@ fn the_single_device_and_its_one_device_network_give_the_same_linearisation() {
         }
     }
 }
+
+#[test]
+fn a_diverging_single_device_run_names_its_device_as_its_one_device_network_run_does() {
+    use hvc::analysis::timedomain::network::simulate_network;
+    use hvc::analysis::timedomain::{simulate, SimOptions};
+    // P = 0.5 pu is beyond the transfer limit of Zg = 1.5 pu: loss of
+    // synchronism after the grid step.
+    let mut sc = preset("paper-demo", Mode::GFL).unwrap();
+    sc.zg = 0.7;
+    sc.step.zg_to = 1.5;
+    let single = simulate(&Params::from_scenario(&sc).unwrap(), &SimOptions::from_scenario(&sc)).unwrap();
+    let spec = NetworkSpec::from_single(&sc);
+    let net = simulate_network(&spec, &SimOptions::from_spec(&spec)).unwrap();
+    assert_eq!(single.devices, net.devices);
+    let (ds, dn) = (single.diverged.expect("single diverges"), net.diverged.expect("network diverges"));
+    assert_eq!(ds.device.as_deref(), Some("inv"));
+    assert_eq!(ds.device, dn.device);
+    assert_eq!(std::mem::discriminant(&ds.reason), std::mem::discriminant(&dn.reason), "{ds} vs {dn}");
+    assert!((ds.t - dn.t).abs() < 1e-3, "{ds} vs {dn}");
+}
