@@ -13,6 +13,7 @@ pub mod plant;
 pub mod presets;
 pub mod scalar;
 pub mod scenario;
+pub mod small_signal;
 pub mod system;
 
 pub use dynamics::Dynamics;
@@ -22,4 +23,5 @@ pub use operating_point::OperatingPoint;
 pub use params::Params;
 pub use scalar::Scalar;
 pub use scenario::Scenario;
+pub use small_signal::{Owner, SmallSignalSystem, SystemParams};
 pub use system::InverterSystem;
