@@ -22,7 +22,7 @@ use crate::model::error::ModelError;
 use crate::model::operating_point::{solve, OperatingPoint};
 use crate::model::params::{Base, Params};
 use crate::model::plant::GridLine;
-use crate::model::{InverterSystem, Scalar};
+use crate::model::{Device, InverterSystem, Scalar};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -92,6 +92,23 @@ impl PortDevice for InverterSystem {
         let mut s = self.layout.scales(&self.params);
         s.truncate(self.layout.n - 2);
         s
+    }
+}
+
+/// A device alone seen from its PCC: all its states, driven by the
+/// current it sends out.
+impl PortDevice for Device {
+    fn port_dim(&self) -> usize {
+        self.layout.n
+    }
+    fn port_rhs<T: Scalar>(&self, x: &[T], i: [T; 2], dx: &mut [T]) {
+        self.rhs(x, i, dx);
+    }
+    fn port_voltage<T: Scalar>(&self, x: &[T]) -> [T; 2] {
+        self.pcc_voltage_grid(x)
+    }
+    fn state_scales(&self) -> Vec<f64> {
+        self.scales()
     }
 }
 

@@ -1,6 +1,7 @@
 //! The physical model: parameters, control parts, the state equation and the
 //! operating point. Pure Rust, SI units inside.
 
+pub mod device;
 pub mod error;
 pub mod mode;
 pub mod network;
@@ -14,6 +15,7 @@ pub mod scalar;
 pub mod scenario;
 pub mod system;
 
+pub use device::Device;
 pub use error::ModelError;
 pub use mode::{AxisLoop, Mode, SyncKind};
 pub use operating_point::OperatingPoint;

@@ -2,9 +2,10 @@
 //! (MODEL.md section 5), and the equilibrium state vector of the closed loop.
 
 use super::error::ModelError;
-use super::params::{DelayKind, Params, PowerPoint};
+use super::device::{Device, InverterParts};
+use super::params::Params;
 use super::scenario::OpSpec;
-use super::system::{InverterSystem, Setpoints, StateLayout};
+use super::system::InverterSystem;
 use super::Dynamics;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -91,7 +92,9 @@ pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoin
     let z = Complex64::new(params.line.rg, b.w0 * params.line.lg);
     let vc = pcc_voltage(params)?;
     let ig = (vc - b.vdq) / z;
-    let (sys, x) = init_device(params, vc, ig);
+    let (device, mut x) = Device::init(params, vc, ig);
+    let sys = InverterSystem::on_line(device);
+    x.extend([ig.re, ig.im]);
     let (residual, worst) = scaled_residual(&sys, &x);
     if !(residual <= RESIDUAL_TOL) {
         return Err(ModelError::Residual { max_scaled: residual, state: sys.layout.names[worst].to_string() });
@@ -100,74 +103,8 @@ pub fn solve(params: &Params) -> Result<(InverterSystem, Vec<f64>, OperatingPoin
     Ok((sys, x, op))
 }
 
-/// A device's steady state from its terminal quantities alone: the PCC
-/// voltage `vc` and the current `ig` it sends into the network (both grid
-/// frame, dq V and A). Frame on `vc` (MODEL.md section 5), references
-/// frozen from these quantities, integrators at whatever makes the
-/// device's `f` zero. Returns the system and its state in the
-/// single-device layout (device states, then `ig` as the line current).
-/// This is the device's own initialisation: the single-device solver and
-/// the network solver both call it.
-pub fn init_device(params: &Params, vc: Complex64, ig: Complex64) -> (InverterSystem, Vec<f64>) {
-    let b = params.base;
-    let f = params.filter;
-    let g = params.gains;
-    let w0 = b.w0;
-    let j = Complex64::i();
-    let il = ig + j * w0 * f.cf * vc;
-    let vi = vc + (f.rf + j * w0 * f.lf) * il;
-    let delta0 = vc.arg();
-    let rot = Complex64::from_polar(1.0, -delta0);
-    let (vc_c, il_c, vi_c, ig_c) = (vc * rot, il * rot, vi * rot, ig * rot);
-    let i_m = match params.p_meas {
-        PowerPoint::Pcc => ig_c,
-        PowerPoint::Inverter => il_c,
-    };
-    let s_m = vc_c * i_m.conj() * b.kp;
-    let setpoints = Setpoints { id: il_c.re, iq: il_c.im, vd: vc_c.norm(), pset: s_m.re, qset: s_m.im, id0: il_c.re };
-
-    let layout = StateLayout::new(params);
-    let mut x = vec![0.0; layout.n];
-    x[layout.il] = il_c.re;
-    x[layout.il + 1] = il_c.im;
-    x[layout.vc] = vc_c.re;
-    x[layout.vc + 1] = vc_c.im;
-    if let (Some(u), DelayKind::Pade1 | DelayKind::Lag1) = (layout.u, params.delay) {
-        x[u] = vi_c.re;
-        x[u + 1] = vi_c.im;
-    }
-    // v* = v_i at equilibrium; the integrators hold what the P terms and the
-    // feed-forward and decoupling terms do not.
-    x[layout.gi] = vi_c.re - g.vff * vc_c.re + g.dec * w0 * f.lf * il_c.im;
-    x[layout.gi + 1] = vi_c.im - g.vff * vc_c.im - g.dec * w0 * f.lf * il_c.re;
-    if let Some(k) = layout.gv_d {
-        x[k] = il_c.re;
-    }
-    if let Some(k) = layout.gv_q {
-        x[k] = il_c.im;
-    }
-    x[layout.sync] = match params.mode.sync {
-        super::mode::SyncKind::Droop => w0,
-        super::mode::SyncKind::Pll => 0.0,
-    };
-    if let Some(k) = layout.w_pll {
-        x[k] = w0;
-    }
-    if let Some(k) = layout.qf {
-        x[k] = setpoints.qset;
-    }
-    if let Some(k) = layout.pf {
-        x[k] = setpoints.pset;
-    }
-    x[layout.delta] = delta0;
-    x[layout.ig] = ig.re;
-    x[layout.ig + 1] = ig.im;
-    (InverterSystem { params: params.clone(), layout, setpoints }, x)
-}
-
-/// A device's terminal reading at state `x` (single-device layout: the
-/// last two entries are the current it sends out, grid frame), pu of its
-/// own base.
+/// A device's terminal reading (from its states and the current it sends
+/// out, grid frame), pu of its own base.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Terminal {
     /// Active and reactive power at the measurement point, pu.
@@ -183,17 +120,29 @@ pub struct Terminal {
     pub v_inv: f64,
 }
 
-/// The terminal reading of a device at `x` (see [`Terminal`]).
+/// The terminal reading of the single-device system at `x` (see
+/// [`Terminal`]).
 pub fn terminal(sys: &InverterSystem, x: &[f64]) -> Terminal {
-    let p = &sys.params;
+    let k = sys.layout.ig;
+    terminal_of(&sys.params, &sys.layout.device.parts, x, [x[k], x[k + 1]])
+}
+
+/// The terminal reading of a device at `x`: its states followed by the
+/// current it sends out, grid frame (see [`Terminal`]).
+pub fn device_terminal(device: &Device, x: &[f64]) -> Terminal {
+    let n = device.layout.n;
+    terminal_of(&device.params, &device.layout.parts, x, [x[n], x[n + 1]])
+}
+
+fn terminal_of(p: &Params, parts: &InverterParts, x: &[f64], ig: [f64; 2]) -> Terminal {
     let b = &p.base;
-    let l = &sys.layout;
-    let (pm, qm, _) = sys.power_and_frequency(x);
-    let vc_g = sys.pcc_voltage_grid(x);
+    let (pm, qm, _) = parts.power_and_frequency(p, x, ig);
+    let vc_g = parts.pcc_voltage_grid(x);
     let vc = Complex64::new(vc_g[0], vc_g[1]);
-    let (s, c) = x[l.delta].sin_cos();
-    let il = Complex64::new(x[l.il], x[l.il + 1]) * Complex64::new(c, s);
-    let ig = Complex64::new(x[l.ig], x[l.ig + 1]);
+    let (s, c) = x[parts.sync.delta].sin_cos();
+    let k = parts.filter.il;
+    let il = Complex64::new(x[k], x[k + 1]) * Complex64::new(c, s);
+    let ig = Complex64::new(ig[0], ig[1]);
     let vi = vc + Complex64::new(p.filter.rf, b.w0 * p.filter.lf) * il;
     Terminal {
         p: pm / b.sbase,

@@ -19,7 +19,7 @@ use crate::model::network::init::{describe, network_residual, solve_network, Net
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
 use crate::model::operating_point::RESIDUAL_TOL;
-use crate::model::system::StateLayout;
+use crate::model::device::DeviceLayout;
 use crate::model::Dynamics;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -165,7 +165,7 @@ pub fn post_disturbance_network(
             post.v_grid = np.v_grid;
             for (k, dev) in post.devices.iter_mut().enumerate() {
                 let p = np.devices[k].params.clone();
-                if StateLayout::new(&p) != dev.sys.layout {
+                if DeviceLayout::new(&p) != dev.sys.layout {
                     return Err(SimError::Model(ModelError::Network {
                         key: "step.param".into(),
                         message: format!(

@@ -1,5 +1,5 @@
 //! The network's operating point: the power flow, then each device's
-//! states from its own PCC voltage and current ([`init_device`]), floating
+//! states from its own PCC voltage and current ([`Device::init`]), floating
 //! bus voltages and line currents from the solution, and the check that
 //! the whole `f(x0)` is zero.
 
@@ -7,7 +7,8 @@ use super::powerflow::{power_flow, PowerFlow};
 use super::resolve::NetworkParams;
 use super::system::{NetBus, NetworkSystem};
 use crate::model::error::ModelError;
-use crate::model::operating_point::{init_device, terminal, Terminal, RESIDUAL_TOL};
+use crate::model::device::Device;
+use crate::model::operating_point::{device_terminal, Terminal, RESIDUAL_TOL};
 use crate::model::Dynamics;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -79,7 +80,7 @@ fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
     for d in &np.devices {
         let vc = pf.v[d.bus] * vdq;
         let ig = pf.i_inj[d.bus] * idq;
-        let (sys, x) = init_device(&d.params, vc, ig);
+        let (sys, x) = Device::init(&d.params, vc, ig);
         devices.push(sys);
         dev_x.push(x);
     }
@@ -97,7 +98,7 @@ fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
     );
     let mut x = vec![0.0; sys.n];
     for (d, xd) in sys.devices.iter().zip(&dev_x) {
-        x[d.offset..d.offset + d.n].copy_from_slice(&xd[..d.n]);
+        x[d.offset..d.offset + d.n].copy_from_slice(xd);
     }
     for (k, bus) in sys.buses.iter().enumerate() {
         if let Some(o) = bus.offset {
@@ -141,7 +142,7 @@ pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) ->
         .map(|(d, xd)| DeviceOperatingPoint {
             name: d.name.clone(),
             bus: sys.buses[d.bus].name.clone(),
-            terminal: terminal(&d.sys, xd),
+            terminal: device_terminal(&d.sys, xd),
         })
         .collect();
     let buses = sys

@@ -1,19 +1,19 @@
 //! The network state equation: every device's own equation
-//! ([`InverterSystem::device_rhs`], fed the current it sends into the
-//! network), Kirchhoff's current law at floating buses and the RL line
-//! equation ([`branch_rhs`]) of every line. One `f` for the whole network;
+//! ([`Device::rhs`], fed the current it sends into the network),
+//! Kirchhoff's current law at floating buses and the RL line equation
+//! ([`branch_rhs`]) of every line. One `f` for the whole network;
 //! linearisation, admittance and time domain all evaluate it.
 //!
-//! State order: each device's states (its single-device layout without the
-//! line current), then the floating-bus voltages `v_D, v_Q` (V, grid
-//! frame), then the line currents `i_D, i_Q` (A, grid frame, from -> to).
-//! With one device and one line this is exactly the single-device model.
+//! State order: each device's states (its own layout), then the
+//! floating-bus voltages `v_D, v_Q` (V, grid frame), then the line
+//! currents `i_D, i_Q` (A, grid frame, from -> to). With one device and
+//! one line this is exactly the single-device model.
 
 use super::resolve::BusKind;
 use crate::model::params::Base;
 use crate::model::plant::{branch_rhs, GridLine};
 use crate::model::scalar::Scalar;
-use crate::model::system::InverterSystem;
+use crate::model::device::Device;
 use crate::model::Dynamics;
 
 /// A device placed in the network.
@@ -24,10 +24,10 @@ pub struct NetDevice {
     pub bus: usize,
     /// First state.
     pub offset: usize,
-    /// Number of states (its layout without the line current).
+    /// Number of its states (its own layout's).
     pub n: usize,
-    /// The device: parameters on its own base, layout, frozen setpoints.
-    pub sys: InverterSystem,
+    /// The device: parameters on its own base, part set, frozen setpoints.
+    pub sys: Device,
 }
 
 /// A bus of the network.
@@ -91,7 +91,7 @@ impl NetworkSystem {
     pub fn assemble(
         base: Base,
         v_grid: f64,
-        devices: Vec<InverterSystem>,
+        devices: Vec<Device>,
         names: Vec<String>,
         buses: Vec<NetBus>,
         lines: Vec<(String, usize, usize, GridLine)>,
@@ -103,12 +103,11 @@ impl NetworkSystem {
         let mut scales = vec![];
         let mut devs = vec![];
         for (k, (sys, name)) in devices.into_iter().zip(names).enumerate() {
-            let nd = sys.layout.n - 2;
-            let s = sys.layout.scales(&sys.params);
-            for (state, scale) in sys.layout.names.iter().zip(&s).take(nd) {
+            let nd = sys.layout.n;
+            for (state, scale) in sys.layout.names.iter().zip(sys.scales()) {
                 state_names.push(format!("{name}.{state}"));
                 owners.push(Owner::Device(k));
-                scales.push(*scale);
+                scales.push(scale);
             }
             devs.push(NetDevice { name, bus: device_bus[k], offset: n, n: nd, sys });
             n += nd;
@@ -179,7 +178,7 @@ impl NetworkSystem {
     }
 
     /// Every device's states with the current it sends into the network
-    /// appended (the single-device layout its own methods read), from one
+    /// appended (what [`Device::power_and_frequency`] reads), from one
     /// pass over the buses and lines; also the bus voltages (grid frame, V).
     pub fn device_states(&self, x: &[f64]) -> (Vec<Vec<f64>>, Vec<[f64; 2]>) {
         let v = self.bus_voltages(x);
@@ -239,7 +238,7 @@ impl NetworkSystem {
         let zero = [T::cst(0.0), T::cst(0.0)];
         for d in &self.devices {
             let ig = inj[d.bus].unwrap_or(zero);
-            d.sys.device_rhs(&x[d.offset..d.offset + d.n], ig, &mut dx[d.offset..d.offset + d.n]);
+            d.sys.rhs(&x[d.offset..d.offset + d.n], ig, &mut dx[d.offset..d.offset + d.n]);
         }
         for (k, b) in self.buses.iter().enumerate() {
             if let Some(o) = b.offset {
