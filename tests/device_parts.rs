@@ -14,12 +14,12 @@
 // Native only: the wasm32 build runs the browser tests (web_canvas.rs).
 #![cfg(not(target_arch = "wasm32"))]
 
+use hvc::model::device::DeviceLayout;
 use hvc::model::network::init::solve_network;
 use hvc::model::network::{NetworkParams, NetworkSpec};
 use hvc::model::operating_point::solve;
 use hvc::model::options::{DelayKind, PowerPoint};
 use hvc::model::presets::preset;
-use hvc::model::device::DeviceLayout;
 use hvc::model::system::StateLayout;
 use hvc::model::{AxisLoop, Dynamics, Mode, Params, SyncKind};
 use num_complex::Complex64;
@@ -160,7 +160,8 @@ fn the_index_view_points_at_the_named_states() {
         assert_eq!(at(l.sync), sync, "{name}");
         assert_eq!(at(l.delta), "delta", "{name}");
         assert_eq!((at(l.ig), at(l.ig + 1), l.n), ("i_gD", "i_gQ", l.ig + 2), "{name}");
-        let optional = [(l.u, "u_d"), (l.gv_d, "gv_d"), (l.gv_q, "gv_q"), (l.w_pll, "w_pll"), (l.qf, "qf"), (l.pf, "pf")];
+        let optional =
+            [(l.u, "u_d"), (l.gv_d, "gv_d"), (l.gv_q, "gv_q"), (l.w_pll, "w_pll"), (l.qf, "qf"), (l.pf, "pf")];
         for (k, want) in optional {
             assert_eq!(k.map(at), l.names.contains(&want).then_some(want), "{name}: {want}");
         }

@@ -1,8 +1,8 @@
 //! The steady state for a requested P, Q (or P, V) at the PCC
 //! (MODEL.md section 5), and the equilibrium state vector of the closed loop.
 
-use super::error::ModelError;
 use super::device::{Device, InverterParts};
+use super::error::ModelError;
 use super::params::Params;
 use super::scenario::OpSpec;
 use super::system::InverterSystem;

@@ -89,7 +89,10 @@ impl StateLayout {
 }
 
 /// The closed-loop system: a device (its parameters, part set and frozen
-/// setpoints) on the line `params.line`, with the layout of both.
+/// setpoints) on the line `params.line`, with the layout of both. The
+/// device's pieces sit flat (`params`, `setpoints`, its part set in
+/// `layout.device`) rather than as one [`Device`] field, since every
+/// analysis reads them as `sys.params`, `sys.setpoints`, `sys.layout`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InverterSystem {
     pub params: Params,

@@ -14,12 +14,12 @@ use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOp
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{rightmost, scale_to_pu};
 use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::model::device::DeviceLayout;
 use crate::model::error::ModelError;
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
 use crate::model::operating_point::RESIDUAL_TOL;
-use crate::model::device::DeviceLayout;
 use crate::model::Dynamics;
 use nalgebra::DMatrix;
 use num_complex::Complex64;

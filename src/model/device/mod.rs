@@ -27,7 +27,7 @@ pub use d_axis::DAxis;
 pub use delay::Delay;
 pub use filter::LcFilter;
 pub use q_axis::QAxis;
-pub use sync::{Frequency, Sync};
+pub use sync::{Frequency, Synchronisation};
 
 use super::params::{Params, PowerPoint};
 use super::scalar::Scalar;
@@ -123,7 +123,7 @@ pub struct InverterParts {
     pub current: CurrentLoop,
     pub d_axis: DAxis,
     pub q_axis: QAxis,
-    pub sync: Sync,
+    pub sync: Synchronisation,
 }
 
 impl InverterParts {
@@ -139,17 +139,17 @@ impl InverterParts {
         let current = CurrentLoop::new(a);
         let gv_d = DAxis::integrator(p, a);
         let gv_q = QAxis::integrator(p, a);
-        let frequency = Sync::frequency(p, a);
+        let frequency = Synchronisation::frequency(p, a);
         let qf = DAxis::droop_filter(p, a);
         let pf = QAxis::power_filter(p, a);
-        let delta = Sync::angle(a);
+        let delta = Synchronisation::angle(a);
         InverterParts {
             filter,
             delay,
             current,
             d_axis: DAxis { gv: gv_d, qf },
             q_axis: QAxis { gv: gv_q, pf },
-            sync: Sync { frequency, delta },
+            sync: Synchronisation { frequency, delta },
         }
     }
 

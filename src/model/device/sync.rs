@@ -21,13 +21,13 @@ pub enum Frequency {
 
 /// The synchronisation part.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Sync {
+pub struct Synchronisation {
     pub frequency: Frequency,
     /// The frame angle `delta` (rad).
     pub delta: usize,
 }
 
-impl Sync {
+impl Synchronisation {
     /// Allocates the frequency states (the synchronisation slot).
     pub(super) fn frequency(p: &Params, a: &mut Alloc) -> Frequency {
         match p.mode.sync {

@@ -6,8 +6,8 @@
 use super::powerflow::{power_flow, PowerFlow};
 use super::resolve::NetworkParams;
 use super::system::{NetBus, NetworkSystem};
-use crate::model::error::ModelError;
 use crate::model::device::Device;
+use crate::model::error::ModelError;
 use crate::model::operating_point::{device_terminal, Terminal, RESIDUAL_TOL};
 use crate::model::Dynamics;
 use num_complex::Complex64;

@@ -10,10 +10,10 @@
 //! one line this is exactly the single-device model.
 
 use super::resolve::BusKind;
+use crate::model::device::Device;
 use crate::model::params::Base;
 use crate::model::plant::{branch_rhs, GridLine};
 use crate::model::scalar::Scalar;
-use crate::model::device::Device;
 use crate::model::Dynamics;
 
 /// A device placed in the network.
