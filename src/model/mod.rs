@@ -1,6 +1,7 @@
 //! The physical model: parameters, control parts, the state equation and the
 //! operating point. Pure Rust, SI units inside.
 
+pub mod device;
 pub mod dynamics;
 pub mod error;
 pub mod mode;
@@ -16,6 +17,7 @@ pub mod scenario;
 pub mod small_signal;
 pub mod system;
 
+pub use device::Device;
 pub use dynamics::Dynamics;
 pub use error::ModelError;
 pub use mode::{AxisLoop, Mode, SyncKind};

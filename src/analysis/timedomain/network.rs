@@ -16,12 +16,12 @@ use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOp
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::{rightmost, scale_to_pu};
 use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::model::device::DeviceLayout;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
 use crate::model::operating_point::RESIDUAL_TOL;
-use crate::model::system::StateLayout;
 use crate::model::Dynamics;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -116,7 +116,7 @@ pub fn post_disturbance_network(
             post.v_grid = np.v_grid;
             for (k, dev) in post.devices.iter_mut().enumerate() {
                 let p = np.devices[k].params.clone();
-                if StateLayout::new(&p) != dev.sys.layout {
+                if DeviceLayout::new(&p) != dev.sys.layout {
                     return Err(SimError::Model(ModelError::network(
                         "step.param",
                         NetworkProblem::StepChangesStates { device: dev.name.clone() },
