@@ -3,7 +3,7 @@
 // `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::SimError;
+use super::error::SimError;
 use crate::model::operating_point::{solve, OperatingPoint};
 use crate::model::params::Params;
 use crate::model::scenario::OpSpec;

@@ -3,8 +3,8 @@
 
 use super::disturbance::Disturbance;
 use super::divergence::Divergence;
+use super::run::{SimOptions, SimRun};
 use super::sample::Sample;
-use super::{SimOptions, SimRun};
 use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;

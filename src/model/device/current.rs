@@ -2,7 +2,7 @@
 //! `gi_d, gi_q`), with voltage feed-forward `vff` and decoupling `dec`,
 //! producing the modulation reference `v*` from the current references.
 
-use super::{Alloc, Signals, Steady};
+use super::signals::{Alloc, Signals, Steady};
 use crate::model::params::{Base, Params};
 use crate::model::scalar::Scalar;
 

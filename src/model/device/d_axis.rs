@@ -3,7 +3,7 @@
 //! with its reference laws, the Q-V droop through the filtered reactive
 //! power `qf` and the virtual resistance `rv`.
 
-use super::{Alloc, Setpoints, Signals};
+use super::signals::{Alloc, Setpoints, Signals};
 use crate::model::mode::AxisLoop;
 use crate::model::params::{Base, Params};
 use crate::model::scalar::Scalar;

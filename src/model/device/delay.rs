@@ -1,7 +1,7 @@
 //! The modulation-delay part: from the current loop's reference `v*` to
 //! the inverter voltage `v_i`, per axis (MODEL.md section 4).
 
-use super::{Alloc, Signals, Steady};
+use super::signals::{Alloc, Signals, Steady};
 use crate::model::params::{Base, DelayKind, Params};
 use crate::model::scalar::Scalar;
 

@@ -2,7 +2,7 @@
 //! (PCC) voltage `v_c`, in the controller frame. Its states are the
 //! device's first four and the signals every other part reads first.
 
-use super::{Alloc, Signals, Steady};
+use super::signals::{Alloc, Signals, Steady};
 use crate::model::params::{Base, Params};
 use crate::model::plant::filter_rhs;
 use crate::model::scalar::Scalar;

@@ -3,7 +3,7 @@
 //! power feedback through the filtered active power `pf`
 //! (`i_q* = iq0 + kqp (pf - P0)`).
 
-use super::{Alloc, Setpoints, Signals};
+use super::signals::{Alloc, Setpoints, Signals};
 use crate::model::mode::AxisLoop;
 use crate::model::params::{Base, Params};
 use crate::model::scalar::Scalar;

@@ -4,7 +4,7 @@
 //! `delta` against the grid frame, which turns the current sent out into
 //! the controller frame.
 
-use super::{Alloc, Setpoints, Signals, Steady};
+use super::signals::{Alloc, Setpoints, Signals, Steady};
 use crate::model::mode::SyncKind;
 use crate::model::params::{Base, Params};
 use crate::model::scalar::Scalar;
