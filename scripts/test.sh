@@ -15,6 +15,10 @@ step() { printf '\n==> [%3ss] %s\n' "$((SECONDS - t0))" "$*" >&2; }
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
+step "no file-level import cycle in src/ (scripts/import-cycles.py, and its self-test)"
+python3 scripts/import-cycles.py --self-test
+python3 scripts/import-cycles.py
+
 step "cargo clippy, native, all targets, -D warnings"
 cargo clippy --all-targets -- -D warnings
 
