@@ -1,12 +1,17 @@
 //! What the page holds and how it reads and writes it, without the browser:
 //! the control catalogue, the page state, its URL form and the parsing of
 //! typed numbers for the four-mode view, and the network view's editor,
-//! URL form, locus catalogue, readouts and diagram data ([`network`]).
-//! Compiled and unit-tested natively; `web/` only wires these to the DOM.
+//! URL form, locus catalogue, readouts and diagram data ([`network`]); the
+//! analyses the page runs ([`compute`]), the worker protocol ([`jobs`]) and
+//! its queue ([`queue`]). Compiled and unit-tested natively; `web/` only
+//! wires these to the DOM and carries the jobs to and from the worker.
 
 pub mod catalogue;
+pub mod compute;
 pub mod design;
 pub mod input;
+pub mod jobs;
 pub mod network;
+pub mod queue;
 pub mod state;
 pub mod url;

@@ -48,7 +48,6 @@
 
 mod app;
 mod canvas;
-mod compute;
 mod dom;
 mod jobs;
 mod worker;

@@ -1,29 +1,27 @@
 //! The Web Worker's side: the same wasm module as the page, started by
-//! [`hvc_worker_main`] from the worker's bootstrap (see
-//! [`super::app`]'s `offload` for how the worker is created). It keeps a
-//! queue of [`Job`]s and runs one slice at a time, yielding to its event loop
-//! between slices so that a newer job can arrive: a job superseded by a newer
-//! one of the same kind is dropped at the next slice boundary (`cancelled`
-//! is posted for it). Loci jobs go before time-domain runs: the pole map is
-//! what the user is looking at.
+//! [`hvc_worker_main`] from the worker's bootstrap (see `app/offload.rs` for
+//! how the worker is created). Its jobs wait in a
+//! [`JobQueue`](crate::page::queue::JobQueue) (the supersede, cancel and
+//! priority policy, shared with the page's fallback) and run one slice at a
+//! time, yielding to the event loop between slices so that a newer job can
+//! arrive.
 
-use super::jobs::{get_f64, get_str, message, rank, Job};
+use super::jobs::{from_worker, read_to_worker};
+use crate::page::jobs::{FromWorker, ToWorker};
+use crate::page::queue::JobQueue;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
 
 #[derive(Default)]
-struct Queue {
-    jobs: Vec<Job>,
-    /// Newest job id seen per kind.
-    latest: HashMap<String, f64>,
+struct State {
+    queue: JobQueue,
     scheduled: bool,
 }
 
 thread_local! {
-    static QUEUE: RefCell<Queue> = RefCell::new(Queue::default());
+    static STATE: RefCell<State> = RefCell::new(State::default());
 }
 
 fn scope() -> Option<DedicatedWorkerGlobalScope> {
@@ -34,12 +32,13 @@ fn now() -> f64 {
     scope().and_then(|s| s.performance()).map(|p| p.now()).unwrap_or(0.0)
 }
 
-fn post(msg: &JsValue, transfer: Option<&js_sys::Array>) {
-    if let Some(s) = scope() {
-        let _ = match transfer {
-            Some(t) => s.post_message_with_transfer(msg, t),
-            None => s.post_message(msg),
-        };
+fn post(m: &FromWorker, data: &[f64]) {
+    let Some(s) = scope() else { return };
+    match from_worker(m, data) {
+        Ok((msg, transfer)) => {
+            let _ = s.post_message_with_transfer(&msg, &transfer);
+        }
+        Err(e) => web_sys::console::warn_1(&format!("HVC explorer worker: {e}").into()),
     }
 }
 
@@ -52,86 +51,59 @@ pub fn hvc_worker_main() -> Result<(), JsValue> {
     let cb = Closure::<dyn FnMut(MessageEvent)>::new(|e: MessageEvent| on_message(e.data()));
     scope.set_onmessage(Some(cb.as_ref().unchecked_ref()));
     cb.forget();
-    post(&message("ready", "", 0.0, "").into(), None);
+    post(&FromWorker::Ready, &[]);
     Ok(())
 }
 
 fn on_message(data: JsValue) {
-    match get_str(&data, "type").as_str() {
-        "job" => match Job::from_js(&data) {
-            Ok(job) => QUEUE.with(|q| {
-                let mut q = q.borrow_mut();
-                let l = q.latest.entry(job.kind.clone()).or_insert(f64::NEG_INFINITY);
-                *l = l.max(job.id);
-                q.jobs.push(job);
-            }),
-            Err(e) => {
-                let m = message("error", &get_str(&data, "kind"), get_f64(&data, "id"), "");
-                let _ = js_sys::Reflect::set(&m, &"error".into(), &e.into());
-                post(&m.into(), None);
-            }
-        },
-        // Cancel every job of `kind` up to `id` (e.g. nothing shown any more).
-        "cancel" => QUEUE.with(|q| {
-            let mut q = q.borrow_mut();
-            let l = q.latest.entry(get_str(&data, "kind")).or_insert(f64::NEG_INFINITY);
-            *l = l.max(get_f64(&data, "id") + 0.5);
-        }),
-        _ => return,
+    match read_to_worker(data) {
+        Ok(ToWorker::Job(job)) => STATE.with(|s| s.borrow_mut().queue.push(job)),
+        Ok(ToWorker::Cancel { kind, id }) => STATE.with(|s| s.borrow_mut().queue.cancel(kind, id)),
+        Err(error) => return post(&FromWorker::Rejected { error }, &[]),
     }
     schedule();
 }
 
 fn schedule() {
     let Some(s) = scope() else { return };
-    if QUEUE.with(|q| std::mem::replace(&mut q.borrow_mut().scheduled, true)) {
+    if STATE.with(|q| std::mem::replace(&mut q.borrow_mut().scheduled, true)) {
         return;
     }
     let cb = Closure::once_into_js(pump);
     let _ = s.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), 0);
 }
 
-/// Drops superseded jobs, runs one slice of the most urgent one, and comes
-/// back on a new task while work is left.
+/// The worker's own wasm memory, bytes (the page shows it for the long-use
+/// benchmark).
+fn memory() -> Option<f64> {
+    wasm_bindgen::memory()
+        .dyn_into::<js_sys::WebAssembly::Memory>()
+        .ok()
+        .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
+        .map(|b| b.byte_length() as f64)
+}
+
+/// Runs one slice, posts what it did, and comes back on a new task while
+/// work is left.
 fn pump() {
-    let job = QUEUE.with(|q| {
-        let mut q = q.borrow_mut();
-        q.scheduled = false;
-        let latest = q.latest.clone();
-        let (keep, gone): (Vec<Job>, Vec<Job>) =
-            std::mem::take(&mut q.jobs).into_iter().partition(|j| latest.get(&j.kind).is_none_or(|&l| j.id >= l));
-        q.jobs = keep;
-        for j in gone {
-            let m = message("cancelled", &j.kind, j.id, &j.key);
-            let _ = js_sys::Reflect::set(&m, &"k".into(), &(j.next as f64).into());
-            post(&m.into(), None);
-        }
-        let best = (0..q.jobs.len()).min_by_key(|&i| rank(&q.jobs[i].kind))?;
-        Some(q.jobs.remove(best))
+    let pumped = STATE.with(|s| {
+        let mut s = s.borrow_mut();
+        s.scheduled = false;
+        s.queue.run_slice(now)
     });
-    let Some(mut job) = job else { return };
-    let t0 = now();
-    if let Some((msg, transfer)) = job.step(now) {
-        post(&msg, Some(&transfer));
+    for c in &pumped.cancelled {
+        post(c, &[]);
     }
-    if job.finished() {
-        let m = message("done", &job.kind, job.id, &job.key);
-        let _ = js_sys::Reflect::set(&m, &"ms".into(), &(now() - t0).into());
-        // The worker's own wasm memory, bytes (the page shows it for the
-        // long-use benchmark).
-        let mem = wasm_bindgen::memory()
-            .dyn_into::<js_sys::WebAssembly::Memory>()
-            .ok()
-            .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
-            .map(|b| b.byte_length() as f64);
-        if let Some(mem) = mem {
-            let _ = js_sys::Reflect::set(&m, &"memory".into(), &mem.into());
+    if let Some(slice) = pumped.slice {
+        post(&FromWorker::Result(slice.head), &slice.data);
+    }
+    if let Some(mut done) = pumped.done {
+        if let FromWorker::Done { memory: m, .. } = &mut done {
+            *m = memory();
         }
-        post(&m.into(), None);
-    } else {
-        QUEUE.with(|q| q.borrow_mut().jobs.insert(0, job));
+        post(&done, &[]);
     }
-    if QUEUE.with(|q| !q.borrow().jobs.is_empty()) {
+    if STATE.with(|s| !s.borrow().queue.is_empty()) {
         schedule();
     }
 }

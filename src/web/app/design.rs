@@ -25,10 +25,10 @@ use crate::page::design::{
     MapSlice, RobustRequest, ROBUST_OVER, ROBUST_SCAN,
 };
 use crate::page::input::parse_number;
+use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::plot::stability_map::{draw_stability_map, zero_contour, ColourBy, MapCell, MapFrame, StabilityMapPlot};
 use crate::web::canvas::{draw_raw, fit_canvas, plot_scale};
 use crate::web::dom::{by_id, el, on, on_event, performance_now};
-use crate::web::jobs::{get_f64, get_str, result_data, Spec};
 use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -132,12 +132,14 @@ impl App {
         req
     }
 
-    /// The key the page's state has now for a design job `kind`.
-    pub(super) fn design_key_now(&self, inner: &Inner, kind: &str) -> String {
+    /// The key the page's state has now for the map (`robust`: its robust
+    /// range).
+    pub(super) fn design_key_now(&self, inner: &Inner, robust: bool) -> String {
         let Some(req) = &inner.design.req else { return String::new() };
-        match kind {
-            "map" => req.key(&inner.st),
-            _ => robust_request(inner, req).key(&inner.st),
+        if robust {
+            robust_request(inner, req).key(&inner.st)
+        } else {
+            req.key(&inner.st)
         }
     }
 
@@ -154,14 +156,14 @@ impl App {
         if let Err(e) = req.check() {
             self.set_text("map-error", &e);
             let _ = canvas.set_attribute("data-state", "error");
-            self.cancel_job("map");
-            self.cancel_job("robust");
+            self.cancel_job(JobKind::Map);
+            self.cancel_job(JobKind::Robust);
             return;
         }
         self.set_text("map-error", "");
         let same = {
             let inner = self.inner.borrow();
-            inner.design.key == key || inner.off.current.get("map").is_some_and(|c| c.job.key == key)
+            inner.design.key == key || inner.off.posted.current(JobKind::Map).is_some_and(|c| c.job.key == key)
         };
         if !same {
             {
@@ -184,8 +186,7 @@ impl App {
                 d.cells_done = 0;
                 d.version += 1;
             }
-            let json = serde_json::to_string(&req).unwrap_or_default();
-            let id = self.post_job("map", key, Spec::Map(json), vec![(req.mode, sc.to_json())]);
+            let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.to_json())]);
             let _ = canvas.set_attribute("data-posted", &id.to_string());
             let _ = canvas.set_attribute("data-job", "");
             let _ = canvas.set_attribute("data-state", "pending");
@@ -206,7 +207,8 @@ impl App {
         };
         let same = {
             let inner = self.inner.borrow();
-            inner.design.robust_key == key || inner.off.current.get("robust").is_some_and(|c| c.job.key == key)
+            inner.design.robust_key == key
+                || inner.off.posted.current(JobKind::Robust).is_some_and(|c| c.job.key == key)
         };
         if same {
             return;
@@ -214,7 +216,7 @@ impl App {
         self.inner.borrow_mut().design.robust_key = String::new();
         let target = el(&self.doc, "map-robust");
         if rr.p.id == "zg" {
-            self.cancel_job("robust");
+            self.cancel_job(JobKind::Robust);
             self.set_text("map-robust", "Robust range: the map's y parameter is Zg itself, which the robust range runs over; choose another y parameter.");
             if let Ok(t) = target {
                 let _ = t.set_attribute("data-state", "none");
@@ -225,8 +227,8 @@ impl App {
         if let Ok(t) = target {
             let _ = t.set_attribute("data-state", "pending");
         }
-        let json = serde_json::to_string(&rr).unwrap_or_default();
-        self.post_job("robust", key, Spec::Robust(json), vec![(rr.mode, sc.to_json())]);
+        let mode = rr.mode;
+        self.post_job(key, JobSpec::Robust { req: rr }, vec![(mode, sc.to_json())]);
     }
 
     /// Writes the request into the map card's selects and boxes.
@@ -390,25 +392,22 @@ impl App {
     }
 
     /// A fresh map slice: into the grid, then redraw.
-    pub(super) fn map_result(&self, msg: &JsValue) {
-        let meta = get_str(msg, "meta");
-        let m: serde_json::Value = serde_json::from_str(&meta).unwrap_or_default();
+    pub(super) fn map_result(&self, id: f64, error: Option<String>, data: &[f64]) {
         let canvas = self.map_canvas();
-        if let Some(e) = m.get("error").and_then(|e| e.as_str()) {
+        if let Some(e) = error {
             self.set_text("map-error", &format!("The map could not be computed: {e}"));
             if let Some(c) = &canvas {
                 let _ = c.set_attribute("data-state", "error");
             }
             return;
         }
-        let slice = match MapSlice::decode(&result_data(msg)) {
+        let slice = match decode_map(data) {
             Ok(s) => s,
             Err(e) => return self.set_text("map-error", &e),
         };
-        let id = get_f64(msg, "id");
         let (coarse_ms, done, total) = {
             let mut inner = self.inner.borrow_mut();
-            let posted = inner.off.current.get("map").map_or(f64::NAN, |c| c.posted_at);
+            let posted = inner.off.posted.current(JobKind::Map).map_or(f64::NAN, |c| c.posted_at);
             let d = &mut inner.design;
             d.job = id;
             d.version += 1;
@@ -471,20 +470,17 @@ impl App {
     }
 
     /// A fresh robust range.
-    pub(super) fn robust_result(&self, msg: &JsValue) {
-        let meta = get_str(msg, "meta");
-        let m: serde_json::Value = serde_json::from_str(&meta).unwrap_or_default();
+    pub(super) fn robust_result(&self, error: Option<String>, data: &[f64]) {
         let target = el(&self.doc, "map-robust");
         let (text, ranges, key) = {
             let inner = self.inner.borrow();
             let Some(req) = &inner.design.req else { return };
             let rr = robust_request(&inner, req);
             let key = rr.key(&inner.st);
-            match m.get("error").and_then(|e| e.as_str()) {
+            match error {
                 Some(e) => (format!("Robust range: {e}"), String::new(), key),
                 None => {
-                    let d = result_data(msg);
-                    let r: Vec<[f64; 2]> = d.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+                    let r = decode_robust(data);
                     let (name, unit) = param_by_id(&rr.p.id)
                         .map(|p| (p.num().name.to_string(), p.num().unit_text.to_string()))
                         .unwrap_or_default();

@@ -29,9 +29,10 @@
 
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
+use crate::page::jobs::{decode_locus, decode_td, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use crate::page::queue::{JobQueue, Posted};
 use crate::web::dom::{performance_now, set_timeout};
-use crate::web::jobs::{decode_locus, decode_td, get_f64, get_str, result_data, Job, Spec};
-use std::collections::BTreeMap;
+use crate::web::jobs::{read_from_worker, to_worker};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -41,6 +42,8 @@ use web_sys::{Blob, BlobPropertyBag, Url, Worker};
 const PROGRESS_AFTER_MS: i32 = 200;
 
 /// Runs after the glue in the worker: the first message brings the module.
+/// Its one message of its own is written as [`FromWorker::Failed`] in the
+/// transport's form (`{h: {type, error}}`, see `web/jobs.rs`).
 const BOOTSTRAP: &str = r#"
 self.onmessage = (e) => {
   self.onmessage = null;
@@ -48,7 +51,7 @@ self.onmessage = (e) => {
     initSync({ module: e.data.module });
     hvc_worker_main();
   } catch (err) {
-    self.postMessage({ type: 'failed', error: String((err && err.message) || err) });
+    self.postMessage({ h: { type: 'failed', error: String((err && err.message) || err) } });
   }
 };
 "#;
@@ -67,38 +70,22 @@ pub(super) enum Backend {
     Inline(String),
 }
 
-/// The page's newest job of one kind and how far it got.
-pub(super) struct Current {
-    pub job: Job,
-    pub posted_at: f64,
-    pub got: usize,
-    pub done: bool,
-}
-
 pub(super) struct Offload {
     pub backend: Backend,
-    next_id: f64,
-    /// The page's current job of each kind (`loci`, `td`, ...).
-    pub current: BTreeMap<String, Current>,
+    /// The page's current job of each kind, and the counters.
+    pub posted: Posted,
     /// Jobs waiting to run on the page ([`Backend::Inline`]).
-    inline: Vec<Job>,
+    inline: JobQueue,
     inline_scheduled: bool,
-    pub stale_dropped: u64,
-    pub cancelled: u64,
-    pub results: u64,
 }
 
 impl Default for Offload {
     fn default() -> Self {
         Offload {
             backend: Backend::Starting(None),
-            next_id: 1.0,
-            current: BTreeMap::new(),
-            inline: Vec::new(),
+            posted: Posted::default(),
+            inline: JobQueue::default(),
             inline_scheduled: false,
-            stale_dropped: 0,
-            cancelled: 0,
-            results: 0,
         }
     }
 }
@@ -203,14 +190,17 @@ impl App {
             let w = w?;
             let on_msg = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(|e: web_sys::MessageEvent| {
                 if let Some(app) = App::global() {
-                    app.on_job_message(e.data());
+                    match read_from_worker(&e.data()) {
+                        Ok((m, data)) => app.on_job_message(m, data),
+                        Err(e) => web_sys::console::warn_1(&format!("HVC explorer: {e}").into()),
+                    }
                 }
             });
             w.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
             on_msg.forget();
             let on_err = Closure::<dyn FnMut(JsValue)>::new(|e: JsValue| {
                 if let Some(app) = App::global() {
-                    let msg = get_str(&e, "message");
+                    let msg = error_message(&e);
                     app.worker_failed(&format!("the worker stopped: {}", if msg.is_empty() { "error" } else { &msg }));
                 }
             });
@@ -227,7 +217,7 @@ impl App {
                 self.set_worker_attr("starting");
             }
             Err(e) => {
-                let msg = get_str(&e, "message");
+                let msg = error_message(&e);
                 self.worker_failed(&format!("no worker: {}", if msg.is_empty() { super::js_text(&e) } else { msg }))
             }
         }
@@ -242,7 +232,7 @@ impl App {
                 w.terminate();
             }
             off.backend = Backend::Inline(why.to_string());
-            off.current.values().filter(|c| !c.done).map(|c| c.job.clone()).collect()
+            off.posted.unfinished()
         };
         web_sys::console::warn_1(&format!("HVC explorer: {why}; computing on the page instead.").into());
         self.set_worker_attr("inline");
@@ -270,35 +260,24 @@ impl App {
             .unwrap_or(0.0)
     }
 
-    /// A new job of `kind` for `modes` (index, scenario JSON), the page's
-    /// current one from now on.
-    pub(super) fn post_job(&self, kind: &str, key: String, spec: Spec, modes: Vec<(usize, String)>) -> f64 {
-        let id = {
-            let mut inner = self.inner.borrow_mut();
-            let id = inner.off.next_id;
-            inner.off.next_id += 1.0;
-            id
-        };
-        let job = Job { kind: kind.into(), id, key, spec, modes, delay_ms: self.test_delay(), next: 0 };
-        let cur = Current { job: job.clone(), posted_at: performance_now(), got: 0, done: false };
-        self.inner.borrow_mut().off.current.insert(kind.to_string(), cur);
+    /// A new job for `modes` (index, scenario JSON), the page's current one
+    /// of its kind from now on; its id.
+    pub(super) fn post_job(&self, key: String, spec: JobSpec, modes: Vec<(usize, String)>) -> f64 {
+        let delay = self.test_delay();
+        let job = self.inner.borrow_mut().off.posted.post(key, spec, modes, delay, performance_now());
+        let id = job.id;
         self.submit(job);
         id
     }
 
     /// Tells the worker the current job of `kind` is no longer wanted.
-    pub(super) fn cancel_job(&self, kind: &str) {
+    pub(super) fn cancel_job(&self, kind: JobKind) {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
-        let Some(cur) = off.current.remove(kind) else { return };
-        if cur.done {
-            return;
-        }
+        let Some(id) = off.posted.cancel(kind) else { return };
         match &off.backend {
-            Backend::Worker(w) => {
-                let _ = w.post_message(&crate::web::jobs::message("cancel", kind, cur.job.id, "").into());
-            }
-            Backend::Inline(_) => off.inline.retain(|j| j.kind != kind),
+            Backend::Worker(w) => post_to(w, &ToWorker::Cancel { kind, id }),
+            Backend::Inline(_) => off.inline.cancel(kind, id),
             Backend::Starting(_) => {}
         }
     }
@@ -307,13 +286,10 @@ impl App {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
         match &off.backend {
-            Backend::Worker(w) => {
-                let _ = w.post_message(&job.to_js());
-            }
+            Backend::Worker(w) => post_to(w, &ToWorker::Job(job)),
             // Posted when the worker is ready (the newest of each kind).
             Backend::Starting(_) => {}
             Backend::Inline(_) => {
-                off.inline.retain(|j| j.kind != job.kind);
                 off.inline.push(job);
                 if !std::mem::replace(&mut off.inline_scheduled, true) {
                     drop(inner);
@@ -327,26 +303,20 @@ impl App {
         }
     }
 
-    /// One slice of the most urgent job, on the page.
+    /// One slice of the most urgent job, on the page (what the worker's
+    /// queue would do; the jobs it drops are not counted, as the page
+    /// dropped them itself).
     fn inline_slice(&self) {
-        let job = {
+        let pumped = {
             let mut inner = self.inner.borrow_mut();
             inner.off.inline_scheduled = false;
-            let q = &mut inner.off.inline;
-            let best = (0..q.len()).min_by_key(|&i| crate::web::jobs::rank(&q[i].kind));
-            best.map(|i| q.remove(i))
+            inner.off.inline.run_slice(performance_now)
         };
-        let Some(mut job) = job else { return };
-        let msg = job.step(performance_now).map(|m| m.0);
-        let done = job.finished().then(|| crate::web::jobs::message("done", &job.kind, job.id, &job.key));
-        if !job.finished() {
-            self.inner.borrow_mut().off.inline.insert(0, job);
+        if let Some(s) = pumped.slice {
+            self.on_job_message(FromWorker::Result(s.head), s.data);
         }
-        if let Some(m) = msg {
-            self.on_job_message(m);
-        }
-        if let Some(d) = done {
-            self.on_job_message(d.into());
+        if let Some(d) = pumped.done {
+            self.on_job_message(d, Vec::new());
         }
         let more = {
             let mut inner = self.inner.borrow_mut();
@@ -366,152 +336,154 @@ impl App {
     }
 
     /// The key the page's state has now for `kind`.
-    pub(super) fn key_now(&self, kind: &str) -> String {
+    pub(super) fn key_now(&self, kind: JobKind) -> String {
         let inner = self.inner.borrow();
         match kind {
-            "loci" => inner.st.model_key(),
-            "td" => td_key(&inner.st),
-            _ => self.other_key_now(&inner, kind),
+            JobKind::Loci => inner.st.model_key(),
+            JobKind::Td => td_key(&inner.st),
+            JobKind::NetLoci => inner.net.loci_key(),
+            JobKind::NetTd => inner.net.td_key(),
+            JobKind::NetSens => inner.net.sens_key(),
+            JobKind::Map => self.design_key_now(&inner, false),
+            JobKind::Robust => self.design_key_now(&inner, true),
         }
     }
 
     /// A message from the worker (or from an inline slice).
-    fn on_job_message(&self, msg: JsValue) {
-        let ty = get_str(&msg, "type");
-        let kind = get_str(&msg, "kind");
-        let id = get_f64(&msg, "id");
-        let mem = get_f64(&msg, "memory");
-        if mem.is_finite() {
-            if let Some(b) = self.doc.body() {
-                let _ = b.set_attribute("data-worker-memory", &mem.to_string());
-            }
-        }
-        match ty.as_str() {
-            "ready" => {
-                let jobs: Vec<Job> = {
+    fn on_job_message(&self, msg: FromWorker, data: Vec<f64>) {
+        match msg {
+            FromWorker::Ready => {
+                let jobs = {
                     let mut inner = self.inner.borrow_mut();
                     let off = &mut inner.off;
                     if let Backend::Starting(Some(w)) = &off.backend {
                         off.backend = Backend::Worker(w.clone());
                     }
-                    off.current.values().filter(|c| !c.done).map(|c| c.job.clone()).collect()
+                    off.posted.unfinished()
                 };
                 self.set_worker_attr("ready");
                 for j in jobs {
                     self.submit(j);
                 }
             }
-            "failed" => self.worker_failed(&format!("the worker could not start: {}", get_str(&msg, "error"))),
-            "cancelled" => {
-                self.inner.borrow_mut().off.cancelled += 1;
+            FromWorker::Failed { error } => self.worker_failed(&format!("the worker could not start: {error}")),
+            FromWorker::Cancelled { .. } => {
+                self.inner.borrow_mut().off.posted.cancelled += 1;
                 self.write_job_stats();
             }
-            "result" | "done" => {
-                let fresh = {
-                    let inner = self.inner.borrow();
-                    inner.off.current.get(&kind).is_some_and(|c| c.job.id == id && !c.done)
-                } && get_str(&msg, "key") == self.key_now(&kind);
-                if !fresh {
-                    if ty == "result" {
-                        self.inner.borrow_mut().off.stale_dropped += 1;
-                        self.write_job_stats();
-                    }
-                    return;
-                }
-                if ty == "result" {
-                    self.take_result(&kind, &msg);
-                } else {
-                    self.job_done(&kind);
+            FromWorker::Result(head) => {
+                let kind = head.result.kind();
+                if self.fresh(kind, head.id, &head.key, true) {
+                    self.take_result(head, data);
                 }
             }
-            "error" => web_sys::console::warn_1(&format!("HVC explorer worker: {}", get_str(&msg, "error")).into()),
-            _ => {}
+            FromWorker::Done { kind, id, key, memory, .. } => {
+                if let (Some(mem), Some(b)) = (memory, self.doc.body()) {
+                    let _ = b.set_attribute("data-worker-memory", &mem.to_string());
+                }
+                if self.fresh(kind, id, &key, false) {
+                    self.job_done(kind);
+                }
+            }
+            FromWorker::Rejected { error } => web_sys::console::warn_1(&format!("HVC explorer worker: {error}").into()),
         }
+    }
+
+    /// Whether an answer is of the current job of `kind` and for the page's
+    /// state now (a stale result is counted).
+    fn fresh(&self, kind: JobKind, id: f64, key: &str, result: bool) -> bool {
+        // The key is asked only of the current job (it costs a scenario's
+        // JSON), and outside the borrow `fresh` takes.
+        let running = self.inner.borrow().off.posted.running(kind, id);
+        let key_now = if running { self.key_now(kind) } else { String::new() };
+        let fresh = self.inner.borrow_mut().off.posted.fresh(kind, id, key, result, || key_now);
+        if !fresh && result {
+            self.write_job_stats();
+        }
+        fresh
     }
 
     fn write_job_stats(&self) {
         let inner = self.inner.borrow();
+        let p = &inner.off.posted;
         if let Some(b) = self.doc.body() {
-            let _ = b.set_attribute("data-stale-dropped", &inner.off.stale_dropped.to_string());
-            let _ = b.set_attribute("data-jobs-cancelled", &inner.off.cancelled.to_string());
-            let _ = b.set_attribute("data-job-results", &inner.off.results.to_string());
+            let _ = b.set_attribute("data-stale-dropped", &p.stale_dropped.to_string());
+            let _ = b.set_attribute("data-jobs-cancelled", &p.cancelled.to_string());
+            let _ = b.set_attribute("data-job-results", &p.results.to_string());
         }
     }
 
-    /// A fresh result: into its mode's slot, then redraw what shows it.
-    fn take_result(&self, kind: &str, msg: &JsValue) {
-        if let Some(c) = self.inner.borrow_mut().off.current.get_mut(kind) {
-            c.got += 1;
+    /// A fresh result: into what shows it, then redraw that.
+    fn take_result(&self, head: SliceHead, data: Vec<f64>) {
+        self.inner.borrow_mut().off.posted.took(head.result.kind());
+        self.write_job_stats();
+        let SliceHead { id, key, mode, k, n, ms, result } = head;
+        match result {
+            JobResult::Loci { locus } => {
+                self.loci_result(mode, id, key, locus.and_then(|h| decode_locus(&h, &data)), k, n)
+            }
+            JobResult::Td { run } => self.td_result(mode, run.map(|h| decode_td(&h, &data)), k, n),
+            JobResult::NetLoci { locus } => self.net_loci_result(id, key, locus.and_then(|h| decode_locus(&h, &data))),
+            JobResult::NetTd { run } => {
+                self.net_td_result(run.and_then(|h| crate::page::jobs::decode_net_td(&h, &data)))
+            }
+            JobResult::NetSens { ranking } => self.net_sens_result(key, ranking, ms),
+            JobResult::Map { error } => self.map_result(id, error, &data),
+            JobResult::Robust { error } => self.robust_result(error, &data),
         }
-        if kind != "loci" && kind != "td" {
-            self.inner.borrow_mut().off.results += 1;
-            self.write_job_stats();
-            return self.other_result(kind, msg);
-        }
-        let i = get_f64(msg, "mode") as usize;
+    }
+
+    /// A mode's fresh locus (slice `k` of `n`).
+    fn loci_result(
+        &self,
+        i: usize,
+        id: f64,
+        key: String,
+        locus: Result<crate::page::compute::Locus, String>,
+        k: usize,
+        n: usize,
+    ) {
         if i >= Mode::PAPER.len() {
             return;
         }
-        let data = result_data(msg);
-        let meta = get_str(msg, "meta");
-        let (k, n) = (get_f64(msg, "k"), get_f64(msg, "n"));
-        {
+        let jobs: Vec<String> = {
             let mut inner = self.inner.borrow_mut();
-            inner.off.results += 1;
-            let key = get_str(msg, "key");
-            match kind {
-                "loci" => {
-                    let slot = &mut inner.slots[i];
-                    slot.locus = decode_locus(&data, &meta).ok().map(Rc::new);
-                    slot.key = key;
-                    slot.locus_job = get_f64(msg, "id");
-                    inner.loci_gen += 1;
-                }
-                _ => inner.slots[i].td = Some(decode_td(&data, &meta)),
-            }
-        }
-        self.write_job_stats();
-        match kind {
-            "loci" => {
-                // Which job each mode's locus on screen came from (the tests
-                // watch this: a stale job's never shows up).
-                let jobs: Vec<String> = {
-                    let inner = self.inner.borrow();
-                    Mode::PAPER
-                        .iter()
-                        .enumerate()
-                        .map(|(i, m)| format!("{}:{}", m.0, inner.slots[i].locus_job))
-                        .collect()
-                };
-                let _ = self.pole.set_attribute("data-loci-jobs", &jobs.join(","));
-                self.set_loci_progress(k, n);
-                self.draw_pole_map();
-                self.write_readouts();
-            }
-            _ => {
-                if let Some(p) = self.doc.get_element_by_id("td-progress") {
-                    let _ = p.set_attribute("max", &n.max(1.0).to_string());
-                    let _ = p.set_attribute("value", &k.to_string());
-                }
-                let next =
-                    self.inner.borrow().off.current.get("td").and_then(|c| c.job.modes.get(k as usize).map(|m| m.0));
-                if let Some(j) = next {
-                    self.set_text("td-status", &format!("running {} ({} of {n})\u{2026}", Mode::PAPER[j].0, k + 1.0));
-                }
-                self.draw_td();
-            }
-        }
+            let slot = &mut inner.slots[i];
+            slot.locus = locus.ok().map(Rc::new);
+            slot.key = key;
+            slot.locus_job = id;
+            inner.loci_gen += 1;
+            // Which job each mode's locus on screen came from (the tests
+            // watch this: a stale job's never shows up).
+            Mode::PAPER.iter().enumerate().map(|(i, m)| format!("{}:{}", m.0, inner.slots[i].locus_job)).collect()
+        };
+        let _ = self.pole.set_attribute("data-loci-jobs", &jobs.join(","));
+        self.set_loci_progress(k, n);
+        self.draw_pole_map();
+        self.write_readouts();
     }
 
-    fn job_done(&self, kind: &str) {
-        let (ms, n, id) = {
-            let mut inner = self.inner.borrow_mut();
-            let Some(c) = inner.off.current.get_mut(kind) else { return };
-            c.done = true;
-            (performance_now() - c.posted_at, c.job.slices(), c.job.id)
-        };
+    /// A mode's fresh run (slice `k` of `n`).
+    fn td_result(&self, i: usize, run: Result<crate::page::jobs::TdResult, String>, k: usize, n: usize) {
+        if i >= Mode::PAPER.len() {
+            return;
+        }
+        self.inner.borrow_mut().slots[i].td = Some(run);
+        if let Some(p) = self.doc.get_element_by_id("td-progress") {
+            let _ = p.set_attribute("max", &n.max(1).to_string());
+            let _ = p.set_attribute("value", &k.to_string());
+        }
+        let next = self.inner.borrow().off.posted.current(JobKind::Td).and_then(|c| c.job.modes.get(k).map(|m| m.0));
+        if let Some(j) = next {
+            self.set_text("td-status", &format!("running {} ({} of {n})\u{2026}", Mode::PAPER[j].0, k + 1));
+        }
+        self.draw_td();
+    }
+
+    fn job_done(&self, kind: JobKind) {
+        let Some((ms, n, id)) = self.inner.borrow_mut().off.posted.finish(kind, performance_now()) else { return };
         match kind {
-            "loci" => {
+            JobKind::Loci => {
                 if let Some(s) = self.doc.get_element_by_id("loci-status") {
                     let _ = s.toggle_attribute_with_force("hidden", true);
                 }
@@ -521,19 +493,38 @@ impl App {
                 // The background now shows the final loci; readouts too.
                 self.write_readouts();
             }
-            "td" => self.td_finished(n, ms),
-            _ => self.other_done(kind, ms),
+            JobKind::Td => self.td_finished(n, ms),
+            JobKind::NetLoci => self.net_loci_done(ms),
+            JobKind::NetTd => self.net_td_done(ms),
+            JobKind::NetSens => self.net_sens_done(ms),
+            JobKind::Map => self.map_done(ms),
+            // A robust range is one slice: its result says it all.
+            JobKind::Robust => {}
         }
     }
 
     /// `#loci-status`: shown once a loci job has run for
     /// [`PROGRESS_AFTER_MS`], with modes done of all.
-    fn set_loci_progress(&self, k: f64, n: f64) {
+    fn set_loci_progress(&self, k: usize, n: usize) {
         if let Some(p) = self.doc.get_element_by_id("loci-progress") {
-            let _ = p.set_attribute("max", &n.max(1.0).to_string());
+            let _ = p.set_attribute("max", &n.max(1).to_string());
             let _ = p.set_attribute("value", &k.to_string());
         }
         self.set_text("loci-status-text", &format!("loci and boundaries: {k} of {n} modes\u{2026}"));
+    }
+
+    /// Shows `#{status}` once job `id` of `kind` has run for
+    /// [`PROGRESS_AFTER_MS`] (the progress of a long job).
+    pub(super) fn show_progress_later(&self, kind: JobKind, id: f64, status: &'static str) {
+        set_timeout(PROGRESS_AFTER_MS, move || {
+            let Some(app) = App::global() else { return };
+            let running = app.inner.borrow().off.posted.running(kind, id);
+            if running {
+                if let Some(s) = app.doc.get_element_by_id(status) {
+                    let _ = s.toggle_attribute_with_force("hidden", false);
+                }
+            }
+        });
     }
 
     /// Recomputes, in the background, the loci of the shown modes whose locus
@@ -549,7 +540,7 @@ impl App {
                 .filter(|&(i, _, _)| inner.slots[i].key != key)
                 .map(|(i, _, m)| (i, serde_json::to_string(&inner.st.scenario(m)).unwrap_or_default()))
                 .collect();
-            if let Some(c) = inner.off.current.get("loci") {
+            if let Some(c) = inner.off.posted.current(JobKind::Loci) {
                 if c.job.key == key && modes.iter().all(|m| c.job.modes.iter().any(|j| j.0 == m.0)) {
                     return; // already on its way
                 }
@@ -557,36 +548,24 @@ impl App {
             (key, modes, inner.st.sweep)
         };
         if modes.is_empty() {
-            self.cancel_job("loci");
+            self.cancel_job(JobKind::Loci);
             let _ = self.pole.set_attribute("data-loci-state", "done");
             return;
         }
         let n = modes.len();
-        let id = self.post_job(
-            "loci",
-            key,
-            Spec::Loci { from: sweep.0, to: sweep.1, n: crate::page::state::LOCUS_POINTS },
-            modes,
-        );
+        let spec = JobSpec::Loci { from: sweep.0, to: sweep.1, n: crate::page::state::LOCUS_POINTS };
+        let id = self.post_job(key, spec, modes);
         let _ = self.pole.set_attribute("data-loci-state", "pending");
         let _ = self.pole.set_attribute("data-loci-posted", &id.to_string());
-        self.set_loci_progress(0.0, n as f64);
-        set_timeout(PROGRESS_AFTER_MS, move || {
-            let Some(app) = App::global() else { return };
-            let running = app.inner.borrow().off.current.get("loci").is_some_and(|c| c.job.id == id && !c.done);
-            if running {
-                if let Some(s) = app.doc.get_element_by_id("loci-status") {
-                    let _ = s.toggle_attribute_with_force("hidden", false);
-                }
-            }
-        });
+        self.set_loci_progress(0, n);
+        self.show_progress_later(JobKind::Loci, id, "loci-status");
     }
 
     /// Starts the time-domain runs of the shown modes in the background,
     /// unless the runs on screen are already for this state.
     pub(super) fn request_td(&self) {
-        let key = self.key_now("td");
-        let same = self.inner.borrow().off.current.get("td").is_some_and(|c| c.job.key == key && c.done);
+        let key = self.key_now(JobKind::Td);
+        let same = self.inner.borrow().off.posted.done_for(JobKind::Td, &key);
         let modes: Vec<(usize, String)> = {
             let inner = self.inner.borrow();
             let _ = self.td.set_attribute("data-zg", &fmt_num(inner.st.sc.zg));
@@ -598,12 +577,8 @@ impl App {
                 .collect()
         };
         if same {
-            let (n, ms) = {
-                let inner = self.inner.borrow();
-                let c = inner.off.current.get("td").expect("checked");
-                (c.job.slices(), f64::NAN)
-            };
-            return self.td_finished(n, ms);
+            let n = self.inner.borrow().off.posted.current(JobKind::Td).map_or(0, |c| c.job.slices());
+            return self.td_finished(n, f64::NAN);
         }
         {
             let mut inner = self.inner.borrow_mut();
@@ -613,7 +588,7 @@ impl App {
         }
         self.draw_td();
         if modes.is_empty() {
-            self.cancel_job("td");
+            self.cancel_job(JobKind::Td);
             return self.td_finished(0, 0.0);
         }
         let n = modes.len();
@@ -623,7 +598,7 @@ impl App {
         }
         self.set_text("td-status", &format!("running {} (1 of {n})\u{2026}", Mode::PAPER[modes[0].0].0));
         let _ = self.td.set_attribute("data-state", "running");
-        self.post_job("td", key, Spec::Td, modes);
+        self.post_job(key, JobSpec::Td, modes);
     }
 
     pub(super) fn td_finished(&self, n: usize, ms: f64) {
@@ -645,40 +620,23 @@ impl App {
     }
 }
 
+/// Posts `m` to the worker.
+fn post_to(w: &Worker, m: &ToWorker) {
+    match to_worker(m) {
+        Ok(v) => {
+            let _ = w.post_message(&v);
+        }
+        Err(e) => web_sys::console::warn_1(&format!("HVC explorer: a job could not be posted: {e}").into()),
+    }
+}
+
+/// The `message` of a JS error or error event ("" if none).
+fn error_message(e: &JsValue) -> String {
+    js_sys::Reflect::get(e, &"message".into()).ok().and_then(|m| m.as_string()).unwrap_or_default()
+}
+
 /// The state a time-domain run is for: the whole scenario (Zg, step, run
 /// length included) and the shown modes.
 fn td_key(st: &crate::page::state::PageState) -> String {
     format!("{}|{:?}", serde_json::to_string(&st.sc).unwrap_or_default(), st.shown)
-}
-
-/// Kinds other than the four-mode view's `loci` and `td` belong to the
-/// other views; these route them.
-impl App {
-    fn other_key_now(&self, inner: &super::Inner, kind: &str) -> String {
-        match kind {
-            "net-loci" | "net-td" | "net-sens" => inner.net.key_now(kind),
-            "map" | "robust" => self.design_key_now(inner, kind),
-            _ => String::new(),
-        }
-    }
-
-    fn other_result(&self, kind: &str, msg: &JsValue) {
-        if kind.starts_with("net-") {
-            self.net_result(kind, msg);
-        }
-        match kind {
-            "map" => self.map_result(msg),
-            "robust" => self.robust_result(msg),
-            _ => {}
-        }
-    }
-
-    fn other_done(&self, kind: &str, ms: f64) {
-        if kind.starts_with("net-") {
-            self.net_done(kind, ms);
-        }
-        if kind == "map" {
-            self.map_done(ms);
-        }
-    }
 }

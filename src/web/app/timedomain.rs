@@ -5,7 +5,7 @@
 //! `data-state` pending / running / done) and its notes.
 
 use super::{esc, hex, js_text, say_once, App};
-use crate::analysis::timedomain::{SimReport, SimRun};
+use crate::page::jobs::TdNote;
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::mode_color;
 use crate::web::canvas::draw_on;
@@ -30,7 +30,7 @@ impl App {
             inner.defer_gen
         };
         // The runs under way are for an older state: the worker drops them.
-        self.cancel_job("td");
+        self.cancel_job(crate::page::jobs::JobKind::Td);
         self.set_text("td-status", "waiting for input to settle\u{2026}");
         let _ = self.td.set_attribute("data-state", "pending");
         set_timeout(DEFER_MS, move || {
@@ -84,7 +84,7 @@ impl App {
                         None => name.to_string(),
                     };
                     series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
-                    notes.push(run.note.clone());
+                    notes.push(td_note(name, &run.note));
                 }
                 Some(Err(e)) => failed.push((name, inner.seen_in_readouts(i, e))),
                 None => {}
@@ -144,40 +144,32 @@ fn clip_outliers(series: &mut [LineSeries]) {
 
 /// One line of the time-domain notes: what the run did, and what the
 /// linearisation after the step predicts.
-pub(crate) fn td_note(name: &str, run: &SimRun, rep: &SimReport) -> String {
+fn td_note(name: &str, n: &TdNote) -> String {
     let c = hex(mode_color(name));
     let mut s = format!("<li><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b>: ");
-    match &run.diverged {
-        Some(d) => s.push_str(&format!(
-            "<span class=\"bad\">diverged at {:.3} s: {}</span>. ",
-            d.t,
-            esc(&d.reason.to_string())
-        )),
+    match &n.diverged {
+        Some((t, why)) => s.push_str(&format!("<span class=\"bad\">diverged at {t:.3} s: {}</span>. ", esc(why))),
         None => s.push_str("ran to the end. "),
     }
-    match &rep.oscillation.dominant {
-        Some(d) => s.push_str(&format!(
-            "P oscillates at {:.2} Hz, {} (&sigma; = {:+.2} 1/s). ",
-            d.freq_hz,
-            if d.grows { "<span class=\"bad\">growing</span>" } else { "decaying" },
-            d.sigma
+    match n.dominant {
+        Some((f, grows, sigma)) => s.push_str(&format!(
+            "P oscillates at {f:.2} Hz, {} (&sigma; = {sigma:+.2} 1/s). ",
+            if grows { "<span class=\"bad\">growing</span>" } else { "decaying" },
         )),
         None => s.push_str("No oscillation in P after the step. "),
     }
-    match &rep.linear {
-        Some(l) => match (l.freq_hz, l.sigma) {
-            (Some(f), Some(sg)) => s.push_str(&format!(
-                "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}).",
-                if l.stable { "stable" } else { "unstable" }
-            )),
-            _ => s.push_str(&format!(
-                "Linear prediction: {} (no oscillatory mode).",
-                if l.stable { "stable" } else { "unstable" }
-            )),
-        },
+    match n.linear {
+        Some((Some((f, sg)), stable)) => s.push_str(&format!(
+            "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}).",
+            if stable { "stable" } else { "unstable" }
+        )),
+        Some((None, stable)) => s.push_str(&format!(
+            "Linear prediction: {} (no oscillatory mode).",
+            if stable { "stable" } else { "unstable" }
+        )),
         None => s.push_str(&format!(
             "No equilibrium after the step{}.",
-            rep.after_error.as_ref().map(|e| format!(": {}", esc(e))).unwrap_or_default()
+            n.after_error.as_ref().map(|e| format!(": {}", esc(e))).unwrap_or_default()
         )),
     }
     s.push_str("</li>");

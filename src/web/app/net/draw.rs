@@ -347,35 +347,17 @@ impl App {
                         r.t.iter().zip(s).map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] })).collect();
                     series.push(LineSeries { label: d.clone(), color: net.color_of(d), points: pts, dashed: false });
                 }
-                let m = &r.meta;
-                if let Some(why) = m["diverged"].as_str() {
+                let h = &r.head;
+                if let Some(why) = &h.diverged {
                     notes.push(format!("<li class=\"bad\">The run stopped: {}.</li>", esc(why)));
                 }
-                if let Some(osc) = m["oscillations"].as_array() {
-                    for o in osc {
-                        let dev = o["device"].as_str().unwrap_or("");
-                        let f = o["osc"]["freq_hz"].as_f64();
-                        let s = o["osc"]["decay"].as_f64().or_else(|| o["osc"]["sigma"].as_f64());
-                        if let (Some(f), Some(s)) = (f, s) {
-                            if f.is_finite() && s.is_finite() {
-                                notes.push(format!(
-                                    "<li><span class=\"swatch\" style=\"background:{}\"></span>{}: P oscillates at {f:.1} Hz, {} {:.2} 1/s</li>",
-                                    hex(net.color_of(dev)),
-                                    esc(dev),
-                                    if s < 0.0 { "decaying at" } else { "growing at" },
-                                    s.abs()
-                                ));
-                            }
-                        }
-                    }
-                }
-                match m["linear_stable"].as_bool() {
+                match h.linear_stable {
                     Some(true) => notes.push("<li>After the step the network has a stable equilibrium.</li>".into()),
                     Some(false) => {
                         notes.push("<li class=\"bad\">After the step the equilibrium is unstable.</li>".into())
                     }
                     None => {
-                        if let Some(e) = m["after_error"].as_str() {
+                        if let Some(e) = &h.after_error {
                             notes.push(format!("<li>No equilibrium after the step: {}.</li>", esc(e)));
                         }
                     }
@@ -528,24 +510,21 @@ impl App {
             let key = net.sens_key();
             match &net.sens {
                 _ if key.is_empty() => String::new(),
-                Some((k, Ok(v))) if *k == key => {
-                    let items: String = v["ranked"]
-                        .as_array()
-                        .map(|a| {
-                            a.iter()
-                                .take(6)
-                                .map(|r| {
-                                    let re = r["re_scaled"].as_f64().unwrap_or(f64::NAN);
-                                    format!(
-                                        "<li data-param=\"{}\" data-re=\"{re}\">{} <span class=\"sens-v\">{:+} 1/s</span></li>",
-                                        esc(r["param"].as_str().unwrap_or("")),
-                                        esc(r["direction"].as_str().unwrap_or("")),
-                                        crate::page::catalogue::round_sig(re, 3)
-                                    )
-                                })
-                                .collect()
+                Some((k, Ok(r))) if *k == key => {
+                    let items: String = r
+                        .ranked
+                        .iter()
+                        .take(6)
+                        .map(|r| {
+                            format!(
+                                "<li data-param=\"{}\" data-re=\"{}\">{} <span class=\"sens-v\">{:+} 1/s</span></li>",
+                                esc(&r.param),
+                                r.re_scaled,
+                                esc(&r.direction),
+                                crate::page::catalogue::round_sig(r.re_scaled, 3)
+                            )
                         })
-                        .unwrap_or_default();
+                        .collect();
                     format!(
                         "<p class=\"sens-h\"><b>What moves this pole</b> (Re of p d&lambda;/dp: the shift of its real part for a +100 % change)</p><ol class=\"sens-list\">{items}</ol>"
                     )

@@ -26,14 +26,14 @@ use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
+use crate::page::compute::Locus;
+use crate::page::jobs::{JobKind, JobSpec, NetTdResult, Ranking};
 use crate::page::network::editor::{has_states, NetworkEditor};
 use crate::page::network::url::{decode, encode, NetUrlState, NetView as UrlView};
 use crate::plot::diagram::DiagramHit;
 use crate::plot::palette::device_color;
 use crate::plot::pole_map::PlotFrame;
-use crate::web::compute::Locus;
 use crate::web::dom::{performance_now, set_timeout};
-use crate::web::jobs::{decode_locus, decode_net_td, get_f64, get_str, result_data, NetTdResult, Spec};
 use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::JsValue;
@@ -101,8 +101,8 @@ pub struct NetView {
     pub bode: Option<Result<(Vec<BusAdmittancePoint>, f64), String>>,
     pub td: Option<Result<NetTdResult, String>>,
     /// The ranked parameters of the selected pole (worker job `net-sens`):
-    /// the key they are for and the result's JSON.
-    pub sens: Option<(String, Result<serde_json::Value, String>)>,
+    /// the key they are for and the ranking.
+    pub sens: Option<(String, Result<Ranking, String>)>,
     pub frame: Option<PlotFrame>,
     pub freqs: Vec<f64>,
     pub draws: u64,
@@ -244,14 +244,6 @@ impl NetView {
         }
     }
 
-    pub fn key_now(&self, kind: &str) -> String {
-        match kind {
-            "net-loci" => self.loci_key(),
-            "net-sens" => self.sens_key(),
-            _ => self.td_key(),
-        }
-    }
-
     /// The colour of device `name` (its mode's hue, shaded by how many
     /// devices of that mode come before it); grey for the network.
     pub fn color_of(&self, name: &str) -> (u8, u8, u8) {
@@ -314,8 +306,6 @@ pub fn mode_name(m: crate::model::mode::Mode) -> &'static str {
 /// Idle time after the last input before the URL is written and the run
 /// starts, ms.
 const DEFER_MS: i32 = 150;
-/// A loci job running longer than this shows its progress, ms.
-const PROGRESS_AFTER_MS: i32 = 200;
 
 impl App {
     /// Shows view `view` (`modes` or `network`) and writes the URL.
@@ -450,14 +440,14 @@ impl App {
             }
             if n.path.is_empty() || !has_states(n.spec()) {
                 drop(inner);
-                self.cancel_job("net-loci");
+                self.cancel_job(JobKind::NetLoci);
                 self.inner.borrow_mut().net.loci = None;
                 if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
                     let _ = c.set_attribute("data-loci-state", "done");
                 }
                 return;
             }
-            if inner.off.current.get("net-loci").is_some_and(|c| c.job.key == key && !c.done) {
+            if inner.off.posted.on_its_way(JobKind::NetLoci, &key) {
                 return; // already on its way
             }
             let mut s = n.spec().clone();
@@ -465,9 +455,8 @@ impl App {
             (key, s.to_json(), n.path.clone(), n.range)
         };
         let id = self.post_job(
-            "net-loci",
             key,
-            Spec::NetLoci { path, from: range.0, to: range.1, n: NET_LOCUS_POINTS },
+            JobSpec::NetLoci { path, from: range.0, to: range.1, n: NET_LOCUS_POINTS },
             vec![(0, json)],
         );
         if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
@@ -475,15 +464,7 @@ impl App {
             let _ = c.set_attribute("data-loci-posted", &id.to_string());
         }
         self.set_text("net-loci-status-text", "locus and boundaries\u{2026}");
-        set_timeout(PROGRESS_AFTER_MS, move || {
-            let Some(app) = App::global() else { return };
-            let running = app.inner.borrow().off.current.get("net-loci").is_some_and(|c| c.job.id == id && !c.done);
-            if running {
-                if let Some(s) = app.doc.get_element_by_id("net-loci-status") {
-                    let _ = s.toggle_attribute_with_force("hidden", false);
-                }
-            }
-        });
+        self.show_progress_later(JobKind::NetLoci, id, "net-loci-status");
     }
 
     /// After [`DEFER_MS`] without input: the URL, then the run.
@@ -493,7 +474,7 @@ impl App {
             inner.net.defer_gen += 1;
             inner.net.defer_gen
         };
-        self.cancel_job("net-td");
+        self.cancel_job(JobKind::NetTd);
         self.set_text("net-td-status", "waiting for input to settle\u{2026}");
         if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
             let _ = c.set_attribute("data-state", "pending");
@@ -511,8 +492,8 @@ impl App {
 
     fn net_request_td(&self) {
         let key = self.inner.borrow().net.td_key();
-        let same = self.inner.borrow().off.current.get("net-td").is_some_and(|c| c.job.key == key && c.done)
-            && self.inner.borrow().net.td.is_some();
+        let same =
+            self.inner.borrow().off.posted.done_for(JobKind::NetTd, &key) && self.inner.borrow().net.td.is_some();
         if same {
             self.set_text("net-td-status", "run done (unchanged)");
             if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
@@ -527,44 +508,35 @@ impl App {
         if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
             let _ = c.set_attribute("data-state", "running");
         }
-        self.post_job("net-td", key, Spec::NetTd, vec![(0, json)]);
+        self.post_job(key, JobSpec::NetTd, vec![(0, json)]);
     }
 
-    /// A fresh `net-loci` or `net-td` result.
-    pub(super) fn net_result(&self, kind: &str, msg: &JsValue) {
-        let data = result_data(msg);
-        let meta = get_str(msg, "meta");
-        let key = get_str(msg, "key");
-        match kind {
-            "net-loci" => {
-                let l =
-                    decode_locus(&data, &meta).unwrap_or_else(|e| Locus { first_error: Some(e), ..Default::default() });
-                self.inner.borrow_mut().net.loci = Some((key, Rc::new(l)));
-                if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
-                    let _ = c.set_attribute("data-loci-job", &get_f64(msg, "id").to_string());
-                }
-                self.net_draw_pole_map();
-                self.net_write_readouts();
-            }
-            "net-sens" => {
-                let v: Result<serde_json::Value, String> = serde_json::from_str(&meta).map_err(|e| e.to_string());
-                let v = v.and_then(|v| match v.get("error").and_then(|e| e.as_str()) {
-                    Some(e) => Err(e.to_string()),
-                    None => Ok(v),
-                });
-                self.inner.borrow_mut().net.sens = Some((key, v));
-                self.net_draw_sens();
-                // The worker's own time for the ranking (`data-ms` on done
-                // also counts the wait behind loci and runs).
-                if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
-                    let _ = e.set_attribute("data-compute-ms", &format!("{:.1}", get_f64(msg, "ms")));
-                }
-            }
-            _ => {
-                self.inner.borrow_mut().net.td = Some(decode_net_td(&data, &meta));
-                self.net_draw_td();
-            }
+    /// A fresh `net-loci` result of job `id`, for `key`.
+    pub(super) fn net_loci_result(&self, id: f64, key: String, locus: Result<Locus, String>) {
+        let l = locus.unwrap_or_else(|e| Locus { first_error: Some(e), ..Default::default() });
+        self.inner.borrow_mut().net.loci = Some((key, Rc::new(l)));
+        if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+            let _ = c.set_attribute("data-loci-job", &id.to_string());
         }
+        self.net_draw_pole_map();
+        self.net_write_readouts();
+    }
+
+    /// A fresh `net-sens` ranking, for `key`, computed in `ms`.
+    pub(super) fn net_sens_result(&self, key: String, ranking: Result<Ranking, String>, ms: f64) {
+        self.inner.borrow_mut().net.sens = Some((key, ranking));
+        self.net_draw_sens();
+        // The worker's own time for the ranking (`data-ms` on done also
+        // counts the wait behind loci and runs).
+        if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
+            let _ = e.set_attribute("data-compute-ms", &format!("{ms:.1}"));
+        }
+    }
+
+    /// A fresh `net-td` run.
+    pub(super) fn net_td_result(&self, run: Result<NetTdResult, String>) {
+        self.inner.borrow_mut().net.td = Some(run);
+        self.net_draw_td();
     }
 
     /// Asks the worker which parameters move the selected pole (unless the
@@ -578,7 +550,7 @@ impl App {
             if n.sens.as_ref().is_some_and(|s| s.0 == key) || !matches!(n.now, Some(Ok(_))) {
                 return;
             }
-            if inner.off.current.get("net-sens").is_some_and(|c| c.job.key == key && !c.done) {
+            if inner.off.posted.on_its_way(JobKind::NetSens, &key) {
                 return;
             }
             (key, n.spec().to_json(), z)
@@ -587,33 +559,31 @@ impl App {
             let _ = e.set_attribute("data-state", "pending");
         }
         self.net_draw_sens();
-        self.post_job("net-sens", key, Spec::NetSens { re: z.re, im: z.im.abs() }, vec![(0, json)]);
+        self.post_job(key, JobSpec::NetSens { re: z.re, im: z.im.abs() }, vec![(0, json)]);
     }
 
-    pub(super) fn net_done(&self, kind: &str, ms: f64) {
-        match kind {
-            "net-sens" => {
-                if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
-                    let _ = e.set_attribute("data-state", "done");
-                    let _ = e.set_attribute("data-ms", &format!("{ms:.1}"));
-                }
-            }
-            "net-loci" => {
-                if let Some(s) = self.doc.get_element_by_id("net-loci-status") {
-                    let _ = s.toggle_attribute_with_force("hidden", true);
-                }
-                if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
-                    let _ = c.set_attribute("data-loci-state", "done");
-                    let _ = c.set_attribute("data-loci-ms", &format!("{ms:.1}"));
-                }
-            }
-            _ => {
-                self.set_text("net-td-status", &format!("run done in {ms:.0} ms"));
-                if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
-                    let _ = c.set_attribute("data-state", "done");
-                    let _ = c.set_attribute("data-ms", &format!("{ms:.1}"));
-                }
-            }
+    pub(super) fn net_sens_done(&self, ms: f64) {
+        if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
+            let _ = e.set_attribute("data-state", "done");
+            let _ = e.set_attribute("data-ms", &format!("{ms:.1}"));
+        }
+    }
+
+    pub(super) fn net_loci_done(&self, ms: f64) {
+        if let Some(s) = self.doc.get_element_by_id("net-loci-status") {
+            let _ = s.toggle_attribute_with_force("hidden", true);
+        }
+        if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
+            let _ = c.set_attribute("data-loci-state", "done");
+            let _ = c.set_attribute("data-loci-ms", &format!("{ms:.1}"));
+        }
+    }
+
+    pub(super) fn net_td_done(&self, ms: f64) {
+        self.set_text("net-td-status", &format!("run done in {ms:.0} ms"));
+        if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
+            let _ = c.set_attribute("data-state", "done");
+            let _ = c.set_attribute("data-ms", &format!("{ms:.1}"));
         }
     }
 }

@@ -1,6 +1,8 @@
 //! What the page asks of the core, per shown mode: the locus over the Zg
 //! sweep with its stability boundaries, the modal reading at the current Zg
-//! and the admittance curve. Only calls into [`crate::analysis`].
+//! and the admittance curve. Only calls into [`crate::analysis`]; the page
+//! calls these on its own thread, the worker's jobs ([`super::jobs`]) in
+//! theirs.
 
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
@@ -8,9 +10,10 @@ use crate::analysis::modal::{linearise, modes, rightmost, ModeInfo};
 use crate::analysis::sweep::{crossings_model, grid, sweep_model, Branch, SweepModel, ZgModel, CRITICAL_TOL};
 use crate::model::params::Params;
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 /// A change of stability inside the sweep range.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Crossing {
     /// pu.
     pub zg: f64,

@@ -1,0 +1,595 @@
+//! The worker protocol: what the page hands to its Web Worker and what comes
+//! back, as plain Rust (the transport is in `web/worker.rs` and
+//! `web/app/offload.rs`), and the code that runs a job, one slice at a time.
+//!
+//! A job is a [`Job`]: an id (increasing; a newer job of the same
+//! [`JobKind`] supersedes every older one, see [`super::queue`]), the key of
+//! the page state it is for, a [`JobSpec`] (what to compute, tagged by its
+//! kind) and one scenario or network (JSON) per mode index. Each slice
+//! answers with a [`Slice`]: a small [`SliceHead`] whose [`JobResult`] is
+//! tagged by the same kind, and the slice's numbers (`data`, carried beside
+//! the header in one `Float64Array` that is transferred, not copied).
+//! Messages between page and worker are [`ToWorker`] and [`FromWorker`]
+//! (serde, `type`-tagged); the same [`Job::step`] runs in the worker and, when
+//! no worker could be started, in timer slices on the page itself.
+//!
+//! The kinds: `loci` (the locus and every stability boundary over the Zg
+//! sweep, one slice per mode), `td` (the nonlinear run through the grid
+//! step, one slice per mode), `net-loci` and `net-td` (the network's locus
+//! over one parameter and its run, one slice), `map` (a stability map: a
+//! coarse slice, then slices of rows), `robust` (a robust range, one slice)
+//! and `net-sens` (the parameters ranked by how much they move one
+//! eigenvalue, one slice). A new kind is a new [`JobSpec`] variant with its
+//! [`JobResult`]; the compiler then names every place that must handle it.
+
+use super::compute::{locus, locus_model, Crossing, Locus};
+use super::design::{MapRequest, MapSlice, RobustRequest};
+use crate::analysis::network::modal::PathModel;
+use crate::analysis::sensitivity::network_sensitivities;
+use crate::analysis::sweep::relative_tol;
+use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetSimOptions};
+use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
+use crate::model::network::NetworkSpec;
+use crate::model::params::Params;
+use crate::model::scenario::Scenario;
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// Numbers per time-domain sample in a `td` result (every field of
+/// [`Sample`]).
+pub const SAMPLE_F64: usize = 21;
+
+/// Ranked parameters a `net-sens` job returns.
+pub const NET_SENS_TOP: usize = 10;
+
+/// The kind of a job: what it computes, which view shows it and how urgent
+/// it is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum JobKind {
+    Loci,
+    Td,
+    NetLoci,
+    NetTd,
+    Map,
+    Robust,
+    NetSens,
+}
+
+impl JobKind {
+    /// Every kind.
+    pub const ALL: [JobKind; 7] =
+        [JobKind::Loci, JobKind::Td, JobKind::NetLoci, JobKind::NetTd, JobKind::Map, JobKind::Robust, JobKind::NetSens];
+
+    /// Priority: lower runs first. What the user is looking at first: the
+    /// loci (the pole map), then maps, robust ranges and rankings, the
+    /// time-domain runs last.
+    pub fn rank(self) -> u8 {
+        match self {
+            JobKind::Loci | JobKind::NetLoci => 0,
+            JobKind::Map | JobKind::Robust | JobKind::NetSens => 1,
+            JobKind::Td | JobKind::NetTd => 2,
+        }
+    }
+
+    /// The kind's name on the wire (`net-loci`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            JobKind::Loci => "loci",
+            JobKind::Td => "td",
+            JobKind::NetLoci => "net-loci",
+            JobKind::NetTd => "net-td",
+            JobKind::Map => "map",
+            JobKind::Robust => "robust",
+            JobKind::NetSens => "net-sens",
+        }
+    }
+}
+
+/// What a job computes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum JobSpec {
+    /// The locus over `n` points of Zg `from..to` (pu) and its boundaries.
+    Loci { from: f64, to: f64, n: usize },
+    /// The time-domain run of each mode's scenario.
+    Td,
+    /// A network's locus over `n` points of parameter `path` from `from` to
+    /// `to` (the parameter's units), and its stability boundaries.
+    NetLoci { path: String, from: f64, to: f64, n: usize },
+    /// A network's run through its `step`.
+    NetTd,
+    /// A stability map over the job's one scenario.
+    Map { req: MapRequest },
+    /// A robust range over the job's one scenario.
+    Robust { req: RobustRequest },
+    /// The parameters ranked by how much they move the network's eigenvalue
+    /// `re + j im` (1/s, rad/s).
+    NetSens { re: f64, im: f64 },
+}
+
+impl JobSpec {
+    /// The spec's kind.
+    pub fn kind(&self) -> JobKind {
+        match self {
+            JobSpec::Loci { .. } => JobKind::Loci,
+            JobSpec::Td => JobKind::Td,
+            JobSpec::NetLoci { .. } => JobKind::NetLoci,
+            JobSpec::NetTd => JobKind::NetTd,
+            JobSpec::Map { .. } => JobKind::Map,
+            JobSpec::Robust { .. } => JobKind::Robust,
+            JobSpec::NetSens { .. } => JobKind::NetSens,
+        }
+    }
+}
+
+/// One job: an id (increasing), the key of the page state it is for, what
+/// to compute, and one scenario (or network) JSON per mode index.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    pub id: f64,
+    pub key: String,
+    pub spec: JobSpec,
+    pub modes: Vec<(usize, String)>,
+    /// Test hook: extra busy time per slice, ms (a slow worker).
+    pub delay_ms: f64,
+    /// Slices done.
+    #[serde(skip)]
+    pub next: usize,
+}
+
+/// Where a job's slices stopped because the input was unusable, or a
+/// result: the model's error as a sentence.
+pub type Outcome<T> = Result<T, String>;
+
+/// The part of a locus that is not its numbers.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LocusHead {
+    pub crossings: Vec<Crossing>,
+    pub ends: (Option<bool>, Option<bool>),
+    pub failed: usize,
+    pub first_error: Option<String>,
+}
+
+/// What a time-domain run says beside its samples, as data (the page
+/// writes it as a sentence).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TdNote {
+    /// When (s) and why the run stopped early.
+    pub diverged: Option<(f64, String)>,
+    /// The dominant oscillation of P after the step: Hz, whether it grows,
+    /// sigma (1/s).
+    pub dominant: Option<(f64, bool, f64)>,
+    /// The linearisation after the step: its least-damped oscillatory
+    /// mode (Hz, sigma 1/s) if any, and whether it is stable; `None`: no
+    /// equilibrium after the step (`after_error` says why).
+    pub linear: Option<(Option<(f64, f64)>, bool)>,
+    pub after_error: Option<String>,
+}
+
+/// The part of a time-domain run that is not its samples.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TdHead {
+    /// When the run stopped early, s.
+    pub diverged_at: Option<f64>,
+    pub note: TdNote,
+}
+
+/// The part of a network run that is not its samples.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NetTdHead {
+    /// The devices, in the order of the numbers.
+    pub devices: Vec<String>,
+    /// Why the run stopped early (a sentence).
+    pub diverged: Option<String>,
+    /// Whether the equilibrium after the step is stable (`None`: there is
+    /// none, `after_error` says why).
+    pub linear_stable: Option<bool>,
+    pub after_error: Option<String>,
+}
+
+/// One ranked parameter of a `net-sens` result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ranked {
+    /// The network path.
+    pub param: String,
+    /// `Re(p d lambda / dp)`, 1/s.
+    pub re_scaled: f64,
+    /// What to do with it (a sentence).
+    pub direction: String,
+}
+
+/// The ranking of a `net-sens` job.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ranking {
+    /// The eigenvalue ranked for, `[re, im]` 1/s.
+    pub lambda: [f64; 2],
+    /// The top [`NET_SENS_TOP`], largest first.
+    pub ranked: Vec<Ranked>,
+    /// Parameters with no derivative.
+    pub skipped: usize,
+}
+
+/// What one slice produced, tagged by its job's kind: everything but the
+/// slice's numbers (those travel beside it; see each kind's decoder).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum JobResult {
+    /// A mode's locus ([`decode_locus`]).
+    Loci {
+        locus: Outcome<LocusHead>,
+    },
+    /// A mode's run ([`decode_td`]).
+    Td {
+        run: Outcome<TdHead>,
+    },
+    /// The network's locus ([`decode_locus`]).
+    NetLoci {
+        locus: Outcome<LocusHead>,
+    },
+    /// The network's run ([`decode_net_td`]).
+    NetTd {
+        run: Outcome<NetTdHead>,
+    },
+    /// A map slice ([`MapSlice::decode`] of the numbers), or why not.
+    Map {
+        error: Option<String>,
+    },
+    /// The robust intervals (`[lo, hi, lo, hi, ...]`, control units), or
+    /// why not.
+    Robust {
+        error: Option<String>,
+    },
+    NetSens {
+        ranking: Outcome<Ranking>,
+    },
+}
+
+impl JobResult {
+    /// The kind of the job this came from.
+    pub fn kind(&self) -> JobKind {
+        match self {
+            JobResult::Loci { .. } => JobKind::Loci,
+            JobResult::Td { .. } => JobKind::Td,
+            JobResult::NetLoci { .. } => JobKind::NetLoci,
+            JobResult::NetTd { .. } => JobKind::NetTd,
+            JobResult::Map { .. } => JobKind::Map,
+            JobResult::Robust { .. } => JobKind::Robust,
+            JobResult::NetSens { .. } => JobKind::NetSens,
+        }
+    }
+}
+
+/// The header of one slice's answer.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SliceHead {
+    pub id: f64,
+    pub key: String,
+    /// The mode index the slice is of.
+    pub mode: usize,
+    /// Slices done, of `n`.
+    pub k: usize,
+    pub n: usize,
+    /// The slice's own time, ms.
+    pub ms: f64,
+    pub result: JobResult,
+}
+
+/// One slice's answer: the header and the numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slice {
+    pub head: SliceHead,
+    pub data: Vec<f64>,
+}
+
+/// A message from the page to the worker.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum ToWorker {
+    /// Run this job (superseding the older ones of its kind).
+    Job(Job),
+    /// Drop every job of `kind` up to `id` (nothing shows it any more).
+    Cancel { kind: JobKind, id: f64 },
+}
+
+/// A message from the worker to the page (a [`FromWorker::Result`] comes
+/// with its numbers).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum FromWorker {
+    /// The worker runs and takes jobs.
+    Ready,
+    /// The worker could not start (its bootstrap says why).
+    Failed { error: String },
+    /// A message the worker could not read.
+    Rejected { error: String },
+    /// A job dropped unfinished (superseded or cancelled).
+    Cancelled { kind: JobKind, id: f64, key: String },
+    /// One slice's answer.
+    Result(SliceHead),
+    /// The job's last slice is done (`ms`: that slice's time; `memory`: the
+    /// worker's wasm memory, bytes).
+    Done { kind: JobKind, id: f64, key: String, ms: f64, memory: Option<f64> },
+}
+
+impl Job {
+    /// The job's kind.
+    pub fn kind(&self) -> JobKind {
+        self.spec.kind()
+    }
+
+    /// Slices in all.
+    pub fn slices(&self) -> usize {
+        match &self.spec {
+            JobSpec::Map { req } if !self.modes.is_empty() => req.slices(),
+            _ => self.modes.len(),
+        }
+    }
+
+    /// Whether every slice is done.
+    pub fn finished(&self) -> bool {
+        self.next >= self.slices()
+    }
+
+    /// Runs the next slice (one mode, or one part of a map) and returns its
+    /// answer; `now` is a clock in ms.
+    pub fn step(&mut self, now: impl Fn() -> f64) -> Option<Slice> {
+        if self.finished() {
+            return None;
+        }
+        // A map's slices are of its one scenario.
+        let at = if matches!(self.spec, JobSpec::Map { .. }) { 0 } else { self.next };
+        let (mode, json) = self.modes.get(at)?.clone();
+        let k = self.next;
+        self.next += 1;
+        let t0 = now();
+        let (result, data) = match &self.spec {
+            JobSpec::Loci { from, to, n } => {
+                let l = Scenario::from_json(&json)
+                    .map_err(|e| e.to_string())
+                    .and_then(|sc| Params::from_scenario(&sc).map_err(|e| e.to_string()))
+                    .map(|p| encode_locus(&locus(&p, *from, *to, *n)));
+                let (locus, data) = split(l);
+                (JobResult::Loci { locus }, data)
+            }
+            JobSpec::Td => {
+                let (run, data) = split(Scenario::from_json(&json).map_err(|e| e.to_string()).and_then(|sc| td(&sc)));
+                (JobResult::Td { run }, data)
+            }
+            JobSpec::NetLoci { path, from, to, n } => {
+                let l = NetworkSpec::from_json(&json).map_err(|e| e.to_string()).map(|spec| {
+                    let m = PathModel { spec: &spec, path };
+                    encode_locus(&locus_model(&m, *from, *to, *n, relative_tol(*from, *to)))
+                });
+                let (locus, data) = split(l);
+                (JobResult::NetLoci { locus }, data)
+            }
+            JobSpec::NetTd => {
+                let (run, data) = split(net_td(&json));
+                (JobResult::NetTd { run }, data)
+            }
+            JobSpec::Map { req } => {
+                match Scenario::from_json(&json).map_err(|e| e.to_string()).and_then(|sc| req.run_slice(&sc, k)) {
+                    Ok(s) => (JobResult::Map { error: None }, s.encode()),
+                    Err(e) => (JobResult::Map { error: Some(e) }, Vec::new()),
+                }
+            }
+            JobSpec::Robust { req } => {
+                match Scenario::from_json(&json).map_err(|e| e.to_string()).and_then(|sc| req.run(&sc)) {
+                    Ok(r) => (JobResult::Robust { error: None }, r.into_iter().flatten().collect()),
+                    Err(e) => (JobResult::Robust { error: Some(e) }, Vec::new()),
+                }
+            }
+            JobSpec::NetSens { re, im } => {
+                (JobResult::NetSens { ranking: net_sens(&json, Complex64::new(*re, *im)) }, Vec::new())
+            }
+        };
+        // The slow-worker test hook: busy, as a long computation would be.
+        while self.delay_ms > 0.0 && now() - t0 < self.delay_ms {}
+        let head = SliceHead {
+            id: self.id,
+            key: self.key.clone(),
+            mode,
+            k: self.next,
+            n: self.slices(),
+            ms: now() - t0,
+            result,
+        };
+        Some(Slice { head, data })
+    }
+}
+
+/// An outcome of a header and numbers as the header's outcome and the
+/// numbers (none on an error).
+fn split<H>(r: Outcome<(H, Vec<f64>)>) -> (Outcome<H>, Vec<f64>) {
+    match r {
+        Ok((h, d)) => (Ok(h), d),
+        Err(e) => (Err(e), Vec::new()),
+    }
+}
+
+/// A locus as its header and its numbers: `[n_zg, zg..., n_branches, per
+/// branch its n_zg (re, im) pairs, NaN where the point did not solve]`.
+pub fn encode_locus(l: &Locus) -> (LocusHead, Vec<f64>) {
+    let mut d = Vec::with_capacity(2 + l.zgs.len() * (1 + 2 * l.branches.len()));
+    d.push(l.zgs.len() as f64);
+    d.extend_from_slice(&l.zgs);
+    d.push(l.branches.len() as f64);
+    for b in &l.branches {
+        for k in 0..l.zgs.len() {
+            match b.get(k).copied().flatten() {
+                Some(z) => d.extend_from_slice(&[z.re, z.im]),
+                None => d.extend_from_slice(&[f64::NAN, f64::NAN]),
+            }
+        }
+    }
+    let head = LocusHead {
+        crossings: l.crossings.clone(),
+        ends: l.stable_ends,
+        failed: l.failed,
+        first_error: l.first_error.clone(),
+    };
+    (head, d)
+}
+
+/// The locus of a `loci` or `net-loci` answer.
+pub fn decode_locus(head: &LocusHead, data: &[f64]) -> Outcome<Locus> {
+    let bad = || "a malformed locus from the worker".to_string();
+    let nz = *data.first().ok_or_else(bad)? as usize;
+    let zgs = data.get(1..1 + nz).ok_or_else(bad)?.to_vec();
+    let nb = *data.get(1 + nz).ok_or_else(bad)? as usize;
+    let body = data.get(2 + nz..2 + nz + nb * nz * 2).ok_or_else(bad)?;
+    let branches = body
+        .chunks_exact(2 * nz.max(1))
+        .map(|b| b.chunks_exact(2).map(|p| (!p[0].is_nan()).then(|| Complex64::new(p[0], p[1]))).collect())
+        .collect();
+    Ok(Locus {
+        zgs,
+        branches,
+        crossings: head.crossings.clone(),
+        stable_ends: head.ends,
+        failed: head.failed,
+        first_error: head.first_error.clone(),
+    })
+}
+
+/// A time-domain run as the page shows it: the samples, where it stopped
+/// early (s), and what to say about it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TdResult {
+    pub samples: Vec<Sample>,
+    pub diverged_at: Option<f64>,
+    pub note: TdNote,
+}
+
+/// A scenario's run through its step, as its header and [`SAMPLE_F64`]
+/// numbers per sample.
+fn td(sc: &Scenario) -> Outcome<(TdHead, Vec<f64>)> {
+    let p = Params::from_scenario(sc).map_err(|e| e.to_string())?;
+    let opts = SimOptions::from_scenario(sc);
+    let run = simulate(&p, &opts).map_err(|e| e.to_string())?;
+    let rep = analyse(&run, &opts);
+    let mut d = Vec::with_capacity(run.samples.len() * SAMPLE_F64);
+    for s in &run.samples {
+        d.extend_from_slice(&[s.t, s.p, s.q, s.v_pcc, s.w, s.delta]);
+        d.extend_from_slice(&s.il_dq);
+        d.extend_from_slice(&s.ig_dq);
+        d.extend_from_slice(&s.vc_dq);
+        d.extend_from_slice(&s.il_abc);
+        d.extend_from_slice(&s.ig_abc);
+        d.extend_from_slice(&s.vc_abc);
+    }
+    Ok((TdHead { diverged_at: run.diverged.as_ref().map(|d| d.t), note: td_note(&run, &rep) }, d))
+}
+
+/// What a run and its report say, as data.
+pub fn td_note(run: &SimRun, rep: &SimReport) -> TdNote {
+    TdNote {
+        diverged: run.diverged.as_ref().map(|d| (d.t, d.reason.to_string())),
+        dominant: rep.oscillation.dominant.as_ref().map(|d| (d.freq_hz, d.grows, d.sigma)),
+        linear: rep.linear.as_ref().map(|l| (l.freq_hz.zip(l.sigma), l.stable)),
+        after_error: rep.after_error.clone(),
+    }
+}
+
+/// The run of a `td` answer.
+pub fn decode_td(head: &TdHead, data: &[f64]) -> TdResult {
+    let samples = data
+        .chunks_exact(SAMPLE_F64)
+        .map(|c| Sample {
+            t: c[0],
+            p: c[1],
+            q: c[2],
+            v_pcc: c[3],
+            w: c[4],
+            delta: c[5],
+            il_dq: [c[6], c[7]],
+            ig_dq: [c[8], c[9]],
+            vc_dq: [c[10], c[11]],
+            il_abc: [c[12], c[13], c[14]],
+            ig_abc: [c[15], c[16], c[17]],
+            vc_abc: [c[18], c[19], c[20]],
+        })
+        .collect();
+    TdResult { samples, diverged_at: head.diverged_at, note: head.note.clone() }
+}
+
+/// A network run as the page shows it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetTdResult {
+    pub devices: Vec<String>,
+    /// Sample times, s.
+    pub t: Vec<f64>,
+    /// `[device][sample] = [p, q, |v|, omega]` (pu of the device's rating,
+    /// rad/s).
+    pub series: Vec<Vec<[f64; 4]>>,
+    pub head: NetTdHead,
+}
+
+/// A network's run: its header and `[n_devices, then per sample t and per
+/// device p, q, |v|, omega]`.
+fn net_td(spec_json: &str) -> Outcome<(NetTdHead, Vec<f64>)> {
+    let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
+    let opts = NetSimOptions::from_spec(&spec);
+    let run = simulate_network(&spec, &opts).map_err(|e| e.to_string())?;
+    let rep = analyse_network(&run, &opts);
+    let nd = run.devices.len();
+    let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));
+    d.push(nd as f64);
+    for s in &run.samples {
+        d.push(s.t);
+        for x in &s.devices {
+            d.extend_from_slice(&[x.p, x.q, x.v, x.w]);
+        }
+    }
+    let head = NetTdHead {
+        devices: run.devices.clone(),
+        diverged: run.diverged.as_ref().map(|d| d.to_string()),
+        linear_stable: rep.linear_stable,
+        after_error: rep.after_error.clone(),
+    };
+    Ok((head, d))
+}
+
+/// The run of a `net-td` answer.
+pub fn decode_net_td(head: &NetTdHead, data: &[f64]) -> Outcome<NetTdResult> {
+    let nd = data.first().copied().unwrap_or(0.0) as usize;
+    if nd != head.devices.len() {
+        return Err("a malformed network run from the worker".into());
+    }
+    let mut t = Vec::new();
+    let mut series = vec![Vec::new(); nd];
+    for c in data.get(1..).unwrap_or(&[]).chunks_exact(1 + 4 * nd) {
+        t.push(c[0]);
+        for (k, s) in series.iter_mut().enumerate() {
+            let b = 1 + 4 * k;
+            s.push([c[b], c[b + 1], c[b + 2], c[b + 3]]);
+        }
+    }
+    Ok(NetTdResult { devices: head.devices.clone(), t, series, head: head.clone() })
+}
+
+/// The robust intervals of a `robust` answer's numbers.
+pub fn decode_robust(data: &[f64]) -> Vec<[f64; 2]> {
+    data.chunks_exact(2).map(|c| [c[0], c[1]]).collect()
+}
+
+/// The map slice of a `map` answer's numbers.
+pub fn decode_map(data: &[f64]) -> Outcome<MapSlice> {
+    MapSlice::decode(data)
+}
+
+/// The parameters of a network ranked by how much they move eigenvalue
+/// `lambda` (the top [`NET_SENS_TOP`]).
+fn net_sens(spec_json: &str, lambda: Complex64) -> Outcome<Ranking> {
+    let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
+    let m = network_sensitivities(&spec, &[lambda]).map_err(|e| e.to_string())?;
+    let m = m.first().ok_or_else(|| "no mode to rank parameters for".to_string())?;
+    let ranked = m
+        .ranked()
+        .into_iter()
+        .take(NET_SENS_TOP)
+        .map(|r| Ranked { param: r.param, re_scaled: r.re_scaled, direction: r.direction })
+        .collect();
+    Ok(Ranking { lambda: m.lambda, ranked, skipped: m.skipped.len() })
+}

@@ -1,0 +1,186 @@
+//! The job queue and the page's view of its jobs, without the browser.
+//!
+//! [`JobQueue`] is where jobs wait to run, in the worker or (when no worker
+//! could be made) on the page: a job superseded by a newer one of the same
+//! [`JobKind`], or cancelled, is dropped at the next slice boundary; the most
+//! urgent kind ([`JobKind::rank`]) runs first, one slice at a time, and a
+//! job keeps running until it is finished or superseded.
+//!
+//! [`Posted`] is the page's side: the current job of each kind, the ids it
+//! hands out and the staleness check (a result is used only when it is of
+//! the kind's current job and its key is the key of the page's state now;
+//! anything else is counted and dropped).
+
+use super::jobs::{FromWorker, Job, JobKind, JobSpec, Slice};
+use std::collections::BTreeMap;
+
+/// Jobs waiting to run.
+#[derive(Debug, Default)]
+pub struct JobQueue {
+    jobs: Vec<Job>,
+    /// Per kind, the id below which jobs are dropped (the newest job's id,
+    /// or just above a cancelled one).
+    latest: BTreeMap<JobKind, f64>,
+}
+
+/// What one [`JobQueue::run_slice`] did.
+#[derive(Debug, Default)]
+pub struct Pumped {
+    /// One [`FromWorker::Cancelled`] per job dropped.
+    pub cancelled: Vec<FromWorker>,
+    /// The slice run, if any job was left.
+    pub slice: Option<Slice>,
+    /// [`FromWorker::Done`] when that slice was its job's last.
+    pub done: Option<FromWorker>,
+}
+
+impl JobQueue {
+    /// Queues `job`; it supersedes every older job of its kind.
+    pub fn push(&mut self, job: Job) {
+        let l = self.latest.entry(job.kind()).or_insert(f64::NEG_INFINITY);
+        *l = l.max(job.id);
+        self.jobs.push(job);
+    }
+
+    /// Drops every job of `kind` up to and including `id`.
+    pub fn cancel(&mut self, kind: JobKind, id: f64) {
+        let l = self.latest.entry(kind).or_insert(f64::NEG_INFINITY);
+        *l = l.max(id + 0.5);
+    }
+
+    /// Whether no job waits.
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+
+    /// Drops the superseded and cancelled jobs, then runs one slice of the
+    /// most urgent job left (the first queued among equals; a job under way
+    /// stays first); `now` is a clock in ms.
+    pub fn run_slice(&mut self, now: impl Fn() -> f64) -> Pumped {
+        let latest = &self.latest;
+        let (keep, gone): (Vec<Job>, Vec<Job>) =
+            std::mem::take(&mut self.jobs).into_iter().partition(|j| latest.get(&j.kind()).is_none_or(|&l| j.id >= l));
+        self.jobs = keep;
+        let cancelled =
+            gone.into_iter().map(|j| FromWorker::Cancelled { kind: j.kind(), id: j.id, key: j.key }).collect();
+        let Some(best) = (0..self.jobs.len()).min_by_key(|&i| self.jobs[i].kind().rank()) else {
+            return Pumped { cancelled, ..Default::default() };
+        };
+        let mut job = self.jobs.remove(best);
+        let t0 = now();
+        let slice = job.step(&now);
+        let done = job.finished().then(|| FromWorker::Done {
+            kind: job.kind(),
+            id: job.id,
+            key: job.key.clone(),
+            ms: now() - t0,
+            memory: None,
+        });
+        if done.is_none() {
+            self.jobs.insert(0, job);
+        }
+        Pumped { cancelled, slice, done }
+    }
+}
+
+/// The page's newest job of one kind and how far it got.
+#[derive(Clone, Debug)]
+pub struct Current {
+    pub job: Job,
+    /// When it was posted, ms on the page's clock.
+    pub posted_at: f64,
+    /// Fresh slices taken.
+    pub got: usize,
+    pub done: bool,
+}
+
+/// The page's jobs: ids, the current job per kind, and counters.
+#[derive(Debug)]
+pub struct Posted {
+    next_id: f64,
+    current: BTreeMap<JobKind, Current>,
+    /// Results dropped as stale.
+    pub stale_dropped: u64,
+    /// Jobs the worker dropped unfinished.
+    pub cancelled: u64,
+    /// Fresh results taken.
+    pub results: u64,
+}
+
+impl Default for Posted {
+    fn default() -> Self {
+        Posted { next_id: 1.0, current: BTreeMap::new(), stale_dropped: 0, cancelled: 0, results: 0 }
+    }
+}
+
+impl Posted {
+    /// A new job, the current one of its kind from now on (posted at `now`,
+    /// ms).
+    pub fn post(&mut self, key: String, spec: JobSpec, modes: Vec<(usize, String)>, delay_ms: f64, now: f64) -> Job {
+        let id = self.next_id;
+        self.next_id += 1.0;
+        let job = Job { id, key, spec, modes, delay_ms, next: 0 };
+        self.current.insert(job.kind(), Current { job: job.clone(), posted_at: now, got: 0, done: false });
+        job
+    }
+
+    /// Forgets the current job of `kind`; its id when it was unfinished
+    /// (the worker is to drop it).
+    pub fn cancel(&mut self, kind: JobKind) -> Option<f64> {
+        self.current.remove(&kind).filter(|c| !c.done).map(|c| c.job.id)
+    }
+
+    /// The current job of `kind`.
+    pub fn current(&self, kind: JobKind) -> Option<&Current> {
+        self.current.get(&kind)
+    }
+
+    /// Whether job `id` is the current one of `kind` and unfinished.
+    pub fn running(&self, kind: JobKind, id: f64) -> bool {
+        self.current.get(&kind).is_some_and(|c| c.job.id == id && !c.done)
+    }
+
+    /// Whether the current job of `kind` is for `key` and still running
+    /// (asking again would only repeat it).
+    pub fn on_its_way(&self, kind: JobKind, key: &str) -> bool {
+        self.current.get(&kind).is_some_and(|c| c.job.key == key && !c.done)
+    }
+
+    /// Whether the current job of `kind` is for `key` and finished.
+    pub fn done_for(&self, kind: JobKind, key: &str) -> bool {
+        self.current.get(&kind).is_some_and(|c| c.job.key == key && c.done)
+    }
+
+    /// The unfinished current jobs (to hand to a worker that just became
+    /// ready, or to the page when there is none).
+    pub fn unfinished(&self) -> Vec<Job> {
+        self.current.values().filter(|c| !c.done).map(|c| c.job.clone()).collect()
+    }
+
+    /// Whether an answer of job `id` of `kind` for `key` is what the page
+    /// shows now (`key_now`: the key of the page's state for `kind`, asked
+    /// only when the job is current). A stale `result` is counted.
+    pub fn fresh(&mut self, kind: JobKind, id: f64, key: &str, result: bool, key_now: impl FnOnce() -> String) -> bool {
+        let fresh = self.running(kind, id) && key == key_now();
+        if !fresh && result {
+            self.stale_dropped += 1;
+        }
+        fresh
+    }
+
+    /// A fresh result of `kind` taken.
+    pub fn took(&mut self, kind: JobKind) {
+        self.results += 1;
+        if let Some(c) = self.current.get_mut(&kind) {
+            c.got += 1;
+        }
+    }
+
+    /// The current job of `kind` finished at `now` (ms): how long it took
+    /// since it was posted, its slices and its id.
+    pub fn finish(&mut self, kind: JobKind, now: f64) -> Option<(f64, usize, f64)> {
+        let c = self.current.get_mut(&kind)?;
+        c.done = true;
+        Some((now - c.posted_at, c.job.slices(), c.job.id))
+    }
+}
