@@ -75,7 +75,7 @@ struct Inner {
     off: Offload,
     freqs: Vec<f64>,
     /// The network view, and whether it is the one shown.
-    net: net::NetView,
+    net: net::NetPage,
     view_network: bool,
     /// The design aids (ranked parameters, stability map, robust range).
     design: design::DesignView,
@@ -135,7 +135,7 @@ impl App {
         Self::build_controls(doc)?;
 
         let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (network_view, st, net, url_errors) = net::from_query(&search);
+        let (network_view, st, net_view, url_errors) = net::from_query(&search);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -156,7 +156,7 @@ impl App {
                 defer_gen: 0,
                 off: Offload::default(),
                 freqs: log_grid(1.0, 5000.0, BODE_POINTS).unwrap_or_default(),
-                net,
+                net: net::NetPage { view: net_view, ..Default::default() },
                 view_network: false,
                 design: Default::default(),
             }),

@@ -10,6 +10,7 @@ use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
 use crate::page::network::catalogue::{known_from_catalogue, locus_params};
 use crate::page::network::editor::{Edit, NetworkEditor};
+use crate::page::network::view::locus_range;
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -480,14 +481,4 @@ impl App {
             Err(e) => self.set_text("net-import-error", &format!("{name} was not loaded: {e}.")),
         }
     }
-}
-
-/// The catalogue's default range of the locus parameter `path` (half to
-/// twice a value it does not know).
-pub fn locus_range(spec: &NetworkSpec, path: &str) -> (f64, f64) {
-    locus_params(spec, &known_from_catalogue)
-        .into_iter()
-        .find(|p| p.path == path)
-        .map(|p| (p.range.from, p.range.to))
-        .unwrap_or((0.0, 1.0))
 }
