@@ -9,6 +9,7 @@
 pub mod catalogue;
 pub mod compute;
 pub mod design;
+pub mod design_view;
 pub mod input;
 pub mod jobs;
 pub mod network;

@@ -17,12 +17,10 @@
 //! `data-state` and `data-ranges` (JSON, control units).
 
 use super::{esc, fmt_num, App, Inner};
-use crate::analysis::sensitivity::scenario_sensitivities;
 use crate::model::mode::Mode;
-use crate::page::catalogue::{Affects, NUMS};
-use crate::page::design::{
-    axis_params, default_request, default_y, page_name, param_by_id, request_for, robust_sentence, MapRequest,
-    MapSlice, RobustRequest, ROBUST_OVER, ROBUST_SCAN,
+use crate::page::design::{axis_params, param_by_id, robust_sentence, MapRequest};
+use crate::page::design_view::{
+    pole_ranking, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -35,37 +33,16 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement, MouseEvent};
 
-/// Ranked parameters shown per pole.
-const TOP: usize = 6;
-
-/// One computed row of the full map: max Re and min damping per cell.
-type MapRow = (Vec<Option<f64>>, Vec<Option<f64>>);
-
-/// The design aids' state on the page.
+/// The design aids on the page: what the user asked for, the cells on
+/// screen, and what only the page holds (the map's frame and cached image).
 #[derive(Default)]
 pub(super) struct DesignView {
-    /// The map asked for (None until the page has a state).
-    pub req: Option<MapRequest>,
-    /// Whether the user chose the axes or typed a range (else they follow
-    /// the shown modes and the sweep).
-    custom_x: bool,
-    custom_y: bool,
-    pub colour_by: Option<ColourBy>,
-    /// The map on screen: its key, job, and cells.
-    key: String,
-    job: f64,
-    coarse: Option<MapSlice>,
-    rows: Vec<Option<MapRow>>,
-    cells_done: usize,
+    choice: MapChoice,
+    cells: MapCells,
     frame: Option<MapFrame>,
-    /// Bumped whenever the cells or the request change (the cached image).
-    version: u64,
     /// What the cached image shows, and the image.
     bg_key: String,
     bg: Option<HtmlCanvasElement>,
-    /// The boundary of the last complete map, and the axes it was over.
-    prev: Vec<Option<MapRow>>,
-    prev_axes: String,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
@@ -99,45 +76,19 @@ impl App {
         Ok(())
     }
 
-    /// The request the page's state calls for: the user's choices, kept
-    /// valid (a shown mode, axes that apply, Zg over the sweep).
+    /// The request the page's state calls for (kept valid, see
+    /// [`MapChoice::request_now`]).
     fn map_request_now(inner: &mut Inner) -> MapRequest {
-        let st = &inner.st;
-        let d = &mut inner.design;
-        let mut req = d.req.clone().unwrap_or_else(|| default_request(st));
-        if !st.shown[req.mode] {
-            let def = default_request(st);
-            req.mode = def.mode;
-            if !d.custom_y {
-                req.y = def.y;
-            }
-        }
-        let applies = |id: &str| axis_params(st).iter().any(|p| p.id == id);
-        if !applies(&req.x.id) {
-            req.x = request_for(st, req.mode, "zg", &req.y.id).x;
-            d.custom_x = false;
-        }
-        if !applies(&req.y.id) {
-            req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
-            d.custom_y = false;
-        }
-        let follow = request_for(st, req.mode, &req.x.id, &req.y.id);
-        if req.x.id == "zg" && !d.custom_x {
-            req.x = follow.x.clone();
-        }
-        if req.y.id == "zg" && !d.custom_y {
-            req.y = follow.y;
-        }
-        d.req = Some(req.clone());
-        req
+        let Inner { st, design, .. } = inner;
+        design.choice.request_now(st)
     }
 
     /// The key the page's state has now for the map (`robust`: its robust
     /// range).
     pub(super) fn design_key_now(&self, inner: &Inner, robust: bool) -> String {
-        let Some(req) = &inner.design.req else { return String::new() };
+        let Some(req) = &inner.design.choice.req else { return String::new() };
         if robust {
-            robust_request(inner, req).key(&inner.st)
+            robust_request(&inner.st, req).key(&inner.st)
         } else {
             req.key(&inner.st)
         }
@@ -163,29 +114,10 @@ impl App {
         self.set_text("map-error", "");
         let same = {
             let inner = self.inner.borrow();
-            inner.design.key == key || inner.off.posted.current(JobKind::Map).is_some_and(|c| c.job.key == key)
+            inner.design.cells.key == key || inner.off.posted.current(JobKind::Map).is_some_and(|c| c.job.key == key)
         };
         if !same {
-            {
-                let mut inner = self.inner.borrow_mut();
-                let d = &mut inner.design;
-                // Keep the boundary of the complete map on screen to show
-                // how far the new one moved (same axes only).
-                let axes = axes_of(&req);
-                let complete = !d.rows.is_empty() && d.rows.iter().all(|r| r.is_some());
-                if complete && d.prev_axes == axes {
-                    d.prev = std::mem::take(&mut d.rows);
-                } else if d.prev_axes != axes {
-                    d.prev.clear();
-                }
-                d.prev_axes = axes;
-                d.key = key.clone();
-                d.job = 0.0;
-                d.coarse = None;
-                d.rows = vec![None; req.y.n];
-                d.cells_done = 0;
-                d.version += 1;
-            }
+            self.inner.borrow_mut().design.cells.restart(&req, &key);
             let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.to_json())]);
             let _ = canvas.set_attribute("data-posted", &id.to_string());
             let _ = canvas.set_attribute("data-job", "");
@@ -201,7 +133,7 @@ impl App {
     fn request_robust(&self, req: &MapRequest) {
         let (rr, key, sc) = {
             let inner = self.inner.borrow();
-            let rr = robust_request(&inner, req);
+            let rr = robust_request(&inner.st, req);
             let key = rr.key(&inner.st);
             (rr, key, req.scenario(&inner.st))
         };
@@ -261,7 +193,7 @@ impl App {
             }
         }
         if let Some(s) = self.select("map-metric") {
-            s.set_value(if inner.design.colour_by == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
+            s.set_value(if inner.design.choice.colour_by == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
         }
         for (id, v) in
             [("map-x-from", req.x.from), ("map-x-to", req.x.to), ("map-y-from", req.y.from), ("map-y-to", req.y.to)]
@@ -276,36 +208,22 @@ impl App {
 
     fn on_map_select(&self, id: &str) {
         let Some(v) = self.select(id).map(|s| s.value()) else { return };
-        {
+        let which = match id {
+            "map-mode" => MapSelect::Mode,
+            "map-x" => MapSelect::X,
+            "map-y" => MapSelect::Y,
+            _ => MapSelect::Metric,
+        };
+        let again = {
             let mut inner = self.inner.borrow_mut();
-            let mut req = Self::map_request_now(&mut inner);
-            let st = &inner.st;
-            match id {
-                "map-mode" => {
-                    let Ok(m) = v.parse::<usize>() else { return };
-                    req.mode = m.min(Mode::PAPER.len() - 1);
-                    if !inner.design.custom_y {
-                        req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
-                    }
-                }
-                "map-x" => {
-                    req.x = request_for(st, req.mode, &v, &req.y.id).x;
-                    inner.design.custom_x = v != "zg";
-                }
-                "map-y" => {
-                    req.y = request_for(st, req.mode, &req.x.id, &v).y;
-                    inner.design.custom_y = true;
-                }
-                _ => {
-                    inner.design.colour_by = Some(if v == "zeta" { ColourBy::MinDamping } else { ColourBy::MaxRe });
-                }
-            }
-            inner.design.req = Some(req);
+            let Inner { st, design, .. } = &mut *inner;
+            design.choice.select(st, which, &v)
+        };
+        if again {
+            self.request_map();
+        } else if which == MapSelect::Metric {
+            self.draw_map();
         }
-        if id == "map-metric" {
-            return self.draw_map();
-        }
-        self.request_map();
     }
 
     fn on_map_range(&self) {
@@ -328,21 +246,15 @@ impl App {
         );
         match vals {
             (Ok(a), Ok(b), Ok(c), Ok(d)) => {
-                let mut r = req.clone();
-                r.x.from = a;
-                r.x.to = b;
-                r.y.from = c;
-                r.y.to = d;
-                if let Err(e) = r.check() {
-                    return self.set_text("map-error", &e);
-                }
-                {
+                let set = {
                     let mut inner = self.inner.borrow_mut();
-                    inner.design.custom_x |= r.x != req.x;
-                    inner.design.custom_y |= r.y != req.y;
-                    inner.design.req = Some(r);
+                    let Inner { st, design, .. } = &mut *inner;
+                    design.choice.set_ranges(st, (a, b), (c, d))
+                };
+                match set {
+                    Ok(()) => self.request_map(),
+                    Err(e) => self.set_text("map-error", &e),
                 }
-                self.request_map();
             }
             (Err(e), ..) | (_, Err(e), ..) | (_, _, Err(e), _) | (.., Err(e)) => self.set_text("map-error", &e),
         }
@@ -355,7 +267,7 @@ impl App {
         let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
         let (frame, req) = {
             let inner = self.inner.borrow();
-            (inner.design.frame, inner.design.req.clone())
+            (inner.design.frame, inner.design.choice.req.clone())
         };
         let (Some(frame), Some(req)) = (frame, req) else { return };
         let Some((x, y)) = frame.value_at(px, py) else { return };
@@ -366,25 +278,14 @@ impl App {
     /// kept in its control's range), if the scenario stays valid; then
     /// everything redraws and the URL follows.
     pub(super) fn set_controls(&self, values: &[(&str, f64)]) {
-        let mut affects = Affects::View;
-        {
-            let mut inner = self.inner.borrow_mut();
-            let mut st = inner.st.clone();
-            for &(id, v) in values {
-                let Some(n) = NUMS.iter().find(|n| n.id == id) else { continue };
-                let v = crate::page::catalogue::round_sig(v, 4).clamp(n.min, n.max);
-                (n.set)(&mut st, v);
-                affects = match (affects, n.affects) {
-                    (_, Affects::Model) | (Affects::Model, _) => Affects::Model,
-                    (_, a) => a,
-                };
+        let set = set_controls(&self.inner.borrow().st, values);
+        let affects = match set {
+            Ok((st, affects)) => {
+                self.inner.borrow_mut().st = st;
+                affects
             }
-            if let Err(e) = st.scenario(Mode::GFL).validate() {
-                drop(inner);
-                return self.set_text("map-error", &format!("Not applied: {e}."));
-            }
-            inner.st = st;
-        }
+            Err(e) => return self.set_text("map-error", &e),
+        };
         self.set_text("map-error", "");
         self.refresh_controls(None);
         self.recompute(affects);
@@ -405,27 +306,13 @@ impl App {
             Ok(s) => s,
             Err(e) => return self.set_text("map-error", &e),
         };
+        let coarse = slice.coarse;
         let (coarse_ms, done, total) = {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::Map).map_or(f64::NAN, |c| c.posted_at);
             let d = &mut inner.design;
-            d.job = id;
-            d.version += 1;
-            let coarse = slice.coarse;
-            if coarse {
-                d.coarse = Some(slice);
-            } else {
-                for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
-                    if let Some(slot) = d.rows.get_mut(slice.row0 + k) {
-                        if slot.is_none() {
-                            d.cells_done += r.len();
-                        }
-                        *slot = Some((r, z));
-                    }
-                }
-            }
-            let total = d.rows.len() * d.req.as_ref().map_or(0, |r| r.x.n);
-            (coarse.then(|| performance_now() - posted), d.cells_done, total)
+            d.cells.take(id, slice);
+            (coarse.then(|| performance_now() - posted), d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
         };
         if let Some(c) = &canvas {
             let _ = c.set_attribute("data-state", "running");
@@ -447,7 +334,8 @@ impl App {
         }
         let (done, total) = {
             let inner = self.inner.borrow();
-            (inner.design.cells_done, inner.design.rows.len() * inner.design.req.as_ref().map_or(0, |r| r.x.n))
+            let d = &inner.design;
+            (d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
         };
         if let Some(p) = self.doc.get_element_by_id("map-progress") {
             let _ = p.toggle_attribute_with_force("hidden", true);
@@ -474,8 +362,8 @@ impl App {
         let target = el(&self.doc, "map-robust");
         let (text, ranges, key) = {
             let inner = self.inner.borrow();
-            let Some(req) = &inner.design.req else { return };
-            let rr = robust_request(&inner, req);
+            let Some(req) = &inner.design.choice.req else { return };
+            let rr = robust_request(&inner.st, req);
             let key = rr.key(&inner.st);
             match error {
                 Some(e) => (format!("Robust range: {e}"), String::new(), key),
@@ -505,36 +393,9 @@ impl App {
         let plot = {
             let inner = self.inner.borrow();
             let d = &inner.design;
-            let Some(req) = &d.req else { return };
+            let Some(req) = &d.choice.req else { return };
             let (xs, ys) = (req.x.values(), req.y.values());
-            let near = |i: usize, n: usize, c: usize| {
-                if n < 2 || c < 2 {
-                    0
-                } else {
-                    ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
-                }
-            };
-            let cell = |r: Option<f64>, z: Option<f64>| match (r, z) {
-                (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
-                _ => MapCell::Infeasible,
-            };
-            let cells: Vec<Vec<MapCell>> = (0..ys.len())
-                .map(|iy| match d.rows.get(iy).and_then(|r| r.as_ref()) {
-                    Some((r, z)) => (0..xs.len()).map(|ix| cell(r[ix], z[ix])).collect(),
-                    None => match &d.coarse {
-                        Some(c) => {
-                            let cy = near(iy, ys.len(), c.ny);
-                            (0..xs.len())
-                                .map(|ix| {
-                                    let cx = near(ix, xs.len(), c.nx);
-                                    cell(c.max_re[cy][cx], c.min_damping[cy][cx])
-                                })
-                                .collect()
-                        }
-                        None => vec![MapCell::Pending; xs.len()],
-                    },
-                })
-                .collect();
+            let cells = d.cells.cells(req);
             let label = |id: &str| {
                 param_by_id(id)
                     .map(|p| {
@@ -561,16 +422,10 @@ impl App {
                 xs,
                 ys,
                 cells,
-                colour_by: d.colour_by.unwrap_or(ColourBy::MaxRe),
+                colour_by: d.choice.colour_by.unwrap_or(ColourBy::MaxRe),
                 current: Some((cur(&req.x.id), cur(&req.y.id))),
                 current_legend_only: false,
-                previous: if d.prev.len() == req.y.n {
-                    zero_contour(&req.x.values(), &req.y.values(), |ix, iy| {
-                        d.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
-                    })
-                } else {
-                    vec![]
-                },
+                previous: d.cells.previous_boundary(req),
                 pixel_ratio: 1.0,
             }
         };
@@ -593,7 +448,7 @@ impl App {
             Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
         }
         let inner = self.inner.borrow();
-        if let Some(req) = &inner.design.req {
+        if let Some(req) = &inner.design.choice.req {
             let _ = canvas.set_attribute("data-x", &req.x.id);
             let _ = canvas.set_attribute("data-y", &req.y.id);
             let _ = canvas.set_attribute("data-mode", Mode::PAPER[req.mode].0);
@@ -627,7 +482,7 @@ impl App {
                 (Some(f), Some(c)) => inside(&f, c),
                 _ => false,
             };
-            let key = format!("{}|{w}x{h}|{ratio}|{:?}|{on_map}|{}", d.version, plot.colour_by, d.key);
+            let key = format!("{}|{w}x{h}|{ratio}|{:?}|{on_map}|{}", d.cells.version, plot.colour_by, d.cells.key);
             (key, d.frame, d.bg.clone())
         };
         let bg = match bg {
@@ -683,50 +538,12 @@ impl App {
     fn write_boundary_line(&self) {
         let text = {
             let inner = self.inner.borrow();
-            let d = &inner.design;
-            let Some(req) = &d.req else { return };
-            let Some(p) = param_by_id(&req.y.id) else { return };
-            let Some(px) = param_by_id(&req.x.id) else { return };
-            let y = (p.num().get)(&inner.st);
-            let ys = req.y.values();
-            let xs = req.x.values();
-            let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
-            if !(lo..=hi).contains(&y) || ys.len() < 2 {
-                String::new()
-            } else {
-                let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
-                let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
-                    let r = rows.get(iy)?.as_ref()?;
-                    Some(row_crossings(&xs, &r.0))
-                };
-                let f = |v: &[f64]| {
-                    if v.is_empty() {
-                        "none in the map's range".to_string()
-                    } else {
-                        v.iter()
-                            .map(|x| fmt_num(crate::page::catalogue::round_sig(*x, 3)))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    }
-                };
-                let (yn, xn, xu) = (p.num().name, px.num().name, px.num().unit_text);
-                match (at(&d.rows), at(&d.prev)) {
-                    (Some(now), Some(before)) => format!(
-                        "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
-                        fmt_num(crate::page::catalogue::round_sig(ys[iy], 3)),
-                        f(&now),
-                        f(&before)
-                    ),
-                    (Some(now), None) => format!(
-                        "Boundary at {yn} = {}: {xn} = {} {xu}.",
-                        fmt_num(crate::page::catalogue::round_sig(ys[iy], 3)),
-                        f(&now)
-                    ),
-                    _ => String::new(),
-                }
-            }
+            let Some(req) = &inner.design.choice.req else { return };
+            inner.design.cells.boundary_sentence(&inner.st, req)
         };
-        self.set_text("map-boundary", &text);
+        if let Some(text) = text {
+            self.set_text("map-boundary", &text);
+        }
     }
 
     /// The selected pole's parameters, ranked by how far a 100 % raise
@@ -744,7 +561,7 @@ impl App {
             );
             let _ = self.pole.set_attribute("data-frame", &v);
         }
-        let (key, sc, z, name) = {
+        let (key, i, z) = {
             let inner = self.inner.borrow();
             let Some((i, z)) = inner.selected else {
                 drop(inner);
@@ -753,59 +570,48 @@ impl App {
                 let _ = target.set_attribute("data-key", "");
                 return;
             };
-            let z = Complex64::new(z.re, z.im.abs());
-            let key = format!("{}|{}|{i}|{:.9e}|{:.9e}", inner.st.model_key(), inner.st.sc.zg, z.re, z.im);
+            let key = ranking_key(&inner.st, i, z);
             if key == inner.design.sens_key {
                 return;
             }
-            (key, inner.st.scenario(Mode::PAPER[i].1), z, Mode::PAPER[i].0)
+            (key, i, Complex64::new(z.re, z.im.abs()))
         };
+        let name = Mode::PAPER[i].0;
         let t0 = performance_now();
-        let res = scenario_sensitivities(&sc, &[z]);
+        let res = pole_ranking(&self.inner.borrow().st, i, z);
         let ms = performance_now() - t0;
-        let html = match res.as_ref().map(|v| v.first()) {
-            Err(e) => {
-                format!("<p class=\"error\">The sensitivities could not be computed: {}.</p>", esc(&e.to_string()))
-            }
-            Ok(None) => {
-                "<p class=\"error\">The sensitivities could not be computed: no mode near this pole.</p>".into()
-            }
-            Ok(Some(m)) => {
-                let ranked = m.ranked();
-                let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
-                let items: Vec<String> = ranked
+        let (html, top) = match res {
+            Err(e) => (format!("<p class=\"error\">The sensitivities could not be computed: {}.</p>", esc(&e)), None),
+            Ok((rows, top)) => {
+                let items: String = rows
                     .iter()
-                    .filter(|r| r.re_scaled.is_finite() && r.re_scaled.abs() > 1e-6 * big.max(1e-9))
-                    .take(TOP)
                     .map(|r| {
-                        let (label, control) = page_name(&r.param);
                         let verb = if r.re_scaled < 0.0 { "raise" } else { "lower" };
-                        let text = format!("<b>{verb} {}</b>: damps this mode", esc(&label));
-                        let body = match control {
+                        let text = format!("<b>{verb} {}</b>: damps this mode", esc(&r.label));
+                        let body = match r.control {
                             Some(id) => format!(
                                 "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {} control\">{text}</button>",
-                                esc(&label)
+                                esc(&r.label)
                             ),
                             None => format!("<span title=\"scenario path\">{text}</span>"),
                         };
                         format!(
                             "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v} 1/s</span></li>",
                             p = esc(&r.param),
-                            c = control.unwrap_or(""),
+                            c = r.control.unwrap_or(""),
                             re = r.re_scaled,
                             v = signed(crate::page::catalogue::round_sig(r.re_scaled, 3)),
                         )
                     })
                     .collect();
-                format!(
+                let html = format!(
                     "<p class=\"sens-h\"><b>What moves this {name} pole</b> (Re of p&thinsp;d&lambda;/dp: the shift of \
-                     its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{}</ol>",
-                    items.join("")
-                )
+                     its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{items}</ol>"
+                );
+                (html, top)
             }
         };
         target.set_inner_html(&html);
-        let top = res.ok().and_then(|v| v.first().and_then(|m| m.ranked().first().map(|r| r.param.clone())));
         let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
         let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
         let _ = target.set_attribute("data-top", &top.unwrap_or_default());
@@ -835,31 +641,4 @@ fn signed(v: f64) -> String {
     } else {
         format!("{v}")
     }
-}
-
-/// Where `max_re` changes sign along a row (linear between neighbours).
-fn row_crossings(xs: &[f64], row: &[Option<f64>]) -> Vec<f64> {
-    let mut out = vec![];
-    for k in 1..xs.len().min(row.len()) {
-        if let (Some(a), Some(b)) = (row[k - 1], row[k]) {
-            if (a < 0.0) != (b < 0.0) {
-                out.push(xs[k - 1] + a / (a - b) * (xs[k] - xs[k - 1]));
-            }
-        }
-    }
-    out
-}
-
-/// The axes and mode of a request: a new map over the same ones shows the
-/// previous boundary.
-fn axes_of(r: &MapRequest) -> String {
-    format!("{}|{:?}|{:?}", r.mode, r.x, r.y)
-}
-
-/// The robust range the map's request calls for: its y parameter over the
-/// y range, for every Zg of the sweep.
-fn robust_request(inner: &Inner, req: &MapRequest) -> RobustRequest {
-    let mut p = req.y.clone();
-    p.n = ROBUST_SCAN;
-    RobustRequest { mode: req.mode, p, over: inner.st.sweep, over_n: ROBUST_OVER }
 }

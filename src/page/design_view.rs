@@ -1,0 +1,356 @@
+//! The design aids' view-model (the four-mode view's stability map card,
+//! robust range and ranked parameters), without the browser: which map the
+//! page's state calls for (the user's choices, kept valid as the state
+//! changes), the map's cells as they arrive (coarse grid, then rows), where
+//! its boundary crosses the current row, and the selected pole's parameters
+//! ranked as data. `web/app/design.rs` wires it to the card's controls and
+//! draws it.
+
+use super::catalogue::{round_sig, Affects, NUMS};
+use super::design::{
+    axis_params, default_request, default_y, page_name, param_by_id, request_for, MapRequest, MapSlice, RobustRequest,
+    ROBUST_OVER, ROBUST_SCAN,
+};
+use super::state::PageState;
+use crate::analysis::sensitivity::scenario_sensitivities;
+use crate::model::mode::Mode;
+use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
+use num_complex::Complex64;
+
+/// Ranked parameters shown per pole.
+pub const TOP: usize = 6;
+
+/// One computed row of the full map: max Re (1/s) and min damping per cell
+/// (`None`: infeasible).
+pub type MapRow = (Vec<Option<f64>>, Vec<Option<f64>>);
+
+/// One of the map card's selects.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapSelect {
+    /// `#map-mode`: a mode index.
+    Mode,
+    /// `#map-x`, `#map-y`: a control id.
+    X,
+    Y,
+    /// `#map-metric`: `re` or `zeta`.
+    Metric,
+}
+
+/// The map the user asked for.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapChoice {
+    /// The map asked for (None until the page has a state).
+    pub req: Option<MapRequest>,
+    /// Whether the user chose the axes or typed a range (else they follow
+    /// the shown modes and the sweep).
+    pub custom_x: bool,
+    pub custom_y: bool,
+    pub colour_by: Option<ColourBy>,
+}
+
+impl MapChoice {
+    /// The request `st` calls for: the user's choices, kept valid (a shown
+    /// mode, axes that apply, Zg over the sweep unless the user typed its
+    /// range). Remembered as the request from now on.
+    pub fn request_now(&mut self, st: &PageState) -> MapRequest {
+        let mut req = self.req.clone().unwrap_or_else(|| default_request(st));
+        if !st.shown[req.mode] {
+            let def = default_request(st);
+            req.mode = def.mode;
+            if !self.custom_y {
+                req.y = def.y;
+            }
+        }
+        let applies = |id: &str| axis_params(st).iter().any(|p| p.id == id);
+        if !applies(&req.x.id) {
+            req.x = request_for(st, req.mode, "zg", &req.y.id).x;
+            self.custom_x = false;
+        }
+        if !applies(&req.y.id) {
+            req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
+            self.custom_y = false;
+        }
+        let follow = request_for(st, req.mode, &req.x.id, &req.y.id);
+        if req.x.id == "zg" && !self.custom_x {
+            req.x = follow.x.clone();
+        }
+        if req.y.id == "zg" && !self.custom_y {
+            req.y = follow.y;
+        }
+        self.req = Some(req.clone());
+        req
+    }
+
+    /// A select of the card set to `value`; whether the map must be asked
+    /// for again (the metric only recolours it). A value that is not one of
+    /// the select's changes nothing.
+    pub fn select(&mut self, st: &PageState, which: MapSelect, value: &str) -> bool {
+        let mut req = self.request_now(st);
+        match which {
+            MapSelect::Mode => {
+                let Ok(m) = value.parse::<usize>() else { return false };
+                req.mode = m.min(Mode::PAPER.len() - 1);
+                if !self.custom_y {
+                    req.y = request_for(st, req.mode, &req.x.id, default_y(Mode::PAPER[req.mode].1)).y;
+                }
+            }
+            MapSelect::X => {
+                req.x = request_for(st, req.mode, value, &req.y.id).x;
+                self.custom_x = value != "zg";
+            }
+            MapSelect::Y => {
+                req.y = request_for(st, req.mode, &req.x.id, value).y;
+                self.custom_y = true;
+            }
+            MapSelect::Metric => {
+                self.colour_by = Some(if value == "zeta" { ColourBy::MinDamping } else { ColourBy::MaxRe });
+            }
+        }
+        self.req = Some(req);
+        which != MapSelect::Metric
+    }
+
+    /// The axes' ranges typed (control units); the request unchanged and
+    /// the reason when they do not make a map.
+    pub fn set_ranges(&mut self, st: &PageState, x: (f64, f64), y: (f64, f64)) -> Result<(), String> {
+        let req = self.request_now(st);
+        let mut r = req.clone();
+        (r.x.from, r.x.to, r.y.from, r.y.to) = (x.0, x.1, y.0, y.1);
+        r.check()?;
+        self.custom_x |= r.x != req.x;
+        self.custom_y |= r.y != req.y;
+        self.req = Some(r);
+        Ok(())
+    }
+}
+
+/// The robust range the map's request calls for: its y parameter over the
+/// y range, for every Zg of the sweep.
+pub fn robust_request(st: &PageState, req: &MapRequest) -> RobustRequest {
+    let mut p = req.y.clone();
+    p.n = ROBUST_SCAN;
+    RobustRequest { mode: req.mode, p, over: st.sweep, over_n: ROBUST_OVER }
+}
+
+/// The axes and mode of a request: a new map over the same ones shows the
+/// previous boundary.
+fn axes_of(r: &MapRequest) -> String {
+    format!("{}|{:?}|{:?}", r.mode, r.x, r.y)
+}
+
+/// The map on screen: its key, the job its cells came from, the coarse
+/// grid and the full grid's rows as they arrive, and the boundary of the
+/// last complete map over the same axes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapCells {
+    pub key: String,
+    pub job: f64,
+    pub coarse: Option<MapSlice>,
+    pub rows: Vec<Option<MapRow>>,
+    /// Cells of the full grid computed.
+    pub cells_done: usize,
+    /// Bumped whenever the cells change (the cached image).
+    pub version: u64,
+    pub prev: Vec<Option<MapRow>>,
+    prev_axes: String,
+}
+
+impl MapCells {
+    /// Starts a new map for `req` (state key `key`): the complete map on
+    /// screen becomes the previous boundary when the axes are the same.
+    pub fn restart(&mut self, req: &MapRequest, key: &str) {
+        let axes = axes_of(req);
+        let complete = !self.rows.is_empty() && self.rows.iter().all(|r| r.is_some());
+        if complete && self.prev_axes == axes {
+            self.prev = std::mem::take(&mut self.rows);
+        } else if self.prev_axes != axes {
+            self.prev.clear();
+        }
+        self.prev_axes = axes;
+        self.key = key.to_string();
+        self.job = 0.0;
+        self.coarse = None;
+        self.rows = vec![None; req.y.n];
+        self.cells_done = 0;
+        self.version += 1;
+    }
+
+    /// A slice of job `id` arrived.
+    pub fn take(&mut self, id: f64, slice: MapSlice) {
+        self.job = id;
+        self.version += 1;
+        if slice.coarse {
+            self.coarse = Some(slice);
+            return;
+        }
+        for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
+            if let Some(slot) = self.rows.get_mut(slice.row0 + k) {
+                if slot.is_none() {
+                    self.cells_done += r.len();
+                }
+                *slot = Some((r, z));
+            }
+        }
+    }
+
+    /// Cells of the full grid of `req`.
+    pub fn total(&self, req: Option<&MapRequest>) -> usize {
+        self.rows.len() * req.map_or(0, |r| r.x.n)
+    }
+
+    /// The cells to draw, `[iy][ix]`: full rows where computed, the coarse
+    /// grid's nearest cell elsewhere, pending where neither is in.
+    pub fn cells(&self, req: &MapRequest) -> Vec<Vec<MapCell>> {
+        let (nx, ny) = (req.x.values().len(), req.y.values().len());
+        let near = |i: usize, n: usize, c: usize| {
+            if n < 2 || c < 2 {
+                0
+            } else {
+                ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
+            }
+        };
+        let cell = |r: Option<f64>, z: Option<f64>| match (r, z) {
+            (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
+            _ => MapCell::Infeasible,
+        };
+        (0..ny)
+            .map(|iy| match self.rows.get(iy).and_then(|r| r.as_ref()) {
+                Some((r, z)) => (0..nx).map(|ix| cell(r[ix], z[ix])).collect(),
+                None => match &self.coarse {
+                    Some(c) => {
+                        let cy = near(iy, ny, c.ny);
+                        (0..nx)
+                            .map(|ix| {
+                                let cx = near(ix, nx, c.nx);
+                                cell(c.max_re[cy][cx], c.min_damping[cy][cx])
+                            })
+                            .collect()
+                    }
+                    None => vec![MapCell::Pending; nx],
+                },
+            })
+            .collect()
+    }
+
+    /// The boundary of the previous complete map (none when it was over
+    /// other axes).
+    pub fn previous_boundary(&self, req: &MapRequest) -> Vec<[(f64, f64); 2]> {
+        if self.prev.len() != req.y.n {
+            return vec![];
+        }
+        zero_contour(&req.x.values(), &req.y.values(), |ix, iy| {
+            self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
+        })
+    }
+
+    /// `#map-boundary`: where the boundary crosses the row of the current
+    /// y value, now and before the last change ("" when the current y is
+    /// off the map or its row is not in yet; `None` when an axis is no
+    /// control).
+    pub fn boundary_sentence(&self, st: &PageState, req: &MapRequest) -> Option<String> {
+        let (Some(p), Some(px)) = (param_by_id(&req.y.id), param_by_id(&req.x.id)) else { return None };
+        let y = (p.num().get)(st);
+        let ys = req.y.values();
+        let xs = req.x.values();
+        let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
+        if !(lo..=hi).contains(&y) || ys.len() < 2 {
+            return Some(String::new());
+        }
+        let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
+        let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
+            let r = rows.get(iy)?.as_ref()?;
+            Some(row_crossings(&xs, &r.0))
+        };
+        let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
+        let f = |v: &[f64]| {
+            if v.is_empty() {
+                "none in the map's range".to_string()
+            } else {
+                v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
+            }
+        };
+        let (yn, xn, xu) = (p.num().name, px.num().name, px.num().unit_text);
+        Some(match (at(&self.rows), at(&self.prev)) {
+            (Some(now), Some(before)) => format!(
+                "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
+                num(ys[iy]),
+                f(&now),
+                f(&before)
+            ),
+            (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {} {xu}.", num(ys[iy]), f(&now)),
+            _ => String::new(),
+        })
+    }
+}
+
+/// Where `max_re` changes sign along a row (linear between neighbours).
+pub fn row_crossings(xs: &[f64], row: &[Option<f64>]) -> Vec<f64> {
+    let mut out = vec![];
+    for k in 1..xs.len().min(row.len()) {
+        if let (Some(a), Some(b)) = (row[k - 1], row[k]) {
+            if (a < 0.0) != (b < 0.0) {
+                out.push(xs[k - 1] + a / (a - b) * (xs[k] - xs[k - 1]));
+            }
+        }
+    }
+    out
+}
+
+/// One ranked parameter of the selected pole.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RankedRow {
+    /// The scenario path.
+    pub param: String,
+    /// What the page calls it, and its control's id if it has one.
+    pub label: String,
+    pub control: Option<&'static str>,
+    /// `Re(p d lambda / dp)`, 1/s: the shift of the real part for a +100 %
+    /// change. Negative: raising the parameter damps the mode.
+    pub re_scaled: f64,
+}
+
+/// The parameters that move the selected pole, ranked: the top [`TOP`]
+/// whose shift is not negligible, and the top parameter's path; or why
+/// there is no ranking.
+pub fn pole_ranking(st: &PageState, mode: usize, z: Complex64) -> Result<(Vec<RankedRow>, Option<String>), String> {
+    let sc = st.scenario(Mode::PAPER[mode].1);
+    let res = scenario_sensitivities(&sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
+    let m = res.first().ok_or_else(|| "no mode near this pole".to_string())?;
+    let ranked = m.ranked();
+    let top = ranked.first().map(|r| r.param.clone());
+    let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
+    let rows = ranked
+        .into_iter()
+        .filter(|r| r.re_scaled.is_finite() && r.re_scaled.abs() > 1e-6 * big.max(1e-9))
+        .take(TOP)
+        .map(|r| {
+            let (label, control) = page_name(&r.param);
+            RankedRow { param: r.param, label, control, re_scaled: r.re_scaled }
+        })
+        .collect();
+    Ok((rows, top))
+}
+
+/// The key of a ranking: the model, Zg, the mode and the pole.
+pub fn ranking_key(st: &PageState, mode: usize, z: Complex64) -> String {
+    format!("{}|{}|{mode}|{:.9e}|{:.9e}", st.model_key(), st.sc.zg, z.re, z.im.abs())
+}
+
+/// `st` with controls set by id (each value rounded to 4 significant
+/// digits and kept in its control's range), and what the change affects;
+/// the reason when the scenario would not be valid.
+pub fn set_controls(st: &PageState, values: &[(&str, f64)]) -> Result<(PageState, Affects), String> {
+    let mut affects = Affects::View;
+    let mut st = st.clone();
+    for &(id, v) in values {
+        let Some(n) = NUMS.iter().find(|n| n.id == id) else { continue };
+        let v = round_sig(v, 4).clamp(n.min, n.max);
+        (n.set)(&mut st, v);
+        affects = match (affects, n.affects) {
+            (_, Affects::Model) | (Affects::Model, _) => Affects::Model,
+            (_, a) => a,
+        };
+    }
+    st.scenario(Mode::GFL).validate().map_err(|e| format!("Not applied: {e}."))?;
+    Ok((st, affects))
+}

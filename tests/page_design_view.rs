@@ -1,0 +1,177 @@
+//! The design aids' view-model natively: the map request kept valid as the
+//! page changes, the map's cells as its slices arrive, the boundary
+//! sentence, the ranked parameters of a pole and controls set from a map
+//! click.
+#![cfg(not(target_arch = "wasm32"))]
+
+use hvc::model::mode::Mode;
+use hvc::page::catalogue::Affects;
+use hvc::page::compute::now;
+use hvc::page::design::{default_request, MapSlice};
+use hvc::page::design_view::{
+    pole_ranking, ranking_key, robust_request, row_crossings, set_controls, MapCells, MapChoice, MapSelect, TOP,
+};
+use hvc::page::state::PageState;
+use hvc::plot::stability_map::{ColourBy, MapCell};
+use num_complex::Complex64;
+
+#[test]
+fn the_map_follows_the_shown_modes_and_the_sweep_until_the_user_chooses() {
+    let mut st = PageState::default_page();
+    let mut c = MapChoice::default();
+    let req = c.request_now(&st);
+    assert_eq!(req, default_request(&st));
+    assert_eq!((req.x.id.as_str(), req.x.from, req.x.to), ("zg", st.sweep.0, st.sweep.1));
+    // The sweep moves: Zg on x follows it.
+    st.sweep = (0.2, 0.6);
+    assert_eq!((c.request_now(&st).x.from, c.request_now(&st).x.to), (0.2, 0.6));
+    // The user types a range: it stays.
+    let y = c.request_now(&st).y;
+    c.set_ranges(&st, (0.3, 0.5), (y.from, y.to)).unwrap();
+    st.sweep = (0.1, 0.9);
+    assert_eq!((c.request_now(&st).x.from, c.request_now(&st).x.to), (0.3, 0.5));
+    // The map's mode is hidden: the map moves to a shown one.
+    let mode = c.request_now(&st).mode;
+    st.shown[mode] = false;
+    let req = c.request_now(&st);
+    assert!(st.shown[req.mode] && req.mode != mode, "mode {}", req.mode);
+}
+
+#[test]
+fn the_selects_change_the_request_and_the_metric_only_recolours() {
+    let st = PageState::default_page();
+    let mut c = MapChoice::default();
+    let before = c.request_now(&st);
+    assert!(!c.select(&st, MapSelect::Metric, "zeta"));
+    assert_eq!(c.colour_by, Some(ColourBy::MinDamping));
+    assert_eq!(c.req.as_ref(), Some(&before));
+    assert!(c.select(&st, MapSelect::Y, "kpv"));
+    assert!(c.custom_y && c.request_now(&st).y.id == "kpv");
+    assert!(c.select(&st, MapSelect::Mode, "0"));
+    assert_eq!(c.request_now(&st).mode, 0);
+    assert_eq!(c.request_now(&st).y.id, "kpv", "a chosen y stays with the mode");
+    // Not a number: nothing changes.
+    let now = c.request_now(&st);
+    assert!(!c.select(&st, MapSelect::Mode, "GFM"));
+    assert_eq!(c.request_now(&st), now);
+}
+
+#[test]
+fn ranges_that_make_no_map_are_refused_and_the_request_kept() {
+    let st = PageState::default_page();
+    let mut c = MapChoice::default();
+    let before = c.request_now(&st);
+    let e = c.set_ranges(&st, (f64::NAN, 0.5), (before.y.from, before.y.to)).unwrap_err();
+    assert!(!e.is_empty());
+    assert_eq!(c.request_now(&st), before);
+    assert!(!c.custom_x);
+}
+
+fn slice(coarse: bool, row0: usize, nx: usize, ny: usize, rows: &[Vec<Option<f64>>]) -> MapSlice {
+    MapSlice { coarse, row0, nx, ny, max_re: rows.to_vec(), min_damping: rows.to_vec() }
+}
+
+#[test]
+fn cells_come_from_the_coarse_grid_until_their_row_is_in() {
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n) = (4, 3);
+    let mut m = MapCells::default();
+    m.restart(&req, "k1");
+    assert!(m.cells(&req).iter().flatten().all(|c| *c == MapCell::Pending));
+    let v = m.version;
+    m.take(7.0, slice(true, 0, 2, 2, &[vec![Some(-1.0), Some(1.0)], vec![None, Some(2.0)]]));
+    assert!(m.version > v && m.job == 7.0 && m.cells_done == 0);
+    let cells = m.cells(&req);
+    assert_eq!(cells[0][0], MapCell::Value { max_re: -1.0, min_damping: -1.0 });
+    assert_eq!(cells[0][3], MapCell::Value { max_re: 1.0, min_damping: 1.0 }, "nearest coarse cell");
+    assert_eq!(cells[2][0], MapCell::Infeasible);
+    m.take(7.0, slice(false, 1, 4, 3, &[vec![Some(-3.0); 4]]));
+    m.take(7.0, slice(false, 1, 4, 3, &[vec![Some(-3.0); 4]]));
+    assert_eq!(m.cells_done, 4, "a row counted once");
+    assert_eq!(m.cells(&req)[1][2], MapCell::Value { max_re: -3.0, min_damping: -3.0 });
+    assert_eq!(m.total(Some(&req)), 12);
+}
+
+#[test]
+fn a_complete_map_leaves_its_boundary_for_the_next_one_over_the_same_axes() {
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n) = (3, 2);
+    let mut m = MapCells::default();
+    m.restart(&req, "a");
+    m.take(
+        1.0,
+        slice(false, 0, 3, 2, &[vec![Some(-1.0), Some(-1.0), Some(1.0)], vec![Some(-1.0), Some(1.0), Some(1.0)]]),
+    );
+    m.restart(&req, "b");
+    assert_eq!(m.prev.len(), 2);
+    assert!(!m.previous_boundary(&req).is_empty());
+    // Another axis: the old boundary means nothing there.
+    let mut other = req.clone();
+    other.y.id = "kpv".into();
+    m.restart(&other, "c");
+    assert!(m.prev.is_empty() && m.previous_boundary(&other).is_empty());
+}
+
+#[test]
+fn the_boundary_sentence_names_where_the_current_row_changes_sign() {
+    assert_eq!(row_crossings(&[0.0, 1.0, 2.0], &[Some(-1.0), Some(1.0), None]), vec![0.5]);
+    assert!(row_crossings(&[0.0, 1.0], &[Some(-1.0), Some(-2.0)]).is_empty());
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    req.x.n = 3;
+    req.y.n = 2;
+    let y_now = hvc::page::design::param_by_id(&req.y.id).map(|p| (p.num().get)(&st)).unwrap();
+    req.y.from = y_now;
+    req.y.to = y_now * 2.0;
+    let xs = req.x.values();
+    let mut m = MapCells::default();
+    m.restart(&req, "a");
+    assert_eq!(m.boundary_sentence(&st, &req).as_deref(), Some(""), "the row is not in yet");
+    m.take(1.0, slice(false, 0, 3, 2, &[vec![Some(-1.0), Some(1.0), Some(1.0)], vec![Some(-1.0); 3]]));
+    let s = m.boundary_sentence(&st, &req).unwrap();
+    let at = (xs[0] + xs[1]) / 2.0;
+    assert!(s.starts_with("Boundary at ") && s.contains(&format!("{}", hvc::page::catalogue::round_sig(at, 3))), "{s}");
+    assert!(!s.contains("before the last change"), "{s}");
+    m.restart(&req, "b");
+    m.take(2.0, slice(false, 0, 3, 2, &[vec![Some(-1.0); 3], vec![Some(-1.0); 3]]));
+    let s = m.boundary_sentence(&st, &req).unwrap();
+    assert!(s.contains("none in the map's range") && s.contains("before the last change"), "{s}");
+    let mut off = req.clone();
+    off.x.id = "nope".into();
+    assert_eq!(m.boundary_sentence(&st, &off), None);
+}
+
+#[test]
+fn a_map_click_sets_controls_rounded_inside_their_range_or_says_why_not() {
+    let st = PageState::default_page();
+    let (st2, affects) = set_controls(&st, &[("zg", 0.123456), ("kpv", 1e9)]).unwrap();
+    assert_eq!(st2.sc.zg, 0.1235);
+    assert_eq!(affects, Affects::Model);
+    let kpv = hvc::page::catalogue::NUMS.iter().find(|n| n.id == "kpv").unwrap();
+    assert_eq!((kpv.get)(&st2), kpv.max);
+    let (_, affects) = set_controls(&st, &[("zg", 0.3)]).unwrap();
+    assert_eq!(affects, Affects::Zg);
+    let (same, _) = set_controls(&st, &[("no-such-control", 1.0)]).unwrap();
+    assert_eq!(same, st);
+}
+
+#[test]
+fn a_poles_parameters_are_ranked_largest_shift_first() {
+    let st = PageState::default_page();
+    let gfl = Mode::PAPER.iter().position(|m| m.1 == Mode::GFL).unwrap();
+    let p = hvc::model::params::Params::from_scenario(&st.scenario(Mode::GFL)).unwrap();
+    let n = now(&p).unwrap();
+    let m = n.least_damped().unwrap();
+    let z = Complex64::new(m.eigenvalue[0], -m.eigenvalue[1]);
+    let (rows, top) = pole_ranking(&st, gfl, z).unwrap();
+    assert!(!rows.is_empty() && rows.len() <= TOP);
+    assert_eq!(top.as_deref(), Some(rows[0].param.as_str()));
+    assert!(rows.windows(2).all(|w| w[0].re_scaled.abs() >= w[1].re_scaled.abs()));
+    assert!(rows.iter().any(|r| r.control.is_some()), "{rows:?}");
+    // A pole and its conjugate are one ranking.
+    assert_eq!(ranking_key(&st, gfl, z), ranking_key(&st, gfl, z.conj()));
+    let rr = robust_request(&st, &default_request(&st));
+    assert_eq!(rr.over, st.sweep);
+}
