@@ -14,5 +14,6 @@ pub mod input;
 pub mod jobs;
 pub mod network;
 pub mod queue;
+pub mod readouts;
 pub mod state;
 pub mod url;

@@ -29,6 +29,7 @@ use crate::model::params::Params;
 use crate::page::catalogue::Affects;
 use crate::page::compute::{admittance, locus, now, Locus, Now};
 use crate::page::jobs::TdResult;
+use crate::page::readouts::say_once;
 use crate::page::state::{PageState, LOCUS_POINTS};
 use crate::plot::pole_map::PlotFrame;
 use num_complex::Complex64;
@@ -288,32 +289,6 @@ impl App {
         inner.draws += 1;
         let _ = self.pole.set_attribute("data-draws", &inner.draws.to_string());
     }
-}
-
-/// Per-mode messages, each distinct message said once: the modes that share
-/// a message are named together ("GFM and GFL"), and when every one of the
-/// `shown` modes fails for the same reason they are "every shown mode".
-/// Returns `(who, message)` in the order the messages first appear.
-fn say_once(errors: &[(&str, String)], shown: usize) -> Vec<(String, String)> {
-    let mut groups: Vec<(Vec<&str>, &str)> = Vec::new();
-    for (name, msg) in errors {
-        match groups.iter_mut().find(|g| g.1 == msg.as_str()) {
-            Some(g) => g.0.push(name),
-            None => groups.push((vec![name], msg.as_str())),
-        }
-    }
-    groups
-        .into_iter()
-        .map(|(names, msg)| {
-            let who = match names.as_slice() {
-                [one] => one.to_string(),
-                _ if names.len() == shown => format!("Every shown mode ({})", names.join(", ")),
-                [init @ .., last] => format!("{} and {last}", init.join(", ")),
-                [] => String::new(),
-            };
-            (who, msg.to_string())
-        })
-        .collect()
 }
 
 fn js_text(e: &JsValue) -> String {
