@@ -21,7 +21,10 @@
 //! current one and supersedes the older ones (the worker drops them at its
 //! next slice boundary and says `cancelled`). A result is used only if its id
 //! is the current job's and its key is the key of the page's state *now*;
-//! anything else is counted in `data-stale-dropped` and never drawn.
+//! anything else is counted in `data-stale-dropped` and never drawn. The
+//! policy is native: [`Posted`] (ids, the current job per kind, staleness)
+//! here and [`JobQueue`] (supersede, cancel, priority) in the worker and in
+//! the inline fallback alike; this file only carries the messages.
 //!
 //! **Progress.** A loci job still running after [`PROGRESS_AFTER_MS`] shows
 //! `#loci-status` with a progress bar (modes done of shown); the time-domain
