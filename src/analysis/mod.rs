@@ -3,7 +3,6 @@
 
 pub mod admittance;
 pub mod assignment;
-pub mod compat;
 pub mod eigen;
 pub mod eigvec;
 pub mod error;

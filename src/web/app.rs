@@ -22,20 +22,20 @@ mod pole_map;
 mod readouts;
 mod timedomain;
 
-use super::compute::{admittance, locus, now, Locus, Now};
 use super::dom::{by_id, el, performance_now};
-use super::jobs::TdResult;
 use crate::analysis::admittance::{log_grid, AdmittancePoint};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
 use crate::page::catalogue::Affects;
+use crate::page::compute::{admittance, locus, now, Locus, Now};
+use crate::page::jobs::TdResult;
+use crate::page::readouts::say_once;
 use crate::page::state::{PageState, LOCUS_POINTS};
 use crate::plot::pole_map::PlotFrame;
+use crate::web::jobs::Offload;
 use num_complex::Complex64;
-use offload::Offload;
 use std::cell::RefCell;
 use std::rc::Rc;
-pub(super) use timedomain::td_note;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlCanvasElement, HtmlInputElement};
@@ -76,7 +76,7 @@ struct Inner {
     off: Offload,
     freqs: Vec<f64>,
     /// The network view, and whether it is the one shown.
-    net: net::NetView,
+    net: net::NetPage,
     view_network: bool,
     /// The design aids (ranked parameters, stability map, robust range).
     design: design::DesignView,
@@ -136,7 +136,7 @@ impl App {
         Self::build_controls(doc)?;
 
         let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (network_view, st, net, url_errors) = net::from_query(&search);
+        let (network_view, st, net_view, url_errors) = net::from_query(&search);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -157,7 +157,7 @@ impl App {
                 defer_gen: 0,
                 off: Offload::default(),
                 freqs: log_grid(1.0, 5000.0, BODE_POINTS).unwrap_or_default(),
-                net,
+                net: net::NetPage { view: net_view, ..Default::default() },
                 view_network: false,
                 design: Default::default(),
             }),
@@ -289,32 +289,6 @@ impl App {
         inner.draws += 1;
         let _ = self.pole.set_attribute("data-draws", &inner.draws.to_string());
     }
-}
-
-/// Per-mode messages, each distinct message said once: the modes that share
-/// a message are named together ("GFM and GFL"), and when every one of the
-/// `shown` modes fails for the same reason they are "every shown mode".
-/// Returns `(who, message)` in the order the messages first appear.
-fn say_once(errors: &[(&str, String)], shown: usize) -> Vec<(String, String)> {
-    let mut groups: Vec<(Vec<&str>, &str)> = Vec::new();
-    for (name, msg) in errors {
-        match groups.iter_mut().find(|g| g.1 == msg.as_str()) {
-            Some(g) => g.0.push(name),
-            None => groups.push((vec![name], msg.as_str())),
-        }
-    }
-    groups
-        .into_iter()
-        .map(|(names, msg)| {
-            let who = match names.as_slice() {
-                [one] => one.to_string(),
-                _ if names.len() == shown => format!("Every shown mode ({})", names.join(", ")),
-                [init @ .., last] => format!("{} and {last}", init.join(", ")),
-                [] => String::new(),
-            };
-            (who, msg.to_string())
-        })
-        .collect()
 }
 
 fn js_text(e: &JsValue) -> String {

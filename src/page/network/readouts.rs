@@ -3,13 +3,14 @@
 //! the boundary of the locus parameter in its range, and the element of
 //! the diagram that takes most part in a pole.
 
-use crate::analysis::compat::{network_mode, network_modes, NetLinearisation, NetMode};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::error::AnalysisError;
+use crate::analysis::modal::{mode, modes, Linearisation, ModeInfo};
 use crate::analysis::network::linearise_network;
 use crate::analysis::network::modal::{PathModel, NETWORK_OWNER};
 use crate::analysis::sweep::{crossings_model, grid, relative_tol, sweep_model};
 use crate::model::network::NetworkSpec;
+use crate::model::network::NetworkSystem;
 use crate::plot::diagram::DiagramHit;
 use num_complex::Complex64;
 
@@ -26,7 +27,7 @@ pub struct ModeSummary {
 }
 
 impl ModeSummary {
-    fn of(m: &NetMode) -> ModeSummary {
+    fn of(m: &ModeInfo) -> ModeSummary {
         ModeSummary {
             eigenvalue: m.eigenvalue,
             freq_hz: m.freq_hz,
@@ -72,13 +73,13 @@ pub struct StabilityReadout {
 }
 
 /// The readout of a linearised network.
-pub fn stability(lin: &NetLinearisation) -> Result<StabilityReadout, AnalysisError> {
+pub fn stability(lin: &Linearisation<NetworkSystem>) -> Result<StabilityReadout, AnalysisError> {
     let eigs = eigenvalues(&lin.a_pu)?;
-    stability_of_modes(&network_modes(lin, &eigs))
+    stability_of_modes(&modes(lin, &eigs))
 }
 
-/// The readout of modes already read ([`network_modes`]: rightmost first).
-pub fn stability_of_modes(modes: &[NetMode]) -> Result<StabilityReadout, AnalysisError> {
+/// The readout of modes already read ([`modes`]: rightmost first).
+pub fn stability_of_modes(modes: &[ModeInfo]) -> Result<StabilityReadout, AnalysisError> {
     let right = modes.first().ok_or(AnalysisError::NoEigenvalues)?;
     let least =
         modes.iter().filter(|m| m.eigenvalue[1] > 1e-6).min_by(|a, b| a.damping.total_cmp(&b.damping)).unwrap_or(right);
@@ -142,9 +143,9 @@ pub fn boundaries(
     let mut out = vec![];
     for c in cs {
         let devices = match linearise_network(&m.at(c.unstable_value)?) {
-            Ok(lin) => top_devices(
-                &network_mode(&lin, Complex64::new(c.eigenvalue[0], c.eigenvalue[1])).participation_by_device,
-            ),
+            Ok(lin) => {
+                top_devices(&mode(&lin, Complex64::new(c.eigenvalue[0], c.eigenvalue[1])).participation_by_device)
+            }
             Err(_) => vec![],
         };
         let side = if (to > from) == c.loses_stability { "above" } else { "below" };
@@ -189,8 +190,8 @@ fn short(v: f64) -> String {
 /// The diagram element that takes most part in pole `lambda` (1/s): the
 /// device with the largest share, or when lines and floating buses
 /// together take more, the line (or bus) whose own states take most.
-pub fn top_element(lin: &NetLinearisation, lambda: Complex64) -> Option<DiagramHit> {
-    let m = network_mode(lin, lambda);
+pub fn top_element(lin: &Linearisation<NetworkSystem>, lambda: Complex64) -> Option<DiagramHit> {
+    let m = mode(lin, lambda);
     let (first, share) = m.participation_by_device.first()?;
     if !share.is_finite() {
         return None;
