@@ -84,7 +84,7 @@ fn the_feeder_built_by_edits_finds_the_gfm_rating_that_stabilises_the_gfl_plant(
 
 mod url_round_trip {
     use hvc::model::network::presets::{network_preset, NETWORK_PRESETS};
-    use hvc::page::network::url::{base64url_decode, decode, encode, NetUrlState, NetView};
+    use hvc::page::network::url::{base64url_decode, decode, encode, NetUrlState, NetUrlView};
     use hvc::plot::diagram::DiagramHit;
     use proptest::prelude::*;
 
@@ -118,7 +118,7 @@ mod url_round_trip {
                 return None;
             }
             let paths = spec.param_paths();
-            let view = NetView {
+            let view = NetUrlView {
                 locus: locus.map(|(i, a, b)| (paths[i % paths.len()].clone(), a, b)),
                 bus: Some(spec.devices[0].bus.clone()),
                 selected: match sel {

@@ -30,13 +30,28 @@ pub enum BadNumber {
     NotANumber,
     /// `inf`, `NaN` or beyond the f64 range (`1e999`).
     NotFinite,
+    /// A comma that reads both ways: `1,500` is 1.5 with a decimal comma
+    /// and 1500 with a thousands separator, so it is refused rather than
+    /// guessed (a rating typed as `1,500` must not become 1.5 VA).
+    Ambiguous,
+}
+
+impl BadNumber {
+    /// The sentence for an [`BadNumber::Ambiguous`] text `t`.
+    pub fn ambiguous_sentence(t: &str) -> String {
+        let point = t.replace(',', ".");
+        let none = t.replace(',', "");
+        format!("\u{201c}{t}\u{201d} could be {point} or {none}: write {point} or {none}.")
+    }
 }
 
 /// Reads a number: surrounding blanks ignored, then decimal or exponent
 /// notation (`0.05`, `-3`, `+2`, `.5`, `1e-3`, `2E6`), finite. With
 /// [`Decimal::PointOrComma`] one `,` stands for the decimal point when the
-/// text has no `.`: `0,5` is 0.5 and `1,000` is 1 (a decimal comma, not a
-/// thousands separator), while `1,000.5` and `1,5,0` are not numbers. No
+/// text has no `.`: `0,5` is 0.5 and `2,25` is 2.25, while `1,000.5` and
+/// `1,5,0` are not numbers and `1,500` (one to three digits, not starting
+/// with 0, then exactly three: a thousands separator as much as a decimal
+/// comma) is [`BadNumber::Ambiguous`]. No
 /// thousands separators, hex, units or blanks inside.
 pub fn read_number(text: &str, decimal: Decimal) -> Result<f64, BadNumber> {
     let t = text.trim();
@@ -46,7 +61,12 @@ pub fn read_number(text: &str, decimal: Decimal) -> Result<f64, BadNumber> {
     let commas = t.matches(',').count();
     let t = match (decimal, commas) {
         (_, 0) => t.to_string(),
-        (Decimal::PointOrComma, 1) if !t.contains('.') => t.replace(',', "."),
+        (Decimal::PointOrComma, 1) if !t.contains('.') => {
+            if looks_grouped(t) {
+                return Err(BadNumber::Ambiguous);
+            }
+            t.replace(',', ".")
+        }
         _ => return Err(BadNumber::NotANumber),
     };
     // `f64::from_str` also reads `inf`, `infinity` and `nan` (any case);
@@ -57,6 +77,15 @@ pub fn read_number(text: &str, decimal: Decimal) -> Result<f64, BadNumber> {
         Ok(_) => Err(BadNumber::NotFinite),
         Err(_) => Err(BadNumber::NotANumber),
     }
+}
+
+/// `1,500` or `-12,000`: an optional sign, one to three digits not
+/// starting with 0, a comma, exactly three digits, nothing else.
+fn looks_grouped(t: &str) -> bool {
+    let t = t.strip_prefix(['+', '-']).unwrap_or(t);
+    let Some((a, b)) = t.split_once(',') else { return false };
+    let digits = |s: &str| s.bytes().all(|c| c.is_ascii_digit());
+    (1..=3).contains(&a.len()) && !a.starts_with('0') && digits(a) && b.len() == 3 && digits(b)
 }
 
 /// Parses the text of the Zg box: a finite number of pu in
@@ -72,6 +101,7 @@ pub fn parse_zg(text: &str) -> Result<f64, String> {
         Err(BadNumber::NotFinite) => {
             return Err(format!("\u{201c}{t}\u{201d} is not a finite number. Enter Zg in pu, for example 0.7."))
         }
+        Err(BadNumber::Ambiguous) => return Err(BadNumber::ambiguous_sentence(t)),
     };
     if v <= 0.0 {
         return Err(format!(
@@ -113,6 +143,7 @@ pub fn parse_control(text: &str, spec: &super::catalogue::NumSpec, decimal: Deci
         Err(BadNumber::NotFinite) => {
             return Err(format!("\u{201c}{t}\u{201d} is not a finite number. Enter {}{}.", spec.name, in_unit(&unit)))
         }
+        Err(BadNumber::Ambiguous) => return Err(BadNumber::ambiguous_sentence(t)),
     };
     if v < spec.min || v > spec.max {
         let why = if v < 0.0 && spec.min >= 0.0 { " It cannot be negative." } else { "" };
@@ -143,7 +174,12 @@ mod tests {
         assert_eq!(box_(" 0,5 "), Ok(0.5));
         assert_eq!(box_("-2,25e3"), Ok(-2250.0));
         assert_eq!(box_("+.5"), Ok(0.5));
-        assert_eq!(box_("1,000"), Ok(1.0), "one comma is a decimal comma");
+        assert_eq!(box_("2,250"), Err(BadNumber::Ambiguous), "1 to 3 digits, comma, 3 digits: refused, not guessed");
+        assert_eq!(box_("-1,500"), Err(BadNumber::Ambiguous));
+        assert_eq!(box_("0,500"), Ok(0.5), "a leading 0 is no thousands group");
+        assert_eq!(box_("1,5"), Ok(1.5));
+        assert_eq!(box_("1500,25"), Ok(1500.25));
+        assert!(BadNumber::ambiguous_sentence("1,500").contains("1.500 or 1500"));
         assert_eq!(box_("1,000.5"), Err(BadNumber::NotANumber), "no thousands separators");
         assert_eq!(box_("1,5,0"), Err(BadNumber::NotANumber));
         assert_eq!(box_(""), Err(BadNumber::Empty));

@@ -435,10 +435,14 @@ pub fn encode_locus(l: &Locus) -> (LocusHead, Vec<f64>) {
 /// The locus of a `loci` or `net-loci` answer.
 pub fn decode_locus(head: &LocusHead, data: &[f64]) -> Outcome<Locus> {
     let bad = || "a malformed locus from the worker".to_string();
-    let nz = *data.first().ok_or_else(bad)? as usize;
+    // Counts bounded by the data itself, so a malformed message cannot
+    // overflow the index arithmetic (a NaN or inf count casts to 0 or MAX).
+    let count = |v: f64| (v >= 0.0 && v <= data.len() as f64).then_some(v as usize).ok_or_else(bad);
+    let nz = count(*data.first().ok_or_else(bad)?)?;
     let zgs = data.get(1..1 + nz).ok_or_else(bad)?.to_vec();
-    let nb = *data.get(1 + nz).ok_or_else(bad)? as usize;
-    let body = data.get(2 + nz..2 + nz + nb * nz * 2).ok_or_else(bad)?;
+    let nb = count(*data.get(1 + nz).ok_or_else(bad)?)?;
+    let len = nb.checked_mul(nz).and_then(|k| k.checked_mul(2)).ok_or_else(bad)?;
+    let body = data.get(2 + nz..(2 + nz).checked_add(len).ok_or_else(bad)?).ok_or_else(bad)?;
     let branches = body
         .chunks_exact(2 * nz.max(1))
         .map(|b| b.chunks_exact(2).map(|p| (!p[0].is_nan()).then(|| Complex64::new(p[0], p[1]))).collect())

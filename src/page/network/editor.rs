@@ -186,6 +186,7 @@ pub fn parse_number(text: &str, field: &str) -> Result<f64, EditError> {
     read_number(text, Decimal::PointOrComma).map_err(|why| {
         let message = match why {
             BadNumber::Empty => format!("{field}: enter a number"),
+            BadNumber::Ambiguous => format!("{field}: {}", BadNumber::ambiguous_sentence(text.trim())),
             BadNumber::NotANumber | BadNumber::NotFinite => {
                 format!("{field}: \"{}\" is not a number (letters are not allowed; e.g. 0.05 or 1e-5)", text.trim())
             }

@@ -22,7 +22,7 @@ use std::fmt;
 
 /// The view settings beside the scenario.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct NetView {
+pub struct NetUrlView {
     /// The locus parameter path and its range.
     pub locus: Option<(String, f64, f64)>,
     /// The bus of the admittance Bode plot.
@@ -34,7 +34,7 @@ pub struct NetView {
 #[derive(Clone, Debug, PartialEq)]
 pub struct NetUrlState {
     pub spec: NetworkSpec,
-    pub view: NetView,
+    pub view: NetUrlView,
 }
 
 /// Why a query string could not be read.
@@ -383,7 +383,7 @@ pub fn decode(query: &str) -> Result<NetUrlState, UrlError> {
     let spec = apply(base, &sets, &svc)?;
     spec.validate().map_err(|error| UrlError::Model { key: "set".into(), error })?;
 
-    let mut view = NetView::default();
+    let mut view = NetUrlView::default();
     match (get("locus"), get("from"), get("to")) {
         (None, None, None) => {}
         (Some(p), Some(a), Some(b)) => {
@@ -451,7 +451,7 @@ mod tests {
         spec.devices.iter_mut().find(|d| d.name == "hdroop").unwrap().in_service = true;
         let state = NetUrlState {
             spec,
-            view: NetView {
+            view: NetUrlView {
                 locus: Some(("lines.Lfeed.Zg".into(), 0.05, 0.65)),
                 bus: Some("D2".into()),
                 selected: Some(DiagramHit::Line("L12".into())),
@@ -469,7 +469,7 @@ mod tests {
         spec.lines.pop();
         spec.devices.pop();
         spec.devices[0].ctrl.kpi = 10.5;
-        let state = NetUrlState { spec, view: NetView::default() };
+        let state = NetUrlState { spec, view: NetUrlView::default() };
         let q = encode(&state);
         assert!(q.starts_with("spec=") && q.len() < 1200, "{} chars: {q}", q.len());
         assert_eq!(decode(&q).unwrap(), state);

@@ -7,7 +7,7 @@
 
 use super::catalogue::{known_from_catalogue, locus_params};
 use super::editor::{has_states, NetworkEditor};
-use super::url::{decode, encode, NetUrlState, NetView as UrlView};
+use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::{modes, Linearisation, ModeInfo};
 use crate::analysis::network::modal::linearise_network;
@@ -283,7 +283,7 @@ impl NetView {
 
 /// The paper name of a mode.
 pub fn mode_name(m: crate::model::mode::Mode) -> &'static str {
-    crate::model::mode::Mode::PAPER.iter().find(|(_, x)| *x == m).map(|(n, _)| *n).unwrap_or("mode")
+    m.name().unwrap_or("mode")
 }
 
 /// The catalogue's default range of the locus parameter `path` (half to
@@ -374,7 +374,7 @@ impl NetView {
             None => {}
             Some(("trip", l)) if v.spec().line(l).is_some() => v.step = NetStep::Trip(l.to_string()),
             Some(("to", x)) if read_number(x, Decimal::Point).is_ok() => {
-                v.step = NetStep::Param(read_number(x, Decimal::Point).unwrap_or(0.0))
+                v.step = NetStep::Param(read_number(x, Decimal::Point).unwrap_or_default())
             }
             Some((a, b)) => errors.push(format!(
                 "URL parameter step: \u{201c}{a}:{b}\u{201d} is neither to:VALUE nor trip:LINE of this network; kept the preset's."
@@ -405,7 +405,7 @@ impl NetView {
     pub fn to_query(&self) -> String {
         let state = NetUrlState {
             spec: self.spec().clone(),
-            view: UrlView {
+            view: NetUrlView {
                 locus: Some((self.path.clone(), self.range.0, self.range.1)),
                 bus: (!self.bus.is_empty()).then(|| self.bus.clone()),
                 selected: self.editing.clone(),

@@ -34,6 +34,7 @@ pub fn parse_value(text: &str, what: &str) -> Result<f64, String> {
     match read_number(t, Decimal::PointOrComma) {
         Ok(v) => Ok(v),
         Err(BadNumber::Empty) => Err(format!("Enter a value for {what}.")),
+        Err(BadNumber::Ambiguous) => Err(BadNumber::ambiguous_sentence(t)),
         Err(BadNumber::NotFinite) => {
             Err(format!("\u{201c}{t}\u{201d} is not a finite number; enter {what} as a number."))
         }

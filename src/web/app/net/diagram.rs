@@ -6,7 +6,6 @@
 //! the field it names.
 
 use super::super::{esc, fmt_num, js_text, App};
-use super::mode_name;
 use crate::model::mode::Mode;
 use crate::model::scenario::OpSpec;
 use crate::page::network::catalogue::device_controls;
@@ -155,7 +154,13 @@ impl App {
                         };
                         let mut h =
                             format!("<h3>Device {} <span class=\"help\">at bus {}</span></h3>", esc(n), esc(&d.bus));
-                        h += &select("mode", "Mode", &modes_opts(), mode_name(d.mode));
+                        // A combination the paper does not name (PLL + V + V from a
+                        // file) is shown as itself, not as the first paper mode.
+                        let mut opts = modes_opts();
+                        if d.mode.name().is_none() {
+                            opts.push((d.mode.to_string(), format!("{} (as in the file)", d.mode)));
+                        }
+                        h += &select("mode", "Mode", &opts, &d.mode.to_string());
                         h += &format!(
                             "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
                             if d.in_service { " checked" } else { "" }
@@ -569,11 +574,8 @@ impl App {
                         "add-device" => {
                             let bus = self.ed_value("bus").trim().to_string();
                             let connect_to = self.ed_value("connect");
-                            let mode = Mode::PAPER
-                                .iter()
-                                .find(|(n, _)| *n == self.ed_value("mode"))
-                                .map(|(_, m)| *m)
-                                .unwrap_or(Mode::GFM);
+                            // The select offers the paper's modes only.
+                            let mode = Mode::from_name(&self.ed_value("mode")).unwrap_or(Mode::GFM);
                             let exists = {
                                 let inner = self.inner.borrow();
                                 let s = inner.net.spec();
