@@ -153,16 +153,17 @@ pub fn parse_mode(s: &str) -> Result<Mode, CliError> {
         }
     }
     Err(CliError(format!(
-        "--mode: unknown mode \"{s}\" (allowed: GFM, GFL, HYB_DROOP, HYB_PLL, or sync+d_loop+q_loop such as pll+voltage+current)"
+        "--mode: unknown mode \"{s}\" (allowed: {}, or sync+d_loop+q_loop such as pll+voltage+current)",
+        Mode::paper_names()
     )))
 }
 
-/// Parses a finite number, naming the option on failure.
+/// Parses a finite number, naming the option on failure: the page's one
+/// parser with a decimal point only (a comma separates values on a command
+/// line, as in URLs).
 pub fn parse_number(what: &str, s: &str) -> Result<f64, CliError> {
-    match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(CliError(format!("{what}: \"{s}\" is not a finite number"))),
-    }
+    crate::page::input::read_number(s, crate::page::input::Decimal::Point)
+        .map_err(|_| CliError(format!("{what}: \"{s}\" is not a finite number")))
 }
 
 /// `FROM:TO` or `FROM:TO:N` (N >= 2), Zg values in pu, both > 0.
