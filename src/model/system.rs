@@ -12,40 +12,29 @@ use super::scalar::Scalar;
 use super::Dynamics;
 
 /// Where each state sits in `x`: the device's states (MODEL.md section 3),
-/// then the line current. An index view derived from the device's parts;
-/// optional parts have `None`.
+/// then the line current. The device's named indices (`il`, `vc`, `u`,
+/// `gi`, `gv_d`, `gv_q`, `sync`, `w_pll`, `qf`, `pf`, `delta`) are read
+/// through to its [`DeviceLayout`] (`Deref`), so they are held once.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StateLayout {
-    /// Inverter-side current `i_ld, i_lq` (A, controller frame).
-    pub il: usize,
-    /// Capacitor (PCC) voltage `v_cd, v_cq` (V, controller frame).
-    pub vc: usize,
-    /// Delay states `u_d, u_q` (V).
-    pub u: Option<usize>,
-    /// Current-PI integrators `gi_d, gi_q` (V).
-    pub gi: usize,
-    /// Voltage-PI integrator of the d axis (A), if voltage controlled.
-    pub gv_d: Option<usize>,
-    /// Voltage-PI integrator of the q axis (A), if voltage controlled.
-    pub gv_q: Option<usize>,
-    /// Droop: frequency `w` (rad/s). PLL: integrator `w_i` (rad/s).
-    pub sync: usize,
-    /// PLL output filter state `w` (rad/s), if `tau_pll > 0`.
-    pub w_pll: Option<usize>,
-    /// Q-V droop filtered reactive power `qf` (W-like dq units).
-    pub qf: Option<usize>,
-    /// HYB_PLL filtered active power `pf`.
-    pub pf: Option<usize>,
-    /// Angle of the controller frame relative to the grid frame (rad).
-    pub delta: usize,
+    /// The device's own layout and part set (the first `ig` states).
+    pub device: DeviceLayout,
     /// Line current `i_gD, i_gQ` (A, grid frame); always the last two.
     pub ig: usize,
     /// Total number of states.
     pub n: usize,
     /// State names, in order.
     pub names: Vec<&'static str>,
-    /// The device's own layout and part set (the first `ig` states).
-    pub device: DeviceLayout,
+}
+
+/// A single-device layout is its device's layout extended by the line
+/// current: the device's indices read as the system's.
+impl std::ops::Deref for StateLayout {
+    type Target = DeviceLayout;
+
+    fn deref(&self) -> &DeviceLayout {
+        &self.device
+    }
 }
 
 impl StateLayout {
@@ -59,23 +48,7 @@ impl StateLayout {
         let ig = device.n;
         let mut names = device.names.clone();
         names.extend(["i_gD", "i_gQ"]);
-        StateLayout {
-            il: device.il,
-            vc: device.vc,
-            u: device.u,
-            gi: device.gi,
-            gv_d: device.gv_d,
-            gv_q: device.gv_q,
-            sync: device.sync,
-            w_pll: device.w_pll,
-            qf: device.qf,
-            pf: device.pf,
-            delta: device.delta,
-            ig,
-            n: ig + 2,
-            names,
-            device,
-        }
+        StateLayout { ig, n: ig + 2, names, device }
     }
 
     /// Typical magnitude of each state (A, V, rad/s, rad, W), used to scale

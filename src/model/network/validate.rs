@@ -30,28 +30,21 @@ impl NetworkSpec {
             }
         };
         name_ok("grid.bus".into(), grid)?;
-        let mut seen: Vec<&str> = vec![];
-        for (i, d) in self.devices.iter().enumerate() {
-            name_ok(format!("devices[{i}].name"), &d.name)?;
-            if seen.contains(&d.name.as_str()) {
-                return Err(ModelError::network(
-                    format!("devices[{i}].name"),
-                    P::Duplicate { part: Part::Device, name: d.name.clone() },
-                ));
+        // Device and line names: usable and unique within their kind.
+        let unique = |part: Part, list: &str, names: Vec<&str>| -> Result<(), ModelError> {
+            for (i, n) in names.iter().enumerate() {
+                name_ok(format!("{list}[{i}].name"), n)?;
+                if names[..i].contains(n) {
+                    return Err(ModelError::network(
+                        format!("{list}[{i}].name"),
+                        P::Duplicate { part, name: n.to_string() },
+                    ));
+                }
             }
-            seen.push(&d.name);
-        }
-        let mut seen_lines: Vec<&str> = vec![];
-        for (i, l) in self.lines.iter().enumerate() {
-            name_ok(format!("lines[{i}].name"), &l.name)?;
-            if seen_lines.contains(&l.name.as_str()) {
-                return Err(ModelError::network(
-                    format!("lines[{i}].name"),
-                    P::Duplicate { part: Part::Line, name: l.name.clone() },
-                ));
-            }
-            seen_lines.push(&l.name);
-        }
+            Ok(())
+        };
+        unique(Part::Device, "devices", self.devices.iter().map(|d| d.name.as_str()).collect())?;
+        unique(Part::Line, "lines", self.lines.iter().map(|l| l.name.as_str()).collect())?;
         let mut seen_buses: Vec<&str> = vec![];
         for (i, b) in self.buses.iter().enumerate() {
             name_ok(format!("buses[{i}].name"), &b.name)?;
