@@ -1,6 +1,7 @@
 //! The physical model: parameters, control parts, the state equation and the
 //! operating point. Pure Rust, SI units inside.
 
+pub mod apparatus;
 pub mod device;
 pub mod dynamics;
 pub mod error;
