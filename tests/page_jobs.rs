@@ -6,11 +6,9 @@
 use hvc::model::mode::Mode;
 use hvc::model::network::presets::network_preset;
 use hvc::page::compute::locus;
-use hvc::page::jobs::{
-    decode_locus, decode_net_td, decode_td, FromWorker, Job, JobKind, JobResult, JobSpec, NetTdHead, SliceHead,
-    ToWorker,
-};
+use hvc::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
 use hvc::page::queue::{JobQueue, Posted};
+use hvc::page::run::{decode_td, TdHead, SAMPLE_F64};
 use hvc::page::state::PageState;
 use std::cell::Cell;
 
@@ -201,16 +199,15 @@ fn a_td_job_carries_every_sample_and_what_the_run_did() {
     let mut j = job(1.0, JobSpec::Td, &[&gfl_json()]);
     let s = j.step(ticking()).unwrap();
     let JobResult::Td { run: Ok(head) } = &s.head.result else { panic!("{:?}", s.head.result) };
-    let run = decode_td(head, &s.data);
+    let run = decode_td(head, &s.data).unwrap();
     assert!(run.samples.len() > 100, "{}", run.samples.len());
-    assert_eq!(s.data.len(), run.samples.len() * hvc::page::jobs::SAMPLE_F64);
+    assert_eq!(s.data.len(), run.samples.len() * SAMPLE_F64);
     let last = run.samples.last().unwrap();
     assert!(last.t > 0.0 && last.p.is_finite());
-    // Where the run stopped is said twice, the same way: in the header and
-    // in the note (the default page's GFL loses stability at its step).
-    assert_eq!(run.diverged_at, run.note.diverged.as_ref().map(|d| d.0));
-    if let Some(t) = run.diverged_at {
-        assert!(last.t <= t + 1e-9 && !run.note.diverged.as_ref().unwrap().1.is_empty());
+    // Where the run stopped: no sample after it, and a reason (the default
+    // page's GFL loses stability at its step).
+    if let Some(d) = &run.note.diverged {
+        assert!(last.t <= d.t + 1e-9 && !d.reason.is_empty() && d.sentence.contains(&d.reason));
     }
 }
 
@@ -220,13 +217,13 @@ fn a_network_run_splits_into_devices_and_back() {
     let mut j = job(1.0, JobSpec::NetTd, &[&spec.to_json()]);
     let s = j.step(ticking()).unwrap();
     let JobResult::NetTd { run: Ok(head) } = &s.head.result else { panic!("{:?}", s.head.result) };
-    let run = decode_net_td(head, &s.data).unwrap();
+    let run = decode_td(head, &s.data).unwrap();
     assert!(!run.devices.is_empty() && run.devices == head.devices);
     assert_eq!(run.series.len(), run.devices.len());
     assert!(run.series.iter().all(|s| s.len() == run.t.len()) && run.t.len() > 10);
-    let wrong = NetTdHead { devices: vec!["only".into()], ..head.clone() };
+    let wrong = TdHead { devices: vec!["only".into()], ..head.clone() };
     if run.devices.len() != 1 {
-        assert!(decode_net_td(&wrong, &s.data).is_err());
+        assert!(decode_td(&wrong, &s.data).is_err());
     }
 }
 

@@ -6,9 +6,11 @@
 
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{linearise, modes, rightmost, ModeInfo};
+use crate::analysis::modal::{linearise, modes, rightmost, Linearisation, ModeInfo};
 use crate::analysis::sweep::{crossings_model, grid, sweep_model, Branch, SweepModel, ZgModel, CRITICAL_TOL};
 use crate::model::params::Params;
+use crate::model::small_signal::SmallSignalSystem;
+use crate::model::system::InverterSystem;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -71,37 +73,58 @@ pub fn locus_model<M: SweepModel>(m: &M, from: f64, to: f64, n: usize, tol: f64)
     }
 }
 
-/// The modal reading at one Zg.
+/// The modal reading of a system at its operating point: the single
+/// device at the parameters' Zg (`S` = [`InverterSystem`], its one-device
+/// case) or a network at the current value of its locus parameter.
 #[derive(Clone, Debug)]
-pub struct Now {
+pub struct Now<S: SmallSignalSystem = InverterSystem> {
+    /// The linearisation the reading is of (the network view cuts its
+    /// admittances from it).
+    pub lin: Linearisation<S>,
     /// Every eigenvalue, 1/s.
     pub eigs: Vec<Complex64>,
     /// One per eigenvalue with `Im >= 0`, rightmost first, with participation.
     pub modes: Vec<ModeInfo>,
-    /// Largest real part, 1/s.
+    /// Largest real part, 1/s (NaN with no state).
     pub max_re: f64,
 }
 
-impl Now {
+impl<S: SmallSignalSystem> Now<S> {
+    /// The reading of `lin`: its eigenvalues and modes; the error is a
+    /// sentence.
+    pub fn of(lin: Linearisation<S>) -> Result<Self, String> {
+        let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
+        let modes = modes(&lin, &eigs);
+        let max_re = rightmost(&eigs).map(|l| l.re).unwrap_or(f64::NAN);
+        Ok(Now { lin, eigs, modes, max_re })
+    }
+
     /// Every eigenvalue in the open left half plane.
     pub fn stable(&self) -> bool {
         self.max_re < 0.0
     }
+
     /// The least-damped mode: smallest damping ratio (ties: rightmost).
     pub fn least_damped(&self) -> Option<&ModeInfo> {
         self.modes
             .iter()
             .min_by(|a, b| a.damping.total_cmp(&b.damping).then(b.eigenvalue[0].total_cmp(&a.eigenvalue[0])))
     }
+
+    /// The mode nearest `z` (either sign of Im).
+    pub fn nearest(&self, z: Complex64) -> Option<&ModeInfo> {
+        let zc = Complex64::new(z.re, z.im.abs());
+        self.modes.iter().min_by(|a, b| {
+            let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
+            let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
+            da.total_cmp(&db)
+        })
+    }
 }
 
 /// Eigenvalues and modes at the parameters' Zg; the error is a sentence.
 pub fn now(params: &Params) -> Result<Now, String> {
-    let lin = linearise(params).map_err(|e| e.to_string())?;
-    let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
-    let modes = modes(&lin, &eigs);
-    let max_re = rightmost(&eigs).map(|l| l.re).unwrap_or(f64::NAN);
-    Ok(Now { eigs, modes, max_re })
+    Now::of(linearise(params).map_err(|e| e.to_string())?)
 }
 
 /// The device admittance over `freqs` (dq-frame Hz) at the parameters' Zg,

@@ -24,20 +24,15 @@
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use super::design::{MapRequest, MapSlice, RobustRequest};
+use super::run::{run_network, run_scenario, TdHead};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
 use crate::analysis::sweep::relative_tol;
-use crate::analysis::timedomain::network::{analyse_network, simulate_network};
-use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
 use crate::model::scenario::Scenario;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
-
-/// Numbers per time-domain sample in a `td` result (every field of
-/// [`Sample`]).
-pub const SAMPLE_F64: usize = 21;
 
 /// Ranked parameters a `net-sens` job returns.
 pub const NET_SENS_TOP: usize = 10;
@@ -151,43 +146,6 @@ pub struct LocusHead {
     pub first_error: Option<String>,
 }
 
-/// What a time-domain run says beside its samples, as data (the page
-/// writes it as a sentence).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TdNote {
-    /// When (s) and why the run stopped early.
-    pub diverged: Option<(f64, String)>,
-    /// The dominant oscillation of P after the step: Hz, whether it grows,
-    /// sigma (1/s).
-    pub dominant: Option<(f64, bool, f64)>,
-    /// The linearisation after the step: its least-damped oscillatory
-    /// mode (Hz, sigma 1/s) if any, and whether it is stable; `None`: no
-    /// equilibrium after the step (`after_error` says why).
-    pub linear: Option<(Option<(f64, f64)>, bool)>,
-    pub after_error: Option<String>,
-}
-
-/// The part of a time-domain run that is not its samples.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TdHead {
-    /// When the run stopped early, s.
-    pub diverged_at: Option<f64>,
-    pub note: TdNote,
-}
-
-/// The part of a network run that is not its samples.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NetTdHead {
-    /// The devices, in the order of the numbers.
-    pub devices: Vec<String>,
-    /// Why the run stopped early (a sentence).
-    pub diverged: Option<String>,
-    /// Whether the equilibrium after the step is stable (`None`: there is
-    /// none, `after_error` says why).
-    pub linear_stable: Option<bool>,
-    pub after_error: Option<String>,
-}
-
 /// One ranked parameter of a `net-sens` result.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Ranked {
@@ -219,7 +177,7 @@ pub enum JobResult {
     Loci {
         locus: Outcome<LocusHead>,
     },
-    /// A mode's run ([`decode_td`]).
+    /// A mode's run ([`super::run::decode_td`]).
     Td {
         run: Outcome<TdHead>,
     },
@@ -227,9 +185,9 @@ pub enum JobResult {
     NetLoci {
         locus: Outcome<LocusHead>,
     },
-    /// The network's run ([`decode_net_td`]).
+    /// The network's run ([`super::run::decode_td`]).
     NetTd {
-        run: Outcome<NetTdHead>,
+        run: Outcome<TdHead>,
     },
     /// A map slice ([`MapSlice::decode`] of the numbers), or why not.
     Map {
@@ -353,7 +311,8 @@ impl Job {
                 (JobResult::Loci { locus }, data)
             }
             JobSpec::Td => {
-                let (run, data) = split(Scenario::from_json(&json).map_err(|e| e.to_string()).and_then(|sc| td(&sc)));
+                let (run, data) =
+                    split(Scenario::from_json(&json).map_err(|e| e.to_string()).and_then(|sc| run_scenario(&sc)));
                 (JobResult::Td { run }, data)
             }
             JobSpec::NetLoci { path, from, to, n } => {
@@ -365,7 +324,7 @@ impl Job {
                 (JobResult::NetLoci { locus }, data)
             }
             JobSpec::NetTd => {
-                let (run, data) = split(net_td(&json));
+                let (run, data) = split(run_network(&json));
                 (JobResult::NetTd { run }, data)
             }
             JobSpec::Map { req } => {
@@ -455,122 +414,6 @@ pub fn decode_locus(head: &LocusHead, data: &[f64]) -> Outcome<Locus> {
         failed: head.failed,
         first_error: head.first_error.clone(),
     })
-}
-
-/// A time-domain run as the page shows it: the samples, where it stopped
-/// early (s), and what to say about it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TdResult {
-    pub samples: Vec<Sample>,
-    pub diverged_at: Option<f64>,
-    pub note: TdNote,
-}
-
-/// A scenario's run through its step, as its header and [`SAMPLE_F64`]
-/// numbers per sample.
-fn td(sc: &Scenario) -> Outcome<(TdHead, Vec<f64>)> {
-    let p = Params::from_scenario(sc).map_err(|e| e.to_string())?;
-    let opts = SimOptions::from_scenario(sc);
-    let run = simulate(&p, &opts).map_err(|e| e.to_string())?;
-    let rep = analyse(&run, &opts);
-    let mut d = Vec::with_capacity(run.samples.len() * SAMPLE_F64);
-    for s in &run.samples {
-        d.extend_from_slice(&[s.t, s.p, s.q, s.v_pcc, s.w, s.delta]);
-        d.extend_from_slice(&s.il_dq);
-        d.extend_from_slice(&s.ig_dq);
-        d.extend_from_slice(&s.vc_dq);
-        d.extend_from_slice(&s.il_abc);
-        d.extend_from_slice(&s.ig_abc);
-        d.extend_from_slice(&s.vc_abc);
-    }
-    Ok((TdHead { diverged_at: run.diverged.as_ref().map(|d| d.t), note: td_note(&run, &rep) }, d))
-}
-
-/// What a run and its report say, as data.
-pub fn td_note(run: &SimRun, rep: &SimReport) -> TdNote {
-    TdNote {
-        diverged: run.diverged.as_ref().map(|d| (d.t, d.reason.to_string())),
-        dominant: rep.oscillation.dominant.as_ref().map(|d| (d.freq_hz, d.grows, d.sigma)),
-        linear: rep.linear.as_ref().map(|l| (l.freq_hz.zip(l.sigma), l.stable)),
-        after_error: rep.after_error.clone(),
-    }
-}
-
-/// The run of a `td` answer.
-pub fn decode_td(head: &TdHead, data: &[f64]) -> TdResult {
-    let samples = data
-        .chunks_exact(SAMPLE_F64)
-        .map(|c| Sample {
-            t: c[0],
-            p: c[1],
-            q: c[2],
-            v_pcc: c[3],
-            w: c[4],
-            delta: c[5],
-            il_dq: [c[6], c[7]],
-            ig_dq: [c[8], c[9]],
-            vc_dq: [c[10], c[11]],
-            il_abc: [c[12], c[13], c[14]],
-            ig_abc: [c[15], c[16], c[17]],
-            vc_abc: [c[18], c[19], c[20]],
-        })
-        .collect();
-    TdResult { samples, diverged_at: head.diverged_at, note: head.note.clone() }
-}
-
-/// A network run as the page shows it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct NetTdResult {
-    pub devices: Vec<String>,
-    /// Sample times, s.
-    pub t: Vec<f64>,
-    /// `[device][sample] = [p, q, |v|, omega]` (pu of the device's rating,
-    /// rad/s).
-    pub series: Vec<Vec<[f64; 4]>>,
-    pub head: NetTdHead,
-}
-
-/// A network's run: its header and `[n_devices, then per sample t and per
-/// device p, q, |v|, omega]`.
-fn net_td(spec_json: &str) -> Outcome<(NetTdHead, Vec<f64>)> {
-    let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
-    let opts = SimOptions::from_spec(&spec);
-    let run = simulate_network(&spec, &opts).map_err(|e| e.to_string())?;
-    let rep = analyse_network(&run, &opts);
-    let nd = run.devices.len();
-    let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));
-    d.push(nd as f64);
-    for s in &run.samples {
-        d.push(s.t);
-        for x in &s.devices {
-            d.extend_from_slice(&[x.p, x.q, x.v, x.w]);
-        }
-    }
-    let head = NetTdHead {
-        devices: run.devices.clone(),
-        diverged: run.diverged.as_ref().map(|d| d.to_string()),
-        linear_stable: rep.linear_stable,
-        after_error: rep.after_error.clone(),
-    };
-    Ok((head, d))
-}
-
-/// The run of a `net-td` answer.
-pub fn decode_net_td(head: &NetTdHead, data: &[f64]) -> Outcome<NetTdResult> {
-    let nd = data.first().copied().unwrap_or(0.0) as usize;
-    if nd != head.devices.len() {
-        return Err("a malformed network run from the worker".into());
-    }
-    let mut t = Vec::new();
-    let mut series = vec![Vec::new(); nd];
-    for c in data.get(1..).unwrap_or(&[]).chunks_exact(1 + 4 * nd) {
-        t.push(c[0]);
-        for (k, s) in series.iter_mut().enumerate() {
-            let b = 1 + 4 * k;
-            s.push([c[b], c[b + 1], c[b + 2], c[b + 3]]);
-        }
-    }
-    Ok(NetTdResult { devices: head.devices.clone(), t, series, head: head.clone() })
 }
 
 /// The robust intervals of a `robust` answer's numbers.

@@ -2,18 +2,21 @@
 //! the control catalogue, the page state, its URL form and the parsing of
 //! typed numbers for the four-mode view, and the network view's editor,
 //! URL form, locus catalogue, readouts and diagram data ([`network`]); the
-//! analyses the page runs ([`compute`]), the worker protocol ([`jobs`]) and
-//! its queue ([`queue`]). Compiled and unit-tested natively; `web/` only
+//! analyses the page runs ([`compute`]), the worker protocol ([`jobs`]), the time-domain
+//! runs it carries ([`run`]) and its queue ([`queue`]). Compiled and unit-tested natively; `web/` only
 //! wires these to the DOM and carries the jobs to and from the worker.
 
 pub mod catalogue;
 pub mod compute;
 pub mod design;
 pub mod design_view;
+pub mod html;
 pub mod input;
 pub mod jobs;
 pub mod network;
 pub mod queue;
 pub mod readouts;
+pub mod run;
 pub mod state;
+pub mod td_notes;
 pub mod url;

@@ -28,8 +28,9 @@ use crate::model::mode::Mode;
 use crate::model::params::Params;
 use crate::page::catalogue::Affects;
 use crate::page::compute::{admittance, locus, now, Locus, Now};
-use crate::page::jobs::TdResult;
+use crate::page::html::{esc, fmt_num, hex};
 use crate::page::readouts::say_once;
+use crate::page::run::TdResult;
 use crate::page::state::{PageState, LOCUS_POINTS};
 use crate::plot::pole_map::PlotFrame;
 use crate::web::jobs::Offload;
@@ -103,19 +104,6 @@ pub struct App {
     /// Off-screen canvas holding the pole map's background (axes, loci).
     pole_bg: HtmlCanvasElement,
     inner: RefCell<Inner>,
-}
-
-/// Shortest decimal that reads back as `v`, rounded to 6 significant digits.
-fn fmt_num(v: f64) -> String {
-    format!("{}", crate::page::catalogue::round_sig(v, 6))
-}
-
-fn hex((r, g, b): (u8, u8, u8)) -> String {
-    format!("#{r:02x}{g:02x}{b:02x}")
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 thread_local! {

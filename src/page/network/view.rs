@@ -9,16 +9,17 @@ use super::catalogue::{known_from_catalogue, locus_params};
 use super::editor::{has_states, NetworkEditor};
 use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{modes, Linearisation, ModeInfo};
+use crate::analysis::modal::modes;
 use crate::analysis::network::modal::linearise_network;
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
 use crate::model::network::NetworkSpec;
 use crate::model::network::NetworkSystem;
 use crate::page::catalogue::round_sig;
-use crate::page::compute::Locus;
+use crate::page::compute::{Locus, Now};
 use crate::page::input::{read_number, Decimal};
-use crate::page::jobs::{NetTdResult, Ranking};
+use crate::page::jobs::Ranking;
+use crate::page::run::TdResult;
 use crate::plot::diagram::DiagramHit;
 use crate::plot::palette::device_color;
 use num_complex::Complex64;
@@ -36,27 +37,6 @@ pub enum NetStep {
     Param(f64),
     /// This line is switched out.
     Trip(String),
-}
-
-/// The reading at the current value: poles, modes, the operating point.
-pub struct NetNow {
-    pub lin: Linearisation<NetworkSystem>,
-    pub eigs: Vec<Complex64>,
-    /// One per eigenvalue with `Im >= 0`, rightmost first.
-    pub modes: Vec<ModeInfo>,
-    pub max_re: f64,
-}
-
-impl NetNow {
-    /// The mode nearest `z` (either sign of Im).
-    pub fn nearest(&self, z: Complex64) -> Option<&ModeInfo> {
-        let zc = Complex64::new(z.re, z.im.abs());
-        self.modes.iter().min_by(|a, b| {
-            let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
-            let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
-            da.total_cmp(&db)
-        })
-    }
 }
 
 /// The network view's state and results.
@@ -81,12 +61,13 @@ pub struct NetView {
     pub selected: Option<Complex64>,
     /// What the editor shows (a device, line or bus), or nothing.
     pub editing: Option<DiagramHit>,
-    pub now: Option<Result<NetNow, String>>,
+    /// The reading at the current value: poles, modes, the linearisation.
+    pub now: Option<Result<Now<NetworkSystem>, String>>,
     /// The loci on screen and the key they are for.
     pub loci: Option<(String, Rc<Locus>)>,
     /// The admittances at `bus` and the system's impedance base (ohm).
     pub bode: Option<Result<(Vec<BusAdmittancePoint>, f64), String>>,
-    pub td: Option<Result<NetTdResult, String>>,
+    pub td: Option<Result<TdResult, String>>,
     /// The ranked parameters of the selected pole (worker job `net-sens`):
     /// the key they are for and the ranking.
     pub sens: Option<(String, Result<Ranking, String>)>,
@@ -258,7 +239,7 @@ impl NetView {
                 let modes = modes(&lin, &eigs);
                 self.timing = format!("eig {:.2} modes {:.2}", t2 - t1, now() - t2);
                 let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
-                Ok(NetNow { lin, eigs, modes, max_re })
+                Ok(Now { lin, eigs, modes, max_re })
             }
             Err(e) => Err(e.to_string()),
         });

@@ -123,12 +123,7 @@ impl App {
         let mut s = String::from("mode,re_1_per_s,im_rad_per_s,state,participation\n");
         if let Some((i, z)) = inner.selected {
             if let Some(Ok(n)) = &inner.slots[i].now {
-                let zc = Complex64::new(z.re, z.im.abs());
-                if let Some(m) = n.modes.iter().min_by(|a, b| {
-                    let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
-                    let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
-                    da.total_cmp(&db)
-                }) {
+                if let Some(m) = n.nearest(z) {
                     for (st, f) in &m.participation {
                         s.push_str(&format!("{},{},{},{st},{f}\n", Mode::PAPER[i].0, m.eigenvalue[0], m.eigenvalue[1]));
                     }

@@ -32,7 +32,8 @@
 
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
-use crate::page::jobs::{decode_locus, decode_td, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use crate::page::run::{decode_td, TdResult};
 use crate::web::dom::{performance_now, set_timeout};
 use crate::web::jobs::Backend;
 use crate::web::jobs::{read_from_worker, to_worker};
@@ -394,11 +395,9 @@ impl App {
             JobResult::Loci { locus } => {
                 self.loci_result(mode, id, key, locus.and_then(|h| decode_locus(&h, &data)), k, n)
             }
-            JobResult::Td { run } => self.td_result(mode, run.map(|h| decode_td(&h, &data)), k, n),
+            JobResult::Td { run } => self.td_result(mode, run.and_then(|h| decode_td(&h, &data)), k, n),
             JobResult::NetLoci { locus } => self.net_loci_result(id, key, locus.and_then(|h| decode_locus(&h, &data))),
-            JobResult::NetTd { run } => {
-                self.net_td_result(run.and_then(|h| crate::page::jobs::decode_net_td(&h, &data)))
-            }
+            JobResult::NetTd { run } => self.net_td_result(run.and_then(|h| decode_td(&h, &data))),
             JobResult::NetSens { ranking } => self.net_sens_result(key, ranking, ms),
             JobResult::Map { error } => self.map_result(id, error, &data),
             JobResult::Robust { error } => self.robust_result(error, &data),
@@ -436,7 +435,7 @@ impl App {
     }
 
     /// A mode's fresh run (slice `k` of `n`).
-    fn td_result(&self, i: usize, run: Result<crate::page::jobs::TdResult, String>, k: usize, n: usize) {
+    fn td_result(&self, i: usize, run: Result<TdResult, String>, k: usize, n: usize) {
         if i >= Mode::PAPER.len() {
             return;
         }

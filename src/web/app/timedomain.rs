@@ -4,8 +4,8 @@
 //! any newer input cancels the job under way. Also the waveform plot (`#waveforms`, its
 //! `data-state` pending / running / done) and its notes.
 
-use super::{esc, hex, js_text, say_once, App};
-use crate::page::jobs::TdNote;
+use super::{esc, js_text, say_once, App};
+use crate::page::td_notes::mode_note;
 use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::mode_color;
 use crate::web::canvas::draw_on;
@@ -65,11 +65,12 @@ impl App {
     pub(super) fn draw_td(&self) {
         let inner = self.inner.borrow();
         let st = &inner.st;
-        let (label, f): (&str, fn(&crate::analysis::timedomain::Sample) -> f64) = match st.signal.as_str() {
-            "q" => ("Q  (pu)", |s| s.q),
-            "v" => ("|v_c|  (pu)", |s| s.v_pcc),
-            "w" => ("\u{3c9}/2\u{3c0}  (Hz)", |s| s.w / (2.0 * PI)),
-            _ => ("P  (pu)", |s| s.p),
+        // The one device's [p, q, |v|, omega] (omega shown in Hz).
+        let (label, k) = match st.signal.as_str() {
+            "q" => ("Q  (pu)", 1),
+            "v" => ("|v_c|  (pu)", 2),
+            "w" => ("\u{3c9}/2\u{3c0}  (Hz)", 3),
+            _ => ("P  (pu)", 0),
         };
         let mut series = Vec::new();
         let mut notes = Vec::new();
@@ -77,14 +78,21 @@ impl App {
         for (i, name, _) in st.shown_modes() {
             match &inner.slots[i].td {
                 Some(Ok(run)) => {
-                    let stride = (run.samples.len() / 2500).max(1);
-                    let points: Vec<(f64, f64)> = run.samples.iter().step_by(stride).map(|s| (s.t, f(s))).collect();
-                    let lbl = match run.diverged_at {
+                    let stride = (run.t.len() / 2500).max(1);
+                    let ys = run.series.first().map(Vec::as_slice).unwrap_or(&[]);
+                    let points: Vec<(f64, f64)> = run
+                        .t
+                        .iter()
+                        .zip(ys)
+                        .step_by(stride)
+                        .map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] }))
+                        .collect();
+                    let lbl = match run.diverged_at() {
                         Some(t) => format!("{name} (diverged at {t:.3} s)"),
                         None => name.to_string(),
                     };
                     series.push(LineSeries { label: lbl, color: mode_color(name), points, dashed: false });
-                    notes.push(td_note(name, &run.note));
+                    notes.push(mode_note(name, mode_color(name), &run.note));
                 }
                 Some(Err(e)) => failed.push((name, inner.seen_in_readouts(i, e))),
                 None => {}
@@ -140,38 +148,4 @@ fn clip_outliers(series: &mut [LineSeries]) {
             }
         }
     }
-}
-
-/// One line of the time-domain notes: what the run did, and what the
-/// linearisation after the step predicts.
-fn td_note(name: &str, n: &TdNote) -> String {
-    let c = hex(mode_color(name));
-    let mut s = format!("<li><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b>: ");
-    match &n.diverged {
-        Some((t, why)) => s.push_str(&format!("<span class=\"bad\">diverged at {t:.3} s: {}</span>. ", esc(why))),
-        None => s.push_str("ran to the end. "),
-    }
-    match n.dominant {
-        Some((f, grows, sigma)) => s.push_str(&format!(
-            "P oscillates at {f:.2} Hz, {} (&sigma; = {sigma:+.2} 1/s). ",
-            if grows { "<span class=\"bad\">growing</span>" } else { "decaying" },
-        )),
-        None => s.push_str("No oscillation in P after the step. "),
-    }
-    match n.linear {
-        Some((Some((f, sg)), stable)) => s.push_str(&format!(
-            "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}).",
-            if stable { "stable" } else { "unstable" }
-        )),
-        Some((None, stable)) => s.push_str(&format!(
-            "Linear prediction: {} (no oscillatory mode).",
-            if stable { "stable" } else { "unstable" }
-        )),
-        None => s.push_str(&format!(
-            "No equilibrium after the step{}.",
-            n.after_error.as_ref().map(|e| format!(": {}", esc(e))).unwrap_or_default()
-        )),
-    }
-    s.push_str("</li>");
-    s
 }

@@ -5,11 +5,14 @@
 //! readouts.
 
 use super::super::{esc, fmt_num, hex, js_text, App};
-use super::{NetNow, NetView};
+use super::NetView;
 use crate::analysis::admittance::complex_vector;
 use crate::analysis::modal::ModeInfo;
 use crate::analysis::network::modal::NETWORK_OWNER;
+use crate::model::network::NetworkSystem;
+use crate::page::compute::Now;
 use crate::page::network::readouts::{stability_of_modes, who};
+use crate::page::td_notes::network_notes;
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::lines::{draw_bode, draw_line_chart, LineChart, LineSeries};
 use crate::plot::palette::GRID;
@@ -340,33 +343,14 @@ impl App {
         };
         let y_label = ["P  (pu of its rating)", "Q  (pu of its rating)", "|v|  (pu)", "\u{03c9}/2\u{03c0}  (Hz)"][k];
         let mut series = Vec::new();
-        let mut notes = Vec::new();
-        match &net.td {
-            Some(Ok(r)) => {
-                for (d, s) in r.devices.iter().zip(&r.series) {
-                    let pts: Vec<(f64, f64)> =
-                        r.t.iter().zip(s).map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] })).collect();
-                    series.push(LineSeries { label: d.clone(), color: net.color_of(d), points: pts, dashed: false });
-                }
-                let h = &r.head;
-                if let Some(why) = &h.diverged {
-                    notes.push(format!("<li class=\"bad\">The run stopped: {}.</li>", esc(why)));
-                }
-                match h.linear_stable {
-                    Some(true) => notes.push("<li>After the step the network has a stable equilibrium.</li>".into()),
-                    Some(false) => {
-                        notes.push("<li class=\"bad\">After the step the equilibrium is unstable.</li>".into())
-                    }
-                    None => {
-                        if let Some(e) = &h.after_error {
-                            notes.push(format!("<li>No equilibrium after the step: {}.</li>", esc(e)));
-                        }
-                    }
-                }
+        if let Some(Ok(r)) = &net.td {
+            for (d, s) in r.devices.iter().zip(&r.series) {
+                let pts: Vec<(f64, f64)> =
+                    r.t.iter().zip(s).map(|(t, x)| (*t, if k == 3 { x[3] / (2.0 * PI) } else { x[k] })).collect();
+                series.push(LineSeries { label: d.clone(), color: net.color_of(d), points: pts, dashed: false });
             }
-            Some(Err(e)) => notes.push(format!("<li class=\"bad\">No run: {}.</li>", esc(e))),
-            None => {}
         }
+        let mut notes = net.td.as_ref().map(|run| network_notes(run, |d| net.color_of(d))).unwrap_or_default();
         drop(inner);
         let res = draw_on(&canvas, |area, ratio| {
             draw_line_chart(
@@ -462,7 +446,7 @@ impl App {
         }
     }
 
-    fn net_now_html(net: &NetView, now: &NetNow) -> String {
+    fn net_now_html(net: &NetView, now: &Now<NetworkSystem>) -> String {
         let verdict = if now.max_re < 0.0 {
             format!("<b class=\"good\">stable</b> (rightmost real part {:.2} 1/s)", now.max_re)
         } else {

@@ -21,10 +21,11 @@ mod export;
 
 use super::App;
 use crate::page::compute::Locus;
-use crate::page::jobs::{JobKind, JobSpec, NetTdResult, Ranking};
+use crate::page::jobs::{JobKind, JobSpec, Ranking};
 use crate::page::network::editor::has_states;
 use crate::page::network::view::NET_LOCUS_POINTS;
-pub use crate::page::network::view::{mode_name, page_from_query as from_query, NetNow, NetStep, NetView};
+pub use crate::page::network::view::{mode_name, page_from_query as from_query, NetStep, NetView};
+use crate::page::run::TdResult;
 use crate::plot::pole_map::PlotFrame;
 use crate::web::dom::{performance_now, set_timeout};
 use std::ops::{Deref, DerefMut};
@@ -278,7 +279,7 @@ impl App {
     }
 
     /// A fresh `net-td` run.
-    pub(super) fn net_td_result(&self, run: Result<NetTdResult, String>) {
+    pub(super) fn net_td_result(&self, run: Result<TdResult, String>) {
         self.inner.borrow_mut().net.td = Some(run);
         self.net_draw_td();
     }
