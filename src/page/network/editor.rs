@@ -270,7 +270,14 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
             err(EditErrorKind::Infeasible { devices }, fallback, message)
         }
         ModelError::Infeasible { .. } | ModelError::NoEquilibrium { .. } => {
-            err(EditErrorKind::Infeasible { devices: vec![] }, fallback, message)
+            // The error names no device: the one the edited field belongs
+            // to, else every device in service (whose requests together
+            // have no solution).
+            let devices = match spec.devices.iter().find(|d| fallback.starts_with(&format!("devices.{}.", d.name))) {
+                Some(d) => vec![d.name.clone()],
+                None => spec.devices.iter().filter(|d| d.in_service).map(|d| d.name.clone()).collect(),
+            };
+            err(EditErrorKind::Infeasible { devices }, fallback, message)
         }
     }
 }
@@ -622,6 +629,21 @@ mod tests {
         let x = ed.apply(&e).expect_err("rejected");
         assert_eq!(ed.spec(), &before, "state kept");
         x
+    }
+
+    #[test]
+    fn an_infeasible_point_names_the_edited_device_else_every_device_in_service() {
+        let ed = feeder();
+        let spec = ed.spec();
+        let e = ModelError::Infeasible { reason: "beyond the static transfer limit".into() };
+        let x = from_model(&e, spec, "devices.gfl.op.P");
+        assert_eq!(x.kind, EditErrorKind::Infeasible { devices: vec!["gfl".into()] });
+        assert_eq!(x.field, "devices.gfl.op.P");
+        let e = ModelError::NoEquilibrium { reason: "Newton did not converge".into() };
+        let x = from_model(&e, spec, "lines.L1.Zg");
+        let all: Vec<String> = spec.devices.iter().filter(|d| d.in_service).map(|d| d.name.clone()).collect();
+        assert!(!all.is_empty());
+        assert_eq!(x.kind, EditErrorKind::Infeasible { devices: all });
     }
 
     #[test]

@@ -191,15 +191,16 @@ impl NetView {
         }
     }
 
-    /// The colour of device `name` (its mode's hue, shaded by how many
-    /// devices of that mode come before it); grey for the network.
+    /// The colour of device `name` (its mode's hue, grey for a mode the
+    /// paper does not name, shaded by how many devices of that mode come
+    /// before it); grey for the network.
     pub fn color_of(&self, name: &str) -> (u8, u8, u8) {
         let Some(k) = self.spec().devices.iter().position(|d| d.name == name) else {
             return crate::plot::palette::NETWORK;
         };
         let mode = self.spec().devices[k].mode;
         let nth = self.spec().devices[..k].iter().filter(|d| d.mode == mode).count();
-        device_color(mode_name(mode), nth)
+        device_color(&mode.to_string(), nth)
     }
 
     /// The admittances at the chosen bus, from the linearisation of
@@ -260,11 +261,6 @@ impl NetView {
                 .map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
         };
     }
-}
-
-/// The paper name of a mode.
-pub fn mode_name(m: crate::model::mode::Mode) -> &'static str {
-    m.name().unwrap_or("mode")
 }
 
 /// The catalogue's default range of the locus parameter `path` (half to

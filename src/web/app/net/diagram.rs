@@ -88,18 +88,15 @@ impl App {
             Ok(l) => LAYOUT.with(|c| *c.borrow_mut() = Some(l)),
             Err(e) => self.set_text("net-edit-error", &format!("The diagram could not be drawn: {}.", js_text(&e))),
         }
-        let hl = match &highlight {
-            Some(DiagramHit::Device(n)) => format!("device:{n}"),
-            Some(DiagramHit::Line(n)) => format!("line:{n}"),
-            Some(DiagramHit::Bus(n)) => format!("bus:{n}"),
-            Some(DiagramHit::Grid) => "grid".into(),
-            None => String::new(),
-        };
-        let _ = canvas.set_attribute("data-highlight", &hl);
-        let _ = canvas.set_attribute("data-devices", &spec.devices.len().to_string());
-        let _ = canvas.set_attribute("data-lines", &spec.lines.len().to_string());
-        let d: u64 = canvas.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
-        let _ = canvas.set_attribute("data-draws", &(d + 1).to_string());
+        {
+            let mut inner = self.inner.borrow_mut();
+            let d = &mut inner.net.drawn;
+            d.highlight = highlight;
+            d.diagram_devices = spec.devices.len();
+            d.diagram_lines = spec.lines.len();
+            d.diagram_draws += 1;
+        }
+        self.net_write_snapshot();
     }
 
     pub(in super::super) fn net_wire_editor(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {

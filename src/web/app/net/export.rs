@@ -4,7 +4,7 @@
 
 use super::super::export::admittance_fields;
 use super::super::{js_text, App};
-use super::draw::dominant;
+use crate::page::network::present::dominant;
 use crate::web::dom::{download_data_url, download_text};
 use num_complex::Complex64;
 use std::fmt::Write;

@@ -23,8 +23,9 @@ use super::App;
 use crate::page::compute::Locus;
 use crate::page::jobs::{JobKind, JobSpec, Ranking};
 use crate::page::network::editor::has_states;
+use crate::page::network::snapshot::Drawn;
 use crate::page::network::view::NET_LOCUS_POINTS;
-pub use crate::page::network::view::{mode_name, page_from_query as from_query, NetStep, NetView};
+pub use crate::page::network::view::{page_from_query as from_query, NetStep, NetView};
 use crate::page::run::TdResult;
 use crate::plot::pole_map::PlotFrame;
 use crate::web::dom::{performance_now, set_timeout};
@@ -39,7 +40,8 @@ use wasm_bindgen::JsValue;
 pub struct NetPage {
     pub view: NetView,
     pub frame: Option<PlotFrame>,
-    pub draws: u64,
+    /// What the plots on screen were drawn from (the `data-*` snapshot's).
+    pub drawn: Drawn,
     pub defer_gen: u64,
     /// Bumped by every recompute (a pending admittance update is stale).
     pub bode_gen: u64,
@@ -50,7 +52,6 @@ pub struct NetPage {
     pub held_view: Option<crate::plot::pole_map::PoleMapRanges>,
     pub bg: Option<web_sys::HtmlCanvasElement>,
     pub bg_key: String,
-    pub bg_draws: u64,
 }
 
 impl Deref for NetPage {
@@ -159,11 +160,8 @@ impl App {
                 &format!("pole {:.2} info {:.2} readouts {:.2}", t[1] - t[0], t[2] - t[1], t[3] - t[2]),
             );
         }
-        let mut inner = self.inner.borrow_mut();
-        inner.net.draws += 1;
-        if let Some(c) = self.doc.get_element_by_id("net-pole-map") {
-            let _ = c.set_attribute("data-draws", &inner.net.draws.to_string());
-        }
+        self.inner.borrow_mut().net.drawn.pole_draws += 1;
+        self.net_write_snapshot();
     }
 
     /// Every plot of the view, as it is (after a resize).

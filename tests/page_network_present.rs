@@ -1,0 +1,118 @@
+//! What the network view shows, natively (`page::network::present`) and
+//! its `data-*` attributes from one snapshot (`page::network::snapshot`):
+//! the poles grouped by the device leading each, the readouts' boundary,
+//! the selected pole's bars, the Bode curves, and a mode the paper does not
+//! name shown by its own name.
+#![cfg(not(target_arch = "wasm32"))]
+
+use hvc::model::mode::{AxisLoop, Mode, SyncKind};
+use hvc::page::compute::{Crossing, Locus};
+use hvc::page::network::editor::Edit;
+use hvc::page::network::present::{bode_curves, pole_info, pole_map_now, readouts};
+use hvc::page::network::snapshot::{Drawn, NetSnapshot};
+use hvc::page::network::view::{NetView, NET_BODE_POINTS};
+use hvc::plot::diagram::DiagramHit;
+use num_complex::Complex64;
+use std::rc::Rc;
+
+fn computed() -> NetView {
+    let mut v = NetView::default();
+    v.compute_now(|| 0.0);
+    v.keep_selection();
+    v
+}
+
+#[test]
+fn the_snapshot_groups_every_pole_under_the_device_that_leads_it() {
+    let v = computed();
+    let Some(Ok(now)) = &v.now else { panic!("the default network has a reading") };
+    let drawn = Drawn {
+        pole_draws: 3,
+        diagram_devices: 2,
+        highlight: Some(DiagramHit::Line("L1".into())),
+        ..Default::default()
+    };
+    let s = NetSnapshot::of(&v, &drawn);
+    let poles: serde_json::Value = serde_json::from_str(s.get("net-pole-map", "data-poles").unwrap()).unwrap();
+    let poles = poles.as_object().unwrap();
+    let total: usize = poles.values().map(|p| p.as_array().unwrap().len()).sum();
+    assert_eq!(total, now.eigs.len(), "every pole once");
+    let owners: Vec<&str> = s.get("net-pole-map", "data-owners").unwrap().split(',').collect();
+    assert_eq!(owners.len(), poles.len());
+    assert!(owners.iter().all(|o| poles.contains_key(*o)));
+    assert_eq!(s.get("net-readouts", "data-stable"), Some(if now.max_re < 0.0 { "true" } else { "false" }));
+    assert_eq!(s.get("net-pole-map", "data-param"), Some(v.path.as_str()));
+    assert_eq!(s.get("net-pole-map", "data-draws"), Some("3"));
+    // The diagram's attributes are those of the diagram drawn, not of the
+    // network now.
+    assert_eq!(s.get("diagram", "data-devices"), Some("2"));
+    assert_eq!(s.get("diagram", "data-highlight"), Some("line:L1"));
+    // A selected pole: its bars are its participation by device.
+    let z = v.selected.expect("a pole is selected by default");
+    assert_eq!(s.get("net-pole-map", "data-selected").unwrap(), format!("{},{}", z.re, z.im.abs()));
+    let bars = pole_info(&v).bars;
+    assert_eq!(s.get("net-pf", "data-bars").unwrap(), bars.len().to_string());
+    let sum: f64 = bars.iter().map(|b| b.1).sum();
+    assert!((sum - 1.0).abs() < 0.01, "shares sum to one: {sum}");
+}
+
+#[test]
+fn no_reading_no_poles_and_no_verdict() {
+    let mut v = NetView::default();
+    assert!(pole_map_now(&v).series.is_empty());
+    let s = NetSnapshot::of(&v, &Drawn::default());
+    assert_eq!(s.get("net-readouts", "data-stable"), Some("none"));
+    assert_eq!(s.get("net-pole-map", "data-poles"), Some("{}"));
+    v.selected = None;
+    assert!(pole_info(&v).html.contains("click a pole"));
+}
+
+#[test]
+fn the_boundary_readout_names_its_value_frequency_and_devices_and_says_when_it_is_stale() {
+    let mut v = computed();
+    let crossing = Crossing {
+        zg: 0.5,
+        freq_hz: 12.3456,
+        unstable_above: true,
+        states: vec![("gfl.i_ld".into(), 0.4), ("gfm.v_cd".into(), 0.3), ("gfl.gi_d".into(), 0.2)],
+    };
+    let locus = Locus { crossings: vec![crossing], ..Default::default() };
+    v.loci = Some((v.loci_key(), Rc::new(locus.clone())));
+    let r = readouts(&v);
+    assert_eq!((r.crit.as_str(), r.crit_f.as_str(), r.pending), ("0.5", "12.346", false));
+    assert!(r.html.contains("(unstable above it), a 12.3 Hz mode of gfl 60 %, gfm 30 %"), "{}", r.html);
+    assert!(!r.html.contains("updating"));
+    v.loci = Some(("an older network".into(), Rc::new(locus)));
+    let r = readouts(&v);
+    assert!(r.pending && r.html.contains("updating"), "{}", r.html);
+    v.loci = None;
+    assert!(readouts(&v).html.contains("computing the locus"));
+}
+
+#[test]
+fn the_bode_plot_has_the_device_at_the_bus_and_the_rest_of_the_system() {
+    let mut v = computed();
+    v.compute_bode();
+    let c = bode_curves(&v);
+    assert_eq!(c.symbol, "Y+");
+    assert!(c.error.is_empty(), "{}", c.error);
+    assert_eq!(c.mag.len(), 2);
+    assert_eq!(c.phase.len(), 2);
+    assert!(c.mag[0].label.contains(&format!("(device at {})", v.bus)), "{}", c.mag[0].label);
+    assert!(c.mag.iter().all(|s| s.points.len() == NET_BODE_POINTS && s.points.iter().all(|p| p.1 > 0.0)));
+    v.entry = "ym".into();
+    assert_eq!(bode_curves(&v).symbol, "Y\u{2212}");
+}
+
+#[test]
+fn a_mode_the_paper_does_not_name_is_shown_by_its_own_name() {
+    let mut v = NetView::default();
+    let dev = v.spec().devices[0].name.clone();
+    let odd = Mode { sync: SyncKind::Pll, d_loop: AxisLoop::Voltage, q_loop: AxisLoop::Voltage };
+    assert!(odd.name().is_none());
+    v.ed.apply(&Edit::SetMode { device: dev.clone(), mode: odd }).unwrap();
+    let label = v.owner_label(&dev);
+    assert_eq!(label, format!("{dev} ({odd})"));
+    assert!(!label.contains("(mode)"), "{label}");
+    assert_eq!(v.owner_label("network"), "lines and buses");
+}
