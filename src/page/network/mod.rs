@@ -1,4 +1,5 @@
-//! The network view of the page: the editing model ([`editor`]), the
+//! The network view of the page: the editing model ([`editor`]) and its
+//! forms ([`editor_form`]), the
 //! one-line diagram's data ([`diagram_data`]), the URL codec ([`url`]),
 //! the catalogue of locus parameters ([`catalogue`]), the readouts
 //! ([`readouts`]), what the view shows as data ([`present`]), its `data-*`
@@ -10,6 +11,7 @@
 pub mod catalogue;
 pub mod diagram_data;
 pub mod editor;
+pub mod editor_form;
 pub mod present;
 pub mod readouts;
 pub mod snapshot;

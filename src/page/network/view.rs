@@ -143,6 +143,22 @@ impl NetView {
         self.td = None;
     }
 
+    /// After an accepted edit: a locus parameter the network lost falls
+    /// back to the preset's, a Bode bus without a device in service moves
+    /// to one with, and the preset is labelled as edited.
+    pub fn after_edit(&mut self) {
+        if self.spec().get_param(&self.path).is_err() {
+            let p = self.preset.clone();
+            self.adopt_preset_settings(&p);
+        }
+        if !self.spec().devices.iter().any(|d| d.bus == self.bus && d.in_service) {
+            self.bus = self.spec().devices.iter().find(|d| d.in_service).map(|d| d.bus.clone()).unwrap_or_default();
+        }
+        if !self.preset.ends_with("(edited)") && self.preset != "custom" {
+            self.preset = format!("{} (edited)", self.preset);
+        }
+    }
+
     /// The current value of the locus parameter (NaN if the path is gone).
     pub fn value(&self) -> f64 {
         self.spec().get_param(&self.path).unwrap_or(f64::NAN)

@@ -1,0 +1,358 @@
+//! The network editor's forms (`#net-editor`), without the browser: the
+//! HTML of the form for an element of the diagram (a device with its gains,
+//! a line, a bus) or for a new one, and the [`Edit`] a form's values ask
+//! for. Every field has an id `ed-KEY` (dots as dashes), a `data-key` (the
+//! path suffix a rejection names) and an error line `ed-KEY-error`; a
+//! device's gains are `ed-g-ID` (slider) and `ed-g-ID-number` (box).
+
+use super::catalogue::device_controls;
+use super::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
+use crate::model::mode::Mode;
+use crate::model::network::NetworkSpec;
+use crate::model::scenario::OpSpec;
+use crate::page::html::{esc, fmt_num};
+use crate::plot::diagram::DiagramHit;
+
+/// A form for a new element (`#net-add-device`, `-line`, `-bus`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NewElement {
+    Device,
+    Line,
+    Bus,
+}
+
+impl NewElement {
+    /// `device`, `line`, `bus` (the editor's `data-form`).
+    pub fn name(self) -> &'static str {
+        match self {
+            NewElement::Device => "device",
+            NewElement::Line => "line",
+            NewElement::Bus => "bus",
+        }
+    }
+}
+
+/// The id of the field of key `key`.
+pub fn field_id(key: &str) -> String {
+    format!("ed-{}", key.replace('.', "-"))
+}
+
+/// A text box with its label, error line and `data-key`.
+fn field(key: &str, label: &str, value: &str) -> String {
+    let id = field_id(key);
+    format!(
+        "<div class=\"ctl\"><label for=\"{id}\">{label}</label><input type=\"text\" class=\"num wide\" id=\"{id}\" \
+         data-key=\"{key}\" value=\"{}\" spellcheck=\"false\" autocomplete=\"off\">\
+         <p class=\"error\" id=\"{id}-error\" role=\"alert\"></p></div>",
+        esc(value)
+    )
+}
+
+/// A select of `(value, label)` options with `sel` selected.
+fn select(key: &str, label: &str, opts: &[(String, String)], sel: &str) -> String {
+    let id = field_id(key);
+    let o: String = opts
+        .iter()
+        .map(|(v, l)| {
+            let s = if v == sel { " selected" } else { "" };
+            format!("<option value=\"{}\"{s}>{}</option>", esc(v), esc(l))
+        })
+        .collect();
+    format!(
+        "<div class=\"ctl choice\"><label for=\"{id}\">{label}</label><select id=\"{id}\" data-key=\"{key}\">{o}</select>\
+         <p class=\"error\" id=\"{id}-error\" role=\"alert\"></p></div>"
+    )
+}
+
+/// The in-service box.
+fn in_service(on: bool) -> String {
+    format!(
+        "<div class=\"ctl\"><label><input type=\"checkbox\" id=\"ed-in-service\" data-key=\"in_service\"{}> in service</label><p class=\"error\" id=\"ed-in-service-error\" role=\"alert\"></p></div>",
+        if on { " checked" } else { "" }
+    )
+}
+
+/// The form's buttons: `act` (with its label) if any, and `close`.
+fn buttons(act: Option<(&str, &str)>, close: &str) -> String {
+    let first = match act {
+        Some(("remove", label)) => format!("<button type=\"button\" data-act=\"remove\">{label}</button>"),
+        Some((a, label)) => format!("<button type=\"button\" data-act=\"{a}\" id=\"ed-add\">{label}</button>"),
+        None => String::new(),
+    };
+    format!("<div class=\"buttons\">{first}<button type=\"button\" data-act=\"close\">{close}</button></div>")
+}
+
+fn modes_opts() -> Vec<(String, String)> {
+    Mode::PAPER.iter().map(|(n, _)| (n.to_string(), n.to_string())).collect()
+}
+
+/// A name not yet used: `stem1`, `stem2`, ...
+pub fn fresh(stem: &str, taken: &[String]) -> String {
+    (1..).map(|k| format!("{stem}{k}")).find(|n| !taken.contains(n)).unwrap_or_else(|| stem.into())
+}
+
+/// The form of element `hit` of `spec` (empty if there is no such
+/// element, or for the grid).
+pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
+    match hit {
+        DiagramHit::Device(n) => device_form(spec, n).unwrap_or_default(),
+        DiagramHit::Line(n) => match spec.line(n) {
+            Some(l) => {
+                let get = |k: &str| fmt_num(spec.get_param(&format!("lines.{n}.{k}")).unwrap_or(f64::NAN));
+                format!(
+                    "<h3>Line {} <span class=\"help\">{} &ndash; {}</span></h3>{}{}{}{}",
+                    esc(n),
+                    esc(&l.from),
+                    esc(&l.to),
+                    in_service(l.in_service),
+                    field("Zg", "Reactance X<sub>g</sub> (pu)", &get("Zg")),
+                    field("Rg", "Resistance R<sub>g</sub> (&Omega;)", &get("Rg")),
+                    buttons(Some(("remove", "Remove this line")), "Close")
+                )
+            }
+            None => String::new(),
+        },
+        DiagramHit::Bus(n) => {
+            let b = spec.buses.iter().find(|b| b.name == *n);
+            format!(
+                "<h3>Bus {}</h3>{}{}{}",
+                esc(n),
+                field("C", "Shunt C (F)", &b.map(|b| fmt_num(b.c)).unwrap_or_else(|| "0".into())),
+                field("G", "Shunt G (S)", &b.map(|b| fmt_num(b.g)).unwrap_or_else(|| "0".into())),
+                buttons(b.map(|_| ("remove", "Remove this bus")), "Close")
+            )
+        }
+        DiagramHit::Grid => String::new(),
+    }
+}
+
+/// A device's form: mode, service, rating, operating point, and the gains
+/// that apply to its mode (slider and box each).
+fn device_form(spec: &NetworkSpec, n: &str) -> Option<String> {
+    let d = spec.device(n)?;
+    let (kind, second) = match d.op {
+        OpSpec::PQ { q, .. } => ("PQ", fmt_num(q)),
+        OpSpec::PV { v, .. } => ("PV", fmt_num(v)),
+    };
+    let mut h = format!("<h3>Device {} <span class=\"help\">at bus {}</span></h3>", esc(n), esc(&d.bus));
+    // A combination the paper does not name (PLL + V + V from a file) is
+    // shown as itself, not as the first paper mode.
+    let mut opts = modes_opts();
+    if d.mode.name().is_none() {
+        opts.push((d.mode.to_string(), format!("{} (as in the file)", d.mode)));
+    }
+    h += &select("mode", "Mode", &opts, &d.mode.to_string());
+    h += &in_service(d.in_service);
+    h += &field("S", "Rating S (VA)", &fmt_num(spec.rating(d)));
+    let kinds = [("PQ".into(), "P and Q".into()), ("PV".into(), "P and |V|".into())];
+    h += &select("op.kind", "Operating point", &kinds, kind);
+    h += &field("op.P", "P (pu of its rating)", &fmt_num(d.op.p()));
+    h += &if kind == "PQ" { field("op.Q", "Q (pu)", &second) } else { field("op.V", "|V| (pu)", &second) };
+    h += "<h3>Gains and filter</h3>";
+    for c in device_controls().filter(|c| !c.path.starts_with("op.") && c.num().group.applies_to(d.mode)) {
+        let (id, key, ns) = (c.id, c.path, c.num());
+        let v = c.shown_of(spec.get_param(&format!("devices.{n}.{key}")).unwrap_or(f64::NAN));
+        let (min, max, step) = ns.slider.attrs();
+        let unit = if ns.unit_text.is_empty() { String::new() } else { format!(" ({})", ns.unit) };
+        let sid = format!("ed-g-{id}");
+        h += &format!(
+            "<div class=\"ctl\"><label for=\"{sid}-number\">{label}{unit}</label>\
+             <div class=\"slider-row\"><input type=\"range\" id=\"{sid}\" data-gain=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" value=\"{pos}\">\
+             <input type=\"text\" class=\"num\" id=\"{sid}-number\" data-gain=\"{id}\" data-key=\"{key}\" value=\"{val}\" spellcheck=\"false\" autocomplete=\"off\"></div>\
+             <p class=\"error\" id=\"{sid}-number-error\" role=\"alert\"></p></div>",
+            label = ns.label,
+            pos = ns.slider.pos_of(v),
+            val = fmt_num(v),
+        );
+    }
+    Some(h + &buttons(Some(("remove", "Remove this device")), "Close"))
+}
+
+/// Every bus of `spec` once, the grid's first (labelled so), as options.
+fn bus_options(spec: &NetworkSpec) -> Vec<(String, String)> {
+    let mut v: Vec<(String, String)> = vec![(spec.grid.bus.clone(), format!("{} (infinite bus)", spec.grid.bus))];
+    for b in spec.devices.iter().map(|d| &d.bus).chain(spec.buses.iter().map(|b| &b.name)) {
+        if !v.iter().any(|x| x.0 == *b) {
+            v.push((b.clone(), b.clone()));
+        }
+    }
+    v
+}
+
+/// The form for a new element, with fresh names and usable defaults.
+pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
+    let buses = bus_options(spec);
+    let mut bus_names: Vec<String> = buses.iter().map(|b| b.0.clone()).collect();
+    bus_names.push(spec.grid.bus.clone());
+    match what {
+        NewElement::Device => {
+            let names: Vec<String> = spec.devices.iter().map(|d| d.name.clone()).collect();
+            let to = buses.last().map(|b| b.0.clone()).unwrap_or_default();
+            let presets: Vec<(String, String)> = ["paper-demo", "paper-literal", "hyb-pll-fig2"]
+                .iter()
+                .map(|p| (p.to_string(), p.to_string()))
+                .collect();
+            [
+                "<h3>New device</h3>".to_string(),
+                field("name", "Name", &fresh("inv", &names)),
+                select("mode", "Mode", &modes_opts(), "GFM"),
+                field("bus", "At bus (a new name makes a new bus)", &fresh("B", &bus_names)),
+                select("connect", "connected to", &buses, &to),
+                field("Zg", "through a line of X<sub>g</sub> (pu)", "0.05"),
+                field("Rg", "and R<sub>g</sub> (&Omega;)", "0.05"),
+                field("S", "Rating S (VA)", "1000"),
+                field("op.P", "P (pu of its rating)", "0"),
+                field("op.Q", "Q (pu)", "0"),
+                select("preset", "Gains and filter from preset", &presets, "paper-demo"),
+                buttons(Some(("add-device", "Add the device")), "Cancel"),
+            ]
+            .concat()
+        }
+        NewElement::Line => {
+            let lines: Vec<String> = spec.lines.iter().map(|l| l.name.clone()).collect();
+            [
+                "<h3>New line</h3>".to_string(),
+                field("name", "Name", &fresh("L", &lines)),
+                field("from", "From bus", buses.get(1).map(|b| b.0.as_str()).unwrap_or("")),
+                field("to", "To bus", &spec.grid.bus),
+                field("Zg", "Reactance X<sub>g</sub> (pu)", "0.1"),
+                field("Rg", "Resistance R<sub>g</sub> (&Omega;)", "0.1"),
+                buttons(Some(("add-line", "Add the line")), "Cancel"),
+            ]
+            .concat()
+        }
+        NewElement::Bus => [
+            "<h3>New floating bus</h3>".to_string(),
+            field("name", "Name", &fresh("B", &bus_names)),
+            field("C", "Shunt C (F)", "1e-5"),
+            field("G", "Shunt G (S)", "0"),
+            select("connect", "connected to", &buses, &spec.grid.bus),
+            field("Zg", "through a line of X<sub>g</sub> (pu)", "0.5"),
+            field("Rg", "and R<sub>g</sub> (&Omega;)", "0.33"),
+            buttons(Some(("add-bus", "Add the bus")), "Cancel"),
+        ]
+        .concat(),
+    }
+}
+
+/// The edit a new element's form asks for, and the element it makes;
+/// `value(key)` is the text of field `key`.
+pub fn add_edit(
+    spec: &NetworkSpec,
+    what: NewElement,
+    value: impl Fn(&str) -> String,
+) -> Result<(Edit, DiagramHit), EditError> {
+    let name = value("name").trim().to_string();
+    let number = |key: &str, field: String| parse_number(&value(key), &field);
+    let taken: Vec<String> = spec.lines.iter().map(|l| l.name.clone()).collect();
+    Ok(match what {
+        NewElement::Device => {
+            let bus = value("bus").trim().to_string();
+            let exists = spec.buses.iter().any(|b| b.name == bus)
+                || spec.devices.iter().any(|d| d.bus == bus)
+                || spec.grid.bus == bus;
+            // A new bus comes with its line to the bus chosen.
+            let connect = if exists {
+                None
+            } else {
+                Some(NewLine {
+                    name: fresh(&format!("L{bus}_"), &taken),
+                    from: bus.clone(),
+                    to: value("connect"),
+                    zg: number("Zg", format!("devices.{name}.bus"))?,
+                    rg: number("Rg", format!("devices.{name}.bus"))?,
+                })
+            };
+            let device = NewDevice {
+                name: name.clone(),
+                bus,
+                // The select offers the paper's modes only.
+                mode: Mode::from_name(&value("mode")).unwrap_or(Mode::GFM),
+                s: number("S", format!("devices.{name}.S"))?,
+                s_ref: None,
+                op: OpSpec::PQ {
+                    p: number("op.P", format!("devices.{name}.op.P"))?,
+                    q: number("op.Q", format!("devices.{name}.op.Q"))?,
+                },
+                preset: value("preset"),
+                connect,
+            };
+            (Edit::AddDevice(device), DiagramHit::Device(name))
+        }
+        NewElement::Line => {
+            let line = NewLine {
+                name: name.clone(),
+                from: value("from").trim().to_string(),
+                to: value("to").trim().to_string(),
+                zg: number("Zg", format!("lines.{name}.Zg"))?,
+                rg: number("Rg", format!("lines.{name}.Rg"))?,
+            };
+            (Edit::AddLine(line), DiagramHit::Line(name))
+        }
+        NewElement::Bus => {
+            let edit = Edit::AddBus {
+                name: name.clone(),
+                c: number("C", format!("buses.{name}.C"))?,
+                g: number("G", format!("buses.{name}.G"))?,
+                connect: Some(NewLine {
+                    name: fresh(&format!("L{name}_"), &taken),
+                    from: name.clone(),
+                    to: value("connect"),
+                    zg: number("Zg", format!("buses.{name}.Zg"))?,
+                    rg: number("Rg", format!("buses.{name}.Rg"))?,
+                }),
+            };
+            (edit, DiagramHit::Bus(name))
+        }
+    })
+}
+
+/// The edit a changed field `key` of element `hit`'s form asks for (`None`:
+/// nothing to apply); `value(key)` is the text of field `key`, `checked`
+/// the in-service box.
+pub fn field_edit(
+    spec: &NetworkSpec,
+    hit: &DiagramHit,
+    key: &str,
+    value: impl Fn(&str) -> String,
+    checked: bool,
+) -> Option<Result<Edit, EditError>> {
+    let (group, element, name) = match hit {
+        DiagramHit::Device(n) => ("devices", Element::Device, n.clone()),
+        DiagramHit::Line(n) => ("lines", Element::Line, n.clone()),
+        DiagramHit::Bus(n) => ("buses", Element::Bus, n.clone()),
+        DiagramHit::Grid => return None,
+    };
+    let number = |k: &str| parse_number(&value(k), &format!("devices.{name}.{k}"));
+    Some(match key {
+        "" => return None,
+        "in_service" => Ok(Edit::InService { element, name, on: checked }),
+        "mode" => Ok(Edit::SetMode { device: name, mode: Mode::from_name(&value("mode"))? }),
+        "op.kind" | "op.P" | "op.Q" | "op.V" => number("op.P").and_then(|p| {
+            let pv = spec.device(&name).is_some_and(|d| matches!(d.op, OpSpec::PV { .. }));
+            // A new kind starts from its neutral second value; otherwise
+            // the form's box of the kind shown.
+            let op = match (key, value("op.kind").as_str()) {
+                ("op.kind", "PV") => OpSpec::PV { p, v: 1.0 },
+                ("op.kind", _) => OpSpec::PQ { p, q: 0.0 },
+                _ if pv => OpSpec::PV { p, v: number("op.V")? },
+                _ => OpSpec::PQ { p, q: number("op.Q")? },
+            };
+            Ok(Edit::SetOp { device: name.clone(), op })
+        }),
+        k => Ok(Edit::SetText { path: format!("{group}.{name}.{k}"), text: value(k) }),
+    })
+}
+
+/// The id of the field a rejection of `field` goes next to: the field
+/// whose key `field` ends with (the longest such; the first of equals),
+/// among `keys` (key, id) in the form's order.
+pub fn error_field<T>(field: &str, keys: impl IntoIterator<Item = (String, T)>) -> Option<T> {
+    let mut best: Option<(usize, T)> = None;
+    for (key, id) in keys {
+        if (field == key || field.ends_with(&format!(".{key}"))) && best.as_ref().is_none_or(|b| key.len() > b.0) {
+            best = Some((key.len(), id));
+        }
+    }
+    best.map(|b| b.1)
+}
