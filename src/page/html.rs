@@ -15,3 +15,13 @@ pub fn fmt_num(v: f64) -> String {
 pub fn hex((r, g, b): (u8, u8, u8)) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
 }
+
+/// The `<option>`s of `(value, label)` pairs, `selected` selected.
+pub fn options(opts: &[(String, String)], selected: &str) -> String {
+    opts.iter()
+        .map(|(v, l)| {
+            let sel = if v == selected { " selected" } else { "" };
+            format!("<option value=\"{}\"{sel}>{}</option>", esc(v), esc(l))
+        })
+        .collect()
+}

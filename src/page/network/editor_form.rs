@@ -10,7 +10,7 @@ use super::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
 use crate::model::mode::Mode;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::OpSpec;
-use crate::page::html::{esc, fmt_num};
+use crate::page::html::{esc, fmt_num, options};
 use crate::plot::diagram::DiagramHit;
 
 /// A form for a new element (`#net-add-device`, `-line`, `-bus`).
@@ -51,13 +51,7 @@ fn field(key: &str, label: &str, value: &str) -> String {
 /// A select of `(value, label)` options with `sel` selected.
 fn select(key: &str, label: &str, opts: &[(String, String)], sel: &str) -> String {
     let id = field_id(key);
-    let o: String = opts
-        .iter()
-        .map(|(v, l)| {
-            let s = if v == sel { " selected" } else { "" };
-            format!("<option value=\"{}\"{s}>{}</option>", esc(v), esc(l))
-        })
-        .collect();
+    let o = options(opts, sel);
     format!(
         "<div class=\"ctl choice\"><label for=\"{id}\">{label}</label><select id=\"{id}\" data-key=\"{key}\">{o}</select>\
          <p class=\"error\" id=\"{id}-error\" role=\"alert\"></p></div>"

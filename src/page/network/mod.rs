@@ -3,8 +3,9 @@
 //! one-line diagram's data ([`diagram_data`]), the URL codec ([`url`]),
 //! the catalogue of locus parameters ([`catalogue`]), the readouts
 //! ([`readouts`]), what the view shows as data ([`present`]), its `data-*`
-//! attributes from one snapshot ([`snapshot`]) and the view-model that holds
-//! them together ([`view`]).
+//! attributes from one snapshot ([`snapshot`]) the view-model that holds
+//! them together ([`view`]) and what its own controls show and ask for
+//! ([`view_controls`]).
 //! Everything here is plain Rust over the model and the analyses; nothing
 //! touches the DOM.
 
@@ -17,3 +18,4 @@ pub mod readouts;
 pub mod snapshot;
 pub mod url;
 pub mod view;
+pub mod view_controls;

@@ -4,59 +4,13 @@
 //! and the network file's export and import.
 
 use super::super::{fmt_num, App};
-use super::NetStep;
-use crate::model::network::presets::NETWORK_PRESETS;
-use crate::model::network::NetworkSpec;
-use crate::page::catalogue::{round_sig, Slider};
-use crate::page::input::{read_number, BadNumber, Decimal};
-use crate::page::network::catalogue::{known_from_catalogue, locus_params};
-use crate::page::network::editor::{Edit, NetworkEditor};
-use crate::page::network::view::locus_range;
+use crate::page::network::editor::Edit;
+use crate::page::network::view_controls::{net_controls, parse_value, slider_value, value_slider};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
-
-/// Options of a select: `(value, label)`.
-fn options_html(opts: &[(String, String)], selected: &str) -> String {
-    opts.iter()
-        .map(|(v, l)| {
-            let sel = if v == selected { " selected" } else { "" };
-            format!("<option value=\"{}\"{sel}>{}</option>", super::super::esc(v), super::super::esc(l))
-        })
-        .collect()
-}
-
-/// A finite number from a box, or a sentence naming `what`.
-pub fn parse_value(text: &str, what: &str) -> Result<f64, String> {
-    let t = text.trim();
-    match read_number(t, Decimal::PointOrComma) {
-        Ok(v) => Ok(v),
-        Err(BadNumber::Empty) => Err(format!("Enter a value for {what}.")),
-        Err(BadNumber::Ambiguous) => Err(BadNumber::ambiguous_sentence(t)),
-        Err(BadNumber::NotFinite) => {
-            Err(format!("\u{201c}{t}\u{201d} is not a finite number; enter {what} as a number."))
-        }
-        Err(BadNumber::NotANumber) => {
-            Err(format!("\u{201c}{t}\u{201d} is not a number; enter {what} as a number, for example 0.5."))
-        }
-    }
-}
-
-/// How the value slider maps to the locus range: logarithmic when the range
-/// is positive and spans a decade or more.
-pub fn value_slider(range: (f64, f64)) -> Slider {
-    let (lo, hi) = (range.0.min(range.1), range.0.max(range.1));
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-        return Slider::Lin { min: 0.0, max: 1.0, step: 0.001 };
-    }
-    if lo > 0.0 && hi / lo >= 10.0 {
-        Slider::Log { min: lo, max: hi, zero: false }
-    } else {
-        Slider::Lin { min: lo, max: hi, step: ((hi - lo) / 1000.0).max(f64::MIN_POSITIVE) }
-    }
-}
 
 impl App {
     fn net_select(&self, id: &str) -> Option<HtmlSelectElement> {
@@ -65,101 +19,46 @@ impl App {
 
     /// Fills every control of the view from its state.
     pub(in super::super) fn net_refresh_controls(&self) {
-        let inner = self.inner.borrow();
-        let net = &inner.net;
-        if let Some(s) = self.net_select("net-preset") {
-            let mut opts: Vec<(String, String)> =
-                NETWORK_PRESETS.iter().map(|p| (p.name.to_string(), p.name.to_string())).collect();
-            opts.push(("empty".into(), "empty: build your own".into()));
-            if !opts.iter().any(|p| p.0 == net.preset) {
-                opts.push((net.preset.clone(), net.preset.clone()));
-            }
-            s.set_inner_html(&options_html(&opts, &net.preset));
-            s.set_value(&net.preset);
-        }
-        let text = NETWORK_PRESETS
-            .iter()
-            .find(|p| p.name == net.preset)
-            .map(|p| p.description.to_string())
-            .unwrap_or_else(|| {
-                if net.preset == "empty" {
-                    "The infinite bus alone: add devices, lines and buses with the buttons below, then click them in the diagram to edit them.".into()
-                } else {
-                    "Your own network (edited or imported).".into()
+        let c = net_controls(&self.inner.borrow().net);
+        for (id, html, value) in [
+            ("net-preset", &c.presets_html, &c.preset),
+            ("locus-param", &c.paths_html, &c.path),
+            ("net-trip", &c.trips_html, &String::new()),
+            ("net-bus", &c.buses_html, &c.bus),
+        ] {
+            if let Some(s) = self.net_select(id) {
+                s.set_inner_html(html);
+                if id != "net-trip" {
+                    s.set_value(value);
                 }
-            });
-        let paths: Vec<(String, String)> =
-            locus_params(net.spec(), &known_from_catalogue).into_iter().map(|p| (p.path.clone(), p.title())).collect();
-        let lines: Vec<(String, String)> =
-            net.spec().lines.iter().filter(|l| l.in_service).map(|l| (l.name.clone(), l.name.clone())).collect();
-        let buses: Vec<(String, String)> = net
-            .spec()
-            .devices
-            .iter()
-            .filter(|d| d.in_service)
-            .map(|d| (d.bus.clone(), format!("{} ({})", d.bus, d.name)))
-            .chain(
-                net.spec()
-                    .buses
-                    .iter()
-                    .filter(|b| b.c > 0.0)
-                    .map(|b| (b.name.clone(), format!("{} (floating)", b.name))),
-            )
-            .collect();
-        let (path, range, value, step, bus, entry, signal) = (
-            net.path.clone(),
-            net.range,
-            net.value(),
-            net.step.clone(),
-            net.bus.clone(),
-            net.entry.clone(),
-            net.signal.clone(),
-        );
-        drop(inner);
-        self.set_text("net-preset-text", &text);
-        if let Some(s) = self.net_select("locus-param") {
-            s.set_inner_html(&options_html(&paths, &path));
-            s.set_value(&path);
-        }
-        self.set_text("net-locus-name", &path);
-        self.set_text("net-value-label", &path);
-        self.net_refresh_value(value, range);
-        for (id, v) in [("net-from", range.0), ("net-to", range.1)] {
-            if let Some(i) = self.input(id) {
-                i.set_value(&fmt_num(v));
             }
         }
-        if let Some(s) = self.net_select("net-trip") {
-            let sel = if let NetStep::Trip(l) = &step { l.clone() } else { String::new() };
-            s.set_inner_html(&options_html(&lines, &sel));
+        self.set_text("net-preset-text", &c.preset_text);
+        self.set_text("net-locus-name", &c.path);
+        self.set_text("net-value-label", &c.path);
+        self.net_refresh_value(c.value, c.range);
+        for (id, v) in [("net-from", fmt_num(c.range.0)), ("net-to", fmt_num(c.range.1)), ("net-step-to", c.step_to)] {
+            if let Some(i) = self.input(id) {
+                i.set_value(&v);
+            }
         }
-        let (kind, to) = match &step {
-            NetStep::Param(to) => ("param", fmt_num(*to)),
-            NetStep::Trip(_) => ("trip", String::new()),
-        };
-        if let Some(s) = self.net_select("net-step-kind") {
-            s.set_value(kind);
+        for (id, v) in [("net-step-kind", c.step_kind), ("net-entry", &c.entry), ("net-signal", &c.signal)] {
+            if let Some(s) = self.net_select(id) {
+                s.set_value(v);
+            }
         }
-        if let Some(i) = self.input("net-step-to") {
-            i.set_value(&to);
+        self.net_show_step_rows(c.step_kind == "trip");
+        for id in ["net-value-error", "net-range-error", "net-step-to-error", "net-edit-error"] {
+            self.set_text(id, "");
         }
-        for (id, hide) in [("row-net-step-to", kind != "param"), ("row-net-trip", kind != "trip")] {
+    }
+
+    /// The step's value box or its line select.
+    fn net_show_step_rows(&self, trip: bool) {
+        for (id, hide) in [("row-net-step-to", trip), ("row-net-trip", !trip)] {
             if let Some(e) = self.doc.get_element_by_id(id) {
                 let _ = e.toggle_attribute_with_force("hidden", hide);
             }
-        }
-        if let Some(s) = self.net_select("net-bus") {
-            s.set_inner_html(&options_html(&buses, &bus));
-            s.set_value(&bus);
-        }
-        if let Some(s) = self.net_select("net-entry") {
-            s.set_value(&entry);
-        }
-        if let Some(s) = self.net_select("net-signal") {
-            s.set_value(&signal);
-        }
-        for id in ["net-value-error", "net-range-error", "net-step-to-error", "net-edit-error"] {
-            self.set_text(id, "");
         }
     }
 
@@ -257,51 +156,32 @@ impl App {
 
     /// Loads a network preset.
     pub(in super::super) fn net_load_preset(&self, name: &str) {
-        let ed = if name == "empty" { Ok(NetworkEditor::empty()) } else { NetworkEditor::from_preset(name) };
-        match ed {
-            Ok(ed) => {
-                {
-                    let mut inner = self.inner.borrow_mut();
-                    inner.net.ed = ed;
-                    inner.net.preset = name.into();
-                    inner.net.adopt_preset_settings(name);
-                }
-                self.net_refresh_controls();
-                self.net_recompute(true);
-            }
-            Err(e) => self.set_text("net-edit-error", &format!("{e}.")),
-        }
+        let res = self.inner.borrow_mut().net.load_preset(name);
+        self.net_after_control(res, "net-edit-error");
     }
 
     /// Puts another parameter on the slider, with a range around its value.
     fn net_set_path(&self, path: &str) {
-        let v = self.inner.borrow().net.spec().get_param(path);
-        match v {
-            Ok(v) => {
-                {
-                    let mut inner = self.inner.borrow_mut();
-                    let net = &mut inner.net;
-                    net.path = path.into();
-                    net.range = locus_range(net.spec(), path);
-                    if let NetStep::Param(_) = net.step {
-                        net.step = NetStep::Param(round_sig(if v != 0.0 { v * 1.1 } else { 0.1 }, 3));
-                    }
-                }
+        let res = self.inner.borrow_mut().net.set_path(path);
+        self.net_after_control(res, "net-value-error");
+    }
+
+    /// After a control changed the view: every control and plot follows,
+    /// or the sentence goes to `error_id`.
+    fn net_after_control(&self, res: Result<(), String>, error_id: &str) {
+        match res {
+            Ok(()) => {
                 self.net_refresh_controls();
                 self.net_recompute(true);
             }
-            Err(e) => self.set_text("net-value-error", &format!("{e}.")),
+            Err(e) => self.set_text(error_id, &e),
         }
     }
 
     fn net_on_slider(&self) {
         let Some(sl) = self.input("net-value") else { return };
         let pos: f64 = sl.value().parse().unwrap_or(0.0);
-        let range = self.inner.borrow().net.range;
-        let v = match value_slider(range) {
-            s @ Slider::Log { .. } => s.value_at(pos),
-            Slider::Lin { .. } => round_sig(pos, 6),
-        };
+        let v = slider_value(self.inner.borrow().net.range, pos);
         if let Some(n) = self.input("net-value-number") {
             n.set_value(&fmt_num(v));
         }
@@ -342,22 +222,16 @@ impl App {
     }
 
     fn net_on_range(&self) {
-        let path = self.inner.borrow().net.path.clone();
-        let read = |id: &str, what: &str| -> Result<f64, String> {
-            parse_value(&self.input(id).map(|i| i.value()).unwrap_or_default(), what)
-        };
-        let r = read("net-from", &format!("the start of the {path} range"))
-            .and_then(|a| read("net-to", &format!("the end of the {path} range")).map(|b| (a, b)));
-        match r {
-            Ok((a, b)) if a == b => self.set_text("net-range-error", "The range needs two different ends."),
-            Ok((a, b)) => {
+        let text = |id: &str| self.input(id).map(|i| i.value()).unwrap_or_default();
+        let res = self.inner.borrow_mut().net.set_range(&text("net-from"), &text("net-to"));
+        match res {
+            Ok(()) => {
                 self.set_text("net-range-error", "");
-                let v = {
-                    let mut inner = self.inner.borrow_mut();
-                    inner.net.range = (a, b);
-                    inner.net.value()
+                let (v, r) = {
+                    let inner = self.inner.borrow();
+                    (inner.net.value(), inner.net.range)
                 };
-                self.net_refresh_value(v, (a, b));
+                self.net_refresh_value(v, r);
                 self.net_recompute(true);
             }
             Err(msg) => self.set_text("net-range-error", &msg),
@@ -365,42 +239,14 @@ impl App {
     }
 
     fn net_on_step(&self) {
-        let kind = self.net_select("net-step-kind").map(|s| s.value()).unwrap_or_default();
-        let step = if kind == "trip" {
-            let line = self.net_select("net-trip").map(|s| s.value()).unwrap_or_default();
-            if line.is_empty() {
-                self.set_text("net-step-to-error", "This network has no line in service to trip.");
-                return;
-            }
-            Ok(NetStep::Trip(line))
-        } else {
-            let path = self.inner.borrow().net.path.clone();
-            parse_value(
-                &self.input("net-step-to").map(|i| i.value()).unwrap_or_default(),
-                &format!("{path} after the step"),
-            )
-            .map(NetStep::Param)
-        };
-        match step {
-            Ok(s) => {
+        let value = |id: &str| self.net_select(id).map(|s| s.value()).unwrap_or_default();
+        let (kind, line) = (value("net-step-kind"), value("net-trip"));
+        let to = self.input("net-step-to").map(|i| i.value()).unwrap_or_default();
+        let res = self.inner.borrow_mut().net.set_step(&kind, &line, &to);
+        match res {
+            Ok(()) => {
                 self.set_text("net-step-to-error", "");
-                self.inner.borrow_mut().net.step = s;
-                for (id, hide) in [("row-net-step-to", kind == "trip"), ("row-net-trip", kind != "trip")] {
-                    if let Some(e) = self.doc.get_element_by_id(id) {
-                        let _ = e.toggle_attribute_with_force("hidden", hide);
-                    }
-                }
-                if kind != "trip" {
-                    let to = match &self.inner.borrow().net.step {
-                        NetStep::Param(v) => fmt_num(*v),
-                        _ => String::new(),
-                    };
-                    if let Some(i) = self.input("net-step-to") {
-                        if parse_value(&i.value(), "").is_err() {
-                            i.set_value(&to);
-                        }
-                    }
-                }
+                self.net_show_step_rows(kind == "trip");
                 self.net_schedule_deferred();
             }
             Err(msg) => self.set_text("net-step-to-error", &msg),
@@ -465,24 +311,10 @@ impl App {
     /// Loads a network file (or a single-device file as its one-device
     /// network), or says what is wrong with it.
     pub fn net_import_text(&self, name: &str, text: &str) {
-        let ed = NetworkSpec::from_json(text)
-            .map_err(|e| e.to_string())
-            .and_then(|spec| NetworkEditor::new(spec).map_err(|e| e.message));
-        match ed {
-            Ok(ed) => {
-                {
-                    let mut inner = self.inner.borrow_mut();
-                    let stem = name.trim_end_matches(".json").to_string();
-                    inner.net.ed = ed;
-                    inner.net.preset = if stem.is_empty() { "custom".into() } else { stem };
-                    let p = inner.net.preset.clone();
-                    inner.net.adopt_preset_settings(&p);
-                }
-                self.set_text("net-import-error", "");
-                self.net_refresh_controls();
-                self.net_recompute(true);
-            }
-            Err(e) => self.set_text("net-import-error", &format!("{name} was not loaded: {e}.")),
+        let res = self.inner.borrow_mut().net.load_file(name, text);
+        if res.is_ok() {
+            self.set_text("net-import-error", "");
         }
+        self.net_after_control(res, "net-import-error");
     }
 }

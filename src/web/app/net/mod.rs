@@ -25,7 +25,7 @@ use crate::page::jobs::{JobKind, JobSpec, Ranking};
 use crate::page::network::editor::has_states;
 use crate::page::network::snapshot::Drawn;
 use crate::page::network::view::NET_LOCUS_POINTS;
-pub use crate::page::network::view::{page_from_query as from_query, NetStep, NetView};
+pub use crate::page::network::view::{page_from_query as from_query, NetView};
 use crate::page::run::TdResult;
 use crate::plot::pole_map::PlotFrame;
 use crate::web::dom::{performance_now, set_timeout};
