@@ -9,6 +9,7 @@
 pub mod catalogue;
 pub mod compute;
 pub mod design;
+pub mod design_text;
 pub mod design_view;
 pub mod html;
 pub mod input;

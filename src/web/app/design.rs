@@ -16,9 +16,10 @@
 //! one `li[data-param][data-re]` per ranked parameter; `#map-robust` has
 //! `data-state` and `data-ranges` (JSON, control units).
 
-use super::{esc, fmt_num, App, Inner};
+use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
-use crate::page::design::{axis_params, param_by_id, robust_sentence, MapRequest};
+use crate::page::design::{param_by_id, MapRequest};
+use crate::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
 use crate::page::design_view::{
     pole_ranking, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
 };
@@ -167,29 +168,17 @@ impl App {
     fn write_map_controls(&self, req: &MapRequest) {
         let inner = self.inner.borrow();
         let st = &inner.st;
-        if let Some(s) = self.select("map-mode") {
-            let html: String =
-                st.shown_modes().iter().map(|(i, name, _)| format!("<option value=\"{i}\">{name}</option>")).collect();
-            if s.inner_html() != html {
-                s.set_inner_html(&html);
-            }
-            s.set_value(&req.mode.to_string());
-        }
-        let opts: String = axis_params(st)
-            .iter()
-            .map(|p| {
-                let n = p.num();
-                let unit = n.unit_in(st);
-                let unit = if unit.is_empty() { String::new() } else { format!(" ({unit})") };
-                format!("<option value=\"{}\">{}{unit}</option>", p.id, n.name)
-            })
-            .collect();
-        for (id, a) in [("map-x", &req.x), ("map-y", &req.y)] {
+        let (modes, axes) = map_options(st);
+        for (id, html, value) in [
+            ("map-mode", &modes, req.mode.to_string()),
+            ("map-x", &axes, req.x.id.clone()),
+            ("map-y", &axes, req.y.id.clone()),
+        ] {
             if let Some(s) = self.select(id) {
-                if s.inner_html() != opts {
-                    s.set_inner_html(&opts);
+                if s.inner_html() != *html {
+                    s.set_inner_html(html);
                 }
-                s.set_value(&a.id);
+                s.set_value(&value);
             }
         }
         if let Some(s) = self.select("map-metric") {
@@ -363,20 +352,10 @@ impl App {
         let (text, ranges, key) = {
             let inner = self.inner.borrow();
             let Some(req) = &inner.design.choice.req else { return };
-            let rr = robust_request(&inner.st, req);
-            let key = rr.key(&inner.st);
-            match error {
-                Some(e) => (format!("Robust range: {e}"), String::new(), key),
-                None => {
-                    let r = decode_robust(data);
-                    let (name, unit) = param_by_id(&rr.p.id)
-                        .map(|p| (p.num().name.to_string(), p.num().unit_text.to_string()))
-                        .unwrap_or_default();
-                    let mode = Mode::PAPER[rr.mode].0;
-                    let s = robust_sentence(&name, &unit, mode, rr.over, &r, (rr.p.from, rr.p.to));
-                    (format!("Robust range: {s}"), serde_json::json!(r).to_string(), key)
-                }
-            }
+            let key = robust_request(&inner.st, req).key(&inner.st);
+            let r = decode_robust(data);
+            let ranges = if error.is_some() { String::new() } else { serde_json::json!(r).to_string() };
+            (robust_text(&inner.st, req, error.as_deref().map_or(Ok(&r), Err)), ranges, key)
         };
         self.inner.borrow_mut().design.robust_key = key;
         self.set_text("map-robust", &text);
@@ -394,40 +373,7 @@ impl App {
             let inner = self.inner.borrow();
             let d = &inner.design;
             let Some(req) = &d.choice.req else { return };
-            let (xs, ys) = (req.x.values(), req.y.values());
-            let cells = d.cells.cells(req);
-            let label = |id: &str| {
-                param_by_id(id)
-                    .map(|p| {
-                        let n = p.num();
-                        let u = n.unit_in(&inner.st).replace("&Omega;", "\u{3a9}").replace("&mu;", "\u{b5}");
-                        if u.is_empty() {
-                            n.name.to_string()
-                        } else {
-                            format!("{} ({u})", n.name)
-                        }
-                    })
-                    .unwrap_or_else(|| id.to_string())
-            };
-            let cur = |id: &str| param_by_id(id).map_or(f64::NAN, |p| (p.num().get)(&inner.st));
-            StabilityMapPlot {
-                title: format!(
-                    "{}: stability over {} and {}",
-                    Mode::PAPER[req.mode].0,
-                    label(&req.x.id),
-                    label(&req.y.id)
-                ),
-                x_label: label(&req.x.id),
-                y_label: label(&req.y.id),
-                xs,
-                ys,
-                cells,
-                colour_by: d.choice.colour_by.unwrap_or(ColourBy::MaxRe),
-                current: Some((cur(&req.x.id), cur(&req.y.id))),
-                current_legend_only: false,
-                previous: d.cells.previous_boundary(req),
-                pixel_ratio: 1.0,
-            }
+            map_plot(&inner.st, &d.choice, &d.cells, req)
         };
         let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
             MapCell::Value { max_re, .. } => Some(max_re),
@@ -581,35 +527,8 @@ impl App {
         let res = pole_ranking(&self.inner.borrow().st, i, z);
         let ms = performance_now() - t0;
         let (html, top) = match res {
-            Err(e) => (format!("<p class=\"error\">The sensitivities could not be computed: {}.</p>", esc(&e)), None),
-            Ok((rows, top)) => {
-                let items: String = rows
-                    .iter()
-                    .map(|r| {
-                        let verb = if r.re_scaled < 0.0 { "raise" } else { "lower" };
-                        let text = format!("<b>{verb} {}</b>: damps this mode", esc(&r.label));
-                        let body = match r.control {
-                            Some(id) => format!(
-                                "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {} control\">{text}</button>",
-                                esc(&r.label)
-                            ),
-                            None => format!("<span title=\"scenario path\">{text}</span>"),
-                        };
-                        format!(
-                            "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v} 1/s</span></li>",
-                            p = esc(&r.param),
-                            c = r.control.unwrap_or(""),
-                            re = r.re_scaled,
-                            v = signed(crate::page::catalogue::round_sig(r.re_scaled, 3)),
-                        )
-                    })
-                    .collect();
-                let html = format!(
-                    "<p class=\"sens-h\"><b>What moves this {name} pole</b> (Re of p&thinsp;d&lambda;/dp: the shift of \
-                     its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{items}</ol>"
-                );
-                (html, top)
-            }
+            Err(e) => (ranking_error_html(&e), None),
+            Ok((rows, top)) => (ranking_html(name, &rows), top),
         };
         target.set_inner_html(&html);
         let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
@@ -631,14 +550,5 @@ impl App {
         if let Ok(h) = n.dyn_into::<web_sys::HtmlElement>() {
             let _ = h.focus();
         }
-    }
-}
-
-/// `v` with its sign: `+12.3`, `-4`.
-fn signed(v: f64) -> String {
-    if v > 0.0 {
-        format!("+{v}")
-    } else {
-        format!("{v}")
     }
 }

@@ -1,0 +1,53 @@
+//! What the design aids say natively (`page::design_text`): the ranked
+//! list of a pole, the robust range's line, the map card's options and the
+//! map's plot.
+#![cfg(not(target_arch = "wasm32"))]
+
+use hvc::page::design::default_request;
+use hvc::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
+use hvc::page::design_view::{MapCells, MapChoice, RankedRow};
+use hvc::page::state::PageState;
+use hvc::plot::stability_map::{ColourBy, MapCell};
+
+#[test]
+fn the_ranked_list_says_what_to_do_with_each_parameter_and_links_its_control() {
+    let rows = vec![
+        RankedRow { param: "ctrl.kpv".into(), label: "kpv".into(), control: Some("kpv"), re_scaled: -12.345 },
+        RankedRow { param: "filter.<x>".into(), label: "x".into(), control: None, re_scaled: 3.0 },
+    ];
+    let h = ranking_html("GFM", &rows);
+    assert!(h.contains("What moves this GFM pole"));
+    assert!(h.contains("<li data-param=\"ctrl.kpv\" data-control=\"kpv\" data-re=\"-12.345\">"), "{h}");
+    assert!(h.contains("data-focus=\"kpv\"") && h.contains("<b>raise kpv</b>") && h.contains("-12.3 1/s"), "{h}");
+    assert!(
+        h.contains("data-param=\"filter.&lt;x&gt;\"") && h.contains("<b>lower x</b>") && h.contains("+3 1/s"),
+        "{h}"
+    );
+    assert_eq!(h.matches("<li ").count(), 2);
+    assert!(ranking_error_html("a <bad> pole").contains("a &lt;bad&gt; pole"));
+}
+
+#[test]
+fn the_map_plot_is_the_request_with_the_current_point() {
+    let st = PageState::default_page();
+    let req = default_request(&st);
+    let plot = map_plot(&st, &MapChoice::default(), &MapCells::default(), &req);
+    assert_eq!((plot.xs.len(), plot.ys.len()), (req.x.n, req.y.n));
+    assert_eq!(plot.cells.len(), req.y.n);
+    assert!(plot.cells.iter().all(|r| r.len() == req.x.n && r.iter().all(|c| matches!(c, MapCell::Pending))));
+    assert!(plot.title.contains(&plot.x_label) && plot.title.contains(&plot.y_label), "{}", plot.title);
+    assert_eq!(plot.colour_by, ColourBy::MaxRe);
+    assert_eq!(plot.current.unwrap().0, st.sc.zg, "x is Zg by default");
+    let (modes, axes) = map_options(&st);
+    assert_eq!(modes.matches("<option").count(), st.shown_modes().len());
+    assert!(axes.contains(&format!("<option value=\"{}\">", req.y.id)), "{axes}");
+}
+
+#[test]
+fn the_robust_line_reads_its_intervals_or_its_error() {
+    let st = PageState::default_page();
+    let req = default_request(&st);
+    assert_eq!(robust_text(&st, &req, Err("no operating point")), "Robust range: no operating point");
+    let t = robust_text(&st, &req, Ok(&[]));
+    assert!(t.starts_with("Robust range: ") && t.len() > 20, "{t}");
+}
