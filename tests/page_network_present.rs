@@ -116,3 +116,22 @@ fn a_mode_the_paper_does_not_name_is_shown_by_its_own_name() {
     assert!(!label.contains("(mode)"), "{label}");
     assert_eq!(v.owner_label("network"), "lines and buses");
 }
+
+#[test]
+fn the_csv_downloads_hold_every_pole_each_bode_point_and_the_selected_poles_shares() {
+    use hvc::page::network::csv::{admittance_csv, participation_csv, pole_csv, td_csv};
+    let mut v = computed();
+    v.compute_bode();
+    let Some(Ok(now)) = &v.now else { panic!("a reading") };
+    let poles = pole_csv(&v);
+    assert_eq!(poles.lines().filter(|l| l.starts_with("pole,")).count(), now.eigs.len());
+    assert!(poles.starts_with(&format!("# poles at {} = ", v.path)));
+    let y = admittance_csv(&v);
+    // The device at the bus and the rest of the system at every frequency.
+    assert_eq!(y.lines().filter(|l| l.contains(",device,")).count(), NET_BODE_POINTS);
+    assert_eq!(y.lines().filter(|l| l.contains(",rest,")).count(), NET_BODE_POINTS);
+    assert!(y.lines().filter(|l| l.contains(",rest,")).all(|l| l.split(',').count() == 14));
+    let pf = participation_csv(&v);
+    assert!(pf.starts_with("# pole ") && pf.lines().count() > 3, "{pf}");
+    assert_eq!(td_csv(&v), "t_s\n", "no run yet");
+}

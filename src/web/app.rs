@@ -39,7 +39,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlCanvasElement, HtmlInputElement};
+use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 
 /// Frequencies of the Bode plot: 300 log-spaced, 1 Hz to 5 kHz (dq frame).
 const BODE_POINTS: usize = 300;
@@ -177,6 +177,14 @@ impl App {
     }
 
     fn input(&self, id: &str) -> Option<HtmlInputElement> {
+        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
+    }
+
+    fn select(&self, id: &str) -> Option<HtmlSelectElement> {
+        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
+    }
+
+    fn canvas(&self, id: &str) -> Option<HtmlCanvasElement> {
         self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
     }
 

@@ -1,5 +1,5 @@
 //! The network view of the page: the editing model ([`editor`]) and its
-//! forms ([`editor_form`]), the
+//! forms ([`editor_form`]), its CSV downloads ([`csv`]), the
 //! one-line diagram's data ([`diagram_data`]), the URL codec ([`url`]),
 //! the catalogue of locus parameters ([`catalogue`]), the readouts
 //! ([`readouts`]), what the view shows as data ([`present`]), its `data-*`
@@ -10,6 +10,7 @@
 //! touches the DOM.
 
 pub mod catalogue;
+pub mod csv;
 pub mod diagram_data;
 pub mod editor;
 pub mod editor_form;

@@ -50,14 +50,6 @@ pub(super) struct DesignView {
 }
 
 impl App {
-    fn map_canvas(&self) -> Option<HtmlCanvasElement> {
-        self.doc.get_element_by_id("stability-map").and_then(|e| e.dyn_into().ok())
-    }
-
-    fn select(&self, id: &str) -> Option<HtmlSelectElement> {
-        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
-    }
-
     /// Fills the map card's selects and attaches its handlers.
     pub(super) fn design_wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
         let Some(canvas) = doc.get_element_by_id("stability-map") else { return Ok(()) };
@@ -98,7 +90,7 @@ impl App {
     /// Asks the worker for the map (and the robust range) the state calls
     /// for, unless the one on screen or on its way is for it.
     pub(super) fn request_map(&self) {
-        let Some(canvas) = self.map_canvas() else { return };
+        let Some(canvas) = self.canvas("stability-map") else { return };
         let (req, key, sc) = {
             let mut inner = self.inner.borrow_mut();
             let req = Self::map_request_now(&mut inner);
@@ -251,7 +243,7 @@ impl App {
 
     /// A click on the map sets both controls to the point clicked.
     fn on_map_click(&self, e: web_sys::Event) {
-        let (Some(canvas), Ok(me)) = (self.map_canvas(), e.dyn_into::<MouseEvent>()) else { return };
+        let (Some(canvas), Ok(me)) = (self.canvas("stability-map"), e.dyn_into::<MouseEvent>()) else { return };
         let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
         let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
         let (frame, req) = {
@@ -283,7 +275,7 @@ impl App {
 
     /// A fresh map slice: into the grid, then redraw.
     pub(super) fn map_result(&self, id: f64, error: Option<String>, data: &[f64]) {
-        let canvas = self.map_canvas();
+        let canvas = self.canvas("stability-map");
         if let Some(e) = error {
             self.set_text("map-error", &format!("The map could not be computed: {e}"));
             if let Some(c) = &canvas {
@@ -317,7 +309,7 @@ impl App {
     }
 
     pub(super) fn map_done(&self, ms: f64) {
-        if let Some(c) = self.map_canvas() {
+        if let Some(c) = self.canvas("stability-map") {
             let _ = c.set_attribute("data-state", "done");
             let _ = c.set_attribute("data-full-ms", &format!("{ms:.1}"));
         }
@@ -368,7 +360,7 @@ impl App {
     /// Draws the map on screen: full rows where computed, the coarse grid
     /// (nearest cell) elsewhere, pending where neither is in.
     pub(super) fn draw_map(&self) {
-        let Some(canvas) = self.map_canvas() else { return };
+        let Some(canvas) = self.canvas("stability-map") else { return };
         let plot = {
             let inner = self.inner.borrow();
             let d = &inner.design;

@@ -4,11 +4,11 @@
 //! only on import.
 
 use super::{js_text, App};
-use crate::analysis::admittance::complex_vector;
 use crate::csv::samples_to_csv;
 use crate::model::mode::Mode;
 use crate::model::scenario::Scenario;
 use crate::page::catalogue::Affects;
+use crate::page::network::csv::admittance_fields;
 use crate::web::dom::{download_data_url, download_text};
 use num_complex::Complex64;
 use wasm_bindgen::JsCast;
@@ -162,15 +162,4 @@ impl App {
             }
         }
     }
-}
-
-/// The CSV fields of a 2x2 admittance: `Ydd, Ydq, Yqd, Yqq, Y+, Y-`, each
-/// as real and imaginary part.
-pub(super) fn admittance_fields(y: &nalgebra::Matrix2<Complex64>) -> String {
-    let (yp, ym) = complex_vector(y);
-    [y[(0, 0)], y[(0, 1)], y[(1, 0)], y[(1, 1)], yp, ym]
-        .iter()
-        .map(|z| format!("{},{}", z.re, z.im))
-        .collect::<Vec<_>>()
-        .join(",")
 }

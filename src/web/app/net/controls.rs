@@ -13,10 +13,6 @@ use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 
 impl App {
-    fn net_select(&self, id: &str) -> Option<HtmlSelectElement> {
-        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
-    }
-
     /// Fills every control of the view from its state.
     pub(in super::super) fn net_refresh_controls(&self) {
         let c = net_controls(&self.inner.borrow().net);
@@ -26,7 +22,7 @@ impl App {
             ("net-trip", &c.trips_html, &String::new()),
             ("net-bus", &c.buses_html, &c.bus),
         ] {
-            if let Some(s) = self.net_select(id) {
+            if let Some(s) = self.select(id) {
                 s.set_inner_html(html);
                 if id != "net-trip" {
                     s.set_value(value);
@@ -43,7 +39,7 @@ impl App {
             }
         }
         for (id, v) in [("net-step-kind", c.step_kind), ("net-entry", &c.entry), ("net-signal", &c.signal)] {
-            if let Some(s) = self.net_select(id) {
+            if let Some(s) = self.select(id) {
                 s.set_value(v);
             }
         }
@@ -81,17 +77,17 @@ impl App {
     pub(in super::super) fn net_wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "view")?.as_ref(), "change", move || {
-            let v = a.net_select("view").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("view").map(|s| s.value()).unwrap_or_default();
             a.set_view(&v);
         })?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "net-preset")?.as_ref(), "change", move || {
-            let v = a.net_select("net-preset").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("net-preset").map(|s| s.value()).unwrap_or_default();
             a.net_load_preset(&v);
         })?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "locus-param")?.as_ref(), "change", move || {
-            let v = a.net_select("locus-param").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("locus-param").map(|s| s.value()).unwrap_or_default();
             a.net_set_path(&v);
         })?;
         let a = app.clone();
@@ -110,19 +106,19 @@ impl App {
         on(by_id::<HtmlSelectElement>(doc, "net-trip")?.as_ref(), "change", move || a.net_on_step())?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "net-bus")?.as_ref(), "change", move || {
-            let v = a.net_select("net-bus").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("net-bus").map(|s| s.value()).unwrap_or_default();
             a.inner.borrow_mut().net.bus = v;
             a.net_recompute(false);
         })?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "net-entry")?.as_ref(), "change", move || {
-            let v = a.net_select("net-entry").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("net-entry").map(|s| s.value()).unwrap_or_default();
             a.inner.borrow_mut().net.entry = v;
             a.net_draw_bode();
         })?;
         let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "net-signal")?.as_ref(), "change", move || {
-            let v = a.net_select("net-signal").map(|s| s.value()).unwrap_or_default();
+            let v = a.select("net-signal").map(|s| s.value()).unwrap_or_default();
             a.inner.borrow_mut().net.signal = v;
             a.net_draw_td();
             a.write_url();
@@ -239,7 +235,7 @@ impl App {
     }
 
     fn net_on_step(&self) {
-        let value = |id: &str| self.net_select(id).map(|s| s.value()).unwrap_or_default();
+        let value = |id: &str| self.select(id).map(|s| s.value()).unwrap_or_default();
         let (kind, line) = (value("net-step-kind"), value("net-trip"));
         let to = self.input("net-step-to").map(|i| i.value()).unwrap_or_default();
         let res = self.inner.borrow_mut().net.set_step(&kind, &line, &to);
@@ -256,7 +252,7 @@ impl App {
     /// A press picks the nearest pole; hovering reads the pole under it.
     fn net_on_pointer(&self, e: web_sys::Event, press: bool) {
         let Some(me) = e.dyn_ref::<web_sys::MouseEvent>() else { return };
-        let Some(canvas) = self.net_canvas("net-pole-map") else { return };
+        let Some(canvas) = self.canvas("net-pole-map") else { return };
         let dpr = canvas.width() as f64 / canvas.client_width().max(1) as f64;
         let (x, y) = (me.offset_x() as f64 * dpr, me.offset_y() as f64 * dpr);
         let reach = if press { 36.0 } else { 14.0 } * dpr;

@@ -27,7 +27,7 @@ thread_local! {
 
 impl App {
     pub(in super::super) fn net_draw_diagram(&self) {
-        let Some(canvas) = self.net_canvas("diagram") else { return };
+        let Some(canvas) = self.canvas("diagram") else { return };
         let inner = self.inner.borrow();
         let net = &inner.net;
         let highlight = match (&net.now, net.selected) {

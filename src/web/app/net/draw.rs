@@ -16,13 +16,8 @@ use crate::plot::lines::{draw_bode, draw_line_chart, LineChart};
 use crate::plot::pole_map::{draw_pole_map_with, PlotFrame, PoleMapData, PoleMapExtras, PoleMapLayers};
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use wasm_bindgen::{JsCast, JsValue};
-use web_sys::HtmlCanvasElement;
 
 impl App {
-    pub(super) fn net_canvas(&self, id: &str) -> Option<HtmlCanvasElement> {
-        self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
-    }
-
     /// Writes the view's `data-*` attributes from one snapshot.
     pub(super) fn net_write_snapshot(&self) {
         let snap = {
@@ -39,7 +34,7 @@ impl App {
     }
 
     pub(super) fn net_draw_pole_map(&self) {
-        let Some(canvas) = self.net_canvas("net-pole-map") else { return };
+        let Some(canvas) = self.canvas("net-pole-map") else { return };
         let mut inner = self.inner.borrow_mut();
         let net = &mut inner.net;
         let now = pole_map_now(net);
@@ -110,7 +105,7 @@ impl App {
     /// The selected pole's reading and its participation by device.
     pub(super) fn net_draw_pole_info(&self) {
         self.net_draw_sens();
-        let Some(pf) = self.net_canvas("net-pf") else { return };
+        let Some(pf) = self.canvas("net-pf") else { return };
         let info = pole_info(&self.inner.borrow().net);
         self.set_html("net-pole-info", &info.html);
         let _ = draw_on(&pf, |area, ratio| {
@@ -128,7 +123,7 @@ impl App {
     }
 
     pub(super) fn net_draw_bode(&self) {
-        let Some(canvas) = self.net_canvas("net-bode") else { return };
+        let Some(canvas) = self.canvas("net-bode") else { return };
         let c = bode_curves(&self.inner.borrow().net);
         let n = c.mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
         let mut err = c.error;
@@ -145,7 +140,7 @@ impl App {
     }
 
     pub(super) fn net_draw_td(&self) {
-        let Some(canvas) = self.net_canvas("net-waveforms") else { return };
+        let Some(canvas) = self.canvas("net-waveforms") else { return };
         let ((y_label, series), mut notes) = {
             let inner = self.inner.borrow();
             let net = &inner.net;
