@@ -3,7 +3,8 @@
 //! typed numbers for the four-mode view, and the network view's editor,
 //! URL form, locus catalogue, readouts and diagram data ([`network`]); the
 //! analyses the page runs ([`compute`]), the worker protocol ([`jobs`]), the time-domain
-//! runs it carries ([`run`]) and its queue ([`queue`]). Compiled and unit-tested natively; `web/` only
+//! runs it carries ([`run`]) and its queue ([`queue`]); the four-mode view's `data-*` attributes from one
+//! snapshot ([`snapshot`]). Compiled and unit-tested natively; `web/` only
 //! wires these to the DOM and carries the jobs to and from the worker.
 
 pub mod catalogue;
@@ -18,6 +19,7 @@ pub mod network;
 pub mod queue;
 pub mod readouts;
 pub mod run;
+pub mod snapshot;
 pub mod state;
 pub mod td_notes;
 pub mod url;

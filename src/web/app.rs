@@ -31,6 +31,7 @@ use crate::page::compute::{admittance, locus, now, Locus, Now};
 use crate::page::html::{esc, fmt_num, hex};
 use crate::page::readouts::say_once;
 use crate::page::run::TdResult;
+use crate::page::snapshot::{ModeResults, ModesDrawn, PageSnapshot};
 use crate::page::state::{PageState, LOCUS_POINTS};
 use crate::plot::pole_map::PlotFrame;
 use crate::web::jobs::Offload;
@@ -65,7 +66,8 @@ struct Inner {
     frame: Option<PlotFrame>,
     /// The pole map's view while it follows the poles (kept while they fit).
     held_view: Option<crate::plot::pole_map::PoleMapRanges>,
-    draws: u64,
+    /// What the plots on screen were drawn from (the `data-*` snapshot's).
+    drawn: ModesDrawn,
     /// Bumped whenever a locus is recomputed (the pole map's background).
     loci_gen: u64,
     /// What the cached background shows.
@@ -138,7 +140,7 @@ impl App {
                 selected: None,
                 frame: None,
                 held_view: None,
-                draws: 0,
+                drawn: ModesDrawn::default(),
                 loci_gen: 0,
                 bg_key: String::new(),
                 pf_key: String::new(),
@@ -281,9 +283,27 @@ impl App {
                 ),
             );
         }
-        let mut inner = self.inner.borrow_mut();
-        inner.draws += 1;
-        let _ = self.pole.set_attribute("data-draws", &inner.draws.to_string());
+        self.inner.borrow_mut().drawn.pole_draws += 1;
+        self.write_snapshot();
+    }
+
+    /// Writes the view's `data-*` attributes from one snapshot.
+    fn write_snapshot(&self) {
+        let snap = {
+            let inner = self.inner.borrow();
+            let results = std::array::from_fn(|i| {
+                let s = &inner.slots[i];
+                ModeResults { now: s.now.as_ref(), locus: s.locus.as_deref() }
+            });
+            PageSnapshot::of(&inner.st, &results, inner.selected, &inner.drawn)
+        };
+        for (id, name, value) in &snap.attrs {
+            if let Some(e) = self.doc.get_element_by_id(id) {
+                if e.get_attribute(name).as_deref() != Some(value.as_str()) {
+                    let _ = e.set_attribute(name, value);
+                }
+            }
+        }
     }
 }
 

@@ -103,8 +103,11 @@ impl App {
             Err(e) => format!("The Bode plot could not be drawn: {}. {errors}", js_text(&e)),
         };
         self.set_text("bode-error", &msg);
-        let _ = self.bode.set_attribute("data-points", &n.to_string());
-        let d: u64 = self.bode.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
-        let _ = self.bode.set_attribute("data-draws", &(d + 1).to_string());
+        {
+            let mut inner = self.inner.borrow_mut();
+            inner.drawn.bode_points = n;
+            inner.drawn.bode_draws += 1;
+        }
+        self.write_snapshot();
     }
 }

@@ -6,6 +6,7 @@
 
 use super::{fmt_num, hex, js_text, App, Inner};
 use crate::model::mode::Mode;
+use crate::page::snapshot::PF_BARS;
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::palette::{mode_color, GRID};
 use crate::plot::pole_map::{
@@ -40,18 +41,15 @@ impl App {
     }
 
     pub(super) fn draw_pole_map(&self) {
-        let mut inner = self.inner.borrow_mut();
-        let inner = &mut *inner;
+        let mut guard = self.inner.borrow_mut();
+        let inner = &mut *guard;
         let st = &inner.st;
         let mut extras = PoleMapExtras::default();
         let mut dominant = Vec::new();
-        let mut poles_json = serde_json::Map::new();
         let shown = st.shown_modes();
         for &(i, name, _) in &shown {
             if let Some(Ok(n)) = &inner.slots[i].now {
                 let points: Vec<(f64, f64)> = n.eigs.iter().map(|z| (z.re, z.im)).collect();
-                poles_json
-                    .insert(name.into(), serde_json::json!(points.iter().map(|p| [p.0, p.1]).collect::<Vec<_>>()));
                 extras.current.push(PoleSeries {
                     label: format!("{name}, Zg = {} pu", fmt_num(st.sc.zg)),
                     color: mode_color(name),
@@ -66,7 +64,6 @@ impl App {
                 .filter_map(|&(i, _, _)| inner.slots[i].locus.as_ref())
                 .flat_map(|l| l.branches.iter().flat_map(|b| b.iter().flatten().map(|z| (z.re, z.im))))
         };
-        let n_loci: usize = loci_points().count();
         let view = if !st.full_view && !dominant.is_empty() {
             let mut r = ranges_for(dominant.iter().copied());
             // At least 10 1/s and 5 Hz, so a lone pole at the origin has room.
@@ -135,11 +132,8 @@ impl App {
                 self.set_text("pole-error", &format!("The pole map could not be drawn: {}.", js_text(&e)))
             }
         }
-        let st = &inner.st;
-        let _ = self.pole.set_attribute("data-zg", &fmt_num(st.sc.zg));
-        let _ = self.pole.set_attribute("data-poles", &serde_json::Value::Object(poles_json).to_string());
-        let _ = self.pole.set_attribute("data-loci-points", &n_loci.to_string());
-        let _ = self.pole.set_attribute("data-view", if st.full_view { "full" } else { "dominant" });
+        drop(guard);
+        self.write_snapshot();
     }
 
     /// The selected pole: reading and participation bars.
@@ -148,13 +142,7 @@ impl App {
         let inner = self.inner.borrow();
         let info = inner.selected.and_then(|(i, z)| {
             let Some(Ok(n)) = &inner.slots[i].now else { return None };
-            let zc = Complex64::new(z.re, z.im.abs());
-            let m = n.modes.iter().min_by(|a, b| {
-                let da = (Complex64::new(a.eigenvalue[0], a.eigenvalue[1]) - zc).norm();
-                let db = (Complex64::new(b.eigenvalue[0], b.eigenvalue[1]) - zc).norm();
-                da.total_cmp(&db)
-            })?;
-            Some((i, m.clone()))
+            Some((i, n.nearest(z)?.clone()))
         });
         let (bars, title, color) = match &info {
             Some((i, m)) => {
@@ -176,7 +164,7 @@ impl App {
                         z = m.damping,
                     ),
                 );
-                let bars: Vec<(String, f64)> = m.participation.iter().take(8).cloned().collect();
+                let bars: Vec<(String, f64)> = m.participation.iter().take(PF_BARS).cloned().collect();
                 (bars, format!("{name}: participation at {:.2} Hz", m.freq_hz), mode_color(name))
             }
             None => {
@@ -184,7 +172,6 @@ impl App {
                 (vec![], String::new(), GRID)
             }
         };
-        let _ = self.pf.set_attribute("data-bars", &bars.len().to_string());
         // The chart shows two decimals: redraw only when those change.
         let shown: Vec<String> = bars.iter().map(|(n, v)| format!("{n}:{v:.2}")).collect();
         let key = format!("{title}|{}", shown.join(","));

@@ -101,6 +101,7 @@ impl App {
         for (who, e) in say_once(&failed, st.shown_modes().len()) {
             notes.push(format!("<li><b>{}</b>: <span class=\"bad\">no run: {}</span></li>", esc(&who), esc(&e)));
         }
+        drop(inner);
         clip_outliers(&mut series);
         let res = draw_on(&self.td, |area, ratio| {
             if series.is_empty() {
@@ -124,8 +125,8 @@ impl App {
             notes.push(format!("<li class=\"bad\">The waveform plot could not be drawn: {}.</li>", esc(&js_text(&e))));
         }
         self.set_html("td-notes", &notes.concat());
-        let d: u64 = self.td.get_attribute("data-draws").and_then(|v| v.parse().ok()).unwrap_or(0);
-        let _ = self.td.set_attribute("data-draws", &(d + 1).to_string());
+        self.inner.borrow_mut().drawn.td_draws += 1;
+        self.write_snapshot();
     }
 }
 
