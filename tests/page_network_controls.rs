@@ -20,8 +20,7 @@ fn the_controls_show_the_view() {
         NetStep::Param(to) => assert_eq!((c.step_kind, c.step_to.parse::<f64>().unwrap()), ("param", *to)),
         NetStep::Trip(l) => assert!(c.step_kind == "trip" && c.trips_html.contains(&format!("\"{l}\" selected"))),
     }
-    let mut edited = NetView::default();
-    edited.preset = "my network".into();
+    let edited = NetView { preset: "my network".into(), ..Default::default() };
     let c = net_controls(&edited);
     assert!(c.presets_html.contains("<option value=\"my network\" selected>my network</option>"));
     assert_eq!(c.preset_text, "Your own network (edited or imported).");

@@ -12,7 +12,6 @@ use hvc::page::network::present::{bode_curves, pole_info, pole_map_now, readouts
 use hvc::page::network::snapshot::{Drawn, NetSnapshot};
 use hvc::page::network::view::{NetView, NET_BODE_POINTS};
 use hvc::plot::diagram::DiagramHit;
-use num_complex::Complex64;
 use std::rc::Rc;
 
 fn computed() -> NetView {
