@@ -2,8 +2,8 @@
 //! model, a small step's oscillation is the rightmost eigenvalue, a
 //! diverging run names the device, a trip switches a line out.
 
-use hvc::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance};
-use hvc::analysis::timedomain::{simulate, SimOptions};
+use hvc::analysis::timedomain::network::simulate_network;
+use hvc::analysis::timedomain::{analyse, simulate, Disturbance, SimOptions};
 use hvc::model::network::presets::network_preset;
 use hvc::model::network::NetworkSpec;
 use hvc::model::presets::preset;
@@ -17,7 +17,7 @@ fn one_device_network_run_equals_the_single_device_run() {
         let single = simulate(&Params::from_scenario(&sc).unwrap(), &SimOptions::from_scenario(&sc)).unwrap();
         let spec = NetworkSpec::from_single(&sc);
         let opts = SimOptions::from_spec(&spec);
-        assert_eq!(opts.disturbance, NetDisturbance::Param { path: "lines.line.Zg".into(), to: sc.step.zg_to });
+        assert_eq!(opts.disturbance, Disturbance::Param { path: "lines.line.Zg".into(), to: sc.step.zg_to });
         let net = simulate_network(&spec, &opts).unwrap();
         assert_eq!(single.samples.len(), net.samples.len(), "{mode}");
         assert_eq!(single.diverged.is_some(), net.diverged.is_some(), "{mode}");
@@ -38,12 +38,12 @@ fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
     // The feeder just past its boundary: a slowly growing 21 Hz mode.
     let spec = network_preset("net-feeder").unwrap().with_param("devices.gfm.S", 800.0).unwrap();
     let mut opts = SimOptions::from_spec(&spec);
-    opts.disturbance = NetDisturbance::Param { path: "lines.Lfeed.Zg".into(), to: 0.701 };
+    opts.disturbance = Disturbance::Param { path: "lines.Lfeed.Zg".into(), to: 0.701 };
     opts.t_end = 4.0;
     let run = simulate_network(&spec, &opts).unwrap();
     assert!(run.diverged.is_none());
-    let rep = analyse_network(&run, &opts);
-    let l = rep.linear_rightmost.unwrap();
+    let rep = analyse(&run, &opts);
+    let l = rep.linear.unwrap().rightmost;
     assert!(l[0] > 0.0, "{l:?}");
     let f_lin = l[1].abs() / (2.0 * PI);
     for o in &rep.oscillations {
@@ -57,7 +57,7 @@ fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
 fn a_diverging_network_run_stops_and_names_the_device() {
     let spec = network_preset("net-feeder").unwrap();
     let mut opts = SimOptions::from_spec(&spec);
-    opts.disturbance = NetDisturbance::Param { path: "devices.gfm.S".into(), to: 250.0 };
+    opts.disturbance = Disturbance::Param { path: "devices.gfm.S".into(), to: 250.0 };
     opts.t_end = 4.0;
     let run = simulate_network(&spec, &opts).unwrap();
     let d = run.diverged.clone().expect("the weakened pair diverges");
@@ -72,14 +72,14 @@ fn a_diverging_network_run_stops_and_names_the_device() {
 fn a_line_trip_switches_the_line_out_and_the_ring_settles() {
     let spec = network_preset("net-ring").unwrap();
     let opts = SimOptions::from_spec(&spec);
-    assert_eq!(opts.disturbance, NetDisturbance::Trip { line: "L31".into() });
+    assert_eq!(opts.disturbance, Disturbance::Trip { line: "L31".into() });
     let run = simulate_network(&spec, &opts).unwrap();
     assert!(run.diverged.is_none());
     let k = run.post_system.lines.iter().position(|l| l.name == "L31").unwrap();
     let o = run.post_system.lines[k].offset;
     assert_eq!((run.x_end[o], run.x_end[o + 1]), (0.0, 0.0));
-    let rep = analyse_network(&run, &opts);
-    assert_eq!(rep.linear_stable, Some(true));
+    let rep = analyse(&run, &opts);
+    assert_eq!(rep.linear.map(|l| l.stable), Some(true));
     let after = rep.after.unwrap();
     let line = after.lines.iter().find(|l| l.name == "L31").unwrap();
     assert_eq!(line.i, 0.0);

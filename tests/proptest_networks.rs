@@ -8,8 +8,8 @@ use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::modal::modes;
 use hvc::analysis::network::modal::linearise_network;
 use hvc::analysis::network::port::cut_at_bus;
-use hvc::analysis::timedomain::network::{simulate_network, NetDisturbance};
-use hvc::analysis::timedomain::SimOptions;
+use hvc::analysis::timedomain::network::simulate_network;
+use hvc::analysis::timedomain::{Disturbance, SimOptions};
 use hvc::model::network::NetworkSpec;
 use proptest::prelude::*;
 
@@ -139,7 +139,7 @@ proptest! {
             let _ = linearise_network(&s);
         }
         let mut o = SimOptions::from_spec(&spec);
-        o.disturbance = NetDisturbance::Param { path: known[pick].to_string(), to: value };
+        o.disturbance = Disturbance::Param { path: known[pick].to_string(), to: value };
         o.t_end = 0.02;
         o.t_step = 0.01;
         let _ = simulate_network(&spec, &o);

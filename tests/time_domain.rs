@@ -131,7 +131,7 @@ fn default_tolerance_waveforms_match_a_tight_tolerance_run_to_1e_4_pu() {
         let (p, o) = demo(mode, z0, z1);
         assert_eq!(o.tol, DEFAULT_TOL);
         let (a, _) = run(&p, &o);
-        let (b, _) = run(&p, &SimOptions { tol: 1e-9, ..o });
+        let (b, _) = run(&p, &SimOptions { tol: 1e-9, ..o.clone() });
         let d = max_waveform_diff(&a, &b, p.base.w0);
         assert!(d < 1e-4, "{mode}: {d:.2e} pu");
     }
@@ -147,7 +147,7 @@ fn assert_matches_linearisation(mode: Mode, z0: f64, z1: f64, t_end: f64, grows:
     o.t_end = t_end;
     let (r, rep) = run(&p, &o);
     assert!(r.diverged.is_none(), "{mode} {z0}->{z1} diverged: {:?}", r.diverged);
-    let d = rep.oscillation.dominant.expect("an oscillation");
+    let d = rep.oscillation().dominant.expect("an oscillation");
     let lin = rep.linear.expect("a linearisation");
     let (f, s) = (lin.freq_hz.unwrap(), lin.sigma.unwrap());
     let mag = s.hypot(2.0 * PI * f);
@@ -155,7 +155,7 @@ fn assert_matches_linearisation(mode: Mode, z0: f64, z1: f64, t_end: f64, grows:
     assert!((d.sigma - s).abs() <= 0.01 * s.abs() + 2e-5 * mag, "{mode} {z0}->{z1}: sigma {} vs {s} 1/s", d.sigma);
     assert_eq!(d.grows, grows, "{mode} {z0}->{z1}");
     assert_eq!(lin.stable, !grows, "{mode} {z0}->{z1}");
-    let fft = rep.oscillation.fft_peak_hz.unwrap();
+    let fft = rep.oscillation().fft_peak_hz.unwrap();
     assert!((fft - f).abs() < 0.02 * f, "{mode}: FFT peak {fft} Hz vs {f} Hz");
 }
 
@@ -182,12 +182,12 @@ fn pll_small_step_to_the_unstable_side_matches_the_linearisation() {
 #[test]
 fn paper_demo_grid_steps_grow_or_decay_as_the_paper_describes() {
     let (p, o) = demo(Mode::GFM, 0.15, 0.14);
-    let d = run(&p, &o).1.oscillation.dominant.unwrap();
+    let d = run(&p, &o).1.oscillation().dominant.unwrap();
     assert!(d.grows && (d.freq_hz - 11.5).abs() < 0.3, "GFM: {d:?}");
 
     let (p, o) = demo(Mode::GFL, 0.7, 0.8);
     let (r, rep) = run(&p, &o);
-    let d = rep.oscillation.dominant.unwrap();
+    let d = rep.oscillation().dominant.unwrap();
     assert!(d.grows, "GFL: {d:?}");
     // It grows into loss of synchronism within a fraction of a second.
     assert!(r.diverged.is_some());
@@ -196,7 +196,7 @@ fn paper_demo_grid_steps_grow_or_decay_as_the_paper_describes() {
         let (p, o) = demo(mode, z0, z1);
         let (r, rep) = run(&p, &o);
         assert!(r.diverged.is_none());
-        let d = rep.oscillation.dominant.unwrap();
+        let d = rep.oscillation().dominant.unwrap();
         assert!(!d.grows, "{mode}: {d:?}");
         let lin = rep.linear.unwrap();
         assert!(lin.stable);
@@ -277,13 +277,13 @@ fn setpoint_steps_end_at_the_redispatched_operating_point() {
 fn bad_settings_are_typed_errors_not_panics() {
     let (p, o) = demo(Mode::GFM, 0.15, 0.14);
     for bad in [
-        SimOptions { dt_out: 0.0, ..o },
-        SimOptions { dt_out: f64::NAN, ..o },
-        SimOptions { tol: -1.0, ..o },
-        SimOptions { t_end: f64::INFINITY, ..o },
-        SimOptions { t_step: -1.0, ..o },
-        SimOptions { disturbance: Disturbance::GridStep { zg_to: -0.1 }, ..o },
-        SimOptions { disturbance: Disturbance::PowerStep { dp_pu: f64::NAN }, ..o },
+        SimOptions { dt_out: 0.0, ..o.clone() },
+        SimOptions { dt_out: f64::NAN, ..o.clone() },
+        SimOptions { tol: -1.0, ..o.clone() },
+        SimOptions { t_end: f64::INFINITY, ..o.clone() },
+        SimOptions { t_step: -1.0, ..o.clone() },
+        SimOptions { disturbance: Disturbance::grid_step(-0.1), ..o.clone() },
+        SimOptions { disturbance: Disturbance::PowerStep { dp_pu: f64::NAN }, ..o.clone() },
     ] {
         assert!(matches!(simulate(&p, &bad), Err(SimError::BadOption { .. })), "{bad:?}");
     }

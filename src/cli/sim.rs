@@ -1,12 +1,20 @@
 //! `hvc sim`: a nonlinear time-domain run through the scenario's grid step
-//! (or a P, Q or V reference step), the dominant oscillation of P after it,
-//! the linear prediction, and the waveforms as CSV on request.
+//! (or a P, Q or V reference step; on a network a step of any parameter
+//! path or a line trip), the dominant oscillation of P after it, the linear
+//! prediction, and the waveforms as CSV on request. One path for the single
+//! device and networks: the options are set up per kind of input, the run
+//! and its report are the one generic [`SimRun`] and [`SimReport`], and
+//! [`SimOutput`] says how each kind of system is written.
 
 use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::timedomain::{analyse, simulate, Disturbance, SimError, SimOptions};
+use crate::analysis::timedomain::network::simulate_network;
+use crate::analysis::timedomain::{
+    analyse, simulate, Disturbance, SimError, SimOptions, SimReport, SimRun, Simulated,
+};
 use crate::csv::samples_to_csv;
 use crate::model::network::path::network_path;
-use crate::model::network::NetworkSpec;
+use crate::model::network::{NetworkSpec, NetworkSystem};
+use crate::model::system::InverterSystem;
 use crate::model::Params;
 use serde_json::{json, Value};
 
@@ -38,45 +46,48 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let allowed: Vec<&str> = SCENARIO_FLAGS.iter().chain(FLAGS.iter()).copied().collect();
     let args = Args::parse(argv, &allowed, &[])?;
     let network_only = args.get("param").is_some() || args.get("trip").is_some();
-    if let Some(spec) = super::input::load_network(&args, network_only)? {
-        for f in ["zg", "zg-to", "power-step", "reactive-step", "voltage-step"] {
-            if args.get(f).is_some() {
-                return Err(CliError(format!(
-                    "--{f} applies to single-device runs; use --param PATH --to V or --trip LINE"
-                )));
-            }
+    match super::input::load_network(&args, network_only)? {
+        Some(spec) => {
+            let (spec, opts) = network_setup(spec, &args)?;
+            report(simulate_network(&spec, &opts), &opts, &args, json!({"network": true}))
         }
-        return network(&spec, &args);
+        None => {
+            let (mode, params, opts) = single_setup(&args)?;
+            report(simulate(&params, &opts), &opts, &args, json!({"mode": mode}))
+        }
     }
-    let mut sc = load_scenario(&args)?;
-    let num = |name: &str| -> Result<Option<f64>, CliError> {
-        args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
-    };
-    if let Some(z) = num("zg")? {
+}
+
+/// A number flag, if given.
+fn num(args: &Args, name: &str) -> Result<Option<f64>, CliError> {
+    args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
+}
+
+/// The single device's parameters and run: the scenario's grid step (with
+/// `--zg`, `--zg-to`, `--t-step`, `--T`), or one reference step; and its
+/// mode's name.
+fn single_setup(args: &Args) -> Result<(String, Params, SimOptions), CliError> {
+    let mut sc = load_scenario(args)?;
+    if let Some(z) = num(args, "zg")? {
         sc.zg = z;
         sc.lg = None;
     }
-    if let Some(z) = num("zg-to")? {
+    if let Some(z) = num(args, "zg-to")? {
         sc.step.zg_to = z;
     }
-    if let Some(t) = num("t-step")? {
+    if let Some(t) = num(args, "t-step")? {
         sc.step.t = t;
     }
-    if let Some(t) = num("T")? {
+    if let Some(t) = num(args, "T")? {
         sc.sim.t = t;
     }
     let params = Params::from_scenario(&sc)?;
     let mut opts = SimOptions::from_scenario(&sc);
-    if let Some(dt) = num("dt")? {
-        opts.dt_out = dt;
-    }
-    if let Some(tol) = num("tol")? {
-        opts.tol = tol;
-    }
+    grid_and_tolerance(args, &mut opts)?;
     let steps = [
-        ("power-step", num("power-step")?.map(|dp_pu| Disturbance::PowerStep { dp_pu })),
-        ("reactive-step", num("reactive-step")?.map(|dq_pu| Disturbance::ReactiveStep { dq_pu })),
-        ("voltage-step", num("voltage-step")?.map(|dv_pu| Disturbance::VoltageStep { dv_pu })),
+        ("power-step", num(args, "power-step")?.map(|dp_pu| Disturbance::PowerStep { dp_pu })),
+        ("reactive-step", num(args, "reactive-step")?.map(|dq_pu| Disturbance::ReactiveStep { dq_pu })),
+        ("voltage-step", num(args, "voltage-step")?.map(|dv_pu| Disturbance::VoltageStep { dv_pu })),
     ];
     let given: Vec<_> = steps.iter().filter(|(_, d)| d.is_some()).collect();
     if given.len() > 1 {
@@ -86,79 +97,128 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
         if args.has("zg-to") {
             return Err(CliError("--zg-to is the grid step; it cannot be combined with a reference step".into()));
         }
-        opts.disturbance = *d;
+        opts.disturbance = d.clone();
     }
-
-    let run = simulate(&params, &opts)?;
-    let rep = analyse(&run, &opts);
-    if let Some(path) = args.get("csv") {
-        std::fs::write(path, samples_to_csv(&run.samples))
-            .map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
-    }
-    let dom = rep.oscillation.dominant;
-    Ok(json!({
-        "mode": sc.mode.to_string(),
-        "disturbance": rep.disturbance,
-        "t_step": opts.t_step,
-        "T": opts.t_end,
-        "dominant": dom.map(|d| json!({
-            "freq_hz": d.freq_hz, "sigma": d.sigma, "grows": d.grows, "damping": d.damping,
-            "amplitude_pu": d.amplitude, "energy_share": d.energy_share,
-        })),
-        "fft_peak_hz": rep.oscillation.fft_peak_hz,
-        "diverged": rep.diverged.is_some(),
-        "diverged_at": rep.diverged.as_ref().map(|d| d.t),
-        "reason": rep.diverged.as_ref().map(|d| d.reason.to_string()),
-        "divergence": rep.diverged,
-        "linear_prediction": rep.linear,
-        "operating_point_before": rep.before,
-        "operating_point_after": rep.after,
-        "operating_point_after_error": rep.after_error,
-        "oscillation_window_s": rep.oscillation.window,
-        "fitted_modes": rep.oscillation.modes.iter().take(8).collect::<Vec<_>>(),
-        "samples": run.samples.len(),
-        "dt_out": opts.dt_out,
-        "tol": opts.tol,
-        "integrator": run.stats,
-        "csv": args.get("csv"),
-        "units": {"freq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
-    }))
+    Ok((sc.mode.to_string(), params, opts))
 }
 
-/// `hvc sim` on a network: the scenario's step (or `--param PATH --to V`,
-/// `--trip LINE`, at `--t-step`), the report, and per-device waveforms as
-/// CSV on request.
-fn network(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
-    use crate::analysis::timedomain::network::{analyse_network, simulate_network, NetDisturbance};
-    let num = |name: &str| -> Result<Option<f64>, CliError> {
-        args.get(name).map(|v| parse_number(&format!("--{name}"), v)).transpose()
-    };
-    let mut spec = spec.clone();
-    if let Some(t) = num("T")? {
+/// A network's spec and run: the scenario's step, or `--param PATH --to V`
+/// or `--trip LINE`, at `--t-step`, for `--T`.
+fn network_setup(mut spec: NetworkSpec, args: &Args) -> Result<(NetworkSpec, SimOptions), CliError> {
+    for f in ["zg", "zg-to", "power-step", "reactive-step", "voltage-step"] {
+        if args.get(f).is_some() {
+            return Err(CliError(format!("--{f} applies to single-device runs; use --param PATH --to V or --trip LINE")));
+        }
+    }
+    if let Some(t) = num(args, "T")? {
         spec.sim.t = t;
     }
     let mut opts = SimOptions::from_spec(&spec);
-    match (args.get("param"), num("to")?, args.get("trip")) {
+    match (args.get("param"), num(args, "to")?, args.get("trip")) {
         (Some(p), Some(to), None) => {
             spec.get_param(p)?;
-            opts.disturbance = NetDisturbance::Param { path: network_path(p), to };
+            opts.disturbance = Disturbance::Param { path: network_path(p), to };
         }
-        (None, None, Some(l)) => opts.disturbance = NetDisturbance::Trip { line: l.into() },
+        (None, None, Some(l)) => opts.disturbance = Disturbance::Trip { line: l.into() },
         (None, None, None) => {}
         _ => return Err(CliError("give --param PATH --to V, or --trip LINE (not both)".into())),
     }
-    if let Some(t) = num("t-step")? {
+    if let Some(t) = num(args, "t-step")? {
         opts.t_step = t;
     }
-    if let Some(dt) = num("dt")? {
+    grid_and_tolerance(args, &mut opts)?;
+    Ok((spec, opts))
+}
+
+/// `--dt` and `--tol`.
+fn grid_and_tolerance(args: &Args, opts: &mut SimOptions) -> Result<(), CliError> {
+    if let Some(dt) = num(args, "dt")? {
         opts.dt_out = dt;
     }
-    if let Some(tol) = num("tol")? {
+    if let Some(tol) = num(args, "tol")? {
         opts.tol = tol;
     }
-    let run = simulate_network(&spec, &opts)?;
-    let report = analyse_network(&run, &opts);
-    if let Some(path) = args.get("csv") {
+    Ok(())
+}
+
+/// The run read and written: the CSV on `--csv`, the JSON of `S` with
+/// `head`'s keys.
+fn report<S: SimOutput>(
+    run: Result<SimRun<S>, SimError>,
+    opts: &SimOptions,
+    args: &Args,
+    head: Value,
+) -> Result<Value, CliError> {
+    let run = run?;
+    let rep = analyse(&run, opts);
+    let csv = args.get("csv");
+    if let Some(path) = csv {
+        std::fs::write(path, S::csv(&run)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+    }
+    let mut out = S::json(&run, &rep, opts, csv);
+    if let (Value::Object(o), Value::Object(h)) = (&mut out, head) {
+        o.extend(h);
+    }
+    Ok(out)
+}
+
+/// How `hvc sim` writes the run of each kind of system.
+trait SimOutput: Simulated {
+    /// The waveforms as CSV.
+    fn csv(run: &SimRun<Self>) -> String;
+    /// The JSON answer (`csv`: where the waveforms went).
+    fn json(run: &SimRun<Self>, rep: &SimReport<Self>, opts: &SimOptions, csv: Option<&str>) -> Value;
+}
+
+/// The single device's disturbance as the CLI has always written it: its
+/// grid step as `{"kind": "GridStep", "zg_to": Zg}`.
+fn single_disturbance_json(d: &Disturbance) -> Value {
+    match d.grid_step_to() {
+        Some(zg_to) => json!({"kind": "GridStep", "zg_to": zg_to}),
+        None => json!(d),
+    }
+}
+
+impl SimOutput for InverterSystem {
+    fn csv(run: &SimRun<Self>) -> String {
+        samples_to_csv(&run.samples)
+    }
+
+    fn json(run: &SimRun<Self>, rep: &SimReport<Self>, opts: &SimOptions, csv: Option<&str>) -> Value {
+        let osc = rep.oscillation();
+        let dom = osc.dominant;
+        json!({
+            "disturbance": single_disturbance_json(&rep.disturbance),
+            "t_step": opts.t_step,
+            "T": opts.t_end,
+            "dominant": dom.map(|d| json!({
+                "freq_hz": d.freq_hz, "sigma": d.sigma, "grows": d.grows, "damping": d.damping,
+                "amplitude_pu": d.amplitude, "energy_share": d.energy_share,
+            })),
+            "fft_peak_hz": osc.fft_peak_hz,
+            "diverged": rep.diverged.is_some(),
+            "diverged_at": rep.diverged.as_ref().map(|d| d.t),
+            "reason": rep.diverged.as_ref().map(|d| d.reason.to_string()),
+            "divergence": rep.diverged,
+            "linear_prediction": rep.linear,
+            "operating_point_before": rep.before,
+            "operating_point_after": rep.after,
+            "operating_point_after_error": rep.after_error,
+            "oscillation_window_s": osc.window,
+            "fitted_modes": osc.modes.iter().take(8).collect::<Vec<_>>(),
+            "samples": run.samples.len(),
+            "dt_out": opts.dt_out,
+            "tol": opts.tol,
+            "integrator": run.stats,
+            "csv": csv,
+            "units": {"freq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
+        })
+    }
+}
+
+impl SimOutput for NetworkSystem {
+    /// Per device P, Q, |v| and omega.
+    fn csv(run: &SimRun<Self>) -> String {
         let mut s = String::from("t_s");
         for d in &run.devices {
             s.push_str(&format!(",{d}.P_pu,{d}.Q_pu,{d}.V_pu,{d}.w_rad_s"));
@@ -171,9 +231,21 @@ fn network(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
             }
             s.push('\n');
         }
-        std::fs::write(path, s).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+        s
     }
-    let diverged_text = run.diverged.as_ref().map(|d| d.to_string());
-    Ok(json!({"network": true, "options": opts, "report": report, "diverged_text": diverged_text,
-              "samples": run.samples.len(), "t_last": run.t_last}))
+
+    /// The options and the report, the report's linear prediction as its
+    /// rightmost eigenvalue and verdict (`linear_rightmost`,
+    /// `linear_stable`), as the network answer has always been written.
+    fn json(run: &SimRun<Self>, rep: &SimReport<Self>, opts: &SimOptions, _csv: Option<&str>) -> Value {
+        let mut report = json!(rep);
+        if let Value::Object(o) = &mut report {
+            o.remove("linear");
+            o.insert("linear_rightmost".into(), json!(rep.linear.map(|l| l.rightmost)));
+            o.insert("linear_stable".into(), json!(rep.linear.map(|l| l.stable)));
+        }
+        let diverged_text = run.diverged.as_ref().map(|d| d.to_string());
+        json!({"options": opts, "report": report, "diverged_text": diverged_text,
+               "samples": run.samples.len(), "t_last": run.t_last})
+    }
 }

@@ -27,7 +27,7 @@ use super::design::{MapRequest, MapSlice, RobustRequest};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
 use crate::analysis::sweep::relative_tol;
-use crate::analysis::timedomain::network::{analyse_network, simulate_network};
+use crate::analysis::timedomain::network::simulate_network;
 use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
@@ -490,7 +490,7 @@ fn td(sc: &Scenario) -> Outcome<(TdHead, Vec<f64>)> {
 pub fn td_note(run: &SimRun, rep: &SimReport) -> TdNote {
     TdNote {
         diverged: run.diverged.as_ref().map(|d| (d.t, d.reason.to_string())),
-        dominant: rep.oscillation.dominant.as_ref().map(|d| (d.freq_hz, d.grows, d.sigma)),
+        dominant: rep.oscillation().dominant.as_ref().map(|d| (d.freq_hz, d.grows, d.sigma)),
         linear: rep.linear.as_ref().map(|l| (l.freq_hz.zip(l.sigma), l.stable)),
         after_error: rep.after_error.clone(),
     }
@@ -536,7 +536,7 @@ fn net_td(spec_json: &str) -> Outcome<(NetTdHead, Vec<f64>)> {
     let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
     let opts = SimOptions::from_spec(&spec);
     let run = simulate_network(&spec, &opts).map_err(|e| e.to_string())?;
-    let rep = analyse_network(&run, &opts);
+    let rep = analyse(&run, &opts);
     let nd = run.devices.len();
     let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));
     d.push(nd as f64);
@@ -549,7 +549,7 @@ fn net_td(spec_json: &str) -> Outcome<(NetTdHead, Vec<f64>)> {
     let head = NetTdHead {
         devices: run.devices.clone(),
         diverged: run.diverged.as_ref().map(|d| d.to_string()),
-        linear_stable: rep.linear_stable,
+        linear_stable: rep.linear.map(|l| l.stable),
         after_error: rep.after_error.clone(),
     };
     Ok((head, d))

@@ -358,7 +358,7 @@ fn run_step(sc: &Scenario, step: table::Step) -> Result<(SimRun, SimReport), Ana
 
 /// The dominant oscillation of a run, if it carries real amplitude.
 pub fn dominant(report: &SimReport) -> Option<&crate::analysis::oscillation::Dominant> {
-    report.oscillation.dominant.as_ref().filter(|d| d.amplitude.abs() > 1e-6)
+    report.oscillation().dominant.as_ref().filter(|d| d.amplitude.abs() > 1e-6)
 }
 
 fn gather_mode(preset_name: &'static str, name: &'static str, mode: Mode) -> Result<ModeEvidence, AnalysisError> {

@@ -218,7 +218,7 @@ pub fn run_text(m: &ModeEvidence) -> String {
             format!("the linearisation after the step is unstable (rightmost {:.2} 1/s)", l.rightmost[0])
         }
     });
-    let fft = m.report.oscillation.fft_peak_hz.map(|f| format!(" [FFT {f:.2} Hz]")).unwrap_or_default();
+    let fft = m.report.oscillation().fft_peak_hz.map(|f| format!(" [FFT {f:.2} Hz]")).unwrap_or_default();
     let grows = dominant(&m.report).is_some_and(|d| d.grows);
     let rest = if m.step.settles {
         format!(";{}", m.step.settle_text().trim_start_matches(','))

@@ -14,6 +14,15 @@ pub enum SimError {
     BadOption { name: &'static str, value: f64, expected: &'static str },
     /// The integrator refused its settings.
     Integrator(IntegratorError),
+    /// A disturbance this kind of system cannot take (a reference step of a
+    /// network, a line trip or a path step other than the grid step of the
+    /// single device).
+    NotApplicable {
+        /// The disturbance's kind (`Trip`, `PowerStep`, ...).
+        disturbance: &'static str,
+        /// The system it was given to (`the single device`, `a network`).
+        system: &'static str,
+    },
 }
 
 impl fmt::Display for SimError {
@@ -22,6 +31,11 @@ impl fmt::Display for SimError {
             SimError::Model(e) => write!(f, "{e}"),
             SimError::BadOption { name, value, expected } => write!(f, "{name}: {value} is out of range ({expected})"),
             SimError::Integrator(e) => write!(f, "{e}"),
+            SimError::NotApplicable { disturbance, system } => write!(
+                f,
+                "a {disturbance} disturbance does not apply to {system} (the single device takes its grid step \
+                 and P, Q, V reference steps; a network a step of any parameter path or a line trip)"
+            ),
         }
     }
 }

@@ -21,10 +21,10 @@ pub mod report;
 pub mod run;
 pub mod sample;
 
-pub use disturbance::{post_disturbance_system, Disturbance};
+pub use disturbance::{post_disturbance_system, Disturbance, GRID_STEP_PATH};
 pub use divergence::{Divergence, DivergenceReason, Limits};
 pub use error::SimError;
-pub use report::{analyse, linear_prediction, LinearPrediction, SimReport};
+pub use report::{analyse, linear_prediction, DeviceOscillation, LinearPrediction, SimReport};
 pub(crate) use run::check_options;
 pub use run::{SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
 pub use sample::{sample, Sample};

@@ -8,14 +8,14 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{
-    Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL,
+    Disturbance, Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT,
+    DEFAULT_TOL,
 };
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
 use crate::analysis::linearise::jacobian;
-use crate::analysis::modal::{rightmost, scale_to_pu};
-use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::analysis::modal::scale_to_pu;
 use crate::model::device::DeviceLayout;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
@@ -27,27 +27,15 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::Serialize;
 
-/// What happens at the step of a network run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind")]
-pub enum NetDisturbance {
-    /// Nothing (the run must stay at its equilibrium).
-    None,
-    /// A parameter path moved to `to`.
-    Param { path: String, to: f64 },
-    /// A line switched out: its current drops to zero and stays there.
-    Trip { line: String },
-}
-
-impl SimOptions<NetDisturbance> {
+impl SimOptions {
     /// The scenario's `step` and `sim.T`, default output grid and tolerance.
-    pub fn from_spec(spec: &NetworkSpec) -> SimOptions<NetDisturbance> {
+    pub fn from_spec(spec: &NetworkSpec) -> SimOptions {
         let (t_step, disturbance) = match &spec.step {
-            None => (spec.sim.t, NetDisturbance::None),
+            None => (spec.sim.t, Disturbance::None),
             Some(st) => match (&st.param, st.to, &st.trip) {
-                (Some(p), Some(to), _) => (st.t, NetDisturbance::Param { path: network_path(p), to }),
-                (_, _, Some(l)) => (st.t, NetDisturbance::Trip { line: l.clone() }),
-                _ => (st.t, NetDisturbance::None),
+                (Some(p), Some(to), _) => (st.t, Disturbance::Param { path: network_path(p), to }),
+                (_, _, Some(l)) => (st.t, Disturbance::Trip { line: l.clone() }),
+                _ => (st.t, Disturbance::None),
             },
         };
         SimOptions {
@@ -83,6 +71,29 @@ pub struct DeviceSamples {
 
 impl Simulated for NetworkSystem {
     type Sample = DeviceSamples;
+
+    fn sample_time(s: &DeviceSamples) -> f64 {
+        s.t
+    }
+
+    fn sample_p(s: &DeviceSamples, k: usize) -> f64 {
+        s.devices[k].p
+    }
+
+    fn steady_p(op: &NetworkOperatingPoint, k: usize) -> f64 {
+        op.devices[k].terminal.p
+    }
+
+    fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, NetworkOperatingPoint), ModelError> {
+        let x = find_network_equilibrium(self, guess)?;
+        let (res, _) = network_residual(self, &x);
+        let op = describe(self, &x, 0.0, res);
+        Ok((x, op))
+    }
+
+    fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
+        network_eigenvalues_at(self, x)
+    }
 }
 
 /// The system after the disturbance: the same states, references frozen
@@ -90,12 +101,15 @@ impl Simulated for NetworkSystem {
 pub fn post_disturbance_network(
     spec: &NetworkSpec,
     pre: &NetworkSystem,
-    d: &NetDisturbance,
+    d: &Disturbance,
 ) -> Result<NetworkSystem, SimError> {
     let mut post = pre.clone();
     match d {
-        NetDisturbance::None => {}
-        NetDisturbance::Trip { line } => {
+        Disturbance::None => {}
+        Disturbance::PowerStep { .. } | Disturbance::ReactiveStep { .. } | Disturbance::VoltageStep { .. } => {
+            return Err(SimError::NotApplicable { disturbance: d.kind(), system: "a network" });
+        }
+        Disturbance::Trip { line } => {
             let l = post.lines.iter_mut().find(|l| &l.name == line).ok_or_else(|| {
                 SimError::Model(ModelError::network(
                     "step.trip",
@@ -104,7 +118,7 @@ pub fn post_disturbance_network(
             })?;
             l.active = false;
         }
-        NetDisturbance::Param { path, to } => {
+        Disturbance::Param { path, to } => {
             let new_spec = spec.with_param(path, *to).map_err(SimError::Model)?;
             let np = NetworkParams::from_spec(&new_spec)?;
             let same = np.devices.len() == pre.devices.len()
@@ -195,7 +209,7 @@ fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option
 /// errors.
 pub fn simulate_network(
     spec: &NetworkSpec,
-    opts: &SimOptions<NetDisturbance>,
+    opts: &SimOptions,
 ) -> Result<SimRun<NetworkSystem>, SimError> {
     super::check_options(opts)?;
     let np = NetworkParams::from_spec(spec)?;
@@ -306,75 +320,4 @@ pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Comp
     let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
     let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);
     Ok(crate::analysis::eigen::eigenvalues(&ar)?)
-}
-
-/// The dominant oscillation of one device's P after the step.
-#[derive(Clone, Debug, Serialize)]
-pub struct DeviceOscillation {
-    pub device: String,
-    pub oscillation: OscillationReport,
-}
-
-/// Everything read from a network run.
-#[derive(Clone, Debug, Serialize)]
-pub struct NetSimReport {
-    pub disturbance: NetDisturbance,
-    /// s.
-    pub t_step: f64,
-    pub before: NetworkOperatingPoint,
-    /// The equilibrium after the step, if Newton finds one.
-    pub after: Option<NetworkOperatingPoint>,
-    pub after_error: Option<String>,
-    /// Rightmost eigenvalue there, `[re, im]` 1/s.
-    pub linear_rightmost: Option<[f64; 2]>,
-    /// Whether every eigenvalue there is in the left half plane.
-    pub linear_stable: Option<bool>,
-    /// Per device, the dominant oscillation of its P after the step.
-    pub oscillations: Vec<DeviceOscillation>,
-    pub diverged: Option<Divergence>,
-    pub stats: Stats,
-}
-
-/// Reads a finished network run (see [`NetSimReport`]); the window starts
-/// 50 ms after the step, as for a single device.
-pub fn analyse_network(run: &SimRun<NetworkSystem>, opts: &SimOptions<NetDisturbance>) -> NetSimReport {
-    let (after, after_error, lin) = match find_network_equilibrium(&run.post_system, &run.x0) {
-        Ok(x) => {
-            let (res, _) = network_residual(&run.post_system, &x);
-            let eig = network_eigenvalues_at(&run.post_system, &x).ok();
-            (Some(describe(&run.post_system, &x, 0.0, res)), None, eig)
-        }
-        Err(e) => (None, Some(e.to_string()), None),
-    };
-    let t_last = run.samples.last().map_or(0.0, |s| s.t);
-    let skip = (0.25 * (t_last - opts.t_step)).clamp(0.0, 0.05);
-    let t_from = opts.t_step + skip;
-    let win: Vec<&DeviceSamples> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
-    let t0 = win.first().map_or(t_from, |s| s.t);
-    let oscillations = run
-        .devices
-        .iter()
-        .enumerate()
-        .map(|(k, name)| {
-            let y: Vec<f64> = win.iter().map(|s| s.devices[k].p).collect();
-            let base = after.as_ref().map(|a| a.devices[k].terminal.p);
-            DeviceOscillation {
-                device: name.clone(),
-                oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2),
-            }
-        })
-        .collect();
-    let r = lin.as_ref().and_then(|e| rightmost(e));
-    NetSimReport {
-        disturbance: opts.disturbance.clone(),
-        t_step: opts.t_step,
-        before: run.before.clone(),
-        after,
-        after_error,
-        linear_rightmost: r.map(|l| [l.re, l.im]),
-        linear_stable: lin.map(|e| e.iter().all(|l| l.re < 0.0)),
-        oscillations,
-        diverged: run.diverged.clone(),
-        stats: run.stats,
-    }
 }

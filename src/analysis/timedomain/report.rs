@@ -1,15 +1,15 @@
-//! Reading a finished run: the equilibrium after the step, the linear
-//! prediction there and the dominant oscillation of P.
+//! Reading a finished run, of the single device or a network: the
+//! equilibrium after the step, the linear prediction there and the dominant
+//! oscillation of each device's P.
 
 use super::disturbance::Disturbance;
 use super::divergence::Divergence;
-use super::run::{SimOptions, SimRun};
-use super::sample::Sample;
-use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
+use super::run::{SimOptions, SimRun, Simulated};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;
-use crate::model::operating_point::OperatingPoint;
+use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
 use crate::model::system::InverterSystem;
+use num_complex::Complex64;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -31,71 +31,100 @@ pub struct LinearPrediction {
     pub stable: bool,
 }
 
-/// The eigenvalues of `sys` linearised at `x` (1/s).
-pub fn linear_prediction(sys: &InverterSystem, x: &[f64]) -> Result<LinearPrediction, AnalysisError> {
-    let a = crate::analysis::linearise::jacobian(sys, x);
-    let a_pu = crate::analysis::modal::scale_to_pu(&a, &sys.layout.scales(&sys.params));
-    let eigs = crate::analysis::eigen::eigenvalues(&a_pu)?;
-    let r = crate::analysis::modal::rightmost(&eigs).ok_or(AnalysisError::NoEigenvalues)?;
-    let osc = eigs.iter().copied().filter(|l| l.im > 2.0 * PI * 0.05).max_by(|a, b| a.re.total_cmp(&b.re));
-    Ok(LinearPrediction {
-        rightmost: [r.re, r.im],
-        least_damped_oscillatory: osc.map(|l| [l.re, l.im]),
-        freq_hz: osc.map(|l| l.im / (2.0 * PI)),
-        sigma: osc.map(|l| l.re),
-        stable: eigs.iter().all(|l| l.re < 0.0),
-    })
+impl LinearPrediction {
+    /// The prediction read from eigenvalues (1/s); `None` if there are none.
+    pub fn from_eigenvalues(eigs: &[Complex64]) -> Option<LinearPrediction> {
+        let r = crate::analysis::modal::rightmost(eigs)?;
+        let osc = eigs.iter().copied().filter(|l| l.im > 2.0 * PI * 0.05).max_by(|a, b| a.re.total_cmp(&b.re));
+        Some(LinearPrediction {
+            rightmost: [r.re, r.im],
+            least_damped_oscillatory: osc.map(|l| [l.re, l.im]),
+            freq_hz: osc.map(|l| l.im / (2.0 * PI)),
+            sigma: osc.map(|l| l.re),
+            stable: eigs.iter().all(|l| l.re < 0.0),
+        })
+    }
 }
 
-/// Everything read from a run: operating points, the linear prediction and
-/// the dominant oscillation of P after the disturbance.
+/// The eigenvalues of `sys` linearised at `x` (1/s), read as a prediction.
+pub fn linear_prediction<S: Simulated>(sys: &S, x: &[f64]) -> Result<LinearPrediction, AnalysisError> {
+    LinearPrediction::from_eigenvalues(&sys.eigenvalues_at(x)?).ok_or(AnalysisError::NoEigenvalues)
+}
+
+/// The dominant oscillation of one device's P after the step.
 #[derive(Clone, Debug, Serialize)]
-pub struct SimReport {
+pub struct DeviceOscillation {
+    /// The device's name (the single device: `inv`, as in its one-device
+    /// network).
+    pub device: String,
+    /// Its P (pu of its rating) read by matrix pencil and FFT.
+    pub oscillation: OscillationReport,
+}
+
+/// Everything read from a run of the single device (the default) or a
+/// network: operating points, the linear prediction and the dominant
+/// oscillation of each device's P after the disturbance.
+#[derive(Clone, Debug, Serialize)]
+#[serde(bound = "")]
+pub struct SimReport<S: Simulated = InverterSystem> {
     /// What happened at `t_step`.
     pub disturbance: Disturbance,
     /// s.
     pub t_step: f64,
     /// Operating point before the disturbance.
-    pub before: OperatingPoint,
+    pub before: S::OperatingPoint,
     /// Equilibrium after it (references frozen or re-dispatched), if one exists.
-    pub after: Option<OperatingPoint>,
+    pub after: Option<S::OperatingPoint>,
     /// Why there is none.
     pub after_error: Option<String>,
     /// Eigenvalues at the new equilibrium.
     pub linear: Option<LinearPrediction>,
-    /// Dominant oscillation of P (pu) after the disturbance.
-    pub oscillation: crate::analysis::oscillation::OscillationReport,
+    /// Per device, in device order, the dominant oscillation of its P.
+    pub oscillations: Vec<DeviceOscillation>,
     /// When and why the run stopped early, if it did.
     pub diverged: Option<Divergence>,
     /// Integrator work.
     pub stats: Stats,
 }
 
+impl<S: Simulated> SimReport<S> {
+    /// The first device's oscillation: the single device's own.
+    pub fn oscillation(&self) -> &OscillationReport {
+        &self.oscillations[0].oscillation
+    }
+}
+
 /// Reads a finished run (see [`SimReport`]). The window for the oscillation
 /// starts 50 ms after the disturbance (or a quarter of what is left, if
 /// less), so the kHz transients of the switch have died out.
-pub fn analyse(run: &SimRun, opts: &SimOptions) -> SimReport {
-    let (after, after_error, x_eq) = match find_equilibrium(&run.post_system, &run.x0) {
-        Ok(x) => (Some(describe_equilibrium(&run.post_system, &x)), None, Some(x)),
+pub fn analyse<S: Simulated>(run: &SimRun<S>, opts: &SimOptions) -> SimReport<S> {
+    let (after, after_error, linear) = match run.post_system.equilibrium_near(&run.x0) {
+        Ok((x, op)) => (Some(op), None, linear_prediction(&run.post_system, &x).ok()),
         Err(e) => (None, Some(e.to_string()), None),
     };
-    let linear = x_eq.as_ref().and_then(|x| linear_prediction(&run.post_system, x).ok());
-    let t_last = run.samples.last().map_or(0.0, |s| s.t);
+    let t_last = run.samples.last().map_or(0.0, S::sample_time);
     let skip = (0.25 * (t_last - opts.t_step)).clamp(0.0, 0.05);
     let t_from = opts.t_step + skip;
-    let win: Vec<&Sample> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
-    let y: Vec<f64> = win.iter().map(|s| s.p).collect();
-    let t0 = win.first().map_or(t_from, |s| s.t);
-    let oscillation =
-        crate::analysis::oscillation::dominant_oscillation(&y, opts.dt_out, t0, after.as_ref().map(|o| o.p), 0.2);
+    let win: Vec<&S::Sample> = run.samples.iter().filter(|s| S::sample_time(s) >= t_from - 1e-12).collect();
+    let t0 = win.first().map_or(t_from, |s| S::sample_time(s));
+    let oscillations = run
+        .devices
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let y: Vec<f64> = win.iter().map(|s| S::sample_p(s, k)).collect();
+            let base = after.as_ref().map(|a| S::steady_p(a, k));
+            DeviceOscillation { device: name.clone(), oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2) }
+        })
+        .collect();
     SimReport {
-        disturbance: opts.disturbance,
+        disturbance: opts.disturbance.clone(),
         t_step: opts.t_step,
         before: run.before.clone(),
         after,
         after_error,
         linear,
-        oscillation,
+        oscillations,
         diverged: run.diverged.clone(),
         stats: run.stats,
     }

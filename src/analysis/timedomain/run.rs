@@ -5,22 +5,25 @@ use super::disturbance::Disturbance;
 use super::divergence::{Divergence, Limits};
 use super::error::SimError;
 use super::sample::Sample;
+use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;
+use crate::model::error::ModelError;
 use crate::model::scenario::Scenario;
 use crate::model::small_signal::SmallSignalSystem;
 use crate::model::system::InverterSystem;
+use num_complex::Complex64;
 use serde::Serialize;
 
-/// Settings of one run, of a single device (the default: its disturbances
-/// are [`Disturbance`]) or of a network (`SimOptions<NetDisturbance>`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct SimOptions<D = Disturbance> {
+/// Settings of one run, of a single device or of a network.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SimOptions {
     /// Run length, s.
     pub t_end: f64,
     /// Time of the disturbance, s (at or beyond `t_end`: none happens).
     pub t_step: f64,
     /// What happens at `t_step`.
-    pub disturbance: D,
+    pub disturbance: Disturbance,
     /// Output sample interval, s.
     pub dt_out: f64,
     /// Integrator tolerance: relative, and absolute in pu of each state's
@@ -38,13 +41,14 @@ pub const DEFAULT_DT_OUT: f64 = 5e-4;
 pub const DEFAULT_TOL: f64 = 1e-7;
 
 impl SimOptions {
-    /// The scenario's grid step (`step.t`, `step.Zg_to`) and run length
+    /// The scenario's grid step (`step.t`, `step.Zg_to`: the step of
+    /// `lines.line.Zg`, as in its one-device network) and run length
     /// (`sim.T`), default output grid and tolerance.
     pub fn from_scenario(sc: &Scenario) -> SimOptions {
         SimOptions {
             t_end: sc.sim.t,
             t_step: sc.step.t,
-            disturbance: Disturbance::GridStep { zg_to: sc.step.zg_to },
+            disturbance: Disturbance::grid_step(sc.step.zg_to),
             dt_out: DEFAULT_DT_OUT,
             tol: DEFAULT_TOL,
             limits: Limits::default(),
@@ -53,16 +57,58 @@ impl SimOptions {
 }
 
 /// A system that can be run in the time domain: what one output sample of
-/// it holds. The single device records its full state reading
-/// ([`Sample`]); a network each device's P, Q, |v| and frequency
-/// ([`network::DeviceSamples`]).
+/// it holds, and what [`super::analyse`] reads of a finished run. The
+/// single device records its full state reading ([`Sample`]); a network
+/// each device's P, Q, |v| and frequency
+/// ([`super::network::DeviceSamples`]).
 pub trait Simulated: SmallSignalSystem {
     /// One output sample.
     type Sample: Clone + std::fmt::Debug + PartialEq + Serialize;
+
+    /// The time of a sample, s.
+    fn sample_time(s: &Self::Sample) -> f64;
+
+    /// Device `k`'s active power in a sample, pu of its rating.
+    fn sample_p(s: &Self::Sample, k: usize) -> f64;
+
+    /// Device `k`'s active power at an operating point, pu of its rating.
+    fn steady_p(op: &Self::OperatingPoint, k: usize) -> f64;
+
+    /// An equilibrium of this system near `guess` with every reference
+    /// frozen (damped Newton), and its reading.
+    fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, Self::OperatingPoint), ModelError>;
+
+    /// The eigenvalues of this system linearised at `x`, over the states
+    /// that evolve, 1/s.
+    fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError>;
 }
 
 impl Simulated for InverterSystem {
     type Sample = Sample;
+
+    fn sample_time(s: &Sample) -> f64 {
+        s.t
+    }
+
+    fn sample_p(s: &Sample, _k: usize) -> f64 {
+        s.p
+    }
+
+    fn steady_p(op: &Self::OperatingPoint, _k: usize) -> f64 {
+        op.p
+    }
+
+    fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, Self::OperatingPoint), ModelError> {
+        let x = find_equilibrium(self, guess)?;
+        let op = describe_equilibrium(self, &x);
+        Ok((x, op))
+    }
+
+    fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
+        let a = crate::analysis::linearise::jacobian(self, x);
+        let a_pu = crate::analysis::modal::scale_to_pu(&a, &self.layout.scales(&self.params));
+        Ok(crate::analysis::eigen::eigenvalues(&a_pu)?)
+    }
 }
 
 /// A finished run of a single device (the default) or a network.
@@ -90,7 +136,7 @@ pub struct SimRun<S: Simulated = InverterSystem> {
     pub stats: Stats,
 }
 
-pub(crate) fn check_options<D>(o: &SimOptions<D>) -> Result<(), SimError> {
+pub(crate) fn check_options(o: &SimOptions) -> Result<(), SimError> {
     let bad = |name, value, expected| Err(SimError::BadOption { name, value, expected });
     if !(o.t_end > 0.0 && o.t_end <= 60.0) {
         return bad("sim.T", o.t_end, "in (0, 60] s");
