@@ -89,3 +89,64 @@ fn a_line_trip_switches_the_line_out_and_the_ring_settles() {
         assert!((last.devices[k].p - d.terminal.p).abs() < 1e-3, "{}", d.name);
     }
 }
+
+#[test]
+fn one_disturbance_type_each_system_takes_what_applies_and_names_what_does_not() {
+    use hvc::analysis::timedomain::SimError;
+    let sc = preset("paper-demo", Mode::GFM).unwrap();
+    let params = Params::from_scenario(&sc).unwrap();
+    let mut opts = SimOptions::from_scenario(&sc);
+    opts.t_end = 1.2;
+    // The grid step is the step of lines.line.Zg, under any spelling of the
+    // path: `Zg` gives the same run to the bit.
+    let grid = simulate(&params, &opts).unwrap();
+    let spelled = simulate(
+        &params,
+        &SimOptions { disturbance: Disturbance::Param { path: "Zg".into(), to: sc.step.zg_to }, ..opts.clone() },
+    )
+    .unwrap();
+    assert_eq!(grid.samples, spelled.samples);
+    assert_eq!(grid.post_system.params.line.lg, spelled.post_system.params.line.lg);
+    assert!(grid.post_system.params.line.lg != grid.pre_system.params.line.lg);
+    // What the single device cannot take is a typed error naming it.
+    for d in [Disturbance::Trip { line: "line".into() }, Disturbance::Param { path: "ctrl.kpv".into(), to: 0.1 }] {
+        let e = simulate(&params, &SimOptions { disturbance: d.clone(), ..opts.clone() }).unwrap_err();
+        assert!(matches!(e, SimError::NotApplicable { system: "the single device", .. }), "{d:?}: {e}");
+        assert!(e.to_string().contains(d.kind()), "{e}");
+    }
+    // A network takes path steps and trips, not the single device's
+    // reference steps.
+    let spec = NetworkSpec::from_single(&sc);
+    let mut nopts = SimOptions::from_spec(&spec);
+    nopts.t_end = 1.2;
+    for d in [Disturbance::PowerStep { dp_pu: 0.1 }, Disturbance::VoltageStep { dv_pu: 0.01 }] {
+        let e = simulate_network(&spec, &SimOptions { disturbance: d.clone(), ..nopts.clone() }).unwrap_err();
+        assert!(matches!(e, SimError::NotApplicable { system: "a network", .. }), "{d:?}: {e}");
+    }
+    assert!(simulate_network(&spec, &SimOptions { disturbance: Disturbance::grid_step(0.2), ..nopts }).is_ok());
+}
+
+#[test]
+fn the_one_report_reads_the_single_device_as_its_one_device_network() {
+    // The same run through the one generic `analyse`: the single device's
+    // report and its one-device network's agree on the equilibrium after the
+    // step, the linear prediction and the oscillation of the device `inv`.
+    let sc = preset("paper-demo", Mode::HYB_PLL).unwrap();
+    let opts = SimOptions::from_scenario(&sc);
+    let single = simulate(&Params::from_scenario(&sc).unwrap(), &opts).unwrap();
+    let spec = NetworkSpec::from_single(&sc);
+    let net = simulate_network(&spec, &SimOptions::from_spec(&spec)).unwrap();
+    let (rs, rn) = (analyse(&single, &opts), analyse(&net, &SimOptions::from_spec(&spec)));
+    assert_eq!(rs.disturbance, rn.disturbance);
+    assert_eq!(rs.oscillations.len(), 1);
+    assert_eq!((rs.oscillations[0].device.as_str(), rn.oscillations[0].device.as_str()), ("inv", "inv"));
+    let (ls, ln) = (rs.linear.unwrap(), rn.linear.unwrap());
+    assert_eq!(ls.stable, ln.stable);
+    for k in 0..2 {
+        assert!((ls.rightmost[k] - ln.rightmost[k]).abs() < 1e-6 * (1.0 + ls.rightmost[k].abs()), "{ls:?} vs {ln:?}");
+    }
+    let p_after = rn.after.as_ref().unwrap().devices[0].terminal.p;
+    assert!((rs.after.as_ref().unwrap().p - p_after).abs() < 1e-9);
+    let (ds, dn) = (rs.oscillation().dominant.unwrap(), rn.oscillation().dominant.unwrap());
+    assert!((ds.freq_hz - dn.freq_hz).abs() < 1e-6 * ds.freq_hz, "{ds:?} vs {dn:?}");
+}

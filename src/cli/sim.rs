@@ -8,9 +8,7 @@
 
 use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::timedomain::network::simulate_network;
-use crate::analysis::timedomain::{
-    analyse, simulate, Disturbance, SimError, SimOptions, SimReport, SimRun, Simulated,
-};
+use crate::analysis::timedomain::{analyse, simulate, Disturbance, SimError, SimOptions, SimReport, SimRun, Simulated};
 use crate::csv::samples_to_csv;
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkSpec, NetworkSystem};
@@ -107,7 +105,9 @@ fn single_setup(args: &Args) -> Result<(String, Params, SimOptions), CliError> {
 fn network_setup(mut spec: NetworkSpec, args: &Args) -> Result<(NetworkSpec, SimOptions), CliError> {
     for f in ["zg", "zg-to", "power-step", "reactive-step", "voltage-step"] {
         if args.get(f).is_some() {
-            return Err(CliError(format!("--{f} applies to single-device runs; use --param PATH --to V or --trip LINE")));
+            return Err(CliError(format!(
+                "--{f} applies to single-device runs; use --param PATH --to V or --trip LINE"
+            )));
         }
     }
     if let Some(t) = num(args, "T")? {

@@ -8,12 +8,10 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{
-    Disturbance, Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT,
-    DEFAULT_TOL,
+    Disturbance, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL,
 };
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
-use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
 use crate::analysis::linearise::jacobian;
 use crate::analysis::modal::scale_to_pu;
 use crate::model::device::DeviceLayout;
@@ -94,6 +92,64 @@ impl Simulated for NetworkSystem {
     fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
         network_eigenvalues_at(self, x)
     }
+
+    fn sample(&self, t: f64, x: &[f64]) -> DeviceSamples {
+        let (states, v) = self.device_states(x);
+        let devices = self
+            .devices
+            .iter()
+            .zip(&states)
+            .map(|(d, xd)| {
+                let (p, q, w) = d.sys.power_and_frequency(xd);
+                let b = &d.sys.params.base;
+                DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
+            })
+            .collect();
+        DeviceSamples { t, devices }
+    }
+
+    fn angles(&self, x: &[f64]) -> Vec<f64> {
+        self.devices.iter().map(|d| x[d.offset + d.sys.layout.delta]).collect()
+    }
+
+    fn beyond_limits(&self, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)> {
+        if !x.iter().all(|v| v.is_finite()) {
+            return Some((None, DivergenceReason::NonFinite));
+        }
+        let (states, v) = self.device_states(x);
+        for (k, (d, xd)) in self.devices.iter().zip(&states).enumerate() {
+            let l = &d.sys.layout;
+            let b = &d.sys.params.base;
+            let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
+            let il = xd[l.il].hypot(xd[l.il + 1]) / b.idq;
+            let igm = xd[d.n].hypot(xd[d.n + 1]) / b.idq;
+            let (_, _, w) = d.sys.power_and_frequency(xd);
+            let dw = w - b.w0;
+            let ddelta = xd[l.delta] - delta0[k];
+            let reason = if vm > lim.v_max_pu {
+                Some(DivergenceReason::Overvoltage { v_pu: vm })
+            } else if il > lim.i_max_pu || igm > lim.i_max_pu {
+                Some(DivergenceReason::Overcurrent { i_pu: il.max(igm), line: igm >= il })
+            } else if dw.abs() > lim.dw_max {
+                Some(DivergenceReason::FrequencyExcursion { dw })
+            } else if ddelta.abs() > lim.slip_max {
+                Some(DivergenceReason::PoleSlip { ddelta })
+            } else {
+                None
+            };
+            if let Some(r) = reason {
+                return Some((Some(d.name.clone()), r));
+            }
+        }
+        None
+    }
+
+    fn switch_state(&self, y: &mut [f64]) {
+        for l in self.lines.iter().filter(|l| !l.active) {
+            y[l.offset] = 0.0;
+            y[l.offset + 1] = 0.0;
+        }
+    }
 }
 
 /// The system after the disturbance: the same states, references frozen
@@ -157,138 +213,16 @@ pub fn post_disturbance_network(
     Ok(post)
 }
 
-fn device_samples(sys: &NetworkSystem, x: &[f64]) -> Vec<DeviceSample> {
-    let (states, v) = sys.device_states(x);
-    sys.devices
-        .iter()
-        .zip(&states)
-        .map(|(d, xd)| {
-            let (p, q, w) = d.sys.power_and_frequency(xd);
-            let b = &d.sys.params.base;
-            DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
-        })
-        .collect()
-}
-
-/// The first device (in order) beyond a limit, and why.
-fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)> {
-    if !x.iter().all(|v| v.is_finite()) {
-        return Some((None, DivergenceReason::NonFinite));
-    }
-    let (states, v) = sys.device_states(x);
-    for (k, (d, xd)) in sys.devices.iter().zip(&states).enumerate() {
-        let l = &d.sys.layout;
-        let b = &d.sys.params.base;
-        let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
-        let il = xd[l.il].hypot(xd[l.il + 1]) / b.idq;
-        let igm = xd[d.n].hypot(xd[d.n + 1]) / b.idq;
-        let (_, _, w) = d.sys.power_and_frequency(xd);
-        let dw = w - b.w0;
-        let ddelta = xd[l.delta] - delta0[k];
-        let reason = if vm > lim.v_max_pu {
-            Some(DivergenceReason::Overvoltage { v_pu: vm })
-        } else if il > lim.i_max_pu || igm > lim.i_max_pu {
-            Some(DivergenceReason::Overcurrent { i_pu: il.max(igm), line: igm >= il })
-        } else if dw.abs() > lim.dw_max {
-            Some(DivergenceReason::FrequencyExcursion { dw })
-        } else if ddelta.abs() > lim.slip_max {
-            Some(DivergenceReason::PoleSlip { ddelta })
-        } else {
-            None
-        };
-        if let Some(r) = reason {
-            return Some((Some(d.name.clone()), r));
-        }
-    }
-    None
-}
-
 /// Runs a network from its operating point through `opts.disturbance` at
 /// `opts.t_step`. A diverging run is a result (samples to the divergence,
-/// and where and why); bad settings and a missing operating point are
-/// errors.
-pub fn simulate_network(
-    spec: &NetworkSpec,
-    opts: &SimOptions,
-) -> Result<SimRun<NetworkSystem>, SimError> {
+/// and where and why); bad settings, a disturbance a network cannot take
+/// and a missing operating point are errors.
+pub fn simulate_network(spec: &NetworkSpec, opts: &SimOptions) -> Result<SimRun<NetworkSystem>, SimError> {
     super::check_options(opts)?;
     let np = NetworkParams::from_spec(spec)?;
     let (sys0, x0, before) = solve_network(&np)?;
     let sys1 = post_disturbance_network(spec, &sys0, &opts.disturbance)?;
-    let iopts = IntegratorOptions::with_scales(opts.tol, &sys0.scales);
-    let n_out = (opts.t_end / opts.dt_out + 1e-9).floor() as usize + 1;
-    let delta0: Vec<f64> = sys0.devices.iter().map(|d| x0[d.offset + d.sys.layout.delta]).collect();
-    let mut samples = Vec::with_capacity(n_out);
-    samples.push(DeviceSamples { t: 0.0, devices: device_samples(&sys0, &x0) });
-    let mut diverged: Option<Divergence> = None;
-    let mut stats = Stats::default();
-    let mut y = x0.clone();
-    let mut t = 0.0;
-    let mut t_last = 0.0;
-    let mut next_k = 1;
-    let mut buf = vec![0.0; x0.len()];
-    let t_switch = opts.t_step.min(opts.t_end);
-    for (phase, t_to) in [(0, t_switch), (1, opts.t_end)] {
-        if t_to <= t || diverged.is_some() {
-            continue;
-        }
-        let sys = if phase == 0 { &sys0 } else { &sys1 };
-        if phase == 1 {
-            // A tripped line's current drops to zero at the switch.
-            for l in sys.lines.iter().filter(|l| !l.active) {
-                y[l.offset] = 0.0;
-                y[l.offset + 1] = 0.0;
-            }
-        }
-        let eps = 1e-9 * opts.dt_out;
-        let result = integrate(sys, t, &y, t_to, &iopts, |r| {
-            while next_k < n_out {
-                let tk = next_k as f64 * opts.dt_out;
-                if tk > r.t1 + eps {
-                    break;
-                }
-                r.interpolate(tk, &mut buf);
-                samples.push(DeviceSamples { t: tk, devices: device_samples(sys, &buf) });
-                next_k += 1;
-            }
-            t_last = r.t1;
-            match check(sys, r.y1, &delta0, &opts.limits) {
-                Some((device, reason)) => {
-                    diverged = Some(Divergence { t: r.t1, device, reason });
-                    Flow::Stop
-                }
-                None => Flow::Continue,
-            }
-        });
-        match result {
-            Ok(out) => {
-                stats += out.stats;
-                y = out.y;
-                t = out.t;
-            }
-            Err(e) => {
-                let (te, reason) = match e {
-                    IntegratorError::StepSizeCollapse { h, t } => (t, DivergenceReason::StepSizeCollapse { h }),
-                    IntegratorError::StepLimit { t, .. } => (t, DivergenceReason::StepLimit),
-                    IntegratorError::NonFiniteStart => (t_last, DivergenceReason::NonFinite),
-                    IntegratorError::BadOption { .. } => return Err(SimError::Integrator(e)),
-                };
-                diverged = Some(Divergence { t: te, device: None, reason });
-            }
-        }
-    }
-    Ok(SimRun {
-        devices: sys0.devices.iter().map(|d| d.name.clone()).collect(),
-        samples,
-        diverged,
-        before,
-        pre_system: sys0,
-        post_system: sys1,
-        x_end: y,
-        x0,
-        t_last,
-        stats,
-    })
+    super::run_phases(sys0, sys1, x0, before, opts)
 }
 
 /// A new equilibrium of a network system near `guess` (references frozen),

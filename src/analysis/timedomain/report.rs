@@ -114,7 +114,10 @@ pub fn analyse<S: Simulated>(run: &SimRun<S>, opts: &SimOptions) -> SimReport<S>
         .map(|(k, name)| {
             let y: Vec<f64> = win.iter().map(|s| S::sample_p(s, k)).collect();
             let base = after.as_ref().map(|a| S::steady_p(a, k));
-            DeviceOscillation { device: name.clone(), oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2) }
+            DeviceOscillation {
+                device: name.clone(),
+                oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2),
+            }
         })
         .collect();
     SimReport {

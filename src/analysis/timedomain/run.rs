@@ -2,10 +2,8 @@
 //! run, what a system must say to be run, and a finished run.
 
 use super::disturbance::Disturbance;
-use super::divergence::{Divergence, Limits};
+use super::divergence::{Divergence, DivergenceReason, Limits};
 use super::error::SimError;
-use super::sample::Sample;
-use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;
 use crate::model::error::ModelError;
@@ -58,7 +56,7 @@ impl SimOptions {
 
 /// A system that can be run in the time domain: what one output sample of
 /// it holds, and what [`super::analyse`] reads of a finished run. The
-/// single device records its full state reading ([`Sample`]); a network
+/// single device records its full state reading ([`super::Sample`]); a network
 /// each device's P, Q, |v| and frequency
 /// ([`super::network::DeviceSamples`]).
 pub trait Simulated: SmallSignalSystem {
@@ -81,34 +79,23 @@ pub trait Simulated: SmallSignalSystem {
     /// The eigenvalues of this system linearised at `x`, over the states
     /// that evolve, 1/s.
     fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError>;
-}
 
-impl Simulated for InverterSystem {
-    type Sample = Sample;
+    /// The output sample of state `x` at time `t`.
+    fn sample(&self, t: f64, x: &[f64]) -> Self::Sample;
 
-    fn sample_time(s: &Sample) -> f64 {
-        s.t
-    }
+    /// Each device's controller angle `delta` in `x`, rad (at the start: the
+    /// reference of the pole-slip limit).
+    fn angles(&self, x: &[f64]) -> Vec<f64>;
 
-    fn sample_p(s: &Sample, _k: usize) -> f64 {
-        s.p
-    }
+    /// The first device (in device order) beyond a limit in state `x`, and
+    /// why; no device (`None`) for a non-finite state, which is the whole
+    /// state's. `delta0`: [`Simulated::angles`] at the start.
+    fn beyond_limits(&self, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)>;
 
-    fn steady_p(op: &Self::OperatingPoint, _k: usize) -> f64 {
-        op.p
-    }
-
-    fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, Self::OperatingPoint), ModelError> {
-        let x = find_equilibrium(self, guess)?;
-        let op = describe_equilibrium(self, &x);
-        Ok((x, op))
-    }
-
-    fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
-        let a = crate::analysis::linearise::jacobian(self, x);
-        let a_pu = crate::analysis::modal::scale_to_pu(&a, &self.layout.scales(&self.params));
-        Ok(crate::analysis::eigen::eigenvalues(&a_pu)?)
-    }
+    /// The state as this (post-disturbance) system starts from it at the
+    /// switch: unchanged, but for a tripped line's current, which drops to
+    /// zero.
+    fn switch_state(&self, _y: &mut [f64]) {}
 }
 
 /// A finished run of a single device (the default) or a network.
