@@ -1,13 +1,18 @@
-//! `hvc sweep` and `hvc critical`, over Zg (`--zg`) or SCR (`--scr`,
-//! SCR = 1/Zg).
+//! `hvc sweep` and `hvc critical`: the single device over Zg (`--zg`) or
+//! SCR (`--scr`, SCR = 1/Zg), or any system over a parameter path
+//! (`--param PATH --from A --to B [--n N]`: a network, or a single-device
+//! file read as its one-device network). One path per command, generic over
+//! what is walked ([`Walk`]: the sweep model and how its points and
+//! crossings are written).
 
 use super::input::param_range;
 use super::{load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
+use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::mode;
 use crate::analysis::network::{linearise_network, PathModel};
 use crate::analysis::sweep::{
-    critical, critical_from_sweep, critical_model, crossings_model, grid, relative_tol, sweep, sweep_model, Branch,
-    Critical, Crossing, SweepPoint, ZgModel, CRITICAL_TOL,
+    critical_from_sweep, critical_model, crossings_model, grid, relative_tol, sweep_model, Branch, Critical, Crossing,
+    ModeReading, Sweep, SweepModel, SweepPoint, ZgModel, CRITICAL_TOL,
 };
 use crate::model::network::NetworkSpec;
 use crate::model::Params;
@@ -55,31 +60,193 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 /// `--branches` (they repeat every eigenvalue in another order).
 pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
     let args = Args::parse(argv, &FLAGS, &["branches"])?;
-    if let Some(spec) = network_form(&args)? {
-        let text = network_sweep(&spec, &args)?;
-        return out.write_all(text.as_bytes()).map_err(|e| CliError(format!("cannot write the output: {e}")));
+    match walk(&args, "sweep", 100)? {
+        Walked::Zg(w, range) => sweep_to(&w, &range, args.has("branches"), out),
+        Walked::Path(w, range) => sweep_to(&w, &range, args.has("branches"), out),
     }
-    let sc = load_scenario(&args)?;
-    let zgs = zg_values(&args, "sweep", 100)?;
+}
+
+/// `hvc critical`: the first change of stability over the range, bisected.
+pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
+    let args = Args::parse(argv, &FLAGS, &[])?;
+    match walk(&args, "critical", CRITICAL_SCAN_POINTS)? {
+        Walked::Zg(w, range) => critical_answer(&w, &range),
+        Walked::Path(w, range) => critical_answer(&w, &range),
+    }
+}
+
+/// The values a command walks, in order, and the ends its scans and
+/// tolerances are taken from.
+struct Range {
+    values: Vec<f64>,
+    from: f64,
+    to: f64,
+}
+
+/// What a command walks, read from its arguments.
+enum Walked {
+    /// The single device over Zg (`--zg` or `--scr`).
+    Zg(OverZg, Range),
+    /// Any system over a parameter path (`--param`).
+    Path(OverPath, Range),
+}
+
+/// The input and its range: a network (or `--param` on a single-device
+/// file) walks a path, a single-device file its Zg.
+fn walk(args: &Args, command: &str, default_n: usize) -> Result<Walked, CliError> {
+    if let Some(spec) = network_form(args)? {
+        let (path, from, to, n) = param_range(args, default_n)?;
+        spec.get_param(&path)?;
+        return Ok(Walked::Path(OverPath { spec, path }, Range { values: grid(from, to, n), from, to }));
+    }
+    let sc = load_scenario(args)?;
+    let zgs = zg_values(args, command, default_n)?;
     let params = Params::from_scenario(&sc)?;
-    let s = sweep(&params, &zgs);
-    let model = ZgModel(&params);
-    // The critical value from the sweep's own points when they are dense
-    // enough for the scan rule of `hvc critical`; else that denser scan.
-    let crit: Option<Critical> = if zgs.len() >= CRITICAL_SCAN_POINTS {
-        critical_from_sweep(&model, &s, CRITICAL_TOL)?.map(Critical::from)
-    } else {
-        critical(&params, zgs[0], zgs[zgs.len() - 1], CRITICAL_SCAN_POINTS)?
-    };
+    let (from, to) = (zgs[0], zgs[zgs.len() - 1]);
+    Ok(Walked::Zg(OverZg { params, mode: sc.mode.to_string() }, Range { values: zgs, from, to }))
+}
+
+/// How a command walks one kind of input and writes what it finds.
+trait Walk: SweepModel {
+    /// The answer's key naming the walk and its value: the single device's
+    /// `mode`, or the `param` path.
+    fn name(&self) -> (&'static str, &str);
+    /// The bisection tolerance of a crossing found between `from` and `to`.
+    fn tol(&self, from: f64, to: f64) -> f64;
+    /// A point as the answer writes it.
+    fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a>;
+    /// A crossing as the answer writes it.
+    fn crossing(&self, c: &Crossing) -> Value;
+    /// The critical value of a finished sweep and, for a path, every
+    /// crossing along it.
+    fn sweep_critical(&self, s: &Sweep, range: &Range) -> Result<(CriticalOut, Option<Vec<Value>>), CliError>;
+}
+
+/// The single device over Zg, pu (the operating point re-solved at every
+/// value).
+struct OverZg {
+    params: Params,
+    mode: String,
+}
+
+impl SweepModel for OverZg {
+    fn eigenvalues_at(&self, zg: f64) -> Result<Vec<Complex64>, AnalysisError> {
+        ZgModel(&self.params).eigenvalues_at(zg)
+    }
+    fn rightmost_mode_at(&self, zg: f64) -> Result<ModeReading, AnalysisError> {
+        ZgModel(&self.params).rightmost_mode_at(zg)
+    }
+}
+
+impl Walk for OverZg {
+    fn name(&self) -> (&'static str, &str) {
+        ("mode", &self.mode)
+    }
+
+    fn tol(&self, _from: f64, _to: f64) -> f64 {
+        CRITICAL_TOL
+    }
+
+    fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a> {
+        PointOut::new(p)
+    }
+
+    fn crossing(&self, c: &Crossing) -> Value {
+        json!(Critical::from(c.clone()))
+    }
+
+    /// The critical value from the sweep's own points when they are dense
+    /// enough for the scan rule of `hvc critical`; else that denser scan.
+    fn sweep_critical(&self, s: &Sweep, range: &Range) -> Result<(CriticalOut, Option<Vec<Value>>), CliError> {
+        let crit = if range.values.len() >= CRITICAL_SCAN_POINTS {
+            critical_from_sweep(self, s, CRITICAL_TOL)?
+        } else {
+            critical_model(self, range.from, range.to, CRITICAL_SCAN_POINTS, CRITICAL_TOL)?
+        };
+        Ok((CriticalOut::Zg(crit.map(Critical::from)), None))
+    }
+}
+
+/// Any system over a parameter path (a network, or a single device as its
+/// one-device network), re-solved at every value.
+struct OverPath {
+    spec: NetworkSpec,
+    path: String,
+}
+
+impl OverPath {
+    fn model(&self) -> PathModel<'_> {
+        PathModel { spec: &self.spec, path: &self.path }
+    }
+}
+
+impl SweepModel for OverPath {
+    fn eigenvalues_at(&self, v: f64) -> Result<Vec<Complex64>, AnalysisError> {
+        self.model().eigenvalues_at(v)
+    }
+    fn rightmost_mode_at(&self, v: f64) -> Result<ModeReading, AnalysisError> {
+        self.model().rightmost_mode_at(v)
+    }
+}
+
+impl Walk for OverPath {
+    fn name(&self) -> (&'static str, &str) {
+        ("param", &self.path)
+    }
+
+    fn tol(&self, from: f64, to: f64) -> f64 {
+        relative_tol(from, to)
+    }
+
+    fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a> {
+        PointOut::new_value(p)
+    }
+
+    /// The crossing with its devices: participation summed per device at
+    /// the unstable side.
+    fn crossing(&self, c: &Crossing) -> Value {
+        let by_device = self
+            .spec
+            .with_param(&self.path, c.unstable_value)
+            .ok()
+            .and_then(|s| linearise_network(&s).ok())
+            .map(|lin| mode(&lin, Complex64::new(c.eigenvalue[0], c.eigenvalue[1].abs())).participation_by_device);
+        json!({"param": self.path, "value": c.value, "freq_hz": c.freq_hz, "eigenvalue": c.eigenvalue,
+               "loses_stability": c.loses_stability, "states": c.states, "participation_by_device": by_device})
+    }
+
+    /// Every crossing along the sweep; the critical value is the first.
+    fn sweep_critical(&self, s: &Sweep, range: &Range) -> Result<(CriticalOut, Option<Vec<Value>>), CliError> {
+        let cross: Vec<Value> =
+            crossings_model(self, s, self.tol(range.from, range.to)).iter().map(|c| self.crossing(c)).collect();
+        Ok((CriticalOut::Path(cross.first().cloned().unwrap_or(Value::Null)), Some(cross)))
+    }
+}
+
+/// The sweep of `w` over `range`, streamed to `out`.
+fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    let s = sweep_model(w, &range.values);
+    let (critical, crossings) = w.sweep_critical(&s, range)?;
+    let (key, name) = w.name();
     let out_json = SweepOut {
-        mode: sc.mode.to_string(),
-        points: s.points.iter().map(PointOut::new).collect(),
-        branches: args.has("branches").then_some(Branches(&s.branches)),
-        critical: crit,
+        mode: (key == "mode").then_some(name),
+        param: (key == "param").then_some(name),
+        points: s.points.iter().map(|p| w.point(p)).collect(),
+        branches: branches.then_some(Branches(&s.branches)),
+        critical,
+        crossings,
     };
     let mut w = std::io::BufWriter::new(out);
     serde_json::to_writer(&mut w, &out_json).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
     std::io::Write::flush(&mut w).map_err(|e| CliError(format!("cannot write the output: {e}")))
+}
+
+/// The critical value of `w` over `range`: a scan of as many points, then
+/// bisection.
+fn critical_answer<W: Walk>(w: &W, range: &Range) -> Result<Value, CliError> {
+    let c = critical_model(w, range.from, range.to, range.values.len(), w.tol(range.from, range.to))?;
+    let (key, name) = w.name();
+    Ok(json!({key: name, "critical": c.map(|c| w.crossing(&c))}))
 }
 
 /// A list of eigenvalues written as `[[re, im], ...]` without a copy.
@@ -127,73 +294,28 @@ impl<'a> PointOut<'a> {
     }
 }
 
+/// A sweep's answer: `mode` (over Zg) or `param` (over a path), the points,
+/// the branches on request, the critical value and, over a path, every
+/// crossing.
 #[derive(Serialize)]
 struct SweepOut<'a> {
-    mode: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    mode: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    param: Option<&'a str>,
     points: Vec<PointOut<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     branches: Option<Branches<'a>>,
-    critical: Option<Critical>,
-}
-
-pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &FLAGS, &[])?;
-    if let Some(spec) = network_form(&args)? {
-        return network_critical(&spec, &args);
-    }
-    let sc = load_scenario(&args)?;
-    let zgs = zg_values(&args, "critical", CRITICAL_SCAN_POINTS)?;
-    let params = Params::from_scenario(&sc)?;
-    let crit = critical(&params, zgs[0], zgs[zgs.len() - 1], zgs.len())?;
-    Ok(json!({"mode": sc.mode.to_string(), "critical": crit}))
-}
-
-/// The crossing with its devices: participation summed per device at the
-/// unstable side.
-fn crossing_json(spec: &NetworkSpec, path: &str, c: &Crossing) -> Value {
-    let by_device = spec
-        .with_param(path, c.unstable_value)
-        .ok()
-        .and_then(|s| linearise_network(&s).ok())
-        .map(|lin| mode(&lin, Complex64::new(c.eigenvalue[0], c.eigenvalue[1].abs())).participation_by_device);
-    json!({"param": path, "value": c.value, "freq_hz": c.freq_hz, "eigenvalue": c.eigenvalue,
-           "loses_stability": c.loses_stability, "states": c.states, "participation_by_device": by_device})
-}
-
-/// `hvc sweep --param` on a network, as compact JSON text (a sweep is
-/// large: no `Value` tree for the points). Branches with `--branches`.
-fn network_sweep(spec: &NetworkSpec, args: &Args) -> Result<String, CliError> {
-    let (path, from, to, n) = param_range(args, 100)?;
-    spec.get_param(&path)?;
-    let model = PathModel { spec, path: &path };
-    let s = sweep_model(&model, &grid(from, to, n));
-    let cross: Vec<Value> =
-        crossings_model(&model, &s, relative_tol(from, to)).iter().map(|c| crossing_json(spec, &path, c)).collect();
-    let out = NetSweepOut {
-        param: &path,
-        points: s.points.iter().map(PointOut::new_value).collect(),
-        branches: args.has("branches").then_some(Branches(&s.branches)),
-        critical: cross.first().cloned().unwrap_or(Value::Null),
-        crossings: cross,
-    };
-    serde_json::to_string(&out).map_err(|e| CliError(format!("cannot write the output: {e}")))
-}
-
-#[derive(serde::Serialize)]
-struct NetSweepOut<'a> {
-    param: &'a str,
-    points: Vec<PointOut<'a>>,
+    critical: CriticalOut,
     #[serde(skip_serializing_if = "Option::is_none")]
-    branches: Option<Branches<'a>>,
-    critical: Value,
-    crossings: Vec<Value>,
+    crossings: Option<Vec<Value>>,
 }
 
-/// `hvc critical --param` on a network.
-fn network_critical(spec: &NetworkSpec, args: &Args) -> Result<Value, CliError> {
-    let (path, from, to, n) = param_range(args, 200)?;
-    spec.get_param(&path)?;
-    let model = PathModel { spec, path: &path };
-    let c = critical_model(&model, from, to, n, relative_tol(from, to))?;
-    Ok(json!({"param": path, "critical": c.map(|c| crossing_json(spec, &path, &c))}))
+/// The critical value as each walk writes it: the Zg view ([`Critical`],
+/// its fields in order) or the path crossing.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum CriticalOut {
+    Zg(Option<Critical>),
+    Path(Value),
 }
