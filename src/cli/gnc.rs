@@ -1,5 +1,8 @@
-//! `hvc gnc`: the generalised Nyquist verdict (loop `L = Z Zg^-1`) next to
-//! the eigenvalue verdict, at one Zg or over a sweep.
+//! `hvc gnc`: the generalised Nyquist verdict next to the eigenvalue
+//! verdict, of the single device at its PCC (loop `L = Z Zg^-1`, at one Zg
+//! or over `--zg`) or of any system cut at a bus (`L = Z_device Y_rest`, at
+//! one point or over `--param`). One path: [`LoopCut`] says where the loop
+//! is cut and how the answer is written.
 
 use super::input::param_range;
 use super::{c2, load_scenario, parse_number, parse_range, Args, CliError, SCENARIO_FLAGS};
@@ -27,18 +30,6 @@ fn verdicts_json(eig: &Result<usize, String>, g: &Result<GncResult, String>) -> 
     (eig_json, gnc_json)
 }
 
-fn summary(zg: f64, params: &Params, n: usize) -> Value {
-    let eig =
-        closed_loop_eigenvalues(params).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
-    let g = gnc(params, n).map_err(|e| e.to_string());
-    let (eig_json, gnc_json) = verdicts_json(&eig, &g);
-    let agree = match (&eig, &g) {
-        (Ok(k), Ok(r)) => json!(r.stable == (*k == 0)),
-        _ => Value::Null,
-    };
-    json!({"zg": zg, "gnc": gnc_json, "eigen": eig_json, "agree": agree})
-}
-
 fn loci(r: &GncResult) -> Value {
     // w >= 0 as computed, mirrored to w < 0 by conjugation (real dq model).
     let neg = r.locus.iter().rev().filter(|p| p.w > 0.0).map(|p| (-p.w, p.eig.map(|e| e.conj()), p.f.conj()));
@@ -48,6 +39,9 @@ fn loci(r: &GncResult) -> Value {
         .collect()
 }
 
+/// Runs `hvc gnc`: at the input's own point (with the eigenloci of the
+/// single device unless `--no-loci`), or over `--zg FROM:TO:N` (the single
+/// device) or `--param PATH --from A --to B` (at a bus).
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse(
         argv,
@@ -65,66 +59,178 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         }
         None => DEFAULT_POINTS,
     };
-    if let Some(spec) = super::input::load_network(&args, network_only)? {
-        return network(&spec, &args, n);
+    match super::input::load_network(&args, network_only)? {
+        Some(spec) => {
+            let bus = args.get("bus").ok_or_else(|| CliError("a network GNC needs --bus B (a device bus)".into()))?;
+            answer(&AtBus { spec, bus: bus.to_string() }, &args, n)
+        }
+        None => {
+            let sc = load_scenario(&args)?;
+            answer(&AtPcc { params: Params::from_scenario(&sc)?, mode: sc.mode.to_string() }, &args, n)
+        }
     }
-    let sc = load_scenario(&args)?;
-    let params = Params::from_scenario(&sc)?;
-    let loop_doc = "L(s) = Z(s) Zg(s)^-1; det(sI - A_cl) = det(sI - A) det(sI - A_g) det(I + L); Z = N + P, N = clockwise encirclements of -1 by eig L (of 0 by det(I + L)), P = RHP eigenvalues of the current-terminated device A";
-    if let Some(range) = args.get("zg") {
-        let (from, to, k) = parse_range("--zg", range, 50)?;
-        let points: Vec<Value> = grid(from, to, k).into_iter().map(|z| summary(z, &params.with_zg(z), n)).collect();
-        let all_agree = points.iter().all(|p| p["agree"] == json!(true));
-        return Ok(json!({"mode": sc.mode.to_string(), "loop": loop_doc, "points": points, "all_agree": all_agree}));
+}
+
+/// The values of a walk, and the path it walks if it is not the single
+/// device's Zg.
+struct Walk {
+    values: Vec<f64>,
+    param: Option<String>,
+}
+
+/// Where a command cuts the loop and how it walks and writes it: the single
+/// device at its PCC against `Zg` ([`AtPcc`]), or any system at a bus
+/// ([`AtBus`]).
+trait LoopCut {
+    /// What `L` is and how the verdict is counted.
+    const DOC: &'static str;
+    /// The answer's key naming the input and its value (`mode`, `bus`).
+    fn name(&self) -> (&'static str, &str);
+    /// The walk the arguments ask for, if any.
+    fn walk(&self, args: &Args) -> Result<Option<Walk>, CliError>;
+    /// Both verdicts at the input's own point.
+    fn verdicts(&self, n_points: usize) -> Value;
+    /// Both verdicts at value `v` of `walk`, with the value.
+    fn verdicts_at(&self, walk: &Walk, v: f64, n_points: usize) -> Value;
+    /// What the answer at the input's own point adds (the eigenloci).
+    fn extras(&self, _args: &Args, _n_points: usize, _out: &mut Value) -> Result<(), CliError> {
+        Ok(())
     }
-    let mut out = summary(params.zg(), &params, n);
-    out["mode"] = json!(sc.mode.to_string());
-    out["loop"] = json!(loop_doc);
-    if !args.has("no-loci") {
-        let r = gnc(&params, n).map_err(|e| CliError(e.to_string()))?;
-        out["w_max"] = json!(r.w_max);
-        out["loci"] = loci(&r);
-    }
+}
+
+/// The answer of `hvc gnc` for any cut.
+fn answer<C: LoopCut>(cut: &C, args: &Args, n: usize) -> Result<Value, CliError> {
+    let mut out = match cut.walk(args)? {
+        Some(walk) => {
+            let points: Vec<Value> = walk.values.iter().map(|&v| cut.verdicts_at(&walk, v, n)).collect();
+            let all_agree = points.iter().all(|p| p["agree"] == json!(true));
+            let mut o = json!({"points": points, "all_agree": all_agree});
+            if let Some(path) = walk.param {
+                o["param"] = json!(path);
+            }
+            o
+        }
+        None => {
+            let mut o = cut.verdicts(n);
+            cut.extras(args, n, &mut o)?;
+            o
+        }
+    };
+    let (key, name) = cut.name();
+    out[key] = json!(name);
+    out["loop"] = json!(C::DOC);
     Ok(out)
 }
 
-/// `hvc gnc --bus B` on a network, at one point or over `--param`.
-fn network(spec: &NetworkSpec, args: &Args, n_points: usize) -> Result<Value, CliError> {
-    let bus = args.get("bus").ok_or_else(|| CliError("a network GNC needs --bus B (a device bus)".into()))?;
-    let summary = |s: &NetworkSpec| -> Value {
+/// The single device at its PCC, `L = Z Zg^-1`.
+struct AtPcc {
+    params: Params,
+    mode: String,
+}
+
+impl AtPcc {
+    fn summary(zg: f64, params: &Params, n: usize) -> Value {
+        let eig = closed_loop_eigenvalues(params)
+            .map(|e| e.iter().filter(|l| l.re > 0.0).count())
+            .map_err(|e| e.to_string());
+        let g = gnc(params, n).map_err(|e| e.to_string());
+        let (eig_json, gnc_json) = verdicts_json(&eig, &g);
+        let agree = match (&eig, &g) {
+            (Ok(k), Ok(r)) => json!(r.stable == (*k == 0)),
+            _ => Value::Null,
+        };
+        json!({"zg": zg, "gnc": gnc_json, "eigen": eig_json, "agree": agree})
+    }
+}
+
+impl LoopCut for AtPcc {
+    const DOC: &'static str = "L(s) = Z(s) Zg(s)^-1; det(sI - A_cl) = det(sI - A) det(sI - A_g) det(I + L); Z = N + P, N = clockwise encirclements of -1 by eig L (of 0 by det(I + L)), P = RHP eigenvalues of the current-terminated device A";
+
+    fn name(&self) -> (&'static str, &str) {
+        ("mode", &self.mode)
+    }
+
+    /// `--zg FROM:TO:N`.
+    fn walk(&self, args: &Args) -> Result<Option<Walk>, CliError> {
+        let Some(range) = args.get("zg") else { return Ok(None) };
+        let (from, to, k) = parse_range("--zg", range, 50)?;
+        Ok(Some(Walk { values: grid(from, to, k), param: None }))
+    }
+
+    fn verdicts(&self, n: usize) -> Value {
+        AtPcc::summary(self.params.zg(), &self.params, n)
+    }
+
+    fn verdicts_at(&self, _walk: &Walk, zg: f64, n: usize) -> Value {
+        AtPcc::summary(zg, &self.params.with_zg(zg), n)
+    }
+
+    /// The eigenloci of `L` (unless `--no-loci`).
+    fn extras(&self, args: &Args, n: usize, out: &mut Value) -> Result<(), CliError> {
+        if !args.has("no-loci") {
+            let r = gnc(&self.params, n).map_err(|e| CliError(e.to_string()))?;
+            out["w_max"] = json!(r.w_max);
+            out["loci"] = loci(&r);
+        }
+        Ok(())
+    }
+}
+
+/// Any system cut at a bus, `L = Z_device Y_rest`.
+struct AtBus {
+    spec: NetworkSpec,
+    bus: String,
+}
+
+impl AtBus {
+    fn summary(&self, s: &NetworkSpec, n_points: usize) -> Value {
         let lin = match linearise_network(s) {
             Ok(l) => l,
             Err(e) => return json!({"error": e.to_string()}),
         };
         let eig = eigenvalues(&lin.a_pu).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
-        let g =
-            cut_at_bus(&lin, bus).map_err(|e| e.to_string()).and_then(|c| c.gnc(n_points).map_err(|e| e.to_string()));
+        let g = cut_at_bus(&lin, &self.bus)
+            .map_err(|e| e.to_string())
+            .and_then(|c| c.gnc(n_points).map_err(|e| e.to_string()));
         let (eig_json, gnc_json) = verdicts_json(&eig, &g);
         let agree = match (&eig, &g) {
             (Ok(k), Ok(r)) => json!(r.stable == (*k == 0) && r.z == *k as i64),
             _ => Value::Null,
         };
         json!({"gnc": gnc_json, "eigen": eig_json, "agree": agree})
-    };
-    let doc = "L(s) = Z_device(s) Y_rest(s) at the bus; det(sI - A) = det(sI - A_dev) det(sI - A_rest) det(I + L); Z = N + P, P = RHP eigenvalues of A_dev and A_rest";
-    if args.get("param").is_some() {
-        let (path, from, to, n) = param_range(args, 50)?;
-        let points: Vec<Value> = grid(from, to, n)
-            .into_iter()
-            .map(|v| {
-                let mut o = match spec.with_param(&path, v) {
-                    Ok(s) => summary(&s),
-                    Err(e) => json!({"error": e.to_string()}),
-                };
-                o["value"] = json!(v);
-                o
-            })
-            .collect();
-        let all_agree = points.iter().all(|p| p["agree"] == json!(true));
-        return Ok(json!({"bus": bus, "loop": doc, "param": path, "points": points, "all_agree": all_agree}));
     }
-    let mut out = summary(spec);
-    out["bus"] = json!(bus);
-    out["loop"] = json!(doc);
-    Ok(out)
+}
+
+impl LoopCut for AtBus {
+    const DOC: &'static str = "L(s) = Z_device(s) Y_rest(s) at the bus; det(sI - A) = det(sI - A_dev) det(sI - A_rest) det(I + L); Z = N + P, P = RHP eigenvalues of A_dev and A_rest";
+
+    fn name(&self) -> (&'static str, &str) {
+        ("bus", &self.bus)
+    }
+
+    /// `--param PATH --from A --to B [--n N]`.
+    fn walk(&self, args: &Args) -> Result<Option<Walk>, CliError> {
+        if args.get("param").is_none() {
+            return Ok(None);
+        }
+        let (path, from, to, n) = param_range(args, 50)?;
+        Ok(Some(Walk { values: grid(from, to, n), param: Some(path) }))
+    }
+
+    fn verdicts(&self, n: usize) -> Value {
+        self.summary(&self.spec, n)
+    }
+
+    fn verdicts_at(&self, walk: &Walk, v: f64, n: usize) -> Value {
+        let spec = match &walk.param {
+            Some(path) => self.spec.with_param(path, v),
+            None => Ok(self.spec.clone()),
+        };
+        let mut o = match spec {
+            Ok(s) => self.summary(&s, n),
+            Err(e) => json!({"error": e.to_string()}),
+        };
+        o["value"] = json!(v);
+        o
+    }
 }
