@@ -1,5 +1,7 @@
-//! `hvc admittance`: the port admittance of the device at the PCC over a
-//! list or log range of dq-frame frequencies.
+//! `hvc admittance`: the port admittance of the device at the PCC (or, at
+//! a bus of any system, of the device there and of the rest of the system)
+//! over a list or log range of dq-frame frequencies. One path: [`Port`]
+//! says where the port is cut and how its curve is written.
 
 use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
 use crate::analysis::admittance::AdmittanceError;
@@ -80,34 +82,77 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
     })
 }
 
+/// Runs `hvc admittance`: the single device at its PCC, or at a bus of any
+/// system (`--bus B` the device there, `--rest B` the rest of the system
+/// seen from it), over the frequencies of `--freq` (and `--mirror`).
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"], &["mirror"])?;
     let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
-    if let Some(spec) = super::input::load_network(&args, wants_bus)? {
-        if args.get("zg").is_some() {
-            return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));
+    match super::input::load_network(&args, wants_bus)? {
+        Some(spec) => {
+            if args.get("zg").is_some() {
+                return Err(CliError(
+                    "--zg applies to single-device files; set lines.NAME.Zg in the network file".into(),
+                ));
+            }
+            answer(&AtBus(spec), &args)
         }
-        let freqs = if args.get("freq").is_some() { freqs_from_args(&args)? } else { network_default_freqs()? };
-        return network(&spec, &args, &freqs);
+        None => {
+            let mut sc = load_scenario(&args)?;
+            if let Some(z) = args.get("zg") {
+                sc.zg = parse_number("--zg", z)?;
+                sc.lg = None;
+            }
+            answer(&AtPcc(sc), &args)
+        }
     }
-    let mut sc = load_scenario(&args)?;
-    if let Some(z) = args.get("zg") {
-        sc.zg = parse_number("--zg", z)?;
-        sc.lg = None;
+}
+
+/// Where a port is cut and how its admittance curve is written: the single
+/// device at its PCC ([`AtPcc`]) or any system at a bus ([`AtBus`]).
+trait Port {
+    /// The answer over `freqs` (dq-frame Hz).
+    fn curve_json(&self, args: &Args, freqs: &[f64]) -> Result<Value, CliError>;
+}
+
+/// The answer of `hvc admittance` for any port: one frequency grid
+/// (`--freq`, default `0.1:5000:400`, `--mirror`), one curve.
+fn answer<P: Port>(port: &P, args: &Args) -> Result<Value, CliError> {
+    let freqs = freqs_from_args(args)?;
+    port.curve_json(args, &freqs)
+}
+
+/// The single device at its PCC, its scenario.
+struct AtPcc(crate::model::Scenario);
+
+impl Port for AtPcc {
+    /// The device's `Y_dq` in the PCC-voltage frame, S and pu, `Y+`, `Y-`
+    /// and the grid impedance.
+    fn curve_json(&self, _args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
+        let sc = &self.0;
+        let params = Params::from_scenario(sc)?;
+        let dev = device_admittance(&params).map_err(|e| CliError(e.to_string()))?;
+        let zbase = dev.base().zbase;
+        let points = dev.curve(freqs).map_err(|e| CliError(e.to_string()))?;
+        Ok(json!({
+            "mode": sc.mode.to_string(),
+            "operating_point": dev.op,
+            "zbase_ohm": zbase,
+            "f0_hz": dev.base().f0,
+            "convention": "load (current into the device), PCC-voltage frame; y in S, *_pu in 1/Zbase; f_hz is the dq-frame frequency, f_natural_hz = f_hz + f0",
+            "points": points.iter().map(|p| point_json(p, zbase)).collect::<Vec<_>>(),
+        }))
     }
-    let freqs = freqs_from_args(&args)?;
-    let params = Params::from_scenario(&sc)?;
-    let dev = device_admittance(&params).map_err(|e| CliError(e.to_string()))?;
-    let zbase = dev.base().zbase;
-    let points = dev.curve(&freqs).map_err(|e| CliError(e.to_string()))?;
-    Ok(json!({
-        "mode": sc.mode.to_string(),
-        "operating_point": dev.op,
-        "zbase_ohm": zbase,
-        "f0_hz": dev.base().f0,
-        "convention": "load (current into the device), PCC-voltage frame; y in S, *_pu in 1/Zbase; f_hz is the dq-frame frequency, f_natural_hz = f_hz + f0",
-        "points": points.iter().map(|p| point_json(p, zbase)).collect::<Vec<_>>(),
-    }))
+}
+
+/// Any system at a bus (a network, or a single device as its one-device
+/// network).
+struct AtBus(NetworkSpec);
+
+impl Port for AtBus {
+    fn curve_json(&self, args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
+        network(&self.0, args, freqs)
+    }
 }
 
 /// `hvc admittance --bus B | --rest B` on a network: the device at bus B
@@ -147,9 +192,4 @@ fn network(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliE
     Ok(
         json!({"bus": bus, "frame": "steady-state voltage of the bus", "convention": "current into the device (device) or into the rest of the system (rest)", "pu_base": "system Zbase", "points": points}),
     )
-}
-
-/// The default frequencies of a network admittance (dq Hz).
-fn network_default_freqs() -> Result<Vec<f64>, CliError> {
-    log_grid(0.1, 5000.0, 400).map_err(|e| CliError(e.to_string()))
 }
