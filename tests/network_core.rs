@@ -239,7 +239,7 @@ fn a_network_with_every_device_out_of_service_is_a_typed_error_not_a_panic() {
     assert!(e.to_string().starts_with("devices: no device is in service"), "{e}");
     assert!(linearise_network(&spec).is_err());
     let opts = hvc::analysis::timedomain::SimOptions::from_spec(&spec);
-    assert!(hvc::analysis::timedomain::network::simulate_network(&spec, &opts).is_err());
+    assert!(hvc::analysis::timedomain::simulate(&spec, &opts).is_err());
 }
 
 #[test]

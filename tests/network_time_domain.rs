@@ -2,7 +2,6 @@
 //! model, a small step's oscillation is the rightmost eigenvalue, a
 //! diverging run names the device, a trip switches a line out.
 
-use hvc::analysis::timedomain::network::simulate_network;
 use hvc::analysis::timedomain::{analyse, simulate, Disturbance, SimOptions};
 use hvc::model::network::presets::network_preset;
 use hvc::model::network::NetworkSpec;
@@ -18,7 +17,7 @@ fn one_device_network_run_equals_the_single_device_run() {
         let spec = NetworkSpec::from_single(&sc);
         let opts = SimOptions::from_spec(&spec);
         assert_eq!(opts.disturbance, Disturbance::Param { path: "lines.line.Zg".into(), to: sc.step.zg_to });
-        let net = simulate_network(&spec, &opts).unwrap();
+        let net = simulate(&spec, &opts).unwrap();
         assert_eq!(single.samples.len(), net.samples.len(), "{mode}");
         assert_eq!(single.diverged.is_some(), net.diverged.is_some(), "{mode}");
         let d = single
@@ -40,7 +39,7 @@ fn small_step_oscillation_matches_the_rightmost_eigenvalue() {
     let mut opts = SimOptions::from_spec(&spec);
     opts.disturbance = Disturbance::Param { path: "lines.Lfeed.Zg".into(), to: 0.701 };
     opts.t_end = 4.0;
-    let run = simulate_network(&spec, &opts).unwrap();
+    let run = simulate(&spec, &opts).unwrap();
     assert!(run.diverged.is_none());
     let rep = analyse(&run, &opts);
     let l = rep.linear.unwrap().rightmost;
@@ -59,7 +58,7 @@ fn a_diverging_network_run_stops_and_names_the_device() {
     let mut opts = SimOptions::from_spec(&spec);
     opts.disturbance = Disturbance::Param { path: "devices.gfm.S".into(), to: 250.0 };
     opts.t_end = 4.0;
-    let run = simulate_network(&spec, &opts).unwrap();
+    let run = simulate(&spec, &opts).unwrap();
     let d = run.diverged.clone().expect("the weakened pair diverges");
     assert!(d.t > 1.0 && d.t < 4.0, "{d:?}");
     let who = d.device.clone().expect("a device is named");
@@ -73,7 +72,7 @@ fn a_line_trip_switches_the_line_out_and_the_ring_settles() {
     let spec = network_preset("net-ring").unwrap();
     let opts = SimOptions::from_spec(&spec);
     assert_eq!(opts.disturbance, Disturbance::Trip { line: "L31".into() });
-    let run = simulate_network(&spec, &opts).unwrap();
+    let run = simulate(&spec, &opts).unwrap();
     assert!(run.diverged.is_none());
     let k = run.post_system.lines.iter().position(|l| l.name == "L31").unwrap();
     let o = run.post_system.lines[k].offset;
@@ -120,10 +119,10 @@ fn one_disturbance_type_each_system_takes_what_applies_and_names_what_does_not()
     let mut nopts = SimOptions::from_spec(&spec);
     nopts.t_end = 1.2;
     for d in [Disturbance::PowerStep { dp_pu: 0.1 }, Disturbance::VoltageStep { dv_pu: 0.01 }] {
-        let e = simulate_network(&spec, &SimOptions { disturbance: d.clone(), ..nopts.clone() }).unwrap_err();
+        let e = simulate(&spec, &SimOptions { disturbance: d.clone(), ..nopts.clone() }).unwrap_err();
         assert!(matches!(e, SimError::NotApplicable { system: "a network", .. }), "{d:?}: {e}");
     }
-    assert!(simulate_network(&spec, &SimOptions { disturbance: Disturbance::grid_step(0.2), ..nopts }).is_ok());
+    assert!(simulate(&spec, &SimOptions { disturbance: Disturbance::grid_step(0.2), ..nopts }).is_ok());
 }
 
 #[test]
@@ -135,7 +134,7 @@ fn the_one_report_reads_the_single_device_as_its_one_device_network() {
     let opts = SimOptions::from_scenario(&sc);
     let single = simulate(&Params::from_scenario(&sc).unwrap(), &opts).unwrap();
     let spec = NetworkSpec::from_single(&sc);
-    let net = simulate_network(&spec, &SimOptions::from_spec(&spec)).unwrap();
+    let net = simulate(&spec, &SimOptions::from_spec(&spec)).unwrap();
     let (rs, rn) = (analyse(&single, &opts), analyse(&net, &SimOptions::from_spec(&spec)));
     assert_eq!(rs.disturbance, rn.disturbance);
     assert_eq!(rs.oscillations.len(), 1);

@@ -94,7 +94,6 @@ fn the_single_device_and_its_one_device_network_give_the_same_linearisation() {
 
 #[test]
 fn a_diverging_single_device_run_names_its_device_as_its_one_device_network_run_does() {
-    use hvc::analysis::timedomain::network::simulate_network;
     use hvc::analysis::timedomain::{simulate, SimOptions};
     // P = 0.5 pu is beyond the transfer limit of Zg = 1.5 pu: loss of
     // synchronism after the grid step.
@@ -103,7 +102,7 @@ fn a_diverging_single_device_run_names_its_device_as_its_one_device_network_run_
     sc.step.zg_to = 1.5;
     let single = simulate(&Params::from_scenario(&sc).unwrap(), &SimOptions::from_scenario(&sc)).unwrap();
     let spec = NetworkSpec::from_single(&sc);
-    let net = simulate_network(&spec, &SimOptions::from_spec(&spec)).unwrap();
+    let net = simulate(&spec, &SimOptions::from_spec(&spec)).unwrap();
     assert_eq!(single.devices, net.devices);
     let (ds, dn) = (single.diverged.expect("single diverges"), net.diverged.expect("network diverges"));
     assert_eq!(ds.device.as_deref(), Some("inv"));

@@ -8,8 +8,7 @@ use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::modal::modes;
 use hvc::analysis::network::modal::linearise_network;
 use hvc::analysis::network::port::cut_at_bus;
-use hvc::analysis::timedomain::network::simulate_network;
-use hvc::analysis::timedomain::{Disturbance, SimOptions};
+use hvc::analysis::timedomain::{simulate, Disturbance, SimOptions};
 use hvc::model::network::NetworkSpec;
 use proptest::prelude::*;
 
@@ -117,7 +116,7 @@ proptest! {
                 }
                 let mut opts = SimOptions::from_spec(&spec);
                 opts.dt_out = 1e-3;
-                if let Ok(run) = simulate_network(&spec, &opts) {
+                if let Ok(run) = simulate(&spec, &opts) {
                     prop_assert!(run.samples.iter().all(|s| s.devices.iter().all(|d| d.p.is_finite())));
                 }
             }
@@ -142,6 +141,6 @@ proptest! {
         o.disturbance = Disturbance::Param { path: known[pick].to_string(), to: value };
         o.t_end = 0.02;
         o.t_step = 0.01;
-        let _ = simulate_network(&spec, &o);
+        let _ = simulate(&spec, &o);
     }
 }

@@ -130,9 +130,8 @@ struct AtPcc {
 
 impl AtPcc {
     fn summary(zg: f64, params: &Params, n: usize) -> Value {
-        let eig = closed_loop_eigenvalues(params)
-            .map(|e| e.iter().filter(|l| l.re > 0.0).count())
-            .map_err(|e| e.to_string());
+        let eig =
+            closed_loop_eigenvalues(params).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
         let g = gnc(params, n).map_err(|e| e.to_string());
         let (eig_json, gnc_json) = verdicts_json(&eig, &g);
         let agree = match (&eig, &g) {

@@ -7,8 +7,9 @@
 //! [`SimOutput`] says how each kind of system is written.
 
 use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::timedomain::network::simulate_network;
-use crate::analysis::timedomain::{analyse, simulate, Disturbance, SimError, SimOptions, SimReport, SimRun, Simulated};
+use crate::analysis::timedomain::{
+    analyse, simulate, Disturbance, SimError, SimInput, SimOptions, SimReport, SimRun, Simulated,
+};
 use crate::csv::samples_to_csv;
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkSpec, NetworkSystem};
@@ -47,11 +48,11 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     match super::input::load_network(&args, network_only)? {
         Some(spec) => {
             let (spec, opts) = network_setup(spec, &args)?;
-            report(simulate_network(&spec, &opts), &opts, &args, json!({"network": true}))
+            answer(&spec, &opts, &args, json!({"network": true}))
         }
         None => {
             let (mode, params, opts) = single_setup(&args)?;
-            report(simulate(&params, &opts), &opts, &args, json!({"mode": mode}))
+            answer(&params, &opts, &args, json!({"mode": mode}))
         }
     }
 }
@@ -141,21 +142,19 @@ fn grid_and_tolerance(args: &Args, opts: &mut SimOptions) -> Result<(), CliError
     Ok(())
 }
 
-/// The run read and written: the CSV on `--csv`, the JSON of `S` with
-/// `head`'s keys.
-fn report<S: SimOutput>(
-    run: Result<SimRun<S>, SimError>,
-    opts: &SimOptions,
-    args: &Args,
-    head: Value,
-) -> Result<Value, CliError> {
-    let run = run?;
+/// The one run of any input, read and written: the CSV on `--csv`, the
+/// JSON of its system with `head`'s keys.
+fn answer<I: SimInput>(input: &I, opts: &SimOptions, args: &Args, head: Value) -> Result<Value, CliError>
+where
+    I::System: SimOutput,
+{
+    let run = simulate(input, opts)?;
     let rep = analyse(&run, opts);
     let csv = args.get("csv");
     if let Some(path) = csv {
-        std::fs::write(path, S::csv(&run)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
+        std::fs::write(path, I::System::csv(&run)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
     }
-    let mut out = S::json(&run, &rep, opts, csv);
+    let mut out = I::System::json(&run, &rep, opts, csv);
     if let (Value::Object(o), Value::Object(h)) = (&mut out, head) {
         o.extend(h);
     }

@@ -27,7 +27,6 @@ use super::design::{MapRequest, MapSlice, RobustRequest};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
 use crate::analysis::sweep::relative_tol;
-use crate::analysis::timedomain::network::simulate_network;
 use crate::analysis::timedomain::{analyse, simulate, Sample, SimOptions, SimReport, SimRun};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
@@ -535,7 +534,7 @@ pub struct NetTdResult {
 fn net_td(spec_json: &str) -> Outcome<(NetTdHead, Vec<f64>)> {
     let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
     let opts = SimOptions::from_spec(&spec);
-    let run = simulate_network(&spec, &opts).map_err(|e| e.to_string())?;
+    let run = simulate(&spec, &opts).map_err(|e| e.to_string())?;
     let rep = analyse(&run, &opts);
     let nd = run.devices.len();
     let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));

@@ -12,10 +12,10 @@
 //! Rosenbrock-W). The integration restarts at the switch, so the
 //! discontinuity in `f` is never stepped across. One loop
 //! (`run_phases`), one [`SimRun`], one [`SimReport`] for both kinds of
-//! system; what differs (samples, limits, the equilibrium after) is
-//! [`Simulated`]. The single device keeps its own system underneath
-//! ([`single::simulate`]): its run costs less than its one-device
-//! network's.
+//! system, one [`simulate`] for whatever [`SimInput`] builds it; what
+//! differs (samples, limits, the equilibrium after) is [`Simulated`]. The
+//! single device keeps its own system underneath (`single.rs`): its run
+//! costs less than its one-device network's.
 //!
 //! [`InverterSystem`]: crate::model::system::InverterSystem
 
@@ -35,12 +35,26 @@ pub use disturbance::{post_disturbance_system, Disturbance, GRID_STEP_PATH};
 pub use divergence::{Divergence, DivergenceReason, Limits};
 pub use error::SimError;
 pub use report::{analyse, linear_prediction, DeviceOscillation, LinearPrediction, SimReport};
-pub(crate) use run::check_options;
-pub use run::{SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
+use run::check_options;
+pub use run::{SimInput, SimOptions, SimRun, Simulated, Start, DEFAULT_DT_OUT, DEFAULT_TOL};
 pub use sample::{sample, Sample};
-pub use single::simulate;
 
 use super::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
+
+/// Runs a system from its operating point through `opts.disturbance` at
+/// `opts.t_step`: the single device from its [`Params`] (its own system,
+/// the fast path), a network from its [`NetworkSpec`]. Bad settings, a
+/// disturbance the system cannot take and a missing operating point are
+/// errors; a run that diverges is not: it returns the samples up to the
+/// divergence and the record of when, where and why.
+///
+/// [`Params`]: crate::model::Params
+/// [`NetworkSpec`]: crate::model::network::NetworkSpec
+pub fn simulate<I: SimInput>(input: &I, opts: &SimOptions) -> Result<SimRun<I::System>, SimError> {
+    check_options(opts)?;
+    let Start { pre, x0, before, post } = input.start(&opts.disturbance)?;
+    run_phases(pre, post, x0, before, opts)
+}
 
 /// The run both kinds of system share: from `x0` (an equilibrium of
 /// `sys0`, whose operating point is `before`) with `sys0` up to `t_step`,

@@ -7,9 +7,8 @@
 // `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{
-    Disturbance, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL,
-};
+use super::run::{SimInput, Start};
+use super::{Disturbance, DivergenceReason, Limits, SimError, SimOptions, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::linearise::jacobian;
@@ -213,16 +212,17 @@ pub fn post_disturbance_network(
     Ok(post)
 }
 
-/// Runs a network from its operating point through `opts.disturbance` at
-/// `opts.t_step`. A diverging run is a result (samples to the divergence,
-/// and where and why); bad settings, a disturbance a network cannot take
-/// and a missing operating point are errors.
-pub fn simulate_network(spec: &NetworkSpec, opts: &SimOptions) -> Result<SimRun<NetworkSystem>, SimError> {
-    super::check_options(opts)?;
-    let np = NetworkParams::from_spec(spec)?;
-    let (sys0, x0, before) = solve_network(&np)?;
-    let sys1 = post_disturbance_network(spec, &sys0, &opts.disturbance)?;
-    super::run_phases(sys0, sys1, x0, before, opts)
+/// A network's run starts from its scenario; the disturbances it takes are
+/// a step of any parameter path and a line trip.
+impl SimInput for NetworkSpec {
+    type System = NetworkSystem;
+
+    fn start(&self, d: &Disturbance) -> Result<Start<NetworkSystem>, SimError> {
+        let np = NetworkParams::from_spec(self)?;
+        let (pre, x0, before) = solve_network(&np)?;
+        let post = post_disturbance_network(self, &pre, d)?;
+        Ok(Start { pre, x0, before, post })
+    }
 }
 
 /// A new equilibrium of a network system near `guess` (references frozen),

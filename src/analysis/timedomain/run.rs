@@ -98,6 +98,36 @@ pub trait Simulated: SmallSignalSystem {
     fn switch_state(&self, _y: &mut [f64]) {}
 }
 
+/// What a run starts from: the parameters of a system ([`Params`] for the
+/// single device, [`NetworkSpec`] for a network), which build it at its
+/// operating point and after a disturbance.
+///
+/// [`Params`]: crate::model::Params
+/// [`NetworkSpec`]: crate::model::network::NetworkSpec
+pub trait SimInput {
+    /// The system these parameters build.
+    type System: Simulated;
+
+    /// The system at its operating point and the system after `d`, or why
+    /// there is none (no operating point, a bad or inapplicable
+    /// disturbance).
+    fn start(&self, d: &Disturbance) -> Result<Start<Self::System>, SimError>;
+}
+
+/// Where a run starts: the system before the disturbance at its operating
+/// point, and the system after it.
+#[derive(Clone, Debug)]
+pub struct Start<S: Simulated> {
+    /// The system before the disturbance.
+    pub pre: S,
+    /// Its equilibrium state.
+    pub x0: Vec<f64>,
+    /// Its operating point.
+    pub before: S::OperatingPoint,
+    /// The system after the disturbance.
+    pub post: S,
+}
+
 /// A finished run of a single device (the default) or a network.
 #[derive(Clone, Debug)]
 pub struct SimRun<S: Simulated = InverterSystem> {

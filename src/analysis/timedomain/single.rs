@@ -1,12 +1,13 @@
-//! The single device in the time domain: its run from its operating point
-//! (the fast path: [`InverterSystem`] rather than its one-device network,
-//! same samples to 1e-9 pu, `tests/network_time_domain.rs`) and what the
-//! generic run and report read of it.
+//! The single device in the time domain: where its run starts (the fast
+//! path: [`InverterSystem`] rather than its one-device network, same
+//! samples to 1e-9 pu, `tests/network_time_domain.rs`) and what the generic
+//! run and report read of it.
 
 use super::disturbance::post_disturbance_system;
+use super::disturbance::Disturbance;
 use super::divergence::{DivergenceReason, Limits};
 use super::error::SimError;
-use super::run::{check_options, SimOptions, SimRun, Simulated};
+use super::run::{SimInput, Simulated, Start};
 use super::sample::{sample, Sample};
 use crate::analysis::equilibrium::{describe_equilibrium, find_equilibrium};
 use crate::analysis::error::AnalysisError;
@@ -17,15 +18,16 @@ use crate::model::params::Params;
 use crate::model::system::InverterSystem;
 use num_complex::Complex64;
 
-/// Runs `params` (from its operating point) through `opts.disturbance` at
-/// `opts.t_step`. Bad settings, a disturbance the single device cannot take
-/// and a missing operating point are errors; a run that diverges is not: it
-/// returns the samples up to the divergence and the record of when and why.
-pub fn simulate(params: &Params, opts: &SimOptions) -> Result<SimRun, SimError> {
-    check_options(opts)?;
-    let (sys0, x0, before) = solve(params)?;
-    let sys1 = post_disturbance_system(params, &sys0, &before, &opts.disturbance)?;
-    super::run_phases(sys0, sys1, x0, before, opts)
+/// The single device's run starts from its parameters; the disturbances it
+/// takes are its grid step and the P, Q, V reference steps.
+impl SimInput for Params {
+    type System = InverterSystem;
+
+    fn start(&self, d: &Disturbance) -> Result<Start<InverterSystem>, SimError> {
+        let (pre, x0, before) = solve(self)?;
+        let post = post_disturbance_system(self, &pre, &before, d)?;
+        Ok(Start { pre, x0, before, post })
+    }
 }
 
 impl Simulated for InverterSystem {
