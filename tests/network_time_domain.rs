@@ -146,6 +146,6 @@ fn the_one_report_reads_the_single_device_as_its_one_device_network() {
     }
     let p_after = rn.after.as_ref().unwrap().devices[0].terminal.p;
     assert!((rs.after.as_ref().unwrap().p - p_after).abs() < 1e-9);
-    let (ds, dn) = (rs.oscillation().dominant.unwrap(), rn.oscillation().dominant.unwrap());
+    let (ds, dn) = (rs.oscillation().dominant.unwrap(), rn.oscillations[0].oscillation.dominant.unwrap());
     assert!((ds.freq_hz - dn.freq_hz).abs() < 1e-6 * ds.freq_hz, "{ds:?} vs {dn:?}");
 }

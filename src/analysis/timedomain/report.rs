@@ -87,8 +87,9 @@ pub struct SimReport<S: Simulated = InverterSystem> {
     pub stats: Stats,
 }
 
-impl<S: Simulated> SimReport<S> {
-    /// The first device's oscillation: the single device's own.
+impl SimReport<InverterSystem> {
+    /// The single device's oscillation (its report holds exactly one, of
+    /// device `inv`).
     pub fn oscillation(&self) -> &OscillationReport {
         &self.oscillations[0].oscillation
     }
