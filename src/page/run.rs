@@ -9,7 +9,6 @@
 //! ([`SAMPLE_F64`] numbers per sample), a network's run `t` and per device
 //! `p, q, |v|, omega`.
 
-use crate::analysis::timedomain::network::{analyse_network, simulate_network};
 use crate::analysis::timedomain::{analyse, simulate, Divergence, Sample, SimOptions};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
@@ -124,7 +123,7 @@ pub fn run_scenario(sc: &Scenario) -> Result<(TdHead, Vec<f64>), String> {
     }
     let note = TdNote {
         diverged: run.diverged.as_ref().map(Stopped::from),
-        dominant: vec![rep.oscillation.dominant.as_ref().map(|d| Oscillation {
+        dominant: vec![rep.oscillation().dominant.as_ref().map(|d| Oscillation {
             freq_hz: d.freq_hz,
             grows: d.grows,
             sigma: d.sigma,
@@ -140,8 +139,8 @@ pub fn run_scenario(sc: &Scenario) -> Result<(TdHead, Vec<f64>), String> {
 pub fn run_network(spec_json: &str) -> Result<(TdHead, Vec<f64>), String> {
     let spec = NetworkSpec::from_json(spec_json).map_err(|e| e.to_string())?;
     let opts = SimOptions::from_spec(&spec);
-    let run = simulate_network(&spec, &opts).map_err(|e| e.to_string())?;
-    let rep = analyse_network(&run, &opts);
+    let run = simulate(&spec, &opts).map_err(|e| e.to_string())?;
+    let rep = analyse(&run, &opts);
     let nd = run.devices.len();
     let mut d = Vec::with_capacity(1 + run.samples.len() * (1 + 4 * nd));
     d.push(nd as f64);
@@ -168,7 +167,7 @@ pub fn run_network(spec_json: &str) -> Result<(TdHead, Vec<f64>), String> {
     let note = TdNote {
         diverged: run.diverged.as_ref().map(Stopped::from),
         dominant,
-        linear: rep.linear_stable.map(|s| (None, s)),
+        linear: rep.linear.as_ref().map(|l| (None, l.stable)),
         after_error: rep.after_error.clone(),
     };
     Ok((TdHead { devices: run.devices.clone(), layout: TdLayout::PerDevice, note }, d))

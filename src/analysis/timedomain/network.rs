@@ -7,15 +7,12 @@
 // `!(x > 0.0)` is meant: it rejects NaN as well as the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{
-    Divergence, DivergenceReason, Limits, SimError, SimOptions, SimRun, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL,
-};
+use super::run::{SimInput, Start};
+use super::{Disturbance, DivergenceReason, Limits, SimError, SimOptions, Simulated, DEFAULT_DT_OUT, DEFAULT_TOL};
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
-use crate::analysis::integrator::{integrate, Flow, IntegratorError, IntegratorOptions, Stats};
 use crate::analysis::linearise::jacobian;
-use crate::analysis::modal::{rightmost, scale_to_pu};
-use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::analysis::modal::scale_to_pu;
 use crate::model::device::DeviceLayout;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
@@ -27,27 +24,15 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::Serialize;
 
-/// What happens at the step of a network run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind")]
-pub enum NetDisturbance {
-    /// Nothing (the run must stay at its equilibrium).
-    None,
-    /// A parameter path moved to `to`.
-    Param { path: String, to: f64 },
-    /// A line switched out: its current drops to zero and stays there.
-    Trip { line: String },
-}
-
-impl SimOptions<NetDisturbance> {
+impl SimOptions {
     /// The scenario's `step` and `sim.T`, default output grid and tolerance.
-    pub fn from_spec(spec: &NetworkSpec) -> SimOptions<NetDisturbance> {
+    pub fn from_spec(spec: &NetworkSpec) -> SimOptions {
         let (t_step, disturbance) = match &spec.step {
-            None => (spec.sim.t, NetDisturbance::None),
+            None => (spec.sim.t, Disturbance::None),
             Some(st) => match (&st.param, st.to, &st.trip) {
-                (Some(p), Some(to), _) => (st.t, NetDisturbance::Param { path: network_path(p), to }),
-                (_, _, Some(l)) => (st.t, NetDisturbance::Trip { line: l.clone() }),
-                _ => (st.t, NetDisturbance::None),
+                (Some(p), Some(to), _) => (st.t, Disturbance::Param { path: network_path(p), to }),
+                (_, _, Some(l)) => (st.t, Disturbance::Trip { line: l.clone() }),
+                _ => (st.t, Disturbance::None),
             },
         };
         SimOptions {
@@ -83,6 +68,87 @@ pub struct DeviceSamples {
 
 impl Simulated for NetworkSystem {
     type Sample = DeviceSamples;
+
+    fn sample_time(s: &DeviceSamples) -> f64 {
+        s.t
+    }
+
+    fn sample_p(s: &DeviceSamples, k: usize) -> f64 {
+        s.devices[k].p
+    }
+
+    fn steady_p(op: &NetworkOperatingPoint, k: usize) -> f64 {
+        op.devices[k].terminal.p
+    }
+
+    fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, NetworkOperatingPoint), ModelError> {
+        let x = find_network_equilibrium(self, guess)?;
+        let (res, _) = network_residual(self, &x);
+        let op = describe(self, &x, 0.0, res);
+        Ok((x, op))
+    }
+
+    fn eigenvalues_at(&self, x: &[f64]) -> Result<Vec<Complex64>, AnalysisError> {
+        network_eigenvalues_at(self, x)
+    }
+
+    fn sample(&self, t: f64, x: &[f64]) -> DeviceSamples {
+        let (states, v) = self.device_states(x);
+        let devices = self
+            .devices
+            .iter()
+            .zip(&states)
+            .map(|(d, xd)| {
+                let (p, q, w) = d.sys.power_and_frequency(xd);
+                let b = &d.sys.params.base;
+                DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
+            })
+            .collect();
+        DeviceSamples { t, devices }
+    }
+
+    fn angles(&self, x: &[f64]) -> Vec<f64> {
+        self.devices.iter().map(|d| x[d.offset + d.sys.layout.delta]).collect()
+    }
+
+    fn beyond_limits(&self, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)> {
+        if !x.iter().all(|v| v.is_finite()) {
+            return Some((None, DivergenceReason::NonFinite));
+        }
+        let (states, v) = self.device_states(x);
+        for (k, (d, xd)) in self.devices.iter().zip(&states).enumerate() {
+            let l = &d.sys.layout;
+            let b = &d.sys.params.base;
+            let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
+            let il = xd[l.il].hypot(xd[l.il + 1]) / b.idq;
+            let igm = xd[d.n].hypot(xd[d.n + 1]) / b.idq;
+            let (_, _, w) = d.sys.power_and_frequency(xd);
+            let dw = w - b.w0;
+            let ddelta = xd[l.delta] - delta0[k];
+            let reason = if vm > lim.v_max_pu {
+                Some(DivergenceReason::Overvoltage { v_pu: vm })
+            } else if il > lim.i_max_pu || igm > lim.i_max_pu {
+                Some(DivergenceReason::Overcurrent { i_pu: il.max(igm), line: igm >= il })
+            } else if dw.abs() > lim.dw_max {
+                Some(DivergenceReason::FrequencyExcursion { dw })
+            } else if ddelta.abs() > lim.slip_max {
+                Some(DivergenceReason::PoleSlip { ddelta })
+            } else {
+                None
+            };
+            if let Some(r) = reason {
+                return Some((Some(d.name.clone()), r));
+            }
+        }
+        None
+    }
+
+    fn switch_state(&self, y: &mut [f64]) {
+        for l in self.lines.iter().filter(|l| !l.active) {
+            y[l.offset] = 0.0;
+            y[l.offset + 1] = 0.0;
+        }
+    }
 }
 
 /// The system after the disturbance: the same states, references frozen
@@ -90,12 +156,15 @@ impl Simulated for NetworkSystem {
 pub fn post_disturbance_network(
     spec: &NetworkSpec,
     pre: &NetworkSystem,
-    d: &NetDisturbance,
+    d: &Disturbance,
 ) -> Result<NetworkSystem, SimError> {
     let mut post = pre.clone();
     match d {
-        NetDisturbance::None => {}
-        NetDisturbance::Trip { line } => {
+        Disturbance::None => {}
+        Disturbance::PowerStep { .. } | Disturbance::ReactiveStep { .. } | Disturbance::VoltageStep { .. } => {
+            return Err(SimError::NotApplicable { disturbance: d.kind(), system: "a network" });
+        }
+        Disturbance::Trip { line } => {
             let l = post.lines.iter_mut().find(|l| &l.name == line).ok_or_else(|| {
                 SimError::Model(ModelError::network(
                     "step.trip",
@@ -104,7 +173,7 @@ pub fn post_disturbance_network(
             })?;
             l.active = false;
         }
-        NetDisturbance::Param { path, to } => {
+        Disturbance::Param { path, to } => {
             let new_spec = spec.with_param(path, *to).map_err(SimError::Model)?;
             let np = NetworkParams::from_spec(&new_spec)?;
             let same = np.devices.len() == pre.devices.len()
@@ -143,138 +212,17 @@ pub fn post_disturbance_network(
     Ok(post)
 }
 
-fn device_samples(sys: &NetworkSystem, x: &[f64]) -> Vec<DeviceSample> {
-    let (states, v) = sys.device_states(x);
-    sys.devices
-        .iter()
-        .zip(&states)
-        .map(|(d, xd)| {
-            let (p, q, w) = d.sys.power_and_frequency(xd);
-            let b = &d.sys.params.base;
-            DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
-        })
-        .collect()
-}
+/// A network's run starts from its scenario; the disturbances it takes are
+/// a step of any parameter path and a line trip.
+impl SimInput for NetworkSpec {
+    type System = NetworkSystem;
 
-/// The first device (in order) beyond a limit, and why.
-fn check(sys: &NetworkSystem, x: &[f64], delta0: &[f64], lim: &Limits) -> Option<(Option<String>, DivergenceReason)> {
-    if !x.iter().all(|v| v.is_finite()) {
-        return Some((None, DivergenceReason::NonFinite));
+    fn start(&self, d: &Disturbance) -> Result<Start<NetworkSystem>, SimError> {
+        let np = NetworkParams::from_spec(self)?;
+        let (pre, x0, before) = solve_network(&np)?;
+        let post = post_disturbance_network(self, &pre, d)?;
+        Ok(Start { pre, x0, before, post })
     }
-    let (states, v) = sys.device_states(x);
-    for (k, (d, xd)) in sys.devices.iter().zip(&states).enumerate() {
-        let l = &d.sys.layout;
-        let b = &d.sys.params.base;
-        let vm = v[d.bus][0].hypot(v[d.bus][1]) / b.vdq;
-        let il = xd[l.il].hypot(xd[l.il + 1]) / b.idq;
-        let igm = xd[d.n].hypot(xd[d.n + 1]) / b.idq;
-        let (_, _, w) = d.sys.power_and_frequency(xd);
-        let dw = w - b.w0;
-        let ddelta = xd[l.delta] - delta0[k];
-        let reason = if vm > lim.v_max_pu {
-            Some(DivergenceReason::Overvoltage { v_pu: vm })
-        } else if il > lim.i_max_pu || igm > lim.i_max_pu {
-            Some(DivergenceReason::Overcurrent { i_pu: il.max(igm), line: igm >= il })
-        } else if dw.abs() > lim.dw_max {
-            Some(DivergenceReason::FrequencyExcursion { dw })
-        } else if ddelta.abs() > lim.slip_max {
-            Some(DivergenceReason::PoleSlip { ddelta })
-        } else {
-            None
-        };
-        if let Some(r) = reason {
-            return Some((Some(d.name.clone()), r));
-        }
-    }
-    None
-}
-
-/// Runs a network from its operating point through `opts.disturbance` at
-/// `opts.t_step`. A diverging run is a result (samples to the divergence,
-/// and where and why); bad settings and a missing operating point are
-/// errors.
-pub fn simulate_network(
-    spec: &NetworkSpec,
-    opts: &SimOptions<NetDisturbance>,
-) -> Result<SimRun<NetworkSystem>, SimError> {
-    super::check_options(opts)?;
-    let np = NetworkParams::from_spec(spec)?;
-    let (sys0, x0, before) = solve_network(&np)?;
-    let sys1 = post_disturbance_network(spec, &sys0, &opts.disturbance)?;
-    let iopts = IntegratorOptions::with_scales(opts.tol, &sys0.scales);
-    let n_out = (opts.t_end / opts.dt_out + 1e-9).floor() as usize + 1;
-    let delta0: Vec<f64> = sys0.devices.iter().map(|d| x0[d.offset + d.sys.layout.delta]).collect();
-    let mut samples = Vec::with_capacity(n_out);
-    samples.push(DeviceSamples { t: 0.0, devices: device_samples(&sys0, &x0) });
-    let mut diverged: Option<Divergence> = None;
-    let mut stats = Stats::default();
-    let mut y = x0.clone();
-    let mut t = 0.0;
-    let mut t_last = 0.0;
-    let mut next_k = 1;
-    let mut buf = vec![0.0; x0.len()];
-    let t_switch = opts.t_step.min(opts.t_end);
-    for (phase, t_to) in [(0, t_switch), (1, opts.t_end)] {
-        if t_to <= t || diverged.is_some() {
-            continue;
-        }
-        let sys = if phase == 0 { &sys0 } else { &sys1 };
-        if phase == 1 {
-            // A tripped line's current drops to zero at the switch.
-            for l in sys.lines.iter().filter(|l| !l.active) {
-                y[l.offset] = 0.0;
-                y[l.offset + 1] = 0.0;
-            }
-        }
-        let eps = 1e-9 * opts.dt_out;
-        let result = integrate(sys, t, &y, t_to, &iopts, |r| {
-            while next_k < n_out {
-                let tk = next_k as f64 * opts.dt_out;
-                if tk > r.t1 + eps {
-                    break;
-                }
-                r.interpolate(tk, &mut buf);
-                samples.push(DeviceSamples { t: tk, devices: device_samples(sys, &buf) });
-                next_k += 1;
-            }
-            t_last = r.t1;
-            match check(sys, r.y1, &delta0, &opts.limits) {
-                Some((device, reason)) => {
-                    diverged = Some(Divergence { t: r.t1, device, reason });
-                    Flow::Stop
-                }
-                None => Flow::Continue,
-            }
-        });
-        match result {
-            Ok(out) => {
-                stats += out.stats;
-                y = out.y;
-                t = out.t;
-            }
-            Err(e) => {
-                let (te, reason) = match e {
-                    IntegratorError::StepSizeCollapse { h, t } => (t, DivergenceReason::StepSizeCollapse { h }),
-                    IntegratorError::StepLimit { t, .. } => (t, DivergenceReason::StepLimit),
-                    IntegratorError::NonFiniteStart => (t_last, DivergenceReason::NonFinite),
-                    IntegratorError::BadOption { .. } => return Err(SimError::Integrator(e)),
-                };
-                diverged = Some(Divergence { t: te, device: None, reason });
-            }
-        }
-    }
-    Ok(SimRun {
-        devices: sys0.devices.iter().map(|d| d.name.clone()).collect(),
-        samples,
-        diverged,
-        before,
-        pre_system: sys0,
-        post_system: sys1,
-        x_end: y,
-        x0,
-        t_last,
-        stats,
-    })
 }
 
 /// A new equilibrium of a network system near `guess` (references frozen),
@@ -306,75 +254,4 @@ pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Comp
     let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
     let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);
     Ok(crate::analysis::eigen::eigenvalues(&ar)?)
-}
-
-/// The dominant oscillation of one device's P after the step.
-#[derive(Clone, Debug, Serialize)]
-pub struct DeviceOscillation {
-    pub device: String,
-    pub oscillation: OscillationReport,
-}
-
-/// Everything read from a network run.
-#[derive(Clone, Debug, Serialize)]
-pub struct NetSimReport {
-    pub disturbance: NetDisturbance,
-    /// s.
-    pub t_step: f64,
-    pub before: NetworkOperatingPoint,
-    /// The equilibrium after the step, if Newton finds one.
-    pub after: Option<NetworkOperatingPoint>,
-    pub after_error: Option<String>,
-    /// Rightmost eigenvalue there, `[re, im]` 1/s.
-    pub linear_rightmost: Option<[f64; 2]>,
-    /// Whether every eigenvalue there is in the left half plane.
-    pub linear_stable: Option<bool>,
-    /// Per device, the dominant oscillation of its P after the step.
-    pub oscillations: Vec<DeviceOscillation>,
-    pub diverged: Option<Divergence>,
-    pub stats: Stats,
-}
-
-/// Reads a finished network run (see [`NetSimReport`]); the window starts
-/// 50 ms after the step, as for a single device.
-pub fn analyse_network(run: &SimRun<NetworkSystem>, opts: &SimOptions<NetDisturbance>) -> NetSimReport {
-    let (after, after_error, lin) = match find_network_equilibrium(&run.post_system, &run.x0) {
-        Ok(x) => {
-            let (res, _) = network_residual(&run.post_system, &x);
-            let eig = network_eigenvalues_at(&run.post_system, &x).ok();
-            (Some(describe(&run.post_system, &x, 0.0, res)), None, eig)
-        }
-        Err(e) => (None, Some(e.to_string()), None),
-    };
-    let t_last = run.samples.last().map_or(0.0, |s| s.t);
-    let skip = (0.25 * (t_last - opts.t_step)).clamp(0.0, 0.05);
-    let t_from = opts.t_step + skip;
-    let win: Vec<&DeviceSamples> = run.samples.iter().filter(|s| s.t >= t_from - 1e-12).collect();
-    let t0 = win.first().map_or(t_from, |s| s.t);
-    let oscillations = run
-        .devices
-        .iter()
-        .enumerate()
-        .map(|(k, name)| {
-            let y: Vec<f64> = win.iter().map(|s| s.devices[k].p).collect();
-            let base = after.as_ref().map(|a| a.devices[k].terminal.p);
-            DeviceOscillation {
-                device: name.clone(),
-                oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2),
-            }
-        })
-        .collect();
-    let r = lin.as_ref().and_then(|e| rightmost(e));
-    NetSimReport {
-        disturbance: opts.disturbance.clone(),
-        t_step: opts.t_step,
-        before: run.before.clone(),
-        after,
-        after_error,
-        linear_rightmost: r.map(|l| [l.re, l.im]),
-        linear_stable: lin.map(|e| e.iter().all(|l| l.re < 0.0)),
-        oscillations,
-        diverged: run.diverged.clone(),
-        stats: run.stats,
-    }
 }
