@@ -13,8 +13,12 @@
 //! Each kind implements [`Apparatus`]; [`Machine`] is the one type the
 //! network holds.
 
+mod gfl;
+mod gfm;
 mod sg;
 
+pub use gfl::{Gfl, GflParams};
+pub use gfm::{Gfm, GfmParams};
 pub use sg::{Sg, SgParams};
 
 use crate::model::scalar::Scalar;
@@ -61,7 +65,12 @@ pub(crate) fn rotate<T: Scalar>(x: [T; 2], a: T) -> [T; 2] {
 /// Any SimplusGT apparatus.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Machine {
+    /// Synchronous machine (Type 0).
     Sg(Sg),
+    /// Droop grid-forming inverter with an LCL filter (Type 20).
+    Gfm(Gfm),
+    /// Grid-following inverter with a DC link (Type 10).
+    Gfl(Gfl),
 }
 
 impl Machine {
@@ -69,6 +78,8 @@ impl Machine {
     pub fn names(&self) -> &'static [&'static str] {
         match self {
             Machine::Sg(m) => m.names(),
+            Machine::Gfm(m) => m.names(),
+            Machine::Gfl(m) => m.names(),
         }
     }
 
@@ -82,6 +93,8 @@ impl Machine {
     pub fn rhs<T: Scalar>(&self, x: &[T], v: [T; 2], dx: &mut [T]) {
         match self {
             Machine::Sg(m) => m.rhs(x, v, dx),
+            Machine::Gfm(m) => m.rhs(x, v, dx),
+            Machine::Gfl(m) => m.rhs(x, v, dx),
         }
     }
 
@@ -90,6 +103,8 @@ impl Machine {
     pub fn current<T: Scalar>(&self, x: &[T]) -> [T; 2] {
         match self {
             Machine::Sg(m) => m.current(x),
+            Machine::Gfm(m) => m.current(x),
+            Machine::Gfl(m) => m.current(x),
         }
     }
 
@@ -97,6 +112,8 @@ impl Machine {
     pub fn angle(&self) -> usize {
         match self {
             Machine::Sg(m) => m.angle(),
+            Machine::Gfm(m) => m.angle(),
+            Machine::Gfl(m) => m.angle(),
         }
     }
 
@@ -104,6 +121,8 @@ impl Machine {
     pub fn frequency(&self, x: &[f64]) -> f64 {
         match self {
             Machine::Sg(m) => m.frequency(x),
+            Machine::Gfm(m) => m.frequency(x),
+            Machine::Gfl(m) => m.frequency(x),
         }
     }
 
@@ -111,6 +130,8 @@ impl Machine {
     pub fn scales(&self) -> Vec<f64> {
         match self {
             Machine::Sg(m) => m.scales(),
+            Machine::Gfm(m) => m.scales(),
+            Machine::Gfl(m) => m.scales(),
         }
     }
 }
