@@ -3,15 +3,16 @@
 //! each is stable fed by a stiff source at the default case's operating
 //! points, and each is blind to the choice of the global frame's angle.
 
+mod common;
+
+use common::{StiffSource, SHUNT, W0};
 use hvc::analysis::eigen::eigenvalues;
 use hvc::analysis::linearise::{jacobian, jacobian_central_difference};
 use hvc::analysis::modal::scale_to_pu;
 use hvc::model::apparatus::{Apparatus, Gfl, GflParams, Gfm, GfmParams, Machine, Sg, SgParams};
-use hvc::model::{Dynamics, Scalar};
+use hvc::model::Dynamics;
 use num_complex::Complex64;
 use std::f64::consts::PI;
-
-const W0: f64 = 2.0 * PI * 50.0;
 
 /// A small series RL between the stiff source and the bus, pu.
 const Z_SMALL: Complex64 = Complex64::new(0.002, 0.02);
@@ -78,56 +79,6 @@ fn state_counts_add_up_to_the_default_case() {
     assert_eq!(2 * n[0] + n[1] + n[2] + 8 + 8, 45);
 }
 
-/// An apparatus at a shunt bus `G || C` fed from a stiff source `E` behind
-/// a small series RL (global frame at `W0`, pu). States: the apparatus's,
-/// then the bus voltage, then the source current.
-struct StiffSource {
-    m: Machine,
-    e: [f64; 2],
-    r: f64,
-    x: f64,
-    g: f64,
-    b: f64,
-}
-
-impl StiffSource {
-    /// The source and the whole state that put the apparatus at `(v, i)`.
-    fn at(m: Machine, xm: Vec<f64>, v: Complex64, i: Complex64, z: Complex64) -> (StiffSource, Vec<f64>) {
-        let (r, x, g, b) = (z.re, z.im, 0.75, 1e-3);
-        let i_src = i + Complex64::new(g, b) * v;
-        let e = v + Complex64::new(r, x) * i_src;
-        let mut x0 = xm;
-        x0.extend([v.re, v.im, i_src.re, i_src.im]);
-        (StiffSource { m, e: [e.re, e.im], r, x, g, b }, x0)
-    }
-
-    fn scales(&self) -> Vec<f64> {
-        let mut s = self.m.scales();
-        s.extend([1.0; 4]);
-        s
-    }
-}
-
-impl Dynamics for StiffSource {
-    fn dim(&self) -> usize {
-        self.m.n() + 4
-    }
-
-    fn rhs<T: Scalar>(&self, x: &[T], dx: &mut [T]) {
-        let n = self.m.n();
-        let v = [x[n], x[n + 1]];
-        let is = [x[n + 2], x[n + 3]];
-        self.m.rhs(&x[..n], v, &mut dx[..n]);
-        let im = self.m.current(&x[..n]);
-        let c = self.b / W0;
-        dx[n] = (is[0] - im[0] - v[0] * self.g + v[1] * self.b) / c;
-        dx[n + 1] = (is[1] - im[1] - v[1] * self.g - v[0] * self.b) / c;
-        let l = self.x / W0;
-        dx[n + 2] = (-v[0] + self.e[0] - is[0] * self.r + is[1] * self.x) / l;
-        dx[n + 3] = (-v[1] + self.e[1] - is[1] * self.r - is[0] * self.x) / l;
-    }
-}
-
 /// At the default case's operating points (MODEL.md section 13: the GFM
 /// at bus 3 generating 0.5 at V 1, the GFL at bus 4 generating 0.5 and
 /// absorbing 0.2 of reactive power, each machine generating 0.5), behind
@@ -148,7 +99,7 @@ fn each_apparatus_on_a_stiff_source_is_stable_at_the_default_case_points() {
         for &(kind, (v, i)) in &cases {
             let (m, xm) = machines(v, i).swap_remove(kind);
             let names = m.names();
-            let (sys, x0) = StiffSource::at(m, xm, v, i, z);
+            let (sys, x0) = StiffSource::at(m, xm, v, i, z, SHUNT);
             let mut dx = vec![0.0; sys.dim()];
             sys.rhs(&x0, &mut dx);
             assert!(worst(&dx) < 1e-8, "{names:?}: not at rest, {:e}", worst(&dx));
@@ -167,7 +118,7 @@ fn complex_step_jacobian_matches_central_differences() {
     let (v, i) = op(1.0, 20.0, 0.5, -0.2);
     for (m, xm) in machines(v, i) {
         let names = m.names();
-        let (sys, x0) = StiffSource::at(m, xm, v, i, Z_SMALL);
+        let (sys, x0) = StiffSource::at(m, xm, v, i, Z_SMALL, SHUNT);
         let a = jacobian(&sys, &x0);
         let b = jacobian_central_difference(&sys, &x0, 1e-7);
         let scale = a.iter().fold(0.0f64, |s, x| s.max(x.abs()));

@@ -4,6 +4,7 @@
 //! of a device at its PCC and of the rest of the system seen from a bus,
 //! the GNC verdict at a bus.
 
+pub mod bus_admittance;
 pub mod modal;
 pub mod port;
 
