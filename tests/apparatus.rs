@@ -184,3 +184,49 @@ fn converter_params_read_under_simplus_names() {
     assert!(serde_json::from_str::<GfmParams>(r#"{"Dx": 1}"#).is_err());
     assert!(serde_json::from_str::<GflParams>(r#"{"ftau": 300}"#).is_err());
 }
+
+/// SimplusGT's default 4-bus case built from these apparatus (the test
+/// harness of `common::four_bus`) has the poles of SimplusGT's Figure 100:
+/// every zoom-panel pole within 0.5 Hz of an eigenvalue and every
+/// eigenvalue in the panel within 0.5 Hz of a pole; the global panel's
+/// shunt poles (-3.75e6, -3.0e6 twice, -2.05e5 Hz, within 1 %) and the
+/// GFM's LCL resonances (+-2079, +-2182 Hz, within the panel's 4.7 Hz a
+/// pixel); 45 states, one eigenvalue at 0 (the common rotation).
+#[test]
+fn the_default_case_of_these_apparatus_has_simplus_figure_100_poles() {
+    let (sys, x0) = common::four_bus::default_case();
+    assert_eq!(sys.dim(), 45);
+    let a = scale_to_pu(&jacobian(&sys, &x0), &sys.scales);
+    let hz: Vec<Complex64> = eigenvalues(&a).unwrap().iter().map(|l| l / (2.0 * PI)).collect();
+    let text = std::fs::read_to_string("/work/shared/reference/simplus-4bus/poles_figure100.csv").unwrap();
+    let mut zoom = vec![];
+    let mut global = vec![];
+    for l in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        let p = Complex64::new(f[0].parse().unwrap(), f[1].parse().unwrap());
+        if f[2].starts_with("GLOBAL") {
+            global.push(p);
+        } else {
+            zoom.push(p);
+        }
+    }
+    let nearest = |p: Complex64, set: &[Complex64]| set.iter().map(|q| (q - p).norm()).fold(f64::INFINITY, f64::min);
+    for p in &zoom {
+        assert!(nearest(*p, &hz) < 0.5, "figure pole {p} Hz: nearest eigenvalue {:.3} Hz away", nearest(*p, &hz));
+    }
+    let inside: Vec<Complex64> =
+        hz.iter().copied().filter(|l| (-80.0..=20.0).contains(&l.re) && l.im.abs() <= 150.0).collect();
+    for l in &inside {
+        assert!(nearest(*l, &zoom) < 0.5, "eigenvalue {l} Hz: nearest figure pole {:.3} Hz away", nearest(*l, &zoom));
+    }
+    assert_eq!(hz.iter().filter(|l| l.norm() < 1e-6).count(), 1, "one reference mode");
+    for re in [-3.747e6, -3.0e6, -3.0e6, -2.055e5] {
+        let n = hz.iter().filter(|l| (l.re / re - 1.0).abs() < 0.01 && l.im > 0.0).count();
+        assert!(n >= 1, "no shunt pole near {re} Hz");
+    }
+    assert_eq!(hz.iter().filter(|l| (l.re / -3.0e6 - 1.0).abs() < 0.01 && l.im > 0.0).count(), 2);
+    for im in [2079.4, 2182.2] {
+        let n = hz.iter().filter(|l| (l.im - im).abs() < 4.7 && l.re.abs() < 7e3).count();
+        assert_eq!(n, 1, "the GFM resonance near {im} Hz");
+    }
+}

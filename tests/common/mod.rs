@@ -2,6 +2,8 @@
 //! stiff source behind a series RL (pu, global frame at `W0`).
 #![allow(dead_code)]
 
+pub mod four_bus;
+
 use hvc::model::apparatus::Machine;
 use hvc::model::{Dynamics, Scalar};
 use num_complex::Complex64;
