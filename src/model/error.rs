@@ -169,6 +169,26 @@ pub enum NetworkProblem {
     /// A parameter step that switches a part of `device` on or off (its
     /// states change).
     StepChangesStates { device: String },
+    /// A device block's `kind` is not one of the SimplusGT kinds.
+    UnknownKind { kind: String },
+    /// A key a device of SimplusGT kind `kind` does not take (`keys` are
+    /// the ones it does, besides name, bus, kind, op and in_service).
+    NotAKindKey { kind: &'static str, keys: String },
+    /// A machine's `op` is none of `{P, Q}`, `{P, V}`, `{V, theta}`.
+    MachineOpShape,
+    /// The apparatus of `kind` is not built into this version.
+    KindUnavailable { kind: &'static str },
+    /// Two devices are the slack.
+    TwoSlacks { first: String, second: String },
+    /// A `grid` key beside a slack device (a network has one or the other).
+    GridWithSlack { grid: String, slack: String },
+    /// A bus gives its shunt both in SI (`C`, `G`) and in pu (`G_pu`,
+    /// `B_pu`).
+    MixedShuntUnits { bus: String },
+    /// The bus of a machine (a shunt bus) without `C > 0` or `B_pu > 0`.
+    MachineBusWithoutC { bus: String, device: String },
+    /// The slack device is out of service: nothing holds the angle.
+    SlackOutOfService,
 }
 
 /// Why a parameter path names nothing.
@@ -190,6 +210,8 @@ pub enum PathHint {
     NoDevice { name: String },
     /// Not a device key (or an op key its operating point lacks).
     DeviceKey,
+    /// Not a key of a device of SimplusGT kind `kind`.
+    MachineKey { kind: &'static str, keys: String },
 }
 
 impl fmt::Display for PathHint {
@@ -202,10 +224,13 @@ impl fmt::Display for PathHint {
             PathHint::NoLine { name } => write!(f, "no line \"{name}\""),
             PathHint::LineKey => write!(f, "line keys: Zg, Lg, Rg, Rg_pu"),
             PathHint::NoBus { name } => write!(f, "no buses[] entry \"{name}\""),
-            PathHint::BusKey => write!(f, "bus keys: C, G"),
+            PathHint::BusKey => write!(f, "bus keys: C, G, or G_pu, B_pu for a bus given in pu"),
             PathHint::NoDevice { name } => write!(f, "no device \"{name}\""),
             PathHint::DeviceKey => {
                 write!(f, "device keys: S, S_ref, filter.*, ctrl.*, delay.Td, op.P|Q|V (as its op has)")
+            }
+            PathHint::MachineKey { kind, keys } => {
+                write!(f, "keys of a {kind} device: {keys}, op.P|Q|V|theta (as its op has)")
             }
         }
     }
@@ -271,6 +296,37 @@ impl fmt::Display for NetworkProblem {
             P::StepChangesStates { device } => write!(
                 f,
                 "the step changes the states of {device} (a part switched on or off); start from a nonzero value instead"
+            ),
+            P::UnknownKind { kind } => write!(
+                f,
+                "unknown device kind \"{kind}\" (kinds: SG, SGT_GFM, SGT_GFL; no kind is the paper's inverter)"
+            ),
+            P::NotAKindKey { kind, keys } => write!(
+                f,
+                "a {kind} device takes name, bus, kind, op, in_service and its parameters {keys} (pu on the system base), not this key"
+            ),
+            P::MachineOpShape => {
+                write!(f, "give op as {{\"P\", \"Q\"}}, {{\"P\", \"V\"}} or {{\"V\", \"theta\"}} (the slack; theta in degrees)")
+            }
+            P::KindUnavailable { kind } => write!(f, "the {kind} apparatus is not available in this build"),
+            P::TwoSlacks { first, second } => write!(
+                f,
+                "devices \"{first}\" and \"{second}\" are both the slack (op {{V, theta}}): a network has exactly one; give the other {{P, V}} or {{P, Q}}"
+            ),
+            P::GridWithSlack { grid, slack } => write!(
+                f,
+                "device \"{slack}\" is the slack (op {{V, theta}}), so the network has no infinite bus; remove the grid key (bus \"{grid}\") or give \"{slack}\" {{P, V}}"
+            ),
+            P::MixedShuntUnits { bus } => {
+                write!(f, "bus \"{bus}\" gives its shunt in SI (C, G) and in pu (G_pu, B_pu): use one form")
+            }
+            P::SlackOutOfService => write!(
+                f,
+                "the slack device is out of service, so nothing sets the voltage and angle reference; make another machine the slack (op {{V, theta}})"
+            ),
+            P::MachineBusWithoutC { bus, device } => write!(
+                f,
+                "bus \"{bus}\" holds {device}, so it is a shunt bus and needs C > 0 (F) or B_pu > 0 in buses[]"
             ),
         }
     }

@@ -114,8 +114,9 @@ impl SmallSignalSystem for NetworkSystem {
         Cow::Borrowed(&self.owners)
     }
 
+    /// The inverters, then the machines (as their states are numbered).
     fn device_names(&self) -> Vec<String> {
-        self.devices.iter().map(|d| d.name.clone()).collect()
+        self.devices.iter().map(|d| d.name.clone()).chain(self.machines.iter().map(|m| m.name.clone())).collect()
     }
 
     fn state_scales(&self) -> Cow<'_, [f64]> {

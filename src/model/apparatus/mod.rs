@@ -64,7 +64,24 @@ pub enum Machine {
     Sg(Sg),
 }
 
+/// The parameters of any SimplusGT apparatus.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MachineParams {
+    Sg(SgParams),
+}
+
 impl Machine {
+    /// See [`Apparatus::init`]: the apparatus of parameters `p` at bus
+    /// voltage `v` drawing `i` (global frame, pu, load convention).
+    pub fn init(p: &MachineParams, w0: f64, v: Complex64, i: Complex64) -> (Machine, Vec<f64>) {
+        match p {
+            MachineParams::Sg(p) => {
+                let (m, x) = Sg::init(p, w0, v, i);
+                (Machine::Sg(m), x)
+            }
+        }
+    }
+
     /// State names.
     pub fn names(&self) -> &'static [&'static str] {
         match self {

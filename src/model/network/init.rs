@@ -1,11 +1,14 @@
 //! The network's operating point: the power flow, then each device's
-//! states from its own PCC voltage and current ([`Device::init`]), floating
-//! bus voltages and line currents from the solution, and the check that
-//! the whole `f(x0)` is zero.
+//! states from its own PCC voltage and current ([`Device::init`]), each
+//! machine's from its bus voltage and the current it draws
+//! ([`Machine::init`]: all its bus sends into the network and its shunt),
+//! floating bus voltages and line currents from the solution, and the check
+//! that the whole `f(x0)` is zero.
 
 use super::powerflow::{power_flow, PowerFlow};
 use super::resolve::NetworkParams;
 use super::system::{NetBus, NetworkSystem};
+use crate::model::apparatus::Machine;
 use crate::model::device::Device;
 use crate::model::error::ModelError;
 use crate::model::operating_point::{device_terminal, Terminal, RESIDUAL_TOL};
@@ -84,14 +87,26 @@ fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
         devices.push(sys);
         dev_x.push(x);
     }
-    let buses: Vec<NetBus> =
-        np.buses.iter().map(|x| NetBus { name: x.name.clone(), kind: x.kind, c: x.c, g: x.g, offset: None }).collect();
-    let lines = np.lines.iter().map(|l| (l.name.clone(), l.from, l.to, l.line)).collect();
+    let mut machines = vec![];
+    let mut machine_x = vec![];
+    for m in &np.machines {
+        // Load convention: the machine draws what its bus does not send.
+        let (mc, xm) = Machine::init(&m.params, b.w0, pf.v[m.bus], -pf.i_inj[m.bus]);
+        machines.push((m.name.clone(), m.bus, mc));
+        machine_x.push(xm);
+    }
+    let buses: Vec<NetBus> = np
+        .buses
+        .iter()
+        .map(|x| NetBus { name: x.name.clone(), kind: x.kind, c: x.c, g: x.g, offset: None, machine: x.machine })
+        .collect();
+    let lines = np.lines.iter().map(|l| (l.name.clone(), l.from, l.to, l.line, l.t)).collect();
     let sys = NetworkSystem::assemble(
         *b,
         np.v_grid,
         devices,
         np.devices.iter().map(|d| d.name.clone()).collect(),
+        machines,
         buses,
         lines,
         np.devices.iter().map(|d| d.bus).collect(),
@@ -99,6 +114,9 @@ fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
     let mut x = vec![0.0; sys.n];
     for (d, xd) in sys.devices.iter().zip(&dev_x) {
         x[d.offset..d.offset + d.n].copy_from_slice(xd);
+    }
+    for (m, xm) in sys.machines.iter().zip(&machine_x) {
+        x[m.offset..m.offset + m.n].copy_from_slice(xm);
     }
     for (k, bus) in sys.buses.iter().enumerate() {
         if let Some(o) = bus.offset {
@@ -109,7 +127,8 @@ fn build(np: &NetworkParams, pf: &PowerFlow) -> (NetworkSystem, Vec<f64>) {
     }
     for l in &sys.lines {
         let z = Complex64::new(l.line.rg, b.w0 * l.line.lg);
-        let i = (pf.v[l.from] - pf.v[l.to]) * vdq / z;
+        let v_from = if l.t == 1.0 { pf.v[l.from] } else { pf.v[l.from] / l.t };
+        let i = (v_from - pf.v[l.to]) * vdq / z;
         x[l.offset] = i.re;
         x[l.offset + 1] = i.im;
     }

@@ -13,6 +13,7 @@
 //! line equations.
 
 pub mod init;
+pub mod machine;
 pub mod path;
 pub mod powerflow;
 pub mod presets;

@@ -139,6 +139,13 @@ pub fn network_path(path: &str) -> String {
 }
 
 fn device_mut<'a>(d: &'a mut DeviceSpec, rest: &str, sbase: f64) -> Option<&'a mut f64> {
+    if let Some(m) = &mut d.machine {
+        return match rest.split_once('.') {
+            Some(("op", k)) => m.op.field_mut(k),
+            Some(_) => None,
+            None => m.get_mut(rest),
+        };
+    }
     match rest {
         "S" => Some(d.s.get_or_insert(sbase)),
         "S_ref" => Some(d.s_ref.get_or_insert(sbase)),
@@ -188,6 +195,7 @@ impl NetworkSpec {
                         let eq = l.rg.take().unwrap_or(DEFAULT_RG) / base.zbase;
                         Ok(l.rg_pu.get_or_insert(eq))
                     }
+                    "T" => Ok(l.t.get_or_insert(1.0)),
                     _ => Err(unknown(path, PathHint::LineKey)),
                 }
             }
@@ -197,9 +205,12 @@ impl NetworkSpec {
                     .iter_mut()
                     .find(|b| b.name == *name)
                     .ok_or_else(|| unknown(path, PathHint::NoBus { name: name.to_string() }))?;
-                match *key {
-                    "C" => Ok(&mut b.c),
-                    "G" => Ok(&mut b.g),
+                // A bus is in SI or in pu; its keys are those of its form.
+                match (*key, b.in_pu()) {
+                    ("C", false) => Ok(&mut b.c),
+                    ("G", false) => Ok(&mut b.g),
+                    ("G_pu", true) => Ok(b.g_pu.get_or_insert(0.0)),
+                    ("B_pu", true) => Ok(b.b_pu.get_or_insert(0.0)),
                     _ => Err(unknown(path, PathHint::BusKey)),
                 }
             }
@@ -209,7 +220,11 @@ impl NetworkSpec {
                     .iter_mut()
                     .find(|d| d.name == *name)
                     .ok_or_else(|| unknown(path, PathHint::NoDevice { name: name.to_string() }))?;
-                device_mut(d, rest, sbase).ok_or_else(|| unknown(path, PathHint::DeviceKey))
+                let hint = match &d.machine {
+                    Some(m) => PathHint::MachineKey { kind: m.kind.word(), keys: m.kind.key_list() },
+                    None => PathHint::DeviceKey,
+                };
+                device_mut(d, rest, sbase).ok_or_else(|| unknown(path, hint))
             }
             _ => Err(unknown(path, PathHint::Group)),
         }
@@ -244,22 +259,40 @@ impl NetworkSpec {
         c.param_mut(path).map(|v| *v)
     }
 
-    /// Every scalar path of the network: each line's Zg and Rg, each
-    /// buses[] entry's C and G, the grid voltage, and each device's
-    /// rating, filter, gains, delay and set-points.
+    /// Every scalar path of the network: each line's Zg and Rg (and T
+    /// where given), each buses[] entry's C and G (or G_pu and B_pu), the
+    /// grid voltage (with an infinite bus), and each device's rating,
+    /// filter, gains, delay and set-points, or each machine's parameters
+    /// and set-points.
     pub fn param_paths(&self) -> Vec<String> {
-        let mut out = vec!["grid.V".to_string()];
+        let mut out = vec![];
+        if self.grid_bus().is_some() {
+            out.push("grid.V".to_string());
+        }
         for l in &self.lines {
             out.push(format!("lines.{}.Zg", l.name));
             out.push(format!("lines.{}.Rg", l.name));
+            if l.t.is_some() {
+                out.push(format!("lines.{}.T", l.name));
+            }
         }
         for b in &self.buses {
+            if b.in_pu() {
+                out.push(format!("buses.{}.G_pu", b.name));
+                out.push(format!("buses.{}.B_pu", b.name));
+                continue;
+            }
             if b.c > 0.0 {
                 out.push(format!("buses.{}.C", b.name));
             }
             out.push(format!("buses.{}.G", b.name));
         }
         for d in &self.devices {
+            if let Some(m) = &d.machine {
+                out.extend(m.kind.keys().iter().map(|(k, _)| format!("devices.{}.{k}", d.name)));
+                out.extend(m.op.entries().iter().map(|(k, _)| format!("devices.{}.op.{k}", d.name)));
+                continue;
+            }
             out.push(format!("devices.{}.S", d.name));
             out.extend(device_keys(&d.op).into_iter().map(|k| format!("devices.{}.{k}", d.name)));
         }

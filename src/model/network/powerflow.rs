@@ -1,11 +1,14 @@
-//! The network power flow (MODEL.md section 12): the static network at
-//! `f0` (lines `R + j w0 L`, shunts `G + j w0 C`), the grid bus as slack,
-//! devices with `op {P, Q}` as PQ buses and `{P, V}` as PV buses (power
-//! from the PCC into the network, pu of the device's own rating), floating
-//! buses injecting nothing. Newton's method in rectangular coordinates from
+//! The network power flow (MODEL.md sections 12-13): the static network at
+//! `f0` (lines `R + j w0 L` with the off-nominal ratio `T` at the from end,
+//! shunts `G + j w0 C`), the grid bus or the slack machine (`op {V,
+//! theta}`) as slack, devices and machines with `op {P, Q}` as PQ buses and
+//! `{P, V}` as PV buses (power from the device into the network, pu of the
+//! device's own rating; a machine's on the system base), floating buses
+//! injecting nothing. Newton's method in rectangular coordinates from
 //! a flat start, with the exact Jacobian and a halving line search; used
 //! only to seed the device initialisations.
 
+use super::machine::MachineOp;
 use super::resolve::{BusKind, NetworkParams};
 use crate::model::error::ModelError;
 use crate::model::scenario::OpSpec;
@@ -41,10 +44,13 @@ pub fn ybus(np: &NetworkParams) -> DMatrix<Complex64> {
     let mut y = DMatrix::from_element(nb, nb, Complex64::new(0.0, 0.0));
     for l in &np.lines {
         let yl = Complex64::new(1.0, 0.0) / (Complex64::new(l.line.rg, w0 * l.line.lg) / zb);
-        y[(l.from, l.from)] += yl;
+        // Ratio T at the from end: Y_ff += y / T^2, Y_ft = Y_tf = -y / T
+        // (T = 1: the plain line, bit for bit).
+        let (yff, yft) = if l.t == 1.0 { (yl, yl) } else { (yl / (l.t * l.t), yl / l.t) };
+        y[(l.from, l.from)] += yff;
         y[(l.to, l.to)] += yl;
-        y[(l.from, l.to)] -= yl;
-        y[(l.to, l.from)] -= yl;
+        y[(l.from, l.to)] -= yft;
+        y[(l.to, l.from)] -= yft;
     }
     for (k, b) in np.buses.iter().enumerate() {
         y[(k, k)] += Complex64::new(b.g, w0 * b.c) * zb;
@@ -67,22 +73,34 @@ pub fn power_flow(np: &NetworkParams) -> Result<PowerFlow, ModelError> {
     let nb = np.buses.len();
     let y = ybus(np);
     let sbase = np.base.sbase;
-    let unknown: Vec<usize> = (0..nb).filter(|&k| np.buses[k].kind != BusKind::Grid).collect();
+    // The fixed bus: the infinite bus at angle 0, or the slack machine's.
+    let slack_bus = np.slack.map(|m| np.machines[m].bus);
+    let fixed = |k: usize| np.buses[k].kind == BusKind::Grid || Some(k) == slack_bus;
+    let unknown: Vec<usize> = (0..nb).filter(|&k| !fixed(k)).collect();
     let specs: Vec<Spec> = unknown
         .iter()
-        .map(|&k| match np.buses[k].kind {
-            BusKind::Device(d) => {
+        .map(|&k| match (np.buses[k].kind, np.buses[k].machine) {
+            (BusKind::Device(d), _) => {
                 let s = np.devices[d].params.base.sbase / sbase;
                 match np.op(d) {
                     OpSpec::PQ { p, q } => Spec::Pq(Complex64::new(p * s, q * s)),
                     OpSpec::PV { p, v } => Spec::Pv(p * s, v),
                 }
             }
+            (_, Some(m)) => match np.machines[m].op {
+                MachineOp::PQ { p, q } => Spec::Pq(Complex64::new(p, q)),
+                MachineOp::PV { p, v } => Spec::Pv(p, v),
+                MachineOp::Slack { .. } => unreachable!("the slack's bus is fixed"),
+            },
             _ => Spec::Pq(Complex64::new(0.0, 0.0)),
         })
         .collect();
-    let vg = Complex64::new(np.v_grid / np.base.vdq, 0.0);
-    let mut v = vec![vg; nb];
+    let v_fixed = match np.slack.map(|m| np.machines[m].op) {
+        Some(MachineOp::Slack { v, theta }) => Complex64::from_polar(v, theta.to_radians()),
+        _ => Complex64::new(np.v_grid / np.base.vdq, 0.0),
+    };
+    // A flat start at the fixed voltage.
+    let mut v = vec![v_fixed; nb];
     let m = unknown.len();
     let residual = |v: &[Complex64]| -> (Vec<f64>, Vec<Complex64>) {
         let i: Vec<Complex64> = (0..nb).map(|r| (0..nb).map(|c| y[(r, c)] * v[c]).sum()).collect();
@@ -106,11 +124,15 @@ pub fn power_flow(np: &NetworkParams) -> Result<PowerFlow, ModelError> {
     let (mut f, mut i) = residual(&v);
     let mut r = norm(&f);
     let mut iterations = 0;
-    let devices_at = |k: usize| match np.buses[k].kind {
-        BusKind::Device(d) => Some(np.devices[d].name.clone()),
+    let devices_at = |k: usize| match (np.buses[k].kind, np.buses[k].machine) {
+        (BusKind::Device(d), _) => Some(np.devices[d].name.clone()),
+        (_, Some(m)) => Some(np.machines[m].name.clone()),
         _ => None,
     };
-    let all_devices = || np.devices.iter().filter(|d| d.params.op.p() != 0.0).map(|d| d.name.clone()).collect();
+    let all_devices = || {
+        let inverters = np.devices.iter().filter(|d| d.params.op.p() != 0.0).map(|d| d.name.clone());
+        inverters.chain(np.machines.iter().filter(|m| !m.op.is_slack()).map(|m| m.name.clone())).collect()
+    };
     while m > 0 && !(r <= STOP) && iterations < MAX_ITER {
         iterations += 1;
         let mut jac = DMatrix::zeros(2 * m, 2 * m);

@@ -18,7 +18,7 @@ pub struct NetworkPreset {
 }
 
 /// Every network preset.
-pub const NETWORK_PRESETS: [NetworkPreset; 3] = [
+pub const NETWORK_PRESETS: [NetworkPreset; 4] = [
     NetworkPreset {
         name: "net-single",
         description: "The paper's single inverter as a one-device network: the paper-demo GFL unit behind Zg = 0.7 pu; sweeping lines.line.Zg finds its boundary at 0.7436 pu (38.9 Hz), as the single-device view does.",
@@ -76,6 +76,36 @@ pub const NETWORK_PRESETS: [NetworkPreset; 3] = [
     {"name": "Ld2", "from": "D2", "to": "R3", "Zg": 0.075, "Rg": 0.075},
     {"name": "Ld3", "from": "D3", "to": "R2", "Zg": 0.075, "Rg": 0.075},
     {"name": "Ld4", "from": "D4", "to": "R3", "Zg": 0.1, "Rg": 0.1}
+  ],
+  "step": {"t": 1.0, "trip": "L31"},
+  "sim": {"T": 3.0}
+}"#,
+    },
+    NetworkPreset {
+        name: "simplus-4bus",
+        description: "SimplusGT's default case (MODEL.md section 13), no infinite bus: the slack synchronous machine SG1 at B1, a PV machine SG2 at B2, a droop grid-forming inverter GFM3 at B3 and a grid-following inverter with a DC link GFL4 at B4 (importing 0.2 pu reactive), on a ring of 0.3 pu lines with a 0.99 ratio on L34; 45 states, one of them the angle reference at 0. Stable: the slowest modes are the machines' swing near 1 Hz and the network's 50 Hz (dq) line modes; sweep devices.GFL4.fpll to watch the PLL.",
+        locus: ("devices.GFL4.fpll", 1.0, 30.0),
+        json: r#"{
+  "base": {"Vg": 1, "Vg_kind": "ll_rms", "Sbase": 1, "f0": 50},
+  "buses": [
+    {"name": "B1", "G_pu": 0.6, "B_pu": 1e-5},
+    {"name": "B2", "G_pu": 0.6, "B_pu": 1e-5},
+    {"name": "B3", "G_pu": 0.75, "B_pu": 1e-5},
+    {"name": "B4", "G_pu": 0.05, "B_pu": 1e-5}
+  ],
+  "devices": [
+    {"name": "SG1", "bus": "B1", "kind": "SG", "J": 3.5, "D": 1, "wL": 0.05, "R": 0.01, "op": {"V": 1.0, "theta": 0.0}},
+    {"name": "SG2", "bus": "B2", "kind": "SG", "J": 3.5, "D": 1, "wL": 0.05, "R": 0.01, "op": {"P": 0.5, "V": 1.0}},
+    {"name": "GFM3", "bus": "B3", "kind": "SGT_GFM", "wLf": 0.05, "Rf": 0.01, "wCf": 0.02, "wLc": 0.01, "Rc": 0.002,
+     "Xov": 0.01, "Dw": 0.05, "fdroop": 5, "fvdq": 300, "fidq": 600, "op": {"P": 0.5, "V": 1.0}},
+    {"name": "GFL4", "bus": "B4", "kind": "SGT_GFL", "Vdc": 2.5, "Cdc": 1.25, "fvdc": 5, "wLf": 0.03, "R": 0.01,
+     "fpll": 5, "ftau_pll": 300, "fidq": 600, "op": {"P": 0.5, "Q": -0.2}}
+  ],
+  "lines": [
+    {"name": "L12", "from": "B1", "to": "B2", "Zg": 0.3, "Rg_pu": 0.01},
+    {"name": "L23", "from": "B2", "to": "B3", "Zg": 0.3, "Rg_pu": 0.01},
+    {"name": "L31", "from": "B3", "to": "B1", "Zg": 0.3, "Rg_pu": 0.01},
+    {"name": "L34", "from": "B3", "to": "B4", "Zg": 0.3, "Rg_pu": 0.01, "T": 0.99}
   ],
   "step": {"t": 1.0, "trip": "L31"},
   "sim": {"T": 3.0}

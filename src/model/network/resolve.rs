@@ -2,7 +2,9 @@
 //! devices, each device's parameters on its own base with its design
 //! scaled to its rating.
 
+use super::machine::MachineOp;
 use super::spec::{NetworkSpec, DEFAULT_RG};
+use crate::model::apparatus::MachineParams;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::options::{PiForm, Units};
 use crate::model::params::{Base, Params};
@@ -16,7 +18,9 @@ pub enum BusKind {
     Grid,
     /// The PCC of device `k` (index into [`NetworkParams::devices`]).
     Device(usize),
-    /// No device: a voltage state on its shunt capacitance.
+    /// A voltage state on its shunt capacitance: no device, or the shunt
+    /// bus of a machine ([`BusParams::machine`]) that draws its current
+    /// from it.
     Floating,
 }
 
@@ -29,6 +33,21 @@ pub struct BusParams {
     pub c: f64,
     /// Shunt conductance, S.
     pub g: f64,
+    /// The machine at this shunt bus (index into
+    /// [`NetworkParams::machines`]).
+    pub machine: Option<usize>,
+}
+
+/// A live SimplusGT apparatus (a machine) at a shunt bus.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MachineDeviceParams {
+    pub name: String,
+    /// Index into [`NetworkParams::buses`].
+    pub bus: usize,
+    /// pu on the system base.
+    pub params: MachineParams,
+    /// Its power-flow request, pu on the system base, generator convention.
+    pub op: MachineOp,
 }
 
 /// A live device.
@@ -51,6 +70,8 @@ pub struct LineParams {
     pub to: usize,
     /// Inductance (H) and resistance (ohm).
     pub line: GridLine,
+    /// Off-nominal ratio at the from end (1: none).
+    pub t: f64,
 }
 
 /// Everything the network state equation needs, in SI. Only what is in
@@ -60,11 +81,16 @@ pub struct LineParams {
 pub struct NetworkParams {
     /// System base.
     pub base: Base,
-    /// Infinite-bus voltage, dq V (grid frame D axis).
+    /// Infinite-bus voltage, dq V (grid frame D axis); unused without one.
     pub v_grid: f64,
-    /// Bus 0 is the grid bus.
+    /// Bus 0 is the grid bus, or without an infinite bus the slack's bus.
     pub buses: Vec<BusParams>,
     pub devices: Vec<DeviceParams>,
+    /// The SimplusGT apparatus, each at its shunt bus.
+    pub machines: Vec<MachineDeviceParams>,
+    /// The slack machine (index into `machines`) of a network without an
+    /// infinite bus.
+    pub slack: Option<usize>,
     pub lines: Vec<LineParams>,
     /// Devices taken out of service (their names), for reports.
     pub out_of_service: Vec<String>,
@@ -73,7 +99,7 @@ pub struct NetworkParams {
 /// The topology of a network after service flags: live buses (grid first)
 /// and the in-service lines among them, as names. Errors on islands.
 pub(crate) fn topology(spec: &NetworkSpec) -> Result<(Vec<String>, Vec<usize>), ModelError> {
-    let grid = spec.grid.bus.clone();
+    let grid = spec.reference_bus().to_string();
     let mut live: Vec<String> = vec![grid.clone()];
     let mut add = |n: &str| {
         if !live.iter().any(|b| b == n) {
@@ -83,7 +109,7 @@ pub(crate) fn topology(spec: &NetworkSpec) -> Result<(Vec<String>, Vec<usize>), 
     for d in spec.devices.iter().filter(|d| d.in_service) {
         add(&d.bus);
     }
-    for b in spec.buses.iter().filter(|b| b.c > 0.0) {
+    for b in spec.buses.iter().filter(|b| b.has_c()) {
         add(&b.name);
     }
     // A bus without a device in service and without a shunt C is dead: the
@@ -168,29 +194,43 @@ impl NetworkParams {
         let (live, line_idx) = topology(spec)?;
         let sys_sc = Scenario {
             base: spec.base.clone(),
-            ctrl: spec.devices.first().map(|d| d.ctrl.clone()).unwrap_or_default(),
+            ctrl: spec.devices.iter().find(|d| d.machine.is_none()).map(|d| d.ctrl.clone()).unwrap_or_default(),
             ..Scenario::default()
         };
         let base = Base::from_scenario(&sys_sc);
+        let grid = spec.grid_bus();
         let mut buses: Vec<BusParams> = live
             .iter()
             .map(|n| {
                 let shunt = spec.buses.iter().find(|b| &b.name == n);
+                let (c, g) = shunt.map_or((0.0, 0.0), |b| b.shunt_si(base.zbase, base.w0));
                 BusParams {
                     name: n.clone(),
-                    kind: if n == &spec.grid.bus { BusKind::Grid } else { BusKind::Floating },
-                    c: shunt.map_or(0.0, |b| b.c),
-                    g: shunt.map_or(0.0, |b| b.g),
+                    kind: if Some(n.as_str()) == grid { BusKind::Grid } else { BusKind::Floating },
+                    c,
+                    g,
+                    machine: None,
                 }
             })
             .collect();
         let mut devices = vec![];
+        let mut machines = vec![];
+        let mut slack = None;
         for d in spec.devices.iter().filter(|d| d.in_service) {
+            let bus = live.iter().position(|b| b == &d.bus).expect("in-service device buses are live");
+            if let Some(m) = &d.machine {
+                let params = m.params().map_err(|e| e.under(&format!("devices.{}", d.name)))?;
+                if m.op.is_slack() {
+                    slack = Some(machines.len());
+                }
+                buses[bus].machine = Some(machines.len());
+                machines.push(MachineDeviceParams { name: d.name.clone(), bus, params, op: m.op });
+                continue;
+            }
             let key = format!("devices.{}", d.name);
             let mut sc = spec.device_scenario(d);
             scale_design(&mut sc.filter, &mut sc.ctrl, spec.rating_ref(d) / spec.rating(d));
             let params = Params::from_scenario(&sc).map_err(|e| e.under(&key))?;
-            let bus = live.iter().position(|b| b == &d.bus).expect("in-service device buses are live");
             buses[bus].kind = BusKind::Device(devices.len());
             devices.push(DeviceParams { name: d.name.clone(), bus, params });
         }
@@ -205,14 +245,34 @@ impl NetworkParams {
                     (None, None) => DEFAULT_RG,
                 };
                 let pos = |n: &str| live.iter().position(|b| b == n).expect("live line ends");
-                LineParams { name: l.name.clone(), from: pos(&l.from), to: pos(&l.to), line: GridLine { lg, rg } }
+                LineParams {
+                    name: l.name.clone(),
+                    from: pos(&l.from),
+                    to: pos(&l.to),
+                    line: GridLine { lg, rg },
+                    t: l.ratio(),
+                }
             })
             .collect();
+        if spec.slack().is_some() && slack.is_none() {
+            // The slack is out of service: nothing fixes the angle.
+            let name = spec.slack().map(|d| d.name.clone()).unwrap_or_default();
+            return Err(ModelError::network(format!("devices.{name}.in_service"), NetworkProblem::SlackOutOfService));
+        }
         if devices.is_empty() && !buses.iter().any(|b| b.kind == BusKind::Floating) {
             return Err(ModelError::network("devices", NetworkProblem::NoStates));
         }
         let out_of_service = spec.devices.iter().filter(|d| !d.in_service).map(|d| d.name.clone()).collect();
-        Ok(NetworkParams { base, v_grid: spec.grid.v * base.vdq, buses, devices, lines, out_of_service })
+        Ok(NetworkParams {
+            base,
+            v_grid: spec.grid.v * base.vdq,
+            buses,
+            devices,
+            machines,
+            slack,
+            lines,
+            out_of_service,
+        })
     }
 
     /// The requested operating point of device `k`, pu of its own rating.
@@ -223,6 +283,11 @@ impl NetworkParams {
     /// Index of a live bus by name.
     pub fn bus_index(&self, name: &str) -> Option<usize> {
         self.buses.iter().position(|b| b.name == name)
+    }
+
+    /// Index of a live machine by name.
+    pub fn machine_index(&self, name: &str) -> Option<usize> {
+        self.machines.iter().position(|d| d.name == name)
     }
 
     /// Index of a live device by name.

@@ -1,15 +1,24 @@
 //! The network state equation: every device's own equation
-//! ([`Device::rhs`], fed the current it sends into the network),
-//! Kirchhoff's current law at floating buses and the RL line equation
-//! ([`branch_rhs`]) of every line. One `f` for the whole network;
-//! linearisation, admittance and time domain all evaluate it.
+//! ([`Device::rhs`], fed the current it sends into the network), every
+//! machine's (a SimplusGT apparatus, [`Machine::rhs`], fed its bus
+//! voltage), Kirchhoff's current law at floating and shunt buses and the
+//! RL line equation ([`branch_rhs`], with the off-nominal ratio at the
+//! from end) of every line. One `f` for the whole network; linearisation,
+//! admittance and time domain all evaluate it.
 //!
-//! State order: each device's states (its own layout), then the
-//! floating-bus voltages `v_D, v_Q` (V, grid frame), then the line
-//! currents `i_D, i_Q` (A, grid frame, from -> to). With one device and
-//! one line this is exactly the single-device model.
+//! State order: each device's states (its own layout), then each
+//! machine's (pu, its own frame), then the floating- and shunt-bus
+//! voltages `v_D, v_Q` (V, grid frame), then the line currents `i_D, i_Q`
+//! (A, grid frame, from -> to). With one device and one line this is
+//! exactly the single-device model.
+//!
+//! Machines work in pu of the system base; the network in SI dq. The
+//! conversion is at the machine's port: `v_pu = v / Vdq`, `i = i_pu Idq`.
+//! Without an infinite bus (a slack machine) the grid frame still rotates
+//! at `w0` and its angle is set by the slack's power-flow angle.
 
 use super::resolve::BusKind;
+use crate::model::apparatus::Machine;
 use crate::model::device::Device;
 use crate::model::params::Base;
 use crate::model::plant::{branch_rhs, GridLine};
@@ -30,6 +39,20 @@ pub struct NetDevice {
     pub sys: Device,
 }
 
+/// A SimplusGT apparatus placed at a shunt bus.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetMachine {
+    pub name: String,
+    /// Bus index.
+    pub bus: usize,
+    /// First state.
+    pub offset: usize,
+    /// Number of its states.
+    pub n: usize,
+    /// The apparatus with its operating-point references (pu).
+    pub m: Machine,
+}
+
 /// A bus of the network.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NetBus {
@@ -39,8 +62,10 @@ pub struct NetBus {
     pub c: f64,
     /// Shunt conductance, S.
     pub g: f64,
-    /// First of its two voltage states (floating buses).
+    /// First of its two voltage states (floating and shunt buses).
     pub offset: Option<usize>,
+    /// The machine drawing current from it (index into `machines`).
+    pub machine: Option<usize>,
 }
 
 /// A line of the network.
@@ -50,6 +75,8 @@ pub struct NetLine {
     pub from: usize,
     pub to: usize,
     pub line: GridLine,
+    /// Off-nominal ratio at the from end (1: none).
+    pub t: f64,
     /// First of its two current states.
     pub offset: usize,
     /// `false` after a trip: it carries nothing and its states are frozen
@@ -74,6 +101,8 @@ pub struct NetworkSystem {
     /// Infinite-bus voltage, dq V.
     pub v_grid: f64,
     pub devices: Vec<NetDevice>,
+    /// The SimplusGT apparatus.
+    pub machines: Vec<NetMachine>,
     pub buses: Vec<NetBus>,
     pub lines: Vec<NetLine>,
     /// Number of states.
@@ -82,19 +111,27 @@ pub struct NetworkSystem {
     pub names: Vec<String>,
     /// Owner of each state.
     pub owners: Vec<Owner>,
-    /// Typical magnitude of each state (A, V, rad/s, rad, W).
+    /// Typical magnitude of each state (A, V, rad/s, rad, W; 1 for a pu
+    /// machine quantity).
     pub scales: Vec<f64>,
 }
 
+/// A line as [`NetworkSystem::assemble`] takes it: name, from and to bus
+/// indices, RL, off-nominal ratio.
+pub type LinePlacement = (String, usize, usize, GridLine, f64);
+
 impl NetworkSystem {
-    /// Assembles the system from placed parts, numbering the states.
+    /// Assembles the system from placed parts, numbering the states;
+    /// `machines` are `(name, bus, apparatus)`.
+    #[allow(clippy::too_many_arguments)]
     pub fn assemble(
         base: Base,
         v_grid: f64,
         devices: Vec<Device>,
         names: Vec<String>,
+        machines: Vec<(String, usize, Machine)>,
         buses: Vec<NetBus>,
-        lines: Vec<(String, usize, usize, GridLine)>,
+        lines: Vec<LinePlacement>,
         device_bus: Vec<usize>,
     ) -> NetworkSystem {
         let mut n = 0;
@@ -112,6 +149,18 @@ impl NetworkSystem {
             devs.push(NetDevice { name, bus: device_bus[k], offset: n, n: nd, sys });
             n += nd;
         }
+        let first_machine_owner = devs.len();
+        let mut machs = vec![];
+        for (k, (name, bus, m)) in machines.into_iter().enumerate() {
+            let nm = m.n();
+            for (state, scale) in m.names().iter().zip(m.scales()) {
+                state_names.push(format!("{name}.{state}"));
+                owners.push(Owner::Device(first_machine_owner + k));
+                scales.push(scale);
+            }
+            machs.push(NetMachine { name, bus, offset: n, n: nm, m });
+            n += nm;
+        }
         let mut buses = buses;
         for b in buses.iter_mut().filter(|b| b.kind == BusKind::Floating) {
             b.offset = Some(n);
@@ -123,16 +172,27 @@ impl NetworkSystem {
             n += 2;
         }
         let mut net_lines = vec![];
-        for (name, from, to, line) in lines {
+        for (name, from, to, line, t) in lines {
             for a in ["i_D", "i_Q"] {
                 state_names.push(format!("{name}.{a}"));
                 owners.push(Owner::Network);
                 scales.push(base.idq);
             }
-            net_lines.push(NetLine { name, from, to, line, offset: n, active: true });
+            net_lines.push(NetLine { name, from, to, line, t, offset: n, active: true });
             n += 2;
         }
-        NetworkSystem { base, v_grid, devices: devs, buses, lines: net_lines, n, names: state_names, owners, scales }
+        NetworkSystem {
+            base,
+            v_grid,
+            devices: devs,
+            machines: machs,
+            buses,
+            lines: net_lines,
+            n,
+            names: state_names,
+            owners,
+            scales,
+        }
     }
 
     /// Bus voltages (grid frame, V) at state `x`.
@@ -154,8 +214,8 @@ impl NetworkSystem {
     }
 
     /// The current each bus sends into the network (lines leaving minus
-    /// entering, plus its shunt `G v`), grid frame, A; `None` for a bus
-    /// with nothing attached.
+    /// entering, plus its shunt `G v`, plus what its machine draws), grid
+    /// frame, A; `None` for a bus with nothing attached.
     pub fn injections<T: Scalar>(&self, x: &[T], v: &[[T; 2]]) -> Vec<Option<[T; 2]>> {
         let mut inj: Vec<Option<[T; 2]>> = vec![None; self.buses.len()];
         let add = |slot: &mut Option<[T; 2]>, i: [T; 2]| {
@@ -166,8 +226,16 @@ impl NetworkSystem {
         };
         for l in self.lines.iter().filter(|l| l.active) {
             let i = [x[l.offset], x[l.offset + 1]];
-            add(&mut inj[l.from], i);
+            // The from end of a line with ratio T sends i / T (T = 1: i
+            // itself, bit for bit).
+            let i_from = if l.t == 1.0 { i } else { [i[0] / l.t, i[1] / l.t] };
+            add(&mut inj[l.from], i_from);
             add(&mut inj[l.to], [-i[0], -i[1]]);
+        }
+        let idq = self.base.idq;
+        for mc in &self.machines {
+            let i = mc.m.current(&x[mc.offset..mc.offset + mc.n]);
+            add(&mut inj[mc.bus], [i[0] * idq, i[1] * idq]);
         }
         for (k, b) in self.buses.iter().enumerate() {
             if b.g != 0.0 {
@@ -193,6 +261,37 @@ impl NetworkSystem {
             })
             .collect();
         (states, v)
+    }
+
+    /// Whether an infinite bus holds the frame (else a slack machine does,
+    /// and the common rotation is an eigenvector of eigenvalue 0).
+    pub fn has_grid(&self) -> bool {
+        self.buses.iter().any(|b| b.kind == BusKind::Grid)
+    }
+
+    /// The common rotation of a network without an infinite bus, at `x`:
+    /// every angle `+1`, every global-frame pair `(a, b) -> (-b, a)` (bus
+    /// voltages and line currents; the inverters' filter states are in
+    /// their own frames, the machines' states in theirs), everything else
+    /// 0. `f` is invariant under this rotation, so `A r = 0`. `None` with
+    /// an infinite bus.
+    pub fn rotation(&self, x: &[f64]) -> Option<Vec<f64>> {
+        if self.has_grid() {
+            return None;
+        }
+        let mut r = vec![0.0; self.n];
+        for d in &self.devices {
+            r[d.offset + d.sys.layout.delta] = 1.0;
+        }
+        for mc in &self.machines {
+            r[mc.offset + mc.m.angle()] = 1.0;
+        }
+        let pairs = self.buses.iter().filter_map(|b| b.offset).chain(self.lines.iter().map(|l| l.offset));
+        for o in pairs {
+            r[o] = -x[o + 1];
+            r[o + 1] = x[o];
+        }
+        Some(r)
     }
 
     /// Index of a device by name.
@@ -240,6 +339,12 @@ impl NetworkSystem {
             let ig = inj[d.bus].unwrap_or(zero);
             d.sys.rhs(&x[d.offset..d.offset + d.n], ig, &mut dx[d.offset..d.offset + d.n]);
         }
+        let vdq = self.base.vdq;
+        for mc in &self.machines {
+            let vb = v[mc.bus];
+            let r = mc.offset..mc.offset + mc.n;
+            mc.m.rhs(&x[r.clone()], [vb[0] / vdq, vb[1] / vdq], &mut dx[r]);
+        }
         for (k, b) in self.buses.iter().enumerate() {
             if let Some(o) = b.offset {
                 // C dv/dt = -i_out - G v - j w0 C v (G v is inside i_out).
@@ -252,7 +357,9 @@ impl NetworkSystem {
         for l in &self.lines {
             let o = l.offset;
             if l.active {
-                let d = branch_rhs(&l.line, w0, v[l.from], v[l.to], [x[o], x[o + 1]]);
+                let vf = v[l.from];
+                let vf = if l.t == 1.0 { vf } else { [vf[0] / l.t, vf[1] / l.t] };
+                let d = branch_rhs(&l.line, w0, vf, v[l.to], [x[o], x[o + 1]]);
                 dx[o] = d[0];
                 dx[o + 1] = d[1];
             } else {

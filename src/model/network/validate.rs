@@ -4,6 +4,7 @@
 //! length are checked when a file is read ([`super::read`]).
 
 use super::resolve::topology;
+use super::machine::MachineSpec;
 use super::spec::NetworkSpec;
 use crate::model::error::{ModelError, NetworkProblem as P, Part};
 use crate::model::scenario::Scenario;
@@ -14,14 +15,15 @@ impl NetworkSpec {
         let base_sc = Scenario { base: self.base.clone(), ..Scenario::default() };
         base_sc.validate()?;
         let gv = self.grid.v;
-        if !(gv.is_finite() && gv > 0.1 && gv <= 3.0) {
+        if self.grid_bus().is_some() && !(gv.is_finite() && gv > 0.1 && gv <= 3.0) {
             return Err(ModelError::OutOfRange {
                 key: "grid.V".into(),
                 value: gv,
                 expected: "between 0.1 and 3 pu".into(),
             });
         }
-        let grid = self.grid.bus.as_str();
+        // Without an infinite bus no name is the grid's.
+        let grid = self.grid_bus().unwrap_or_default();
         let name_ok = |key: String, n: &str| -> Result<(), ModelError> {
             if n.trim().is_empty() || n.len() > 64 || n.contains('.') {
                 Err(ModelError::network(key, P::UnusableName { name: n.to_string() }))
@@ -29,7 +31,9 @@ impl NetworkSpec {
                 Ok(())
             }
         };
-        name_ok("grid.bus".into(), grid)?;
+        if self.grid_bus().is_some() {
+            name_ok("grid.bus".into(), grid)?;
+        }
         // Device and line names: usable and unique within their kind.
         let unique = |part: Part, list: &str, names: Vec<&str>| -> Result<(), ModelError> {
             for (i, n) in names.iter().enumerate() {
@@ -48,7 +52,7 @@ impl NetworkSpec {
         let mut seen_buses: Vec<&str> = vec![];
         for (i, b) in self.buses.iter().enumerate() {
             name_ok(format!("buses[{i}].name"), &b.name)?;
-            if b.name == grid {
+            if !grid.is_empty() && b.name == grid {
                 return Err(ModelError::network(
                     format!("buses[{i}].name"),
                     P::ShuntAtGridBus { grid: grid.to_string() },
@@ -62,7 +66,11 @@ impl NetworkSpec {
             }
             seen_buses.push(&b.name);
             let key = format!("buses.{}", b.name);
-            for (k, v, max) in [("C", b.c, 1.0), ("G", b.g, 1e6)] {
+            if b.in_pu() && (b.c != 0.0 || b.g != 0.0) {
+                return Err(ModelError::network(key, P::MixedShuntUnits { bus: b.name.clone() }));
+            }
+            let pu = [("G_pu", b.g_pu.unwrap_or(0.0), 1e3), ("B_pu", b.b_pu.unwrap_or(0.0), 1e3)];
+            for (k, v, max) in [("C", b.c, 1.0), ("G", b.g, 1e6)].into_iter().chain(pu) {
                 if !(v.is_finite() && (0.0..=max).contains(&v)) {
                     return Err(ModelError::OutOfRange {
                         key: format!("{key}.{k}"),
@@ -72,19 +80,21 @@ impl NetworkSpec {
                 }
             }
             let has_device = self.devices.iter().any(|d| d.bus == b.name);
-            // A C at the bus of a device out of service makes that bus
-            // floating; with the device in service its capacitor is Cf.
-            if self.devices.iter().any(|d| d.bus == b.name && d.in_service) && b.c > 0.0 {
-                return Err(ModelError::network(format!("{key}.C"), P::ShuntCAtDeviceBus { bus: b.name.clone() }));
+            // A C at the bus of an inverter out of service makes that bus
+            // floating; with the inverter in service its capacitor is Cf.
+            // A machine's bus is a shunt bus and needs its C.
+            if self.devices.iter().any(|d| d.bus == b.name && d.in_service && d.machine.is_none()) && b.has_c() {
+                let k = if b.in_pu() { "B_pu" } else { "C" };
+                return Err(ModelError::network(format!("{key}.{k}"), P::ShuntCAtDeviceBus { bus: b.name.clone() }));
             }
-            if !has_device && !(b.c > 0.0) {
+            if !has_device && !b.has_c() {
                 return Err(ModelError::network(format!("{key}.C"), P::FloatingBusWithoutC { bus: b.name.clone() }));
             }
         }
-        let dq = self.devices.first().map(|d| d.ctrl.dq);
+        let dq = self.devices.iter().find(|d| d.machine.is_none()).map(|d| d.ctrl.dq);
         for d in &self.devices {
             let key = format!("devices.{}", d.name);
-            if d.bus == grid {
+            if !grid.is_empty() && d.bus == grid {
                 return Err(ModelError::network(format!("{key}.bus"), P::DeviceOnGridBus { grid: grid.to_string() }));
             }
             name_ok(format!("{key}.bus"), &d.bus)?;
@@ -93,6 +103,16 @@ impl NetworkSpec {
                     format!("{key}.bus"),
                     P::BusTaken { bus: d.bus.clone(), holder: other.name.clone() },
                 ));
+            }
+            if let Some(m) = &d.machine {
+                validate_machine(&key, m)?;
+                if d.in_service && !self.buses.iter().any(|b| b.name == d.bus && b.has_c()) {
+                    return Err(ModelError::network(
+                        format!("{key}.bus"),
+                        P::MachineBusWithoutC { bus: d.bus.clone(), device: d.name.clone() },
+                    ));
+                }
+                continue;
             }
             if dq != Some(d.ctrl.dq) {
                 return Err(ModelError::network(
@@ -113,8 +133,11 @@ impl NetworkSpec {
             }
             self.device_scenario(d).validate().map_err(|e| e.under(&key))?;
         }
-        let known =
-            |b: &str| b == grid || self.devices.iter().any(|d| d.bus == b) || self.buses.iter().any(|x| x.name == b);
+        let known = |b: &str| {
+            (!grid.is_empty() && b == grid)
+                || self.devices.iter().any(|d| d.bus == b)
+                || self.buses.iter().any(|x| x.name == b)
+        };
         for l in &self.lines {
             let key = format!("lines.{}", l.name);
             for (end, b) in [("from", &l.from), ("to", &l.to)] {
@@ -141,6 +164,15 @@ impl NetworkSpec {
                 (None, Some(r)) => nonneg(&format!("{key}.Rg_pu"), r, 100.0)?,
                 (None, None) => {}
             }
+            if let Some(t) = l.t {
+                if !(t.is_finite() && (0.5..=2.0).contains(&t)) {
+                    return Err(ModelError::OutOfRange {
+                        key: format!("{key}.T"),
+                        value: t,
+                        expected: "between 0.5 and 2".into(),
+                    });
+                }
+            }
         }
         Ok(())
     }
@@ -152,6 +184,37 @@ impl NetworkSpec {
         topology(self)?;
         Ok(())
     }
+}
+
+/// A machine's parameters and operating point: resistances and damping
+/// `>= 0`, everything else `> 0`, each below a bound no real design meets;
+/// the op within the ranges a power flow can mean.
+fn validate_machine(key: &str, m: &MachineSpec) -> Result<(), ModelError> {
+    const MAY_BE_ZERO: [&str; 6] = ["R", "Rf", "Rc", "Xov", "D", "Dw"];
+    for ((k, _), &v) in m.kind.keys().iter().zip(&m.values) {
+        let path = format!("{key}.{k}");
+        if MAY_BE_ZERO.contains(k) {
+            nonneg(&path, v, 1e4)?;
+        } else {
+            pos(&path, v, 1e6)?;
+        }
+    }
+    for (k, v) in m.op.entries() {
+        let path = format!("{key}.op.{k}");
+        match k {
+            "V" if !(v.is_finite() && v > 0.1 && v <= 3.0) => {
+                return Err(ModelError::OutOfRange { key: path, value: v, expected: "between 0.1 and 3 pu".into() })
+            }
+            "theta" if !(v.is_finite() && v.abs() <= 360.0) => {
+                return Err(ModelError::OutOfRange { key: path, value: v, expected: "within +-360 degrees".into() })
+            }
+            "P" | "Q" if !(v.is_finite() && v.abs() <= 100.0) => {
+                return Err(ModelError::OutOfRange { key: path, value: v, expected: "within +-100 pu".into() })
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }
 
 fn pos(key: &str, v: f64, max: f64) -> Result<(), ModelError> {

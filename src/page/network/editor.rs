@@ -242,7 +242,16 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
                 | P::StepShape
                 | P::LineNotInService { .. }
                 | P::StepChangesParts
-                | P::StepChangesStates { .. } => EditErrorKind::Invalid,
+                | P::StepChangesStates { .. }
+                | P::UnknownKind { .. }
+                | P::NotAKindKey { .. }
+                | P::MachineOpShape
+                | P::KindUnavailable { .. }
+                | P::TwoSlacks { .. }
+                | P::GridWithSlack { .. }
+                | P::MixedShuntUnits { .. }
+                | P::MachineBusWithoutC { .. }
+                | P::SlackOutOfService => EditErrorKind::Invalid,
             };
             let message = if field != *key { format!("{field}: {problem}") } else { message };
             EditError { kind, field, message }
@@ -396,6 +405,7 @@ fn new_line(l: &NewLine) -> LineSpec {
         lg: None,
         rg: Some(l.rg),
         rg_pu: None,
+        t: None,
         in_service: true,
     }
 }
@@ -445,6 +455,7 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 delay: sc.delay,
                 op: nd.op,
                 in_service: true,
+                machine: None,
             });
             if let Some(l) = &nd.connect {
                 spec.lines.push(new_line(l));
@@ -474,7 +485,7 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
         Edit::AddBus { name, c, g, connect } => {
             let taken = bus_exists(spec, name);
             check_new_name(taken, "bus", name, format!("buses.{name}.name"))?;
-            spec.buses.push(BusSpec { name: name.clone(), c: *c, g: *g });
+            spec.buses.push(BusSpec { name: name.clone(), c: *c, g: *g, ..BusSpec::default() });
             if let Some(l) = connect {
                 check_new_name(spec.line(&l.name).is_some(), "line", &l.name, format!("lines.{}.name", l.name))?;
                 spec.lines.push(new_line(l));
