@@ -6,6 +6,7 @@ use crate::analysis::admittance::AdmittanceError;
 use crate::analysis::admittance::{
     device_admittance, log_grid, to_pu, AdmittancePoint, DEFAULT_F_MAX, DEFAULT_F_MIN, DEFAULT_POINTS,
 };
+use crate::analysis::network::bus_admittance::closed_loop_at_bus;
 use crate::analysis::network::{linearise_network, port::cut_at_bus};
 use crate::model::network::NetworkSpec;
 use crate::model::Params;
@@ -81,7 +82,11 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
 }
 
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"], &["mirror"])?;
+    let args = Args::parse(
+        argv,
+        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"],
+        &["mirror", "closed-loop"],
+    )?;
     let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
     if let Some(spec) = super::input::load_network(&args, wants_bus)? {
         if args.get("zg").is_some() {
@@ -89,6 +94,9 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         }
         let freqs = if args.get("freq").is_some() { freqs_from_args(&args)? } else { network_default_freqs()? };
         return network(&spec, &args, &freqs);
+    }
+    if args.has("closed-loop") {
+        return Err(CliError("--closed-loop is SimplusGT's bus admittance: give a network file with --bus B".into()));
     }
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
@@ -114,6 +122,9 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
 /// at its PCC, or the rest of the system seen from B (or both), in the
 /// bus-voltage frame, S and pu of the system base.
 fn network(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
+    if args.has("closed-loop") {
+        return closed_loop(spec, args, freqs);
+    }
     let (bus, want_dev, want_rest) = match (args.get("bus"), args.get("rest")) {
         (Some(b), None) => (b, true, false),
         (None, Some(b)) => (b, false, true),
@@ -147,6 +158,33 @@ fn network(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliE
     Ok(
         json!({"bus": bus, "frame": "steady-state voltage of the bus", "convention": "current into the device (device) or into the rest of the system (rest)", "pu_base": "system Zbase", "points": points}),
     )
+}
+
+/// `hvc admittance --bus B --closed-loop`: SimplusGT's closed-loop bus
+/// admittance at the machine of bus B, pu of the system base.
+fn closed_loop(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
+    let bus = match (args.get("bus"), args.get("rest")) {
+        (Some(b), None) => b,
+        _ => return Err(CliError("--closed-loop needs --bus B (and no --rest)".into())),
+    };
+    let lin = linearise_network(spec)?;
+    let cl = closed_loop_at_bus(&lin, bus).map_err(|e| CliError(e.to_string()))?;
+    let curve = cl.curve(freqs).map_err(|e| CliError(e.to_string()))?;
+    let points: Vec<Value> = curve
+        .iter()
+        .map(|p| {
+            json!({"f_hz": p.f_hz, "closed_loop": {
+                "y_plus_pu": c2(p.y_plus), "y_minus_pu": c2(p.y_minus),
+                "y_dq_pu": m2(&p.y_dq), "y_dq_bus_pu": m2(&p.y_dq_bus)}})
+        })
+        .collect();
+    Ok(json!({
+        "bus": bus,
+        "frame": "y_dq_pu in the global frame (SimplusGT's), y_dq_bus_pu in the bus voltage's; y_plus_pu = (T Y T^-1)[0,0], y_minus_pu = (T Y T^-1)[1,1], T = [[1, j], [1, -j]]",
+        "convention": "closed loop: a voltage perturbation added at the device's input to the current it draws, the network and every other device in the loop",
+        "pu_base": "system base",
+        "points": points,
+    }))
 }
 
 /// The default frequencies of a network admittance (dq Hz).

@@ -19,11 +19,14 @@
 //! frame of the bus's steady-state voltage.
 
 use crate::analysis::admittance::{rotation, s_of, AdmittanceError};
+use crate::analysis::modal::Linearisation;
 use crate::analysis::port::{PortDevice, PortError, PortModel, Workspace};
 use crate::model::apparatus::Machine;
+use crate::model::network::NetworkSystem;
 use crate::model::{Dynamics, Scalar};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
+use std::fmt;
 
 /// Where a machine sits in a joint state vector.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -175,6 +178,63 @@ pub fn closed_loop<D: Dynamics>(
 pub fn machine_alone(m: &Machine, xm: &[f64], v: [f64; 2]) -> Result<BusAdmittance, PortError> {
     let model = PortModel::from_device(&Alone(m), xm, v)?;
     Ok(BusAdmittance { angle: v[1].atan2(v[0]), model })
+}
+
+/// Why a network has no closed-loop admittance at a bus.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BusAdmittanceError {
+    /// No bus of that name.
+    UnknownBus { bus: String, buses: Vec<String> },
+    /// The bus holds no SimplusGT apparatus.
+    NoMachine { bus: String, machine_buses: Vec<String> },
+    /// The linearised model failed.
+    Port(PortError),
+}
+
+impl fmt::Display for BusAdmittanceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BusAdmittanceError::UnknownBus { bus, buses } => {
+                write!(f, "unknown bus \"{bus}\" (buses: {})", buses.join(", "))
+            }
+            BusAdmittanceError::NoMachine { bus, machine_buses } if machine_buses.is_empty() => write!(
+                f,
+                "bus {bus} holds no SG, SGT_GFM or SGT_GFL device, and neither does any other bus: the closed-loop bus admittance is SimplusGT's, of its apparatus (use --bus {bus} without --closed-loop for the device at its PCC)"
+            ),
+            BusAdmittanceError::NoMachine { bus, machine_buses } => write!(
+                f,
+                "bus {bus} holds no SG, SGT_GFM or SGT_GFL device; the closed-loop bus admittance needs one (buses with one: {})",
+                machine_buses.join(", ")
+            ),
+            BusAdmittanceError::Port(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for BusAdmittanceError {}
+
+impl From<PortError> for BusAdmittanceError {
+    fn from(e: PortError) -> Self {
+        BusAdmittanceError::Port(e)
+    }
+}
+
+/// SimplusGT's closed-loop admittance at bus `name` of a linearised
+/// network: `u` added at the voltage input of the machine there, pu of the
+/// system base, frames as [`BusAdmittancePu`].
+pub fn closed_loop_at_bus(lin: &Linearisation<NetworkSystem>, name: &str) -> Result<BusAdmittance, BusAdmittanceError> {
+    let sys = &lin.system;
+    let bus_names = || sys.buses.iter().map(|b| b.name.clone()).collect::<Vec<_>>();
+    let b =
+        sys.bus_index(name).ok_or_else(|| BusAdmittanceError::UnknownBus { bus: name.into(), buses: bus_names() })?;
+    let bus = &sys.buses[b];
+    let (Some(k), Some(v_state)) = (bus.machine, bus.offset) else {
+        let machine_buses = sys.machines.iter().map(|m| sys.buses[m.bus].name.clone()).collect();
+        return Err(BusAdmittanceError::NoMachine { bus: name.into(), machine_buses });
+    };
+    let mc = &sys.machines[k];
+    let tap = MachineTap { offset: mc.offset, v_state, v_per_pu: sys.base.vdq };
+    Ok(closed_loop(sys, &lin.x0, &sys.scales, &mc.m, tap)?)
 }
 
 #[cfg(test)]

@@ -151,10 +151,9 @@ impl MachineSpec {
         let bad = |e: serde_json::Error| ModelError::Parse { path: self.kind.word().into(), message: e.to_string() };
         match self.kind {
             MachineKind::Sg => Ok(MachineParams::Sg(serde_json::from_value(obj).map_err(bad)?)),
-            MachineKind::Gfm | MachineKind::Gfl => Err(ModelError::network(
-                "kind",
-                NetworkProblem::KindUnavailable { kind: self.kind.word() },
-            )),
+            MachineKind::Gfm | MachineKind::Gfl => {
+                Err(ModelError::network("kind", NetworkProblem::KindUnavailable { kind: self.kind.word() }))
+            }
         }
     }
 
@@ -192,7 +191,8 @@ impl MachineSpec {
 }
 
 fn number(v: &Value, key: &str) -> Result<f64, ModelError> {
-    v.as_f64().ok_or_else(|| ModelError::Parse { path: key.to_string(), message: format!("expected a number, got {v}") })
+    v.as_f64()
+        .ok_or_else(|| ModelError::Parse { path: key.to_string(), message: format!("expected a number, got {v}") })
 }
 
 /// `{P, Q}`, `{P, V}` or `{V, theta}`.
@@ -202,9 +202,10 @@ fn read_op(v: &Value, key: &str) -> Result<MachineOp, ModelError> {
     };
     let mut got = [None; 4];
     for (k, x) in o {
-        let slot = ["P", "Q", "V", "theta"].iter().position(|n| n == k).ok_or_else(|| {
-            ModelError::network(format!("{key}.{k}"), NetworkProblem::MachineOpShape)
-        })?;
+        let slot = ["P", "Q", "V", "theta"]
+            .iter()
+            .position(|n| n == k)
+            .ok_or_else(|| ModelError::network(format!("{key}.{k}"), NetworkProblem::MachineOpShape))?;
         got[slot] = Some(number(x, &format!("{key}.{k}"))?);
     }
     match got {
