@@ -13,8 +13,12 @@
 //! Each kind implements [`Apparatus`]; [`Machine`] is the one type the
 //! network holds.
 
+mod gfl;
+mod gfm;
 mod sg;
 
+pub use gfl::{Gfl, GflParams};
+pub use gfm::{Gfm, GfmParams};
 pub use sg::{Sg, SgParams};
 
 use crate::model::scalar::Scalar;
@@ -61,13 +65,20 @@ pub(crate) fn rotate<T: Scalar>(x: [T; 2], a: T) -> [T; 2] {
 /// Any SimplusGT apparatus.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Machine {
+    /// Synchronous machine (Type 0).
     Sg(Sg),
+    /// Droop grid-forming inverter with an LCL filter (Type 20).
+    Gfm(Gfm),
+    /// Grid-following inverter with a DC link (Type 10).
+    Gfl(Gfl),
 }
 
 /// The parameters of any SimplusGT apparatus.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MachineParams {
     Sg(SgParams),
+    Gfm(GfmParams),
+    Gfl(GflParams),
 }
 
 impl Machine {
@@ -79,6 +90,14 @@ impl Machine {
                 let (m, x) = Sg::init(p, w0, v, i);
                 (Machine::Sg(m), x)
             }
+            MachineParams::Gfm(p) => {
+                let (m, x) = Gfm::init(p, w0, v, i);
+                (Machine::Gfm(m), x)
+            }
+            MachineParams::Gfl(p) => {
+                let (m, x) = Gfl::init(p, w0, v, i);
+                (Machine::Gfl(m), x)
+            }
         }
     }
 
@@ -86,6 +105,8 @@ impl Machine {
     pub fn names(&self) -> &'static [&'static str] {
         match self {
             Machine::Sg(m) => m.names(),
+            Machine::Gfm(m) => m.names(),
+            Machine::Gfl(m) => m.names(),
         }
     }
 
@@ -99,6 +120,8 @@ impl Machine {
     pub fn rhs<T: Scalar>(&self, x: &[T], v: [T; 2], dx: &mut [T]) {
         match self {
             Machine::Sg(m) => m.rhs(x, v, dx),
+            Machine::Gfm(m) => m.rhs(x, v, dx),
+            Machine::Gfl(m) => m.rhs(x, v, dx),
         }
     }
 
@@ -107,6 +130,8 @@ impl Machine {
     pub fn current<T: Scalar>(&self, x: &[T]) -> [T; 2] {
         match self {
             Machine::Sg(m) => m.current(x),
+            Machine::Gfm(m) => m.current(x),
+            Machine::Gfl(m) => m.current(x),
         }
     }
 
@@ -114,6 +139,8 @@ impl Machine {
     pub fn angle(&self) -> usize {
         match self {
             Machine::Sg(m) => m.angle(),
+            Machine::Gfm(m) => m.angle(),
+            Machine::Gfl(m) => m.angle(),
         }
     }
 
@@ -121,6 +148,8 @@ impl Machine {
     pub fn frequency(&self, x: &[f64]) -> f64 {
         match self {
             Machine::Sg(m) => m.frequency(x),
+            Machine::Gfm(m) => m.frequency(x),
+            Machine::Gfl(m) => m.frequency(x),
         }
     }
 
@@ -128,6 +157,8 @@ impl Machine {
     pub fn scales(&self) -> Vec<f64> {
         match self {
             Machine::Sg(m) => m.scales(),
+            Machine::Gfm(m) => m.scales(),
+            Machine::Gfl(m) => m.scales(),
         }
     }
 }

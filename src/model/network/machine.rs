@@ -151,10 +151,8 @@ impl MachineSpec {
         let bad = |e: serde_json::Error| ModelError::Parse { path: self.kind.word().into(), message: e.to_string() };
         match self.kind {
             MachineKind::Sg => Ok(MachineParams::Sg(serde_json::from_value(obj).map_err(bad)?)),
-            MachineKind::Gfm | MachineKind::Gfl => Err(ModelError::network(
-                "kind",
-                NetworkProblem::KindUnavailable { kind: self.kind.word() },
-            )),
+            MachineKind::Gfm => Ok(MachineParams::Gfm(serde_json::from_value(obj).map_err(bad)?)),
+            MachineKind::Gfl => Ok(MachineParams::Gfl(serde_json::from_value(obj).map_err(bad)?)),
         }
     }
 

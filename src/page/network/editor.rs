@@ -246,7 +246,6 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
                 | P::UnknownKind { .. }
                 | P::NotAKindKey { .. }
                 | P::MachineOpShape
-                | P::KindUnavailable { .. }
                 | P::TwoSlacks { .. }
                 | P::GridWithSlack { .. }
                 | P::MixedShuntUnits { .. }
