@@ -3,9 +3,8 @@
 //! Zg where stability first changes, found by bisection.
 
 use super::assignment::assign;
-use super::eigen::eigenvalues;
 use super::error::AnalysisError;
-use super::modal::{closed_loop_eigenvalues, linearise, mode, rightmost};
+use super::modal::{closed_loop_eigenvalues, linearise, mode, rightmost, spectrum};
 use crate::model::params::Params;
 use crate::model::small_signal::SystemParams;
 use num_complex::Complex64;
@@ -50,7 +49,7 @@ impl SweepModel for ZgModel<'_> {
 /// [`SweepModel`] reports at a boundary.
 pub fn rightmost_mode_of<P: SystemParams>(params: &P) -> Result<ModeReading, AnalysisError> {
     let lin = linearise(params)?;
-    let eigs = eigenvalues(&lin.a_pu)?;
+    let eigs = spectrum(&lin)?.counted();
     let r = rightmost(&eigs).ok_or(AnalysisError::NoEigenvalues)?;
     let m = mode(&lin, Complex64::new(r.re, r.im.abs()));
     Ok((m.eigenvalue, m.participation))

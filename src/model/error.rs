@@ -176,8 +176,6 @@ pub enum NetworkProblem {
     NotAKindKey { kind: &'static str, keys: String },
     /// A machine's `op` is none of `{P, Q}`, `{P, V}`, `{V, theta}`.
     MachineOpShape,
-    /// The apparatus of `kind` is not built into this version.
-    KindUnavailable { kind: &'static str },
     /// Two devices are the slack.
     TwoSlacks { first: String, second: String },
     /// A `grid` key beside a slack device (a network has one or the other).
@@ -308,7 +306,6 @@ impl fmt::Display for NetworkProblem {
             P::MachineOpShape => {
                 write!(f, "give op as {{\"P\", \"Q\"}}, {{\"P\", \"V\"}} or {{\"V\", \"theta\"}} (the slack; theta in degrees)")
             }
-            P::KindUnavailable { kind } => write!(f, "the {kind} apparatus is not available in this build"),
             P::TwoSlacks { first, second } => write!(
                 f,
                 "devices \"{first}\" and \"{second}\" are both the slack (op {{V, theta}}): a network has exactly one; give the other {{P, V}} or {{P, Q}}"
