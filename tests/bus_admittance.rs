@@ -6,9 +6,14 @@ mod common;
 
 use common::four_bus::default_case;
 use common::{StiffSource, SHUNT, W0};
-use hvc::analysis::network::bus_admittance::{closed_loop, machine_alone, BusAdmittance, MachineTap};
+use hvc::analysis::network::bus_admittance::{
+    closed_loop, closed_loop_at_bus, machine_alone, BusAdmittance, BusAdmittanceError, MachineTap,
+};
+use hvc::analysis::network::linearise_network;
 use hvc::analysis::port::{inverse2, Workspace};
 use hvc::model::apparatus::{Apparatus, Gfl, GflParams, Gfm, GfmParams, Machine, Sg, SgParams};
+use hvc::model::network::presets::network_preset;
+use hvc::model::network::BusKind;
 use hvc::model::Dynamics;
 use nalgebra::Matrix2;
 use num_complex::Complex64;
@@ -157,8 +162,17 @@ fn rows(file: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// The closed loop at every machine bus of the default case (index 0..4).
+/// The closed loop at every machine bus of the `simplus-4bus` preset
+/// (SimplusGT's default case through the network of the file format),
+/// buses B1..B4 as indices 0..4.
 fn default_case_closed_loops() -> Vec<BusAdmittance> {
+    let lin = linearise_network(&network_preset("simplus-4bus").unwrap()).unwrap();
+    (1..=4).map(|b| closed_loop_at_bus(&lin, &format!("B{b}")).expect("closed loop")).collect()
+}
+
+/// The same from the pu test harness of `common::four_bus` (its own
+/// power flow and state equation).
+fn harness_closed_loops() -> Vec<BusAdmittance> {
     let (sys, x0) = default_case();
     (0..4)
         .map(|b| {
@@ -166,6 +180,51 @@ fn default_case_closed_loops() -> Vec<BusAdmittance> {
             closed_loop(&sys, &x0, &sys.scales, &sys.machines[b], tap).expect("closed loop")
         })
         .collect()
+}
+
+/// The network of the file format (SI dq states, its own power flow) and
+/// the pu harness give the same closed loop at every bus, in both frames.
+#[test]
+fn the_preset_and_the_pu_harness_give_the_same_closed_loop() {
+    let freqs = [-1000.0, -30.0, -3.0, -0.3, 0.1, 1.0, 10.0, 100.0, 3000.0];
+    for (b, (net, pu)) in default_case_closed_loops().iter().zip(harness_closed_loops()).enumerate() {
+        for (x, y) in net.curve(&freqs).unwrap().iter().zip(pu.curve(&freqs).unwrap()) {
+            for (m, n) in [(x.y_dq, y.y_dq), (x.y_dq_bus, y.y_dq_bus)] {
+                let scale = n.iter().map(|z| z.norm()).fold(0.0, f64::max);
+                let d = (m - n).iter().map(|z| z.norm()).fold(0.0, f64::max);
+                assert!(d < 1e-6 * scale, "B{} at {} Hz: {m} vs {n}", b + 1, x.f_hz);
+            }
+        }
+    }
+}
+
+/// On the preset too, `Y_dq+(-f) = conj(Y_dq-(f))`.
+#[test]
+fn on_the_preset_y_plus_at_minus_f_is_the_conjugate_of_y_minus_at_f() {
+    for (b, cl) in default_case_closed_loops().iter().enumerate() {
+        let pos = cl.curve(&FREQS.map(f64::abs)).unwrap();
+        let neg = cl.curve(&FREQS.map(|f| -f.abs())).unwrap();
+        for (p, n) in pos.iter().zip(&neg) {
+            assert!((n.y_plus - p.y_minus.conj()).norm() < 1e-9 * p.y_minus.norm(), "B{} at {} Hz", b + 1, p.f_hz);
+        }
+    }
+}
+
+/// A bus without a SimplusGT apparatus and an unknown bus are typed
+/// errors that name the buses that have one.
+#[test]
+fn a_bus_without_an_apparatus_is_refused_by_name() {
+    let lin = linearise_network(&network_preset("net-ring").unwrap()).unwrap();
+    let bus = lin.system.buses.iter().find(|b| b.kind != BusKind::Grid).unwrap().name.clone();
+    match closed_loop_at_bus(&lin, &bus) {
+        Err(e @ BusAdmittanceError::NoMachine { .. }) => assert!(e.to_string().contains(&bus), "{e}"),
+        other => panic!("expected NoMachine, got {other:?}"),
+    }
+    let lin = linearise_network(&network_preset("simplus-4bus").unwrap()).unwrap();
+    match closed_loop_at_bus(&lin, "B9") {
+        Err(e @ BusAdmittanceError::UnknownBus { .. }) => assert!(e.to_string().contains("B1, B2, B3, B4"), "{e}"),
+        other => panic!("expected UnknownBus, got {other:?}"),
+    }
 }
 
 fn bus_index(name: &str) -> usize {
@@ -235,4 +294,57 @@ fn closed_loop_y_dd_at_buses_2_to_4_is_simplus_figure_200_in_the_global_frame() 
         worst_bus_frame = worst_bus_frame.max((p.y_dq_bus[(0, 0)].norm() / mag - 1.0).abs());
     }
     assert!(worst_bus_frame > 0.3, "the bus-voltage frame matches too: {worst_bus_frame}");
+}
+
+mod cli {
+    use std::process::Command;
+
+    fn hvc(args: &[&str]) -> (bool, String, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_hvc")).args(args).output().expect("run hvc");
+        (out.status.success(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    }
+
+    fn c(v: &serde_json::Value) -> (f64, f64) {
+        (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+    }
+
+    /// `hvc admittance --bus B --closed-loop --freq F --mirror` prints the
+    /// closed loop at -F and F: `Y_dq+` of Figure 201's band at bus 4,
+    /// 10 Hz, the conjugate identity between the two points, and the 2x2.
+    #[test]
+    fn closed_loop_admittance_on_the_command_line() {
+        let (ok, out, err) = hvc(&[
+            "admittance",
+            "--preset",
+            "simplus-4bus",
+            "--bus",
+            "B4",
+            "--closed-loop",
+            "--freq",
+            "10",
+            "--mirror",
+        ]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let pts = v["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 2);
+        assert_eq!((pts[0]["f_hz"].as_f64(), pts[1]["f_hz"].as_f64()), (Some(-10.0), Some(10.0)));
+        let (re, im) = c(&pts[1]["closed_loop"]["y_plus_pu"]);
+        let mag = re.hypot(im);
+        assert!(mag > 0.1753 && mag < 0.211, "|Y_dq+| at 10 Hz: {mag}");
+        let (pr, pi) = c(&pts[0]["closed_loop"]["y_plus_pu"]);
+        let (mr, mi) = c(&pts[1]["closed_loop"]["y_minus_pu"]);
+        assert!((pr - mr).abs() < 1e-9 && (pi + mi).abs() < 1e-9);
+        assert_eq!(pts[1]["closed_loop"]["y_dq_pu"].as_array().unwrap().len(), 2);
+    }
+
+    /// On a bus without SimplusGT apparatus, or on a single-device file,
+    /// `--closed-loop` is refused with a sentence that says why.
+    #[test]
+    fn closed_loop_without_an_apparatus_is_refused() {
+        let (ok, _, err) = hvc(&["admittance", "--preset", "net-feeder", "--bus", "B0", "--closed-loop"]);
+        assert!(!ok && err.contains("SG, SGT_GFM or SGT_GFL"), "{err}");
+        let (ok, _, err) = hvc(&["admittance", "--preset", "paper-demo", "--closed-loop"]);
+        assert!(!ok && err.contains("network file"), "{err}");
+    }
 }

@@ -199,7 +199,7 @@ impl fmt::Display for BusAdmittanceError {
             }
             BusAdmittanceError::NoMachine { bus, machine_buses } if machine_buses.is_empty() => write!(
                 f,
-                "bus {bus} holds no SG, SGT_GFM or SGT_GFL device, and neither does any other bus: the closed-loop bus admittance is SimplusGT's, of its apparatus (use --bus {bus} without --closed-loop for the device at its PCC)"
+                "bus {bus} holds no SG, SGT_GFM or SGT_GFL device, and no bus of this network does: the closed-loop bus admittance is of SimplusGT's apparatus (for the paper's inverters use --bus B or --rest B without --closed-loop)"
             ),
             BusAdmittanceError::NoMachine { bus, machine_buses } => write!(
                 f,
