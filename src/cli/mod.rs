@@ -245,7 +245,8 @@ commands:
                                  divergence, linear prediction; waveforms as CSV (--dt S, --tol X, --T S)
   admittance FILE [--freq F]     port admittance at the PCC (S and pu, PCC-voltage frame, Y+/Y-, Zg):
                                  F = F1,F2,... or a log range FROM:TO:N in dq-frame Hz (default
-                                 0.1:5000:400; --mirror adds the negative frequencies)
+                                 0.1:5000:400; --mirror adds the negative frequencies); on a network
+                                 --bus B --closed-loop: SimplusGT's closed-loop bus admittance (pu)
   scan FILE [--freq F]           virtual frequency scan of the nonlinear model (default 5,20,100,500 Hz;
                                  --amplitude PU, --tol X) beside the state-space admittance
   gnc FILE [--zg FROM:TO:N]      generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the
