@@ -27,6 +27,21 @@ pub struct DeviceOperatingPoint {
     pub terminal: Terminal,
 }
 
+/// A machine's steady state, pu of the system base.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MachineOperatingPoint {
+    pub name: String,
+    pub bus: String,
+    /// Active and reactive power from the machine into its bus (generator
+    /// convention), pu.
+    pub p: f64,
+    pub q: f64,
+    /// Its bus voltage magnitude, pu.
+    pub v: f64,
+    /// Its frame's frequency, rad/s.
+    pub w: f64,
+}
+
 /// A bus's steady state.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BusOperatingPoint {
@@ -53,6 +68,9 @@ pub struct LineOperatingPoint {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct NetworkOperatingPoint {
     pub devices: Vec<DeviceOperatingPoint>,
+    /// The SimplusGT apparatus (written only when there are any).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<MachineOperatingPoint>,
     pub buses: Vec<BusOperatingPoint>,
     pub lines: Vec<LineOperatingPoint>,
     /// Largest power-flow mismatch, pu.
@@ -183,5 +201,24 @@ pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) ->
             LineOperatingPoint { name: l.name.clone(), p_from: s.re, q_from: s.im, i: i.norm() }
         })
         .collect();
-    NetworkOperatingPoint { devices, buses, lines, mismatch, residual }
+    let machines = sys
+        .machines
+        .iter()
+        .map(|m| {
+            let xm = &x[m.offset..m.offset + m.n];
+            let vb = Complex64::new(v[m.bus][0], v[m.bus][1]) / b.vdq;
+            let drawn = m.m.current(xm);
+            // Generator convention: the power it sends is minus what it draws.
+            let s = -(vb * Complex64::new(drawn[0], drawn[1]).conj());
+            MachineOperatingPoint {
+                name: m.name.clone(),
+                bus: sys.buses[m.bus].name.clone(),
+                p: s.re,
+                q: s.im,
+                v: vb.norm(),
+                w: m.m.frequency(xm),
+            }
+        })
+        .collect();
+    NetworkOperatingPoint { devices, machines, buses, lines, mismatch, residual }
 }
