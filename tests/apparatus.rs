@@ -198,7 +198,11 @@ fn the_default_case_of_these_apparatus_has_simplus_figure_100_poles() {
     assert_eq!(sys.dim(), 45);
     let a = scale_to_pu(&jacobian(&sys, &x0), &sys.scales);
     let hz: Vec<Complex64> = eigenvalues(&a).unwrap().iter().map(|l| l / (2.0 * PI)).collect();
-    let text = std::fs::read_to_string("/work/shared/reference/simplus-4bus/poles_figure100.csv").unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/simplus-4bus/poles_figure100.csv"
+    ))
+    .unwrap();
     let mut zoom = vec![];
     let mut global = vec![];
     for l in text.lines().filter(|l| !l.starts_with('#')).skip(1) {

@@ -150,7 +150,7 @@ fn a_tap_outside_the_system_is_refused() {
 }
 
 /// The reference files of SimplusGT's published figures.
-const REFERENCE: &str = "/work/shared/reference/simplus-4bus";
+const REFERENCE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/simplus-4bus");
 
 /// The rows of a reference CSV (comment lines and the header dropped).
 fn rows(file: &str) -> Vec<Vec<String>> {
