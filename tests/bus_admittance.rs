@@ -10,6 +10,7 @@ use hvc::analysis::network::bus_admittance::{
     closed_loop, closed_loop_at_bus, machine_alone, BusAdmittance, BusAdmittanceError, MachineTap,
 };
 use hvc::analysis::network::linearise_network;
+use hvc::analysis::network::port::cut_at_bus;
 use hvc::analysis::port::{inverse2, Workspace};
 use hvc::model::apparatus::{Apparatus, Gfl, GflParams, Gfm, GfmParams, Machine, Sg, SgParams};
 use hvc::model::network::presets::network_preset;
@@ -194,6 +195,39 @@ fn the_preset_and_the_pu_harness_give_the_same_closed_loop() {
                 let d = (m - n).iter().map(|z| z.norm()).fold(0.0, f64::max);
                 assert!(d < 1e-6 * scale, "B{} at {} Hz: {m} vs {n}", b + 1, x.f_hz);
             }
+        }
+    }
+}
+
+/// On the preset the closed loop at each bus is the machine alone in
+/// series with the rest of the system as `cut_at_bus` sees it from that
+/// bus, plus the bus's own shunt C (B3 is the from end of L34, ratio 0.99:
+/// the rest must count the line's current there as `i / T`).
+#[test]
+fn on_the_preset_the_closed_loop_is_the_machine_in_series_with_the_rest() {
+    let lin = linearise_network(&network_preset("simplus-4bus").unwrap()).unwrap();
+    let sys = &lin.system;
+    let mut ws = Workspace::default();
+    for b in ["B1", "B2", "B3", "B4"] {
+        let cl = closed_loop_at_bus(&lin, b).unwrap();
+        let cut = cut_at_bus(&lin, b).unwrap();
+        let bus = &sys.buses[sys.bus_index(b).unwrap()];
+        let (mc, o) = (&sys.machines[bus.machine.unwrap()], bus.offset.unwrap());
+        let v = [lin.x0[o] / sys.base.vdq, lin.x0[o + 1] / sys.base.vdq];
+        let alone = machine_alone(&mc.m, &lin.x0[mc.offset..mc.offset + mc.n], v).unwrap();
+        for f in FREQS {
+            let s = Complex64::new(0.0, 2.0 * PI * f);
+            let y = cl.y_global(s, &mut ws).unwrap();
+            let yd = alone.y_global(s, &mut ws).unwrap();
+            // The rest is cut without the bus's own shunt C (its voltage
+            // states): it sits beside the rest, (s C) I + W0 C J.
+            let (cs, cw) = (s * bus.c * cut.zbase, sys.base.w0 * bus.c * cut.zbase);
+            let y_c = Matrix2::new(cs, Complex64::new(-cw, 0.0), Complex64::new(cw, 0.0), cs);
+            let yr = cut.y_rest_grid(s, &mut ws).unwrap() * Complex64::new(cut.zbase, 0.0) + y_c;
+            let want = inverse2(&(inverse2(&yd).unwrap() + inverse2(&yr).unwrap())).unwrap();
+            let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let err = (y - want).iter().map(|z| z.norm()).fold(0.0, f64::max);
+            assert!(err < 1e-7 * scale, "{b} at {f} Hz: closed loop {y} vs series {want}");
         }
     }
 }

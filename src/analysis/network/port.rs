@@ -83,8 +83,10 @@ impl PortDevice for RestOfNetwork<'_> {
         let xf = self.full(x);
         let mut i = [T::cst(0.0), T::cst(0.0)];
         for l in self.sys.lines.iter().filter(|l| l.active) {
+            // The from end of a line with ratio T sends i / T (MODEL.md
+            // section 13); T = 1 gives 1 exactly.
             let sign = if l.from == self.bus {
-                1.0
+                1.0 / l.t
             } else if l.to == self.bus {
                 -1.0
             } else {
