@@ -115,3 +115,25 @@ fn hvc_eig_reports_the_reference_mode_and_does_not_count_it() {
     assert_eq!(marked.len(), 1);
     assert_eq!(out["states"].as_array().unwrap().len(), 45);
 }
+
+/// The numbers of the preset's sentence: the least-damped mode (the two
+/// machines against each other) and the GFM droop boundary.
+#[test]
+fn the_preset_sentence_numbers_hold() {
+    use hvc::analysis::network::modal::PathModel;
+    use hvc::analysis::sweep::{critical_model, relative_tol};
+    let spec = network_preset("simplus-4bus").unwrap();
+    let lin = linearise_network(&spec).unwrap();
+    let sp = spectrum(&lin).unwrap();
+    let modes = hvc::analysis::modal::modes(&lin, &sp.eigenvalues);
+    let swing = &modes[0];
+    assert!((swing.eigenvalue[0] + 0.049).abs() < 0.001, "{:?}", swing.eigenvalue);
+    assert!((swing.freq_hz - 2.75).abs() < 0.01);
+    let by: Vec<&str> = swing.participation_by_device.iter().take(2).map(|p| p.0.as_str()).collect();
+    assert!(by.contains(&"SG1") && by.contains(&"SG2"), "{by:?}");
+    let m = PathModel { spec: &spec, path: "devices.GFM3.Dw" };
+    let c = critical_model(&m, 0.01, 0.4, 40, relative_tol(0.01, 0.4)).unwrap().expect("a boundary in the range");
+    assert!(c.loses_stability);
+    assert!((c.value - 0.212).abs() < 0.001, "critical Dw {}", c.value);
+    assert!((c.freq_hz - 21.1).abs() < 0.1, "{} Hz", c.freq_hz);
+}

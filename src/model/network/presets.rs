@@ -83,8 +83,8 @@ pub const NETWORK_PRESETS: [NetworkPreset; 4] = [
     },
     NetworkPreset {
         name: "simplus-4bus",
-        description: "SimplusGT's default case (MODEL.md section 13), no infinite bus: the slack synchronous machine SG1 at B1, a PV machine SG2 at B2, a droop grid-forming inverter GFM3 at B3 and a grid-following inverter with a DC link GFL4 at B4 (importing 0.2 pu reactive), on a ring of 0.3 pu lines with a 0.99 ratio on L34; 45 states, one of them the angle reference at 0. Stable: the slowest modes are the machines' swing near 1 Hz and the network's 50 Hz (dq) line modes; sweep devices.GFL4.fpll to watch the PLL.",
-        locus: ("devices.GFL4.fpll", 1.0, 30.0),
+        description: "SimplusGT's default case (MODEL.md section 13), no infinite bus: the slack synchronous machine SG1 at B1, a PV machine SG2 at B2, a droop grid-forming inverter GFM3 at B3 and a grid-following inverter with a DC link GFL4 at B4 (P 0.5, Q -0.2), on a ring of 0.3 pu lines with a 0.99 ratio on L34; 45 states, one of them the angle reference at 0. Stable; the least-damped mode is the two machines swinging against each other at 2.75 Hz (-0.049 1/s). Raising the GFM's frequency droop (sweep devices.GFM3.Dw) loses stability at 0.212 pu, a 21.1 Hz mode the GFM leads.",
+        locus: ("devices.GFM3.Dw", 0.01, 0.4),
         json: r#"{
   "base": {"Vg": 1, "Vg_kind": "ll_rms", "Sbase": 1, "f0": 50},
   "buses": [
