@@ -105,6 +105,7 @@ fn forty_five_states_one_reference_mode_and_stable() {
     assert!(modes[0].eigenvalue[0] < 0.0, "the rightmost counted mode is in the left half plane");
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn hvc_eig_reports_the_reference_mode_and_does_not_count_it() {
     let out = hvc::cli::run("eig", &["--preset".into(), "simplus-4bus".into()]).unwrap();

@@ -8,7 +8,7 @@
 //! controller's integral `v_dc_i`, and `delta` (rad). The q-current
 //! reference and the DC power `P_dc` are fixed by the operating point.
 
-use super::{rotate, Apparatus};
+use super::interface::{rotate, Apparatus};
 use crate::model::scalar::Scalar;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};

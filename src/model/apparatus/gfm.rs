@@ -12,7 +12,7 @@
 //! reference `v_r` and the power setpoint `P0` are fixed by the operating
 //! point.
 
-use super::{rotate, Apparatus};
+use super::interface::{rotate, Apparatus};
 use crate::model::scalar::Scalar;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};

@@ -4,7 +4,7 @@
 //! `delta` (rad). The field flux `psi_f` and the mechanical torque `T_m`
 //! are fixed by the operating point.
 
-use super::{rotate, Apparatus};
+use super::interface::{rotate, Apparatus};
 use crate::model::scalar::Scalar;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
