@@ -8,9 +8,13 @@
 //!
 //! A device is the single-device model's device part
 //! ([`crate::model::InverterSystem`]): it owns its states, its equation
-//! and its initialisation from terminal quantities. The network owns the
-//! topology, the state offsets, Kirchhoff's law at floating buses and the
-//! line equations.
+//! and its initialisation from terminal quantities. A machine (a SimplusGT
+//! apparatus, MODEL.md section 13, file form in [`machine`]) is one of
+//! [`crate::model::apparatus`], in pu, at a shunt bus whose voltage is a
+//! state. The network owns the topology, the state offsets, Kirchhoff's law
+//! at floating and shunt buses, the line equations (with an off-nominal
+//! ratio `T` at the from end) and the frame: an infinite bus, or a slack
+//! machine (`op {V, theta}`) with the frame rotating at `w0`.
 
 pub mod init;
 pub mod machine;
