@@ -1,6 +1,6 @@
-//! The interface every SimplusGT apparatus kind implements (its own file,
-//! so that the kinds and the [`super::Machine`] that gathers them do not
-//! import each other).
+//! The interface every SimplusGT apparatus implements ([`Apparatus`]) and
+//! the frame rotation they share; the conventions are in the module docs
+//! of [`super`].
 
 use crate::model::scalar::Scalar;
 use num_complex::Complex64;
