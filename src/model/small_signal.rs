@@ -46,6 +46,13 @@ pub trait SmallSignalSystem: Dynamics + Clone + Debug {
     /// Typical magnitude of each state (A, V, rad/s, rad, W): the scaling
     /// to per unit before the eigen solve.
     fn state_scales(&self) -> Cow<'_, [f64]>;
+
+    /// The common rotation at `x` (SI states) of a system whose frame no
+    /// infinite bus holds: a direction with `A r = 0`, the reference mode.
+    /// `None` (the default) when an infinite bus fixes the frame.
+    fn rotation(&self, _x: &[f64]) -> Option<Vec<f64>> {
+        None
+    }
 }
 
 /// Resolved parameters (SI) from which a [`SmallSignalSystem`] is built at
@@ -114,11 +121,16 @@ impl SmallSignalSystem for NetworkSystem {
         Cow::Borrowed(&self.owners)
     }
 
+    /// The inverters, then the machines (as their states are numbered).
     fn device_names(&self) -> Vec<String> {
-        self.devices.iter().map(|d| d.name.clone()).collect()
+        self.devices.iter().map(|d| d.name.clone()).chain(self.machines.iter().map(|m| m.name.clone())).collect()
     }
 
     fn state_scales(&self) -> Cow<'_, [f64]> {
         Cow::Borrowed(&self.scales)
+    }
+
+    fn rotation(&self, x: &[f64]) -> Option<Vec<f64>> {
+        NetworkSystem::rotation(self, x)
     }
 }
