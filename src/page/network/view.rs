@@ -257,7 +257,9 @@ impl NetView {
                 let t2 = now();
                 let modes = modes(&lin, &eigs);
                 self.timing = format!("eig {:.2} modes {:.2}", t2 - t1, now() - t2);
-                let max_re = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+                // Not the reference mode (a network without an infinite bus).
+                let max_re =
+                    modes.iter().filter(|m| !m.reference).map(|m| m.eigenvalue[0]).fold(f64::NEG_INFINITY, f64::max);
                 Ok(NetNow { lin, eigs, modes, max_re })
             }
             Err(e) => Err(e.to_string()),
