@@ -97,8 +97,9 @@ pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Com
     let mut near: Vec<usize> = (0..eigs.len()).collect();
     near.sort_by(|&i, &j| eigs[i].norm().total_cmp(&eigs[j].norm()));
     let first = *near.first()?;
-    // Eigenvalues within this of 0 cannot be told apart by their size.
-    let tie = 1e-9 * a_max.max(1.0) + 1e3 * eigs[first].norm();
+    // Eigenvalues within this of 0 cannot be told apart by their size: a
+    // computed zero is off by about eps |A| n.
+    let tie = 100.0 * f64::EPSILON * a_max.max(1.0) * a.nrows() as f64 + 1e3 * eigs[first].norm();
     let close: Vec<usize> = near.iter().copied().take_while(|&k| eigs[k].norm() <= tie).take(4).collect();
     if close.len() <= 1 {
         return Some(first);
