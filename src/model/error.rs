@@ -27,6 +27,10 @@ pub enum ModelError {
     /// transfer limit, a singular Jacobian or no convergence); `devices`
     /// names the devices whose injections could not be met.
     PowerFlow { devices: Vec<String>, reason: String },
+    /// A SimplusGT `UserData` file this tool cannot open; `item` names the
+    /// place in that file (`Apparatus[1].Type`), `problem` what is wrong
+    /// there (with its bus and what is supported).
+    Simplus { item: String, problem: crate::model::simplus::SimplusProblem },
 }
 
 impl fmt::Display for ModelError {
@@ -59,6 +63,7 @@ impl fmt::Display for ModelError {
                     write!(f, "no power-flow solution for {}: {reason}", devices.join(", "))
                 }
             }
+            ModelError::Simplus { item, problem } => write!(f, "{item}: {problem}"),
         }
     }
 }

@@ -15,6 +15,7 @@ pub mod plant;
 pub mod presets;
 pub mod scalar;
 pub mod scenario;
+pub mod simplus;
 pub mod small_signal;
 pub mod system;
 

@@ -11,6 +11,7 @@ use crate::model::error::{ModelError, NetworkProblem as P};
 use crate::model::mode::Mode;
 use crate::model::presets::preset;
 use crate::model::scenario::Scenario;
+use crate::model::simplus;
 use serde_json::Value;
 
 /// Deep merge of `over` onto `base` (objects merge key by key; anything
@@ -53,15 +54,22 @@ fn expand_presets(v: &mut Value) -> Result<(), ModelError> {
 impl NetworkSpec {
     /// Parses a network file, or a single-device file (no `devices` key) as
     /// its one-device network, and validates it.
+    /// A SimplusGT `UserData` file is converted first ([`simplus`]); an
+    /// Excel workbook read as text is refused.
     pub fn from_json(text: &str) -> Result<NetworkSpec, ModelError> {
-        let v: Value = serde_json::from_str(text)
+        simplus::refuse_excel("file", text.as_bytes())?;
+        let mut v: Value = serde_json::from_str(text)
             .map_err(|e| ModelError::Parse { path: String::new(), message: e.to_string() })?;
+        if simplus::is_simplus(&v) {
+            v = simplus::to_network(&v)?;
+        }
         NetworkSpec::from_value(v, text)
     }
 
-    /// Whether a JSON text is a network file (an object with `devices`).
+    /// Whether a JSON text is a network file (an object with `devices`) or
+    /// a SimplusGT `UserData` file.
     pub fn is_network_json(text: &str) -> bool {
-        serde_json::from_str::<Value>(text).ok().is_some_and(|v| v.get("devices").is_some())
+        serde_json::from_str::<Value>(text).ok().is_some_and(|v| v.get("devices").is_some() || simplus::is_simplus(&v))
     }
 
     fn from_value(mut v: Value, text: &str) -> Result<NetworkSpec, ModelError> {

@@ -272,6 +272,7 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
         ModelError::Infeasible { .. } | ModelError::NoEquilibrium { .. } => {
             err(EditErrorKind::Infeasible { devices: vec![] }, fallback, message)
         }
+        ModelError::Simplus { .. } => err(EditErrorKind::Invalid, fallback, message),
     }
 }
 
