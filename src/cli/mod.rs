@@ -3,6 +3,7 @@
 //! JSON value (printed on stdout by `main`) or a one-line error.
 
 pub mod admittance;
+pub mod convert;
 pub mod eig;
 pub mod gnc;
 pub mod input;
@@ -136,7 +137,9 @@ pub fn read_source(path: &str) -> Result<String, CliError> {
             .clone()
             .map_err(CliError);
     }
-    std::fs::read_to_string(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))
+    let bytes = std::fs::read(path).map_err(|e| CliError(format!("cannot read {path}: {e}")))?;
+    crate::model::simplus::refuse_excel(path, &bytes)?;
+    String::from_utf8(bytes).map_err(|_| CliError(format!("cannot read {path}: not a text (JSON) file")))
 }
 
 /// A mode name (`GFM`, `GFL`, `HYB_DROOP`, `HYB_PLL`) or `sync+d+q` such as
@@ -211,6 +214,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "scan" => scan::run(argv),
         "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
+        "convert" => convert::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
 }
@@ -261,6 +265,9 @@ commands:
                                  parameter path, ranked by |Re| with the direction that damps the mode
 
   reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
+
+  convert FILE [--out F]         a SimplusGT UserData JSON file as the equivalent network file (every
+                                 command also opens SimplusGT files directly)
 
 FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
 MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).

@@ -1,0 +1,329 @@
+//! SimplusGT's own case files (tests/fixtures/simplus/, README there):
+//! the conversion into the network file (MODEL.md section 13), its
+//! refusals (each names the item, its bus and what is supported), and
+//! `hvc convert`.
+
+use hvc::model::simplus::{is_simplus, to_network, SimplusProblem as S};
+use hvc::model::ModelError;
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+fn fixture_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/simplus").join(name)
+}
+
+fn fixture(name: &str) -> Value {
+    let text = std::fs::read_to_string(fixture_path(name)).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn refused(v: &Value) -> (String, S, String) {
+    match to_network(v) {
+        Err(e @ ModelError::Simplus { .. }) => {
+            let text = e.to_string();
+            let ModelError::Simplus { item, problem } = e else { unreachable!() };
+            (item, problem, text)
+        }
+        other => panic!("expected a SimplusGT refusal, got {other:?}"),
+    }
+}
+
+/// A refusal's sentence names the item, the bus and what is supported.
+fn assert_names(text: &str, item: &str, bus: &str) {
+    assert!(text.starts_with(&format!("{item}: ")), "{text}");
+    assert!(text.contains(bus), "{text}");
+    assert!(text.contains("supported"), "{text}");
+}
+
+const W50: f64 = 314.159_265_358_979_33;
+
+#[test]
+fn simplus_files_are_told_from_network_files_by_their_four_tables() {
+    for f in ["UserData.json", "GfmInverterInfiniteBus.json", "refused/SgInfiniteBus_no_shunt.json"] {
+        assert!(is_simplus(&fixture(f)), "{f}");
+    }
+    let network = to_network(&fixture("UserData.json")).unwrap();
+    assert!(!is_simplus(&network));
+    let mut three = fixture("UserData.json");
+    three.as_object_mut().unwrap().remove("NetworkLine");
+    assert!(!is_simplus(&three));
+}
+
+#[test]
+fn the_default_case_becomes_the_four_bus_network_of_model_md_section_13() {
+    let got = to_network(&fixture("UserData.json")).unwrap();
+    let sg = |name: &str, bus: &str, op: Value| json!({"name": name, "bus": bus, "kind": "SG", "J": 3.5, "D": 1.0, "wL": 0.05, "R": 0.01, "op": op});
+    let want = json!({
+        "base": {"f0": 50.0, "Sbase": 1.0, "Vg": 1.0, "Vg_kind": "ll_rms"},
+        "buses": [
+            {"name": "B1", "G_pu": 0.6, "B_pu": 1e-5},
+            {"name": "B2", "G_pu": 0.6, "B_pu": 1e-5},
+            {"name": "B3", "G_pu": 0.75, "B_pu": 1e-5},
+            {"name": "B4", "G_pu": 0.05, "B_pu": 1e-5},
+        ],
+        "devices": [
+            sg("SG1", "B1", json!({"V": 1.0, "theta": 0.0})),
+            sg("SG2", "B2", json!({"P": 0.5, "V": 1.0})),
+            {"name": "GFM3", "bus": "B3", "kind": "SGT_GFM", "wLf": 0.05, "Rf": 0.01, "wCf": 0.02, "wLc": 0.01,
+             "Rc": 0.002, "Xov": 0.01, "Dw": 0.05, "fdroop": 5.0, "fvdq": 300.0, "fidq": 600.0,
+             "op": {"P": 0.5, "V": 1.0}},
+            {"name": "GFL4", "bus": "B4", "kind": "SGT_GFL", "Vdc": 2.5, "Cdc": 1.25, "fvdc": 5.0, "wLf": 0.03,
+             "R": 0.01, "fpll": 5.0, "ftau_pll": 300.0, "fidq": 600.0, "op": {"P": 0.5, "Q": -0.2}},
+        ],
+        "lines": [
+            {"name": "L12", "from": "B1", "to": "B2", "Zg": 0.3, "Rg_pu": 0.01},
+            {"name": "L23", "from": "B2", "to": "B3", "Zg": 0.3, "Rg_pu": 0.01},
+            {"name": "L31", "from": "B3", "to": "B1", "Zg": 0.3, "Rg_pu": 0.01},
+            {"name": "L34", "from": "B3", "to": "B4", "Zg": 0.3, "Rg_pu": 0.01, "T": 0.99},
+        ],
+    });
+    assert_eq!(got, want);
+}
+
+#[test]
+fn an_infinite_bus_apparatus_becomes_the_grid_at_its_voltage_and_frequency() {
+    let sg = to_network(&fixture("SgInfiniteBus.json")).unwrap();
+    assert_eq!(sg["base"]["f0"], json!(60.0));
+    assert_eq!(sg["grid"], json!({"bus": "B1", "V": 0.995}));
+    assert_eq!(sg["buses"], json!([{"name": "B2", "G_pu": 0.0, "B_pu": 1e-5}]), "no bus entry for the grid");
+    assert_eq!(
+        sg["devices"],
+        json!([{"name": "SG2", "bus": "B2", "kind": "SG", "J": 3.5, "D": 10.0, "wL": 0.3, "R": 0.003,
+                "op": {"P": 0.9, "Q": 0.3}}])
+    );
+    assert_eq!(sg["lines"], json!([{"name": "L12", "from": "B1", "to": "B2", "Zg": 0.65, "Rg_pu": 0.0}]));
+
+    let gfm = to_network(&fixture("GfmInverterInfiniteBus.json")).unwrap();
+    assert_eq!(gfm["grid"], json!({"bus": "B1", "V": 1.0}));
+    assert_eq!(gfm["devices"][0]["name"], "GFM2");
+    assert_eq!(gfm["devices"][0]["Xov"], json!(0.0), "a given 0 is not the default 0.01");
+    assert_eq!(gfm["devices"][0]["op"], json!({"P": 0.0, "Q": 0.0001}));
+
+    let gfl = to_network(&fixture("GflInverterInfiniteBus.json")).unwrap();
+    let d = &gfl["devices"][0];
+    assert_eq!((d["name"].clone(), d["kind"].clone()), (json!("GFL2"), json!("SGT_GFL")));
+    for (k, v) in [("Vdc", 2.5), ("Cdc", 1.25), ("fvdc", 10.0), ("wLf", 0.05), ("R", 0.001), ("fpll", 10.0)] {
+        assert_eq!(d[k], json!(v), "{k}");
+    }
+    assert_eq!((d["ftau_pll"].clone(), d["fidq"].clone()), (json!(300.0), json!(250.0)));
+    assert_eq!(gfl["buses"], json!([{"name": "B2", "G_pu": 0.0, "B_pu": 0.02}]));
+}
+
+#[test]
+fn a_missing_or_nan_parameter_takes_simplus_default_and_w0_must_be_the_base_frequency() {
+    let mut v = fixture("UserData.json");
+    let para = v["Apparatus"][2]["Para"].as_object_mut().unwrap();
+    para.remove("Xov");
+    para.insert("Dw".into(), json!("NaN"));
+    para.insert("fdroop".into(), json!(2.0));
+    let got = to_network(&v).unwrap();
+    let gfm = &got["devices"][2];
+    assert_eq!((gfm["Xov"].clone(), gfm["Dw"].clone(), gfm["fdroop"].clone()), (json!(0.01), json!(0.05), json!(2.0)));
+
+    v["Apparatus"][2]["Para"]["w0"] = json!(2.0 * std::f64::consts::PI * 60.0);
+    let (item, problem, text) = refused(&v);
+    assert_eq!(item, "Apparatus[2].Para.w0");
+    assert!(matches!(problem, S::FrequencyMismatch { bus: 3, w_base, .. } if (w_base - W50).abs() < 1e-9));
+    assert_names(&text, &item, "bus 3");
+
+    let mut v = fixture("UserData.json");
+    v["Apparatus"][0]["Para"]["H"] = json!(3.0);
+    let (item, problem, text) = refused(&v);
+    assert_eq!(
+        (item.as_str(), problem),
+        ("Apparatus[0].Para.H", S::UnknownParameter { bus: 1, ty: 0, key: "H".into() })
+    );
+    assert!(text.contains("J, D, wL, R, w0"), "{text}");
+}
+
+#[test]
+fn slack_angle_is_read_in_radians_and_written_in_degrees() {
+    let mut v = fixture("UserData.json");
+    v["Bus"][0]["Theta"] = json!(0.1);
+    let got = to_network(&v).unwrap();
+    assert_eq!(got["devices"][0]["op"], json!({"V": 1.0, "theta": 0.1_f64.to_degrees()}));
+}
+
+#[test]
+fn a_load_at_a_slack_or_pv_bus_is_a_constant_impedance_at_its_set_voltage() {
+    let mut v = fixture("UserData.json");
+    v["Bus"][1]["Voltage"] = json!(1.02);
+    v["Bus"][1]["PLi"] = json!(0.2);
+    v["Bus"][1]["QLi"] = json!(-0.1);
+    let got = to_network(&v).unwrap();
+    let b2 = &got["buses"][1];
+    let v2 = 1.02 * 1.02;
+    assert_eq!(b2["name"], "B2");
+    assert_eq!(b2["G_pu"], json!(0.6 + 0.2 / v2));
+    assert_eq!(b2["B_pu"], json!(1e-5 + 0.1 / v2));
+    // The device still makes PGi at its bus: the load is the shunt's.
+    assert_eq!(got["devices"][1]["op"], json!({"P": 0.5, "V": 1.02}));
+}
+
+#[test]
+fn loads_that_are_not_a_shunt_capacitance_and_conductance_are_refused() {
+    let mut v = fixture("UserData.json");
+    v["Bus"][3]["PLi"] = json!(0.1);
+    let (item, problem, text) = refused(&v);
+    assert_eq!((item.as_str(), &problem), ("Bus[3]", &S::LoadAtPqBus { bus: 4, p: 0.1, q: 0.0 }));
+    assert_names(&text, &item, "bus 4");
+
+    let mut v = fixture("UserData.json");
+    v["Bus"][1]["QLi"] = json!(0.05);
+    let (item, problem, text) = refused(&v);
+    assert_eq!((item.as_str(), problem), ("Bus[1].QLi", S::InductiveLoad { bus: 2, q: 0.05 }));
+    assert_names(&text, &item, "bus 2");
+
+    let mut v = fixture("UserData.json");
+    v["Bus"][0]["PLi"] = json!(-0.05);
+    let (item, problem, _) = refused(&v);
+    assert_eq!((item.as_str(), problem), ("Bus[0].PLi", S::NegativeLoad { bus: 1, p: -0.05 }));
+}
+
+#[test]
+fn apparatus_types_other_than_0_10_20_90_are_refused_by_name() {
+    for (file, ty) in
+        [("refused/GflInverterInfiniteBus_Type11.json", 11.0), ("refused/SgInfiniteBus_Type30.json", 30.0)]
+    {
+        let (item, problem, text) = refused(&fixture(file));
+        assert_eq!((item.as_str(), problem), ("Apparatus[1].Type", S::ApparatusType { bus: 2, ty }), "{file}");
+        assert_names(&text, &item, "bus 2");
+        assert!(text.contains(&format!("Type {ty}")), "{text}");
+        assert!(text.contains("10 (grid-following inverter with dc link)"), "{text}");
+    }
+}
+
+#[test]
+fn a_device_bus_without_shunt_capacitance_is_refused_with_the_self_branch_to_add() {
+    for file in ["refused/SgInfiniteBus_no_shunt.json", "refused/GfmInverterInfiniteBus_no_shunt.json"] {
+        let (item, problem, text) = refused(&fixture(file));
+        assert_eq!(item, "Apparatus[1]", "{file}");
+        assert!(matches!(problem, S::NoShunt { bus: 2, .. }), "{file}: {problem:?}");
+        assert_names(&text, &item, "bus 2");
+        assert!(text.contains("wC > 0"), "{text}");
+    }
+}
+
+#[test]
+fn dc_and_hybrid_systems_and_unrepresentable_branches_are_refused() {
+    let edit = |f: &dyn Fn(&mut Value)| {
+        let mut v = fixture("UserData.json");
+        f(&mut v);
+        refused(&v)
+    };
+    let cases: Vec<(Box<dyn Fn(&mut Value)>, &str, S, &str)> = vec![
+        (Box::new(|v| v["Bus"][2]["AcDc"] = json!(2)), "Bus[2].AcDc", S::DcBus { bus: 3 }, "bus 3"),
+        (
+            Box::new(|v| v["Apparatus"][3]["BusNo"] = json!([4, 5])),
+            "Apparatus[3].BusNo",
+            S::Interlink { buses: "4, 5".into() },
+            "buses 4, 5",
+        ),
+        (
+            Box::new(|v| v["NetworkLine"][0]["wC"] = json!(0.01)),
+            "NetworkLine[0].wC",
+            S::LineShunt { from: 1, to: 2 },
+            "bus 1",
+        ),
+        (
+            Box::new(|v| {
+                v["NetworkLine"][7]["R"] = json!(0.0);
+                v["NetworkLine"][7]["wL"] = json!(0.5);
+            }),
+            "NetworkLine[7]",
+            S::SelfBranchImpedance { bus: 4 },
+            "bus 4",
+        ),
+        (
+            Box::new(|v| v["NetworkLine"][1]["wL"] = json!("NaN")),
+            "NetworkLine[1]",
+            S::OpenLine { from: 2, to: 3 },
+            "bus 2",
+        ),
+        (
+            Box::new(|v| {
+                v["NetworkLineIEEE"] =
+                    json!([{"FromBus": 1, "ToBus": 2, "R": 0.01, "X": 0.3, "B": 0, "G": 0, "TurnsRatio": 1}])
+            }),
+            "NetworkLineIEEE",
+            S::IeeeLines,
+            "NetworkLine",
+        ),
+        (
+            Box::new(|v| v["Bus"][3]["AreaNo"] = json!(2)),
+            "Bus[3].AreaNo",
+            S::SeveralAreas { bus: 4, area: 2.0, first: 1.0 },
+            "bus 4",
+        ),
+        (Box::new(|v| v["Bus"][2]["BusType"] = json!(4)), "Bus[2].BusType", S::BusType { bus: 3, value: 4.0 }, "bus 3"),
+        (
+            Box::new(|v| v["Apparatus"][3]["BusNo"] = json!(3)),
+            "Apparatus[3].BusNo",
+            S::TwoApparatus { bus: 3 },
+            "bus 3",
+        ),
+        (
+            Box::new(|v| v["NetworkLine"][3]["ToBus"] = json!(9)),
+            "NetworkLine[3].ToBus",
+            S::UnknownBus { bus: 9 },
+            "bus 9",
+        ),
+    ];
+    for (f, item, problem, bus) in cases {
+        let (got_item, got, text) = edit(&*f);
+        assert_eq!((got_item.as_str(), &got), (item, &problem));
+        assert!(text.starts_with(&format!("{item}: ")) && text.contains(bus), "{text}");
+        if problem != S::IeeeLines {
+            assert!(text.contains("supported"), "{text}");
+        }
+    }
+}
+
+#[test]
+fn an_infinite_bus_must_be_the_slack_at_angle_zero() {
+    let mut v = fixture("SgInfiniteBus.json");
+    v["Bus"][0]["Theta"] = json!(0.2);
+    let (item, problem, text) = refused(&v);
+    assert_eq!((item.as_str(), problem), ("Bus[0].Theta", S::InfiniteBusAngle { bus: 1, theta: 0.2 }));
+    assert_names(&text, &item, "bus 1");
+
+    let mut v = fixture("SgInfiniteBus.json");
+    v["Bus"][0]["BusType"] = json!(2);
+    v["Bus"][1]["BusType"] = json!(1);
+    let (item, problem, text) = refused(&v);
+    assert_eq!((item.as_str(), problem), ("Apparatus[0]", S::InfiniteBusNotSlack { bus: 1, bus_type: 2 }));
+    assert_names(&text, &item, "bus 1");
+}
+
+#[test]
+fn a_bus_without_apparatus_is_a_floating_shunt_bus_that_injects_nothing() {
+    let mut v = fixture("UserData.json");
+    // Bus 4's GFL taken out: bus 4 is a floating bus with its shunt.
+    v["Apparatus"].as_array_mut().unwrap().pop();
+    v["Bus"][3]["PGi"] = json!(0);
+    v["Bus"][3]["QGi"] = json!(0);
+    let got = to_network(&v).unwrap();
+    assert_eq!(got["devices"].as_array().unwrap().len(), 3);
+    assert_eq!(got["buses"][3], json!({"name": "B4", "G_pu": 0.05, "B_pu": 1e-5}));
+
+    v["Bus"][3]["PGi"] = json!(0.5);
+    let (item, problem, text) = refused(&v);
+    assert_eq!((item.as_str(), problem), ("Bus[3]", S::InjectionWithoutApparatus { bus: 4, p: 0.5, q: 0.0 }));
+    assert_names(&text, &item, "bus 4");
+}
+
+#[test]
+fn an_excel_workbook_is_refused_by_every_command() {
+    let xlsm = fixture_path("refused/UserData.xlsm");
+    for cmd in ["convert", "eig"] {
+        let out =
+            std::process::Command::new(env!("CARGO_BIN_EXE_hvc")).args([cmd, xlsm.to_str().unwrap()]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{cmd}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("UserData.xlsm: an Excel workbook") && err.contains(".json"), "{cmd}: {err}");
+    }
+    // The page reads a file as text: a zip's text starts with its magic.
+    let text = String::from_utf8_lossy(&std::fs::read(&xlsm).unwrap()).into_owned();
+    let e = hvc::model::network::NetworkSpec::from_json(&text).unwrap_err();
+    assert!(matches!(e, ModelError::Simplus { problem: S::Excel, .. }), "{e:?}");
+}
