@@ -273,9 +273,7 @@ fn dc_and_hybrid_systems_and_unrepresentable_branches_are_refused() {
         let (got_item, got, text) = edit(&*f);
         assert_eq!((got_item.as_str(), &got), (item, &problem));
         assert!(text.starts_with(&format!("{item}: ")) && text.contains(bus), "{text}");
-        if problem != S::IeeeLines {
-            assert!(text.contains("supported"), "{text}");
-        }
+        assert!(text.contains("supported"), "{text}");
     }
 }
 

@@ -102,8 +102,10 @@ impl fmt::Display for SimplusProblem {
             ),
             S::Expected { expected } => write!(f, "expected {expected}"),
             S::BusNumber => write!(f, "expected a bus number (a whole number from 1)"),
-            S::DuplicateBus { bus } => write!(f, "bus {bus} is listed twice in Bus; give each BusNo once"),
-            S::UnknownBus { bus } => write!(f, "bus {bus} is not listed in Bus; add it there or use a listed bus"),
+            S::DuplicateBus { bus } => write!(f, "bus {bus} is listed twice in Bus; supported: each BusNo once"),
+            S::UnknownBus { bus } => {
+                write!(f, "bus {bus} is not listed in Bus; supported: lines and apparatus at the buses Bus lists")
+            }
             S::BusType { bus, value } => {
                 write!(f, "bus {bus} has BusType {}; supported: 1 (slack), 2 (PV), 3 (PQ)", nan_or(*value))
             }
