@@ -35,7 +35,7 @@ fn assert_names(text: &str, item: &str, bus: &str) {
     assert!(text.contains("supported"), "{text}");
 }
 
-const W50: f64 = 314.159_265_358_979_33;
+const W50: f64 = 2.0 * std::f64::consts::PI * 50.0;
 
 #[test]
 fn simplus_files_are_told_from_network_files_by_their_four_tables() {
@@ -211,7 +211,8 @@ fn dc_and_hybrid_systems_and_unrepresentable_branches_are_refused() {
         f(&mut v);
         refused(&v)
     };
-    let cases: Vec<(Box<dyn Fn(&mut Value)>, &str, S, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(Edit, &str, S, &str)> = vec![
         (Box::new(|v| v["Bus"][2]["AcDc"] = json!(2)), "Bus[2].AcDc", S::DcBus { bus: 3 }, "bus 3"),
         (
             Box::new(|v| v["Apparatus"][3]["BusNo"] = json!([4, 5])),
