@@ -30,7 +30,7 @@ pub enum ModelError {
     /// A SimplusGT `UserData` file this tool cannot open; `item` names the
     /// place in that file (`Apparatus[1].Type`), `problem` what is wrong
     /// there (with its bus and what is supported).
-    Simplus { item: String, problem: crate::model::simplus::SimplusProblem },
+    Simplus { item: String, problem: crate::model::simplus::error::SimplusProblem },
 }
 
 impl fmt::Display for ModelError {
