@@ -242,15 +242,6 @@ fn dc_and_hybrid_systems_and_unrepresentable_branches_are_refused() {
             "bus 2",
         ),
         (
-            Box::new(|v| {
-                v["NetworkLineIEEE"] =
-                    json!([{"FromBus": 1, "ToBus": 2, "R": 0.01, "X": 0.3, "B": 0, "G": 0, "TurnsRatio": 1}])
-            }),
-            "NetworkLineIEEE",
-            S::IeeeLines,
-            "NetworkLine",
-        ),
-        (
             Box::new(|v| v["Bus"][3]["AreaNo"] = json!(2)),
             "Bus[3].AreaNo",
             S::SeveralAreas { bus: 4, area: 2.0, first: 1.0 },
@@ -325,4 +316,29 @@ fn an_excel_workbook_is_refused_by_every_command() {
     let text = String::from_utf8_lossy(&std::fs::read(&xlsm).unwrap()).into_owned();
     let e = hvc::model::network::NetworkSpec::from_json(&text).unwrap_err();
     assert!(matches!(e, ModelError::Simplus { problem: S::Excel, .. }), "{e:?}");
+}
+
+#[test]
+fn ieee_form_lines_replace_network_line_with_half_the_line_charging_at_each_end() {
+    let mut v = fixture("UserData.json");
+    let line = |f: u32, t: u32, b: f64, tr: f64| json!({"FromBus": f, "ToBus": t, "R": 0.01, "X": 0.3, "B": b, "G": 0, "TurnsRatio": tr});
+    let shunt = |bus: u32, g: f64| json!({"FromBus": bus, "ToBus": bus, "R": "NaN", "X": "NaN", "B": 1e-5, "G": g, "TurnsRatio": 1});
+    v["NetworkLineIEEE"] = json!([
+        line(1, 2, 0.02, 1.0),
+        line(2, 3, 0.0, 1.0),
+        line(3, 1, 0.0, 1.0),
+        line(3, 4, 0.04, 0.99),
+        shunt(1, 0.6),
+        shunt(2, 0.6),
+        shunt(3, 0.75),
+        shunt(4, 0.05),
+    ]);
+    // NetworkLine says something else: SimplusGT uses the IEEE form then.
+    v["NetworkLine"][0]["wL"] = json!(0.9);
+    let got = to_network(&v).unwrap();
+    let want = to_network(&fixture("UserData.json")).unwrap();
+    assert_eq!(got["lines"], want["lines"]);
+    let b: Vec<f64> = got["buses"].as_array().unwrap().iter().map(|b| b["B_pu"].as_f64().unwrap()).collect();
+    assert_eq!(b, [1e-5 + 0.01, 1e-5 + 0.01, 1e-5 + 0.02, 1e-5 + 0.02]);
+    assert_eq!(got["buses"][2]["G_pu"], json!(0.75));
 }

@@ -68,10 +68,9 @@ pub enum SimplusProblem {
     OpenLine { from: u32, to: u32 },
     /// A line between two buses with `wL = 0`.
     ResistiveLine { from: u32, to: u32 },
-    /// A line with a negative value or a turns ratio <= 0.
+    /// A line with a negative value or a turns ratio <= 0 (`key` is the
+    /// SimplusGT key).
     LineValue { from: u32, to: u32, key: &'static str, value: f64 },
-    /// Lines in `NetworkLineIEEE` (the pi-line form).
-    IeeeLines,
     /// A network with no slack bus and no infinite bus.
     NoSlack,
 }
@@ -196,12 +195,8 @@ impl fmt::Display for SimplusProblem {
             ),
             S::LineValue { from, to, key, value } => write!(
                 f,
-                "the line from bus {from} to bus {to} has {key} = {}; supported: R, wL, wC, G >= 0 and TurnsRatio > 0",
+                "the line from bus {from} to bus {to} has {key} = {}; supported: R, wL (X), wC (B), G >= 0 and TurnsRatio > 0",
                 nan_or(*value)
-            ),
-            S::IeeeLines => write!(
-                f,
-                "lines in the IEEE form are not supported; supported: lines in NetworkLine (leave NetworkLineIEEE empty)"
             ),
             S::NoSlack => write!(
                 f,

@@ -4,6 +4,9 @@
 //! `PLi`/`QLi`), mutual branches (RL lines with the turns ratio at the from
 //! end, as SimplusGT's `YbusCalc`) and self branches (`FromBus = ToBus`,
 //! R and wL `"NaN"`: a shunt G || C with `wC` = B in pu), summed per bus.
+//! Lines in SimplusGT's IEEE form (`NetworkLineIEEE {R, X, B, G}`, a pi
+//! line) put half their B and G at each end, as `RearrangeListLineStruct`
+//! does.
 
 use super::error::SimplusProblem as S;
 use super::value::{bus_number, entries, number, number_or, refuse};
@@ -100,16 +103,22 @@ pub fn read_buses(v: &Value) -> Result<Vec<Bus>, ModelError> {
     Ok(out)
 }
 
-/// Reads `NetworkLine`: the lines between buses in file order, and the
-/// self branches summed per bus. `buses` are the known bus numbers.
+/// Reads the branches: `NetworkLineIEEE` when it has entries (SimplusGT
+/// then ignores `NetworkLine`), else `NetworkLine`; the lines between buses
+/// in file order, and the shunts summed per bus. `buses` are the known
+/// bus numbers.
 pub fn read_branches(v: &Value, buses: &[u32]) -> Result<(Vec<Line>, BTreeMap<u32, Shunt>), ModelError> {
-    if !entries(v, "NetworkLineIEEE")?.is_empty() {
-        return Err(refuse("NetworkLineIEEE", S::IeeeLines));
-    }
+    let ieee = entries(v, "NetworkLineIEEE")?;
+    let (table, x_key, b_key, rows): (_, &'static str, &'static str, _) = if ieee.is_empty() {
+        ("NetworkLine", "wL", "wC", entries(v, "NetworkLine")?)
+    } else {
+        ("NetworkLineIEEE", "X", "B", ieee)
+    };
+    let pi = table == "NetworkLineIEEE";
     let mut lines = Vec::new();
     let mut shunts: BTreeMap<u32, Shunt> = BTreeMap::new();
-    for (i, o) in entries(v, "NetworkLine")?.into_iter().enumerate() {
-        let item = format!("NetworkLine[{i}]");
+    for (i, o) in rows.into_iter().enumerate() {
+        let item = format!("{table}[{i}]");
         let from = bus_number(o, "FromBus", &item)?;
         let to = bus_number(o, "ToBus", &item)?;
         for (key, bus) in [("FromBus", from), ("ToBus", to)] {
@@ -118,13 +127,13 @@ pub fn read_branches(v: &Value, buses: &[u32]) -> Result<(Vec<Line>, BTreeMap<u3
             }
         }
         let r = number(o, "R", &item)?;
-        let x = number(o, "wL", &item)?;
-        let b = number_or(o, "wC", &item, 0.0)?;
+        let x = number(o, x_key, &item)?;
+        let b = number_or(o, b_key, &item, 0.0)?;
         let g = number_or(o, "G", &item, 0.0)?;
         let t = number_or(o, "TurnsRatio", &item, 1.0)?;
         let value =
             |key: &'static str, value: f64| refuse(format!("{item}.{key}"), S::LineValue { from, to, key, value });
-        for (key, val) in [("wC", b), ("G", g)] {
+        for (key, val) in [(b_key, b), ("G", g)] {
             if !(val.is_finite() && val >= 0.0) {
                 return Err(value(key, val));
             }
@@ -143,17 +152,25 @@ pub fn read_branches(v: &Value, buses: &[u32]) -> Result<(Vec<Line>, BTreeMap<u3
         if !(r.is_finite() && x.is_finite()) {
             return Err(refuse(item, S::OpenLine { from, to }));
         }
-        if b != 0.0 || g != 0.0 {
+        if pi {
+            // SimplusGT's IEEE form: the line charging B and G of the pi
+            // model, half at each end's self branch (not scaled by T).
+            for bus in [from, to] {
+                let s = shunts.entry(bus).or_default();
+                s.g += g / 2.0;
+                s.b += b / 2.0;
+            }
+        } else if b != 0.0 || g != 0.0 {
             return Err(refuse(format!("{item}.{}", if b != 0.0 { "wC" } else { "G" }), S::LineShunt { from, to }));
         }
         if r < 0.0 {
             return Err(value("R", r));
         }
         if x < 0.0 {
-            return Err(value("wL", x));
+            return Err(value(x_key, x));
         }
         if x == 0.0 {
-            return Err(refuse(format!("{item}.wL"), S::ResistiveLine { from, to }));
+            return Err(refuse(format!("{item}.{x_key}"), S::ResistiveLine { from, to }));
         }
         if !(t.is_finite() && t > 0.0) {
             return Err(value("TurnsRatio", t));

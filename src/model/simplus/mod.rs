@@ -25,6 +25,9 @@
 //!   to `from < to` with `R T^2, wL T^2, 1/T`, the same circuit).
 //! - A self branch (`FromBus = ToBus`, R and wL `"NaN"`) -> the bus's
 //!   `G_pu += G`, `B_pu += wC`.
+//! - Lines in `NetworkLineIEEE` (used instead of `NetworkLine` when it has
+//!   entries, as SimplusGT does): `{R, X, T}` as above, the pi line's `B`
+//!   and `G` half to each end's shunt.
 //! - Loads `PLi`, `QLi` at a slack or PV bus -> a constant impedance at the
 //!   bus's set voltage V, as SimplusGT's `Load2SelfBranch` makes them after
 //!   its power flow: `G_pu += PLi/V^2`, `B_pu += -QLi/V^2` (QLi <= 0: a
@@ -35,7 +38,7 @@
 //! Refused, each with the item, its bus and what is supported
 //! ([`SimplusProblem`]): other apparatus types, dc buses and interlinks,
 //! several areas, lines with `wC`/`G` (a branch across the line), self
-//! branches with an inductor, IEEE-form lines, an Excel workbook, and a
+//! branches with an inductor, an Excel workbook, and a
 //! bus holding an apparatus without a shunt capacitance (SimplusGT solves
 //! that node algebraically; here the bus voltage is a state).
 
