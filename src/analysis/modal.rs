@@ -3,7 +3,7 @@
 //! the state matrix, eigenvalues, right and left eigenvectors and
 //! participation factors, by state and summed per device.
 
-use super::eigen::eigenvalues;
+use super::eigen::{eigenvalues, EigenError};
 use super::error::AnalysisError;
 use super::linearise::jacobian;
 use crate::model::error::ModelError;
@@ -35,6 +35,90 @@ pub struct ModeInfo {
     /// [`NETWORK_OWNER`] for lines and floating buses (the single device's
     /// line current); largest first.
     pub participation_by_device: Vec<(String, f64)>,
+    /// The reference mode of a network without an infinite bus: the
+    /// common rotation of every angle with the network (eigenvalue 0),
+    /// which stability is not judged on. Written only when true.
+    #[serde(skip_serializing_if = "is_false")]
+    pub reference: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+
+/// The eigenvalues of a linearised closed loop with its reference mode
+/// marked. Stability is judged here and only here ([`Spectrum::counted`],
+/// [`Spectrum::stable`]): every eigenvalue but the reference mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spectrum {
+    /// Every eigenvalue of `A` (1/s).
+    pub eigenvalues: Vec<Complex64>,
+    /// Index in `eigenvalues` of the reference mode, if the system has one
+    /// (a network without an infinite bus).
+    pub reference: Option<usize>,
+}
+
+impl Spectrum {
+    /// The eigenvalues stability is judged on: all but the reference mode.
+    pub fn counted(&self) -> Vec<Complex64> {
+        let keep = |k: &usize| Some(*k) != self.reference;
+        (0..self.eigenvalues.len()).filter(keep).map(|k| self.eigenvalues[k]).collect()
+    }
+
+    /// Every counted eigenvalue in the open left half plane.
+    pub fn stable(&self) -> bool {
+        self.counted().iter().all(|l| l.re < 0.0)
+    }
+}
+
+/// The common rotation in the per-unit states of `lin.a_pu`, if the system
+/// has one.
+fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>> {
+    let r = lin.system.rotation(&lin.x0)?;
+    let scales = lin.system.state_scales();
+    Some(r.iter().zip(scales.iter()).map(|(r, s)| r / s).collect())
+}
+
+/// Which of `eigs` is the reference mode of `lin`: the eigenvalue whose
+/// eigenvector is the common rotation `r`. `A r = 0` is checked first (so
+/// `r` is an eigenvector of 0); the eigenvalue nearest 0 is then the one,
+/// unless another lies about as near, when the right eigenvectors of the
+/// near ones are compared with `r` (the best aligned, cosine above 0.9).
+pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Option<usize> {
+    let r = rotation_pu(lin)?;
+    let a = &lin.a_pu;
+    let r_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let a_max = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let ar: f64 = (0..a.nrows())
+        .map(|i| (0..a.ncols()).map(|j| a[(i, j)] * r[j]).sum::<f64>().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if !(r_norm > 0.0 && ar <= 1e-9 * a_max * r_norm * (a.nrows() as f64)) {
+        return None;
+    }
+    let mut near: Vec<usize> = (0..eigs.len()).collect();
+    near.sort_by(|&i, &j| eigs[i].norm().total_cmp(&eigs[j].norm()));
+    let first = *near.first()?;
+    // Eigenvalues within this of 0 cannot be told apart by their size.
+    let tie = 1e-9 * a_max.max(1.0) + 1e3 * eigs[first].norm();
+    let close: Vec<usize> = near.iter().copied().take_while(|&k| eigs[k].norm() <= tie).take(4).collect();
+    if close.len() <= 1 {
+        return Some(first);
+    }
+    let cosine = |k: usize| -> f64 {
+        let Ok(p) = crate::analysis::eigvec::eigen_pair(a, eigs[k]) else { return 0.0 };
+        let dot: Complex64 = p.right.iter().zip(&r).map(|(v, x)| v.conj() * *x).sum();
+        let vn = p.right.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        dot.norm() / (vn * r_norm)
+    };
+    close.into_iter().map(|k| (cosine(k), k)).filter(|(c, _)| *c > 0.9).max_by(|a, b| a.0.total_cmp(&b.0)).map(|(_, k)| k)
+}
+
+/// The eigenvalues of a linearisation, its reference mode marked.
+pub fn spectrum<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Result<Spectrum, EigenError> {
+    let eigenvalues = eigenvalues(&lin.a_pu)?;
+    let reference = reference_index(lin, &eigenvalues);
+    Ok(Spectrum { eigenvalues, reference })
 }
 
 /// A linearised closed loop: the single device (the default) or a network.
@@ -63,10 +147,12 @@ pub fn scale_to_pu(a: &DMatrix<f64>, scales: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| a[(i, j)] * scales[j] / scales[i])
 }
 
-/// Eigenvalues of the closed loop at `params` (1/s).
+/// Eigenvalues of the closed loop at `params` that stability is judged on
+/// (1/s): all of them but the reference mode of a network without an
+/// infinite bus ([`Spectrum::counted`]).
 pub fn closed_loop_eigenvalues<P: SystemParams>(params: &P) -> Result<Vec<Complex64>, AnalysisError> {
     let lin = linearise(params)?;
-    Ok(eigenvalues(&lin.a_pu)?)
+    Ok(spectrum(&lin)?.counted())
 }
 
 /// Damped frequency (Hz), natural frequency (Hz) and damping ratio.
@@ -261,12 +347,22 @@ pub fn participation(a: &DMatrix<f64>, lambda: Complex64) -> Vec<f64> {
 }
 
 /// The full modal reading: one entry per eigenvalue with `Im >= 0` (a
-/// conjugate pair appears once), rightmost first.
+/// conjugate pair appears once), rightmost first; the reference mode (if
+/// any, marked) last, since stability is not judged on it.
 pub fn modes<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Vec<ModeInfo> {
-    let mut picked: Vec<Complex64> = eigs.iter().copied().filter(|l| l.im >= 0.0).collect();
-    picked.sort_by(|a, b| b.re.total_cmp(&a.re));
-    let pfs = participations(&lin.a_pu, &picked);
-    picked.into_iter().zip(pfs).map(|(l, pf)| mode_with(&lin.system, l, pf)).collect()
+    let reference = reference_index(lin, eigs);
+    let mut picked: Vec<(Complex64, bool)> = (0..eigs.len())
+        .filter(|&k| eigs[k].im >= 0.0 || Some(k) == reference)
+        .map(|k| (eigs[k], Some(k) == reference))
+        .collect();
+    picked.sort_by(|a, b| a.1.cmp(&b.1).then(b.0.re.total_cmp(&a.0.re)));
+    let lambdas: Vec<Complex64> = picked.iter().map(|p| p.0).collect();
+    let pfs = participations(&lin.a_pu, &lambdas);
+    picked
+        .into_iter()
+        .zip(pfs)
+        .map(|((l, is_ref), pf)| ModeInfo { reference: is_ref, ..mode_with(&lin.system, l, pf) })
+        .collect()
 }
 
 /// The reading of one eigenvalue `l` of a linearised system.
@@ -280,7 +376,15 @@ fn mode_with<S: SmallSignalSystem>(sys: &S, l: Complex64, pf: Vec<f64>) -> ModeI
     let participation_by_device = by_device(sys, &pf);
     let mut named: Vec<(String, f64)> = sys.state_names().iter().cloned().zip(pf).collect();
     named.sort_by(|a, b| b.1.total_cmp(&a.1));
-    ModeInfo { eigenvalue: [l.re, l.im], freq_hz, natural_hz, damping, participation: named, participation_by_device }
+    ModeInfo {
+        eigenvalue: [l.re, l.im],
+        freq_hz,
+        natural_hz,
+        damping,
+        participation: named,
+        participation_by_device,
+        reference: false,
+    }
 }
 
 /// Participation factors `pf` (one per state) summed per owner: each device

@@ -2,8 +2,7 @@
 //! device or a network through the one modal analysis.
 
 use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{linearise, modes, Linearisation};
+use crate::analysis::modal::{linearise, modes, spectrum, Linearisation};
 use crate::model::network::NetworkSpec;
 use crate::model::{Params, SmallSignalSystem};
 use serde_json::{json, Value};
@@ -37,14 +36,21 @@ fn network(spec: &NetworkSpec) -> Result<Value, CliError> {
 }
 
 /// What `hvc eig` reports of any linearised system: operating point,
-/// states, eigenvalues, stability and the modes.
+/// states, eigenvalues, stability and the modes; without an infinite bus
+/// also the reference mode (`[re, im]`, the common rotation at 0, which
+/// `stable` does not count).
 fn reading<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Result<Value, CliError> {
-    let eigs = eigenvalues(&lin.a_pu).map_err(|e| CliError(e.to_string()))?;
-    Ok(json!({
+    let sp = spectrum(lin).map_err(|e| CliError(e.to_string()))?;
+    let eigs = &sp.eigenvalues;
+    let mut out = json!({
         "operating_point": lin.op,
         "states": lin.system.state_names(),
         "eigenvalues": eigs.iter().map(|l| c2(*l)).collect::<Vec<_>>(),
-        "stable": eigs.iter().all(|l| l.re < 0.0),
-        "modes": modes(lin, &eigs),
-    }))
+        "stable": sp.stable(),
+        "modes": modes(lin, eigs),
+    });
+    if let Some(k) = sp.reference {
+        out["reference_mode"] = json!(c2(eigs[k]));
+    }
+    Ok(out)
 }

@@ -13,8 +13,12 @@
 //! Each kind implements [`Apparatus`]; [`Machine`] is the one type the
 //! network holds.
 
+mod gfl;
+mod gfm;
 mod sg;
 
+pub use gfl::{Gfl, GflParams};
+pub use gfm::{Gfm, GfmParams};
 pub use sg::{Sg, SgParams};
 
 use crate::model::scalar::Scalar;
@@ -61,14 +65,48 @@ pub(crate) fn rotate<T: Scalar>(x: [T; 2], a: T) -> [T; 2] {
 /// Any SimplusGT apparatus.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Machine {
+    /// Synchronous machine (Type 0).
     Sg(Sg),
+    /// Droop grid-forming inverter with an LCL filter (Type 20).
+    Gfm(Gfm),
+    /// Grid-following inverter with a DC link (Type 10).
+    Gfl(Gfl),
+}
+
+/// The parameters of any SimplusGT apparatus.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MachineParams {
+    Sg(SgParams),
+    Gfm(GfmParams),
+    Gfl(GflParams),
 }
 
 impl Machine {
+    /// See [`Apparatus::init`]: the apparatus of parameters `p` at bus
+    /// voltage `v` drawing `i` (global frame, pu, load convention).
+    pub fn init(p: &MachineParams, w0: f64, v: Complex64, i: Complex64) -> (Machine, Vec<f64>) {
+        match p {
+            MachineParams::Sg(p) => {
+                let (m, x) = Sg::init(p, w0, v, i);
+                (Machine::Sg(m), x)
+            }
+            MachineParams::Gfm(p) => {
+                let (m, x) = Gfm::init(p, w0, v, i);
+                (Machine::Gfm(m), x)
+            }
+            MachineParams::Gfl(p) => {
+                let (m, x) = Gfl::init(p, w0, v, i);
+                (Machine::Gfl(m), x)
+            }
+        }
+    }
+
     /// State names.
     pub fn names(&self) -> &'static [&'static str] {
         match self {
             Machine::Sg(m) => m.names(),
+            Machine::Gfm(m) => m.names(),
+            Machine::Gfl(m) => m.names(),
         }
     }
 
@@ -82,6 +120,8 @@ impl Machine {
     pub fn rhs<T: Scalar>(&self, x: &[T], v: [T; 2], dx: &mut [T]) {
         match self {
             Machine::Sg(m) => m.rhs(x, v, dx),
+            Machine::Gfm(m) => m.rhs(x, v, dx),
+            Machine::Gfl(m) => m.rhs(x, v, dx),
         }
     }
 
@@ -90,6 +130,8 @@ impl Machine {
     pub fn current<T: Scalar>(&self, x: &[T]) -> [T; 2] {
         match self {
             Machine::Sg(m) => m.current(x),
+            Machine::Gfm(m) => m.current(x),
+            Machine::Gfl(m) => m.current(x),
         }
     }
 
@@ -97,6 +139,8 @@ impl Machine {
     pub fn angle(&self) -> usize {
         match self {
             Machine::Sg(m) => m.angle(),
+            Machine::Gfm(m) => m.angle(),
+            Machine::Gfl(m) => m.angle(),
         }
     }
 
@@ -104,6 +148,8 @@ impl Machine {
     pub fn frequency(&self, x: &[f64]) -> f64 {
         match self {
             Machine::Sg(m) => m.frequency(x),
+            Machine::Gfm(m) => m.frequency(x),
+            Machine::Gfl(m) => m.frequency(x),
         }
     }
 
@@ -111,6 +157,8 @@ impl Machine {
     pub fn scales(&self) -> Vec<f64> {
         match self {
             Machine::Sg(m) => m.scales(),
+            Machine::Gfm(m) => m.scales(),
+            Machine::Gfl(m) => m.scales(),
         }
     }
 }
