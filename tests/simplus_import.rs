@@ -342,3 +342,102 @@ fn ieee_form_lines_replace_network_line_with_half_the_line_charging_at_each_end(
     assert_eq!(b, [1e-5 + 0.01, 1e-5 + 0.01, 1e-5 + 0.02, 1e-5 + 0.02]);
     assert_eq!(got["buses"][2]["G_pu"], json!(0.75));
 }
+
+// End to end: the converted files read, solve and linearise.
+
+use hvc::analysis::modal::spectrum;
+use hvc::analysis::network::modal::linearise_network;
+use hvc::model::network::presets::network_preset;
+use hvc::model::network::NetworkSpec;
+use num_complex::Complex64;
+
+fn spec(name: &str) -> NetworkSpec {
+    NetworkSpec::from_json(&std::fs::read_to_string(fixture_path(name)).unwrap()).unwrap()
+}
+
+/// The eigenvalues (1/s), sorted by (re, im), the reference mode's index
+/// and the state count.
+fn eigenvalues(spec: &NetworkSpec) -> (Vec<Complex64>, Option<usize>, usize) {
+    let lin = linearise_network(spec).unwrap();
+    let sp = spectrum(&lin).unwrap();
+    let mut e = sp.eigenvalues.clone();
+    e.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    (e, sp.reference, lin.system.n)
+}
+
+#[test]
+fn the_default_userdata_is_the_simplus_4bus_preset_to_1e_9() {
+    let from_file = spec("UserData.json");
+    let preset = network_preset("simplus-4bus").unwrap();
+    // The same network; the preset adds its time-domain step and run length.
+    let same = NetworkSpec { step: preset.step.clone(), sim: preset.sim.clone(), ..from_file.clone() };
+    assert_eq!(same, preset);
+    let (a, ref_a, n) = eigenvalues(&from_file);
+    let (b, ref_b, _) = eigenvalues(&preset);
+    assert_eq!(n, 45, "SimplusGT's default case has 45 states");
+    assert!(ref_a.is_some() && ref_b.is_some(), "no infinite bus: one reference mode");
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).norm() <= 1e-9 * y.norm().max(1.0), "{x} vs {y}");
+    }
+}
+
+#[test]
+fn each_single_apparatus_infinite_bus_example_loads_and_is_stable() {
+    // States: the device's, its bus voltage (2), the line (2).
+    for (file, device_states) in
+        [("SgInfiniteBus.json", 4), ("GfmInverterInfiniteBus.json", 12), ("GflInverterInfiniteBus.json", 9)]
+    {
+        let s = spec(file);
+        assert_eq!(s.grid.bus, "B1", "{file}");
+        let (eigs, reference, n) = eigenvalues(&s);
+        assert_eq!(n, device_states + 4, "{file}");
+        assert_eq!(reference, None, "{file}: an infinite bus is the angle reference");
+        assert!(eigs.iter().all(|z| z.re.is_finite() && z.im.is_finite()), "{file}");
+        let rightmost = eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        assert!(rightmost < 0.0, "{file}: SimplusGT's example is stable, rightmost Re {rightmost} 1/s");
+    }
+}
+
+#[test]
+fn hvc_convert_writes_a_network_file_that_reads_back_to_the_same_spec() {
+    let dir = std::env::temp_dir().join(format!("hvc-convert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for name in ["UserData.json", "SgInfiniteBus.json", "GfmInverterInfiniteBus.json", "GflInverterInfiniteBus.json"] {
+        let out = dir.join(name);
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_hvc"))
+            .args(["convert", fixture_path(name).to_str().unwrap(), "--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(run.status.success(), "{name}: {}", String::from_utf8_lossy(&run.stderr));
+        let summary: Value = serde_json::from_slice(&run.stdout).unwrap();
+        assert_eq!(summary["out"], json!(out.to_str().unwrap()));
+        let written = std::fs::read_to_string(&out).unwrap();
+        assert!(!is_simplus(&serde_json::from_str(&written).unwrap()), "{name}: a network file is written");
+        assert_eq!(NetworkSpec::from_json(&written).unwrap(), spec(name), "{name}");
+        // Without --out the network file is the output.
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_hvc"))
+            .args(["convert", fixture_path(name).to_str().unwrap()])
+            .output()
+            .unwrap();
+        let printed: Value = serde_json::from_slice(&run.stdout).unwrap();
+        assert_eq!(printed, serde_json::from_str::<Value>(&written).unwrap(), "{name}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_command_opens_a_simplus_file_and_a_refusal_is_one_line_naming_the_bus() {
+    let run = |args: &[&str]| std::process::Command::new(env!("CARGO_BIN_EXE_hvc")).args(args).output().unwrap();
+    let ud = fixture_path("UserData.json");
+    let out = run(&["eig", ud.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 45);
+
+    let t11 = fixture_path("refused/GflInverterInfiniteBus_Type11.json");
+    let out = run(&["eig", t11.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("Apparatus[1].Type: apparatus Type 11 at bus 2 is not supported; supported: 0"), "{err}");
+}
