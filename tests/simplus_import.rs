@@ -2,6 +2,8 @@
 //! the conversion into the network file (MODEL.md section 13), its
 //! refusals (each names the item, its bus and what is supported), and
 //! `hvc convert`.
+// Native only: the wasm32 build runs the browser tests (web_canvas.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::model::simplus::{is_simplus, to_network, SimplusProblem as S};
 use hvc::model::ModelError;
