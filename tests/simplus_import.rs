@@ -5,7 +5,7 @@
 // Native only: the wasm32 build runs the browser tests (web_canvas.rs).
 #![cfg(not(target_arch = "wasm32"))]
 
-use hvc::model::simplus::{is_simplus, to_network, SimplusProblem as S};
+use hvc::model::simplus::{convert, is_simplus, to_network, Note, SimplusProblem as S, ADDED_SHUNT_B_PU};
 use hvc::model::ModelError;
 use serde_json::{json, Value};
 use std::path::PathBuf;
@@ -41,7 +41,7 @@ const W50: f64 = 2.0 * std::f64::consts::PI * 50.0;
 
 #[test]
 fn simplus_files_are_told_from_network_files_by_their_four_tables() {
-    for f in ["UserData.json", "GfmInverterInfiniteBus.json", "refused/SgInfiniteBus_no_shunt.json"] {
+    for f in ["UserData.json", "GfmInverterInfiniteBus.json", "refused/SgInfiniteBus_Type30.json"] {
         assert!(is_simplus(&fixture(f)), "{f}");
     }
     let network = to_network(&fixture("UserData.json")).unwrap();
@@ -101,7 +101,7 @@ fn an_infinite_bus_apparatus_becomes_the_grid_at_its_voltage_and_frequency() {
     assert_eq!(gfm["devices"][0]["Xov"], json!(0.0), "a given 0 is not the default 0.01");
     assert_eq!(gfm["devices"][0]["op"], json!({"P": 0.0, "Q": 0.0001}));
 
-    let gfl = to_network(&fixture("GflInverterInfiniteBus.json")).unwrap();
+    let gfl = to_network(&fixture("GflInverterInfiniteBus_Type10.json")).unwrap();
     let d = &gfl["devices"][0];
     assert_eq!((d["name"].clone(), d["kind"].clone()), (json!("GFL2"), json!("SGT_GFL")));
     for (k, v) in [("Vdc", 2.5), ("Cdc", 1.25), ("fvdc", 10.0), ("wLf", 0.05), ("R", 0.001), ("fpll", 10.0)] {
@@ -109,6 +109,14 @@ fn an_infinite_bus_apparatus_becomes_the_grid_at_its_voltage_and_frequency() {
     }
     assert_eq!((d["ftau_pll"].clone(), d["fidq"].clone()), (json!(300.0), json!(250.0)));
     assert_eq!(gfl["buses"], json!([{"name": "B2", "G_pu": 0.0, "B_pu": 0.02}]));
+
+    // The published example is Type 11: no dc link, its dc keys dropped.
+    let gfl = to_network(&fixture("GflInverterInfiniteBus.json")).unwrap();
+    assert_eq!(
+        gfl["devices"],
+        json!([{"name": "GFL2", "bus": "B2", "kind": "SGT_GFL_NO_DC", "wLf": 0.05, "R": 0.001, "fpll": 10.0,
+                "ftau_pll": 300.0, "fidq": 250.0, "op": gfl["devices"][0]["op"].clone()}])
+    );
 }
 
 #[test]
@@ -183,27 +191,26 @@ fn loads_that_are_not_a_shunt_capacitance_and_conductance_are_refused() {
 }
 
 #[test]
-fn apparatus_types_other_than_0_10_20_90_are_refused_by_name() {
-    for (file, ty) in
-        [("refused/GflInverterInfiniteBus_Type11.json", 11.0), ("refused/SgInfiniteBus_Type30.json", 30.0)]
-    {
-        let (item, problem, text) = refused(&fixture(file));
-        assert_eq!((item.as_str(), problem), ("Apparatus[1].Type", S::ApparatusType { bus: 2, ty }), "{file}");
-        assert_names(&text, &item, "bus 2");
-        assert!(text.contains(&format!("Type {ty}")), "{text}");
-        assert!(text.contains("10 (grid-following inverter with dc link)"), "{text}");
-    }
+fn apparatus_types_other_than_0_10_11_20_90_are_refused_by_name() {
+    let (item, problem, text) = refused(&fixture("refused/SgInfiniteBus_Type30.json"));
+    assert_eq!((item.as_str(), problem), ("Apparatus[1].Type", S::ApparatusType { bus: 2, ty: 30.0 }));
+    assert_names(&text, &item, "bus 2");
+    assert!(text.contains("Type 30"), "{text}");
+    assert!(text.contains("10 (grid-following inverter with dc link), 11 (grid-following inverter without dc link)"), "{text}");
 }
 
 #[test]
-fn a_device_bus_without_shunt_capacitance_is_refused_with_the_self_branch_to_add() {
-    for file in ["refused/SgInfiniteBus_no_shunt.json", "refused/GfmInverterInfiniteBus_no_shunt.json"] {
-        let (item, problem, text) = refused(&fixture(file));
-        assert_eq!(item, "Apparatus[1]", "{file}");
-        assert!(matches!(problem, S::NoShunt { bus: 2, .. }), "{file}: {problem:?}");
-        assert_names(&text, &item, "bus 2");
-        assert!(text.contains("wC > 0"), "{text}");
+fn a_device_bus_without_shunt_gets_simplus_default_shunt_and_a_note_says_so() {
+    for file in ["SgInfiniteBus.json", "GfmInverterInfiniteBus.json"] {
+        let (network, notes) = convert(&fixture(file)).unwrap();
+        assert_eq!(notes, [Note::AddedShunt { bus: 2 }], "{file}");
+        assert_eq!(network["buses"], json!([{"name": "B2", "G_pu": 0.0, "B_pu": ADDED_SHUNT_B_PU}]), "{file}");
+        assert!(notes[0].to_string().starts_with("bus B2 has no shunt; added B_pu 1e-5"), "{}", notes[0]);
     }
+    // A bus with a self branch keeps it and gets no note.
+    let (network, notes) = convert(&fixture("GflInverterInfiniteBus.json")).unwrap();
+    assert!(notes.is_empty(), "{notes:?}");
+    assert_eq!(network["buses"], json!([{"name": "B2", "G_pu": 0.0, "B_pu": 0.02}]));
 }
 
 #[test]
@@ -387,7 +394,12 @@ fn the_default_userdata_is_the_simplus_4bus_preset_to_1e_9() {
 fn each_single_apparatus_infinite_bus_example_loads_and_is_stable() {
     // States: the device's, its bus voltage (2), the line (2).
     for (file, device_states) in
-        [("SgInfiniteBus.json", 4), ("GfmInverterInfiniteBus.json", 12), ("GflInverterInfiniteBus.json", 9)]
+        [
+            ("SgInfiniteBus.json", 4),
+            ("GfmInverterInfiniteBus.json", 12),
+            ("GflInverterInfiniteBus.json", 7),
+            ("GflInverterInfiniteBus_Type10.json", 9),
+        ]
     {
         let s = spec(file);
         assert_eq!(s.grid.bus, "B1", "{file}");
@@ -404,7 +416,13 @@ fn each_single_apparatus_infinite_bus_example_loads_and_is_stable() {
 fn hvc_convert_writes_a_network_file_that_reads_back_to_the_same_spec() {
     let dir = std::env::temp_dir().join(format!("hvc-convert-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for name in ["UserData.json", "SgInfiniteBus.json", "GfmInverterInfiniteBus.json", "GflInverterInfiniteBus.json"] {
+    for name in [
+        "UserData.json",
+        "SgInfiniteBus.json",
+        "GfmInverterInfiniteBus.json",
+        "GflInverterInfiniteBus.json",
+        "GflInverterInfiniteBus_Type10.json",
+    ] {
         let out = dir.join(name);
         let run = std::process::Command::new(env!("CARGO_BIN_EXE_hvc"))
             .args(["convert", fixture_path(name).to_str().unwrap(), "--out", out.to_str().unwrap()])
@@ -436,10 +454,50 @@ fn every_command_opens_a_simplus_file_and_a_refusal_is_one_line_naming_the_bus()
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 45);
 
-    let t11 = fixture_path("refused/GflInverterInfiniteBus_Type11.json");
-    let out = run(&["eig", t11.to_str().unwrap()]);
+    let t30 = fixture_path("refused/SgInfiniteBus_Type30.json");
+    let out = run(&["eig", t30.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.contains("Apparatus[1].Type: apparatus Type 11 at bus 2 is not supported; supported: 0"), "{err}");
+    assert!(err.contains("Apparatus[1].Type: apparatus Type 30 at bus 2 is not supported; supported: 0"), "{err}");
+}
+
+/// The eigenvalues (1/s) of a converted network with bus `bus`'s `B_pu`
+/// set to `b`.
+fn eigenvalues_with_shunt(network: &Value, bus: &str, b: f64) -> Vec<Complex64> {
+    let mut n = network.clone();
+    for entry in n["buses"].as_array_mut().unwrap() {
+        if entry["name"] == bus {
+            entry["B_pu"] = json!(b);
+        }
+    }
+    eigenvalues(&NetworkSpec::from_json(&n.to_string()).unwrap()).0
+}
+
+/// The added shunt makes its own poles, lightly damped (|Re| a fraction
+/// of a hertz) and far up (tens of kHz): the poles a user looks at, within
+/// 5 kHz of the origin (the controllers' bandwidths and below), are those
+/// of a 10x smaller shunt to 1e-3 relative.
+#[test]
+fn the_added_shunt_leaves_the_slow_poles_of_the_published_examples() {
+    let slow = |e: &[Complex64]| -> Vec<Complex64> {
+        e.iter().copied().filter(|z| z.norm() < 2.0 * std::f64::consts::PI * 5e3).collect()
+    };
+    for file in ["SgInfiniteBus.json", "GfmInverterInfiniteBus.json"] {
+        let (network, _) = convert(&fixture(file)).unwrap();
+        let with = eigenvalues_with_shunt(&network, "B2", ADDED_SHUNT_B_PU);
+        let smaller = eigenvalues_with_shunt(&network, "B2", ADDED_SHUNT_B_PU / 10.0);
+        let fastest = with.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap();
+        // The shunt's own poles: a lightly damped pair of dq pairs near
+        // 42 kHz (SG) that moves up by sqrt(10) with the smaller shunt.
+        assert!(fastest.im.abs() > 2.0 * std::f64::consts::PI * 1e4, "{file}: fastest pole {fastest} 1/s");
+        let (a, b) = (slow(&with), slow(&smaller));
+        assert!(!a.is_empty() && a.len() == b.len(), "{file}: {} vs {} slow poles", a.len(), b.len());
+        for z in &a {
+            let near = b.iter().map(|y| (y - z).norm()).fold(f64::INFINITY, f64::min);
+            assert!(near <= 1e-3 * z.norm(), "{file}: slow pole {z} moved {near} 1/s with a 10x smaller shunt");
+        }
+        let rightmost = with.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        assert!(rightmost < 0.0, "{file}: rightmost Re {rightmost} 1/s");
+    }
 }

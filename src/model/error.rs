@@ -302,7 +302,7 @@ impl fmt::Display for NetworkProblem {
             ),
             P::UnknownKind { kind } => write!(
                 f,
-                "unknown device kind \"{kind}\" (kinds: SG, SGT_GFM, SGT_GFL; no kind is the paper's inverter)"
+                "unknown device kind \"{kind}\" (kinds: SG, SGT_GFM, SGT_GFL, SGT_GFL_NO_DC; no kind is the paper's inverter)"
             ),
             P::NotAKindKey { kind, keys } => write!(
                 f,

@@ -7,6 +7,11 @@
 //! frequency `w` (rad/s, absolute), the DC voltage `v_dc` and its
 //! controller's integral `v_dc_i`, and `delta` (rad). The q-current
 //! reference and the DC power `P_dc` are fixed by the operating point.
+//!
+//! Without a DC link (SimplusGT's Type 11, [`GflParams::dc_link`] false)
+//! the d-current reference is the operating point's `i_d` (SimplusGT's
+//! `P0/V0`, constant) and `v_dc`, `v_dc_i` are not states: seven states,
+//! `delta` the seventh. `Vdc`, `Cdc` and `fvdc` then do nothing.
 
 use super::{rotate, Apparatus};
 use crate::model::scalar::Scalar;
@@ -39,12 +44,27 @@ pub struct GflParams {
     pub ftau_pll: f64,
     /// Bandwidth of the current loop, Hz.
     pub fidq: f64,
+    /// Whether the DC link and its voltage loop are modelled (SimplusGT's
+    /// Type 10); false: the d-current reference is constant (Type 11).
+    /// Not a file key: the file's kind word says it.
+    #[serde(skip)]
+    pub dc_link: bool,
 }
 
 impl Default for GflParams {
     /// SimplusGT's default case (the inverter at bus 4).
     fn default() -> Self {
-        GflParams { vdc: 2.5, cdc: 1.25, fvdc: 5.0, wlf: 0.03, r: 0.01, fpll: 5.0, ftau_pll: 300.0, fidq: 600.0 }
+        GflParams {
+            vdc: 2.5,
+            cdc: 1.25,
+            fvdc: 5.0,
+            wlf: 0.03,
+            r: 0.01,
+            fpll: 5.0,
+            ftau_pll: 300.0,
+            fidq: 600.0,
+            dc_link: true,
+        }
     }
 }
 
@@ -56,15 +76,21 @@ pub struct Gfl {
     pub w0: f64,
     /// q-current reference (own frame, pu, load convention).
     pub i_q_ref: f64,
+    /// d-current reference without a DC link (own frame, pu, load
+    /// convention); with one, the DC-voltage loop sets it.
+    pub i_d_ref: f64,
     /// Power the DC side draws from the link, pu.
     pub p_dc: f64,
 }
 
 const NAMES: &[&str] = &["i_d", "i_q", "i_d_i", "i_q_i", "w_pll_i", "w", "v_dc", "v_dc_i", "delta"];
+/// Without a DC link (Type 11): no `v_dc`, `v_dc_i`.
+const NAMES_NO_DC: &[&str] = &["i_d", "i_q", "i_d_i", "i_q_i", "w_pll_i", "w", "delta"];
 
-/// Index of the PLL frequency and of `delta` in the state vector.
+/// Index of the PLL frequency in the state vector.
 const W: usize = 5;
-const DELTA: usize = 8;
+/// Index of `v_dc` with a DC link (`v_dc_i` follows).
+const VDC: usize = 6;
 
 /// Controller gains derived from [`GflParams`] at `W0` (SimplusGT's
 /// tuning: PI loops critically damped at their bandwidths).
@@ -108,36 +134,52 @@ impl Apparatus for Gfl {
     /// `e = |v| - (R + j wLf) i` and, both PI errors being zero at rest,
     /// `i_int = e`, `v_dc = Vdc`, `v_dc_i = i_d`, `i_q_ref = i_q`; the DC
     /// side draws what the AC side delivers, `P_dc = Re(e conj(i))`.
+    /// Without a DC link `i_d_ref = i_d` and there are no DC states.
     fn init(p: &GflParams, w0: f64, v: Complex64, i: Complex64) -> (Gfl, Vec<f64>) {
         let delta = v.arg();
         let vl = Complex64::new(v.norm(), 0.0);
         let il = i * Complex64::from_polar(1.0, -delta);
         let e = vl - il * Complex64::new(p.r, p.wlf);
         let p_dc = (e * il.conj()).re;
-        let x = vec![il.re, il.im, e.re, e.im, w0, w0, p.vdc, il.re, delta];
-        (Gfl { params: *p, w0, i_q_ref: il.im, p_dc }, x)
+        let mut x = vec![il.re, il.im, e.re, e.im, w0, w0];
+        if p.dc_link {
+            x.extend([p.vdc, il.re]);
+        }
+        x.push(delta);
+        (Gfl { params: *p, w0, i_q_ref: il.im, i_d_ref: il.re, p_dc }, x)
     }
 
     fn names(&self) -> &'static [&'static str] {
-        NAMES
+        if self.params.dc_link {
+            NAMES
+        } else {
+            NAMES_NO_DC
+        }
     }
 
     fn rhs<T: Scalar>(&self, x: &[T], v: [T; 2], dx: &mut [T]) {
         let p = &self.params;
         let k = Gains::of(p, self.w0);
         let (i, i_int) = ([x[0], x[1]], [x[2], x[3]]);
-        let (w_pll_i, w, v_dc, v_dc_i, delta) = (x[4], x[W], x[6], x[7], x[DELTA]);
+        let (w_pll_i, w, delta) = (x[4], x[W], x[self.angle()]);
         let vl = rotate(v, -delta);
 
-        // DC link: its voltage PI sets the d-current reference.
-        let dv = -v_dc + p.vdc;
-        let i_ref = [dv * k.kp_vdc + v_dc_i, T::cst(self.i_q_ref)];
+        // With a DC link its voltage PI sets the d-current reference.
+        let i_d_ref = if p.dc_link {
+            let (v_dc, v_dc_i) = (x[VDC], x[VDC + 1]);
+            let dv = -v_dc + p.vdc;
+            dx[VDC + 1] = dv * k.ki_vdc;
+            dv * k.kp_vdc + v_dc_i
+        } else {
+            T::cst(self.i_d_ref)
+        };
+        let i_ref = [i_d_ref, T::cst(self.i_q_ref)];
 
         // PLL on the local v_q, its frequency low-pass filtered.
         let e_ang = vl[1];
         dx[4] = e_ang * k.ki_pll;
         dx[W] = (w_pll_i + e_ang * k.kp_pll - w) / k.tau;
-        dx[DELTA] = w - self.w0;
+        dx[self.angle()] = w - self.w0;
 
         // Current loop: e = -kp_i (i_ref - i) + i_int.
         let ei = [i_ref[0] - i[0], i_ref[1] - i[1]];
@@ -146,8 +188,9 @@ impl Apparatus for Gfl {
         dx[3] = -ei[1] * k.ki_i;
 
         // Cdc v_dc dv_dc/dt = Re(e conj(i)) - P_dc.
-        dx[6] = ((e[0] * i[0] + e[1] * i[1]) - self.p_dc) / (v_dc * p.cdc);
-        dx[7] = dv * k.ki_vdc;
+        if p.dc_link {
+            dx[VDC] = ((e[0] * i[0] + e[1] * i[1]) - self.p_dc) / (x[VDC] * p.cdc);
+        }
 
         // L filter in the rotating own frame.
         dx[0] = (vl[0] - i[0] * p.r + w * i[1] * k.lf - e[0]) / k.lf;
@@ -155,11 +198,12 @@ impl Apparatus for Gfl {
     }
 
     fn current<T: Scalar>(&self, x: &[T]) -> [T; 2] {
-        rotate([x[0], x[1]], x[DELTA])
+        rotate([x[0], x[1]], x[self.angle()])
     }
 
+    /// The last state.
     fn angle(&self) -> usize {
-        DELTA
+        self.names().len() - 1
     }
 
     fn frequency(&self, x: &[f64]) -> f64 {
@@ -167,7 +211,7 @@ impl Apparatus for Gfl {
     }
 
     fn scales(&self) -> Vec<f64> {
-        let mut s = vec![1.0; NAMES.len()];
+        let mut s = vec![1.0; self.names().len()];
         s[4] = self.w0;
         s[W] = self.w0;
         s
@@ -210,5 +254,39 @@ mod tests {
         let (m, _) = Gfl::init(&p, W0, v, i);
         let p_bus = (v * i.conj()).re;
         assert!((m.p_dc - (p_bus - p.r * i.norm_sqr())).abs() < 1e-14);
+    }
+
+    /// Without a DC link (Type 11): seven states, `delta` the last, still
+    /// an equilibrium drawing its current, and the d-current reference is
+    /// the operating point's `i_d` (a step in `v` moves no DC state).
+    #[test]
+    fn gfl_without_dc_link_has_seven_states_and_init_is_an_equilibrium() {
+        let p = GflParams { dc_link: false, ..GflParams::default() };
+        let v = Complex64::from_polar(1.02, -0.7);
+        let i = Complex64::new(-0.6, 0.1);
+        let (m, x) = Gfl::init(&p, W0, v, i);
+        assert_eq!(m.names(), ["i_d", "i_q", "i_d_i", "i_q_i", "w_pll_i", "w", "delta"]);
+        assert_eq!((x.len(), m.angle(), m.scales().len()), (7, 6, 7));
+        assert!((x[6] - v.arg()).abs() < 1e-15);
+        let mut dx = vec![0.0; 7];
+        m.rhs(&x, [v.re, v.im], &mut dx);
+        let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        assert!(worst < 1e-10, "residual {worst}");
+        let ig = m.current(&x);
+        assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12);
+        let il = i * Complex64::from_polar(1.0, -v.arg());
+        assert!((m.i_d_ref - il.re).abs() < 1e-15);
+        // Off equilibrium the d-current error drives its integral at
+        // -ki (i_d_ref - i_d), whatever Vdc says.
+        let mut y = x.clone();
+        y[0] += 0.1;
+        let q = GflParams { vdc: 9.0, ..p };
+        let (m9, _) = Gfl::init(&q, W0, v, i);
+        let (mut d1, mut d2) = (vec![0.0; 7], vec![0.0; 7]);
+        m.rhs(&y, [v.re, v.im], &mut d1);
+        m9.rhs(&y, [v.re, v.im], &mut d2);
+        assert_eq!(d1, d2, "Vdc does nothing without a DC link");
+        let k = Gains::of(&p, W0);
+        assert!((d1[2] - 0.1 * k.ki_i).abs() < 1e-9 * k.ki_i);
     }
 }

@@ -1,12 +1,12 @@
 //! The file form of SimplusGT's apparatus in a network (MODEL.md section
 //! 13, the network format of issue 19): a device block with `"kind"`
-//! (`SG`, `SGT_GFM`, `SGT_GFL`) holds its parameters flat under
+//! (`SG`, `SGT_GFM`, `SGT_GFL`, `SGT_GFL_NO_DC`) holds its parameters flat under
 //! SimplusGT's names, pu on the system base, and an `op` that may make it
 //! the slack (`{V, theta}`, theta in degrees). Reading a block names the
 //! offending key by its path in the file (`devices[2].Dx`); a missing
 //! parameter takes the value of SimplusGT's default case.
 
-use crate::model::apparatus::MachineParams;
+use crate::model::apparatus::{GflParams, MachineParams};
 use crate::model::error::{ModelError, NetworkProblem};
 use serde_json::{Map, Value};
 
@@ -19,10 +19,13 @@ pub enum MachineKind {
     Gfm,
     /// Grid-following inverter with a DC link (Type 10).
     Gfl,
+    /// Grid-following inverter without a DC link (Type 11): constant
+    /// d-current reference.
+    GflNoDc,
 }
 
 /// Every kind, in the order the messages list them.
-pub const MACHINE_KINDS: [MachineKind; 3] = [MachineKind::Sg, MachineKind::Gfm, MachineKind::Gfl];
+pub const MACHINE_KINDS: [MachineKind; 4] = [MachineKind::Sg, MachineKind::Gfm, MachineKind::Gfl, MachineKind::GflNoDc];
 
 impl MachineKind {
     /// Its word in the file (`"kind"`).
@@ -31,6 +34,7 @@ impl MachineKind {
             MachineKind::Sg => "SG",
             MachineKind::Gfm => "SGT_GFM",
             MachineKind::Gfl => "SGT_GFL",
+            MachineKind::GflNoDc => "SGT_GFL_NO_DC",
         }
     }
 
@@ -66,6 +70,9 @@ impl MachineKind {
                 ("ftau_pll", 300.0),
                 ("fidq", 600.0),
             ],
+            MachineKind::GflNoDc => {
+                &[("wLf", 0.03), ("R", 0.01), ("fpll", 5.0), ("ftau_pll", 300.0), ("fidq", 600.0)]
+            }
         }
     }
 
@@ -153,6 +160,10 @@ impl MachineSpec {
             MachineKind::Sg => Ok(MachineParams::Sg(serde_json::from_value(obj).map_err(bad)?)),
             MachineKind::Gfm => Ok(MachineParams::Gfm(serde_json::from_value(obj).map_err(bad)?)),
             MachineKind::Gfl => Ok(MachineParams::Gfl(serde_json::from_value(obj).map_err(bad)?)),
+            MachineKind::GflNoDc => {
+                let p: GflParams = serde_json::from_value(obj).map_err(bad)?;
+                Ok(MachineParams::Gfl(GflParams { dc_link: false, ..p }))
+            }
         }
     }
 

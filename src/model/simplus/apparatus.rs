@@ -1,9 +1,12 @@
 //! SimplusGT's apparatus as device blocks of the network file (MODEL.md
-//! section 13): Type 0 -> kind `SG`, 10 -> `SGT_GFL`, 20 -> `SGT_GFM`, each
+//! section 13): Type 0 -> kind `SG`, 10 -> `SGT_GFL`, 11 -> `SGT_GFL_NO_DC`,
+//! 20 -> `SGT_GFM`, each
 //! with every parameter under the file format's name, a `Para` value that is
 //! missing or `"NaN"` taking SimplusGT's default (its
 //! `RearrangeListApparatus` table, which is also MODEL.md section 13's
-//! default case). Type 90 (the infinite bus) has no parameters.
+//! default case). Type 90 (the infinite bus) has no parameters. Type 11's
+//! `V_dc`, `C_dc` and `f_v_dc` are read and dropped: without a DC link
+//! SimplusGT's model uses none of them.
 
 use super::error::SimplusProblem as S;
 use super::value::{number_opt, refuse};
@@ -20,10 +23,11 @@ pub struct Kind {
     pub kind: &'static str,
     /// The device name's prefix (`SG` -> `SG2` at bus 2).
     pub prefix: &'static str,
-    /// What a sentence calls it.
-    pub noun: &'static str,
     /// (SimplusGT `Para` key, network file key, SimplusGT's default).
     pub params: &'static [(&'static str, &'static str, f64)],
+    /// `Para` keys SimplusGT's model of this type does not use: accepted
+    /// (a finite number or `"NaN"`) and not written.
+    pub unused: &'static [&'static str],
 }
 
 /// The synchronous generator (Type 0).
@@ -31,8 +35,8 @@ pub const SG: Kind = Kind {
     ty: 0,
     kind: "SG",
     prefix: "SG",
-    noun: "synchronous generator (Type 0)",
     params: &[("J", "J", 3.5), ("D", "D", 1.0), ("wL", "wL", 0.05), ("R", "R", 0.01)],
+    unused: &[],
 };
 
 /// The grid-following inverter with a dc link (Type 10).
@@ -40,7 +44,6 @@ pub const GFL: Kind = Kind {
     ty: 10,
     kind: "SGT_GFL",
     prefix: "GFL",
-    noun: "grid-following inverter (Type 10)",
     params: &[
         ("V_dc", "Vdc", 2.5),
         ("C_dc", "Cdc", 1.25),
@@ -51,6 +54,23 @@ pub const GFL: Kind = Kind {
         ("f_tau_pll", "ftau_pll", 300.0),
         ("f_i_dq", "fidq", 600.0),
     ],
+    unused: &[],
+};
+
+/// The grid-following inverter without a dc link (Type 11): its d-current
+/// reference is constant, so the dc link's parameters are unused.
+pub const GFL_NO_DC: Kind = Kind {
+    ty: 11,
+    kind: "SGT_GFL_NO_DC",
+    prefix: "GFL",
+    params: &[
+        ("wLf", "wLf", 0.03),
+        ("R", "R", 0.01),
+        ("f_pll", "fpll", 5.0),
+        ("f_tau_pll", "ftau_pll", 300.0),
+        ("f_i_dq", "fidq", 600.0),
+    ],
+    unused: &["V_dc", "C_dc", "f_v_dc"],
 };
 
 /// The grid-forming droop inverter with an LCL filter (Type 20).
@@ -58,7 +78,6 @@ pub const GFM: Kind = Kind {
     ty: 20,
     kind: "SGT_GFM",
     prefix: "GFM",
-    noun: "grid-forming inverter (Type 20)",
     params: &[
         ("wLf", "wLf", 0.05),
         ("Rf", "Rf", 0.01),
@@ -71,6 +90,7 @@ pub const GFM: Kind = Kind {
         ("fvdq", "fvdq", 300.0),
         ("fidq", "fidq", 600.0),
     ],
+    unused: &[],
 };
 
 /// What an apparatus entry is.
@@ -83,7 +103,7 @@ pub enum Apparatus {
 
 /// The kind of a SimplusGT type, if this tool models it.
 pub fn kind_of(ty: f64) -> Option<&'static Kind> {
-    [&SG, &GFL, &GFM].into_iter().find(|k| f64::from(k.ty) == ty)
+    [&SG, &GFL, &GFL_NO_DC, &GFM].into_iter().find(|k| f64::from(k.ty) == ty)
 }
 
 /// Reads one apparatus at `bus` of type `ty` with parameters `para` (an
@@ -103,7 +123,7 @@ pub fn read(ty: f64, para: Option<&Value>, bus: u32, w_base: f64, item: &str) ->
     };
     let pitem = format!("{item}.Para");
     for key in para.keys() {
-        if key != "w0" && !kind.params.iter().any(|(k, _, _)| k == key) {
+        if key != "w0" && !kind.params.iter().any(|(k, _, _)| k == key) && !kind.unused.contains(&key.as_str()) {
             return Err(refuse(format!("{pitem}.{key}"), S::UnknownParameter { bus, ty: kind.ty, key: key.clone() }));
         }
     }
@@ -111,6 +131,12 @@ pub fn read(ty: f64, para: Option<&Value>, bus: u32, w_base: f64, item: &str) ->
     if let Some(w0) = number_opt(para, "w0", &pitem).map_err(|_| bad("w0"))? {
         if !w0.is_nan() && (w0 - w_base).abs() > 1e-9 * w_base {
             return Err(refuse(format!("{pitem}.w0"), S::FrequencyMismatch { bus, w0, w_base }));
+        }
+    }
+    for &key in kind.unused {
+        match number_opt(para, key, &pitem).map_err(|_| bad(key))? {
+            Some(v) if !v.is_finite() && !v.is_nan() => return Err(bad(key)),
+            _ => {}
         }
     }
     let mut params = Vec::with_capacity(kind.params.len());

@@ -7,7 +7,7 @@ use std::fmt;
 
 /// The apparatus types this tool reads, for every sentence that refuses one.
 pub const SUPPORTED_TYPES: &str =
-    "0 (synchronous generator), 10 (grid-following inverter with dc link), 20 (grid-forming droop inverter), 90 (infinite bus)";
+    "0 (synchronous generator), 10 (grid-following inverter with dc link), 11 (grid-following inverter without dc link), 20 (grid-forming droop inverter), 90 (infinite bus)";
 
 /// What is wrong at one item of a SimplusGT `UserData` file.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,8 +57,6 @@ pub enum SimplusProblem {
     InductiveLoad { bus: u32, q: f64 },
     /// A negative `PLi` (SimplusGT refuses it too).
     NegativeLoad { bus: u32, p: f64 },
-    /// A bus holding an SG, GFM or GFL without a shunt capacitance.
-    NoShunt { bus: u32, device: &'static str },
     /// A line between two buses with `wC` or `G` (a branch parallel to the
     /// line, not representable).
     LineShunt { from: u32, to: u32 },
@@ -173,10 +171,6 @@ impl fmt::Display for SimplusProblem {
             S::NegativeLoad { bus, p } => {
                 write!(f, "bus {bus} has PLi = {p}; supported: PLi >= 0 (a passive load cannot generate)")
             }
-            S::NoShunt { bus, device } => write!(
-                f,
-                "bus {bus} holds a {device} but has no shunt capacitance; supported: a bus of a {device} with a self branch (FromBus = ToBus = {bus}, R and wL \"NaN\", wC > 0, e.g. 1e-5 as in SimplusGT's default case)"
-            ),
             S::LineShunt { from, to } => write!(
                 f,
                 "the line from bus {from} to bus {to} has wC or G; supported: R and wL on lines between buses, wC and G on self branches (FromBus = ToBus)"

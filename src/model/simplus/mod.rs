@@ -15,8 +15,9 @@
 //!   2 PV -> `op {P: PGi, V}`, 3 PQ -> `op {P: PGi, Q: QGi}` (generator
 //!   convention in both). `Qmin`/`Qmax` are not enforced (SimplusGT's
 //!   power flow may turn a PV bus into a PQ bus at its limit).
-//! - Apparatus Type 0 / 10 / 20 at bus `n` -> device `SG<n>` / `GFL<n>` /
-//!   `GFM<n>` ([`apparatus`]); Type 90 -> the infinite bus (`grid`) at bus
+//! - Apparatus Type 0 / 10 / 11 / 20 at bus `n` -> device `SG<n>` /
+//!   `GFL<n>` (kind `SGT_GFL`) / `GFL<n>` (kind `SGT_GFL_NO_DC`) / `GFM<n>`
+//!   ([`apparatus`]); Type 90 -> the infinite bus (`grid`) at bus
 //!   `B<n>` at that bus's `Voltage`; it must be the slack bus at angle 0.
 //!   A shunt or a load at the infinite bus does nothing (its voltage is
 //!   fixed) and is left out.
@@ -34,13 +35,16 @@
 //!   capacitor). At a PQ bus V is known only after the power flow, and an
 //!   inductive load is a shunt inductor (a state the network file has not):
 //!   both are refused.
+//! - A bus holding an apparatus without a shunt capacitance (SimplusGT
+//!   solves that node algebraically; here the bus voltage is a state) gets
+//!   `B_pu` [`ADDED_SHUNT_B_PU`] (1e-5, what SimplusGT's own default case
+//!   puts at every bus), told by a [`Note::AddedShunt`]: an approximation
+//!   that adds a fast pole far from the slow ones.
 //!
 //! Refused, each with the item, its bus and what is supported
 //! ([`SimplusProblem`]): other apparatus types, dc buses and interlinks,
 //! several areas, lines with `wC`/`G` (a branch across the line), self
-//! branches with an inductor, an Excel workbook, and a
-//! bus holding an apparatus without a shunt capacitance (SimplusGT solves
-//! that node algebraically; here the bus voltage is a state).
+//! branches with an inductor, and an Excel workbook.
 
 pub mod apparatus;
 pub mod error;
@@ -75,9 +79,38 @@ pub fn refuse_excel(name: &str, head: &[u8]) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// The shunt susceptance (pu on the system base) given to a bus holding an
+/// apparatus that has none: SimplusGT's default case has `wC` 1e-5 at
+/// every bus.
+pub const ADDED_SHUNT_B_PU: f64 = 1e-5;
+
+/// What the conversion changed that is not in the SimplusGT file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Note {
+    /// Bus `bus` (SimplusGT's `BusNo`) holds an apparatus and had no shunt
+    /// capacitance: it was given `B_pu` [`ADDED_SHUNT_B_PU`].
+    AddedShunt { bus: u32 },
+}
+
+impl std::fmt::Display for Note {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Note::AddedShunt { bus } => write!(
+                f,
+                "bus B{bus} has no shunt; added B_pu {ADDED_SHUNT_B_PU:e} as SimplusGT's default case has"
+            ),
+        }
+    }
+}
+
 /// The network file (MODEL.md section 13) of a SimplusGT `UserData` file,
 /// as a JSON value for [`crate::model::network::NetworkSpec`]'s reader.
 pub fn to_network(v: &Value) -> Result<Value, ModelError> {
+    convert(v).map(|(network, _)| network)
+}
+
+/// [`to_network`] with the notes on what the conversion added.
+pub fn convert(v: &Value) -> Result<(Value, Vec<Note>), ModelError> {
     let basic = v
         .get("Basic")
         .and_then(Value::as_object)
@@ -100,6 +133,7 @@ pub fn to_network(v: &Value) -> Result<Value, ModelError> {
 
     let mut grid = None;
     let mut devices = Vec::new();
+    let mut notes = Vec::new();
     for bus in &buses {
         let name = format!("B{}", bus.no);
         match apps.get(&bus.no) {
@@ -116,10 +150,12 @@ pub fn to_network(v: &Value) -> Result<Value, ModelError> {
                 shunts.remove(&bus.no);
                 grid = Some(json!({"bus": name, "V": bus.v}));
             }
-            Some((item, Apparatus::Device { kind, params })) => {
-                add_load(bus, shunts.entry(bus.no).or_default())?;
-                if shunts.get(&bus.no).map_or(0.0, |s| s.b) <= 0.0 {
-                    return Err(refuse(item.clone(), S::NoShunt { bus: bus.no, device: kind.noun }));
+            Some((_, Apparatus::Device { kind, params })) => {
+                let shunt = shunts.entry(bus.no).or_default();
+                add_load(bus, shunt)?;
+                if shunt.b <= 0.0 {
+                    shunt.b += ADDED_SHUNT_B_PU;
+                    notes.push(Note::AddedShunt { bus: bus.no });
                 }
                 let mut dev = Map::new();
                 dev.insert("name".into(), json!(format!("{}{}", kind.prefix, bus.no)));
@@ -187,7 +223,7 @@ pub fn to_network(v: &Value) -> Result<Value, ModelError> {
     if let Some(g) = grid {
         out["grid"] = g;
     }
-    Ok(out)
+    Ok((out, notes))
 }
 
 /// A load at `bus` as a constant impedance at its set voltage, added to
