@@ -4,6 +4,8 @@
 //! Figure 100): every zoom-panel pole has an eigenvalue within 0.5 Hz and
 //! vice versa, the global panel's clusters are there, 45 states with
 //! exactly one reference mode, and the case is stable.
+// Native only: it runs the CLI (the wasm32 build runs the browser tests).
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::modal::spectrum;
 use hvc::analysis::network::modal::linearise_network;

@@ -196,7 +196,10 @@ fn apparatus_types_other_than_0_10_11_20_90_are_refused_by_name() {
     assert_eq!((item.as_str(), problem), ("Apparatus[1].Type", S::ApparatusType { bus: 2, ty: 30.0 }));
     assert_names(&text, &item, "bus 2");
     assert!(text.contains("Type 30"), "{text}");
-    assert!(text.contains("10 (grid-following inverter with dc link), 11 (grid-following inverter without dc link)"), "{text}");
+    assert!(
+        text.contains("10 (grid-following inverter with dc link), 11 (grid-following inverter without dc link)"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -393,14 +396,12 @@ fn the_default_userdata_is_the_simplus_4bus_preset_to_1e_9() {
 #[test]
 fn each_single_apparatus_infinite_bus_example_loads_and_is_stable() {
     // States: the device's, its bus voltage (2), the line (2).
-    for (file, device_states) in
-        [
-            ("SgInfiniteBus.json", 4),
-            ("GfmInverterInfiniteBus.json", 12),
-            ("GflInverterInfiniteBus.json", 7),
-            ("GflInverterInfiniteBus_Type10.json", 9),
-        ]
-    {
+    for (file, device_states) in [
+        ("SgInfiniteBus.json", 4),
+        ("GfmInverterInfiniteBus.json", 12),
+        ("GflInverterInfiniteBus.json", 7),
+        ("GflInverterInfiniteBus_Type10.json", 9),
+    ] {
         let s = spec(file);
         assert_eq!(s.grid.bus, "B1", "{file}");
         let (eigs, reference, n) = eigenvalues(&s);
@@ -428,7 +429,15 @@ fn hvc_convert_writes_a_network_file_that_reads_back_to_the_same_spec() {
             .args(["convert", fixture_path(name).to_str().unwrap(), "--out", out.to_str().unwrap()])
             .output()
             .unwrap();
-        assert!(run.status.success(), "{name}: {}", String::from_utf8_lossy(&run.stderr));
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(run.status.success(), "{name}: {err}");
+        // The published SG and GFM examples have no shunt at bus 2: the
+        // note names the bus and the fast pole pair the added shunt makes.
+        if name == "SgInfiniteBus.json" || name == "GfmInverterInfiniteBus.json" {
+            assert!(err.contains("bus B2 has no shunt; added B_pu 1e-5") && err.contains("kHz"), "{name}: {err}");
+        } else {
+            assert!(err.is_empty(), "{name}: {err}");
+        }
         let summary: Value = serde_json::from_slice(&run.stdout).unwrap();
         assert_eq!(summary["out"], json!(out.to_str().unwrap()));
         let written = std::fs::read_to_string(&out).unwrap();

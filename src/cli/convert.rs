@@ -8,9 +8,9 @@
 //! fastest pole of the network, which that shunt makes.
 
 use super::{Args, CliError};
-use crate::model::network::NetworkSpec;
 use crate::analysis::modal::spectrum;
 use crate::analysis::network::modal::linearise_network;
+use crate::model::network::NetworkSpec;
 use crate::model::simplus::{convert, is_simplus, refuse_excel};
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -39,7 +39,13 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let spec = NetworkSpec::from_json(&pretty).map_err(|e| CliError(format!("{path}: {e}")))?;
     if !notes.is_empty() {
         let pole = fastest_pole_hz(&spec)
-            .map(|z| format!(" (its algebraic bus becomes a fast pole pair near {:.3} kHz, Re {:.2} Hz)", z.im.abs() / 1e3, z.re))
+            .map(|z| {
+                format!(
+                    " (its algebraic bus becomes a fast pole pair near {:.3} kHz, Re {:.2} Hz)",
+                    z.im.abs() / 1e3,
+                    z.re
+                )
+            })
             .unwrap_or_default();
         for note in &notes {
             eprintln!("note: {path}: {note}{pole}");

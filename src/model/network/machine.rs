@@ -70,9 +70,7 @@ impl MachineKind {
                 ("ftau_pll", 300.0),
                 ("fidq", 600.0),
             ],
-            MachineKind::GflNoDc => {
-                &[("wLf", 0.03), ("R", 0.01), ("fpll", 5.0), ("ftau_pll", 300.0), ("fidq", 600.0)]
-            }
+            MachineKind::GflNoDc => &[("wLf", 0.03), ("R", 0.01), ("fpll", 5.0), ("ftau_pll", 300.0), ("fidq", 600.0)],
         }
     }
 

@@ -95,10 +95,9 @@ pub enum Note {
 impl std::fmt::Display for Note {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Note::AddedShunt { bus } => write!(
-                f,
-                "bus B{bus} has no shunt; added B_pu {ADDED_SHUNT_B_PU:e} as SimplusGT's default case has"
-            ),
+            Note::AddedShunt { bus } => {
+                write!(f, "bus B{bus} has no shunt; added B_pu {ADDED_SHUNT_B_PU:e} as SimplusGT's default case has")
+            }
         }
     }
 }
