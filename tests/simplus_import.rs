@@ -510,3 +510,13 @@ fn the_added_shunt_leaves_the_slow_poles_of_the_published_examples() {
         assert!(rightmost < 0.0, "{file}: rightmost Re {rightmost} 1/s");
     }
 }
+
+/// A network file's `SGT_GFL_NO_DC` has no dc link: a dc key is refused by
+/// name with the keys it has.
+#[test]
+fn a_gfl_without_dc_link_refuses_dc_link_keys_in_a_network_file() {
+    let mut network = to_network(&fixture("GflInverterInfiniteBus.json")).unwrap();
+    network["devices"][0]["Vdc"] = json!(2.5);
+    let e = NetworkSpec::from_json(&network.to_string()).unwrap_err().to_string();
+    assert!(e.contains("devices[0].Vdc") && e.contains("wLf, R, fpll, ftau_pll, fidq"), "{e}");
+}
