@@ -27,6 +27,10 @@ pub enum ModelError {
     /// transfer limit, a singular Jacobian or no convergence); `devices`
     /// names the devices whose injections could not be met.
     PowerFlow { devices: Vec<String>, reason: String },
+    /// A SimplusGT `UserData` file this tool cannot open; `item` names the
+    /// place in that file (`Apparatus[1].Type`), `problem` what is wrong
+    /// there (with its bus and what is supported).
+    Simplus { item: String, problem: crate::model::simplus::error::SimplusProblem },
 }
 
 impl fmt::Display for ModelError {
@@ -59,6 +63,7 @@ impl fmt::Display for ModelError {
                     write!(f, "no power-flow solution for {}: {reason}", devices.join(", "))
                 }
             }
+            ModelError::Simplus { item, problem } => write!(f, "{item}: {problem}"),
         }
     }
 }
@@ -297,7 +302,7 @@ impl fmt::Display for NetworkProblem {
             ),
             P::UnknownKind { kind } => write!(
                 f,
-                "unknown device kind \"{kind}\" (kinds: SG, SGT_GFM, SGT_GFL; no kind is the paper's inverter)"
+                "unknown device kind \"{kind}\" (kinds: SG, SGT_GFM, SGT_GFL, SGT_GFL_NO_DC; no kind is the paper's inverter)"
             ),
             P::NotAKindKey { kind, keys } => write!(
                 f,

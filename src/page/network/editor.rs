@@ -287,6 +287,7 @@ pub fn from_model(e: &ModelError, spec: &NetworkSpec, fallback: &str) -> EditErr
             };
             err(EditErrorKind::Infeasible { devices }, fallback, message)
         }
+        ModelError::Simplus { .. } => err(EditErrorKind::Invalid, fallback, message),
     }
 }
 
