@@ -89,10 +89,8 @@ pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Com
     let a = &lin.a_pu;
     let r_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
     let a_max = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let ar: f64 = (0..a.nrows())
-        .map(|i| (0..a.ncols()).map(|j| a[(i, j)] * r[j]).sum::<f64>().powi(2))
-        .sum::<f64>()
-        .sqrt();
+    let ar: f64 =
+        (0..a.nrows()).map(|i| (0..a.ncols()).map(|j| a[(i, j)] * r[j]).sum::<f64>().powi(2)).sum::<f64>().sqrt();
     if !(r_norm > 0.0 && ar <= 1e-9 * a_max * r_norm * (a.nrows() as f64)) {
         return None;
     }
@@ -111,7 +109,12 @@ pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Com
         let vn = p.right.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         dot.norm() / (vn * r_norm)
     };
-    close.into_iter().map(|k| (cosine(k), k)).filter(|(c, _)| *c > 0.9).max_by(|a, b| a.0.total_cmp(&b.0)).map(|(_, k)| k)
+    close
+        .into_iter()
+        .map(|k| (cosine(k), k))
+        .filter(|(c, _)| *c > 0.9)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, k)| k)
 }
 
 /// The eigenvalues of a linearisation, its reference mode marked.

@@ -190,7 +190,8 @@ impl MachineSpec {
 }
 
 fn number(v: &Value, key: &str) -> Result<f64, ModelError> {
-    v.as_f64().ok_or_else(|| ModelError::Parse { path: key.to_string(), message: format!("expected a number, got {v}") })
+    v.as_f64()
+        .ok_or_else(|| ModelError::Parse { path: key.to_string(), message: format!("expected a number, got {v}") })
 }
 
 /// `{P, Q}`, `{P, V}` or `{V, theta}`.
@@ -200,9 +201,10 @@ fn read_op(v: &Value, key: &str) -> Result<MachineOp, ModelError> {
     };
     let mut got = [None; 4];
     for (k, x) in o {
-        let slot = ["P", "Q", "V", "theta"].iter().position(|n| n == k).ok_or_else(|| {
-            ModelError::network(format!("{key}.{k}"), NetworkProblem::MachineOpShape)
-        })?;
+        let slot = ["P", "Q", "V", "theta"]
+            .iter()
+            .position(|n| n == k)
+            .ok_or_else(|| ModelError::network(format!("{key}.{k}"), NetworkProblem::MachineOpShape))?;
         got[slot] = Some(number(x, &format!("{key}.{k}"))?);
     }
     match got {

@@ -8,11 +8,11 @@
 //! topology) and [`super::read`] (the step), parameter paths
 //! [`super::path`].
 
+use super::machine::MachineSpec;
 use crate::model::mode::Mode;
 use crate::model::scenario::{
     de_mode, de_op, ser_mode, BaseSpec, CtrlSpec, DelaySpec, FilterSpec, OpSpec, Scenario, SimSpec,
 };
-use super::machine::MachineSpec;
 use serde::{Deserialize, Serialize, Serializer};
 
 /// Device, bus and line names of the single-device network.

@@ -3,8 +3,8 @@
 //! to the grid bus. What a parameter change can break; the step and the run
 //! length are checked when a file is read ([`super::read`]).
 
-use super::resolve::topology;
 use super::machine::MachineSpec;
+use super::resolve::topology;
 use super::spec::NetworkSpec;
 use crate::model::error::{ModelError, NetworkProblem as P, Part};
 use crate::model::scenario::Scenario;
