@@ -58,3 +58,42 @@ fn every_preset_draws_every_part_and_hit_tests_its_devices() {
         }
     }
 }
+
+/// SimplusGT's 4-bus case at the page's sizes: no infinite bus drawn, the
+/// two SGs as machines (the slack marked), the GFM and GFL as converters
+/// named by kind, each bus's pu shunt beside its device, no paper mode and
+/// no rating anywhere; written to `target/e2e/diagram-simplus-4bus-W.svg`
+/// to be looked at.
+#[test]
+fn simplus_4bus_draws_machines_converters_and_the_slack_without_a_grid() {
+    let spec = network_preset("simplus-4bus").unwrap();
+    let lin = linearise_network(&spec).unwrap();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/e2e");
+    std::fs::create_dir_all(&dir).unwrap();
+    for (w, h) in [(600, 260), (900, 400)] {
+        let data = diagram_data(&spec, Some(&lin.op), None, PowerUnits::Pu, 1.0);
+        assert!(data.grid.is_none());
+        let svg = diagram_svg(&data, w, h).unwrap();
+        std::fs::write(dir.join(format!("diagram-simplus-4bus-{w}.svg")), &svg).unwrap();
+        let t = texts(&svg);
+        let has = |s: &str| t.iter().any(|x| x == s);
+        assert!(!has("grid") && !svg.contains("kVA"), "{t:?}");
+        assert_eq!(t.iter().filter(|x| *x == "SG").count(), 2, "{t:?}");
+        assert!(has("GFM droop") && has("GFL, DC link"), "{t:?}");
+        assert_eq!(t.iter().filter(|x| x.starts_with("slack")).count(), 1, "{t:?}");
+        assert!(has("slack  V 1  \u{3b8} 0\u{b0}") && has("P 0.5 pu  V 1") && has("P 0.5  Q -0.2 pu"), "{t:?}");
+        assert!(has("G 0.75") && has("G 0.05") && t.iter().filter(|x| *x == "B 1e-5 pu").count() == 4, "{t:?}");
+        for paper in ["GFM", "GFL", "H-D", "H-P"] {
+            assert!(!has(paper), "{w}: a paper mode glyph {paper} on SimplusGT's devices");
+        }
+        let l = layout(&data, w, h);
+        // The slack's bus leads the row.
+        assert_eq!(l.buses[0].name, "B1");
+        for (i, a) in l.devices.iter().enumerate() {
+            assert!(a.hit.x0 >= 0.0 && a.hit.x1 <= w as f64 && a.hit.y1 <= h as f64, "{w}x{h}: {a:?}");
+            for b in &l.devices[i + 1..] {
+                assert!(!a.hit.overlaps(&b.hit), "{w}x{h}: {} and {}", a.name, b.name);
+            }
+        }
+    }
+}

@@ -1,9 +1,14 @@
 //! The one-line diagram of a network: buses as horizontal bars in one row
-//! (the infinite bus first, then the others in depth-first order of a
-//! breadth-first tree from it, so every bus sits right of the bus that
-//! feeds it), lines as orthogonal connectors routed in lanes above the bars
-//! (a lane per overlap, so parallel lines and rings never draw over one
-//! another or over a bus), each device as a symbol hanging below its bus.
+//! (the infinite bus first, or without one the slack device's bus, then the
+//! others in depth-first order of a breadth-first tree from it, so every
+//! bus sits right of the bus that feeds it), lines as orthogonal connectors
+//! routed in lanes above the bars (a lane per overlap, so parallel lines
+//! and rings never draw over one another or over a bus), each device as a
+//! symbol hanging below its bus: the paper's inverter a circle with its
+//! mode, a synchronous machine a circle with a tilde, SimplusGT's
+//! converters the converter square (DC bar, AC tilde) labelled by kind; a
+//! slack device is marked "slack", and a machine's shunt bus (G || C) is
+//! written beside its symbol.
 //!
 //! [`layout`] is deterministic and separate from drawing: it returns the
 //! pixel geometry of every element, which [`hit_test`] reads for clicks and
@@ -33,6 +38,8 @@ pub struct DiagramBus {
     pub c: f64,
     /// Shunt conductance, S (0: none).
     pub g: f64,
+    /// The shunt in pu of the system base instead, `(G, B = w0 C)`.
+    pub pu: Option<(f64, f64)>,
 }
 
 /// A line between two buses.
@@ -46,13 +53,43 @@ pub struct DiagramLine {
     pub in_service: bool,
 }
 
-/// The second set-point of a device.
+/// What a device holds at its bus: its powers (pu of its rating for the
+/// paper's inverter, of the system base for SimplusGT's devices), or, for
+/// the slack, the voltage and angle it sets.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Second {
-    /// Reactive power, pu of its rating.
-    Q(f64),
-    /// Voltage magnitude, pu.
-    V(f64),
+pub enum Setpoint {
+    /// Active and reactive power.
+    PQ { p: f64, q: f64 },
+    /// Active power and voltage magnitude (pu).
+    PV { p: f64, v: f64 },
+    /// The slack: voltage magnitude (pu) and angle (degrees), the network's
+    /// angle reference.
+    Slack { v: f64, theta_deg: f64 },
+}
+
+/// Which symbol a device gets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeviceSymbol {
+    /// The paper's inverter: a circle with its mode's glyph.
+    Inverter,
+    /// A synchronous machine: a circle with a tilde.
+    Machine,
+    /// SimplusGT's droop grid-forming converter with an LCL filter.
+    GfmConverter,
+    /// SimplusGT's grid-following converter with a DC link.
+    GflConverter,
+}
+
+impl DeviceSymbol {
+    /// The kind in words, under a SimplusGT device's name.
+    pub fn words(self) -> &'static str {
+        match self {
+            DeviceSymbol::Inverter => "",
+            DeviceSymbol::Machine => "SG",
+            DeviceSymbol::GfmConverter => "GFM droop",
+            DeviceSymbol::GflConverter => "GFL, DC link",
+        }
+    }
 }
 
 /// A device at a bus.
@@ -60,14 +97,14 @@ pub enum Second {
 pub struct DiagramDevice {
     pub name: String,
     pub bus: String,
-    /// The mode's paper name (`GFM`, `GFL`, `HYB_DROOP`, `HYB_PLL`); its
-    /// colour is [`mode_color`].
+    /// The mode's paper name (`GFM`, `GFL`, `HYB_DROOP`, `HYB_PLL`) or the
+    /// SimplusGT kind (`SG`, `SGT_GFM`, `SGT_GFL`); its colour is
+    /// [`mode_color`].
     pub mode: String,
-    /// Rating, kVA.
-    pub s_kva: f64,
-    /// Active power, pu of its rating.
-    pub p_pu: f64,
-    pub second: Second,
+    pub symbol: DeviceSymbol,
+    /// Rating, kVA (`None`: in pu of the system base, SimplusGT's devices).
+    pub s_kva: Option<f64>,
+    pub setpoint: Setpoint,
     pub in_service: bool,
 }
 
@@ -93,7 +130,8 @@ pub enum DiagramHit {
 /// Everything the diagram draws.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DiagramData {
-    pub grid: DiagramGrid,
+    /// The infinite bus (`None`: a slack device holds the angle).
+    pub grid: Option<DiagramGrid>,
     pub buses: Vec<DiagramBus>,
     pub lines: Vec<DiagramLine>,
     pub devices: Vec<DiagramDevice>,
@@ -143,6 +181,10 @@ pub struct BusPlace {
     pub label: (f64, f64),
     /// Shunt text (floating buses), drawn under the bar at its centre.
     pub detail: String,
+    /// The shunt of a machine's bus (`G ..`, `B ..`), drawn right of the
+    /// machine's symbol from `shunt_at` (left, top), one line each.
+    pub shunt: Vec<String>,
+    pub shunt_at: (f64, f64),
 }
 
 /// Where a line landed.
@@ -180,7 +222,9 @@ pub struct DevicePlace {
     pub hit: Rect,
     pub in_service: bool,
     pub color: (u8, u8, u8),
+    /// Text inside an inverter's circle (empty for the other symbols).
     pub glyph: String,
+    pub symbol: DeviceSymbol,
 }
 
 /// The geometry of a whole diagram.
@@ -192,9 +236,9 @@ pub struct DiagramLayout {
     pub k: f64,
     /// Text size, backend pixels.
     pub font: f64,
-    /// The infinite bus (its bar) and its hatched symbol below it.
-    pub grid: BusPlace,
-    pub grid_symbol: Rect,
+    /// The infinite bus (its bar) and its hatched symbol below it, if the
+    /// network has one.
+    pub grid: Option<(BusPlace, Rect)>,
     pub buses: Vec<BusPlace>,
     pub lines: Vec<LinePlace>,
     pub devices: Vec<DevicePlace>,
@@ -245,22 +289,49 @@ pub fn mode_glyph(mode: &str) -> String {
     }
 }
 
-fn device_text(d: &DiagramDevice, units: PowerUnits) -> Vec<String> {
-    let mut lines = vec![d.name.clone(), format!("{} kVA", num(d.s_kva, 3))];
-    let s = d.s_kva;
-    lines.push(match (units, d.second) {
-        (PowerUnits::Pu, Second::Q(q)) => format!("P {}  Q {} pu", num(d.p_pu, 2), num(q, 2)),
-        (PowerUnits::Pu, Second::V(v)) => format!("P {} pu  V {}", num(d.p_pu, 2), num(v, 3)),
-        (PowerUnits::Kw, Second::Q(q)) => format!("{} kW  {} kvar", num(d.p_pu * s, 2), num(q * s, 2)),
-        (PowerUnits::Kw, Second::V(v)) => format!("{} kW  V {}", num(d.p_pu * s, 2), num(v, 3)),
-    });
-    if !d.in_service {
-        lines[0] = format!("{} (out)", d.name);
+/// A number with 3 significant digits, in exponent form when tiny or
+/// huge (`1e-5`, `0.6`, `2.5e5`).
+fn short(v: f64) -> String {
+    if !v.is_finite() {
+        return "?".into();
     }
-    lines
+    if v != 0.0 && !(1e-3..1e5).contains(&v.abs()) {
+        let e = format!("{v:.2e}");
+        let (m, x) = e.split_once('e').unwrap_or((&e, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        return format!("{m}e{x}");
+    }
+    num(v, 4)
+}
+
+/// The set-point line under a device: the paper's inverter in pu of its
+/// rating or in kW, SimplusGT's devices in pu of the system base, a slack
+/// by its voltage and angle.
+fn setpoint_text(d: &DiagramDevice, units: PowerUnits) -> String {
+    match (d.s_kva, units, d.setpoint) {
+        (_, _, Setpoint::Slack { v, theta_deg }) => {
+            format!("slack  V {}  \u{3b8} {}\u{b0}", num(v, 3), num(theta_deg, 2))
+        }
+        (Some(s), PowerUnits::Kw, Setpoint::PQ { p, q }) => format!("{} kW  {} kvar", num(p * s, 2), num(q * s, 2)),
+        (Some(s), PowerUnits::Kw, Setpoint::PV { p, v }) => format!("{} kW  V {}", num(p * s, 2), num(v, 3)),
+        (_, _, Setpoint::PQ { p, q }) => format!("P {}  Q {} pu", num(p, 2), num(q, 2)),
+        (_, _, Setpoint::PV { p, v }) => format!("P {} pu  V {}", num(p, 2), num(v, 3)),
+    }
+}
+
+fn device_text(d: &DiagramDevice, units: PowerUnits) -> Vec<String> {
+    let second = match d.s_kva {
+        Some(s) => format!("{} kVA", num(s, 3)),
+        None => d.symbol.words().to_string(),
+    };
+    let name = if d.in_service { d.name.clone() } else { format!("{} (out)", d.name) };
+    vec![name, second, setpoint_text(d, units)]
 }
 
 fn bus_detail(b: &DiagramBus) -> String {
+    if let Some((g, bb)) = b.pu {
+        return format!("G {}  B {} pu", short(g), short(bb));
+    }
     let mut parts = vec![];
     if b.c > 0.0 {
         parts.push(format!("C {} µF", num(b.c * 1e6, 2)));
@@ -271,10 +342,29 @@ fn bus_detail(b: &DiagramBus) -> String {
     parts.join(" ")
 }
 
+/// The shunt of a machine's bus, one quantity a line (G || C to ground).
+fn shunt_lines(b: &DiagramBus) -> Vec<String> {
+    match b.pu {
+        Some((g, bb)) => vec![format!("G {}", short(g)), format!("B {} pu", short(bb))],
+        None => {
+            let mut v = vec![];
+            if b.g > 0.0 {
+                v.push(format!("G {} S", num(b.g, 4)));
+            }
+            if b.c > 0.0 {
+                v.push(format!("C {} µF", num(b.c * 1e6, 2)));
+            }
+            v
+        }
+    }
+}
+
 /// The bus order: the grid, then depth-first through a breadth-first tree
-/// from it (children in line order), then buses no line reaches.
+/// from it (children in line order), then buses no line reaches. Without
+/// an infinite bus the tree grows from the slack device's bus (or the first
+/// bus), which comes first.
 fn bus_order(data: &DiagramData) -> Vec<String> {
-    let grid = data.grid.name.clone();
+    let grid = data.grid.as_ref().map_or(String::new(), |g| g.name.clone());
     let mut names: Vec<String> = vec![];
     let add = |n: &str, names: &mut Vec<String>| {
         if n != grid && !names.iter().any(|x| x == n) {
@@ -295,12 +385,24 @@ fn bus_order(data: &DiagramData) -> Vec<String> {
     let mut parent: Vec<Option<usize>> = vec![None; names.len()];
     let mut reached = vec![false; names.len()];
     let idx = |n: &str| names.iter().position(|x| x == n);
-    let mut frontier: Vec<Option<usize>> = vec![None]; // None = grid
+    let root = if data.grid.is_some() {
+        None
+    } else {
+        let slack = data.devices.iter().find(|d| matches!(d.setpoint, Setpoint::Slack { .. }));
+        slack.and_then(|d| idx(&d.bus)).or((!names.is_empty()).then_some(0))
+    };
+    let mut frontier: Vec<Option<usize>> = vec![root]; // None = grid
+    if let Some(r) = root {
+        reached[r] = true;
+    }
     let mut children: Vec<Vec<usize>> = vec![vec![]; names.len() + 1]; // last = grid
     while !frontier.is_empty() {
         let mut next = vec![];
         for &f in &frontier {
             let fname = f.map_or(grid.as_str(), |i| names[i].as_str());
+            if f.is_none() && data.grid.is_none() {
+                continue;
+            }
             for l in &data.lines {
                 let other = if l.from == fname {
                     &l.to
@@ -322,7 +424,10 @@ fn bus_order(data: &DiagramData) -> Vec<String> {
         frontier = next;
     }
     let mut order = vec![];
-    let mut stack: Vec<usize> = children[names.len()].iter().rev().copied().collect();
+    let mut stack: Vec<usize> = match root {
+        Some(r) => vec![r],
+        None => children[names.len()].iter().rev().copied().collect(),
+    };
     while let Some(i) = stack.pop() {
         order.push(names[i].clone());
         stack.extend(children[i].iter().rev());
@@ -340,7 +445,9 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     let k = if data.pixel_ratio.is_finite() { data.pixel_ratio.clamp(0.5, 4.0) } else { 1.0 };
     let (w, h) = (width.max(1) as f64, height.max(1) as f64);
     let order = bus_order(data);
-    let n_slots = order.len() + 1;
+    // Slot 0 is the infinite bus's, if there is one.
+    let g0 = usize::from(data.grid.is_some());
+    let n_slots = (order.len() + g0).max(1);
     let margin = 10.0 * k;
     let slot = ((w - 2.0 * margin) / n_slots as f64).clamp(1.0, 190.0 * k);
     let x_left = margin + ((w - 2.0 * margin) - slot * n_slots as f64).max(0.0) / 2.0;
@@ -353,10 +460,10 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
     // Line ends: per bus, ends sorted by the other end's position, spread
     // over the bar's right three quarters (the name sits at the left).
     let slot_of = |n: &str| -> Option<usize> {
-        if n == data.grid.name {
+        if data.grid.as_ref().is_some_and(|g| g.name == n) {
             Some(0)
         } else {
-            order.iter().position(|x| x == n).map(|i| i + 1)
+            order.iter().position(|x| x == n).map(|i| i + g0)
         }
     };
     let mut ends: Vec<Vec<(usize, bool, f64)>> = vec![vec![]; n_slots]; // (line, is_from, other slot)
@@ -426,10 +533,16 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
         bar: bar_rect(s),
         label: (centre(s) - bar_w / 2.0, bar_y - 3.0 * k),
         detail,
+        shunt: vec![],
+        shunt_at: (0.0, 0.0),
     };
-    let grid = place(0, &data.grid.name, format!("V {} pu", num(data.grid.v_pu, 3)));
     let side = 22.0 * k;
-    let grid_symbol = Rect::around(centre(0), bar_y + bar_h + 12.0 * k + side / 2.0, side / 2.0, side / 2.0);
+    let grid = data.grid.as_ref().map(|g| {
+        let symbol = Rect::around(centre(0), bar_y + bar_h + 12.0 * k + side / 2.0, side / 2.0, side / 2.0);
+        (place(0, &g.name, format!("V {} pu", num(g.v_pu, 3))), symbol)
+    });
+    let r = 14.0 * k;
+    let symbol_y = bar_y + bar_h + 12.0 * k + r;
     let buses: Vec<BusPlace> = order
         .iter()
         .enumerate()
@@ -441,7 +554,14 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
                 .filter(|_| !data.devices.iter().any(|d| &d.bus == n && d.in_service))
                 .map(bus_detail)
                 .unwrap_or_default();
-            place(i + 1, n, detail)
+            let machine_here =
+                data.devices.iter().any(|d| &d.bus == n && d.in_service && d.symbol != DeviceSymbol::Inverter);
+            let shunt = data.buses.iter().find(|b| &b.name == n).filter(|_| machine_here).map(shunt_lines);
+            BusPlace {
+                shunt: shunt.unwrap_or_default(),
+                shunt_at: (centre(i + g0) + r + 6.0 * k, symbol_y - r),
+                ..place(i + g0, n, detail)
+            }
         })
         .collect();
 
@@ -477,7 +597,6 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
         })
         .collect();
 
-    let r = 14.0 * k;
     let devices = data
         .devices
         .iter()
@@ -485,7 +604,7 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
             let s = slot_of(&d.bus)?;
             let x = centre(s);
             let stem_top = bar_y + bar_h;
-            let cy = stem_top + 12.0 * k + r;
+            let cy = symbol_y;
             let text = device_text(d, data.units);
             let text_top = cy + r + 5.0 * k;
             let tw = text.iter().map(|t| text_w(t, font)).fold(2.0 * r, f64::max);
@@ -505,18 +624,20 @@ pub fn layout(data: &DiagramData, width: u32, height: u32) -> DiagramLayout {
                 hit,
                 in_service: d.in_service,
                 color: mode_color(&d.mode),
-                glyph: mode_glyph(&d.mode),
+                glyph: if d.symbol == DeviceSymbol::Inverter { mode_glyph(&d.mode) } else { String::new() },
+                symbol: d.symbol,
             })
         })
         .collect();
     let empty_note = if data.devices.is_empty() {
-        let x = if order.is_empty() { 0.5 * (centre(0) + bar_w / 2.0 + w - margin) } else { w / 2.0 };
-        let y = if order.is_empty() { bar_y - name_h } else { bar_y + bar_h + 34.0 * k };
+        let lone_grid = order.is_empty() && data.grid.is_some();
+        let x = if lone_grid { 0.5 * (centre(0) + bar_w / 2.0 + w - margin) } else { w / 2.0 };
+        let y = if lone_grid { bar_y - name_h } else { bar_y + bar_h + 34.0 * k };
         Some((x.max(0.0), y))
     } else {
         None
     };
-    DiagramLayout { width, height, k, font, grid, grid_symbol, buses, lines, devices, empty_note }
+    DiagramLayout { width, height, k, font, grid, buses, lines, devices, empty_note }
 }
 
 /// The element at backend pixel `(x, y)`: devices first, then lines,
@@ -535,8 +656,10 @@ pub fn hit_test(l: &DiagramLayout, x: f64, y: f64) -> Option<DiagramHit> {
     if let Some(b) = l.buses.iter().find(|b| grow(&b.bar, 5.0 * l.k).contains(x, y)) {
         return Some(DiagramHit::Bus(b.name.clone()));
     }
-    if grow(&l.grid.bar, 5.0 * l.k).contains(x, y) || l.grid_symbol.contains(x, y) {
-        return Some(DiagramHit::Grid);
+    if let Some((g, symbol)) = &l.grid {
+        if grow(&g.bar, 5.0 * l.k).contains(x, y) || symbol.contains(x, y) {
+            return Some(DiagramHit::Grid);
+        }
     }
     None
 }
@@ -571,6 +694,121 @@ fn polyline<DB: DrawingBackend>(
             t += 2.0 * dash;
         }
     }
+    Ok(())
+}
+
+/// A sine period from `(x0, y)` to `(x1, y)` of amplitude `a` (y down):
+/// the tilde of an AC side.
+fn tilde(x0: f64, x1: f64, y: f64, a: f64) -> Vec<(f64, f64)> {
+    (0..=16)
+        .map(|i| {
+            let t = i as f64 / 16.0;
+            (x0 + (x1 - x0) * t, y - a * (std::f64::consts::TAU * t).sin())
+        })
+        .collect()
+}
+
+/// A circle's outline in dashes (a device out of service).
+fn dashed_circle<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    centre: (f64, f64),
+    radius: f64,
+    style: ShapeStyle,
+) -> Result<(), PlotError> {
+    let n = 16;
+    for i in (0..n).step_by(2) {
+        let arc: Vec<(f64, f64)> = (0..=4)
+            .map(|j| {
+                let a = std::f64::consts::TAU * (i as f64 + j as f64 / 4.0) / n as f64;
+                (centre.0 + radius * a.cos(), centre.1 + radius * a.sin())
+            })
+            .collect();
+        polyline(area, &arc, style, 0.0)?;
+    }
+    Ok(())
+}
+
+/// What a device symbol holds: the inverter's mode glyph, the machine's
+/// tilde, the converter's diagonal with its DC bars (top left) and AC
+/// tilde (bottom right).
+fn draw_symbol_inside<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    d: &DevicePlace,
+    c: RGBColor,
+    k: f64,
+    f: f64,
+) -> Result<(), PlotError> {
+    let sw = |v: f64| (v * k).round().max(1.0) as u32;
+    let (cx, cy, r) = (d.center.0, d.center.1, d.radius);
+    match d.symbol {
+        DeviceSymbol::Inverter => area
+            .draw(&Text::new(
+                d.glyph.clone(),
+                ipt(d.center),
+                ("sans-serif", f * 0.8, FontStyle::Bold)
+                    .into_font()
+                    .color(&c)
+                    .pos(Pos::new(HPos::Center, VPos::Center)),
+            ))
+            .map_err(backend)
+            .map(|_| ()),
+        DeviceSymbol::Machine => {
+            polyline(area, &tilde(cx - 0.6 * r, cx + 0.6 * r, cy, 0.3 * r), c.stroke_width(sw(2.0)), 0.0)
+        }
+        DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter => {
+            let thin = c.stroke_width(sw(1.3));
+            polyline(area, &[(cx - r, cy + r), (cx + r, cy - r)], thin, 0.0)?;
+            for dy in [-0.55, -0.3] {
+                polyline(area, &[(cx - 0.75 * r, cy + dy * r), (cx - 0.2 * r, cy + dy * r)], thin, 0.0)?;
+            }
+            polyline(area, &tilde(cx + 0.15 * r, cx + 0.8 * r, cy + 0.45 * r, 0.16 * r), thin, 0.0)
+        }
+    }
+}
+
+/// The infinite bus: a thick bar over a hatched square, its name and
+/// voltage; a halo when `on`.
+fn draw_grid<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    g: &BusPlace,
+    s: Rect,
+    on: bool,
+    k: f64,
+    f: f64,
+) -> Result<(), PlotError> {
+    let sw = |v: f64| (v * k).round().max(1.0) as u32;
+    if on {
+        let r = Rect::around(
+            0.5 * (g.bar.x0 + g.bar.x1),
+            0.5 * (g.bar.y0 + s.y1),
+            0.5 * (g.bar.x1 - g.bar.x0) + 5.0 * k,
+            0.5 * (s.y1 - g.bar.y0) + 5.0 * k,
+        );
+        area.draw(&Rectangle::new([ipt((r.x0, r.y0)), ipt((r.x1, r.y1))], HALO.mix(0.45).filled())).map_err(backend)?;
+    }
+    let gb = Rect { y1: g.bar.y1 + 2.0 * k, ..g.bar };
+    area.draw(&Rectangle::new([ipt((gb.x0, gb.y0)), ipt((gb.x1, gb.y1))], BAR.filled())).map_err(backend)?;
+    let cx = 0.5 * (s.x0 + s.x1);
+    polyline(area, &[(cx, gb.y1), (cx, s.y0)], BAR.stroke_width(sw(1.6)), 0.0)?;
+    area.draw(&Rectangle::new([ipt((s.x0, s.y0)), ipt((s.x1, s.y1))], BAR.stroke_width(sw(1.4)))).map_err(backend)?;
+    let side = s.x1 - s.x0;
+    let step = side / 5.0;
+    let mut t = step;
+    while t < 2.0 * side - 1e-9 {
+        let (a, b) = if t <= side {
+            ((s.x0 + t, s.y0), (s.x0, s.y0 + t))
+        } else {
+            ((s.x1, s.y0 + t - side), (s.x0 + t - side, s.y1))
+        };
+        polyline(area, &[a, b], BAR.stroke_width(sw(1.0)), 0.0)?;
+        t += step;
+    }
+    let font = |size: f64, style: FontStyle| ("sans-serif", size, style).into_font().color(&TEXT);
+    let left_bottom = Pos::new(HPos::Left, VPos::Bottom);
+    area.draw(&Text::new(g.name.clone(), ipt(g.label), font(f, FontStyle::Bold).pos(left_bottom))).map_err(backend)?;
+    let top = Pos::new(HPos::Center, VPos::Top);
+    area.draw(&Text::new(g.detail.clone(), ipt((cx, s.y1 + 4.0 * k)), font(f * 0.9, FontStyle::Normal).pos(top)))
+        .map_err(backend)?;
     Ok(())
 }
 
@@ -623,37 +861,9 @@ pub fn draw_diagram<DB: DrawingBackend>(
     }
 
     // The infinite bus: a thick bar over a hatched square.
-    let g = &l.grid;
-    let on = hl == Some(&DiagramHit::Grid);
-    if on {
-        let r = Rect::around(
-            0.5 * (g.bar.x0 + g.bar.x1),
-            0.5 * (g.bar.y0 + l.grid_symbol.y1),
-            0.5 * (g.bar.x1 - g.bar.x0) + 5.0 * k,
-            0.5 * (l.grid_symbol.y1 - g.bar.y0) + 5.0 * k,
-        );
-        area.draw(&Rectangle::new([ipt((r.x0, r.y0)), ipt((r.x1, r.y1))], halo.filled())).map_err(backend)?;
+    if let Some((g, symbol)) = &l.grid {
+        draw_grid(area, g, *symbol, hl == Some(&DiagramHit::Grid), k, f)?;
     }
-    let gb = Rect { y1: g.bar.y1 + 2.0 * k, ..g.bar };
-    area.draw(&Rectangle::new([ipt((gb.x0, gb.y0)), ipt((gb.x1, gb.y1))], BAR.filled())).map_err(backend)?;
-    let s = l.grid_symbol;
-    let cx = 0.5 * (s.x0 + s.x1);
-    polyline(area, &[(cx, gb.y1), (cx, s.y0)], BAR.stroke_width(sw(1.6)), 0.0)?;
-    area.draw(&Rectangle::new([ipt((s.x0, s.y0)), ipt((s.x1, s.y1))], BAR.stroke_width(sw(1.4)))).map_err(backend)?;
-    let side = s.x1 - s.x0;
-    let step = side / 5.0;
-    let mut t = step;
-    while t < 2.0 * side - 1e-9 {
-        let (a, b) = if t <= side {
-            ((s.x0 + t, s.y0), (s.x0, s.y0 + t))
-        } else {
-            ((s.x1, s.y0 + t - side), (s.x0 + t - side, s.y1))
-        };
-        polyline(area, &[a, b], BAR.stroke_width(sw(1.0)), 0.0)?;
-        t += step;
-    }
-    bold(&g.name, g.label, f, TEXT, Pos::new(HPos::Left, VPos::Bottom))?;
-    text(&g.detail, (cx, s.y1 + 4.0 * k), f * 0.9, TEXT, centre_top)?;
 
     // Buses.
     for b in &l.buses {
@@ -670,6 +880,10 @@ pub fn draw_diagram<DB: DrawingBackend>(
         if !b.detail.is_empty() {
             text(&b.detail, (0.5 * (r.x0 + r.x1), r.y1 + 5.0 * k), f * 0.85, RGBColor(110, 116, 128), centre_top)?;
         }
+        for (i, t) in b.shunt.iter().enumerate() {
+            let p = (b.shunt_at.0, b.shunt_at.1 + i as f64 * f * 0.95);
+            text(t, p, f * 0.8, RGBColor(110, 116, 128), Pos::new(HPos::Left, VPos::Top))?;
+        }
     }
 
     // Devices.
@@ -682,28 +896,25 @@ pub fn draw_diagram<DB: DrawingBackend>(
                 .map_err(backend)?;
         }
         polyline(area, &[d.stem.0, d.stem.1], c.stroke_width(sw(if on { 2.6 } else { 1.6 })), dash)?;
+        let outline = c.stroke_width(sw(if on { 3.0 } else { 2.0 }));
         let fill = if d.in_service { c.mix(0.14) } else { WHITE.mix(1.0) };
-        area.draw(&Circle::new(ipt(d.center), d.radius.round() as i32, fill.filled())).map_err(backend)?;
-        if d.in_service {
-            area.draw(&Circle::new(
-                ipt(d.center),
-                d.radius.round() as i32,
-                c.stroke_width(sw(if on { 3.0 } else { 2.0 })),
-            ))
-            .map_err(backend)?;
-        } else {
-            let n = 16;
-            for i in (0..n).step_by(2) {
-                let arc: Vec<(f64, f64)> = (0..=4)
-                    .map(|j| {
-                        let a = std::f64::consts::TAU * (i as f64 + j as f64 / 4.0) / n as f64;
-                        (d.center.0 + d.radius * a.cos(), d.center.1 + d.radius * a.sin())
-                    })
-                    .collect();
-                polyline(area, &arc, c.stroke_width(sw(1.6)), 0.0)?;
+        match d.symbol {
+            DeviceSymbol::Inverter | DeviceSymbol::Machine => {
+                area.draw(&Circle::new(ipt(d.center), d.radius.round() as i32, fill.filled())).map_err(backend)?;
+                if d.in_service {
+                    area.draw(&Circle::new(ipt(d.center), d.radius.round() as i32, outline)).map_err(backend)?;
+                } else {
+                    dashed_circle(area, d.center, d.radius, c.stroke_width(sw(1.6)))?;
+                }
+            }
+            DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter => {
+                let q = Rect::around(d.center.0, d.center.1, d.radius, d.radius);
+                area.draw(&Rectangle::new([ipt((q.x0, q.y0)), ipt((q.x1, q.y1))], fill.filled())).map_err(backend)?;
+                let edge = [(q.x0, q.y0), (q.x1, q.y0), (q.x1, q.y1), (q.x0, q.y1), (q.x0, q.y0)];
+                polyline(area, &edge, if d.in_service { outline } else { c.stroke_width(sw(1.6)) }, dash)?;
             }
         }
-        bold(&d.glyph, d.center, f * 0.8, c, Pos::new(HPos::Center, VPos::Center))?;
+        draw_symbol_inside(area, d, c, k, f)?;
         let tc = if d.in_service { TEXT } else { OUT };
         for (i, t) in d.text.iter().enumerate() {
             let p = (d.center.0, d.text_top + i as f64 * f * 1.2);
@@ -741,9 +952,9 @@ mod tests {
             name: name.into(),
             bus: bus.into(),
             mode: mode.into(),
-            s_kva: 1.5,
-            p_pu: 0.5,
-            second: Second::Q(0.0),
+            symbol: DeviceSymbol::Inverter,
+            s_kva: Some(1.5),
+            setpoint: Setpoint::PQ { p: 0.5, q: 0.0 },
             in_service: true,
         }
     }
@@ -754,8 +965,8 @@ mod tests {
 
     fn feeder() -> DiagramData {
         DiagramData {
-            grid: DiagramGrid { name: "grid".into(), v_pu: 1.0 },
-            buses: vec![DiagramBus { name: "B0".into(), c: 1e-5, g: 0.0 }],
+            grid: Some(DiagramGrid { name: "grid".into(), v_pu: 1.0 }),
+            buses: vec![DiagramBus { name: "B0".into(), c: 1e-5, g: 0.0, pu: None }],
             lines: vec![line("Lfeed", "B0", "grid"), line("L1", "B1", "B0"), line("L2", "B2", "B0")],
             devices: vec![dev("gfl", "B1", "GFL"), dev("gfm", "B2", "GFM")],
             highlight: None,
@@ -769,7 +980,7 @@ mod tests {
         assert_eq!(bus_order(&feeder()), ["B0", "B1", "B2"]);
         let mut d = feeder();
         d.lines.reverse();
-        d.buses.push(DiagramBus { name: "lonely".into(), c: 1e-5, g: 0.0 });
+        d.buses.push(DiagramBus { name: "lonely".into(), c: 1e-5, g: 0.0, pu: None });
         assert_eq!(bus_order(&d), ["B0", "B2", "B1", "lonely"]);
     }
 
@@ -804,7 +1015,7 @@ mod tests {
         }
         let b0 = &l.buses[0].bar;
         assert_eq!(hit_test(&l, b0.x0 + 2.0, 0.5 * (b0.y0 + b0.y1)), Some(DiagramHit::Bus("B0".into())));
-        let g = l.grid_symbol;
+        let g = l.grid.as_ref().unwrap().1;
         assert_eq!(hit_test(&l, 0.5 * (g.x0 + g.x1), 0.5 * (g.y0 + g.y1)), Some(DiagramHit::Grid));
         assert_eq!(hit_test(&l, 1.0, 1.0), None);
         assert_eq!(hit_test(&l, f64::NAN, 3.0), None);
@@ -823,15 +1034,65 @@ mod tests {
         // Unknown buses, NaN values, tiny canvases: drawn, no panic.
         let mut d = feeder();
         d.lines.push(DiagramLine { xg_pu: f64::NAN, ..line("Lx", "nowhere", "B1") });
-        d.devices[0].s_kva = f64::INFINITY;
+        d.devices[0].s_kva = Some(f64::INFINITY);
         d.pixel_ratio = f64::NAN;
         for (w, h) in [(1, 1), (50, 30), (600, 260)] {
             diagram_svg(&d, w, h).unwrap();
         }
     }
 
+    /// A ring of machines without an infinite bus: SG slack at M2, a GFM
+    /// and a GFL converter.
+    fn islanded() -> DiagramData {
+        let machine = |name: &str, bus: &str, mode: &str, symbol, setpoint| DiagramDevice {
+            s_kva: None,
+            symbol,
+            setpoint,
+            ..dev(name, bus, mode)
+        };
+        let pu = |name: &str| DiagramBus { name: name.into(), c: 0.0, g: 0.0, pu: Some((0.6, 1e-5)) };
+        DiagramData {
+            grid: None,
+            buses: vec![pu("M1"), pu("M2"), pu("M3")],
+            lines: vec![line("L12", "M1", "M2"), line("L23", "M2", "M3")],
+            devices: vec![
+                machine("gfm", "M1", "SGT_GFM", DeviceSymbol::GfmConverter, Setpoint::PV { p: 0.5, v: 1.0 }),
+                machine("sg", "M2", "SG", DeviceSymbol::Machine, Setpoint::Slack { v: 1.0, theta_deg: 0.0 }),
+                machine("gfl", "M3", "SGT_GFL", DeviceSymbol::GflConverter, Setpoint::PQ { p: 0.5, q: -0.2 }),
+            ],
+            ..feeder()
+        }
+    }
+
+    #[test]
+    fn without_an_infinite_bus_the_slack_bus_leads_and_no_grid_is_drawn() {
+        let d = islanded();
+        assert_eq!(bus_order(&d), ["M2", "M1", "M3"]);
+        let l = layout(&d, 700, 300);
+        assert!(l.grid.is_none());
+        let svg = diagram_svg(&d, 700, 300).unwrap();
+        // The slack is marked; SimplusGT's devices are named by kind, with no rating.
+        assert!(svg.contains("slack  V 1  \u{3b8} 0\u{b0}"), "{svg}");
+        assert!(svg.contains("GFM droop") && svg.contains("GFL, DC link") && !svg.contains("kVA"));
+        // Each machine's shunt is written beside it, in pu.
+        assert!(svg.contains("B 1e-5 pu") && svg.contains("G 0.6"));
+        assert!(l.buses.iter().all(|b| b.shunt == ["G 0.6", "B 1e-5 pu"]));
+        // A click on the empty place where a grid would be finds nothing.
+        assert_eq!(hit_test(&l, 12.0, l.buses[0].bar.y1 + 20.0), None);
+        for dev in &l.devices {
+            assert_eq!(hit_test(&l, dev.center.0, dev.center.1), Some(DiagramHit::Device(dev.name.clone())));
+            assert!(dev.glyph.is_empty(), "{}: machines carry no mode glyph", dev.name);
+        }
+        // The machine is a circle with a tilde, the converters squares.
+        assert_eq!(svg.matches("<circle").count(), 1, "{svg}");
+        let empty = DiagramData { buses: vec![], lines: vec![], devices: vec![], ..islanded() };
+        assert!(diagram_svg(&empty, 300, 200).unwrap().contains(EMPTY_NOTE));
+    }
+
     #[test]
     fn numbers_are_short() {
+        assert_eq!((short(1e-5).as_str(), short(0.6).as_str(), short(2.5e5).as_str()), ("1e-5", "0.6", "2.5e5"));
+        assert_eq!(short(1.234e-7), "1.23e-7");
         assert_eq!(num(0.050, 3), "0.05");
         assert_eq!(num(0.7, 3), "0.7");
         assert_eq!(num(1.0, 3), "1");

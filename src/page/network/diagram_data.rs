@@ -2,10 +2,13 @@
 //! solved, its operating point (the plot module knows nothing of the
 //! model; this is the bridge).
 
+use super::catalogue::device_kind_name;
+use crate::model::network::machine::{MachineKind, MachineOp};
+use crate::model::network::spec::DeviceSpec;
 use crate::model::network::{NetworkOperatingPoint, NetworkSpec};
 use crate::model::scenario::OpSpec;
 use crate::plot::diagram::{
-    DiagramBus, DiagramData, DiagramDevice, DiagramGrid, DiagramHit, DiagramLine, PowerUnits, Second,
+    DeviceSymbol, DiagramBus, DiagramData, DiagramDevice, DiagramGrid, DiagramHit, DiagramLine, PowerUnits, Setpoint,
 };
 
 /// A line's reactance in pu of the system base (a line given by `Lg` in H
@@ -14,9 +17,22 @@ pub fn line_xg_pu(spec: &NetworkSpec, name: &str) -> f64 {
     spec.get_param(&format!("lines.{name}.Zg")).unwrap_or(f64::NAN)
 }
 
-/// The diagram of `spec`. With `op` (its solved operating point) a device
-/// in service shows the powers it actually delivers (`P`, `Q` pu of its
-/// rating); without, its set-points. `highlight` is passed through.
+/// The symbol of a device: the paper's inverter, or its SimplusGT kind.
+pub fn device_symbol(d: &DeviceSpec) -> DeviceSymbol {
+    match d.machine.as_ref().map(|m| m.kind) {
+        None => DeviceSymbol::Inverter,
+        Some(MachineKind::Sg) => DeviceSymbol::Machine,
+        Some(MachineKind::Gfm) => DeviceSymbol::GfmConverter,
+        Some(MachineKind::Gfl) => DeviceSymbol::GflConverter,
+    }
+}
+
+/// The diagram of `spec`. With `op` (its solved operating point) an
+/// inverter in service shows the powers it actually delivers (`P`, `Q` pu
+/// of its rating); without, its set-points. SimplusGT's devices show their
+/// set-points (pu of the system base; the slack its voltage and angle).
+/// Without an infinite bus (a slack device) no grid is drawn.
+/// `highlight` is passed through.
 pub fn diagram_data(
     spec: &NetworkSpec,
     op: Option<&NetworkOperatingPoint>,
@@ -25,10 +41,10 @@ pub fn diagram_data(
     pixel_ratio: f64,
 ) -> DiagramData {
     let mut buses: Vec<DiagramBus> =
-        spec.buses.iter().map(|b| DiagramBus { name: b.name.clone(), c: b.c, g: b.g }).collect();
+        spec.buses.iter().map(|b| DiagramBus { name: b.name.clone(), c: b.c, g: b.g, pu: pu_shunt(b) }).collect();
     for d in &spec.devices {
         if !buses.iter().any(|b| b.name == d.bus) {
-            buses.push(DiagramBus { name: d.bus.clone(), c: 0.0, g: 0.0 });
+            buses.push(DiagramBus { name: d.bus.clone(), c: 0.0, g: 0.0, pu: None });
         }
     }
     let lines = spec
@@ -47,25 +63,30 @@ pub fn diagram_data(
         .iter()
         .map(|d| {
             let solved = op.and_then(|o| o.devices.iter().find(|x| x.name == d.name)).filter(|_| d.in_service);
-            let (p_pu, second) = match (solved, d.op) {
-                (Some(s), OpSpec::PQ { .. }) => (s.terminal.p, Second::Q(s.terminal.q)),
-                (Some(s), OpSpec::PV { .. }) => (s.terminal.p, Second::V(s.terminal.v_pcc)),
-                (None, OpSpec::PQ { p, q }) => (p, Second::Q(q)),
-                (None, OpSpec::PV { p, v }) => (p, Second::V(v)),
+            let setpoint = match (&d.machine, solved, d.op) {
+                (Some(m), _, _) => match m.op {
+                    MachineOp::PQ { p, q } => Setpoint::PQ { p, q },
+                    MachineOp::PV { p, v } => Setpoint::PV { p, v },
+                    MachineOp::Slack { v, theta } => Setpoint::Slack { v, theta_deg: theta },
+                },
+                (None, Some(s), OpSpec::PQ { .. }) => Setpoint::PQ { p: s.terminal.p, q: s.terminal.q },
+                (None, Some(s), OpSpec::PV { .. }) => Setpoint::PV { p: s.terminal.p, v: s.terminal.v_pcc },
+                (None, None, OpSpec::PQ { p, q }) => Setpoint::PQ { p, q },
+                (None, None, OpSpec::PV { p, v }) => Setpoint::PV { p, v },
             };
             DiagramDevice {
                 name: d.name.clone(),
                 bus: d.bus.clone(),
-                mode: d.mode.to_string(),
-                s_kva: spec.rating(d) / 1000.0,
-                p_pu,
-                second,
+                mode: device_kind_name(d),
+                symbol: device_symbol(d),
+                s_kva: d.machine.is_none().then(|| spec.rating(d) / 1000.0),
+                setpoint,
                 in_service: d.in_service,
             }
         })
         .collect();
     DiagramData {
-        grid: DiagramGrid { name: spec.grid.bus.clone(), v_pu: spec.grid.v },
+        grid: spec.grid_bus().map(|name| DiagramGrid { name: name.to_string(), v_pu: spec.grid.v }),
         buses,
         lines,
         devices,
@@ -73,6 +94,11 @@ pub fn diagram_data(
         units,
         pixel_ratio,
     }
+}
+
+/// A bus's shunt `(G, B)` in pu, if it is given so.
+fn pu_shunt(b: &crate::model::network::spec::BusSpec) -> Option<(f64, f64)> {
+    b.in_pu().then(|| (b.g_pu.unwrap_or(0.0), b.b_pu.unwrap_or(0.0)))
 }
 
 impl DiagramData {
@@ -97,14 +123,14 @@ mod tests {
         assert_eq!(d.lines.len(), 3);
         assert!((d.lines[0].xg_pu - 0.7).abs() < 1e-12);
         let gfm = d.devices.iter().find(|x| x.name == "gfm").unwrap();
-        assert_eq!((gfm.mode.as_str(), gfm.s_kva), ("GFM", 1.0));
+        assert_eq!((gfm.mode.as_str(), gfm.s_kva), ("GFM", Some(1.0)));
         // The solved powers are the set-points of a PQ device.
         let gfl = d.devices.iter().find(|x| x.name == "gfl").unwrap();
-        assert!((gfl.p_pu - 0.5).abs() < 1e-6, "{gfl:?}");
-        match gfl.second {
-            Second::Q(q) => assert!(q.abs() < 1e-6),
-            Second::V(_) => panic!("a PQ device shows Q"),
+        match gfl.setpoint {
+            Setpoint::PQ { p, q } => assert!((p - 0.5).abs() < 1e-6 && q.abs() < 1e-6, "{gfl:?}"),
+            _ => panic!("a PQ device shows P and Q"),
         }
+        assert!(d.grid.is_some());
     }
 
     #[test]
