@@ -148,3 +148,18 @@ fn the_locus_menu_names_machines_by_kind_with_the_rows_ranges() {
         assert!(!m.label.contains("(GFL)") && !m.label.contains("(GFM)"), "{}", m.label);
     }
 }
+
+#[test]
+fn each_kind_has_its_own_colour_apart_from_the_paper_modes() {
+    use hvc::plot::palette::mode_color;
+    let spec = four_bus();
+    let mut seen: Vec<(String, (u8, u8, u8))> =
+        ["GFM", "GFL", "HYB_DROOP", "HYB_PLL", "other"].iter().map(|m| (m.to_string(), mode_color(m))).collect();
+    for k in MACHINE_KINDS {
+        let d = spec.devices.iter().find(|d| d.machine.as_ref().is_some_and(|m| m.kind == k)).unwrap();
+        let name = device_kind_name(d);
+        let c = mode_color(&name);
+        assert!(seen.iter().all(|(_, x)| *x != c), "{name}: {c:?} is taken: {seen:?}");
+        seen.push((name, c));
+    }
+}

@@ -840,7 +840,8 @@ pub fn draw_diagram<DB: DrawingBackend>(
     let centre_top = Pos::new(HPos::Center, VPos::Top);
     let centre_bottom = Pos::new(HPos::Center, VPos::Bottom);
 
-    // Lines under the bars.
+    // Lines under the bars, then their labels on a white ground (a line
+    // of an outer lane may pass through an inner lane's label).
     for line in &l.lines {
         let on = hl == Some(&DiagramHit::Line(line.name.clone()));
         let c = if line.in_service { AXIS } else { OUT };
@@ -849,15 +850,24 @@ pub fn draw_diagram<DB: DrawingBackend>(
         }
         let width = if on { 3.0 } else { 1.6 };
         polyline(area, &line.points, c.stroke_width(sw(width)), if line.in_service { 0.0 } else { 5.0 * k })?;
+    }
+    for line in &l.lines {
+        let on = hl == Some(&DiagramHit::Line(line.name.clone()));
         let tc = if line.in_service { TEXT } else { OUT };
         let name_c = if line.in_service { RGBColor(110, 116, 128) } else { OUT };
+        let name = if line.in_service { line.name.clone() } else { format!("{} (out)", line.name) };
+        let name_at = (line.label.0, line.label.1 - f * 1.05);
+        for (s, p, size) in [(&line.text, line.label, f * 0.92), (&name, name_at, f * 0.85)] {
+            let half = 0.5 * text_w(s, size) + 1.5 * k;
+            let ground = [ipt((p.0 - half, p.1 - size / 1.24 - k)), ipt((p.0 + half, p.1 + k))];
+            area.draw(&Rectangle::new(ground, WHITE.filled())).map_err(backend)?;
+        }
         if on {
             bold(&line.text, line.label, f * 0.92, tc, centre_bottom)?;
         } else {
             text(&line.text, line.label, f * 0.92, tc, centre_bottom)?;
         }
-        let name = if line.in_service { line.name.clone() } else { format!("{} (out)", line.name) };
-        text(&name, (line.label.0, line.label.1 - f * 1.05), f * 0.85, name_c, centre_bottom)?;
+        text(&name, name_at, f * 0.85, name_c, centre_bottom)?;
     }
 
     // The infinite bus: a thick bar over a hatched square.

@@ -1,13 +1,18 @@
 //! One colour per control mode, shared by the page, the CLI figures and the
 //! reproduction document (colour-blind-safe Okabe-Ito hues).
 
-/// sRGB colour of a mode by its paper name; grey for anything else.
+/// sRGB colour of a mode by its paper name, or of a SimplusGT device kind
+/// by its word in the file; grey for anything else.
 pub fn mode_color(name: &str) -> (u8, u8, u8) {
     match name {
         "GFM" => (0, 114, 178),
         "GFL" => (213, 94, 0),
         "HYB_DROOP" => (0, 158, 115),
         "HYB_PLL" => (204, 121, 167),
+        // SimplusGT's device kinds (MODEL.md section 13): their own hues.
+        "SG" => (140, 86, 45),
+        "SGT_GFM" => (86, 150, 200),
+        "SGT_GFL" => (200, 140, 0),
         _ => (110, 110, 110),
     }
 }

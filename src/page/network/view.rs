@@ -210,15 +210,16 @@ impl NetView {
         }
     }
 
-    /// The colour of device `name` (its mode's hue, shaded by how many
-    /// devices of that mode come before it); grey for the network.
+    /// The colour of device `name` (its mode's or SimplusGT kind's hue,
+    /// shaded by how many devices of that mode or kind come before it);
+    /// grey for the network.
     pub fn color_of(&self, name: &str) -> (u8, u8, u8) {
         let Some(k) = self.spec().devices.iter().position(|d| d.name == name) else {
             return crate::plot::palette::NETWORK;
         };
-        let mode = self.spec().devices[k].mode;
-        let nth = self.spec().devices[..k].iter().filter(|d| d.mode == mode).count();
-        device_color(mode_name(mode), nth)
+        let kind = super::catalogue::device_kind_name(&self.spec().devices[k]);
+        let nth = self.spec().devices[..k].iter().filter(|d| super::catalogue::device_kind_name(d) == kind).count();
+        device_color(&kind, nth)
     }
 
     /// The admittances at the chosen bus, from the linearisation of
