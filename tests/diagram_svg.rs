@@ -78,10 +78,14 @@ fn simplus_4bus_draws_machines_converters_and_the_slack_without_a_grid() {
         let t = texts(&svg);
         let has = |s: &str| t.iter().any(|x| x == s);
         assert!(!has("grid") && !svg.contains("kVA"), "{t:?}");
-        assert_eq!(t.iter().filter(|x| *x == "SG").count(), 2, "{t:?}");
-        assert!(has("GFM droop") && has("GFL, DC link"), "{t:?}");
-        assert_eq!(t.iter().filter(|x| x.starts_with("slack")).count(), 1, "{t:?}");
-        assert!(has("slack  V 1  \u{3b8} 0\u{b0}") && has("P 0.5 pu  V 1") && has("P 0.5  Q -0.2 pu"), "{t:?}");
+        assert!(has("SG") && has("SG, slack") && has("GFM droop") && has("GFL, DC link"), "{t:?}");
+        assert_eq!(t.iter().filter(|x| x.contains("slack")).count(), 1, "{t:?}");
+        // The solved slack delivers what the shunts and lines take beyond the
+        // other three set-points (1.5 pu): between 0 and 1 pu here.
+        let slack = t.iter().find(|x| x.ends_with('\u{b0}')).unwrap();
+        let p: f64 = slack.strip_prefix("P ").unwrap().split(' ').next().unwrap().parse().unwrap();
+        assert!(p > 0.0 && p < 1.0 && slack.ends_with("V 1  \u{3b8} 0\u{b0}"), "{slack}");
+        assert!(has("P 0.5 pu  V 1") && has("P 0.5  Q -0.2 pu"), "{t:?}");
         assert!(has("G 0.75") && has("G 0.05") && t.iter().filter(|x| *x == "B 1e-5 pu").count() == 4, "{t:?}");
         for paper in ["GFM", "GFL", "H-D", "H-P"] {
             assert!(!has(paper), "{w}: a paper mode glyph {paper} on SimplusGT's devices");

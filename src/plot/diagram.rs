@@ -63,8 +63,8 @@ pub enum Setpoint {
     /// Active power and voltage magnitude (pu).
     PV { p: f64, v: f64 },
     /// The slack: voltage magnitude (pu) and angle (degrees), the network's
-    /// angle reference.
-    Slack { v: f64, theta_deg: f64 },
+    /// angle reference; `p` the active power it delivers, once solved.
+    Slack { v: f64, theta_deg: f64, p: Option<f64> },
 }
 
 /// Which symbol a device gets.
@@ -306,11 +306,14 @@ fn short(v: f64) -> String {
 
 /// The set-point line under a device: the paper's inverter in pu of its
 /// rating or in kW, SimplusGT's devices in pu of the system base, a slack
-/// by its voltage and angle.
+/// by its voltage and angle (and its power once solved).
 fn setpoint_text(d: &DiagramDevice, units: PowerUnits) -> String {
     match (d.s_kva, units, d.setpoint) {
-        (_, _, Setpoint::Slack { v, theta_deg }) => {
-            format!("slack  V {}  \u{3b8} {}\u{b0}", num(v, 3), num(theta_deg, 2))
+        (_, _, Setpoint::Slack { v, theta_deg, p: None }) => {
+            format!("V {}  \u{3b8} {}\u{b0}", num(v, 3), num(theta_deg, 2))
+        }
+        (_, _, Setpoint::Slack { v, theta_deg, p: Some(p) }) => {
+            format!("P {} pu  V {}  \u{3b8} {}\u{b0}", num(p, 2), num(v, 3), num(theta_deg, 2))
         }
         (Some(s), PowerUnits::Kw, Setpoint::PQ { p, q }) => format!("{} kW  {} kvar", num(p * s, 2), num(q * s, 2)),
         (Some(s), PowerUnits::Kw, Setpoint::PV { p, v }) => format!("{} kW  V {}", num(p * s, 2), num(v, 3)),
@@ -320,9 +323,12 @@ fn setpoint_text(d: &DiagramDevice, units: PowerUnits) -> String {
 }
 
 fn device_text(d: &DiagramDevice, units: PowerUnits) -> Vec<String> {
-    let second = match d.s_kva {
-        Some(s) => format!("{} kVA", num(s, 3)),
-        None => d.symbol.words().to_string(),
+    let slack = matches!(d.setpoint, Setpoint::Slack { .. });
+    let second = match (d.s_kva, slack) {
+        (Some(s), false) => format!("{} kVA", num(s, 3)),
+        (Some(s), true) => format!("{} kVA, slack", num(s, 3)),
+        (None, false) => d.symbol.words().to_string(),
+        (None, true) => format!("{}, slack", d.symbol.words()),
     };
     let name = if d.in_service { d.name.clone() } else { format!("{} (out)", d.name) };
     vec![name, second, setpoint_text(d, units)]
@@ -1067,7 +1073,7 @@ mod tests {
             lines: vec![line("L12", "M1", "M2"), line("L23", "M2", "M3")],
             devices: vec![
                 machine("gfm", "M1", "SGT_GFM", DeviceSymbol::GfmConverter, Setpoint::PV { p: 0.5, v: 1.0 }),
-                machine("sg", "M2", "SG", DeviceSymbol::Machine, Setpoint::Slack { v: 1.0, theta_deg: 0.0 }),
+                machine("sg", "M2", "SG", DeviceSymbol::Machine, Setpoint::Slack { v: 1.0, theta_deg: 0.0, p: None }),
                 machine("gfl", "M3", "SGT_GFL", DeviceSymbol::GflConverter, Setpoint::PQ { p: 0.5, q: -0.2 }),
             ],
             ..feeder()
@@ -1082,7 +1088,7 @@ mod tests {
         assert!(l.grid.is_none());
         let svg = diagram_svg(&d, 700, 300).unwrap();
         // The slack is marked; SimplusGT's devices are named by kind, with no rating.
-        assert!(svg.contains("slack  V 1  \u{3b8} 0\u{b0}"), "{svg}");
+        assert!(svg.contains("SG, slack") && svg.contains("V 1  \u{3b8} 0\u{b0}"), "{svg}");
         assert!(svg.contains("GFM droop") && svg.contains("GFL, DC link") && !svg.contains("kVA"));
         // Each machine's shunt is written beside it, in pu.
         assert!(svg.contains("B 1e-5 pu") && svg.contains("G 0.6"));
@@ -1093,8 +1099,9 @@ mod tests {
             assert_eq!(hit_test(&l, dev.center.0, dev.center.1), Some(DiagramHit::Device(dev.name.clone())));
             assert!(dev.glyph.is_empty(), "{}: machines carry no mode glyph", dev.name);
         }
-        // The machine is a circle with a tilde, the converters squares.
-        assert_eq!(svg.matches("<circle").count(), 1, "{svg}");
+        // The machine is a circle (its fill and its outline) with a tilde,
+        // the converters squares.
+        assert_eq!(svg.matches("<circle").count(), 2, "{svg}");
         let empty = DiagramData { buses: vec![], lines: vec![], devices: vec![], ..islanded() };
         assert!(diagram_svg(&empty, 300, 200).unwrap().contains(EMPTY_NOTE));
     }

@@ -27,10 +27,11 @@ pub fn device_symbol(d: &DeviceSpec) -> DeviceSymbol {
     }
 }
 
-/// The diagram of `spec`. With `op` (its solved operating point) an
-/// inverter in service shows the powers it actually delivers (`P`, `Q` pu
-/// of its rating); without, its set-points. SimplusGT's devices show their
-/// set-points (pu of the system base; the slack its voltage and angle).
+/// The diagram of `spec`. With `op` (its solved operating point) a device
+/// in service shows the powers it actually delivers (`P`, `Q` pu of its
+/// rating for the paper's inverter, of the system base for SimplusGT's
+/// devices; the slack its `P` beside its voltage and angle); without, its
+/// set-points.
 /// Without an infinite bus (a slack device) no grid is drawn.
 /// `highlight` is passed through.
 pub fn diagram_data(
@@ -63,11 +64,14 @@ pub fn diagram_data(
         .iter()
         .map(|d| {
             let solved = op.and_then(|o| o.devices.iter().find(|x| x.name == d.name)).filter(|_| d.in_service);
+            let solved_m = op.and_then(|o| o.machines.iter().find(|x| x.name == d.name)).filter(|_| d.in_service);
             let setpoint = match (&d.machine, solved, d.op) {
-                (Some(m), _, _) => match m.op {
-                    MachineOp::PQ { p, q } => Setpoint::PQ { p, q },
-                    MachineOp::PV { p, v } => Setpoint::PV { p, v },
-                    MachineOp::Slack { v, theta } => Setpoint::Slack { v, theta_deg: theta },
+                (Some(m), _, _) => match (m.op, solved_m) {
+                    (MachineOp::PQ { .. }, Some(s)) => Setpoint::PQ { p: s.p, q: s.q },
+                    (MachineOp::PV { .. }, Some(s)) => Setpoint::PV { p: s.p, v: s.v },
+                    (MachineOp::PQ { p, q }, None) => Setpoint::PQ { p, q },
+                    (MachineOp::PV { p, v }, None) => Setpoint::PV { p, v },
+                    (MachineOp::Slack { v, theta }, s) => Setpoint::Slack { v, theta_deg: theta, p: s.map(|s| s.p) },
                 },
                 (None, Some(s), OpSpec::PQ { .. }) => Setpoint::PQ { p: s.terminal.p, q: s.terminal.q },
                 (None, Some(s), OpSpec::PV { .. }) => Setpoint::PV { p: s.terminal.p, v: s.terminal.v_pcc },
