@@ -163,3 +163,23 @@ fn each_kind_has_its_own_colour_apart_from_the_paper_modes() {
         seen.push((name, c));
     }
 }
+
+#[test]
+fn an_inverter_keeps_exactly_the_gains_its_mode_has() {
+    use hvc::page::network::catalogue::device_controls;
+    // The rows of the paper's inverter are the single-device controls of
+    // its mode, less the operating point the editor sets as fields: the
+    // same rows, in the same order, with the same scale as before.
+    for p in ["net-feeder", "net-ring"] {
+        let spec = network_preset(p).unwrap();
+        for d in &spec.devices {
+            let want: Vec<(&str, &str, f64)> = device_controls()
+                .filter(|c| !c.path.starts_with("op.") && c.num().group.applies_to(d.mode))
+                .map(|c| (c.id, c.path, c.per_si))
+                .collect();
+            let got: Vec<(&str, &str, f64)> = device_rows(d).iter().map(|c| (c.id, c.key, c.per_si)).collect();
+            assert_eq!(got, want, "{p} {}", d.name);
+            assert!(got.len() >= 5, "{p} {}: {got:?}", d.name);
+        }
+    }
+}
