@@ -78,6 +78,8 @@ pub enum DeviceSymbol {
     GfmConverter,
     /// SimplusGT's grid-following converter with a DC link.
     GflConverter,
+    /// SimplusGT's grid-following converter without a DC link (Type 11).
+    GflConverterNoDc,
 }
 
 impl DeviceSymbol {
@@ -88,6 +90,7 @@ impl DeviceSymbol {
             DeviceSymbol::Machine => "SG",
             DeviceSymbol::GfmConverter => "GFM droop",
             DeviceSymbol::GflConverter => "GFL, DC link",
+            DeviceSymbol::GflConverterNoDc => "GFL",
         }
     }
 }
@@ -761,7 +764,7 @@ fn draw_symbol_inside<DB: DrawingBackend>(
         DeviceSymbol::Machine => {
             polyline(area, &tilde(cx - 0.6 * r, cx + 0.6 * r, cy, 0.3 * r), c.stroke_width(sw(2.0)), 0.0)
         }
-        DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter => {
+        DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter | DeviceSymbol::GflConverterNoDc => {
             let thin = c.stroke_width(sw(1.3));
             polyline(area, &[(cx - r, cy + r), (cx + r, cy - r)], thin, 0.0)?;
             for dy in [-0.55, -0.3] {
@@ -923,7 +926,7 @@ pub fn draw_diagram<DB: DrawingBackend>(
                     dashed_circle(area, d.center, d.radius, c.stroke_width(sw(1.6)))?;
                 }
             }
-            DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter => {
+            DeviceSymbol::GfmConverter | DeviceSymbol::GflConverter | DeviceSymbol::GflConverterNoDc => {
                 let q = Rect::around(d.center.0, d.center.1, d.radius, d.radius);
                 area.draw(&Rectangle::new([ipt((q.x0, q.y0)), ipt((q.x1, q.y1))], fill.filled())).map_err(backend)?;
                 let edge = [(q.x0, q.y0), (q.x1, q.y0), (q.x1, q.y1), (q.x0, q.y1), (q.x0, q.y0)];

@@ -200,8 +200,10 @@ pub struct NetControl {
 const SG: &[MachineKind] = &[MachineKind::Sg];
 const GFM: &[MachineKind] = &[MachineKind::Gfm];
 const GFL: &[MachineKind] = &[MachineKind::Gfl];
-const GFM_GFL: &[MachineKind] = &[MachineKind::Gfm, MachineKind::Gfl];
-const SG_GFL: &[MachineKind] = &[MachineKind::Sg, MachineKind::Gfl];
+/// Both grid-following kinds (with and without the DC link).
+const GFL_ANY: &[MachineKind] = &[MachineKind::Gfl, MachineKind::GflNoDc];
+const GFM_GFL: &[MachineKind] = &[MachineKind::Gfm, MachineKind::Gfl, MachineKind::GflNoDc];
+const SG_GFL: &[MachineKind] = &[MachineKind::Sg, MachineKind::Gfl, MachineKind::GflNoDc];
 
 const fn log(min: f64, max: f64) -> Slider {
     Slider::Log { min, max, zero: false }
@@ -251,8 +253,8 @@ pub const NET_CONTROLS: &[NetControl] = &[
     row("gfm-dw", "Dw", "droop Dw", "pu", log(0.005, 0.5), Applies::Kinds(GFM)),
     row("gfm-fdroop", "fdroop", "droop filter fdroop", "Hz", log(0.5, 50.0), Applies::Kinds(GFM)),
     row("gfm-fvdq", "fvdq", "voltage loop bandwidth fvdq", "Hz", log(30.0, 3000.0), Applies::Kinds(GFM)),
-    row("gfl-fpll", "fpll", "PLL bandwidth fpll", "Hz", log(0.5, 50.0), Applies::Kinds(GFL)),
-    row("gfl-ftau", "ftau_pll", "PLL filter ftau_pll", "Hz", log(30.0, 3000.0), Applies::Kinds(GFL)),
+    row("gfl-fpll", "fpll", "PLL bandwidth fpll", "Hz", log(0.5, 50.0), Applies::Kinds(GFL_ANY)),
+    row("gfl-ftau", "ftau_pll", "PLL filter ftau_pll", "Hz", log(30.0, 3000.0), Applies::Kinds(GFL_ANY)),
     row("m-fidq", "fidq", "current loop bandwidth fidq", "Hz", log(60.0, 6000.0), Applies::Kinds(GFM_GFL)),
     row("m-op-p", "op.P", "active power P", "pu", Slider::Lin { min: -1.5, max: 1.5, step: 0.01 }, Applies::MachineOp),
     row(

@@ -24,6 +24,7 @@ pub fn device_symbol(d: &DeviceSpec) -> DeviceSymbol {
         Some(MachineKind::Sg) => DeviceSymbol::Machine,
         Some(MachineKind::Gfm) => DeviceSymbol::GfmConverter,
         Some(MachineKind::Gfl) => DeviceSymbol::GflConverter,
+        Some(MachineKind::GflNoDc) => DeviceSymbol::GflConverterNoDc,
     }
 }
 
