@@ -18,6 +18,17 @@ fn four_bus() -> NetworkSpec {
     network_preset("simplus-4bus").unwrap()
 }
 
+/// simplus-4bus with GFL4 as the grid-following kind without a DC link
+/// (the one kind the default case does not hold).
+fn four_bus_no_dc() -> NetworkSpec {
+    use hvc::model::network::machine::{MachineKind, MachineSpec};
+    let mut spec = four_bus();
+    let d = spec.devices.iter_mut().find(|d| d.name == "GFL4").unwrap();
+    let op = d.machine.as_ref().unwrap().op;
+    d.machine = Some(MachineSpec::default_of(MachineKind::GflNoDc, op));
+    spec
+}
+
 fn sorted(mut v: Vec<num_complex::Complex64>) -> Vec<num_complex::Complex64> {
     v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     v
@@ -56,8 +67,9 @@ fn holds(c: &NetControl, v: f64) -> bool {
 #[test]
 fn each_kind_shows_exactly_its_parameters_and_operating_point() {
     let spec = four_bus();
+    let no_dc = four_bus_no_dc();
     let mut kinds_seen = vec![];
-    for d in &spec.devices {
+    for d in spec.devices.iter().chain(no_dc.device("GFL4")) {
         let m = d.machine.as_ref().expect("simplus-4bus holds SimplusGT devices only");
         kinds_seen.push(m.kind);
         let mut shown: Vec<String> = device_rows(d).iter().map(|c| c.key.to_string()).collect();
@@ -152,7 +164,8 @@ fn the_locus_menu_names_machines_by_kind_with_the_rows_ranges() {
 #[test]
 fn each_kind_has_its_own_colour_apart_from_the_paper_modes() {
     use hvc::plot::palette::mode_color;
-    let spec = four_bus();
+    let mut spec = four_bus();
+    spec.devices.extend(four_bus_no_dc().device("GFL4").cloned());
     let mut seen: Vec<(String, (u8, u8, u8))> =
         ["GFM", "GFL", "HYB_DROOP", "HYB_PLL", "other"].iter().map(|m| (m.to_string(), mode_color(m))).collect();
     for k in MACHINE_KINDS {
@@ -182,4 +195,24 @@ fn an_inverter_keeps_exactly_the_gains_its_mode_has() {
             assert!(got.len() >= 5, "{p} {}: {got:?}", d.name);
         }
     }
+}
+
+/// The editor's form of a machine is its own rows (kind in the heading, no
+/// inverter mode select, no rating), a pu bus is edited in pu, a line
+/// shows its ratio; each row's box holds the case's value.
+#[test]
+fn editor_forms_show_a_machine_its_own_rows_and_a_pu_bus_its_pu_shunt() {
+    use hvc::page::network::editor_form::edit_form;
+    use hvc::plot::diagram::DiagramHit;
+    let spec = four_bus();
+    let sg = edit_form(&spec, &DiagramHit::Device("SG1".into()));
+    assert!(sg.contains("SG at bus B1"), "{sg}");
+    assert!(sg.contains("data-key=\"J\"") && sg.contains("data-key=\"op.theta\""), "{sg}");
+    assert!(!sg.contains("data-key=\"ctrl.") && !sg.contains("Rating S"), "{sg}");
+    let gfm = edit_form(&spec, &DiagramHit::Device("GFM3".into()));
+    assert!(gfm.contains("data-key=\"Dw\" value=\"0.05\""), "{gfm}");
+    let bus = edit_form(&spec, &DiagramHit::Bus("B1".into()));
+    assert!(bus.contains("data-key=\"G_pu\" value=\"0.6\"") && !bus.contains("Shunt C (F)"), "{bus}");
+    let line = edit_form(&spec, &DiagramHit::Line("L34".into()));
+    assert!(line.contains("data-key=\"T\" value=\"0.99\""), "{line}");
 }

@@ -167,6 +167,10 @@ impl Edit {
     }
 }
 
+/// Why an inverter's mode or `{P, Q}`/`{P, V}` set-point cannot be set on
+/// a SimplusGT device.
+const NOT_AN_INVERTER: &str = "a SimplusGT device has no inverter mode or set-point of the paper's inverter; set its own parameters";
+
 fn group(e: Element) -> &'static str {
     match e {
         Element::Device => "devices",
@@ -525,6 +529,10 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 .iter_mut()
                 .find(|d| &d.name == device)
                 .ok_or_else(|| unknown_name("device", device, format!("devices.{device}")))?;
+            if d.machine.is_some() {
+                // A SimplusGT device's op is set through its own rows.
+                return Err(err(EditErrorKind::Invalid, format!("devices.{device}.op"), NOT_AN_INVERTER));
+            }
             d.op = *op;
         }
         Edit::SetMode { device, mode } => {
@@ -533,6 +541,9 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 .iter_mut()
                 .find(|d| &d.name == device)
                 .ok_or_else(|| unknown_name("device", device, format!("devices.{device}")))?;
+            if d.machine.is_some() {
+                return Err(err(EditErrorKind::Invalid, format!("devices.{device}.mode"), NOT_AN_INVERTER));
+            }
             d.mode = *mode;
         }
         Edit::InService { element, name, on } => {

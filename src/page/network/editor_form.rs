@@ -5,9 +5,10 @@
 //! path suffix a rejection names) and an error line `ed-KEY-error`; a
 //! device's gains are `ed-g-ID` (slider) and `ed-g-ID-number` (box).
 
-use super::catalogue::device_controls;
+use super::catalogue::{bus_rows, device_rows, line_rows, row_path, NetControl};
 use super::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
 use crate::model::mode::Mode;
+use crate::model::network::spec::DeviceSpec;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::OpSpec;
 use crate::page::html::{esc, fmt_num, options};
@@ -93,14 +94,16 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
         DiagramHit::Line(n) => match spec.line(n) {
             Some(l) => {
                 let get = |k: &str| fmt_num(spec.get_param(&format!("lines.{n}.{k}")).unwrap_or(f64::NAN));
+                let rows: String = line_rows(l).into_iter().map(|c| row_html(spec, c, n)).collect();
                 format!(
-                    "<h3>Line {} <span class=\"help\">{} &ndash; {}</span></h3>{}{}{}{}",
+                    "<h3>Line {} <span class=\"help\">{} &ndash; {}</span></h3>{}{}{}{}{}",
                     esc(n),
                     esc(&l.from),
                     esc(&l.to),
                     in_service(l.in_service),
                     field("Zg", "Reactance X<sub>g</sub> (pu)", &get("Zg")),
                     field("Rg", "Resistance R<sub>g</sub> (&Omega;)", &get("Rg")),
+                    rows,
                     buttons(Some(("remove", "Remove this line")), "Close")
                 )
             }
@@ -108,6 +111,15 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
         },
         DiagramHit::Bus(n) => {
             let b = spec.buses.iter().find(|b| b.name == *n);
+            if let Some(b) = b.filter(|b| b.in_pu()) {
+                // A shunt given in pu (a SimplusGT bus) is edited in pu.
+                let rows: String = bus_rows(b).into_iter().map(|c| row_html(spec, c, n)).collect();
+                return format!(
+                    "<h3>Bus {}</h3>{rows}{}",
+                    esc(n),
+                    buttons(Some(("remove", "Remove this bus")), "Close")
+                );
+            }
             format!(
                 "<h3>Bus {}</h3>{}{}{}",
                 esc(n),
@@ -124,6 +136,9 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
 /// that apply to its mode (slider and box each).
 fn device_form(spec: &NetworkSpec, n: &str) -> Option<String> {
     let d = spec.device(n)?;
+    if let Some(m) = &d.machine {
+        return Some(machine_form(spec, d, m.kind.word()));
+    }
     let (kind, second) = match d.op {
         OpSpec::PQ { q, .. } => ("PQ", fmt_num(q)),
         OpSpec::PV { v, .. } => ("PV", fmt_num(v)),
@@ -143,23 +158,42 @@ fn device_form(spec: &NetworkSpec, n: &str) -> Option<String> {
     h += &field("op.P", "P (pu of its rating)", &fmt_num(d.op.p()));
     h += &if kind == "PQ" { field("op.Q", "Q (pu)", &second) } else { field("op.V", "|V| (pu)", &second) };
     h += "<h3>Gains and filter</h3>";
-    for c in device_controls().filter(|c| !c.path.starts_with("op.") && c.num().group.applies_to(d.mode)) {
-        let (id, key, ns) = (c.id, c.path, c.num());
-        let v = c.shown_of(spec.get_param(&format!("devices.{n}.{key}")).unwrap_or(f64::NAN));
-        let (min, max, step) = ns.slider.attrs();
-        let unit = if ns.unit_text.is_empty() { String::new() } else { format!(" ({})", ns.unit) };
-        let sid = format!("ed-g-{id}");
-        h += &format!(
-            "<div class=\"ctl\"><label for=\"{sid}-number\">{label}{unit}</label>\
-             <div class=\"slider-row\"><input type=\"range\" id=\"{sid}\" data-gain=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" value=\"{pos}\">\
-             <input type=\"text\" class=\"num\" id=\"{sid}-number\" data-gain=\"{id}\" data-key=\"{key}\" value=\"{val}\" spellcheck=\"false\" autocomplete=\"off\"></div>\
-             <p class=\"error\" id=\"{sid}-number-error\" role=\"alert\"></p></div>",
-            label = ns.label,
-            pos = ns.slider.pos_of(v),
-            val = fmt_num(v),
-        );
+    for c in device_rows(d) {
+        h += &row_html(spec, c, n);
     }
     Some(h + &buttons(Some(("remove", "Remove this device")), "Close"))
+}
+
+/// A SimplusGT device's form: its kind, service, and a slider + box for
+/// every parameter and operating-point value it has (pu or Hz, as
+/// SimplusGT names them).
+fn machine_form(spec: &NetworkSpec, d: &DeviceSpec, kind: &str) -> String {
+    let n = &d.name;
+    let mut h = format!("<h3>Device {} <span class=\"help\">{} at bus {}</span></h3>", esc(n), esc(kind), esc(&d.bus));
+    h += &in_service(d.in_service);
+    for c in device_rows(d) {
+        h += &row_html(spec, c, n);
+    }
+    h + &buttons(Some(("remove", "Remove this device")), "Close")
+}
+
+/// One slider + box row of the editor for element `name` (ids
+/// `ed-g-{id}`, `data-gain` the row's id, `data-key` its key).
+fn row_html(spec: &NetworkSpec, c: &NetControl, name: &str) -> String {
+    let (id, key) = (c.id, c.key);
+    let v = c.shown_of(spec.get_param(&row_path(c, name)).unwrap_or(f64::NAN));
+    let (min, max, step) = c.slider.attrs();
+    let unit = if c.unit_text.is_empty() { String::new() } else { format!(" ({})", c.unit) };
+    let sid = format!("ed-g-{id}");
+    format!(
+        "<div class=\"ctl\"><label for=\"{sid}-number\">{label}{unit}</label>\
+         <div class=\"slider-row\"><input type=\"range\" id=\"{sid}\" data-gain=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" value=\"{pos}\">\
+         <input type=\"text\" class=\"num\" id=\"{sid}-number\" data-gain=\"{id}\" data-key=\"{key}\" value=\"{val}\" spellcheck=\"false\" autocomplete=\"off\"></div>\
+         <p class=\"error\" id=\"{sid}-number-error\" role=\"alert\"></p></div>",
+        label = c.label,
+        pos = c.slider.pos_of(v),
+        val = fmt_num(v),
+    )
 }
 
 /// Every bus of `spec` once, the grid's first (labelled so), as options.

@@ -27,11 +27,12 @@ pub fn dominant(m: &ModeInfo) -> &str {
 }
 
 impl NetView {
-    /// A label for an owner: the device's name and its mode's name, or
+    /// A label for an owner: the device's name and its mode's or SimplusGT
+    /// kind's name, or
     /// "lines and buses".
     pub fn owner_label(&self, name: &str) -> String {
         match self.spec().device(name) {
-            Some(d) => format!("{name} ({})", d.mode),
+            Some(d) => format!("{name} ({})", super::catalogue::device_kind_name(d)),
             None => "lines and buses".into(),
         }
     }

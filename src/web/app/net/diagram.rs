@@ -6,7 +6,7 @@
 //! the field it names.
 
 use super::super::{fmt_num, js_text, App};
-use crate::page::network::catalogue::device_controls;
+use crate::page::network::catalogue::{net_control, row_path};
 use crate::page::network::diagram_data::diagram_data;
 use crate::page::network::editor::{parse_number, Edit, EditError};
 use crate::page::network::editor_form::{add_edit, add_form, edit_form, error_field, field_edit, field_id, NewElement};
@@ -199,16 +199,18 @@ impl App {
         // Add forms apply on their button only.
         let Some(hit) = editing else { return };
         if let Some(g) = t.get_attribute("data-gain") {
-            let Some(c) = device_controls().find(|c| c.id == g) else { return };
-            let (key, ns) = (c.path, c.num());
-            let DiagramHit::Device(n) = &hit else { return };
-            let path = format!("devices.{n}.{key}");
+            let Some(c) = net_control(&g) else { return };
+            let name = match &hit {
+                DiagramHit::Device(n) | DiagramHit::Line(n) | DiagramHit::Bus(n) => n,
+                DiagramHit::Grid => return,
+            };
+            let path = row_path(c, name);
             let sid = format!("ed-g-{g}");
             let v = if t.id() == sid {
                 // The slider: its position to a value, shown in the box.
                 let pos: f64 =
                     t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default().parse().unwrap_or(0.0);
-                let v = ns.slider.value_at(pos);
+                let v = c.slider.value_at(pos);
                 if let Some(b) = self
                     .doc
                     .get_element_by_id(&format!("{sid}-number"))
@@ -225,7 +227,7 @@ impl App {
                 if let (Ok(v), Some(s)) =
                     (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()))
                 {
-                    s.set_value(&ns.slider.pos_of(*v).to_string());
+                    s.set_value(&c.slider.pos_of(*v).to_string());
                 }
                 r
             };
