@@ -6,7 +6,7 @@
 
 use crate::analysis::admittance::{device_admittance, AdmittancePoint};
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::modal::{linearise, modes, rightmost, Linearisation, ModeInfo};
+use crate::analysis::modal::{linearise, modes, Linearisation, ModeInfo};
 use crate::analysis::sweep::{crossings_model, grid, sweep_model, Branch, SweepModel, ZgModel, CRITICAL_TOL};
 use crate::model::params::Params;
 use crate::model::small_signal::SmallSignalSystem;
@@ -85,7 +85,8 @@ pub struct Now<S: SmallSignalSystem = InverterSystem> {
     pub eigs: Vec<Complex64>,
     /// One per eigenvalue with `Im >= 0`, rightmost first, with participation.
     pub modes: Vec<ModeInfo>,
-    /// Largest real part, 1/s (NaN with no state).
+    /// Largest real part of the modes that count (not the reference
+    /// mode), 1/s (NaN with no state).
     pub max_re: f64,
 }
 
@@ -95,7 +96,7 @@ impl<S: SmallSignalSystem> Now<S> {
     pub fn of(lin: Linearisation<S>) -> Result<Self, String> {
         let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
         let modes = modes(&lin, &eigs);
-        let max_re = rightmost(&eigs).map(|l| l.re).unwrap_or(f64::NAN);
+        let max_re = max_re_counted(&modes);
         Ok(Now { lin, eigs, modes, max_re })
     }
 
@@ -104,10 +105,12 @@ impl<S: SmallSignalSystem> Now<S> {
         self.max_re < 0.0
     }
 
-    /// The least-damped mode: smallest damping ratio (ties: rightmost).
+    /// The least-damped mode: smallest damping ratio (ties: rightmost),
+    /// not the reference mode.
     pub fn least_damped(&self) -> Option<&ModeInfo> {
         self.modes
             .iter()
+            .filter(|m| !m.reference)
             .min_by(|a, b| a.damping.total_cmp(&b.damping).then(b.eigenvalue[0].total_cmp(&a.eigenvalue[0])))
     }
 
@@ -120,6 +123,13 @@ impl<S: SmallSignalSystem> Now<S> {
             da.total_cmp(&db)
         })
     }
+}
+
+/// The largest real part of the modes that count for stability (all but
+/// the reference mode of a network without an infinite bus), 1/s; NaN
+/// with none.
+pub fn max_re_counted(modes: &[ModeInfo]) -> f64 {
+    modes.iter().filter(|m| !m.reference).map(|m| m.eigenvalue[0]).fold(f64::NAN, f64::max)
 }
 
 /// Eigenvalues and modes at the parameters' Zg; the error is a sentence.

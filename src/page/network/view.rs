@@ -255,9 +255,7 @@ impl NetView {
                 let t2 = now();
                 let modes = modes(&lin, &eigs);
                 self.timing = format!("eig {:.2} modes {:.2}", t2 - t1, now() - t2);
-                // Not the reference mode (a network without an infinite bus).
-                let max_re =
-                    modes.iter().filter(|m| !m.reference).map(|m| m.eigenvalue[0]).fold(f64::NEG_INFINITY, f64::max);
+                let max_re = crate::page::compute::max_re_counted(&modes);
                 Ok(Now { lin, eigs, modes, max_re })
             }
             Err(e) => Err(e.to_string()),
