@@ -149,3 +149,32 @@ fn the_one_report_reads_the_single_device_as_its_one_device_network() {
     let (ds, dn) = (rs.oscillation().dominant.unwrap(), rn.oscillations[0].oscillation.dominant.unwrap());
     assert!((ds.freq_hz - dn.freq_hz).abs() < 1e-6 * ds.freq_hz, "{ds:?} vs {dn:?}");
 }
+
+/// SimplusGT's 4-bus case (no infinite bus, shunt poles near -3.7e6 Hz):
+/// the preset's trip of L31 runs its 3 s without the step size
+/// collapsing; every machine is sampled, starts at its power-flow P, and
+/// the two SGs swing (at 1-5 Hz: the pre-trip electromechanical mode is
+/// 2.75 Hz) and the swing decays.
+#[test]
+fn a_line_trip_on_the_four_bus_case_runs_its_three_seconds_and_the_machines_settle() {
+    let spec = network_preset("simplus-4bus").unwrap();
+    let opts = SimOptions::from_spec(&spec);
+    let run = simulate(&spec, &opts).unwrap();
+    assert!(run.diverged.is_none(), "{:?}", run.diverged);
+    assert_eq!(run.devices, ["SG1", "SG2", "GFM3", "GFL4"]);
+    let last = run.samples.last().unwrap();
+    assert!((last.t - 3.0).abs() < 1e-9);
+    // Stiff but not collapsing: well under one accepted step per 100 us.
+    assert!(run.stats.accepted < 30_000, "{:?}", run.stats);
+    let rep = analyse(&run, &opts);
+    let first = &run.samples[0];
+    for (k, m) in rep.before.machines.iter().enumerate() {
+        assert!((first.devices[k].p - m.p).abs() < 1e-6, "{}: {} vs {}", m.name, first.devices[k].p, m.p);
+        assert!((first.devices[k].w - 2.0 * PI * 50.0).abs() < 1e-9);
+    }
+    for o in &rep.oscillations[..2] {
+        let d = o.oscillation.dominant.as_ref().expect("the SGs swing after the trip");
+        assert!(!d.grows && d.sigma < 0.0, "{}: {d:?}", o.device);
+        assert!((1.0..5.0).contains(&d.freq_hz), "{}: {d:?}", o.device);
+    }
+}

@@ -135,7 +135,9 @@ impl Port for AtPcc {
     /// and the grid impedance.
     fn curve_json(&self, args: &Args, freqs: &[f64]) -> Result<Value, CliError> {
         if args.has("closed-loop") {
-            return Err(CliError("--closed-loop is SimplusGT's bus admittance: give a network file with --bus B".into()));
+            return Err(CliError(
+                "--closed-loop is SimplusGT's bus admittance: give a network file with --bus B".into(),
+            ));
         }
         let sc = &self.0;
         let params = Params::from_scenario(sc)?;
@@ -231,4 +233,3 @@ fn closed_loop(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, 
         "points": points,
     }))
 }
-

@@ -17,6 +17,7 @@ use crate::model::device::DeviceLayout;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
 use crate::model::network::path::network_path;
+use crate::model::network::system::NetMachine;
 use crate::model::network::{NetworkParams, NetworkSpec, NetworkSystem};
 use crate::model::operating_point::RESIDUAL_TOL;
 use crate::model::Dynamics;
@@ -77,8 +78,13 @@ impl Simulated for NetworkSystem {
         s.devices[k].p
     }
 
+    /// Devices first, then machines (the order of
+    /// [`crate::model::SmallSignalSystem::device_names`]).
     fn steady_p(op: &NetworkOperatingPoint, k: usize) -> f64 {
-        op.devices[k].terminal.p
+        match op.devices.get(k) {
+            Some(d) => d.terminal.p,
+            None => op.machines.get(k - op.devices.len()).map_or(f64::NAN, |m| m.p),
+        }
     }
 
     fn equilibrium_near(&self, guess: &[f64]) -> Result<(Vec<f64>, NetworkOperatingPoint), ModelError> {
@@ -103,6 +109,7 @@ impl Simulated for NetworkSystem {
                 let b = &d.sys.params.base;
                 DeviceSample { p: p / b.sbase, q: q / b.sbase, v: v[d.bus][0].hypot(v[d.bus][1]) / b.vdq, w }
             })
+            .chain(self.machines.iter().map(|mc| machine_sample(self, mc, x, &v)))
             .collect();
         DeviceSamples { t, devices }
     }
@@ -140,6 +147,22 @@ impl Simulated for NetworkSystem {
                 return Some((Some(d.name.clone()), r));
             }
         }
+        // A machine: its bus voltage and its frequency (its current is
+        // the machine's own, a generator's may be large by design).
+        for mc in &self.machines {
+            let s = machine_sample(self, mc, x, &v);
+            let dw = s.w - self.base.w0;
+            let reason = if s.v > lim.v_max_pu {
+                Some(DivergenceReason::Overvoltage { v_pu: s.v })
+            } else if dw.abs() > lim.dw_max {
+                Some(DivergenceReason::FrequencyExcursion { dw })
+            } else {
+                None
+            };
+            if let Some(r) = reason {
+                return Some((Some(mc.name.clone()), r));
+            }
+        }
         None
     }
 
@@ -149,6 +172,18 @@ impl Simulated for NetworkSystem {
             y[l.offset + 1] = 0.0;
         }
     }
+}
+
+/// A SimplusGT machine's sample: the power it sends into its bus
+/// (generator convention) and its bus voltage, pu of the system base; its
+/// frame's frequency, rad/s. `v` are the bus voltages (grid frame, V).
+fn machine_sample(sys: &NetworkSystem, mc: &NetMachine, x: &[f64], v: &[[f64; 2]]) -> DeviceSample {
+    let xm = &x[mc.offset..mc.offset + mc.n];
+    let vb = v[mc.bus];
+    let vdq = sys.base.vdq;
+    let (vd, vq) = (vb[0] / vdq, vb[1] / vdq);
+    let [id, iq] = mc.m.current(xm);
+    DeviceSample { p: -(vd * id + vq * iq), q: -(vq * id - vd * iq), v: vd.hypot(vq), w: mc.m.frequency(xm) }
 }
 
 /// The system after the disturbance: the same states, references frozen
@@ -239,10 +274,13 @@ pub fn find_network_equilibrium(sys: &NetworkSystem, guess: &[f64]) -> Result<Ve
     sys.rhs(&x, &mut f);
     let r = act.iter().map(|&i| (f[i] / (sys.scales[i] * sys.base.w0)).abs()).fold(0.0, f64::max);
     if !(r <= RESIDUAL_TOL) {
+        let why = if sys.has_grid() {
+            "the disturbed network may have no steady state"
+        } else {
+            "with no infinite bus, a change of the power balance leaves the frequency off f0: no steady state in the frame at f0"
+        };
         return Err(ModelError::NoEquilibrium {
-            reason: format!(
-                "Newton's method stalled with scaled residual {r:.2e} (the disturbed network may have no steady state)"
-            ),
+            reason: format!("Newton's method stalled with scaled residual {r:.2e} ({why})"),
         });
     }
     Ok(x)
@@ -253,5 +291,15 @@ pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Comp
     let act = sys.active_states();
     let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
     let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);
-    Ok(crate::analysis::eigen::eigenvalues(&ar)?)
+    let mut eigs = crate::analysis::eigen::eigenvalues(&ar)?;
+    // Without an infinite bus the common rotation is an exact zero
+    // (A r = 0): the reference mode, not counted against stability. The
+    // eigenvalue nearest 0 is it (the linearisation's own reading checks
+    // the eigenvector; a run's prediction needs only the rest).
+    if sys.rotation(x).is_some() {
+        if let Some(k) = (0..eigs.len()).min_by(|&i, &j| eigs[i].norm().total_cmp(&eigs[j].norm())) {
+            eigs.remove(k);
+        }
+    }
+    Ok(eigs)
 }

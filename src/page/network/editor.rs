@@ -169,7 +169,8 @@ impl Edit {
 
 /// Why an inverter's mode or `{P, Q}`/`{P, V}` set-point cannot be set on
 /// a SimplusGT device.
-const NOT_AN_INVERTER: &str = "a SimplusGT device has no inverter mode or set-point of the paper's inverter; set its own parameters";
+const NOT_AN_INVERTER: &str =
+    "a SimplusGT device has no inverter mode or set-point of the paper's inverter; set its own parameters";
 
 fn group(e: Element) -> &'static str {
     match e {
