@@ -134,3 +134,21 @@ fn the_csv_downloads_hold_every_pole_each_bode_point_and_the_selected_poles_shar
     assert!(pf.starts_with("# pole ") && pf.lines().count() > 3, "{pf}");
     assert_eq!(td_csv(&v), "t_s\n", "no run yet");
 }
+
+/// Without an infinite bus (simplus-4bus) the readout says which
+/// eigenvalue is the reference mode and judges stability without it; with
+/// one (the default network) it says nothing of the kind.
+#[test]
+fn the_readout_names_the_reference_mode_of_a_network_without_an_infinite_bus() {
+    let v = computed();
+    assert!(!readouts(&v).html.contains("reference mode"));
+    let mut v = NetView::default();
+    v.load_preset("simplus-4bus").unwrap();
+    v.compute_now(|| 0.0);
+    let now = v.now.as_ref().unwrap().as_ref().unwrap();
+    assert_eq!(now.modes.iter().filter(|m| m.reference).count(), 1);
+    assert!(now.max_re < 0.0, "stable without the reference mode: {}", now.max_re);
+    let html = readouts(&v).html;
+    assert!(html.contains("45 states, one of them the reference mode at 0"), "{html}");
+    assert!(html.contains("stable"), "{html}");
+}

@@ -364,8 +364,15 @@ fn now_html(net: &NetView, now: &Now<NetworkSystem>) -> String {
             )
         })
         .unwrap_or_default();
+    // Without an infinite bus one eigenvalue is the common rotation of
+    // every angle: said, and left out of the verdict.
+    let reference = if now.modes.iter().any(|m| m.reference) {
+        ", one of them the reference mode at 0 (the common rotation of every angle, not counted)"
+    } else {
+        ""
+    };
     format!(
-        "<p><b>At {} = {}</b>: {verdict}; {} states.</p>{least}",
+        "<p><b>At {} = {}</b>: {verdict}; {} states{reference}.</p>{least}",
         esc(&net.path),
         fmt_num(net.value()),
         now.eigs.len()
