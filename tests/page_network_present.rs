@@ -152,3 +152,32 @@ fn the_readout_names_the_reference_mode_of_a_network_without_an_infinite_bus() {
     assert!(html.contains("45 states, one of them the reference mode at 0"), "{html}");
     assert!(html.contains("stable"), "{html}");
 }
+
+/// At a SimplusGT machine's bus the Bode plot adds SimplusGT's closed-loop
+/// bus admittance (dashed), the same |Y+| as the analysis gives; at the
+/// paper inverter's bus of the default network there is none.
+#[test]
+fn a_machine_bus_shows_simplus_closed_loop_admittance_beside_the_rest() {
+    use hvc::analysis::network::bus_admittance::closed_loop_at_bus;
+    let mut v = computed();
+    v.compute_bode();
+    assert!(v.closed_loop.is_none());
+    assert_eq!(bode_curves(&v).mag.len(), 2);
+    let mut v = NetView::default();
+    v.load_preset("simplus-4bus").unwrap();
+    v.compute_now(|| 0.0);
+    v.bus = "B3".into();
+    v.compute_bode();
+    let c = bode_curves(&v);
+    let cl = c.mag.iter().find(|s| s.label.starts_with("closed loop at B3")).expect("a closed-loop curve");
+    assert!(cl.dashed && cl.points.len() == v.freqs.len());
+    let lin = &v.now.as_ref().unwrap().as_ref().unwrap().lin;
+    let want = closed_loop_at_bus(lin, "B3").unwrap().curve(&v.freqs).unwrap();
+    for ((f, m), w) in cl.points.iter().zip(&want) {
+        assert!(
+            (f - w.f_hz).abs() < 1e-12 && (m - w.y_plus.norm()).abs() <= 1e-9 * w.y_plus.norm(),
+            "{f}: {m} vs {}",
+            w.y_plus.norm()
+        );
+    }
+}

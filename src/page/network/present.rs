@@ -240,6 +240,18 @@ pub fn bode_curves(net: &NetView) -> BodeCurves {
             }
             let ys = pts.iter().map(|p| (p.f_hz, entry(&(p.y_rest * zb), which))).collect();
             push(format!("rest of the system seen from {}", net.bus), GRID, ys);
+            // SimplusGT's bus admittance: the machine with the whole system
+            // in its loop (already pu; bus-voltage frame as the others).
+            if let Some(cl) = &net.closed_loop {
+                let m = net.spec().devices.iter().find(|d| d.bus == net.bus && d.machine.is_some());
+                let color = m.map(|d| net.color_of(&d.name)).unwrap_or(GRID);
+                let ys = cl.iter().map(|p| (p.f_hz, entry(&p.y_dq_bus, which))).collect();
+                push(format!("closed loop at {} (SimplusGT's bus admittance)", net.bus), color, ys);
+                if let (Some(a), Some(b)) = (out.mag.last_mut(), out.phase.last_mut()) {
+                    a.dashed = true;
+                    b.dashed = true;
+                }
+            }
         }
         Some(Err(e)) => out.error = format!("No admittance at bus {}: {e}.", net.bus),
         None => {}

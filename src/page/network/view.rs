@@ -10,6 +10,7 @@ use super::editor::{has_states, NetworkEditor};
 use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::modes;
+use crate::analysis::network::bus_admittance::{closed_loop_at_bus, BusAdmittancePu};
 use crate::analysis::network::modal::linearise_network;
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
@@ -67,6 +68,9 @@ pub struct NetView {
     pub loci: Option<(String, Rc<Locus>)>,
     /// The admittances at `bus` and the system's impedance base (ohm).
     pub bode: Option<Result<(Vec<BusAdmittancePoint>, f64), String>>,
+    /// SimplusGT's closed-loop bus admittance (MODEL.md section 13) when a
+    /// SimplusGT device sits at `bus`, pu of the system base.
+    pub closed_loop: Option<Vec<BusAdmittancePu>>,
     pub td: Option<Result<TdResult, String>>,
     /// The ranked parameters of the selected pole (worker job `net-sens`):
     /// the key they are for and the ranking.
@@ -96,6 +100,7 @@ impl Default for NetView {
             now: None,
             loci: None,
             bode: None,
+            closed_loop: None,
             td: None,
             sens: None,
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
@@ -230,6 +235,15 @@ impl NetView {
             None => return,
         };
         self.bode = Some(bode);
+        // A machine's bus: its closed loop too (none where the bus holds
+        // the paper's inverter or nothing; an error just leaves it out).
+        let machine_here = self.spec().devices.iter().any(|d| d.bus == self.bus && d.in_service && d.machine.is_some());
+        self.closed_loop = match &self.now {
+            Some(Ok(now)) if machine_here => {
+                closed_loop_at_bus(&now.lin, &self.bus).ok().and_then(|c| c.curve(&self.freqs).ok())
+            }
+            _ => None,
+        };
     }
 
     /// Recomputes the poles and modes at the current value (`now`: a clock
