@@ -33,6 +33,7 @@ fn the_feeder_built_by_edits_finds_the_gfm_rating_that_stabilises_the_gfl_plant(
             op: OpSpec::PQ { p: 0.5, q: 0.0 },
             preset: "paper-demo".into(),
             connect: Some(line("L1", "B1", "B0", 0.05, 0.05)),
+            machine: None,
         }),
     ];
     for e in &steps {
@@ -50,6 +51,7 @@ fn the_feeder_built_by_edits_finds_the_gfm_rating_that_stabilises_the_gfl_plant(
         op: OpSpec::PQ { p: 0.0, q: 0.0 },
         preset: "paper-demo".into(),
         connect: Some(line("L2", "B2", "B0", 0.05, 0.05)),
+        machine: None,
     }))
     .unwrap();
     // The same network as the preset: the same spectrum.

@@ -216,3 +216,45 @@ fn editor_forms_show_a_machine_its_own_rows_and_a_pu_bus_its_pu_shunt() {
     let line = edit_form(&spec, &DiagramHit::Line("L34".into()));
     assert!(line.contains("data-key=\"T\" value=\"0.99\""), "{line}");
 }
+
+/// The add-device form offers SimplusGT's kinds; an SG added through it on
+/// a new bus of the feeder is a machine with the default case's data on a
+/// shunt bus (SimplusGT's B_pu 1e-5), and the edited network solves with
+/// the machine's states in it.
+#[test]
+fn an_sg_added_from_the_form_is_a_machine_on_a_shunt_bus_and_the_network_solves() {
+    use hvc::page::network::editor::{Edit, NetworkEditor};
+    use hvc::page::network::editor_form::{add_edit, add_form, NewElement};
+    let mut ed = NetworkEditor::from_preset("net-feeder").unwrap();
+    let form = add_form(ed.spec(), NewElement::Device);
+    for k in ["SG", "SGT_GFM", "SGT_GFL", "SGT_GFL_NO_DC"] {
+        assert!(form.contains(&format!("value=\"{k}\"")), "{k} offered: {form}");
+    }
+    let values = |k: &str| {
+        match k {
+            "name" => "sg",
+            "kind" => "SG",
+            "mode" => "GFM",
+            "bus" => "B9",
+            "connect" => "B0",
+            "Zg" => "0.1",
+            "Rg" => "0.05",
+            "S" => "1000",
+            "op.P" => "0.2",
+            "op.Q" => "0",
+            "preset" => "paper-demo",
+            _ => "",
+        }
+        .to_string()
+    };
+    let (edit, _) = add_edit(ed.spec(), NewElement::Device, values).unwrap();
+    assert!(matches!(&edit, Edit::AddDevice(nd) if nd.machine.is_some()));
+    let n_before = network_eigenvalues(ed.spec()).unwrap().len();
+    ed.apply(&edit).unwrap();
+    let d = ed.spec().device("sg").unwrap();
+    assert_eq!(d.machine.as_ref().map(|m| m.kind.word()), Some("SG"));
+    let bus = ed.spec().buses.iter().find(|b| b.name == "B9").unwrap();
+    assert_eq!(bus.b_pu, Some(1e-5));
+    // 4 SG states, 2 bus voltages, 2 line currents more.
+    assert_eq!(network_eigenvalues(ed.spec()).unwrap().len(), n_before + 8);
+}

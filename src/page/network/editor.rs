@@ -7,6 +7,7 @@
 use crate::model::error::{ModelError, NetworkProblem as P};
 use crate::model::mode::Mode;
 use crate::model::network::init::solve_network;
+use crate::model::network::machine::{MachineKind, MachineOp, MachineSpec};
 use crate::model::network::presets::network_preset;
 use crate::model::network::spec::{BusSpec, DeviceSpec, GridSpec, LineSpec};
 use crate::model::network::{NetworkOperatingPoint, NetworkParams, NetworkSpec};
@@ -87,6 +88,11 @@ pub struct NewDevice {
     /// A single-device preset name (`paper-demo`, `paper-literal`, ...).
     pub preset: String,
     pub connect: Option<NewLine>,
+    /// A SimplusGT kind instead of the paper's inverter: the default case's
+    /// parameters, `op` as a PQ machine in pu of the system base (mode,
+    /// rating and preset unused); a new bus for it gets SimplusGT's shunt
+    /// `B_pu` 1e-5.
+    pub machine: Option<MachineKind>,
 }
 
 /// Which kind of element an edit names: the model's own
@@ -456,6 +462,23 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 let taken = P::BusTaken { bus: nd.bus.clone(), holder: other.name.clone() };
                 return Err(err(EditErrorKind::Duplicate, format!("devices.{}.bus", nd.name), taken.to_string()));
             }
+            let machine = nd.machine.map(|kind| {
+                let (p, q) = match nd.op {
+                    OpSpec::PQ { p, q } => (p, q),
+                    OpSpec::PV { p, .. } => (p, 0.0),
+                };
+                MachineSpec::default_of(kind, MachineOp::PQ { p, q })
+            });
+            if machine.is_some() && !spec.buses.iter().any(|b| b.name == nd.bus) {
+                // A machine draws its current from a shunt bus (MODEL.md
+                // section 13): SimplusGT's default shunt.
+                spec.buses.push(BusSpec {
+                    name: nd.bus.clone(),
+                    g_pu: Some(0.0),
+                    b_pu: Some(1e-5),
+                    ..BusSpec::default()
+                });
+            }
             spec.devices.push(DeviceSpec {
                 name: nd.name.clone(),
                 bus: nd.bus.clone(),
@@ -467,7 +490,7 @@ fn apply_to(spec: &mut NetworkSpec, edit: &Edit) -> Result<(), EditError> {
                 delay: sc.delay,
                 op: nd.op,
                 in_service: true,
-                machine: None,
+                machine,
             });
             if let Some(l) = &nd.connect {
                 spec.lines.push(new_line(l));
@@ -640,6 +663,7 @@ mod tests {
             op: OpSpec::PQ { p: 0.0, q: 0.0 },
             preset: "paper-demo".into(),
             connect,
+            machine: None,
         }
     }
 

@@ -8,6 +8,7 @@
 use super::catalogue::{bus_rows, device_rows, line_rows, row_path, NetControl};
 use super::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
 use crate::model::mode::Mode;
+use crate::model::network::machine::{MachineKind, MACHINE_KINDS};
 use crate::model::network::spec::DeviceSpec;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::OpSpec;
@@ -207,6 +208,22 @@ fn bus_options(spec: &NetworkSpec) -> Vec<(String, String)> {
     v
 }
 
+/// The kinds a new device can be: the paper's inverter, or a SimplusGT
+/// apparatus (MODEL.md section 13).
+fn kind_opts() -> Vec<(String, String)> {
+    let mut v = vec![("inverter".to_string(), "the paper's inverter".to_string())];
+    for k in MACHINE_KINDS {
+        let words = match k {
+            MachineKind::Sg => "synchronous machine (SimplusGT SG)",
+            MachineKind::Gfm => "droop GFM with LCL filter (SimplusGT Type 20)",
+            MachineKind::Gfl => "GFL with DC link (SimplusGT Type 10)",
+            MachineKind::GflNoDc => "GFL without DC link (SimplusGT Type 11)",
+        };
+        v.push((k.word().to_string(), words.to_string()));
+    }
+    v
+}
+
 /// The form for a new element, with fresh names and usable defaults.
 pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
     let buses = bus_options(spec);
@@ -223,13 +240,14 @@ pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
             [
                 "<h3>New device</h3>".to_string(),
                 field("name", "Name", &fresh("inv", &names)),
-                select("mode", "Mode", &modes_opts(), "GFM"),
+                select("kind", "Kind", &kind_opts(), "inverter"),
+                select("mode", "Mode (the paper's inverter)", &modes_opts(), "GFM"),
                 field("bus", "At bus (a new name makes a new bus)", &fresh("B", &bus_names)),
                 select("connect", "connected to", &buses, &to),
                 field("Zg", "through a line of X<sub>g</sub> (pu)", "0.05"),
                 field("Rg", "and R<sub>g</sub> (&Omega;)", "0.05"),
-                field("S", "Rating S (VA)", "1000"),
-                field("op.P", "P (pu of its rating)", "0"),
+                field("S", "Rating S (VA, the paper's inverter)", "1000"),
+                field("op.P", "P (pu of its rating; a SimplusGT device: of the system base)", "0"),
                 field("op.Q", "Q (pu)", "0"),
                 select("preset", "Gains and filter from preset", &presets, "paper-demo"),
                 buttons(Some(("add-device", "Add the device")), "Cancel"),
@@ -304,6 +322,8 @@ pub fn add_edit(
                 },
                 preset: value("preset"),
                 connect,
+                // "inverter" (or anything not a kind word): the paper's.
+                machine: MachineKind::from_word(&value("kind")),
             };
             (Edit::AddDevice(device), DiagramHit::Device(name))
         }
