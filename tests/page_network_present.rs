@@ -181,3 +181,14 @@ fn a_machine_bus_shows_simplus_closed_loop_admittance_beside_the_rest() {
         );
     }
 }
+
+/// The run's P axis says which base: an inverter's own rating, the system
+/// base for SimplusGT's devices.
+#[test]
+fn the_waveform_axis_names_the_base_of_each_kind() {
+    use hvc::page::network::present::waveforms;
+    assert_eq!(waveforms(&computed()).0, "P  (pu of its rating)");
+    let mut v = NetView::default();
+    v.load_preset("simplus-4bus").unwrap();
+    assert_eq!(waveforms(&v).0, "P  (pu of the system base)");
+}

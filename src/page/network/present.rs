@@ -261,14 +261,28 @@ pub fn bode_curves(net: &NetView) -> BodeCurves {
 
 /// The waveforms of the run on screen: the y label of the shown signal and
 /// one series per device.
-pub fn waveforms(net: &NetView) -> (&'static str, Vec<LineSeries>) {
+pub fn waveforms(net: &NetView) -> (String, Vec<LineSeries>) {
     let k = match net.signal.as_str() {
         "q" => 1,
         "v" => 2,
         "w" => 3,
         _ => 0,
     };
-    let y_label = ["P  (pu of its rating)", "Q  (pu of its rating)", "|v|  (pu)", "\u{03c9}/2\u{03c0}  (Hz)"][k];
+    // The paper's inverters report on their own rating, SimplusGT's
+    // devices on the system base.
+    let machines = net.spec().devices.iter().any(|d| d.machine.is_some());
+    let inverters = net.spec().devices.iter().any(|d| d.machine.is_none());
+    let per = match (inverters, machines) {
+        (_, false) => "pu of its rating",
+        (false, true) => "pu of the system base",
+        (true, true) => "pu: inverters of their rating, machines of the base",
+    };
+    let y_label = match k {
+        0 => format!("P  ({per})"),
+        1 => format!("Q  ({per})"),
+        2 => "|v|  (pu)".to_string(),
+        _ => "\u{03c9}/2\u{03c0}  (Hz)".to_string(),
+    };
     let mut series = Vec::new();
     if let Some(Ok(r)) = &net.td {
         for (d, s) in r.devices.iter().zip(&r.series) {
