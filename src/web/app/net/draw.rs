@@ -153,7 +153,7 @@ impl App {
                 &LineChart {
                     title: String::new(),
                     x_label: "t  (s)".into(),
-                    y_label: y_label.into(),
+                    y_label,
                     x_log: false,
                     y_log: false,
                     series,
