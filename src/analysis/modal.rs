@@ -85,8 +85,13 @@ fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>>
 /// unless another lies about as near, when the right eigenvectors of the
 /// near ones are compared with `r` (the best aligned, cosine above 0.9).
 pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Option<usize> {
-    let r = rotation_pu(lin)?;
-    let a = &lin.a_pu;
+    reference_index_of(&lin.a_pu, &rotation_pu(lin)?, eigs)
+}
+
+/// [`reference_index`] for a per-unit state matrix `a`, its eigenvalues
+/// `eigs` and the common rotation `r` in the same per-unit states (a run's
+/// post-disturbance system reduced to its evolving states, say).
+pub fn reference_index_of(a: &DMatrix<f64>, r: &[f64], eigs: &[Complex64]) -> Option<usize> {
     let r_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
     let a_max = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let ar: f64 =
@@ -106,7 +111,7 @@ pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Com
     }
     let cosine = |k: usize| -> f64 {
         let Ok(p) = crate::analysis::eigvec::eigen_pair(a, eigs[k]) else { return 0.0 };
-        let dot: Complex64 = p.right.iter().zip(&r).map(|(v, x)| v.conj() * *x).sum();
+        let dot: Complex64 = p.right.iter().zip(r).map(|(v, x)| v.conj() * *x).sum();
         let vn = p.right.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         dot.norm() / (vn * r_norm)
     };

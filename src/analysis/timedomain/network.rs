@@ -12,7 +12,7 @@ use super::{Disturbance, DivergenceReason, Limits, SimError, SimOptions, Simulat
 use crate::analysis::equilibrium::damped_newton;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::linearise::jacobian;
-use crate::analysis::modal::scale_to_pu;
+use crate::analysis::modal::{reference_index_of, scale_to_pu};
 use crate::model::device::DeviceLayout;
 use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::init::{describe, network_residual, solve_network, NetworkOperatingPoint};
@@ -292,12 +292,12 @@ pub fn network_eigenvalues_at(sys: &NetworkSystem, x: &[f64]) -> Result<Vec<Comp
     let a = scale_to_pu(&jacobian(sys, x), &sys.scales);
     let ar = DMatrix::from_fn(act.len(), act.len(), |i, j| a[(act[i], act[j])]);
     let mut eigs = crate::analysis::eigen::eigenvalues(&ar)?;
-    // Without an infinite bus the common rotation is an exact zero
-    // (A r = 0): the reference mode, not counted against stability. The
-    // eigenvalue nearest 0 is it (the linearisation's own reading checks
-    // the eigenvector; a run's prediction needs only the rest).
-    if sys.rotation(x).is_some() {
-        if let Some(k) = (0..eigs.len()).min_by(|&i, &j| eigs[i].norm().total_cmp(&eigs[j].norm())) {
+    // Without an infinite bus the common rotation is the reference mode,
+    // not counted against stability: found as the linearisation's own
+    // reading finds it, over the evolving states.
+    if let Some(r) = sys.rotation(x) {
+        let r_pu: Vec<f64> = act.iter().map(|&i| r[i] / sys.scales[i]).collect();
+        if let Some(k) = reference_index_of(&ar, &r_pu, &eigs) {
             eigs.remove(k);
         }
     }

@@ -221,6 +221,7 @@ impl Apparatus for Gfl {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::apparatus::interface::assert_rests_drawing;
 
     const W0: f64 = 2.0 * PI * 50.0;
 
@@ -235,12 +236,7 @@ mod tests {
             (Complex64::from_polar(0.96, 2.9), Complex64::new(-0.3, 0.5)),
         ] {
             let (m, x) = Gfl::init(&GflParams::default(), W0, v, i);
-            let mut dx = vec![0.0; x.len()];
-            m.rhs(&x, [v.re, v.im], &mut dx);
-            let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-            assert!(worst < 1e-10, "residual {worst} at v {v}, i {i}");
-            let ig = m.current(&x);
-            assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12);
+            assert_rests_drawing(&m, &x, v, i);
         }
     }
 
@@ -268,12 +264,7 @@ mod tests {
         assert_eq!(m.names(), ["i_d", "i_q", "i_d_i", "i_q_i", "w_pll_i", "w", "delta"]);
         assert_eq!((x.len(), m.angle(), m.scales().len()), (7, 6, 7));
         assert!((x[6] - v.arg()).abs() < 1e-15);
-        let mut dx = vec![0.0; 7];
-        m.rhs(&x, [v.re, v.im], &mut dx);
-        let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        assert!(worst < 1e-10, "residual {worst}");
-        let ig = m.current(&x);
-        assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12);
+        assert_rests_drawing(&m, &x, v, i);
         let il = i * Complex64::from_polar(1.0, -v.arg());
         assert!((m.i_d_ref - il.re).abs() < 1e-15);
         // Off equilibrium the d-current error drives its integral at

@@ -210,6 +210,7 @@ impl Apparatus for Gfm {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::apparatus::interface::assert_rests_drawing;
 
     const W0: f64 = 2.0 * PI * 50.0;
 
@@ -224,12 +225,7 @@ mod tests {
             (Complex64::from_polar(0.97, 1.4), Complex64::new(-0.2, -0.6)),
         ] {
             let (m, x) = Gfm::init(&GfmParams::default(), W0, v, i);
-            let mut dx = vec![0.0; x.len()];
-            m.rhs(&x, [v.re, v.im], &mut dx);
-            let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-            assert!(worst < 1e-10, "residual {worst} at v {v}, i {i}");
-            let ig = m.current(&x);
-            assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12);
+            assert_rests_drawing(&m, &x, v, i);
         }
     }
 

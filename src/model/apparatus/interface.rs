@@ -42,3 +42,15 @@ pub(crate) fn rotate<T: Scalar>(x: [T; 2], a: T) -> [T; 2] {
     let (s, c) = (a.sin(), a.cos());
     [c * x[0] - s * x[1], s * x[0] + c * x[1]]
 }
+
+/// Test check shared by every kind: `x` is an equilibrium of `m` at bus
+/// voltage `v` (`|f| < 1e-10`) and `m` draws `i` there (to 1e-12).
+#[cfg(test)]
+pub(crate) fn assert_rests_drawing<A: Apparatus>(m: &A, x: &[f64], v: Complex64, i: Complex64) {
+    let mut dx = vec![0.0; x.len()];
+    m.rhs(x, [v.re, v.im], &mut dx);
+    let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+    assert!(worst < 1e-10, "residual {worst} at v {v}, i {i}");
+    let ig = m.current(x);
+    assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12, "draws {ig:?}, not {i}");
+}

@@ -106,6 +106,7 @@ impl Apparatus for Sg {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::apparatus::interface::assert_rests_drawing;
 
     /// The equilibrium the formulas give is one: `f(x0) = 0` at the bus
     /// voltage it was computed from, for a generating and a motoring point.
@@ -117,12 +118,7 @@ mod tests {
             (Complex64::from_polar(0.97, -1.2), Complex64::new(0.3, -0.4)),
         ] {
             let (m, x) = Sg::init(&SgParams::default(), w0, v, i);
-            let mut dx = vec![0.0; 4];
-            m.rhs(&x, [v.re, v.im], &mut dx);
-            let worst = dx.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-            assert!(worst < 1e-10, "residual {worst}");
-            let ig = m.current(&x);
-            assert!((ig[0] - i.re).abs() < 1e-12 && (ig[1] - i.im).abs() < 1e-12);
+            assert_rests_drawing(&m, &x, v, i);
             assert!(m.psi_f > 0.0);
         }
     }
