@@ -243,3 +243,105 @@ fn the_smallest_rv_that_holds_over_the_sweep_is_a_boundary_of_the_sweep_verdict(
     // Below it the system is still stable where the step starts: a local cure.
     assert!(max_re(&Params::from_scenario(&sc).unwrap(), 0.7) < 0.0);
 }
+
+#[test]
+fn hyb_pll_as_written_is_stable_on_a_strong_grid_and_unstable_across_the_papers_sweep() {
+    // Issue 23 item 1: not "unstable whenever it exports", but a strong-grid
+    // scheme: stable at Zg 0.1 pu, unstable at every point of 0.2-0.9 pu.
+    let lit = preset("paper-literal", Mode::HYB_PLL).unwrap();
+    assert!(lit.op.p() > 0.0, "exporting");
+    assert_eq!((lit.ctrl.hpll.rv, lit.ctrl.hpll.kqp), (0.0, 0.0), "as written");
+    let p = Params::from_scenario(&lit).unwrap();
+    assert!(max_re(&p, 0.1) < 0.0, "stable at Zg 0.1: {}", max_re(&p, 0.1));
+    let (from, to) = paper_sweep(Mode::HYB_PLL);
+    for zg in grid(from, to, 15) {
+        assert!(max_re(&p, zg) > 0.0, "unstable at Zg {zg}: {}", max_re(&p, zg));
+    }
+    // The document says so, and no longer says the general statement.
+    let ev = evidence();
+    let strong = &ev.hyb_pll_strong[0];
+    assert!(strong.stable_at);
+    let edge = strong.weaker.as_ref().expect("stability is lost before the sweep");
+    assert!(edge.loses_stability && edge.zg > 0.1 && edge.zg < from, "{edge:?}");
+    let doc = hvc::reproduce::build().unwrap().markdown;
+    assert!(!doc.contains("whenever it exports"), "the false general statement is gone");
+    assert!(doc.contains("strong-grid scheme"));
+}
+
+#[test]
+fn a_verdict_names_the_added_law_it_rests_on_because_the_judge_takes_the_law_out() {
+    let ev = evidence();
+    // Without vff (eq. (3) as written) paper-demo's GFL crosses far earlier
+    // on the sweep, at a lower frequency: the calibrated match rests on vff.
+    let w = ev.without.iter().find(|w| w.preset == "paper-demo" && w.law == "vff").expect("vff taken out");
+    let gfl = w.modes.iter().find(|m| m.name == "GFL").unwrap();
+    assert_eq!(gfl.scenario.ctrl.vff, 0.0);
+    let c = gfl.critical.as_ref().expect("GFL still crosses without vff");
+    assert!(c.zg < 0.3 && c.freq_hz < 30.0, "{c:?}");
+    let o = judge(claim("fig5-gfl"), "paper-demo", ev);
+    assert_eq!(o.verdict, Verdict::MatchedByCalibration);
+    assert!(o.rests_on_law("vff") && o.label().contains("rests on `vff`"), "{}", o.label());
+    // Without the Q-V droop GFM no longer crosses on its sweep.
+    let w = ev.without.iter().find(|w| w.preset == "paper-demo" && w.law == "nq").expect("nq taken out");
+    let gfm = w.modes.iter().find(|m| m.name == "GFM").unwrap();
+    assert!(gfm.critical.is_none() && gfm.start_rightmost.re < 0.0, "{:?}", gfm.critical);
+    let o = judge(claim("fig6-gfm"), "paper-demo", ev);
+    assert!(o.rests_on_law("nq") && o.rests_on_law("vff"), "{}", o.label());
+    // Not a list: a verdict the law does not change carries no tag, and the
+    // literal preset (no such law) is never re-judged.
+    let o = judge(claim("fig6-hyb-droop"), "paper-demo", ev);
+    assert!(o.rests_on.is_empty(), "{}", o.label());
+    assert!(ev.without.iter().all(|w| w.preset != "paper-literal"));
+    assert!(CLAIMS.iter().all(|c| judge(c, "paper-literal", ev).rests_on.is_empty()));
+}
+
+#[test]
+fn a_comparison_that_follows_from_calibrated_claims_is_not_called_reproduced() {
+    use hvc::reproduce::table::Claim;
+    use hvc::reproduce::verdict::{dependencies, judge_in};
+    let ids = |v: Vec<&Claim>| v.iter().map(|c| c.id).collect::<Vec<_>>();
+    assert_eq!(ids(dependencies(claim("scr-pll"), CLAIMS)), ["fig5-hyb-pll", "fig5-gfl"]);
+    assert_eq!(ids(dependencies(claim("margin-droop"), CLAIMS)), ["fig6-hyb-droop", "fig6-gfm"]);
+    assert_eq!(ids(dependencies(claim("fig2-hyb-pll-gfl"), CLAIMS)), ["fig2-hyb-pll-gfm", "fig2-gfm-gfl"]);
+    assert!(dependencies(claim("fig5-gfl"), CLAIMS).is_empty());
+    let ev = evidence();
+    let o = judge(claim("scr-pll"), "paper-demo", ev);
+    assert_eq!(o.verdict, Verdict::FollowsFromCalibrated, "{}", o.label());
+    assert_eq!(o.follows_from, ["fig5-hyb-pll", "fig5-gfl"]);
+    let o = judge(claim("fig2-hyb-pll-gfl"), CANDIDATE, ev);
+    assert_eq!(o.verdict, Verdict::FollowsFromCalibrated, "{}", o.label());
+    // The same numbers with no preset marked as tuned: then it is reproduced.
+    let untuned: &'static [Claim] =
+        Box::leak(CLAIMS.iter().map(|c| Claim { calibrated_by: &[], ..*c }).collect::<Vec<_>>().into_boxed_slice());
+    assert_eq!(judge_in(claim("scr-pll"), "paper-demo", ev, untuned).verdict, Verdict::Reproduced);
+}
+
+#[test]
+fn scr_edges_are_bisected_and_name_the_mode_that_bounds_them() {
+    let ev = evidence();
+    // paper-demo's GFM: the SCR edge is the sweep's bisected crossing.
+    let gfm = ev.get("paper-demo", "GFM");
+    let c = gfm.critical.as_ref().unwrap();
+    let top = gfm.scr_ranges.iter().find(|r| r.hi_hz.is_some()).expect("a bisected edge");
+    assert!((top.hi * c.zg - 1.0).abs() < 2e-3, "edge SCR {} vs 1/{}", top.hi, c.zg);
+    assert!((top.hi_hz.unwrap() / c.freq_hz - 1.0).abs() < 0.02);
+    // Literal GFM's range ends on a ~1 kHz mode, not the paper's droop mode:
+    // HYB_DROOP's wider SCR range says so.
+    let lit = ev.get("paper-literal", "GFM");
+    assert!(lit.scr_ranges.iter().any(|r| r.hi_hz.is_some_and(|f| f > 500.0)), "{:?}", lit.scr_ranges);
+    let o = judge(claim("scr-droop"), "paper-literal", ev);
+    assert_eq!(o.verdict, Verdict::Reproduced);
+    assert!(o.caveat.is_some() && o.label().contains("another mode"), "{}", o.label());
+}
+
+#[test]
+fn fig2_is_judged_in_the_papers_metric_y_plus() {
+    let ev = evidence();
+    let (a, b) = (ev.get("paper-demo", "HYB_PLL"), ev.get("paper-demo", "GFL"));
+    assert!(a.band.iter().zip(&b.band).all(|(x, y)| x.y_plus.norm() < y.y_plus.norm()), "below in |Y+|");
+    assert!(a.band.iter().zip(&b.band).all(|(x, y)| x.sigma > y.sigma), "above in sigma_max");
+    let o = judge(claim("fig2-hyb-pll-gfl"), "paper-demo", ev);
+    assert_eq!(o.verdict, Verdict::MetricDependent);
+    assert!(!o.verdict.supports());
+    assert!(o.verdict.to_string().contains("not reproduced in Y+"));
+}

@@ -15,7 +15,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     let dir = Path::new(args.get("out").unwrap_or("."));
     let doc = build()?;
     let mut files = vec![("REPRODUCTION.md".to_string(), doc.markdown)];
-    files.extend(doc.figures);
+    files.extend(doc.linked);
     if args.has("check") {
         let mut differ = Vec::new();
         for (rel, text) in &files {

@@ -174,10 +174,32 @@ pub struct ModeEvidence {
     /// Magnitude of the line's admittance at the fundamental, pu, at
     /// [`FIG2_ZG`] (`1/|Rg + j Zg|`).
     pub y_line: f64,
-    /// Stable SCR intervals over SCR 0.5 .. 50.
-    pub scr_ranges: Vec<(f64, f64)>,
+    /// Stable SCR intervals over SCR 0.5 .. 50, each edge bisected.
+    pub scr_ranges: Vec<ScrRange>,
     /// SCR below which no operating point exists, if any.
     pub scr_infeasible_below: Option<f64>,
+}
+
+/// One stable SCR interval. An edge where stability is lost is bisected to
+/// the sweep's tolerance and carries the frequency of the crossing mode; an
+/// edge at the end of the scan or at the feasibility limit carries none and
+/// is the last stable scan point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScrRange {
+    /// Lowest and highest stable SCR.
+    pub lo: f64,
+    pub hi: f64,
+    /// dq-frame frequency (Hz) of the mode that crosses at the low and the
+    /// high edge.
+    pub lo_hz: Option<f64>,
+    pub hi_hz: Option<f64>,
+}
+
+impl ScrRange {
+    /// Width in decades of SCR.
+    pub fn decades(&self) -> f64 {
+        (self.hi / self.lo).log10()
+    }
 }
 
 /// A HYB_PLL law variant checked over the whole sweep and the step.
@@ -215,12 +237,48 @@ pub struct Robustness {
     pub min_re: f64,
 }
 
+/// A control law of a preset that the paper's equations do not have, and
+/// that the judge can take out again to see which verdicts rest on it.
+#[derive(Clone, Copy)]
+pub struct Law {
+    /// The scenario key, as the document names it.
+    pub key: &'static str,
+    /// Whether the scenario carries the law.
+    pub present: fn(&Scenario) -> bool,
+    /// Takes the law out (the paper's equation as written).
+    pub remove: fn(&mut Scenario),
+}
+
+/// The laws re-evaluated by removal: the voltage feed-forward of the current
+/// loop (eq. (3) has none) and the Q-V droop of the droop modes (the paper
+/// tabulates none). HYB_PLL's `hpll.rv` and `hpll.kqp` are named on every
+/// HYB_PLL verdict instead ([`super::verdict::laws_not_in_paper`]).
+pub const REMOVABLE_LAWS: [Law; 2] = [
+    Law { key: "vff", present: |s| s.ctrl.vff != 0.0, remove: |s| s.ctrl.vff = 0.0 },
+    Law { key: "nq", present: |s| s.ctrl.nq != 0.0, remove: |s| s.ctrl.nq = 0.0 },
+];
+
+/// The four modes of a preset with one law taken out.
+pub struct WithoutLaw {
+    pub preset: &'static str,
+    pub law: &'static str,
+    /// In the order of [`Mode::PAPER`].
+    pub modes: Vec<ModeEvidence>,
+}
+
 /// Everything the document reports.
 pub struct Evidence {
     /// `[preset][mode]` in the order of [`PRESETS`] and [`Mode::PAPER`].
     pub modes: Vec<Vec<ModeEvidence>>,
-    /// HYB_PLL with the literal gains: rightmost eigenvalue along the sweep.
+    /// Each preset again with each of [`REMOVABLE_LAWS`] it carries taken out.
+    pub without: Vec<WithoutLaw>,
+    /// HYB_PLL with the literal gains: rightmost eigenvalue at
+    /// [`STRONG_GRID_ZG`] and along the sweep.
     pub hyb_pll_rhp: Vec<(f64, Complex64)>,
+    /// HYB_PLL as written (no `hpll.rv`, no `hpll.kqp`), exporting: the
+    /// stable Zg interval around [`STRONG_GRID_ZG`], literal gains first,
+    /// then paper-demo's gains.
+    pub hyb_pll_strong: Vec<StrongGrid>,
     /// HYB_PLL variants, each over the sweep and the step.
     pub variants: Vec<Variant>,
     /// HYB_PLL importing (P of the preset with its sign turned):
@@ -241,13 +299,62 @@ pub struct Evidence {
     /// Zg (pu) of the paper's two line inductances (strong, weak label), and
     /// whether the operating point exists there with paper-demo.
     pub line_labels: Option<[(f64, bool); 2]>,
+    /// The same two Zg (pu) if the paper's 200 V were a phase peak instead of
+    /// the line-line rms the tool assumes.
+    pub line_labels_phase_peak: Option<[f64; 2]>,
 }
+
+/// HYB_PLL as written on strong grids: whether it is stable at
+/// [`STRONG_GRID_ZG`], and the stability changes found scanning from there
+/// towards [`STRONG_SCAN`]`.0` (stronger) and towards [`STRONG_SCAN`]`.1`.
+pub struct StrongGrid {
+    pub label: String,
+    pub stable_at: bool,
+    pub stronger: Option<Critical>,
+    pub weaker: Option<Critical>,
+}
+
+/// Zg (pu) of a strong grid at which HYB_PLL as written is checked, below
+/// the paper's sweep.
+pub const STRONG_GRID_ZG: f64 = 0.1;
+/// The scan for HYB_PLL's strong-grid stability limit, Zg pu.
+pub const STRONG_SCAN: (f64, f64) = (0.02, table::PLL_SWEEP.1);
 
 impl Evidence {
     pub fn get(&self, preset: &str, name: &str) -> &ModeEvidence {
-        let p = PRESETS.iter().position(|x| *x == preset).expect("a compared preset");
-        self.modes[p].iter().find(|m| m.name == name).expect("every paper mode is gathered")
+        self.modes_of(preset).iter().find(|m| m.name == name).expect("every paper mode is gathered")
     }
+
+    /// The four modes of a preset.
+    pub fn modes_of(&self, preset: &str) -> &[ModeEvidence] {
+        let p = PRESETS.iter().position(|x| *x == preset).expect("a compared preset");
+        &self.modes[p]
+    }
+}
+
+/// A mode's evidence by name among one preset's four.
+pub fn find<'a>(modes: &'a [ModeEvidence], name: &str) -> &'a ModeEvidence {
+    modes.iter().find(|m| m.name == name).expect("every paper mode is gathered")
+}
+
+/// Each preset with each removable law it carries taken out, all four modes.
+fn gather_without() -> Result<Vec<WithoutLaw>, AnalysisError> {
+    let mut out = Vec::new();
+    for p in PRESETS {
+        for law in REMOVABLE_LAWS {
+            let scenarios: Vec<Scenario> = Mode::PAPER.iter().map(|(_, m)| preset(p, *m)).collect::<Result<_, _>>()?;
+            if !scenarios.iter().any(law.present) {
+                continue;
+            }
+            let mut modes = Vec::new();
+            for ((name, mode), mut sc) in Mode::PAPER.into_iter().zip(scenarios) {
+                (law.remove)(&mut sc);
+                modes.push(gather_scenario(p, name, mode, sc)?);
+            }
+            out.push(WithoutLaw { preset: p, law: law.key, modes });
+        }
+    }
+    Ok(out)
 }
 
 fn err(e: impl std::fmt::Display) -> AnalysisError {
@@ -295,37 +402,47 @@ pub fn band(params: &Params, zg: f64, lo_hi: (f64, f64)) -> Result<Vec<BandPoint
         .collect())
 }
 
-fn stable_scr_ranges(params: &Params) -> (Vec<(f64, f64)>, Option<f64>) {
-    // SCR from 50 down to 0.5, log-spaced: Zg from 0.02 to 2 pu.
-    let zgs: Vec<f64> = grid(0.02f64.ln(), 2.0f64.ln(), 301).into_iter().map(f64::exp).collect();
+/// Points of the SCR scan (log-spaced from [`SCR_SCAN`]'s first to its last
+/// SCR) before each edge is bisected.
+pub const SCR_POINTS: usize = 301;
+/// The SCR scan: from 50 down to 0.5.
+pub const SCR_SCAN: (f64, f64) = (50.0, 0.5);
+
+fn stable_scr_ranges(params: &Params) -> Result<(Vec<ScrRange>, Option<f64>), AnalysisError> {
+    let zgs: Vec<f64> =
+        grid((1.0 / SCR_SCAN.0).ln(), (1.0 / SCR_SCAN.1).ln(), SCR_POINTS).into_iter().map(f64::exp).collect();
+    let states: Vec<Option<bool>> = zgs.iter().map(|&zg| rightmost_at(params, zg).ok().map(|l| l.re < 0.0)).collect();
+    let infeasible = zgs.iter().zip(&states).find(|(_, s)| s.is_none()).map(|(z, _)| 1.0 / z);
+    // An edge between two solved points is bisected; one next to an
+    // unsolvable point or at the scan's end stays at the last stable point.
+    let edge = |k_stable: usize, k_other: Option<usize>| -> Result<(f64, Option<f64>), AnalysisError> {
+        let z = zgs[k_stable];
+        match k_other.filter(|&k| states[k].is_some()) {
+            Some(k) => Ok(match critical(params, z, zgs[k], 2)? {
+                Some(c) => (c.scr, Some(c.freq_hz)),
+                None => (1.0 / z, None),
+            }),
+            None => Ok((1.0 / z, None)),
+        }
+    };
     let mut ranges = Vec::new();
-    let mut open: Option<f64> = None;
-    let mut infeasible = None;
-    let mut last_scr = 1.0 / zgs[0];
-    for &zg in &zgs {
-        let scr = 1.0 / zg;
-        let state = rightmost_at(params, zg).ok().map(|l| l.re < 0.0);
-        match state {
-            Some(true) => {
-                open.get_or_insert(scr);
-            }
-            Some(false) | None => {
-                if let Some(hi) = open.take() {
-                    ranges.push((last_scr, hi));
-                }
-                if state.is_none() {
-                    infeasible.get_or_insert(scr);
-                }
-            }
+    let mut k = 0;
+    while k < zgs.len() {
+        if states[k] != Some(true) {
+            k += 1;
+            continue;
         }
-        if state.is_some() {
-            last_scr = scr;
+        let start = k;
+        while k + 1 < zgs.len() && states[k + 1] == Some(true) {
+            k += 1;
         }
+        // Zg rises with k: the start is the high-SCR edge.
+        let (hi, hi_hz) = edge(start, start.checked_sub(1))?;
+        let (lo, lo_hz) = edge(k, (k + 1 < zgs.len()).then_some(k + 1))?;
+        ranges.push(ScrRange { lo, hi, lo_hz, hi_hz });
+        k += 1;
     }
-    if let Some(hi) = open {
-        ranges.push((last_scr, hi));
-    }
-    (ranges, infeasible)
+    Ok((ranges, infeasible))
 }
 
 /// The paper's sweep and step for a mode, from the claim table.
@@ -362,14 +479,22 @@ pub fn dominant(report: &SimReport) -> Option<&crate::analysis::oscillation::Dom
 }
 
 fn gather_mode(preset_name: &'static str, name: &'static str, mode: Mode) -> Result<ModeEvidence, AnalysisError> {
-    let scenario = preset(preset_name, mode)?;
+    gather_scenario(preset_name, name, mode, preset(preset_name, mode)?)
+}
+
+fn gather_scenario(
+    preset_name: &'static str,
+    name: &'static str,
+    mode: Mode,
+    scenario: Scenario,
+) -> Result<ModeEvidence, AnalysisError> {
     let params = Params::from_scenario(&scenario)?;
     let (sweep, step) = paper_sweep_step(mode);
     let crit = critical(&params, sweep.0, sweep.1, SCAN)?;
     let start_rightmost = rightmost_at(&params, sweep.0)?;
     let (run, report) = run_step(&scenario, step)?;
     let step_out = step_outcome(&run, &report, scenario.step.t);
-    let (scr_ranges, scr_infeasible_below) = stable_scr_ranges(&params);
+    let (scr_ranges, scr_infeasible_below) = stable_scr_ranges(&params)?;
     let line = params.with_zg(FIG2_ZG);
     let z_line = Complex64::new(line.line.rg, line.base.w0 * line.line.lg) / line.base.zbase;
     Ok(ModeEvidence {
@@ -565,14 +690,29 @@ pub fn gather() -> Result<Evidence, AnalysisError> {
     let literal = Params::from_scenario(&preset("paper-literal", Mode::HYB_PLL)?)?;
     let mut hyb_pll_rhp = Vec::new();
     let (pll_sweep, _) = paper_sweep_step(Mode::HYB_PLL);
-    for zg in grid(pll_sweep.0, pll_sweep.1, 8) {
+    for zg in std::iter::once(STRONG_GRID_ZG).chain(grid(pll_sweep.0, pll_sweep.1, 8)) {
         hyb_pll_rhp.push((zg, rightmost_at(&literal, zg)?));
     }
     let literal_gfm = Params::from_scenario(&preset("paper-literal", Mode::GFM)?)?;
     let (droop_sweep, _) = paper_sweep_step(Mode::GFM);
     let literal_gfm_crossing = critical(&literal_gfm, droop_sweep.0, 0.01, 400)?;
+    let mut hyb_pll_strong = Vec::new();
+    for (label, sc) in
+        [("literal gains", preset("paper-literal", Mode::HYB_PLL)?), ("demo gains without rv", demo_without_rv()?)]
+    {
+        let p = Params::from_scenario(&sc)?;
+        hyb_pll_strong.push(StrongGrid {
+            label: label.to_string(),
+            stable_at: rightmost_at(&p, STRONG_GRID_ZG)?.re < 0.0,
+            stronger: critical(&p, STRONG_GRID_ZG, STRONG_SCAN.0, SCAN)?,
+            weaker: critical(&p, STRONG_GRID_ZG, STRONG_SCAN.1, SCAN)?,
+        });
+    }
     let mut ev = Evidence {
         modes,
+        without: gather_without()?,
+        hyb_pll_strong,
+        line_labels_phase_peak: None,
         hyb_pll_rhp,
         variants: gather_variants()?,
         importing: gather_importing()?,
@@ -600,6 +740,10 @@ pub fn gather() -> Result<Evidence, AnalysisError> {
             (zg, rightmost_at(&demo, zg).is_ok())
         };
         ev.line_labels = Some([at(strong_h), at(weak_h)]);
+        // Read as a phase peak, 200 V is a line-line rms of 200 sqrt(3/2) V:
+        // the impedance base grows by 3/2 and every pu Zg shrinks by it.
+        let phase_peak = |lg: f64| demo.base.zg_from_lg(lg) / 1.5;
+        ev.line_labels_phase_peak = Some([phase_peak(strong_h), phase_peak(weak_h)]);
     }
     Ok(ev)
 }

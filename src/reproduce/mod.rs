@@ -14,12 +14,13 @@ pub mod verdict;
 
 use crate::analysis::error::AnalysisError;
 
-/// The generated document: the Markdown text and the figures it links.
+/// The generated document: the Markdown text and the files it links.
 pub struct Reproduction {
     /// `REPRODUCTION.md`.
     pub markdown: String,
-    /// `(path relative to the document, SVG text)`.
-    pub figures: Vec<(String, String)>,
+    /// `(path relative to the document, text)`: the SVG figures and the
+    /// appendix on HYB_PLL's cures ([`render::APPENDIX`]).
+    pub linked: Vec<(String, String)>,
 }
 
 /// Where the figures go, relative to the document.
@@ -28,7 +29,8 @@ pub const FIGURE_DIR: &str = "docs/figures";
 /// Builds the whole document.
 pub fn build() -> Result<Reproduction, AnalysisError> {
     let evidence = evidence::gather()?;
-    let figures = figures::all(&evidence)?;
-    let markdown = render::markdown(&evidence, &figures);
-    Ok(Reproduction { markdown, figures })
+    let mut linked = figures::all(&evidence)?;
+    let markdown = render::markdown(&evidence, &linked);
+    linked.push((render::APPENDIX.to_string(), render::cures_appendix(&evidence)));
+    Ok(Reproduction { markdown, linked })
 }

@@ -13,8 +13,14 @@ use serde_json::Value;
 use std::fmt::Write;
 
 /// Every verdict with what it means, for the key.
-const KEY: [(Verdict, &str); 12] = [
+const KEY: [(Verdict, &str); 14] = [
     (Verdict::Reproduced, "the tool finds it with a preset that was not tuned to it"),
+    (
+        Verdict::FollowsFromCalibrated,
+        "the tool finds it, but it follows from other claims (named) of which at least one was calibrated: the \
+         judge derives this from the claims' dependencies (a margin or SCR-range comparison from the two modes' \
+         sweep claims, an admittance ordering A > B from A > X and X > B)",
+    ),
     (
         Verdict::MatchedByCalibration,
         "the tool finds it, but the preset was chosen to produce it: agreement by construction, not a prediction",
@@ -25,14 +31,229 @@ const KEY: [(Verdict, &str); 12] = [
     ),
     (Verdict::FrequencyDiffers { calibrated: true }, "the same, for a behaviour the preset was tuned to produce"),
     (Verdict::HoldsInPart, "holds for part of the sweep, the band or the modes only (which part is given)"),
-    (Verdict::MetricDependent, "holds in one admittance metric (\\|Y+\\| or sigma_max) and not in the other"),
+    (
+        Verdict::MetricDependent,
+        "fails in \\|Y+\\| (the complex-vector dq admittance of the paper's Fig. 2) everywhere in the band, holds in \
+         the largest singular value sigma_max of Y_dq (a metric the paper does not use)",
+    ),
     (Verdict::NotReproduced, "the tool's numbers contradict it"),
     (Verdict::OutOfScope, "a hardware result the tool cannot test"),
     (Verdict::NotModelled, "the model has no part for it; what the tool reports instead is given"),
     (Verdict::PaperInconsistent, "the paper contradicts itself"),
     (Verdict::PaperOmits, "the paper does not give what the model needs"),
     (Verdict::NoEffect, "a difference of set-up that the tool shows to have no effect"),
+    (Verdict::PaperConsistent, "a statement of the paper about its own numbers that checks out against them"),
 ];
+
+/// Where the appendix goes, relative to the document.
+pub const APPENDIX: &str = "docs/reproduction-cures.md";
+
+/// HYB_PLL without `hpll.rv` and `hpll.kqp`, in one clause from the
+/// evidence: where it is stable and where not.
+fn hyb_pll_as_written(ev: &Evidence) -> String {
+    let sweep = table::PLL_SWEEP;
+    let in_sweep: Vec<&(f64, Complex64)> =
+        ev.hyb_pll_rhp.iter().filter(|(z, _)| *z >= sweep.0 - 1e-9 && *z <= sweep.1 + 1e-9).collect();
+    let all_unstable = in_sweep.iter().all(|(_, l)| l.re > 0.0);
+    let mut t = String::new();
+    let limits: Vec<String> = ev.hyb_pll_strong.iter().map(strong_text).collect();
+    t.push_str(&limits.join("; "));
+    let _ = write!(
+        t,
+        "; on the paper's sweep Zg {} -> {} pu, exporting, it is {} at the {} points checked (literal gains)",
+        sweep.0,
+        sweep.1,
+        if all_unstable { "unstable" } else { "not unstable" },
+        in_sweep.len()
+    );
+    t
+}
+
+/// HYB_PLL as written around [`super::evidence::STRONG_GRID_ZG`], in words.
+fn strong_text(g: &super::evidence::StrongGrid) -> String {
+    let (lo, hi) = super::evidence::STRONG_SCAN;
+    let edge = |c: &Option<crate::analysis::sweep::Critical>, end: f64| match c {
+        Some(c) => (c.zg, format!("{:.4}", c.zg)),
+        None => (end, format!("{end} (the end of the scan)")),
+    };
+    let (z0, t0) = edge(&g.stronger, lo);
+    let (z1, t1) = edge(&g.weaker, hi);
+    if g.stable_at {
+        format!(
+            "with the {} it is stable for Zg {t0} to {t1} pu (SCR {:.2} to {:.2}) and unstable beyond",
+            g.label,
+            1.0 / z1,
+            1.0 / z0
+        )
+    } else {
+        format!("with the {} it is unstable at Zg {} pu", g.label, super::evidence::STRONG_GRID_ZG)
+    }
+}
+
+/// The five-line bottom line, computed from the verdicts.
+fn bottom_line(s: &mut String, ev: &Evidence) {
+    let v = |id: &str, p: &str| judge(claim(id), p, ev);
+    let headline = ["fig5-gfl", "fig6-gfm", "fig7-gfl", "fig8-gfm"];
+    let appears = |p: &str| headline.iter().filter(|id| v(id, p).verdict.class() <= 1).count();
+    let lit_n = appears("paper-literal");
+    let matched = headline.iter().filter(|id| v(id, "paper-demo").verdict == Verdict::MatchedByCalibration).count();
+    let resting: Vec<String> = super::evidence::REMOVABLE_LAWS
+        .iter()
+        .filter_map(|law| {
+            let ids: Vec<String> = headline
+                .iter()
+                .filter(|id| {
+                    let o = v(id, "paper-demo");
+                    o.rests_on.iter().any(|(k, w)| *k == law.key && w.class() > o.verdict.class())
+                })
+                .map(|id| format!("{} {}", claim(id).mode, claim(id).figure))
+                .collect();
+            (!ids.is_empty()).then(|| format!("without `{}` {} fail", law.key, ids.join(", ")))
+        })
+        .collect();
+    let laws: Vec<String> = {
+        let mut l: Vec<String> = super::evidence::REMOVABLE_LAWS
+            .iter()
+            .filter(|law| Mode::PAPER.iter().any(|(_, m)| (law.present)(&preset("paper-demo", *m).expect("preset"))))
+            .map(|law| format!("`{}`", law.key))
+            .collect();
+        if let Some(x) = super::verdict::laws_not_in_paper(ev.get("paper-demo", "HYB_PLL")) {
+            l.extend(x.split(", ").filter_map(|x| x.split(" = ").next()).map(|k| format!("`{k}`")));
+        }
+        l
+    };
+    let gains = departures_all("paper-literal", "paper-demo").len().saturating_sub(laws.len());
+    let fig2: Vec<&Claim> = CLAIMS
+        .iter()
+        .filter(|c| matches!(c.kind, Kind::AdmittanceAbove { .. } | Kind::PositiveDamping { .. }))
+        .collect();
+    let fig2_hold = |p: &str| fig2.iter().filter(|c| applies(c, p) && v(c.id, p).verdict.supports()).count();
+    let fig2_n = |p: &str| fig2.iter().filter(|c| applies(c, p)).count();
+    let fig2_calibrated = |p: &str| {
+        fig2.iter()
+            .filter(|c| applies(c, p) && v(c.id, p).verdict.supports() && v(c.id, p).verdict != Verdict::Reproduced)
+            .count()
+    };
+    let exp = v("experiments", "paper-demo");
+    let _ = writeln!(
+        s,
+        "**Bottom line.**\n\n\
+         1. With the paper's tables read literally (paper-literal), {lit_n} of the four headline instabilities \
+         (GFL and GFM losing stability along the sweeps, Figs. 5 and 6, and after the steps, Figs. 7 and 8) appear.\n\
+         2. With {gains} retuned values and {} laws the paper does not have ({}), paper-demo matches {matched} of the \
+         4 by calibration, not prediction; {}.\n\
+         3. The hybrids' stability over their sweeps: HYB_DROOP's is {} with the literal gains and {} with \
+         paper-demo's. HYB_PLL as written is a strong-grid scheme ({}); it is stable on the paper's sweep only with \
+         `hpll.rv` (paper-demo: {}) or `hpll.kqp` ({}: {}).\n\
+         4. Fig. 2 (port admittance, judged in \\|Y+\\|): of its relations, {} of {} hold with paper-literal, {} of {} \
+         with paper-demo, {} of {} of HYB_PLL's with {} ({} of them by calibration or following from it).\n\
+         5. The experiments (Sec. IV): {}; the tool is an averaged model of the simulated system, not the platform.\n",
+        laws.len(),
+        laws.join(", "),
+        if resting.is_empty() { "none rests on the added laws".to_string() } else { resting.join("; ") },
+        v("fig6-hyb-droop", "paper-literal").verdict,
+        v("fig6-hyb-droop", "paper-demo").verdict,
+        hyb_pll_as_written(ev),
+        v("fig5-hyb-pll", "paper-demo").verdict,
+        table::CANDIDATE,
+        v("fig5-hyb-pll", table::CANDIDATE).verdict,
+        fig2_hold("paper-literal"),
+        fig2_n("paper-literal"),
+        fig2_hold("paper-demo"),
+        fig2_n("paper-demo"),
+        fig2_hold(table::CANDIDATE),
+        fig2_n(table::CANDIDATE),
+        table::CANDIDATE,
+        fig2_calibrated(table::CANDIDATE),
+        exp.verdict,
+    );
+}
+
+/// The sampling frequency assumed to read the delay, kHz (the paper gives
+/// none).
+const ASSUMED_FS_KHZ: f64 = 10.0;
+
+/// Table II's two line inductances (H), from the claim table.
+fn line_labels_h() -> Option<(f64, f64)> {
+    CLAIMS.iter().find_map(|c| match c.kind {
+        Kind::LineLabels { strong_h, weak_h } => Some((strong_h, weak_h)),
+        _ => None,
+    })
+}
+
+/// What the model leaves out (fixed: a property of the model, not a result).
+fn cannot_model(s: &mut String) {
+    let rating = CLAIMS
+        .iter()
+        .find_map(|c| match c.kind {
+            Kind::Experiment { rating_w, .. } => Some(format!("{:.1} kW ", rating_w / 1000.0)),
+            _ => None,
+        })
+        .unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "**What the tool cannot model.** It is an averaged model of the paper's single inverter on an infinite \
+         bus: no PWM or switching ripple, no sensors or their filters (the computation and PWM delay is one \
+         rational approximation), no current limiter, an ideal DC link (no DC-link voltage dynamics), and no \
+         model of the {rating}hardware platform, so the experiments cannot be tested.\n"
+    );
+}
+
+/// A scenario value by its JSON path, as the document prints it.
+fn json_at(sc: &Scenario, path: &str) -> String {
+    let v = serde_json::from_str::<Value>(&sc.to_json()).expect("scenario JSON");
+    let found = path.split('.').try_fold(&v, |v, k| v.get(k));
+    match found {
+        Some(Value::String(x)) => x.clone(),
+        Some(x) => x.to_string(),
+        None => "-".into(),
+    }
+}
+
+/// What the paper leaves open, and what the tool chose: read from the
+/// paper-literal scenarios, so the list cannot drift from the code.
+fn left_open(s: &mut String, ev: &Evidence) {
+    let lit = &ev.get("paper-literal", "GFL").scenario;
+    let (q, p) = match lit.op {
+        crate::model::scenario::OpSpec::PQ { p, q } => (format!("Q = {q} pu"), p),
+        crate::model::scenario::OpSpec::PV { p, v } => (format!("|V_pcc| = {v} pu"), p),
+    };
+    let labels = ev.line_labels.zip(ev.line_labels_phase_peak);
+    let _ = writeln!(
+        s,
+        "**What the paper leaves open, and what the tool chose** (paper-literal reads the tables literally, but \
+         needs these choices too; they are the tool's, not the paper's):\n\n\
+         - operating point: P = {p} pu, {q} (the paper states neither);\n\
+         - delay: `delay.type` = {}, `delay.Td` = {} s (the paper gives no delay and no switching frequency; this is \
+         {:.1} sampling periods at an assumed {ASSUMED_FS_KHZ} kHz);\n\
+         - grid voltage: {} V read as `base.Vg_kind` = {} on S = {} W; the pu Zg of every inductance depends on this \
+         unstated base{};\n\
+         - dq transform: `ctrl.dq` = {}; gain units: `ctrl.loop_units` = {}, `ctrl.pll_units` = {}, \
+         `ctrl.droop_units` = {} (the tables give no units);\n\
+         - P and Q measured at `ctrl.p_meas` = {};\n\
+         - the frame of the quoted frequencies: read as dq-frame damped frequencies (below).\n",
+        json_at(lit, "delay.type"),
+        json_at(lit, "delay.Td"),
+        lit.delay.td * ASSUMED_FS_KHZ * 1e3,
+        lit.base.vg,
+        json_at(lit, "base.Vg_kind"),
+        lit.base.sbase,
+        labels
+            .zip(line_labels_h())
+            .map(|(([(zs, _), (zw, _)], [ps, pw]), (hs, hw))| format!(
+                " (Table II's {:.0} mH and {:.0} mH are Zg {zs:.3} and {zw:.3} pu on this base, {ps:.3} and {pw:.3} pu if \
+                 the voltage were a phase peak)",
+                hs * 1e3,
+                hw * 1e3
+            ))
+            .unwrap_or_default(),
+        json_at(lit, "ctrl.dq"),
+        json_at(lit, "ctrl.loop_units"),
+        json_at(lit, "ctrl.pll_units"),
+        json_at(lit, "ctrl.droop_units"),
+        json_at(lit, "ctrl.p_meas"),
+    );
+}
 
 fn esc(s: &str) -> String {
     s.replace('|', "\\|")
@@ -213,15 +434,21 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let cand = table::CANDIDATE;
     let (pll, droop) = (table::PLL_STEP, table::DROOP_STEP);
 
+    let _ = writeln!(s, "# Reproducing the paper\n");
+    bottom_line(&mut s, ev);
     let _ = writeln!(
         s,
-        "# Reproducing the paper\n\n\
-         Generated by `hvc reproduce` from the model in this repository; `hvc reproduce --check` (run by the test \
-         command) fails if this file or its figures no longer match the code. Every number below is computed when \
-         the command runs; the paper's own numbers come from one table of claims in `src/reproduce/table.rs` \
-         (figure, mode, sweep or step, the paper's value, tolerance, kind of check), which drives both the \
-         computations and this text.\n\n\
-         Frequencies of eigenvalues are dq-frame damped frequencies `|Im lambda|/2pi` (dq 0 Hz is the {} Hz \
+        "Generated by `hvc reproduce` from the model in this repository; `hvc reproduce --check` (run by the test \
+         command) fails if this file, its appendix [{APPENDIX}]({APPENDIX}) or its figures no longer match the \
+         code. Every number below is computed when the command runs; the paper's own numbers come from one table \
+         of claims in `src/reproduce/table.rs` (figure, mode, sweep or step, the paper's value, tolerance, kind of \
+         check), which drives both the computations and this text.\n"
+    );
+    cannot_model(&mut s);
+    left_open(&mut s, ev);
+    let _ = writeln!(
+        s,
+        "Frequencies of eigenvalues are dq-frame damped frequencies `|Im lambda|/2pi` (dq 0 Hz is the {} Hz \
          fundamental). The PLL modes run the paper's step Zg {} -> {} pu, the droop modes {} -> {} pu, at \
          t = {} s of a {} s run. Frequencies are compared with a tolerance of {:.0} %.\n",
         demo("GFL").scenario.base.f0,
@@ -277,10 +504,13 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     }
     let _ = writeln!(
         s,
-        "\nA HYB_PLL verdict that rests on `hpll.rv` or `hpll.kqp` says so: without one of them HYB_PLL has no \
-         stable exporting operating point (section 6).\n\n\
+        "\nA HYB_PLL verdict under a preset with `hpll.rv` or `hpll.kqp` names them: {} (section 6). A verdict \
+         that rests on `vff` or `nq` names it too, and so does one they hold back: the judge takes the law out of \
+         the preset, judges the claim again, and names the law where the verdict changes, with the verdict \
+         without it. \"Follows from calibrated claims\" is derived the same way, from the claims' dependencies.\n\n\
          Every claim, one line each (details in the sections below):\n\n\
-         | claim | where | paper-literal | paper-demo | {cand} |\n|---|---|---|---|---|"
+         | claim | where | paper-literal | paper-demo | {cand} |\n|---|---|---|---|---|",
+        hyb_pll_as_written(ev)
     );
     for c in CLAIMS {
         let cells: Vec<String> = outcomes(c, ev)
@@ -320,14 +550,20 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     let _ = writeln!(s, "![Rightmost real part along the sweeps]({})\n", fig("margin.svg"));
     let _ = writeln!(
         s,
-        "Stable SCR intervals (SCR scanned from 50 down to 0.5, 301 points):\n\n| mode | paper-literal | paper-demo | {cand} |\n|---|---|---|---|"
+        "Stable SCR intervals (SCR scanned from {} down to {}, {} log-spaced points; an edge where stability is \
+         lost is bisected to the sweep's tolerance and printed to 2 decimals; an edge at the feasibility limit is \
+         the last scan point, within {:.1} % of the true limit):\n\n| mode | paper-literal | paper-demo | {cand} |\n|---|---|---|---|",
+        super::evidence::SCR_SCAN.0,
+        super::evidence::SCR_SCAN.1,
+        super::evidence::SCR_POINTS,
+        100.0 * ((super::evidence::SCR_SCAN.0 / super::evidence::SCR_SCAN.1).ln() / (super::evidence::SCR_POINTS - 1) as f64).exp_m1()
     );
     for (name, _) in Mode::PAPER {
         let note = |m: &ModeEvidence| {
             let r = if m.scr_ranges.is_empty() {
                 "none".to_string()
             } else {
-                m.scr_ranges.iter().map(|(lo, hi)| format!("{lo:.2} to {hi:.2}")).collect::<Vec<_>>().join(", ")
+                m.scr_ranges.iter().map(|r| format!("{:.2} to {:.2}", r.lo, r.hi)).collect::<Vec<_>>().join(", ")
             };
             match m.scr_infeasible_below {
                 Some(scr) => format!("{r} (no operating point below SCR {scr:.2})"),
@@ -410,19 +646,154 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     claims_table(&mut s, &["axes-hyb-droop", "axes-hyb-pll"], ev);
 
     // 6. HYB_PLL as written.
-    let _ = writeln!(s, "## 6. Why HYB_PLL as written is unstable whenever it exports power, and what cures it\n");
+    let _ = writeln!(
+        s,
+        "## 6. HYB_PLL as written: stable on strong grids, unstable on the paper's weak-grid sweep when exporting\n"
+    );
     let _ = writeln!(
         s,
         "HYB_PLL fixes the d-axis voltage and the q-axis current, and its PLL aligns the frame with the PCC \
          voltage. No loop acts on active power, so only the q current and the d voltage, through the line, fix \
-         the operating angle. MODEL.md argues quasi-statically that the exporting equilibrium then has a real \
-         right-half-plane eigenvalue whatever the gains. The tool's eigenvalues check it rather than assume it.\n\n\
-         Rightmost eigenvalue of HYB_PLL with the literal gains across the paper's sweep:\n\n\
-         | Zg (pu) | rightmost eigenvalue (1/s) |\n|---|---|"
+         the operating angle. MODEL.md section 11 argues quasi-statically that the exporting equilibrium then has a \
+         real right-half-plane eigenvalue whatever the gains. The tool's eigenvalues refute the \"whatever the \
+         gains\": {}. Its conclusion holds on the paper's sweep, not on stronger grids: HYB_PLL as written is a \
+         strong-grid scheme, not the weak-grid one the paper presents.\n\n\
+         Rightmost eigenvalue of HYB_PLL with the literal gains, at Zg {} pu and across the paper's sweep:\n\n\
+         | Zg (pu) | rightmost eigenvalue (1/s) |\n|---|---|",
+        hyb_pll_as_written(ev),
+        super::evidence::STRONG_GRID_ZG
     );
     for (zg, l) in &ev.hyb_pll_rhp {
         let _ = writeln!(s, "| {zg:.1} | {} |", eig_text(*l, 2));
     }
+    let cures: Vec<&str> = ev.variants.iter().filter(|v| v.is_cure()).map(|v| v.label.as_str()).collect();
+    let _ = writeln!(
+        s,
+        "\nWhat makes it stable over the whole sweep and the step (the variants, the smallest `hpll.rv`, importing \
+         instead of exporting: [{APPENDIX}]({APPENDIX})): {}. Each adds `hpll.rv` or `hpll.kqp`, laws the paper \
+         does not have.\n",
+        if cures.is_empty() { "nothing tried".into() } else { cures.join("; ") }
+    );
+
+    // 7. Candidate.
+    let c = ev.get(cand, "HYB_PLL");
+    let g = demo("GFM");
+    let _ = writeln!(s, "## 7. The {cand} setting: HYB_PLL stable and above GFM in Fig. 2\n");
+    let (cb0, cb1) = table::CANDIDATE_BAND;
+    let in_band = |m: &ModeEvidence| -> Vec<(f64, f64, f64)> {
+        m.band
+            .iter()
+            .filter(|p| p.f_hz >= cb0 * 0.999 && p.f_hz <= cb1 * 1.001)
+            .map(|p| (p.f_hz, y_plus_abs(p), p.y_plus.re))
+            .collect()
+    };
+    let (cy, gy) = (in_band(c), in_band(g));
+    let span = |v: &[(f64, f64, f64)], k: usize| {
+        v.iter()
+            .map(|x| if k == 1 { x.1 } else { x.2 })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+    };
+    let step_f = super::evidence::dominant(&c.report).map(|d| d.freq_hz);
+    let paper_f = claim("fig7-hyb-pll").freq_hz().unwrap_or(f64::NAN);
+    let _ = writeln!(
+        s,
+        "With {cand}, HYB_PLL is {} over Zg {} -> {} pu. At Zg {} pu, over {cb0}-{cb1} Hz, its `|Y+|` is {:.2}-{:.2} pu \
+         against GFM's {:.2}-{:.2} pu (paper-demo), with Re Y+ between {:.3} and {:.3} pu. Its limits: the ordering \
+         `|Y+|` above GFM's {} (searched from {b0} to 100 Hz); the step oscillation is {} against the \
+         paper's {paper_f} Hz, so that frequency is still not matched; and it rests on `hpll.rv` and `hpll.kqp`, \
+         laws the paper does not have. Being tuned to these two claims, its agreement with them is matched by \
+         calibration.\n",
+        crit_text(c),
+        table::PLL_SWEEP.0,
+        table::PLL_SWEEP.1,
+        table::FIG2_ZG,
+        span(&cy, 1).0,
+        span(&cy, 1).1,
+        span(&gy, 1).0,
+        span(&gy, 1).1,
+        span(&cy, 2).0,
+        span(&cy, 2).1,
+        ev.candidate_order_fails
+            .map(|(a, b)| format!("first fails between {a:.2} and {b:.2} Hz"))
+            .unwrap_or_else(|| "holds throughout".into()),
+        step_f.map(|f| format!("{f:.2} Hz")).unwrap_or_else(|| "not found".into()),
+    );
+    let _ = writeln!(
+        s,
+        "Its robustness (each of its five HYB_PLL parameters moved by -{p:.0} % and +{p:.0} %) is in [{APPENDIX}]({APPENDIX}).\n",
+        p = 100.0 * super::evidence::ROBUSTNESS
+    );
+
+    // 8. Literal table.
+    let l = lit("GFL");
+    let cl = &l.scenario.ctrl;
+    let _ = writeln!(s, "## 8. Why the literal table does not show the claimed instabilities\n");
+    let _ = writeln!(
+        s,
+        "- The current PI `kpi = {}`, `kii = {}` has its zero at kii/kpi = {:.2} rad/s: over every frequency of \
+         interest the current loop acts as a proportional loop only, unlike paper-demo's (kii = {} V/(A s), \
+         zero at {:.0} rad/s).\n\
+         - The P-w droop `mp = {:.4e}` rad/s per W is {:.3} % of w0 per pu of power, a very stiff droop: GFM stays \
+         stable down to Zg = {} ({}).\n\
+         - With the literal gains GFL loses stability only at {}, not with the oscillation of the paper; with the \
+         paper-demo gains it crosses at {}.\n",
+        cl.kpi,
+        cl.kii,
+        cl.kii / cl.kpi,
+        demo("GFL").scenario.ctrl.kii,
+        demo("GFL").scenario.ctrl.kii / demo("GFL").scenario.ctrl.kpi,
+        cl.mp,
+        100.0 * cl.mp * l.scenario.base.sbase / (std::f64::consts::TAU * l.scenario.base.f0),
+        table::DROOP_SWEEP.1,
+        ev.literal_gfm_crossing
+            .as_ref()
+            .map(|c| {
+                let states: Vec<&str> = c.states.iter().take(4).map(|(n, _)| n.as_str()).collect();
+                format!("it first crosses at Zg = {:.4} pu, {:.0} Hz, a mode of {}", c.zg, c.freq_hz, states.join(", "))
+            })
+            .unwrap_or_else(|| "no crossing above Zg 0.01 pu".into()),
+        l.critical
+            .as_ref()
+            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz", c.zg, c.freq_hz))
+            .unwrap_or_else(|| "no Zg of the sweep".into()),
+        demo("GFL")
+            .critical
+            .as_ref()
+            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz, by calibration", c.zg, c.freq_hz))
+            .unwrap_or_else(|| "no Zg of the sweep".into()),
+    );
+
+    // 9. The rest.
+    let _ = writeln!(s, "## 9. What the tool cannot test, and the paper's own slips\n");
+    claims_table(
+        &mut s,
+        &["experiments", "overcurrent", "fig7-caption", "fig8-caption", "line-labels", "voltage-pi", "step-time"],
+        ev,
+    );
+    let _ = writeln!(
+        s,
+        "The experiments are out of scope because the tool models the paper's averaged system (ideal DC link, no \
+         switching, no sensors, no limiter), not the platform; since the paper reports the same frequencies for \
+         its experiments as for its simulations, the simulation rows above carry the comparison.\n"
+    );
+    s
+}
+
+/// The appendix `docs/reproduction-cures.md`: what cures HYB_PLL as written
+/// and the robustness of the tool-made candidate preset.
+pub fn cures_appendix(ev: &Evidence) -> String {
+    let mut s = String::new();
+    let pll = table::PLL_STEP;
+    let lit = |n: &str| ev.get("paper-literal", n);
+    let cand = table::CANDIDATE;
+    let (cb0, cb1) = table::CANDIDATE_BAND;
+    let _ = writeln!(
+        s,
+        "# Appendix to REPRODUCTION.md: cures for HYB_PLL, and the robustness of {cand}\n\n\
+         Generated by `hvc reproduce` with [REPRODUCTION.md](../REPRODUCTION.md) (section 6 there says why \
+         HYB_PLL as written needs a cure on the paper's sweep). Every variant below adds a law the paper does not \
+         have or moves a tool-made preset: none of it is the paper's.\n\n## Cures"
+    );
     let _ = writeln!(
         s,
         "\nA variant counts as a cure only if it is stable at every point of the sweep Zg {} -> {} pu and its \
@@ -489,49 +860,7 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         if holds.is_empty() { "none".into() } else { holds.join("; ") }
     );
 
-    // 7. Candidate.
-    let c = ev.get(cand, "HYB_PLL");
-    let g = demo("GFM");
-    let _ = writeln!(s, "## 7. The {cand} setting: HYB_PLL stable and above GFM in Fig. 2\n");
-    let (cb0, cb1) = table::CANDIDATE_BAND;
-    let in_band = |m: &ModeEvidence| -> Vec<(f64, f64, f64)> {
-        m.band
-            .iter()
-            .filter(|p| p.f_hz >= cb0 * 0.999 && p.f_hz <= cb1 * 1.001)
-            .map(|p| (p.f_hz, y_plus_abs(p), p.y_plus.re))
-            .collect()
-    };
-    let (cy, gy) = (in_band(c), in_band(g));
-    let span = |v: &[(f64, f64, f64)], k: usize| {
-        v.iter()
-            .map(|x| if k == 1 { x.1 } else { x.2 })
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
-    };
-    let step_f = super::evidence::dominant(&c.report).map(|d| d.freq_hz);
-    let paper_f = claim("fig7-hyb-pll").freq_hz().unwrap_or(f64::NAN);
-    let _ = writeln!(
-        s,
-        "With {cand}, HYB_PLL is {} over Zg {} -> {} pu. At Zg {} pu, over {cb0}-{cb1} Hz, its `|Y+|` is {:.2}-{:.2} pu \
-         against GFM's {:.2}-{:.2} pu (paper-demo), with Re Y+ between {:.3} and {:.3} pu. Its limits: the ordering \
-         `|Y+|` above GFM's {} (searched from {b0} to 100 Hz); the step oscillation is {} against the \
-         paper's {paper_f} Hz, so that frequency is still not matched; and it rests on `hpll.rv` and `hpll.kqp`, \
-         laws the paper does not have. Being tuned to these two claims, its agreement with them is matched by \
-         calibration.\n",
-        crit_text(c),
-        table::PLL_SWEEP.0,
-        table::PLL_SWEEP.1,
-        table::FIG2_ZG,
-        span(&cy, 1).0,
-        span(&cy, 1).1,
-        span(&gy, 1).0,
-        span(&gy, 1).1,
-        span(&cy, 2).0,
-        span(&cy, 2).1,
-        ev.candidate_order_fails
-            .map(|(a, b)| format!("first fails between {a:.2} and {b:.2} Hz"))
-            .unwrap_or_else(|| "holds throughout".into()),
-        step_f.map(|f| format!("{f:.2} Hz")).unwrap_or_else(|| "not found".into()),
-    );
+    let _ = writeln!(s, "## Robustness of {cand}\n");
     let _ = writeln!(
         s,
         "Robustness: each of its five HYB_PLL parameters moved by -20 % and +20 %, the rest kept. Columns as in \
@@ -589,57 +918,5 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         }
     );
 
-    // 8. Literal table.
-    let l = lit("GFL");
-    let cl = &l.scenario.ctrl;
-    let _ = writeln!(s, "## 8. Why the literal table does not show the claimed instabilities\n");
-    let _ = writeln!(
-        s,
-        "- The current PI `kpi = {}`, `kii = {}` has its zero at kii/kpi = {:.2} rad/s: over every frequency of \
-         interest the current loop acts as a proportional loop only, unlike paper-demo's (kii = {} V/(A s), \
-         zero at {:.0} rad/s).\n\
-         - The P-w droop `mp = {:.4e}` rad/s per W is {:.3} % of w0 per pu of power, a very stiff droop: GFM stays \
-         stable down to Zg = {} ({}).\n\
-         - With the literal gains GFL loses stability only at {}, not with the oscillation of the paper; with the \
-         paper-demo gains it crosses at {}.\n",
-        cl.kpi,
-        cl.kii,
-        cl.kii / cl.kpi,
-        demo("GFL").scenario.ctrl.kii,
-        demo("GFL").scenario.ctrl.kii / demo("GFL").scenario.ctrl.kpi,
-        cl.mp,
-        100.0 * cl.mp * l.scenario.base.sbase / (std::f64::consts::TAU * l.scenario.base.f0),
-        table::DROOP_SWEEP.1,
-        ev.literal_gfm_crossing
-            .as_ref()
-            .map(|c| {
-                let states: Vec<&str> = c.states.iter().take(4).map(|(n, _)| n.as_str()).collect();
-                format!("it first crosses at Zg = {:.4} pu, {:.0} Hz, a mode of {}", c.zg, c.freq_hz, states.join(", "))
-            })
-            .unwrap_or_else(|| "no crossing above Zg 0.01 pu".into()),
-        l.critical
-            .as_ref()
-            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz", c.zg, c.freq_hz))
-            .unwrap_or_else(|| "no Zg of the sweep".into()),
-        demo("GFL")
-            .critical
-            .as_ref()
-            .map(|c| format!("Zg = {:.4} pu, {:.2} Hz, by calibration", c.zg, c.freq_hz))
-            .unwrap_or_else(|| "no Zg of the sweep".into()),
-    );
-
-    // 9. The rest.
-    let _ = writeln!(s, "## 9. What the tool cannot test, and the paper's own slips\n");
-    claims_table(
-        &mut s,
-        &["experiments", "overcurrent", "fig7-caption", "fig8-caption", "line-labels", "voltage-pi", "step-time"],
-        ev,
-    );
-    let _ = writeln!(
-        s,
-        "The experiments are out of scope because the tool models the paper's averaged system (ideal DC link, no \
-         switching, no sensors, no limiter), not the platform; since the paper reports the same frequencies for \
-         its experiments as for its simulations, the simulation rows above carry the comparison.\n"
-    );
     s
 }

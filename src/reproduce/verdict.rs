@@ -1,7 +1,7 @@
 //! Verdicts: each claim of [`super::table`] judged against the evidence of
 //! one preset. The wording of every verdict is fixed here, once.
 
-use super::evidence::{dominant, BandPoint, Evidence, ModeEvidence};
+use super::evidence::{dominant, find, BandPoint, Evidence, ModeEvidence};
 use super::table::{claim, Claim, Kind};
 use crate::model::Mode;
 use std::fmt;
@@ -21,8 +21,12 @@ pub enum Verdict {
     },
     /// Holds over part of the sweep or band only.
     HoldsInPart,
-    /// Holds in one admittance metric and not in the other.
+    /// Not in `|Y+|`, the metric of the paper's Fig. 2 (complex-vector dq
+    /// frame), but in sigma_max of Y_dq over the whole band.
     MetricDependent,
+    /// Found, but it follows from other claims (its dependencies), at least
+    /// one of which the preset was tuned to: no independent prediction.
+    FollowsFromCalibrated,
     NotReproduced,
     /// The tool cannot test it (hardware).
     OutOfScope,
@@ -47,7 +51,8 @@ impl fmt::Display for Verdict {
             Verdict::FrequencyDiffers { calibrated: false } => "behaviour reproduced, frequency not",
             Verdict::FrequencyDiffers { calibrated: true } => "behaviour matched by calibration, frequency not",
             Verdict::HoldsInPart => "holds in part",
-            Verdict::MetricDependent => "depends on the metric",
+            Verdict::MetricDependent => "not reproduced in Y+ (the paper's metric); holds in sigma_max",
+            Verdict::FollowsFromCalibrated => "follows from calibrated claims",
             Verdict::NotReproduced => "not reproduced",
             Verdict::OutOfScope => "out of scope",
             Verdict::NotModelled => "not modelled",
@@ -63,7 +68,22 @@ impl fmt::Display for Verdict {
 impl Verdict {
     /// Whether the claim is supported (fully) by the tool's numbers.
     pub fn supports(&self) -> bool {
-        matches!(self, Verdict::Reproduced | Verdict::MatchedByCalibration)
+        matches!(self, Verdict::Reproduced | Verdict::MatchedByCalibration | Verdict::FollowsFromCalibrated)
+    }
+
+    /// The class a verdict falls in when a law is taken out: a verdict
+    /// "rests on" the law when its class changes. Supported (0), the
+    /// behaviour without the frequency (1), in part or in another metric
+    /// (2), contradicted (3); verdicts about the paper itself are their own
+    /// class (4).
+    pub fn class(&self) -> u8 {
+        match self {
+            v if v.supports() => 0,
+            Verdict::FrequencyDiffers { .. } => 1,
+            Verdict::HoldsInPart | Verdict::MetricDependent => 2,
+            Verdict::NotReproduced => 3,
+            _ => 4,
+        }
     }
 }
 
@@ -74,18 +94,32 @@ pub struct Outcome {
     /// Laws in the preset that the paper does not have, if the result
     /// depends on the mode carrying them (HYB_PLL's `rv`, `kqp`).
     pub needs_law: Option<String>,
+    /// For [`Verdict::FollowsFromCalibrated`]: the ids of the claims it
+    /// follows from.
+    pub follows_from: Vec<&'static str>,
+    /// Laws of [`super::evidence::REMOVABLE_LAWS`] whose removal changes the
+    /// verdict's class, with the verdict without the law.
+    pub rests_on: Vec<(&'static str, Verdict)>,
+    /// A qualification the verdict itself carries (e.g. that another mode
+    /// than the paper's decides it), short and long.
+    pub caveat: Option<(String, String)>,
     /// The tool's numbers, as a sentence fragment.
     pub measured: String,
 }
 
 impl Outcome {
     fn new(verdict: Verdict, measured: String) -> Outcome {
-        Outcome { verdict, needs_law: None, measured }
+        Outcome { verdict, needs_law: None, follows_from: Vec::new(), rests_on: Vec::new(), caveat: None, measured }
+    }
+
+    /// Whether the verdict rests on the law `key` (by removal).
+    pub fn rests_on_law(&self, key: &str) -> bool {
+        self.rests_on.iter().any(|(k, _)| *k == key)
     }
 
     /// The verdict as the document prints it.
     pub fn label(&self) -> String {
-        self.label_with(self.needs_law.clone())
+        self.label_with(self.needs_law.clone(), false)
     }
 
     /// The verdict with only the names of the laws, for the summary.
@@ -93,17 +127,37 @@ impl Outcome {
         let names = self.needs_law.as_ref().map(|l| {
             l.split(", ").filter_map(|x| x.split(" = ").next()).map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
         });
-        self.label_with(names)
+        self.label_with(names, true)
     }
 
-    fn label_with(&self, law: Option<String>) -> String {
-        match &law {
-            Some(l) if self.verdict.supports() || matches!(self.verdict, Verdict::FrequencyDiffers { .. }) => {
-                format!("{}; needs a law the paper does not have ({l})", self.verdict)
-            }
-            Some(l) => format!("{}, even with a law the paper does not have ({l})", self.verdict),
-            None => self.verdict.to_string(),
+    fn label_with(&self, law: Option<String>, short: bool) -> String {
+        let mut head = self.verdict.to_string();
+        if !short && !self.follows_from.is_empty() {
+            head = format!("{head} ({})", self.follows_from.join(", "));
         }
+        if let Some((s, l)) = &self.caveat {
+            head = format!("{head}; {}", if short { s } else { l });
+        }
+        let mut t = match &law {
+            Some(l) if self.verdict.supports() || matches!(self.verdict, Verdict::FrequencyDiffers { .. }) => {
+                format!("{head}; needs a law the paper does not have ({l})")
+            }
+            Some(l) => format!("{head}, even with a law the paper does not have ({l})"),
+            None => head,
+        };
+        for (key, without) in &self.rests_on {
+            // A higher class is a weaker verdict: the law carries the
+            // verdict if taking it out weakens it, and holds it back if
+            // taking it out strengthens it.
+            let carries = without.class() > self.verdict.class();
+            let what = if carries { "rests on" } else { "held back by" };
+            if short {
+                t.push_str(&format!("; {what} `{key}`"));
+            } else {
+                t.push_str(&format!("; {what} `{key}` (without it: {without})"));
+            }
+        }
+        t
     }
 }
 
@@ -209,7 +263,13 @@ pub fn crit_text(m: &ModeEvidence) -> String {
 /// The step in words.
 pub fn run_text(m: &ModeEvidence) -> String {
     let dom = dominant(&m.report).filter(|d| m.step.settles || d.grows).map(|d| {
-        format!("{} at {:.2} Hz (sigma {:+.2} 1/s)", if d.grows { "grows" } else { "decays" }, d.freq_hz, d.sigma)
+        format!(
+            "{} at {:.2} Hz (sigma {:+.2} 1/s, {} of the fitted energy)",
+            if d.grows { "grows" } else { "decays" },
+            d.freq_hz,
+            d.sigma,
+            share_text(d.energy_share)
+        )
     });
     let linear = m.report.linear.as_ref().map(|l| {
         if l.stable {
@@ -242,7 +302,46 @@ pub fn run_text(m: &ModeEvidence) -> String {
         (None, Some(x)) => x,
         (None, None) => "no oscillation found".to_string(),
     };
-    format!("{body}{fft}{rest}")
+    let before = m
+        .at_step_from
+        .filter(|l| l.re >= 0.0)
+        .map(|l| {
+            format!(
+                "the equilibrium before the step is unstable (rightmost {:+.2} 1/s), so the run drifts off it and the step acts on a state already moving; ",
+                l.re
+            )
+        })
+        .unwrap_or_default();
+    format!("{before}{body}{fft}{rest}")
+}
+
+/// An energy share (0..1) as a percentage with the digits it needs.
+pub fn share_text(share: f64) -> String {
+    if share >= 0.1 {
+        format!("{:.0} %", 100.0 * share)
+    } else {
+        format!("{:.2} %", 100.0 * share)
+    }
+}
+
+/// The paper's claims about one mode.
+fn claims_of_mode(mode: &str) -> impl Iterator<Item = &'static Claim> + '_ {
+    super::table::CLAIMS.iter().filter(move |d| d.mode == mode)
+}
+
+/// The bisected edges of a mode's stable SCR ranges, as a clause.
+pub fn edges_text(e: &ModeEvidence) -> String {
+    let parts: Vec<String> = e
+        .scr_ranges
+        .iter()
+        .flat_map(|r| [(r.lo, r.lo_hz), (r.hi, r.hi_hz)])
+        .filter_map(|(scr, f)| f.map(|f| format!("SCR {scr:.2} ({f:.1} Hz)")))
+        .collect();
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!("; {}'s range ends where a mode crosses at {}", e.name, parts.join(" and "))
+    }
 }
 
 /// Per-frequency comparison of two bands by a metric.
@@ -283,19 +382,106 @@ pub fn relation_verdict(a: &[BandPoint], b: &[BandPoint], factor: f64) -> (Verdi
     let sg = compare(a, b, sigma, factor);
     let all = |v: &[(f64, bool)]| v.iter().all(|x| x.1);
     let none = |v: &[(f64, bool)]| v.iter().all(|x| !x.1);
-    let verdict = match (all(&yp), all(&sg)) {
-        (true, true) => Verdict::Reproduced,
-        (true, false) | (false, true) => Verdict::MetricDependent,
-        _ if none(&yp) && none(&sg) => Verdict::NotReproduced,
-        _ if none(&yp) || none(&sg) => Verdict::MetricDependent,
-        _ => Verdict::HoldsInPart,
+    // Judged in |Y+|, the paper's metric; sigma_max only qualifies a
+    // relation that fails in |Y+| everywhere.
+    let verdict = if all(&yp) {
+        Verdict::Reproduced
+    } else if !none(&yp) {
+        Verdict::HoldsInPart
+    } else if all(&sg) {
+        Verdict::MetricDependent
+    } else {
+        Verdict::NotReproduced
     };
     (verdict, intervals(&yp), intervals(&sg))
 }
 
-/// Judges claim `c` on the evidence of `preset`.
+/// The claims a claim follows from, derived from the kinds of the table's
+/// rows: a margin or SCR-range comparison of mode A with mode B follows from
+/// A's stability over its sweep and B's loss of stability on it; an
+/// admittance ordering A > B follows from A > X and X > B for a third mode X.
+pub fn dependencies(c: &Claim, claims: &'static [Claim]) -> Vec<&'static Claim> {
+    let of = |mode: &str, pick: fn(&Kind) -> bool| claims.iter().find(|d| d.mode == mode && pick(&d.kind));
+    match c.kind {
+        Kind::MarginLarger { other, .. } | Kind::WiderScrRange { other } => {
+            match (
+                of(c.mode, |k| matches!(k, Kind::StableThroughout { .. })),
+                of(other, |k| matches!(k, Kind::LosesStability { .. })),
+            ) {
+                (Some(a), Some(b)) => vec![a, b],
+                _ => Vec::new(),
+            }
+        }
+        Kind::AdmittanceAbove { other, .. } => claims
+            .iter()
+            .filter_map(|first| match first.kind {
+                Kind::AdmittanceAbove { other: x, .. } if first.mode == c.mode && x != other => claims
+                    .iter()
+                    .find(|second| {
+                        second.mode == x && matches!(second.kind, Kind::AdmittanceAbove { other: o, .. } if o == other)
+                    })
+                    .map(|second| vec![first, second]),
+                _ => None,
+            })
+            .next()
+            .unwrap_or_default(),
+        _ => Vec::new(),
+    }
+}
+
+/// Whether a claim is judged on the modes (and so can rest on a law), not on
+/// the paper's text or set-up.
+fn on_mode(c: &Claim) -> bool {
+    !matches!(
+        c.kind,
+        Kind::Experiment { .. }
+            | Kind::Overcurrent { .. }
+            | Kind::CaptionScr { .. }
+            | Kind::LineLabels { .. }
+            | Kind::VoltagePiGiven { .. }
+            | Kind::StepTime { .. }
+    )
+}
+
+/// Judges claim `c` on the evidence of `preset`: the claim's own check, then
+/// "follows from calibrated claims" where its dependencies
+/// ([`dependencies`]) hold and one of them was tuned, then each removable
+/// law of the preset taken out and the claim judged again.
 pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
-    let m = |name: &str| ev.get(preset, name);
+    judge_in(c, preset, ev, super::table::CLAIMS)
+}
+
+/// [`judge`] with the dependencies looked up in `claims` (a test can pass a
+/// table whose calibration marks differ).
+pub fn judge_in(c: &Claim, preset: &str, ev: &Evidence, claims: &'static [Claim]) -> Outcome {
+    let mut out = judge_derived(c, preset, ev, ev.modes_of(preset), claims);
+    if on_mode(c) {
+        for w in ev.without.iter().filter(|w| w.preset == preset) {
+            let o = judge_derived(c, preset, ev, &w.modes, claims);
+            if o.verdict.class() != out.verdict.class() {
+                out.rests_on.push((w.law, o.verdict));
+            }
+        }
+    }
+    out
+}
+
+fn judge_derived(c: &Claim, preset: &str, ev: &Evidence, modes: &[ModeEvidence], claims: &'static [Claim]) -> Outcome {
+    let mut out = judge_on(c, preset, ev, modes);
+    if out.verdict == Verdict::Reproduced {
+        let deps = dependencies(c, claims);
+        let hold = deps.iter().all(|d| judge_on(d, preset, ev, modes).verdict.supports());
+        if !deps.is_empty() && hold && deps.iter().any(|d| calibrated(d, preset)) {
+            out.verdict = Verdict::FollowsFromCalibrated;
+            out.follows_from = deps.iter().map(|d| d.id).collect();
+        }
+    }
+    out
+}
+
+/// The claim's own check on one set of the four modes.
+fn judge_on(c: &Claim, preset: &str, ev: &Evidence, modes: &[ModeEvidence]) -> Outcome {
+    let m = |name: &str| find(modes, name);
     let mut out = match c.kind {
         Kind::LosesStability { freq_hz, .. } => {
             let e = m(c.mode);
@@ -339,6 +525,9 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             let f = dom.map(|d| d.freq_hz);
             let v = if !behaviour {
                 Verdict::NotReproduced
+            } else if f.is_none() {
+                // Settles, but without the oscillation the paper describes.
+                Verdict::HoldsInPart
             } else if f.is_some_and(|f| (f / freq_hz - 1.0).abs() <= c.tolerance) {
                 found(c, preset)
             } else {
@@ -370,6 +559,11 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
                 sb.1,
                 ranges_text(&sg, 2)
             );
+            let ratio = span(a.band.iter().zip(&b.band).map(|(x, y)| y_plus_abs(x) / y_plus_abs(y)));
+            t.push_str(&format!(
+                "; \\|Y+\\| ratio {} / {other} {:.3}-{:.3} (the check asks for a ratio above {})",
+                c.mode, ratio.0, ratio.1, c.tolerance
+            ));
             for (name, e) in [(c.mode, a), (other, b)] {
                 if let Some((f, peak, median)) = resonance(&e.band) {
                     t.push_str(&format!(
@@ -471,10 +665,39 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             )
         }
         Kind::WiderScrRange { other } => {
-            let width = |e: &ModeEvidence| e.scr_ranges.iter().map(|(lo, hi)| (hi / lo).log10()).sum::<f64>();
+            let width = |e: &ModeEvidence| e.scr_ranges.iter().map(|r| r.decades()).sum::<f64>();
             let (wa, wb) = (width(m(c.mode)), width(m(other)));
             let v = if wa > wb { found(c, preset) } else { Verdict::NotReproduced };
-            Outcome::new(v, format!("{:.2} decades of SCR against {other}'s {:.2}", wa, wb))
+            let mut out = Outcome::new(
+                v,
+                format!("{:.2} decades of SCR against {other}'s {:.2}{}", wa, wb, edges_text(m(other))),
+            );
+            // The paper's crossing of `other`: if none of `other`'s edges is
+            // that mode, the wider range is decided by another mode.
+            let paper_f = claims_of_mode(other).find_map(|d| match d.kind {
+                Kind::LosesStability { freq_hz, .. } => Some(freq_hz),
+                _ => None,
+            });
+            let edges: Vec<(f64, f64)> = m(other)
+                .scr_ranges
+                .iter()
+                .flat_map(|r| [(r.lo, r.lo_hz), (r.hi, r.hi_hz)])
+                .filter_map(|(scr, f)| f.map(|f| (scr, f)))
+                .collect();
+            if let Some(pf) = paper_f.filter(|_| v.supports()) {
+                let same = |f: f64| (f / pf).max(pf / f) <= SAME_MODE_RATIO;
+                if !edges.iter().any(|(_, f)| same(*f)) {
+                    if let Some((scr, f)) = edges.first() {
+                        out.caveat = Some((
+                            "by another mode than the paper's".into(),
+                            format!(
+                                "by another mode than the paper's: {other}'s range ends at SCR {scr:.2} on a {f:.0} Hz mode, not its {pf} Hz mode of the paper"
+                            ),
+                        ));
+                    }
+                }
+            }
+            out
         }
         Kind::AxisCharacter { .. } => {
             let e = m(c.mode);
@@ -646,16 +869,7 @@ pub fn judge(c: &Claim, preset: &str, ev: &Evidence) -> Outcome {
             )
         }
     };
-    let on_mode = !matches!(
-        c.kind,
-        Kind::Experiment { .. }
-            | Kind::Overcurrent { .. }
-            | Kind::CaptionScr { .. }
-            | Kind::LineLabels { .. }
-            | Kind::VoltagePiGiven { .. }
-            | Kind::StepTime { .. }
-    );
-    if on_mode {
+    if on_mode(c) {
         out.needs_law = laws_not_in_paper(m(c.mode));
     }
     out
