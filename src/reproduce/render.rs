@@ -654,9 +654,9 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         s,
         "HYB_PLL fixes the d-axis voltage and the q-axis current, and its PLL aligns the frame with the PCC \
          voltage. No loop acts on active power, so only the q current and the d voltage, through the line, fix \
-         the operating angle. MODEL.md section 11 argues quasi-statically that the exporting equilibrium then has a \
-         real right-half-plane eigenvalue whatever the gains. The tool's eigenvalues refute the \"whatever the \
-         gains\": {}. Its conclusion holds on the paper's sweep, not on stronger grids: HYB_PLL as written is a \
+         the operating angle. A quasi-static argument (in an earlier MODEL.md section 11) concluded that the \
+         exporting equilibrium then has a real right-half-plane eigenvalue whatever the gains and the grid. The \
+         tool's eigenvalues refute that generality: {}. Its conclusion holds on the paper's sweep, not on stronger grids: HYB_PLL as written is a \
          strong-grid scheme, not the weak-grid one the paper presents.\n\n\
          Rightmost eigenvalue of HYB_PLL with the literal gains, at Zg {} pu and across the paper's sweep:\n\n\
          | Zg (pu) | rightmost eigenvalue (1/s) |\n|---|---|",
