@@ -1,17 +1,25 @@
 //! `hvc`: the command-line front end. JSON on stdout, one-line errors on
-//! stderr with exit status 2.
+//! stderr with exit status 2; `hvc help [COMMAND]` and `hvc COMMAND --help`
+//! print the help.
 
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let Some(command) = argv.first() else {
-        eprintln!("{}", hvc::cli::USAGE);
+        eprintln!("{}", hvc::cli::help::overview());
         return ExitCode::from(2);
     };
-    if matches!(command.as_str(), "help" | "--help" | "-h") {
-        println!("{}", hvc::cli::USAGE);
-        return ExitCode::SUCCESS;
+    match hvc::cli::help_request(&argv) {
+        Some(Ok(text)) => {
+            println!("{text}");
+            return ExitCode::SUCCESS;
+        }
+        Some(Err(e)) => {
+            eprintln!("hvc help: {e}");
+            return ExitCode::from(2);
+        }
+        None => {}
     }
     let stdout = std::io::stdout();
     match hvc::cli::run_to(command, &argv[1..], &mut stdout.lock()) {

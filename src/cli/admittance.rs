@@ -3,7 +3,8 @@
 //! over a list or log range of dq-frame frequencies. One path: [`Port`]
 //! says where the port is cut and how its curve is written.
 
-use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::{c2, load_scenario, parse_number, Args, CliError};
 use crate::analysis::admittance::AdmittanceError;
 use crate::analysis::admittance::{
     device_admittance, log_grid, to_pu, AdmittancePoint, DEFAULT_F_MAX, DEFAULT_F_MIN, DEFAULT_POINTS,
@@ -83,15 +84,29 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
     })
 }
 
+/// `hvc admittance`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "admittance",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "The port admittance at the PCC (S and pu, load convention, PCC-voltage frame; Y+ and Y-; Zg beside it), or at a bus of a network: the device there or the rest of the system seen from it.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("freq", "F", "F1,F2,... or a log range FROM:TO:N, dq-frame Hz (default 0.1:5000:400)"),
+        Opt::switch("mirror", "add the negative frequencies"),
+        Opt::value("zg", "ZG", "single device: the grid impedance, pu"),
+        Opt::value("bus", "B", "the device at bus B of a network (or pcc of a single-device file)"),
+        Opt::value("rest", "B", "the rest of the system seen from bus B"),
+        Opt::switch("closed-loop", "with --bus: SimplusGT's closed-loop bus admittance (pu)"),
+    ],
+    example: "hvc admittance --preset net-feeder --bus B1 --freq 0.1:5000:400",
+};
+
 /// Runs `hvc admittance`: the single device at its PCC, or at a bus of any
 /// system (`--bus B` the device there, `--rest B` the rest of the system
 /// seen from it), over the frequencies of `--freq` (and `--mirror`).
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(
-        argv,
-        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"],
-        &["mirror", "closed-loop"],
-    )?;
+    let args = Args::parse_for(argv, &HELP)?;
     let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
     match super::input::load_network(&args, wants_bus)? {
         Some(spec) => {

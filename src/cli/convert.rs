@@ -7,6 +7,7 @@
 //! bus SimplusGT solves algebraically) is a note on stderr, with the
 //! fastest pole of the network, which that shunt makes.
 
+use super::help::{CommandHelp, Opt};
 use super::{Args, CliError};
 use crate::analysis::modal::spectrum;
 use crate::analysis::network::modal::linearise_network;
@@ -15,9 +16,18 @@ use crate::model::simplus::{convert, is_simplus, refuse_excel};
 use num_complex::Complex64;
 use serde_json::{json, Value};
 
+/// `hvc convert`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "convert",
+    synopsis: "FILE [options]",
+    summary: "A SimplusGT UserData JSON file as the equivalent network file (every command also opens SimplusGT files directly).",
+    options: &[Opt::value("out", "F", "write the network file to F (pretty JSON) and print what it holds")],
+    example: "hvc convert UserData.json --out net.json",
+};
+
 /// Runs `hvc convert`.
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &["out"], &[])?;
+    let args = Args::parse_for(argv, &HELP)?;
     let [path] = args.positional.as_slice() else {
         return Err(CliError("give one SimplusGT UserData FILE (JSON; - for stdin)".into()));
     };

@@ -1,14 +1,29 @@
 //! `hvc eig`: operating point, states, eigenvalues and modes, of a single
 //! device or a network through the one modal analysis.
 
-use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::{c2, load_scenario, parse_number, Args, CliError};
 use crate::analysis::modal::{linearise, modes, spectrum, Linearisation};
 use crate::model::network::NetworkSpec;
 use crate::model::{Params, SmallSignalSystem};
 use serde_json::{json, Value};
 
+/// `hvc eig`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "eig",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "Operating point, states, eigenvalues and modes (frequency in dq-frame Hz, damping ratio, participation; on a network participation by device). A single-device file, a network file or a SimplusGT file.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("zg", "ZG", "the grid impedance Zg, pu (single device; replaces the file's Zg and Lg)"),
+        Opt::switch("network", "read a single-device file as its one-device network (device inv at bus pcc)"),
+    ],
+    example: "hvc eig --preset paper-demo --mode GFL",
+};
+
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg"], &["network"])?;
+    let args = Args::parse_for(argv, &HELP)?;
     if let Some(spec) = super::input::load_network(&args, args.has("network"))? {
         if args.get("zg").is_some() {
             return Err(CliError("--zg applies to single-device files; set lines.NAME.Zg in the network file".into()));

@@ -4,8 +4,9 @@
 //! one point or over `--param`). One path: [`LoopCut`] says where the loop
 //! is cut and how the answer is written.
 
+use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::param_range;
-use super::{c2, load_scenario, parse_number, parse_range, Args, CliError, SCENARIO_FLAGS};
+use super::{c2, load_scenario, parse_number, parse_range, Args, CliError};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::gnc::{gnc, GncResult, DEFAULT_POINTS};
 use crate::analysis::modal::closed_loop_eigenvalues;
@@ -39,15 +40,31 @@ fn loci(r: &GncResult) -> Value {
         .collect()
 }
 
+/// `hvc gnc`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "gnc",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "The generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the eigenvalue verdict, at the input's own point (with the eigenloci) or over a range.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("zg", "FROM:TO:N", "single device: the verdicts over Zg, pu"),
+        Opt::value("points", "N", "frequency points of the Nyquist contour (8..=100000)"),
+        Opt::switch("no-loci", "leave the eigenloci out"),
+        Opt::value("bus", "B", "cut the network at bus B (a device bus; pcc on a single-device file)"),
+        Opt::value("param", "PATH", "with --bus: the verdicts over a parameter path"),
+        Opt::value("from", "A", "--param: the first value"),
+        Opt::value("to", "B", "--param: the last value"),
+        Opt::value("n", "N", "--param: the number of points"),
+    ],
+    example: "hvc gnc --preset paper-demo --mode GFL --zg 0.2:0.9:50",
+};
+
 /// Runs `hvc gnc`: at the input's own point (with the eigenloci of the
 /// single device unless `--no-loci`), or over `--zg FROM:TO:N` (the single
 /// device) or `--param PATH --from A --to B` (at a bus).
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(
-        argv,
-        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "points", "bus", "param", "from", "to", "n"],
-        &["no-loci"],
-    )?;
+    let args = Args::parse_for(argv, &HELP)?;
     let network_only = args.get("bus").is_some() || args.get("param").is_some();
     let n = match args.get("points") {
         Some(s) => {

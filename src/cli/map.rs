@@ -2,8 +2,9 @@
 //! `--x PATH:A:B:N --y PATH:A:B:N`, of any scenario (a single-device one is
 //! mapped as its one-device network; `Zg`, `ctrl.kpv` are paths).
 
+use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
-use super::{parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::{parse_number, Args, CliError};
 use crate::analysis::map::{stability_map, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
@@ -28,10 +29,11 @@ fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
 /// given by the flags `names`.
 fn scenario_and_axes(
     argv: &[String],
-    command: &str,
+    help: &CommandHelp,
     names: [&str; 2],
 ) -> Result<(NetworkSpec, MapAxis, MapAxis), CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], names[0], names[1]], &[])?;
+    let command = help.name;
+    let args = Args::parse_for(argv, help)?;
     let spec = load_network(&args, true)?.expect("forced");
     let mut axes = Vec::with_capacity(2);
     for name in names {
@@ -48,8 +50,36 @@ fn scenario_and_axes(
     Ok((spec, a, b))
 }
 
+/// `hvc map`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "map",
+    synopsis: "[FILE | --preset NAME] --x PATH:A:B:N --y PATH:A:B:N [options]",
+    summary: "A stability map over two parameter paths: max Re (1/s), min damping and feasibility per cell.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("x", "PATH:A:B:N", "the x axis: a parameter path from A to B in N points (2..=1000)"),
+        Opt::value("y", "PATH:A:B:N", "the y axis"),
+    ],
+    example: "hvc map --preset paper-demo --mode GFL --x Zg:0.2:0.9:100 --y ctrl.kp_pll:0.1:1.0:100",
+};
+
+/// `hvc robust`'s options.
+pub const ROBUST_HELP: CommandHelp = CommandHelp {
+    name: "robust",
+    synopsis: "[FILE | --preset NAME] --param PATH:A:B:N --over PATH:C:D:M [options]",
+    summary: "The intervals of one parameter that keep the system stable for every value of another.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("param", "PATH:A:B:N", "the parameter whose stable intervals are wanted, scanned in N points"),
+        Opt::value("over", "PATH:C:D:M", "the parameter that must be covered, in M points"),
+    ],
+    example: "hvc robust --preset paper-demo --mode GFL --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30",
+};
+
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let (spec, x, y) = scenario_and_axes(argv, "map", ["x", "y"])?;
+    let (spec, x, y) = scenario_and_axes(argv, &HELP, ["x", "y"])?;
     let m = stability_map(&spec, x, y);
     Ok(json!({
         "x_param": m.x.path, "y_param": m.y.path,
@@ -63,7 +93,7 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
 /// first parameter over which the system is stable for every value of the
 /// second.
 pub fn run_robust(argv: &[String]) -> Result<Value, CliError> {
-    let (spec, p, over) = scenario_and_axes(argv, "robust", ["param", "over"])?;
+    let (spec, p, over) = scenario_and_axes(argv, &ROBUST_HELP, ["param", "over"])?;
     let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
     let tol = crate::analysis::sweep::relative_tol(a, b).max(1e-12);
     let ranges = crate::analysis::map::robust_range(&spec, &p, &over, tol);

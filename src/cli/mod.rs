@@ -6,6 +6,7 @@ pub mod admittance;
 pub mod convert;
 pub mod eig;
 pub mod gnc;
+pub mod help;
 pub mod input;
 pub mod map;
 pub mod presets;
@@ -84,6 +85,14 @@ impl Args {
             }
         }
         Ok(out)
+    }
+
+    /// Parses `argv` against a command's option table: the options with a
+    /// value and the switches of `help`, the same table its help text lists.
+    pub fn parse_for(argv: &[String], help: &help::CommandHelp) -> Result<Args, CliError> {
+        let values: Vec<&str> = help.options.iter().filter(|o| o.value.is_some()).map(|o| o.name).collect();
+        let switches: Vec<&str> = help.options.iter().filter(|o| o.value.is_none()).map(|o| o.name).collect();
+        Args::parse(argv, &values, &switches)
     }
 
     /// The value of `--name`, if given.
@@ -215,7 +224,9 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
         "convert" => convert::run(argv),
-        _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
+        _ => {
+            Err(help::command_help(command).err().unwrap_or_else(|| CliError(format!("unknown command \"{command}\""))))
+        }
     }
 }
 
@@ -232,44 +243,19 @@ pub fn run_to(command: &str, argv: &[String], out: &mut dyn std::io::Write) -> R
     writeln!(out, "{text}").map_err(io)
 }
 
-/// The usage text.
-pub const USAGE: &str = "\
-hvc: stability of grid-forming, grid-following and hybrid inverters
-
-usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]
-
-commands:
-  eig FILE                       operating point, states, eigenvalues, modes with participation
-  sweep FILE --zg FROM:TO:N      eigenvalues over Zg (pu; or --scr FROM:TO:N) and the critical Zg (--branches: the tracked
-                                 branches too); networks and any path: --param PATH --from A --to B --n N
-  critical FILE --zg FROM:TO     critical Zg (pu) by bisection to 1e-5 pu, or null
-  presets                        the named presets
-  sim FILE [--csv OUT]           time-domain run through step.Zg_to at step.t (or --power-step DP,
-                                 --reactive-step DQ, --voltage-step DV in pu): dominant oscillation of P,
-                                 divergence, linear prediction; waveforms as CSV (--dt S, --tol X, --T S)
-  admittance FILE [--freq F]     port admittance at the PCC (S and pu, PCC-voltage frame, Y+/Y-, Zg):
-                                 F = F1,F2,... or a log range FROM:TO:N in dq-frame Hz (default
-                                 0.1:5000:400; --mirror adds the negative frequencies); on a network
-                                 --bus B --closed-loop: SimplusGT's closed-loop bus admittance (pu)
-  scan FILE [--freq F]           virtual frequency scan of the nonlinear model (default 5,20,100,500 Hz;
-                                 --amplitude PU, --tol X) beside the state-space admittance
-  gnc FILE [--zg FROM:TO:N]      generalised Nyquist verdict (L = Z Zg^-1, Z = N + P) beside the
-                                 eigenvalue verdict; one point gives the eigenloci (--points N, --no-loci)
-
-  map FILE --x PATH:A:B:N --y PATH:A:B:N   stability map over two parameter paths (max Re, min damping,
-                                 feasible per cell; e.g. --x Zg:0.2:0.9:100 --y ctrl.kpv:0.01:0.05:100)
-
-  robust FILE --param PATH:A:B:N --over PATH:C:D:M   the intervals of one parameter that keep the system
-                                 stable for every value of another (e.g. --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30)
-
-  sensitivity FILE [--top K]     d lambda/dp and p d lambda/dp of the K least-damped modes (default 3) to every
-                                 parameter path, ranked by |Re| with the direction that damps the mode
-
-  reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
-
-  convert FILE [--out F]         a SimplusGT UserData JSON file as the equivalent network file (every
-                                 command also opens SimplusGT files directly)
-
-FILE is a scenario JSON file (MODEL.md section 9) or - for stdin.
-MODE is GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (e.g. droop+voltage+current).
-Output is JSON on stdout; errors are one line on stderr with exit status 2.";
+/// The help a command line asks for, if it asks: `hvc help` (or
+/// `--help`, `-h`) the overview, `hvc help CMD` and `hvc CMD --help` (or
+/// `-h`) every option of CMD with an example.
+pub fn help_request(argv: &[String]) -> Option<Result<String, CliError>> {
+    let first = argv.first()?.as_str();
+    if matches!(first, "help" | "--help" | "-h") {
+        return Some(match argv.get(1) {
+            None => Ok(help::overview()),
+            Some(c) => help::command_help(c).map(help::help_text),
+        });
+    }
+    if argv[1..].iter().any(|a| a == "--help" || a == "-h") {
+        return Some(help::command_help(first).map(help::help_text));
+    }
+    None
+}

@@ -1,12 +1,22 @@
 //! `hvc presets`: the named presets with their per-mode defaults.
 
+use super::help::CommandHelp;
 use super::{Args, CliError};
 use crate::model::presets::{paper_sweep, preset, PRESETS};
 use crate::model::Mode;
 use serde_json::json;
 
+/// `hvc presets`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "presets",
+    synopsis: "[options]",
+    summary: "The named single-device presets (per mode: Zg, step, run length, sweep range) and the network presets.",
+    options: &[],
+    example: "hvc presets",
+};
+
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &[], &[])?;
+    let args = Args::parse_for(argv, &HELP)?;
     if !args.positional.is_empty() {
         return Err(CliError("presets takes no arguments".into()));
     }

@@ -2,13 +2,26 @@
 //! figures into DIR (default: the current directory), or with `--check`
 //! regenerates them in memory and fails if any differs from the files.
 
+use super::help::{CommandHelp, Opt};
 use super::{Args, CliError};
 use crate::reproduce::build;
 use serde_json::json;
 use std::path::Path;
 
+/// `hvc reproduce`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "reproduce",
+    synopsis: "[options]",
+    summary: "Writes REPRODUCTION.md and docs/figures (the paper's figures and numbers), or checks they are current.",
+    options: &[
+        Opt::value("out", "DIR", "the directory to write into (default: the current directory)"),
+        Opt::switch("check", "regenerate in memory and fail if a file differs"),
+    ],
+    example: "hvc reproduce --check",
+};
+
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &["out"], &["check"])?;
+    let args = Args::parse_for(argv, &HELP)?;
     if !args.positional.is_empty() {
         return Err(CliError("reproduce takes no positional arguments (use --out DIR)".into()));
     }

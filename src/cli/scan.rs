@@ -3,7 +3,8 @@
 //! frequencies.
 
 use super::admittance::{m2, parse_freqs};
-use super::{c2, load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::{c2, load_scenario, parse_number, Args, CliError};
 use crate::analysis::admittance::device_admittance;
 use crate::analysis::scan::{scan, ScanOptions};
 use crate::model::Params;
@@ -12,8 +13,24 @@ use serde_json::{json, Value};
 /// Default scan frequencies, Hz (dq frame).
 const DEFAULT_FREQS: &str = "5,20,100,500";
 
+/// `hvc scan`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "scan",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "The admittance measured by a virtual frequency scan of the nonlinear single-device model, beside the state-space admittance at the same frequencies.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("freq", "F", "F1,F2,... or FROM:TO:N, dq-frame Hz (default 5,20,100,500; at most 200)"),
+        Opt::value("zg", "ZG", "the grid impedance, pu"),
+        Opt::value("amplitude", "PU", "the injected voltage amplitude, pu"),
+        Opt::value("tol", "X", "the integrator's relative tolerance"),
+    ],
+    example: "hvc scan --preset paper-demo --mode GFL --freq 5,20,100,500",
+};
+
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "amplitude", "tol"], &[])?;
+    let args = Args::parse_for(argv, &HELP)?;
     let mut sc = load_scenario(&args)?;
     if let Some(z) = args.get("zg") {
         sc.zg = parse_number("--zg", z)?;

@@ -5,8 +5,9 @@
 //! `lines.L1.Zg`), a single-device scenario single-device paths (`Zg`,
 //! `ctrl.kpv`, `op.P`).
 
+use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
-use super::{load_scenario, Args, CliError, SCENARIO_FLAGS};
+use super::{load_scenario, Args, CliError};
 use crate::analysis::sensitivity::{least_damped_sensitivities, scenario_least_damped_sensitivities, ModeSensitivity};
 use serde_json::{json, Value};
 
@@ -38,8 +39,17 @@ fn mode_json(m: &ModeSensitivity) -> Value {
     })
 }
 
+/// `hvc sensitivity`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "sensitivity",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "d lambda/dp and p d lambda/dp of the K least-damped modes to every parameter path, ranked by |Re| with the direction that damps the mode.",
+    options: &[PRESET, MODE, Opt::value("top", "K", "the number of least-damped modes (1..=1000, default 3)")],
+    example: "hvc sensitivity --preset paper-demo --mode GFL --top 3",
+};
+
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "top"], &[])?;
+    let args = Args::parse_for(argv, &HELP)?;
     let k = top(&args)?;
     let (network, modes) = match load_network(&args, false)? {
         Some(spec) => (true, least_damped_sensitivities(&spec, k)?),

@@ -6,7 +6,8 @@
 //! and its report are the one generic [`SimRun`] and [`SimReport`], and
 //! [`SimOutput`] says how each kind of system is written.
 
-use super::{load_scenario, parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::{load_scenario, parse_number, Args, CliError};
 use crate::analysis::timedomain::{
     analyse, simulate, Disturbance, SimError, SimInput, SimOptions, SimReport, SimRun, Simulated,
 };
@@ -23,27 +24,34 @@ impl From<SimError> for CliError {
     }
 }
 
-/// Flags of `hvc sim` besides the scenario ones.
-const FLAGS: [&str; 13] = [
-    "csv",
-    "zg",
-    "zg-to",
-    "t-step",
-    "T",
-    "dt",
-    "tol",
-    "power-step",
-    "reactive-step",
-    "voltage-step",
-    "param",
-    "to",
-    "trip",
-];
+/// `hvc sim`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "sim",
+    synopsis: "[FILE | --preset NAME] [options]",
+    summary: "A nonlinear time-domain run through one step (the file's step, a grid step, a P, Q or V reference step, a step of any parameter path or a line trip), the dominant oscillation of P after it (dq-frame Hz), divergence, and the linear prediction. The step defaults to t = 1 s and must come before the end of the run.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("zg", "ZG", "single device: the grid impedance before the step, pu"),
+        Opt::value("zg-to", "ZG", "single device: the grid impedance after the step, pu"),
+        Opt::value("power-step", "DP", "single device: a step of the P reference, pu of Sbase"),
+        Opt::value("reactive-step", "DQ", "single device: a step of the Q reference, pu"),
+        Opt::value("voltage-step", "DV", "single device: a step of the V reference, pu"),
+        Opt::value("param", "PATH", "a step of a parameter path (a network, or a single-device file as its one-device network)"),
+        Opt::value("to", "V", "--param: the value after the step, in the path's unit"),
+        Opt::value("trip", "LINE", "switch line LINE out at the step"),
+        Opt::value("t-step", "S", "the step time, s (default: the file's step, else 1 s)"),
+        Opt::value("T", "S", "the end of the run, s"),
+        Opt::value("dt", "S", "the output sample interval, s"),
+        Opt::value("tol", "X", "the integrator's relative tolerance"),
+        Opt::value("csv", "OUT", "write the waveforms as CSV to OUT"),
+    ],
+    example: "hvc sim --preset net-feeder --param devices.gfm.S --to 700 --t-step 1 --T 3",
+};
 
 /// Runs `hvc sim` (see the module docs); JSON for stdout.
 pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let allowed: Vec<&str> = SCENARIO_FLAGS.iter().chain(FLAGS.iter()).copied().collect();
-    let args = Args::parse(argv, &allowed, &[])?;
+    let args = Args::parse_for(argv, &HELP)?;
     let network_only = args.get("param").is_some() || args.get("trip").is_some();
     match super::input::load_network(&args, network_only)? {
         Some(spec) => {
@@ -115,20 +123,46 @@ fn network_setup(mut spec: NetworkSpec, args: &Args) -> Result<(NetworkSpec, Sim
         spec.sim.t = t;
     }
     let mut opts = SimOptions::from_spec(&spec);
-    match (args.get("param"), num(args, "to")?, args.get("trip")) {
+    let given = match (args.get("param"), num(args, "to")?, args.get("trip")) {
         (Some(p), Some(to), None) => {
             spec.get_param(p)?;
             opts.disturbance = Disturbance::Param { path: network_path(p), to };
+            true
         }
-        (None, None, Some(l)) => opts.disturbance = Disturbance::Trip { line: l.into() },
-        (None, None, None) => {}
+        (None, None, Some(l)) => {
+            opts.disturbance = Disturbance::Trip { line: l.into() };
+            true
+        }
+        (None, None, None) => false,
         _ => return Err(CliError("give --param PATH --to V, or --trip LINE (not both)".into())),
+    };
+    // A step given on the command line to a file without a `step` block
+    // happens at the presets' time, not at the end of the run (where
+    // nothing after it would be simulated).
+    if given && spec.step.is_none() {
+        opts.t_step = DEFAULT_STEP_T;
     }
     if let Some(t) = num(args, "t-step")? {
         opts.t_step = t;
     }
     grid_and_tolerance(args, &mut opts)?;
     Ok((spec, opts))
+}
+
+/// The step time of a command-line step on a file without a `step` block,
+/// s (the presets' step time).
+pub const DEFAULT_STEP_T: f64 = 1.0;
+
+/// Refuses a disturbance at or after the end of the run: nothing after it
+/// would be simulated.
+fn step_before_end(opts: &SimOptions) -> Result<(), CliError> {
+    if !matches!(opts.disturbance, Disturbance::None) && !(opts.t_step < opts.t_end) {
+        return Err(CliError(format!(
+            "the step at t = {} s is at or after the end of the run (T = {} s): nothing after it would be simulated; give --t-step below T or a longer --T",
+            opts.t_step, opts.t_end
+        )));
+    }
+    Ok(())
 }
 
 /// `--dt` and `--tol`.
@@ -148,6 +182,7 @@ fn answer<I: SimInput>(input: &I, opts: &SimOptions, args: &Args, head: Value) -
 where
     I::System: SimOutput,
 {
+    step_before_end(opts)?;
     let run = simulate(input, opts)?;
     let rep = analyse(&run, opts);
     let csv = args.get("csv");

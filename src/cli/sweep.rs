@@ -5,8 +5,9 @@
 //! what is walked ([`Walk`]: the sweep model and how its points and
 //! crossings are written).
 
+use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::param_range;
-use super::{load_scenario, parse_range, Args, CliError, SCENARIO_FLAGS};
+use super::{load_scenario, parse_range, Args, CliError};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::mode;
 use crate::analysis::network::{linearise_network, PathModel};
@@ -23,7 +24,40 @@ use serde_json::{json, Value};
 /// Scan density of `hvc critical` before bisection.
 const CRITICAL_SCAN_POINTS: usize = 200;
 
-const FLAGS: [&str; 8] = [SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "zg", "scr", "param", "from", "to", "n"];
+/// The options `hvc sweep` and `hvc critical` share.
+macro_rules! walk_options {
+    ($($extra:expr),*) => {
+        &[
+            PRESET,
+            MODE,
+            Opt::value("zg", "FROM:TO[:N]", "the single device over Zg, pu (N points, default 100; 200 for critical)"),
+            Opt::value("scr", "FROM:TO[:N]", "the single device over SCR = 1/Zg (|Rg| not counted)"),
+            Opt::value("param", "PATH", "any system over a parameter path (lines.L1.Zg, devices.gfm.S, ctrl.kpv; Zg on a single device)"),
+            Opt::value("from", "A", "--param: the first value, in the path's unit"),
+            Opt::value("to", "B", "--param: the last value"),
+            Opt::value("n", "N", "--param: the number of points (2..=100000)"),
+            $($extra),*
+        ]
+    };
+}
+
+/// `hvc sweep`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "sweep",
+    synopsis: "[FILE | --preset NAME] (--zg FROM:TO:N | --scr FROM:TO:N | --param PATH --from A --to B --n N) [options]",
+    summary: "Eigenvalues at every point of a range, and the critical value where stability changes (over a path: every crossing, with the devices that lead it).",
+    options: walk_options!(Opt::switch("branches", "also the eigenvalues tracked point to point as branches")),
+    example: "hvc sweep --preset paper-demo --mode GFM --zg 0.2:0.14:100",
+};
+
+/// `hvc critical`'s options.
+pub const CRITICAL_HELP: CommandHelp = CommandHelp {
+    name: "critical",
+    synopsis: "[FILE | --preset NAME] (--zg FROM:TO[:N] | --scr FROM:TO[:N] | --param PATH --from A --to B) [options]",
+    summary: "The first value of the range where stability changes, bisected to 1e-5 pu (Zg) or 1e-5 of the larger end (a path), with its frequency and leading states.",
+    options: walk_options!(),
+    example: "hvc critical --preset paper-demo --mode GFL --zg 0.2:0.9",
+};
 
 /// The network form, when the input is a network or `--param` is given.
 fn network_form(args: &Args) -> Result<Option<NetworkSpec>, CliError> {
@@ -59,7 +93,7 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 /// tree: a 4000-point sweep is megabytes). Branches only with
 /// `--branches` (they repeat every eigenvalue in another order).
 pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
-    let args = Args::parse(argv, &FLAGS, &["branches"])?;
+    let args = Args::parse_for(argv, &HELP)?;
     match walk(&args, "sweep", 100)? {
         Walked::Zg(w, range) => sweep_to(&w, &range, args.has("branches"), out),
         Walked::Path(w, range) => sweep_to(&w, &range, args.has("branches"), out),
@@ -68,7 +102,7 @@ pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(),
 
 /// `hvc critical`: the first change of stability over the range, bisected.
 pub fn run_critical(argv: &[String]) -> Result<serde_json::Value, CliError> {
-    let args = Args::parse(argv, &FLAGS, &[])?;
+    let args = Args::parse_for(argv, &CRITICAL_HELP)?;
     match walk(&args, "critical", CRITICAL_SCAN_POINTS)? {
         Walked::Zg(w, range) => critical_answer(&w, &range),
         Walked::Path(w, range) => critical_answer(&w, &range),

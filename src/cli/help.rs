@@ -1,0 +1,140 @@
+//! Per-command help: one table of options per command ([`CommandHelp`]),
+//! which both the parser ([`super::Args::parse_for`]) and the help text
+//! ([`help_text`]) read, so the options a command accepts and the options
+//! its help lists cannot drift apart.
+
+use super::CliError;
+
+/// One `--option` of a command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Opt {
+    /// The name without the leading `--`.
+    pub name: &'static str,
+    /// The value's placeholder (`PATH`, `FROM:TO:N`); `None` for a switch,
+    /// which takes no value.
+    pub value: Option<&'static str>,
+    /// What the option does, with its unit.
+    pub help: &'static str,
+}
+
+impl Opt {
+    /// An option taking a value.
+    pub const fn value(name: &'static str, value: &'static str, help: &'static str) -> Opt {
+        Opt { name, value: Some(value), help }
+    }
+
+    /// A switch (no value).
+    pub const fn switch(name: &'static str, help: &'static str) -> Opt {
+        Opt { name, value: None, help }
+    }
+}
+
+/// `--preset NAME`, shared by every command that reads a scenario.
+pub const PRESET: Opt =
+    Opt::value("preset", "NAME", "a named preset instead of a FILE (hvc presets lists them; networks too)");
+/// `--mode MODE`, shared by every command that reads a scenario.
+pub const MODE: Opt = Opt::value(
+    "mode",
+    "MODE",
+    "GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (single device; overrides a file's mode)",
+);
+
+/// The help of one command: its synopsis, what it does, every option and
+/// one example.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CommandHelp {
+    /// The command's name (`hvc NAME`).
+    pub name: &'static str,
+    /// The positional arguments (`[FILE]`).
+    pub synopsis: &'static str,
+    /// What the command answers, in a sentence or two.
+    pub summary: &'static str,
+    /// Every option the command accepts.
+    pub options: &'static [Opt],
+    /// One example command line.
+    pub example: &'static str,
+}
+
+impl CommandHelp {
+    /// The option named `name`, if the command takes it.
+    pub fn option(&self, name: &str) -> Option<&Opt> {
+        self.options.iter().find(|o| o.name == name)
+    }
+}
+
+/// Every command, in the order `hvc help` lists them.
+pub const COMMANDS: &[&CommandHelp] = &[
+    &super::eig::HELP,
+    &super::sweep::HELP,
+    &super::sweep::CRITICAL_HELP,
+    &super::presets::HELP,
+    &super::sim::HELP,
+    &super::admittance::HELP,
+    &super::scan::HELP,
+    &super::gnc::HELP,
+    &super::map::HELP,
+    &super::map::ROBUST_HELP,
+    &super::sensitivity::HELP,
+    &super::reproduce::HELP,
+    &super::convert::HELP,
+    // issue 22: `hvc lessons` (src/cli/lessons.rs) adds its `&super::lessons::HELP` here.
+];
+
+/// The help of command `name`.
+pub fn command_help(name: &str) -> Result<&'static CommandHelp, CliError> {
+    COMMANDS.iter().copied().find(|c| c.name == name).ok_or_else(|| {
+        let names: Vec<&str> = COMMANDS.iter().map(|c| c.name).collect();
+        CliError(format!("unknown command \"{name}\" (commands: {})", names.join(", ")))
+    })
+}
+
+/// The help text of one command: synopsis, summary, every option with its
+/// value placeholder, and an example.
+pub fn help_text(c: &CommandHelp) -> String {
+    let mut s = format!("usage: hvc {} {}\n\n{}\n", c.name, c.synopsis, c.summary);
+    if c.options.is_empty() {
+        s.push_str("\noptions: none\n");
+    } else {
+        s.push_str("\noptions:\n");
+        let left: Vec<String> = c
+            .options
+            .iter()
+            .map(|o| match o.value {
+                Some(v) => format!("  --{} {v}", o.name),
+                None => format!("  --{}", o.name),
+            })
+            .collect();
+        let width = left.iter().map(|l| l.len()).max().unwrap_or(0) + 2;
+        for (l, o) in left.iter().zip(c.options) {
+            s.push_str(&format!("{l:width$}{}\n", o.help));
+        }
+    }
+    s.push_str(&format!("\nexample:\n  {}\n", c.example));
+    s
+}
+
+/// The overview: every command with its summary's first sentence.
+pub fn overview() -> String {
+    let mut s = String::from(
+        "hvc: stability of grid-forming, grid-following and hybrid inverters\n\n\
+         usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]\n\
+         \x20      hvc help COMMAND   (or hvc COMMAND --help): every option of COMMAND with an example\n\ncommands:\n",
+    );
+    let width = COMMANDS.iter().map(|c| c.name.len()).max().unwrap_or(0) + 2;
+    for c in COMMANDS {
+        // The summary up to its first parenthesis or full stop.
+        let end = [c.summary.find(" ("), c.summary.find(". "), c.summary.find(':')]
+            .into_iter()
+            .flatten()
+            .min()
+            .unwrap_or(c.summary.len());
+        let first = &c.summary[..end];
+        s.push_str(&format!("  {:width$}{first}\n", c.name));
+    }
+    s.push_str(
+        "\nFILE is a scenario JSON file (MODEL.md section 9), a network file (section 12), a SimplusGT UserData\n\
+         file (section 13), or - for stdin. Output is JSON on stdout; errors are one line on stderr with\n\
+         exit status 2.",
+    );
+    s
+}
