@@ -229,7 +229,7 @@ impl LoopCut for AtBus {
         if args.get("param").is_none() {
             return Ok(None);
         }
-        let (path, from, to, n) = param_range(args, 50)?;
+        let (path, from, to, n) = param_range(args, 50, &self.spec)?;
         Ok(Some(Walk { values: grid(from, to, n), param: Some(path) }))
     }
 

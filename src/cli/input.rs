@@ -37,9 +37,12 @@ pub fn load_network(args: &Args, force: bool) -> Result<Option<NetworkSpec>, Cli
     Ok(None)
 }
 
-/// `--param PATH --from A --to B [--n N]`.
-pub fn param_range(args: &Args, default_n: usize) -> Result<(String, f64, f64, usize), CliError> {
+/// `--param PATH --from A --to B [--n N]`, the path checked against
+/// `spec` as the user gave it (so an error names what they typed) and
+/// returned in its network form.
+pub fn param_range(args: &Args, default_n: usize, spec: &NetworkSpec) -> Result<(String, f64, f64, usize), CliError> {
     let path = args.get("param").ok_or_else(|| CliError("give --param PATH --from A --to B".into()))?;
+    spec.get_param(path)?;
     let from = parse_number("--from", args.get("from").ok_or_else(|| CliError("--param needs --from A".into()))?)?;
     let to = parse_number("--to", args.get("to").ok_or_else(|| CliError("--param needs --to B".into()))?)?;
     let n = match args.get("n") {

@@ -11,8 +11,9 @@ use crate::model::network::path::network_path;
 use crate::model::network::NetworkSpec;
 use serde_json::{json, Value};
 
-/// `PATH:A:B:N` with 2 <= N <= 1000.
-fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
+/// `PATH:A:B:N` with 2 <= N <= 1000, the path checked against `spec` as
+/// the user gave it.
+fn axis(what: &str, s: &str, spec: &NetworkSpec) -> Result<MapAxis, CliError> {
     let parts: Vec<&str> = s.rsplitn(4, ':').collect();
     let [n, b, a, path] = parts.as_slice() else {
         return Err(CliError(format!("{what}: expected PATH:FROM:TO:N, got \"{s}\"")));
@@ -22,6 +23,7 @@ fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
             CliError(format!("{what}: the point count must be a whole number in 2..=1000, got \"{n}\""))
         })?;
     let (a, b) = (parse_number(what, a)?, parse_number(what, b)?);
+    spec.get_param(path)?;
     Ok(MapAxis { path: network_path(path), values: grid(a, b, n) })
 }
 
@@ -39,8 +41,7 @@ fn scenario_and_axes(
     for name in names {
         let flag = format!("--{name}");
         let text = args.get(name).ok_or_else(|| CliError(format!("{command} needs {flag} PATH:FROM:TO:N")))?;
-        let a = axis(&flag, text)?;
-        spec.get_param(&a.path)?;
+        let a = axis(&flag, text, &spec)?;
         axes.push(a);
     }
     let (b, a) = (axes.pop().expect("two axes"), axes.pop().expect("two axes"));
@@ -89,6 +90,34 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
     }))
 }
 
+/// What a robust answer means in words: `stable throughout` (one interval
+/// covering the whole scan), `stable on part of the scan`, `unstable
+/// throughout` (no value of `p` keeps the system stable over all of
+/// `over`), or `no operating point on a..b` (no cell of the two ranges has
+/// one).
+fn robust_verdict(spec: &NetworkSpec, p: &MapAxis, over: &MapAxis, ranges: &[[f64; 2]]) -> String {
+    let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
+    match ranges {
+        [[lo, hi]] if *lo == a && *hi == b => "stable throughout".into(),
+        [_, ..] => "stable on part of the scan".into(),
+        [] => {
+            let feasible = p.values.iter().any(|&vp| {
+                spec.with_param(&p.path, vp).is_ok_and(|s| {
+                    over.values.iter().any(|&vq| {
+                        s.with_param(&over.path, vq)
+                            .is_ok_and(|c| crate::analysis::network::modal::network_eigenvalues(&c).is_ok())
+                    })
+                })
+            });
+            if feasible {
+                "unstable throughout".into()
+            } else {
+                format!("no operating point on {a}..{b}")
+            }
+        }
+    }
+}
+
 /// `hvc robust --param PATH:A:B:N --over PATH:C:D:M`: the intervals of the
 /// first parameter over which the system is stable for every value of the
 /// second.
@@ -97,7 +126,9 @@ pub fn run_robust(argv: &[String]) -> Result<Value, CliError> {
     let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
     let tol = crate::analysis::sweep::relative_tol(a, b).max(1e-12);
     let ranges = crate::analysis::map::robust_range(&spec, &p, &over, tol);
+    let verdict = robust_verdict(&spec, &p, &over, &ranges);
     Ok(json!({
+        "verdict": verdict,
         "param": p.path, "over": over.path,
         "over_range": [over.values[0], over.values[over.values.len() - 1]], "over_points": over.values.len(),
         "scan": [a, b], "robust_ranges": ranges,

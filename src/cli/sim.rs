@@ -12,6 +12,7 @@ use crate::analysis::timedomain::{
     analyse, simulate, Disturbance, SimError, SimInput, SimOptions, SimReport, SimRun, Simulated,
 };
 use crate::csv::samples_to_csv;
+use crate::model::error::{ModelError, NetworkProblem};
 use crate::model::network::path::network_path;
 use crate::model::network::{NetworkSpec, NetworkSystem};
 use crate::model::system::InverterSystem;
@@ -56,7 +57,13 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     match super::input::load_network(&args, network_only)? {
         Some(spec) => {
             let (spec, opts) = network_setup(spec, &args)?;
-            answer(&spec, &opts, &args, json!({"network": true}))
+            let mut out = answer(&spec, &opts, &args, json!({"network": true}))?;
+            if let (Some(why), Some(slot)) = (islanded_by_trip(&spec, &opts), out.pointer_mut("/report/after_error")) {
+                if let Some(e) = slot.as_str() {
+                    *slot = json!(format!("{e}: {why}"));
+                }
+            }
+            Ok(out)
         }
         None => {
             let (mode, params, opts) = single_setup(&args)?;
@@ -130,6 +137,11 @@ fn network_setup(mut spec: NetworkSpec, args: &Args) -> Result<(NetworkSpec, Sim
             true
         }
         (None, None, Some(l)) => {
+            if spec.line(l).is_none() {
+                let lines: Vec<&str> = spec.lines.iter().map(|l| l.name.as_str()).collect();
+                let e = ModelError::network("--trip", NetworkProblem::UnknownLine { line: l.into() });
+                return Err(CliError(format!("{e} (lines: {})", lines.join(", "))));
+            }
             opts.disturbance = Disturbance::Trip { line: l.into() };
             true
         }
@@ -163,6 +175,29 @@ fn step_before_end(opts: &SimOptions) -> Result<(), CliError> {
         )));
     }
     Ok(())
+}
+
+/// Why a trip leaves no equilibrium to linearise about, when it islands
+/// part of the network: the buses cut off, their devices, and that their
+/// angle is undetermined (nothing ties it to the grid).
+fn islanded_by_trip(spec: &NetworkSpec, opts: &SimOptions) -> Option<String> {
+    let Disturbance::Trip { line } = &opts.disturbance else { return None };
+    let mut after = spec.clone();
+    after.lines.iter_mut().filter(|l| &l.name == line).for_each(|l| l.in_service = false);
+    let Err(ModelError::Network { problem: NetworkProblem::Island { buses, .. }, .. }) = after.validate_network()
+    else {
+        return None;
+    };
+    let devices: Vec<String> = spec
+        .devices
+        .iter()
+        .filter(|d| d.in_service && buses.contains(&d.bus))
+        .map(|d| format!("{} ({})", d.name, d.mode))
+        .collect();
+    let what = if devices.is_empty() { format!("bus {}", buses.join(", ")) } else { devices.join(", ") };
+    Some(format!(
+        "tripping {line} islands {what}: its angle is undetermined (nothing ties it to the grid), so the network after the trip has no equilibrium to linearise"
+    ))
 }
 
 /// `--dt` and `--tol`.

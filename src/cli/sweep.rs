@@ -9,7 +9,7 @@ use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::param_range;
 use super::{load_scenario, parse_range, Args, CliError};
 use crate::analysis::error::AnalysisError;
-use crate::analysis::modal::mode;
+use crate::analysis::modal::{mode, rightmost};
 use crate::analysis::network::{linearise_network, PathModel};
 use crate::analysis::sweep::{
     critical_from_sweep, critical_model, crossings_model, grid, relative_tol, sweep_model, Branch, Critical, Crossing,
@@ -129,8 +129,7 @@ enum Walked {
 /// file) walks a path, a single-device file its Zg.
 fn walk(args: &Args, command: &str, default_n: usize) -> Result<Walked, CliError> {
     if let Some(spec) = network_form(args)? {
-        let (path, from, to, n) = param_range(args, default_n)?;
-        spec.get_param(&path)?;
+        let (path, from, to, n) = param_range(args, default_n, &spec)?;
         return Ok(Walked::Path(OverPath { spec, path }, Range { values: grid(from, to, n), from, to }));
     }
     let sc = load_scenario(args)?;
@@ -262,6 +261,10 @@ fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io
     let s = sweep_model(w, &range.values);
     let (critical, crossings) = w.sweep_critical(&s, range)?;
     let (key, name) = w.name();
+    let verdict = match s.points.iter().find_map(|p| p.max_re()) {
+        _ if crossings.as_ref().is_some_and(|c| !c.is_empty()) || critical.is_some() => None,
+        first => Some(no_crossing_verdict(first.map(|r| r < 0.0), range)),
+    };
     let out_json = SweepOut {
         mode: (key == "mode").then_some(name),
         param: (key == "param").then_some(name),
@@ -269,6 +272,7 @@ fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io
         branches: branches.then_some(Branches(&s.branches)),
         critical,
         crossings,
+        verdict,
     };
     let mut w = std::io::BufWriter::new(out);
     serde_json::to_writer(&mut w, &out_json).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
@@ -279,8 +283,39 @@ fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io
 /// bisection.
 fn critical_answer<W: Walk>(w: &W, range: &Range) -> Result<Value, CliError> {
     let c = critical_model(w, range.from, range.to, range.values.len(), w.tol(range.from, range.to))?;
+    let verdict = match &c {
+        Some(c) => crossing_verdict(c),
+        None => {
+            let first_feasible = range.values.iter().find_map(|&v| w.eigenvalues_at(v).ok());
+            no_crossing_verdict(first_feasible.as_deref().map(is_stable), range)
+        }
+    };
     let (key, name) = w.name();
-    Ok(json!({key: name, "critical": c.map(|c| w.crossing(&c))}))
+    Ok(json!({key: name, "critical": c.map(|c| w.crossing(&c)), "verdict": verdict}))
+}
+
+/// Whether every eigenvalue lies in the open left half-plane (the rule of
+/// the sweep's crossings).
+fn is_stable(eigs: &[Complex64]) -> bool {
+    rightmost(eigs).is_some_and(|l| l.re < 0.0)
+}
+
+/// What a crossing means, in words: `loses stability at V` or
+/// `regains stability at V` (in the walk's direction).
+fn crossing_verdict(c: &Crossing) -> String {
+    let what = if c.loses_stability { "loses stability" } else { "regains stability" };
+    format!("{what} at {}", c.value)
+}
+
+/// Why a range has no crossing: stable or unstable at every point with an
+/// operating point (`first`: the stability of the first such point), or no
+/// operating point anywhere on it.
+fn no_crossing_verdict(first: Option<bool>, range: &Range) -> String {
+    match first {
+        Some(true) => "stable throughout".into(),
+        Some(false) => "unstable throughout".into(),
+        None => format!("no operating point on {}..{}", range.from, range.to),
+    }
 }
 
 /// A list of eigenvalues written as `[[re, im], ...]` without a copy.
@@ -309,6 +344,11 @@ struct PointOut<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     value: Option<f64>,
     eigenvalues: Option<Eigs<'a>>,
+    /// The largest real part, 1/s (`null` without eigenvalues).
+    max_re: Option<f64>,
+    /// Every eigenvalue in the open left half-plane (`null` without
+    /// eigenvalues).
+    stable: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
 }
@@ -319,7 +359,16 @@ impl<'a> PointOut<'a> {
             Ok(e) => (Some(Eigs(e)), None),
             Err(e) => (None, Some(e.to_string())),
         };
-        PointOut { zg: Some(p.value), scr: Some(1.0 / p.value), value: None, eigenvalues, error }
+        let max_re = p.max_re();
+        PointOut {
+            zg: Some(p.value),
+            scr: Some(1.0 / p.value),
+            value: None,
+            eigenvalues,
+            max_re,
+            stable: max_re.map(|r| r < 0.0),
+            error,
+        }
     }
 
     /// A point of a parameter-path sweep: `value` instead of `zg`, `scr`.
@@ -343,6 +392,20 @@ struct SweepOut<'a> {
     critical: CriticalOut,
     #[serde(skip_serializing_if = "Option::is_none")]
     crossings: Option<Vec<Value>>,
+    /// Without a crossing: why (stable or unstable throughout, or no
+    /// operating point on the range).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    verdict: Option<String>,
+}
+
+impl CriticalOut {
+    /// Whether a critical value was found.
+    fn is_some(&self) -> bool {
+        match self {
+            CriticalOut::Zg(c) => c.is_some(),
+            CriticalOut::Path(v) => !v.is_null(),
+        }
+    }
 }
 
 /// The critical value as each walk writes it: the Zg view ([`Critical`],

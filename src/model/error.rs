@@ -159,8 +159,9 @@ pub enum NetworkProblem {
     Island { buses: Vec<String>, grid: String, dead: Vec<String> },
     /// Nothing in service and no floating bus: no states.
     NoStates,
-    /// A parameter path that names nothing; `hint` says what exists.
-    NotAPath { hint: PathHint },
+    /// A parameter path that names nothing; `hint` says what exists,
+    /// `did_you_mean` the nearest existing path (a likely typo).
+    NotAPath { hint: PathHint, did_you_mean: Option<String> },
     /// The step's parameter is rejected (the error of setting it).
     StepParam(Box<ModelError>),
     /// The step trips a line the network does not have.
@@ -291,8 +292,11 @@ impl fmt::Display for NetworkProblem {
                 f,
                 "no device is in service and no floating bus remains: the network has no states to analyse (put a device in service)"
             ),
-            P::NotAPath { hint } => write!(f, "not a parameter path ({hint})"),
-            P::UnknownLine { line } => write!(f, "unknown line \"{line}\""),
+            P::NotAPath { hint, did_you_mean: None } => write!(f, "not a parameter path ({hint})"),
+            P::NotAPath { hint, did_you_mean: Some(s) } => {
+                write!(f, "not a parameter path ({hint}); did you mean {s}?")
+            }
+            P::UnknownLine { line } => write!(f, "no such line \"{line}\""),
             P::StepShape => write!(f, "give {{\"t\", \"param\", \"to\"}} or {{\"t\", \"trip\": LINE}}"),
             P::LineNotInService { line } => write!(f, "line \"{line}\" is not in service in this network"),
             P::StepChangesParts => write!(f, "the step changes which parts are in service; step a value instead"),
@@ -372,7 +376,10 @@ mod tests {
             "devices.g5.bus: bus \"B1\" already holds device \"gfl\" (at most one device per bus)"
         );
         assert_eq!(
-            at("devices.x.ctrl.kpx", NetworkProblem::NotAPath { hint: PathHint::NoDevice { name: "x".into() } }),
+            at(
+                "devices.x.ctrl.kpx",
+                NetworkProblem::NotAPath { hint: PathHint::NoDevice { name: "x".into() }, did_you_mean: None }
+            ),
             "devices.x.ctrl.kpx: not a parameter path (no device \"x\")"
         );
         assert_eq!(

@@ -10,7 +10,74 @@ use crate::model::error::{ModelError, NetworkProblem, PathHint};
 use crate::model::scenario::{CtrlSpec, DelaySpec, FilterSpec, OpSpec, Scenario};
 
 fn unknown(path: &str, hint: PathHint) -> ModelError {
-    ModelError::network(path, NetworkProblem::NotAPath { hint })
+    ModelError::network(path, NetworkProblem::NotAPath { hint, did_you_mean: None })
+}
+
+/// The optimal-string-alignment distance of `a` and `b`: insertions,
+/// deletions, substitutions and swaps of two neighbours, one edit each
+/// (`kvi` -> `kiv` is one edit).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let w = b.len() + 1;
+    let mut d = vec![0usize; (a.len() + 1) * w];
+    for i in 0..=a.len() {
+        for j in 0..=b.len() {
+            d[i * w + j] = if i == 0 || j == 0 {
+                i + j
+            } else {
+                let cost = usize::from(a[i - 1] != b[j - 1]);
+                let mut best = (d[(i - 1) * w + j] + 1).min(d[i * w + j - 1] + 1).min(d[(i - 1) * w + j - 1] + cost);
+                if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                    best = best.min(d[(i - 2) * w + j - 2] + 1);
+                }
+                best
+            };
+        }
+    }
+    d[a.len() * w + b.len()]
+}
+
+/// Whether `a` and `b` hold the same letters (a swap, not a new letter).
+fn same_letters(a: &str, b: &str) -> bool {
+    let sorted = |s: &str| {
+        let mut v: Vec<char> = s.chars().collect();
+        v.sort_unstable();
+        v
+    };
+    sorted(a) == sorted(b)
+}
+
+/// The candidate nearest to `path` if it is near enough to be a typo of
+/// it (at most 2 edits, and fewer than a third of its length); of equally
+/// near ones, one with the same letters (`kvi` -> `kiv` before `kii`).
+fn nearest<I: IntoIterator<Item = String>>(path: &str, candidates: I) -> Option<String> {
+    let limit = 2.min(path.chars().count().saturating_sub(1) / 3).max(1);
+    candidates
+        .into_iter()
+        .map(|c| ((edit_distance(path, &c), !same_letters(path, &c)), c))
+        .filter(|((d, _), _)| *d <= limit)
+        .min_by(|a, b| a.0.cmp(&b.0).then_with(|| a.1.cmp(&b.1)))
+        .map(|(_, c)| c)
+}
+
+/// `e` with the nearest of `candidates` as its suggestion, when `e` says
+/// that `path` is not a parameter path.
+fn with_suggestion<I: IntoIterator<Item = String>>(e: ModelError, path: &str, candidates: I) -> ModelError {
+    match e {
+        ModelError::Network { key, problem: NetworkProblem::NotAPath { hint, did_you_mean: None } } => {
+            let did_you_mean = nearest(path, candidates);
+            ModelError::Network { key, problem: NetworkProblem::NotAPath { hint, did_you_mean } }
+        }
+        e => e,
+    }
+}
+
+/// The single-device paths of a scenario with operating point `op`.
+fn single_device_paths(op: &OpSpec) -> Vec<String> {
+    let mut out: Vec<String> =
+        ["Zg", "Lg", "Rg", "Rg_pu", "base.Vg", "base.Sbase", "base.f0"].iter().map(|s| s.to_string()).collect();
+    out.extend(device_keys(op));
+    out
 }
 
 /// Controller keys that hold numbers, in the scenario's order.
@@ -120,7 +187,7 @@ impl Scenario {
             return Ok(self.lg.unwrap_or(0.0) / crate::model::params::Base::from_scenario(self).lbase);
         }
         let mut c = self.clone();
-        c.param_mut(path).map(|v| *v)
+        c.param_mut(path).map(|v| *v).map_err(|e| with_suggestion(e, path, single_device_paths(&self.op)))
     }
 }
 
@@ -160,6 +227,19 @@ impl NetworkSpec {
         let full = network_path(path);
         let parts: Vec<&str> = full.splitn(3, '.').collect();
         let sbase = self.base.sbase;
+        // A single-device path (`ctrl.kpv`, `gfm.S`) names the one-device
+        // network's device or line; on a network without them it is not a
+        // path at all (rather than a path to a device the user never named).
+        if full != path {
+            let implied = match parts.as_slice() {
+                ["devices", name, _] => self.devices.iter().any(|d| d.name == *name),
+                ["lines", name, _] => self.lines.iter().any(|l| l.name == *name),
+                _ => true,
+            };
+            if !implied {
+                return Err(unknown(path, PathHint::Group));
+            }
+        }
         match parts.as_slice() {
             ["grid", "V"] => Ok(&mut self.grid.v),
             ["base", "Vg"] => Ok(&mut self.base.vg),
@@ -256,7 +336,41 @@ impl NetworkSpec {
             }
         }
         let mut c = self.clone();
-        c.param_mut(path).map(|v| *v)
+        c.param_mut(path).map(|v| *v).map_err(|e| {
+            let (probe, candidates) = self.path_candidates(path);
+            with_suggestion(e, &probe, candidates)
+        })
+    }
+
+    /// The paths a mistyped `path` may have meant, in the form it was given
+    /// in, and the text to compare them with: network paths, or for a
+    /// single-device path (`ctrl.kvi`) the one-device network's paths in
+    /// that form; when its first part names a device, line or bus
+    /// (`gfm.S`), that part's paths, compared with `devices.gfm.S`.
+    fn path_candidates(&self, path: &str) -> (String, Vec<String>) {
+        let all = self.param_paths();
+        let head = path.split('.').next().unwrap_or("");
+        let group = if self.device(head).is_some() {
+            Some("devices")
+        } else if self.line(head).is_some() {
+            Some("lines")
+        } else if self.buses.iter().any(|b| b.name == head) {
+            Some("buses")
+        } else {
+            None
+        };
+        if let Some(g) = group {
+            let prefix = format!("{g}.{head}.");
+            return (format!("{g}.{path}"), all.into_iter().filter(|p| p.starts_with(&prefix)).collect());
+        }
+        if network_path(path) == path {
+            return (path.to_string(), all);
+        }
+        let dev = format!("devices.{}.", super::spec::SINGLE_DEVICE);
+        let line = format!("lines.{}.", super::spec::SINGLE_LINE);
+        let single =
+            all.iter().filter_map(|p| p.strip_prefix(&dev).or_else(|| p.strip_prefix(&line))).map(str::to_string);
+        (path.to_string(), single.collect())
     }
 
     /// Every scalar path of the network: each line's Zg and Rg (and T

@@ -92,13 +92,15 @@ impl NetworkSpec {
             }
         }
         let dq = self.devices.iter().find(|d| d.machine.is_none()).map(|d| d.ctrl.dq);
-        for d in &self.devices {
+        for (i, d) in self.devices.iter().enumerate() {
             let key = format!("devices.{}", d.name);
             if !grid.is_empty() && d.bus == grid {
                 return Err(ModelError::network(format!("{key}.bus"), P::DeviceOnGridBus { grid: grid.to_string() }));
             }
             name_ok(format!("{key}.bus"), &d.bus)?;
-            if let Some(other) = self.devices.iter().find(|o| o.bus == d.bus && o.name != d.name) {
+            // The device listed later is the one put on a taken bus: it is
+            // named, with the device already there.
+            if let Some(other) = self.devices[..i].iter().find(|o| o.bus == d.bus && o.name != d.name) {
                 return Err(ModelError::network(
                     format!("{key}.bus"),
                     P::BusTaken { bus: d.bus.clone(), holder: other.name.clone() },
