@@ -100,3 +100,28 @@ fn a_step_at_or_after_the_end_of_the_run_is_refused() {
     let err = hvc::cli::run("sim", &argv(&["--preset", "paper-demo", "--t-step", "3"])).unwrap_err().to_string();
     assert!(err.contains("at or after the end of the run"), "{err}");
 }
+
+fn hvc_out(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_hvc")).args(args).output().unwrap();
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).into()
+}
+
+#[test]
+fn the_text_summary_names_stability_and_the_rightmost_and_least_damped_modes_as_the_json_does() {
+    let args = ["eig", "--preset", "net-feeder"];
+    // Not a terminal: JSON, as every script expects.
+    let v: serde_json::Value = serde_json::from_str(&hvc_out(&args)).unwrap();
+    let text = hvc_out(&[&args[..], &["--text"]].concat());
+    assert!(text.starts_with("network: stable"), "{text}");
+    let rightmost = format!("f = {:.2} Hz (dq frame)", v["modes"][0]["freq_hz"].as_f64().unwrap());
+    let line = text.lines().find(|l| l.starts_with("rightmost mode")).unwrap();
+    assert!(line.contains(&rightmost) && line.contains("led by gfm"), "{line} lacks {rightmost}");
+    assert!(text.lines().any(|l| l.starts_with("least-damped oscillatory mode")), "{text}");
+    // --json gives JSON whatever the output is.
+    assert!(serde_json::from_str::<serde_json::Value>(&hvc_out(&[&args[..], &["--json"]].concat())).is_ok());
+    let text = hvc_out(&["critical", "--preset", "paper-demo", "--mode", "HYB_PLL", "--zg", "0.2:0.9", "--text"]);
+    assert!(text.starts_with("over Zg (pu): stable throughout"), "{text}");
+    let text = hvc_out(&["eig", "--preset", "paper-demo", "--mode", "GFL", "--zg", "0.8", "--text"]);
+    assert!(text.starts_with("single device: UNSTABLE"), "{text}");
+}

@@ -1,5 +1,6 @@
-//! `hvc`: the command-line front end. JSON on stdout, one-line errors on
-//! stderr with exit status 2; `hvc help [COMMAND]` and `hvc COMMAND --help`
+//! `hvc`: the command-line front end. JSON on stdout (a text summary for
+//! the commands that have one when stdout is a terminal), one-line errors
+//! on stderr with exit status 2; `hvc help [COMMAND]` and `hvc COMMAND --help`
 //! print the help.
 
 use std::process::ExitCode;
@@ -22,7 +23,8 @@ fn main() -> ExitCode {
         None => {}
     }
     let stdout = std::io::stdout();
-    match hvc::cli::run_to(command, &argv[1..], &mut stdout.lock()) {
+    let terminal = std::io::IsTerminal::is_terminal(&stdout);
+    match hvc::cli::run_to_output(command, &argv[1..], &mut stdout.lock(), terminal) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("hvc {command}: {e}");

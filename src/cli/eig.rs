@@ -1,7 +1,7 @@
 //! `hvc eig`: operating point, states, eigenvalues and modes, of a single
 //! device or a network through the one modal analysis.
 
-use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::{c2, load_scenario, parse_number, Args, CliError};
 use crate::analysis::modal::{linearise, modes, spectrum, Linearisation};
 use crate::model::network::NetworkSpec;
@@ -18,6 +18,8 @@ pub const HELP: CommandHelp = CommandHelp {
         MODE,
         Opt::value("zg", "ZG", "the grid impedance Zg, pu (single device; replaces the file's Zg and Lg)"),
         Opt::switch("network", "read a single-device file as its one-device network (device inv at bus pcc)"),
+        JSON,
+        TEXT,
     ],
     example: "hvc eig --preset paper-demo --mode GFL",
 };

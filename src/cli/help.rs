@@ -39,6 +39,12 @@ pub const MODE: Opt = Opt::value(
     "GFM, GFL, HYB_DROOP, HYB_PLL or sync+d_loop+q_loop (single device; overrides a file's mode)",
 );
 
+/// `--json`, on every command with a text summary.
+pub const JSON: Opt =
+    Opt::switch("json", "JSON even on a terminal (JSON is the default when stdout is not a terminal: pipes, scripts)");
+/// `--text`, on every command with a text summary.
+pub const TEXT: Opt = Opt::switch("text", "the text summary even when stdout is not a terminal");
+
 /// The help of one command: its synopsis, what it does, every option and
 /// one example.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -133,8 +139,9 @@ pub fn overview() -> String {
     }
     s.push_str(
         "\nFILE is a scenario JSON file (MODEL.md section 9), a network file (section 12), a SimplusGT UserData\n\
-         file (section 13), or - for stdin. Output is JSON on stdout; errors are one line on stderr with\n\
-         exit status 2.",
+         file (section 13), or - for stdin. Output is JSON on stdout, except that eig and critical print a\n\
+         text summary on a terminal (--json forces JSON, --text the summary); errors are one line on\n\
+         stderr with exit status 2.",
     );
     s
 }

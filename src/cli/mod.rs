@@ -15,6 +15,7 @@ pub mod scan;
 pub mod sensitivity;
 pub mod sim;
 pub mod sweep;
+pub mod text;
 
 use crate::model::error::ModelError;
 use crate::model::presets::preset;
@@ -233,12 +234,29 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
 /// Runs one command and writes its JSON to `out`: pretty for most
 /// commands, streamed compact for `sweep` (its output is large).
 pub fn run_to(command: &str, argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    run_to_output(command, argv, out, false)
+}
+
+/// [`run_to`], with the text summary in place of JSON for a command that
+/// has one ([`text::has_summary`]) when `terminal` (stdout is a terminal)
+/// unless `--json` is given, or when `--text` is given.
+pub fn run_to_output(
+    command: &str,
+    argv: &[String],
+    out: &mut dyn std::io::Write,
+    terminal: bool,
+) -> Result<(), CliError> {
     let io = |e: std::io::Error| CliError(format!("cannot write the output: {e}"));
     if command == "sweep" {
         sweep::run_sweep_to(argv, out)?;
         return writeln!(out).map_err(io);
     }
     let v = run(command, argv)?;
+    let flag = |f: &str| argv.iter().any(|a| a == f);
+    let wants_text = text::has_summary(command) && (flag("--text") || (terminal && !flag("--json")));
+    if let Some(s) = wants_text.then(|| text::summary(command, &v)).flatten() {
+        return writeln!(out, "{s}").map_err(io);
+    }
     let text = serde_json::to_string_pretty(&v).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
     writeln!(out, "{text}").map_err(io)
 }

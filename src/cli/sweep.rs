@@ -5,7 +5,7 @@
 //! what is walked ([`Walk`]: the sweep model and how its points and
 //! crossings are written).
 
-use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::input::param_range;
 use super::{load_scenario, parse_range, Args, CliError};
 use crate::analysis::error::AnalysisError;
@@ -55,7 +55,7 @@ pub const CRITICAL_HELP: CommandHelp = CommandHelp {
     name: "critical",
     synopsis: "[FILE | --preset NAME] (--zg FROM:TO[:N] | --scr FROM:TO[:N] | --param PATH --from A --to B) [options]",
     summary: "The first value of the range where stability changes, bisected to 1e-5 pu (Zg) or 1e-5 of the larger end (a path), with its frequency and leading states.",
-    options: walk_options!(),
+    options: walk_options!(JSON, TEXT),
     example: "hvc critical --preset paper-demo --mode GFL --zg 0.2:0.9",
 };
 
