@@ -3,7 +3,8 @@
 //! happens before the end of the run.
 #![cfg(not(target_arch = "wasm32"))]
 
-use hvc::cli::help::{help_text, COMMANDS};
+use hvc::cli::commands::COMMANDS;
+use hvc::cli::help::help_text;
 use std::collections::BTreeSet;
 use std::process::Command;
 

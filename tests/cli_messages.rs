@@ -143,3 +143,29 @@ fn islanding_the_gfm_unit_says_its_angle_is_undetermined() {
     let e = v["report"]["after_error"].as_str().unwrap_or_else(|| panic!("{}", v["report"]));
     assert!(e.contains("islands gfm (GFM)") && e.contains("angle is undetermined"), "{e}");
 }
+
+#[test]
+fn sensitivity_only_keeps_the_groups_asked_for() {
+    let all = ok(&["sensitivity", "--preset", "net-feeder", "--top", "1"]);
+    let some = ok(&["sensitivity", "--preset", "net-feeder", "--top", "1", "--only", "ctrl,filter"]);
+    let params = |v: &Value| -> Vec<String> {
+        v["modes"][0]["sensitivities"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["param"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let (all, some) = (params(&all), params(&some));
+    assert!(all.iter().any(|p| p.starts_with("lines.")) && all.iter().any(|p| p.ends_with(".S")));
+    assert!(!some.is_empty() && some.len() < all.len());
+    for p in &some {
+        assert!(p.contains(".ctrl.") || p.contains(".filter.") || p.contains(".delay."), "{p}");
+    }
+    // Every ctrl and filter entry of the full list is kept, with the same numbers.
+    let kept: Vec<&String> =
+        all.iter().filter(|p| p.contains(".ctrl.") || p.contains(".filter.") || p.contains(".delay.")).collect();
+    assert_eq!(kept, some.iter().collect::<Vec<_>>());
+    let e = err(&["sensitivity", "--preset", "net-feeder", "--only", "gains"]);
+    assert!(e.contains("unknown group \"gains\""), "{e}");
+}

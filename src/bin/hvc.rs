@@ -8,7 +8,7 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let Some(command) = argv.first() else {
-        eprintln!("{}", hvc::cli::help::overview());
+        eprintln!("{}", hvc::cli::commands::overview());
         return ExitCode::from(2);
     };
     match hvc::cli::help_request(&argv) {

@@ -1,9 +1,8 @@
 //! Per-command help: one table of options per command ([`CommandHelp`]),
 //! which both the parser ([`super::Args::parse_for`]) and the help text
 //! ([`help_text`]) read, so the options a command accepts and the options
-//! its help lists cannot drift apart.
-
-use super::CliError;
+//! its help lists cannot drift apart. The list of every command is
+//! [`super::commands::COMMANDS`].
 
 /// One `--option` of a command.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,32 +67,6 @@ impl CommandHelp {
     }
 }
 
-/// Every command, in the order `hvc help` lists them.
-pub const COMMANDS: &[&CommandHelp] = &[
-    &super::eig::HELP,
-    &super::sweep::HELP,
-    &super::sweep::CRITICAL_HELP,
-    &super::presets::HELP,
-    &super::sim::HELP,
-    &super::admittance::HELP,
-    &super::scan::HELP,
-    &super::gnc::HELP,
-    &super::map::HELP,
-    &super::map::ROBUST_HELP,
-    &super::sensitivity::HELP,
-    &super::reproduce::HELP,
-    &super::convert::HELP,
-    // issue 22: `hvc lessons` (src/cli/lessons.rs) adds its `&super::lessons::HELP` here.
-];
-
-/// The help of command `name`.
-pub fn command_help(name: &str) -> Result<&'static CommandHelp, CliError> {
-    COMMANDS.iter().copied().find(|c| c.name == name).ok_or_else(|| {
-        let names: Vec<&str> = COMMANDS.iter().map(|c| c.name).collect();
-        CliError(format!("unknown command \"{name}\" (commands: {})", names.join(", ")))
-    })
-}
-
 /// The help text of one command: synopsis, summary, every option with its
 /// value placeholder, and an example.
 pub fn help_text(c: &CommandHelp) -> String {
@@ -116,32 +89,5 @@ pub fn help_text(c: &CommandHelp) -> String {
         }
     }
     s.push_str(&format!("\nexample:\n  {}\n", c.example));
-    s
-}
-
-/// The overview: every command with its summary's first sentence.
-pub fn overview() -> String {
-    let mut s = String::from(
-        "hvc: stability of grid-forming, grid-following and hybrid inverters\n\n\
-         usage: hvc COMMAND [FILE | --preset NAME [--mode MODE]] [options]\n\
-         \x20      hvc help COMMAND   (or hvc COMMAND --help): every option of COMMAND with an example\n\ncommands:\n",
-    );
-    let width = COMMANDS.iter().map(|c| c.name.len()).max().unwrap_or(0) + 2;
-    for c in COMMANDS {
-        // The summary up to its first parenthesis or full stop.
-        let end = [c.summary.find(" ("), c.summary.find(". "), c.summary.find(':')]
-            .into_iter()
-            .flatten()
-            .min()
-            .unwrap_or(c.summary.len());
-        let first = &c.summary[..end];
-        s.push_str(&format!("  {:width$}{first}\n", c.name));
-    }
-    s.push_str(
-        "\nFILE is a scenario JSON file (MODEL.md section 9), a network file (section 12), a SimplusGT UserData\n\
-         file (section 13), or - for stdin. Output is JSON on stdout, except that eig and critical print a\n\
-         text summary on a terminal (--json forces JSON, --text the summary); errors are one line on\n\
-         stderr with exit status 2.",
-    );
     s
 }

@@ -3,6 +3,7 @@
 //! JSON value (printed on stdout by `main`) or a one-line error.
 
 pub mod admittance;
+pub mod commands;
 pub mod convert;
 pub mod eig;
 pub mod gnc;
@@ -225,9 +226,9 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
         "convert" => convert::run(argv),
-        _ => {
-            Err(help::command_help(command).err().unwrap_or_else(|| CliError(format!("unknown command \"{command}\""))))
-        }
+        _ => Err(commands::command_help(command)
+            .err()
+            .unwrap_or_else(|| CliError(format!("unknown command \"{command}\"")))),
     }
 }
 
@@ -268,12 +269,12 @@ pub fn help_request(argv: &[String]) -> Option<Result<String, CliError>> {
     let first = argv.first()?.as_str();
     if matches!(first, "help" | "--help" | "-h") {
         return Some(match argv.get(1) {
-            None => Ok(help::overview()),
-            Some(c) => help::command_help(c).map(help::help_text),
+            None => Ok(commands::overview()),
+            Some(c) => commands::command_help(c).map(help::help_text),
         });
     }
     if argv[1..].iter().any(|a| a == "--help" || a == "-h") {
-        return Some(help::command_help(first).map(help::help_text));
+        return Some(commands::command_help(first).map(help::help_text));
     }
     None
 }
