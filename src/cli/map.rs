@@ -2,16 +2,18 @@
 //! `--x PATH:A:B:N --y PATH:A:B:N`, of any scenario (a single-device one is
 //! mapped as its one-device network; `Zg`, `ctrl.kpv` are paths).
 
+use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
-use super::{parse_number, Args, CliError, SCENARIO_FLAGS};
+use super::{parse_number, Args, CliError};
 use crate::analysis::map::{stability_map, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
 use crate::model::network::NetworkSpec;
 use serde_json::{json, Value};
 
-/// `PATH:A:B:N` with 2 <= N <= 1000.
-fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
+/// `PATH:A:B:N` with 2 <= N <= 1000, the path checked against `spec` as
+/// the user gave it.
+fn axis(what: &str, s: &str, spec: &NetworkSpec) -> Result<MapAxis, CliError> {
     let parts: Vec<&str> = s.rsplitn(4, ':').collect();
     let [n, b, a, path] = parts.as_slice() else {
         return Err(CliError(format!("{what}: expected PATH:FROM:TO:N, got \"{s}\"")));
@@ -21,6 +23,7 @@ fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
             CliError(format!("{what}: the point count must be a whole number in 2..=1000, got \"{n}\""))
         })?;
     let (a, b) = (parse_number(what, a)?, parse_number(what, b)?);
+    spec.get_param(path)?;
     Ok(MapAxis { path: network_path(path), values: grid(a, b, n) })
 }
 
@@ -28,17 +31,17 @@ fn axis(what: &str, s: &str) -> Result<MapAxis, CliError> {
 /// given by the flags `names`.
 fn scenario_and_axes(
     argv: &[String],
-    command: &str,
+    help: &CommandHelp,
     names: [&str; 2],
 ) -> Result<(NetworkSpec, MapAxis, MapAxis), CliError> {
-    let args = Args::parse(argv, &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], names[0], names[1]], &[])?;
+    let command = help.name;
+    let args = Args::parse_for(argv, help)?;
     let spec = load_network(&args, true)?.expect("forced");
     let mut axes = Vec::with_capacity(2);
     for name in names {
         let flag = format!("--{name}");
         let text = args.get(name).ok_or_else(|| CliError(format!("{command} needs {flag} PATH:FROM:TO:N")))?;
-        let a = axis(&flag, text)?;
-        spec.get_param(&a.path)?;
+        let a = axis(&flag, text, &spec)?;
         axes.push(a);
     }
     let (b, a) = (axes.pop().expect("two axes"), axes.pop().expect("two axes"));
@@ -48,8 +51,36 @@ fn scenario_and_axes(
     Ok((spec, a, b))
 }
 
+/// `hvc map`'s options.
+pub const HELP: CommandHelp = CommandHelp {
+    name: "map",
+    synopsis: "[FILE | --preset NAME] --x PATH:A:B:N --y PATH:A:B:N [options]",
+    summary: "A stability map over two parameter paths: max Re (1/s), min damping and feasibility per cell.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("x", "PATH:A:B:N", "the x axis: a parameter path from A to B in N points (2..=1000)"),
+        Opt::value("y", "PATH:A:B:N", "the y axis"),
+    ],
+    example: "hvc map --preset paper-demo --mode GFL --x Zg:0.2:0.9:100 --y ctrl.kp_pll:0.1:1.0:100",
+};
+
+/// `hvc robust`'s options.
+pub const ROBUST_HELP: CommandHelp = CommandHelp {
+    name: "robust",
+    synopsis: "[FILE | --preset NAME] --param PATH:A:B:N --over PATH:C:D:M [options]",
+    summary: "The intervals of one parameter that keep the system stable for every value of another.",
+    options: &[
+        PRESET,
+        MODE,
+        Opt::value("param", "PATH:A:B:N", "the parameter whose stable intervals are wanted, scanned in N points"),
+        Opt::value("over", "PATH:C:D:M", "the parameter that must be covered, in M points"),
+    ],
+    example: "hvc robust --preset paper-demo --mode GFL --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30",
+};
+
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
-    let (spec, x, y) = scenario_and_axes(argv, "map", ["x", "y"])?;
+    let (spec, x, y) = scenario_and_axes(argv, &HELP, ["x", "y"])?;
     let m = stability_map(&spec, x, y);
     Ok(json!({
         "x_param": m.x.path, "y_param": m.y.path,
@@ -59,15 +90,45 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
     }))
 }
 
+/// What a robust answer means in words: `stable throughout` (one interval
+/// covering the whole scan), `stable on part of the scan`, `unstable
+/// throughout` (no value of `p` keeps the system stable over all of
+/// `over`), or `no operating point on a..b` (no cell of the two ranges has
+/// one).
+fn robust_verdict(spec: &NetworkSpec, p: &MapAxis, over: &MapAxis, ranges: &[[f64; 2]]) -> String {
+    let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
+    match ranges {
+        [[lo, hi]] if *lo == a && *hi == b => "stable throughout".into(),
+        [_, ..] => "stable on part of the scan".into(),
+        [] => {
+            let feasible = p.values.iter().any(|&vp| {
+                spec.with_param(&p.path, vp).is_ok_and(|s| {
+                    over.values.iter().any(|&vq| {
+                        s.with_param(&over.path, vq)
+                            .is_ok_and(|c| crate::analysis::network::modal::network_eigenvalues(&c).is_ok())
+                    })
+                })
+            });
+            if feasible {
+                "unstable throughout".into()
+            } else {
+                format!("no operating point on {a}..{b}")
+            }
+        }
+    }
+}
+
 /// `hvc robust --param PATH:A:B:N --over PATH:C:D:M`: the intervals of the
 /// first parameter over which the system is stable for every value of the
 /// second.
 pub fn run_robust(argv: &[String]) -> Result<Value, CliError> {
-    let (spec, p, over) = scenario_and_axes(argv, "robust", ["param", "over"])?;
+    let (spec, p, over) = scenario_and_axes(argv, &ROBUST_HELP, ["param", "over"])?;
     let (a, b) = (p.values[0], p.values[p.values.len() - 1]);
     let tol = crate::analysis::sweep::relative_tol(a, b).max(1e-12);
     let ranges = crate::analysis::map::robust_range(&spec, &p, &over, tol);
+    let verdict = robust_verdict(&spec, &p, &over, &ranges);
     Ok(json!({
+        "verdict": verdict,
         "param": p.path, "over": over.path,
         "over_range": [over.values[0], over.values[over.values.len() - 1]], "over_points": over.values.len(),
         "scan": [a, b], "robust_ranges": ranges,
