@@ -51,3 +51,21 @@ fn the_robust_line_reads_its_intervals_or_its_error() {
     let t = robust_text(&st, &req, Ok(&[]));
     assert!(t.starts_with("Robust range: ") && t.len() > 20, "{t}");
 }
+
+#[test]
+fn the_map_plot_labels_are_unicode_not_html_entities() {
+    let st = PageState::default_page();
+    for (x, y, want) in [("zg", "ki-pll", "rad/s\u{b2} per V"), ("zg", "cf", "Cf (\u{b5}F)"), ("rg", "td", "(\u{3a9})")]
+    {
+        let req = hvc::page::design::request_for(&st, 1, x, y);
+        let plot = map_plot(&st, &MapChoice::default(), &MapCells::default(), &req);
+        for text in [&plot.title, &plot.x_label, &plot.y_label] {
+            assert!(!text.contains('&') && !text.contains('<'), "{text}");
+        }
+        assert!(plot.title.contains(want), "{} lacks {want}", plot.title);
+    }
+    // The page's HTML keeps its entities: the axis select is HTML.
+    let (_, axes) = map_options(&st);
+    assert!(axes.contains("&micro;F"), "{axes}");
+    assert_eq!(hvc::page::html::plain_text("k<sub>p,PLL</sub> &amp; Z&Omega;"), "kp,PLL & Z\u{3a9}");
+}

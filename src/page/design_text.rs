@@ -6,7 +6,7 @@
 use super::catalogue::{param_by_id, round_sig};
 use super::design::{axis_params, robust_sentence, MapRequest};
 use super::design_view::{robust_request, MapCells, MapChoice, RankedRow};
-use super::html::esc;
+use super::html::{esc, plain_text};
 use super::state::PageState;
 use crate::model::mode::Mode;
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
@@ -88,12 +88,14 @@ pub fn map_options(st: &PageState) -> (String, String) {
     (modes, axes)
 }
 
-/// An axis label: the parameter's name and its unit in plain text.
-fn axis_label(st: &PageState, id: &str) -> String {
+/// An axis label: the parameter's name and its unit in plain text
+/// (Unicode: the plot draws text, the HTML entities of the unit are for
+/// the page).
+pub fn axis_label(st: &PageState, id: &str) -> String {
     param_by_id(id)
         .map(|p| {
             let n = p.num();
-            let u = n.unit_in(st).replace("&Omega;", "\u{3a9}").replace("&mu;", "\u{b5}");
+            let u = plain_text(n.unit_in(st));
             if u.is_empty() {
                 n.name.to_string()
             } else {

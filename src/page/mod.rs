@@ -19,6 +19,7 @@ pub mod network;
 pub mod queue;
 pub mod readouts;
 pub mod run;
+pub mod selection;
 pub mod snapshot;
 pub mod state;
 pub mod td_notes;

@@ -63,6 +63,9 @@ struct Inner {
     slots: [Slot; 4],
     /// Selected pole: mode index and eigenvalue (1/s).
     selected: Option<(usize, Complex64)>,
+    /// The user clicked the selected pole (it stays on its mode as the
+    /// model changes); otherwise the selection follows the deciding pole.
+    pole_picked: bool,
     frame: Option<PlotFrame>,
     /// The pole map's view while it follows the poles (kept while they fit).
     held_view: Option<crate::plot::pole_map::PoleMapRanges>,
@@ -138,6 +141,7 @@ impl App {
                 st,
                 slots: Default::default(),
                 selected: None,
+                pole_picked: false,
                 frame: None,
                 held_view: None,
                 drawn: ModesDrawn::default(),

@@ -184,6 +184,7 @@ impl App {
                 let mut inner = self.inner.borrow_mut();
                 inner.st = st;
                 inner.selected = None;
+                inner.pole_picked = false;
             }
             Err(msg) => return self.set_text("preset-error", &msg),
         }
@@ -249,6 +250,11 @@ impl App {
         };
         if let Some((_, i, z)) = hit {
             let same = self.inner.borrow().selected == Some((i, z));
+            if click {
+                // A click pins the pole: it stays on its mode as the model
+                // changes (a hover only reads it).
+                self.inner.borrow_mut().pole_picked = true;
+            }
             if !same {
                 self.inner.borrow_mut().selected = Some((i, z));
                 self.draw_pole_map();

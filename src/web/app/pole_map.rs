@@ -4,8 +4,9 @@
 //! (`data-zg`, `data-poles`, `data-loci-points`, `data-view`), and the
 //! selected pole's reading and participation bars (`#pf-chart`).
 
-use super::{fmt_num, hex, js_text, App, Inner};
+use super::{fmt_num, hex, js_text, App};
 use crate::model::mode::Mode;
+use crate::page::selection::{follow, other_pole_note, Selection};
 use crate::page::snapshot::PF_BARS;
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::palette::{mode_color, GRID};
@@ -14,30 +15,23 @@ use crate::plot::pole_map::{
     PoleSeries,
 };
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
-use num_complex::Complex64;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 impl App {
-    /// Keeps the selected pole on the same mode, moved to the nearest pole
-    /// at the new Zg; selects the least-damped pole of the first shown mode
-    /// when nothing (valid) is selected.
+    /// Keeps a pole the user clicked on its mode, moved to the nearest pole
+    /// at the new operating point; otherwise selects the pole that decides
+    /// stability ([`crate::page::selection::follow`]).
     pub(super) fn keep_selection(&self) {
         let mut inner = self.inner.borrow_mut();
-        let shown = inner.st.shown;
-        let pick = |inner: &Inner, i: usize, near: Option<Complex64>| -> Option<Complex64> {
-            let Some(Ok(n)) = &inner.slots[i].now else { return None };
-            match near {
-                Some(z) => n.eigs.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm())),
-                None => n.least_damped().map(|m| Complex64::new(m.eigenvalue[0], m.eigenvalue[1])),
-            }
-        };
-        let sel = match inner.selected {
-            Some((i, z)) if shown[i] => pick(&inner, i, Some(z)).map(|z| (i, z)),
+        let shown: Vec<usize> = (0..4).filter(|&i| inner.st.shown[i]).collect();
+        let prev = inner.selected.map(|(mode, pole)| Selection { mode, pole, picked: inner.pole_picked });
+        let sel = follow(prev, &shown, |i| match &inner.slots[i].now {
+            Some(Ok(n)) => Some(n),
             _ => None,
-        };
-        inner.selected =
-            sel.or_else(|| (0..4).filter(|&i| shown[i]).find_map(|i| pick(&inner, i, None).map(|z| (i, z))));
+        });
+        inner.selected = sel.map(|s| (s.mode, s.pole));
+        inner.pole_picked = sel.is_some_and(|s| s.picked);
     }
 
     pub(super) fn draw_pole_map(&self) {
@@ -142,18 +136,21 @@ impl App {
         let inner = self.inner.borrow();
         let info = inner.selected.and_then(|(i, z)| {
             let Some(Ok(n)) = &inner.slots[i].now else { return None };
-            Some((i, n.nearest(z)?.clone()))
+            Some((i, n.nearest(z)?.clone(), other_pole_note(n, z)))
         });
         let (bars, title, color) = match &info {
-            Some((i, m)) => {
+            Some((i, m, note)) => {
                 let name = Mode::PAPER[*i].0;
                 let [re, im] = m.eigenvalue;
                 let pm = if im.abs() > 0.0 { format!(" &plusmn; j{:.1}", im.abs()) } else { String::new() };
                 let verdict = if re < 0.0 { "stable" } else { "<b class=\"bad\">unstable</b>" };
+                let note = note
+                    .as_ref()
+                    .map_or(String::new(), |t| format!("<p class=\"bad\" id=\"pole-other-unstable\">{t}</p>"));
                 self.set_html(
                     "pole-info",
                     &format!(
-                        "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>\
+                        "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>{note}\
                          <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
                          <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
                          <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
