@@ -59,6 +59,7 @@ impl App {
     pub(super) fn refresh_controls(&self, skip: Option<&str>) {
         let inner = self.inner.borrow();
         let st = &inner.st;
+        self.set_html("preset-note", crate::page::preset_notes::preset_note(&st.preset));
         for s in NUMS {
             let v = (s.get)(st);
             if !s.unit.is_empty() {
