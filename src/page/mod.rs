@@ -25,3 +25,4 @@ pub mod snapshot;
 pub mod state;
 pub mod td_notes;
 pub mod url;
+pub mod view_url;

@@ -73,7 +73,8 @@ impl PageState {
             }
         }
         for (k, v) in &pairs {
-            if k == "preset" || CHOICES.iter().any(|c| c.id == k) {
+            // The view's own keys (map, metric, pole): super::view_url.
+            if k == "preset" || CHOICES.iter().any(|c| c.id == k) || super::view_url::VIEW_KEYS.contains(&k.as_str()) {
                 continue;
             }
             if let Some(s) = NUMS.iter().find(|s| s.id == k) {

@@ -129,7 +129,7 @@ impl App {
         Self::build_controls(doc)?;
 
         let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (network_view, st, net_view, url_errors) = net::from_query(&search);
+        let (network_view, st, net_view, mut url_errors) = net::from_query(&search);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -157,6 +157,11 @@ impl App {
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
+        if !network_view {
+            let (view, errors) = crate::page::view_url::ViewSettings::from_query(&search);
+            url_errors.extend(errors);
+            app.apply_view_settings(&view);
+        }
         let url_error = el(doc, "url-error")?;
         url_error.set_text_content(Some(&url_errors.join(" ")));
         url_error.toggle_attribute_with_force("hidden", url_errors.is_empty())?;

@@ -69,6 +69,27 @@ impl App {
         Ok(())
     }
 
+    /// The view settings of the URL (map, metric, clicked pole) put on
+    /// the page.
+    pub(super) fn apply_view_settings(&self, v: &crate::page::view_url::ViewSettings) {
+        let mut inner = self.inner.borrow_mut();
+        v.apply_to(&mut inner.design.choice);
+        if let Some(p) = v.pole {
+            inner.selected = Some((p.mode, p.pole));
+            inner.pole_picked = true;
+        }
+    }
+
+    /// The view settings on screen as URL parameters (empty: none).
+    pub(super) fn view_query(inner: &Inner) -> String {
+        let pole = inner.selected.map(|(mode, pole)| crate::page::selection::Selection {
+            mode,
+            pole,
+            picked: inner.pole_picked,
+        });
+        crate::page::view_url::ViewSettings::of(&inner.design.choice, pole).to_query()
+    }
+
     /// The request the page's state calls for (kept valid, see
     /// [`MapChoice::request_now`]).
     fn map_request_now(inner: &mut Inner) -> MapRequest {
@@ -205,6 +226,7 @@ impl App {
         } else if which == MapSelect::Metric {
             self.draw_map();
         }
+        self.write_url();
     }
 
     fn on_map_range(&self) {
@@ -233,7 +255,10 @@ impl App {
                     design.choice.set_ranges(st, (a, b), (c, d))
                 };
                 match set {
-                    Ok(()) => self.request_map(),
+                    Ok(()) => {
+                        self.request_map();
+                        self.write_url();
+                    }
                     Err(e) => self.set_text("map-error", &e),
                 }
             }

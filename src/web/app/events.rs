@@ -43,6 +43,8 @@ impl App {
         let a = app.clone();
         on(by_id::<HtmlInputElement>(doc, "full-view")?.as_ref(), "change", move || a.on_full_view())?;
         let a = app.clone();
+        on_event(el(doc, "share-link")?.as_ref(), "click", move |e| a.on_share(e))?;
+        let a = app.clone();
         on(by_id::<HtmlSelectElement>(doc, "preset")?.as_ref(), "change", move || a.on_preset())?;
         // Pointer events cover mouse, pen and touch alike: a press picks the
         // nearest pole, hovering (or dragging a finger across) reads the pole
@@ -250,15 +252,19 @@ impl App {
         };
         if let Some((_, i, z)) = hit {
             let same = self.inner.borrow().selected == Some((i, z));
+            let pin = click && !self.inner.borrow().pole_picked;
             if click {
                 // A click pins the pole: it stays on its mode as the model
-                // changes (a hover only reads it).
+                // changes (a hover only reads it); the URL holds it.
                 self.inner.borrow_mut().pole_picked = true;
             }
             if !same {
                 self.inner.borrow_mut().selected = Some((i, z));
                 self.draw_pole_map();
                 self.draw_pole_info();
+            }
+            if click && (pin || !same) {
+                self.write_url();
             }
         }
     }

@@ -49,7 +49,13 @@ impl App {
             if inner.view_network {
                 inner.net.to_query()
             } else {
-                inner.st.to_query()
+                let view = Self::view_query(&inner);
+                let q = inner.st.to_query();
+                if view.is_empty() {
+                    q
+                } else {
+                    format!("{q}&{view}")
+                }
             }
         };
         if let Some(w) = web_sys::window() {
@@ -59,6 +65,45 @@ impl App {
         }
         if let Some(e) = self.doc.get_element_by_id("share-link").and_then(|e| e.dyn_into::<HtmlElement>().ok()) {
             let _ = e.set_attribute("href", &format!("?{q}"));
+        }
+    }
+
+    /// "link to this view": writes the URL, copies it without leaving the
+    /// page and says so (on a local file, where the link works).
+    pub(super) fn on_share(&self, e: web_sys::Event) {
+        e.prevent_default();
+        self.write_url();
+        let Some(w) = web_sys::window() else { return };
+        let (href, protocol) = (w.location().href().unwrap_or_default(), w.location().protocol().unwrap_or_default());
+        let say = move |copied: bool| {
+            if let Some(app) = App::global() {
+                app.set_text("share-note", &crate::page::view_url::share_message(&protocol, copied));
+            }
+        };
+        // navigator.clipboard.writeText, where the browser offers it (a
+        // secure context or file://); the message says when it did not.
+        let clip = js_sys::Reflect::get(&w, &JsValue::from_str("navigator"))
+            .and_then(|n| js_sys::Reflect::get(&n, &JsValue::from_str("clipboard")))
+            .ok()
+            .filter(|c| c.is_object());
+        let write = clip.as_ref().and_then(|c| js_sys::Reflect::get(c, &JsValue::from_str("writeText")).ok());
+        let promise = match (clip, write.and_then(|f| f.dyn_into::<js_sys::Function>().ok())) {
+            (Some(c), Some(f)) => {
+                f.call1(&c, &JsValue::from_str(&href)).ok().and_then(|p| p.dyn_into::<js_sys::Promise>().ok())
+            }
+            _ => None,
+        };
+        match promise {
+            Some(p) => {
+                let (ok, err) = (say.clone(), say);
+                let on_ok: Closure<dyn FnMut(JsValue)> = Closure::once(move |_: JsValue| ok(true));
+                let on_err: Closure<dyn FnMut(JsValue)> = Closure::once(move |_: JsValue| err(false));
+                let _ = p.then2(&on_ok, &on_err);
+                // Each runs at most once; the page lives as long as they may.
+                on_ok.forget();
+                on_err.forget();
+            }
+            None => say(false),
         }
     }
 
