@@ -67,3 +67,27 @@ fn one_failure_of_every_mode_is_said_once() {
     let errs = [("GFM", "a".to_string()), ("GFL", "b".to_string()), ("HYB", "a".to_string())];
     assert_eq!(say_once(&errs, 4), vec![("GFM and HYB".to_string(), "a".to_string()), ("GFL".into(), "b".into())]);
 }
+
+#[test]
+fn a_dq_frequency_is_tagged_with_its_abc_frame_pair() {
+    let t = hvc::page::readouts::hz_dq_abc(22.4, 50.0);
+    assert!(t.starts_with("22.40 Hz") && t.contains("dq") && t.contains("abc 27.6 / 72.4 Hz"), "{t}");
+    // A dq frequency above the fundamental folds: |50 - 60| = 10.
+    assert!(hvc::page::readouts::hz_dq_abc(60.0, 50.0).contains("abc 10.0 / 110.0 Hz"));
+    // A non-oscillatory pole has no pair.
+    assert!(!hvc::page::readouts::hz_dq_abc(0.0, 50.0).contains("abc"));
+}
+
+#[test]
+fn the_scr_readout_says_it_ignores_rg_and_gives_the_impedance_form() {
+    use hvc::page::readouts::{rg_pu, scr_text};
+    assert_eq!(scr_text(0.8, 0.0), "SCR = 1/Zg = 1.250");
+    let t = scr_text(0.7, 0.1);
+    assert!(t.starts_with("SCR = 1/Zg = 1.429") && t.contains(&format!("{:.3}", 1.0 / 0.1f64.hypot(0.7))), "{t}");
+    let mut st = PageState::default_page();
+    st.sc.rg_pu = Some(0.05);
+    assert_eq!(rg_pu(&st), 0.05);
+    st.sc.rg_pu = None;
+    let p = Params::from_scenario(&st.scenario(Mode::GFL)).unwrap();
+    assert_eq!(rg_pu(&st), p.line.rg / p.base.zbase);
+}

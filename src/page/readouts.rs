@@ -174,3 +174,40 @@ pub fn say_once(errors: &[(&str, String)], shown: usize) -> Vec<(String, String)
         })
         .collect()
 }
+
+/// A dq-frame frequency as the page writes it, tagged, with the pair of
+/// abc-frame frequencies it appears at (`f0 - f` and `f0 + f`, Hz) where
+/// that helps: an oscillation at `f` in the dq frame shows in the phase
+/// currents as sidebands around the fundamental `f0`. HTML.
+pub fn hz_dq_abc(f_hz: f64, f0: f64) -> String {
+    if f_hz > 0.05 && f_hz < 4.0 * f0 {
+        format!(
+            "{f_hz:.2} Hz <small title=\"dq frame; in the phase quantities it appears at f0 \u{b1} f\">dq \
+             (abc {:.1} / {:.1} Hz)</small>",
+            (f0 - f_hz).abs(),
+            f0 + f_hz
+        )
+    } else {
+        format!("{f_hz:.2} Hz <small>dq</small>")
+    }
+}
+
+/// The grid strength beside a Zg readout: SCR = 1/Zg (reactance only) and,
+/// when the line has a resistance `rg_pu` (pu of Zbase), 1/|Zg| with it,
+/// so that the SCR is not read as including Rg. Plain text.
+pub fn scr_text(zg: f64, rg_pu: f64) -> String {
+    if rg_pu.abs() > 0.0 {
+        format!("SCR = 1/Zg = {:.3}; with Rg {:.3} pu, 1/|Rg + jZg| = {:.3}", 1.0 / zg, rg_pu, 1.0 / rg_pu.hypot(zg))
+    } else {
+        format!("SCR = 1/Zg = {:.3}", 1.0 / zg)
+    }
+}
+
+/// The line resistance of `st` in pu of Zbase (0 when its parameters do
+/// not build).
+pub fn rg_pu(st: &PageState) -> f64 {
+    st.sc.rg_pu.unwrap_or_else(|| {
+        crate::model::params::Params::from_scenario(&st.scenario(crate::model::mode::Mode::GFL))
+            .map_or(0.0, |p| p.line.rg / p.base.zbase)
+    })
+}

@@ -152,11 +152,11 @@ impl App {
                     &format!(
                         "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>{note}\
                          <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
-                         <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f:.2} Hz</dd>\
+                         <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f}</dd>\
                          <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
                          <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>",
                         c = hex(mode_color(name)),
-                        f = m.freq_hz,
+                        f = crate::page::readouts::hz_dq_abc(m.freq_hz, inner.st.sc.base.f0),
                         fn_ = m.natural_hz,
                         z = m.damping,
                     ),

@@ -5,7 +5,9 @@
 //! `data-crit-pending` attributes the tests read.
 
 use super::{esc, fmt_num, hex, App};
-use crate::page::readouts::{readouts, Boundary, ModeReadout, ModeResults, Readouts, Verdict};
+use crate::page::readouts::{
+    hz_dq_abc, readouts, rg_pu, scr_text, Boundary, ModeReadout, ModeResults, Readouts, Verdict,
+};
 use crate::plot::palette::mode_color;
 
 impl App {
@@ -18,12 +20,16 @@ impl App {
             });
             (r, inner.st.sc.zg)
         };
-        let mut rows: String = r.rows.iter().enumerate().map(|(k, row)| readout_row(&r, k, row)).collect();
+        let (f0, rg) = {
+            let inner = self.inner.borrow();
+            (inner.st.sc.base.f0, rg_pu(&inner.st))
+        };
+        let mut rows: String = r.rows.iter().enumerate().map(|(k, row)| readout_row(&r, k, row, f0)).collect();
         if rows.is_empty() {
             rows = "<tr><td colspan=\"6\" class=\"help\">No mode shown: tick one under &ldquo;Modes shown&rdquo;.</td></tr>".into();
         }
         self.set_html("readouts-body", &rows);
-        self.set_text("readouts-zg", &format!("{} pu (SCR {:.3})", fmt_num(zg), 1.0 / zg));
+        self.set_text("readouts-zg", &format!("{} pu ({})", fmt_num(zg), scr_text(zg, rg)));
         let op_text: Vec<String> =
             r.said.iter().map(|(who, msg)| format!("{who} at Zg = {} pu: {msg}.", fmt_num(zg))).collect();
         self.set_text("op-error", &op_text.join(" "));
@@ -31,22 +37,22 @@ impl App {
 }
 
 /// Row `k` of the table.
-fn readout_row(r: &Readouts, k: usize, row: &ModeReadout) -> String {
+fn readout_row(r: &Readouts, k: usize, row: &ModeReadout, f0: f64) -> String {
     let name = row.name;
     let c = hex(mode_color(name));
     let verdict = match &row.verdict {
         Verdict::Stable(re) => {
-            format!("<span class=\"ok\">stable</span><br><small>max Re &lambda; = {re:.2} 1/s</small>")
+            format!("<span class=\"ok\">stable</span><br><small title=\"the rightmost pole decides stability\">rightmost pole: Re &lambda; = {re:.2} 1/s</small>")
         }
         Verdict::Unstable(re) => {
-            format!("<span class=\"bad\">unstable</span><br><small>max Re &lambda; = {re:+.2} 1/s</small>")
+            format!("<span class=\"bad\">unstable</span><br><small title=\"the rightmost pole decides stability\">rightmost pole: Re &lambda; = {re:+.2} 1/s</small>")
         }
         Verdict::Failed(e) => format!("<span class=\"bad\">{}</span>", esc(e)),
         Verdict::Unknown => "&ndash;".into(),
     };
     let (least, states) = match &row.least {
         Some(m) => (
-            format!("{:.2} Hz, &zeta; = {:.4}", m.freq_hz, m.damping),
+            format!("{}, &zeta; = {:.4}", hz_dq_abc(m.freq_hz, f0), m.damping),
             m.states.iter().map(|(s, f)| format!("{} {:.2}", esc(s), f)).collect::<Vec<_>>().join(", "),
         ),
         None => ("&ndash;".into(), String::new()),
