@@ -84,7 +84,12 @@ pub fn pole_map_now(net: &NetView) -> PoleMapNow {
                 points: pts,
             });
         }
-        for m in now.modes.iter().filter(|m| m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0).take(6) {
+        // The modes that matter: the slow and the unstable ones, not the
+        // fast well-damped poles of the filters and delays (Re ~ -1e4 1/s),
+        // which would flatten an unstable pair onto the imaginary axis.
+        let fast_damped = |m: &&ModeInfo| m.damping > 0.7 && m.eigenvalue[0] < -500.0;
+        let wanted = |m: &&ModeInfo| (m.freq_hz < 300.0 || m.eigenvalue[0] >= 0.0) && !fast_damped(m);
+        for m in now.modes.iter().filter(wanted).take(6) {
             view_pts.push((m.eigenvalue[0], m.eigenvalue[1]));
             view_pts.push((m.eigenvalue[0], -m.eigenvalue[1]));
         }
