@@ -75,3 +75,17 @@ fn presets_paths_and_files_load_or_say_why() {
     let e = v.load_file("bad.json", "{").unwrap_err();
     assert!(e.starts_with("bad.json was not loaded: "), "{e}");
 }
+
+#[test]
+fn an_edited_preset_keeps_its_explanation_marked_edited() {
+    use hvc::page::network::editor::{Edit, Element};
+    let mut v = NetView::default();
+    v.load_preset("net-feeder").unwrap();
+    let before = net_controls(&v).preset_text;
+    assert!(!before.is_empty());
+    v.ed.apply(&Edit::InService { element: Element::Device, name: "gfm".into(), on: false }).unwrap();
+    v.after_edit();
+    assert_eq!(v.preset, "net-feeder (edited)");
+    let after = net_controls(&v).preset_text;
+    assert_eq!(after, format!("Edited from net-feeder: {before}"));
+}

@@ -89,8 +89,16 @@ pub fn net_controls(net: &NetView) -> NetControls {
     if !presets.iter().any(|p| p.0 == net.preset) {
         presets.push((net.preset.clone(), net.preset.clone()));
     }
+    // An edited preset keeps its explanation, marked as edited: what it
+    // was built to show still says what the edit started from.
+    let edited = net.preset.strip_suffix(" (edited)");
     let preset_text = match NETWORK_PRESETS.iter().find(|p| p.name == net.preset) {
         Some(p) => p.description.to_string(),
+        None if edited.is_some_and(|e| NETWORK_PRESETS.iter().any(|p| p.name == e)) => {
+            let e = edited.unwrap_or_default();
+            let d = NETWORK_PRESETS.iter().find(|p| p.name == e).map_or("", |p| p.description);
+            format!("Edited from {e}: {d}")
+        }
         None if net.preset == "empty" => "The infinite bus alone: add devices, lines and buses with the buttons below, then click them in the diagram to edit them.".into(),
         None => "Your own network (edited or imported).".into(),
     };
