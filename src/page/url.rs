@@ -7,6 +7,10 @@ use super::input::{parse_control, Decimal};
 use super::state::PageState;
 use crate::model::mode::Mode;
 
+/// The URL keys of the view's own settings (the map, its metric, the
+/// clicked pole), read by [`super::view_url`]; this codec skips them.
+pub const VIEW_KEYS: [&str; 3] = ["map", "metric", "pole"];
+
 impl PageState {
     /// The state as a query string (without `?`): the preset, then every
     /// value that differs from it.
@@ -73,8 +77,8 @@ impl PageState {
             }
         }
         for (k, v) in &pairs {
-            // The view's own keys (map, metric, pole): super::view_url.
-            if k == "preset" || CHOICES.iter().any(|c| c.id == k) || super::view_url::VIEW_KEYS.contains(&k.as_str()) {
+            // The view's own keys (map, metric, pole): see VIEW_KEYS.
+            if k == "preset" || CHOICES.iter().any(|c| c.id == k) || VIEW_KEYS.contains(&k.as_str()) {
                 continue;
             }
             if let Some(s) = NUMS.iter().find(|s| s.id == k) {

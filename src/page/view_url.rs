@@ -11,9 +11,6 @@ use super::selection::Selection;
 use crate::plot::stability_map::ColourBy;
 use num_complex::Complex64;
 
-/// The URL keys this module reads (the model's codec skips them).
-pub const VIEW_KEYS: [&str; 3] = ["map", "metric", "pole"];
-
 /// The view settings a URL holds.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ViewSettings {
