@@ -63,6 +63,9 @@ struct Inner {
     slots: [Slot; 4],
     /// Selected pole: mode index and eigenvalue (1/s).
     selected: Option<(usize, Complex64)>,
+    /// The user clicked the selected pole (it stays on its mode as the
+    /// model changes); otherwise the selection follows the deciding pole.
+    pole_picked: bool,
     frame: Option<PlotFrame>,
     /// The pole map's view while it follows the poles (kept while they fit).
     held_view: Option<crate::plot::pole_map::PoleMapRanges>,
@@ -126,7 +129,7 @@ impl App {
         Self::build_controls(doc)?;
 
         let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (network_view, st, net_view, url_errors) = net::from_query(&search);
+        let (network_view, st, net_view, mut url_errors) = net::from_query(&search);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -138,6 +141,7 @@ impl App {
                 st,
                 slots: Default::default(),
                 selected: None,
+                pole_picked: false,
                 frame: None,
                 held_view: None,
                 drawn: ModesDrawn::default(),
@@ -153,6 +157,11 @@ impl App {
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
+        if !network_view {
+            let (view, errors) = crate::page::view_url::ViewSettings::from_query(&search);
+            url_errors.extend(errors);
+            app.apply_view_settings(&view);
+        }
         let url_error = el(doc, "url-error")?;
         url_error.set_text_content(Some(&url_errors.join(" ")));
         url_error.toggle_attribute_with_force("hidden", url_errors.is_empty())?;
