@@ -2,7 +2,9 @@
 # Installs, when missing, every tool the build and the tests need, each pinned.
 # Idempotent: a second run checks versions and installs nothing.
 # Sources: crates.io (trunk, wasm-bindgen-cli), the npm registry (binaryen's
-# wasm-opt, playwright-core), Debian (chromium, chromium-driver). Nothing else.
+# wasm-opt, playwright-core, puppeteer-core, selenium-webdriver, axe-core),
+# Debian (chromium, chromium-driver, firefox-esr, webkit2gtk-driver, xvfb).
+# Nothing else.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -50,10 +52,12 @@ TOML
 fi
 
 # 4. npm tools pinned by tools/package-lock.json: wasm-opt (binaryen 132;
-#    Debian's binaryen 108 emits wasm that fails at load) and playwright-core
-#    (drives Debian's chromium; it never downloads a browser).
+#    Debian's binaryen 108 emits wasm that fails at load), playwright-core
+#    (drives Debian's chromium), puppeteer-core (Debian's Firefox over
+#    WebDriver BiDi), selenium-webdriver (WebKitWebDriver) and axe-core (the
+#    accessibility audit). None of them downloads a browser.
 if ! (cd tools && npm ls --depth=0 >/dev/null 2>&1) || [ ! -x tools/node_modules/.bin/wasm-opt ]; then
-  log "installing npm tools (binaryen, playwright-core) from the npm registry"
+  log "installing npm tools (binaryen, playwright-core, puppeteer-core, selenium-webdriver, axe-core) from the npm registry"
   if [ -f tools/package-lock.json ]; then
     (cd tools && npm ci --no-audit --no-fund --loglevel=error)
   else
@@ -77,6 +81,34 @@ if [ "$cv" != "$dv" ]; then
   log "chromium $cv and chromedriver $dv differ: reinstall both from the same Debian source"; exit 1
 fi
 
-# 6. The crates, so that trunk's offline build finds them.
+# 6. Firefox ESR, WebKitGTK's WebDriver (it brings the MiniBrowser) and Xvfb
+#    (WebKitGTK has no headless mode) from Debian, at the versions the suite
+#    was measured with when Debian still serves them, else Debian's current
+#    one (bookworm's security updates replace the older builds).
+FIREFOX_VERSION=153.9.0esr-1~deb12u1
+WEBKIT_DRIVER_VERSION=2.50.6-1~deb12u2
+XVFB_VERSION=2:21.1.7-3+deb12u13
+want=()
+for pv in "firefox-esr=$FIREFOX_VERSION" "webkit2gtk-driver=$WEBKIT_DRIVER_VERSION" "xvfb=$XVFB_VERSION"; do
+  pkg=${pv%%=*}
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then want+=("$pv"); fi
+done
+if [ ${#want[@]} -gt 0 ]; then
+  log "installing ${want[*]%%=*} from Debian"
+  export DEBIAN_FRONTEND=noninteractive
+  apt_get() { if [ "$(id -u)" = 0 ]; then apt-get "$@"; else sudo apt-get "$@"; fi; }
+  apt_get update -qq
+  if ! apt_get install -y -qq --no-install-recommends "${want[@]}" >/dev/null; then
+    log "the pinned versions are gone from Debian's index; installing the current ones"
+    apt_get install -y -qq --no-install-recommends "${want[@]%%=*}" >/dev/null
+  fi
+fi
+for tool in firefox-esr WebKitWebDriver xvfb-run; do
+  command -v "$tool" >/dev/null || { log "$tool missing after the install"; exit 1; }
+done
+ffv=$(dpkg-query -W -f='${Version}' firefox-esr)
+wkv=$(dpkg-query -W -f='${Version}' webkit2gtk-driver)
+
+# 7. The crates, so that trunk's offline build finds them.
 cargo fetch -q
-log "tools ready: $("$CARGO_BIN/trunk" --version), $("$CARGO_BIN/wasm-bindgen" --version), wasm-opt $(tools/node_modules/.bin/wasm-opt --version | head -1), chromium $cv"
+log "tools ready: $("$CARGO_BIN/trunk" --version), $("$CARGO_BIN/wasm-bindgen" --version), wasm-opt $(tools/node_modules/.bin/wasm-opt --version | head -1), chromium $cv, firefox-esr $ffv, webkit2gtk-driver $wkv"
