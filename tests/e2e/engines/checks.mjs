@@ -1,0 +1,295 @@
+// The one checklist every engine runs (Chromium, Firefox, WebKit), written
+// against the adapter of drivers.mjs only: page-side JavaScript and a few
+// real clicks and key presses, nothing engine-specific. It opens the single
+// file site/hvc-explorer.html from file:// and checks the single-file suite's
+// engine-neutral core, then a smoke subset of the network view and the
+// design aids:
+//
+// - four-mode view: every plot drawn; the Web Worker is used (a gain
+//   change's loci come from it); a slider move redraws the pole map and its
+//   time-domain runs complete; CSV/PNG/JSON exports produce their files; a
+//   scenario file imports; the state survives a reload of the file:// URL;
+//   an error every mode shares is said once; the stability map and the
+//   ranked parameters of a clicked pole (design aids);
+// - network view: every preset draws every plot, the value slider moves the
+//   poles, the run completes, the loci come from the worker;
+// - phone (390x844) and desktop sizes: nothing wider than the screen in
+//   either view;
+// - no console error and no uncaught page error, in any engine.
+//
+// What an engine cannot do is in drivers.mjs (WORKAROUNDS); a check that
+// does not apply says so in its name.
+
+import assert from 'node:assert/strict';
+
+/** Pixel counts of a canvas: dark (axes, text) and coloured (data). */
+const inkOf = (id) => {
+  const c = document.getElementById(id);
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0, colour = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    if (d[i] < 200 || d[i + 1] < 200 || d[i + 2] < 200) n++;
+    if (Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 60) colour++;
+  }
+  return { id, n, colour, w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight };
+};
+
+export async function allDrawn(s, ids) {
+  for (const id of ids) {
+    const p = await s.eval(inkOf, id);
+    assert.ok(p.cssW > 150 && p.w >= p.cssW, `${s.engine}: ${id} sized: ${JSON.stringify(p)}`);
+    assert.ok(p.n > 2000 && p.colour > 200, `${s.engine}: ${id} has axes and coloured data: ${JSON.stringify(p)}`);
+  }
+}
+
+const MODES_PLOTS = ['pole-map', 'bode', 'waveforms', 'pf-chart'];
+
+/** The four-mode view is done: wired up, loci and runs in. */
+export const modesReady = (s, timeout = 60000) => s.waitFor(() => document.body.dataset.ready === 'true'
+  && document.getElementById('pole-map').dataset.lociState === 'done'
+  && document.getElementById('waveforms').dataset.state === 'done', null, timeout, 'the four-mode view to settle');
+
+/** The network view is done: loci and run in. */
+export const networkReady = (s, timeout = 60000) => s.waitFor(() => document.body.dataset.ready === 'true'
+  && document.body.dataset.view === 'network'
+  && document.getElementById('net-pole-map').dataset.lociState === 'done'
+  && document.getElementById('net-waveforms').dataset.state === 'done', null, timeout, 'the network view to settle');
+
+/** Sets an input's value and dispatches `ev` (input or change), as a user's edit does. */
+const setValue = (s, id, value, ev = 'input') => s.eval(([id, value, ev]) => {
+  const e = document.getElementById(id);
+  e.value = String(value);
+  e.dispatchEvent(new Event(ev, { bubbles: true }));
+  return true;
+}, [id, String(value), ev]);
+
+const attr = (s, id, name) => s.eval(([id, name]) => document.getElementById(id).getAttribute(name), [id, name]);
+const text = (s, id) => s.eval((id) => document.getElementById(id).textContent, id);
+
+/** Everything wider than the viewport, in the rendered layout (not only the
+ *  document's scroll width: a card inside an overflow-hidden box would hide
+ *  it), as `tag#id.class: right edge`. */
+export const overflowing = (s) => s.eval(() => {
+  const W = document.documentElement.clientWidth;
+  const out = [];
+  for (const e of document.body.querySelectorAll('*')) {
+    const cs = getComputedStyle(e);
+    if (cs.display === 'none' || cs.visibility === 'hidden' || cs.position === 'fixed') continue;
+    const b = e.getBoundingClientRect();
+    if (b.width === 0 || b.height === 0) continue;
+    if (b.right > W + 1 || b.left < -1) {
+      // Skip what an ancestor scrolls or clips on purpose (a table in a scroller).
+      let p = e.parentElement, inside = false;
+      while (p && p !== document.body) {
+        const o = getComputedStyle(p).overflowX;
+        if ((o === 'auto' || o === 'scroll') && p.getBoundingClientRect().right <= W + 1) { inside = true; break; }
+        p = p.parentElement;
+      }
+      if (!inside) out.push(`${e.tagName.toLowerCase()}${e.id ? '#' + e.id : ''}${e.className && typeof e.className === 'string' ? '.' + e.className.split(' ')[0] : ''}: ${b.left.toFixed(0)}..${b.right.toFixed(0)}`);
+    }
+  }
+  return { W, scrollW: document.documentElement.scrollWidth, out: out.slice(0, 12) };
+});
+
+/** Captures the page's downloads (anchors clicked with `download`) and
+ *  reads each file's text (or its first bytes for a PNG). */
+const CAPTURE_DOWNLOADS = () => {
+  window.__downloads = [];
+  const click = HTMLAnchorElement.prototype.click;
+  HTMLAnchorElement.prototype.click = function () {
+    if (this.download) {
+      const name = this.download;
+      window.__downloads.push(fetch(this.href).then((r) => r.arrayBuffer()).then((b) => {
+        const u = new Uint8Array(b);
+        return { name, size: u.length, head: String.fromCharCode(...u.subarray(0, 4)), text: new TextDecoder().decode(u.subarray(0, 4000)) };
+      }));
+      return undefined;
+    }
+    return click.call(this);
+  };
+  return true;
+};
+
+/** Runs the checklist on an open session `s` of `site` (a file:// URL). */
+export async function siteChecklist(s, site, check) {
+  const E = s.engine;
+  await check(`${E}: opens from file://, wires up and draws every plot`, async () => {
+    const t0 = Date.now();
+    await s.goto(site + '?preset=paper-demo');
+    await modesReady(s);
+    console.log(`# ${E}: every plot in ${Date.now() - t0} ms after goto`);
+    assert.match(await s.eval(() => document.title), /HVC explorer/);
+    await allDrawn(s, MODES_PLOTS);
+    assert.equal(await s.eval(() => document.querySelectorAll('#readouts-body tr[data-mode]').length), 4);
+  });
+
+  await check(`${E}: the Web Worker starts from the file and a gain change's loci come from it`, async () => {
+    await s.waitFor(() => document.body.dataset.worker === 'ready', null, 15000, 'the worker');
+    const crit = () => s.eval(() => document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critZg);
+    const before = await crit();
+    await setValue(s, 'kpi', '700');
+    assert.equal(await attr(s, 'pole-map', 'data-loci-state'), 'pending', 'the loci are asked of the worker');
+    const id = await attr(s, 'pole-map', 'data-loci-posted');
+    await modesReady(s);
+    assert.equal(await attr(s, 'pole-map', 'data-loci-job'), id);
+    assert.match(await attr(s, 'pole-map', 'data-loci-jobs'), new RegExp(`GFL:${id}`));
+    assert.notEqual(await crit(), before, 'the boundary moved');
+    assert.equal(await s.eval(() => document.body.dataset.worker), 'ready', 'still the worker, not the fallback');
+    await setValue(s, 'kpi-number', '12');
+    await modesReady(s);
+  });
+
+  await check(`${E}: moving #zg redraws the pole map; the time-domain runs complete for the new Zg`, async () => {
+    const before = await s.eval(() => document.getElementById('pole-map').toDataURL());
+    const poles = await attr(s, 'pole-map', 'data-poles');
+    await setValue(s, 'zg', '0.8');
+    assert.equal(await attr(s, 'pole-map', 'data-zg'), '0.8');
+    assert.notEqual(await attr(s, 'pole-map', 'data-poles'), poles);
+    assert.notEqual(await s.eval(() => document.getElementById('pole-map').toDataURL()), before, 'pixels changed');
+    assert.equal(await s.eval(() => document.getElementById('scr-number').value), '1.25', 'SCR linked');
+    await modesReady(s);
+    assert.equal(await attr(s, 'waveforms', 'data-zg'), '0.8');
+    assert.match(await text(s, 'td-status'), /runs done/);
+    await allDrawn(s, ['waveforms']);
+  });
+
+  await check(`${E}: CSV, PNG and scenario JSON exports make their files`, async () => {
+    await s.eval(CAPTURE_DOWNLOADS);
+    for (const id of ['csv-pole', 'csv-bode', 'csv-td', 'csv-pf', 'png-pole', 'export-json']) await s.click(`#${id}`);
+    const got = await s.eval(() => Promise.all(window.__downloads));
+    assert.equal(got.length, 6, JSON.stringify(got.map((g) => g.name)));
+    const [pole, bode, td, pf, png, json] = got;
+    assert.match(pole.text, /^# poles/, pole.name);
+    assert.match(bode.text, /^mode,f_dq_hz/, bode.name);
+    assert.match(td.text, /^mode,t_s/, td.name);
+    assert.match(pf.text, /^mode,re/, pf.name);
+    assert.ok(td.text.split('\n').length > 5, 'the run has rows');
+    assert.equal(png.head.slice(1), 'PNG', `${png.name} is a PNG`);
+    assert.ok(png.size > 5000, `${png.name}: ${png.size} bytes`);
+    assert.ok(JSON.parse(json.text).ctrl, 'scenario JSON');
+  });
+
+  await check(`${E}: a scenario file imports (the file input's change)`, async () => {
+    await s.eval((json) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([json], 'mine.json', { type: 'application/json' }));
+      const input = document.getElementById('import-file');
+      input.files = dt.files;
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+      return true;
+    }, JSON.stringify({ mode: 'GFL', Zg: 0.42, ctrl: { kpi: 9 } }));
+    await s.waitFor(() => document.getElementById('import-status').textContent.includes('Loaded'), null, 10000, 'the import');
+    assert.equal(await s.eval(() => document.getElementById('zg-number').value), '0.42');
+    assert.equal(await s.eval(() => document.getElementById('kpi-number').value), '9');
+    await modesReady(s);
+  });
+
+  await check(`${E}: the state lives in the file:// URL and survives a reload`, async () => {
+    await setValue(s, 'preset', 'paper-demo', 'change');
+    await modesReady(s);
+    await setValue(s, 'zg', '0.55');
+    await modesReady(s);
+    const url = await s.eval(() => location.href);
+    assert.match(url, /^file:.*\?.*zg=0\.55/, url);
+    await s.goto(url);
+    await modesReady(s);
+    assert.equal(await s.eval(() => document.getElementById('zg-number').value), '0.55');
+  });
+
+  await check(`${E}: an error every shown mode shares is said once, and the page recovers`, async () => {
+    await setValue(s, 'p-number', '1.5');
+    const err = await text(s, 'op-error');
+    assert.match(err, /^Every shown mode \(GFM, GFL, HYB_DROOP, HYB_PLL\) at Zg = [\d.]+ pu: .*no operating point/i, err);
+    assert.equal(err.split('no operating point').length - 1, 1, `said once: ${err}`);
+    await modesReady(s);
+    await setValue(s, 'p-number', '0.5');
+    assert.equal(await text(s, 'op-error'), '');
+    await modesReady(s);
+    await allDrawn(s, MODES_PLOTS);
+  });
+
+  await check(`${E}: design aids: the stability map fills from the worker; a clicked pole ranks its parameters`, async () => {
+    await s.waitFor(() => { const d = document.getElementById('stability-map').dataset; return d.state === 'done' && d.job === d.posted; }, null, 90000, 'the stability map');
+    const d = await s.eval(() => ({ ...document.getElementById('stability-map').dataset }));
+    assert.equal(d.cellsDone, d.cells, JSON.stringify(d));
+    assert.ok(Number(d.segments) > 50, `boundary segments: ${d.segments}`);
+    await allDrawn(s, ['stability-map']);
+    // Click GFL's critical pole through the pole map's frame.
+    await s.eval(() => { window.scrollTo(0, 0); return true; });
+    const at = await s.eval(() => {
+      const c = document.getElementById('pole-map');
+      const gfl = JSON.parse(c.dataset.poles).GFL;
+      const [re, im] = gfl.filter((p) => p[1] >= 0).sort((a, b) => b[0] - a[0])[0];
+      const [x0, x1, y0, y1, r0, r1, h0, h1] = c.dataset.frame.split(',').map(Number);
+      const k = c.clientWidth / c.width;
+      const px = x0 + (re - r0) / (r1 - r0) * (x1 - x0);
+      const py = y1 - (im / (2 * Math.PI) - h0) / (h1 - h0) * (y1 - y0);
+      const b = c.getBoundingClientRect();
+      return { x: b.left + px * k, y: b.top + py * k };
+    });
+    await s.clickAt(at.x, at.y);
+    await s.waitFor(() => (document.getElementById('pole-sens').dataset.key || '').startsWith('GFL|'), null, 10000, 'the ranking of GFL\'s pole');
+    const n = await s.eval(() => document.querySelectorAll('#pole-sens li').length);
+    assert.ok(n >= 3, `${n} ranked parameters`);
+  });
+
+  await check(`${E}: network view: every preset draws every plot from the worker`, async () => {
+    await s.goto(site + '?view=network');
+    await networkReady(s);
+    const presets = await s.eval(() => [...document.getElementById('net-preset').options].map((o) => o.value).filter((v) => v.startsWith('net-') || v.startsWith('simplus-')));
+    assert.ok(presets.length >= 3, `${presets}`);
+    for (const p of presets) {
+      await setValue(s, 'net-preset', p, 'change');
+      await networkReady(s, 120000);
+      const a = await s.eval(() => {
+        const d = (id) => document.getElementById(id).dataset;
+        return {
+          diagram: +d('diagram').draws, devices: +d('diagram').devices,
+          poles: Object.values(JSON.parse(d('net-pole-map').poles || '{}')).flat().length,
+          loci: +d('net-pole-map').lociPoints, bode: +d('net-bode').points, pf: +d('net-pf').bars,
+          td: +d('net-waveforms').draws, worker: document.body.dataset.worker,
+        };
+      });
+      assert.ok(a.diagram > 0 && a.devices > 0, `${p}: diagram ${JSON.stringify(a)}`);
+      assert.ok(a.poles > 10 && a.loci > 100, `${p}: poles/loci ${JSON.stringify(a)}`);
+      assert.ok(a.bode > 50 && a.pf > 0 && a.td > 0, `${p}: bode/pf/td ${JSON.stringify(a)}`);
+      assert.equal(a.worker, 'ready', `${p}: the worker`);
+      await allDrawn(s, ['net-pole-map', 'net-waveforms']);
+    }
+    console.log(`# ${E}: network presets drawn: ${presets.join(', ')}`);
+  });
+
+  await check(`${E}: network view: the value slider moves the poles and the run completes`, async () => {
+    await setValue(s, 'net-preset', 'net-feeder', 'change');
+    await networkReady(s);
+    const good = await attr(s, 'net-pole-map', 'data-poles');
+    await s.eval(() => { const e = document.getElementById('net-value'); e.value = String(+e.value - 50); e.dispatchEvent(new Event('input', { bubbles: true })); return true; });
+    await s.waitFor((g) => document.getElementById('net-pole-map').dataset.poles !== g, good, 10000, 'the poles to move');
+    await networkReady(s);
+    await allDrawn(s, ['net-pole-map', 'net-waveforms']);
+  });
+
+  await check(`${E}: no console error, no uncaught page error`, async () => {
+    assert.deepEqual(await s.allProblems(), []);
+  });
+}
+
+/** The layout checklist at one screen size, in both views. */
+export async function screenChecklist(s, site, screen, check) {
+  const E = s.engine;
+  await check(`${E} ${screen.name}: both views fit the screen (nothing wider than it, the map card included)`, async () => {
+    await s.goto(site + '?preset=paper-demo');
+    await modesReady(s);
+    await s.waitFor(() => document.getElementById('stability-map').dataset.state === 'done', null, 90000, 'the stability map');
+    const vp = await s.eval(() => [innerWidth, innerHeight]);
+    assert.equal(vp[0], screen.width, `viewport width ${vp}`);
+    await allDrawn(s, MODES_PLOTS);
+    const m = await overflowing(s);
+    assert.ok(m.scrollW <= m.W && m.out.length === 0, `four-mode view at ${m.W}: scroll width ${m.scrollW}; wider: ${m.out.join(', ')}`);
+    await s.goto(site + '?view=network');
+    await networkReady(s);
+    const n = await overflowing(s);
+    assert.ok(n.scrollW <= n.W && n.out.length === 0, `network view at ${n.W}: scroll width ${n.scrollW}; wider: ${n.out.join(', ')}`);
+    assert.deepEqual(await s.allProblems(), []);
+  });
+}
