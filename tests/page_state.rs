@@ -53,6 +53,28 @@ fn gain_units_follow_the_unit_choice() {
 }
 
 #[test]
+fn a_slider_reads_its_value_with_its_unit_in_the_units_chosen() {
+    use hvc::page::catalogue::NUMS;
+    use hvc::page::state::PageState;
+    let mut st = PageState::from_preset("paper-demo").unwrap();
+    let by = |id: &str| NUMS.iter().find(|s| s.id == id).unwrap();
+    assert_eq!(by("zg").value_text(&st, 0.7), "0.7 pu");
+    assert_eq!(by("kpi").value_text(&st, 12.0), "12 V/A");
+    assert_eq!(by("rg").value_text(&st, 0.5), "0.5 ohm");
+    st.sc.ctrl.loop_units = hvc::model::options::Units::Pu;
+    assert_eq!(by("kpi").value_text(&st, 0.3), "0.3 pu", "the unit follows the units choice");
+    // Every control with a unit says it; none says an HTML entity or tag.
+    for s in NUMS {
+        let t = s.value_text(&st, 1.5);
+        assert!(t.starts_with("1.5"), "{}: {t}", s.id);
+        assert!(!t.contains('&') && !t.contains('<'), "{}: {t}", s.id);
+        if !s.unit_in(&st).is_empty() {
+            assert!(t.len() > "1.5 ".len(), "{} has a unit but reads {t:?}", s.id);
+        }
+    }
+}
+
+#[test]
 fn zg_box_accepts_numbers_in_range_and_explains_everything_else() {
     assert_eq!(hvc::page::input::parse_zg(" 0.7 "), Ok(0.7));
     assert_eq!(hvc::page::input::parse_zg("2"), Ok(2.0));

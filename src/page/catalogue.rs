@@ -182,6 +182,22 @@ impl NumSpec {
             self.unit
         }
     }
+
+    /// What a screen reader says for this control's slider at value `v`
+    /// (in the control's own unit): the number and its plain-text unit in
+    /// the units `st` uses, e.g. `"0.7 pu"`, `"12 V/A"`; the number alone
+    /// for a dimensionless control. The slider's position is not the value
+    /// on a log slider, so the page sets this as the slider's
+    /// `aria-valuetext`.
+    pub fn value_text(&self, st: &PageState, v: f64) -> String {
+        let unit = if self.unit_in(st) == "pu" { "pu" } else { self.unit_text };
+        let num = super::html::fmt_num(v);
+        if unit.is_empty() {
+            num
+        } else {
+            format!("{num} {unit}")
+        }
+    }
 }
 
 /// A page control that is a scenario parameter: its id in [`NUMS`], the

@@ -76,6 +76,7 @@ impl App {
                 if skip != Some(s.id) || matches!(s.slider, Slider::Log { .. }) {
                     sl.set_value(&fmt_num(s.slider.pos_of(v)));
                 }
+                let _ = sl.set_attribute("aria-valuetext", &s.value_text(st, v));
             }
         }
         for c in CHOICES {
@@ -117,6 +118,7 @@ impl App {
             }
             if let Some(sl) = self.input(s.id) {
                 sl.set_value(&fmt_num(s.slider.pos_of(v)));
+                let _ = sl.set_attribute("aria-valuetext", &s.value_text(&inner.st, v));
             }
             self.show_error(s.id, "");
         }

@@ -140,6 +140,10 @@ impl App {
             inner.st = st;
         }
         self.show_error(s.id, "");
+        if let Some(sl) = self.input(s.id) {
+            // What a screen reader says: the value with its unit, not the slider position.
+            let _ = sl.set_attribute("aria-valuetext", &s.value_text(&self.inner.borrow().st, v));
+        }
         if s.id == "zg" || s.id == "scr" {
             // Linked: write the other one.
             self.refresh_linked(s.id);

@@ -21,6 +21,35 @@
 // does not apply says so in its name.
 
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { ROOT } from './drivers.mjs';
+
+const AXE = fs.readFileSync(path.join(ROOT, 'tools', 'node_modules', 'axe-core', 'axe.min.js'), 'utf8');
+
+/** axe-core's serious and critical violations of the page as it is now
+ *  (moderate and minor ones are printed, not failed). */
+export async function axeViolations(s, what) {
+  const v = await s.eval(async (src) => {
+    if (!window.axe) (0, eval)(src);
+    const r = await window.axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.map((x) => ({ id: x.id, impact: x.impact, nodes: x.nodes.slice(0, 5).map((n) => n.target.join(' ')) }));
+  }, AXE);
+  const minor = v.filter((x) => x.impact !== 'serious' && x.impact !== 'critical');
+  if (minor.length) console.log(`# ${s.engine} ${what}: axe (not failed): ${minor.map((x) => `${x.impact} ${x.id} ${x.nodes.join(', ')}`).join('; ')}`);
+  return v.filter((x) => x.impact === 'serious' || x.impact === 'critical');
+}
+
+/** Sliders a screen reader reads without a name or without the value's
+ *  unit (the number box's label shows the unit in brackets). */
+export const unlabelledSliders = (s) => s.eval(() => [...document.querySelectorAll('#controls input[type=range]')].filter((r) => {
+  const name = r.getAttribute('aria-label') || [...r.labels].map((l) => l.textContent).join('');
+  const unit = document.getElementById(`${r.id}-unit`);
+  const vt = r.getAttribute('aria-valuetext') || '';
+  const box = document.getElementById(`${r.id}-number`);
+  const wantUnit = unit && unit.textContent.trim() !== '';
+  return !name.trim() || (box && !vt.startsWith(box.value)) || (wantUnit && !/\d\s+\S/.test(vt));
+}).map((r) => `#${r.id} (${r.getAttribute('aria-valuetext')})`));
 
 /** Pixel counts of a canvas: dark (axes, text) and coloured (data). */
 const inkOf = (id) => {
@@ -282,7 +311,14 @@ export async function screenChecklist(s, site, screen, check) {
     await modesReady(s);
     await s.waitFor(() => document.getElementById('stability-map').dataset.state === 'done', null, 90000, 'the stability map');
     const vp = await s.eval(() => [innerWidth, innerHeight]);
-    assert.equal(vp[0], screen.width, `viewport width ${vp}`);
+    const narrowest = s.caps.narrowestViewport || 0;
+    if (screen.width < narrowest) {
+      console.log(`# ${E}: the viewport cannot be ${screen.width} px wide (drivers.mjs WORKAROUNDS): checked at ${vp[0]} px`);
+      assert.ok(vp[0] <= narrowest, `${E}: viewport ${vp[0]} px, wider than its narrowest (${narrowest} px): the layout widened the page`);
+    } else {
+      // A page wider than the screen widens a mobile viewport (Chromium's isMobile): that is the overflow.
+      assert.equal(vp[0], screen.width, `viewport ${vp[0]} px wide at a ${screen.width} px screen: something is wider than the screen`);
+    }
     await allDrawn(s, MODES_PLOTS);
     const m = await overflowing(s);
     assert.ok(m.scrollW <= m.W && m.out.length === 0, `four-mode view at ${m.W}: scroll width ${m.scrollW}; wider: ${m.out.join(', ')}`);
@@ -290,6 +326,19 @@ export async function screenChecklist(s, site, screen, check) {
     await networkReady(s);
     const n = await overflowing(s);
     assert.ok(n.scrollW <= n.W && n.out.length === 0, `network view at ${n.W}: scroll width ${n.scrollW}; wider: ${n.out.join(', ')}`);
+    assert.deepEqual(await s.allProblems(), []);
+  });
+
+  await check(`${E} ${screen.name}: axe-core finds no serious or critical violation in either view; every slider reads its value with its unit`, async () => {
+    await s.goto(site + '?preset=paper-demo');
+    await modesReady(s);
+    assert.deepEqual(await axeViolations(s, `${screen.name} four-mode view`), []);
+    assert.deepEqual(await unlabelledSliders(s), [], 'sliders without a name or a unit');
+    await setValue(s, 'zg', '0.8');
+    assert.equal(await s.eval(() => document.getElementById('zg').getAttribute('aria-valuetext')), '0.8 pu', 'the value text follows the slider');
+    await s.goto(site + '?view=network');
+    await networkReady(s);
+    assert.deepEqual(await axeViolations(s, `${screen.name} network view`), []);
     assert.deepEqual(await s.allProblems(), []);
   });
 }

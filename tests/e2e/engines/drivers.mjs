@@ -47,8 +47,11 @@ export const WORKAROUNDS = {
     // page's `load` event are missed; "every plot drawn" catches those
     // that matter). The viewport is the window minus the MiniBrowser's
     // chrome: the window is resized until innerWidth/innerHeight match.
-    // WebKitGTK has no headless mode: the browser runs under Xvfb.
-    caps: { touch: false, errorsAtLoad: false },
+    // WebKitGTK has no headless mode: the browser runs under Xvfb. The
+    // MiniBrowser's window cannot be made narrower than its toolbar (about
+    // 450 px): the phone layout is checked at the narrowest viewport it
+    // gives, and at 390 px in Chromium and Firefox.
+    caps: { touch: false, errorsAtLoad: false, narrowestViewport: 450 },
   },
 };
 
