@@ -56,4 +56,12 @@ node scripts/site.mjs check
 step "end-to-end test of site/hvc-explorer.html from file:// in headless Chromium"
 node tests/e2e/site.test.mjs
 
+# The same file in all three engines: one checklist (tests/e2e/engines/
+# checks.mjs), one driver adapter per engine (tests/e2e/engines/drivers.mjs,
+# where every engine workaround is named): the single file's core checks, a
+# smoke of the network view and the design aids, phone and desktop layout
+# of both views, axe-core.
+step "the single file in Chromium, Firefox ESR and WebKitGTK (scripts/e2e-engines.sh)"
+./scripts/e2e-engines.sh
+
 step "all tests passed"

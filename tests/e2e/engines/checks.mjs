@@ -156,8 +156,14 @@ export async function siteChecklist(s, site, check) {
     await s.waitFor(() => document.body.dataset.worker === 'ready', null, 15000, 'the worker');
     const crit = () => s.eval(() => document.querySelector('#readouts-body tr[data-mode="GFL"]').dataset.critZg);
     const before = await crit();
-    await setValue(s, 'kpi', '700');
-    assert.equal(await attr(s, 'pole-map', 'data-loci-state'), 'pending', 'the loci are asked of the worker');
+    // Set and read in one script: a fast worker may answer before a second one.
+    const state = await s.eval(() => {
+      const e = document.getElementById('kpi');
+      e.value = '700';
+      e.dispatchEvent(new Event('input', { bubbles: true }));
+      return document.getElementById('pole-map').dataset.lociState;
+    });
+    assert.equal(state, 'pending', 'the loci are asked of the worker');
     const id = await attr(s, 'pole-map', 'data-loci-posted');
     await modesReady(s);
     assert.equal(await attr(s, 'pole-map', 'data-loci-job'), id);
@@ -321,7 +327,10 @@ export async function screenChecklist(s, site, screen, check) {
     }
     await allDrawn(s, MODES_PLOTS);
     const m = await overflowing(s);
-    assert.ok(m.scrollW <= m.W && m.out.length === 0, `four-mode view at ${m.W}: scroll width ${m.scrollW}; wider: ${m.out.join(', ')}`);
+    assert.ok(m.out.length === 0, `four-mode view at ${m.W}: wider than the screen: ${m.out.join(', ')}`);
+    const head = await s.eval(() => { const r = document.querySelector('.top-row'); return { sw: r.scrollWidth, cw: r.clientWidth }; });
+    assert.ok(head.sw <= head.cw + 1, `the header's row overflows: its content is ${head.sw} px in ${head.cw} px`);
+    assert.ok(m.scrollW <= m.W, `four-mode view at ${m.W}: scroll width ${m.scrollW}`);
     await s.goto(site + '?view=network');
     await networkReady(s);
     const n = await overflowing(s);
