@@ -89,6 +89,34 @@ fn a_new_elements_defaults_make_an_edit_the_network_takes() {
 }
 
 #[test]
+fn a_new_device_can_hold_p_and_its_voltage_magnitude() {
+    let mut ed = feeder();
+    let html = add_form(ed.spec(), NewElement::Device);
+    assert_eq!(form_value(&html, "ed-op-kind"), "PQ", "P and Q by default");
+    assert_eq!(form_value(&html, "ed-op-V"), "1");
+    let vals = |k: &str| match k {
+        "op.kind" => "PV".to_string(),
+        "op.P" => "0.3".to_string(),
+        "op.V" => "1.02".to_string(),
+        k => form_value(&html, &format!("ed-{}", k.replace('.', "-"))),
+    };
+    let (edit, hit) = add_edit(ed.spec(), NewElement::Device, vals).unwrap();
+    ed.apply(&edit).unwrap();
+    let DiagramHit::Device(name) = hit else { panic!("{hit:?}") };
+    let d = ed.spec().device(&name).unwrap();
+    assert!(matches!(d.op, OpSpec::PV { p, v } if p == 0.3 && v == 1.02), "{:?}", d.op);
+    // The solved network holds the device's bus at that |V|.
+    let lin = hvc::analysis::network::modal::linearise_network(ed.spec()).unwrap();
+    let bus = &d.bus;
+    let vm = lin.op.buses.iter().find(|b| &b.name == bus).unwrap().v;
+    assert!((vm - 1.02).abs() < 1e-9, "|V| at {bus}: {vm}");
+    // Letters in |V| are refused, naming the field.
+    let bad = |k: &str| if k == "op.V" { "abc".to_string() } else { vals(k) };
+    let e = add_edit(ed.spec(), NewElement::Device, bad).unwrap_err();
+    assert!(e.field.ends_with("op.V"), "{}", e.field);
+}
+
+#[test]
 fn a_changed_field_asks_for_its_edit() {
     let spec = feeder().spec().clone();
     let d = spec.devices.iter().find(|d| matches!(d.op, OpSpec::PQ { .. })).unwrap();

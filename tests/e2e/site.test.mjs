@@ -9,7 +9,8 @@
 // the state over a reload; an error every shown mode shares is said once;
 // each screen size (phone 390x844 with touch, tablet, projector 1024x768,
 // desktop 1280x800 and 1920x1080) lays out without a horizontal scroll bar
-// and with a one-row header; on the phone the plots come first, the
+// and with a one-row header, nothing wider than the screen in either view
+// (the stability map card and the network view included); on the phone the plots come first, the
 // controls open in a drawer and a finger moves the Zg slider and picks a
 // pole; the same file served over http works too. No console error, and
 // no request other than the file itself and data:/blob: URLs. Screenshots
@@ -21,6 +22,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import assert from 'node:assert/strict';
 import { serve, launch, ready, ROOT, checklist } from './lib.mjs';
+import { overflowing } from './engines/checks.mjs';
 
 const SITE = path.join(ROOT, 'site', 'hvc-explorer.html');
 const OUT = path.join(ROOT, 'target', 'e2e');
@@ -202,6 +204,11 @@ async function main() {
         await allDrawn(b.page);
         const l = await layout(b.page);
         assert.ok(l.scrollW <= l.innerW, `no horizontal scroll: ${l.scrollW} > ${l.innerW}`);
+        // Every element, the stability map card's tool row included, and the network view.
+        const ev = { eval: (f, a) => b.page.evaluate(f, a) };
+        await b.page.waitForFunction(() => document.getElementById('stability-map').dataset.state === 'done', null, { timeout: 60000 });
+        const wide = await overflowing(ev);
+        assert.deepEqual(wide.out, [], `four-mode view: wider than the screen at ${wide.W} px`);
         assert.ok(l.header.h <= (s.width <= 600 ? 56 : 90), `header is one row: ${l.header.h} px tall`);
         if (s.width <= 900) {
           assert.equal(l.controlsShown, false, 'controls in a closed drawer');
@@ -219,6 +226,16 @@ async function main() {
         await b.page.screenshot({ path: file });
         // The desktop sizes go to docs/ from page.test.mjs; the phone and the projector from here.
         if (copy && ['390x844', '1024x768'].includes(s.name)) fs.copyFileSync(file, path.join(SHOTS, `page-${s.name}.png`));
+      });
+      await check(`${s.name}: the network view fits the screen`, async () => {
+        await b.page.goto(FILE_URL + '?view=network');
+        await b.page.waitForFunction(() => document.body.dataset.view === 'network'
+          && document.getElementById('net-waveforms').dataset.state === 'done', null, { timeout: 60000 });
+        const n = await overflowing({ eval: (f, a) => b.page.evaluate(f, a) });
+        assert.ok(n.scrollW <= n.W, `no horizontal scroll: ${n.scrollW} > ${n.W}`);
+        assert.deepEqual(n.out, [], `network view: wider than the screen at ${n.W} px`);
+        await b.page.goto(FILE_URL + '?preset=paper-demo');
+        await ready(b.page);
       });
       if (s.hasTouch && s.width <= 600) {
         await check(`${s.name}: the drawer opens; a finger drags the Zg slider and picks a pole`, async () => {

@@ -154,8 +154,7 @@ fn device_form(spec: &NetworkSpec, n: &str) -> Option<String> {
     h += &select("mode", "Mode", &opts, &d.mode.to_string());
     h += &in_service(d.in_service);
     h += &field("S", "Rating S (VA)", &fmt_num(spec.rating(d)));
-    let kinds = [("PQ".into(), "P and Q".into()), ("PV".into(), "P and |V|".into())];
-    h += &select("op.kind", "Operating point", &kinds, kind);
+    h += &select("op.kind", "Operating point", &op_kinds(), kind);
     h += &field("op.P", "P (pu of its rating)", &fmt_num(d.op.p()));
     h += &if kind == "PQ" { field("op.Q", "Q (pu)", &second) } else { field("op.V", "|V| (pu)", &second) };
     h += "<h3>Gains and filter</h3>";
@@ -210,6 +209,11 @@ fn bus_options(spec: &NetworkSpec) -> Vec<(String, String)> {
 
 /// The kinds a new device can be: the paper's inverter, or a SimplusGT
 /// apparatus (MODEL.md section 13).
+/// The two kinds of operating point a device's form offers.
+fn op_kinds() -> [(String, String); 2] {
+    [("PQ".into(), "P and Q".into()), ("PV".into(), "P and |V|".into())]
+}
+
 fn kind_opts() -> Vec<(String, String)> {
     let mut v = vec![("inverter".to_string(), "the paper's inverter".to_string())];
     for k in MACHINE_KINDS {
@@ -247,8 +251,10 @@ pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
                 field("Zg", "through a line of X<sub>g</sub> (pu)", "0.05"),
                 field("Rg", "and R<sub>g</sub> (&Omega;)", "0.05"),
                 field("S", "Rating S (VA, the paper's inverter)", "1000"),
+                select("op.kind", "Operating point", &op_kinds(), "PQ"),
                 field("op.P", "P (pu of its rating; a SimplusGT device: of the system base)", "0"),
-                field("op.Q", "Q (pu)", "0"),
+                field("op.Q", "Q (pu; with P and Q)", "0"),
+                field("op.V", "|V| (pu; with P and |V|)", "1"),
                 select("preset", "Gains and filter from preset", &presets, "paper-demo"),
                 buttons(Some(("add-device", "Add the device")), "Cancel"),
             ]
@@ -316,9 +322,18 @@ pub fn add_edit(
                 mode: Mode::from_name(&value("mode")).unwrap_or(Mode::GFM),
                 s: number("S", format!("devices.{name}.S"))?,
                 s_ref: None,
-                op: OpSpec::PQ {
-                    p: number("op.P", format!("devices.{name}.op.P"))?,
-                    q: number("op.Q", format!("devices.{name}.op.Q"))?,
+                // P and |V| where the form says so (or an older form
+                // without the choice: P and Q).
+                op: if value("op.kind") == "PV" {
+                    OpSpec::PV {
+                        p: number("op.P", format!("devices.{name}.op.P"))?,
+                        v: number("op.V", format!("devices.{name}.op.V"))?,
+                    }
+                } else {
+                    OpSpec::PQ {
+                        p: number("op.P", format!("devices.{name}.op.P"))?,
+                        q: number("op.Q", format!("devices.{name}.op.Q"))?,
+                    }
                 },
                 preset: value("preset"),
                 connect,
