@@ -191,7 +191,8 @@ impl NumSpec {
     /// `aria-valuetext`.
     pub fn value_text(&self, st: &PageState, v: f64) -> String {
         let unit = if self.unit_in(st) == "pu" { "pu" } else { self.unit_text };
-        let num = super::html::fmt_num(v);
+        // As the page's number boxes show it (`html::fmt_num`, which reads this module).
+        let num = format!("{}", round_sig(v, 6));
         if unit.is_empty() {
             num
         } else {
