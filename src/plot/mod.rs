@@ -4,6 +4,7 @@
 //! Plots take plain data (numbers and labels) and know nothing of the model.
 
 pub mod bars;
+pub mod bus_admittance;
 pub mod diagram;
 pub mod lines;
 pub mod palette;
