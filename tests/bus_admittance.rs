@@ -232,6 +232,36 @@ fn on_the_preset_the_closed_loop_is_the_machine_in_series_with_the_rest() {
     }
 }
 
+/// At a machine's bus the cut puts the machine on the device side: its
+/// admittance there is the machine alone (pu -> S, bus-voltage frame), and
+/// the rest holds neither its states nor the bus voltage's, so none of its
+/// poles count as the rest's.
+#[test]
+fn cut_at_a_machine_bus_has_the_machine_alone_as_the_device() {
+    let lin = linearise_network(&network_preset("simplus-4bus").unwrap()).unwrap();
+    let sys = &lin.system;
+    let mut ws = Workspace::default();
+    for b in ["B1", "B2", "B3", "B4"] {
+        let cut = cut_at_bus(&lin, b).unwrap();
+        let bus = &sys.buses[sys.bus_index(b).unwrap()];
+        let (mc, o) = (&sys.machines[bus.machine.unwrap()], bus.offset.unwrap());
+        assert_eq!(cut.rest.a_scaled.nrows(), sys.n - mc.n - 2, "{b}: the rest keeps the machine's states");
+        let v = [lin.x0[o] / sys.base.vdq, lin.x0[o + 1] / sys.base.vdq];
+        let alone = machine_alone(&mc.m, &lin.x0[mc.offset..mc.offset + mc.n], v).unwrap();
+        let c = cut.angle.cos();
+        let sn = cut.angle.sin();
+        let r = Matrix2::new(c, -sn, sn, c).map(|x| Complex64::new(x, 0.0));
+        for f in FREQS {
+            let p = cut.point(f, &mut ws).unwrap();
+            let got = p.y_device.expect("a device at a machine's bus") * Complex64::new(cut.zbase, 0.0);
+            let want = r.transpose() * alone.y_global(Complex64::new(0.0, 2.0 * PI * f), &mut ws).unwrap() * r;
+            let err = (got - want).iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            assert!(err <= 1e-9 * scale, "{b} at {f} Hz: {got} vs {want}");
+        }
+    }
+}
+
 /// On the preset too, `Y_dq+(-f) = conj(Y_dq-(f))`.
 #[test]
 fn on_the_preset_y_plus_at_minus_f_is_the_conjugate_of_y_minus_at_f() {

@@ -192,3 +192,81 @@ fn the_waveform_axis_names_the_base_of_each_kind() {
     v.load_preset("simplus-4bus").unwrap();
     assert_eq!(waveforms(&v).0, "P  (pu of the system base)");
 }
+
+/// The `Y+` plot at a machine's bus as SimplusGT draws it: two sides, the
+/// closed loop at `-f` and `+f` as the analysis evaluates it there directly
+/// (the plot takes `-f` from `conj(Y_dq-(f))`), the machine alone as the
+/// device, the rest with the bus's shunt C, and the SVG draws all three.
+#[test]
+fn the_two_sided_plot_at_a_machine_bus_holds_simplus_closed_loop_at_minus_and_plus_f() {
+    use hvc::analysis::network::bus_admittance::{closed_loop_at_bus, machine_alone};
+    use hvc::analysis::network::port::cut_at_bus;
+    use hvc::analysis::port::Workspace;
+    use hvc::page::network::present::bus_admittance_plot;
+    use hvc::plot::bus_admittance::{panels, two_sided_bode_svg};
+    use num_complex::Complex64;
+    let mut v = NetView::default();
+    v.load_preset("simplus-4bus").unwrap();
+    v.compute_now(|| 0.0);
+    v.bus = "B3".into();
+    v.compute_bode();
+    let (plot, note) = bus_admittance_plot(&v).expect("a plot at B3");
+    assert!(note.contains("SimplusGT's bus admittance"), "{note}");
+    assert_eq!(plot.curves.len(), 3, "device, rest and closed loop");
+    let p = panels(&plot);
+    let lin = &v.now.as_ref().unwrap().as_ref().unwrap().lin;
+    let sys = &lin.system;
+    let cl = closed_loop_at_bus(lin, "B3").unwrap();
+    let bus = &sys.buses[sys.bus_index("B3").unwrap()];
+    let (mc, o) = (&sys.machines[bus.machine.unwrap()], bus.offset.unwrap());
+    let vb = [lin.x0[o] / sys.base.vdq, lin.x0[o + 1] / sys.base.vdq];
+    let alone = machine_alone(&mc.m, &lin.x0[mc.offset..mc.offset + mc.n], vb).unwrap();
+    let cut = cut_at_bus(lin, "B3").unwrap();
+    let mut ws = Workspace::default();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * b.abs().max(1e-12);
+    for (side, sign) in [(&p.neg_mag, -1.0), (&p.pos_mag, 1.0)] {
+        assert_eq!(side[2].points.len(), v.freqs.len());
+        for k in 0..v.freqs.len() {
+            let (fa, m_cl) = side[2].points[k];
+            let f = sign * fa;
+            let want = cl.point(f, &mut ws).unwrap().y_plus.norm();
+            assert!(close(m_cl, want), "closed loop at {f} Hz: plotted {m_cl}, analysis {want}");
+            let dev = alone.point(f, &mut ws).unwrap().y_plus.norm();
+            assert!(close(side[0].points[k].1, dev), "machine alone at {f} Hz");
+            // The rest: lines and shunt G as cut, plus (s C) I + w0 C J.
+            let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * f);
+            let zb = Complex64::new(cut.zbase, 0.0);
+            let (cs, cw) = (s * bus.c, Complex64::new(sys.base.w0 * bus.c, 0.0));
+            let yc = nalgebra::Matrix2::new(cs, -cw, cw, cs);
+            let yr = (cut.y_rest_grid(s, &mut ws).unwrap() + yc) * zb;
+            let j = Complex64::i();
+            let rest = ((yr[(0, 0)] + yr[(1, 1)] + j * (yr[(1, 0)] - yr[(0, 1)])) * 0.5).norm();
+            assert!(close(side[1].points[k].1, rest), "rest at {f} Hz: {} vs {rest}", side[1].points[k].1);
+        }
+    }
+    let svg = two_sided_bode_svg(&plot, 1000, 700).unwrap();
+    assert!(svg.contains("closed loop at B3") && svg.contains("rest of the system seen from B3"));
+}
+
+/// A bus without a device: the rest and the closed loop, which is the
+/// rest itself, and a sentence saying so.
+#[test]
+fn the_two_sided_plot_at_a_bus_without_a_device_says_the_closed_loop_is_the_rest() {
+    use hvc::page::network::present::bus_admittance_plot;
+    let mut v = NetView::default();
+    v.load_preset("net-feeder").unwrap();
+    v.compute_now(|| 0.0);
+    v.bus = "B0".into();
+    v.compute_bode();
+    let (plot, note) = bus_admittance_plot(&v).expect("a plot at B0");
+    assert!(note.contains("holds no device"), "{note}");
+    assert_eq!(plot.curves.len(), 2);
+    assert_eq!(plot.curves[0].points, plot.curves[1].points);
+    assert_eq!(plot.curves[0].points.len(), 2 * v.freqs.len());
+    // At a paper inverter's bus the closed loop is the two in series.
+    v.bus = v.spec().devices[0].bus.clone();
+    v.compute_bode();
+    let (plot, note) = bus_admittance_plot(&v).unwrap();
+    assert!(note.contains("in series"), "{note}");
+    assert_eq!(plot.curves.len(), 3);
+}

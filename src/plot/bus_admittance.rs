@@ -75,7 +75,9 @@ fn unwrap_deg(ph: &mut [f64]) {
 fn side(points: &[(f64, Complex64)], neg: bool) -> Vec<(f64, Complex64)> {
     let mut v: Vec<(f64, Complex64)> = points
         .iter()
-        .filter(|(f, y)| f.is_finite() && y.re.is_finite() && y.im.is_finite() && (if neg { *f < 0.0 } else { *f > 0.0 }))
+        .filter(|(f, y)| {
+            f.is_finite() && y.re.is_finite() && y.im.is_finite() && (if neg { *f < 0.0 } else { *f > 0.0 })
+        })
         .map(|(f, y)| (f.abs(), *y))
         .collect();
     v.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -5,6 +5,7 @@
 //! the GNC verdict at a bus.
 
 pub mod bus_admittance;
+pub mod bus_sequence;
 pub mod modal;
 pub mod port;
 

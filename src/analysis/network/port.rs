@@ -1,5 +1,7 @@
-//! A network cut at one bus: the device there (current input, voltage
-//! output: its port impedance `Z_dev`, MODEL.md section 7) and the rest of
+//! A network cut at one bus: the device there (one of the paper's
+//! inverters: current input, voltage output, its port impedance `Z_dev`,
+//! MODEL.md section 7; or a SimplusGT machine: voltage input, current
+//! output, its admittance alone, MODEL.md section 13) and the rest of
 //! the system seen from that bus (voltage input, current output: `Y_rest`,
 //! with every other device, line and floating bus inside). Both come by
 //! complex step from the one network state equation.
@@ -16,6 +18,7 @@ use crate::analysis::admittance::{complex_vector, rotation, s_of, AdmittanceErro
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::gnc::{gnc_count, GncError, GncResult};
 use crate::analysis::modal::Linearisation;
+use crate::analysis::network::bus_admittance::{machine_alone, BusAdmittance};
 use crate::analysis::port::{det2, PortDevice, PortError, PortModel, Workspace};
 use crate::model::network::{BusKind, NetworkSystem};
 use crate::model::Scalar;
@@ -23,8 +26,8 @@ use nalgebra::Matrix2;
 use num_complex::Complex64;
 
 /// The rest of a network seen from bus `bus`: every state but those of
-/// what sits at the bus (its device, or its own voltage if floating), the
-/// bus voltage imposed as input.
+/// what sits at the bus (its device; or its own voltage if floating, and
+/// then the machine there too), the bus voltage imposed as input.
 pub struct RestOfNetwork<'a> {
     pub sys: &'a NetworkSystem,
     pub bus: usize,
@@ -45,6 +48,17 @@ impl<'a> RestOfNetwork<'a> {
             BusKind::Floating => sys.buses[bus].offset.map(|o| vec![o, o + 1]).unwrap_or_default(),
             BusKind::Grid => vec![],
         };
+        // A machine at the bus is the device side: its states leave the
+        // rest too (fed the imposed voltage they were unobservable from the
+        // port, but their poles would count as the rest's).
+        let machine: Vec<usize> = match sys.buses[bus].machine {
+            Some(k) => {
+                let mc = &sys.machines[k];
+                (mc.offset..mc.offset + mc.n).collect()
+            }
+            None => vec![],
+        };
+        let cut: Vec<usize> = cut.into_iter().chain(machine).collect();
         let keep = (0..sys.n).filter(|i| !cut.contains(i)).collect();
         RestOfNetwork { sys, bus, x0, keep }
     }
@@ -110,12 +124,21 @@ pub struct BusCut {
     /// Angle of the steady-state bus voltage against the grid frame, rad
     /// (admittances are reported in this voltage's frame).
     pub angle: f64,
-    /// The device at the bus (port impedance, grid frame), if there is one.
+    /// The paper's inverter at the bus (port impedance, grid frame), if
+    /// there is one.
     pub device: Option<PortModel>,
+    /// The SimplusGT machine at the bus alone, its bus voltage as input
+    /// (pu of the system base, global frame), if there is one.
+    pub machine: Option<BusAdmittance>,
     /// The rest seen from the bus (`-Y_rest` without the shunt G).
     pub rest: PortModel,
     /// The bus's shunt conductance, S.
     pub g: f64,
+    /// The bus's shunt capacitance, F (0 without one); its voltage states
+    /// are cut out, so `Y_rest` does not hold it: see [`BusCut::y_shunt_c`].
+    pub c: f64,
+    /// The global frame's speed, rad/s.
+    pub w0: f64,
     /// System impedance base, ohm (for pu).
     pub zbase: f64,
 }
@@ -143,11 +166,31 @@ pub fn cut_at_bus(lin: &Linearisation<NetworkSystem>, name: &str) -> Result<BusC
         }
         _ => None,
     };
+    let machine = match sys.buses[bus].machine {
+        Some(k) => {
+            let mc = &sys.machines[k];
+            let vdq = sys.base.vdq;
+            Some(machine_alone(&mc.m, &lin.x0[mc.offset..mc.offset + mc.n], [v[0] / vdq, v[1] / vdq])?)
+        }
+        None => None,
+    };
     let rest = RestOfNetwork::new(sys, bus, &lin.x0);
     let x_rest: Vec<f64> = rest.keep.iter().map(|&i| lin.x0[i]).collect();
     let g = rest.shunt_g();
     let rest_model = PortModel::from_device(&rest, &x_rest, v)?;
-    Ok(BusCut { bus, name: name.into(), angle: v[1].atan2(v[0]), device, rest: rest_model, g, zbase: sys.base.zbase })
+    let c = if sys.buses[bus].offset.is_some() { sys.buses[bus].c } else { 0.0 };
+    Ok(BusCut {
+        bus,
+        name: name.into(),
+        angle: v[1].atan2(v[0]),
+        device,
+        machine,
+        rest: rest_model,
+        g,
+        c,
+        w0: sys.base.w0,
+        zbase: sys.base.zbase,
+    })
 }
 
 /// One frequency of the two admittances at a bus, in the bus-voltage
@@ -156,7 +199,8 @@ pub fn cut_at_bus(lin: &Linearisation<NetworkSystem>, name: &str) -> Result<BusC
 pub struct BusAdmittancePoint {
     /// dq-frame Hz.
     pub f_hz: f64,
-    /// The device at the bus (load convention: current into the device).
+    /// The device at the bus, the paper's inverter or a machine alone
+    /// (load convention: current into the device).
     pub y_device: Option<Matrix2<Complex64>>,
     /// The rest of the system seen from the bus (current into the rest).
     pub y_rest: Matrix2<Complex64>,
@@ -173,14 +217,22 @@ impl BusCut {
         Ok(Matrix2::new(g - m[(0, 0)], -m[(0, 1)], -m[(1, 0)], g - m[(1, 1)]))
     }
 
+    /// The bus's own shunt capacitor, `(s C) I + w0 C J`, S (any frame:
+    /// it commutes with rotations).
+    pub fn y_shunt_c(&self, s: Complex64) -> Matrix2<Complex64> {
+        let (cs, cw) = (s * self.c, Complex64::new(self.w0 * self.c, 0.0));
+        Matrix2::new(cs, -cw, cw, cs)
+    }
+
     /// Both admittances at dq frequency `f_hz`, bus-voltage frame.
     pub fn point(&self, f_hz: f64, ws: &mut Workspace) -> Result<BusAdmittancePoint, AdmittanceError> {
         let s = s_of(f_hz)?;
         let r = rotation(self.angle);
         let y_rest = r.transpose() * self.y_rest_grid(s, ws)? * r;
-        let y_device = match &self.device {
-            Some(d) => Some(r.transpose() * d.admittance(s, ws)? * r),
-            None => None,
+        let y_device = match (&self.device, &self.machine) {
+            (Some(d), _) => Some(r.transpose() * d.admittance(s, ws)? * r),
+            (None, Some(m)) => Some(r.transpose() * m.y_global(s, ws)? * r / Complex64::new(self.zbase, 0.0)),
+            (None, None) => None,
         };
         Ok(BusAdmittancePoint {
             f_hz,
@@ -198,11 +250,18 @@ impl BusCut {
     }
 
     /// The GNC verdict at this bus: `L = Z_dev Y_rest`, `P` from both
-    /// open-loop state matrices. Needs a device at the bus.
+    /// open-loop state matrices. Needs one of the paper's inverters at the
+    /// bus.
     pub fn gnc(&self, n_points: usize) -> Result<GncResult, GncError> {
         let dev = self.device.as_ref().ok_or_else(|| GncError::Inconclusive {
             s: [0.0, 0.0],
-            reason: format!("bus {} has no device: the GNC at a bus needs one", self.name),
+            reason: match self.machine {
+                Some(_) => format!(
+                    "bus {} holds a SimplusGT machine: the GNC at a bus needs one of the paper's inverters there (for a machine see hvc admittance --bus {} --closed-loop)",
+                    self.name, self.name
+                ),
+                None => format!("bus {} has no device: the GNC at a bus needs one", self.name),
+            },
         })?;
         let mut poles = eigenvalues(&dev.a_scaled).map_err(|e| GncError::Eigen(e.to_string()))?;
         poles.extend(eigenvalues(&self.rest.a_scaled).map_err(|e| GncError::Eigen(e.to_string()))?);

@@ -9,11 +9,13 @@ use super::readouts::{stability_of_modes, who};
 use super::view::NetView;
 use crate::analysis::admittance::complex_vector;
 use crate::analysis::modal::ModeInfo;
+use crate::analysis::network::bus_sequence::ClosedLoopKind;
 use crate::analysis::network::modal::NETWORK_OWNER;
 use crate::model::network::NetworkSystem;
 use crate::page::catalogue::round_sig;
 use crate::page::compute::Now;
 use crate::page::html::{esc, fmt_num, hex};
+use crate::plot::bus_admittance::{ComplexCurve, TwoSidedBode};
 use crate::plot::lines::LineSeries;
 use crate::plot::palette::GRID;
 use crate::plot::pole_map::{ranges_for, PoleLocus, PoleMapRanges, PoleSeries};
@@ -257,6 +259,60 @@ pub fn bode_curves(net: &NetView) -> BodeCurves {
         None => {}
     }
     out
+}
+
+/// The `Y_dq+` plot at the chosen bus as SimplusGT draws it (negative
+/// and positive frequency side by side): the device there alone, the rest
+/// of the system seen from the bus and the closed loop, and a sentence on
+/// what the closed loop is there. `None` until the admittances are
+/// computed (or when they failed: [`bode_curves`] says why).
+pub fn bus_admittance_plot(net: &NetView) -> Option<(TwoSidedBode, String)> {
+    let (kind, pts) = net.sequence.as_ref()?;
+    let bus = &net.bus;
+    let mut curves = Vec::new();
+    let dev = net.spec().devices.iter().find(|d| d.bus == *bus && d.in_service);
+    if let (Some(d), true) = (dev, pts.iter().any(|p| p.device.is_some())) {
+        curves.push(ComplexCurve {
+            label: format!("{} alone (device at {bus})", d.name),
+            color: net.color_of(&d.name),
+            dashed: false,
+            points: pts.iter().filter_map(|p| p.device.map(|y| (p.f_hz, y))).collect(),
+        });
+    }
+    curves.push(ComplexCurve {
+        label: format!("rest of the system seen from {bus}"),
+        color: GRID,
+        dashed: false,
+        points: pts.iter().map(|p| (p.f_hz, p.rest)).collect(),
+    });
+    let (label, note) = match kind {
+        ClosedLoopKind::Machine => (
+            format!("closed loop at {bus} (SimplusGT's bus admittance)"),
+            format!(
+                "Closed loop: SimplusGT's bus admittance at {bus}, a voltage perturbation at the machine's terminal with the whole system in the loop."
+            ),
+        ),
+        ClosedLoopKind::Series => (
+            format!("closed loop at {bus} (device and rest in series)"),
+            format!(
+                "Closed loop at {bus}: the device and the rest of the system in series, Y = Y_dev (Y_dev + Y_rest)\u{207b}\u{00b9} Y_rest."
+            ),
+        ),
+        ClosedLoopKind::RestOnly => (
+            format!("closed loop at {bus} (the rest: no device)"),
+            format!(
+                "Bus {bus} holds no device: nothing is in series with the rest, so the closed loop is the rest of the system itself."
+            ),
+        ),
+    };
+    curves.push(ComplexCurve {
+        label,
+        color: dev.map(|d| net.color_of(&d.name)).unwrap_or(GRID),
+        dashed: true,
+        points: pts.iter().map(|p| (p.f_hz, p.closed_loop)).collect(),
+    });
+    let title = format!("Ydq+ at bus {bus}, pu of the system base: f < 0 left (mirrored), f > 0 right");
+    Some((TwoSidedBode { title, symbol: "Ydq+".into(), curves, pixel_ratio: 1.0 }, note))
 }
 
 /// The waveforms of the run on screen: the y label of the shown signal and

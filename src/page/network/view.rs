@@ -11,6 +11,7 @@ use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::modes;
 use crate::analysis::network::bus_admittance::{closed_loop_at_bus, BusAdmittancePu};
+use crate::analysis::network::bus_sequence::{bus_sequence, BusSequencePoint, ClosedLoopKind};
 use crate::analysis::network::modal::linearise_network;
 use crate::analysis::network::port::{cut_at_bus, BusAdmittancePoint};
 use crate::model::network::presets::NETWORK_PRESETS;
@@ -71,6 +72,10 @@ pub struct NetView {
     /// SimplusGT's closed-loop bus admittance (MODEL.md section 13) when a
     /// SimplusGT device sits at `bus`, pu of the system base.
     pub closed_loop: Option<Vec<BusAdmittancePu>>,
+    /// `Y_dq+` of the device at `bus`, the rest and the closed loop over
+    /// negative and positive frequency (what the `yp` plot draws), and
+    /// what the closed loop is there.
+    pub sequence: Option<(ClosedLoopKind, Vec<BusSequencePoint>)>,
     pub td: Option<Result<TdResult, String>>,
     /// The ranked parameters of the selected pole (worker job `net-sens`):
     /// the key they are for and the ranking.
@@ -101,6 +106,7 @@ impl Default for NetView {
             loci: None,
             bode: None,
             closed_loop: None,
+            sequence: None,
             td: None,
             sens: None,
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
@@ -227,14 +233,13 @@ impl NetView {
     /// The admittances at the chosen bus, from the linearisation of
     /// [`Self::compute_now`].
     pub fn compute_bode(&mut self) {
-        let bode = match &self.now {
-            Some(Ok(now)) => cut_at_bus(&now.lin, &self.bus)
-                .and_then(|c| Ok((c.curve(&self.freqs)?, c.zbase)))
-                .map_err(|e| e.to_string()),
+        let cut = match &self.now {
+            Some(Ok(now)) => {
+                cut_at_bus(&now.lin, &self.bus).and_then(|c| Ok((c.curve(&self.freqs)?, c))).map_err(|e| e.to_string())
+            }
             Some(Err(e)) => Err(e.clone()),
             None => return,
         };
-        self.bode = Some(bode);
         // A machine's bus: its closed loop too (none where the bus holds
         // the paper's inverter or nothing; an error just leaves it out).
         let machine_here = self.spec().devices.iter().any(|d| d.bus == self.bus && d.in_service && d.machine.is_some());
@@ -244,6 +249,8 @@ impl NetView {
             }
             _ => None,
         };
+        self.sequence = cut.as_ref().ok().map(|(pts, c)| bus_sequence(c, pts, self.closed_loop.as_deref()));
+        self.bode = Some(cut.map(|(pts, c)| (pts, c.zbase)));
     }
 
     /// Recomputes the poles and modes at the current value (`now`: a clock

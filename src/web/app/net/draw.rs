@@ -7,11 +7,13 @@
 
 use super::super::{esc, js_text, App};
 use crate::page::network::present::{
-    bode_curves, holds_loosely, locus_lines, pole_info, pole_map_now, ranking_html, readouts, waveforms,
+    bode_curves, bus_admittance_plot, holds_loosely, locus_lines, pole_info, pole_map_now, ranking_html, readouts,
+    waveforms,
 };
 use crate::page::network::snapshot::NetSnapshot;
 use crate::page::td_notes::network_notes;
 use crate::plot::bars::{draw_bar_chart, BarChart};
+use crate::plot::bus_admittance::draw_two_sided_bode;
 use crate::plot::lines::{draw_bode, draw_line_chart, LineChart};
 use crate::plot::pole_map::{draw_pole_map_with, PlotFrame, PoleMapData, PoleMapExtras, PoleMapLayers};
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
@@ -125,12 +127,33 @@ impl App {
     pub(super) fn net_draw_bode(&self) {
         let Some(canvas) = self.canvas("net-bode") else { return };
         let c = bode_curves(&self.inner.borrow().net);
-        let n = c.mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
-        let mut err = c.error;
-        if let Err(e) = draw_on(&canvas, |area, ratio| draw_bode(area, &c.symbol, c.mag, c.phase, ratio)) {
+        // Y+ as SimplusGT draws it, over negative and positive frequency;
+        // the other entries over positive frequency.
+        let two_sided = {
+            let inner = self.inner.borrow();
+            if inner.net.entry == "yp" {
+                bus_admittance_plot(&inner.net)
+            } else {
+                None
+            }
+        };
+        let (n, mut err, note) = match &two_sided {
+            Some((p, note)) => (p.curves.iter().map(|c| c.points.len()).max().unwrap_or(0), c.error, note.clone()),
+            None => (c.mag.iter().map(|s| s.points.len()).max().unwrap_or(0), c.error, String::new()),
+        };
+        let res = match two_sided {
+            Some((mut p, _)) => draw_on(&canvas, |area, ratio| {
+                p.pixel_ratio = ratio;
+                draw_two_sided_bode(area, &p)
+            }),
+            None => draw_on(&canvas, |area, ratio| draw_bode(area, &c.symbol, c.mag, c.phase, ratio)),
+        };
+        if let Err(e) = res {
             err = format!("The Bode plot could not be drawn: {}. {err}", js_text(&e));
         }
+        let _ = canvas.set_attribute("data-sides", if note.is_empty() { "1" } else { "2" });
         self.set_text("net-bode-error", &err);
+        self.set_text("net-bode-note", &note);
         {
             let mut inner = self.inner.borrow_mut();
             inner.net.drawn.bode_points = n;
