@@ -411,4 +411,18 @@ mod cli {
         let (ok, _, err) = hvc(&["admittance", "--preset", "paper-demo", "--closed-loop"]);
         assert!(!ok && err.contains("network file"), "{err}");
     }
+    /// `hvc gnc` at a machine's bus of a network without an infinite bus:
+    /// the eigenvalue verdict leaves the reference mode out (at +6e-13
+    /// 1/s on this case, so counting raw eigenvalues would call it
+    /// unstable), and the GNC says why it needs one of the paper's
+    /// inverters there.
+    #[test]
+    fn gnc_at_a_machine_bus_does_not_count_the_reference_mode() {
+        let (ok, out, err) = hvc(&["gnc", "--preset", "simplus-4bus", "--bus", "B3", "--no-loci"]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["eigen"]["rhp_poles"].as_u64(), Some(0), "{out}");
+        assert_eq!(v["eigen"]["stable"].as_bool(), Some(true), "{out}");
+        assert!(v["gnc"]["error"].as_str().unwrap_or_default().contains("paper's inverters"), "{out}");
+    }
 }

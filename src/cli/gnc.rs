@@ -6,9 +6,8 @@
 
 use super::input::param_range;
 use super::{c2, load_scenario, parse_number, parse_range, Args, CliError, SCENARIO_FLAGS};
-use crate::analysis::eigen::eigenvalues;
 use crate::analysis::gnc::{gnc, GncResult, DEFAULT_POINTS};
-use crate::analysis::modal::closed_loop_eigenvalues;
+use crate::analysis::modal::{closed_loop_eigenvalues, spectrum};
 use crate::analysis::network::{linearise_network, port::cut_at_bus};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
@@ -187,7 +186,10 @@ impl AtBus {
             Ok(l) => l,
             Err(e) => return json!({"error": e.to_string()}),
         };
-        let eig = eigenvalues(&lin.a_pu).map(|e| e.iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
+        // Without an infinite bus one eigenvalue is the common rotation of
+        // every angle, at 0 up to rounding: not counted against stability.
+        let eig =
+            spectrum(&lin).map(|sp| sp.counted().iter().filter(|l| l.re > 0.0).count()).map_err(|e| e.to_string());
         let g = cut_at_bus(&lin, &self.bus)
             .map_err(|e| e.to_string())
             .and_then(|c| c.gnc(n_points).map_err(|e| e.to_string()));
