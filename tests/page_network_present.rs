@@ -270,3 +270,26 @@ fn the_two_sided_plot_at_a_bus_without_a_device_says_the_closed_loop_is_the_rest
     assert!(note.contains("in series"), "{note}");
     assert_eq!(plot.curves.len(), 3);
 }
+
+/// Importing SimplusGT's GFM infinite-bus example on the page says, in words, that a
+/// shunt was added at every shunt-less apparatus bus; a preset clears it.
+#[test]
+fn a_simplus_import_says_which_buses_got_an_added_shunt() {
+    let text = std::fs::read_to_string(
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/simplus/GfmInverterInfiniteBus.json"),
+    )
+    .unwrap();
+    let v0: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let (_, notes) = hvc::model::simplus::convert(&v0).unwrap();
+    assert!(!notes.is_empty(), "the GFM example has a shunt-less apparatus bus");
+    let mut v = NetView::default();
+    v.load_file("GfmInverterInfiniteBus.json", &text).unwrap();
+    assert_eq!(v.import_notes.len(), notes.len());
+    for (n, s) in notes.iter().zip(&v.import_notes) {
+        assert!(s.contains(&n.to_string()) && s.contains("SimplusGT"), "{s}");
+    }
+    v.load_preset("simplus-4bus").unwrap();
+    assert!(v.import_notes.is_empty());
+    v.load_file("net.json", &v.spec().to_json()).unwrap();
+    assert!(v.import_notes.is_empty(), "a network file adds nothing");
+}

@@ -84,6 +84,10 @@ pub struct NetView {
     pub freqs: Vec<f64>,
     /// Where the last [`Self::compute_now`] spent its time (ms).
     pub timing: String,
+    /// What the import of a SimplusGT file added that is not in the file
+    /// (a shunt at a bus SimplusGT solves algebraically), one sentence
+    /// each; empty for any other network.
+    pub import_notes: Vec<String>,
 }
 
 impl Default for NetView {
@@ -111,6 +115,7 @@ impl Default for NetView {
             sens: None,
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
             timing: String::new(),
+            import_notes: Vec::new(),
         };
         v.adopt_preset_settings(p.name);
         v

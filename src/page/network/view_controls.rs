@@ -127,11 +127,28 @@ pub fn net_controls(net: &NetView) -> NetControls {
     }
 }
 
+/// What converting a SimplusGT file added, as sentences (none for any
+/// other file).
+fn simplus_notes(text: &str) -> Vec<String> {
+    use crate::model::simplus::{convert, is_simplus};
+    let Some(v) = serde_json::from_str::<serde_json::Value>(text).ok().filter(is_simplus) else { return Vec::new() };
+    let notes = convert(&v).map(|(_, n)| n).unwrap_or_default();
+    notes
+        .iter()
+        .map(|n| {
+            format!(
+                "Imported from SimplusGT: {n} (SimplusGT solves that bus algebraically; here its voltage is a state, and the shunt adds a fast pole pair)."
+            )
+        })
+        .collect()
+}
+
 impl NetView {
     /// Loads preset `name` (or the empty network), with its settings.
     pub fn load_preset(&mut self, name: &str) -> Result<(), String> {
         let ed = if name == "empty" { Ok(NetworkEditor::empty()) } else { NetworkEditor::from_preset(name) };
         self.ed = ed.map_err(|e| format!("{e}."))?;
+        self.import_notes.clear();
         self.preset = name.into();
         self.adopt_preset_settings(name);
         Ok(())
@@ -146,6 +163,7 @@ impl NetView {
             .map_err(|e| format!("{name} was not loaded: {e}."))?;
         let stem = name.trim_end_matches(".json");
         self.ed = ed;
+        self.import_notes = simplus_notes(text);
         self.preset = if stem.is_empty() { "custom".into() } else { stem.into() };
         let p = self.preset.clone();
         self.adopt_preset_settings(&p);

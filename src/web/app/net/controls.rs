@@ -16,6 +16,9 @@ impl App {
     /// Fills every control of the view from its state.
     pub(in super::super) fn net_refresh_controls(&self) {
         let c = net_controls(&self.inner.borrow().net);
+        // What a SimplusGT import added (cleared by a preset).
+        let notes = self.inner.borrow().net.import_notes.join(" ");
+        self.set_text("net-import-note", &notes);
         for (id, html, value) in [
             ("net-preset", &c.presets_html, &c.preset),
             ("locus-param", &c.paths_html, &c.path),
