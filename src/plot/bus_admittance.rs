@@ -17,6 +17,7 @@ use super::PlotError;
 use num_complex::Complex64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::f64::consts::PI;
 
 /// One curve: a complex value at signed dq-frame frequencies.
@@ -256,16 +257,39 @@ pub fn draw_two_sided_bode<DB: DrawingBackend>(
     let pspan = (py.1 - py.0).max(10.0);
     let py = (py.0 - 0.06 * pspan, py.0 + 1.06 * pspan);
     let (_, h) = area.dim_in_pixel();
-    let title_h = (22.0 * k).round() as u32;
-    let (head, body) = area.split_vertically(title_h.min(h / 4));
-    head.draw(&Text::new(plot.title.clone(), ((58.0 * k) as i32, (4.0 * k) as i32), font(14.0).color(&TEXT)))
+    let title_h = ((22.0 * k).round() as u32).min(h / 4);
+    // The legend in a strip under the panels (one row a curve), where it
+    // hides no curve.
+    let row = (16.0 * k).round() as u32;
+    let foot_h = (row * plot.curves.len() as u32 + (6.0 * k) as u32).min(h / 3);
+    let (head, rest) = area.split_vertically(title_h);
+    let (body, foot) = rest.split_vertically(rest.dim_in_pixel().1.saturating_sub(foot_h));
+    head.draw(&Text::new(plot.title.clone(), ((8.0 * k) as i32, (4.0 * k) as i32), font(13.0).color(&TEXT)))
         .map_err(backend)?;
+    for (i, c) in plot.curves.iter().enumerate() {
+        let y = (i as u32 * row + row / 2 + (3.0 * k) as u32) as i32;
+        let (x0, x1) = ((58.0 * k) as i32, (84.0 * k) as i32);
+        let color = RGBColor(c.color.0, c.color.1, c.color.2);
+        let style = color.stroke_width(((if c.dashed { 1.5 } else { 2.0 }) * k).round().max(1.0) as u32);
+        if c.dashed {
+            let step = (6.0 * k) as i32;
+            let mut x = x0;
+            while x < x1 {
+                foot.draw(&PathElement::new(vec![(x, y), ((x + step * 2 / 3).min(x1), y)], style)).map_err(backend)?;
+                x += step;
+            }
+        } else {
+            foot.draw(&PathElement::new(vec![(x0, y), (x1, y)], style)).map_err(backend)?;
+        }
+        let text = font(11.0).color(&TEXT).pos(Pos::new(HPos::Left, VPos::Center));
+        foot.draw(&Text::new(c.label.clone(), (x1 + (6.0 * k) as i32, y), text)).map_err(backend)?;
+    }
     let cells = body.split_evenly((2, 2));
     let mag_label = format!("|{}|  (pu)", plot.symbol);
     let ph_label = format!("\u{2220}{}  (deg)", plot.symbol);
     let specs = [
         (Side { neg: true }, &p.neg_mag, my, true, "", mag_label.as_str(), false),
-        (Side { neg: false }, &p.pos_mag, my, true, "", "", true),
+        (Side { neg: false }, &p.pos_mag, my, true, "", "", false),
         (Side { neg: true }, &p.neg_phase, py, false, "f < 0, dq frame  (Hz)", ph_label.as_str(), false),
         (Side { neg: false }, &p.pos_phase, py, false, "f > 0, dq frame  (Hz)", "", false),
     ];

@@ -311,7 +311,7 @@ pub fn bus_admittance_plot(net: &NetView) -> Option<(TwoSidedBode, String)> {
         dashed: true,
         points: pts.iter().map(|p| (p.f_hz, p.closed_loop)).collect(),
     });
-    let title = format!("Ydq+ at bus {bus}, pu of the system base: f < 0 left (mirrored), f > 0 right");
+    let title = format!("Ydq+ at {bus} (pu of the system base): f < 0 left, mirrored; f > 0 right");
     Some((TwoSidedBode { title, symbol: "Ydq+".into(), curves, pixel_ratio: 1.0 }, note))
 }
 
