@@ -425,4 +425,32 @@ mod cli {
         assert_eq!(v["eigen"]["stable"].as_bool(), Some(true), "{out}");
         assert!(v["gnc"]["error"].as_str().unwrap_or_default().contains("paper's inverters"), "{out}");
     }
+    /// `--svg OUT` with `--closed-loop` draws Y_dq+ as SimplusGT does:
+    /// both sides, the machine alone, the rest and the closed loop.
+    #[test]
+    fn closed_loop_svg_has_both_sides_and_three_curves() {
+        let out = std::env::temp_dir().join(format!("hvc-ydq-plus-{}.svg", std::process::id()));
+        let o = out.to_str().unwrap();
+        let args = [
+            "admittance",
+            "--preset",
+            "simplus-4bus",
+            "--bus",
+            "B3",
+            "--closed-loop",
+            "--freq",
+            "0.3:1000:40",
+            "--svg",
+            o,
+        ];
+        let (ok, json, err) = hvc(&args);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(v["svg"].as_str(), Some(o));
+        let svg = std::fs::read_to_string(&out).unwrap();
+        let _ = std::fs::remove_file(&out);
+        for label in ["machine at B3 alone", "rest of the system seen from B3", "closed loop at B3", "f &lt; 0"] {
+            assert!(svg.contains(label) || svg.contains(&label.replace("&lt;", "<")), "no {label}");
+        }
+    }
 }

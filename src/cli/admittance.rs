@@ -89,7 +89,7 @@ fn point_json(pt: &AdmittancePoint, zbase: f64) -> Value {
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse(
         argv,
-        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest"],
+        &[SCENARIO_FLAGS[0], SCENARIO_FLAGS[1], "freq", "zg", "bus", "rest", "svg"],
         &["mirror", "closed-loop"],
     )?;
     let wants_bus = args.get("bus").is_some() || args.get("rest").is_some();
@@ -181,7 +181,7 @@ fn network(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, CliE
     };
     let lin = linearise_network(spec)?;
     let cut = cut_at_bus(&lin, bus).map_err(|e: AdmittanceError| CliError(e.to_string()))?;
-    if want_dev && cut.device.is_none() {
+    if want_dev && cut.device.is_none() && cut.machine.is_none() {
         return Err(CliError(format!("bus {bus} has no device (use --rest {bus} for the rest of the system)")));
     }
     let curve = cut.curve(freqs).map_err(|e| CliError(e.to_string()))?;
@@ -217,6 +217,13 @@ fn closed_loop(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, 
     let lin = linearise_network(spec)?;
     let cl = closed_loop_at_bus(&lin, bus).map_err(|e| CliError(e.to_string()))?;
     let curve = cl.curve(freqs).map_err(|e| CliError(e.to_string()))?;
+    let svg = match args.get("svg") {
+        Some(out) => {
+            write_two_sided_svg(&lin, bus, freqs, out)?;
+            json!(out)
+        }
+        None => Value::Null,
+    };
     let points: Vec<Value> = curve
         .iter()
         .map(|p| {
@@ -231,5 +238,53 @@ fn closed_loop(spec: &NetworkSpec, args: &Args, freqs: &[f64]) -> Result<Value, 
         "convention": "closed loop: a voltage perturbation added at the device's input to the current it draws, the network and every other device in the loop",
         "pu_base": "system base",
         "points": points,
+        "svg": svg,
     }))
+}
+
+/// `--svg OUT`: `Y_dq+` at the bus as SimplusGT draws it (negative and
+/// positive frequency side by side) for the machine alone, the rest of the
+/// system and the closed loop, at the `|f|` of `freqs`.
+fn write_two_sided_svg(
+    lin: &crate::analysis::modal::Linearisation<crate::model::network::NetworkSystem>,
+    bus: &str,
+    freqs: &[f64],
+    out: &str,
+) -> Result<(), CliError> {
+    use crate::analysis::network::bus_sequence::bus_sequence;
+    use crate::plot::bus_admittance::{two_sided_bode_svg, ComplexCurve, TwoSidedBode};
+    let mut pos: Vec<f64> = freqs.iter().map(|f| f.abs()).filter(|f| *f > 0.0).collect();
+    pos.sort_by(f64::total_cmp);
+    pos.dedup();
+    let err = |e: &dyn std::fmt::Display| CliError(e.to_string());
+    let cut = cut_at_bus(lin, bus).map_err(|e| err(&e))?;
+    let pts = cut.curve(&pos).map_err(|e| err(&e))?;
+    let cl = closed_loop_at_bus(lin, bus).map_err(|e| err(&e))?.curve(&pos).map_err(|e| err(&e))?;
+    let (_, seq) = bus_sequence(&cut, &pts, Some(&cl));
+    let curve =
+        |label: String,
+         color,
+         dashed,
+         pick: &dyn Fn(&crate::analysis::network::bus_sequence::BusSequencePoint) -> Option<Complex64>| {
+            ComplexCurve {
+                label,
+                color,
+                dashed,
+                points: seq.iter().filter_map(|p| pick(p).map(|y| (p.f_hz, y))).collect(),
+            }
+        };
+    let plot = TwoSidedBode {
+        title: format!("Ydq+ at {bus} (pu of the system base): f < 0 left, mirrored; f > 0 right"),
+        symbol: "Ydq+".into(),
+        curves: vec![
+            curve(format!("machine at {bus} alone"), (0, 114, 178), false, &|p| p.device),
+            curve(format!("rest of the system seen from {bus}"), crate::plot::palette::GRID, false, &|p| Some(p.rest)),
+            curve(format!("closed loop at {bus} (SimplusGT's bus admittance)"), (213, 94, 0), true, &|p| {
+                Some(p.closed_loop)
+            }),
+        ],
+        pixel_ratio: 1.0,
+    };
+    let svg = two_sided_bode_svg(&plot, 1000, 700).map_err(|e| err(&e))?;
+    std::fs::write(out, svg).map_err(|e| CliError(format!("cannot write {out}: {e}")))
 }

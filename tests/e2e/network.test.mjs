@@ -107,6 +107,30 @@ async function main() {
       }
     });
 
+    await check('Y+ at a bus is drawn as SimplusGT does: two sides (f < 0 mirrored, f > 0), the device alone, the rest and the closed loop', async () => {
+      await page.selectOption('#net-preset', 'simplus-4bus');
+      await settled(page);
+      await page.selectOption('#net-bus', 'B3');
+      await page.waitForFunction(() => document.getElementById('net-bode-note').textContent.includes('B3'));
+      const a = await page.evaluate(() => ({
+        sides: document.getElementById('net-bode').dataset.sides, points: +document.getElementById('net-bode').dataset.points,
+        note: document.getElementById('net-bode-note').textContent, error: document.getElementById('net-bode-error').textContent,
+      }));
+      assert.equal(a.sides, '2', JSON.stringify(a));
+      assert.match(a.note, /SimplusGT's bus admittance at B3/);
+      assert.equal(a.error, '');
+      assert.ok(a.points >= 100 && a.points % 2 === 0, `both sides of every frequency: ${a.points}`);
+      await page.screenshot({ path: path.join(OUT, 'network-simplus-4bus-ydq-plus.png'), fullPage: true });
+      await page.selectOption('#net-entry', 'dd');
+      await page.waitForFunction(() => document.getElementById('net-bode').dataset.sides === '1');
+      assert.equal(await page.textContent('#net-bode-note'), '');
+      await page.selectOption('#net-entry', 'yp');
+      await page.selectOption('#net-preset', 'net-feeder');
+      await settled(page);
+      await page.selectOption('#net-bus', 'B0');
+      await page.waitForFunction(() => document.getElementById('net-bode-note').textContent.includes('holds no device'));
+    });
+
     await check('the poles shown equal hvc eig of the exported network (1e-7 relative)', async () => {
       await page.selectOption('#net-preset', 'net-ring');
       await settled(page);
