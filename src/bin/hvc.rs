@@ -14,6 +14,16 @@ fn main() -> ExitCode {
         return ExitCode::SUCCESS;
     }
     let stdout = std::io::stdout();
+    if command == "lessons" {
+        return match hvc::cli::lessons::run_main(&argv[1..], &mut stdout.lock()) {
+            Ok(true) => ExitCode::SUCCESS,
+            Ok(false) => ExitCode::from(1),
+            Err(e) => {
+                eprintln!("hvc lessons: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     match hvc::cli::run_to(command, &argv[1..], &mut stdout.lock()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

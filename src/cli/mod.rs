@@ -7,6 +7,7 @@ pub mod convert;
 pub mod eig;
 pub mod gnc;
 pub mod input;
+pub mod lessons;
 pub mod map;
 pub mod presets;
 pub mod reproduce;
@@ -215,6 +216,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
         "convert" => convert::run(argv),
+        "lessons" => lessons::run(argv),
         _ => Err(CliError(format!("unknown command \"{command}\" (try: hvc help)"))),
     }
 }
@@ -266,6 +268,9 @@ commands:
                                  parameter path, ranked by |Re| with the direction that damps the mode
 
   reproduce [--out DIR] [--check] write REPRODUCTION.md and docs/figures (or check they are current)
+
+  lessons [--check] [FILE]       the built-in guided lessons (or a lesson FILE), validated; --check checks every
+                                 step's claim with the core and exits 1 if one fails
 
   convert FILE [--out F]         a SimplusGT UserData JSON file as the equivalent network file (every
                                  command also opens SimplusGT files directly)

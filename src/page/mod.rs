@@ -14,6 +14,7 @@ pub mod design_text;
 pub mod design_view;
 pub mod html;
 pub mod input;
+pub mod lesson;
 pub mod jobs;
 pub mod network;
 pub mod queue;
