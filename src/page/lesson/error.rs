@@ -46,6 +46,8 @@ pub enum LessonProblem {
     NetworkOnly,
     /// A range `[a, b]` with `a > b` or a number that is not finite.
     BadRange { from: f64, to: f64 },
+    /// `point` names no element a step can point at.
+    UnknownTarget { id: String },
     /// The claim names a device the network does not have.
     UnknownDevice { device: String },
 }
@@ -76,6 +78,10 @@ impl fmt::Display for LessonProblem {
             LessonProblem::BadRange { from, to } => {
                 write!(f, "[{from}, {to}] is not a range; give two finite numbers, the smaller first")
             }
+            LessonProblem::UnknownTarget { id } => write!(
+                f,
+                "the page has no element \"{id}\" to point at; use a plot such as pole-map or a control row such as row-zg"
+            ),
             LessonProblem::UnknownDevice { device } => write!(f, "the network has no device \"{device}\""),
         }
     }

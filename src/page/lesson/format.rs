@@ -217,8 +217,8 @@ impl Step {
             return Err(("reveal", LessonProblem::RevealWithoutQuestion));
         }
         if let Some(p) = &self.point {
-            if p.is_empty() || !p.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_') {
-                return Err(("point", LessonProblem::BadState { why: format!("\"{p}\" is not an element id") }));
+            if !is_target(p) {
+                return Err(("point", LessonProblem::UnknownTarget { id: p.clone() }));
             }
         }
         let view = StepView::of(&self.state).map_err(|why| ("state", LessonProblem::BadState { why }))?;
@@ -250,6 +250,43 @@ impl Step {
             },
         }
     }
+}
+
+/// The page's elements a step can point at (ids of www/index.html; a test
+/// checks they are there), besides a control's row `row-ID` of the
+/// catalogue.
+pub const POINT_TARGETS: [&str; 22] = [
+    "pole-map",
+    "pole-info",
+    "pf-chart",
+    "pole-sens",
+    "map-card",
+    "stability-map",
+    "readouts-body",
+    "bode",
+    "waveforms",
+    "td-notes",
+    "modes-list",
+    "diagram",
+    "net-pole-map",
+    "net-pole-info",
+    "net-pf",
+    "net-pole-sens",
+    "net-readouts",
+    "net-bode",
+    "net-waveforms",
+    "net-td-notes",
+    "locus-param",
+    "row-net-value",
+];
+
+/// Whether `id` is a [`POINT_TARGETS`] element or a catalogue control's row.
+pub fn is_target(id: &str) -> bool {
+    use crate::page::catalogue::{CHOICES, NUMS};
+    POINT_TARGETS.contains(&id)
+        || id
+            .strip_prefix("row-")
+            .is_some_and(|c| NUMS.iter().any(|n| n.id == c) || CHOICES.iter().any(|n| n.id == c))
 }
 
 /// `steps[2].claim.within` as step 3 and `claim.within`.

@@ -11,7 +11,12 @@ pub use error::{LessonError, LessonProblem};
 pub use format::{Claim, Lesson, Step, StepView};
 
 /// The built-in lessons' files: `(file name, text)`, in menu order.
-pub const BUILTIN_FILES: [(&str, &str); 0] = [];
+pub const BUILTIN_FILES: [(&str, &str); 4] = [
+    ("lessons/weak-and-stiff-grids.json", include_str!("../../../lessons/weak-and-stiff-grids.json")),
+    ("lessons/reading-a-pole-map.json", include_str!("../../../lessons/reading-a-pole-map.json")),
+    ("lessons/gfm-for-a-weak-feeder.json", include_str!("../../../lessons/gfm-for-a-weak-feeder.json")),
+    ("lessons/sg-led-grid.json", include_str!("../../../lessons/sg-led-grid.json")),
+];
 
 /// The built-in lessons, read. An error here is a bug in a file under
 /// `lessons/` (the tests read every one).
