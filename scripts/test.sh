@@ -32,6 +32,9 @@ cargo test --no-fail-fast
 step "hvc reproduce --check (REPRODUCTION.md and its figures match the code)"
 cargo run -q --bin hvc -- reproduce --check >/dev/null
 
+step "hvc lessons --check (every claim of every built-in lesson holds in the native core)"
+cargo run -q --bin hvc -- lessons --check >/dev/null
+
 step "wasm-bindgen-test in headless Chromium"
 cargo test "${WASM[@]}" --test web_canvas
 
