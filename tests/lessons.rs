@@ -74,7 +74,9 @@ fn unknown_keys_and_claim_kinds_name_the_lesson_the_step_and_the_field() {
     let mut v = feeder();
     v["steps"][0]["claim"]["within"] = json!([36.0]);
     let e = read(&v).unwrap_err();
-    assert_eq!((e.step, e.field.as_str()), (Some(1), "claim.within"), "{e}");
+    // serde reads an internally tagged claim as a whole: the field is the claim, the message says what.
+    assert_eq!((e.step, e.field.as_str()), (Some(1), "claim"), "{e}");
+    assert!(e.to_string().contains("expected an array of length 2"), "{e}");
 
     let mut v = feeder();
     v["audience"] = json!(7);
