@@ -1,14 +1,17 @@
 //! Guided lessons (issue 22): the lesson file ([`format`]), its errors
 //! ([`error`]), the check of its claims by the native core ([`check`]) and
-//! the built-in lessons, compiled in so the single-file page carries them.
+//! the built-in lessons, compiled in so the single-file page carries them;
+//! the page's player as plain Rust ([`player`]).
 
 pub mod check;
 pub mod error;
 pub mod format;
+pub mod player;
 
 pub use check::{check_step, ClaimCheck};
 pub use error::{LessonError, LessonProblem};
 pub use format::{Claim, Lesson, Step, StepView};
+pub use player::{LessonLink, Move, Player};
 
 /// The built-in lessons' files: `(file name, text)`, in menu order.
 pub const BUILTIN_FILES: [(&str, &str); 4] = [
