@@ -63,7 +63,10 @@ fn unknown_keys_and_claim_kinds_name_the_lesson_the_step_and_the_field() {
     v["steps"][2]["colour"] = json!("red");
     let e = read(&v).unwrap_err();
     assert_eq!((e.lesson.as_str(), e.step), ("gfm-for-a-weak-feeder", Some(3)));
-    assert!(matches!(&e.problem, LessonProblem::Syntax { message } if message.contains("unknown field `colour`")), "{e}");
+    assert!(
+        matches!(&e.problem, LessonProblem::Syntax { message } if message.contains("unknown field `colour`")),
+        "{e}"
+    );
 
     let mut v = feeder();
     v["steps"][1]["claim"] = json!({"kind": "wobbly"});
@@ -91,16 +94,19 @@ fn a_bad_state_an_unknown_mode_or_target_are_errors_of_their_field() {
             {"title": "one", "state": "preset=paper-demo", "text": "Fine."},
             {"title": "two", "state": state, "point": point, "text": "Some text.", "claim": claim}]})
     };
-    let e = read(&lesson("preset=paper-demo&zg=banana", json!({"kind": "stable", "mode": "GFL"}), "pole-map"))
-        .unwrap_err();
+    let e =
+        read(&lesson("preset=paper-demo&zg=banana", json!({"kind": "stable", "mode": "GFL"}), "pole-map")).unwrap_err();
     assert_eq!((e.step, e.field.as_str()), (Some(2), "state"));
     assert!(matches!(&e.problem, LessonProblem::BadState { why } if why.contains("zg")), "{e}");
     assert_eq!(
         e.to_string(),
-        format!("lesson \"t\", step 2, field \"state\": the view state is not usable: {}", match e.problem {
-            LessonProblem::BadState { ref why } => why.clone(),
-            _ => unreachable!(),
-        })
+        format!(
+            "lesson \"t\", step 2, field \"state\": the view state is not usable: {}",
+            match e.problem {
+                LessonProblem::BadState { ref why } => why.clone(),
+                _ => unreachable!(),
+            }
+        )
     );
 
     let e = read(&lesson("preset=fig-5-7", json!({"kind": "stable", "mode": "GFM"}), "pole-map")).unwrap_err();
@@ -109,8 +115,8 @@ fn a_bad_state_an_unknown_mode_or_target_are_errors_of_their_field() {
     assert_eq!(e.problem, LessonProblem::UnknownMode { mode: "XYZ".into() });
     let e = read(&lesson("preset=fig-5-7", json!({"kind": "stable"}), "pole-map")).unwrap_err();
     assert_eq!((e.field.as_str(), e.problem), ("claim.mode", LessonProblem::ModeNeeded));
-    let e = read(&lesson("view=network&net=net-feeder", json!({"kind": "stable", "mode": "GFL"}), "pole-map"))
-        .unwrap_err();
+    let e =
+        read(&lesson("view=network&net=net-feeder", json!({"kind": "stable", "mode": "GFL"}), "pole-map")).unwrap_err();
     assert_eq!(e.problem, LessonProblem::ModeOnNetwork);
     let e = read(&lesson("view=network&net=net-feeder", json!({"kind": "leading-device", "device": "sg"}), "net-pf"))
         .unwrap_err();

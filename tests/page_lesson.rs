@@ -68,7 +68,10 @@ fn the_panel_says_whether_the_claim_holds_and_offers_the_way_back() {
         ("gfm-for-a-weak-feeder".into(), "1".into(), "8".into(), "holds".into())
     );
     let html = p.panel_html(Some(&check));
-    assert!(html.contains("The tool confirms: unstable") || html.contains("The tool confirms: dominant mode +53.9"), "{html}");
+    assert!(
+        html.contains("The tool confirms: unstable") || html.contains("The tool confirms: dominant mode +53.9"),
+        "{html}"
+    );
     assert!(!html.contains("lesson-back"));
     let mut wrong = check.clone();
     wrong.holds = false;

@@ -208,7 +208,9 @@ impl Step {
     /// The step's own rules: texts, its state, and its claim against that
     /// state. The error is the field and the problem.
     fn validate(&self) -> Result<(), (&'static str, LessonProblem)> {
-        for (field, text) in [("title", Some(&self.title)), ("text", Some(&self.text)), ("question", self.question.as_ref())] {
+        for (field, text) in
+            [("title", Some(&self.title)), ("text", Some(&self.text)), ("question", self.question.as_ref())]
+        {
             if text.is_some_and(|t| t.trim().is_empty()) {
                 return Err((field, LessonProblem::Empty));
             }
@@ -284,9 +286,7 @@ pub const POINT_TARGETS: [&str; 22] = [
 pub fn is_target(id: &str) -> bool {
     use crate::page::catalogue::{CHOICES, NUMS};
     POINT_TARGETS.contains(&id)
-        || id
-            .strip_prefix("row-")
-            .is_some_and(|c| NUMS.iter().any(|n| n.id == c) || CHOICES.iter().any(|n| n.id == c))
+        || id.strip_prefix("row-").is_some_and(|c| NUMS.iter().any(|n| n.id == c) || CHOICES.iter().any(|n| n.id == c))
 }
 
 /// `steps[2].claim.within` as step 3 and `claim.within`.

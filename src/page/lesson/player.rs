@@ -41,7 +41,11 @@ impl LessonLink {
             None => 1,
             Some(s) => match s.trim().parse::<usize>() {
                 Ok(k) if k >= 1 => k,
-                _ => return Some(Err(format!("URL parameter step: \u{201c}{s}\u{201d} is not a step number (1, 2, ...)."))),
+                _ => {
+                    return Some(Err(format!(
+                        "URL parameter step: \u{201c}{s}\u{201d} is not a step number (1, 2, ...)."
+                    )))
+                }
             },
         };
         let present = get("present").is_some_and(|p| p == "1" || p == "true");
@@ -98,7 +102,11 @@ impl Player {
     pub fn open(lessons: Vec<Lesson>, link: &LessonLink) -> Result<Player, String> {
         let Some(k) = lessons.iter().position(|l| l.name == link.name) else {
             let names: Vec<&str> = lessons.iter().map(|l| l.name.as_str()).collect();
-            return Err(format!("There is no lesson \u{201c}{}\u{201d}; the page has {}.", link.name, names.join(", ")));
+            return Err(format!(
+                "There is no lesson \u{201c}{}\u{201d}; the page has {}.",
+                link.name,
+                names.join(", ")
+            ));
         };
         let step = link.step.clamp(1, lessons[k].steps.len().max(1)) - 1;
         Ok(Player { lessons, lesson: k, step, present: link.present, on_state: true })
@@ -199,13 +207,17 @@ impl Player {
         if let Some(q) = &s.question {
             h.push_str(&format!("<p class=\"lesson-question\">{}</p>", esc(q)));
             if let Some(r) = &s.reveal {
-                h.push_str(&format!("<details id=\"lesson-reveal\"><summary>Reveal</summary><p>{}</p></details>", esc(r)));
+                h.push_str(&format!(
+                    "<details id=\"lesson-reveal\"><summary>Reveal</summary><p>{}</p></details>",
+                    esc(r)
+                ));
             }
         }
         match check {
-            Some(c) if c.holds => {
-                h.push_str(&format!("<p id=\"lesson-check\" class=\"holds\">The tool confirms: {}.</p>", esc(&c.computed)))
-            }
+            Some(c) if c.holds => h.push_str(&format!(
+                "<p id=\"lesson-check\" class=\"holds\">The tool confirms: {}.</p>",
+                esc(&c.computed)
+            )),
             Some(c) => h.push_str(&format!(
                 "<p id=\"lesson-check\" class=\"fails\">The lesson says {}, but the tool computes: {}.</p>",
                 esc(&c.claim),
