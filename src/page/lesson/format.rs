@@ -141,7 +141,7 @@ impl Claim {
 /// A step's view state, decoded by the page's own codecs.
 pub enum StepView {
     /// The four-mode view.
-    Modes(PageState),
+    Modes(Box<PageState>),
     /// The network view.
     Network(Box<NetView>),
 }
@@ -154,7 +154,7 @@ impl StepView {
         if !errors.is_empty() {
             return Err(errors.join(" "));
         }
-        Ok(if is_net { StepView::Network(Box::new(net)) } else { StepView::Modes(st) })
+        Ok(if is_net { StepView::Network(Box::new(net)) } else { StepView::Modes(Box::new(st)) })
     }
 }
 
