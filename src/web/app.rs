@@ -16,6 +16,7 @@ mod controls;
 mod design;
 mod events;
 mod export;
+mod lesson;
 mod net;
 mod offload;
 mod pole_map;
@@ -83,6 +84,8 @@ struct Inner {
     view_network: bool,
     /// The design aids (ranked parameters, stability map, robust range).
     design: design::DesignView,
+    /// The open lesson (`?lesson=NAME`), if any.
+    lesson: Option<lesson::LessonPage>,
 }
 
 impl Inner {
@@ -125,8 +128,22 @@ impl App {
         // Controls from the tables.
         Self::build_controls(doc)?;
 
-        let search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
-        let (network_view, st, net_view, url_errors) = net::from_query(&search);
+        let mut search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
+        // A lesson link opens its step's state, read as a link to it would be.
+        let mut lesson_errors = Vec::new();
+        let player = match lesson::open_from_query(&search) {
+            Some(Ok(p)) => {
+                search = p.state_query().to_string();
+                Some(p)
+            }
+            Some(Err(e)) => {
+                lesson_errors.push(e);
+                None
+            }
+            None => None,
+        };
+        let (network_view, st, net_view, mut url_errors) = net::from_query(&search);
+        url_errors.extend(lesson_errors);
         let app = Rc::new(App {
             doc: doc.clone(),
             pole: by_id(doc, "pole-map")?,
@@ -150,6 +167,7 @@ impl App {
                 net: net::NetPage { view: net_view, ..Default::default() },
                 view_network: false,
                 design: Default::default(),
+                lesson: None,
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
@@ -171,6 +189,7 @@ impl App {
         if network_view {
             app.set_view("network");
         }
+        Self::lesson_wire(&app, doc, player)?;
         if let Some(body) = doc.body() {
             body.set_attribute("data-ready", "true")?;
             body.set_attribute("data-ready-at", &format!("{:.1}", performance_now()))?;

@@ -52,6 +52,7 @@ impl App {
                 inner.st.to_query()
             }
         };
+        let q = self.lesson_url(q);
         if let Some(w) = web_sys::window() {
             if let Ok(h) = w.history() {
                 let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&format!("?{q}")));

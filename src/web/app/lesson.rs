@@ -1,0 +1,308 @@
+//! The lesson player on the page (`?lesson=NAME[&step=K][&present=1]`):
+//! the `#lesson` panel, its buttons, keys and menu, applying a step's view
+//! state through the page's own query path ([`super::net::from_query`],
+//! as at mount), the claim's check by the native core after the step is on
+//! screen, the highlight of the element the step points at, and the URL
+//! that keeps the step. The decisions are [`crate::page::lesson::Player`]'s;
+//! this file only puts them into the DOM.
+
+use super::App;
+use crate::page::catalogue::Affects;
+use crate::page::lesson::{self, check_step, ClaimCheck, LessonLink, Move, Player};
+use crate::web::dom::{el, on, on_event, set_timeout};
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlSelectElement};
+
+/// The CSS class of the element a step points at.
+const POINT_CLASS: &str = "lesson-point";
+
+/// The open lesson on the page.
+pub(super) struct LessonPage {
+    player: Player,
+    /// The page's own query right after the step was applied: while the
+    /// page's query is still this, the view shows the step's state.
+    applied: String,
+    /// The current step's claim check (`None`: no claim, or not in yet).
+    check: Option<ClaimCheck>,
+    /// Bumped on every step change (a pending check for an older step is dropped).
+    gen: u64,
+    /// The id of the highlighted element.
+    pointed: Option<String>,
+}
+
+/// The lesson link in `search`, or `None`; a link naming no lesson there
+/// is, or a bad step, is a sentence for the URL banner.
+pub(super) fn open_from_query(search: &str) -> Option<Result<Player, String>> {
+    let link = match LessonLink::from_query(search)? {
+        Ok(l) => l,
+        Err(e) => return Some(Err(e)),
+    };
+    let lessons = match lesson::builtin() {
+        Ok(l) => l,
+        Err(e) => return Some(Err(e.to_string())),
+    };
+    Some(Player::open(lessons, &link))
+}
+
+impl App {
+    /// Wires the panel (buttons, menu, keys) and, when the page was opened
+    /// on a lesson, shows it. `player` is the lesson the URL opened; its
+    /// step's state is already the page's.
+    pub(super) fn lesson_wire(app: &Rc<App>, doc: &Document, player: Option<Player>) -> Result<(), JsValue> {
+        let menu: HtmlSelectElement = crate::web::dom::by_id(doc, "lesson-menu")?;
+        let mut options = String::from("<option value=\"\">a lesson\u{2026}</option>");
+        for l in lesson::builtin().unwrap_or_default() {
+            options.push_str(&format!(
+                "<option value=\"{}\">{}</option>",
+                super::esc(&l.name),
+                super::esc(&l.title)
+            ));
+        }
+        menu.set_inner_html(&options);
+        let a = app.clone();
+        on(menu.as_ref(), "change", move || a.on_lesson_menu())?;
+        for (id, m) in [("lesson-prev", Move::Prev), ("lesson-next", Move::Next)] {
+            let a = app.clone();
+            on(el(doc, id)?.as_ref(), "click", move || a.lesson_go(m))?;
+        }
+        let a = app.clone();
+        on(el(doc, "lesson-close")?.as_ref(), "click", move || a.lesson_close())?;
+        // "Back to the lesson" is part of the panel's HTML: one handler on the panel.
+        let a = app.clone();
+        on_event(el(doc, "lesson")?.as_ref(), "click", move |e| {
+            let back = e
+                .target()
+                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+                .is_some_and(|t| t.id() == "lesson-back");
+            if back {
+                a.lesson_apply();
+            }
+        })?;
+        let a = app.clone();
+        on_event(doc.as_ref(), "keydown", move |e| a.on_lesson_key(e))?;
+        if let Some(p) = player {
+            let name = p.current().name.clone();
+            menu.set_value(&name);
+            let applied = app.page_query();
+            app.inner.borrow_mut().lesson = Some(LessonPage { player: p, applied, check: None, gen: 0, pointed: None });
+            app.lesson_show();
+            app.lesson_check_later();
+            app.write_url();
+        }
+        Ok(())
+    }
+
+    /// The page's own query (the "link to this view"), without the lesson.
+    fn page_query(&self) -> String {
+        let inner = self.inner.borrow();
+        if inner.view_network {
+            inner.net.to_query()
+        } else {
+            inner.st.to_query()
+        }
+    }
+
+    /// The URL's query for the page's query `q`: the lesson link while the
+    /// view shows the step's state, else `q` (the view has left the lesson;
+    /// the panel then offers "back to the lesson").
+    pub(super) fn lesson_url(&self, q: String) -> String {
+        let (link, left) = {
+            let mut inner = self.inner.borrow_mut();
+            let Some(lp) = inner.lesson.as_mut() else { return q };
+            let on_state = lp.applied == q;
+            let left = lp.player.on_state && !on_state;
+            lp.player.on_state = on_state;
+            (on_state.then(|| lp.player.link().to_query()), left)
+        };
+        if left {
+            self.lesson_show();
+        }
+        link.unwrap_or(q)
+    }
+
+    fn on_lesson_key(&self, e: web_sys::Event) {
+        if self.inner.borrow().lesson.is_none() {
+            return;
+        }
+        // Arrow keys in a slider, a field or a menu are theirs.
+        let in_control = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            .is_some_and(|t| matches!(t.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
+        if in_control {
+            return;
+        }
+        let key = js_sys::Reflect::get(&e, &JsValue::from_str("key")).ok().and_then(|k| k.as_string());
+        if let Some(m) = key.as_deref().and_then(Move::from_key) {
+            e.prevent_default();
+            self.lesson_go(m);
+        }
+    }
+
+    fn on_lesson_menu(&self) {
+        let Some(sel) = self.select("lesson-menu") else { return };
+        let name = sel.value();
+        if name.is_empty() {
+            return;
+        }
+        let opened = {
+            let mut inner = self.inner.borrow_mut();
+            match inner.lesson.as_mut() {
+                Some(lp) => lp.player.choose(&name),
+                None => {
+                    let link = LessonLink { name: name.clone(), step: 1, present: false };
+                    match Player::open(lesson::builtin().unwrap_or_default(), &link) {
+                        Ok(player) => {
+                            inner.lesson = Some(LessonPage {
+                                player,
+                                applied: String::new(),
+                                check: None,
+                                gen: 0,
+                                pointed: None,
+                            });
+                            true
+                        }
+                        Err(_) => false,
+                    }
+                }
+            }
+        };
+        if opened {
+            self.lesson_apply();
+        }
+    }
+
+    /// One step on or back; nothing at either end.
+    fn lesson_go(&self, m: Move) {
+        let moved = self.inner.borrow_mut().lesson.as_mut().is_some_and(|lp| lp.player.go(m));
+        if moved {
+            self.lesson_apply();
+        }
+    }
+
+    /// Closes the panel; the view stays as it is.
+    fn lesson_close(&self) {
+        let pointed = self.inner.borrow_mut().lesson.take().and_then(|lp| lp.pointed);
+        self.unpoint(pointed.as_deref());
+        if let Some(p) = self.doc.get_element_by_id("lesson") {
+            let _ = p.toggle_attribute_with_force("hidden", true);
+        }
+        if let Some(b) = self.doc.body() {
+            let _ = b.remove_attribute("data-present");
+        }
+        if let Some(sel) = self.select("lesson-menu") {
+            sel.set_value("");
+        }
+        self.write_url();
+    }
+
+    /// Applies the current step's state through the page's query path (as
+    /// a link opening it would), then shows the panel and checks the claim.
+    fn lesson_apply(&self) {
+        let Some(q) = self.inner.borrow().lesson.as_ref().map(|lp| lp.player.state_query().to_string()) else {
+            return;
+        };
+        let (network_view, st, net_view, errors) = super::net::from_query(&q);
+        {
+            let mut inner = self.inner.borrow_mut();
+            inner.st = st;
+            inner.selected = None;
+            inner.held_view = None;
+            inner.net.view = net_view;
+            inner.net.held_view = None;
+            inner.net.diagram_key.clear();
+            inner.view_network = network_view;
+        }
+        self.set_text("url-error", &errors.join(" "));
+        if let Some(e) = self.doc.get_element_by_id("url-error") {
+            let _ = e.toggle_attribute_with_force("hidden", errors.is_empty());
+        }
+        let applied = self.page_query();
+        if let Some(lp) = self.inner.borrow_mut().lesson.as_mut() {
+            lp.applied = applied;
+            lp.check = None;
+            lp.gen += 1;
+            lp.player.on_state = true;
+        }
+        self.refresh_controls(None);
+        if !network_view {
+            self.recompute(Affects::Model);
+            self.schedule_deferred();
+        }
+        self.set_view(if network_view { "network" } else { "modes" });
+        self.lesson_show();
+        self.lesson_check_later();
+    }
+
+    /// The claim's check in the next task, so the step is on screen first.
+    fn lesson_check_later(&self) {
+        let Some((gen, step)) =
+            self.inner.borrow().lesson.as_ref().map(|lp| (lp.gen, lp.player.current().steps[lp.player.step].clone()))
+        else {
+            return;
+        };
+        if step.claim.is_none() {
+            return;
+        }
+        set_timeout(0, move || {
+            let Some(app) = App::global() else { return };
+            if app.inner.borrow().lesson.as_ref().is_none_or(|lp| lp.gen != gen) {
+                return;
+            }
+            let check = check_step(&step);
+            if let Some(lp) = app.inner.borrow_mut().lesson.as_mut().filter(|lp| lp.gen == gen) {
+                lp.check = check;
+            }
+            app.lesson_show();
+        });
+    }
+
+    /// Writes the panel: its `data-*` attributes, its HTML, the menu, the
+    /// presenter mode and the highlight.
+    fn lesson_show(&self) {
+        let Some((attrs, html, point, old, present, name)) = self.inner.borrow().lesson.as_ref().map(|lp| {
+            let p = &lp.player;
+            (
+                p.panel_attrs(lp.check.as_ref()),
+                p.panel_html(lp.check.as_ref()),
+                p.current().steps[p.step].point.clone(),
+                lp.pointed.clone(),
+                p.present,
+                p.current().name.clone(),
+            )
+        }) else {
+            return;
+        };
+        let Some(panel) = self.doc.get_element_by_id("lesson") else { return };
+        for (k, v) in &attrs {
+            let _ = panel.set_attribute(k, v);
+        }
+        let _ = panel.toggle_attribute_with_force("hidden", false);
+        self.set_html("lesson-body", &html);
+        if let Some(sel) = self.select("lesson-menu") {
+            sel.set_value(&name);
+        }
+        if let Some(b) = self.doc.body() {
+            let _ = if present { b.set_attribute("data-present", "1") } else { b.remove_attribute("data-present") };
+        }
+        if old != point {
+            self.unpoint(old.as_deref());
+            if let Some(id) = &point {
+                if let Some(e) = self.doc.get_element_by_id(id) {
+                    let _ = e.class_list().add_1(POINT_CLASS);
+                }
+            }
+            if let Some(lp) = self.inner.borrow_mut().lesson.as_mut() {
+                lp.pointed = point;
+            }
+        }
+    }
+
+    fn unpoint(&self, id: Option<&str>) {
+        if let Some(e) = id.and_then(|id| self.doc.get_element_by_id(id)) {
+            let _ = e.class_list().remove_1(POINT_CLASS);
+        }
+    }
+}
