@@ -54,11 +54,7 @@ impl App {
         let menu: HtmlSelectElement = crate::web::dom::by_id(doc, "lesson-menu")?;
         let mut options = String::from("<option value=\"\">a lesson\u{2026}</option>");
         for l in lesson::builtin().unwrap_or_default() {
-            options.push_str(&format!(
-                "<option value=\"{}\">{}</option>",
-                super::esc(&l.name),
-                super::esc(&l.title)
-            ));
+            options.push_str(&format!("<option value=\"{}\">{}</option>", super::esc(&l.name), super::esc(&l.title)));
         }
         menu.set_inner_html(&options);
         let a = app.clone();
@@ -72,10 +68,8 @@ impl App {
         // "Back to the lesson" is part of the panel's HTML: one handler on the panel.
         let a = app.clone();
         on_event(el(doc, "lesson")?.as_ref(), "click", move |e| {
-            let back = e
-                .target()
-                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-                .is_some_and(|t| t.id() == "lesson-back");
+            let back =
+                e.target().and_then(|t| t.dyn_into::<web_sys::Element>().ok()).is_some_and(|t| t.id() == "lesson-back");
             if back {
                 a.lesson_apply();
             }
@@ -155,13 +149,8 @@ impl App {
                     let link = LessonLink { name: name.clone(), step: 1, present: false };
                     match Player::open(lesson::builtin().unwrap_or_default(), &link) {
                         Ok(player) => {
-                            inner.lesson = Some(LessonPage {
-                                player,
-                                applied: String::new(),
-                                check: None,
-                                gen: 0,
-                                pointed: None,
-                            });
+                            inner.lesson =
+                                Some(LessonPage { player, applied: String::new(), check: None, gen: 0, pointed: None });
                             true
                         }
                         Err(_) => false,
