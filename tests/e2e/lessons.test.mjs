@@ -146,6 +146,12 @@ async function main() {
       assert.ok(await page.locator('#bode').isHidden(), 'the Bode card is hidden');
       assert.ok(await page.locator('#pole-map').isVisible(), 'the pole map stays');
       await page.screenshot({ path: path.join(OUT, 'lesson-present-1024x768.png') });
+      // The button leaves presenter mode and the URL follows.
+      await page.click('#lesson-present');
+      assert.equal((await panel(page)).present, '0');
+      assert.equal(new URL(page.url()).searchParams.get('present'), null, page.url());
+      assert.ok(await page.locator('#bode').isVisible(), 'the Bode card is back');
+      assert.ok(parseFloat(await page.evaluate(() => getComputedStyle(document.getElementById('lesson-text')).fontSize)) < 20);
       if (process.env.UPDATE_SCREENSHOTS) {
         fs.copyFileSync(path.join(OUT, 'lesson-present-1024x768.png'), path.join(SHOTS, 'lesson-present-1024x768.png'));
       }

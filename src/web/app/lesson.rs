@@ -65,6 +65,8 @@ impl App {
         }
         let a = app.clone();
         on(el(doc, "lesson-close")?.as_ref(), "click", move || a.lesson_close())?;
+        let a = app.clone();
+        on(el(doc, "lesson-present")?.as_ref(), "click", move || a.lesson_toggle_present())?;
         // "Back to the lesson" is part of the panel's HTML: one handler on the panel.
         let a = app.clone();
         on_event(el(doc, "lesson")?.as_ref(), "click", move |e| {
@@ -171,6 +173,15 @@ impl App {
         }
     }
 
+    /// Presenter mode on or off (the button); the URL keeps it.
+    fn lesson_toggle_present(&self) {
+        if let Some(lp) = self.inner.borrow_mut().lesson.as_mut() {
+            lp.player.present = !lp.player.present;
+        }
+        self.lesson_show();
+        self.write_url();
+    }
+
     /// Closes the panel; the view stays as it is.
     fn lesson_close(&self) {
         let pointed = self.inner.borrow_mut().lesson.take().and_then(|lp| lp.pointed);
@@ -275,6 +286,9 @@ impl App {
         }
         if let Some(b) = self.doc.body() {
             let _ = if present { b.set_attribute("data-present", "1") } else { b.remove_attribute("data-present") };
+        }
+        if let Some(btn) = self.doc.get_element_by_id("lesson-present") {
+            let _ = btn.set_attribute("aria-pressed", if present { "true" } else { "false" });
         }
         if old != point {
             self.unpoint(old.as_deref());
