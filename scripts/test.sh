@@ -32,6 +32,9 @@ cargo test --no-fail-fast
 step "hvc reproduce --check (REPRODUCTION.md and its figures match the code)"
 cargo run -q --bin hvc -- reproduce --check >/dev/null
 
+step "hvc lessons --check (every claim of every built-in lesson holds in the native core)"
+cargo run -q --bin hvc -- lessons --check >/dev/null
+
 step "wasm-bindgen-test in headless Chromium"
 cargo test "${WASM[@]}" --test web_canvas
 
@@ -46,6 +49,9 @@ node tests/e2e/network.test.mjs
 
 step "end-to-end test of the design aids (ranked parameters, stability map, robust range) in headless Chromium"
 node tests/e2e/design.test.mjs
+
+step "end-to-end test of the lesson player (every step of every lesson, its claim checked; keys, URL, presenter, phone) in headless Chromium"
+node tests/e2e/lessons.test.mjs
 
 # site/hvc-explorer.html must be built from these sources (git object ids
 # of src/, www/, Cargo.toml, ... recorded in the file); the message says how

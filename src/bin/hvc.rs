@@ -23,6 +23,16 @@ fn main() -> ExitCode {
         None => {}
     }
     let stdout = std::io::stdout();
+    if command == "lessons" {
+        return match hvc::cli::lessons::run_main(&argv[1..], &mut stdout.lock()) {
+            Ok(true) => ExitCode::SUCCESS,
+            Ok(false) => ExitCode::from(1),
+            Err(e) => {
+                eprintln!("hvc lessons: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     let terminal = std::io::IsTerminal::is_terminal(&stdout);
     match hvc::cli::run_to_output(command, &argv[1..], &mut stdout.lock(), terminal) {
         Ok(()) => ExitCode::SUCCESS,

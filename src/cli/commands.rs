@@ -21,7 +21,7 @@ pub const COMMANDS: &[&CommandHelp] = &[
     &super::sensitivity::HELP,
     &super::reproduce::HELP,
     &super::convert::HELP,
-    // issue 22: `hvc lessons` (src/cli/lessons.rs) adds its `&super::lessons::HELP` here.
+    &super::lessons::HELP,
 ];
 
 /// The help of command `name`.

@@ -9,6 +9,7 @@ pub mod eig;
 pub mod gnc;
 pub mod help;
 pub mod input;
+pub mod lessons;
 pub mod map;
 pub mod presets;
 pub mod reproduce;
@@ -226,6 +227,7 @@ pub fn run(command: &str, argv: &[String]) -> Result<serde_json::Value, CliError
         "sensitivity" => sensitivity::run(argv),
         "reproduce" => reproduce::run(argv),
         "convert" => convert::run(argv),
+        "lessons" => lessons::run(argv),
         _ => Err(commands::command_help(command)
             .err()
             .unwrap_or_else(|| CliError(format!("unknown command \"{command}\"")))),

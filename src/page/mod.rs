@@ -15,6 +15,7 @@ pub mod design_view;
 pub mod html;
 pub mod input;
 pub mod jobs;
+pub mod lesson;
 pub mod network;
 pub mod preset_notes;
 pub mod queue;
