@@ -53,6 +53,9 @@ node tests/e2e/design.test.mjs
 step "end-to-end test of the lesson player (every step of every lesson, its claim checked; keys, URL, presenter, phone) in headless Chromium"
 node tests/e2e/lessons.test.mjs
 
+step "end-to-end test of what a lecturer tripped over (pole selection, link, projector and zoom layout) in headless Chromium"
+node tests/e2e/lecturer.test.mjs
+
 # site/hvc-explorer.html must be built from these sources (git object ids
 # of src/, www/, Cargo.toml, ... recorded in the file); the message says how
 # to rebuild it (./scripts/build-site.sh).
