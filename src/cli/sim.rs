@@ -8,8 +8,10 @@
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::{load_scenario, parse_number, Args, CliError};
+use crate::analysis::oscillation::OscillationReport;
 use crate::analysis::timedomain::{
-    analyse, simulate, Disturbance, SimError, SimInput, SimOptions, SimReport, SimRun, Simulated,
+    analyse, buses_outside_band, pencil_fft_disagreement, simulate, Disturbance, LinearPrediction, SimError,
+    SimInput, SimOptions, SimReport, SimRun, Simulated, BUS_VOLTAGE_BAND, FREQUENCY_DISAGREEMENT,
 };
 use crate::csv::samples_to_csv;
 use crate::model::error::{ModelError, NetworkProblem};
@@ -255,34 +257,101 @@ impl SimOutput for InverterSystem {
 
     fn json(run: &SimRun<Self>, rep: &SimReport<Self>, opts: &SimOptions, csv: Option<&str>) -> Value {
         let osc = rep.oscillation();
-        let dom = osc.dominant;
+        let diverged = rep.diverged.is_some();
+        // A diverged trace is a runaway, not a ringing mode: a fit of it
+        // would be read as a frequency the system does not have.
+        let dom = osc.dominant.filter(|_| !diverged);
+        let mut warnings = oscillation_warnings("P", osc, diverged);
+        for (when, op) in [("before", Some(&rep.before)), ("after", rep.after.as_ref())] {
+            if let Some(op) = op {
+                if let Some(w) = voltage_warning(when, "the PCC", op.v_pcc) {
+                    warnings.push(w);
+                }
+            }
+        }
         json!({
             "disturbance": single_disturbance_json(&rep.disturbance),
             "t_step": opts.t_step,
             "T": opts.t_end,
             "dominant": dom.map(|d| json!({
-                "freq_hz": d.freq_hz, "sigma": d.sigma, "grows": d.grows, "damping": d.damping,
+                "freq_hz": d.freq_hz, "f_dq_hz": d.freq_hz, "sigma": d.sigma, "grows": d.grows, "damping": d.damping,
                 "amplitude_pu": d.amplitude, "energy_share": d.energy_share,
             })),
-            "fft_peak_hz": osc.fft_peak_hz,
-            "diverged": rep.diverged.is_some(),
+            "fft_peak_hz": osc.fft_peak_hz.filter(|_| !diverged),
+            "fft_peak_f_dq_hz": osc.fft_peak_hz.filter(|_| !diverged),
+            "oscillation_fit": fit_status(diverged),
+            "frequency_frame": FREQUENCY_FRAME,
+            "diverged": diverged,
             "diverged_at": rep.diverged.as_ref().map(|d| d.t),
             "reason": rep.diverged.as_ref().map(|d| d.reason.to_string()),
             "divergence": rep.diverged,
-            "linear_prediction": rep.linear,
+            "linear_prediction": rep.linear.map(linear_json),
             "operating_point_before": rep.before,
             "operating_point_after": rep.after,
             "operating_point_after_error": rep.after_error,
             "oscillation_window_s": osc.window,
-            "fitted_modes": osc.modes.iter().take(8).collect::<Vec<_>>(),
+            "fitted_modes": if diverged { vec![] } else { osc.modes.iter().take(8).collect::<Vec<_>>() },
             "samples": run.samples.len(),
             "dt_out": opts.dt_out,
             "tol": opts.tol,
             "integrator": run.stats,
             "csv": csv,
-            "units": {"freq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
+            "warnings": warnings,
+            "units": {"freq_hz": "Hz (dq frame)", "f_dq_hz": "Hz (dq frame)", "sigma": "1/s", "amplitude_pu": "pu of Sbase (P)", "t": "s"},
         })
     }
+}
+
+/// What every frequency in `hvc sim`'s answer is measured in.
+pub const FREQUENCY_FRAME: &str =
+    "dq: every Hz is the frequency in the rotating dq frame (a dq oscillation at f shows in the abc phase quantities at f0 - f and f0 + f)";
+
+/// Whether the oscillation was fitted: withheld on a diverged trace.
+fn fit_status(diverged: bool) -> &'static str {
+    if diverged {
+        "withheld: the run diverged, and a runaway trace has no ringing mode to fit"
+    } else {
+        "fitted (matrix pencil, FFT peak as a check)"
+    }
+}
+
+/// The linear prediction with its rightmost oscillatory mode written
+/// beside the rightmost eigenvalue (which may be a real pole), its
+/// frequency labelled dq-frame.
+fn linear_json(l: LinearPrediction) -> Value {
+    let mut v = json!(l);
+    if let Value::Object(o) = &mut v {
+        o.insert("rightmost_oscillatory".into(), json!(l.least_damped_oscillatory));
+        o.insert("rightmost_oscillatory_f_dq_hz".into(), json!(l.freq_hz));
+        o.insert("rightmost_is_real".into(), json!(l.rightmost[1].abs() < 1e-9));
+    }
+    v
+}
+
+/// The warnings on one oscillation reading (of `what`): the pencil and the
+/// FFT disagreeing on its frequency. None on a diverged trace (no fit).
+fn oscillation_warnings(what: &str, osc: &OscillationReport, diverged: bool) -> Vec<String> {
+    if diverged {
+        return vec![];
+    }
+    pencil_fft_disagreement(osc)
+        .map(|[p, f]| {
+            format!(
+                "{what}: the matrix pencil's dominant frequency {p:.3} Hz and the FFT peak {f:.3} Hz (dq frame) differ by more than {:.0} %: the oscillation is not one clean mode; read the fitted modes and the linear prediction",
+                100.0 * FREQUENCY_DISAGREEMENT
+            )
+        })
+        .into_iter()
+        .collect()
+}
+
+/// A warning when a voltage magnitude `v` (pu) at `place` lies outside
+/// [`BUS_VOLTAGE_BAND`] at the operating point `when` the step.
+fn voltage_warning(when: &str, place: &str, v: f64) -> Option<String> {
+    let [lo, hi] = BUS_VOLTAGE_BAND;
+    (!(v >= lo && v <= hi)).then(|| {
+        format!("{place}: |V| = {v:.3} pu at the operating point {when} the step, outside {lo}-{hi} pu")
+    })
 }
 
 impl SimOutput for NetworkSystem {
@@ -307,14 +376,58 @@ impl SimOutput for NetworkSystem {
     /// rightmost eigenvalue and verdict (`linear_rightmost`,
     /// `linear_stable`), as the network answer has always been written.
     fn json(run: &SimRun<Self>, rep: &SimReport<Self>, opts: &SimOptions, _csv: Option<&str>) -> Value {
+        let diverged = rep.diverged.is_some();
+        let mut warnings = vec![];
+        for d in &rep.oscillations {
+            warnings.extend(oscillation_warnings(&format!("{}.P", d.device), &d.oscillation, diverged));
+        }
+        for (when, op) in [("before", Some(&rep.before)), ("after", rep.after.as_ref())] {
+            for (bus, v) in op.map(buses_outside_band).unwrap_or_default() {
+                warnings.extend(voltage_warning(when, &format!("bus {bus}"), v));
+            }
+        }
         let mut report = json!(rep);
         if let Value::Object(o) = &mut report {
             o.remove("linear");
             o.insert("linear_rightmost".into(), json!(rep.linear.map(|l| l.rightmost)));
+            o.insert("linear_rightmost_oscillatory".into(), json!(rep.linear.and_then(|l| l.least_damped_oscillatory)));
+            o.insert("linear_rightmost_oscillatory_f_dq_hz".into(), json!(rep.linear.and_then(|l| l.freq_hz)));
             o.insert("linear_stable".into(), json!(rep.linear.map(|l| l.stable)));
+            o.insert("oscillation_fit".into(), json!(fit_status(diverged)));
+            o.insert("frequency_frame".into(), json!(FREQUENCY_FRAME));
+        }
+        if let Some(Value::Array(oscs)) = report.get_mut("oscillations") {
+            oscs.iter_mut().filter_map(|d| d.get_mut("oscillation")).for_each(|o| label_oscillation(o, diverged));
         }
         let diverged_text = run.diverged.as_ref().map(|d| d.to_string());
         json!({"options": opts, "report": report, "diverged_text": diverged_text,
-               "samples": run.samples.len(), "t_last": run.t_last})
+               "samples": run.samples.len(), "t_last": run.t_last, "warnings": warnings})
+    }
+}
+
+/// One device's serialised oscillation reading, its Hz labelled dq-frame
+/// (`f_dq_hz` beside `freq_hz`, `fft_peak_f_dq_hz` beside `fft_peak_hz`),
+/// and the fit withheld (no dominant mode, no FFT peak, no modes) on a
+/// diverged trace.
+fn label_oscillation(o: &mut Value, diverged: bool) {
+    let Value::Object(m) = o else { return };
+    if diverged {
+        m.insert("dominant".into(), Value::Null);
+        m.insert("fft_peak_hz".into(), Value::Null);
+        m.insert("modes".into(), json!([]));
+    }
+    let fft = m.get("fft_peak_hz").cloned().unwrap_or(Value::Null);
+    m.insert("fft_peak_f_dq_hz".into(), fft);
+    if let Some(Value::Object(d)) = m.get_mut("dominant") {
+        let f = d.get("freq_hz").cloned().unwrap_or(Value::Null);
+        d.insert("f_dq_hz".into(), f);
+    }
+    if let Some(Value::Array(modes)) = m.get_mut("modes") {
+        for md in modes.iter_mut() {
+            if let Value::Object(md) = md {
+                let f = md.get("freq_hz").cloned().unwrap_or(Value::Null);
+                md.insert("f_dq_hz".into(), f);
+            }
+        }
     }
 }

@@ -34,7 +34,10 @@ pub mod single;
 pub use disturbance::{post_disturbance_system, Disturbance, GRID_STEP_PATH};
 pub use divergence::{Divergence, DivergenceReason, Limits};
 pub use error::SimError;
-pub use report::{analyse, linear_prediction, DeviceOscillation, LinearPrediction, SimReport};
+pub use report::{
+    analyse, buses_outside_band, linear_prediction, pencil_fft_disagreement, DeviceOscillation, LinearPrediction,
+    SimReport, BUS_VOLTAGE_BAND, FREQUENCY_DISAGREEMENT,
+};
 use run::check_options;
 pub use run::{SimInput, SimOptions, SimRun, Simulated, Start, DEFAULT_DT_OUT, DEFAULT_TOL};
 pub use sample::{sample, Sample};

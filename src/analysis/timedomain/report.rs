@@ -133,3 +133,29 @@ pub fn analyse<S: Simulated>(run: &SimRun<S>, opts: &SimOptions) -> SimReport<S>
         stats: run.stats,
     }
 }
+
+/// The relative gap above which the matrix pencil's dominant frequency and
+/// the FFT peak are said to disagree (10 %).
+pub const FREQUENCY_DISAGREEMENT: f64 = 0.10;
+
+/// The pencil's dominant frequency and the FFT peak `[pencil, fft]` (Hz,
+/// dq frame) when they differ by more than [`FREQUENCY_DISAGREEMENT`] of
+/// the larger: the fit then is not a clean single mode (two modes close in
+/// energy, a short window, or a transient that is not a ringing mode).
+/// `None` when they agree or either is missing.
+pub fn pencil_fft_disagreement(osc: &OscillationReport) -> Option<[f64; 2]> {
+    let pencil = osc.dominant.as_ref()?.freq_hz;
+    let fft = osc.fft_peak_hz?;
+    let larger = pencil.abs().max(fft.abs());
+    ((pencil - fft).abs() > FREQUENCY_DISAGREEMENT * larger).then_some([pencil, fft])
+}
+
+/// The band of bus voltages an operating point is expected in, pu.
+pub const BUS_VOLTAGE_BAND: [f64; 2] = [0.9, 1.1];
+
+/// The buses whose |V| (pu) lies outside [`BUS_VOLTAGE_BAND`], as
+/// `(name, |V|)`, in bus order.
+pub fn buses_outside_band(op: &crate::model::network::NetworkOperatingPoint) -> Vec<(String, f64)> {
+    let [lo, hi] = BUS_VOLTAGE_BAND;
+    op.buses.iter().filter(|b| !(b.v >= lo && b.v <= hi)).map(|b| (b.name.clone(), b.v)).collect()
+}
