@@ -9,6 +9,9 @@ use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
 use super::{load_scenario, Args, CliError};
 use crate::analysis::sensitivity::{least_damped_sensitivities, scenario_least_damped_sensitivities, ModeSensitivity};
+use crate::model::network::NetworkSpec;
+use crate::model::Mode;
+use crate::page::catalogue::PARAM_CONTROLS;
 use serde_json::{json, Value};
 
 /// The method in one sentence, written into the output.
@@ -60,13 +63,61 @@ fn only(args: &Args) -> Result<Vec<&'static str>, CliError> {
         .collect()
 }
 
+/// The device keys that are on/off features rather than tunable gains: the
+/// current loop's voltage feed-forward and cross-decoupling, 1 (on) or 0
+/// (off) in every design the model is built for. Their derivative is that
+/// of a fractional feature, not of a setting one can turn a little.
+const SWITCHES: [&str; 2] = ["ctrl.vff", "ctrl.dec"];
+
+/// A parameter path's device key (`devices.inv1.ctrl.kpv` and the single
+/// device's `ctrl.kpv` both give `ctrl.kpv`), and its device's name for a
+/// network path.
+fn device_key(path: &str) -> (Option<&str>, &str) {
+    match path.strip_prefix("devices.").and_then(|r| r.split_once('.')) {
+        Some((name, key)) => (Some(name), key),
+        None => (None, path),
+    }
+}
+
+/// Whether `path` is one of the [`SWITCHES`].
+fn is_switch(path: &str) -> bool {
+    SWITCHES.contains(&device_key(path).1)
+}
+
+/// Whether a paper-inverter key is used by a device of `mode`: the page's
+/// rule ([`crate::page::catalogue::Group::applies_to`], by the mode's
+/// parts: no PLL gains on a droop device, no voltage loop on a
+/// current-controlled one). Keys the page does not list are used.
+fn key_used_by(key: &str, mode: Mode) -> bool {
+    PARAM_CONTROLS.iter().find(|c| c.path == key).is_none_or(|c| c.num().group.applies_to(mode))
+}
+
+/// Whether parameter `path` acts in the system: a network path by its
+/// device's mode (a SimplusGT machine has only its own keys), a single
+/// device's by the scenario's mode.
+fn used(path: &str, network: Option<&NetworkSpec>, single_mode: Option<Mode>) -> bool {
+    match (device_key(path), network, single_mode) {
+        ((Some(name), key), Some(spec), _) => {
+            spec.device(name).is_none_or(|d| d.machine.is_some() || key_used_by(key, d.mode))
+        }
+        ((None, key), None, Some(mode)) => key_used_by(key, mode),
+        _ => true,
+    }
+}
+
 fn mode_json(m: &ModeSensitivity) -> Value {
+    let mut sens = json!(m.sensitivities);
+    for (v, s) in sens.as_array_mut().into_iter().flatten().zip(&m.sensitivities) {
+        if let Value::Object(o) = v {
+            o.insert("continuous".into(), json!(!is_switch(&s.param)));
+        }
+    }
     json!({
         "lambda": m.lambda,
         "f_hz": m.f_hz,
         "damping": m.damping,
         "condition": m.condition,
-        "sensitivities": m.sensitivities,
+        "sensitivities": sens,
         "ranking": m.ranked(),
         "skipped": m.skipped,
     })
@@ -94,16 +145,35 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse_for(argv, &HELP)?;
     let k = top(&args)?;
     let groups = only(&args)?;
-    let (network, mut modes) = match load_network(&args, false)? {
-        Some(spec) => (true, least_damped_sensitivities(&spec, k)?),
-        None => (false, scenario_least_damped_sensitivities(&load_scenario(&args)?, k)?),
+    let (spec, mode, mut modes) = match load_network(&args, false)? {
+        Some(spec) => {
+            let modes = least_damped_sensitivities(&spec, k)?;
+            (Some(spec), None, modes)
+        }
+        None => {
+            let sc = load_scenario(&args)?;
+            (None, Some(sc.mode), scenario_least_damped_sensitivities(&sc, k)?)
+        }
     };
+    let mut unused: Vec<String> = vec![];
     for m in &mut modes {
         m.sensitivities.retain(|s| groups.contains(&group_of(&s.param)));
+        m.skipped.retain(|s| groups.contains(&group_of(&s.param)));
+        for s in m.sensitivities.iter().map(|s| &s.param).chain(m.skipped.iter().map(|s| &s.param)) {
+            if !used(s, spec.as_ref(), mode) && !unused.contains(s) {
+                unused.push(s.clone());
+            }
+        }
+        m.sensitivities.retain(|s| !unused.contains(&s.param));
+        m.skipped.retain(|s| !unused.contains(&s.param));
     }
     Ok(json!({
-        "network": network,
+        "network": spec.is_some(),
         "groups": groups,
+        "hidden_unused": unused,
+        "hidden_unused_why": "parameters of parts the device's mode does not have (PLL gains on a droop device, the voltage loop on a current-controlled axis, ...): they cannot move its modes",
+        "switches": SWITCHES,
+        "switches_why": "on/off features (1 on, 0 off), marked \"continuous\": false: their derivative is that of a fractional feature, not of a small realisable change",
         "method": METHOD,
         "modes_chosen": "the K least-damped modes: one per conjugate pair (Im >= 0), damping ratio -Re/|lambda| ascending, ties by Re descending",
         "modes": modes.iter().map(mode_json).collect::<Vec<_>>(),
