@@ -9,7 +9,12 @@ fn sens(args: &[&str]) -> Value {
 }
 
 fn params(v: &Value) -> Vec<String> {
-    v["modes"][0]["sensitivities"].as_array().unwrap().iter().map(|s| s["param"].as_str().unwrap().to_string()).collect()
+    v["modes"][0]["sensitivities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["param"].as_str().unwrap().to_string())
+        .collect()
 }
 
 #[test]

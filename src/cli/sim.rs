@@ -10,8 +10,8 @@ use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::{load_scenario, parse_number, Args, CliError};
 use crate::analysis::oscillation::OscillationReport;
 use crate::analysis::timedomain::{
-    analyse, buses_outside_band, pencil_fft_disagreement, simulate, Disturbance, LinearPrediction, SimError,
-    SimInput, SimOptions, SimReport, SimRun, Simulated, BUS_VOLTAGE_BAND, FREQUENCY_DISAGREEMENT,
+    analyse, buses_outside_band, pencil_fft_disagreement, simulate, Disturbance, LinearPrediction, SimError, SimInput,
+    SimOptions, SimReport, SimRun, Simulated, BUS_VOLTAGE_BAND, FREQUENCY_DISAGREEMENT,
 };
 use crate::csv::samples_to_csv;
 use crate::model::error::{ModelError, NetworkProblem};
@@ -349,9 +349,8 @@ fn oscillation_warnings(what: &str, osc: &OscillationReport, diverged: bool) -> 
 /// [`BUS_VOLTAGE_BAND`] at the operating point `when` the step.
 fn voltage_warning(when: &str, place: &str, v: f64) -> Option<String> {
     let [lo, hi] = BUS_VOLTAGE_BAND;
-    (!(v >= lo && v <= hi)).then(|| {
-        format!("{place}: |V| = {v:.3} pu at the operating point {when} the step, outside {lo}-{hi} pu")
-    })
+    (!(v >= lo && v <= hi))
+        .then(|| format!("{place}: |V| = {v:.3} pu at the operating point {when} the step, outside {lo}-{hi} pu"))
 }
 
 impl SimOutput for NetworkSystem {
