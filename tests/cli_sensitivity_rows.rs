@@ -1,5 +1,6 @@
 //! `hvc sensitivity` shows only parameters the device's mode uses, and marks
 //! the on/off features as not continuous.
+#![cfg(not(target_arch = "wasm32"))]
 
 use serde_json::Value;
 

@@ -1,6 +1,7 @@
 //! `hvc sim`'s diagnostics: no oscillation fit on a diverged trace, the
 //! pencil checked against the FFT, the rightmost oscillatory linear mode,
 //! every Hz labelled dq-frame, and bus voltages outside 0.9-1.1 pu flagged.
+#![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::oscillation::{Dominant, OscillationReport};
 use hvc::analysis::timedomain::pencil_fft_disagreement;
