@@ -27,6 +27,12 @@ fn a_droop_device_shows_no_pll_gains_and_a_pll_device_no_droop() {
     let hidden: Vec<&str> = gfm["hidden_unused"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
     assert!(hidden.contains(&"ctrl.kp_pll") && hidden.contains(&"ctrl.ki_pll"), "{hidden:?}");
 
+    // The line, the set-points and the rating act in every mode.
+    let all = params(&sens(&["--preset", "paper-demo", "--mode", "GFM", "--top", "1"]));
+    for k in ["Zg", "Rg", "op.P", "op.Q", "S", "filter.Lf", "ctrl.kpi", "delay.Td"] {
+        assert!(all.iter().any(|p| p == k), "{k} missing from {all:?}");
+    }
+
     let gfl = sens(&["--preset", "paper-demo", "--mode", "GFL", "--top", "1", "--only", "ctrl"]);
     let p = params(&gfl);
     assert!(p.iter().all(|k| k != "ctrl.mp" && k != "ctrl.nq" && k != "ctrl.kpv"), "{p:?}");

@@ -396,7 +396,10 @@ mod cli {
         for m in modes {
             assert_eq!(m["lambda"].as_array().unwrap().len(), 2);
             let s = m["sensitivities"].as_array().unwrap();
-            assert!(s.len() >= 20);
+            // Every parameter path is accounted for: shown, or hidden as
+            // unused by the GFL mode (the voltage loop, the droops), or skipped.
+            let hidden = v["hidden_unused"].as_array().unwrap().len();
+            assert!(s.len() + hidden + m["skipped"].as_array().unwrap().len() >= 20);
             for e in s {
                 assert!(e["param"].is_string());
                 assert_eq!(e["d_lambda"].as_array().unwrap().len(), 2);

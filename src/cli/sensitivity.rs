@@ -87,9 +87,12 @@ fn is_switch(path: &str) -> bool {
 /// Whether a paper-inverter key is used by a device of `mode`: the page's
 /// rule ([`crate::page::catalogue::Group::applies_to`], by the mode's
 /// parts: no PLL gains on a droop device, no voltage loop on a
-/// current-controlled one). Keys the page does not list are used.
+/// current-controlled one). Only controller gains depend on the mode (the
+/// page's groups of the line and the operating point apply to no device
+/// part, yet act in every mode); keys the page does not list are used.
 fn key_used_by(key: &str, mode: Mode) -> bool {
-    PARAM_CONTROLS.iter().find(|c| c.path == key).is_none_or(|c| c.num().group.applies_to(mode))
+    !key.starts_with("ctrl.")
+        || PARAM_CONTROLS.iter().find(|c| c.path == key).is_none_or(|c| c.num().group.applies_to(mode))
 }
 
 /// Whether parameter `path` acts in the system: a network path by its
