@@ -7,7 +7,7 @@ const { page, problems, close } = await launch(origin, { width: +w, height: +h }
 await page.goto(`${origin}/index.html${query}`);
 await page.waitForSelector('body[data-ready="true"]');
 await page.waitForTimeout(2500);
-await page.screenshot({ path: out, fullPage: true });
+await page.screenshot({ path: out, fullPage: !process.env.VIEWPORT });
 console.log(JSON.stringify({ problems, view: await page.evaluate(() => document.body.dataset.view),
   sync: await page.evaluate(() => document.body.dataset.netSyncMs), url: page.url() }));
 await close(); server.close();
