@@ -72,17 +72,18 @@ fn sim_help_names_the_step_options_the_issue_found_missing() {
 }
 
 /// net-feeder's network file without its `step` block.
-fn feeder_without_step() -> String {
+/// Each test writes its own file (tests run in parallel threads of one process).
+fn feeder_without_step(test: &str) -> String {
     let mut spec = hvc::model::network::presets::network_preset("net-feeder").unwrap();
     spec.step = None;
-    let path = std::env::temp_dir().join(format!("hvc-cli-help-feeder-{}.json", std::process::id()));
+    let path = std::env::temp_dir().join(format!("hvc-cli-help-feeder-{test}-{}.json", std::process::id()));
     std::fs::write(&path, spec.to_json()).unwrap();
     path.to_str().unwrap().to_string()
 }
 
 #[test]
 fn a_command_line_step_on_a_file_without_a_step_block_happens_at_one_second() {
-    let file = feeder_without_step();
+    let file = feeder_without_step("t1");
     // A GFM unit of 250 VA cannot hold the feeder: the run after the step diverges.
     let v = hvc::cli::run("sim", &argv(&[&file, "--param", "devices.gfm.S", "--to", "250", "--T", "3"])).unwrap();
     assert_eq!(v["options"]["t_step"], serde_json::json!(1.0), "{}", v["options"]);
@@ -91,7 +92,7 @@ fn a_command_line_step_on_a_file_without_a_step_block_happens_at_one_second() {
 
 #[test]
 fn a_step_at_or_after_the_end_of_the_run_is_refused() {
-    let file = feeder_without_step();
+    let file = feeder_without_step("t2");
     for extra in [&["--t-step", "3"][..], &["--t-step", "4"][..], &["--T", "0.5"][..]] {
         let mut a = vec![file.as_str(), "--trip", "L1", "--T", "3"];
         a.extend_from_slice(extra);
