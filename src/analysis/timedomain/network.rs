@@ -200,11 +200,16 @@ pub fn post_disturbance_network(
             return Err(SimError::NotApplicable { disturbance: d.kind(), system: "a network" });
         }
         Disturbance::Trip { line } => {
+            // A line the file does not have is "no such line"; one it has
+            // but that is out of service (not in the system) is "not in service".
+            let known = spec.lines.iter().any(|l| &l.name == line);
             let l = post.lines.iter_mut().find(|l| &l.name == line).ok_or_else(|| {
-                SimError::Model(ModelError::network(
-                    "step.trip",
-                    NetworkProblem::LineNotInService { line: line.clone() },
-                ))
+                let problem = if known {
+                    NetworkProblem::LineNotInService { line: line.clone() }
+                } else {
+                    NetworkProblem::UnknownLine { line: line.clone() }
+                };
+                SimError::Model(ModelError::network("step.trip", problem))
             })?;
             l.active = false;
         }
