@@ -184,7 +184,7 @@ fn tripping_a_line_the_network_does_not_have_says_no_such_line() {
     let spec = network_preset("net-ring").unwrap();
     let mut opts = SimOptions::from_spec(&spec);
     opts.disturbance = Disturbance::Trip { line: "L99".into() };
-    let e = simulate(&spec, &opts).err().expect("a trip of an unknown line must be refused").to_string();
+    let e = simulate(&spec, &opts).expect_err("a trip of an unknown line must be refused").to_string();
     assert!(e.contains("no such line \"L99\""), "{e}");
     assert!(!e.contains("not in service"), "{e}");
 }
