@@ -43,15 +43,7 @@ impl PageState {
     /// sentence for every parameter that could not be used (those keep the
     /// preset's value). Never panics.
     pub fn from_query(query: &str) -> (PageState, Vec<String>) {
-        let q = query.strip_prefix('?').unwrap_or(query);
-        let pairs: Vec<(String, String)> = q
-            .split('&')
-            .filter(|kv| !kv.is_empty())
-            .map(|kv| {
-                let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-                (decode(k), decode(v))
-            })
-            .collect();
+        let pairs = query_pairs(query);
         let mut errors = Vec::new();
         let preset = pairs.iter().find(|(k, _)| k == "preset").map(|(_, v)| v.clone());
         let mut st = match preset.as_deref() {
@@ -116,6 +108,21 @@ impl PageState {
         }
         (st, errors)
     }
+}
+
+/// The `key=value` pairs of a query string (with or without `?`), both
+/// sides percent-decoded, in order; empty items are skipped and a key
+/// without `=` has the value "". Every reader of the page's URL splits it
+/// here.
+pub fn query_pairs(query: &str) -> Vec<(String, String)> {
+    let q = query.strip_prefix('?').unwrap_or(query);
+    q.split('&')
+        .filter(|kv| !kv.is_empty())
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            (decode(k), decode(v))
+        })
+        .collect()
 }
 
 /// Percent-decoding of a query component (`+` is a space). Invalid escapes

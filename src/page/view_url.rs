@@ -55,11 +55,8 @@ impl ViewSettings {
     pub fn from_query(query: &str) -> (ViewSettings, Vec<String>) {
         let mut out = ViewSettings::default();
         let mut errors = Vec::new();
-        let q = query.strip_prefix('?').unwrap_or(query);
-        for kv in q.split('&') {
-            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-            let v = super::url::decode(v);
-            match k {
+        for (k, v) in super::url::query_pairs(query) {
+            match k.as_str() {
                 "map" => match parse_map(&v) {
                     Some(r) if r.check().is_ok() => out.map = Some(r),
                     _ => errors.push(format!(

@@ -9,7 +9,7 @@ use super::check::ClaimCheck;
 use super::error::{LessonError, LessonProblem};
 use super::format::Lesson;
 use crate::page::html::esc;
-use crate::page::url::decode;
+use crate::page::url::query_pairs;
 
 /// Which lesson and step a page link asks for.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,15 +26,7 @@ impl LessonLink {
     /// names no lesson (the page's ordinary view link). A bad `step` is a
     /// sentence naming it. Never panics.
     pub fn from_query(query: &str) -> Option<Result<LessonLink, String>> {
-        let q = query.strip_prefix('?').unwrap_or(query);
-        let pairs: Vec<(String, String)> = q
-            .split('&')
-            .filter(|kv| !kv.is_empty())
-            .map(|kv| {
-                let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-                (decode(k), decode(v))
-            })
-            .collect();
+        let pairs = query_pairs(query);
         let get = |k: &str| pairs.iter().find(|(a, _)| a == k).map(|(_, b)| b.clone());
         let name = get("lesson")?;
         let step = match get("step") {
