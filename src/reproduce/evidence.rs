@@ -9,6 +9,7 @@ use crate::analysis::modal::{closed_loop_eigenvalues, rightmost};
 use crate::analysis::sweep::{critical, grid, Critical};
 use crate::analysis::timedomain::{analyse, simulate, SimOptions, SimReport, SimRun};
 use crate::model::presets::preset;
+use crate::model::options::VgKind;
 use crate::model::scenario::OpSpec;
 use crate::model::{Mode, Params, Scenario};
 use num_complex::Complex64;
@@ -171,6 +172,10 @@ pub struct ModeEvidence {
     /// Low-frequency band at [`FIG2_ZG`] and at [`FIG2_ZG_ALT`].
     pub band: Vec<BandPoint>,
     pub band_alt: Vec<BandPoint>,
+    /// The band's mirror at [`FIG2_ZG`]: the same dq-frame frequencies with
+    /// the negative sign, ascending (`Y+(-f)` is not `conj(Y+(f))`, so this
+    /// side is its own check; natural frame just below the fundamental).
+    pub band_neg: Vec<BandPoint>,
     /// Magnitude of the line's admittance at the fundamental, pu, at
     /// [`FIG2_ZG`] (`1/|Rg + j Zg|`).
     pub y_line: f64,
@@ -299,9 +304,11 @@ pub struct Evidence {
     /// Zg (pu) of the paper's two line inductances (strong, weak label), and
     /// whether the operating point exists there with paper-demo.
     pub line_labels: Option<[(f64, bool); 2]>,
-    /// The same two Zg (pu) if the paper's 200 V were a phase peak instead of
-    /// the line-line rms the tool assumes.
-    pub line_labels_phase_peak: Option<[f64; 2]>,
+    /// The same two inductances if the paper's grid voltage were a phase
+    /// peak instead of the line-line rms the tool assumes: Zg (pu) on that
+    /// base, and whether paper-demo's GFM, run on that base, has an operating
+    /// point there.
+    pub line_labels_phase_peak: Option<[(f64, bool); 2]>,
 }
 
 /// HYB_PLL as written on strong grids: whether it is stable at
@@ -379,14 +386,24 @@ pub fn profile(params: &Params, sweep: (f64, f64), n: usize) -> Vec<(f64, Option
     grid(sweep.0, sweep.1, n).into_iter().map(|zg| (zg, rightmost_at(params, zg).ok().map(|l| l.re))).collect()
 }
 
-/// The low-frequency admittance band of `params` at `zg`.
+/// The low-frequency admittance band of `params` at `zg`: `lo_hi` Hz
+/// (dq frame, both > 0), log-spaced.
 pub fn band(params: &Params, zg: f64, lo_hi: (f64, f64)) -> Result<Vec<BandPoint>, AnalysisError> {
+    band_at(params, zg, &log_grid(lo_hi.0, lo_hi.1, BAND_POINTS).map_err(err)?)
+}
+
+/// The mirror of [`band`]: dq-frame `-lo_hi.1 .. -lo_hi.0` Hz, ascending.
+pub fn band_negative(params: &Params, zg: f64, lo_hi: (f64, f64)) -> Result<Vec<BandPoint>, AnalysisError> {
+    let pos = log_grid(lo_hi.0, lo_hi.1, BAND_POINTS).map_err(err)?;
+    band_at(params, zg, &pos.iter().rev().map(|f| -f).collect::<Vec<_>>())
+}
+
+fn band_at(params: &Params, zg: f64, freqs: &[f64]) -> Result<Vec<BandPoint>, AnalysisError> {
     let p = params.with_zg(zg);
-    let freqs = log_grid(lo_hi.0, lo_hi.1, BAND_POINTS).map_err(err)?;
     let dev = device_admittance(&p).map_err(err)?;
     let zbase = p.base.zbase;
     Ok(dev
-        .curve(&freqs)
+        .curve(freqs)
         .map_err(err)?
         .into_iter()
         .map(|pt| {
@@ -512,6 +529,7 @@ fn gather_scenario(
         at_fig2: rightmost_at(&params, FIG2_ZG).ok(),
         band: band(&params, FIG2_ZG, LOW_BAND)?,
         band_alt: band(&params, FIG2_ZG_ALT, LOW_BAND)?,
+        band_neg: band_negative(&params, FIG2_ZG, LOW_BAND)?,
         y_line: 1.0 / z_line.norm(),
         scr_ranges,
         scr_infeasible_below,
@@ -740,10 +758,16 @@ pub fn gather() -> Result<Evidence, AnalysisError> {
             (zg, rightmost_at(&demo, zg).is_ok())
         };
         ev.line_labels = Some([at(strong_h), at(weak_h)]);
-        // Read as a phase peak, 200 V is a line-line rms of 200 sqrt(3/2) V:
-        // the impedance base grows by 3/2 and every pu Zg shrinks by it.
-        let phase_peak = |lg: f64| demo.base.zg_from_lg(lg) / 1.5;
-        ev.line_labels_phase_peak = Some([phase_peak(strong_h), phase_peak(weak_h)]);
+        // Read as a phase peak, the same voltage is a larger line-line rms:
+        // the whole model runs on that base (the SI gains unchanged).
+        let mut peak_sc = preset("paper-demo", Mode::GFM)?;
+        peak_sc.base.vg_kind = VgKind::PhPeak;
+        let peak = Params::from_scenario(&peak_sc)?;
+        let at_peak = |lg: f64| {
+            let zg = peak.base.zg_from_lg(lg);
+            (zg, rightmost_at(&peak, zg).is_ok())
+        };
+        ev.line_labels_phase_peak = Some([at_peak(strong_h), at_peak(weak_h)]);
     }
     Ok(ev)
 }

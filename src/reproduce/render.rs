@@ -129,6 +129,9 @@ fn bottom_line(s: &mut String, ev: &Evidence) {
         .collect();
     let fig2_hold = |p: &str| fig2.iter().filter(|c| applies(c, p) && v(c.id, p).verdict.supports()).count();
     let fig2_n = |p: &str| fig2.iter().filter(|c| applies(c, p)).count();
+    let fig2_neg = |p: &str| {
+        fig2.iter().filter(|c| applies(c, p) && v(c.id, p).other_side.is_some_and(|x| x.supports())).count()
+    };
     let fig2_calibrated = |p: &str| {
         fig2.iter()
             .filter(|c| applies(c, p) && v(c.id, p).verdict.supports() && v(c.id, p).verdict != Verdict::Reproduced)
@@ -146,7 +149,8 @@ fn bottom_line(s: &mut String, ev: &Evidence) {
          paper-demo's. HYB_PLL as written is a strong-grid scheme ({}); it is stable on the paper's sweep only with \
          `hpll.rv` (paper-demo: {}) or `hpll.kqp` ({}: {}).\n\
          4. Fig. 2 (port admittance, judged in \\|Y+\\|): of its relations, {} of {} hold with paper-literal, {} of {} \
-         with paper-demo, {} of {} of HYB_PLL's with {} ({} of them by calibration or following from it).\n\
+         with paper-demo, {} of {} of HYB_PLL's with {} ({} of them by calibration or following from it); on the \
+         negative side of 0 Hz (-{} to -{} Hz) {} of them hold with paper-literal, {} with paper-demo, {} with {}.\n\
          5. The experiments (Sec. IV): {}; the tool is an averaged model of the simulated system, not the platform.\n",
         laws.len(),
         laws.join(", "),
@@ -165,6 +169,12 @@ fn bottom_line(s: &mut String, ev: &Evidence) {
         fig2_n(table::CANDIDATE),
         table::CANDIDATE,
         fig2_calibrated(table::CANDIDATE),
+        table::LOW_BAND.1,
+        table::LOW_BAND.0,
+        fig2_neg("paper-literal"),
+        fig2_neg("paper-demo"),
+        fig2_neg(table::CANDIDATE),
+        table::CANDIDATE,
         exp.verdict,
     );
 }
@@ -240,7 +250,7 @@ fn left_open(s: &mut String, ev: &Evidence) {
         lit.base.sbase,
         labels
             .zip(line_labels_h())
-            .map(|(([(zs, _), (zw, _)], [ps, pw]), (hs, hw))| format!(
+            .map(|(([(zs, _), (zw, _)], [(ps, _), (pw, _)]), (hs, hw))| format!(
                 " (Table II's {:.0} mH and {:.0} mH are Zg {zs:.3} and {zw:.3} pu on this base, {ps:.3} and {pw:.3} pu if \
                  the voltage were a phase peak)",
                 hs * 1e3,
@@ -415,13 +425,17 @@ fn band_row(s: &mut String, m: &ModeEvidence) {
     let yp = span(&|p| p.y_plus.norm());
     let sg = span(&|p| p.sigma);
     let re = span(&|p| p.y_plus.re);
+    let neg = |f: &dyn Fn(&super::evidence::BandPoint) -> f64| {
+        m.band_neg.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+    };
+    let (yn, rn) = (neg(&|p| p.y_plus.norm()), neg(&|p| p.y_plus.re));
     let res = resonance(&m.band)
         .map(|(f, peak, med)| format!("peak {peak:.1} pu at {f:.2} Hz (median {med:.2})"))
         .unwrap_or_else(|| "none".into());
     let _ = writeln!(
         s,
-        "| {} | {} | {:.3}-{:.3} | {:.3}-{:.3} | {:+.3} to {:+.3} | {res} |",
-        m.name, m.preset, yp.0, yp.1, sg.0, sg.1, re.0, re.1
+        "| {} | {} | {:.3}-{:.3} | {:.3}-{:.3} | {:+.3} to {:+.3} | {res} | {:.3}-{:.3} | {:+.3} to {:+.3} |",
+        m.name, m.preset, yp.0, yp.1, sg.0, sg.1, re.0, re.1, yn.0, yn.1, rn.0, rn.1
     );
 }
 
@@ -533,9 +547,15 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
     claims_table(&mut s, &["fig5-gfl", "fig5-hyb-pll", "fig6-gfm", "fig6-hyb-droop"], ev);
     let _ = writeln!(
         s,
-        "![PLL modes: pole maps along the sweep]({})\n\n![Droop modes: pole maps along the sweep]({})\n",
+        "![PLL modes: pole maps along the sweep, paper-demo]({})\n\n![Droop modes: pole maps along the sweep, \
+         paper-demo]({})\n\nWith the paper's gains (paper-literal), the paper-faithful finding: {}.\n\n\
+         ![PLL modes: pole maps along the sweep, paper-literal]({})\n\n![Droop modes: pole maps along the sweep, \
+         paper-literal]({})\n",
         fig("poles_pll.svg"),
-        fig("poles_droop.svg")
+        fig("poles_droop.svg"),
+        Mode::PAPER.iter().map(|(n, _)| format!("{n} {}", crit_text(lit(n)))).collect::<Vec<_>>().join("; "),
+        fig("poles_pll_literal.svg"),
+        fig("poles_droop_literal.svg")
     );
 
     // 2. Margins and SCR ranges.
@@ -547,7 +567,16 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         demo("GFL").profile.len()
     );
     claims_table(&mut s, &["margin-pll", "margin-droop", "scr-pll", "scr-droop"], ev);
-    let _ = writeln!(s, "![Rightmost real part along the sweeps]({})\n", fig("margin.svg"));
+    let _ = writeln!(
+        s,
+        "![Rightmost real part along the PLL sweep, paper-demo]({})\n\n![Rightmost real part along the droop \
+         sweep, paper-demo]({})\n\n![Rightmost real part along the PLL sweep, paper-literal]({})\n\n![Rightmost \
+         real part along the droop sweep, paper-literal]({})\n",
+        fig("margin_pll.svg"),
+        fig("margin_droop.svg"),
+        fig("margin_pll_literal.svg"),
+        fig("margin_droop_literal.svg")
+    );
     let _ = writeln!(
         s,
         "Stable SCR intervals (SCR scanned from {} down to {}, {} log-spaced points; an edge where stability is \
@@ -600,16 +629,23 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
          four modes are compared at one Zg, {} pu, and re-checked at {} pu. \"Around 0 Hz\" is read as the \
          dq-frame band {b0}-{b1} Hz ({} log-spaced frequencies; natural frame {}-{} Hz), and each relation is \
          judged in two metrics, `|Y+|` and the largest singular value sigma_max of Y_dq (pu); where they disagree \
-         the verdict says so.\n",
+         the verdict says so. In the complex-vector form `Y+(-f)` is not the conjugate of `Y+(f)`, so \
+         \"around 0 Hz\" has a negative side too: each relation is checked again on -{b1} to -{b0} Hz (natural \
+         frame {}-{} Hz) at the same Zg. The verdict is the positive side's; the cell says whether the negative side \
+         agrees, and gives the ratio found on each side (the paper's \"much smaller\" and \"significantly larger\" \
+         state no factor, so the check asks for a ratio above {}).\n",
         table::FIG2_ZG,
         table::FIG2_ZG_ALT,
         demo("GFM").band.len(),
         demo("GFM").scenario.base.f0 + b0,
-        demo("GFM").scenario.base.f0 + b1
+        demo("GFM").scenario.base.f0 + b1,
+        demo("GFM").scenario.base.f0 - b1,
+        demo("GFM").scenario.base.f0 - b0,
+        claim("fig2-hyb-pll-gfl").tolerance
     );
     let _ = writeln!(
         s,
-        "| mode | preset | \\|Y+\\| (pu) | sigma_max (pu) | Re Y+ (pu) | resonance in the band |\n|---|---|---|---|---|---|"
+        "| mode | preset | \\|Y+\\| (pu) | sigma_max (pu) | Re Y+ (pu) | resonance in the band | \\|Y+\\|, negative side (pu) | Re Y+, negative side (pu) |\n|---|---|---|---|---|---|---|---|"
     );
     for p in PRESETS {
         for (name, _) in Mode::PAPER {
@@ -632,7 +668,13 @@ pub fn markdown(ev: &Evidence, figures: &[(String, String)]) -> String {
         ],
         ev,
     );
-    let _ = writeln!(s, "![Port admittance |Y+| of the four modes]({})\n", fig("admittance.svg"));
+    let _ = writeln!(
+        s,
+        "![Port admittance Y+ of the four modes, magnitude and real part]({})\n\n![Y+ on both sides of 0 Hz, the \
+         band of the verdicts]({})\n",
+        fig("admittance.svg"),
+        fig("admittance_band.svg")
+    );
 
     // 5. Axes.
     let _ = writeln!(s, "## 5. Thevenin d axis, Norton q axis (eqs. (1)-(3))\n");

@@ -103,13 +103,25 @@ pub struct Outcome {
     /// A qualification the verdict itself carries (e.g. that another mode
     /// than the paper's decides it), short and long.
     pub caveat: Option<(String, String)>,
+    /// For the admittance claims, judged on the positive side of 0 Hz: the
+    /// verdict the same check gives on the mirrored band (negative dq-frame
+    /// frequencies).
+    pub other_side: Option<Verdict>,
     /// The tool's numbers, as a sentence fragment.
     pub measured: String,
 }
 
 impl Outcome {
     fn new(verdict: Verdict, measured: String) -> Outcome {
-        Outcome { verdict, needs_law: None, follows_from: Vec::new(), rests_on: Vec::new(), caveat: None, measured }
+        Outcome {
+            verdict,
+            needs_law: None,
+            follows_from: Vec::new(),
+            rests_on: Vec::new(),
+            caveat: None,
+            other_side: None,
+            measured,
+        }
     }
 
     /// Whether the verdict rests on the law `key` (by removal).
@@ -232,7 +244,12 @@ pub fn ranges_text(r: &[(f64, f64)], decimals: usize) -> String {
         return "nowhere".into();
     }
     r.iter()
-        .map(|(a, b)| if a == b { format!("{a:.decimals$}") } else { format!("{a:.decimals$}-{b:.decimals$}") })
+        .map(|(a, b)| match (a == b, *a < 0.0 || *b < 0.0) {
+            (true, _) => format!("{a:.decimals$}"),
+            // "-5.00 to -0.10": a hyphen between negative numbers misreads.
+            (false, true) => format!("{a:.decimals$} to {b:.decimals$}"),
+            (false, false) => format!("{a:.decimals$}-{b:.decimals$}"),
+        })
         .collect::<Vec<_>>()
         .join(", ")
 }
@@ -394,6 +411,56 @@ pub fn relation_verdict(a: &[BandPoint], b: &[BandPoint], factor: f64) -> (Verdi
         Verdict::NotReproduced
     };
     (verdict, intervals(&yp), intervals(&sg))
+}
+
+/// Where a Zg (pu) falls among the paper's steps and sweeps, as a clause
+/// (empty if outside all of them): the steps first, they are narrower.
+pub fn where_in_paper(zg: f64) -> String {
+    let within = |a: f64, b: f64| zg >= a.min(b) && zg <= a.max(b);
+    let claims = super::table::CLAIMS;
+    if let Some(c) = claims.iter().find(|c| c.step().is_some_and(|s| within(s.zg_from, s.zg_to))) {
+        let s = c.step().expect("a step");
+        return format!(", inside the {} step Zg {} -> {} pu of {}", c.mode, s.zg_from, s.zg_to, c.figure);
+    }
+    if let Some(c) = claims.iter().find(|c| c.sweep().is_some_and(|s| within(s.0, s.1))) {
+        let s = c.sweep().expect("a sweep");
+        return format!(", on the {} sweep Zg {} -> {} pu of {}", c.mode, s.0, s.1, c.figure);
+    }
+    String::new()
+}
+
+/// A band's frequency span in words, `-5 to -0.1 Hz`.
+pub fn side_text(b: &[BandPoint]) -> String {
+    match (b.first(), b.last()) {
+        (Some(x), Some(y)) => format!("{} to {} Hz", round_hz(x.f_hz), round_hz(y.f_hz)),
+        _ => "no frequencies".into(),
+    }
+}
+
+fn round_hz(f: f64) -> f64 {
+    (f * 1e6).round() / 1e6
+}
+
+/// Which side of 0 Hz an admittance verdict holds on: `v` is judged on the
+/// positive band, `v_neg` on its mirror. Short and long, as
+/// [`Outcome::caveat`].
+pub fn sides_caveat(v: Verdict, v_neg: Verdict, pos: &[BandPoint], neg: &[BandPoint]) -> (String, String) {
+    if v.class() == v_neg.class() {
+        (
+            "the same on both sides of 0 Hz".into(),
+            format!("the same on both sides of 0 Hz ({} and {})", side_text(pos), side_text(neg)),
+        )
+    } else {
+        let which = match (v.supports(), v_neg.supports()) {
+            (true, false) => "holds on the positive side only",
+            (false, true) => "holds on the negative side only",
+            _ => "the sides differ",
+        };
+        (
+            format!("{which} (negative side: {v_neg})"),
+            format!("{which}: on {} {v_neg}", side_text(neg)),
+        )
+    }
 }
 
 /// The claims a claim follows from, derived from the kinds of the table's
@@ -588,7 +655,24 @@ fn judge_on(c: &Claim, preset: &str, ev: &Evidence, modes: &[ModeEvidence]) -> O
                 super::table::FIG2_ZG_ALT,
                 if same { "the same".to_string() } else { format!("\"{v_alt}\"") }
             ));
-            Outcome::new(v, t)
+            let (v_neg, yp_neg, _) = relation_verdict(&a.band_neg, &b.band_neg, c.tolerance);
+            let (na, nb) = (span(a.band_neg.iter().map(y_plus_abs)), span(b.band_neg.iter().map(y_plus_abs)));
+            let ratio_neg = span(a.band_neg.iter().zip(&b.band_neg).map(|(x, y)| y_plus_abs(x) / y_plus_abs(y)));
+            t.push_str(&format!(
+                "; on the negative side ({}): \\|Y+\\| {:.3}-{:.3} against {:.3}-{:.3} pu, above on {} Hz, ratio {:.3}-{:.3}",
+                side_text(&a.band_neg),
+                na.0,
+                na.1,
+                nb.0,
+                nb.1,
+                ranges_text(&yp_neg, 2),
+                ratio_neg.0,
+                ratio_neg.1
+            ));
+            let mut out = Outcome::new(v, t);
+            out.other_side = Some(v_neg);
+            out.caveat = Some(sides_caveat(v, v_neg, &a.band, &a.band_neg));
+            out
         }
         Kind::PositiveDamping { .. } => {
             let e = m(c.mode);
@@ -607,17 +691,33 @@ fn judge_on(c: &Claim, preset: &str, ev: &Evidence, modes: &[ModeEvidence]) -> O
             } else {
                 Verdict::NotReproduced
             };
-            Outcome::new(
+            let pos_neg: Vec<(f64, bool)> = e.band_neg.iter().map(|p| (p.f_hz, p.y_plus.re > 0.0)).collect();
+            let re_neg = span(e.band_neg.iter().map(|p| p.y_plus.re));
+            let v_neg = if pos_neg.iter().all(|x| x.1) {
+                Verdict::Reproduced
+            } else if pos_neg.iter().any(|x| x.1) {
+                Verdict::HoldsInPart
+            } else {
+                Verdict::NotReproduced
+            };
+            let mut out = Outcome::new(
                 v,
                 format!(
-                    "Re Y+ from {:.3} to {:.3} pu (angle of Y+ {:.0} to {:.0} deg); Re Y+ > 0 on {} Hz{unstable}",
+                    "Re Y+ from {:.3} to {:.3} pu (angle of Y+ {:.0} to {:.0} deg); Re Y+ > 0 on {} Hz; on the negative side ({}): Re Y+ from {:.3} to {:.3} pu, > 0 on {} Hz{unstable}",
                     re.0,
                     re.1,
                     ang.0,
                     ang.1,
-                    ranges_text(&intervals(&pos), 2)
+                    ranges_text(&intervals(&pos), 2),
+                    side_text(&e.band_neg),
+                    re_neg.0,
+                    re_neg.1,
+                    ranges_text(&intervals(&pos_neg), 2)
                 ),
-            )
+            );
+            out.other_side = Some(v_neg);
+            out.caveat = Some(sides_caveat(v, v_neg, &e.band, &e.band_neg));
+            out
         }
         Kind::MarginLarger { other, .. } => {
             let (a, b) = (m(c.mode), m(other));
@@ -798,26 +898,42 @@ fn judge_on(c: &Claim, preset: &str, ev: &Evidence, modes: &[ModeEvidence]) -> O
                 ),
             )
         }
-        Kind::LineLabels { strong_h, weak_h } => match ev.line_labels {
-            Some([(zs, fs), (zw, fw)]) => {
+        Kind::LineLabels { strong_h, weak_h } => match (ev.line_labels, ev.line_labels_phase_peak) {
+            (Some(ll), Some(peak)) => {
                 let feas = |f: bool| if f { "an operating point exists" } else { "no operating point at P = 0.5 pu" };
-                Outcome::new(
-                    if zs > zw { Verdict::PaperInconsistent } else { Verdict::PaperConsistent },
+                let reading = |[(zs, fs), (zw, fw)]: [(f64, bool); 2]| {
                     format!(
-                        "\"strong\" {:.0} mH is Zg {:.2} pu (SCR {:.2}; {}), \"weak\" {:.0} mH is Zg {:.2} pu (SCR {:.2}; {}): {}",
+                        "\"strong\" {:.0} mH is Zg {:.3} pu (SCR {:.2}; {}{}), \"weak\" {:.0} mH is Zg {:.3} pu (SCR {:.2}; {}{}): {}",
                         strong_h * 1e3,
                         zs,
                         1.0 / zs,
                         feas(fs),
+                        where_in_paper(zs),
                         weak_h * 1e3,
                         zw,
                         1.0 / zw,
                         feas(fw),
+                        where_in_paper(zw),
                         if zs > zw { "the labels are swapped" } else { "the labels fit" }
+                    )
+                };
+                let swapped = |[(zs, _), (zw, _)]: [(f64, bool); 2]| zs > zw;
+                let both = swapped(ll) == swapped(peak);
+                Outcome::new(
+                    if swapped(ll) || swapped(peak) { Verdict::PaperInconsistent } else { Verdict::PaperConsistent },
+                    format!(
+                        "the pu mapping depends on a base the paper does not state; with its grid voltage as a line-line rms (the tool's reading): {}; as a phase peak: {}; {}",
+                        reading(ll),
+                        reading(peak),
+                        if both {
+                            "the verdict is the same on both bases"
+                        } else {
+                            "the verdict depends on the base"
+                        }
                     ),
                 )
             }
-            None => Outcome::new(Verdict::NotReproduced, "not evaluated".into()),
+            _ => Outcome::new(Verdict::NotReproduced, "not evaluated".into()),
         },
         Kind::VoltagePiGiven { modes } => {
             let lit = &m(c.mode).scenario.ctrl;
