@@ -65,7 +65,8 @@ enum Sample {
 
 /// Nests `panels` (`(x, y, svg)`, offsets in px) in one SVG of `w` x `h`.
 fn compose(w: u32, h: u32, panels: &[(u32, u32, String)]) -> String {
-    let mut out = format!("<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" xmlns=\"http://www.w3.org/2000/svg\">\n");
+    let mut out =
+        format!("<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" xmlns=\"http://www.w3.org/2000/svg\">\n");
     for (x, y, svg) in panels {
         out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"{x}\" y=\"{y}\" "), 1));
     }
@@ -270,7 +271,12 @@ fn label_of(m: &ModeEvidence, with_preset: bool) -> String {
 fn mag_and_re(label: String, color: (u8, u8, u8), dashed: bool, c: &[(f64, Complex64)]) -> (LineSeries, LineSeries) {
     (
         LineSeries { label: label.clone(), color, points: c.iter().map(|(f, y)| (*f, y.norm())).collect(), dashed },
-        LineSeries { label, color, points: c.iter().map(|(f, y)| (*f, y.re.clamp(-RE_CLIP, RE_CLIP))).collect(), dashed },
+        LineSeries {
+            label,
+            color,
+            points: c.iter().map(|(f, y)| (*f, y.re.clamp(-RE_CLIP, RE_CLIP))).collect(),
+            dashed,
+        },
     )
 }
 
@@ -346,7 +352,9 @@ fn band_figure(ev: &Evidence) -> Result<String, AnalysisError> {
     }
     let (b0, b1) = LOW_BAND;
     let top = LineChart {
-        title: format!("Y+ near 0 Hz ({b0} to {b1} Hz and -{b1} to -{b0} Hz) at Zg {FIG2_ZG} pu, paper-demo and {CANDIDATE}"),
+        title: format!(
+            "Y+ near 0 Hz ({b0} to {b1} Hz and -{b1} to -{b0} Hz) at Zg {FIG2_ZG} pu, paper-demo and {CANDIDATE}"
+        ),
         x_label: String::new(),
         y_label: "|Y+| (pu)".into(),
         x_log: false,
@@ -385,7 +393,12 @@ fn margin_figure(ev: &Evidence, preset: &str, names: [&str; 2], candidate: bool)
     let zero = {
         let xs = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
         let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
-        LineSeries { label: "stability limit (0 1/s)".into(), color: GRID, points: vec![(lo, 0.0), (hi, 0.0)], dashed: true }
+        LineSeries {
+            label: "stability limit (0 1/s)".into(),
+            color: GRID,
+            points: vec![(lo, 0.0), (hi, 0.0)],
+            dashed: true,
+        }
     };
     series.push(zero);
     let (from, to) = ev.get(preset, names[0]).sweep;
@@ -402,7 +415,10 @@ fn margin_figure(ev: &Evidence, preset: &str, names: [&str; 2], candidate: bool)
 }
 
 fn title(step: Step, m: &ModeEvidence) -> String {
-    format!("P after the grid step Zg {} -> {} pu at t = {} s, {}", step.zg_from, step.zg_to, m.scenario.step.t, m.preset)
+    format!(
+        "P after the grid step Zg {} -> {} pu at t = {} s, {}",
+        step.zg_from, step.zg_to, m.scenario.step.t, m.preset
+    )
 }
 
 /// Every figure, `(path, svg)`, paths relative to the document.

@@ -129,9 +129,8 @@ fn bottom_line(s: &mut String, ev: &Evidence) {
         .collect();
     let fig2_hold = |p: &str| fig2.iter().filter(|c| applies(c, p) && v(c.id, p).verdict.supports()).count();
     let fig2_n = |p: &str| fig2.iter().filter(|c| applies(c, p)).count();
-    let fig2_neg = |p: &str| {
-        fig2.iter().filter(|c| applies(c, p) && v(c.id, p).other_side.is_some_and(|x| x.supports())).count()
-    };
+    let fig2_neg =
+        |p: &str| fig2.iter().filter(|c| applies(c, p) && v(c.id, p).other_side.is_some_and(|x| x.supports())).count();
     let fig2_calibrated = |p: &str| {
         fig2.iter()
             .filter(|c| applies(c, p) && v(c.id, p).verdict.supports() && v(c.id, p).verdict != Verdict::Reproduced)

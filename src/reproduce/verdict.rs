@@ -456,10 +456,7 @@ pub fn sides_caveat(v: Verdict, v_neg: Verdict, pos: &[BandPoint], neg: &[BandPo
             (false, true) => "holds on the negative side only",
             _ => "the sides differ",
         };
-        (
-            format!("{which} (negative side: {v_neg})"),
-            format!("{which}: on {} {v_neg}", side_text(neg)),
-        )
+        (format!("{which} (negative side: {v_neg})"), format!("{which}: on {} {v_neg}", side_text(neg)))
     }
 }
 
