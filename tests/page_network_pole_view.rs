@@ -46,3 +46,25 @@ fn net_feeder_without_its_gfm_frames_the_unstable_pair() {
     assert!(!now.stable(), "the GFL alone on the feeder is unstable: max Re {}", now.max_re);
     assert_frames_the_rightmost_pair(&v, "net-feeder, GFM out of service");
 }
+
+/// The poles left out of the view are counted in the map's note, with the
+/// bound they lie beyond.
+fn assert_notes_the_poles_off_scale(v: &NetView, what: &str) {
+    let now = v.now.as_ref().unwrap().as_ref().unwrap();
+    let pm = pole_map_now(v);
+    let left = now.eigs.iter().filter(|z| z.re < pm.view.re.0).count();
+    assert!(left > 0, "{what}: the fast filter poles should lie left of {:?}", pm.view.re);
+    let note = pm.offscale.unwrap_or_default();
+    let bound = format!("{}", pm.view.re.0);
+    assert!(note.starts_with(&format!("{left} poles left of {bound} 1/s")), "{what}: {note:?}, {left} left of {bound}");
+}
+
+#[test]
+fn net_single_notes_its_filter_poles_left_of_the_view() {
+    assert_notes_the_poles_off_scale(&view_of("net-single", None), "net-single");
+}
+
+#[test]
+fn net_feeder_without_its_gfm_notes_the_poles_left_of_the_view() {
+    assert_notes_the_poles_off_scale(&view_of("net-feeder", Some("gfm")), "net-feeder, GFM out of service");
+}

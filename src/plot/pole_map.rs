@@ -73,8 +73,10 @@ fn tick_label(v: f64) -> String {
 }
 
 /// A root locus: one eigenvalue branch followed over a Zg sweep, drawn as a
-/// thin line. Points are `(re, im)` in 1/s and rad/s; a non-finite point
-/// splits the line (a Zg where the operating point did not solve).
+/// thin line with arrowheads pointing the way the swept parameter grows.
+/// Points are `(re, im)` in 1/s and rad/s, in ascending order of the swept
+/// parameter; a non-finite point splits the line (a value where the
+/// operating point did not solve).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PoleLocus {
     /// sRGB.
@@ -97,6 +99,10 @@ pub struct PoleMapExtras {
     pub view: Option<PoleMapRanges>,
     /// Which layers to draw (a page can cache the background).
     pub layers: PoleMapLayers,
+    /// Whether to say, in the plot's upper left corner, how many of the
+    /// poles (`series` and `current`) lie outside the view
+    /// ([`offscale_note`]).
+    pub note_offscale: bool,
 }
 
 /// The pole map in two layers: the background (axes, shading, grid, loci,
@@ -204,6 +210,117 @@ fn clipped_runs(points: &[(f64, f64)], bx: (f64, f64, f64, f64)) -> Vec<Vec<(f64
         }
     }
     runs
+}
+
+/// An arrowhead on a locus, in plot units (`Re` in 1/s, `Im / 2 pi` in
+/// Hz): its tip and the point on the locus one arrow length behind it, so
+/// `tail -> tip` is the way the swept parameter grows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocusArrow {
+    pub tail: (f64, f64),
+    pub tip: (f64, f64),
+}
+
+/// Length of a locus arrowhead and the spacing between arrowheads along a
+/// locus, CSS pixels.
+const ARROW_LEN_PX: f64 = 7.0;
+const ARROW_SPACING_PX: f64 = 160.0;
+
+/// The arrowheads of one locus (`points` in plot units, ascending in the
+/// swept parameter) clipped to the box `bx` = `(x0, x1, y0, y1)`: one per
+/// `spacing_px` of drawn length (at least one on every run longer than two
+/// arrow lengths), centred on the run. `px_per_unit` is the pixels per plot
+/// unit of each axis, so arrows have the same length whichever way the
+/// locus runs on screen.
+pub fn locus_arrows(
+    points: &[(f64, f64)],
+    bx: (f64, f64, f64, f64),
+    px_per_unit: (f64, f64),
+    len_px: f64,
+    spacing_px: f64,
+) -> Vec<LocusArrow> {
+    let (sx, sy) = px_per_unit;
+    if !(sx > 0.0 && sy > 0.0 && len_px > 0.0 && spacing_px > 0.0) {
+        return Vec::new();
+    }
+    let to_px = |p: (f64, f64)| (p.0 * sx, p.1 * sy);
+    let mut out = Vec::new();
+    for run in clipped_runs(points, bx) {
+        let px: Vec<(f64, f64)> = run.iter().map(|&p| to_px(p)).collect();
+        let mut cum = vec![0.0];
+        for w in px.windows(2) {
+            let d = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
+            cum.push(cum.last().copied().unwrap_or(0.0) + d);
+        }
+        let total = cum.last().copied().unwrap_or(0.0);
+        if total < 2.0 * len_px {
+            continue;
+        }
+        let n = (total / spacing_px).floor().max(1.0) as usize;
+        for k in 0..n {
+            let at = (k as f64 + 0.5) * total / n as f64;
+            let (tip, tail) = (point_at(&px, &cum, at), point_at(&px, &cum, (at - len_px).max(0.0)));
+            out.push(LocusArrow { tail: (tail.0 / sx, tail.1 / sy), tip: (tip.0 / sx, tip.1 / sy) });
+        }
+    }
+    out
+}
+
+/// The point at arc length `at` along the polyline `px` whose cumulative
+/// lengths are `cum`.
+fn point_at(px: &[(f64, f64)], cum: &[f64], at: f64) -> (f64, f64) {
+    let i = cum.partition_point(|&c| c <= at).clamp(1, px.len().max(2) - 1);
+    let (a, b) = (px[i - 1], px[i]);
+    let seg = cum[i] - cum[i - 1];
+    let f = if seg > 0.0 { ((at - cum[i - 1]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+    (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1))
+}
+
+/// The triangle of an arrowhead (plot units): its tip and two barbs one
+/// arrow length `len_px` behind it, half as wide, in pixels per plot unit
+/// `scale`.
+fn arrowhead(a: LocusArrow, scale: (f64, f64), len_px: f64) -> [(f64, f64); 3] {
+    let (sx, sy) = scale;
+    let (tx, ty) = (a.tip.0 * sx, a.tip.1 * sy);
+    let (dx, dy) = (tx - a.tail.0 * sx, ty - a.tail.1 * sy);
+    let n = (dx * dx + dy * dy).sqrt().max(1e-12);
+    let (ux, uy) = (dx / n, dy / n);
+    let (bx, by) = (tx - ux * len_px, ty - uy * len_px);
+    let w = 0.45 * len_px;
+    [a.tip, ((bx - uy * w) / sx, (by + ux * w) / sy), ((bx + uy * w) / sx, (by - ux * w) / sy)]
+}
+
+/// How many poles `(re, im)` (1/s, rad/s) lie outside the view `r`, as a
+/// note: "3 poles left of -2000 1/s; 2 poles beyond ±400 Hz". `None` when
+/// every pole is in view.
+pub fn offscale_note(points: impl IntoIterator<Item = (f64, f64)>, r: &PoleMapRanges) -> Option<String> {
+    let (mut left, mut right, mut beyond) = (0usize, 0usize, 0usize);
+    for (re, im) in points {
+        if !(re.is_finite() && im.is_finite()) {
+            continue;
+        }
+        let f = im / TAU;
+        if re < r.re.0 {
+            left += 1;
+        } else if re > r.re.1 {
+            right += 1;
+        } else if f < r.im_hz.0 || f > r.im_hz.1 {
+            beyond += 1;
+        }
+    }
+    let poles = |n: usize| if n == 1 { "1 pole".to_string() } else { format!("{n} poles") };
+    let mut parts = Vec::new();
+    if left > 0 {
+        parts.push(format!("{} left of {} 1/s", poles(left), tick_label(r.re.0)));
+    }
+    if right > 0 {
+        parts.push(format!("{} right of {} 1/s", poles(right), tick_label(r.re.1)));
+    }
+    if beyond > 0 {
+        let f = r.im_hz.0.abs().max(r.im_hz.1.abs());
+        parts.push(format!("{} beyond ±{} Hz", poles(beyond), tick_label(f)));
+    }
+    (!parts.is_empty()).then(|| parts.join("; "))
 }
 
 /// Draws the pole map of `data` onto `area` (any plotters backend).
@@ -318,14 +435,21 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
             .map_err(backend)?;
     }
 
-    // Loci under everything else, clipped to the view.
+    // Loci under everything else, clipped to the view, with arrowheads the
+    // way the parameter grows (sized in pixels: the scale of each axis).
     let bx = (x0, x1, y0, y1);
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let scale = ((xr.end - xr.start) as f64 / (x1 - x0), (yr.end - yr.start) as f64 / (y1 - y0));
     for l in &extras.loci {
         let c = RGBColor(l.color.0, l.color.1, l.color.2);
         let style = c.mix(0.55).stroke_width(px(1.3));
         let pts: Vec<(f64, f64)> = l.points.iter().map(|&(re, im)| (re, im / TAU)).collect();
         let runs = clipped_runs(&pts, bx);
         chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, style))).map_err(backend)?;
+        let heads = locus_arrows(&pts, bx, scale, ARROW_LEN_PX * k, ARROW_SPACING_PX * k)
+            .into_iter()
+            .map(|a| Polygon::new(arrowhead(a, scale, ARROW_LEN_PX * k).to_vec(), c.mix(0.8).filled()));
+        chart.draw_series(heads).map_err(backend)?;
     }
 
     for s in &data.series {
@@ -389,6 +513,19 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
             .legend(move |(x, y)| Circle::new((x, y), size, c.filled()));
     }
 
+    if extras.note_offscale {
+        let pts = data.series.iter().chain(&extras.current).flat_map(|s| s.points.iter().copied());
+        let (xs, ys) = (chart.x_range(), chart.y_range());
+        let view = PoleMapRanges { re: (xs.start, xs.end), im_hz: (ys.start, ys.end) };
+        if let Some(note) = offscale_note(pts, &view) {
+            let font = ("sans-serif", 12.0 * k).into_font().color(&TEXT).pos(Pos::new(HPos::Left, VPos::Top));
+            let pad = px(6.0) as i32;
+            chart
+                .draw_series(std::iter::once(EmptyElement::at((xs.start, ys.end)) + Text::new(note, (pad, pad), font)))
+                .map_err(backend)?;
+        }
+    }
+
     if let Some((re, im)) = extras.selected {
         if inside(re, im / TAU) {
             let ring = TEXT.stroke_width(px(2.0));
@@ -424,6 +561,23 @@ pub fn pole_map_svg(data: &PoleMapData, width: u32, height: u32) -> Result<Strin
     {
         let area = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         draw_pole_map(&area, data)?;
+    }
+    Ok(svg)
+}
+
+/// Renders the pole map with loci, current poles and the other
+/// [`PoleMapExtras`] to an SVG document of `width` x `height` pixels.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn pole_map_svg_with(
+    data: &PoleMapData,
+    extras: &PoleMapExtras,
+    width: u32,
+    height: u32,
+) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let area = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw_pole_map_with(&area, data, extras)?;
     }
     Ok(svg)
 }
@@ -474,6 +628,67 @@ mod tests {
         assert_eq!(runs[0], vec![(0.0, 0.0), (0.5, 0.0), (1.0, 0.0)]);
         let gap = clipped_runs(&[(0.0, 0.0), (f64::NAN, 0.0), (0.5, 0.5), (0.6, 0.6)], bx);
         assert_eq!(gap, vec![vec![(0.5, 0.5), (0.6, 0.6)]]);
+    }
+
+    #[test]
+    fn locus_arrows_point_the_way_the_parameter_grows() {
+        let bx = (-100.0, 10.0, -50.0, 50.0);
+        // Ascending parameter: the pole moves right and up.
+        let up: Vec<(f64, f64)> = (0..=20).map(|i| (-90.0 + 4.0 * i as f64, 2.0 * i as f64)).collect();
+        let arrows = locus_arrows(&up, bx, (4.0, 4.0), 7.0, 160.0);
+        assert!(!arrows.is_empty());
+        for a in &arrows {
+            assert!(a.tip.0 > a.tail.0 && a.tip.1 > a.tail.1, "{a:?}");
+            // One arrow length (7 px at 4 px per unit) from tail to tip.
+            let len = (((a.tip.0 - a.tail.0) * 4.0).powi(2) + ((a.tip.1 - a.tail.1) * 4.0).powi(2)).sqrt();
+            assert!((len - 7.0).abs() < 1e-9, "{len}");
+        }
+        // The same path swept the other way points the other way.
+        let down: Vec<(f64, f64)> = up.iter().rev().copied().collect();
+        for a in locus_arrows(&down, bx, (4.0, 4.0), 7.0, 160.0) {
+            assert!(a.tip.0 < a.tail.0 && a.tip.1 < a.tail.1, "{a:?}");
+        }
+        // A locus shorter than two arrow lengths on screen gets none; a
+        // long one several, spread along it.
+        assert!(locus_arrows(&[(0.0, 0.0), (1.0, 0.0)], bx, (4.0, 4.0), 7.0, 160.0).is_empty());
+        let long = locus_arrows(&[(-100.0, 0.0), (10.0, 0.0)], bx, (10.0, 10.0), 7.0, 160.0);
+        assert_eq!(long.len(), 6, "{long:?}");
+    }
+
+    #[test]
+    fn the_offscale_note_counts_the_poles_outside_the_view() {
+        let r = PoleMapRanges { re: (-2000.0, 500.0), im_hz: (-400.0, 400.0) };
+        let pts =
+            [(-20000.0, 0.0), (-9000.0, 3000.0), (-9000.0, -3000.0), (-10.0, 0.0), (-5.0, TAU * 900.0), (600.0, 0.0)];
+        assert_eq!(
+            offscale_note(pts, &r).as_deref(),
+            Some("3 poles left of -2000 1/s; 1 pole right of 500 1/s; 1 pole beyond ±400 Hz")
+        );
+        assert_eq!(offscale_note([(-10.0, 1.0)], &r), None);
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn the_drawn_map_carries_the_locus_arrows_and_the_offscale_note() {
+        let locus =
+            PoleLocus { color: (10, 20, 30), points: (0..=30).map(|i| (-60.0 + 2.0 * i as f64, 100.0)).collect() };
+        let extras = PoleMapExtras {
+            loci: vec![locus],
+            current: vec![PoleSeries {
+                label: "now".into(),
+                color: (1, 2, 3),
+                points: vec![(-30.0, 100.0), (-5000.0, 0.0)],
+            }],
+            view: Some(PoleMapRanges { re: (-100.0, 20.0), im_hz: (-30.0, 30.0) }),
+            note_offscale: true,
+            ..Default::default()
+        };
+        let svg = pole_map_svg_with(&data(vec![]), &extras, 600, 400).unwrap();
+        assert!(svg.contains("<polygon") && svg.contains("fill=\"#0A141E\""), "no arrowhead in the locus colour");
+        assert!(svg.contains("1 pole left of -100 1/s"), "no note");
+        let plain =
+            pole_map_svg_with(&data(vec![]), &PoleMapExtras { note_offscale: false, ..extras }, 600, 400).unwrap();
+        assert!(!plain.contains("left of"));
     }
 
     #[cfg(not(target_arch = "wasm32"))]

@@ -18,7 +18,7 @@ use crate::page::html::{esc, fmt_num, hex};
 use crate::plot::bus_admittance::{ComplexCurve, TwoSidedBode};
 use crate::plot::lines::LineSeries;
 use crate::plot::palette::GRID;
-use crate::plot::pole_map::{ranges_for, PoleLocus, PoleMapRanges, PoleSeries};
+use crate::plot::pole_map::{offscale_note, ranges_for, PoleLocus, PoleMapRanges, PoleSeries};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -53,6 +53,9 @@ pub struct PoleMapNow {
     /// own LC resonances sit far above) and any unstable one, widened to at
     /// least -10..3 1/s and +-5 Hz.
     pub view: PoleMapRanges,
+    /// How many poles lie outside `view` ("3 poles left of -2000 1/s"),
+    /// as the map notes them; `None` when all are in view.
+    pub offscale: Option<String>,
 }
 
 /// The poles of the reading on screen (none without one).
@@ -101,7 +104,8 @@ pub fn pole_map_now(net: &NetView) -> PoleMapNow {
     view.re.1 = view.re.1.max(3.0);
     view.im_hz.1 = view.im_hz.1.max(5.0);
     view.im_hz.0 = -view.im_hz.1;
-    PoleMapNow { series, owners: owners_shown, poles_json: serde_json::Value::Object(json).to_string(), view }
+    let offscale = offscale_note(series.iter().flat_map(|s| s.points.iter().copied()), &view);
+    PoleMapNow { series, owners: owners_shown, poles_json: serde_json::Value::Object(json).to_string(), view, offscale }
 }
 
 /// Whether the held view `h` still suits the view `r` the poles ask for:

@@ -52,6 +52,7 @@ impl App {
             view: Some(view),
             selected: net.selected.map(|z| (z.re, z.im)),
             current: now.series,
+            note_offscale: true,
             ..Default::default()
         };
         let ratio = fit_canvas(&canvas) * plot_scale();
