@@ -36,11 +36,13 @@ fn typed_values_are_read_once_and_bad_ones_are_sentences() {
     assert_eq!(v.set_range("1", "1"), Err("The range needs two different ends.".into()));
     assert!(v.set_range("x", "2").unwrap_err().contains(&format!("the start of the {} range", v.path)));
     assert_eq!(v.range, before, "a refused range keeps the last");
+    // The default view's parameter is the GFM rating: its boxes read kVA.
+    assert_eq!(v.path, "devices.gfm.S");
     v.set_range("0.1", "0,3").unwrap();
-    assert_eq!(v.range, (0.1, 0.3));
+    assert_eq!(v.range, (100.0, 300.0));
     assert!(v.set_step("trip", "", "").unwrap_err().contains("no line in service"));
     v.set_step("param", "", "0.2").unwrap();
-    assert_eq!(v.step, NetStep::Param(0.2));
+    assert_eq!(v.step, NetStep::Param(200.0));
     v.set_step("trip", "L1", "").unwrap();
     assert_eq!(v.step, NetStep::Trip("L1".into()));
 }
@@ -88,4 +90,25 @@ fn an_edited_preset_keeps_its_explanation_marked_edited() {
     assert_eq!(v.preset, "net-feeder (edited)");
     let after = net_controls(&v).preset_text;
     assert_eq!(after, format!("Edited from net-feeder: {before}"));
+}
+
+#[test]
+fn the_locus_parameter_is_named_and_shown_in_the_page_units() {
+    let mut v = NetView::default();
+    v.load_preset("net-feeder").unwrap();
+    let c = net_controls(&v);
+    // The rating: named after its device, in kVA, the boxes scaled.
+    assert_eq!(c.label.title(), "gfm (GFM): rating S (kVA)");
+    assert_eq!(c.label.shown_of(c.value), 1.0);
+    assert!(c.paths_html.contains(">gfm (GFM): rating S (kVA)</option>"), "{}", c.paths_html);
+    assert!(c.paths_html.contains(">Bus B0: C (µF)</option>"), "{}", c.paths_html);
+    assert!(!c.paths_html.contains(">devices.") && !c.paths_html.contains("(F)<"), "{}", c.paths_html);
+    if let NetStep::Param(to) = v.step {
+        assert_eq!(c.step_to_shown.parse::<f64>().unwrap(), to / 1000.0);
+    }
+    // A filter capacitance in µF: typed 22 µF is 22e-6 F in the file.
+    v.set_path("devices.gfl.filter.Cf").unwrap();
+    assert_eq!(net_controls(&v).label.title(), "gfl (GFL): Cf (µF)");
+    v.set_range("5", "50").unwrap();
+    assert!((v.range.0 - 5e-6).abs() < 1e-18 && (v.range.1 - 5e-5).abs() < 1e-17, "{:?}", v.range);
 }

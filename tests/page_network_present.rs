@@ -293,3 +293,13 @@ fn a_simplus_import_says_which_buses_got_an_added_shunt() {
     v.load_file("net.json", &v.spec().to_json()).unwrap();
     assert!(v.import_notes.is_empty(), "a network file adds nothing");
 }
+
+#[test]
+fn the_readouts_name_the_parameter_by_its_label_in_its_unit() {
+    let mut v = hvc::page::network::view::NetView::default();
+    v.load_preset("net-feeder").unwrap();
+    v.compute_now(|| 0.0);
+    let r = readouts(&v);
+    assert!(r.html.contains("<b>At gfm (GFM): rating S = 1 kVA</b>"), "{}", r.html);
+    assert!(!r.html.contains("devices.gfm.S"), "{}", r.html);
+}

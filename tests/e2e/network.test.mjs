@@ -192,7 +192,9 @@ async function main() {
         return d.param === 'devices.gfm.ctrl.kpv' && d.lociState === 'done' && d.lociJob !== b;
       }, before);
       assert.ok(+(await page.getAttribute('#net-pole-map', 'data-loci-points')) > 100);
-      assert.match(await page.textContent('#net-readouts'), /devices\.gfm\.ctrl\.kpv/);
+      // Named by the label table (the element and the page's unit), not by its path.
+      assert.match(await page.textContent('#net-readouts'), /At gfm \(GFM\): kpv = [\d.e-]+ A\/V/);
+      assert.equal(await page.textContent('#net-value-label'), 'gfm (GFM): kpv (A/V)');
     });
 
     await check('from the empty network to the GFL + GFM feeder through the page; the GFM rating that stabilises it; its link', async () => {
@@ -209,8 +211,10 @@ async function main() {
       await addVia(page, '#net-add-device', { name: 'gfm', mode: 'GFM', bus: 'B2', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1000', 'op.P': '0', 'op.Q': '0' });
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '2');
       await page.selectOption('#locus-param', 'devices.gfm.S');
-      await setBox(page, '#net-from', 200);
-      await setBox(page, '#net-to', 3000);
+      // The rating's boxes read kVA (the file holds VA).
+      assert.equal(await page.textContent('#net-value-label'), 'gfm (GFM): rating S (kVA)');
+      await setBox(page, '#net-from', 0.2);
+      await setBox(page, '#net-to', 3);
       await settled(page);
       await page.waitForFunction(() => document.getElementById('net-readouts').dataset.critPending === 'false');
       const crit = +(await page.getAttribute('#net-readouts', 'data-crit'));

@@ -397,8 +397,9 @@ pub fn device_kind_name(d: &DeviceSpec) -> String {
 
 /// The row of a device key of a SimplusGT device, a line key or a bus key
 /// (`None` for the paper inverter's keys: [`locus_params`] takes those from
-/// the single-device catalogue).
-fn table_row(spec: &NetworkSpec, parts: &[&str]) -> Option<&'static NetControl> {
+/// the single-device catalogue). `parts`: the path split in at most three
+/// at its dots (`["devices", "SG1", "J"]`).
+pub fn table_row(spec: &NetworkSpec, parts: &[&str]) -> Option<&'static NetControl> {
     match parts {
         ["devices", name, key] => {
             let d = spec.device(name)?;

@@ -1,7 +1,8 @@
 //! The network view of the page: the editing model ([`editor`]) and its
 //! forms ([`editor_form`]), its CSV downloads ([`csv`]), the
 //! one-line diagram's data ([`diagram_data`]), the URL codec ([`url`]),
-//! the catalogue of locus parameters ([`catalogue`]), the readouts
+//! the catalogue of locus parameters ([`catalogue`]), the one label table
+//! of parameter paths ([`labels`]), the readouts
 //! ([`readouts`]), what the view shows as data ([`present`]), its `data-*`
 //! attributes from one snapshot ([`snapshot`]) the view-model that holds
 //! them together ([`view`]) and what its own controls show and ask for
@@ -14,6 +15,7 @@ pub mod csv;
 pub mod diagram_data;
 pub mod editor;
 pub mod editor_form;
+pub mod labels;
 pub mod present;
 pub mod readouts;
 pub mod snapshot;

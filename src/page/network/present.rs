@@ -392,7 +392,8 @@ pub fn readouts(net: &NetView) -> NetReadouts {
     match &net.loci {
         Some((_, l)) => {
             let pending = if fresh { "" } else { " <span class=\"help\">(updating\u{2026})</span>" };
-            let name = esc(&net.path);
+            let label = net.label();
+            let name = esc(&label.text());
             let body = if l.crossings.is_empty() {
                 match l.stable_ends {
                     (Some(true), Some(true)) => format!("stable over the whole range of {name}"),
@@ -412,7 +413,7 @@ pub fn readouts(net: &NetView) -> NetReadouts {
                     .map(|c| {
                         format!(
                             "<b>{name} = {}</b> (unstable {} it), a {:.1} Hz mode of {}",
-                            fmt_num(c.zg),
+                            esc(&label.value_text(c.zg)),
                             if c.unstable_above { "above" } else { "below" },
                             c.freq_hz,
                             esc(&devices_of(&c.states))
@@ -423,8 +424,8 @@ pub fn readouts(net: &NetView) -> NetReadouts {
             };
             rows.push(format!(
                 "<p><b>Boundary</b> of {name} in {} .. {}: {body}{pending}</p>",
-                fmt_num(net.range.0.min(net.range.1)),
-                fmt_num(net.range.0.max(net.range.1))
+                fmt_num(label.shown_of(net.range.0.min(net.range.1))),
+                esc(&label.value_text(net.range.0.max(net.range.1)))
             ));
             if let Some(c) = l.crossings.first() {
                 (crit, crit_f) = (fmt_num(c.zg), format!("{:.3}", c.freq_hz));
@@ -462,10 +463,11 @@ fn now_html(net: &NetView, now: &Now<NetworkSystem>) -> String {
     } else {
         ""
     };
+    let label = net.label();
     format!(
         "<p><b>At {} = {}</b>: {verdict}; {} states{reference}.</p>{least}",
-        esc(&net.path),
-        fmt_num(net.value()),
+        esc(&label.text()),
+        esc(&label.value_text(net.value())),
         now.eigs.len()
     )
 }

@@ -3,7 +3,9 @@
 //! what each shows for a [`NetView`] ([`NetControls`]), how typed text is
 //! read (every bad value a sentence naming what it is for), and the view's
 //! changes they ask for (load a preset or a file, another locus parameter,
-//! a range, a step).
+//! a range, a step). The locus parameter is named and shown in its unit
+//! from the one label table ([`param_label`]): the boxes show and read
+//! values in that unit (kVA, µF, mH), the view holds file (SI) values.
 
 use super::editor::NetworkEditor;
 use super::view::{locus_range, NetStep, NetView};
@@ -12,7 +14,7 @@ use crate::model::network::NetworkSpec;
 use crate::page::catalogue::{round_sig, Slider};
 use crate::page::html::{fmt_num, options};
 use crate::page::input::{read_number, BadNumber, Decimal};
-use crate::page::network::catalogue::{known_from_catalogue, locus_params};
+use crate::page::network::labels::{param_label, ParamLabel};
 
 /// A finite number from a box, or a sentence naming `what`.
 pub fn parse_value(text: &str, what: &str) -> Result<f64, String> {
@@ -62,16 +64,23 @@ pub struct NetControls {
     pub preset: String,
     pub preset_text: String,
     /// `#locus-param`'s options: every parameter of the network the locus
-    /// can run over.
+    /// can run over, named by the label table.
     pub paths_html: String,
     pub path: String,
+    /// How the locus parameter is named and shown ("gfm (GFM): rating S",
+    /// kVA).
+    pub label: ParamLabel,
+    /// Range and value, file (SI) units; [`Self::label`] scales them for
+    /// the boxes.
     pub range: (f64, f64),
     pub value: f64,
     /// `#net-trip`'s options: the lines in service.
     pub trips_html: String,
-    /// `param` or `trip`, and the value after a `param` step as shown.
+    /// `param` or `trip`, and the value after a `param` step (file units,
+    /// and as the box shows it, in the label's unit).
     pub step_kind: &'static str,
     pub step_to: String,
+    pub step_to_shown: String,
     /// `#net-bus`'s options: the buses with a device in service or a
     /// floating bus.
     pub buses_html: String,
@@ -102,8 +111,13 @@ pub fn net_controls(net: &NetView) -> NetControls {
         None if net.preset == "empty" => "The infinite bus alone: add devices, lines and buses with the buttons below, then click them in the diagram to edit them.".into(),
         None => "Your own network (edited or imported).".into(),
     };
-    let paths: Vec<(String, String)> =
-        locus_params(spec, &known_from_catalogue).into_iter().map(|p| (p.path.clone(), p.title())).collect();
+    let paths: Vec<(String, String)> = spec
+        .param_paths()
+        .into_iter()
+        .filter(|p| spec.get_param(p).is_ok())
+        .map(|p| (p.clone(), param_label(spec, &p).title()))
+        .collect();
+    let label = param_label(spec, &net.path);
     let lines: Vec<(String, String)> =
         spec.lines.iter().filter(|l| l.in_service).map(|l| (l.name.clone(), l.name.clone())).collect();
     let buses: Vec<(String, String)> = spec
@@ -113,9 +127,9 @@ pub fn net_controls(net: &NetView) -> NetControls {
         .map(|d| (d.bus.clone(), format!("{} ({})", d.bus, d.name)))
         .chain(spec.buses.iter().filter(|b| b.c > 0.0).map(|b| (b.name.clone(), format!("{} (floating)", b.name))))
         .collect();
-    let (step_kind, step_to, trip) = match &net.step {
-        NetStep::Param(to) => ("param", fmt_num(*to), ""),
-        NetStep::Trip(l) => ("trip", String::new(), l.as_str()),
+    let (step_kind, step_to, step_to_shown, trip) = match &net.step {
+        NetStep::Param(to) => ("param", fmt_num(*to), fmt_num(label.shown_of(*to)), ""),
+        NetStep::Trip(l) => ("trip", String::new(), String::new(), l.as_str()),
     };
     NetControls {
         presets_html: options(&presets, &net.preset),
@@ -123,11 +137,13 @@ pub fn net_controls(net: &NetView) -> NetControls {
         preset_text,
         paths_html: options(&paths, &net.path),
         path: net.path.clone(),
+        label,
         range: net.range,
         value: net.value(),
         trips_html: options(&lines, trip),
         step_kind,
         step_to,
+        step_to_shown,
         buses_html: options(&buses, &net.bus),
         bus: net.bus.clone(),
         entry: net.entry.clone(),
@@ -190,19 +206,27 @@ impl NetView {
         Ok(())
     }
 
-    /// The range from its two boxes' texts.
+    /// How the locus parameter is named and shown.
+    pub fn label(&self) -> ParamLabel {
+        param_label(self.spec(), &self.path)
+    }
+
+    /// The range from its two boxes' texts, in the unit the label shows
+    /// (kVA for a rating), held in file units.
     pub fn set_range(&mut self, from: &str, to: &str) -> Result<(), String> {
-        let a = parse_value(from, &format!("the start of the {} range", self.path))?;
-        let b = parse_value(to, &format!("the end of the {} range", self.path))?;
+        let l = self.label();
+        let a = parse_value(from, &format!("the start of the {} range ({})", self.path, l.text()))?;
+        let b = parse_value(to, &format!("the end of the {} range ({})", self.path, l.text()))?;
         if a == b {
             return Err("The range needs two different ends.".into());
         }
-        self.range = (a, b);
+        self.range = (l.si_of(a), l.si_of(b));
         Ok(())
     }
 
     /// The step the step controls ask for: a trip of `line` (`kind` =
-    /// `trip`), else the locus parameter to the value typed in `to`.
+    /// `trip`), else the locus parameter to the value typed in `to` (in
+    /// the label's unit).
     pub fn set_step(&mut self, kind: &str, line: &str, to: &str) -> Result<(), String> {
         self.step = if kind == "trip" {
             if line.is_empty() {
@@ -210,7 +234,8 @@ impl NetView {
             }
             NetStep::Trip(line.into())
         } else {
-            NetStep::Param(parse_value(to, &format!("{} after the step", self.path))?)
+            let l = self.label();
+            NetStep::Param(l.si_of(parse_value(to, &format!("{} after the step", l.text()))?))
         };
         Ok(())
     }

@@ -33,10 +33,12 @@ impl App {
             }
         }
         self.set_text("net-preset-text", &c.preset_text);
-        self.set_text("net-locus-name", &c.path);
-        self.set_text("net-value-label", &c.path);
+        // The label table names the parameter; the boxes show its unit.
+        self.set_text("net-locus-name", &c.label.text());
+        self.set_text("net-value-label", &c.label.title());
         self.net_refresh_value(c.value, c.range);
-        for (id, v) in [("net-from", fmt_num(c.range.0)), ("net-to", fmt_num(c.range.1)), ("net-step-to", c.step_to)] {
+        let (from, to) = (fmt_num(c.label.shown_of(c.range.0)), fmt_num(c.label.shown_of(c.range.1)));
+        for (id, v) in [("net-from", from), ("net-to", to), ("net-step-to", c.step_to_shown)] {
             if let Some(i) = self.input(id) {
                 i.set_value(&v);
             }
@@ -72,7 +74,7 @@ impl App {
             i.set_value(&sl.pos_of(value).to_string());
         }
         if let Some(i) = self.input("net-value-number") {
-            i.set_value(&fmt_num(value));
+            i.set_value(&fmt_num(self.inner.borrow().net.label().shown_of(value)));
         }
     }
 
@@ -182,15 +184,15 @@ impl App {
         let pos: f64 = sl.value().parse().unwrap_or(0.0);
         let v = slider_value(self.inner.borrow().net.range, pos);
         if let Some(n) = self.input("net-value-number") {
-            n.set_value(&fmt_num(v));
+            n.set_value(&fmt_num(self.inner.borrow().net.label().shown_of(v)));
         }
         self.net_apply_value(v);
     }
 
     fn net_on_value_box(&self) {
         let Some(n) = self.input("net-value-number") else { return };
-        let path = self.inner.borrow().net.path.clone();
-        match parse_value(&n.value(), &path) {
+        let label = self.inner.borrow().net.label();
+        match parse_value(&n.value(), &label.text()).map(|shown| label.si_of(shown)) {
             Ok(v) => {
                 if let Some(sl) = self.input("net-value") {
                     let range = self.inner.borrow().net.range;
