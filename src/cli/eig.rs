@@ -39,13 +39,20 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     }
     let mut out = reading(&linearise(&Params::from_scenario(&sc)?)?)?;
     out["mode"] = json!(sc.mode.to_string());
+    out["bases"] = json!({
+        "system_S_VA": sc.base.sbase,
+        "operating_point": "pu of the device's rating, which is the system base Sbase (a single device)",
+    });
     Ok(out)
 }
 
 /// `hvc eig` on a network: the reading, flagged as a network, with the
 /// rightmost mode's participation by device.
 fn network(spec: &NetworkSpec) -> Result<Value, CliError> {
-    let mut out = reading(&crate::analysis::network::linearise_network(spec)?)?;
+    let lin = crate::analysis::network::linearise_network(spec)?;
+    let mut out = reading(&lin)?;
+    // Every number with its base; lines at both ends with their loss.
+    out["operating_point"] = super::bases::network_op_json(spec, &lin.op);
     let by_device = out["modes"].get(0).map(|m| m["participation_by_device"].clone()).unwrap_or(json!([]));
     out["network"] = json!(true);
     out["participation_by_device"] = by_device;

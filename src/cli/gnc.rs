@@ -51,7 +51,7 @@ pub const HELP: CommandHelp = CommandHelp {
         Opt::value("points", "N", "frequency points of the Nyquist contour (8..=100000)"),
         Opt::switch("no-loci", "leave the eigenloci out"),
         Opt::value("bus", "B", "cut the network at bus B (a device bus; pcc on a single-device file)"),
-        Opt::value("param", "PATH", "with --bus: the verdicts over a parameter path"),
+        Opt::value("param", "PATH", "with --bus: the verdicts over a parameter path (PATH:A:B[:N], or PATH with --from/--to/--n)"),
         Opt::value("from", "A", "--param: the first value"),
         Opt::value("to", "B", "--param: the last value"),
         Opt::value("n", "N", "--param: the number of points"),

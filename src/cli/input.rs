@@ -5,7 +5,8 @@
 //! given), and the `--param PATH --from A --to B [--n N]` range of the
 //! commands that walk a parameter path.
 
-use super::{load_scenario, parse_number, Args, CliError};
+use super::range::{path_range, Points};
+use super::{load_scenario, Args, CliError};
 use crate::model::network::path::network_path;
 use crate::model::network::presets::{is_network_preset, network_preset};
 use crate::model::network::NetworkSpec;
@@ -37,22 +38,13 @@ pub fn load_network(args: &Args, force: bool) -> Result<Option<NetworkSpec>, Cli
     Ok(None)
 }
 
-/// `--param PATH --from A --to B [--n N]`, the path checked against
-/// `spec` as the user gave it (so an error names what they typed) and
-/// returned in its network form.
+/// `--param PATH --from A --to B [--n N]` or `--param PATH:A:B[:N]` (the
+/// one range parser, [`path_range`]), the path checked against `spec` as
+/// the user gave it (so an error names what they typed) and returned in
+/// its network form.
 pub fn param_range(args: &Args, default_n: usize, spec: &NetworkSpec) -> Result<(String, f64, f64, usize), CliError> {
-    let path = args.get("param").ok_or_else(|| CliError("give --param PATH --from A --to B".into()))?;
-    spec.get_param(path)?;
-    let from = parse_number("--from", args.get("from").ok_or_else(|| CliError("--param needs --from A".into()))?)?;
-    let to = parse_number("--to", args.get("to").ok_or_else(|| CliError("--param needs --to B".into()))?)?;
-    let n = match args.get("n") {
-        Some(s) => s
-            .trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|n| (2..=100_000).contains(n))
-            .ok_or_else(|| CliError(format!("--n: a whole number in 2..=100000, got \"{s}\"")))?,
-        None => default_n,
-    };
-    Ok((network_path(path), from, to, n))
+    let value = args.get("param").ok_or_else(|| CliError("give --param PATH --from A --to B".into()))?;
+    let (path, r) = path_range("--param", value, Some(args), Points { default: Some(default_n), max: 100_000 })?;
+    spec.get_param(&path)?;
+    Ok((network_path(&path), r.from, r.to, r.n))
 }

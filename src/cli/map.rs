@@ -4,27 +4,21 @@
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
-use super::{parse_number, Args, CliError};
+use super::range::{path_range, Points};
+use super::{Args, CliError};
 use crate::analysis::map::{stability_map, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
 use crate::model::network::NetworkSpec;
 use serde_json::{json, Value};
 
-/// `PATH:A:B:N` with 2 <= N <= 1000, the path checked against `spec` as
-/// the user gave it.
-fn axis(what: &str, s: &str, spec: &NetworkSpec) -> Result<MapAxis, CliError> {
-    let parts: Vec<&str> = s.rsplitn(4, ':').collect();
-    let [n, b, a, path] = parts.as_slice() else {
-        return Err(CliError(format!("{what}: expected PATH:FROM:TO:N, got \"{s}\"")));
-    };
-    let n: usize =
-        n.trim().parse().ok().filter(|n| (2..=1000).contains(n)).ok_or_else(|| {
-            CliError(format!("{what}: the point count must be a whole number in 2..=1000, got \"{n}\""))
-        })?;
-    let (a, b) = (parse_number(what, a)?, parse_number(what, b)?);
-    spec.get_param(path)?;
-    Ok(MapAxis { path: network_path(path), values: grid(a, b, n) })
+/// `PATH:A:B:N` with 2 <= N <= 1000 (or, where `args` is given, `PATH`
+/// with `--from A --to B --n N`: the one range parser, [`path_range`]),
+/// the path checked against `spec` as the user gave it.
+fn axis(what: &str, s: &str, args: Option<&Args>, spec: &NetworkSpec) -> Result<MapAxis, CliError> {
+    let (path, r) = path_range(what, s, args, Points { default: None, max: 1000 })?;
+    spec.get_param(&path)?;
+    Ok(MapAxis { path: network_path(&path), values: grid(r.from, r.to, r.n) })
 }
 
 /// The scenario (as a network) and two different, existing parameter axes
@@ -41,7 +35,8 @@ fn scenario_and_axes(
     for name in names {
         let flag = format!("--{name}");
         let text = args.get(name).ok_or_else(|| CliError(format!("{command} needs {flag} PATH:FROM:TO:N")))?;
-        let a = axis(&flag, text, &spec)?;
+        // The scanned parameter of `robust` also takes --from/--to/--n.
+        let a = axis(&flag, text, (name == "param").then_some(&args), &spec)?;
         axes.push(a);
     }
     let (b, a) = (axes.pop().expect("two axes"), axes.pop().expect("two axes"));
@@ -68,12 +63,20 @@ pub const HELP: CommandHelp = CommandHelp {
 /// `hvc robust`'s options.
 pub const ROBUST_HELP: CommandHelp = CommandHelp {
     name: "robust",
-    synopsis: "[FILE | --preset NAME] --param PATH:A:B:N --over PATH:C:D:M [options]",
+    synopsis:
+        "[FILE | --preset NAME] (--param PATH:A:B:N | --param PATH --from A --to B --n N) --over PATH:C:D:M [options]",
     summary: "The intervals of one parameter that keep the system stable for every value of another.",
     options: &[
         PRESET,
         MODE,
-        Opt::value("param", "PATH:A:B:N", "the parameter whose stable intervals are wanted, scanned in N points"),
+        Opt::value(
+            "param",
+            "PATH:A:B:N",
+            "the parameter whose stable intervals are wanted, scanned in N points (or PATH with --from/--to/--n)",
+        ),
+        Opt::value("from", "A", "--param PATH: the first value of the scan, in the path's unit"),
+        Opt::value("to", "B", "--param PATH: the last value"),
+        Opt::value("n", "N", "--param PATH: the number of points (2..=1000)"),
         Opt::value("over", "PATH:C:D:M", "the parameter that must be covered, in M points"),
     ],
     example: "hvc robust --preset paper-demo --mode GFL --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30",

@@ -3,6 +3,7 @@
 //! JSON value (printed on stdout by `main`) or a one-line error.
 
 pub mod admittance;
+pub mod bases;
 pub mod commands;
 pub mod convert;
 pub mod eig;
@@ -12,6 +13,7 @@ pub mod input;
 pub mod lessons;
 pub mod map;
 pub mod presets;
+pub mod range;
 pub mod reproduce;
 pub mod scan;
 pub mod sensitivity;
@@ -181,23 +183,13 @@ pub fn parse_number(what: &str, s: &str) -> Result<f64, CliError> {
         .map_err(|_| CliError(format!("{what}: \"{s}\" is not a finite number")))
 }
 
-/// `FROM:TO` or `FROM:TO:N` (N >= 2), Zg values in pu, both > 0.
+/// `FROM:TO` or `FROM:TO:N` (2 <= N <= 100000), Zg values in pu, both >
+/// 0 (read by the one range parser, [`range::values_range`]).
 pub fn parse_range(what: &str, s: &str, default_n: usize) -> Result<(f64, f64, usize), CliError> {
-    let parts: Vec<&str> = s.split(':').collect();
-    let (from, to, n) = match parts.as_slice() {
-        [a, b] => (parse_number(what, a)?, parse_number(what, b)?, default_n),
-        [a, b, n] => {
-            let n: usize =
-                n.trim().parse().map_err(|_| CliError(format!("{what}: point count \"{n}\" is not a whole number")))?;
-            (parse_number(what, a)?, parse_number(what, b)?, n)
-        }
-        _ => return Err(CliError(format!("{what}: expected FROM:TO or FROM:TO:N, got \"{s}\""))),
-    };
+    let points = range::Points { default: Some(default_n), max: 100_000 };
+    let range::ValueRange { from, to, n } = range::values_range(what, s, points)?;
     if !(from > 0.0 && to > 0.0 && from <= 100.0 && to <= 100.0) {
         return Err(CliError(format!("{what}: Zg values must be in (0, 100] pu, got {from}:{to}")));
-    }
-    if !(2..=100_000).contains(&n) {
-        return Err(CliError(format!("{what}: point count must be between 2 and 100000, got {n}")));
     }
     Ok((from, to, n))
 }

@@ -32,7 +32,7 @@ macro_rules! walk_options {
             MODE,
             Opt::value("zg", "FROM:TO[:N]", "the single device over Zg, pu (N points, default 100; 200 for critical)"),
             Opt::value("scr", "FROM:TO[:N]", "the single device over SCR = 1/Zg (|Rg| not counted)"),
-            Opt::value("param", "PATH", "any system over a parameter path (lines.L1.Zg, devices.gfm.S, ctrl.kpv; Zg on a single device)"),
+            Opt::value("param", "PATH", "any system over a parameter path (lines.L1.Zg, devices.gfm.S, ctrl.kpv; Zg on a single device); PATH:A:B[:N] gives the range in one value"),
             Opt::value("from", "A", "--param: the first value, in the path's unit"),
             Opt::value("to", "B", "--param: the last value"),
             Opt::value("n", "N", "--param: the number of points (2..=100000)"),

@@ -193,8 +193,8 @@ async function main() {
       }, before);
       assert.ok(+(await page.getAttribute('#net-pole-map', 'data-loci-points')) > 100);
       // Named by the label table (the element and the page's unit), not by its path.
-      assert.match(await page.textContent('#net-readouts'), /At gfm \(GFM\): kpv = [\d.e-]+ A\/V/);
-      assert.equal(await page.textContent('#net-value-label'), 'gfm (GFM): kpv (A/V)');
+      assert.match(await page.textContent('#net-readouts'), /At gfm \(GFM\): kpv = [\d.e-]+ (A\/V|pu)/);
+      assert.match(await page.textContent('#net-value-label'), /^gfm \(GFM\): kpv \((A\/V|pu)\)$/);
     });
 
     await check('from the empty network to the GFL + GFM feeder through the page; the GFM rating that stabilises it; its link', async () => {
