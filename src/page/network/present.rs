@@ -18,7 +18,7 @@ use crate::page::html::{esc, fmt_num, hex};
 use crate::plot::bus_admittance::{ComplexCurve, TwoSidedBode};
 use crate::plot::lines::LineSeries;
 use crate::plot::palette::GRID;
-use crate::plot::pole_map::{ranges_for, PoleLocus, PoleMapRanges, PoleSeries};
+use crate::plot::pole_map::{offscale_note, ranges_for, PoleLocus, PoleMapRanges, PoleSeries};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -53,6 +53,9 @@ pub struct PoleMapNow {
     /// own LC resonances sit far above) and any unstable one, widened to at
     /// least -10..3 1/s and +-5 Hz.
     pub view: PoleMapRanges,
+    /// How many poles lie outside `view` ("3 poles left of -2000 1/s"),
+    /// as the map notes them; `None` when all are in view.
+    pub offscale: Option<String>,
 }
 
 /// The poles of the reading on screen (none without one).
@@ -101,7 +104,8 @@ pub fn pole_map_now(net: &NetView) -> PoleMapNow {
     view.re.1 = view.re.1.max(3.0);
     view.im_hz.1 = view.im_hz.1.max(5.0);
     view.im_hz.0 = -view.im_hz.1;
-    PoleMapNow { series, owners: owners_shown, poles_json: serde_json::Value::Object(json).to_string(), view }
+    let offscale = offscale_note(series.iter().flat_map(|s| s.points.iter().copied()), &view);
+    PoleMapNow { series, owners: owners_shown, poles_json: serde_json::Value::Object(json).to_string(), view, offscale }
 }
 
 /// Whether the held view `h` still suits the view `r` the poles ask for:
@@ -388,7 +392,8 @@ pub fn readouts(net: &NetView) -> NetReadouts {
     match &net.loci {
         Some((_, l)) => {
             let pending = if fresh { "" } else { " <span class=\"help\">(updating\u{2026})</span>" };
-            let name = esc(&net.path);
+            let label = net.label();
+            let name = esc(&label.text());
             let body = if l.crossings.is_empty() {
                 match l.stable_ends {
                     (Some(true), Some(true)) => format!("stable over the whole range of {name}"),
@@ -408,7 +413,7 @@ pub fn readouts(net: &NetView) -> NetReadouts {
                     .map(|c| {
                         format!(
                             "<b>{name} = {}</b> (unstable {} it), a {:.1} Hz mode of {}",
-                            fmt_num(c.zg),
+                            esc(&label.value_text(c.zg)),
                             if c.unstable_above { "above" } else { "below" },
                             c.freq_hz,
                             esc(&devices_of(&c.states))
@@ -419,8 +424,8 @@ pub fn readouts(net: &NetView) -> NetReadouts {
             };
             rows.push(format!(
                 "<p><b>Boundary</b> of {name} in {} .. {}: {body}{pending}</p>",
-                fmt_num(net.range.0.min(net.range.1)),
-                fmt_num(net.range.0.max(net.range.1))
+                fmt_num(label.shown_of(net.range.0.min(net.range.1))),
+                esc(&label.value_text(net.range.0.max(net.range.1)))
             ));
             if let Some(c) = l.crossings.first() {
                 (crit, crit_f) = (fmt_num(c.zg), format!("{:.3}", c.freq_hz));
@@ -458,10 +463,11 @@ fn now_html(net: &NetView, now: &Now<NetworkSystem>) -> String {
     } else {
         ""
     };
+    let label = net.label();
     format!(
         "<p><b>At {} = {}</b>: {verdict}; {} states{reference}.</p>{least}",
-        esc(&net.path),
-        fmt_num(net.value()),
+        esc(&label.text()),
+        esc(&label.value_text(net.value())),
         now.eigs.len()
     )
 }
