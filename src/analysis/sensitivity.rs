@@ -197,6 +197,74 @@ impl ModeSensitivity {
     }
 }
 
+/// What kind of knob a parameter path is, for ranking the ones a designer
+/// turns (issue 24): a device's controller gains and delay, its filter,
+/// its set-points; the grid (lines, buses, `grid.V`), the ratings (`S`,
+/// `S_ref`, `base.*`), and the on/off features (`ctrl.vff`, `ctrl.dec`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KnobKind {
+    /// `ctrl.*` (but the switches), `delay.*`, and a SimplusGT machine's
+    /// own parameters (`J`, `D`, `fpll`, ...).
+    Gain,
+    /// `filter.*`.
+    Filter,
+    /// `op.*`: the operating point's set-points.
+    SetPoint,
+    /// Lines, buses and the grid voltage: the system, not the design.
+    Grid,
+    /// `S`, `S_ref`, `base.*`: a rating or a base.
+    Rating,
+    /// `ctrl.vff`, `ctrl.dec`: features every design has either on (1) or
+    /// off (0); their derivative is that of a fractional feature.
+    Switch,
+}
+
+/// The device keys that are on/off features rather than tunable gains.
+pub const SWITCH_KEYS: [&str; 2] = ["ctrl.vff", "ctrl.dec"];
+
+impl KnobKind {
+    /// Whether a designer tunes it: gains, filter, set-points (the
+    /// default ranking); the grid, ratings and switches only on request.
+    pub fn is_design(self) -> bool {
+        matches!(self, KnobKind::Gain | KnobKind::Filter | KnobKind::SetPoint)
+    }
+
+    /// Whether a small change of it is a realisable design step (all but
+    /// the switches).
+    pub fn is_continuous(self) -> bool {
+        self != KnobKind::Switch
+    }
+}
+
+/// A parameter path's device key (`devices.inv1.ctrl.kpv` and the single
+/// device's `ctrl.kpv` both give `ctrl.kpv`) and its device's name for a
+/// network path.
+pub fn device_key(path: &str) -> (Option<&str>, &str) {
+    match path.strip_prefix("devices.").and_then(|r| r.split_once('.')) {
+        Some((name, key)) => (Some(name), key),
+        None => (None, path),
+    }
+}
+
+/// The kind of knob at `path` (a network path or a single-device path).
+pub fn knob_kind(path: &str) -> KnobKind {
+    let (device, key) = device_key(path);
+    if SWITCH_KEYS.contains(&key) {
+        return KnobKind::Switch;
+    }
+    let head = key.split('.').next().unwrap_or(key);
+    match head {
+        "ctrl" | "delay" => KnobKind::Gain,
+        "filter" => KnobKind::Filter,
+        "op" => KnobKind::SetPoint,
+        "S" | "S_ref" | "base" => KnobKind::Rating,
+        // A machine's own keys (`devices.g1.J`): its design.
+        _ if device.is_some() => KnobKind::Gain,
+        _ => KnobKind::Grid,
+    }
+}
+
 /// The `k` least-damped modes: one eigenvalue per conjugate pair
 /// (`Im >= 0`), by damping ratio ascending, ties by `Re` descending.
 pub fn least_damped(eigs: &[Complex64], k: usize) -> Vec<Complex64> {

@@ -8,7 +8,7 @@
 //! The worker runs [`MapRequest::run_slice`] and [`RobustRequest::run`]; the
 //! page builds the requests from its [`PageState`] and draws the slices.
 
-use super::catalogue::PARAM_CONTROLS;
+use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::state::PageState;
 use crate::analysis::map::{robust_range, stability_map, MapAxis};
@@ -30,6 +30,53 @@ pub fn page_name(path: &str) -> (String, Option<&'static str>) {
     match param_by_path(path) {
         Some(p) => (p.num().name.to_string(), Some(p.id)),
         None => (path.to_string(), None),
+    }
+}
+
+/// The short name of a control group, as a prefix of a gain's label
+/// ("Voltage loop kiv"); `None` where the name alone says it (the grid,
+/// the operating point, the filter and options of the Advanced group).
+fn group_prefix(g: Group) -> Option<&'static str> {
+    Some(match g {
+        Group::Current => "Current loop",
+        Group::Voltage => "Voltage loop",
+        Group::Pll => "PLL",
+        Group::Droop => "P\u{2013}\u{3c9} droop",
+        Group::QvDroop => "Q\u{2013}V droop",
+        Group::HybPll => "HYB_PLL law",
+        Group::Delay => "Modulation delay",
+        Group::Grid | Group::Operating | Group::Sweep | Group::Step | Group::Advanced => return None,
+    })
+}
+
+/// A ranked parameter as the page names it: its control's label as the
+/// sliders show it ("Voltage loop kiv", "Cf") and its unit in plain text
+/// as shown in `st` ("A/(V s)", "pu", "µF"; "" for a dimensionless
+/// control), and the control's id; a path with no page control gets a
+/// description ("grid voltage", "device rating S") and its model unit.
+pub fn knob_label(st: &PageState, path: &str) -> (String, String, Option<&'static str>) {
+    if let Some(p) = param_by_path(path) {
+        let n = p.num();
+        let label = match group_prefix(n.group) {
+            Some(g) => format!("{g} {}", n.name),
+            None => n.name.to_string(),
+        };
+        return (label, super::html::plain_text(n.unit_in(st)), Some(p.id));
+    }
+    let (label, unit) = match path {
+        "grid.V" => ("grid voltage", "pu"),
+        "S" => ("device rating S (no page control; not Sbase)", "VA"),
+        _ => (path, ""),
+    };
+    (label.to_string(), unit.to_string(), None)
+}
+
+/// The range a control's slider covers, in its units (a logarithmic
+/// slider that reaches 0 starts at 0): what "try it" keeps a step in.
+pub fn slider_range(n: &NumSpec) -> (f64, f64) {
+    match n.slider {
+        Slider::Lin { min, max, .. } => (min.max(n.min), max.min(n.max)),
+        Slider::Log { min, max, zero } => ((if zero { 0.0 } else { min }).max(n.min), max.min(n.max)),
     }
 }
 

@@ -6,13 +6,16 @@
 //! ranked as data. `web/app/design.rs` wires it to the card's controls and
 //! draws it.
 
-use super::catalogue::{round_sig, Affects, NUMS};
+use super::catalogue::{round_sig, Affects, NumSpec, Slider, NUMS};
 use super::design::{
-    axis_params, default_request, default_y, page_name, param_by_id, request_for, MapRequest, MapSlice, RobustRequest,
-    ROBUST_OVER, ROBUST_SCAN,
+    axis_params, default_request, default_y, knob_label, param_by_id, request_for, slider_range, MapRequest, MapSlice,
+    RobustRequest, ROBUST_OVER, ROBUST_SCAN,
 };
 use super::state::PageState;
-use crate::analysis::sensitivity::scenario_sensitivities;
+use crate::analysis::eigen::eigenvalues;
+use crate::analysis::modal::linearise;
+use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
+use crate::model::params::Params;
 use crate::model::mode::Mode;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use num_complex::Complex64;
@@ -296,39 +299,242 @@ pub fn row_crossings(xs: &[f64], row: &[Option<f64>]) -> Vec<f64> {
     out
 }
 
+/// What a ranked row offers the user.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Advice {
+    /// Move the control to `to` (its units) to damp the mode: "try it".
+    /// A raise when `to` is above the row's value.
+    Step { to: f64 },
+    /// The way that damps the mode is blocked: the control is at its
+    /// slider's end (`raise`: raising would damp, and it is at its maximum).
+    AtLimit { raise: bool },
+    /// An on/off feature: its derivative is shown, no gradient step offered.
+    Switch,
+    /// No page control sets this path (grid voltage, the device rating).
+    NoControl,
+}
+
 /// One ranked parameter of the selected pole.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RankedRow {
     /// The scenario path.
     pub param: String,
-    /// What the page calls it, and its control's id if it has one.
+    /// What the page calls it (the control's label, "Voltage loop kiv"),
+    /// its unit as the control shows it (plain text, "" when none) and its
+    /// control's id if it has one.
     pub label: String,
+    pub unit: String,
     pub control: Option<&'static str>,
+    pub kind: KnobKind,
+    /// The value now, in the control's units (the path's own without a
+    /// control).
+    pub value: f64,
     /// `Re(p d lambda / dp)`, 1/s: the shift of the real part for a +100 %
     /// change. Negative: raising the parameter damps the mode.
     pub re_scaled: f64,
+    /// `d lambda / d value`, `[re, im]`, 1/s per unit of [`Self::value`].
+    pub d_lambda: [f64; 2],
+    pub advice: Advice,
 }
 
-/// The parameters that move the selected pole, ranked: the top [`TOP`]
-/// whose shift is not negligible, and the top parameter's path; or why
-/// there is no ranking.
+impl RankedRow {
+    /// Whether raising the parameter damps the mode (to first order).
+    pub fn raise_damps(&self) -> bool {
+        self.re_scaled < 0.0
+    }
+}
+
+/// The relative size of a "try it" step: 5 %, small enough for the first
+/// order to predict the shift, large enough to see it.
+pub const TRY_REL_STEP: f64 = 0.05;
+
+/// Where "try it" moves control `n` from `v` (its units): 5 % up
+/// (`raise`) or down, from 0 to the slider's first position above 0 (a
+/// logarithmic slider) or 5 % of its span, kept in the slider's range and
+/// rounded to 4 significant digits as the page sets controls; `None` when
+/// the slider's end leaves no step that way.
+pub fn try_target(n: &NumSpec, v: f64, raise: bool) -> Option<f64> {
+    let (lo, hi) = slider_range(n);
+    let dir = if raise { 1.0 } else { -1.0 };
+    let to = if v != 0.0 {
+        v + dir * TRY_REL_STEP * v.abs()
+    } else {
+        match n.slider {
+            Slider::Log { min, .. } => dir * min,
+            Slider::Lin { .. } => dir * TRY_REL_STEP * (hi - lo),
+        }
+    };
+    if !to.is_finite() || lo > hi {
+        return None;
+    }
+    let to = round_sig(to.clamp(lo, hi), 4).clamp(lo, hi);
+    let moved = (to - v) * dir > 1e-9 * v.abs().max(1e-12);
+    moved.then_some(to)
+}
+
+/// The advice for a row: a switch or a path with no control has no step;
+/// otherwise the step that damps the mode, or the slider's end that blocks it.
+fn advice(st: &PageState, kind: KnobKind, control: Option<&'static str>, raise: bool) -> Advice {
+    if kind == KnobKind::Switch {
+        return Advice::Switch;
+    }
+    let Some(p) = control.and_then(param_by_id) else { return Advice::NoControl };
+    let n = p.num();
+    match try_target(n, (n.get)(st), raise) {
+        Some(to) => Advice::Step { to },
+        None => Advice::AtLimit { raise },
+    }
+}
+
+/// The parameters that move the selected pole, ranked: the design knobs
+/// (gains, filter, set-points; see [`pole_ranking_in`]).
 pub fn pole_ranking(st: &PageState, mode: usize, z: Complex64) -> Result<(Vec<RankedRow>, Option<String>), String> {
-    let sc = st.scenario(Mode::PAPER[mode].1);
+    pole_ranking_in(st, mode, z, false)
+}
+
+/// The parameters that move the selected pole, ranked by `|Re(p dlambda/dp)|`:
+/// the design knobs (gains, filter, set-points), or with `all` also the
+/// grid, the ratings and the on/off switches; the top [`TOP`] whose shift
+/// is not negligible, each with its label, unit and advice, and the top
+/// parameter's path; or why there is no ranking.
+pub fn pole_ranking_in(
+    st: &PageState,
+    mode: usize,
+    z: Complex64,
+    all: bool,
+) -> Result<(Vec<RankedRow>, Option<String>), String> {
+    let sc = st.scenario(Mode::PAPER.get(mode).ok_or("no such mode")?.1);
     let res = scenario_sensitivities(&sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
     let m = res.first().ok_or_else(|| "no mode near this pole".to_string())?;
-    let ranked = m.ranked();
+    let ranked: Vec<_> = m
+        .ranked()
+        .into_iter()
+        .filter(|r| r.re_scaled.is_finite() && (all || knob_kind(&r.param).is_design()))
+        .collect();
     let top = ranked.first().map(|r| r.param.clone());
     let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
     let rows = ranked
         .into_iter()
-        .filter(|r| r.re_scaled.is_finite() && r.re_scaled.abs() > 1e-6 * big.max(1e-9))
+        .filter(|r| r.re_scaled.abs() > 1e-6 * big.max(1e-9))
         .take(TOP)
         .map(|r| {
-            let (label, control) = page_name(&r.param);
-            RankedRow { param: r.param, label, control, re_scaled: r.re_scaled }
+            let kind = knob_kind(&r.param);
+            let (label, unit, control) = knob_label(st, &r.param);
+            let s = m.sensitivities.iter().find(|s| s.param == r.param);
+            let per = control.and_then(param_by_id).map_or(1.0, |p| p.per_si);
+            let (value, d_lambda) =
+                s.map_or((f64::NAN, [f64::NAN; 2]), |s| (s.value * per, [s.d_lambda[0] / per, s.d_lambda[1] / per]));
+            let advice = advice(st, kind, control, r.re_scaled < 0.0);
+            RankedRow { param: r.param, label, unit, control, kind, value, re_scaled: r.re_scaled, d_lambda, advice }
         })
         .collect();
     Ok((rows, top))
+}
+
+/// A mode a "try it" step made unstable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NewlyUnstable {
+    /// Index in [`Mode::PAPER`] of the device it belongs to.
+    pub mode: usize,
+    /// The eigenvalue after the step (`Im >= 0`), 1/s.
+    pub pole: Complex64,
+}
+
+/// What a "try it" step did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TryOutcome {
+    /// The mode (index in [`Mode::PAPER`]) of the selected pole.
+    pub mode: usize,
+    pub param: String,
+    pub label: String,
+    pub unit: String,
+    pub control: &'static str,
+    /// The control's value before and after, in its units.
+    pub from: f64,
+    pub to: f64,
+    /// The selected pole before, the first-order prediction
+    /// `before + d lambda/d value (to - from)`, and the pole after the step
+    /// nearest the prediction (all `Im >= 0`, 1/s).
+    pub before: Complex64,
+    pub predicted: Complex64,
+    pub actual: Complex64,
+    /// Modes of the shown devices in the right half-plane after the step
+    /// whose nearest pole before it was not (the selected one excepted).
+    pub newly_unstable: Vec<NewlyUnstable>,
+}
+
+/// The eigenvalues with `Im >= 0` of device `mode` in `st`.
+fn upper_poles(st: &PageState, mode: usize) -> Result<Vec<Complex64>, String> {
+    let sc = st.scenario(Mode::PAPER[mode].1);
+    let params = Params::from_scenario(&sc).map_err(|e| e.to_string())?;
+    let lin = linearise(&params).map_err(|e| e.to_string())?;
+    let eigs = eigenvalues(&lin.a_pu).map_err(|e| e.to_string())?;
+    Ok(eigs.into_iter().filter(|z| z.im >= 0.0).collect())
+}
+
+/// The pole of `poles` nearest `z`.
+fn nearest(poles: &[Complex64], z: Complex64) -> Option<Complex64> {
+    poles.iter().copied().min_by(|a, b| (a - z).norm().total_cmp(&(b - z).norm()))
+}
+
+/// "Try it" on ranked row `row` of the selected pole `z` of device `mode`:
+/// the page state with the row's control moved to its step, what the step
+/// affects, and the outcome: predicted vs actual pole and the modes it made
+/// unstable in every shown device; the reason when the row offers no step
+/// or the state after it has no poles.
+pub fn try_step(
+    st: &PageState,
+    mode: usize,
+    z: Complex64,
+    row: &RankedRow,
+) -> Result<(PageState, Affects, TryOutcome), String> {
+    let Advice::Step { to } = row.advice else {
+        return Err(format!("{} offers no step to try", row.label));
+    };
+    let control = row.control.ok_or_else(|| format!("{} has no control", row.label))?;
+    if Mode::PAPER.get(mode).is_none() {
+        return Err("No such mode.".into());
+    }
+    let before = Complex64::new(z.re, z.im.abs());
+    let (after, affects) = set_controls(st, &[(control, to)])?;
+    let n = param_by_id(control).ok_or("not a model parameter")?.num();
+    let (from, to) = ((n.get)(st), (n.get)(&after));
+    let d = Complex64::new(row.d_lambda[0], row.d_lambda[1]);
+    let predicted = before + d * (to - from);
+    let mut actual = None;
+    let mut newly_unstable = vec![];
+    for i in (0..Mode::PAPER.len()).filter(|&i| st.shown[i] || i == mode) {
+        let (old, new) = match (upper_poles(st, i), upper_poles(&after, i)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (_, Err(e)) if i == mode => return Err(e),
+            _ => continue,
+        };
+        let moved = if i == mode { nearest(&new, predicted) } else { None };
+        if i == mode {
+            actual = moved;
+        }
+        for p in new.iter().copied().filter(|p| p.re > 0.0 && Some(*p) != moved) {
+            if nearest(&old, p).is_some_and(|q| q.re <= 0.0) {
+                newly_unstable.push(NewlyUnstable { mode: i, pole: p });
+            }
+        }
+    }
+    let actual = actual.ok_or("no pole after the step")?;
+    newly_unstable.sort_by(|a, b| b.pole.re.total_cmp(&a.pole.re));
+    let outcome = TryOutcome {
+        mode,
+        param: row.param.clone(),
+        label: row.label.clone(),
+        unit: row.unit.clone(),
+        control,
+        from,
+        to,
+        before,
+        predicted,
+        actual,
+        newly_unstable,
+    };
+    Ok((after, affects, outcome))
 }
 
 /// The key of a ranking: the model, Zg, the mode and the pole.
