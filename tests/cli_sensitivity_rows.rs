@@ -28,7 +28,7 @@ fn a_droop_device_shows_no_pll_gains_and_a_pll_device_no_droop() {
     assert!(hidden.contains(&"ctrl.kp_pll") && hidden.contains(&"ctrl.ki_pll"), "{hidden:?}");
 
     // The line, the set-points and the rating act in every mode.
-    let all = params(&sens(&["--preset", "paper-demo", "--mode", "GFM", "--top", "1"]));
+    let all = params(&sens(&["--preset", "paper-demo", "--mode", "GFM", "--top", "1", "--all"]));
     for k in ["Zg", "Rg", "op.P", "op.Q", "S", "filter.Lf", "ctrl.kpi", "delay.Td"] {
         assert!(all.iter().any(|p| p == k), "{k} missing from {all:?}");
     }
@@ -59,4 +59,79 @@ fn on_off_features_are_marked_not_continuous() {
         assert_eq!(r["continuous"], Value::Bool(!switch), "{r}");
     }
     assert!(rows.iter().any(|r| r["param"] == "ctrl.vff"), "{rows:?}");
+}
+
+fn ranking(v: &Value) -> Vec<Value> {
+    v["modes"].as_array().unwrap().iter().flat_map(|m| m["ranking"].as_array().unwrap().clone()).collect()
+}
+
+fn row<'a>(rows: &'a [Value], param: &str) -> &'a Value {
+    rows.iter().find(|r| r["param"] == param).unwrap_or_else(|| panic!("{param} not ranked: {rows:?}"))
+}
+
+#[test]
+fn by_default_only_design_knobs_are_ranked_in_the_controls_labels_and_units() {
+    let v = sens(&["--preset", "paper-demo", "--mode", "GFL", "--top", "1"]);
+    assert_eq!(v["design_knobs_only"], Value::Bool(true));
+    let p = params(&v);
+    for k in ["Zg", "Rg", "S", "grid.V", "ctrl.vff", "ctrl.dec"] {
+        assert!(!p.iter().any(|x| x == k), "{k} in the default ranking: {p:?}");
+    }
+    let rows = ranking(&v);
+    let kii = row(&rows, "ctrl.kii");
+    assert_eq!((kii["label"].as_str(), kii["unit"].as_str()), (Some("Current loop kii"), Some("V/(A\u{b7}s)")));
+    let d = kii["direction"].as_str().unwrap();
+    let verb = if kii["re_scaled"].as_f64().unwrap() < 0.0 { "raise" } else { "lower" };
+    assert_eq!(d, format!("{verb} Current loop kii, now 1278 V/(A\u{b7}s): damps this mode"));
+    let lf = row(&rows, "filter.Lf");
+    assert_eq!((lf["label"].as_str(), lf["unit"].as_str(), lf["value"].as_f64()), (Some("Lf"), Some("mH"), Some(3.6)));
+
+    // --all adds the grid, the ratings and the switches; a switch is never
+    // told to go up or down.
+    let v = sens(&["--preset", "paper-demo", "--mode", "GFL", "--top", "1", "--all"]);
+    let p = params(&v);
+    for k in ["Zg", "S", "grid.V", "ctrl.vff"] {
+        assert!(p.iter().any(|x| x == k), "{k} missing with --all: {p:?}");
+    }
+    let rows = ranking(&v);
+    let vff = row(&rows, "ctrl.vff");
+    assert_eq!((vff["kind"].as_str(), &vff["continuous"]), (Some("switch"), &Value::Bool(false)));
+    let d = vff["direction"].as_str().unwrap();
+    assert!(d.contains("switch, not continuous") && !d.starts_with("raise") && !d.starts_with("lower"), "{d}");
+    assert!(hvc::cli::run("sensitivity", &["--preset", "paper-demo", "--only", "ctrl", "--all"].map(String::from)).is_err());
+}
+
+#[test]
+fn a_knob_at_the_end_of_its_range_is_not_told_to_go_past_it() {
+    // The modulation delay at the page's minimum, 1 us: lowering it damps
+    // the current-loop modes, and it cannot go lower.
+    let mut sc = hvc::model::presets::preset("paper-demo", hvc::model::Mode::GFL).unwrap();
+    sc.delay.td = 1e-6;
+    let dir = std::env::temp_dir().join(format!("hvc-knobs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("td-1us.json");
+    std::fs::write(&file, sc.to_json()).unwrap();
+    let v = sens(&[file.to_str().unwrap(), "--top", "6"]);
+    let rows = ranking(&v);
+    let td: Vec<&Value> = rows.iter().filter(|r| r["param"] == "delay.Td").collect();
+    assert!(td.iter().any(|r| r["re_scaled"].as_f64().unwrap() > 0.0), "{td:?}");
+    for r in td {
+        let d = r["direction"].as_str().unwrap();
+        if r["re_scaled"].as_f64().unwrap() > 0.0 {
+            assert_eq!(r["at_limit"].as_str(), Some("minimum"), "{r}");
+            assert_eq!(d, "Modulation delay Td: at its minimum (1 \u{b5}s): lowering it would damp this mode");
+        } else {
+            assert!(d.starts_with("raise Modulation delay Td, now 1 \u{b5}s"), "{d}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_networks_knobs_are_named_by_their_device_and_control() {
+    let v = sens(&["--preset", "net-feeder", "--top", "1"]);
+    let rows = ranking(&v);
+    assert!(rows.iter().all(|r| !r["param"].as_str().unwrap().starts_with("lines.")), "{rows:?}");
+    let r = rows.iter().find(|r| r["param"] == "devices.gfl.ctrl.kp_pll").expect("kp_pll of gfl ranked");
+    assert_eq!(r["label"].as_str(), Some("gfl: PLL kp_pll"));
 }

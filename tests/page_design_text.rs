@@ -5,25 +5,45 @@
 
 use hvc::page::design::default_request;
 use hvc::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
-use hvc::page::design_view::{MapCells, MapChoice, RankedRow};
+use hvc::analysis::sensitivity::KnobKind;
+use hvc::page::design_view::{Advice, MapCells, MapChoice, RankedRow};
 use hvc::page::state::PageState;
 use hvc::plot::stability_map::{ColourBy, MapCell};
 
 #[test]
 fn the_ranked_list_says_what_to_do_with_each_parameter_and_links_its_control() {
+    let row = |param: &str, label: &str, control, re_scaled, advice| RankedRow {
+        param: param.into(),
+        label: label.into(),
+        unit: "A/V".into(),
+        control,
+        kind: KnobKind::Gain,
+        value: 0.5,
+        re_scaled,
+        d_lambda: [re_scaled / 0.5, 0.0],
+        advice,
+    };
     let rows = vec![
-        RankedRow { param: "ctrl.kpv".into(), label: "kpv".into(), control: Some("kpv"), re_scaled: -12.345 },
-        RankedRow { param: "filter.<x>".into(), label: "x".into(), control: None, re_scaled: 3.0 },
+        row("ctrl.kpv", "Voltage loop kpv", Some("kpv"), -12.345, Advice::Step { to: 0.525 }),
+        row("filter.<x>", "x", None, 3.0, Advice::NoControl),
     ];
     let h = ranking_html("GFM", &rows);
     assert!(h.contains("What moves this GFM pole"));
-    assert!(h.contains("<li data-param=\"ctrl.kpv\" data-control=\"kpv\" data-re=\"-12.345\">"), "{h}");
-    assert!(h.contains("data-focus=\"kpv\"") && h.contains("<b>raise kpv</b>") && h.contains("-12.3 1/s"), "{h}");
+    assert!(h.contains("<li data-param=\"ctrl.kpv\" data-control=\"kpv\" data-re=\"-12.345\""), "{h}");
+    assert!(
+        h.contains("data-focus=\"kpv\"") && h.contains("<b>raise Voltage loop kpv</b>") && h.contains("-12.3 1/s"),
+        "{h}"
+    );
+    // The direction in the control's unit, and the step "try it" makes.
+    assert!(h.contains("now 0.5 A/V; dRe/dp -24.7 1/s per A/V"), "{h}");
+    assert!(h.contains("data-try=\"0\"") && h.contains("try it: 0.525 A/V"), "{h}");
     assert!(
         h.contains("data-param=\"filter.&lt;x&gt;\"") && h.contains("<b>lower x</b>") && h.contains("+3 1/s"),
         "{h}"
     );
     assert_eq!(h.matches("<li ").count(), 2);
+    assert_eq!(h.matches("data-try=").count(), 1, "no step without a control");
+    assert!(h.contains("id=\"sens-all\"") && !h.contains("id=\"sens-all\" checked"), "{h}");
     assert!(ranking_error_html("a <bad> pole").contains("a &lt;bad&gt; pole"));
 }
 

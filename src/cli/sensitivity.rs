@@ -8,10 +8,15 @@
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
 use super::{load_scenario, Args, CliError};
-use crate::analysis::sensitivity::{least_damped_sensitivities, scenario_least_damped_sensitivities, ModeSensitivity};
+use crate::analysis::sensitivity::{
+    device_key, knob_kind, least_damped_sensitivities, scenario_least_damped_sensitivities, KnobKind, ModeSensitivity,
+    RankedParam, SWITCH_KEYS,
+};
 use crate::model::network::NetworkSpec;
+use crate::model::scenario::CtrlSpec;
 use crate::model::Mode;
-use crate::page::catalogue::PARAM_CONTROLS;
+use crate::page::catalogue::{param_by_path, round_sig, PARAM_CONTROLS};
+use crate::page::design::knob_label_with;
 use serde_json::{json, Value};
 
 /// The method in one sentence, written into the output.
@@ -34,54 +39,70 @@ fn top(args: &Args) -> Result<usize, CliError> {
 const GROUPS: [&str; 5] = ["ctrl", "filter", "op", "grid", "rating"];
 
 /// The group of a parameter path: a device's (or a single device's)
-/// `ctrl.*` and `delay.*` are ctrl, `filter.*` filter, `op.*` op, `S`,
-/// `S_ref` and `base.*` rating, lines, buses and the grid grid.
+/// `ctrl.*` (the switches included), `delay.*` and a machine's own keys are
+/// ctrl, `filter.*` filter, `op.*` op, `S`, `S_ref` and `base.*` rating,
+/// lines, buses and the grid grid.
 fn group_of(path: &str) -> &'static str {
-    let rest = match path.strip_prefix("devices.") {
-        Some(r) => r.split_once('.').map_or(r, |(_, k)| k),
-        None => path,
-    };
-    let head = rest.split('.').next().unwrap_or(rest);
-    match head {
-        "ctrl" | "delay" => "ctrl",
-        "filter" => "filter",
-        "op" => "op",
-        "S" | "S_ref" | "base" => "rating",
-        _ => "grid",
+    match knob_kind(path) {
+        KnobKind::Gain | KnobKind::Switch => "ctrl",
+        KnobKind::Filter => "filter",
+        KnobKind::SetPoint => "op",
+        KnobKind::Rating => "rating",
+        KnobKind::Grid => "grid",
     }
 }
 
-/// `--only GROUPS`: the groups asked for (all without it).
-fn only(args: &Args) -> Result<Vec<&'static str>, CliError> {
-    let Some(list) = args.get("only") else { return Ok(GROUPS.to_vec()) };
+/// Which parameters a run reports.
+#[derive(Clone, Debug, PartialEq)]
+enum Scope {
+    /// The design knobs: gains and delay, filter, set-points (no switch).
+    Design,
+    /// `--only GROUPS` (a group's switches included, marked).
+    Groups(Vec<&'static str>),
+    /// `--all`: every parameter.
+    All,
+}
+
+impl Scope {
+    fn keeps(&self, path: &str) -> bool {
+        match self {
+            Scope::Design => knob_kind(path).is_design(),
+            Scope::Groups(g) => g.contains(&group_of(path)),
+            Scope::All => true,
+        }
+    }
+
+    /// The groups it covers, for the output.
+    fn groups(&self) -> Vec<&'static str> {
+        match self {
+            Scope::Design => vec!["ctrl", "filter", "op"],
+            Scope::Groups(g) => g.clone(),
+            Scope::All => GROUPS.to_vec(),
+        }
+    }
+}
+
+/// `--only GROUPS` or `--all` (not both); the design knobs without either.
+fn scope(args: &Args) -> Result<Scope, CliError> {
+    let Some(list) = args.get("only") else {
+        return Ok(if args.has("all") { Scope::All } else { Scope::Design });
+    };
+    if args.has("all") {
+        return Err(CliError("--only and --all: give one (--all is every group)".into()));
+    }
     list.split(',')
         .map(|g| {
             GROUPS.iter().copied().find(|k| *k == g.trim()).ok_or_else(|| {
                 CliError(format!("--only: unknown group \"{}\" (groups: {})", g.trim(), GROUPS.join(", ")))
             })
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()
+        .map(Scope::Groups)
 }
 
-/// The device keys that are on/off features rather than tunable gains: the
-/// current loop's voltage feed-forward and cross-decoupling, 1 (on) or 0
-/// (off) in every design the model is built for. Their derivative is that
-/// of a fractional feature, not of a setting one can turn a little.
-const SWITCHES: [&str; 2] = ["ctrl.vff", "ctrl.dec"];
-
-/// A parameter path's device key (`devices.inv1.ctrl.kpv` and the single
-/// device's `ctrl.kpv` both give `ctrl.kpv`), and its device's name for a
-/// network path.
-fn device_key(path: &str) -> (Option<&str>, &str) {
-    match path.strip_prefix("devices.").and_then(|r| r.split_once('.')) {
-        Some((name, key)) => (Some(name), key),
-        None => (None, path),
-    }
-}
-
-/// Whether `path` is one of the [`SWITCHES`].
+/// Whether `path` is one of the on/off features.
 fn is_switch(path: &str) -> bool {
-    SWITCHES.contains(&device_key(path).1)
+    knob_kind(path) == KnobKind::Switch
 }
 
 /// Whether a paper-inverter key is used by a device of `mode`: the page's
@@ -108,20 +129,104 @@ fn used(path: &str, network: Option<&NetworkSpec>, single_mode: Option<Mode>) ->
     }
 }
 
-fn mode_json(m: &ModeSensitivity) -> Value {
+/// How a ranked parameter is named and which way it damps the mode: the
+/// page control's label and unit ("Voltage loop kpv", "A/V"; a network
+/// path prefixed by its device, "gfl: PLL kp_pll") with the value in
+/// those units, the direction clamped to the control's range ("at its
+/// maximum" where raising would damp it and it cannot go higher), a
+/// switch marked as not continuous, a path with no page control by its
+/// path.
+fn ranked_json(r: &RankedParam, m: &ModeSensitivity, network: Option<&NetworkSpec>, single: Option<&CtrlSpec>) -> Value {
+    let (device, key) = device_key(&r.param);
+    let ctrl = match (device, network) {
+        (Some(name), Some(spec)) => spec.device(name).map(|d| &d.ctrl),
+        _ => single,
+    };
+    let key_path = if network.is_some() && device.is_none() { r.param.as_str() } else { key };
+    let control = param_by_path(key_path).filter(|_| network.is_none() || device.is_some());
+    let default_ctrl = CtrlSpec::default();
+    let (label, unit) = match control {
+        Some(_) => {
+            let (l, u, _) = knob_label_with(ctrl.unwrap_or(&default_ctrl), key_path);
+            (l, u)
+        }
+        None => (key_path.to_string(), String::new()),
+    };
+    let label = match device {
+        Some(d) => format!("{d}: {label}"),
+        None => label,
+    };
+    let kind = knob_kind(&r.param);
+    let value = m.sensitivities.iter().find(|s| s.param == r.param).map(|s| s.value);
+    let shown = match (value, control) {
+        // Rounded as the page's controls show it (0.0036 H is 3.6 mH).
+        (Some(v), Some(p)) => Some(round_sig(p.shown_of(v), 12)),
+        (v, _) => v,
+    };
+    let with_unit = |v: f64| {
+        let v = round_sig(v, 4);
+        if unit.is_empty() {
+            format!("{v}")
+        } else {
+            format!("{v} {unit}")
+        }
+    };
+    let now = shown.map(|v| format!(", now {}", with_unit(v))).unwrap_or_default();
+    let raise = r.re_scaled < 0.0;
+    let limit = match (shown, control) {
+        (Some(v), Some(p)) => {
+            let n = p.num();
+            if raise && v >= n.max {
+                Some(("maximum", n.max))
+            } else if !raise && v <= n.min {
+                Some(("minimum", n.min))
+            } else {
+                None
+            }
+        }
+        _ => None,
+    };
+    let direction = if kind == KnobKind::Switch {
+        format!("{label}: switch, not continuous (on 1, off 0{now}): no gradient step")
+    } else if r.re_scaled == 0.0 {
+        format!("{label}: does not move this mode")
+    } else if let Some((end, at)) = limit {
+        format!(
+            "{label}: at its {end} ({}): {} it would damp this mode",
+            with_unit(at),
+            if raise { "raising" } else { "lowering" }
+        )
+    } else {
+        format!("{} {label}{now}: damps this mode", if raise { "raise" } else { "lower" })
+    };
+    json!({
+        "param": r.param,
+        "label": label,
+        "unit": unit,
+        "kind": kind,
+        "continuous": kind.is_continuous(),
+        "value": shown,
+        "re_scaled": r.re_scaled,
+        "at_limit": limit.map(|(end, _)| end),
+        "direction": direction,
+    })
+}
+
+fn mode_json(m: &ModeSensitivity, network: Option<&NetworkSpec>, single: Option<&CtrlSpec>) -> Value {
     let mut sens = json!(m.sensitivities);
     for (v, s) in sens.as_array_mut().into_iter().flatten().zip(&m.sensitivities) {
         if let Value::Object(o) = v {
             o.insert("continuous".into(), json!(!is_switch(&s.param)));
         }
     }
+    let ranking: Vec<Value> = m.ranked().iter().map(|r| ranked_json(r, m, network, single)).collect();
     json!({
         "lambda": m.lambda,
         "f_hz": m.f_hz,
         "damping": m.damping,
         "condition": m.condition,
         "sensitivities": sens,
-        "ranking": m.ranked(),
+        "ranking": ranking,
         "skipped": m.skipped,
     })
 }
@@ -130,7 +235,7 @@ fn mode_json(m: &ModeSensitivity) -> Value {
 pub const HELP: CommandHelp = CommandHelp {
     name: "sensitivity",
     synopsis: "[FILE | --preset NAME] [options]",
-    summary: "d lambda/dp and p d lambda/dp of the K least-damped modes to every parameter path, ranked by |Re| with the direction that damps the mode.",
+    summary: "d lambda/dp and p d lambda/dp of the K least-damped modes to the design knobs (gains, filter, set-points; --only or --all for the grid, ratings and switches), ranked by |Re| with the direction that damps the mode in the page control's label and unit.",
     options: &[
         PRESET,
         MODE,
@@ -138,8 +243,9 @@ pub const HELP: CommandHelp = CommandHelp {
         Opt::value(
             "only",
             "GROUPS",
-            "only these groups of parameters, comma-separated: ctrl (gains, delay), filter, op (set-points), grid (lines, buses, grid.V), rating (S, S_ref, base)",
+            "only these groups of parameters, comma-separated: ctrl (gains, delay, the vff/dec switches), filter, op (set-points), grid (lines, buses, grid.V), rating (S, S_ref, base); without it (or --all) the design knobs: ctrl without the switches, filter and op",
         ),
+        Opt::switch("all", "every parameter: the design knobs, the grid, the ratings and the on/off switches"),
     ],
     example: "hvc sensitivity --preset paper-demo --mode GFL --top 3",
 };
@@ -147,21 +253,23 @@ pub const HELP: CommandHelp = CommandHelp {
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let args = Args::parse_for(argv, &HELP)?;
     let k = top(&args)?;
-    let groups = only(&args)?;
-    let (spec, mode, mut modes) = match load_network(&args, false)? {
+    let scope = scope(&args)?;
+    let (spec, sc, mut modes) = match load_network(&args, false)? {
         Some(spec) => {
             let modes = least_damped_sensitivities(&spec, k)?;
             (Some(spec), None, modes)
         }
         None => {
             let sc = load_scenario(&args)?;
-            (None, Some(sc.mode), scenario_least_damped_sensitivities(&sc, k)?)
+            let modes = scenario_least_damped_sensitivities(&sc, k)?;
+            (None, Some(sc), modes)
         }
     };
+    let mode = sc.as_ref().map(|s| s.mode);
     let mut unused: Vec<String> = vec![];
     for m in &mut modes {
-        m.sensitivities.retain(|s| groups.contains(&group_of(&s.param)));
-        m.skipped.retain(|s| groups.contains(&group_of(&s.param)));
+        m.sensitivities.retain(|s| scope.keeps(&s.param));
+        m.skipped.retain(|s| scope.keeps(&s.param));
         for s in m.sensitivities.iter().map(|s| &s.param).chain(m.skipped.iter().map(|s| &s.param)) {
             if !used(s, spec.as_ref(), mode) && !unused.contains(s) {
                 unused.push(s.clone());
@@ -170,15 +278,18 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         m.sensitivities.retain(|s| !unused.contains(&s.param));
         m.skipped.retain(|s| !unused.contains(&s.param));
     }
+    let ctrl = sc.as_ref().map(|s| &s.ctrl);
     Ok(json!({
         "network": spec.is_some(),
-        "groups": groups,
+        "groups": scope.groups(),
+        "design_knobs_only": scope == Scope::Design,
+        "design_knobs_why": "by default only what a designer turns: controller gains and delay, the filter, the set-points; --only GROUPS or --all add the grid, the ratings and the on/off switches",
         "hidden_unused": unused,
         "hidden_unused_why": "parameters of parts the device's mode does not have (PLL gains on a droop device, the voltage loop on a current-controlled axis, ...): they cannot move its modes",
-        "switches": SWITCHES,
+        "switches": SWITCH_KEYS,
         "switches_why": "on/off features (1 on, 0 off), marked \"continuous\": false: their derivative is that of a fractional feature, not of a small realisable change",
         "method": METHOD,
         "modes_chosen": "the K least-damped modes: one per conjugate pair (Im >= 0), damping ratio -Re/|lambda| ascending, ties by Re descending",
-        "modes": modes.iter().map(mode_json).collect::<Vec<_>>(),
+        "modes": modes.iter().map(|m| mode_json(m, spec.as_ref(), ctrl)).collect::<Vec<_>>(),
     }))
 }

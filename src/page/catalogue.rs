@@ -170,10 +170,16 @@ impl NumSpec {
     /// when its loop's gain units are set to pu (MODEL.md section 4), its
     /// SI unit otherwise.
     pub fn unit_in(&self, st: &PageState) -> &'static str {
+        self.unit_with(&st.sc.ctrl)
+    }
+
+    /// The unit shown beside the control for a device with controller
+    /// `ctrl` (see [`Self::unit_in`]).
+    pub fn unit_with(&self, ctrl: &crate::model::scenario::CtrlSpec) -> &'static str {
         let units = match self.id {
-            "kpi" | "kii" | "kpv" | "kiv" => &st.sc.ctrl.loop_units,
-            "kp-pll" | "ki-pll" => &st.sc.ctrl.pll_units,
-            "mp" => &st.sc.ctrl.droop_units,
+            "kpi" | "kii" | "kpv" | "kiv" => &ctrl.loop_units,
+            "kp-pll" | "ki-pll" => &ctrl.pll_units,
+            "mp" => &ctrl.droop_units,
             _ => return self.unit,
         };
         if *units == Units::Pu {

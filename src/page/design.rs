@@ -14,7 +14,7 @@ use super::state::PageState;
 use crate::analysis::map::{robust_range, stability_map, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
-use crate::model::scenario::{OpSpec, Scenario};
+use crate::model::scenario::{CtrlSpec, OpSpec, Scenario};
 use crate::model::Mode;
 use serde::{Deserialize, Serialize};
 
@@ -55,13 +55,19 @@ fn group_prefix(g: Group) -> Option<&'static str> {
 /// control), and the control's id; a path with no page control gets a
 /// description ("grid voltage", "device rating S") and its model unit.
 pub fn knob_label(st: &PageState, path: &str) -> (String, String, Option<&'static str>) {
+    knob_label_with(&st.sc.ctrl, path)
+}
+
+/// [`knob_label`] for a single-device path of a device with controller
+/// `ctrl` (whose gain units the unit follows).
+pub fn knob_label_with(ctrl: &CtrlSpec, path: &str) -> (String, String, Option<&'static str>) {
     if let Some(p) = param_by_path(path) {
         let n = p.num();
         let label = match group_prefix(n.group) {
             Some(g) => format!("{g} {}", n.name),
             None => n.name.to_string(),
         };
-        return (label, super::html::plain_text(n.unit_in(st)), Some(p.id));
+        return (label, super::html::plain_text(n.unit_with(ctrl)), Some(p.id));
     }
     let (label, unit) = match path {
         "grid.V" => ("grid voltage", "pu"),

@@ -5,7 +5,8 @@
 
 use super::catalogue::{param_by_id, round_sig};
 use super::design::{axis_params, robust_sentence, MapRequest};
-use super::design_view::{robust_request, MapCells, MapChoice, RankedRow};
+use super::design_view::{robust_request, Advice, MapCells, MapChoice, RankedRow, TryOutcome};
+use crate::analysis::sensitivity::KnobKind;
 use super::html::{esc, plain_text};
 use super::state::PageState;
 use crate::model::mode::Mode;
@@ -20,34 +21,173 @@ fn signed(v: f64) -> String {
     }
 }
 
-/// The ranked list of mode `name`'s selected pole (`#pole-sens`): each
-/// parameter with what to do with it (a button to its control when it has
-/// one) and its shift, 1/s.
+/// A number as the ranking prints it: 4 significant digits.
+fn num(v: f64) -> String {
+    format!("{}", round_sig(v, 4))
+}
+
+/// `v unit` (just `v` for a dimensionless control).
+fn with_unit(v: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        num(v)
+    } else {
+        format!("{} {unit}", num(v))
+    }
+}
+
+/// The per-unit of a derivative: "per A/(V s)", "per unit" when the
+/// control has no unit.
+fn per_unit(unit: &str) -> String {
+    if unit.is_empty() {
+        "per unit".into()
+    } else {
+        format!("per {unit}")
+    }
+}
+
+/// The `data-advice` of a row: raise, lower, at-max, at-min, switch, none.
+fn advice_key(r: &RankedRow) -> &'static str {
+    match r.advice {
+        Advice::Step { .. } if r.raise_damps() => "raise",
+        Advice::Step { .. } => "lower",
+        Advice::AtLimit { raise: true } => "at-max",
+        Advice::AtLimit { raise: false } => "at-min",
+        Advice::Switch => "switch",
+        Advice::NoControl => "none",
+    }
+}
+
+/// One row of the ranking: what to do, in the control's own label and
+/// unit, its shift, and "try it" where a step is offered.
+fn ranking_item(k: usize, r: &RankedRow) -> String {
+    let label = esc(&r.label);
+    let verb = if r.raise_damps() { "raise" } else { "lower" };
+    let now = with_unit(r.value, &r.unit);
+    let text = match r.advice {
+        Advice::Step { .. } | Advice::NoControl => format!("<b>{verb} {label}</b>: damps this mode"),
+        Advice::AtLimit { raise } => format!(
+            "<b>{label}</b> is at its {}: {} it would damp this mode",
+            if raise { "maximum" } else { "minimum" },
+            if raise { "raising" } else { "lowering" }
+        ),
+        Advice::Switch => format!("<b>{label}</b>: switch, not continuous (on 1, off 0)"),
+    };
+    let body = match r.control {
+        Some(id) => format!(
+            "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {label} control\">{text}</button>"
+        ),
+        None => format!("<span title=\"no control on this page\">{text}</span>"),
+    };
+    let detail = format!(
+        "now {}; dRe/dp {} 1/s {}",
+        esc(&now),
+        signed(round_sig(r.d_lambda[0], 3)),
+        esc(&per_unit(&r.unit))
+    );
+    let try_it = match r.advice {
+        Advice::Step { to } => format!(
+            " <button type=\"button\" class=\"sens-try\" data-try=\"{k}\" title=\"set {label} to {t} and compare the pole's shift with the first-order prediction\">try it: {t}</button>",
+            t = esc(&with_unit(to, &r.unit))
+        ),
+        _ => String::new(),
+    };
+    let to = match r.advice {
+        Advice::Step { to } => format!(" data-to=\"{to}\""),
+        _ => String::new(),
+    };
+    format!(
+        "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\" data-kind=\"{kind}\" data-advice=\"{adv}\"{to}>{body} \
+         <span class=\"sens-v\">{v} 1/s</span> <span class=\"sens-d\">({detail})</span>{try_it}</li>",
+        p = esc(&r.param),
+        c = r.control.unwrap_or(""),
+        re = r.re_scaled,
+        kind = kind_key(r.kind),
+        adv = advice_key(r),
+        v = signed(round_sig(r.re_scaled, 3)),
+    )
+}
+
+/// The `data-kind` of a row.
+fn kind_key(k: KnobKind) -> &'static str {
+    match k {
+        KnobKind::Gain => "gain",
+        KnobKind::Filter => "filter",
+        KnobKind::SetPoint => "set-point",
+        KnobKind::Grid => "grid",
+        KnobKind::Rating => "rating",
+        KnobKind::Switch => "switch",
+    }
+}
+
+/// The ranked list of mode `name`'s selected pole (`#pole-sens`), design
+/// knobs only (see [`ranking_html_in`]).
 pub fn ranking_html(name: &str, rows: &[RankedRow]) -> String {
-    let items: String = rows
+    ranking_html_in(name, rows, false)
+}
+
+/// The ranked list of mode `name`'s selected pole (`#pole-sens`): each
+/// parameter with what to do with it in its control's label and unit (a
+/// button to its control when it has one), its shift, 1/s, and "try it"
+/// where a step is offered; a toggle (`#sens-all`, checked when `all`)
+/// adds the grid, the ratings and the switches.
+pub fn ranking_html_in(name: &str, rows: &[RankedRow], all: bool) -> String {
+    let items: String = rows.iter().enumerate().map(|(k, r)| ranking_item(k, r)).collect();
+    let checked = if all { " checked" } else { "" };
+    format!(
+        "<p class=\"sens-h\"><b>What moves this {name} pole</b> (Re of p&thinsp;d&lambda;/dp: the shift of \
+         its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{items}</ol>\
+         <label class=\"sens-all\"><input type=\"checkbox\" id=\"sens-all\"{checked}> also the grid, \
+         ratings and on/off switches (not design knobs)</label>"
+    )
+}
+
+/// The outcome of a "try it" step (`.sens-try-out`, above the ranking):
+/// the control's move, the predicted and the actual shift of the pole, and
+/// a warning for each mode the step made unstable. `data-predicted` and
+/// `data-actual` hold `re,im` (1/s).
+pub fn try_html(o: &TryOutcome) -> String {
+    let shift = |z: num_complex::Complex64| {
+        let d = z - o.before;
+        format!("Re {} 1/s, Im {} 1/s", signed(round_sig(d.re, 3)), signed(round_sig(d.im, 3)))
+    };
+    let warn: String = o
+        .newly_unstable
         .iter()
-        .map(|r| {
-            let verb = if r.re_scaled < 0.0 { "raise" } else { "lower" };
-            let text = format!("<b>{verb} {}</b>: damps this mode", esc(&r.label));
-            let body = match r.control {
-                Some(id) => format!(
-                    "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {} control\">{text}</button>",
-                    esc(&r.label)
-                ),
-                None => format!("<span title=\"scenario path\">{text}</span>"),
-            };
+        .map(|u| {
+            let f = num(u.pole.im / (2.0 * std::f64::consts::PI));
+            let whose = if u.mode == o.mode { String::new() } else { format!("{}'s ", Mode::PAPER[u.mode].0) };
             format!(
-                "<li data-param=\"{p}\" data-control=\"{c}\" data-re=\"{re}\">{body} <span class=\"sens-v\">{v} 1/s</span></li>",
-                p = esc(&r.param),
-                c = r.control.unwrap_or(""),
-                re = r.re_scaled,
-                v = signed(round_sig(r.re_scaled, 3)),
+                "<p class=\"warn sens-warn\">This step makes {whose}{f} Hz mode (dq frame) unstable: Re = {} 1/s.</p>",
+                signed(round_sig(u.pole.re, 3))
             )
         })
         .collect();
+    let crossed = if o.actual.re > 0.0 && o.before.re <= 0.0 {
+        "<p class=\"warn sens-warn\">This pole is now unstable.</p>"
+    } else {
+        ""
+    };
     format!(
-        "<p class=\"sens-h\"><b>What moves this {name} pole</b> (Re of p&thinsp;d&lambda;/dp: the shift of \
-         its real part for a +100&nbsp;% change)</p><ol class=\"sens-list\">{items}</ol>"
+        "<div class=\"sens-try-out\" data-param=\"{p}\" data-control=\"{c}\" data-from=\"{from}\" data-to=\"{to}\" \
+         data-predicted=\"{pr},{pi}\" data-actual=\"{ar},{ai}\" data-unstable=\"{nu}\"><p>Tried {label}: {a} &rarr; {b}. \
+         Shift of the pole predicted (first order) {sp}; actual {sa} (now {re} {sign} j{im} 1/s).</p>{crossed}{warn}</div>",
+        p = esc(&o.param),
+        c = o.control,
+        from = o.from,
+        to = o.to,
+        pr = o.predicted.re,
+        pi = o.predicted.im,
+        ar = o.actual.re,
+        ai = o.actual.im,
+        nu = o.newly_unstable.len(),
+        label = esc(&o.label),
+        a = esc(&with_unit(o.from, &o.unit)),
+        b = esc(&with_unit(o.to, &o.unit)),
+        sp = shift(o.predicted),
+        sa = shift(o.actual),
+        re = num(o.actual.re),
+        sign = if o.actual.im < 0.0 { "-" } else { "+" },
+        im = num(o.actual.im.abs()),
     )
 }
 

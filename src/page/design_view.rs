@@ -421,9 +421,14 @@ pub fn pole_ranking_in(
             let kind = knob_kind(&r.param);
             let (label, unit, control) = knob_label(st, &r.param);
             let s = m.sensitivities.iter().find(|s| s.param == r.param);
-            let per = control.and_then(param_by_id).map_or(1.0, |p| p.per_si);
-            let (value, d_lambda) =
-                s.map_or((f64::NAN, [f64::NAN; 2]), |s| (s.value * per, [s.d_lambda[0] / per, s.d_lambda[1] / per]));
+            let p = control.and_then(param_by_id);
+            let per = p.map_or(1.0, |p| p.per_si);
+            let d_lambda = s.map_or([f64::NAN; 2], |s| [s.d_lambda[0] / per, s.d_lambda[1] / per]);
+            // The value as the control shows it (its own rounding).
+            let value = match p {
+                Some(p) => (p.num().get)(st),
+                None => s.map_or(f64::NAN, |s| s.value),
+            };
             let advice = advice(st, kind, control, r.re_scaled < 0.0);
             RankedRow { param: r.param, label, unit, control, kind, value, re_scaled: r.re_scaled, d_lambda, advice }
         })

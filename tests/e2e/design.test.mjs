@@ -11,7 +11,9 @@
 // drawn (a slow worker through `data-test-worker-delay`); the robust range
 // of the map's y parameter; bad range input is a sentence, not a crash; the
 // done-when sequence of issue 14 (GFL's critical pole -> the gain to move ->
-// move it -> the boundary on the map moves), with screenshots in
+// move it -> the boundary on the map moves); "try it" (issue 24: the slider
+// moves, predicted and actual shift shown, the actual is the selected
+// pole; design knobs by default, the toggle adds the rest), with screenshots in
 // target/e2e/ (and docs/screenshots/design-aids-1280x800.png with
 // UPDATE_SCREENSHOTS=1); no console error, no request leaving the site.
 
@@ -129,7 +131,9 @@ async function main() {
       }
       for (const it of r.items) {
         const verb = it.re < 0 ? 'raise' : 'lower';
-        assert.match(it.text, new RegExp(`^${verb} \\S+: damps this mode`), it.text);
+        // "raise PLL kp_pll: damps this mode", or the knob is at its slider's end.
+        const end = it.re < 0 ? 'maximum' : 'minimum';
+        assert.match(it.text, new RegExp(`^(${verb} [^:]+: damps this mode|\\S.* is at its ${end})`), it.text);
       }
       // Named by the page's control labels where the path is a control.
       assert.ok(r.items.some((it) => it.control === 'kp-pll' && /kp_pll/.test(it.text)), JSON.stringify(r.items));
@@ -284,6 +288,46 @@ async function main() {
       }
       console.log(`  moved ${gain.control} ${v0} -> ${v1}: GFL's critical mode ${crit[0].toFixed(2)} -> ${crit2[0].toFixed(2)} 1/s `
         + `(first order: ${predicted[0].toFixed(2)}); map boundary ${before.segments} -> ${after.segments} segments`);
+    });
+
+    await check('"try it" moves the slider, shows predicted and actual shift, and the actual is the selected pole', async () => {
+      await page.goto(origin + '/?preset=paper-demo');
+      await ready(page);
+      const gfl = await poles(page, 'GFL');
+      const crit = gfl.filter((p) => p[1] >= 0).sort((a, b) => b[0] - a[0])[0];
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await clickPole(page, crit[0], crit[1]);
+      await page.waitForFunction(() => (document.getElementById('pole-sens').dataset.key || '').startsWith('GFL|'));
+      // Design knobs only by default: no grid, rating or switch.
+      const kinds = await page.$$eval('#pole-sens li', (l) => l.map((li) => li.dataset.kind));
+      assert.ok(kinds.length > 0 && kinds.every((k) => ['gain', 'filter', 'set-point'].includes(k)), kinds.join());
+      const li = await page.$eval('#pole-sens li:has(button.sens-try)', (li) => ({ ...li.dataset }));
+      const slider0 = await page.inputValue(`#${li.control}`);
+      const key0 = await page.getAttribute('#pole-sens', 'data-key');
+      await page.click(`#pole-sens li[data-param="${li.param}"] button.sens-try`);
+      await page.waitForSelector('#pole-sens .sens-try-out');
+      const out = await page.$eval('#pole-sens .sens-try-out', (d) => ({ ...d.dataset, text: d.innerText }));
+      // The control moved to the step, its slider too.
+      assert.equal(Number(await page.inputValue(`#${li.control}-number`)), Number(li.to));
+      assert.notEqual(await page.inputValue(`#${li.control}`), slider0, 'the slider moved');
+      assert.equal(Number(out.to), Number(li.to));
+      assert.match(out.text, /predicted \(first order\) Re [-+][\d.e-]+ 1\/s.*actual Re [-+][\d.e-]+ 1\/s/, out.text);
+      const [pr] = out.predicted.split(',').map(Number);
+      const [ar, ai] = out.actual.split(',').map(Number);
+      assert.ok(Number.isFinite(pr) && Number.isFinite(ar));
+      // The actual is the new pole map's selected pole, a pole on the map.
+      const key = await page.getAttribute('#pole-sens', 'data-key');
+      assert.notEqual(key, key0);
+      const [, kr, ki] = key.split('|');
+      assert.ok(Math.abs(Number(kr) - ar) < 1e-5 && Math.abs(Number(ki) - ai) < 1e-5, `selected ${key} vs actual ${out.actual}`);
+      const now = await poles(page, 'GFL');
+      assert.ok(now.some((p) => Math.hypot(p[0] - ar, p[1] - ai) < 1e-6 * Math.max(1, Math.hypot(ar, ai))), 'actual on the map');
+      await page.evaluate(() => document.getElementById('pole-sens').scrollIntoView({ block: 'start' }));
+      await page.screenshot({ path: path.join(OUT, 'design-try-it.png') });
+      console.log(`  try it: ${li.control} -> ${li.to}: ${out.text.split('\n')[0]}`);
+      // The toggle adds the grid, ratings and switches.
+      await page.click('#sens-all');
+      await page.waitForFunction(() => [...document.querySelectorAll('#pole-sens li')].some((li) => !['gain', 'filter', 'set-point'].includes(li.dataset.kind)));
     });
 
     await check('no console errors, failed or outside requests, HTTP errors', async () => {

@@ -19,9 +19,10 @@
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
-use crate::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
+use crate::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html};
 use crate::page::design_view::{
-    pole_ranking, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
+    pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapSelect, RankedRow,
+    TryOutcome,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -47,6 +48,15 @@ pub(super) struct DesignView {
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
+    /// Whether the ranking shows the grid, ratings and switches too
+    /// (`#sens-all`).
+    sens_all: bool,
+    /// The ranking on screen: its rows and the pole (mode, eigenvalue with
+    /// `Im >= 0`) they are of, for "try it".
+    sens_rows: Vec<RankedRow>,
+    sens_pole: Option<(usize, Complex64)>,
+    /// The last "try it": the model key after it, and its outcome.
+    last_try: Option<(String, TryOutcome)>,
 }
 
 impl App {
@@ -524,7 +534,7 @@ impl App {
             );
             let _ = self.pole.set_attribute("data-frame", &v);
         }
-        let (key, i, z) = {
+        let (key, i, z, all) = {
             let inner = self.inner.borrow();
             let Some((i, z)) = inner.selected else {
                 drop(inner);
@@ -533,30 +543,95 @@ impl App {
                 let _ = target.set_attribute("data-key", "");
                 return;
             };
-            let key = ranking_key(&inner.st, i, z);
+            let all = inner.design.sens_all;
+            let key = format!("{}|{all}", ranking_key(&inner.st, i, z));
             if key == inner.design.sens_key {
                 return;
             }
-            (key, i, Complex64::new(z.re, z.im.abs()))
+            (key, i, Complex64::new(z.re, z.im.abs()), all)
         };
         let name = Mode::PAPER[i].0;
         let t0 = performance_now();
-        let res = pole_ranking(&self.inner.borrow().st, i, z);
+        let res = pole_ranking_in(&self.inner.borrow().st, i, z, all);
         let ms = performance_now() - t0;
-        let (html, top) = match res {
-            Err(e) => (ranking_error_html(&e), None),
-            Ok((rows, top)) => (ranking_html(name, &rows), top),
+        // The last "try it", while the model is the one it made and this
+        // is the pole it moved.
+        let tried = {
+            let inner = self.inner.borrow();
+            inner
+                .design
+                .last_try
+                .as_ref()
+                .filter(|(k, o)| {
+                    *k == inner.st.model_key() && o.mode == i && (o.actual - z).norm() <= 1e-6 * o.actual.norm().max(1.0)
+                })
+                .map(|(_, o)| try_html(o))
+                .unwrap_or_default()
+        };
+        let (html, top, rows) = match res {
+            Err(e) => (ranking_error_html(&e), None, vec![]),
+            Ok((rows, top)) => (format!("{tried}{}", ranking_html_in(name, &rows, all)), top, rows),
         };
         target.set_inner_html(&html);
         let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
         let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
         let _ = target.set_attribute("data-top", &top.unwrap_or_default());
-        self.inner.borrow_mut().design.sens_key = key;
+        let mut inner = self.inner.borrow_mut();
+        inner.design.sens_key = key;
+        inner.design.sens_rows = rows;
+        inner.design.sens_pole = Some((i, z));
     }
 
-    /// A ranked parameter clicked: bring its control into view and focus it.
+    /// "try it" on ranked row `k`: the step decided natively
+    /// ([`try_step`]), its control moved, the moved pole selected, and the
+    /// outcome shown above the ranking once the page has redrawn.
+    fn on_try(&self, k: usize) {
+        let res = {
+            let inner = self.inner.borrow();
+            let (Some((i, z)), Some(row)) = (inner.design.sens_pole, inner.design.sens_rows.get(k)) else { return };
+            try_step(&inner.st, i, z, row)
+        };
+        let (st, affects, outcome) = match res {
+            Ok(r) => r,
+            Err(e) => {
+                if let Some(t) = self.doc.get_element_by_id("pole-sens") {
+                    let _ = t.insert_adjacent_html("afterbegin", &ranking_error_html(&e));
+                }
+                return;
+            }
+        };
+        {
+            let mut inner = self.inner.borrow_mut();
+            inner.design.last_try = Some((st.model_key(), outcome.clone()));
+            inner.st = st;
+            inner.selected = Some((outcome.mode, outcome.actual));
+            inner.pole_picked = true;
+            inner.design.sens_key.clear();
+        }
+        self.refresh_controls(None);
+        self.recompute(affects);
+        self.schedule_deferred();
+    }
+
+    /// A click in the ranking: the `#sens-all` toggle, a "try it", or a
+    /// ranked parameter (bring its control into view and focus it).
     fn on_sens_click(&self, e: web_sys::Event) {
         let Some(t) = e.target().and_then(|t| t.dyn_into::<web_sys::Element>().ok()) else { return };
+        if t.id() == "sens-all" {
+            let all = t.dyn_ref::<HtmlInputElement>().is_some_and(|i| i.checked());
+            {
+                let mut inner = self.inner.borrow_mut();
+                inner.design.sens_all = all;
+                inner.design.sens_key.clear();
+            }
+            return self.draw_pole_sens();
+        }
+        if let Some(k) = t.closest("[data-try]").ok().flatten().and_then(|b| b.get_attribute("data-try")) {
+            if let Ok(k) = k.parse::<usize>() {
+                self.on_try(k);
+            }
+            return;
+        }
         let Some(b) = t.closest("[data-focus]").ok().flatten() else { return };
         let Some(id) = b.get_attribute("data-focus") else { return };
         let Some(n) = self.doc.get_element_by_id(&format!("{id}-number")) else { return };
