@@ -35,6 +35,12 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement, MouseEvent};
 
+/// The state a "try it" outcome is of: the model and Zg (a step of Zg is
+/// a step too).
+fn try_key(st: &crate::page::state::PageState) -> String {
+    format!("{}|{}", st.model_key(), st.sc.zg)
+}
+
 /// The design aids on the page: what the user asked for, the cells on
 /// screen, and what only the page holds (the map's frame and cached image).
 #[derive(Default)]
@@ -55,7 +61,7 @@ pub(super) struct DesignView {
     /// `Im >= 0`) they are of, for "try it".
     sens_rows: Vec<RankedRow>,
     sens_pole: Option<(usize, Complex64)>,
-    /// The last "try it": the model key after it, and its outcome.
+    /// The last "try it": the state's [`try_key`] after it, and its outcome.
     last_try: Option<(String, TryOutcome)>,
 }
 
@@ -563,7 +569,7 @@ impl App {
                 .last_try
                 .as_ref()
                 .filter(|(k, o)| {
-                    *k == inner.st.model_key() && o.mode == i && (o.actual - z).norm() <= 1e-6 * o.actual.norm().max(1.0)
+                    *k == try_key(&inner.st) && o.mode == i && (o.actual - z).norm() <= 1e-6 * o.actual.norm().max(1.0)
                 })
                 .map(|(_, o)| try_html(o))
                 .unwrap_or_default()
@@ -602,7 +608,7 @@ impl App {
         };
         {
             let mut inner = self.inner.borrow_mut();
-            inner.design.last_try = Some((st.model_key(), outcome.clone()));
+            inner.design.last_try = Some((try_key(&st), outcome.clone()));
             inner.st = st;
             inner.selected = Some((outcome.mode, outcome.actual));
             inner.pole_picked = true;
