@@ -98,7 +98,9 @@ fn by_default_only_design_knobs_are_ranked_in_the_controls_labels_and_units() {
     assert_eq!((vff["kind"].as_str(), &vff["continuous"]), (Some("switch"), &Value::Bool(false)));
     let d = vff["direction"].as_str().unwrap();
     assert!(d.contains("switch, not continuous") && !d.starts_with("raise") && !d.starts_with("lower"), "{d}");
-    assert!(hvc::cli::run("sensitivity", &["--preset", "paper-demo", "--only", "ctrl", "--all"].map(String::from)).is_err());
+    assert!(
+        hvc::cli::run("sensitivity", &["--preset", "paper-demo", "--only", "ctrl", "--all"].map(String::from)).is_err()
+    );
 }
 
 #[test]

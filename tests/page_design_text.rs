@@ -3,9 +3,9 @@
 //! map's plot.
 #![cfg(not(target_arch = "wasm32"))]
 
+use hvc::analysis::sensitivity::KnobKind;
 use hvc::page::design::default_request;
 use hvc::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
-use hvc::analysis::sensitivity::KnobKind;
 use hvc::page::design_view::{Advice, MapCells, MapChoice, RankedRow};
 use hvc::page::state::PageState;
 use hvc::plot::stability_map::{ColourBy, MapCell};

@@ -216,7 +216,8 @@ fn try_it_warns_when_the_step_makes_another_mode_unstable() {
     // A pole of the same device, far from the one that crosses: the
     // warning names the mode of this device that crosses.
     let crossing = poles(&after, gfl).into_iter().max_by(|a, b| a.re.total_cmp(&b.re)).unwrap();
-    let far = poles(&st, gfl).into_iter().max_by(|a, b| (a - crossing).norm().total_cmp(&(b - crossing).norm())).unwrap();
+    let far =
+        poles(&st, gfl).into_iter().max_by(|a, b| (a - crossing).norm().total_cmp(&(b - crossing).norm())).unwrap();
     let (_, _, o) = try_step(&st, gfl, far, &row(p)).unwrap();
     assert!(o.actual != crossing, "{o:?}");
     assert!(o.newly_unstable.iter().any(|u| u.mode == gfl && u.pole == crossing), "{o:?}");

@@ -42,6 +42,14 @@
 //! (`Im >= 0`), ordered by the damping ratio `zeta = -Re / |lambda|`
 //! ascending (the least damped first; an unstable mode has `zeta < 0`),
 //! ties (e.g. real poles, `zeta = +-1`) by `Re` descending.
+//!
+//! **Which knobs.** [`knob_kind`] sorts the paths into what a designer
+//! turns (controller gains and delay, filter, set-points: the default of
+//! the page's and the CLI's rankings) and what is ranked only on request:
+//! the grid, the ratings and the on/off features `ctrl.vff` and `ctrl.dec`
+//! ([`KnobKind::Switch`]: the model takes any value, as a gain, but every
+//! design has them at 0 or 1, so their derivative is shown and never
+//! offered as a step).
 
 use super::eigen::eigenvalues;
 use super::eigvec::{eigen_pair, EigenPair};

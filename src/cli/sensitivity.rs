@@ -1,9 +1,13 @@
-//! `hvc sensitivity FILE|--preset P [--mode M] [--top K]`: the
-//! sensitivities of the K least-damped modes (default 3) to every parameter
-//! path of the scenario (see [`crate::analysis::sensitivity`]). A network
-//! file or preset reports network paths (`devices.inv1.ctrl.kpv`,
-//! `lines.L1.Zg`), a single-device scenario single-device paths (`Zg`,
-//! `ctrl.kpv`, `op.P`).
+//! `hvc sensitivity FILE|--preset P [--mode M] [--top K] [--only GROUPS |
+//! --all]`: the sensitivities of the K least-damped modes (default 3) to
+//! the design knobs of the scenario (controller gains and delay, filter,
+//! set-points; `--only`/`--all` add the grid, the ratings and the on/off
+//! switches, which are marked not continuous), see
+//! [`crate::analysis::sensitivity`]. A network file or preset reports
+//! network paths (`devices.inv1.ctrl.kpv`, `lines.L1.Zg`), a single-device
+//! scenario single-device paths (`Zg`, `ctrl.kpv`, `op.P`); the ranking
+//! names each by its page control's label and unit and says which way
+//! damps the mode, clamped to the control's range.
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
@@ -136,7 +140,12 @@ fn used(path: &str, network: Option<&NetworkSpec>, single_mode: Option<Mode>) ->
 /// maximum" where raising would damp it and it cannot go higher), a
 /// switch marked as not continuous, a path with no page control by its
 /// path.
-fn ranked_json(r: &RankedParam, m: &ModeSensitivity, network: Option<&NetworkSpec>, single: Option<&CtrlSpec>) -> Value {
+fn ranked_json(
+    r: &RankedParam,
+    m: &ModeSensitivity,
+    network: Option<&NetworkSpec>,
+    single: Option<&CtrlSpec>,
+) -> Value {
     let (device, key) = device_key(&r.param);
     let ctrl = match (device, network) {
         (Some(name), Some(spec)) => spec.device(name).map(|d| &d.ctrl),

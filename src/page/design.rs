@@ -8,8 +8,8 @@
 //! The worker runs [`MapRequest::run_slice`] and [`RobustRequest::run`]; the
 //! page builds the requests from its [`PageState`] and draws the slices.
 
-use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
+use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 use super::state::PageState;
 use crate::analysis::map::{robust_range, stability_map, MapAxis};
 use crate::analysis::sweep::grid;

@@ -1,14 +1,15 @@
 //! What the four-mode view's design aids say and show, as text and plot
 //! data the browser layer only puts on screen: the selected pole's ranked
-//! parameters (HTML), the robust range's sentence, the map card's axis
-//! options and the stability map's plot (titles, axes, cells, markers).
+//! parameters (HTML, with "try it" and its outcome), the robust range's
+//! sentence, the map card's axis options and the stability map's plot
+//! (titles, axes, cells, markers).
 
 use super::catalogue::{param_by_id, round_sig};
 use super::design::{axis_params, robust_sentence, MapRequest};
 use super::design_view::{robust_request, Advice, MapCells, MapChoice, RankedRow, TryOutcome};
-use crate::analysis::sensitivity::KnobKind;
 use super::html::{esc, plain_text};
 use super::state::PageState;
+use crate::analysis::sensitivity::KnobKind;
 use crate::model::mode::Mode;
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
 
@@ -78,12 +79,8 @@ fn ranking_item(k: usize, r: &RankedRow) -> String {
         ),
         None => format!("<span title=\"no control on this page\">{text}</span>"),
     };
-    let detail = format!(
-        "now {}; dRe/dp {} 1/s {}",
-        esc(&now),
-        signed(round_sig(r.d_lambda[0], 3)),
-        esc(&per_unit(&r.unit))
-    );
+    let detail =
+        format!("now {}; dRe/dp {} 1/s {}", esc(&now), signed(round_sig(r.d_lambda[0], 3)), esc(&per_unit(&r.unit)));
     let try_it = match r.advice {
         Advice::Step { to } => format!(
             " <button type=\"button\" class=\"sens-try\" data-try=\"{k}\" title=\"set {label} to {t} and compare the pole's shift with the first-order prediction\">try it: {t}</button>",

@@ -3,8 +3,13 @@
 //! page's state calls for (the user's choices, kept valid as the state
 //! changes), the map's cells as they arrive (coarse grid, then rows), where
 //! its boundary crosses the current row, and the selected pole's parameters
-//! ranked as data. `web/app/design.rs` wires it to the card's controls and
-//! draws it.
+//! ranked as data: the design knobs by default (gains, filter, set-points;
+//! the grid, ratings and on/off switches on request), each named as its
+//! slider is, with its advice (the step that damps the mode, kept in the
+//! slider; "at its maximum"; a switch, never stepped), and "try it": the
+//! step applied natively, its predicted and actual shift and the modes it
+//! makes unstable ([`try_step`]). `web/app/design.rs` wires it to the
+//! card's controls and draws it.
 
 use super::catalogue::{round_sig, Affects, NumSpec, Slider, NUMS};
 use super::design::{
@@ -15,8 +20,8 @@ use super::state::PageState;
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::linearise;
 use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
-use crate::model::params::Params;
 use crate::model::mode::Mode;
+use crate::model::params::Params;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use num_complex::Complex64;
 
