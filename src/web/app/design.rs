@@ -13,7 +13,13 @@
 //! segments drawn), `data-coarse-ms`, `data-full-ms` (from the request);
 //! `#pole-sens` has `data-key` (`mode|re|im` of the pole ranked),
 //! `data-ms` (the computation), `data-top` (the top parameter's path) and
-//! one `li[data-param][data-re]` per ranked parameter; `#map-robust` has
+//! one `li[data-param][data-re]` per ranked parameter (with `data-kind`,
+//! `data-advice`: raise / lower / at-max / at-min / switch / none, and
+//! `data-to` with a `button.sens-try` where "try it" is offered), the
+//! toggle `#sens-all` (the grid, ratings and switches too), and after a
+//! "try it" a `.sens-try-out` with `data-from`, `data-to`,
+//! `data-predicted`, `data-actual` (`re,im`, 1/s) and `data-unstable`
+//! (modes the step made unstable); `#map-robust` has
 //! `data-state` and `data-ranges` (JSON, control units).
 
 use super::{fmt_num, App, Inner};
