@@ -146,7 +146,7 @@ fn islanding_the_gfm_unit_says_its_angle_is_undetermined() {
 
 #[test]
 fn sensitivity_only_keeps_the_groups_asked_for() {
-    let all = ok(&["sensitivity", "--preset", "net-feeder", "--top", "1"]);
+    let all = ok(&["sensitivity", "--preset", "net-feeder", "--top", "1", "--all"]);
     let some = ok(&["sensitivity", "--preset", "net-feeder", "--top", "1", "--only", "ctrl,filter"]);
     let params = |v: &Value| -> Vec<String> {
         v["modes"][0]["sensitivities"]

@@ -386,7 +386,7 @@ mod cli {
 
     #[test]
     fn hvc_sensitivity_writes_the_k_least_damped_modes_with_every_parameter() {
-        let (code, v, err) = hvc(&["sensitivity", "--preset", "paper-demo", "--mode", "GFL", "--top", "2"]);
+        let (code, v, err) = hvc(&["sensitivity", "--preset", "paper-demo", "--mode", "GFL", "--top", "2", "--all"]);
         assert_eq!(code, 0, "{err}");
         let modes = v["modes"].as_array().unwrap();
         assert_eq!(modes.len(), 2);
@@ -410,10 +410,13 @@ mod cli {
                 assert!((e["scaled"][0].as_f64().unwrap() - p * d).abs() <= 1e-12 * (p * d).abs() + 1e-300);
             }
             assert!(s.iter().any(|e| e["param"] == "ctrl.kp_pll"));
-            assert!(m["ranking"][0]["direction"].as_str().unwrap().ends_with("damps this mode"));
+            // The top continuous knob says which way damps the mode (a switch,
+            // ranked with --all, is never told to go up or down).
+            let top = m["ranking"].as_array().unwrap().iter().find(|r| r["continuous"] == true).unwrap();
+            assert!(top["direction"].as_str().unwrap().ends_with("damps this mode"));
         }
         // Default K = 3; a network preset reports network paths.
-        let (code, v, err) = hvc(&["sensitivity", "--preset", "net-feeder"]);
+        let (code, v, err) = hvc(&["sensitivity", "--preset", "net-feeder", "--all"]);
         assert_eq!(code, 0, "{err}");
         assert_eq!(v["modes"].as_array().unwrap().len(), 3);
         let s = v["modes"][0]["sensitivities"].as_array().unwrap();
