@@ -42,6 +42,14 @@
 //! (`Im >= 0`), ordered by the damping ratio `zeta = -Re / |lambda|`
 //! ascending (the least damped first; an unstable mode has `zeta < 0`),
 //! ties (e.g. real poles, `zeta = +-1`) by `Re` descending.
+//!
+//! **Which knobs.** [`knob_kind`] sorts the paths into what a designer
+//! turns (controller gains and delay, filter, set-points: the default of
+//! the page's and the CLI's rankings) and what is ranked only on request:
+//! the grid, the ratings and the on/off features `ctrl.vff` and `ctrl.dec`
+//! ([`KnobKind::Switch`]: the model takes any value, as a gain, but every
+//! design has them at 0 or 1, so their derivative is shown and never
+//! offered as a step).
 
 use super::eigen::eigenvalues;
 use super::eigvec::{eigen_pair, EigenPair};
@@ -194,6 +202,74 @@ impl ModeSensitivity {
             .collect();
         r.sort_by(|a, b| b.re_scaled.abs().total_cmp(&a.re_scaled.abs()));
         r
+    }
+}
+
+/// What kind of knob a parameter path is, for ranking the ones a designer
+/// turns (issue 24): a device's controller gains and delay, its filter,
+/// its set-points; the grid (lines, buses, `grid.V`), the ratings (`S`,
+/// `S_ref`, `base.*`), and the on/off features (`ctrl.vff`, `ctrl.dec`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KnobKind {
+    /// `ctrl.*` (but the switches), `delay.*`, and a SimplusGT machine's
+    /// own parameters (`J`, `D`, `fpll`, ...).
+    Gain,
+    /// `filter.*`.
+    Filter,
+    /// `op.*`: the operating point's set-points.
+    SetPoint,
+    /// Lines, buses and the grid voltage: the system, not the design.
+    Grid,
+    /// `S`, `S_ref`, `base.*`: a rating or a base.
+    Rating,
+    /// `ctrl.vff`, `ctrl.dec`: features every design has either on (1) or
+    /// off (0); their derivative is that of a fractional feature.
+    Switch,
+}
+
+/// The device keys that are on/off features rather than tunable gains.
+pub const SWITCH_KEYS: [&str; 2] = ["ctrl.vff", "ctrl.dec"];
+
+impl KnobKind {
+    /// Whether a designer tunes it: gains, filter, set-points (the
+    /// default ranking); the grid, ratings and switches only on request.
+    pub fn is_design(self) -> bool {
+        matches!(self, KnobKind::Gain | KnobKind::Filter | KnobKind::SetPoint)
+    }
+
+    /// Whether a small change of it is a realisable design step (all but
+    /// the switches).
+    pub fn is_continuous(self) -> bool {
+        self != KnobKind::Switch
+    }
+}
+
+/// A parameter path's device key (`devices.inv1.ctrl.kpv` and the single
+/// device's `ctrl.kpv` both give `ctrl.kpv`) and its device's name for a
+/// network path.
+pub fn device_key(path: &str) -> (Option<&str>, &str) {
+    match path.strip_prefix("devices.").and_then(|r| r.split_once('.')) {
+        Some((name, key)) => (Some(name), key),
+        None => (None, path),
+    }
+}
+
+/// The kind of knob at `path` (a network path or a single-device path).
+pub fn knob_kind(path: &str) -> KnobKind {
+    let (device, key) = device_key(path);
+    if SWITCH_KEYS.contains(&key) {
+        return KnobKind::Switch;
+    }
+    let head = key.split('.').next().unwrap_or(key);
+    match head {
+        "ctrl" | "delay" => KnobKind::Gain,
+        "filter" => KnobKind::Filter,
+        "op" => KnobKind::SetPoint,
+        "S" | "S_ref" | "base" => KnobKind::Rating,
+        // A machine's own keys (`devices.g1.J`): its design.
+        _ if device.is_some() => KnobKind::Gain,
+        _ => KnobKind::Grid,
     }
 }
 
