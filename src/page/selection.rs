@@ -67,3 +67,85 @@ pub fn other_pole_note(n: &Now, pole: Complex64) -> Option<String> {
         None
     }
 }
+
+/// A direction of an arrow key on the pole map, as drawn on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    Left,
+    Right,
+    Up,
+    Down,
+}
+
+impl Direction {
+    /// `KeyboardEvent.key` to a direction (`ArrowLeft` .. `ArrowDown`).
+    pub fn from_key(key: &str) -> Option<Direction> {
+        match key {
+            "ArrowLeft" => Some(Direction::Left),
+            "ArrowRight" => Some(Direction::Right),
+            "ArrowUp" => Some(Direction::Up),
+            "ArrowDown" => Some(Direction::Down),
+            _ => None,
+        }
+    }
+
+    /// The unit step on screen (pixels, y down).
+    fn unit(self) -> (f64, f64) {
+        match self {
+            Direction::Left => (-1.0, 0.0),
+            Direction::Right => (1.0, 0.0),
+            Direction::Up => (0.0, -1.0),
+            Direction::Down => (0.0, 1.0),
+        }
+    }
+}
+
+/// The pole an arrow key moves the selection to: among `points` (the
+/// poles where the map draws them, screen pixels with y down), the next
+/// one from `points[from]` in direction `dir`. The nearest within 45
+/// degrees of the direction wins (distance along it plus twice the
+/// distance across); when none lies in that cone, the nearest by the same
+/// cost anywhere on that side, so every pole can be reached. Points on the
+/// same pixel (a pole of another mode drawn on top) and non-finite points
+/// are skipped. `None`: nothing lies that way (the selection stays).
+pub fn next_in_direction(points: &[(f64, f64)], from: usize, dir: Direction) -> Option<usize> {
+    let &(x0, y0) = points.get(from)?;
+    let (ux, uy) = dir.unit();
+    let ranked = points.iter().enumerate().filter(|&(i, p)| i != from && p.0.is_finite() && p.1.is_finite()).filter_map(
+        |(i, &(x, y))| {
+            let (dx, dy) = (x - x0, y - y0);
+            let along = dx * ux + dy * uy;
+            let across = (dx * uy - dy * ux).abs();
+            (along > 0.5).then_some((i, along, across))
+        },
+    );
+    let cost = |&(_, along, across): &(usize, f64, f64)| along + 2.0 * across;
+    let best = |cands: Vec<(usize, f64, f64)>| cands.into_iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).map(|c| c.0);
+    let all: Vec<(usize, f64, f64)> = ranked.collect();
+    let cone: Vec<(usize, f64, f64)> = all.iter().copied().filter(|c| c.2 <= c.1).collect();
+    if cone.is_empty() {
+        best(all)
+    } else {
+        best(cone)
+    }
+}
+
+/// The pole map's accessible name with the selection in it, what a screen
+/// reader says on focus: `"Pole map, selected GFL pole -0.5 1/s ± 38.9 Hz
+/// (stable); arrow keys move the selection"`. `who` names the pole's mode
+/// or device; `pole` in 1/s, the frequency |Im|/2π in Hz. With nothing
+/// selected, it says how to pick one.
+pub fn pole_map_label(who: &str, pole: Option<Complex64>) -> String {
+    match pole {
+        Some(z) => {
+            let f = z.im.abs() / std::f64::consts::TAU;
+            let at = if z.im == 0.0 { "(real)".to_string() } else { format!("\u{b1} {f:.1} Hz") };
+            let verdict = if z.re < 0.0 { "stable" } else { "unstable" };
+            format!(
+                "Pole map, selected {who} pole {:.1} 1/s {at} ({verdict}); arrow keys move the selection",
+                z.re
+            )
+        }
+        None => "Pole map, no pole selected; arrow keys select one".to_string(),
+    }
+}
