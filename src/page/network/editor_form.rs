@@ -186,13 +186,14 @@ fn row_html(spec: &NetworkSpec, c: &NetControl, name: &str) -> String {
     let unit = if c.unit_text.is_empty() { String::new() } else { format!(" ({})", c.unit) };
     let sid = format!("ed-g-{id}");
     format!(
-        "<div class=\"ctl\"><label for=\"{sid}-number\">{label}{unit}</label>\
-         <div class=\"slider-row\"><input type=\"range\" id=\"{sid}\" data-gain=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" value=\"{pos}\">\
+        "<div class=\"ctl\"><label for=\"{sid}-number\" id=\"{sid}-label\">{label}{unit}</label>\
+         <div class=\"slider-row\"><input type=\"range\" id=\"{sid}\" data-gain=\"{id}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" value=\"{pos}\" aria-labelledby=\"{sid}-label\" aria-valuetext=\"{vt}\">\
          <input type=\"text\" class=\"num\" id=\"{sid}-number\" data-gain=\"{id}\" data-key=\"{key}\" value=\"{val}\" spellcheck=\"false\" autocomplete=\"off\"></div>\
          <p class=\"error\" id=\"{sid}-number-error\" role=\"alert\"></p></div>",
         label = c.label,
         pos = c.slider.pos_of(v),
         val = fmt_num(v),
+        vt = crate::page::network::a11y::value_text(v, c.unit_text),
     )
 }
 

@@ -9,6 +9,7 @@
 //! Everything here is plain Rust over the model and the analyses; nothing
 //! touches the DOM.
 
+pub mod a11y;
 pub mod catalogue;
 pub mod csv;
 pub mod diagram_data;

@@ -9,6 +9,7 @@ use super::App;
 use crate::model::mode::Mode;
 use crate::page::catalogue::{Affects, Slider, CHOICES, NUMS};
 use crate::page::input::parse_number;
+use crate::page::selection::{next_in_direction, pole_map_label, Direction};
 use crate::page::state::PageState;
 use crate::web::canvas::forget_canvas_sizes;
 use crate::web::dom::{by_id, el, on, on_event};
@@ -53,6 +54,9 @@ impl App {
         on_event(&app.pole, "pointermove", move |e| a.on_pointer(e, false))?;
         let a = app.clone();
         on_event(&app.pole, "pointerdown", move |e| a.on_pointer(e, true))?;
+        // The keyboard's way to the same: arrow keys move the selected pole.
+        let a = app.clone();
+        on_event(&app.pole, "keydown", move |e| a.on_pole_key(e))?;
         // The controls drawer of the narrow layouts (the stylesheet shows the
         // button only there).
         for id in ["controls-toggle", "controls-close"] {
@@ -271,5 +275,77 @@ impl App {
                 self.write_url();
             }
         }
+    }
+}
+
+/// `KeyboardEvent.key` of `e`, if it is a keyboard event.
+pub(super) fn event_key(e: &web_sys::Event) -> Option<String> {
+    js_sys::Reflect::get(e, &JsValue::from_str("key")).ok().and_then(|k| k.as_string())
+}
+
+/// Where the map draws each of `poles` (backend pixels); a pole outside
+/// the plotting area is NaN (an arrow key does not select what is not in sight).
+pub(super) fn drawn_at(frame: &crate::plot::pole_map::PlotFrame, poles: &[Complex64]) -> Vec<(f64, f64)> {
+    let (x0, x1) = (frame.x_px.0.min(frame.x_px.1) as f64, frame.x_px.0.max(frame.x_px.1) as f64);
+    let (y0, y1) = (frame.y_px.0.min(frame.y_px.1) as f64, frame.y_px.0.max(frame.y_px.1) as f64);
+    poles
+        .iter()
+        .map(|z| {
+            let (x, y) = frame.to_px(z.re, z.im);
+            if (x0..=x1).contains(&x) && (y0..=y1).contains(&y) {
+                (x, y)
+            } else {
+                (f64::NAN, f64::NAN)
+            }
+        })
+        .collect()
+}
+
+impl App {
+    /// An arrow key on the focused pole map: the next pole that way is
+    /// selected and pinned, as a click pins it ([`next_in_direction`]);
+    /// with none selected, the first shown. The key is the map's, not
+    /// the lesson's.
+    fn on_pole_key(&self, e: web_sys::Event) {
+        let Some(dir) = event_key(&e).as_deref().and_then(Direction::from_key) else { return };
+        e.prevent_default();
+        e.stop_propagation();
+        let pick = {
+            let inner = self.inner.borrow();
+            let Some(frame) = inner.frame else { return };
+            let mut cands: Vec<(usize, Complex64)> = Vec::new();
+            for (i, _, _) in inner.st.shown_modes() {
+                if let Some(Ok(n)) = &inner.slots[i].now {
+                    cands.extend(n.eigs.iter().map(|z| (i, *z)));
+                }
+            }
+            let poles: Vec<Complex64> = cands.iter().map(|c| c.1).collect();
+            let px = drawn_at(&frame, &poles);
+            match inner.selected.and_then(|s| cands.iter().position(|c| *c == s)) {
+                Some(from) => next_in_direction(&px, from, dir).map(|k| cands[k]),
+                None => cands.iter().zip(&px).find(|(_, p)| p.0.is_finite()).map(|(c, _)| *c),
+            }
+        };
+        let Some(sel) = pick else { return };
+        {
+            let mut inner = self.inner.borrow_mut();
+            inner.selected = Some(sel);
+            inner.pole_picked = true;
+        }
+        self.draw_pole_map();
+        self.draw_pole_info();
+        self.write_url();
+    }
+
+    /// The pole map's accessible name with the selected pole in it.
+    pub(super) fn pole_label(&self) {
+        let label = {
+            let inner = self.inner.borrow();
+            match inner.selected {
+                Some((i, z)) => pole_map_label(Mode::PAPER[i].0, Some(z)),
+                None => pole_map_label("", None),
+            }
+        };
+        let _ = self.pole.set_attribute("aria-label", &label);
     }
 }

@@ -133,6 +133,7 @@ impl App {
     /// The selected pole: reading and participation bars.
     pub(super) fn draw_pole_info(&self) {
         self.draw_pole_sens();
+        self.pole_label();
         let inner = self.inner.borrow();
         let info = inner.selected.and_then(|(i, z)| {
             let Some(Ok(n)) = &inner.slots[i].now else { return None };

@@ -4,7 +4,10 @@
 //! and the network file's export and import.
 
 use super::super::{fmt_num, App};
+use crate::page::network::a11y::locus_value_text;
 use crate::page::network::editor::Edit;
+use crate::page::selection::{next_in_direction, pole_map_label, Direction};
+use crate::plot::diagram::DiagramHit;
 use crate::page::network::view_controls::{net_controls, parse_value, slider_value, value_slider};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
@@ -74,6 +77,15 @@ impl App {
         if let Some(i) = self.input("net-value-number") {
             i.set_value(&fmt_num(value));
         }
+        self.net_value_text(value);
+    }
+
+    /// What a screen reader says for the value slider: the value with its unit.
+    fn net_value_text(&self, value: f64) {
+        let text = locus_value_text(&self.inner.borrow().net, value);
+        if let Some(i) = self.input("net-value") {
+            let _ = i.set_attribute("aria-valuetext", &text);
+        }
     }
 
     /// Attaches the view's handlers.
@@ -131,6 +143,8 @@ impl App {
         on_event(&pole, "pointermove", move |e| a.net_on_pointer(e, false))?;
         let a = app.clone();
         on_event(&pole, "pointerdown", move |e| a.net_on_pointer(e, true))?;
+        let a = app.clone();
+        on_event(&pole, "keydown", move |e| a.net_on_pole_key(e))?;
         let a = app.clone();
         on(el(doc, "net-export-json")?.as_ref(), "click", move || a.net_export_json())?;
         let a = app.clone();
@@ -214,6 +228,7 @@ impl App {
         match res {
             Ok(()) => {
                 self.set_text("net-value-error", "");
+                self.net_value_text(v);
                 self.net_recompute(false);
             }
             Err(e) => self.set_text("net-value-error", &format!("{}; the last good value is kept.", e.message)),
@@ -315,5 +330,46 @@ impl App {
             self.set_text("net-import-error", "");
         }
         self.net_after_control(res, "net-import-error");
+    }
+
+    /// An arrow key on the focused network pole map: the next pole that
+    /// way is selected ([`next_in_direction`]), as a press selects it.
+    fn net_on_pole_key(&self, e: web_sys::Event) {
+        let Some(dir) = super::super::events::event_key(&e).as_deref().and_then(Direction::from_key) else { return };
+        e.prevent_default();
+        e.stop_propagation();
+        let pick = {
+            let inner = self.inner.borrow();
+            let net = &inner.net;
+            let (Some(frame), Some(Ok(now))) = (net.frame, &net.now) else { return };
+            let px = super::super::events::drawn_at(&frame, &now.eigs);
+            match net.selected.and_then(|s| now.eigs.iter().position(|z| *z == s)) {
+                Some(from) => next_in_direction(&px, from, dir).map(|k| now.eigs[k]),
+                None => now.eigs.iter().zip(&px).find(|(_, p)| p.0.is_finite()).map(|(z, _)| *z),
+            }
+        };
+        let Some(z) = pick else { return };
+        self.inner.borrow_mut().net.selected = Some(z);
+        self.net_draw_pole_map();
+        self.net_draw_pole_info();
+        self.net_draw_diagram();
+        self.net_pole_label();
+        self.net_request_sens();
+    }
+
+    /// The network pole map's accessible name with the selected pole (and
+    /// the device that leads it, as the diagram highlights it).
+    pub(in super::super) fn net_pole_label(&self) {
+        let label = {
+            let inner = self.inner.borrow();
+            let who = match &inner.net.drawn.highlight {
+                Some(DiagramHit::Device(n)) => n.clone(),
+                _ => "network".to_string(),
+            };
+            pole_map_label(&who, inner.net.selected)
+        };
+        if let Some(c) = self.canvas("net-pole-map") {
+            let _ = c.set_attribute("aria-label", &label);
+        }
     }
 }

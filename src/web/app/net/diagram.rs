@@ -6,6 +6,7 @@
 //! the field it names.
 
 use super::super::{fmt_num, js_text, App};
+use crate::page::network::a11y::{diagram_keys_html, diagram_targets, value_text};
 use crate::page::network::catalogue::{net_control, row_path};
 use crate::page::network::diagram_data::diagram_data;
 use crate::page::network::editor::{parse_number, Edit, EditError};
@@ -48,7 +49,12 @@ impl App {
             draw_diagram(area, &data)
         });
         match res {
-            Ok(l) => LAYOUT.with(|c| *c.borrow_mut() = Some(l)),
+            Ok(l) => {
+                // The keyboard's targets over the canvas, where the elements landed.
+                let px_per_css = canvas.width() as f64 / canvas.client_width().max(1) as f64;
+                self.set_html("diagram-keys", &diagram_keys_html(&diagram_targets(&l, px_per_css)));
+                LAYOUT.with(|c| *c.borrow_mut() = Some(l))
+            }
             Err(e) => self.set_text("net-edit-error", &format!("The diagram could not be drawn: {}.", js_text(&e))),
         }
         {
@@ -77,6 +83,37 @@ impl App {
                     a.inner.borrow_mut().net.editing = Some(h);
                     a.net_show_editor();
                     a.write_url();
+                }
+            }
+        })?;
+        // Tab reaches each element's button over the diagram; Enter (or a
+        // click on it, which a keyboard's Enter is) opens its editor.
+        let a = app.clone();
+        on_event(el(doc, "diagram-keys")?.as_ref(), "click", move |e| {
+            let Some(k) = e
+                .target()
+                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+                .and_then(|t| t.get_attribute("data-k"))
+                .and_then(|k| k.parse::<usize>().ok())
+            else {
+                return;
+            };
+            let Some(c) = a.canvas("diagram") else { return };
+            let px_per_css = c.width() as f64 / c.client_width().max(1) as f64;
+            let hit = LAYOUT.with(|l| l.borrow().as_ref().and_then(|l| diagram_targets(l, px_per_css).get(k).cloned()));
+            if let Some(t) = hit {
+                a.inner.borrow_mut().net.editing = Some(t.hit);
+                a.net_show_editor();
+                a.write_url();
+                // The editor's first field takes the focus, so the keyboard edits on.
+                if let Some(f) = a
+                    .doc
+                    .query_selector("#net-editor input, #net-editor select")
+                    .ok()
+                    .flatten()
+                    .and_then(|f| f.dyn_into::<HtmlElement>().ok())
+                {
+                    let _ = f.focus();
                 }
             }
         })?;
@@ -211,6 +248,7 @@ impl App {
                 let pos: f64 =
                     t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default().parse().unwrap_or(0.0);
                 let v = c.slider.value_at(pos);
+                let _ = t.set_attribute("aria-valuetext", &value_text(v, c.unit_text));
                 if let Some(b) = self
                     .doc
                     .get_element_by_id(&format!("{sid}-number"))
@@ -228,6 +266,7 @@ impl App {
                     (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()))
                 {
                     s.set_value(&c.slider.pos_of(*v).to_string());
+                    let _ = s.set_attribute("aria-valuetext", &value_text(*v, c.unit_text));
                 }
                 r
             };

@@ -107,6 +107,7 @@ impl App {
     /// The selected pole's reading and its participation by device.
     pub(super) fn net_draw_pole_info(&self) {
         self.net_draw_sens();
+        self.net_pole_label();
         let Some(pf) = self.canvas("net-pf") else { return };
         let info = pole_info(&self.inner.borrow().net);
         self.set_html("net-pole-info", &info.html);
