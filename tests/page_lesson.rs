@@ -22,7 +22,7 @@ fn a_link_opens_the_lesson_at_its_step_and_the_step_survives_the_round_trip() {
     let last = open("lesson=sg-led-grid&step=99");
     assert_eq!(last.step + 1, last.current().steps.len());
     assert!(LessonLink::from_query("lesson=sg-led-grid&step=zero").unwrap().unwrap_err().contains("step"));
-    let none = Player::open(builtin().unwrap(), &LessonLink { name: "nope".into(), step: 1, present: false });
+    let none = Player::open(builtin().unwrap(), &LessonLink { name: "nope".into(), step: 1, present: false, file: None });
     assert!(none.unwrap_err().contains("reading-a-pole-map"));
 }
 
@@ -100,4 +100,63 @@ fn an_imported_lesson_opens_and_a_taken_name_is_refused() {
     let e = p.import("bad.json", "{\"name\": \"x\", \"steps\": 3}").unwrap_err();
     assert_eq!((e.lesson.as_str(), e.field.as_str()), ("x", "steps"));
     assert_eq!(p.lessons.len(), 5, "nothing was added");
+}
+
+/// A user's lesson file: one step on paper-demo (the docs' example shape).
+fn user_lesson(name: &str, text: &str, steps: usize) -> String {
+    let step = format!(
+        r#"{{"title": "Weak grid", "state": "preset=paper-demo&modes=GFL", "point": "pole-map", "text": "{text}", "claim": {{"kind": "stable", "mode": "GFL"}}}}"#
+    );
+    let steps = vec![step; steps].join(",");
+    format!(r#"{{"name": "{name}", "title": "My lesson", "audience": "a class", "steps": [{steps}]}}"#)
+}
+
+#[test]
+fn a_lesson_links_step_is_its_own_key_and_old_step_links_still_open() {
+    let p = open("lesson=reading-a-pole-map&step=2");
+    let q = p.link().to_query();
+    assert!(q.contains("lesson-step=2") && !q.contains("&step="), "{q}");
+    assert_eq!(open(&q).step, 1);
+    // The network view's time-domain step is not the lesson's: no error, step 1.
+    let link = LessonLink::from_query("lesson=reading-a-pole-map&step=trip:L1").unwrap().unwrap();
+    assert_eq!(link.step, 1);
+    let link = LessonLink::from_query("lesson=reading-a-pole-map&step=to:0.5&lesson-step=3").unwrap().unwrap();
+    assert_eq!(link.step, 3);
+    let bad = LessonLink::from_query("lesson=reading-a-pole-map&lesson-step=0").unwrap().unwrap_err();
+    assert!(bad.contains("lesson-step"), "{bad}");
+}
+
+#[test]
+fn an_imported_lesson_travels_in_its_link_and_opens_at_the_same_step() {
+    let mut p = open("lesson=reading-a-pole-map");
+    assert!(p.link().file.is_none(), "a built-in lesson's link names it only");
+    p.import("mine.json", &user_lesson("my-weak-grid", "GFL on a weak grid.", 3)).unwrap();
+    assert!(p.go(Move::Next));
+    let q = p.share_query().expect("a short lesson fits a link");
+    assert!(q.contains("lesson-file="), "{q}");
+    // Another copy of the page, with only the built-in lessons, opens it.
+    let again = open(&q);
+    assert_eq!((again.current().name.as_str(), again.step), ("my-weak-grid", 1));
+    assert_eq!(again.current(), p.current());
+    // A damaged link is a sentence, not a panic.
+    let broken = q.replace("lesson-file=", "lesson-file=%%");
+    assert!(LessonLink::from_query(&broken).unwrap().unwrap_err().contains("lesson-file"));
+}
+
+#[test]
+fn a_lesson_too_long_for_a_link_is_refused_with_a_sentence() {
+    let mut p = open("lesson=reading-a-pole-map");
+    let long = "A long sentence about the weak grid and its poles, written out in full. ".repeat(3);
+    p.import("long.json", &user_lesson("long-one", long.trim(), 40)).unwrap();
+    let why = p.share_query().unwrap_err();
+    assert!(why.contains("characters") && why.contains("share its file"), "{why}");
+}
+
+#[test]
+fn importing_a_bad_lesson_file_names_the_lesson_the_step_and_the_field() {
+    let mut p = open("lesson=reading-a-pole-map");
+    let bad = user_lesson("mine", "Text.", 2).replacen(r#""kind": "stable""#, r#""kind": "stabel""#, 1);
+    let e = p.import("mine.json", &bad).unwrap_err().to_string();
+    assert!(e.contains("lesson \"mine\"") && e.contains("step 1") && e.contains("claim"), "{e}");
+    assert_eq!(p.lessons.len(), builtin().unwrap().len(), "nothing added");
 }

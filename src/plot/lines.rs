@@ -2,6 +2,7 @@
 //! logarithmic. Used for the admittance Bode plots and the time-domain
 //! waveforms; written once against plotters' `DrawingBackend`.
 
+use super::legend::{emptiest_corner, legend_size, Area, Corner};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
@@ -150,8 +151,35 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                 }
             }
             if chart.series.iter().any(|s| !s.label.is_empty()) {
+                // The legend in the corner where it covers the least of the curves.
+                let (xr, yr) = c.plotting_area().get_pixel_range();
+                let area = Area { x0: xr.start as f64, y0: yr.start as f64, x1: xr.end as f64, y1: yr.end as f64 };
+                let drawable = |x: f64, y: f64| {
+                    x.is_finite() && y.is_finite() && (!chart.x_log || x > 0.0) && (!chart.y_log || y > 0.0)
+                };
+                let curves: Vec<Vec<(f64, f64)>> = chart
+                    .series
+                    .iter()
+                    .map(|s| {
+                        s.points
+                            .iter()
+                            .map(|&(x, y)| {
+                                if drawable(x, y) {
+                                    let (px, py) = c.backend_coord(&(x, y));
+                                    (px as f64, py as f64)
+                                } else {
+                                    (f64::NAN, f64::NAN)
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect();
+                let labels: Vec<&str> = chart.series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect();
+                let size = legend_size(&labels, 12.0 * k);
+                let prefer = [Corner::UpperRight, Corner::UpperLeft, Corner::LowerRight, Corner::LowerLeft];
+                let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);
                 c.configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
+                    .position(corner.position())
                     .margin(px(8.0))
                     .label_font(font(12.0).color(&TEXT))
                     .background_style(WHITE.mix(0.9))

@@ -6,6 +6,7 @@
 pub mod bars;
 pub mod bus_admittance;
 pub mod diagram;
+pub mod legend;
 pub mod lines;
 pub mod palette;
 pub mod pole_map;

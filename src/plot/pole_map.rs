@@ -5,6 +5,7 @@
 //! eigenvalues `(re, im)` with `re` in 1/s and `im` in rad/s; the conversion
 //! to Hz happens here, once.
 
+use super::legend::{emptiest_corner, legend_size, Area, Corner};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
@@ -349,7 +350,11 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
     // Background alone: the legend of `series` here (the foreground draws
     // the legend of everything otherwise).
     if !data.series.is_empty() {
-        draw_legend(chart, k)?;
+        let mut marks: Vec<&[(f64, f64)]> = data.series.iter().map(|s| s.points.as_slice()).collect();
+        let loci: Vec<&[(f64, f64)]> = extras.loci.iter().map(|l| l.points.as_slice()).collect();
+        marks.extend(&loci);
+        let labels: Vec<&str> = data.series.iter().map(|s| s.label.as_str()).collect();
+        draw_legend(chart, k, &marks, loci.len(), &labels)?;
     }
     Ok(())
 }
@@ -397,17 +402,56 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
     }
 
     if !data.series.is_empty() || !extras.current.is_empty() {
-        draw_legend(chart, k)?;
+        // What this layer knows of the data: the series, the current poles
+        // and the loci when it draws them (all layers at once).
+        let mut marks: Vec<&[(f64, f64)]> = data.series.iter().map(|s| s.points.as_slice()).collect();
+        marks.extend(extras.current.iter().map(|s| s.points.as_slice()));
+        let loci: Vec<&[(f64, f64)]> = extras.loci.iter().map(|l| l.points.as_slice()).collect();
+        let n_loci = loci.len();
+        marks.extend(loci);
+        let mut labels: Vec<&str> = data.series.iter().map(|s| s.label.as_str()).collect();
+        labels.extend(extras.current.iter().map(|s| s.label.as_str()));
+        draw_legend(chart, k, &marks, n_loci, &labels)?;
     }
     Ok(())
 }
 
-/// The legend, lower left, in the map's style.
-fn draw_legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, k: f64) -> Result<(), PlotError> {
+/// The legend in the map's style, in the corner where it covers the least
+/// of `marks` (eigenvalues `(re, im)` in 1/s and rad/s; the last `n_lines`
+/// of them are loci, drawn as lines, the others markers), lower left when
+/// that is as empty as any.
+fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    k: f64,
+    marks: &[&[(f64, f64)]],
+    n_lines: usize,
+    labels: &[&str],
+) -> Result<(), PlotError> {
     let px = |v: f64| (v * k).round().max(1.0) as u32;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let area = Area { x0: xr.start as f64, y0: yr.start as f64, x1: xr.end as f64, y1: yr.end as f64 };
+    let to_px = |&(re, im): &(f64, f64)| {
+        if re.is_finite() && im.is_finite() {
+            let (x, y) = chart.backend_coord(&(re, im / TAU));
+            (x as f64, y as f64)
+        } else {
+            (f64::NAN, f64::NAN)
+        }
+    };
+    let split = marks.len().saturating_sub(n_lines);
+    let mut curves: Vec<Vec<(f64, f64)>> = Vec::new();
+    for m in &marks[..split] {
+        // A pole under the legend hides more than a stretch of locus does:
+        // a marker counts as ten points of a line.
+        curves.extend(m.iter().map(|p| vec![to_px(p); 10]));
+    }
+    curves.extend(marks[split..].iter().map(|m| m.iter().map(to_px).collect()));
+    let size = legend_size(labels, 13.0 * k);
+    let prefer = [Corner::LowerLeft, Corner::UpperLeft, Corner::LowerRight, Corner::UpperRight];
+    let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
+        .position(corner.position())
         .margin(px(8.0))
         .label_font(("sans-serif", 13.0 * k).into_font().color(&TEXT))
         .background_style(WHITE.mix(0.92))

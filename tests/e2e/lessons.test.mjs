@@ -1,27 +1,37 @@
-// End-to-end test of the lesson player (issue 22) of the built site (dist/)
-// in headless Chromium:
+// End-to-end test of the lesson player (issue 22) of the single file
+// site/hvc-explorer.html, opened from file:// as a teacher opens it, in
+// headless Chromium:
 //
-//   node tests/e2e/lessons.test.mjs      (after `trunk build --release`)
+//   node tests/e2e/lessons.test.mjs      (after ./scripts/build-site.sh)
 //
 // Checks: every step of every built-in lesson (lessons/*.json), walked with
 // #lesson-next from ?lesson=NAME, shows its step number, the element it
 // points at outlined, and its claim checked by the page's core as `holds`;
-// the pole map changes as a lesson moves; the URL keeps the step and a URL
-// with &step=3 opens step 3; ArrowRight and PageUp move the lesson, an
+// the pole map changes as a lesson moves; the URL keeps the step
+// (lesson-step=K) and a URL with &lesson-step=3 (or an old link's &step=3)
+// opens step 3; ArrowRight and PageUp move the lesson, an
 // arrow key in a slider does not; the menu opens another lesson; moving a
 // slider leaves the lesson's state and "Back to the lesson" restores it;
 // a lesson that does not exist is a sentence, not a crash; presenter mode
-// (&present=1) has lesson text of 20 px or more. No console error, no
-// request leaving the site. With UPDATE_SCREENSHOTS=1 the presenter view
-// (1024x768) and the phone bottom sheet go to docs/screenshots/.
+// (&present=1) has lesson text of 20 px or more; a lesson file imports
+// (a bad one is a sentence naming its step and field) and is shared as a
+// link that opens it at its step. No console error, no request leaving the
+// file. With UPDATE_SCREENSHOTS=1 the presenter view (1024x768) and the
+// phone bottom sheet go to docs/screenshots/lesson-present.png and
+// lesson-phone.png.
 
 import fs from 'node:fs';
 import path from 'node:path';
+import { pathToFileURL } from 'node:url';
 import assert from 'node:assert/strict';
-import { serve, launch, ROOT, DIST, checklist } from './lib.mjs';
+import { launch, ROOT, checklist } from './lib.mjs';
 
 const OUT = path.join(ROOT, 'target', 'e2e');
 const SHOTS = path.join(ROOT, 'docs', 'screenshots');
+const SITE = path.join(ROOT, 'site', 'hvc-explorer.html');
+const SITE_URL = pathToFileURL(SITE).href;
+const fromFile = (u) => u === SITE_URL || u.startsWith(SITE_URL + '?') || u.startsWith(SITE_URL + '#')
+  || u.startsWith('blob:') || u.startsWith('data:');
 const { check, finish } = checklist();
 
 const LESSONS = fs.readdirSync(path.join(ROOT, 'lessons')).filter((f) => f.endsWith('.json')).sort()
@@ -48,16 +58,15 @@ const polesShown = (page) => page.evaluate(() => {
 });
 
 async function main() {
-  assert.ok(fs.existsSync(path.join(DIST, 'index.html')), 'dist/index.html missing: run `trunk build --release` first');
+  assert.ok(fs.existsSync(SITE), 'site/hvc-explorer.html missing: run ./scripts/build-site.sh first');
   fs.mkdirSync(OUT, { recursive: true });
   assert.ok(LESSONS.length >= 3, `${LESSONS.length} lessons`);
-  const server = await serve();
-  const origin = `http://127.0.0.1:${server.address().port}`;
-  const { page, problems, close } = await launch(origin, { width: 1280, height: 800 });
+  const origin = SITE_URL;
+  const { page, problems, close } = await launch('file://', { width: 1280, height: 800, allow: fromFile });
   try {
     for (const lesson of LESSONS) {
       await check(`${lesson.name}: every step walked with #lesson-next, every claim holds`, async () => {
-        await page.goto(`${origin}/?lesson=${lesson.name}`);
+        await page.goto(`${origin}?lesson=${lesson.name}`);
         const seen = new Set();
         for (let k = 1; k <= lesson.steps.length; k++) {
           if (k > 1) await page.click('#lesson-next');
@@ -73,7 +82,7 @@ async function main() {
             assert.ok(outlined, `step ${k} points at #${step.point}`);
             assert.equal(await page.locator('.lesson-point').count(), 1, 'one element outlined');
           }
-          assert.equal(new URL(page.url()).searchParams.get('step'), String(k), `the URL keeps step ${k}: ${page.url()}`);
+          assert.equal(new URL(page.url()).searchParams.get('lesson-step'), String(k), `the URL keeps step ${k}: ${page.url()}`);
           assert.equal(await page.locator('#lesson-back').count(), 0, 'the view shows the step\'s state');
           await page.waitForTimeout(50);
           seen.add(await polesShown(page));
@@ -86,9 +95,11 @@ async function main() {
       });
     }
 
-    await check('a URL with &step=3 opens step 3; ArrowRight and PageUp move; an arrow in a slider does not', async () => {
+    await check('a URL with &lesson-step=3 (or an old &step=3) opens step 3; ArrowRight and PageUp move; an arrow in a slider or on the pole map does not', async () => {
       const l = LESSONS.find((x) => x.name === 'weak-and-stiff-grids') || LESSONS[0];
-      await page.goto(`${origin}/?lesson=${l.name}&step=3`);
+      await page.goto(`${origin}?lesson=${l.name}&step=3`);
+      assert.equal((await settled(page, 3)).step, '3');
+      await page.goto(`${origin}?lesson=${l.name}&lesson-step=3`);
       assert.equal((await settled(page, 3)).step, '3');
       await page.locator('#lesson-next').focus();
       await page.keyboard.press('ArrowRight');
@@ -100,12 +111,16 @@ async function main() {
         await page.keyboard.press('ArrowRight');
         await page.waitForTimeout(400);
         assert.equal((await panel(page)).step, '3', 'the slider took the arrow');
+        await page.locator('#pole-map').focus();
+        await page.keyboard.press('ArrowRight');
+        await page.waitForTimeout(300);
+        assert.equal((await panel(page)).step, '3', 'the pole map took the arrow');
       }
     });
 
     await check('moving a slider leaves the lesson\'s state, "Back to the lesson" restores it', async () => {
       const l = LESSONS.find((x) => x.name === 'weak-and-stiff-grids') || LESSONS[0];
-      await page.goto(`${origin}/?lesson=${l.name}&step=1`);
+      await page.goto(`${origin}?lesson=${l.name}&step=1`);
       await settled(page, 1);
       const before = await polesShown(page);
       await page.fill('#zg-number', '0.3');
@@ -129,16 +144,58 @@ async function main() {
     });
 
     await check('a lesson that does not exist is a sentence naming the lessons there are', async () => {
-      await page.goto(`${origin}/?lesson=no-such-lesson`);
+      await page.goto(`${origin}?lesson=no-such-lesson`);
       await page.waitForSelector('body[data-ready="true"]');
       const t = await page.textContent('#url-error');
       assert.match(t, /There is no lesson .no-such-lesson.; the page has /);
       assert.ok(await page.locator('#lesson').isHidden());
     });
 
+    await check('a lesson file imports (a bad one names its step and field) and is shared as a link that opens it', async () => {
+      const mine = {
+        name: 'my-weak-grid', title: 'My weak grid', audience: 'a class',
+        steps: [1, 2].map((k) => ({
+          title: `Step ${k}`, state: `preset=paper-demo&modes=GFL&zg=0.${k + 3}`, point: 'pole-map',
+          text: 'GFL on a grid of this strength.', claim: { kind: 'stable', mode: 'GFL' },
+        })),
+      };
+      const load = (json, name) => page.evaluate(([json, name]) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([json], name, { type: 'application/json' }));
+        const input = document.getElementById('lesson-import');
+        input.files = dt.files;
+        input.dispatchEvent(new Event('change', { bubbles: true }));
+        return true;
+      }, [json, name]);
+      await page.goto(`${origin}?lesson=reading-a-pole-map`);
+      await settled(page, 1);
+      const bad = JSON.parse(JSON.stringify(mine));
+      bad.steps[1].claim.kind = 'stabel';
+      await load(JSON.stringify(bad), 'bad.json');
+      await page.waitForFunction(() => document.getElementById('lesson-note').textContent.includes('cannot be used'));
+      const said = await page.textContent('#lesson-note');
+      assert.match(said, /bad\.json .*lesson "my-weak-grid", step 2, field "claim/, said);
+      assert.equal((await panel(page)).lesson, 'reading-a-pole-map', 'a bad file changes nothing');
+      await load(JSON.stringify(mine), 'mine.json');
+      let d = await settled(page, 1);
+      assert.equal(d.lesson, 'my-weak-grid');
+      assert.equal(d.claim, 'holds');
+      assert.ok(await page.evaluate(() => [...document.getElementById('lesson-menu').options].some((o) => o.value === 'my-weak-grid')), 'the menu lists it');
+      await page.click('#lesson-next');
+      await settled(page, 2);
+      await page.click('#lesson-share');
+      const href = await page.getAttribute('#lesson-link', 'href');
+      assert.match(href, /lesson-file=/, href);
+      // Another tab with only the file: the link carries the lesson.
+      await page.goto(href);
+      d = await settled(page, 2);
+      assert.equal(d.lesson, 'my-weak-grid');
+      assert.equal(d.claim, 'holds');
+    });
+
     await check('presenter mode: lesson text of 20 px or more, secondary cards hidden', async () => {
       await page.setViewportSize({ width: 1024, height: 768 });
-      await page.goto(`${origin}/?lesson=weak-and-stiff-grids&step=2&present=1`);
+      await page.goto(`${origin}?lesson=weak-and-stiff-grids&step=2&present=1`);
       const d = await settled(page, 2);
       assert.equal(d.present, '1');
       const px = await page.evaluate(() => parseFloat(getComputedStyle(document.getElementById('lesson-text')).fontSize));
@@ -153,18 +210,18 @@ async function main() {
       assert.ok(await page.locator('#bode').isVisible(), 'the Bode card is back');
       assert.ok(parseFloat(await page.evaluate(() => getComputedStyle(document.getElementById('lesson-text')).fontSize)) < 20);
       if (process.env.UPDATE_SCREENSHOTS) {
-        fs.copyFileSync(path.join(OUT, 'lesson-present-1024x768.png'), path.join(SHOTS, 'lesson-present-1024x768.png'));
+        fs.copyFileSync(path.join(OUT, 'lesson-present-1024x768.png'), path.join(SHOTS, 'lesson-present.png'));
       }
     });
   } finally {
     await close();
   }
   // The phone: the panel is a bottom sheet, the pole map in sight above it.
-  const phone = await launch(origin, { width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const phone = await launch('file://', { width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true, allow: fromFile });
   try {
     await check('on a phone the lesson is a bottom sheet that leaves the pole map in sight', async () => {
       const p = phone.page;
-      await p.goto(`${origin}/?lesson=weak-and-stiff-grids&step=2`);
+      await p.goto(`${origin}?lesson=weak-and-stiff-grids&step=2`);
       await settled(p, 2);
       const r = await p.evaluate(() => {
         const b = document.getElementById('lesson').getBoundingClientRect();
@@ -175,15 +232,14 @@ async function main() {
       assert.ok(r.mapTop < r.top, 'the pole map starts above the sheet');
       await p.screenshot({ path: path.join(OUT, 'lesson-phone-390x844.png') });
       if (process.env.UPDATE_SCREENSHOTS) {
-        fs.copyFileSync(path.join(OUT, 'lesson-phone-390x844.png'), path.join(SHOTS, 'lesson-phone-390x844.png'));
+        fs.copyFileSync(path.join(OUT, 'lesson-phone-390x844.png'), path.join(SHOTS, 'lesson-phone.png'));
       }
     });
   } finally {
     await phone.close();
-    server.close();
   }
   const all = [...problems, ...phone.problems];
-  await check('no console error, no request leaving the site', async () => {
+  await check('no console error, no request leaving the file', async () => {
     assert.deepEqual(all, []);
   });
   finish("lessons e2e");

@@ -8,6 +8,7 @@
 
 use super::App;
 use crate::page::catalogue::Affects;
+use crate::page::lesson::player::IMPORT_OPTION;
 use crate::page::lesson::{self, check_step, ClaimCheck, LessonLink, Move, Player};
 use crate::web::dom::{el, on, on_event, set_timeout};
 use std::rc::Rc;
@@ -52,11 +53,8 @@ impl App {
     /// step's state is already the page's.
     pub(super) fn lesson_wire(app: &Rc<App>, doc: &Document, player: Option<Player>) -> Result<(), JsValue> {
         let menu: HtmlSelectElement = crate::web::dom::by_id(doc, "lesson-menu")?;
-        let mut options = String::from("<option value=\"\">a lesson\u{2026}</option>");
-        for l in lesson::builtin().unwrap_or_default() {
-            options.push_str(&format!("<option value=\"{}\">{}</option>", super::esc(&l.name), super::esc(&l.title)));
-        }
-        menu.set_inner_html(&options);
+        let lessons = player.as_ref().map(|p| p.lessons.clone()).unwrap_or_else(|| lesson::builtin().unwrap_or_default());
+        menu.set_inner_html(&Player::menu_html(&lessons));
         let a = app.clone();
         on(menu.as_ref(), "change", move || a.on_lesson_menu())?;
         for (id, m) in [("lesson-prev", Move::Prev), ("lesson-next", Move::Next)] {
@@ -65,6 +63,10 @@ impl App {
         }
         let a = app.clone();
         on(el(doc, "lesson-close")?.as_ref(), "click", move || a.lesson_close())?;
+        let a = app.clone();
+        on(el(doc, "lesson-import")?.as_ref(), "change", move || a.on_lesson_import())?;
+        let a = app.clone();
+        on(el(doc, "lesson-share")?.as_ref(), "click", move || a.lesson_share())?;
         let a = app.clone();
         on(el(doc, "lesson-present")?.as_ref(), "click", move || a.lesson_toggle_present())?;
         // "Back to the lesson" is part of the panel's HTML: one handler on the panel.
@@ -122,11 +124,11 @@ impl App {
         if self.inner.borrow().lesson.is_none() {
             return;
         }
-        // Arrow keys in a slider, a field or a menu are theirs.
+        // Arrow keys in a slider, a field, a menu or a focused pole map are theirs.
         let in_control = e
             .target()
             .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-            .is_some_and(|t| matches!(t.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
+            .is_some_and(|t| matches!(t.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA" | "CANVAS"));
         if in_control {
             return;
         }
@@ -140,6 +142,15 @@ impl App {
     fn on_lesson_menu(&self) {
         let Some(sel) = self.select("lesson-menu") else { return };
         let name = sel.value();
+        if name == IMPORT_OPTION {
+            // The menu's last entry opens the file chooser; the menu shows the lesson again.
+            let current = self.inner.borrow().lesson.as_ref().map(|lp| lp.player.current().name.clone());
+            sel.set_value(current.as_deref().unwrap_or(""));
+            if let Some(i) = self.input("lesson-import") {
+                i.click();
+            }
+            return;
+        }
         if name.is_empty() {
             return;
         }
@@ -148,7 +159,7 @@ impl App {
             match inner.lesson.as_mut() {
                 Some(lp) => lp.player.choose(&name),
                 None => {
-                    let link = LessonLink { name: name.clone(), step: 1, present: false };
+                    let link = LessonLink { name: name.clone(), step: 1, present: false, file: None };
                     match Player::open(lesson::builtin().unwrap_or_default(), &link) {
                         Ok(player) => {
                             inner.lesson =
@@ -169,6 +180,7 @@ impl App {
     fn lesson_go(&self, m: Move) {
         let moved = self.inner.borrow_mut().lesson.as_mut().is_some_and(|lp| lp.player.go(m));
         if moved {
+            self.set_text("lesson-note", "");
             self.lesson_apply();
         }
     }
@@ -306,6 +318,112 @@ impl App {
     fn unpoint(&self, id: Option<&str>) {
         if let Some(e) = id.and_then(|id| self.doc.get_element_by_id(id)) {
             let _ = e.class_list().remove_1(POINT_CLASS);
+        }
+    }
+
+    fn on_lesson_import(&self) {
+        let Some(input) = self.input("lesson-import") else { return };
+        let read = crate::web::dom::read_chosen_file(&input, |name, text| {
+            if let Some(app) = App::global() {
+                app.lesson_import(&name, &text);
+            }
+        });
+        if let Err(msg) = read {
+            self.lesson_note(&msg);
+        }
+        input.set_value("");
+    }
+
+    /// Adds a lesson file the user chose, checked as `hvc lessons FILE`
+    /// checks it, and opens it at its first step; or says what is wrong
+    /// (the lesson, the step and the field, in words).
+    pub fn lesson_import(&self, file: &str, text: &str) {
+        let res = {
+            let mut inner = self.inner.borrow_mut();
+            match inner.lesson.as_mut() {
+                Some(lp) => lp.player.import(file, text).map(|_| None),
+                None => {
+                    let builtin = lesson::builtin().unwrap_or_default();
+                    let first = builtin.first().map(|l| l.name.clone()).unwrap_or_default();
+                    let link = LessonLink { name: first, step: 1, present: false, file: None };
+                    match Player::open(builtin, &link) {
+                        Ok(mut p) => p.import(file, text).map(|_| Some(p)),
+                        Err(e) => return self.lesson_note(&e),
+                    }
+                }
+            }
+        };
+        match res {
+            Ok(opened) => {
+                if let Some(player) = opened {
+                    self.inner.borrow_mut().lesson =
+                        Some(LessonPage { player, applied: String::new(), check: None, gen: 0, pointed: None });
+                }
+                let lessons = self.inner.borrow().lesson.as_ref().map(|lp| lp.player.lessons.clone()).unwrap_or_default();
+                if let Some(sel) = self.select("lesson-menu") {
+                    sel.set_inner_html(&Player::menu_html(&lessons));
+                }
+                self.lesson_apply();
+                self.lesson_note(&format!("Imported {file}: every step checked as hvc lessons --check does."));
+            }
+            Err(e) => self.lesson_note(&format!("The lesson file {file} cannot be used: {e}.")),
+        }
+    }
+
+    /// A sentence under the lesson's buttons, or in the page's banner when
+    /// no lesson is open.
+    fn lesson_note(&self, msg: &str) {
+        if self.inner.borrow().lesson.is_some() {
+            self.set_text("lesson-note", msg);
+        } else {
+            self.set_text("url-error", msg);
+            if let Some(e) = self.doc.get_element_by_id("url-error") {
+                let _ = e.toggle_attribute_with_force("hidden", msg.is_empty());
+            }
+        }
+    }
+
+    /// "Share as a link": a link that opens this lesson at this step on
+    /// any copy of the page (an imported lesson travels in it), shown and
+    /// copied; a lesson too long for a link says so.
+    fn lesson_share(&self) {
+        let Some(res) = self.inner.borrow().lesson.as_ref().map(|lp| lp.player.share_query()) else { return };
+        let q = match res {
+            Ok(q) => q,
+            Err(msg) => return self.lesson_note(&msg),
+        };
+        let Some(w) = web_sys::window() else { return };
+        let loc = w.location();
+        let base = format!("{}{}", loc.origin().unwrap_or_default(), loc.pathname().unwrap_or_default());
+        // file:// has the origin "null": the link is the file's path then.
+        let base = if base.starts_with("null") { loc.href().unwrap_or_default().split(['?', '#']).next().unwrap_or_default().to_string() } else { base };
+        let href = format!("{base}?{q}");
+        self.set_html(
+            "lesson-note",
+            &format!(
+                "<a id=\"lesson-link\" href=\"{}\">Link to this step</a> ({} characters).",
+                super::esc(&href),
+                href.len()
+            ),
+        );
+        let clip = js_sys::Reflect::get(&w, &JsValue::from_str("navigator"))
+            .and_then(|n| js_sys::Reflect::get(&n, &JsValue::from_str("clipboard")))
+            .ok()
+            .filter(|c| c.is_object());
+        let write = clip.as_ref().and_then(|c| js_sys::Reflect::get(c, &JsValue::from_str("writeText")).ok());
+        if let (Some(c), Some(f)) = (clip, write.and_then(|f| f.dyn_into::<js_sys::Function>().ok())) {
+            if let Some(p) = f.call1(&c, &JsValue::from_str(&href)).ok().and_then(|p| p.dyn_into::<js_sys::Promise>().ok()) {
+                let on_ok: Closure<dyn FnMut(JsValue)> = Closure::once(move |_: JsValue| {
+                    if let Some(app) = App::global() {
+                        if let Some(n) = app.doc.get_element_by_id("lesson-note") {
+                            let _ = n.insert_adjacent_text("beforeend", " Copied.");
+                        }
+                    }
+                });
+                let _ = p.then(&on_ok);
+                // Runs at most once; the page lives as long as it may.
+                on_ok.forget();
+            }
         }
     }
 }

@@ -12,7 +12,9 @@
 //   an error every mode shares is said once; the stability map and the
 //   ranked parameters of a clicked pole (design aids);
 // - network view: every preset draws every plot, the value slider moves the
-//   poles, the run completes, the loci come from the worker;
+//   poles, the run completes, the loci come from the worker; arrow keys move
+//   the selected pole, Tab reaches the diagram's elements and Enter opens
+//   the element's editor;
 // - phone (390x844) and desktop sizes: nothing wider than the screen in
 //   either view;
 // - no console error and no uncaught page error, in any engine.
@@ -138,6 +140,25 @@ const CAPTURE_DOWNLOADS = () => {
   };
   return true;
 };
+
+/** Focuses what comes just before the first element matching `css` in the
+ *  page's Tab order (tabindex >= 0, not hidden), so one real Tab press
+ *  must land on it. */
+const focusBefore = (s, css) => s.eval((css) => {
+  const all = [...document.querySelectorAll('a[href], button, input, select, textarea, summary, [tabindex]')]
+    .filter((e) => e.tabIndex >= 0 && !e.disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden');
+  const k = all.findIndex((e) => e.matches(css));
+  if (k < 1) return `no element before ${css} (${k})`;
+  all[k - 1].focus();
+  return all[k - 1].id || all[k - 1].tagName;
+}, css);
+
+/** The focused element: its id, class, aria-label and outline as drawn. */
+const focused = (s) => s.eval(() => {
+  const e = document.activeElement;
+  const cs = getComputedStyle(e);
+  return { id: e.id, cls: e.className, label: e.getAttribute('aria-label') || '', outline: `${cs.outlineStyle} ${parseFloat(cs.outlineWidth)}` };
+});
 
 /** Runs the checklist on an open session `s` of `site` (a file:// URL). */
 export async function siteChecklist(s, site, check) {
@@ -268,6 +289,27 @@ export async function siteChecklist(s, site, check) {
     assert.ok(n >= 3, `${n} ranked parameters`);
   });
 
+
+  await check(`${E}: keyboard: Tab reaches the pole map with a visible focus; arrow keys move the selected pole`, async () => {
+    await s.goto(site + '?preset=paper-demo');
+    await modesReady(s);
+    const from = await focusBefore(s, '#pole-map');
+    await s.press('Tab');
+    const f = await focused(s);
+    assert.equal(f.id, 'pole-map', `Tab from #${from} lands on ${JSON.stringify(f)}`);
+    assert.match(f.outline, /^solid [2-9]/, `a visible focus ring: ${f.outline}`);
+    assert.match(f.label, /^Pole map, selected (GFM|GFL|HYB_DROOP|HYB_PLL) pole -?\d+\.\d 1\/s/, f.label);
+    const seen = new Set([f.label]);
+    for (const key of ['ArrowUp', 'ArrowLeft', 'ArrowDown', 'ArrowRight']) {
+      await s.press(key);
+      seen.add(await attr(s, 'pole-map', 'aria-label'));
+    }
+    assert.ok(seen.size >= 3, `the arrows moved the selection: ${[...seen].join(' | ')}`);
+    const url = await s.eval(() => location.href);
+    assert.match(url, /[?&]pole=\d:/, `a key pins the pole as a click does: ${url}`);
+    assert.equal(await s.eval(() => document.activeElement.id), 'pole-map', 'the focus stays on the map');
+  });
+
   await check(`${E}: network view: every preset draws every plot from the worker`, async () => {
     await s.goto(site + '?view=network');
     await networkReady(s);
@@ -302,6 +344,35 @@ export async function siteChecklist(s, site, check) {
     await s.waitFor((g) => document.getElementById('net-pole-map').dataset.poles !== g, good, 10000, 'the poles to move');
     await networkReady(s);
     await allDrawn(s, ['net-pole-map', 'net-waveforms']);
+  });
+
+
+  await check(`${E}: network view keyboard: arrows move the selected pole; Tab reaches the diagram's elements and Enter opens the editor`, async () => {
+    await setValue(s, 'net-preset', 'net-feeder', 'change');
+    await networkReady(s);
+    await s.eval(() => { document.getElementById('net-pole-map').focus(); return true; });
+    const before = await attr(s, 'net-pole-map', 'aria-label');
+    assert.match(before, /^Pole map, selected \S+ pole/, before);
+    await s.press('ArrowUp');
+    await s.press('ArrowLeft');
+    const after = await attr(s, 'net-pole-map', 'aria-label');
+    assert.notEqual(after, before, 'the arrows moved the selection');
+    const vt = await s.eval(() => [document.getElementById('net-value').getAttribute('aria-valuetext') || '', document.getElementById('net-value-number').value]);
+    assert.ok(vt[0].startsWith(vt[1]), `the value slider reads its value: ${vt}`);
+    const keys = await s.eval(() => document.querySelectorAll('#diagram-keys .diagram-key').length);
+    const devices = Number(await attr(s, 'diagram', 'data-devices'));
+    assert.ok(keys >= devices + 1, `${keys} keyboard targets for ${devices} devices and the lines and buses`);
+    const from = await focusBefore(s, '.diagram-key');
+    await s.press('Tab');
+    const f = await focused(s);
+    assert.match(f.cls, /diagram-key/, `Tab from #${from} lands on ${JSON.stringify(f)}`);
+    assert.match(f.label, /^(Device|Line|Bus) .*open its editor$/, f.label);
+    assert.match(f.outline, /^solid [2-9]/, `a visible focus ring: ${f.outline}`);
+    await s.press('Enter');
+    await s.waitFor(() => document.getElementById('net-editor').dataset.form === 'edit', null, 5000, 'the editor');
+    const name = f.label.match(/^(?:Device|Line|Bus) ([^ ,(:]+)/)[1];
+    assert.ok((await text(s, 'net-editor')).includes(name), `the editor of ${name}`);
+    assert.match(await s.eval(() => document.activeElement.closest('#net-editor') ? 'in' : document.activeElement.id), /^in$/, 'the focus moves into the editor');
   });
 
   await check(`${E}: no console error, no uncaught page error`, async () => {
