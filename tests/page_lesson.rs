@@ -22,7 +22,8 @@ fn a_link_opens_the_lesson_at_its_step_and_the_step_survives_the_round_trip() {
     let last = open("lesson=sg-led-grid&step=99");
     assert_eq!(last.step + 1, last.current().steps.len());
     assert!(LessonLink::from_query("lesson=sg-led-grid&step=zero").unwrap().unwrap_err().contains("step"));
-    let none = Player::open(builtin().unwrap(), &LessonLink { name: "nope".into(), step: 1, present: false, file: None });
+    let none =
+        Player::open(builtin().unwrap(), &LessonLink { name: "nope".into(), step: 1, present: false, file: None });
     assert!(none.unwrap_err().contains("reading-a-pole-map"));
 }
 

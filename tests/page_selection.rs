@@ -9,9 +9,9 @@ use hvc::page::compute::{now, Now};
 use hvc::page::selection::{
     deciding_pole, follow, next_in_direction, other_pole_note, pole_map_label, Direction, Selection,
 };
+use hvc::page::state::PageState;
 use hvc::plot::pole_map::{ranges_for, PlotFrame};
 use num_complex::Complex64;
-use hvc::page::state::PageState;
 
 /// Every paper mode's reading of the default page at grid reactance `zg` (pu).
 fn readings(zg: f64) -> Vec<Now> {
@@ -63,7 +63,8 @@ fn a_picked_stable_pole_stays_on_its_mode_and_says_another_is_unstable() {
 
 /// Screen points (y down) for the arrow-key tests: a centre and one pole
 /// in each direction, plus a far pole off to the lower right.
-const CROSS: [(f64, f64); 6] = [(100.0, 100.0), (60.0, 100.0), (150.0, 95.0), (100.0, 40.0), (104.0, 160.0), (300.0, 300.0)];
+const CROSS: [(f64, f64); 6] =
+    [(100.0, 100.0), (60.0, 100.0), (150.0, 95.0), (100.0, 40.0), (104.0, 160.0), (300.0, 300.0)];
 
 #[test]
 fn an_arrow_key_moves_to_the_nearest_pole_that_way() {
@@ -99,7 +100,8 @@ fn an_arrow_key_skips_a_pole_drawn_on_the_same_pixel_and_bad_points() {
 #[test]
 fn up_from_a_pole_on_the_map_reaches_its_conjugate_and_left_a_faster_pole() {
     let gfl = &readings(0.7)[GFL];
-    let frame = PlotFrame { x_px: (50, 650), y_px: (20, 420), ranges: ranges_for(gfl.eigs.iter().map(|z| (z.re, z.im))) };
+    let frame =
+        PlotFrame { x_px: (50, 650), y_px: (20, 420), ranges: ranges_for(gfl.eigs.iter().map(|z| (z.re, z.im))) };
     let px: Vec<(f64, f64)> = gfl.eigs.iter().map(|z| frame.to_px(z.re, z.im)).collect();
     let below = gfl.eigs.iter().position(|z| z.im < -1.0).expect("the GFL mode has an oscillatory pole");
     let up = next_in_direction(&px, below, Direction::Up).expect("a pole above");

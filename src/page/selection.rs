@@ -111,16 +111,18 @@ impl Direction {
 pub fn next_in_direction(points: &[(f64, f64)], from: usize, dir: Direction) -> Option<usize> {
     let &(x0, y0) = points.get(from)?;
     let (ux, uy) = dir.unit();
-    let ranked = points.iter().enumerate().filter(|&(i, p)| i != from && p.0.is_finite() && p.1.is_finite()).filter_map(
-        |(i, &(x, y))| {
-            let (dx, dy) = (x - x0, y - y0);
-            let along = dx * ux + dy * uy;
-            let across = (dx * uy - dy * ux).abs();
-            (along > 0.5).then_some((i, along, across))
-        },
-    );
+    let ranked =
+        points.iter().enumerate().filter(|&(i, p)| i != from && p.0.is_finite() && p.1.is_finite()).filter_map(
+            |(i, &(x, y))| {
+                let (dx, dy) = (x - x0, y - y0);
+                let along = dx * ux + dy * uy;
+                let across = (dx * uy - dy * ux).abs();
+                (along > 0.5).then_some((i, along, across))
+            },
+        );
     let cost = |&(_, along, across): &(usize, f64, f64)| along + 2.0 * across;
-    let best = |cands: Vec<(usize, f64, f64)>| cands.into_iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).map(|c| c.0);
+    let best =
+        |cands: Vec<(usize, f64, f64)>| cands.into_iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).map(|c| c.0);
     let all: Vec<(usize, f64, f64)> = ranked.collect();
     let cone: Vec<(usize, f64, f64)> = all.iter().copied().filter(|c| c.2 <= c.1).collect();
     if cone.is_empty() {
@@ -141,10 +143,7 @@ pub fn pole_map_label(who: &str, pole: Option<Complex64>) -> String {
             let f = z.im.abs() / std::f64::consts::TAU;
             let at = if z.im == 0.0 { "(real)".to_string() } else { format!("\u{b1} {f:.1} Hz") };
             let verdict = if z.re < 0.0 { "stable" } else { "unstable" };
-            format!(
-                "Pole map, selected {who} pole {:.1} 1/s {at} ({verdict}); arrow keys move the selection",
-                z.re
-            )
+            format!("Pole map, selected {who} pole {:.1} 1/s {at} ({verdict}); arrow keys move the selection", z.re)
         }
         None => "Pole map, no pole selected; arrow keys select one".to_string(),
     }

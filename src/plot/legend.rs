@@ -62,7 +62,13 @@ fn legend_box(area: Area, size: (f64, f64), margin: f64, corner: Corner) -> Area
 /// backend pixels; NaN points break a line). Coverage counts points along
 /// each segment, at most every two pixels, so a long straight stretch
 /// weighs as its length. Ties go to the earlier corner of `prefer`.
-pub fn emptiest_corner(curves: &[Vec<(f64, f64)>], area: Area, size: (f64, f64), margin: f64, prefer: [Corner; 4]) -> Corner {
+pub fn emptiest_corner(
+    curves: &[Vec<(f64, f64)>],
+    area: Area,
+    size: (f64, f64),
+    margin: f64,
+    prefer: [Corner; 4],
+) -> Corner {
     let boxes: Vec<Area> = prefer.iter().map(|&c| legend_box(area, size, margin, c)).collect();
     let mut hits = [0usize; 4];
     let mut count = |x: f64, y: f64| {

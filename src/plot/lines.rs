@@ -174,7 +174,8 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                             .collect()
                     })
                     .collect();
-                let labels: Vec<&str> = chart.series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect();
+                let labels: Vec<&str> =
+                    chart.series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect();
                 let size = legend_size(&labels, 12.0 * k);
                 let prefer = [Corner::UpperRight, Corner::UpperLeft, Corner::LowerRight, Corner::LowerLeft];
                 let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);

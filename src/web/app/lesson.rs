@@ -53,7 +53,8 @@ impl App {
     /// step's state is already the page's.
     pub(super) fn lesson_wire(app: &Rc<App>, doc: &Document, player: Option<Player>) -> Result<(), JsValue> {
         let menu: HtmlSelectElement = crate::web::dom::by_id(doc, "lesson-menu")?;
-        let lessons = player.as_ref().map(|p| p.lessons.clone()).unwrap_or_else(|| lesson::builtin().unwrap_or_default());
+        let lessons =
+            player.as_ref().map(|p| p.lessons.clone()).unwrap_or_else(|| lesson::builtin().unwrap_or_default());
         menu.set_inner_html(&Player::menu_html(&lessons));
         let a = app.clone();
         on(menu.as_ref(), "change", move || a.on_lesson_menu())?;
@@ -359,7 +360,8 @@ impl App {
                     self.inner.borrow_mut().lesson =
                         Some(LessonPage { player, applied: String::new(), check: None, gen: 0, pointed: None });
                 }
-                let lessons = self.inner.borrow().lesson.as_ref().map(|lp| lp.player.lessons.clone()).unwrap_or_default();
+                let lessons =
+                    self.inner.borrow().lesson.as_ref().map(|lp| lp.player.lessons.clone()).unwrap_or_default();
                 if let Some(sel) = self.select("lesson-menu") {
                     sel.set_inner_html(&Player::menu_html(&lessons));
                 }
@@ -393,11 +395,9 @@ impl App {
             Err(msg) => return self.lesson_note(&msg),
         };
         let Some(w) = web_sys::window() else { return };
-        let loc = w.location();
-        let base = format!("{}{}", loc.origin().unwrap_or_default(), loc.pathname().unwrap_or_default());
-        // file:// has the origin "null": the link is the file's path then.
-        let base = if base.starts_with("null") { loc.href().unwrap_or_default().split(['?', '#']).next().unwrap_or_default().to_string() } else { base };
-        let href = format!("{base}?{q}");
+        // The page's address without its query: a file:// path or a site's URL alike.
+        let here = w.location().href().unwrap_or_default();
+        let href = format!("{}?{q}", here.split(['?', '#']).next().unwrap_or_default());
         self.set_html(
             "lesson-note",
             &format!(
@@ -412,7 +412,9 @@ impl App {
             .filter(|c| c.is_object());
         let write = clip.as_ref().and_then(|c| js_sys::Reflect::get(c, &JsValue::from_str("writeText")).ok());
         if let (Some(c), Some(f)) = (clip, write.and_then(|f| f.dyn_into::<js_sys::Function>().ok())) {
-            if let Some(p) = f.call1(&c, &JsValue::from_str(&href)).ok().and_then(|p| p.dyn_into::<js_sys::Promise>().ok()) {
+            if let Some(p) =
+                f.call1(&c, &JsValue::from_str(&href)).ok().and_then(|p| p.dyn_into::<js_sys::Promise>().ok())
+            {
                 let on_ok: Closure<dyn FnMut(JsValue)> = Closure::once(move |_: JsValue| {
                     if let Some(app) = App::global() {
                         if let Some(n) = app.doc.get_element_by_id("lesson-note") {

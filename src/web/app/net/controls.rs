@@ -6,9 +6,9 @@
 use super::super::{fmt_num, App};
 use crate::page::network::a11y::locus_value_text;
 use crate::page::network::editor::Edit;
+use crate::page::network::view_controls::{net_controls, parse_value, slider_value, value_slider};
 use crate::page::selection::{next_in_direction, pole_map_label, Direction};
 use crate::plot::diagram::DiagramHit;
-use crate::page::network::view_controls::{net_controls, parse_value, slider_value, value_slider};
 use crate::web::dom::{by_id, download_text, el, on, on_event};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
