@@ -157,8 +157,22 @@ const focusBefore = (s, css) => s.eval((css) => {
 const focused = (s) => s.eval(() => {
   const e = document.activeElement;
   const cs = getComputedStyle(e);
-  return { id: e.id, cls: e.className, label: e.getAttribute('aria-label') || '', outline: `${cs.outlineStyle} ${parseFloat(cs.outlineWidth)}` };
+  return {
+    id: e.id, cls: e.className, label: e.getAttribute('aria-label') || '',
+    outline: `${cs.outlineStyle} ${parseFloat(cs.outlineWidth)}`, windowFocused: document.hasFocus(),
+  };
 });
+
+/** The focus ring of `f` (from `focused`) is drawn. A window without the
+ *  system's focus (drivers.mjs WORKAROUNDS: headless Firefox) matches no
+ *  :focus-visible, so there the ring is not checked, and it says so. */
+function assertRing(s, f) {
+  if (!f.windowFocused && s.caps.unfocusedWindow) {
+    console.log(`# ${s.engine}: the window has no system focus, :focus-visible cannot match: the focus ring is checked in the other engines`);
+    return;
+  }
+  assert.match(f.outline, /^solid [2-9]/, `a visible focus ring: ${f.outline}`);
+}
 
 /** Runs the checklist on an open session `s` of `site` (a file:// URL). */
 export async function siteChecklist(s, site, check) {
@@ -297,7 +311,7 @@ export async function siteChecklist(s, site, check) {
     await s.press('Tab');
     const f = await focused(s);
     assert.equal(f.id, 'pole-map', `Tab from #${from} lands on ${JSON.stringify(f)}`);
-    assert.match(f.outline, /^solid [2-9]/, `a visible focus ring: ${f.outline}`);
+    assertRing(s, f);
     assert.match(f.label, /^Pole map, selected (GFM|GFL|HYB_DROOP|HYB_PLL) pole -?\d+\.\d 1\/s/, f.label);
     const seen = new Set([f.label]);
     for (const key of ['ArrowUp', 'ArrowLeft', 'ArrowDown', 'ArrowRight']) {
@@ -367,7 +381,7 @@ export async function siteChecklist(s, site, check) {
     const f = await focused(s);
     assert.match(f.cls, /diagram-key/, `Tab from #${from} lands on ${JSON.stringify(f)}`);
     assert.match(f.label, /^(Device|Line|Bus) .*open its editor$/, f.label);
-    assert.match(f.outline, /^solid [2-9]/, `a visible focus ring: ${f.outline}`);
+    assertRing(s, f);
     await s.press('Enter');
     await s.waitFor(() => document.getElementById('net-editor').dataset.form === 'edit', null, 5000, 'the editor');
     const name = f.label.match(/^(?:Device|Line|Bus) ([^ ,(:]+)/)[1];

@@ -38,8 +38,10 @@ export const WORKAROUNDS = {
   firefox: {
     // puppeteer-core's BiDi `setViewport` sets the CSS size and the device
     // pixel ratio; touch emulation (`hasTouch`) is CDP-only, so the phone
-    // size is checked for layout, without touch.
-    caps: { touch: false, errorsAtLoad: true },
+    // size is checked for layout, without touch. Headless Firefox's window
+    // may not hold the system focus (document.hasFocus() false): then no
+    // :focus-visible matches, and the focus ring is checked elsewhere.
+    caps: { touch: false, errorsAtLoad: true, unfocusedWindow: true },
   },
   webkit: {
     // WebKitWebDriver reports no console messages and no page errors: a
