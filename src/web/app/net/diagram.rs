@@ -89,32 +89,15 @@ impl App {
         // Tab reaches each element's button over the diagram; Enter (or a
         // click on it, which a keyboard's Enter is) opens its editor.
         let a = app.clone();
-        on_event(el(doc, "diagram-keys")?.as_ref(), "click", move |e| {
-            let Some(k) = e
-                .target()
-                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-                .and_then(|t| t.get_attribute("data-k"))
-                .and_then(|k| k.parse::<usize>().ok())
-            else {
-                return;
-            };
-            let Some(c) = a.canvas("diagram") else { return };
-            let px_per_css = c.width() as f64 / c.client_width().max(1) as f64;
-            let hit = LAYOUT.with(|l| l.borrow().as_ref().and_then(|l| diagram_targets(l, px_per_css).get(k).cloned()));
-            if let Some(t) = hit {
-                a.inner.borrow_mut().net.editing = Some(t.hit);
-                a.net_show_editor();
-                a.write_url();
-                // The editor's first field takes the focus, so the keyboard edits on.
-                if let Some(f) = a
-                    .doc
-                    .query_selector("#net-editor input, #net-editor select")
-                    .ok()
-                    .flatten()
-                    .and_then(|f| f.dyn_into::<HtmlElement>().ok())
-                {
-                    let _ = f.focus();
-                }
+        on_event(el(doc, "diagram-keys")?.as_ref(), "click", move |e| a.net_on_diagram_key(&e))?;
+        // Enter and Space as well, for engines that do not turn them into a
+        // click on a button the pointer passes through (Firefox).
+        let a = app.clone();
+        on_event(el(doc, "diagram-keys")?.as_ref(), "keydown", move |e| {
+            let key = super::super::events::event_key(&e);
+            if matches!(key.as_deref(), Some("Enter") | Some(" ")) {
+                e.prevent_default();
+                a.net_on_diagram_key(&e);
             }
         })?;
         for (id, what) in [
@@ -138,6 +121,36 @@ impl App {
             }
         })?;
         Ok(())
+    }
+
+    /// A diagram element's keyboard target activated (Enter, Space or a
+    /// click on it): its editor opens as a click on the element opens it,
+    /// and the editor's first field takes the focus.
+    fn net_on_diagram_key(&self, e: &web_sys::Event) {
+        let Some(k) = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            .and_then(|t| t.get_attribute("data-k"))
+            .and_then(|k| k.parse::<usize>().ok())
+        else {
+            return;
+        };
+        let Some(c) = self.canvas("diagram") else { return };
+        let px_per_css = c.width() as f64 / c.client_width().max(1) as f64;
+        let hit = LAYOUT.with(|l| l.borrow().as_ref().and_then(|l| diagram_targets(l, px_per_css).get(k).cloned()));
+        let Some(t) = hit else { return };
+        self.inner.borrow_mut().net.editing = Some(t.hit);
+        self.net_show_editor();
+        self.write_url();
+        if let Some(f) = self
+            .doc
+            .query_selector("#net-editor input, #net-editor select")
+            .ok()
+            .flatten()
+            .and_then(|f| f.dyn_into::<HtmlElement>().ok())
+        {
+            let _ = f.focus();
+        }
     }
 
     /// The editor of the element being edited (or nothing).
