@@ -6,6 +6,7 @@
 //! the field it names.
 
 use super::super::{fmt_num, js_text, App};
+use crate::page::network::a11y::{diagram_keys_html, diagram_targets, value_text};
 use crate::page::network::catalogue::{net_control, row_path};
 use crate::page::network::diagram_data::diagram_data;
 use crate::page::network::editor::{parse_number, Edit, EditError};
@@ -48,7 +49,12 @@ impl App {
             draw_diagram(area, &data)
         });
         match res {
-            Ok(l) => LAYOUT.with(|c| *c.borrow_mut() = Some(l)),
+            Ok(l) => {
+                // The keyboard's targets over the canvas, where the elements landed.
+                let px_per_css = canvas.width() as f64 / canvas.client_width().max(1) as f64;
+                self.set_html("diagram-keys", &diagram_keys_html(&diagram_targets(&l, px_per_css)));
+                LAYOUT.with(|c| *c.borrow_mut() = Some(l))
+            }
             Err(e) => self.set_text("net-edit-error", &format!("The diagram could not be drawn: {}.", js_text(&e))),
         }
         {
@@ -80,6 +86,20 @@ impl App {
                 }
             }
         })?;
+        // Tab reaches each element's button over the diagram; Enter (or a
+        // click on it, which a keyboard's Enter is) opens its editor.
+        let a = app.clone();
+        on_event(el(doc, "diagram-keys")?.as_ref(), "click", move |e| a.net_on_diagram_key(&e))?;
+        // Enter and Space as well, for engines that do not turn them into a
+        // click on a button the pointer passes through (Firefox).
+        let a = app.clone();
+        on_event(el(doc, "diagram-keys")?.as_ref(), "keydown", move |e| {
+            let key = super::super::events::event_key(&e);
+            if matches!(key.as_deref(), Some("Enter") | Some(" ")) {
+                e.prevent_default();
+                a.net_on_diagram_key(&e);
+            }
+        })?;
         for (id, what) in [
             ("net-add-device", NewElement::Device),
             ("net-add-line", NewElement::Line),
@@ -101,6 +121,36 @@ impl App {
             }
         })?;
         Ok(())
+    }
+
+    /// A diagram element's keyboard target activated (Enter, Space or a
+    /// click on it): its editor opens as a click on the element opens it,
+    /// and the editor's first field takes the focus.
+    fn net_on_diagram_key(&self, e: &web_sys::Event) {
+        let Some(k) = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            .and_then(|t| t.get_attribute("data-k"))
+            .and_then(|k| k.parse::<usize>().ok())
+        else {
+            return;
+        };
+        let Some(c) = self.canvas("diagram") else { return };
+        let px_per_css = c.width() as f64 / c.client_width().max(1) as f64;
+        let hit = LAYOUT.with(|l| l.borrow().as_ref().and_then(|l| diagram_targets(l, px_per_css).get(k).cloned()));
+        let Some(t) = hit else { return };
+        self.inner.borrow_mut().net.editing = Some(t.hit);
+        self.net_show_editor();
+        self.write_url();
+        if let Some(f) = self
+            .doc
+            .query_selector("#net-editor input, #net-editor select")
+            .ok()
+            .flatten()
+            .and_then(|f| f.dyn_into::<HtmlElement>().ok())
+        {
+            let _ = f.focus();
+        }
     }
 
     /// The editor of the element being edited (or nothing).
@@ -211,6 +261,7 @@ impl App {
                 let pos: f64 =
                     t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default().parse().unwrap_or(0.0);
                 let v = c.slider.value_at(pos);
+                let _ = t.set_attribute("aria-valuetext", &value_text(v, c.unit_text));
                 if let Some(b) = self
                     .doc
                     .get_element_by_id(&format!("{sid}-number"))
@@ -228,6 +279,7 @@ impl App {
                     (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()))
                 {
                     s.set_value(&c.slider.pos_of(*v).to_string());
+                    let _ = s.set_attribute("aria-valuetext", &value_text(*v, c.unit_text));
                 }
                 r
             };
