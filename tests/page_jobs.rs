@@ -20,6 +20,7 @@ fn job(id: f64, spec: JobSpec, modes: &[&str]) -> Job {
         spec,
         modes: modes.iter().enumerate().map(|(i, m)| (i, m.to_string())).collect(),
         delay_ms: 0.0,
+        share: Default::default(),
         next: 0,
     }
 }

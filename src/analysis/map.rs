@@ -3,10 +3,19 @@
 //! (no operating point, no eigenvalues) marked as such rather than coloured.
 //! Any scenario: a single-device scenario is mapped as its one-device
 //! network, so `Zg` and `ctrl.kpv` are paths like any other.
+//!
+//! A cell needs only the eigenvalues (the bounded Hessenberg QR of
+//! [`super::hqr`], through [`network_eigenvalues`]), never eigenvectors or
+//! participation: [`CellReading`] is read off the spectrum. Each cell also
+//! carries the frequency of the mode that decides it (issue 24 item 16),
+//! and [`stability_map_leading`] adds, at the price of one inverse
+//! iteration per cell, the device and state that lead that mode (the CLI's
+//! `hvc map`).
 
-use super::modal::rightmost;
-use super::network::modal::network_eigenvalues;
+use super::modal::{mode, mode_reading, rightmost, spectrum};
+use super::network::modal::{linearise_network, network_eigenvalues};
 use crate::model::network::NetworkSpec;
+use num_complex::Complex64;
 use serde::Serialize;
 
 /// One axis of a map: a parameter path and its values.
@@ -14,6 +23,48 @@ use serde::Serialize;
 pub struct MapAxis {
     pub path: String,
     pub values: Vec<f64>,
+}
+
+/// What a map cell reads of its spectrum (the counted eigenvalues: all but
+/// a network's reference mode).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CellReading {
+    /// Largest real part, 1/s.
+    pub max_re: f64,
+    /// Damped frequency `|Im| / 2 pi` of that (rightmost) eigenvalue, Hz,
+    /// dq frame: the mode that decides stability.
+    pub max_re_hz: f64,
+    /// Smallest damping ratio `-Re / |lambda|` (1 for lambda = 0).
+    pub min_damping: f64,
+    /// Damped frequency of the least-damped eigenvalue, Hz, dq frame.
+    pub min_damping_hz: f64,
+}
+
+impl CellReading {
+    /// The reading of `eigs`; `None` when there are none. Ties keep the
+    /// first eigenvalue of [`rightmost`]'s order (a pair's `Im >= 0` one).
+    pub fn of(eigs: &[Complex64]) -> Option<CellReading> {
+        let r = rightmost(eigs)?;
+        let mut least = (f64::INFINITY, 0.0);
+        for &l in eigs {
+            let (hz, _, zeta) = mode_reading(l);
+            if zeta < least.0 {
+                least = (zeta, hz);
+            }
+        }
+        Some(CellReading {
+            max_re: r.re,
+            max_re_hz: mode_reading(r).0,
+            min_damping: least.0,
+            min_damping_hz: least.1,
+        })
+    }
+}
+
+/// The cell of `spec`: its reading, or `None` when it has no operating
+/// point or no eigenvalues.
+pub fn cell(spec: &NetworkSpec) -> Option<CellReading> {
+    CellReading::of(&network_eigenvalues(spec).ok()?)
 }
 
 /// The map: `max_re[iy][ix]` at `(x.values[ix], y.values[iy])`.
@@ -25,8 +76,57 @@ pub struct StabilityMap {
     pub max_re: Vec<Vec<Option<f64>>>,
     /// Smallest damping ratio `-Re / |lambda|` over the eigenvalues.
     pub min_damping: Vec<Vec<Option<f64>>>,
+    /// Damped frequency of the rightmost eigenvalue, Hz (dq frame).
+    pub max_re_hz: Vec<Vec<Option<f64>>>,
+    /// Damped frequency of the least-damped eigenvalue, Hz (dq frame).
+    pub min_damping_hz: Vec<Vec<Option<f64>>>,
     /// Whether the cell has an operating point and eigenvalues.
     pub feasible: Vec<Vec<bool>>,
+}
+
+impl StabilityMap {
+    /// Cell `(ix, iy)`'s reading (`None`: infeasible or off the grid).
+    pub fn reading(&self, ix: usize, iy: usize) -> Option<CellReading> {
+        let at = |g: &Vec<Vec<Option<f64>>>| g.get(iy).and_then(|r| r.get(ix)).copied().flatten();
+        Some(CellReading {
+            max_re: at(&self.max_re)?,
+            max_re_hz: at(&self.max_re_hz)?,
+            min_damping: at(&self.min_damping)?,
+            min_damping_hz: at(&self.min_damping_hz)?,
+        })
+    }
+}
+
+/// Evaluates `f` at every cell (rows of `y`, columns of `x`): `None` where
+/// either path does not take its value (out of range, a broken topology).
+fn each_cell<T>(
+    spec: &NetworkSpec,
+    x: &MapAxis,
+    y: &MapAxis,
+    f: impl Fn(&NetworkSpec) -> Option<T>,
+) -> Vec<Vec<Option<T>>> {
+    y.values
+        .iter()
+        .map(|&vy| match spec.with_param(&y.path, vy) {
+            Ok(row_spec) => x.values.iter().map(|&vx| row_spec.with_param(&x.path, vx).ok().and_then(|c| f(&c))).collect(),
+            Err(_) => x.values.iter().map(|_| None).collect(),
+        })
+        .collect()
+}
+
+fn from_readings(x: MapAxis, y: MapAxis, cells: &[Vec<Option<CellReading>>]) -> StabilityMap {
+    let grid = |g: fn(&CellReading) -> f64| -> Vec<Vec<Option<f64>>> {
+        cells.iter().map(|row| row.iter().map(|c| c.as_ref().map(g)).collect()).collect()
+    };
+    StabilityMap {
+        max_re: grid(|c| c.max_re),
+        min_damping: grid(|c| c.min_damping),
+        max_re_hz: grid(|c| c.max_re_hz),
+        min_damping_hz: grid(|c| c.min_damping_hz),
+        feasible: cells.iter().map(|row| row.iter().map(Option::is_some).collect()).collect(),
+        x,
+        y,
+    }
 }
 
 /// Evaluates the map cell by cell (rows of `y`, columns of `x`). Setting
@@ -34,25 +134,47 @@ pub struct StabilityMap {
 /// topology) or a point without an operating point gives an infeasible
 /// cell, never an error.
 pub fn stability_map(spec: &NetworkSpec, x: MapAxis, y: MapAxis) -> StabilityMap {
-    let (nx, ny) = (x.values.len(), y.values.len());
-    let mut max_re = vec![vec![None; nx]; ny];
-    let mut min_damping = vec![vec![None; nx]; ny];
-    let mut feasible = vec![vec![false; nx]; ny];
-    for (iy, &vy) in y.values.iter().enumerate() {
-        let Ok(row_spec) = spec.with_param(&y.path, vy) else { continue };
-        for (ix, &vx) in x.values.iter().enumerate() {
-            let Ok(cell) = row_spec.with_param(&x.path, vx) else { continue };
-            let Ok(e) = network_eigenvalues(&cell) else { continue };
-            let Some(r) = rightmost(&e) else { continue };
-            max_re[iy][ix] = Some(r.re);
-            min_damping[iy][ix] = e
-                .iter()
-                .map(|l| if l.norm() > 0.0 { -l.re / l.norm() } else { 1.0 })
-                .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.min(d))));
-            feasible[iy][ix] = true;
+    let cells = each_cell(spec, &x, &y, cell);
+    from_readings(x, y, &cells)
+}
+
+/// Who leads a cell's deciding (rightmost) mode: the device and the state
+/// with the largest participation factor.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Leading {
+    /// A device's name, or [`super::modal::NETWORK_OWNER`].
+    pub device: String,
+    pub device_share: f64,
+    /// The state's name.
+    pub state: String,
+    pub state_share: f64,
+}
+
+/// The reading of `spec` and who leads its rightmost mode (one right and
+/// one left eigenvector, by inverse iteration on that eigenvalue).
+fn cell_leading(spec: &NetworkSpec) -> Option<(CellReading, Option<Leading>)> {
+    let lin = linearise_network(spec).ok()?;
+    let s = spectrum(&lin).ok()?;
+    let reading = CellReading::of(&s.counted())?;
+    let r = rightmost(&s.counted())?;
+    let m = mode(&lin, r);
+    let leading = match (m.participation_by_device.first(), m.participation.first()) {
+        (Some(d), Some(st)) if d.1.is_finite() && st.1.is_finite() => {
+            Some(Leading { device: d.0.clone(), device_share: d.1, state: st.0.clone(), state_share: st.1 })
         }
-    }
-    StabilityMap { x, y, max_re, min_damping, feasible }
+        _ => None,
+    };
+    Some((reading, leading))
+}
+
+/// [`stability_map`] with, per feasible cell, who leads its rightmost
+/// mode (`None` also where the eigenvectors could not be found).
+pub fn stability_map_leading(spec: &NetworkSpec, x: MapAxis, y: MapAxis) -> (StabilityMap, Vec<Vec<Option<Leading>>>) {
+    let cells = each_cell(spec, &x, &y, cell_leading);
+    let readings: Vec<Vec<Option<CellReading>>> =
+        cells.iter().map(|row| row.iter().map(|c| c.as_ref().map(|c| c.0)).collect()).collect();
+    let leading = cells.into_iter().map(|row| row.into_iter().map(|c| c.and_then(|c| c.1)).collect()).collect();
+    (from_readings(x, y, &readings), leading)
 }
 
 /// Whether the scenario at `p = vp` is stable at every point of the `over`

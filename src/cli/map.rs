@@ -1,11 +1,14 @@
 //! `hvc map`: a stability map over two parameter paths,
 //! `--x PATH:A:B:N --y PATH:A:B:N`, of any scenario (a single-device one is
-//! mapped as its one-device network; `Zg`, `ctrl.kpv` are paths).
+//! mapped as its one-device network; `Zg`, `ctrl.kpv` are paths). Each
+//! cell carries, beside max Re and min damping, the frequency of the mode
+//! that decides it and the device and state that lead the rightmost mode
+//! (the mode at a map's edge need not be the one ranked first elsewhere).
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
 use super::{parse_number, Args, CliError};
-use crate::analysis::map::{stability_map, MapAxis};
+use crate::analysis::map::{stability_map_leading, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
 use crate::model::network::NetworkSpec;
@@ -55,7 +58,7 @@ fn scenario_and_axes(
 pub const HELP: CommandHelp = CommandHelp {
     name: "map",
     synopsis: "[FILE | --preset NAME] --x PATH:A:B:N --y PATH:A:B:N [options]",
-    summary: "A stability map over two parameter paths: max Re (1/s), min damping and feasibility per cell.",
+    summary: "A stability map over two parameter paths: per cell max Re (1/s) and min damping, the frequency (Hz, dq frame) of the mode deciding each, the device and state leading the rightmost mode, and feasibility.",
     options: &[
         PRESET,
         MODE,
@@ -81,12 +84,19 @@ pub const ROBUST_HELP: CommandHelp = CommandHelp {
 
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let (spec, x, y) = scenario_and_axes(argv, &HELP, ["x", "y"])?;
-    let m = stability_map(&spec, x, y);
+    let (m, leading) = stability_map_leading(&spec, x, y);
+    let field = |f: fn(&crate::analysis::map::Leading) -> Value| -> Vec<Vec<Value>> {
+        leading.iter().map(|row| row.iter().map(|c| c.as_ref().map_or(Value::Null, f)).collect()).collect()
+    };
     Ok(json!({
         "x_param": m.x.path, "y_param": m.y.path,
         "x": m.x.values, "y": m.y.values,
         "max_re": m.max_re, "min_damping": m.min_damping, "feasible": m.feasible,
+        "max_re_hz": m.max_re_hz, "min_damping_hz": m.min_damping_hz,
+        "leading_device": field(|l| json!(l.device)),
+        "leading_state": field(|l| json!(l.state)),
         "layout": "max_re[iy][ix] at (x[ix], y[iy]); null where infeasible",
+        "meaning": "max_re_hz: damped frequency |Im|/2pi (Hz, dq frame) of the rightmost eigenvalue, the mode that decides stability; min_damping_hz: that of the least-damped eigenvalue; leading_device/leading_state: the largest participation in the rightmost mode",
     }))
 }
 

@@ -128,9 +128,51 @@ pub struct Job {
     pub modes: Vec<(usize, String)>,
     /// Test hook: extra busy time per slice, ms (a slow worker).
     pub delay_ms: f64,
-    /// Slices done.
+    /// Which of the job's slices this copy runs (a map split over a pool
+    /// of workers); [`Share::WHOLE`] runs them all.
+    #[serde(default)]
+    pub share: Share,
+    /// Slices done (of this share).
     #[serde(skip)]
     pub next: usize,
+}
+
+/// A part of a job's slices, for one worker of a pool: part `part` of
+/// `parts`. The slices are dealt out in order, each to the part with the
+/// least work so far (a map's coarse first slice weighs its cells against a
+/// slice of rows), so the parts finish together and every part's slices
+/// interleave with the others' across the grid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Share {
+    pub part: usize,
+    pub parts: usize,
+}
+
+impl Share {
+    /// The whole job, on one worker.
+    pub const WHOLE: Share = Share { part: 0, parts: 1 };
+
+    /// The slices (indices into `weights`) this part runs, in order.
+    pub fn deal(self, weights: &[f64]) -> Vec<usize> {
+        let parts = self.parts.max(1);
+        let mut load = vec![0.0; parts];
+        let mut mine = vec![];
+        for (k, &w) in weights.iter().enumerate() {
+            // The least-loaded part, the first among equals.
+            let p = (0..parts).fold(0, |b, p| if load[p] < load[b] { p } else { b });
+            load[p] += w;
+            if p == self.part {
+                mine.push(k);
+            }
+        }
+        mine
+    }
+}
+
+impl Default for Share {
+    fn default() -> Self {
+        Share::WHOLE
+    }
 }
 
 /// Where a job's slices stopped because the input was unusable, or a
@@ -276,11 +318,46 @@ impl Job {
         self.spec.kind()
     }
 
-    /// Slices in all.
-    pub fn slices(&self) -> usize {
+    /// Slices of the whole job, in all shares.
+    fn all_slices(&self) -> usize {
         match &self.spec {
             JobSpec::Map { req } if !self.modes.is_empty() => req.slices(),
             _ => self.modes.len(),
+        }
+    }
+
+    /// The relative cost of each slice of the whole job (cells, for a map).
+    fn weights(&self) -> Vec<f64> {
+        let n = self.all_slices();
+        match &self.spec {
+            JobSpec::Map { req } if req.coarse > 0 => (0..n)
+                .map(|k| {
+                    if k == 0 {
+                        (req.coarse * req.coarse) as f64
+                    } else {
+                        let per = req.rows_per_slice.max(1);
+                        (per.min(req.y.n.saturating_sub((k - 1) * per)) * req.x.n) as f64
+                    }
+                })
+                .collect(),
+            _ => vec![1.0; n],
+        }
+    }
+
+    /// The slices of the whole job this share runs, in order.
+    pub fn plan(&self) -> Vec<usize> {
+        if self.share == Share::WHOLE {
+            return (0..self.all_slices()).collect();
+        }
+        self.share.deal(&self.weights())
+    }
+
+    /// Slices in all (of this share).
+    pub fn slices(&self) -> usize {
+        if self.share == Share::WHOLE {
+            self.all_slices()
+        } else {
+            self.plan().len()
         }
     }
 
@@ -295,10 +372,11 @@ impl Job {
         if self.finished() {
             return None;
         }
+        // The slice of the whole job this share's next one is.
+        let k = if self.share == Share::WHOLE { self.next } else { *self.plan().get(self.next)? };
         // A map's slices are of its one scenario.
-        let at = if matches!(self.spec, JobSpec::Map { .. }) { 0 } else { self.next };
+        let at = if matches!(self.spec, JobSpec::Map { .. }) { 0 } else { k };
         let (mode, json) = self.modes.get(at)?.clone();
-        let k = self.next;
         self.next += 1;
         let t0 = now();
         let (result, data) = match &self.spec {

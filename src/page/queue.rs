@@ -119,7 +119,7 @@ impl Posted {
     pub fn post(&mut self, key: String, spec: JobSpec, modes: Vec<(usize, String)>, delay_ms: f64, now: f64) -> Job {
         let id = self.next_id;
         self.next_id += 1.0;
-        let job = Job { id, key, spec, modes, delay_ms, next: 0 };
+        let job = Job { id, key, spec, modes, delay_ms, share: Default::default(), next: 0 };
         self.current.insert(job.kind(), Current { job: job.clone(), posted_at: now, got: 0, done: false });
         job
     }

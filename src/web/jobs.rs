@@ -6,7 +6,7 @@
 //! transferred, not copied. The worker's bootstrap (in `app/offload.rs`)
 //! writes its one message, `failed`, in the same form.
 
-use crate::page::jobs::{FromWorker, ToWorker};
+use crate::page::jobs::{FromWorker, Job, ToWorker};
 use crate::page::queue::{JobQueue, Posted};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
@@ -62,8 +62,46 @@ pub enum Backend {
     Inline(String),
 }
 
+/// One more worker of the pool: it runs only its parts of map jobs, so the
+/// interactive jobs (loci, runs, rankings) keep the first worker, where
+/// they are ranked ahead of map slices ([`JobKind::rank`](crate::page::jobs::JobKind::rank)).
+pub struct Helper {
+    pub worker: Worker,
+    /// It said `ready` (only then is it dealt parts).
+    pub ready: bool,
+    /// It failed to start or stopped (terminated; never dealt parts again).
+    pub failed: bool,
+}
+
+/// The parts of the map job under way: its id, and per part the job copy
+/// and the helper it went to (`None`: the first worker), done or not.
+#[derive(Default)]
+pub struct MapParts {
+    pub id: f64,
+    pub parts: Vec<(Job, Option<usize>, bool)>,
+}
+
+impl MapParts {
+    /// A part of job `id` said done on helper `from` (`None`: the first
+    /// worker); whether every part is now done.
+    pub fn done(&mut self, id: f64, from: Option<usize>) -> bool {
+        if id != self.id {
+            return true;
+        }
+        if let Some(p) = self.parts.iter_mut().find(|p| p.1 == from && !p.2) {
+            p.2 = true;
+        }
+        self.parts.iter().all(|p| p.2)
+    }
+}
+
 pub struct Offload {
     pub backend: Backend,
+    /// The pool's other workers (`min(hardwareConcurrency, 8) - 1` of
+    /// them), sharing the first one's compiled module.
+    pub helpers: Vec<Helper>,
+    /// How the current map job was split over the pool.
+    pub map_parts: MapParts,
     /// The page's current job of each kind, and the counters.
     pub posted: Posted,
     /// Jobs waiting to run on the page ([`Backend::Inline`]).
@@ -75,6 +113,8 @@ impl Default for Offload {
     fn default() -> Self {
         Offload {
             backend: Backend::Starting(None),
+            helpers: Vec::new(),
+            map_parts: MapParts::default(),
             posted: Posted::default(),
             inline: JobQueue::default(),
             inline_scheduled: false,

@@ -15,6 +15,17 @@
 //! If no worker can be made (a CSP without `worker-src blob:`, an old
 //! browser), the same jobs run on the page in timer slices ([`Backend::Inline`]).
 //!
+//! **A pool.** Beside that first worker the page makes
+//! `min(navigator.hardwareConcurrency, 8) - 1` helpers from the same script
+//! and the same compiled module (no second fetch or compile). A map job is
+//! split over the first worker and the ready helpers ([`Share`]: the coarse
+//! grid on the first worker, the slices of rows dealt out so that the parts
+//! finish together); it is done when every part is. Helpers run map parts
+//! only: the interactive jobs (loci, runs, rankings, robust ranges) stay on
+//! the first worker, whose queue runs them ahead of its map slices. A newer
+//! map job or a cancel reaches every worker; a helper that fails hands its
+//! unfinished part to the first worker.
+//!
 //! **Staleness.** Every job has an id (increasing) and the key of the state
 //! it is for (`PageState::model_key` for loci; the whole scenario and the
 //! shown modes for runs). Posting a job of a kind makes it the page's
@@ -32,10 +43,10 @@
 
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
-use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, Share, SliceHead, ToWorker};
 use crate::page::run::{decode_td, TdResult};
 use crate::web::dom::{performance_now, set_timeout};
-use crate::web::jobs::Backend;
+use crate::web::jobs::{Backend, Helper, MapParts};
 use crate::web::jobs::{read_from_worker, to_worker};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -44,6 +55,24 @@ use web_sys::{Blob, BlobPropertyBag, Url, Worker};
 
 /// A loci job still running after this long shows its progress, ms.
 const PROGRESS_AFTER_MS: i32 = 200;
+
+/// Most workers in the pool.
+const MAX_WORKERS: usize = 8;
+
+/// A helper that has not said `ready` this long after the first worker did
+/// is given up (the map goes ahead without it), ms.
+const HELPER_WAIT_MS: i32 = 2000;
+
+/// Workers in the pool: `min(navigator.hardwareConcurrency, 8)`, at least 1.
+fn pool_size() -> usize {
+    let cores = js_sys::Reflect::get(&js_sys::global(), &"navigator".into())
+        .and_then(|n| js_sys::Reflect::get(&n, &"hardwareConcurrency".into()))
+        .ok()
+        .and_then(|c| c.as_f64())
+        .filter(|c| c.is_finite() && *c >= 1.0)
+        .map_or(1, |c| c as usize);
+    cores.clamp(1, MAX_WORKERS)
+}
 
 /// Runs after the glue in the worker: the first message brings the module.
 /// Its one message of its own is written as [`FromWorker::Failed`] in the
@@ -155,44 +184,97 @@ impl App {
             opts.set_type("text/javascript");
             let blob = Blob::new_with_str_sequence_and_options(&js_sys::Array::of1(&JsValue::from_str(&src)), &opts)?;
             let url = Url::create_object_url_with_blob(&blob)?;
-            let w = Worker::new(&url);
-            // The worker has read its script once it answers (or fails).
+            let w = make_worker(&url, None);
+            let helpers: Vec<Helper> = match &w {
+                Ok(_) => (0..pool_size() - 1)
+                    .filter_map(|i| make_worker(&url, Some(i)).ok())
+                    .map(|worker| Helper { worker, ready: false, failed: false })
+                    .collect(),
+                Err(_) => vec![],
+            };
+            // The workers have read their script once they answer (or fail).
             set_timeout(10_000, move || {
                 let _ = Url::revoke_object_url(&url);
             });
-            let w = w?;
-            let on_msg = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(|e: web_sys::MessageEvent| {
-                if let Some(app) = App::global() {
-                    match read_from_worker(&e.data()) {
-                        Ok((m, data)) => app.on_job_message(m, data),
-                        Err(e) => web_sys::console::warn_1(&format!("HVC explorer: {e}").into()),
-                    }
-                }
-            });
-            w.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
-            on_msg.forget();
-            let on_err = Closure::<dyn FnMut(JsValue)>::new(|e: JsValue| {
-                if let Some(app) = App::global() {
-                    let msg = error_message(&e);
-                    app.worker_failed(&format!("the worker stopped: {}", if msg.is_empty() { "error" } else { &msg }));
-                }
-            });
-            w.set_onerror(Some(on_err.as_ref().unchecked_ref()));
-            on_err.forget();
-            let init = js_sys::Object::new();
-            js_sys::Reflect::set(&init, &"module".into(), &wasm_bindgen::module())?;
-            w.post_message(&init)?;
-            Ok(w)
+            Ok((w?, helpers))
         });
         match made {
-            Ok(w) => {
-                self.inner.borrow_mut().off.backend = Backend::Starting(Some(w));
+            Ok((w, helpers)) => {
+                let n = helpers.len() + 1;
+                {
+                    let mut inner = self.inner.borrow_mut();
+                    inner.off.backend = Backend::Starting(Some(w));
+                    inner.off.helpers = helpers;
+                }
+                if let Some(b) = self.doc.body() {
+                    let _ = b.set_attribute("data-workers", &n.to_string());
+                }
                 self.set_worker_attr("starting");
             }
             Err(e) => {
                 let msg = error_message(&e);
                 self.worker_failed(&format!("no worker: {}", if msg.is_empty() { super::js_text(&e) } else { msg }))
             }
+        }
+    }
+
+    /// A message from helper `i`: its readiness, its failure, or a map
+    /// part's answer (its cancellations are the first worker's to count,
+    /// its memory is not the one the page shows).
+    fn on_helper_message(&self, i: usize, msg: FromWorker, data: Vec<f64>) {
+        match msg {
+            FromWorker::Ready => {
+                if let Some(h) = self.inner.borrow_mut().off.helpers.get_mut(i) {
+                    h.ready = !h.failed;
+                }
+                self.pool_settled();
+            }
+            FromWorker::Failed { error } => self.helper_failed(i, &format!("could not start: {error}")),
+            FromWorker::Cancelled { .. } => {}
+            FromWorker::Done { kind, id, key, .. } => self.on_done(kind, id, key, None, Some(i)),
+            m => self.on_job_message(m, data),
+        }
+    }
+
+    /// Helper `i` failed: it is stopped, and its unfinished map part goes
+    /// to the first worker.
+    fn helper_failed(&self, i: usize, why: &str) {
+        web_sys::console::warn_1(&format!("HVC explorer: a helper worker {why}; the others go on.").into());
+        {
+            let mut inner = self.inner.borrow_mut();
+            let off = &mut inner.off;
+            let Some(h) = off.helpers.get_mut(i) else { return };
+            if h.failed {
+                return;
+            }
+            h.failed = true;
+            h.ready = false;
+            h.worker.terminate();
+            if let Backend::Worker(w) = &off.backend {
+                for part in off.map_parts.parts.iter_mut().filter(|p| p.1 == Some(i) && !p.2) {
+                    part.1 = None;
+                    post_to(w, &ToWorker::Job(part.0.clone()));
+                }
+            }
+        }
+        self.pool_settled();
+    }
+
+    /// Once every helper has answered (ready or failed), the map job that
+    /// waited for the pool goes out.
+    fn pool_settled(&self) {
+        let job = {
+            let inner = self.inner.borrow();
+            let off = &inner.off;
+            let settled = off.helpers.iter().all(|h| h.ready || h.failed);
+            let current = off.posted.current(JobKind::Map).filter(|c| !c.done).map(|c| c.job.clone());
+            match (settled, &off.backend, current) {
+                (true, Backend::Worker(_), Some(j)) if off.map_parts.id != j.id => Some(j),
+                _ => None,
+            }
+        };
+        if let Some(j) = job {
+            self.submit(j);
         }
     }
 
@@ -204,6 +286,10 @@ impl App {
             if let Backend::Worker(w) | Backend::Starting(Some(w)) = &off.backend {
                 w.terminate();
             }
+            for h in off.helpers.drain(..) {
+                h.worker.terminate();
+            }
+            off.map_parts = MapParts::default();
             off.backend = Backend::Inline(why.to_string());
             off.posted.unfinished()
         };
@@ -249,7 +335,14 @@ impl App {
         let off = &mut inner.off;
         let Some(id) = off.posted.cancel(kind) else { return };
         match &off.backend {
-            Backend::Worker(w) => post_to(w, &ToWorker::Cancel { kind, id }),
+            Backend::Worker(w) => {
+                post_to(w, &ToWorker::Cancel { kind, id });
+                if kind == JobKind::Map {
+                    for h in off.helpers.iter().filter(|h| h.ready) {
+                        post_to(&h.worker, &ToWorker::Cancel { kind, id });
+                    }
+                }
+            }
             Backend::Inline(_) => off.inline.cancel(kind, id),
             Backend::Starting(_) => {}
         }
@@ -259,6 +352,19 @@ impl App {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
         match &off.backend {
+            Backend::Worker(w) if job.kind() == JobKind::Map => {
+                // Split over the first worker and the ready helpers.
+                let ready: Vec<usize> = (0..off.helpers.len()).filter(|&i| off.helpers[i].ready).collect();
+                let parts = 1 + ready.len();
+                let mut split = MapParts { id: job.id, parts: Vec::with_capacity(parts) };
+                for part in 0..parts {
+                    let j = Job { share: Share { part, parts }, ..job.clone() };
+                    let to = part.checked_sub(1).map(|h| ready[h]);
+                    post_to(to.map_or(w, |h| &off.helpers[h].worker), &ToWorker::Job(j.clone()));
+                    split.parts.push((j, to, false));
+                }
+                off.map_parts = split;
+            }
             Backend::Worker(w) => post_to(w, &ToWorker::Job(job)),
             // Posted when the worker is ready (the newest of each kind).
             Backend::Starting(_) => {}
@@ -335,8 +441,25 @@ impl App {
                     off.posted.unfinished()
                 };
                 self.set_worker_attr("ready");
+                let settled = self.inner.borrow().off.helpers.iter().all(|h| h.ready || h.failed);
                 for j in jobs {
-                    self.submit(j);
+                    // A map waits (briefly) for the pool to be ready.
+                    if settled || j.kind() != JobKind::Map {
+                        self.submit(j);
+                    }
+                }
+                if !settled {
+                    set_timeout(HELPER_WAIT_MS, || {
+                        let Some(app) = App::global() else { return };
+                        let late: Vec<usize> = {
+                            let inner = app.inner.borrow();
+                            let h = &inner.off.helpers;
+                            (0..h.len()).filter(|&i| !h[i].ready && !h[i].failed).collect()
+                        };
+                        for i in late {
+                            app.helper_failed(i, "did not start in time");
+                        }
+                    });
                 }
             }
             FromWorker::Failed { error } => self.worker_failed(&format!("the worker could not start: {error}")),
@@ -350,15 +473,22 @@ impl App {
                     self.take_result(head, data);
                 }
             }
-            FromWorker::Done { kind, id, key, memory, .. } => {
-                if let (Some(mem), Some(b)) = (memory, self.doc.body()) {
-                    let _ = b.set_attribute("data-worker-memory", &mem.to_string());
-                }
-                if self.fresh(kind, id, &key, false) {
-                    self.job_done(kind);
-                }
-            }
+            FromWorker::Done { kind, id, key, memory, .. } => self.on_done(kind, id, key, memory, None),
             FromWorker::Rejected { error } => web_sys::console::warn_1(&format!("HVC explorer worker: {error}").into()),
+        }
+    }
+
+    /// Job `id` is done on the first worker (`from` `None`) or on helper
+    /// `from`: a map is done once every part of it is.
+    fn on_done(&self, kind: JobKind, id: f64, key: String, memory: Option<f64>, from: Option<usize>) {
+        if let (Some(mem), Some(b)) = (memory, self.doc.body()) {
+            let _ = b.set_attribute("data-worker-memory", &mem.to_string());
+        }
+        if kind == JobKind::Map && !self.inner.borrow_mut().off.map_parts.done(id, from) {
+            return;
+        }
+        if self.fresh(kind, id, &key, false) {
+            self.job_done(kind);
         }
     }
 
@@ -589,6 +719,40 @@ impl App {
         }
         let _ = self.td.set_attribute("data-done-at", &format!("{:.1}", performance_now()));
     }
+}
+
+/// A worker from the script at `url`, its messages going to the first
+/// worker's handler (`helper` `None`) or to helper `helper`'s; it is sent
+/// the page's compiled module at once.
+fn make_worker(url: &str, helper: Option<usize>) -> Result<Worker, JsValue> {
+    let w = Worker::new(url)?;
+    let on_msg = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
+        if let Some(app) = App::global() {
+            match (read_from_worker(&e.data()), helper) {
+                (Ok((m, data)), None) => app.on_job_message(m, data),
+                (Ok((m, data)), Some(i)) => app.on_helper_message(i, m, data),
+                (Err(e), _) => web_sys::console::warn_1(&format!("HVC explorer: {e}").into()),
+            }
+        }
+    });
+    w.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
+    on_msg.forget();
+    let on_err = Closure::<dyn FnMut(JsValue)>::new(move |e: JsValue| {
+        if let Some(app) = App::global() {
+            let msg = error_message(&e);
+            let msg = if msg.is_empty() { "error".to_string() } else { msg };
+            match helper {
+                None => app.worker_failed(&format!("the worker stopped: {msg}")),
+                Some(i) => app.helper_failed(i, &format!("stopped: {msg}")),
+            }
+        }
+    });
+    w.set_onerror(Some(on_err.as_ref().unchecked_ref()));
+    on_err.forget();
+    let init = js_sys::Object::new();
+    js_sys::Reflect::set(&init, &"module".into(), &wasm_bindgen::module())?;
+    w.post_message(&init)?;
+    Ok(w)
 }
 
 /// Posts `m` to the worker.
