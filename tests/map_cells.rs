@@ -58,7 +58,11 @@ fn check_random_cells(spec: &NetworkSpec, x: (&str, f64, f64), y: (&str, f64, f6
         let tol = |v: f64| 1e-6 * (1.0 + v.abs());
         assert!((c.max_re - re).abs() < tol(re), "max Re at {vx}, {vy}: {} vs {re}", c.max_re);
         assert!((c.min_damping - zeta).abs() < 1e-7, "min damping at {vx}, {vy}: {} vs {zeta}", c.min_damping);
-        assert!((c.min_damping_hz - zeta_hz).abs() < tol(zeta_hz), "least-damped Hz: {} vs {zeta_hz}", c.min_damping_hz);
+        assert!(
+            (c.min_damping_hz - zeta_hz).abs() < tol(zeta_hz),
+            "least-damped Hz: {} vs {zeta_hz}",
+            c.min_damping_hz
+        );
         if gap > 1e-3 {
             assert!((c.max_re_hz - re_hz).abs() < tol(re_hz), "rightmost Hz at {vx}, {vy}: {} vs {re_hz}", c.max_re_hz);
             hz_compared += 1;

@@ -6,7 +6,9 @@
 use hvc::model::mode::Mode;
 use hvc::model::network::presets::network_preset;
 use hvc::page::compute::locus;
-use hvc::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use hvc::page::jobs::{
+    decode_locus, decode_map, FromWorker, Job, JobKind, JobResult, JobSpec, Share, SliceHead, ToWorker,
+};
 use hvc::page::queue::{JobQueue, Posted};
 use hvc::page::run::{decode_td, TdHead, SAMPLE_F64};
 use hvc::page::state::PageState;
@@ -262,4 +264,72 @@ fn the_slow_worker_hook_holds_each_slice_for_its_delay() {
     j.delay_ms = 40.0;
     let s = j.step(ticking()).unwrap();
     assert!(s.head.ms >= 40.0, "{}", s.head.ms);
+}
+
+/// A small map request of the page (10 x 12 cells, a 4 x 4 coarse grid,
+/// 2 rows a slice).
+fn small_map() -> hvc::page::design::MapRequest {
+    let mut req = hvc::page::design::default_request(&PageState::default_page());
+    (req.x.n, req.y.n, req.coarse, req.rows_per_slice) = (10, 12, 4, 2);
+    req
+}
+
+#[test]
+fn a_map_split_over_a_pool_runs_every_slice_once_coarse_first_and_the_parts_balanced() {
+    let req = small_map();
+    let whole = job(1.0, JobSpec::Map { req: req.clone() }, &[&gfl_json()]);
+    let all = whole.plan();
+    assert_eq!(all, (0..req.slices()).collect::<Vec<_>>());
+    for parts in 1..=4 {
+        let plans: Vec<Vec<usize>> =
+            (0..parts).map(|part| Job { share: Share { part, parts }, ..whole.clone() }.plan()).collect();
+        let mut dealt: Vec<usize> = plans.concat();
+        dealt.sort();
+        assert_eq!(dealt, all, "{parts} parts: every slice once");
+        assert_eq!(plans[0].first(), Some(&0), "the coarse grid is part 0's first slice");
+        // Cells per part: the coarse grid's 16, 20 per slice of rows.
+        let cells = |p: &[usize]| p.iter().map(|&k| if k == 0 { 16 } else { 20 }).sum::<usize>();
+        let loads: Vec<usize> = plans.iter().map(|p| cells(p)).collect();
+        let (lo, hi) = (loads.iter().min().unwrap(), loads.iter().max().unwrap());
+        assert!(hi - lo <= 20, "{parts} parts: loads {loads:?} within one slice of each other");
+        // Interleaved: each part's rows spread over the grid, not one block.
+        if parts == 2 {
+            assert!(plans[1].windows(2).any(|w| w[1] > w[0] + 1), "part 1's slices {:?} interleave", plans[1]);
+        }
+    }
+}
+
+#[test]
+fn the_parts_of_a_split_map_answer_together_what_the_whole_map_does() {
+    let req = small_map();
+    let whole = job(1.0, JobSpec::Map { req }, &[&gfl_json()]);
+    let rows_of = |mut j: Job| {
+        let mut rows = std::collections::BTreeMap::new();
+        let mut coarse = None;
+        while let Some(s) = j.step(ticking()) {
+            let m = decode_map(&s.data).unwrap();
+            assert_eq!(s.head.n, j.slices(), "slice counts are the share's");
+            if m.coarse {
+                coarse = Some(m);
+            } else {
+                for (k, r) in m.max_re.iter().enumerate() {
+                    assert!(rows.insert(m.row0 + k, r.clone()).is_none(), "row {} twice", m.row0 + k);
+                }
+            }
+        }
+        assert!(j.finished());
+        (rows, coarse)
+    };
+    let (rows, coarse) = rows_of(whole.clone());
+    let (mut split, mut split_coarse) = (std::collections::BTreeMap::new(), None);
+    for part in 0..3 {
+        let (r, c) = rows_of(Job { share: Share { part, parts: 3 }, ..whole.clone() });
+        for (k, v) in r {
+            assert!(split.insert(k, v).is_none(), "row {k} in two parts");
+        }
+        split_coarse = split_coarse.or(c);
+    }
+    assert_eq!(rows.len(), 12);
+    assert_eq!(split, rows);
+    assert_eq!(split_coarse.map(|c| c.max_re), coarse.map(|c| c.max_re));
 }

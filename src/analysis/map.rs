@@ -52,12 +52,7 @@ impl CellReading {
                 least = (zeta, hz);
             }
         }
-        Some(CellReading {
-            max_re: r.re,
-            max_re_hz: mode_reading(r).0,
-            min_damping: least.0,
-            min_damping_hz: least.1,
-        })
+        Some(CellReading { max_re: r.re, max_re_hz: mode_reading(r).0, min_damping: least.0, min_damping_hz: least.1 })
     }
 }
 
@@ -108,7 +103,9 @@ fn each_cell<T>(
     y.values
         .iter()
         .map(|&vy| match spec.with_param(&y.path, vy) {
-            Ok(row_spec) => x.values.iter().map(|&vx| row_spec.with_param(&x.path, vx).ok().and_then(|c| f(&c))).collect(),
+            Ok(row_spec) => {
+                x.values.iter().map(|&vx| row_spec.with_param(&x.path, vx).ok().and_then(|c| f(&c))).collect()
+            }
             Err(_) => x.values.iter().map(|_| None).collect(),
         })
         .collect()
