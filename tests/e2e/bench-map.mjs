@@ -1,0 +1,60 @@
+// The stability map on the worker pool (issue 20): a full 100x100 map after
+// an axis change, N times (N = env RUNS, default 9), with the coarse grid's
+// time, the longest main-thread task meanwhile (Long Tasks API) and the
+// pool's size. Serves dist/ (build it first: `. scripts/env.sh; trunk build --release`).
+//   node tests/e2e/bench-map.mjs
+import { serve, launch, ready } from './lib.mjs';
+import os from 'node:os';
+
+const RUNS = Number(process.env.RUNS || 9);
+// DIST=dir serves another build (a baseline).
+const server = await serve(process.env.DIST || undefined);
+const origin = `http://127.0.0.1:${server.address().port}`;
+const { page, problems, close } = await launch(origin, { width: 1280, height: 800 });
+await page.addInitScript(() => {
+  window.__longTasks = [];
+  try {
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__longTasks.push(e.duration); })
+      .observe({ type: 'longtask', buffered: true });
+  } catch { /* no Long Tasks API */ }
+});
+try {
+  await page.goto(origin + '/?preset=paper-demo', { waitUntil: 'load' });
+  await ready(page);
+  await page.waitForFunction(() => document.body.dataset.worker === 'ready');
+  const r = await page.evaluate(async (runs) => {
+    const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 2); });
+    const m = document.getElementById('stability-map');
+    const pole = document.getElementById('pole-map'), td = document.getElementById('waveforms');
+    const idle = () => m.dataset.state === 'done' && m.dataset.job === m.dataset.posted
+      && pole.dataset.lociState === 'done' && td.dataset.state === 'done';
+    await wait(idle);
+    const out = [];
+    for (let k = 0; k < runs; k++) {
+      window.__longTasks.length = 0;
+      const t0 = performance.now();
+      const i = document.getElementById('map-y-to');
+      i.value = String(0.8 + 0.01 * (k % 2 ? 1 : 2) + 0.001 * k);
+      i.dispatchEvent(new Event('change', { bubbles: true }));
+      const id = m.dataset.posted;
+      await wait(() => m.dataset.job === id && m.dataset.coarse === 'true');
+      const tc = performance.now() - t0;
+      await wait(() => m.dataset.job === id && m.dataset.state === 'done');
+      out.push({ coarse: tc, full: performance.now() - t0, fullMs: Number(m.dataset.fullMs), cells: Number(m.dataset.cellsDone),
+        longest: Math.max(0, ...window.__longTasks) });
+      await wait(idle);
+    }
+    return { out, workers: document.body.dataset.workers, cores: navigator.hardwareConcurrency };
+  }, RUNS);
+  const med = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor(s.length / 2)]; };
+  console.log(JSON.stringify({
+    workers: r.workers, hardwareConcurrency: r.cores, load: os.loadavg().map((x) => x.toFixed(1)).join(' '),
+    full_ms: r.out.map((x) => x.fullMs.toFixed(0)).join(' '), full_median_ms: med(r.out.map((x) => x.fullMs)),
+    coarse_median_ms: med(r.out.map((x) => x.coarse)), longest_task_ms: Math.max(...r.out.map((x) => x.longest)),
+    cells: r.out[0].cells,
+  }, null, 1));
+  if (problems.length) console.log('problems:', problems);
+} finally {
+  await close();
+  server.close();
+}
