@@ -102,6 +102,8 @@ pub struct Offload {
     pub helpers: Vec<Helper>,
     /// How the current map job was split over the pool.
     pub map_parts: MapParts,
+    /// Map rows that came before their job's coarse grid (job id, slice).
+    pub early_map: Vec<(f64, crate::page::design::MapSlice)>,
     /// The page's current job of each kind, and the counters.
     pub posted: Posted,
     /// Jobs waiting to run on the page ([`Backend::Inline`]).
@@ -115,6 +117,7 @@ impl Default for Offload {
             backend: Backend::Starting(None),
             helpers: Vec::new(),
             map_parts: MapParts::default(),
+            early_map: Vec::new(),
             posted: Posted::default(),
             inline: JobQueue::default(),
             inline_scheduled: false,

@@ -316,8 +316,24 @@ impl App {
         let (coarse_ms, done, total) = {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::Map).map_or(f64::NAN, |c| c.posted_at);
+            let wants_coarse = inner.design.choice.req.as_ref().is_some_and(|r| r.coarse > 0);
+            // Rows a helper worker sent before the first worker's coarse
+            // grid wait for it: the coarse grid is what shows first.
+            if !coarse && wants_coarse && (inner.design.cells.coarse.is_none() || inner.design.cells.job != id) {
+                inner.off.early_map.retain(|(j, _)| *j == id);
+                inner.off.early_map.push((id, slice));
+                return;
+            }
+            let early: Vec<_> = if coarse {
+                std::mem::take(&mut inner.off.early_map).into_iter().filter(|(j, _)| *j == id).collect()
+            } else {
+                vec![]
+            };
             let d = &mut inner.design;
             d.cells.take(id, slice);
+            for (_, s) in early {
+                d.cells.take(id, s);
+            }
             (coarse.then(|| performance_now() - posted), d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
         };
         if let Some(c) = &canvas {
