@@ -324,16 +324,20 @@ impl App {
                 inner.off.early_map.push((id, slice));
                 return;
             }
-            let early: Vec<_> = if coarse {
-                std::mem::take(&mut inner.off.early_map).into_iter().filter(|(j, _)| *j == id).collect()
-            } else {
-                vec![]
-            };
+            if coarse && !inner.off.early_map.is_empty() {
+                // The waiting rows go in on the next task, after the coarse
+                // grid has been drawn on its own.
+                crate::web::dom::set_timeout(0, move || {
+                    let Some(app) = App::global() else { return };
+                    let early: Vec<_> = std::mem::take(&mut app.inner.borrow_mut().off.early_map);
+                    let fresh = app.inner.borrow().off.posted.current(JobKind::Map).is_some_and(|c| c.job.id == id);
+                    for (_, s) in early.into_iter().filter(|(j, _)| fresh && *j == id) {
+                        app.map_result(id, None, &s.encode());
+                    }
+                });
+            }
             let d = &mut inner.design;
             d.cells.take(id, slice);
-            for (_, s) in early {
-                d.cells.take(id, s);
-            }
             (coarse.then(|| performance_now() - posted), d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
         };
         if let Some(c) = &canvas {
