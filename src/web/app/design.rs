@@ -338,6 +338,26 @@ impl App {
         let (coarse_ms, done, total) = {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::Map).map_or(f64::NAN, |c| c.posted_at);
+            let wants_coarse = inner.design.choice.req.as_ref().is_some_and(|r| r.coarse > 0);
+            // Rows a helper worker sent before the first worker's coarse
+            // grid wait for it: the coarse grid is what shows first.
+            if !coarse && wants_coarse && (inner.design.cells.coarse.is_none() || inner.design.cells.job != id) {
+                inner.off.early_map.retain(|(j, _)| *j == id);
+                inner.off.early_map.push((id, slice));
+                return;
+            }
+            if coarse && !inner.off.early_map.is_empty() {
+                // The waiting rows go in on the next task, after the coarse
+                // grid has been drawn on its own.
+                crate::web::dom::set_timeout(0, move || {
+                    let Some(app) = App::global() else { return };
+                    let early: Vec<_> = std::mem::take(&mut app.inner.borrow_mut().off.early_map);
+                    let fresh = app.inner.borrow().off.posted.current(JobKind::Map).is_some_and(|c| c.job.id == id);
+                    for (_, s) in early.into_iter().filter(|(j, _)| fresh && *j == id) {
+                        app.map_result(id, None, &s.encode());
+                    }
+                });
+            }
             let d = &mut inner.design;
             d.cells.take(id, slice);
             (coarse.then(|| performance_now() - posted), d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
