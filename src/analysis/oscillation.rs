@@ -320,3 +320,110 @@ pub fn fft_in_place(x: &mut [Complex64]) {
         len <<= 1;
     }
 }
+
+/// A bounded oscillation that neither grows nor decays: a limit cycle
+/// (a nonlinearity, such as a saturating limit, holds a linearly unstable
+/// mode at a fixed amplitude), or a mode right on the stability boundary.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
+pub struct SustainedOscillation {
+    /// The oscillation's frequency, Hz.
+    pub freq_hz: f64,
+    /// Its mean amplitude (half the peak-to-peak swing) over the periods
+    /// read, signal units.
+    pub amplitude: f64,
+    /// The envelope's growth rate fitted over those periods, 1/s (near 0).
+    pub envelope_sigma: f64,
+    /// The span read (the last periods of the window), s.
+    pub span: [f64; 2],
+}
+
+/// Fewest chunks of whole periods the envelope is read over.
+const ENVELOPE_CHUNKS: usize = 6;
+/// Largest relative change of the envelope over the span read (as
+/// `|ln(a_end / a_start)|` of the fitted envelope) of a sustained
+/// oscillation: 10 %.
+const ENVELOPE_FLAT: f64 = 0.10;
+
+/// Reads whether `y` (uniform samples `dt` s apart, the first at `t0` s)
+/// ends in a sustained oscillation at `freq_hz`: over its last half (at
+/// least [`ENVELOPE_CHUNKS`] periods), cut into [`ENVELOPE_CHUNKS`] or more
+/// chunks of whole periods, the amplitude of each chunk (half its
+/// peak-to-peak swing) is fitted by an exponential; the oscillation is
+/// sustained when the fitted envelope changes by less than 10 % over the
+/// span and every chunk swings by more than `min_amplitude` (signal units:
+/// a decayed ringing ends in integration noise, which is not an
+/// oscillation). `None` otherwise, or when the tail holds too few periods.
+pub fn sustained_oscillation(
+    y: &[f64],
+    dt: f64,
+    t0: f64,
+    freq_hz: f64,
+    min_amplitude: f64,
+) -> Option<SustainedOscillation> {
+    if !(dt > 0.0) || !(freq_hz > 0.0) || !freq_hz.is_finite() || !y.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let period = 1.0 / (freq_hz * dt);
+    let tail = y.len() / 2;
+    let periods = (tail as f64 / period).floor() as usize;
+    if periods < ENVELOPE_CHUNKS || period < 4.0 {
+        return None;
+    }
+    let per_chunk = periods / ENVELOPE_CHUNKS;
+    let chunks = periods / per_chunk;
+    let len = (per_chunk as f64 * period).round() as usize;
+    let start = y.len() - chunks * len;
+    let mut ts = Vec::with_capacity(chunks);
+    let mut logs = Vec::with_capacity(chunks);
+    let mut sum = 0.0;
+    for c in y[start..].chunks_exact(len) {
+        let (lo, hi) = c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(*v), hi.max(*v)));
+        let a = 0.5 * (hi - lo);
+        if !(a > min_amplitude) {
+            return None;
+        }
+        ts.push(t0 + dt * (start + ts.len() * len) as f64 + 0.5 * dt * len as f64);
+        logs.push(a.ln());
+        sum += a;
+    }
+    let k = ts.len() as f64;
+    let (tm, lm) = (ts.iter().sum::<f64>() / k, logs.iter().sum::<f64>() / k);
+    let (sxy, sxx) = ts.iter().zip(&logs).fold((0.0, 0.0), |(sxy, sxx), (t, l)| {
+        (sxy + (t - tm) * (l - lm), sxx + (t - tm) * (t - tm))
+    });
+    let sigma = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let span = [t0 + dt * start as f64, t0 + dt * (y.len() - 1) as f64];
+    (sigma.abs() * (span[1] - span[0]) < ENVELOPE_FLAT).then_some(SustainedOscillation {
+        freq_hz,
+        amplitude: sum / k,
+        envelope_sigma: sigma,
+        span,
+    })
+}
+
+#[cfg(test)]
+mod sustained_tests {
+    use super::*;
+
+    fn wave(sigma: f64, f: f64, a: f64) -> Vec<f64> {
+        (0..4000).map(|k| k as f64 * 5e-4).map(|t| 0.4 + a * (sigma * t).exp() * (2.0 * PI * f * t).sin()).collect()
+    }
+
+    #[test]
+    fn a_constant_amplitude_oscillation_is_sustained_with_its_amplitude() {
+        let s = sustained_oscillation(&wave(0.0, 38.5, 0.25), 5e-4, 1.0, 38.5, 1e-3).expect("sustained");
+        assert!((s.amplitude - 0.25).abs() < 0.005, "{s:?}");
+        assert!(s.envelope_sigma.abs() < 0.02, "{s:?}");
+        assert!(s.span[0] >= 1.9 && (s.span[1] - 2.9995).abs() < 1e-9, "{s:?}");
+    }
+
+    #[test]
+    fn growing_decaying_and_decayed_signals_are_not_sustained() {
+        assert_eq!(sustained_oscillation(&wave(1.0, 38.5, 0.25), 5e-4, 0.0, 38.5, 1e-3), None);
+        assert_eq!(sustained_oscillation(&wave(-1.0, 38.5, 0.25), 5e-4, 0.0, 38.5, 1e-3), None);
+        // Ringing at the noise level is not an oscillation.
+        assert_eq!(sustained_oscillation(&wave(0.0, 38.5, 1e-5), 5e-4, 0.0, 38.5, 1e-3), None);
+        // Too few periods in the tail.
+        assert_eq!(sustained_oscillation(&wave(0.0, 2.0, 0.25), 5e-4, 0.0, 2.0, 1e-3), None);
+    }
+}

@@ -25,5 +25,6 @@ pub mod selection;
 pub mod snapshot;
 pub mod state;
 pub mod td_notes;
+pub mod td_view;
 pub mod url;
 pub mod view_url;

@@ -9,6 +9,7 @@
 //! ([`SAMPLE_F64`] numbers per sample), a network's run `t` and per device
 //! `p, q, |v|, omega`.
 
+use crate::analysis::oscillation::{sustained_oscillation, OscillationReport, SustainedOscillation};
 use crate::analysis::timedomain::{analyse, simulate, Divergence, Sample, SimOptions};
 use crate::model::network::NetworkSpec;
 use crate::model::params::Params;
@@ -60,6 +61,35 @@ pub struct TdNote {
     /// (`after_error` says why).
     pub linear: Option<(Option<(f64, f64)>, bool)>,
     pub after_error: Option<String>,
+    /// The step's time, s.
+    pub t_step: f64,
+    /// Per device (in the run's order), the oscillation of its P that
+    /// neither grows nor decays over the last periods of the run (a limit
+    /// cycle), if any; never on a diverged run.
+    pub sustained: Vec<Option<SustainedOscillation>>,
+}
+
+/// Smallest swing of P (pu) read as an oscillation rather than the
+/// integrator's noise on a settled run.
+pub const SUSTAINED_MIN_PU: f64 = 1e-3;
+
+/// The limit cycle of one device's P after the step, if its last periods
+/// hold one (see [`sustained_oscillation`]): read at the FFT peak of the
+/// oscillation window (else the fit's frequency), from the window's start
+/// to the end of the run. `None` on a diverged run.
+fn sustained_of(
+    t: &[f64],
+    p: &[f64],
+    osc: &OscillationReport,
+    dt: f64,
+    diverged: bool,
+) -> Option<SustainedOscillation> {
+    if diverged {
+        return None;
+    }
+    let f = osc.fft_peak_hz.or(osc.dominant.map(|d| d.freq_hz))?;
+    let from = t.iter().position(|&x| x >= osc.window[0] - 1e-12)?;
+    sustained_oscillation(&p[from..], dt, t[from], f, SUSTAINED_MIN_PU)
 }
 
 /// How the numbers of a run travel.
@@ -130,6 +160,14 @@ pub fn run_scenario(sc: &Scenario) -> Result<(TdHead, Vec<f64>), String> {
         })],
         linear: rep.linear.as_ref().map(|l| (l.freq_hz.zip(l.sigma), l.stable)),
         after_error: rep.after_error.clone(),
+        t_step: opts.t_step,
+        sustained: vec![sustained_of(
+            &run.samples.iter().map(|s| s.t).collect::<Vec<_>>(),
+            &run.samples.iter().map(|s| s.p).collect::<Vec<_>>(),
+            rep.oscillation(),
+            opts.dt_out,
+            run.diverged.is_some(),
+        )],
     };
     Ok((TdHead { devices: run.devices.clone(), layout: TdLayout::Samples, note }, d))
 }
@@ -164,11 +202,21 @@ pub fn run_network(spec_json: &str) -> Result<(TdHead, Vec<f64>), String> {
             })
         })
         .collect();
+    let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+    let sustained = (0..nd)
+        .map(|k| {
+            let p: Vec<f64> = run.samples.iter().map(|s| s.devices.get(k).map_or(f64::NAN, |d| d.p)).collect();
+            let osc = rep.oscillations.iter().find(|o| o.device == run.devices[k])?;
+            sustained_of(&t, &p, &osc.oscillation, opts.dt_out, run.diverged.is_some())
+        })
+        .collect();
     let note = TdNote {
         diverged: run.diverged.as_ref().map(Stopped::from),
         dominant,
         linear: rep.linear.as_ref().map(|l| (None, l.stable)),
         after_error: rep.after_error.clone(),
+        t_step: opts.t_step,
+        sustained,
     };
     Ok((TdHead { devices: run.devices.clone(), layout: TdLayout::PerDevice, note }, d))
 }

@@ -6,6 +6,7 @@
 
 use super::html::{esc, hex};
 use super::run::{TdNote, TdResult};
+use super::td_view::{verdict, TdVerdict};
 
 /// One line of the four-mode view's notes: what mode `name`'s run did and
 /// what the linearisation after the step predicts (`color`: the mode's).
@@ -16,19 +17,22 @@ pub fn mode_note(name: &str, color: (u8, u8, u8), n: &TdNote) -> String {
         Some(d) => s.push_str(&format!("<span class=\"bad\">diverged at {:.3} s: {}</span>. ", d.t, esc(&d.reason))),
         None => s.push_str("ran to the end. "),
     }
-    match n.dominant.first().copied().flatten() {
-        Some(o) => s.push_str(&format!(
+    let cycle = matches!(verdict(n, 0), TdVerdict::LimitCycle { .. });
+    match (verdict(n, 0), n.dominant.first().copied().flatten()) {
+        (TdVerdict::LimitCycle { freq_hz, amplitude }, _) => s.push_str(&limit_cycle_sentence(freq_hz, amplitude)),
+        (_, Some(o)) => s.push_str(&format!(
             "P oscillates at {:.2} Hz, {} (&sigma; = {:+.2} 1/s). ",
             o.freq_hz,
             if o.grows { "<span class=\"bad\">growing</span>" } else { "decaying" },
             o.sigma
         )),
-        None => s.push_str("No oscillation in P after the step. "),
+        (_, None) => s.push_str("No oscillation in P after the step. "),
     }
     match n.linear {
         Some((Some((f, sg)), stable)) => s.push_str(&format!(
-            "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}).",
-            if stable { "stable" } else { "unstable" }
+            "Linear prediction after the step: least-damped mode {f:.2} Hz, &sigma; = {sg:+.2} 1/s ({}){}.",
+            if stable { "stable" } else { "unstable" },
+            if cycle && !stable { ": the mode grows until a nonlinearity (a limit) holds its swing" } else { "" }
         )),
         Some((None, stable)) => s.push_str(&format!(
             "Linear prediction: {} (no oscillatory mode).",
@@ -41,6 +45,14 @@ pub fn mode_note(name: &str, color: (u8, u8, u8), n: &TdNote) -> String {
     }
     s.push_str("</li>");
     s
+}
+
+/// "P holds a limit cycle at f Hz, amplitude A pu" (HTML), with what that
+/// means.
+fn limit_cycle_sentence(freq_hz: f64, amplitude: f64) -> String {
+    format!(
+        "P holds a <span class=\"bad\">limit cycle at {freq_hz:.2} Hz, amplitude {amplitude:.3} pu</span> (dq frame; the swing neither grows nor decays over the last periods). "
+    )
 }
 
 /// The network run's notes: where it stopped, each device's oscillation of
@@ -56,7 +68,16 @@ pub fn network_notes(run: &Result<TdResult, String>, color_of: impl Fn(&str) -> 
     if let Some(d) = &n.diverged {
         notes.push(format!("<li class=\"bad\">The run stopped: {}.</li>", esc(&d.sentence)));
     }
-    for (dev, o) in r.devices.iter().zip(&n.dominant) {
+    for (k, (dev, o)) in r.devices.iter().zip(&n.dominant).enumerate() {
+        if let TdVerdict::LimitCycle { freq_hz, amplitude } = verdict(n, k) {
+            notes.push(format!(
+                "<li><span class=\"swatch\" style=\"background:{}\"></span>{}: {}</li>",
+                hex(color_of(dev)),
+                esc(dev),
+                limit_cycle_sentence(freq_hz, amplitude).trim_end()
+            ));
+            continue;
+        }
         let Some(o) = o.filter(|o| o.freq_hz.is_finite() && o.sigma.is_finite()) else { continue };
         notes.push(format!(
             "<li><span class=\"swatch\" style=\"background:{}\"></span>{}: P oscillates at {:.1} Hz, {} {:.2} 1/s</li>",
