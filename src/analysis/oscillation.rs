@@ -388,9 +388,10 @@ pub fn sustained_oscillation(
     }
     let k = ts.len() as f64;
     let (tm, lm) = (ts.iter().sum::<f64>() / k, logs.iter().sum::<f64>() / k);
-    let (sxy, sxx) = ts.iter().zip(&logs).fold((0.0, 0.0), |(sxy, sxx), (t, l)| {
-        (sxy + (t - tm) * (l - lm), sxx + (t - tm) * (t - tm))
-    });
+    let (sxy, sxx) = ts
+        .iter()
+        .zip(&logs)
+        .fold((0.0, 0.0), |(sxy, sxx), (t, l)| (sxy + (t - tm) * (l - lm), sxx + (t - tm) * (t - tm)));
     let sigma = if sxx > 0.0 { sxy / sxx } else { 0.0 };
     let span = [t0 + dt * start as f64, t0 + dt * (y.len() - 1) as f64];
     (sigma.abs() * (span[1] - span[0]) < ENVELOPE_FLAT).then_some(SustainedOscillation {

@@ -5,10 +5,11 @@
 use super::help::{CommandHelp, Opt, MODE, PRESET};
 use super::input::load_network;
 use super::{parse_number, Args, CliError};
-use crate::analysis::map::{stability_map, MapAxis};
+use crate::analysis::map::{stability_map, MapAxis, StabilityMap};
 use crate::analysis::sweep::grid;
 use crate::model::network::path::network_path;
 use crate::model::network::NetworkSpec;
+use crate::plot::stability_map::{stability_map_svg, ColourBy, MapCell, StabilityMapPlot};
 use serde_json::{json, Value};
 
 /// `PATH:A:B:N` with 2 <= N <= 1000, the path checked against `spec` as
@@ -61,9 +62,48 @@ pub const HELP: CommandHelp = CommandHelp {
         MODE,
         Opt::value("x", "PATH:A:B:N", "the x axis: a parameter path from A to B in N points (2..=1000)"),
         Opt::value("y", "PATH:A:B:N", "the y axis"),
+        Opt::value(
+            "svg",
+            "OUT",
+            "write the map (the page's stability map: max Re, the boundary, the file's point) as SVG to OUT",
+        ),
     ],
     example: "hvc map --preset paper-demo --mode GFL --x Zg:0.2:0.9:100 --y ctrl.kp_pll:0.1:1.0:100",
 };
+
+/// `--svg OUT`: the map as the page draws it, coloured by max Re, with the
+/// file's own values of the two parameters marked.
+fn write_map_svg(path: &str, spec: &NetworkSpec, m: &StabilityMap) -> Result<(), CliError> {
+    let cells = m
+        .max_re
+        .iter()
+        .zip(&m.min_damping)
+        .map(|(re, z)| {
+            re.iter()
+                .zip(z)
+                .map(|(re, z)| match (re, z) {
+                    (Some(max_re), Some(min_damping)) => MapCell::Value { max_re: *max_re, min_damping: *min_damping },
+                    _ => MapCell::Infeasible,
+                })
+                .collect()
+        })
+        .collect();
+    let plot = StabilityMapPlot {
+        title: format!("max Re (1/s) over {} and {}", m.x.path, m.y.path),
+        x_label: m.x.path.clone(),
+        y_label: m.y.path.clone(),
+        xs: m.x.values.clone(),
+        ys: m.y.values.clone(),
+        cells,
+        colour_by: ColourBy::MaxRe,
+        current: spec.get_param(&m.x.path).ok().zip(spec.get_param(&m.y.path).ok()),
+        current_legend_only: false,
+        previous: vec![],
+        pixel_ratio: 1.0,
+    };
+    let svg = stability_map_svg(&plot, 900, 700).map_err(|e| CliError(format!("cannot draw {path}: {e}")))?;
+    std::fs::write(path, svg).map_err(|e| CliError(format!("cannot write {path}: {e}")))
+}
 
 /// `hvc robust`'s options.
 pub const ROBUST_HELP: CommandHelp = CommandHelp {
@@ -82,7 +122,12 @@ pub const ROBUST_HELP: CommandHelp = CommandHelp {
 pub fn run(argv: &[String]) -> Result<Value, CliError> {
     let (spec, x, y) = scenario_and_axes(argv, &HELP, ["x", "y"])?;
     let m = stability_map(&spec, x, y);
+    let svg = Args::parse_for(argv, &HELP)?.get("svg").map(str::to_string);
+    if let Some(path) = &svg {
+        write_map_svg(path, &spec, &m)?;
+    }
     Ok(json!({
+        "svg": svg,
         "x_param": m.x.path, "y_param": m.y.path,
         "x": m.x.values, "y": m.y.values,
         "max_re": m.max_re, "min_damping": m.min_damping, "feasible": m.feasible,

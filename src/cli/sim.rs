@@ -19,6 +19,10 @@ use crate::model::network::path::network_path;
 use crate::model::network::{NetworkSpec, NetworkSystem};
 use crate::model::system::InverterSystem;
 use crate::model::Params;
+use crate::page::network::catalogue::device_kind_name;
+use crate::plot::lines::LineSeries;
+use crate::plot::palette::{device_color, mode_color};
+use crate::plot::waveforms::{waveforms_svg, TraceScale, Waveforms};
 use serde_json::{json, Value};
 
 impl From<SimError> for CliError {
@@ -48,6 +52,7 @@ pub const HELP: CommandHelp = CommandHelp {
         Opt::value("dt", "S", "the output sample interval, s"),
         Opt::value("tol", "X", "the integrator's relative tolerance"),
         Opt::value("csv", "OUT", "write the waveforms as CSV to OUT"),
+        Opt::value("svg", "OUT", "write the plot of P over time (every device, the page's waveform plot) as SVG to OUT"),
     ],
     example: "hvc sim --preset net-feeder --param devices.gfm.S --to 700 --t-step 1 --T 3",
 };
@@ -59,7 +64,8 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
     match super::input::load_network(&args, network_only)? {
         Some(spec) => {
             let (spec, opts) = network_setup(spec, &args)?;
-            let mut out = answer(&spec, &opts, &args, json!({"network": true}))?;
+            let colour = |name: &str| (name.to_string(), device_colour(&spec, name));
+            let mut out = answer(&spec, &opts, &args, json!({"network": true}), &colour)?;
             if let (Some(why), Some(slot)) = (islanded_by_trip(&spec, &opts), out.pointer_mut("/report/after_error")) {
                 if let Some(e) = slot.as_str() {
                     *slot = json!(format!("{e}: {why}"));
@@ -69,7 +75,8 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
         }
         None => {
             let (mode, params, opts) = single_setup(&args)?;
-            answer(&params, &opts, &args, json!({"mode": mode}))
+            let colour = |_: &str| (mode.clone(), mode_color(&mode));
+            answer(&params, &opts, &args, json!({"mode": mode}), &colour)
         }
     }
 }
@@ -213,9 +220,24 @@ fn grid_and_tolerance(args: &Args, opts: &mut SimOptions) -> Result<(), CliError
     Ok(())
 }
 
+/// A network device's colour as the page draws it: its kind's colour,
+/// shaded by how many devices of that kind come before it.
+fn device_colour(spec: &NetworkSpec, name: &str) -> (u8, u8, u8) {
+    let Some(k) = spec.devices.iter().position(|d| d.name == name) else { return crate::plot::palette::NETWORK };
+    let kind = device_kind_name(&spec.devices[k]);
+    device_color(&kind, spec.devices[..k].iter().filter(|d| device_kind_name(d) == kind).count())
+}
+
 /// The one run of any input, read and written: the CSV on `--csv`, the
-/// JSON of its system with `head`'s keys.
-fn answer<I: SimInput>(input: &I, opts: &SimOptions, args: &Args, head: Value) -> Result<Value, CliError>
+/// plot on `--svg` (each device's trace labelled and coloured by
+/// `colour`), the JSON of its system with `head`'s keys.
+fn answer<I: SimInput>(
+    input: &I,
+    opts: &SimOptions,
+    args: &Args,
+    head: Value,
+    colour: &dyn Fn(&str) -> (String, (u8, u8, u8)),
+) -> Result<Value, CliError>
 where
     I::System: SimOutput,
 {
@@ -226,11 +248,42 @@ where
     if let Some(path) = csv {
         std::fs::write(path, I::System::csv(&run)).map_err(|e| CliError(format!("cannot write {path}: {e}")))?;
     }
+    let svg = args.get("svg");
+    if let Some(path) = svg {
+        write_svg(path, &p_waveforms(&run, colour))?;
+    }
     let mut out = I::System::json(&run, &rep, opts, csv);
     if let (Value::Object(o), Value::Object(h)) = (&mut out, head) {
         o.extend(h);
+        o.insert("svg".into(), json!(svg));
     }
     Ok(out)
+}
+
+/// Each device's P over the run, as the page's waveform plot draws it
+/// (the whole run, one common axis).
+fn p_waveforms<S: Simulated>(run: &SimRun<S>, colour: &dyn Fn(&str) -> (String, (u8, u8, u8))) -> Waveforms {
+    let traces = run
+        .devices
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let (label, color) = colour(name);
+            let label = match &run.diverged {
+                Some(d) => format!("{label} (diverged at {:.3} s)", d.t),
+                None => label,
+            };
+            let points = run.samples.iter().map(|s| (S::sample_time(s), S::sample_p(s, k))).collect();
+            LineSeries { label, color, points, dashed: false }
+        })
+        .collect();
+    Waveforms { y_label: "P  (pu)".into(), traces, window: None, scale: TraceScale::Common, pixel_ratio: 1.0 }
+}
+
+/// Writes the waveform plot `w` to `path` as SVG (1000 x 500).
+fn write_svg(path: &str, w: &Waveforms) -> Result<(), CliError> {
+    let svg = waveforms_svg(w, 1000, 500).map_err(|e| CliError(format!("cannot draw {path}: {e}")))?;
+    std::fs::write(path, svg).map_err(|e| CliError(format!("cannot write {path}: {e}")))
 }
 
 /// How `hvc sim` writes the run of each kind of system.

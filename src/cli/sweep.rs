@@ -46,7 +46,10 @@ pub const HELP: CommandHelp = CommandHelp {
     name: "sweep",
     synopsis: "[FILE | --preset NAME] (--zg FROM:TO:N | --scr FROM:TO:N | --param PATH --from A --to B --n N) [options]",
     summary: "Eigenvalues at every point of a range, and the critical value where stability changes (over a path: every crossing, with the devices that lead it).",
-    options: walk_options!(Opt::switch("branches", "also the eigenvalues tracked point to point as branches")),
+    options: walk_options!(
+        Opt::switch("branches", "also the eigenvalues tracked point to point as branches"),
+        Opt::value("svg", "OUT", "write the pole map (the page's: loci over the range, the poles at both ends) as SVG to OUT")
+    ),
     example: "hvc sweep --preset paper-demo --mode GFM --zg 0.2:0.14:100",
 };
 
@@ -95,8 +98,8 @@ fn zg_values(args: &Args, command: &str, default_n: usize) -> Result<Vec<f64>, C
 pub fn run_sweep_to(argv: &[String], out: &mut dyn std::io::Write) -> Result<(), CliError> {
     let args = Args::parse_for(argv, &HELP)?;
     match walk(&args, "sweep", 100)? {
-        Walked::Zg(w, range) => sweep_to(&w, &range, args.has("branches"), out),
-        Walked::Path(w, range) => sweep_to(&w, &range, args.has("branches"), out),
+        Walked::Zg(w, range) => sweep_to(&w, &range, &args, out),
+        Walked::Path(w, range) => sweep_to(&w, &range, &args, out),
     }
 }
 
@@ -146,6 +149,9 @@ trait Walk: SweepModel {
     fn name(&self) -> (&'static str, &str);
     /// The bisection tolerance of a crossing found between `from` and `to`.
     fn tol(&self, from: f64, to: f64) -> f64;
+    /// The name of the walked value in labels (`Zg`, the path) and the
+    /// colour of its loci.
+    fn plot_style(&self) -> (&str, (u8, u8, u8));
     /// A point as the answer writes it.
     fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a>;
     /// A crossing as the answer writes it.
@@ -178,6 +184,10 @@ impl Walk for OverZg {
 
     fn tol(&self, _from: f64, _to: f64) -> f64 {
         CRITICAL_TOL
+    }
+
+    fn plot_style(&self) -> (&str, (u8, u8, u8)) {
+        ("Zg", crate::plot::palette::mode_color(&self.mode))
     }
 
     fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a> {
@@ -231,6 +241,10 @@ impl Walk for OverPath {
         relative_tol(from, to)
     }
 
+    fn plot_style(&self) -> (&str, (u8, u8, u8)) {
+        (&self.path, crate::plot::palette::NETWORK)
+    }
+
     fn point<'a>(&self, p: &'a SweepPoint) -> PointOut<'a> {
         PointOut::new_value(p)
     }
@@ -256,9 +270,14 @@ impl Walk for OverPath {
     }
 }
 
-/// The sweep of `w` over `range`, streamed to `out`.
-fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io::Write) -> Result<(), CliError> {
+/// The sweep of `w` over `range`, streamed to `out` (with the branches on
+/// `--branches`), its pole map written on `--svg`.
+fn sweep_to<W: Walk>(w: &W, range: &Range, args: &Args, out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    let branches = args.has("branches");
     let s = sweep_model(w, &range.values);
+    if let Some(path) = args.get("svg") {
+        write_pole_map_svg(path, w, &s, range)?;
+    }
     let (critical, crossings) = w.sweep_critical(&s, range)?;
     let (key, name) = w.name();
     let verdict = match s.points.iter().find_map(|p| p.max_re()) {
@@ -277,6 +296,41 @@ fn sweep_to<W: Walk>(w: &W, range: &Range, branches: bool, out: &mut dyn std::io
     let mut w = std::io::BufWriter::new(out);
     serde_json::to_writer(&mut w, &out_json).map_err(|e| CliError(format!("cannot write the output: {e}")))?;
     std::io::Write::flush(&mut w).map_err(|e| CliError(format!("cannot write the output: {e}")))
+}
+
+/// `--svg OUT`: the sweep's pole map as the page draws it: each branch a
+/// locus, the poles at the first and the last value as discs.
+fn write_pole_map_svg<W: Walk>(path: &str, w: &W, s: &Sweep, range: &Range) -> Result<(), CliError> {
+    use crate::plot::pole_map::{draw_pole_map_with, PoleLocus, PoleMapData, PoleMapExtras, PoleSeries};
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+    let (name, color) = w.plot_style();
+    let finite = |l: &Complex64| l.re.is_finite() && l.im.is_finite();
+    let loci = s
+        .branches
+        .iter()
+        .map(|b| PoleLocus {
+            color,
+            points: b.iter().map(|l| l.filter(finite).map_or((f64::NAN, f64::NAN), |l| (l.re, l.im))).collect(),
+        })
+        .collect();
+    let end = |k: usize, at: f64, color| PoleSeries {
+        label: format!("{name} = {at}"),
+        color,
+        points: s
+            .points
+            .get(k)
+            .and_then(|p| p.eigenvalues.as_ref().ok())
+            .map_or(vec![], |e| e.iter().filter(|l| finite(l)).map(|l| (l.re, l.im)).collect()),
+    };
+    let current = vec![end(0, range.from, (90, 90, 90)), end(s.points.len().saturating_sub(1), range.to, color)];
+    let extras = PoleMapExtras { loci, current, ..PoleMapExtras::default() };
+    let mut svg = String::new();
+    {
+        let area = SVGBackend::with_string(&mut svg, (900, 700)).into_drawing_area();
+        draw_pole_map_with(&area, &PoleMapData { series: vec![], pixel_ratio: 1.0 }, &extras)
+            .map_err(|e| CliError(format!("cannot draw {path}: {e}")))?;
+    }
+    std::fs::write(path, svg).map_err(|e| CliError(format!("cannot write {path}: {e}")))
 }
 
 /// The critical value of `w` over `range`: a scan of as many points, then

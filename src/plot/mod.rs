@@ -11,6 +11,7 @@ pub mod palette;
 pub mod pole_map;
 pub mod stability_map;
 pub mod style;
+pub mod waveforms;
 
 use std::fmt;
 

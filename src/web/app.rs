@@ -187,6 +187,7 @@ impl App {
         Self::wire(&app, doc)?;
         Self::net_wire(&app, doc)?;
         Self::design_wire(&app, doc)?;
+        Self::td_view_wire(&app, doc)?;
 
         app.refresh_controls(None);
         // The first loci here, so the first complete draw has them; every

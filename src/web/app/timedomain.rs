@@ -6,15 +6,18 @@
 
 use super::{esc, js_text, say_once, App};
 use crate::page::td_notes::mode_note;
-use crate::plot::lines::{draw_line_chart, LineChart, LineSeries};
+use crate::page::td_view::TdWindow;
+use crate::plot::lines::LineSeries;
 use crate::plot::palette::mode_color;
+use crate::plot::waveforms::{draw_waveforms, shown_range, TraceScale, Waveforms};
 use crate::web::canvas::draw_on;
-use crate::web::dom::set_timeout;
+use crate::web::dom::{by_id, on, set_timeout};
 use plotters::prelude::*;
 use std::f64::consts::PI;
+use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::HtmlElement;
+use web_sys::{Document, HtmlCanvasElement, HtmlElement, HtmlSelectElement};
 
 /// Idle time after the last input before the URL is written and the
 /// time-domain run starts, ms.
@@ -147,32 +150,95 @@ impl App {
         for (who, e) in say_once(&failed, st.shown_modes().len()) {
             notes.push(format!("<li><b>{}</b>: <span class=\"bad\">no run: {}</span></li>", esc(&who), esc(&e)));
         }
+        let t_step = Some(st.sc.step.t);
+        let diverged_at = st
+            .shown_modes()
+            .iter()
+            .filter_map(|(i, _, _)| {
+                inner.slots[*i].td.as_ref().and_then(|r| r.as_ref().ok()).and_then(|r| r.diverged_at())
+            })
+            .reduce(f64::min);
         drop(inner);
-        clip_outliers(&mut series);
-        let res = draw_on(&self.td, |area, ratio| {
-            if series.is_empty() {
-                area.fill(&WHITE).map_err(|e| crate::plot::PlotError::Backend(e.to_string()))?;
-                return Ok(());
-            }
-            draw_line_chart(
-                area,
-                &LineChart {
-                    title: String::new(),
-                    x_label: "t  (s)".into(),
-                    y_label: label.into(),
-                    x_log: false,
-                    y_log: false,
-                    series,
-                    pixel_ratio: ratio,
-                },
-            )
-        });
-        if let Err(e) = res {
+        let td = self.td.clone();
+        if let Err(e) = self.draw_waveform_card(&td, "td", label.into(), series, t_step, diverged_at) {
             notes.push(format!("<li class=\"bad\">The waveform plot could not be drawn: {}.</li>", esc(&js_text(&e))));
         }
         self.set_html("td-notes", &notes.concat());
         self.inner.borrow_mut().drawn.td_draws += 1;
         self.write_snapshot();
+    }
+}
+
+impl App {
+    /// The window and trace-scale controls of both time-domain cards
+    /// (`#td-window`, `#td-scale`, `#td-reset` and their `net-` twins):
+    /// any change redraws that card's waveforms; reset shows the whole run
+    /// on one axis.
+    pub(super) fn td_view_wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
+        for card in ["td", "net-td"] {
+            for what in ["window", "scale"] {
+                let a = app.clone();
+                let redraw = move || if card == "td" { a.draw_td() } else { a.net_draw_td() };
+                on(by_id::<HtmlSelectElement>(doc, &format!("{card}-{what}"))?.as_ref(), "change", redraw)?;
+            }
+            let a = app.clone();
+            on(by_id::<HtmlElement>(doc, &format!("{card}-reset"))?.as_ref(), "click", move || {
+                for (what, v) in [("window", TdWindow::Whole.value()), ("scale", "common")] {
+                    if let Some(s) = a.select(&format!("{card}-{what}")) {
+                        s.set_value(v);
+                    }
+                }
+                if card == "td" {
+                    a.draw_td()
+                } else {
+                    a.net_draw_td()
+                }
+            })?;
+        }
+        Ok(())
+    }
+
+    /// Draws `traces` (labelled `y_label`) on `canvas` in the window and
+    /// scaling card `card`'s controls ask for ([`TdWindow`] around the step
+    /// at `t_step` or the first divergence at `diverged_at`), offers the
+    /// divergence window only when a run diverged, and records what was
+    /// drawn on the canvas (`data-window`, `data-scale`, `data-x-range` in
+    /// s) for the tests.
+    pub(super) fn draw_waveform_card(
+        &self,
+        canvas: &HtmlCanvasElement,
+        card: &str,
+        y_label: String,
+        mut traces: Vec<LineSeries>,
+        t_step: Option<f64>,
+        diverged_at: Option<f64>,
+    ) -> Result<(), JsValue> {
+        let value = |what: &str| self.select(&format!("{card}-{what}")).map(|s| s.value()).unwrap_or_default();
+        let (choice, scale) = (TdWindow::from_value(&value("window")), TraceScale::from_value(&value("scale")));
+        if let Ok(Some(o)) = self.doc.query_selector(&format!("#{card}-window option[value=divergence]")) {
+            let _ = o.toggle_attribute_with_force("disabled", diverged_at.is_none());
+        }
+        let ts = traces.iter().flat_map(|s| s.points.iter().map(|p| p.0)).filter(|t| t.is_finite());
+        let (t_first, t_last) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| (a.min(t), b.max(t)));
+        let window = t_step.and_then(|t| choice.range(t_first, t_last, t, diverged_at));
+        // Over the whole run on one axis, a runaway's swing is cut so the
+        // other traces stay readable; a window around it shows it whole.
+        if window.is_none() && scale == TraceScale::Common {
+            clip_outliers(&mut traces);
+        }
+        let mut w = Waveforms { y_label, traces, window, scale, pixel_ratio: 1.0 };
+        let range = shown_range(&w);
+        let _ = canvas.set_attribute("data-window", if window.is_some() { choice.value() } else { "all" });
+        let _ = canvas.set_attribute("data-scale", if scale == TraceScale::Common { "common" } else { "each" });
+        let _ = canvas.set_attribute("data-x-range", &range.map(|(a, b)| format!("{a:.4},{b:.4}")).unwrap_or_default());
+        draw_on(canvas, |area, ratio| {
+            if w.traces.is_empty() {
+                area.fill(&WHITE).map_err(|e| crate::plot::PlotError::Backend(e.to_string()))?;
+                return Ok(());
+            }
+            w.pixel_ratio = ratio;
+            draw_waveforms(area, &w)
+        })
     }
 }
 

@@ -14,7 +14,7 @@ use crate::page::network::snapshot::NetSnapshot;
 use crate::page::td_notes::network_notes;
 use crate::plot::bars::{draw_bar_chart, BarChart};
 use crate::plot::bus_admittance::draw_two_sided_bode;
-use crate::plot::lines::{draw_bode, draw_line_chart, LineChart};
+use crate::plot::lines::draw_bode;
 use crate::plot::pole_map::{draw_pole_map_with, PlotFrame, PoleMapData, PoleMapExtras, PoleMapLayers};
 use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
 use wasm_bindgen::{JsCast, JsValue};
@@ -162,29 +162,16 @@ impl App {
         self.net_write_snapshot();
     }
 
-    pub(super) fn net_draw_td(&self) {
+    pub(in crate::web::app) fn net_draw_td(&self) {
         let Some(canvas) = self.canvas("net-waveforms") else { return };
-        let ((y_label, series), mut notes) = {
+        let ((y_label, series), mut notes, t_step, diverged_at) = {
             let inner = self.inner.borrow();
             let net = &inner.net;
             let notes = net.td.as_ref().map(|run| network_notes(run, |d| net.color_of(d))).unwrap_or_default();
-            (waveforms(net), notes)
+            let run = net.td.as_ref().and_then(|r| r.as_ref().ok());
+            (waveforms(net), notes, run.map(|r| r.note.t_step), run.and_then(|r| r.diverged_at()))
         };
-        let res = draw_on(&canvas, |area, ratio| {
-            draw_line_chart(
-                area,
-                &LineChart {
-                    title: String::new(),
-                    x_label: "t  (s)".into(),
-                    y_label,
-                    x_log: false,
-                    y_log: false,
-                    series,
-                    pixel_ratio: ratio,
-                },
-            )
-        });
-        if let Err(e) = res {
+        if let Err(e) = self.draw_waveform_card(&canvas, "net-td", y_label, series, t_step, diverged_at) {
             notes.push(format!("<li class=\"bad\">The plot could not be drawn: {}</li>", esc(&js_text(&e))));
         }
         self.set_html("net-td-notes", &notes.join(""));
