@@ -45,7 +45,7 @@ fn just_past_the_boundary_the_gfl_unit_holds_a_limit_cycle_and_the_note_says_so(
 fn inside_the_boundary_the_run_decays_and_is_no_limit_cycle() {
     let run = gfl_step(0.72);
     assert_eq!(run.diverged_at(), None);
-    assert_eq!(run.note.sustained, vec![None]);
+    assert_eq!(run.note.after.sustained, vec![None]);
     match verdict(&run.note, 0) {
         TdVerdict::Decaying { sigma, .. } => assert!(sigma < 0.0, "{sigma}"),
         v => panic!("not decaying: {v:?}"),
@@ -59,9 +59,9 @@ fn far_past_the_boundary_the_run_diverges_and_the_window_zooms_to_the_runaway() 
     let run = gfl_step(0.8);
     let td = run.diverged_at().expect("diverges");
     assert_eq!(verdict(&run.note, 0), TdVerdict::Diverged { t: td });
-    assert_eq!(run.note.sustained, vec![None]);
+    assert_eq!(run.note.after.sustained, vec![None]);
     let (t0, t1) = (run.t[0], *run.t.last().unwrap());
-    let t_step = run.note.t_step;
+    let t_step = run.note.after.t_step;
     assert_eq!(t_step, 1.0);
     // The runaway is a few tens of ms of a run of seconds ...
     assert!(td - t_step < 0.2 && t1 - t0 > 1.0, "diverged at {td} of {t0}..{t1}");

@@ -220,6 +220,9 @@ fn grid_and_tolerance(args: &Args, opts: &mut SimOptions) -> Result<(), CliError
     Ok(())
 }
 
+/// A device's label and colour in the plot, by the device's name.
+type Colour<'a> = &'a dyn Fn(&str) -> (String, (u8, u8, u8));
+
 /// A network device's colour as the page draws it: its kind's colour,
 /// shaded by how many devices of that kind come before it.
 fn device_colour(spec: &NetworkSpec, name: &str) -> (u8, u8, u8) {
@@ -236,7 +239,7 @@ fn answer<I: SimInput>(
     opts: &SimOptions,
     args: &Args,
     head: Value,
-    colour: &dyn Fn(&str) -> (String, (u8, u8, u8)),
+    colour: Colour<'_>,
 ) -> Result<Value, CliError>
 where
     I::System: SimOutput,
@@ -262,7 +265,7 @@ where
 
 /// Each device's P over the run, as the page's waveform plot draws it
 /// (the whole run, one common axis).
-fn p_waveforms<S: Simulated>(run: &SimRun<S>, colour: &dyn Fn(&str) -> (String, (u8, u8, u8))) -> Waveforms {
+fn p_waveforms<S: Simulated>(run: &SimRun<S>, colour: Colour<'_>) -> Waveforms {
     let traces = run
         .devices
         .iter()

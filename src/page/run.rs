@@ -61,6 +61,14 @@ pub struct TdNote {
     /// (`after_error` says why).
     pub linear: Option<(Option<(f64, f64)>, bool)>,
     pub after_error: Option<String>,
+    /// The step's time and the limit cycles after it (boxed: the note
+    /// travels in the worker's messages, kept small).
+    pub after: Box<AfterStep>,
+}
+
+/// What the plot and the notes read of the run after its step.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AfterStep {
     /// The step's time, s.
     pub t_step: f64,
     /// Per device (in the run's order), the oscillation of its P that
@@ -160,14 +168,16 @@ pub fn run_scenario(sc: &Scenario) -> Result<(TdHead, Vec<f64>), String> {
         })],
         linear: rep.linear.as_ref().map(|l| (l.freq_hz.zip(l.sigma), l.stable)),
         after_error: rep.after_error.clone(),
-        t_step: opts.t_step,
-        sustained: vec![sustained_of(
-            &run.samples.iter().map(|s| s.t).collect::<Vec<_>>(),
-            &run.samples.iter().map(|s| s.p).collect::<Vec<_>>(),
-            rep.oscillation(),
-            opts.dt_out,
-            run.diverged.is_some(),
-        )],
+        after: Box::new(AfterStep {
+            t_step: opts.t_step,
+            sustained: vec![sustained_of(
+                &run.samples.iter().map(|s| s.t).collect::<Vec<_>>(),
+                &run.samples.iter().map(|s| s.p).collect::<Vec<_>>(),
+                rep.oscillation(),
+                opts.dt_out,
+                run.diverged.is_some(),
+            )],
+        }),
     };
     Ok((TdHead { devices: run.devices.clone(), layout: TdLayout::Samples, note }, d))
 }
@@ -215,8 +225,7 @@ pub fn run_network(spec_json: &str) -> Result<(TdHead, Vec<f64>), String> {
         dominant,
         linear: rep.linear.as_ref().map(|l| (None, l.stable)),
         after_error: rep.after_error.clone(),
-        t_step: opts.t_step,
-        sustained,
+        after: Box::new(AfterStep { t_step: opts.t_step, sustained }),
     };
     Ok((TdHead { devices: run.devices.clone(), layout: TdLayout::PerDevice, note }, d))
 }

@@ -88,7 +88,7 @@ pub fn verdict(note: &TdNote, k: usize) -> TdVerdict {
     if let Some(d) = &note.diverged {
         return TdVerdict::Diverged { t: d.t };
     }
-    if let Some(s) = note.sustained.get(k).copied().flatten() {
+    if let Some(s) = note.after.sustained.get(k).copied().flatten() {
         return TdVerdict::LimitCycle { freq_hz: s.freq_hz, amplitude: s.amplitude };
     }
     match note.dominant.get(k).copied().flatten() {

@@ -169,7 +169,7 @@ impl App {
             let net = &inner.net;
             let notes = net.td.as_ref().map(|run| network_notes(run, |d| net.color_of(d))).unwrap_or_default();
             let run = net.td.as_ref().and_then(|r| r.as_ref().ok());
-            (waveforms(net), notes, run.map(|r| r.note.t_step), run.and_then(|r| r.diverged_at()))
+            (waveforms(net), notes, run.map(|r| r.note.after.t_step), run.and_then(|r| r.diverged_at()))
         };
         if let Err(e) = self.draw_waveform_card(&canvas, "net-td", y_label, series, t_step, diverged_at) {
             notes.push(format!("<li class=\"bad\">The plot could not be drawn: {}</li>", esc(&js_text(&e))));
