@@ -415,6 +415,32 @@ async function main() {
       await p3.close();
     });
 
+    await check('the waveforms zoom to the step and the divergence, scale per trace, reset; the step controls sit beside them', async () => {
+      await choosePreset('weak-grid');
+      const range = async () => (await attr('#waveforms', 'data-x-range')).split(',').map(Number);
+      const whole = await range();
+      assert.ok(whole[1] - whole[0] > 1, `whole run ${whole}`);
+      assert.equal(await page.isDisabled('#td-window option[value=divergence]'), false, 'a run diverged');
+      await page.selectOption('#td-window', 'step');
+      const step = await range();
+      assert.equal(await attr('#waveforms', 'data-window'), 'step');
+      assert.ok(step[0] > whole[0] && step[1] - step[0] < 0.6, `step window ${step} of ${whole}`);
+      await page.selectOption('#td-window', 'divergence');
+      const div = await range();
+      assert.equal(await attr('#waveforms', 'data-window'), 'divergence');
+      assert.ok(div[1] - div[0] < 0.35 && div[0] >= step[0], `divergence window ${div}`);
+      await page.selectOption('#td-scale', 'each');
+      assert.equal(await attr('#waveforms', 'data-scale'), 'each');
+      await page.click('#td-reset');
+      assert.deepEqual(await range(), whole, 'reset shows the whole run');
+      assert.equal(await attr('#waveforms', 'data-scale'), 'common');
+      const c = await page.locator('#waveforms').boundingBox();
+      const g = await page.locator('#g-step').boundingBox();
+      assert.ok(g.x >= c.x + c.width - 1 && g.x - (c.x + c.width) < 40, `step controls right of the plot: ${JSON.stringify({ c, g })}`);
+      assert.ok(g.y < c.y + c.height && g.y + g.height > c.y, 'step controls level with the plot');
+      assert.ok(await page.locator('#td-h').evaluate((h) => h.closest('section').contains(document.getElementById('g-step'))));
+    });
+
     await check('CSV and PNG exports of every plot', async () => {
       for (const [id, head] of [['csv-pole', /^# poles/], ['csv-bode', /^mode,f_dq_hz/], ['csv-td', /^mode,t_s/], ['csv-pf', /^mode,re/]]) {
         const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
