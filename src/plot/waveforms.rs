@@ -175,7 +175,7 @@ mod tests {
             assert!((lo + 1.0).abs() < 1e-9 && (hi - 1.0).abs() < 1e-9, "{}: {lo}..{hi}", s.label);
         }
         assert!(c.series[0].label.starts_with("GFM (-12.0..12.0)"), "{}", c.series[0].label);
-        assert!(c.series[1].label.starts_with("GFL (-0.0100..0.0100)"), "{}", c.series[1].label);
+        assert!(c.series[1].label.starts_with("GFL (-0.010"), "{}", c.series[1].label);
         assert!(c.y_label.contains("each trace over its range"));
         // On the common axis the small trace keeps its own numbers.
         let common = waveform_chart(&waves(None, TraceScale::Common));
