@@ -150,7 +150,7 @@ pub struct MapSlice {
 impl MapRequest {
     /// Slices in all: the coarse grid, then the full grid's rows.
     pub fn slices(&self) -> usize {
-        (self.coarse > 0) as usize + self.y.n.div_ceil(self.rows_per_slice.max(1))
+        MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice }.slices()
     }
 
     /// The key of a map of `st`'s mode `self.mode`: the scenario with both
@@ -192,9 +192,41 @@ impl MapRequest {
     pub fn run_slice(&self, sc: &Scenario, k: usize) -> Result<MapSlice, String> {
         self.check()?;
         let spec = NetworkSpec::from_single(&Scenario { lg: None, ..sc.clone() });
+        let plan = MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice };
+        plan.run_slice(&spec, |n| self.x.axis(n), |n| self.y.axis(n), k)
+    }
+}
+
+/// How a map over any network is cut into slices: a coarse grid of
+/// `coarse` x `coarse` first (none when 0), then the full `nx` x `ny`
+/// grid `rows_per_slice` rows at a time. Both the four-mode view's map and
+/// the network view's run through it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapPlan {
+    pub nx: usize,
+    pub ny: usize,
+    pub coarse: usize,
+    pub rows_per_slice: usize,
+}
+
+impl MapPlan {
+    /// Slices in all: the coarse grid, then the full grid's rows.
+    pub fn slices(&self) -> usize {
+        (self.coarse > 0) as usize + self.ny.div_ceil(self.rows_per_slice.max(1))
+    }
+
+    /// Slice `k` of the map of `spec`; `x(n)` and `y(n)` give an axis
+    /// over `n` points in the paths' own units.
+    pub fn run_slice(
+        &self,
+        spec: &NetworkSpec,
+        x: impl Fn(usize) -> Result<MapAxis, String>,
+        y: impl Fn(usize) -> Result<MapAxis, String>,
+        k: usize,
+    ) -> Result<MapSlice, String> {
         let has_coarse = self.coarse > 0;
         if has_coarse && k == 0 {
-            let m = stability_map(&spec, self.x.axis(self.coarse)?, self.y.axis(self.coarse)?);
+            let m = stability_map(spec, x(self.coarse)?, y(self.coarse)?);
             return Ok(MapSlice {
                 coarse: true,
                 row0: 0,
@@ -207,14 +239,14 @@ impl MapRequest {
         let j = k - has_coarse as usize;
         let per = self.rows_per_slice.max(1);
         let row0 = j * per;
-        if row0 >= self.y.n {
+        if row0 >= self.ny {
             return Err(format!("slice {k} is past the map's {} slices", self.slices()));
         }
-        let rows = per.min(self.y.n - row0);
-        let mut y = self.y.axis(self.y.n)?;
+        let rows = per.min(self.ny - row0);
+        let mut y = y(self.ny)?;
         y.values = y.values[row0..row0 + rows].to_vec();
-        let m = stability_map(&spec, self.x.axis(self.x.n)?, y);
-        Ok(MapSlice { coarse: false, row0, nx: self.x.n, ny: self.y.n, max_re: m.max_re, min_damping: m.min_damping })
+        let m = stability_map(spec, x(self.nx)?, y);
+        Ok(MapSlice { coarse: false, row0, nx: self.nx, ny: self.ny, max_re: m.max_re, min_damping: m.min_damping })
     }
 }
 

@@ -132,10 +132,27 @@ pub fn robust_request(st: &PageState, req: &MapRequest) -> RobustRequest {
     RobustRequest { mode: req.mode, p, over: st.sweep, over_n: ROBUST_OVER }
 }
 
-/// The axes and mode of a request: a new map over the same ones shows the
-/// previous boundary.
-fn axes_of(r: &MapRequest) -> String {
-    format!("{}|{:?}|{:?}", r.mode, r.x, r.y)
+/// The grid a map request asks for, whichever view it is of: what
+/// [`MapCells`] needs to place, draw and compare its cells.
+pub trait MapGrid {
+    /// The x and y values of the full grid, in the axes' own units.
+    fn xs(&self) -> Vec<f64>;
+    fn ys(&self) -> Vec<f64>;
+    /// The axes (and whatever else picks the system mapped, such as the
+    /// mode): a new map over the same ones shows the previous boundary.
+    fn axes(&self) -> String;
+}
+
+impl MapGrid for MapRequest {
+    fn xs(&self) -> Vec<f64> {
+        self.x.values()
+    }
+    fn ys(&self) -> Vec<f64> {
+        self.y.values()
+    }
+    fn axes(&self) -> String {
+        format!("{}|{:?}|{:?}", self.mode, self.x, self.y)
+    }
 }
 
 /// The map on screen: its key, the job its cells came from, the coarse
@@ -158,8 +175,8 @@ pub struct MapCells {
 impl MapCells {
     /// Starts a new map for `req` (state key `key`): the complete map on
     /// screen becomes the previous boundary when the axes are the same.
-    pub fn restart(&mut self, req: &MapRequest, key: &str) {
-        let axes = axes_of(req);
+    pub fn restart(&mut self, req: &impl MapGrid, key: &str) {
+        let axes = req.axes();
         let complete = !self.rows.is_empty() && self.rows.iter().all(|r| r.is_some());
         if complete && self.prev_axes == axes {
             self.prev = std::mem::take(&mut self.rows);
@@ -170,7 +187,7 @@ impl MapCells {
         self.key = key.to_string();
         self.job = 0.0;
         self.coarse = None;
-        self.rows = vec![None; req.y.n];
+        self.rows = vec![None; req.ys().len()];
         self.cells_done = 0;
         self.version += 1;
     }
@@ -194,14 +211,14 @@ impl MapCells {
     }
 
     /// Cells of the full grid of `req`.
-    pub fn total(&self, req: Option<&MapRequest>) -> usize {
-        self.rows.len() * req.map_or(0, |r| r.x.n)
+    pub fn total(&self, req: Option<&impl MapGrid>) -> usize {
+        self.rows.len() * req.map_or(0, |r| r.xs().len())
     }
 
     /// The cells to draw, `[iy][ix]`: full rows where computed, the coarse
     /// grid's nearest cell elsewhere, pending where neither is in.
-    pub fn cells(&self, req: &MapRequest) -> Vec<Vec<MapCell>> {
-        let (nx, ny) = (req.x.values().len(), req.y.values().len());
+    pub fn cells(&self, req: &impl MapGrid) -> Vec<Vec<MapCell>> {
+        let (nx, ny) = (req.xs().len(), req.ys().len());
         let near = |i: usize, n: usize, c: usize| {
             if n < 2 || c < 2 {
                 0
@@ -234,11 +251,12 @@ impl MapCells {
 
     /// The boundary of the previous complete map (none when it was over
     /// other axes).
-    pub fn previous_boundary(&self, req: &MapRequest) -> Vec<[(f64, f64); 2]> {
-        if self.prev.len() != req.y.n {
+    pub fn previous_boundary(&self, req: &impl MapGrid) -> Vec<[(f64, f64); 2]> {
+        let ys = req.ys();
+        if self.prev.len() != ys.len() {
             return vec![];
         }
-        zero_contour(&req.x.values(), &req.y.values(), |ix, iy| {
+        zero_contour(&req.xs(), &ys, |ix, iy| {
             self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
         })
     }

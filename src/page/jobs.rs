@@ -18,12 +18,14 @@
 //! step, one slice per mode), `net-loci` and `net-td` (the network's locus
 //! over one parameter and its run, one slice), `map` (a stability map: a
 //! coarse slice, then slices of rows), `robust` (a robust range, one slice)
-//! and `net-sens` (the parameters ranked by how much they move one
-//! eigenvalue, one slice). A new kind is a new [`JobSpec`] variant with its
+//! `net-sens` (the parameters ranked by how much they move one
+//! eigenvalue, one slice), and `net-map` and `net-robust` (the network
+//! view's map, sliced as `map`, and its robust range). A new kind is a new [`JobSpec`] variant with its
 //! [`JobResult`]; the compiler then names every place that must handle it.
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use super::design::{MapRequest, MapSlice, RobustRequest};
+use super::network::map_card::{NetMapRequest, NetRobustRequest};
 use super::run::{run_network, run_scenario, TdHead};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
@@ -49,12 +51,23 @@ pub enum JobKind {
     Map,
     Robust,
     NetSens,
+    NetMap,
+    NetRobust,
 }
 
 impl JobKind {
     /// Every kind.
-    pub const ALL: [JobKind; 7] =
-        [JobKind::Loci, JobKind::Td, JobKind::NetLoci, JobKind::NetTd, JobKind::Map, JobKind::Robust, JobKind::NetSens];
+    pub const ALL: [JobKind; 9] = [
+        JobKind::Loci,
+        JobKind::Td,
+        JobKind::NetLoci,
+        JobKind::NetTd,
+        JobKind::Map,
+        JobKind::Robust,
+        JobKind::NetSens,
+        JobKind::NetMap,
+        JobKind::NetRobust,
+    ];
 
     /// Priority: lower runs first. What the user is looking at first: the
     /// loci (the pole map), then maps, robust ranges and rankings, the
@@ -62,7 +75,7 @@ impl JobKind {
     pub fn rank(self) -> u8 {
         match self {
             JobKind::Loci | JobKind::NetLoci => 0,
-            JobKind::Map | JobKind::Robust | JobKind::NetSens => 1,
+            JobKind::Map | JobKind::Robust | JobKind::NetSens | JobKind::NetMap | JobKind::NetRobust => 1,
             JobKind::Td | JobKind::NetTd => 2,
         }
     }
@@ -77,6 +90,8 @@ impl JobKind {
             JobKind::Map => "map",
             JobKind::Robust => "robust",
             JobKind::NetSens => "net-sens",
+            JobKind::NetMap => "net-map",
+            JobKind::NetRobust => "net-robust",
         }
     }
 }
@@ -101,6 +116,10 @@ pub enum JobSpec {
     /// The parameters ranked by how much they move the network's eigenvalue
     /// `re + j im` (1/s, rad/s).
     NetSens { re: f64, im: f64 },
+    /// A stability map over the job's one network.
+    NetMap { req: NetMapRequest },
+    /// A robust range over the job's one network.
+    NetRobust { req: NetRobustRequest },
 }
 
 impl JobSpec {
@@ -114,6 +133,8 @@ impl JobSpec {
             JobSpec::Map { .. } => JobKind::Map,
             JobSpec::Robust { .. } => JobKind::Robust,
             JobSpec::NetSens { .. } => JobKind::NetSens,
+            JobSpec::NetMap { .. } => JobKind::NetMap,
+            JobSpec::NetRobust { .. } => JobKind::NetRobust,
         }
     }
 }
@@ -201,6 +222,16 @@ pub enum JobResult {
     NetSens {
         ranking: Outcome<Ranking>,
     },
+    /// A network map slice ([`MapSlice::decode`] of the numbers), or why
+    /// not.
+    NetMap {
+        error: Option<String>,
+    },
+    /// The network's robust intervals (`[lo, hi, ...]`, the path's units),
+    /// or why not.
+    NetRobust {
+        error: Option<String>,
+    },
 }
 
 impl JobResult {
@@ -214,6 +245,8 @@ impl JobResult {
             JobResult::Map { .. } => JobKind::Map,
             JobResult::Robust { .. } => JobKind::Robust,
             JobResult::NetSens { .. } => JobKind::NetSens,
+            JobResult::NetMap { .. } => JobKind::NetMap,
+            JobResult::NetRobust { .. } => JobKind::NetRobust,
         }
     }
 }
@@ -280,6 +313,7 @@ impl Job {
     pub fn slices(&self) -> usize {
         match &self.spec {
             JobSpec::Map { req } if !self.modes.is_empty() => req.slices(),
+            JobSpec::NetMap { req } if !self.modes.is_empty() => req.slices(),
             _ => self.modes.len(),
         }
     }
@@ -296,7 +330,7 @@ impl Job {
             return None;
         }
         // A map's slices are of its one scenario.
-        let at = if matches!(self.spec, JobSpec::Map { .. }) { 0 } else { self.next };
+        let at = if matches!(self.spec, JobSpec::Map { .. } | JobSpec::NetMap { .. }) { 0 } else { self.next };
         let (mode, json) = self.modes.get(at)?.clone();
         let k = self.next;
         self.next += 1;
@@ -341,6 +375,18 @@ impl Job {
             }
             JobSpec::NetSens { re, im } => {
                 (JobResult::NetSens { ranking: net_sens(&json, Complex64::new(*re, *im)) }, Vec::new())
+            }
+            JobSpec::NetMap { req } => {
+                match NetworkSpec::from_json(&json).map_err(|e| e.to_string()).and_then(|s| req.run_slice(&s, k)) {
+                    Ok(s) => (JobResult::NetMap { error: None }, s.encode()),
+                    Err(e) => (JobResult::NetMap { error: Some(e) }, Vec::new()),
+                }
+            }
+            JobSpec::NetRobust { req } => {
+                match NetworkSpec::from_json(&json).map_err(|e| e.to_string()).and_then(|s| req.run(&s)) {
+                    Ok(r) => (JobResult::NetRobust { error: None }, r.into_iter().flatten().collect()),
+                    Err(e) => (JobResult::NetRobust { error: Some(e) }, Vec::new()),
+                }
             }
         };
         // The slow-worker test hook: busy, as a long computation would be.

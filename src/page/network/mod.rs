@@ -14,6 +14,7 @@ pub mod csv;
 pub mod diagram_data;
 pub mod editor;
 pub mod editor_form;
+pub mod map_card;
 pub mod present;
 pub mod readouts;
 pub mod snapshot;

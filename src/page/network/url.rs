@@ -330,7 +330,7 @@ fn pairs(key: &str, s: &str) -> Result<Vec<(String, String)>, UrlError> {
 
 /// Keys of the page that share the URL and are skipped here: the view, and
 /// the network view's run and display settings (read by the page).
-pub const SHARED_KEYS: [&str; 4] = ["view", "step", "signal", "entry"];
+pub const SHARED_KEYS: [&str; 6] = ["view", "step", "signal", "entry", "map", "metric"];
 
 /// Reads a query string (with or without `?`). Every key must be one of
 /// this view's (or [`SHARED_KEYS`]), at most once; the scenario is

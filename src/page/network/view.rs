@@ -7,6 +7,7 @@
 
 use super::catalogue::{known_from_catalogue, locus_params};
 use super::editor::{has_states, NetworkEditor};
+use super::map_card::NetMapChoice;
 use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::modes;
@@ -88,6 +89,8 @@ pub struct NetView {
     /// (a shunt at a bus SimplusGT solves algebraically), one sentence
     /// each; empty for any other network.
     pub import_notes: Vec<String>,
+    /// The stability map card's axes, ranges and metric.
+    pub map: NetMapChoice,
 }
 
 impl Default for NetView {
@@ -116,6 +119,7 @@ impl Default for NetView {
             freqs: crate::analysis::admittance::log_grid(0.5, 2000.0, NET_BODE_POINTS).unwrap_or_default(),
             timing: String::new(),
             import_notes: Vec::new(),
+            map: NetMapChoice::default(),
         };
         v.adopt_preset_settings(p.name);
         v
@@ -399,6 +403,14 @@ impl NetView {
                 "URL parameter step: \u{201c}{a}:{b}\u{201d} is neither to:VALUE nor trip:LINE of this network; kept the preset's."
             )),
         }
+        for (k, x) in crate::page::url::query_pairs(q) {
+            if k == "map" || k == "metric" {
+                let spec = v.spec().clone();
+                if let Err(e) = v.map.apply_query(&spec, &k, &x) {
+                    errors.push(e);
+                }
+            }
+        }
         let checks: [(&str, &[&str]); 2] =
             [("signal", &["p", "q", "v", "w"]), ("entry", &["yp", "ym", "dd", "dq", "qd", "qq"])];
         for (key, allowed) in checks {
@@ -434,6 +446,8 @@ impl NetView {
             NetStep::Param(to) => format!("to:{to}"),
             NetStep::Trip(l) => format!("trip:{}", crate::page::network::url::pct_encode(l)),
         };
-        format!("view=network&{}&step={step}&signal={}&entry={}", encode(&state), self.signal, self.entry)
+        let map = self.map.to_query();
+        let map = if map.is_empty() { map } else { format!("&{map}") };
+        format!("view=network&{}&step={step}&signal={}&entry={}{map}", encode(&state), self.signal, self.entry)
     }
 }
