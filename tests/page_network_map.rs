@@ -7,8 +7,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::map::stability_map;
-use hvc::analysis::network::modal::network_eigenvalues;
 use hvc::analysis::modal::rightmost;
+use hvc::analysis::network::modal::network_eigenvalues;
 use hvc::model::network::NetworkSpec;
 use hvc::page::design::MapSlice;
 use hvc::page::design_view::MapCells;
@@ -34,8 +34,14 @@ fn small(x: NetAxis, y: NetAxis) -> NetMapRequest {
 /// Every slice of a `net-map` job for `req` over `spec`, as the worker
 /// sends them.
 fn run_job(spec: &NetworkSpec, req: &NetMapRequest) -> Vec<MapSlice> {
-    let mut job =
-        Job { id: 1.0, key: "k".into(), spec: JobSpec::NetMap { req: req.clone() }, modes: vec![(0, spec.to_json())], delay_ms: 0.0, next: 0 };
+    let mut job = Job {
+        id: 1.0,
+        key: "k".into(),
+        spec: JobSpec::NetMap { req: req.clone() },
+        modes: vec![(0, spec.to_json())],
+        delay_ms: 0.0,
+        next: 0,
+    };
     let mut out = vec![];
     while let Some(s) = job.step(|| 0.0) {
         assert_eq!(s.head.result, JobResult::NetMap { error: None });
@@ -185,7 +191,8 @@ fn the_robust_range_is_stable_over_the_whole_x_axis_and_its_edges_are_not() {
     }
     let s = net_robust_sentence("kpv", "Xg", &rr, &r);
     assert!(s.starts_with("Robust range: kpv keeps the network stable for every Xg in 0.15..0.5 from "), "{s}");
-    let same = NetRobustRequest { over: NetAxis { path: "lines.Lfeed.SCR".into(), from: 2.0, to: 6.0, n: 8 }, ..rr.clone() };
+    let same =
+        NetRobustRequest { over: NetAxis { path: "lines.Lfeed.SCR".into(), from: 2.0, to: 6.0, n: 8 }, ..rr.clone() };
     assert!(same.run(v.spec()).is_ok());
     let bad = NetRobustRequest { p: NetAxis { path: "lines.Lfeed.SCR".into(), from: 2.0, to: 6.0, n: 8 }, ..rr };
     assert!(bad.run(v.spec()).unwrap_err().contains("another y parameter"));

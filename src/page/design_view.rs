@@ -256,9 +256,7 @@ impl MapCells {
         if self.prev.len() != ys.len() {
             return vec![];
         }
-        zero_contour(&req.xs(), &ys, |ix, iy| {
-            self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten())
-        })
+        zero_contour(&req.xs(), &ys, |ix, iy| self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten()))
     }
 
     /// `#map-boundary`: where the boundary crosses the row of the current

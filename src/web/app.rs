@@ -17,6 +17,7 @@ mod design;
 mod events;
 mod export;
 mod lesson;
+mod map_image;
 mod net;
 mod offload;
 mod pole_map;

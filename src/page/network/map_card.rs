@@ -16,7 +16,7 @@ use crate::analysis::map::{robust_range, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
-use crate::page::design::{MapPlan, MapSlice, COARSE_N, MAP_N, ROWS_PER_SLICE, ROBUST_OVER, ROBUST_SCAN};
+use crate::page::design::{MapPlan, MapSlice, COARSE_N, MAP_N, ROBUST_OVER, ROBUST_SCAN, ROWS_PER_SLICE};
 use crate::page::design_view::{row_crossings, MapCells, MapGrid};
 use crate::page::html::fmt_num;
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
@@ -156,7 +156,11 @@ impl NetMapRequest {
     /// and its step dropped (moving a parameter the map is drawn over does
     /// not change the map), and the request.
     pub fn key(&self, spec: &NetworkSpec) -> String {
-        format!("net-map|{}|{}", blanked(spec, [&self.x.path, &self.y.path]), serde_json::to_string(self).unwrap_or_default())
+        format!(
+            "net-map|{}|{}",
+            blanked(spec, [&self.x.path, &self.y.path]),
+            serde_json::to_string(self).unwrap_or_default()
+        )
     }
 }
 
@@ -295,10 +299,12 @@ fn axis_for(view: &NetView, path: &str) -> Option<NetAxis> {
     if path == view.path {
         return Some(NetAxis { path: path.into(), from: view.range.0, to: view.range.1, n: MAP_N });
     }
-    map_axes(view.spec())
-        .into_iter()
-        .find(|p| p.path == path)
-        .map(|p| NetAxis { path: p.path, from: p.range.from, to: p.range.to, n: MAP_N })
+    map_axes(view.spec()).into_iter().find(|p| p.path == path).map(|p| NetAxis {
+        path: p.path,
+        from: p.range.from,
+        to: p.range.to,
+        n: MAP_N,
+    })
 }
 
 /// The y axis the card starts with: the first device gain of the network
@@ -491,12 +497,9 @@ pub fn net_boundary_sentence(view: &NetView, cells: &MapCells, req: &NetMapReque
     };
     let (yn, xn) = (axis_label(spec, &req.y.path), axis_label(spec, &req.x.path));
     match (at(&cells.rows), at(&cells.prev)) {
-        (Some(now), Some(before)) => format!(
-            "Boundary at {yn} = {}: {xn} = {} (before the last change: {}).",
-            num(ys[iy]),
-            f(&now),
-            f(&before)
-        ),
+        (Some(now), Some(before)) => {
+            format!("Boundary at {yn} = {}: {xn} = {} (before the last change: {}).", num(ys[iy]), f(&now), f(&before))
+        }
         (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {}.", num(ys[iy]), f(&now)),
         _ => String::new(),
     }

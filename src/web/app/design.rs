@@ -16,6 +16,7 @@
 //! one `li[data-param][data-re]` per ranked parameter; `#map-robust` has
 //! `data-state` and `data-ranges` (JSON, control units).
 
+use super::map_image::MapImage;
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
@@ -25,14 +26,13 @@ use crate::page::design_view::{
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
-use crate::plot::stability_map::{draw_stability_map, zero_contour, ColourBy, MapCell, MapFrame, StabilityMapPlot};
-use crate::web::canvas::{draw_raw, fit_canvas, plot_scale};
+use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use crate::web::dom::{by_id, el, on, on_event, performance_now};
 use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement, MouseEvent};
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
 
 /// The design aids on the page: what the user asked for, the cells on
 /// screen, and what only the page holds (the map's frame and cached image).
@@ -40,10 +40,8 @@ use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement, 
 pub(super) struct DesignView {
     choice: MapChoice,
     cells: MapCells,
-    frame: Option<MapFrame>,
-    /// What the cached image shows, and the image.
-    bg_key: String,
-    bg: Option<HtmlCanvasElement>,
+    /// The map's cached image and frame.
+    image: MapImage,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
@@ -273,7 +271,7 @@ impl App {
         let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
         let (frame, req) = {
             let inner = self.inner.borrow();
-            (inner.design.frame, inner.design.choice.req.clone())
+            (inner.design.image.frame, inner.design.choice.req.clone())
         };
         let (Some(frame), Some(req)) = (frame, req) else { return };
         let Some((x, y)) = frame.value_at(px, py) else { return };
@@ -398,7 +396,12 @@ impl App {
         })
         .len();
         let t0 = performance_now();
-        let res = self.draw_map_cached(&canvas, &plot);
+        let res = {
+            let mut inner = self.inner.borrow_mut();
+            let d = &mut inner.design;
+            let cells = format!("{}|{}", d.cells.version, d.cells.key);
+            d.image.draw(&self.doc, &canvas, &plot, &cells)
+        };
         match res {
             Ok(f) => {
                 let v = format!(
@@ -406,7 +409,6 @@ impl App {
                     f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
                 );
                 let _ = canvas.set_attribute("data-frame", &v);
-                self.inner.borrow_mut().design.frame = Some(f)
             }
             Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
         }
@@ -426,74 +428,6 @@ impl App {
         let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
         drop(inner);
         self.write_boundary_line();
-    }
-
-    /// Draws `plot` but its marker from a cached image (redrawn when the
-    /// cells, the request, the colouring, the size or whether the current
-    /// point is on the map change), then the marker over it: moving a
-    /// control redraws only the marker.
-    fn draw_map_cached(&self, canvas: &HtmlCanvasElement, plot: &StabilityMapPlot) -> Result<MapFrame, JsValue> {
-        let ratio = fit_canvas(canvas) * plot_scale();
-        let (w, h) = (canvas.width(), canvas.height());
-        let inside = |f: &MapFrame, (x, y): (f64, f64)| {
-            x.is_finite() && y.is_finite() && (f.x.0..=f.x.1).contains(&x) && (f.y.0..=f.y.1).contains(&y)
-        };
-        let (key, frame, bg) = {
-            let inner = self.inner.borrow();
-            let d = &inner.design;
-            let on_map = match (d.frame, plot.current) {
-                (Some(f), Some(c)) => inside(&f, c),
-                _ => false,
-            };
-            let key = format!("{}|{w}x{h}|{ratio}|{:?}|{on_map}|{}", d.cells.version, plot.colour_by, d.cells.key);
-            (key, d.frame, d.bg.clone())
-        };
-        let bg = match bg {
-            Some(b) => b,
-            None => {
-                let b: HtmlCanvasElement = self.doc.create_element("canvas")?.dyn_into()?;
-                self.inner.borrow_mut().design.bg = Some(b.clone());
-                b
-            }
-        };
-        let mut frame = frame;
-        if self.inner.borrow().design.bg_key != key || frame.is_none() {
-            bg.set_width(w);
-            bg.set_height(h);
-            let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
-            let f = draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?;
-            frame = Some(f);
-            let mut inner = self.inner.borrow_mut();
-            inner.design.bg_key = key;
-            inner.design.frame = frame;
-        }
-        let frame = frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
-        let ctx = canvas
-            .get_context("2d")?
-            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
-            .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
-        ctx.clear_rect(0.0, 0.0, w as f64, h as f64);
-        ctx.draw_image_with_html_canvas_element(&bg, 0.0, 0.0)?;
-        if let Some((x, y)) = plot.current.filter(|&c| inside(&frame, c)) {
-            let px =
-                frame.x_px.0 as f64 + (x - frame.x.0) / (frame.x.1 - frame.x.0) * (frame.x_px.1 - frame.x_px.0) as f64;
-            let py =
-                frame.y_px.1 as f64 - (y - frame.y.0) / (frame.y.1 - frame.y.0) * (frame.y_px.1 - frame.y_px.0) as f64;
-            let k = ratio.clamp(0.5, 4.0);
-            let r = (6.0 * k).round();
-            ctx.begin_path();
-            ctx.arc(px, py, r, 0.0, std::f64::consts::TAU)?;
-            ctx.set_fill_style_str("#ffffff");
-            ctx.fill();
-            ctx.set_line_width((2.0 * k).round());
-            ctx.set_stroke_style_str("#000000");
-            ctx.stroke();
-            ctx.begin_path();
-            ctx.arc(px, py, (r / 3.0).max(1.0), 0.0, std::f64::consts::TAU)?;
-            ctx.set_fill_style_str("#000000");
-            ctx.fill();
-        }
-        Ok(frame)
     }
 
     /// `#map-boundary`: where the boundary crosses the row of the current

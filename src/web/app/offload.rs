@@ -319,6 +319,14 @@ impl App {
             JobKind::NetSens => inner.net.sens_key(),
             JobKind::Map => self.design_key_now(&inner, false),
             JobKind::Robust => self.design_key_now(&inner, true),
+            JobKind::NetMap => {
+                drop(inner);
+                self.net_map_key_now(false)
+            }
+            JobKind::NetRobust => {
+                drop(inner);
+                self.net_map_key_now(true)
+            }
         }
     }
 
@@ -401,6 +409,8 @@ impl App {
             JobResult::NetSens { ranking } => self.net_sens_result(key, ranking, ms),
             JobResult::Map { error } => self.map_result(id, error, &data),
             JobResult::Robust { error } => self.robust_result(error, &data),
+            JobResult::NetMap { error } => self.net_map_result(id, key, error, &data),
+            JobResult::NetRobust { error } => self.net_robust_result(key, error, &data),
         }
     }
 
@@ -470,7 +480,8 @@ impl App {
             JobKind::NetSens => self.net_sens_done(ms),
             JobKind::Map => self.map_done(ms),
             // A robust range is one slice: its result says it all.
-            JobKind::Robust => {}
+            JobKind::Robust | JobKind::NetRobust => {}
+            JobKind::NetMap => self.net_map_done(ms),
         }
     }
 

@@ -150,6 +150,7 @@ impl App {
             on(el(doc, id)?.as_ref(), "click", move || a.net_export(id))?;
         }
         Self::net_wire_editor(app, doc)?;
+        Self::net_map_wire(app, doc)?;
         Ok(())
     }
 

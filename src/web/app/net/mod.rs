@@ -12,12 +12,14 @@
 //!
 //! Child modules: [`draw`] renders the pole map, the pole reading, the Bode
 //! plot, the waveforms and the readouts; [`controls`] builds and wires the
-//! view's controls.
+//! view's controls; [`map`] is the stability map card (`net-map` and
+//! `net-robust` jobs, asked for once the input settles).
 
 mod controls;
 mod diagram;
 mod draw;
 mod export;
+mod map;
 
 use super::App;
 use crate::page::compute::Locus;
@@ -52,6 +54,8 @@ pub struct NetPage {
     pub held_view: Option<crate::plot::pole_map::PoleMapRanges>,
     pub bg: Option<web_sys::HtmlCanvasElement>,
     pub bg_key: String,
+    /// The stability map card.
+    pub(in crate::web::app) map_card: map::NetMapPage,
 }
 
 impl Deref for NetPage {
@@ -134,6 +138,7 @@ impl App {
             app.inner.borrow_mut().net.compute_bode();
             app.net_draw_bode();
             app.net_draw_diagram();
+            app.net_draw_map();
             if let Some(body) = app.doc.body() {
                 let _ = body.set_attribute("data-net-bode-ms", &format!("{:.3}", performance_now() - t));
             }
@@ -227,6 +232,7 @@ impl App {
             if app.inner.borrow().net.defer_gen != gen {
                 return;
             }
+            app.net_request_map();
             app.write_url();
             app.net_request_sens();
             app.net_request_td();

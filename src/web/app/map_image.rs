@@ -1,0 +1,87 @@
+//! A stability map on a canvas, the same for both views' map cards: the
+//! map but its current-point marker is drawn into a cached off-screen
+//! image (redrawn only when what it shows changes), the marker over it, so
+//! moving a parameter redraws only the marker.
+
+use crate::plot::stability_map::{draw_stability_map, MapFrame, StabilityMapPlot};
+use crate::web::canvas::{draw_raw, fit_canvas, plot_scale};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlCanvasElement};
+
+/// One card's cached map image and the frame of the map on screen.
+#[derive(Default)]
+pub(super) struct MapImage {
+    /// What the cached image shows, and the image.
+    key: String,
+    bg: Option<HtmlCanvasElement>,
+    /// Where the map's plotting area is (for clicks), once drawn.
+    pub frame: Option<MapFrame>,
+}
+
+impl MapImage {
+    /// Draws `plot` on `canvas`: the image from the cache unless `cells`
+    /// (what identifies the cells drawn: a version and a key), the
+    /// colouring, the size or whether the current point is on the map
+    /// changed, then the marker.
+    pub fn draw(
+        &mut self,
+        doc: &Document,
+        canvas: &HtmlCanvasElement,
+        plot: &StabilityMapPlot,
+        cells: &str,
+    ) -> Result<MapFrame, JsValue> {
+        let ratio = fit_canvas(canvas) * plot_scale();
+        let (w, h) = (canvas.width(), canvas.height());
+        let inside = |f: &MapFrame, (x, y): (f64, f64)| {
+            x.is_finite() && y.is_finite() && (f.x.0..=f.x.1).contains(&x) && (f.y.0..=f.y.1).contains(&y)
+        };
+        let on_map = match (self.frame, plot.current) {
+            (Some(f), Some(c)) => inside(&f, c),
+            _ => false,
+        };
+        let key = format!("{cells}|{w}x{h}|{ratio}|{:?}|{on_map}", plot.colour_by);
+        let bg = match &self.bg {
+            Some(b) => b.clone(),
+            None => {
+                let b: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
+                self.bg = Some(b.clone());
+                b
+            }
+        };
+        if self.key != key || self.frame.is_none() {
+            bg.set_width(w);
+            bg.set_height(h);
+            let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
+            self.frame = Some(draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?);
+            self.key = key;
+        }
+        let frame = self.frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
+        let ctx = canvas
+            .get_context("2d")?
+            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+            .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
+        ctx.clear_rect(0.0, 0.0, w as f64, h as f64);
+        ctx.draw_image_with_html_canvas_element(&bg, 0.0, 0.0)?;
+        if let Some((x, y)) = plot.current.filter(|&c| inside(&frame, c)) {
+            let px =
+                frame.x_px.0 as f64 + (x - frame.x.0) / (frame.x.1 - frame.x.0) * (frame.x_px.1 - frame.x_px.0) as f64;
+            let py =
+                frame.y_px.1 as f64 - (y - frame.y.0) / (frame.y.1 - frame.y.0) * (frame.y_px.1 - frame.y_px.0) as f64;
+            let k = ratio.clamp(0.5, 4.0);
+            let r = (6.0 * k).round();
+            ctx.begin_path();
+            ctx.arc(px, py, r, 0.0, std::f64::consts::TAU)?;
+            ctx.set_fill_style_str("#ffffff");
+            ctx.fill();
+            ctx.set_line_width((2.0 * k).round());
+            ctx.set_stroke_style_str("#000000");
+            ctx.stroke();
+            ctx.begin_path();
+            ctx.arc(px, py, (r / 3.0).max(1.0), 0.0, std::f64::consts::TAU)?;
+            ctx.set_fill_style_str("#000000");
+            ctx.fill();
+        }
+        Ok(frame)
+    }
+}

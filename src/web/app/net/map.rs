@@ -1,0 +1,376 @@
+//! The network view's stability map card (`#net-map-card`, issue 20): any
+//! two parameter paths of the network, computed in the worker as
+//! `net-map` jobs (a coarse grid, then slices of rows, each drawn as it
+//! comes; the map on screen stays until the new one's first cells are in)
+//! and the robust range of the y path over the x axis (a `net-robust`
+//! job). The decisions are `page::network::map_card`'s; the drawing is the
+//! four-mode card's ([`MapImage`], `plot::stability_map`).
+//!
+//! Data attributes for the tests, on `#net-stability-map`: `data-state`
+//! (pending / running / done / error), `data-posted` (the newest map
+//! job), `data-job` (the job whose cells are on screen), `data-cells-done`,
+//! `data-cells`, `data-coarse`, `data-coarse-ms` and `data-full-ms` (from
+//! posting the job), `data-x`, `data-y` (paths), `data-x-range`,
+//! `data-y-range`, `data-current` (`x,y`), `data-segments` (boundary
+//! segments drawn), `data-frame` (plot area: pixels and ranges); on
+//! `#net-map-robust`: `data-state` and `data-ranges` (JSON).
+
+use super::super::map_image::MapImage;
+use super::super::{fmt_num, js_text, App};
+use crate::page::design_view::MapCells;
+use crate::page::html::options;
+use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
+use crate::page::network::map_card::{
+    axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_robust_sentence, NetMapRequest,
+    NetMapSelect, NetRobustRequest,
+};
+use crate::page::network::view_controls::parse_value;
+use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
+use crate::web::dom::{by_id, on, on_event, performance_now};
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+
+/// The card on the page: the cells on screen and the request they are
+/// of, the job on its way, the cached image, the robust range's key.
+#[derive(Default)]
+pub(in crate::web::app) struct NetMapPage {
+    cells: MapCells,
+    shown: Option<NetMapRequest>,
+    /// The newest map job posted: its id, request and key.
+    pending: Option<(f64, NetMapRequest, String)>,
+    image: MapImage,
+    robust_key: String,
+}
+
+const CANVAS: &str = "net-stability-map";
+
+impl App {
+    /// Attaches the card's handlers.
+    pub(in crate::web::app) fn net_map_wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
+        let Some(canvas) = doc.get_element_by_id(CANVAS) else { return Ok(()) };
+        for (id, which) in
+            [("net-map-x", NetMapSelect::X), ("net-map-y", NetMapSelect::Y), ("net-map-metric", NetMapSelect::Metric)]
+        {
+            let a = app.clone();
+            on(by_id::<HtmlSelectElement>(doc, id)?.as_ref(), "change", move || a.net_on_map_select(id, which))?;
+        }
+        for id in ["net-map-x-from", "net-map-x-to", "net-map-y-from", "net-map-y-to"] {
+            let a = app.clone();
+            on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.net_on_map_range())?;
+        }
+        let a = app.clone();
+        on_event(&canvas, "pointerdown", move |e| a.net_on_map_click(e))?;
+        Ok(())
+    }
+
+    /// The key the view has now for the map (`robust`: its robust range).
+    pub(in crate::web::app) fn net_map_key_now(&self, robust: bool) -> String {
+        let inner = self.inner.borrow();
+        let n = &inner.net;
+        match &n.map.req {
+            Some(r) if robust => NetRobustRequest::of_map(r).key(n.spec()),
+            Some(r) => r.key(n.spec()),
+            None => String::new(),
+        }
+    }
+
+    /// Asks the worker for the map (and the robust range) the view calls
+    /// for, unless the one on screen or on its way is for it.
+    pub(in crate::web::app) fn net_request_map(&self) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        let req = self.inner.borrow_mut().net.view.map_request_now();
+        let Some(req) = req else {
+            self.set_text("net-map-error", "The network has no two parameters to map over.");
+            let _ = canvas.set_attribute("data-state", "error");
+            self.cancel_job(JobKind::NetMap);
+            self.cancel_job(JobKind::NetRobust);
+            return;
+        };
+        self.net_write_map_controls(&req);
+        let (checked, key, json) = {
+            let inner = self.inner.borrow();
+            let spec = inner.net.spec();
+            (req.check(spec), req.key(spec), spec.to_json())
+        };
+        if let Err(e) = checked {
+            self.set_text("net-map-error", &e);
+            let _ = canvas.set_attribute("data-state", "error");
+            self.cancel_job(JobKind::NetMap);
+            self.cancel_job(JobKind::NetRobust);
+            return;
+        }
+        self.set_text("net-map-error", "");
+        let same = {
+            let inner = self.inner.borrow();
+            inner.net.map_card.cells.key == key || inner.off.posted.on_its_way(JobKind::NetMap, &key)
+        };
+        if !same {
+            let id = self.post_job(key.clone(), JobSpec::NetMap { req: req.clone() }, vec![(0, json.clone())]);
+            self.inner.borrow_mut().net.map_card.pending = Some((id, req.clone(), key));
+            let _ = canvas.set_attribute("data-posted", &id.to_string());
+            let _ = canvas.set_attribute("data-state", "pending");
+            self.net_set_map_status(0, req.x.n * req.y.n);
+        }
+        self.net_request_robust(&req, json);
+        self.net_draw_map();
+    }
+
+    fn net_request_robust(&self, req: &NetMapRequest, json: String) {
+        let rr = NetRobustRequest::of_map(req);
+        let key = rr.key(self.inner.borrow().net.spec());
+        let same = {
+            let inner = self.inner.borrow();
+            inner.net.map_card.robust_key == key || inner.off.posted.on_its_way(JobKind::NetRobust, &key)
+        };
+        if same {
+            return;
+        }
+        if let Some(t) = self.doc.get_element_by_id("net-map-robust") {
+            let _ = t.set_attribute("data-state", "pending");
+        }
+        // The old sentence stays (marked) until the new one is in.
+        if let Some(t) = self.doc.get_element_by_id("net-map-robust-status") {
+            t.set_text_content(Some(" (computing the robust range for the new map\u{2026})"));
+        }
+        self.post_job(key, JobSpec::NetRobust { req: rr }, vec![(0, json)]);
+    }
+
+    /// Writes the request into the card's selects and boxes.
+    fn net_write_map_controls(&self, req: &NetMapRequest) {
+        let (opts, colour) = {
+            let inner = self.inner.borrow();
+            (axis_options(inner.net.spec()), inner.net.map.colour_by)
+        };
+        for (id, value) in [("net-map-x", &req.x.path), ("net-map-y", &req.y.path)] {
+            if let Some(s) = self.select(id) {
+                let html = options(&opts, value);
+                if s.inner_html() != html {
+                    s.set_inner_html(&html);
+                }
+                s.set_value(value);
+            }
+        }
+        if let Some(s) = self.select("net-map-metric") {
+            s.set_value(if colour == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
+        }
+        let active = self.doc.active_element().map(|a| a.id());
+        for (id, v) in [
+            ("net-map-x-from", req.x.from),
+            ("net-map-x-to", req.x.to),
+            ("net-map-y-from", req.y.from),
+            ("net-map-y-to", req.y.to),
+        ] {
+            if let Some(i) = self.input(id) {
+                if active.as_deref() != Some(id) {
+                    i.set_value(&fmt_num(v));
+                }
+            }
+        }
+    }
+
+    fn net_on_map_select(&self, id: &str, which: NetMapSelect) {
+        let Some(v) = self.select(id).map(|s| s.value()) else { return };
+        let again = self.inner.borrow_mut().net.view.map_select(which, &v);
+        if again {
+            self.net_request_map();
+        } else {
+            self.net_draw_map();
+        }
+        self.write_url();
+    }
+
+    fn net_on_map_range(&self) {
+        let text = |id: &str| self.input(id).map(|i| i.value()).unwrap_or_default();
+        let read = |id: &str, what: &str| parse_value(&text(id), what);
+        let vals = (
+            read("net-map-x-from", "the map's x from"),
+            read("net-map-x-to", "the map's x to"),
+            read("net-map-y-from", "the map's y from"),
+            read("net-map-y-to", "the map's y to"),
+        );
+        match vals {
+            (Ok(a), Ok(b), Ok(c), Ok(d)) => {
+                let set = self.inner.borrow_mut().net.view.map_set_ranges((a, b), (c, d));
+                match set {
+                    Ok(()) => {
+                        self.net_request_map();
+                        self.write_url();
+                    }
+                    Err(e) => self.set_text("net-map-error", &e),
+                }
+            }
+            (Err(e), ..) | (_, Err(e), ..) | (_, _, Err(e), _) | (.., Err(e)) => self.set_text("net-map-error", &e),
+        }
+    }
+
+    /// A click on the map sets both paths to the point clicked.
+    fn net_on_map_click(&self, e: web_sys::Event) {
+        let (Some(canvas), Ok(me)) = (self.canvas(CANVAS), e.dyn_into::<MouseEvent>()) else { return };
+        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
+        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
+        let (frame, req) = {
+            let inner = self.inner.borrow();
+            let m = &inner.net.map_card;
+            (m.image.frame, m.shown.clone())
+        };
+        let (Some(frame), Some(req)) = (frame, req) else { return };
+        let Some((x, y)) = frame.value_at(px, py) else { return };
+        let res = self.inner.borrow_mut().net.ed.apply_all(&click_edits(&req, x, y));
+        match res {
+            Ok(()) => {
+                self.set_text("net-map-error", "");
+                self.net_refresh_controls();
+                self.net_recompute(true);
+            }
+            Err(e) => self.set_text("net-map-error", &format!("{}; the last good network is kept.", e.message)),
+        }
+    }
+
+    /// A fresh map slice of job `id` (for `key`): the first one of a new
+    /// job replaces the map on screen.
+    pub(in crate::web::app) fn net_map_result(&self, id: f64, key: String, error: Option<String>, data: &[f64]) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        if let Some(e) = error {
+            self.set_text("net-map-error", &format!("The map could not be computed: {e}"));
+            let _ = canvas.set_attribute("data-state", "error");
+            return;
+        }
+        let slice = match decode_map(data) {
+            Ok(s) => s,
+            Err(e) => return self.set_text("net-map-error", &e),
+        };
+        let coarse = slice.coarse;
+        let (coarse_ms, done, total) = {
+            let mut inner = self.inner.borrow_mut();
+            let posted = inner.off.posted.current(JobKind::NetMap).map_or(f64::NAN, |c| c.posted_at);
+            let m = &mut inner.net.map_card;
+            if m.cells.job != id {
+                let Some((_, req, _)) = m.pending.take().filter(|p| p.0 == id) else { return };
+                m.cells.restart(&req, &key);
+                m.shown = Some(req);
+            }
+            m.cells.take(id, slice);
+            (coarse.then(|| performance_now() - posted), m.cells.cells_done, m.cells.total(m.shown.as_ref()))
+        };
+        let _ = canvas.set_attribute("data-state", "running");
+        let _ = canvas.set_attribute("data-job", &id.to_string());
+        let _ = canvas.set_attribute("data-cells-done", &done.to_string());
+        let _ = canvas.set_attribute("data-coarse", if done == 0 && !coarse { "false" } else { "true" });
+        if let Some(ms) = coarse_ms {
+            let _ = canvas.set_attribute("data-coarse-ms", &format!("{ms:.1}"));
+        }
+        self.net_set_map_status(done, total);
+        self.net_draw_map();
+    }
+
+    /// The map job's last slice is in (`ms` from posting it).
+    pub(in crate::web::app) fn net_map_done(&self, ms: f64) {
+        if let Some(c) = self.canvas(CANVAS) {
+            let _ = c.set_attribute("data-state", "done");
+            let _ = c.set_attribute("data-full-ms", &format!("{ms:.1}"));
+        }
+        let (done, total) = {
+            let inner = self.inner.borrow();
+            let m = &inner.net.map_card;
+            (m.cells.cells_done, m.cells.total(m.shown.as_ref()))
+        };
+        if let Some(p) = self.doc.get_element_by_id("net-map-progress") {
+            let _ = p.toggle_attribute_with_force("hidden", true);
+        }
+        self.set_text("net-map-status-text", &format!("{done} of {total} cells in {ms:.0} ms"));
+    }
+
+    fn net_set_map_status(&self, done: usize, total: usize) {
+        if let Some(p) = self.doc.get_element_by_id("net-map-progress") {
+            let _ = p.toggle_attribute_with_force("hidden", false);
+            let _ = p.set_attribute("max", &total.max(1).to_string());
+            let _ = p.set_attribute("value", &done.to_string());
+        }
+        let text = if done == 0 {
+            "computing the coarse map\u{2026}".to_string()
+        } else {
+            format!("{done} of {total} cells\u{2026}")
+        };
+        self.set_text("net-map-status-text", &text);
+    }
+
+    /// A fresh robust range (for `key`).
+    pub(in crate::web::app) fn net_robust_result(&self, key: String, error: Option<String>, data: &[f64]) {
+        let (text, ranges) = {
+            let inner = self.inner.borrow();
+            let Some(req) = &inner.net.map.req else { return };
+            let rr = NetRobustRequest::of_map(req);
+            let spec = inner.net.spec();
+            match error {
+                Some(e) => (format!("Robust range: {e}"), String::new()),
+                None => {
+                    let r = decode_robust(data);
+                    let (p, over) = (axis_label(spec, &rr.p.path), axis_label(spec, &rr.over.path));
+                    (net_robust_sentence(&p, &over, &rr, &r), serde_json::json!(r).to_string())
+                }
+            }
+        };
+        self.inner.borrow_mut().net.map_card.robust_key = key;
+        self.set_text("net-map-robust-text", &text);
+        self.set_text("net-map-robust-status", "");
+        if let Some(t) = self.doc.get_element_by_id("net-map-robust") {
+            let _ = t.set_attribute("data-state", "done");
+            let _ = t.set_attribute("data-ranges", &ranges);
+        }
+    }
+
+    /// Draws the map on screen (the cells of the request they are of; the
+    /// newest request's empty grid before any map came in) and its
+    /// boundary line.
+    pub(in crate::web::app) fn net_draw_map(&self) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        if !self.inner.borrow().view_network {
+            return;
+        }
+        let drawn = {
+            let inner = self.inner.borrow();
+            let n = &inner.net;
+            let m = &n.map_card;
+            let req = m.shown.clone().or_else(|| m.pending.as_ref().map(|p| p.1.clone()));
+            req.map(|req| {
+                let plot = net_map_plot(&n.view, &n.map, &m.cells, &req);
+                let sentence = net_boundary_sentence(&n.view, &m.cells, &req);
+                (req, plot, sentence)
+            })
+        };
+        let Some((req, plot, sentence)) = drawn else { return };
+        let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
+            MapCell::Value { max_re, .. } => Some(max_re),
+            _ => None,
+        })
+        .len();
+        let res = {
+            let mut inner = self.inner.borrow_mut();
+            let m = &mut inner.net.map_card;
+            let cells = format!("{}|{}", m.cells.version, m.cells.key);
+            m.image.draw(&self.doc, &canvas, &plot, &cells)
+        };
+        match res {
+            Ok(f) => {
+                let v = format!(
+                    "{},{},{},{},{},{},{},{}",
+                    f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
+                );
+                let _ = canvas.set_attribute("data-frame", &v);
+            }
+            Err(e) => self.set_text("net-map-error", &format!("The map could not be drawn: {}.", js_text(&e))),
+        }
+        let _ = canvas.set_attribute("data-x", &req.x.path);
+        let _ = canvas.set_attribute("data-y", &req.y.path);
+        let _ = canvas.set_attribute("data-cells", &(req.x.n * req.y.n).to_string());
+        let _ = canvas.set_attribute("data-x-range", &format!("{},{}", fmt_num(req.x.from), fmt_num(req.x.to)));
+        let _ = canvas.set_attribute("data-y-range", &format!("{},{}", fmt_num(req.y.from), fmt_num(req.y.to)));
+        if let Some((x, y)) = plot.current {
+            let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
+        }
+        let _ = canvas.set_attribute("data-segments", &segments.to_string());
+        self.set_text("net-map-boundary", &sentence);
+    }
+}
