@@ -71,12 +71,14 @@ impl JobKind {
 
     /// Priority: lower runs first. What the user is looking at first: the
     /// loci (the pole map), then maps, robust ranges and rankings, the
-    /// time-domain runs last.
+    /// time-domain runs, and last the network's map and robust range (a
+    /// network map takes seconds: it must not hold up the network's run).
     pub fn rank(self) -> u8 {
         match self {
             JobKind::Loci | JobKind::NetLoci => 0,
-            JobKind::Map | JobKind::Robust | JobKind::NetSens | JobKind::NetMap | JobKind::NetRobust => 1,
+            JobKind::Map | JobKind::Robust | JobKind::NetSens => 1,
             JobKind::Td | JobKind::NetTd => 2,
+            JobKind::NetMap | JobKind::NetRobust => 3,
         }
     }
 

@@ -8,7 +8,8 @@
 // rating at which the GFL plant becomes stable, and its link reopens the
 // same view; adding a device and moving one of its gains moves the poles;
 // the poles shown equal `hvc eig` of the network the page exports; another
-// locus parameter redraws the loci; bad edits (unknown bus, island,
+// locus parameter redraws the loci; the stability map card maps net-ring
+// over two paths (coarse first, the old map kept, SCR, click, URL); bad edits (unknown bus, island,
 // letters, infeasible operating point) are explained next to their field and
 // the page keeps working; no console error, no request leaving the site.
 // Screenshots go to target/e2e/ (and docs/screenshots/ with
@@ -56,6 +57,35 @@ async function addVia(page, button, fields) {
     if (tag === 'SELECT') await page.selectOption(id, String(v)); else await page.fill(id, String(v));
   }
   await page.click('#ed-add');
+}
+
+const netMap = (page) => page.evaluate(() => ({ ...document.getElementById('net-stability-map').dataset }));
+
+/** Waits until the network map on screen is the newest one posted, done. */
+async function netMapDone(page, timeout = 240000) {
+  await page.waitForFunction(() => {
+    const d = document.getElementById('net-stability-map').dataset;
+    return d.state === 'done' && d.job === d.posted;
+  }, null, { timeout });
+  return netMap(page);
+}
+
+/** Clicks #net-stability-map at fractions (fx, fy) of its plotting area
+ *  (fy from the bottom); returns the parameter values there. */
+async function clickNetMap(page, fx, fy) {
+  await page.locator('#net-stability-map').scrollIntoViewIfNeeded();
+  const at = await page.evaluate(([fx, fy]) => {
+    const c = document.getElementById('net-stability-map');
+    const [x0, x1, y0, y1, a, b, c0, c1] = c.dataset.frame.split(',').map(Number);
+    const k = c.clientWidth / c.width;
+    const r = c.getBoundingClientRect();
+    return {
+      x: r.left + (x0 + fx * (x1 - x0)) * k, y: r.top + (y1 - fy * (y1 - y0)) * k,
+      vx: a + fx * (b - a), vy: c0 + fy * (c1 - c0),
+    };
+  }, [fx, fy]);
+  await page.mouse.click(at.x, at.y);
+  return { x: at.vx, y: at.vy };
 }
 
 async function main() {
@@ -292,6 +322,51 @@ async function main() {
       await settled(page);
       assert.match(await page.textContent('#url-error'), /network in the URL/);
       assert.ok((await poles(page)).length > 10);
+    });
+
+    await check('the network map: net-ring over two paths, coarse first, the old map kept, SCR, click, robust range, URL', async () => {
+      await page.goto(`${origin}/index.html?view=network&net=net-ring`);
+      await settled(page);
+      let d = await netMapDone(page);
+      assert.equal(d.x, 'lines.Lfeed.Zg', 'x starts on the locus parameter');
+      assert.equal(d.cells, '10000');
+      assert.equal(d.cellsDone, '10000');
+      assert.ok(Number(d.segments) > 0, 'net-ring has a boundary over its feed');
+      const first = d;
+      // Another y path: the old map stays on screen until the new one's first cells.
+      await page.selectOption('#net-map-y', 'devices.hpll.S');
+      await page.waitForFunction((p) => document.getElementById('net-stability-map').dataset.posted !== p, first.posted);
+      const during = await netMap(page);
+      assert.ok(during.job === first.job || during.job === during.posted, 'a map is on screen while the next computes');
+      d = await netMapDone(page);
+      assert.equal(d.y, 'devices.hpll.S');
+      console.log(`  net-ring 100x100 map: coarse ${d.coarseMs} ms, full ${d.fullMs} ms`);
+      assert.ok(Number(d.coarseMs) < Number(d.fullMs));
+      assert.ok(Number(d.fullMs) < 20000, `the full map took ${d.fullMs} ms`);
+      assert.match(page.url(), /map=lines\.Lfeed\.Zg:0\.05:0\.65:100:devices\.hpll\.S:/);
+      await page.waitForFunction(() => document.getElementById('net-map-robust').dataset.state === 'done', null, { timeout: 60000 });
+      const ranges = JSON.parse(await page.getAttribute('#net-map-robust', 'data-ranges'));
+      assert.ok(Array.isArray(ranges), 'robust ranges as JSON');
+      assert.match(await page.textContent('#net-map-robust'), /^Robust range: /);
+      // SCR where Xg is.
+      const opts = await page.$$eval('#net-map-x option', (os) => os.map((o) => o.value));
+      assert.equal(opts[opts.indexOf('lines.Lfeed.Zg') + 1], 'lines.Lfeed.SCR');
+      await page.selectOption('#net-map-x', 'lines.Lfeed.SCR');
+      d = await netMapDone(page);
+      assert.equal(d.x, 'lines.Lfeed.SCR');
+      assert.ok(Math.abs(Number(d.current.split(',')[0]) - 1 / 0.3) < 1e-3, `current SCR ${d.current}`);
+      // A click sets both: the line's Xg to 1/SCR and the rating.
+      const v = await clickNetMap(page, 0.5, 0.5);
+      await page.waitForFunction((c) => document.getElementById('net-stability-map').dataset.current !== c, d.current);
+      const [cx, cy] = (await netMap(page)).current.split(',').map(Number);
+      assert.ok(Math.abs(cx - v.x) / v.x < 0.01 && Math.abs(cy - v.y) / v.y < 0.01, `clicked ${v.x},${v.y}, now ${cx},${cy}`);
+      assert.ok(Math.abs(Number(await page.inputValue('#net-value-number')) - 1 / cx) < 2e-3, 'the locus box shows the new Xg');
+      // The link reopens the same map.
+      await page.waitForFunction(() => /map=lines\.Lfeed\.SCR:/.test(location.search));
+      await page.goto(page.url());
+      await settled(page);
+      d = await netMapDone(page);
+      assert.equal(`${d.x}|${d.y}`, 'lines.Lfeed.SCR|devices.hpll.S');
     });
 
     await check('screenshots at 1280x800 and 1920x1080', async () => {
