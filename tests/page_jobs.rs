@@ -247,7 +247,10 @@ fn bad_input_answers_with_a_sentence_for_every_kind() {
             JobResult::Loci { locus } | JobResult::NetLoci { locus } => locus.err(),
             JobResult::Td { run } => run.err(),
             JobResult::NetTd { run } => run.err(),
-            JobResult::Map { error } | JobResult::Robust { error } => error,
+            JobResult::Map { error }
+            | JobResult::Robust { error }
+            | JobResult::NetMap { error }
+            | JobResult::NetRobust { error } => error,
             JobResult::NetSens { ranking } => ranking.err(),
         };
         assert!(error.is_some_and(|e| !e.is_empty()), "{kind:?}");

@@ -251,3 +251,38 @@ fn the_url_keeps_the_maps_axes_and_metric_and_refuses_what_the_network_lacks() {
     let (_, _, _, errors) = page_from_query("?view=network&net=net-ring&metric=blue");
     assert_eq!(errors.len(), 1, "{errors:?}");
 }
+
+#[test]
+fn the_network_map_runs_after_the_networks_run_and_bad_input_is_an_error_slice() {
+    use hvc::page::jobs::JobKind;
+    use hvc::page::queue::JobQueue;
+    let v = ring();
+    let req = small(
+        NetAxis { path: "lines.Lfeed.Zg".into(), from: 0.1, to: 0.5, n: 2 },
+        NetAxis { path: "devices.gfm.ctrl.kpv".into(), from: 0.01, to: 0.2, n: 2 },
+    );
+    let mk = |id: f64, spec: JobSpec, json: &str| Job {
+        id,
+        key: "k".into(),
+        spec,
+        modes: vec![(0, json.to_string())],
+        delay_ms: 0.0,
+        next: 0,
+    };
+    // Unreadable networks: each slice an instant error, in rank order.
+    let mut q = JobQueue::default();
+    q.push(mk(1.0, JobSpec::NetMap { req: req.clone() }, "x"));
+    q.push(mk(2.0, JobSpec::NetTd, "x"));
+    let first = q.run_slice(|| 0.0).slice.unwrap().head.result;
+    assert_eq!(first.kind(), JobKind::NetTd, "the run goes first");
+    let second = q.run_slice(|| 0.0).slice.unwrap().head.result;
+    assert!(matches!(second, JobResult::NetMap { error: Some(_) }), "{second:?}");
+    // A path the network lacks: every slice says so, nothing panics.
+    let bad = NetMapRequest { x: NetAxis { path: "lines.nope.Zg".into(), ..req.x.clone() }, ..req };
+    let mut job = mk(3.0, JobSpec::NetMap { req: bad }, &v.spec().to_json());
+    let s = job.step(|| 0.0).unwrap();
+    match s.head.result {
+        JobResult::NetMap { error: Some(e) } => assert!(e.contains("lines.nope.Zg"), "{e}"),
+        r => panic!("{r:?}"),
+    }
+}
