@@ -25,7 +25,7 @@
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use super::design::{MapRequest, MapSlice, RobustRequest};
-use super::network::map_card::{NetMapRequest, NetRobustRequest};
+use super::network::map_request::{NetMapRequest, NetRobustRequest};
 use super::run::{run_network, run_scenario, TdHead};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;

@@ -15,6 +15,7 @@ pub mod diagram_data;
 pub mod editor;
 pub mod editor_form;
 pub mod map_card;
+pub mod map_request;
 pub mod present;
 pub mod readouts;
 pub mod snapshot;

@@ -7,7 +7,7 @@
 
 use super::catalogue::{known_from_catalogue, locus_params};
 use super::editor::{has_states, NetworkEditor};
-use super::map_card::NetMapChoice;
+use super::map_request::NetMapChoice;
 use super::url::{decode, encode, NetUrlState, NetUrlView};
 use crate::analysis::eigen::eigenvalues;
 use crate::analysis::modal::modes;
