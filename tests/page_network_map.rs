@@ -52,6 +52,8 @@ fn run_job(spec: &NetworkSpec, req: &NetMapRequest) -> Vec<MapSlice> {
 }
 
 #[test]
+// The loops index three grids (drawn cells, max Re, min damping) together.
+#[allow(clippy::needless_range_loop)]
 fn the_pages_network_map_job_gives_the_cells_of_hvc_map() {
     let v = ring();
     let x = NetAxis { path: "lines.Lfeed.Zg".into(), from: 0.05, to: 0.7, n: 7 };
