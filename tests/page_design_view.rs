@@ -175,3 +175,39 @@ fn a_poles_parameters_are_ranked_largest_shift_first() {
     let rr = robust_request(&st, &default_request(&st));
     assert_eq!(rr.over, st.sweep);
 }
+
+#[test]
+fn a_restarted_map_over_the_same_axes_shows_the_old_cells_until_the_new_job_sends_some() {
+    // An input that restarts the map (a gain moved) leaves the old map on
+    // screen, unchanged (its version too: the page does not redraw it),
+    // until the new job's first slice; another axis drops it at once.
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n) = (3, 2);
+    let mut m = MapCells::default();
+    m.restart(&req, "a");
+    assert!(!m.held(), "nothing to hold yet");
+    m.take(1.0, slice(false, 0, 3, 2, &[vec![Some(-1.0), Some(-1.0), Some(1.0)], vec![Some(-2.0); 3]]));
+    let shown = m.cells(&req);
+    let v = m.version;
+    m.restart(&req, "b");
+    m.restart(&req, "c");
+    assert!(m.held());
+    assert_eq!(m.version, v, "the image on screen stays valid");
+    assert_eq!(m.cells(&req), shown);
+    assert_eq!(m.cells_done, 0, "the new job's cells are counted from zero");
+    assert!(!m.previous_boundary(&req).is_empty(), "the complete map is the previous boundary");
+    // The new job's coarse grid replaces the held map.
+    m.take(2.0, slice(true, 0, 2, 2, &[vec![Some(3.0), Some(3.0)], vec![Some(3.0), Some(3.0)]]));
+    assert!(!m.held() && m.version > v);
+    assert!(m.cells(&req).iter().flatten().all(|c| *c == MapCell::Value { max_re: 3.0, min_damping: 3.0 }));
+    // Over other axes the held map means nothing: pending at once.
+    m.restart(&req, "d");
+    assert!(m.held());
+    let mut other = req.clone();
+    other.y.id = "kpv".into();
+    let v = m.version;
+    m.restart(&other, "e");
+    assert!(!m.held() && m.version > v);
+    assert!(m.cells(&other).iter().flatten().all(|c| *c == MapCell::Pending));
+}

@@ -69,7 +69,7 @@ fn every_kind_has_one_wire_name_and_specs_and_results_say_theirs() {
 fn priorities_order_loci_before_maps_before_time_domain() {
     assert!(JobKind::Loci.rank() < JobKind::Map.rank());
     assert_eq!(JobKind::Loci.rank(), JobKind::NetLoci.rank());
-    for k in [JobKind::Map, JobKind::Robust, JobKind::NetSens] {
+    for k in [JobKind::Map, JobKind::Robust, JobKind::NetSens, JobKind::PoleSens] {
         assert!(k.rank() < JobKind::Td.rank(), "{k:?}");
     }
     assert_eq!(JobKind::Td.rank(), JobKind::NetTd.rank());
@@ -237,6 +237,7 @@ fn bad_input_answers_with_a_sentence_for_every_kind() {
         JobSpec::NetTd,
         JobSpec::Map { req },
         JobSpec::NetSens { re: -1.0, im: 1.0 },
+        JobSpec::PoleSens { re: -1.0, im: 1.0 },
     ];
     for spec in specs {
         let kind = spec.kind();
@@ -249,6 +250,7 @@ fn bad_input_answers_with_a_sentence_for_every_kind() {
             JobResult::NetTd { run } => run.err(),
             JobResult::Map { error } | JobResult::Robust { error } => error,
             JobResult::NetSens { ranking } => ranking.err(),
+            JobResult::PoleSens { ranking } => ranking.err(),
         };
         assert!(error.is_some_and(|e| !e.is_empty()), "{kind:?}");
         assert!(s.data.is_empty(), "{kind:?}");
@@ -261,4 +263,47 @@ fn the_slow_worker_hook_holds_each_slice_for_its_delay() {
     j.delay_ms = 40.0;
     let s = j.step(ticking()).unwrap();
     assert!(s.head.ms >= 40.0, "{}", s.head.ms);
+}
+
+#[test]
+fn a_pole_sens_job_ranks_the_selected_pole_as_the_page_would_synchronously() {
+    // The four-mode view's ranking moved into the worker: the job carries
+    // the mode's scenario and the pole, and its answer (through the wire's
+    // JSON) names the same parameters, shifts and top path as the
+    // synchronous computation.
+    let st = PageState::default_page();
+    let gfl = Mode::PAPER.iter().position(|m| m.1 == Mode::GFL).unwrap();
+    let p = hvc::model::params::Params::from_scenario(&st.scenario(Mode::GFL)).unwrap();
+    let n = hvc::page::compute::now(&p).unwrap();
+    let m = n.least_damped().unwrap();
+    let z = num_complex::Complex64::new(m.eigenvalue[0], -m.eigenvalue[1]);
+    let (rows, top) = hvc::page::design_view::pole_ranking(&st, gfl, z).unwrap();
+    let mut j = Job {
+        id: 4.0,
+        key: hvc::page::design_view::ranking_key(&st, gfl, z),
+        spec: JobSpec::PoleSens { re: z.re, im: z.im.abs() },
+        modes: vec![(gfl, st.scenario(Mode::GFL).to_json())],
+        delay_ms: 0.0,
+        next: 0,
+    };
+    assert_eq!(j.kind(), JobKind::PoleSens);
+    assert_eq!(j.slices(), 1);
+    let s = j.step(ticking()).unwrap();
+    assert!(j.finished() && s.data.is_empty());
+    assert_eq!(s.head.mode, gfl);
+    let wire: FromWorker = serde_json::from_str(&serde_json::to_string(&FromWorker::Result(s.head)).unwrap()).unwrap();
+    let FromWorker::Result(SliceHead { result: JobResult::PoleSens { ranking }, .. }) = wire else {
+        panic!("not a pole-sens result: {wire:?}")
+    };
+    let ranking = ranking.unwrap();
+    assert_eq!(ranking.top, top);
+    assert_eq!(hvc::page::design_view::ranked_rows(&ranking), rows);
+    assert!(!rows.is_empty());
+    // Another mode's scenario ranks another pole's parameters differently.
+    let gfm = Mode::PAPER.iter().position(|m| m.1 == Mode::GFM).unwrap();
+    let mut other = j.clone();
+    other.next = 0;
+    other.modes = vec![(gfm, st.scenario(Mode::GFM).to_json())];
+    let JobResult::PoleSens { ranking: r2 } = other.step(ticking()).unwrap().head.result else { panic!() };
+    assert_ne!(r2.ok().map(|r| r.ranked), Some(ranking.ranked));
 }

@@ -14,8 +14,10 @@ use super::design::{
 use super::state::PageState;
 use crate::analysis::sensitivity::scenario_sensitivities;
 use crate::model::mode::Mode;
+use crate::model::scenario::Scenario;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 /// Ranked parameters shown per pole.
 pub const TOP: usize = 6;
@@ -124,6 +126,13 @@ impl MapChoice {
     }
 }
 
+/// The current values of the map's two parameters (control units; NaN
+/// for an axis that is no control): where its marker goes.
+pub fn map_current(st: &PageState, req: &MapRequest) -> (f64, f64) {
+    let cur = |id: &str| param_by_id(id).map_or(f64::NAN, |p| (p.num().get)(st));
+    (cur(&req.x.id), cur(&req.y.id))
+}
+
 /// The robust range the map's request calls for: its y parameter over the
 /// y range, for every Zg of the sweep.
 pub fn robust_request(st: &PageState, req: &MapRequest) -> RobustRequest {
@@ -153,17 +162,31 @@ pub struct MapCells {
     pub version: u64,
     pub prev: Vec<Option<MapRow>>,
     prev_axes: String,
+    /// The coarse grid and rows on screen when a new map over the same axes
+    /// started: shown until the new job's first slice arrives (the old map
+    /// stays while the new one computes, and an input that restarts the
+    /// map does not redraw it).
+    held: Option<(Option<MapSlice>, Vec<Option<MapRow>>)>,
 }
 
 impl MapCells {
     /// Starts a new map for `req` (state key `key`): the complete map on
     /// screen becomes the previous boundary when the axes are the same.
+    /// Over the same axes, what is on screen stays (see [`Self::held`]) and
+    /// [`Self::version`] does not change until a slice of the new job comes.
     pub fn restart(&mut self, req: &MapRequest, key: &str) {
         let axes = axes_of(req);
+        let same = self.prev_axes == axes;
+        let shows_any = self.coarse.is_some() || self.rows.iter().any(Option::is_some);
+        if !same {
+            self.held = None;
+        } else if self.held.is_none() && shows_any {
+            self.held = Some((self.coarse.take(), self.rows.clone()));
+        }
         let complete = !self.rows.is_empty() && self.rows.iter().all(|r| r.is_some());
-        if complete && self.prev_axes == axes {
+        if complete && same {
             self.prev = std::mem::take(&mut self.rows);
-        } else if self.prev_axes != axes {
+        } else if !same {
             self.prev.clear();
         }
         self.prev_axes = axes;
@@ -172,12 +195,21 @@ impl MapCells {
         self.coarse = None;
         self.rows = vec![None; req.y.n];
         self.cells_done = 0;
-        self.version += 1;
+        if self.held.is_none() {
+            self.version += 1;
+        }
+    }
+
+    /// Whether the cells shown are the previous map's, held while the new
+    /// one has sent nothing yet.
+    pub fn held(&self) -> bool {
+        self.held.is_some()
     }
 
     /// A slice of job `id` arrived.
     pub fn take(&mut self, id: f64, slice: MapSlice) {
         self.job = id;
+        self.held = None;
         self.version += 1;
         if slice.coarse {
             self.coarse = Some(slice);
@@ -199,7 +231,8 @@ impl MapCells {
     }
 
     /// The cells to draw, `[iy][ix]`: full rows where computed, the coarse
-    /// grid's nearest cell elsewhere, pending where neither is in.
+    /// grid's nearest cell elsewhere, pending where neither is in (of the
+    /// held map while there is one).
     pub fn cells(&self, req: &MapRequest) -> Vec<Vec<MapCell>> {
         let (nx, ny) = (req.x.values().len(), req.y.values().len());
         let near = |i: usize, n: usize, c: usize| {
@@ -213,10 +246,14 @@ impl MapCells {
             (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
             _ => MapCell::Infeasible,
         };
+        let (coarse, rows) = match &self.held {
+            Some((c, r)) => (c, r),
+            None => (&self.coarse, &self.rows),
+        };
         (0..ny)
-            .map(|iy| match self.rows.get(iy).and_then(|r| r.as_ref()) {
+            .map(|iy| match rows.get(iy).and_then(|r| r.as_ref()) {
                 Some((r, z)) => (0..nx).map(|ix| cell(r[ix], z[ix])).collect(),
-                None => match &self.coarse {
+                None => match coarse {
                     Some(c) => {
                         let cy = near(iy, ny, c.ny);
                         (0..nx)
@@ -309,26 +346,54 @@ pub struct RankedRow {
     pub re_scaled: f64,
 }
 
-/// The parameters that move the selected pole, ranked: the top [`TOP`]
-/// whose shift is not negligible, and the top parameter's path; or why
-/// there is no ranking.
-pub fn pole_ranking(st: &PageState, mode: usize, z: Complex64) -> Result<(Vec<RankedRow>, Option<String>), String> {
-    let sc = st.scenario(Mode::PAPER[mode].1);
-    let res = scenario_sensitivities(&sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
+/// The ranking of a pole as a `pole-sens` job returns it (the scenario
+/// paths, no page labels): the top [`TOP`] parameters whose shift is not
+/// negligible, largest first, and the top parameter's path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoleRanking {
+    /// `(path, Re(p d lambda / dp))`, 1/s, largest `|shift|` first.
+    pub ranked: Vec<(String, f64)>,
+    /// The top parameter's path (also when its shift is negligible).
+    pub top: Option<String>,
+}
+
+/// The parameters of `sc` that move its pole `z` (1/s; the sign of the
+/// imaginary part does not matter), ranked; or why there is no ranking.
+/// What the worker computes for the four-mode view's selected pole.
+pub fn scenario_ranking(sc: &Scenario, z: Complex64) -> Result<PoleRanking, String> {
+    let res = scenario_sensitivities(sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
     let m = res.first().ok_or_else(|| "no mode near this pole".to_string())?;
     let ranked = m.ranked();
     let top = ranked.first().map(|r| r.param.clone());
     let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
-    let rows = ranked
+    let ranked = ranked
         .into_iter()
         .filter(|r| r.re_scaled.is_finite() && r.re_scaled.abs() > 1e-6 * big.max(1e-9))
         .take(TOP)
-        .map(|r| {
-            let (label, control) = page_name(&r.param);
-            RankedRow { param: r.param, label, control, re_scaled: r.re_scaled }
-        })
+        .map(|r| (r.param, r.re_scaled))
         .collect();
-    Ok((rows, top))
+    Ok(PoleRanking { ranked, top })
+}
+
+/// A ranking's rows named as the page names them (its control's label
+/// and id where the path is a control).
+pub fn ranked_rows(r: &PoleRanking) -> Vec<RankedRow> {
+    r.ranked
+        .iter()
+        .map(|(param, re_scaled)| {
+            let (label, control) = page_name(param);
+            RankedRow { param: param.clone(), label, control, re_scaled: *re_scaled }
+        })
+        .collect()
+}
+
+/// The parameters that move the selected pole, ranked: the top [`TOP`]
+/// whose shift is not negligible, and the top parameter's path; or why
+/// there is no ranking. (On the page the worker computes the
+/// [`scenario_ranking`] and the page names its [`ranked_rows`].)
+pub fn pole_ranking(st: &PageState, mode: usize, z: Complex64) -> Result<(Vec<RankedRow>, Option<String>), String> {
+    let r = scenario_ranking(&st.scenario(Mode::PAPER[mode].1), z)?;
+    Ok((ranked_rows(&r), r.top))
 }
 
 /// The key of a ranking: the model, Zg, the mode and the pole.

@@ -18,12 +18,14 @@
 //! step, one slice per mode), `net-loci` and `net-td` (the network's locus
 //! over one parameter and its run, one slice), `map` (a stability map: a
 //! coarse slice, then slices of rows), `robust` (a robust range, one slice)
-//! and `net-sens` (the parameters ranked by how much they move one
-//! eigenvalue, one slice). A new kind is a new [`JobSpec`] variant with its
+//! `net-sens` (the parameters ranked by how much they move one
+//! eigenvalue, one slice) and `pole-sens` (the same for the four-mode
+//! view's selected pole, one slice). A new kind is a new [`JobSpec`] variant with its
 //! [`JobResult`]; the compiler then names every place that must handle it.
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use super::design::{MapRequest, MapSlice, RobustRequest};
+use super::design_view::{scenario_ranking, PoleRanking};
 use super::run::{run_network, run_scenario, TdHead};
 use crate::analysis::network::modal::PathModel;
 use crate::analysis::sensitivity::network_sensitivities;
@@ -49,12 +51,21 @@ pub enum JobKind {
     Map,
     Robust,
     NetSens,
+    PoleSens,
 }
 
 impl JobKind {
     /// Every kind.
-    pub const ALL: [JobKind; 7] =
-        [JobKind::Loci, JobKind::Td, JobKind::NetLoci, JobKind::NetTd, JobKind::Map, JobKind::Robust, JobKind::NetSens];
+    pub const ALL: [JobKind; 8] = [
+        JobKind::Loci,
+        JobKind::Td,
+        JobKind::NetLoci,
+        JobKind::NetTd,
+        JobKind::Map,
+        JobKind::Robust,
+        JobKind::NetSens,
+        JobKind::PoleSens,
+    ];
 
     /// Priority: lower runs first. What the user is looking at first: the
     /// loci (the pole map), then maps, robust ranges and rankings, the
@@ -62,7 +73,7 @@ impl JobKind {
     pub fn rank(self) -> u8 {
         match self {
             JobKind::Loci | JobKind::NetLoci => 0,
-            JobKind::Map | JobKind::Robust | JobKind::NetSens => 1,
+            JobKind::Map | JobKind::Robust | JobKind::NetSens | JobKind::PoleSens => 1,
             JobKind::Td | JobKind::NetTd => 2,
         }
     }
@@ -77,6 +88,7 @@ impl JobKind {
             JobKind::Map => "map",
             JobKind::Robust => "robust",
             JobKind::NetSens => "net-sens",
+            JobKind::PoleSens => "pole-sens",
         }
     }
 }
@@ -101,6 +113,10 @@ pub enum JobSpec {
     /// The parameters ranked by how much they move the network's eigenvalue
     /// `re + j im` (1/s, rad/s).
     NetSens { re: f64, im: f64 },
+    /// The parameters ranked by how much they move the pole `re + j im`
+    /// (1/s, rad/s) of the job's one scenario (the four-mode view's
+    /// selected pole; the job's mode index says whose).
+    PoleSens { re: f64, im: f64 },
 }
 
 impl JobSpec {
@@ -114,6 +130,7 @@ impl JobSpec {
             JobSpec::Map { .. } => JobKind::Map,
             JobSpec::Robust { .. } => JobKind::Robust,
             JobSpec::NetSens { .. } => JobKind::NetSens,
+            JobSpec::PoleSens { .. } => JobKind::PoleSens,
         }
     }
 }
@@ -201,6 +218,10 @@ pub enum JobResult {
     NetSens {
         ranking: Outcome<Ranking>,
     },
+    /// The selected pole's ranking, or why there is none.
+    PoleSens {
+        ranking: Outcome<PoleRanking>,
+    },
 }
 
 impl JobResult {
@@ -214,6 +235,7 @@ impl JobResult {
             JobResult::Map { .. } => JobKind::Map,
             JobResult::Robust { .. } => JobKind::Robust,
             JobResult::NetSens { .. } => JobKind::NetSens,
+            JobResult::PoleSens { .. } => JobKind::PoleSens,
         }
     }
 }
@@ -341,6 +363,12 @@ impl Job {
             }
             JobSpec::NetSens { re, im } => {
                 (JobResult::NetSens { ranking: net_sens(&json, Complex64::new(*re, *im)) }, Vec::new())
+            }
+            JobSpec::PoleSens { re, im } => {
+                let ranking = Scenario::from_json(&json)
+                    .map_err(|e| e.to_string())
+                    .and_then(|sc| scenario_ranking(&sc, Complex64::new(*re, *im)));
+                (JobResult::PoleSens { ranking }, Vec::new())
             }
         };
         // The slow-worker test hook: busy, as a long computation would be.

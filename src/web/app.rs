@@ -263,13 +263,21 @@ impl App {
                 slot.bode = Some(params.as_ref().map_err(|e| e.clone()).and_then(|p| admittance(p, &inner.freqs)));
             }
         }
+        let tc = performance_now();
         if affects == Affects::Model && !sync_loci {
             self.request_loci();
         }
+        let tl = performance_now();
         if matches!(affects, Affects::Zg | Affects::Model) {
             self.request_map();
         }
         let t1 = performance_now();
+        if let Some(body) = self.doc.body() {
+            let _ = body.set_attribute(
+                "data-perf-compute",
+                &format!("now+bode {:.2} loci {:.2} map {:.2}", tc - t0, tl - tc, t1 - tl),
+            );
+        }
         if affects != Affects::TimeDomain {
             self.redraw_sync();
         }
@@ -291,8 +299,11 @@ impl App {
         let t = [performance_now(), 0.0, 0.0, 0.0, 0.0];
         let mut t = t;
         self.keep_selection();
+        let ts = performance_now();
         self.draw_pole_map();
         t[1] = performance_now();
+        self.draw_pole_sens();
+        let tsens = performance_now();
         self.draw_pole_info();
         t[2] = performance_now();
         self.draw_bode();
@@ -313,6 +324,22 @@ impl App {
         }
         self.inner.borrow_mut().drawn.pole_draws += 1;
         self.write_snapshot();
+        let tsnap = performance_now();
+        if let Some(body) = self.doc.body() {
+            let _ = body.set_attribute(
+                "data-perf-draw",
+                &format!(
+                    "select {:.2} pole {:.2} sens {:.2} info {:.2} bode {:.2} readouts {:.2} snapshot {:.2}",
+                    ts - t[0],
+                    t[1] - ts,
+                    tsens - t[1],
+                    t[2] - tsens,
+                    t[3] - t[2],
+                    t[4] - t[3],
+                    tsnap - t[4]
+                ),
+            );
+        }
     }
 
     /// Writes the view's `data-*` attributes from one snapshot.

@@ -19,9 +19,10 @@
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
-use crate::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html, robust_text};
+use crate::page::design_text::{axis_label, map_options, map_plot, ranking_error_html, ranking_html, robust_text};
 use crate::page::design_view::{
-    pole_ranking, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
+    PoleRanking,
+    map_current, ranked_rows, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -41,12 +42,32 @@ pub(super) struct DesignView {
     choice: MapChoice,
     cells: MapCells,
     frame: Option<MapFrame>,
-    /// What the cached image shows, and the image.
-    bg_key: String,
-    bg: Option<HtmlCanvasElement>,
+    /// The cached images of the cells: `[0]` with the current point off
+    /// the map (the legend says so), `[1]` on it.
+    images: [Option<MapImage>; 2],
+    /// Boundary segments of the cells drawn last.
+    segments: usize,
+    /// The map card's select options as last written.
+    options: String,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
+}
+
+/// One cached image of the map's cells (everything but the marker).
+pub(super) struct MapImage {
+    /// What it shows (cells' version, size, colouring, request, labels).
+    key: String,
+    canvas: HtmlCanvasElement,
+    frame: MapFrame,
+}
+
+/// Sets attribute `name` of `e` unless it already has `value` (an
+/// attribute write is a DOM mutation even when the value is the same).
+fn set_changed(e: &web_sys::Element, name: &str, value: &str) {
+    if e.get_attribute(name).as_deref() != Some(value) {
+        let _ = e.set_attribute(name, value);
+    }
 }
 
 impl App {
@@ -179,19 +200,24 @@ impl App {
 
     /// Writes the request into the map card's selects and boxes.
     fn write_map_controls(&self, req: &MapRequest) {
+        let (modes, axes) = map_options(&self.inner.borrow().st);
+        // The options as last written (reading a select's innerHTML back
+        // serialises its DOM on every input).
+        let options = format!("{modes}|{axes}");
+        let fresh = std::mem::replace(&mut self.inner.borrow_mut().design.options, options.clone()) != options;
         let inner = self.inner.borrow();
-        let st = &inner.st;
-        let (modes, axes) = map_options(st);
         for (id, html, value) in [
             ("map-mode", &modes, req.mode.to_string()),
             ("map-x", &axes, req.x.id.clone()),
             ("map-y", &axes, req.y.id.clone()),
         ] {
             if let Some(s) = self.select(id) {
-                if s.inner_html() != *html {
+                if fresh && s.inner_html() != *html {
                     s.set_inner_html(html);
                 }
-                s.set_value(&value);
+                if s.value() != value {
+                    s.set_value(&value);
+                }
             }
         }
         if let Some(s) = self.select("map-metric") {
@@ -383,98 +409,114 @@ impl App {
     }
 
     /// Draws the map on screen: full rows where computed, the coarse grid
-    /// (nearest cell) elsewhere, pending where neither is in.
+    /// (nearest cell) elsewhere, pending where neither is in. An input that
+    /// only moves the current point redraws the marker alone (the cells'
+    /// image and its boundary count are cached).
     pub(super) fn draw_map(&self) {
         let Some(canvas) = self.canvas("stability-map") else { return };
-        let plot = {
+        let (req, current) = {
             let inner = self.inner.borrow();
-            let d = &inner.design;
-            let Some(req) = &d.choice.req else { return };
-            map_plot(&inner.st, &d.choice, &d.cells, req)
+            let Some(req) = inner.design.choice.req.clone() else { return };
+            let current = map_current(&inner.st, &req);
+            (req, current)
         };
-        let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
-            MapCell::Value { max_re, .. } => Some(max_re),
-            _ => None,
-        })
-        .len();
         let t0 = performance_now();
-        let res = self.draw_map_cached(&canvas, &plot);
+        let res = self.draw_map_cached(&canvas, &req, current);
         match res {
             Ok(f) => {
                 let v = format!(
                     "{},{},{},{},{},{},{},{}",
                     f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
                 );
-                let _ = canvas.set_attribute("data-frame", &v);
+                set_changed(&canvas, "data-frame", &v);
                 self.inner.borrow_mut().design.frame = Some(f)
             }
             Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
         }
-        let inner = self.inner.borrow();
-        if let Some(req) = &inner.design.choice.req {
-            let _ = canvas.set_attribute("data-x", &req.x.id);
-            let _ = canvas.set_attribute("data-y", &req.y.id);
-            let _ = canvas.set_attribute("data-mode", Mode::PAPER[req.mode].0);
-            let _ = canvas.set_attribute("data-cells", &(req.x.n * req.y.n).to_string());
-            let _ = canvas.set_attribute("data-x-range", &format!("{},{}", fmt_num(req.x.from), fmt_num(req.x.to)));
-            let _ = canvas.set_attribute("data-y-range", &format!("{},{}", fmt_num(req.y.from), fmt_num(req.y.to)));
-        }
-        if let Some((x, y)) = plot.current {
-            let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
-        }
-        let _ = canvas.set_attribute("data-segments", &segments.to_string());
+        set_changed(&canvas, "data-x", &req.x.id);
+        set_changed(&canvas, "data-y", &req.y.id);
+        set_changed(&canvas, "data-mode", Mode::PAPER[req.mode].0);
+        set_changed(&canvas, "data-cells", &(req.x.n * req.y.n).to_string());
+        set_changed(&canvas, "data-x-range", &format!("{},{}", fmt_num(req.x.from), fmt_num(req.x.to)));
+        set_changed(&canvas, "data-y-range", &format!("{},{}", fmt_num(req.y.from), fmt_num(req.y.to)));
+        set_changed(&canvas, "data-current", &format!("{},{}", fmt_num(current.0), fmt_num(current.1)));
+        let segments = self.inner.borrow().design.segments;
+        set_changed(&canvas, "data-segments", &segments.to_string());
         let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
-        drop(inner);
         self.write_boundary_line();
     }
 
-    /// Draws `plot` but its marker from a cached image (redrawn when the
-    /// cells, the request, the colouring, the size or whether the current
-    /// point is on the map change), then the marker over it: moving a
-    /// control redraws only the marker.
-    fn draw_map_cached(&self, canvas: &HtmlCanvasElement, plot: &StabilityMapPlot) -> Result<MapFrame, JsValue> {
+    /// Draws the map of `req` but its marker from a cached image (one with
+    /// the "current point off the map" legend and one without; redrawn when
+    /// the cells, the request, the colouring or the size change), then the
+    /// marker at `current` over it: moving a control redraws only the
+    /// marker.
+    fn draw_map_cached(
+        &self,
+        canvas: &HtmlCanvasElement,
+        req: &MapRequest,
+        current: (f64, f64),
+    ) -> Result<MapFrame, JsValue> {
         let ratio = fit_canvas(canvas) * plot_scale();
         let (w, h) = (canvas.width(), canvas.height());
         let inside = |f: &MapFrame, (x, y): (f64, f64)| {
             x.is_finite() && y.is_finite() && (f.x.0..=f.x.1).contains(&x) && (f.y.0..=f.y.1).contains(&y)
         };
-        let (key, frame, bg) = {
+        let (key, on_map, cached) = {
             let inner = self.inner.borrow();
             let d = &inner.design;
-            let on_map = match (d.frame, plot.current) {
-                (Some(f), Some(c)) => inside(&f, c),
-                _ => false,
-            };
-            let key = format!("{}|{w}x{h}|{ratio}|{:?}|{on_map}|{}", d.cells.version, plot.colour_by, d.cells.key);
-            (key, d.frame, d.bg.clone())
+            let on_map = d.frame.is_some_and(|f| inside(&f, current));
+            let colour_by = d.choice.colour_by.unwrap_or(ColourBy::MaxRe);
+            let key = format!(
+                "{}|{w}x{h}|{ratio}|{colour_by:?}|{req:?}|{}|{}",
+                d.cells.version,
+                axis_label(&inner.st, &req.x.id),
+                axis_label(&inner.st, &req.y.id)
+            );
+            let cached = d.images[on_map as usize].as_ref().filter(|i| i.key == key).map(|i| (i.canvas.clone(), i.frame));
+            (key, on_map, cached)
         };
-        let bg = match bg {
-            Some(b) => b,
+        let (bg, frame) = match cached {
+            Some(c) => c,
             None => {
-                let b: HtmlCanvasElement = self.doc.create_element("canvas")?.dyn_into()?;
-                self.inner.borrow_mut().design.bg = Some(b.clone());
-                b
+                let (plot, bg) = {
+                    let mut inner = self.inner.borrow_mut();
+                    let Inner { st, design: d, .. } = &mut *inner;
+                    let plot = map_plot(st, &d.choice, &d.cells, req);
+                    let bg = d.images[on_map as usize].as_ref().map(|i| i.canvas.clone());
+                    (plot, bg)
+                };
+                let bg = match bg {
+                    Some(b) => b,
+                    None => self.doc.create_element("canvas")?.dyn_into()?,
+                };
+                let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
+                    MapCell::Value { max_re, .. } => Some(max_re),
+                    _ => None,
+                })
+                .len();
+                bg.set_width(w);
+                bg.set_height(h);
+                let p = StabilityMapPlot {
+                    pixel_ratio: ratio,
+                    current_legend_only: true,
+                    current: Some(current),
+                    ..plot
+                };
+                let f = draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?;
+                let mut inner = self.inner.borrow_mut();
+                inner.design.segments = segments;
+                inner.design.images[on_map as usize] = Some(MapImage { key, canvas: bg.clone(), frame: f });
+                (bg, f)
             }
         };
-        let mut frame = frame;
-        if self.inner.borrow().design.bg_key != key || frame.is_none() {
-            bg.set_width(w);
-            bg.set_height(h);
-            let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
-            let f = draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?;
-            frame = Some(f);
-            let mut inner = self.inner.borrow_mut();
-            inner.design.bg_key = key;
-            inner.design.frame = frame;
-        }
-        let frame = frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
         let ctx = canvas
             .get_context("2d")?
             .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
             .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
         ctx.clear_rect(0.0, 0.0, w as f64, h as f64);
         ctx.draw_image_with_html_canvas_element(&bg, 0.0, 0.0)?;
-        if let Some((x, y)) = plot.current.filter(|&c| inside(&frame, c)) {
+        if let Some((x, y)) = Some(current).filter(|&c| inside(&frame, c)) {
             let px =
                 frame.x_px.0 as f64 + (x - frame.x.0) / (frame.x.1 - frame.x.0) * (frame.x_px.1 - frame.x_px.0) as f64;
             let py =
@@ -510,8 +552,10 @@ impl App {
     }
 
     /// The selected pole's parameters, ranked by how far a 100 % raise
-    /// moves its real part; computed here (a few ms) only when the pole or
-    /// the model changes.
+    /// moves its real part: asked of the worker (a `pole-sens` job) when
+    /// the pole or the model changes, so an input does not wait for it; the
+    /// ranking on screen stays, `data-state="pending"`, until the new one
+    /// comes ([`Self::pole_sens_result`]).
     pub(super) fn draw_pole_sens(&self) {
         let Some(target) = self.doc.get_element_by_id("pole-sens") else { return };
         // Where the pole map's plotting area is (backend pixels and its
@@ -522,35 +566,49 @@ impl App {
                 "{},{},{},{},{},{},{},{}",
                 f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, r.re.0, r.re.1, r.im_hz.0, r.im_hz.1
             );
-            let _ = self.pole.set_attribute("data-frame", &v);
+            set_changed(&self.pole, "data-frame", &v);
         }
-        let (key, i, z) = {
+        let (key, i, z, json) = {
             let inner = self.inner.borrow();
             let Some((i, z)) = inner.selected else {
                 drop(inner);
+                self.cancel_job(JobKind::PoleSens);
                 self.inner.borrow_mut().design.sens_key.clear();
                 target.set_inner_html("");
                 let _ = target.set_attribute("data-key", "");
+                let _ = target.set_attribute("data-state", "none");
                 return;
             };
             let key = ranking_key(&inner.st, i, z);
-            if key == inner.design.sens_key {
+            if key == inner.design.sens_key || inner.off.posted.on_its_way(JobKind::PoleSens, &key) {
                 return;
             }
-            (key, i, Complex64::new(z.re, z.im.abs()))
+            (key, i, Complex64::new(z.re, z.im.abs()), inner.st.scenario(Mode::PAPER[i].1).to_json())
         };
+        let _ = target.set_attribute("data-state", "pending");
+        self.post_job(key, JobSpec::PoleSens { re: z.re, im: z.im }, vec![(i, json)]);
+    }
+
+    /// The key of the ranking the selected pole calls for ("" when no pole
+    /// is selected).
+    pub(super) fn pole_sens_key_now(inner: &Inner) -> String {
+        inner.selected.map_or(String::new(), |(i, z)| ranking_key(&inner.st, i, z))
+    }
+
+    /// A fresh ranking of the selected pole (`ms`: the worker's own time).
+    pub(super) fn pole_sens_result(&self, key: String, ranking: Result<PoleRanking, String>, ms: f64) {
+        let Some(target) = self.doc.get_element_by_id("pole-sens") else { return };
+        let Some((i, z)) = self.inner.borrow().selected else { return };
         let name = Mode::PAPER[i].0;
-        let t0 = performance_now();
-        let res = pole_ranking(&self.inner.borrow().st, i, z);
-        let ms = performance_now() - t0;
-        let (html, top) = match res {
+        let (html, top) = match ranking {
             Err(e) => (ranking_error_html(&e), None),
-            Ok((rows, top)) => (ranking_html(name, &rows), top),
+            Ok(r) => (ranking_html(name, &ranked_rows(&r)), r.top),
         };
         target.set_inner_html(&html);
-        let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
+        let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im.abs()));
         let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
         let _ = target.set_attribute("data-top", &top.unwrap_or_default());
+        let _ = target.set_attribute("data-state", "done");
         self.inner.borrow_mut().design.sens_key = key;
     }
 

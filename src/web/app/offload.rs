@@ -319,6 +319,7 @@ impl App {
             JobKind::NetSens => inner.net.sens_key(),
             JobKind::Map => self.design_key_now(&inner, false),
             JobKind::Robust => self.design_key_now(&inner, true),
+            JobKind::PoleSens => Self::pole_sens_key_now(&inner),
         }
     }
 
@@ -401,6 +402,7 @@ impl App {
             JobResult::NetSens { ranking } => self.net_sens_result(key, ranking, ms),
             JobResult::Map { error } => self.map_result(id, error, &data),
             JobResult::Robust { error } => self.robust_result(error, &data),
+            JobResult::PoleSens { ranking } => self.pole_sens_result(key, ranking, ms),
         }
     }
 
@@ -469,8 +471,8 @@ impl App {
             JobKind::NetTd => self.net_td_done(ms),
             JobKind::NetSens => self.net_sens_done(ms),
             JobKind::Map => self.map_done(ms),
-            // A robust range is one slice: its result says it all.
-            JobKind::Robust => {}
+            // A robust range and a ranking are one slice: the result says it all.
+            JobKind::Robust | JobKind::PoleSens => {}
         }
     }
 
