@@ -10,6 +10,13 @@
 //! handlers, [`pole_map`], [`bode`] and [`readouts`] render the synchronous
 //! views, [`timedomain`] schedules and draws the time-domain runs, and
 //! [`export`] holds the downloads and the scenario import.
+//!
+//! Each synchronous update writes where its time went on the body:
+//! `data-perf-compute` (`now+bode`, `loci` (posting the loci job), `map`
+//! (asking for the map and drawing its marker), ms) and `data-perf-draw`
+//! (`select`, `pole`, `sens` (posting the ranking job), `info`, `bode`,
+//! `readouts`, `snapshot`, ms), beside `data-compute-ms`, `data-draw-ms`
+//! and `data-sync-ms`.
 
 mod bode;
 mod controls;
@@ -304,7 +311,7 @@ impl App {
         t[1] = performance_now();
         self.draw_pole_sens();
         let tsens = performance_now();
-        self.draw_pole_info();
+        self.draw_pole_reading();
         t[2] = performance_now();
         self.draw_bode();
         t[3] = performance_now();

@@ -150,6 +150,40 @@ async function main() {
       assert.equal(await page.evaluate(() => document.activeElement.id), `${first.control}-number`);
     });
 
+    await check("an input does not wait for the ranking: the pole map redraws at once, the ranking follows from the worker", async () => {
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.waitForFunction(() => document.getElementById('pole-sens').dataset.state === 'done');
+      // A slow worker: the new ranking cannot be in before the input returns.
+      await page.evaluate(() => { document.body.dataset.testWorkerDelay = '300'; });
+      const r = await page.evaluate(() => {
+        const s = document.getElementById('pole-sens'), pole = document.getElementById('pole-map');
+        const key0 = s.dataset.key, draws0 = Number(pole.dataset.draws), items0 = s.innerHTML;
+        const zg = document.getElementById('zg');
+        zg.value = '0.71';
+        zg.dispatchEvent(new Event('input', { bubbles: true }));
+        return {
+          key0, key: s.dataset.key, state: s.dataset.state, same: s.innerHTML === items0,
+          drew: Number(pole.dataset.draws) > draws0, zg: pole.dataset.zg,
+        };
+      });
+      await page.evaluate(() => { delete document.body.dataset.testWorkerDelay; });
+      assert.ok(r.drew, 'the pole map redrew within the input');
+      assert.equal(r.zg, '0.71');
+      assert.equal(r.state, 'pending', 'the ranking is on its way, not computed in the input');
+      assert.ok(r.key === r.key0 && r.same, 'the old ranking stays on screen until the new one comes');
+      await page.waitForFunction((k) => {
+        const s = document.getElementById('pole-sens');
+        return s.dataset.state === 'done' && s.dataset.key !== k;
+      }, r.key0, { timeout: 30000 });
+      // The new ranking is of the selected pole at the new Zg.
+      const [mode, re, im] = (await page.getAttribute('#pole-sens', 'data-key')).split('|');
+      assert.equal(mode, r.key0.split('|')[0], 'the clicked pole stays on its mode');
+      const near = (await poles(page, mode)).some((p) => Math.abs(p[0] - Number(re)) < 1e-3 * Math.max(1, Math.abs(p[0]))
+        && Math.abs(Math.abs(p[1]) - Number(im)) < 1e-3 * Math.max(1, Math.abs(p[1])));
+      assert.ok(near, `ranked pole ${re}+j${im} is one of ${mode}'s poles at Zg 0.71`);
+      assert.ok((await ranking(page)).items.length >= 1);
+    });
+
     await check('a click on the map sets both controls; the pole map, the marker and the URL follow', async () => {
       await mapDone(page);
       const draws = Number(await page.getAttribute('#pole-map', 'data-draws'));

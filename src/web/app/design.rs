@@ -21,8 +21,7 @@ use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
 use crate::page::design_text::{axis_label, map_options, map_plot, ranking_error_html, ranking_html, robust_text};
 use crate::page::design_view::{
-    PoleRanking,
-    map_current, ranked_rows, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect,
+    map_current, ranked_rows, ranking_key, robust_request, set_controls, MapCells, MapChoice, MapSelect, PoleRanking,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -473,7 +472,8 @@ impl App {
                 axis_label(&inner.st, &req.x.id),
                 axis_label(&inner.st, &req.y.id)
             );
-            let cached = d.images[on_map as usize].as_ref().filter(|i| i.key == key).map(|i| (i.canvas.clone(), i.frame));
+            let cached =
+                d.images[on_map as usize].as_ref().filter(|i| i.key == key).map(|i| (i.canvas.clone(), i.frame));
             (key, on_map, cached)
         };
         let (bg, frame) = match cached {
@@ -497,12 +497,8 @@ impl App {
                 .len();
                 bg.set_width(w);
                 bg.set_height(h);
-                let p = StabilityMapPlot {
-                    pixel_ratio: ratio,
-                    current_legend_only: true,
-                    current: Some(current),
-                    ..plot
-                };
+                let p =
+                    StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, current: Some(current), ..plot };
                 let f = draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?;
                 let mut inner = self.inner.borrow_mut();
                 inner.design.segments = segments;

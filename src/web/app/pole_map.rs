@@ -130,9 +130,15 @@ impl App {
         self.write_snapshot();
     }
 
-    /// The selected pole: reading and participation bars.
+    /// The selected pole: its ranked parameters (asked of the worker),
+    /// reading and participation bars.
     pub(super) fn draw_pole_info(&self) {
         self.draw_pole_sens();
+        self.draw_pole_reading();
+    }
+
+    /// The selected pole's reading and participation bars.
+    pub(super) fn draw_pole_reading(&self) {
         let inner = self.inner.borrow();
         let info = inner.selected.and_then(|(i, z)| {
             let Some(Ok(n)) = &inner.slots[i].now else { return None };
