@@ -12,8 +12,11 @@
 //! `data-mode`, `data-current` (`x,y`), `data-segments` (boundary
 //! segments drawn), `data-coarse-ms`, `data-full-ms` (from the request);
 //! `#pole-sens` has `data-key` (`mode|re|im` of the pole ranked),
-//! `data-ms` (the computation), `data-top` (the top parameter's path) and
-//! one `li[data-param][data-re]` per ranked parameter; `#map-robust` has
+//! `data-ms` (the worker's own time for it), `data-state` (pending: a new
+//! ranking is on its way, the old one still shown; done; none: no pole
+//! selected), `data-top` (the top parameter's path) and one
+//! `li[data-param][data-re]` per ranked parameter (a `pole-sens` job, so an
+//! input never waits for it); `#map-robust` has
 //! `data-state` and `data-ranges` (JSON, control units).
 
 use super::{fmt_num, App, Inner};
