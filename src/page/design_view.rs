@@ -132,6 +132,13 @@ impl MapChoice {
     }
 }
 
+/// The current values of the map's two parameters (control units; NaN
+/// for an axis that is no control): where its marker goes.
+pub fn map_current(st: &PageState, req: &MapRequest) -> (f64, f64) {
+    let cur = |id: &str| param_by_id(id).map_or(f64::NAN, |p| (p.num().get)(st));
+    (cur(&req.x.id), cur(&req.y.id))
+}
+
 /// The robust range the map's request calls for: its y parameter over the
 /// y range, for every Zg of the sweep.
 pub fn robust_request(st: &PageState, req: &MapRequest) -> RobustRequest {
@@ -178,17 +185,31 @@ pub struct MapCells {
     pub version: u64,
     pub prev: Vec<Option<MapRow>>,
     prev_axes: String,
+    /// The coarse grid and rows on screen when a new map over the same axes
+    /// started: shown until the new job's first slice arrives (the old map
+    /// stays while the new one computes, and an input that restarts the
+    /// map does not redraw it).
+    held: Option<(Option<MapSlice>, Vec<Option<MapRow>>)>,
 }
 
 impl MapCells {
     /// Starts a new map for `req` (state key `key`): the complete map on
     /// screen becomes the previous boundary when the axes are the same.
+    /// Over the same axes, what is on screen stays (see [`Self::held`]) and
+    /// [`Self::version`] does not change until a slice of the new job comes.
     pub fn restart(&mut self, req: &impl MapGrid, key: &str) {
         let axes = req.axes();
+        let same = self.prev_axes == axes;
+        let shows_any = self.coarse.is_some() || self.rows.iter().any(Option::is_some);
+        if !same {
+            self.held = None;
+        } else if self.held.is_none() && shows_any {
+            self.held = Some((self.coarse.take(), self.rows.clone()));
+        }
         let complete = !self.rows.is_empty() && self.rows.iter().all(|r| r.is_some());
-        if complete && self.prev_axes == axes {
+        if complete && same {
             self.prev = std::mem::take(&mut self.rows);
-        } else if self.prev_axes != axes {
+        } else if !same {
             self.prev.clear();
         }
         self.prev_axes = axes;
@@ -197,12 +218,21 @@ impl MapCells {
         self.coarse = None;
         self.rows = vec![None; req.ys().len()];
         self.cells_done = 0;
-        self.version += 1;
+        if self.held.is_none() {
+            self.version += 1;
+        }
+    }
+
+    /// Whether the cells shown are the previous map's, held while the new
+    /// one has sent nothing yet.
+    pub fn held(&self) -> bool {
+        self.held.is_some()
     }
 
     /// A slice of job `id` arrived.
     pub fn take(&mut self, id: f64, slice: MapSlice) {
         self.job = id;
+        self.held = None;
         self.version += 1;
         if slice.coarse {
             self.coarse = Some(slice);
@@ -224,7 +254,8 @@ impl MapCells {
     }
 
     /// The cells to draw, `[iy][ix]`: full rows where computed, the coarse
-    /// grid's nearest cell elsewhere, pending where neither is in.
+    /// grid's nearest cell elsewhere, pending where neither is in (of the
+    /// held map while there is one).
     pub fn cells(&self, req: &impl MapGrid) -> Vec<Vec<MapCell>> {
         let (nx, ny) = (req.xs().len(), req.ys().len());
         let near = |i: usize, n: usize, c: usize| {
@@ -238,10 +269,14 @@ impl MapCells {
             (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
             _ => MapCell::Infeasible,
         };
+        let (coarse, rows) = match &self.held {
+            Some((c, r)) => (c, r),
+            None => (&self.coarse, &self.rows),
+        };
         (0..ny)
-            .map(|iy| match self.rows.get(iy).and_then(|r| r.as_ref()) {
+            .map(|iy| match rows.get(iy).and_then(|r| r.as_ref()) {
                 Some((r, z)) => (0..nx).map(|ix| cell(r[ix], z[ix])).collect(),
-                None => match &self.coarse {
+                None => match coarse {
                     Some(c) => {
                         let cy = near(iy, ny, c.ny);
                         (0..nx)
@@ -434,7 +469,7 @@ pub fn pole_ranking_in(
         .collect();
     let top = ranked.first().map(|r| r.param.clone());
     let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
-    let rows = ranked
+    let ranked = ranked
         .into_iter()
         .filter(|r| r.re_scaled.abs() > 1e-6 * big.max(1e-9))
         .take(TOP)
@@ -454,7 +489,7 @@ pub fn pole_ranking_in(
             RankedRow { param: r.param, label, unit, control, kind, value, re_scaled: r.re_scaled, d_lambda, advice }
         })
         .collect();
-    Ok((rows, top))
+    Ok((ranked, top))
 }
 
 /// A mode a "try it" step made unstable.

@@ -130,9 +130,16 @@ impl App {
         self.write_snapshot();
     }
 
-    /// The selected pole: reading and participation bars.
+    /// The selected pole: its ranked parameters, reading and participation
+    /// bars.
     pub(super) fn draw_pole_info(&self) {
         self.draw_pole_sens();
+        self.draw_pole_reading();
+    }
+
+    /// The selected pole's reading and participation bars (and the pole
+    /// map's accessible name, which says which pole is selected).
+    pub(super) fn draw_pole_reading(&self) {
         self.pole_label();
         let inner = self.inner.borrow();
         let info = inner.selected.and_then(|(i, z)| {
