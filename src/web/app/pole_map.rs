@@ -84,19 +84,24 @@ impl App {
         let key = format!("{view:?}|{w}x{h}|{ratio}|{}|{:?}", inner.loci_gen, st.shown);
         let data = PoleMapData { series: vec![], pixel_ratio: ratio };
         let mut res: Result<PlotFrame, JsValue> = Ok(PlotFrame { x_px: (0, 0), y_px: (0, 0), ranges: view });
+        // The loci: drawn in the cached background, and known to the
+        // foreground too, whose legend goes where it covers the least of
+        // them (and of the poles).
+        let mut loci = Vec::new();
+        for &(i, name, _) in &shown {
+            if let Some(l) = &inner.slots[i].locus {
+                for b in &l.branches {
+                    loci.push(PoleLocus {
+                        color: mode_color(name),
+                        points: b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect(),
+                    });
+                }
+            }
+        }
         if key != inner.bg_key {
             let mut bg = extras.clone();
             bg.layers = PoleMapLayers::Background;
-            for &(i, name, _) in &shown {
-                if let Some(l) = &inner.slots[i].locus {
-                    for b in &l.branches {
-                        bg.loci.push(PoleLocus {
-                            color: mode_color(name),
-                            points: b.iter().map(|p| p.map_or((f64::NAN, f64::NAN), |z| (z.re, z.im))).collect(),
-                        });
-                    }
-                }
-            }
+            bg.loci = loci.clone();
             self.pole_bg.set_width(w);
             self.pole_bg.set_height(h);
             res = draw_raw(&self.pole_bg, ratio, |area, _| draw_pole_map_with(area, &data, &bg));
@@ -113,6 +118,7 @@ impl App {
                 .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&self.pole_bg, 0.0, 0.0))
                 .and_then(|_| {
                     extras.layers = PoleMapLayers::Foreground;
+                    extras.loci = loci;
                     draw_raw(&self.pole, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
                 });
         }
