@@ -86,6 +86,13 @@ pub fn emptiest_corner(
             }
             count(p.0, p.1);
             if let Some(q) = curve.get(i + 1).filter(|q| finite(q)) {
+                // A segment that misses every box adds nothing between its
+                // ends: skip its samples (loci run far off the view).
+                let misses =
+                    |b: &Area| p.0.max(q.0) < b.x0 || p.0.min(q.0) > b.x1 || p.1.max(q.1) < b.y0 || p.1.min(q.1) > b.y1;
+                if boxes.iter().all(misses) {
+                    continue;
+                }
                 let steps = (((q.0 - p.0).hypot(q.1 - p.1)) / 2.0).ceil().min(400.0) as usize;
                 for s in 1..steps {
                     let t = s as f64 / steps as f64;

@@ -26,14 +26,16 @@ use super::map_image::MapImage;
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
-use crate::page::design_text::{map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html};
+use crate::page::design_text::{
+    axis_label, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
+};
 use crate::page::design_view::{
-    pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapSelect, RankedRow,
-    TryOutcome,
+    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapSelect,
+    RankedRow, TryOutcome,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
-use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
+use crate::plot::stability_map::{zero_contour, ColourBy, MapCell, StabilityMapPlot};
 use crate::web::dom::{by_id, el, on, on_event, performance_now};
 use num_complex::Complex64;
 use std::rc::Rc;
@@ -55,6 +57,10 @@ pub(super) struct DesignView {
     cells: MapCells,
     /// The map's cached image and frame.
     image: MapImage,
+    /// The map's plot (every cell) and boundary segment count as last
+    /// built, with what they were built from: an input that changes neither
+    /// the cells nor the axes only moves the marker, so it reuses them.
+    plot_cache: Option<(String, std::rc::Rc<StabilityMapPlot>, usize)>,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
@@ -426,17 +432,36 @@ impl App {
     /// (nearest cell) elsewhere, pending where neither is in.
     pub(super) fn draw_map(&self) {
         let Some(canvas) = self.canvas("stability-map") else { return };
-        let plot = {
-            let inner = self.inner.borrow();
-            let d = &inner.design;
+        let (plot, segments) = {
+            let mut inner = self.inner.borrow_mut();
+            let Inner { st, design: d, .. } = &mut *inner;
             let Some(req) = &d.choice.req else { return };
-            map_plot(&inner.st, &d.choice, &d.cells, req)
+            let key = format!(
+                "{}|{}|{:?}|{req:?}|{}|{}",
+                d.cells.version,
+                d.cells.key,
+                d.choice.colour_by,
+                axis_label(st, &req.x.id),
+                axis_label(st, &req.y.id)
+            );
+            match d.plot_cache.as_ref().filter(|(k, ..)| *k == key) {
+                Some((_, plot, segments)) => {
+                    let mut plot = StabilityMapPlot::clone(plot);
+                    plot.current = Some(map_current(st, req));
+                    (plot, *segments)
+                }
+                None => {
+                    let plot = map_plot(st, &d.choice, &d.cells, req);
+                    let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
+                        MapCell::Value { max_re, .. } => Some(max_re),
+                        _ => None,
+                    })
+                    .len();
+                    d.plot_cache = Some((key, std::rc::Rc::new(plot.clone()), segments));
+                    (plot, segments)
+                }
+            }
         };
-        let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
-            MapCell::Value { max_re, .. } => Some(max_re),
-            _ => None,
-        })
-        .len();
         let t0 = performance_now();
         let res = {
             let mut inner = self.inner.borrow_mut();
