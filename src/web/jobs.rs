@@ -97,7 +97,7 @@ impl MapParts {
 
 pub struct Offload {
     pub backend: Backend,
-    /// The pool's other workers (`min(hardwareConcurrency, 8) - 1` of
+    /// The pool's other workers (`min(hardwareConcurrency - 1, 8) - 1` of
     /// them), sharing the first one's compiled module.
     pub helpers: Vec<Helper>,
     /// How the current map job was split over the pool.

@@ -16,7 +16,7 @@
 //! browser), the same jobs run on the page in timer slices ([`Backend::Inline`]).
 //!
 //! **A pool.** Beside that first worker the page makes
-//! `min(navigator.hardwareConcurrency, 8) - 1` helpers from the same script
+//! `min(navigator.hardwareConcurrency - 1, 8) - 1` helpers from the same script
 //! and the same compiled module (no second fetch or compile). A map job is
 //! split over the first worker and the ready helpers ([`Share`]: the coarse
 //! grid on the first worker, the slices of rows dealt out so that the parts
@@ -63,7 +63,10 @@ const MAX_WORKERS: usize = 8;
 /// is given up (the map goes ahead without it), ms.
 const HELPER_WAIT_MS: i32 = 2000;
 
-/// Workers in the pool: `min(navigator.hardwareConcurrency, 8)`, at least 1.
+/// Workers in the pool: `min(navigator.hardwareConcurrency - 1, 8)`, at
+/// least 1: one core stays with the page's main thread (on this 2-core
+/// machine a second map worker left the full map no faster, 591 against
+/// 605 ms, and doubled the inputs' p95 while a map computed).
 fn pool_size() -> usize {
     let cores = js_sys::Reflect::get(&js_sys::global(), &"navigator".into())
         .and_then(|n| js_sys::Reflect::get(&n, &"hardwareConcurrency".into()))
@@ -71,7 +74,7 @@ fn pool_size() -> usize {
         .and_then(|c| c.as_f64())
         .filter(|c| c.is_finite() && *c >= 1.0)
         .map_or(1, |c| c as usize);
-    cores.clamp(1, MAX_WORKERS)
+    cores.saturating_sub(1).clamp(1, MAX_WORKERS)
 }
 
 /// Runs after the glue in the worker: the first message brings the module.
