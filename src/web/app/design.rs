@@ -389,14 +389,27 @@ impl App {
             let d = &inner.design;
             (d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
         };
-        if let Some(p) = self.doc.get_element_by_id("map-progress") {
+        self.write_map_finished("map", done, total, ms);
+    }
+
+    /// A map card's progress (`{card}-progress`) hidden and its status line
+    /// (`{card}-status-text`) saying how many cells took how long; `card`
+    /// is `map` (four-mode view) or `net-map` (network view).
+    pub(super) fn write_map_finished(&self, card: &str, done: usize, total: usize, ms: f64) {
+        if let Some(p) = self.doc.get_element_by_id(&format!("{card}-progress")) {
             let _ = p.toggle_attribute_with_force("hidden", true);
         }
-        self.set_text("map-status-text", &format!("{done} of {total} cells in {ms:.0} ms"));
+        self.set_text(&format!("{card}-status-text"), &format!("{done} of {total} cells in {ms:.0} ms"));
     }
 
     fn set_map_status(&self, done: usize, total: usize) {
-        if let Some(p) = self.doc.get_element_by_id("map-progress") {
+        self.write_map_progress("map", done, total);
+    }
+
+    /// A map card's progress bar and status line while its cells come in
+    /// (`card` as in [`Self::write_map_finished`]).
+    pub(super) fn write_map_progress(&self, card: &str, done: usize, total: usize) {
+        if let Some(p) = self.doc.get_element_by_id(&format!("{card}-progress")) {
             let _ = p.toggle_attribute_with_force("hidden", false);
             let _ = p.set_attribute("max", &total.max(1).to_string());
             let _ = p.set_attribute("value", &done.to_string());
@@ -406,7 +419,7 @@ impl App {
         } else {
             format!("{done} of {total} cells\u{2026}")
         };
-        self.set_text("map-status-text", &text);
+        self.set_text(&format!("{card}-status-text"), &text);
     }
 
     /// A fresh robust range.

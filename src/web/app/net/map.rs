@@ -276,24 +276,11 @@ impl App {
             let m = &inner.net.map_card;
             (m.cells.cells_done, m.cells.total(m.shown.as_ref()))
         };
-        if let Some(p) = self.doc.get_element_by_id("net-map-progress") {
-            let _ = p.toggle_attribute_with_force("hidden", true);
-        }
-        self.set_text("net-map-status-text", &format!("{done} of {total} cells in {ms:.0} ms"));
+        self.write_map_finished("net-map", done, total, ms);
     }
 
     fn net_set_map_status(&self, done: usize, total: usize) {
-        if let Some(p) = self.doc.get_element_by_id("net-map-progress") {
-            let _ = p.toggle_attribute_with_force("hidden", false);
-            let _ = p.set_attribute("max", &total.max(1).to_string());
-            let _ = p.set_attribute("value", &done.to_string());
-        }
-        let text = if done == 0 {
-            "computing the coarse map\u{2026}".to_string()
-        } else {
-            format!("{done} of {total} cells\u{2026}")
-        };
-        self.set_text("net-map-status-text", &text);
+        self.write_map_progress("net-map", done, total);
     }
 
     /// A fresh robust range (for `key`).
