@@ -11,6 +11,7 @@
 //! the page, SVG natively. [`panels`] gives the plotted points themselves
 //! (in `|f|`, pu and degrees) so the tests can check them.
 
+use super::legend::{draw_legend, Corner, LegendStyle, Swatch};
 use super::lines::{tick, LineSeries};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
@@ -188,6 +189,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &PanelSpec, 
                 .axis_style(AXIS.stroke_width(px(1.0)))
                 .draw()
                 .map_err(backend)?;
+            let mut rows: Vec<(&str, Swatch)> = Vec::new();
             for s in p.series {
                 let color = RGBColor(s.color.0, s.color.1, s.color.2);
                 let style = color.stroke_width(px(if s.dashed { 1.5 } else { 2.0 }));
@@ -200,24 +202,22 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &PanelSpec, 
                 if run.is_empty() {
                     continue;
                 }
-                let anno = if s.dashed {
-                    c.draw_series(DashedLineSeries::new(run, px(6.0), px(4.0), style)).map_err(backend)?
+                if s.dashed {
+                    c.draw_series(DashedLineSeries::new(run, px(6.0), px(4.0), style)).map_err(backend)?;
                 } else {
-                    c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?
-                };
-                if p.legend && !s.label.is_empty() {
-                    anno.label(s.label.as_str())
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + px(18.0) as i32, y)], style));
+                    c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?;
                 }
+                rows.push((s.label.as_str(), Swatch::Line { color, width: style.stroke_width, len: px(18.0) }));
             }
-            if p.legend && p.series.iter().any(|s| !s.label.is_empty()) {
-                c.configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
-                    .margin(px(6.0))
-                    .label_font(font(11.0).color(&TEXT))
-                    .background_style(WHITE.mix(0.9))
-                    .border_style(LEGEND_BORDER)
-                    .draw()
+            if p.legend && rows.iter().any(|r| !r.0.is_empty()) {
+                let style = LegendStyle {
+                    font: font(11.0).color(&TEXT),
+                    margin: px(6.0),
+                    swatch_width: 30,
+                    background: WHITE.mix(0.9).filled(),
+                    border: LEGEND_BORDER.into(),
+                };
+                draw_legend(&c.plotting_area().strip_coord_spec(), &rows, Corner::UpperRight, &style)
                     .map_err(backend)?;
             }
         }};

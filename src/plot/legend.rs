@@ -2,9 +2,18 @@
 //! box covers the least of the plot's data (curves and markers), so on a
 //! small canvas (a phone's 390 px) the legend does not sit on the loci or
 //! the curves it explains. Decided from the data as drawn (backend pixels),
-//! before the legend is drawn; plotters then places it in that corner.
+//! before the legend is drawn; [`draw_legend`] then draws it there.
+//!
+//! The legend is drawn here rather than by plotters' `configure_series_labels`
+//! because that measures each row's text with its font code, which in the
+//! browser adds a `<span>` to the page and reads its size: a forced layout of
+//! the whole document per row, three times per row, on every redraw (a
+//! quarter of the page's time per input). [`draw_legend`] asks the backend
+//! (`estimate_text_size`), which the page answers from the canvas's own
+//! cached `measureText`.
 
-use plotters::chart::SeriesLabelPosition;
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
 /// A corner of the plotting area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -13,18 +22,6 @@ pub enum Corner {
     UpperRight,
     LowerLeft,
     LowerRight,
-}
-
-impl Corner {
-    /// plotters' name for the corner.
-    pub fn position(self) -> SeriesLabelPosition {
-        match self {
-            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
-            Corner::UpperRight => SeriesLabelPosition::UpperRight,
-            Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
-            Corner::LowerRight => SeriesLabelPosition::LowerRight,
-        }
-    }
 }
 
 /// The plotting area, backend pixels (x right, y down).
@@ -103,4 +100,79 @@ pub fn emptiest_corner(
     }
     let best = (0..4).min_by_key(|&i| (hits[i], i)).unwrap_or(0);
     prefer[best]
+}
+
+/// What a legend row shows left of its text.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Swatch {
+    /// A line segment `len` backend pixels long.
+    Line { color: RGBColor, width: u32, len: u32 },
+    /// A cross marker (the pole map's poles).
+    Cross { color: RGBColor, size: u32, width: u32 },
+    /// A filled dot (the pole map's current poles).
+    Dot { color: RGBColor, size: u32 },
+}
+
+/// How a legend box looks: text font, inner margin (backend pixels), the
+/// width of the swatch column, fill and border.
+pub struct LegendStyle<'a> {
+    pub font: TextStyle<'a>,
+    pub margin: u32,
+    pub swatch_width: u32,
+    pub background: ShapeStyle,
+    pub border: ShapeStyle,
+}
+
+/// Row offsets and box size of a legend of rows with text sizes `sizes`
+/// (backend pixels) in a font of `font_px`: rows `1.25 font_px` apart, as
+/// plotters lays out multi-line text. Returns each row's top and the
+/// box's `(width, height)` with `margin` and the swatch column included.
+pub fn legend_layout(sizes: &[(u32, u32)], font_px: f64, margin: u32, swatch_width: u32) -> (Vec<i32>, (i32, i32)) {
+    let tops: Vec<i32> = (0..sizes.len()).map(|i| (i as f64 * font_px * 1.25).round() as i32).collect();
+    let w = sizes.iter().map(|s| s.0 as i32).max().unwrap_or(0);
+    let h = tops.iter().zip(sizes).map(|(t, s)| t + s.1 as i32).max().unwrap_or(0);
+    (tops, (w + swatch_width as i32 + 2 * margin as i32, h + 2 * margin as i32))
+}
+
+/// Draws a legend of `rows` (label, swatch; rows with an empty label are
+/// left out) in `corner` of `area` (the chart's plotting area, backend
+/// pixels), 5 px in from its edges.
+pub fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    rows: &[(&str, Swatch)],
+    corner: Corner,
+    style: &LegendStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let rows: Vec<&(&str, Swatch)> = rows.iter().filter(|r| !r.0.is_empty()).collect();
+    if rows.is_empty() {
+        return Ok(());
+    }
+    let mut sizes = Vec::with_capacity(rows.len());
+    for r in &rows {
+        sizes.push(area.estimate_text_size(r.0, &style.font)?);
+    }
+    let (tops, (w, h)) = legend_layout(&sizes, style.font.font.get_size(), style.margin, style.swatch_width);
+    let (aw, ah) = area.dim_in_pixel();
+    let left = matches!(corner, Corner::UpperLeft | Corner::LowerLeft);
+    let upper = matches!(corner, Corner::UpperLeft | Corner::UpperRight);
+    let x = if left { 5 } else { aw as i32 - w - 5 };
+    let y = if upper { 5 } else { ah as i32 - h - 5 };
+    area.draw(&Rectangle::new([(x, y), (x + w, y + h)], style.background.filled()))?;
+    area.draw(&Rectangle::new([(x, y), (x + w, y + h)], style.border))?;
+    let m = style.margin as i32;
+    for ((r, top), size) in rows.iter().zip(&tops).zip(&sizes) {
+        let ty = y + m + top;
+        area.draw_text(r.0, &style.font, (x + m + style.swatch_width as i32, ty))?;
+        let (sx, sy) = (x + m, ty + size.1 as i32 / 2);
+        match r.1 {
+            Swatch::Line { color, width, len } => {
+                area.draw(&PathElement::new(vec![(sx, sy), (sx + len as i32, sy)], color.stroke_width(width)))?
+            }
+            Swatch::Cross { color, size, width } => {
+                area.draw(&Cross::new((sx, sy), size, color.stroke_width(width)))?
+            }
+            Swatch::Dot { color, size } => area.draw(&Circle::new((sx, sy), size, color.filled()))?,
+        }
+    }
+    Ok(())
 }

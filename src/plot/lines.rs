@@ -2,7 +2,7 @@
 //! logarithmic. Used for the admittance Bode plots and the time-domain
 //! waveforms; written once against plotters' `DrawingBackend`.
 
-use super::legend::{emptiest_corner, legend_size, Area, Corner};
+use super::legend::{draw_legend, emptiest_corner, legend_size, Area, Corner, LegendStyle, Swatch};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
@@ -136,17 +136,11 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                         runs.push(Vec::new());
                     }
                 }
-                let mut first = true;
                 for run in runs.into_iter().filter(|r| !r.is_empty()) {
-                    let anno = if s.dashed {
-                        c.draw_series(DashedLineSeries::new(run, px(6.0), px(4.0), style)).map_err(backend)?
+                    if s.dashed {
+                        c.draw_series(DashedLineSeries::new(run, px(6.0), px(4.0), style)).map_err(backend)?;
                     } else {
-                        c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?
-                    };
-                    if first {
-                        anno.label(s.label.as_str())
-                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + px(18.0) as i32, y)], style));
-                        first = false;
+                        c.draw_series(plotters::series::LineSeries::new(run, style)).map_err(backend)?;
                     }
                 }
             }
@@ -179,14 +173,23 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                 let size = legend_size(&labels, 12.0 * k);
                 let prefer = [Corner::UpperRight, Corner::UpperLeft, Corner::LowerRight, Corner::LowerLeft];
                 let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);
-                c.configure_series_labels()
-                    .position(corner.position())
-                    .margin(px(8.0))
-                    .label_font(font(12.0).color(&TEXT))
-                    .background_style(WHITE.mix(0.9))
-                    .border_style(LEGEND_BORDER)
-                    .draw()
-                    .map_err(backend)?;
+                let rows: Vec<(&str, Swatch)> = chart
+                    .series
+                    .iter()
+                    .map(|s| {
+                        let color = RGBColor(s.color.0, s.color.1, s.color.2);
+                        let width = px(if s.dashed { 1.5 } else { 2.0 });
+                        (s.label.as_str(), Swatch::Line { color, width, len: px(18.0) })
+                    })
+                    .collect();
+                let style = LegendStyle {
+                    font: font(12.0).color(&TEXT),
+                    margin: px(8.0),
+                    swatch_width: 30,
+                    background: WHITE.mix(0.9).filled(),
+                    border: LEGEND_BORDER.into(),
+                };
+                draw_legend(&c.plotting_area().strip_coord_spec(), &rows, corner, &style).map_err(backend)?;
             }
         }};
     }

@@ -5,7 +5,7 @@
 //! eigenvalues `(re, im)` with `re` in 1/s and `im` in rad/s; the conversion
 //! to Hz happens here, once.
 
-use super::legend::{emptiest_corner, legend_size, Area, Corner};
+use super::legend::{draw_legend, emptiest_corner, legend_size, Area, Corner, LegendStyle, Swatch};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
@@ -464,9 +464,7 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
                     .filter(|&&(re, im)| inside(re, im / TAU))
                     .map(move |&(re, im)| Cross::new((re, im / TAU), size, style)),
             )
-            .map_err(backend)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| Cross::new((x, y), size, style));
+            .map_err(backend)?;
     }
     if extras.layers == PoleMapLayers::All {
         return Ok(());
@@ -477,8 +475,8 @@ fn draw_background<'a, DB: DrawingBackend + 'a>(
         let mut marks: Vec<&[(f64, f64)]> = data.series.iter().map(|s| s.points.as_slice()).collect();
         let loci: Vec<&[(f64, f64)]> = extras.loci.iter().map(|l| l.points.as_slice()).collect();
         marks.extend(&loci);
-        let labels: Vec<&str> = data.series.iter().map(|s| s.label.as_str()).collect();
-        draw_legend(chart, k, &marks, loci.len(), &labels)?;
+        let rows: Vec<(&str, Swatch)> = data.series.iter().map(|s| (s.label.as_str(), series_swatch(s, k))).collect();
+        draw_legend_here(chart, k, &marks, loci.len(), &rows)?;
     }
     Ok(())
 }
@@ -491,20 +489,6 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
     inside: impl Fn(f64, f64) -> bool,
 ) -> Result<(), PlotError> {
     let px = |v: f64| (v * k).round().max(1.0) as u32;
-    if extras.layers == PoleMapLayers::Foreground {
-        // The background legend entries are not known here; list `series`
-        // again so the legend stays complete.
-        for s in &data.series {
-            let c = RGBColor(s.color.0, s.color.1, s.color.2);
-            let style = c.stroke_width(px(2.0));
-            let size = px(6.0);
-            chart
-                .draw_series(std::iter::empty::<Cross<(f64, f64), u32>>())
-                .map_err(backend)?
-                .label(s.label.as_str())
-                .legend(move |(x, y)| Cross::new((x, y), size, style));
-        }
-    }
     for s in &extras.current {
         let c = RGBColor(s.color.0, s.color.1, s.color.2);
         let size = px(4.5);
@@ -513,9 +497,7 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
             .draw_series(s.points.iter().filter(|&&(re, im)| inside(re, im / TAU)).flat_map(move |&(re, im)| {
                 [Circle::new((re, im / TAU), size, c.filled()), Circle::new((re, im / TAU), size, edge)]
             }))
-            .map_err(backend)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| Circle::new((x, y), size, c.filled()));
+            .map_err(backend)?;
     }
 
     if extras.note_offscale {
@@ -546,9 +528,15 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
         let loci: Vec<&[(f64, f64)]> = extras.loci.iter().map(|l| l.points.as_slice()).collect();
         let n_loci = loci.len();
         marks.extend(loci);
-        let mut labels: Vec<&str> = data.series.iter().map(|s| s.label.as_str()).collect();
-        labels.extend(extras.current.iter().map(|s| s.label.as_str()));
-        draw_legend(chart, k, &marks, n_loci, &labels)?;
+        // The legend lists `series` too (the foreground layer alone draws
+        // the legend of everything, over the background's).
+        let mut rows: Vec<(&str, Swatch)> =
+            data.series.iter().map(|s| (s.label.as_str(), series_swatch(s, k))).collect();
+        rows.extend(extras.current.iter().map(|s| {
+            let color = RGBColor(s.color.0, s.color.1, s.color.2);
+            (s.label.as_str(), Swatch::Dot { color, size: (4.5 * k).round().max(1.0) as u32 })
+        }));
+        draw_legend_here(chart, k, &marks, n_loci, &rows)?;
     }
     Ok(())
 }
@@ -557,12 +545,12 @@ fn draw_foreground<'a, DB: DrawingBackend + 'a>(
 /// of `marks` (eigenvalues `(re, im)` in 1/s and rad/s; the last `n_lines`
 /// of them are loci, drawn as lines, the others markers), lower left when
 /// that is as empty as any.
-fn draw_legend<'a, DB: DrawingBackend + 'a>(
+fn draw_legend_here<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
     k: f64,
     marks: &[&[(f64, f64)]],
     n_lines: usize,
-    labels: &[&str],
+    rows: &[(&str, Swatch)],
 ) -> Result<(), PlotError> {
     let px = |v: f64| (v * k).round().max(1.0) as u32;
     let (xr, yr) = chart.plotting_area().get_pixel_range();
@@ -583,19 +571,25 @@ fn draw_legend<'a, DB: DrawingBackend + 'a>(
         curves.extend(m.iter().map(|p| vec![to_px(p); 10]));
     }
     curves.extend(marks[split..].iter().map(|m| m.iter().map(to_px).collect()));
-    let size = legend_size(labels, 13.0 * k);
+    let labels: Vec<&str> = rows.iter().map(|r| r.0).collect();
+    let size = legend_size(&labels, 13.0 * k);
     let prefer = [Corner::LowerLeft, Corner::UpperLeft, Corner::LowerRight, Corner::UpperRight];
     let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);
-    chart
-        .configure_series_labels()
-        .position(corner.position())
-        .margin(px(8.0))
-        .label_font(("sans-serif", 13.0 * k).into_font().color(&TEXT))
-        .background_style(WHITE.mix(0.92))
-        .border_style(LEGEND_BORDER)
-        .draw()
-        .map_err(backend)?;
+    let style = LegendStyle {
+        font: ("sans-serif", 13.0 * k).into_font().color(&TEXT),
+        margin: px(8.0),
+        swatch_width: 30,
+        background: WHITE.mix(0.92).filled(),
+        border: LEGEND_BORDER.into(),
+    };
+    draw_legend(&chart.plotting_area().strip_coord_spec(), rows, corner, &style).map_err(backend)?;
     Ok(())
+}
+
+/// The legend swatch of a pole series: its cross marker.
+fn series_swatch(s: &PoleSeries, k: f64) -> Swatch {
+    let px = |v: f64| (v * k).round().max(1.0) as u32;
+    Swatch::Cross { color: RGBColor(s.color.0, s.color.1, s.color.2), size: px(6.0), width: px(2.0) }
 }
 
 /// Renders the pole map to an SVG document of `width` x `height` pixels.

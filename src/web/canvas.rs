@@ -23,17 +23,102 @@ thread_local! {
 /// `measureText` (cached). Plotters' wasm font code measures text by adding
 /// a `<span>` to the page and reading its size, which forces a layout of
 /// the whole document for every tick label: that cost most of a redraw.
+/// Text is drawn here too, setting the context's `font`, `textAlign` and
+/// `textBaseline` only when they change: plotters' canvas backend sets all
+/// three for every label, and a `font` assignment parses a CSS font string
+/// (about a hundred per redraw of the page).
 pub struct FastCanvas {
     inner: CanvasBackend,
     ctx: CanvasRenderingContext2d,
+    /// The text state last set on `ctx` by this backend (empty: unknown).
+    font: RefCell<String>,
+    align: &'static str,
+    baseline: &'static str,
 }
 
 impl FastCanvas {
     /// The backend for `canvas`, if it has a 2D context.
     pub fn new(canvas: &HtmlCanvasElement) -> Option<FastCanvas> {
         let ctx = canvas.get_context("2d").ok()??.dyn_into::<CanvasRenderingContext2d>().ok()?;
-        Some(FastCanvas { inner: CanvasBackend::with_canvas_object(canvas.clone())?, ctx })
+        Some(FastCanvas {
+            inner: CanvasBackend::with_canvas_object(canvas.clone())?,
+            ctx,
+            font: RefCell::new(String::new()),
+            align: "",
+            baseline: "",
+        })
     }
+
+    /// `fillText` with the state set only where it changed (see the type).
+    fn fast_text<S: BackendTextStyle>(&mut self, text: &str, style: &S, pos: BackendCoord) -> Result<(), JsValue> {
+        use plotters_backend::text_anchor::{HPos, VPos};
+        use plotters_backend::FontTransform;
+        let degrees: f64 = match style.transform() {
+            FontTransform::None => 0.0,
+            FontTransform::Rotate90 => 90.0,
+            FontTransform::Rotate180 => 180.0,
+            FontTransform::Rotate270 => 270.0,
+        };
+        let (mut x, mut y) = (f64::from(pos.0), f64::from(pos.1));
+        let rotated = degrees != 0.0;
+        if rotated {
+            self.ctx.save();
+        }
+        let drawn = (|| {
+            if rotated {
+                self.ctx.translate(x, y)?;
+                self.ctx.rotate(degrees.to_radians())?;
+                (x, y) = (0.0, 0.0);
+            }
+            let baseline = match style.anchor().v_pos {
+                VPos::Top => "top",
+                VPos::Center => "middle",
+                VPos::Bottom => "bottom",
+            };
+            let align = match style.anchor().h_pos {
+                HPos::Left => "start",
+                HPos::Right => "end",
+                HPos::Center => "center",
+            };
+            if self.baseline != baseline {
+                self.ctx.set_text_baseline(baseline);
+                self.baseline = baseline;
+            }
+            if self.align != align {
+                self.ctx.set_text_align(align);
+                self.align = align;
+            }
+            let color = style.color();
+            let (r, g, b) = color.rgb;
+            self.ctx.set_fill_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+            self.set_font(&css_font(style));
+            self.ctx.fill_text(text, x, y)
+        })();
+        if rotated {
+            // `restore` puts back the state of `save`, not what was set
+            // since: forget it, the next text sets it again.
+            self.ctx.restore();
+            self.font.borrow_mut().clear();
+            (self.align, self.baseline) = ("", "");
+        }
+        drawn
+    }
+
+    /// Sets the context's font unless it is already `font` (shared by
+    /// drawing and measuring, which take `&self`).
+    fn set_font(&self, font: &str) {
+        let mut last = self.font.borrow_mut();
+        if *last != font {
+            self.ctx.set_font(font);
+            last.clear();
+            last.push_str(font);
+        }
+    }
+}
+
+/// The CSS font of a plotters text style, as plotters' canvas backend writes it.
+fn css_font<S: BackendTextStyle>(style: &S) -> String {
+    format!("{} {}px {}", style.style().as_str(), style.size(), style.family().as_str())
 }
 
 impl DrawingBackend for FastCanvas {
@@ -97,6 +182,16 @@ impl DrawingBackend for FastCanvas {
         style: &S,
         pos: BackendCoord,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        if self.fast_text(text, style, pos).is_ok() {
+            return Ok(());
+        }
+        // The context threw (it does not in practice): plotters' own path,
+        // which turns the exception into its error type.
+        self.font.borrow_mut().clear();
+        (self.align, self.baseline) = ("", "");
         self.inner.draw_text(text, style, pos)
     }
     fn estimate_text_size<S: BackendTextStyle>(
@@ -104,12 +199,11 @@ impl DrawingBackend for FastCanvas {
         text: &str,
         style: &S,
     ) -> Result<(u32, u32), DrawingErrorKind<CanvasErr>> {
-        let font = format!("{} {}px {}", style.style().as_str(), style.size(), style.family().as_str());
-        let key = (font, text.to_string());
+        let key = (css_font(style), text.to_string());
         if let Some(v) = TEXT_SIZES.with(|c| c.borrow().get(&key).copied()) {
             return Ok(v);
         }
-        self.ctx.set_font(&key.0);
+        self.set_font(&key.0);
         let size = match self.ctx.measure_text(text) {
             Ok(m) => {
                 let h = m.font_bounding_box_ascent() + m.font_bounding_box_descent();

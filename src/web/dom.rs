@@ -88,3 +88,18 @@ pub fn read_chosen_file(
     input.set_value("");
     reader.read_as_text(&file).map_err(|_| "The file could not be read.".to_string())
 }
+
+/// Replaces the options of `select` by `html` unless they are what was
+/// last written there (a hash kept in `data-options`). Compared with what
+/// was written, not with `innerHTML`: the browser's serialisation never
+/// equals ours, so a comparison with it rebuilt the options on every input.
+pub fn set_options(select: &web_sys::HtmlSelectElement, html: &str) {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    html.hash(&mut h);
+    let key = format!("{:016x}", h.finish());
+    if select.get_attribute("data-options").as_deref() != Some(key.as_str()) {
+        select.set_inner_html(html);
+        let _ = select.set_attribute("data-options", &key);
+    }
+}

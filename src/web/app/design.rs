@@ -36,7 +36,7 @@ use crate::page::design_view::{
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell, StabilityMapPlot};
-use crate::web::dom::{by_id, el, on, on_event, performance_now};
+use crate::web::dom::{by_id, el, on, on_event, performance_now, set_options};
 use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -214,9 +214,7 @@ impl App {
             ("map-y", &axes, req.y.id.clone()),
         ] {
             if let Some(s) = self.select(id) {
-                if s.inner_html() != *html {
-                    s.set_inner_html(html);
-                }
+                set_options(&s, html);
                 s.set_value(&value);
             }
         }
@@ -449,10 +447,12 @@ impl App {
             let mut inner = self.inner.borrow_mut();
             let Inner { st, design: d, .. } = &mut *inner;
             let Some(req) = &d.choice.req else { return };
+            // The cells' version, not their key: a map restarted over the
+            // same axes holds the old cells on screen (same version) and
+            // must not rebuild the plot on every input.
             let key = format!(
-                "{}|{}|{:?}|{req:?}|{}|{}",
+                "{}|{:?}|{req:?}|{}|{}",
                 d.cells.version,
-                d.cells.key,
                 d.choice.colour_by,
                 axis_label(st, &req.x.id),
                 axis_label(st, &req.y.id)
@@ -479,7 +479,7 @@ impl App {
         let res = {
             let mut inner = self.inner.borrow_mut();
             let d = &mut inner.design;
-            let cells = format!("{}|{}", d.cells.version, d.cells.key);
+            let cells = d.cells.version.to_string();
             d.image.draw(&self.doc, &canvas, &plot, &cells)
         };
         match res {

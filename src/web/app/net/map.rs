@@ -26,7 +26,7 @@ use crate::page::network::map_card::{
 };
 use crate::page::network::view_controls::parse_value;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
-use crate::web::dom::{by_id, on, on_event, performance_now};
+use crate::web::dom::{by_id, on, on_event, performance_now, set_options};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -146,9 +146,7 @@ impl App {
         for (id, value) in [("net-map-x", &req.x.path), ("net-map-y", &req.y.path)] {
             if let Some(s) = self.select(id) {
                 let html = options(&opts, value);
-                if s.inner_html() != html {
-                    s.set_inner_html(&html);
-                }
+                set_options(&s, &html);
                 s.set_value(value);
             }
         }
@@ -336,7 +334,8 @@ impl App {
         let res = {
             let mut inner = self.inner.borrow_mut();
             let m = &mut inner.net.map_card;
-            let cells = format!("{}|{}", m.cells.version, m.cells.key);
+            // The version alone: held cells keep it (see `MapCells::restart`).
+            let cells = m.cells.version.to_string();
             m.image.draw(&self.doc, &canvas, &plot, &cells)
         };
         match res {
