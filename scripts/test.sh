@@ -50,6 +50,9 @@ node tests/e2e/network.test.mjs
 step "end-to-end test of the design aids (ranked parameters, stability map, robust range) in headless Chromium"
 node tests/e2e/design.test.mjs
 
+step "end-to-end check of what one input does on the main thread (no forced layout, no select rebuilt) in headless Chromium"
+node tests/e2e/input-path.test.mjs
+
 step "end-to-end test of the lesson player (every step of every lesson, its claim checked; keys, URL, presenter, phone) in headless Chromium"
 node tests/e2e/lessons.test.mjs
 

@@ -71,3 +71,46 @@ fn a_line_chart_at_phone_width_moves_its_legend_off_the_curves() {
     assert_eq!(x.len(), 1, "one legend entry: {x:?}");
     assert!(x[0] < 180.0, "the legend is on the left, away from the curves: x = {}", x[0]);
 }
+
+#[test]
+fn the_legend_lists_each_labelled_series_once_in_order_and_leaves_out_unlabelled_ones() {
+    let flat = |label: &str, y: f64| LineSeries {
+        label: label.into(),
+        color: (60, 60, 200),
+        points: (0..50).map(|i| (i as f64, y)).collect(),
+        dashed: false,
+    };
+    let chart = LineChart {
+        title: String::new(),
+        x_label: "t (s)".into(),
+        y_label: "P (pu)".into(),
+        x_log: false,
+        y_log: false,
+        series: vec![flat("alpha", 1.0), flat("", 2.0), flat("gamma", 3.0)],
+        pixel_ratio: 1.0,
+    };
+    let svg = line_chart_svg(&chart, 640, 400).unwrap();
+    let texts: Vec<&str> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| t.split_once('>').map(|(_, rest)| rest.split('<').next().unwrap_or("").trim()))
+        .filter(|t| ["alpha", "gamma", ""].contains(t))
+        .collect();
+    assert_eq!(texts, ["alpha", "gamma"], "one row per labelled series, in order, none for the unlabelled one");
+    // The rows are one above the other, 1.25 font sizes apart, in one column.
+    let y = |label: &str| -> f64 {
+        let t = svg.split("<text").find(|t| t.contains(&format!(">{label}<")) || t.contains(&format!(">\n{label}"))).unwrap();
+        t.split("y=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap()
+    };
+    assert_eq!(text_x(&svg, "alpha"), text_x(&svg, "gamma"));
+    assert!((y("gamma") - y("alpha") - 15.0).abs() <= 1.0, "rows 1.25 x 12 px apart: {} {}", y("alpha"), y("gamma"));
+}
+
+#[test]
+fn the_legend_layout_adds_margins_and_the_swatch_column_to_the_widest_row() {
+    use hvc::plot::legend::legend_layout;
+    let (tops, (w, h)) = legend_layout(&[(40, 14), (70, 14), (55, 14)], 12.0, 8, 30);
+    assert_eq!(tops, [0, 15, 30]);
+    assert_eq!((w, h), (70 + 30 + 16, 30 + 14 + 16));
+    assert_eq!(legend_layout(&[], 12.0, 8, 30).1, (30 + 16, 16));
+}
