@@ -40,13 +40,12 @@ impl FastCanvas {
     /// The backend for `canvas`, if it has a 2D context.
     pub fn new(canvas: &HtmlCanvasElement) -> Option<FastCanvas> {
         let ctx = canvas.get_context("2d").ok()??.dyn_into::<CanvasRenderingContext2d>().ok()?;
-        Some(FastCanvas {
-            inner: CanvasBackend::with_canvas_object(canvas.clone())?,
-            ctx,
-            font: RefCell::new(String::new()),
-            align: "",
-            baseline: "",
-        })
+        // Start from the context's actual state (what the last draw left),
+        // so a redraw in the same font sets nothing.
+        let font = RefCell::new(ctx.font());
+        let align = ["start", "end", "center"].into_iter().find(|a| *a == ctx.text_align()).unwrap_or("");
+        let baseline = ["top", "middle", "bottom"].into_iter().find(|b| *b == ctx.text_baseline()).unwrap_or("");
+        Some(FastCanvas { inner: CanvasBackend::with_canvas_object(canvas.clone())?, ctx, font, align, baseline })
     }
 
     /// `fillText` with the state set only where it changed (see the type).
@@ -116,9 +115,14 @@ impl FastCanvas {
     }
 }
 
-/// The CSS font of a plotters text style, as plotters' canvas backend writes it.
+/// The CSS font of a plotters text style, written as browsers serialise
+/// `ctx.font` ("12px sans-serif": no "normal"), so that it compares equal
+/// to what the context reports.
 fn css_font<S: BackendTextStyle>(style: &S) -> String {
-    format!("{} {}px {}", style.style().as_str(), style.size(), style.family().as_str())
+    match style.style().as_str() {
+        "normal" => format!("{}px {}", style.size(), style.family().as_str()),
+        st => format!("{st} {}px {}", style.size(), style.family().as_str()),
+    }
 }
 
 impl DrawingBackend for FastCanvas {
