@@ -336,3 +336,28 @@ fn the_parts_of_a_split_map_answer_together_what_the_whole_map_does() {
     assert_eq!(split, rows);
     assert_eq!(split_coarse.map(|c| c.max_re), coarse.map(|c| c.max_re));
 }
+
+/// A network map cell costs several single-device cells, and the worker
+/// answers nothing else while a slice runs: a network map comes in small
+/// slices (a coarse pass of at most 15 x 15 cells, then one row at a time),
+/// and a locus asked for meanwhile runs at the next slice boundary.
+#[test]
+fn a_network_map_runs_in_slices_of_one_row_and_a_locus_asked_for_meanwhile_goes_next() {
+    use hvc::page::network::map_card::{NetAxis, NetMapRequest};
+    let ring = network_preset("net-ring").unwrap().to_json();
+    let req = NetMapRequest::new(
+        NetAxis { path: "lines.Lfeed.Zg".into(), from: 0.15, to: 0.5, n: 40 },
+        NetAxis { path: "devices.gfm.ctrl.kpv".into(), from: 0.005, to: 0.3, n: 40 },
+    );
+    let mut q = JobQueue::default();
+    q.push(job(1.0, JobSpec::NetMap { req }, &[&ring]));
+    let coarse = q.run_slice(ticking()).slice.expect("the coarse pass");
+    let c = decode_map(&coarse.data).unwrap();
+    assert!(c.coarse && c.nx * c.ny <= 15 * 15, "coarse pass of {} x {} cells", c.nx, c.ny);
+    let row = q.run_slice(ticking()).slice.expect("a row");
+    let r = decode_map(&row.data).unwrap();
+    assert!(!r.coarse && r.max_re.len() == 1 && r.max_re[0].len() == 40, "one row of 40 cells per slice");
+    q.push(job(2.0, JobSpec::NetLoci { path: "lines.Lfeed.Zg".into(), from: 0.1, to: 0.6, n: 5 }, &[&ring]));
+    let next = q.run_slice(ticking()).slice.expect("a slice");
+    assert_eq!(next.head.id, 2.0, "the locus runs before the map's next row");
+}

@@ -99,7 +99,10 @@ fn the_legend_lists_each_labelled_series_once_in_order_and_leaves_out_unlabelled
     assert_eq!(texts, ["alpha", "gamma"], "one row per labelled series, in order, none for the unlabelled one");
     // The rows are one above the other, 1.25 font sizes apart, in one column.
     let y = |label: &str| -> f64 {
-        let t = svg.split("<text").find(|t| t.contains(&format!(">{label}<")) || t.contains(&format!(">\n{label}"))).unwrap();
+        let t = svg
+            .split("<text")
+            .find(|t| t.contains(&format!(">{label}<")) || t.contains(&format!(">\n{label}")))
+            .unwrap();
         t.split("y=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap()
     };
     assert_eq!(text_x(&svg, "alpha"), text_x(&svg, "gamma"));

@@ -8,7 +8,7 @@ use super::url::{pct_decode, pct_encode};
 use crate::analysis::map::{robust_range, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
-use crate::page::design::{MapPlan, MapSlice, COARSE_N, ROBUST_OVER, ROBUST_SCAN, ROWS_PER_SLICE};
+use crate::page::design::{MapPlan, MapSlice, ROBUST_OVER, ROBUST_SCAN};
 use crate::page::design_view::MapGrid;
 use crate::page::html::fmt_num;
 use crate::plot::stability_map::ColourBy;
@@ -104,6 +104,17 @@ impl NetAxis {
     }
 }
 
+/// Points per side of a network map's coarse pass. Smaller than the
+/// four-mode map's: a network cell costs several times a single device's
+/// (net-ring about 0.6 ms in the page), and the worker answers nothing else
+/// until a slice is done.
+pub const NET_COARSE_N: usize = 15;
+
+/// Rows of a network map per worker slice: one (about 60 ms for a
+/// 100-column net-ring map), so a locus or a run asked for meanwhile waits
+/// at most that long; five rows held a locus up by 150 ms on average.
+pub const NET_ROWS_PER_SLICE: usize = 1;
+
 /// A stability map of the network over two paths.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NetMapRequest {
@@ -117,7 +128,7 @@ pub struct NetMapRequest {
 impl NetMapRequest {
     /// A full map (with the coarse pass first) over `x` and `y`.
     pub fn new(x: NetAxis, y: NetAxis) -> NetMapRequest {
-        NetMapRequest { x, y, coarse: COARSE_N, rows_per_slice: ROWS_PER_SLICE }
+        NetMapRequest { x, y, coarse: NET_COARSE_N, rows_per_slice: NET_ROWS_PER_SLICE }
     }
 
     fn plan(&self) -> MapPlan {
