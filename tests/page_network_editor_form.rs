@@ -6,7 +6,7 @@
 use hvc::model::mode::{AxisLoop, Mode, SyncKind};
 use hvc::model::scenario::OpSpec;
 use hvc::page::network::editor::{Edit, EditErrorKind, NetworkEditor};
-use hvc::page::network::editor_form::{add_edit, add_form, edit_form, error_field, field_edit, NewElement};
+use hvc::page::network::editor_form::{add_edit, add_form, edit_form, error_field, field_edit, read_field, NewElement};
 use hvc::plot::diagram::DiagramHit;
 
 /// The value the form's HTML gives field `id` (a box's `value`, a select's
@@ -153,4 +153,103 @@ fn a_rejection_goes_next_to_the_longest_key_it_ends_with() {
     assert_eq!(error_field("devices.gfl.op.P", keys()), Some("ed-op-P"));
     assert_eq!(error_field("devices.gfl.S", keys()), Some("ed-S"));
     assert_eq!(error_field("devices.gfl.bus", keys()), None);
+}
+
+/// The text of the `<label>` of field `id`.
+fn label_of(html: &str, id: &str) -> String {
+    let at = html.find(&format!("<label for=\"{id}\">")).unwrap_or_else(|| panic!("no label of {id} in {html}"));
+    let rest = &html[at..];
+    rest[rest.find('>').unwrap() + 1..rest.find("</label>").unwrap()].to_string()
+}
+
+#[test]
+fn the_editor_shows_a_rating_in_kva_and_a_shunt_in_microfarads() {
+    let spec = feeder().spec().clone();
+    let gfm = DiagramHit::Device("gfm".into());
+    let h = edit_form(&spec, &gfm);
+    assert_eq!(label_of(&h, "ed-S"), "Rating S (kVA)");
+    assert_eq!(form_value(&h, "ed-S").parse::<f64>().unwrap(), spec.get_param("devices.gfm.S").unwrap() / 1e3);
+    let b0 = spec.buses.iter().find(|b| !b.in_pu() && b.c > 0.0).expect("net-feeder has a floating bus");
+    let h = edit_form(&spec, &DiagramHit::Bus(b0.name.clone()));
+    assert_eq!(label_of(&h, "ed-C"), "Shunt C (µF)");
+    assert!((form_value(&h, "ed-C").parse::<f64>().unwrap() - b0.c * 1e6).abs() < 1e-9 * b0.c * 1e6);
+    let h = edit_form(&spec, &DiagramHit::Line("L1".into()));
+    assert_eq!(label_of(&h, "ed-Rg"), "Resistance R<sub>g</sub> (Ω)");
+    // The new-element forms too, with defaults in those units.
+    let h = add_form(&spec, NewElement::Device);
+    assert!(label_of(&h, "ed-S").starts_with("Rating S (kVA"), "{}", label_of(&h, "ed-S"));
+    assert_eq!(form_value(&h, "ed-S"), "1");
+    let h = add_form(&spec, NewElement::Bus);
+    assert_eq!((label_of(&h, "ed-C").as_str(), form_value(&h, "ed-C").as_str()), ("Shunt C (µF)", "10"));
+    for h in [edit_form(&spec, &gfm), add_form(&spec, NewElement::Device), add_form(&spec, NewElement::Bus)] {
+        assert!(!h.contains("(VA") && !h.contains("(F)"), "no SI label left: {h}");
+    }
+}
+
+#[test]
+fn typing_2_in_the_kva_box_stores_2000_va_and_10_microfarads_store_1e_5_farad() {
+    let mut ed = feeder();
+    let spec = ed.spec().clone();
+    let gfm = DiagramHit::Device("gfm".into());
+    let e = field_edit(&spec, &gfm, "S", |_| "2".to_string(), true).unwrap().unwrap();
+    assert_eq!(e, Edit::Set { path: "devices.gfm.S".into(), value: 2000.0 });
+    ed.apply(&e).unwrap();
+    assert_eq!(ed.spec().get_param("devices.gfm.S").unwrap(), 2000.0, "the scenario stays in VA");
+    // The form shows it back in kVA.
+    assert_eq!(form_value(&edit_form(ed.spec(), &gfm), "ed-S"), "2");
+    // A new bus of 10 µF holds 1e-5 F; a decimal comma reads as the point.
+    let html = add_form(ed.spec(), NewElement::Bus);
+    let vals = |k: &str| if k == "C" { "4,7".to_string() } else { form_value(&html, &format!("ed-{k}")) };
+    let (edit, _) = add_edit(ed.spec(), NewElement::Bus, vals).unwrap();
+    match edit {
+        Edit::AddBus { c, .. } => assert!((c - 4.7e-6).abs() < 1e-18, "{c}"),
+        e => panic!("{e:?}"),
+    }
+}
+
+#[test]
+fn a_bad_value_is_refused_in_the_unit_the_box_shows() {
+    let spec = feeder().spec().clone();
+    let x = read_field(&spec, "devices.gfm.S", "2000").unwrap_err();
+    assert_eq!((x.kind.clone(), x.field.as_str()), (EditErrorKind::OutOfRange, "devices.gfm.S"));
+    assert!(x.message.contains("Rating S must be 0.1 to 1000 kVA") && x.message.contains("2000 kVA"), "{x}");
+    let x = read_field(&spec, "devices.gfm.S", "abc").unwrap_err();
+    assert_eq!(x.kind, EditErrorKind::NotANumber);
+    assert!(x.message.contains("in kVA") && !x.message.contains("devices.gfm"), "{x}");
+    let x = read_field(&spec, "devices.gfm.S", "").unwrap_err();
+    assert!(x.message.contains("enter a value in kVA, for example 1"), "{x}");
+    let x = read_field(&spec, "lines.L1.Zg", "0").unwrap_err();
+    assert!(x.message.contains("above 0 and at most 100 pu"), "{x}");
+    // The add form's rating is read the same way.
+    let html = add_form(&spec, NewElement::Device);
+    let vals =
+        |k: &str| if k == "S" { "0.01".to_string() } else { form_value(&html, &format!("ed-{}", k.replace('.', "-"))) };
+    let x = add_edit(&spec, NewElement::Device, vals).unwrap_err();
+    assert!(x.field.ends_with(".S") && x.message.contains("kVA"), "{x}");
+}
+
+#[test]
+fn vff_and_dec_are_switches_in_the_editor_and_a_fraction_shows_as_on_with_a_note() {
+    let mut ed = feeder();
+    let spec = ed.spec().clone();
+    let d = spec.devices.iter().find(|d| d.machine.is_none()).unwrap();
+    let hit = DiagramHit::Device(d.name.clone());
+    let h = edit_form(&spec, &hit);
+    for id in ["vff", "dec"] {
+        let at = h.find(&format!("id=\"ed-g-{id}\"")).unwrap_or_else(|| panic!("no {id} switch"));
+        let tag = &h[h[..at].rfind('<').unwrap()..at + h[at..].find('>').unwrap()];
+        assert!(tag.contains("type=\"checkbox\"") && tag.contains("role=\"switch\""), "{tag}");
+        assert_eq!(tag.contains(" checked"), spec.get_param(&format!("devices.{}.ctrl.{id}", d.name)).unwrap() != 0.0);
+        assert!(!h.contains(&format!("id=\"ed-g-{id}-number\"")), "no number box for a switch");
+    }
+    let path = format!("devices.{}.ctrl.vff", d.name);
+    ed.apply(&Edit::Set { path: path.clone(), value: 0.5 }).unwrap();
+    let h = edit_form(ed.spec(), &hit);
+    let at = h.find("id=\"ed-g-vff\"").unwrap();
+    assert!(h[at..at + 200].contains(" checked"), "a fraction shows as on");
+    assert!(h.contains("vff = 0.5 (from a file or link)"), "with its note");
+    // A SimplusGT device has no such switch.
+    let sgt = NetworkEditor::from_preset("simplus-4bus").unwrap();
+    let m = sgt.spec().devices.iter().find(|d| d.machine.is_some()).unwrap();
+    assert!(!edit_form(sgt.spec(), &DiagramHit::Device(m.name.clone())).contains("ed-g-vff"));
 }

@@ -164,3 +164,25 @@ fn sliders_never_panic_on_nan_or_reversed_ranges() {
         }
     }
 }
+
+#[test]
+fn vff_and_dec_are_switches_whose_url_keeps_the_number_a_fraction_included() {
+    use hvc::page::catalogue::NUMS;
+    use hvc::page::state::PageState;
+    use hvc::page::switch::{switch_note, switch_on};
+    let switches: Vec<&str> = NUMS.iter().filter(|s| s.is_switch()).map(|s| s.id).collect();
+    assert_eq!(switches, ["vff", "dec"], "the on/off features, and no gain");
+    // Off round-trips as 0, on as 1.
+    let mut st = PageState::from_preset("paper-demo").unwrap();
+    assert_eq!(st.sc.ctrl.vff, 1.0, "paper-demo has the feed-forward on");
+    st.sc.ctrl.vff = 0.0;
+    let (back, errors) = PageState::from_query(&format!("?{}", st.to_query()));
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!((back.sc.ctrl.vff, switch_on(back.sc.ctrl.vff)), (0.0, false));
+    // A link with a fraction is accepted and kept, shown as on with a note.
+    let (half, errors) = PageState::from_query("?preset=paper-demo&vff=0.5");
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!(half.sc.ctrl.vff, 0.5);
+    assert!(switch_on(0.5) && switch_note("vff", 0.5).contains("0.5"));
+    assert!(switch_note("vff", half.sc.ctrl.dec).is_empty(), "dec is 0 or 1");
+}

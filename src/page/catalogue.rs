@@ -189,6 +189,13 @@ impl NumSpec {
         }
     }
 
+    /// Whether the control is an on/off feature (`vff`, `dec`,
+    /// [`crate::page::switch`]): the page shows a check box, the scenario
+    /// holds 1 or 0.
+    pub fn is_switch(&self) -> bool {
+        param_by_id(self.id).is_some_and(|p| crate::page::switch::is_switch_key(p.path))
+    }
+
     /// What a screen reader says for this control's slider at value `v`
     /// (in the control's own unit): the number and its plain-text unit in
     /// the units `st` uses, e.g. `"0.7 pu"`, `"12 V/A"`; the number alone
@@ -678,7 +685,7 @@ pub const NUMS: &[NumSpec] = &[
     },
     NumSpec {
         id: "vff",
-        label: "Voltage feed-forward gain",
+        label: "Voltage feed-forward v<sub>ff</sub>",
         unit: "",
         name: "vff",
         unit_text: "",
@@ -692,7 +699,7 @@ pub const NUMS: &[NumSpec] = &[
     },
     NumSpec {
         id: "dec",
-        label: "Cross-decoupling gain",
+        label: "dq cross-decoupling",
         unit: "",
         name: "dec",
         unit_text: "",

@@ -24,6 +24,7 @@ pub mod run;
 pub mod selection;
 pub mod snapshot;
 pub mod state;
+pub mod switch;
 pub mod td_notes;
 pub mod td_view;
 pub mod url;

@@ -4,15 +4,23 @@
 //! for. Every field has an id `ed-KEY` (dots as dashes), a `data-key` (the
 //! path suffix a rejection names) and an error line `ed-KEY-error`; a
 //! device's gains are `ed-g-ID` (slider) and `ed-g-ID-number` (box).
+//!
+//! Units are the rest of the view's ([`param_label`]): a rating in kVA, a
+//! bus's shunt C in µF, a gain in its loop's unit. The boxes show and read
+//! those; [`read_field`] turns what is typed into the file's SI value, the
+//! one place it is converted, so the scenario, files and links stay SI.
 
 use super::catalogue::{bus_rows, device_rows, line_rows, row_path, NetControl};
-use super::editor::{parse_number, Edit, EditError, Element, NewDevice, NewLine};
+use super::editor::{Edit, EditError, EditErrorKind, Element, NewDevice, NewLine};
+use super::labels::{box_range, param_label, ParamLabel};
 use crate::model::mode::Mode;
 use crate::model::network::machine::{MachineKind, MACHINE_KINDS};
 use crate::model::network::spec::DeviceSpec;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::OpSpec;
 use crate::page::html::{esc, fmt_num, options};
+use crate::page::input::{read_number, BadNumber, Decimal};
+use crate::page::switch::{is_switch_key, switch_note, switch_on};
 use crate::plot::diagram::DiagramHit;
 
 /// A form for a new element (`#net-add-device`, `-line`, `-bus`).
@@ -48,6 +56,72 @@ fn field(key: &str, label: &str, value: &str) -> String {
          <p class=\"error\" id=\"{id}-error\" role=\"alert\"></p></div>",
         esc(value)
     )
+}
+
+/// The box of parameter `path` in the unit the page shows it in: labelled
+/// `words (unit)` (`words` HTML), holding the file value `si` scaled.
+fn unit_field(spec: &NetworkSpec, key: &str, path: &str, words: &str, si: f64) -> String {
+    let l = param_label(spec, path);
+    let label = if l.unit.is_empty() { words.to_string() } else { format!("{words} ({})", esc(&l.unit)) };
+    field(key, &label, &fmt_num(l.shown_of(si)))
+}
+
+/// `rating S` -> `Rating S`.
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next().map(|f| f.to_uppercase().chain(c).collect()).unwrap_or_default()
+}
+
+/// A number typed for `label` (in its shown unit), or the sentence saying
+/// why it is none, naming the unit; `example` a value to suggest.
+fn read_shown(text: &str, label: &ParamLabel, path: &str, example: f64) -> Result<f64, EditError> {
+    let t = text.trim();
+    let name = capitalised(&label.name);
+    let unit = if label.unit.is_empty() { String::new() } else { format!(" in {}", label.unit) };
+    let eg = if example.is_finite() { format!(", for example {}", fmt_num(example)) } else { String::new() };
+    let message = match read_number(t, Decimal::PointOrComma) {
+        Ok(v) => return Ok(v),
+        Err(BadNumber::Empty) => format!("{name}: enter a value{unit}{eg}"),
+        Err(BadNumber::Ambiguous) => format!("{name}: {}", BadNumber::ambiguous_sentence(t)),
+        Err(BadNumber::NotANumber | BadNumber::NotFinite) => {
+            format!("{name}: \u{201c}{t}\u{201d} is not a number; enter it{unit}{eg}")
+        }
+    };
+    Err(EditError { kind: EditErrorKind::NotANumber, field: path.to_string(), message })
+}
+
+/// What is typed in the box of parameter `path` of `spec`, read in the
+/// unit the box shows ([`param_label`]: kVA, µF, pu, ohm) and checked
+/// against the box's range ([`box_range`]), as the file's SI value: typing
+/// 2 in a kVA box gives 2000 VA. A mistake is an [`EditError`] for `path`
+/// whose sentence names the shown unit ("Rating S must be 0.1 to 1000
+/// kVA").
+pub fn read_field(spec: &NetworkSpec, path: &str, text: &str) -> Result<f64, EditError> {
+    let label = param_label(spec, path);
+    let example = spec.get_param(path).map(|si| label.shown_of(si)).unwrap_or(f64::NAN);
+    let shown = read_shown(text, &label, path, example)?;
+    if let Some(r) = box_range(path) {
+        if !r.contains(shown) {
+            let message = format!(
+                "{} must be {}; {} is outside it",
+                capitalised(&label.name),
+                r.text(&label.unit),
+                label.value_text(label.si_of(shown))
+            );
+            return Err(EditError { kind: EditErrorKind::OutOfRange, field: path.to_string(), message });
+        }
+    }
+    Ok(label.si_of(shown))
+}
+
+/// What is typed in the box of editor row `c` of element `name`, in the
+/// row's shown unit (the slider's), or the sentence naming the row and its
+/// unit.
+pub fn read_row_box(spec: &NetworkSpec, c: &NetControl, name: &str, text: &str) -> Result<f64, EditError> {
+    let path = row_path(c, name);
+    let label = param_label(spec, &path);
+    let now = spec.get_param(&path).map(|si| c.shown_of(si)).unwrap_or(f64::NAN);
+    read_shown(text, &label, &path, now)
 }
 
 /// A select of `(value, label)` options with `sel` selected.
@@ -94,7 +168,8 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
         DiagramHit::Device(n) => device_form(spec, n).unwrap_or_default(),
         DiagramHit::Line(n) => match spec.line(n) {
             Some(l) => {
-                let get = |k: &str| fmt_num(spec.get_param(&format!("lines.{n}.{k}")).unwrap_or(f64::NAN));
+                let path = |k: &str| format!("lines.{n}.{k}");
+                let get = |k: &str| spec.get_param(&path(k)).unwrap_or(f64::NAN);
                 let rows: String = line_rows(l).into_iter().map(|c| row_html(spec, c, n)).collect();
                 format!(
                     "<h3>Line {} <span class=\"help\">{} &ndash; {}</span></h3>{}{}{}{}{}",
@@ -102,8 +177,8 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
                     esc(&l.from),
                     esc(&l.to),
                     in_service(l.in_service),
-                    field("Zg", "Reactance X<sub>g</sub> (pu)", &get("Zg")),
-                    field("Rg", "Resistance R<sub>g</sub> (&Omega;)", &get("Rg")),
+                    unit_field(spec, "Zg", &path("Zg"), "Reactance X<sub>g</sub>", get("Zg")),
+                    unit_field(spec, "Rg", &path("Rg"), "Resistance R<sub>g</sub>", get("Rg")),
                     rows,
                     buttons(Some(("remove", "Remove this line")), "Close")
                 )
@@ -124,8 +199,8 @@ pub fn edit_form(spec: &NetworkSpec, hit: &DiagramHit) -> String {
             format!(
                 "<h3>Bus {}</h3>{}{}{}",
                 esc(n),
-                field("C", "Shunt C (F)", &b.map(|b| fmt_num(b.c)).unwrap_or_else(|| "0".into())),
-                field("G", "Shunt G (S)", &b.map(|b| fmt_num(b.g)).unwrap_or_else(|| "0".into())),
+                unit_field(spec, "C", &format!("buses.{n}.C"), "Shunt C", b.map_or(0.0, |b| b.c)),
+                unit_field(spec, "G", &format!("buses.{n}.G"), "Shunt G", b.map_or(0.0, |b| b.g)),
                 buttons(b.map(|_| ("remove", "Remove this bus")), "Close")
             )
         }
@@ -153,7 +228,7 @@ fn device_form(spec: &NetworkSpec, n: &str) -> Option<String> {
     }
     h += &select("mode", "Mode", &opts, &d.mode.to_string());
     h += &in_service(d.in_service);
-    h += &field("S", "Rating S (VA)", &fmt_num(spec.rating(d)));
+    h += &unit_field(spec, "S", &format!("devices.{n}.S"), "Rating S", spec.rating(d));
     h += &select("op.kind", "Operating point", &op_kinds(), kind);
     h += &field("op.P", "P (pu of its rating)", &fmt_num(d.op.p()));
     h += &if kind == "PQ" { field("op.Q", "Q (pu)", &second) } else { field("op.V", "|V| (pu)", &second) };
@@ -182,8 +257,18 @@ fn machine_form(spec: &NetworkSpec, d: &DeviceSpec, kind: &str) -> String {
 fn row_html(spec: &NetworkSpec, c: &NetControl, name: &str) -> String {
     let (id, key) = (c.id, c.key);
     let v = c.shown_of(spec.get_param(&row_path(c, name)).unwrap_or(f64::NAN));
+    if is_switch_key(key) {
+        return switch_row_html(c, v);
+    }
     let (min, max, step) = c.slider.attrs();
-    let unit = if c.unit_text.is_empty() { String::new() } else { format!(" ({})", c.unit) };
+    // The label table's unit: a gain reads "pu" where the device's loop
+    // is set to pu (the row's own unit is the SI one).
+    let pu = param_label(spec, &row_path(c, name)).unit == "pu" && c.unit_text != "pu";
+    let unit = match (c.unit_text.is_empty(), pu) {
+        (true, _) => String::new(),
+        (false, true) => " (pu)".to_string(),
+        (false, false) => format!(" ({})", c.unit),
+    };
     let sid = format!("ed-g-{id}");
     format!(
         "<div class=\"ctl\"><label for=\"{sid}-number\" id=\"{sid}-label\">{label}{unit}</label>\
@@ -194,6 +279,25 @@ fn row_html(spec: &NetworkSpec, c: &NetControl, name: &str) -> String {
         pos = c.slider.pos_of(v),
         val = fmt_num(v),
         vt = crate::page::network::a11y::value_text(v, c.unit_text),
+    )
+}
+
+/// An on/off row of the editor ([`crate::page::switch`]): a check box
+/// `ed-g-{id}` (`data-gain`, `data-key`, `role="switch"`) checked for any
+/// value but 0, and a note `ed-g-{id}-note` for a fraction.
+fn switch_row_html(c: &NetControl, v: f64) -> String {
+    let sid = format!("ed-g-{}", c.id);
+    format!(
+        "<div class=\"ctl switch\"><label class=\"switch-label\" for=\"{sid}\">\
+         <input type=\"checkbox\" id=\"{sid}\" role=\"switch\" data-gain=\"{id}\" data-key=\"{key}\"{checked}>\
+         <span>{label} <small>(on 1, off 0)</small></span></label>\
+         <p class=\"note\" id=\"{sid}-note\">{note}</p>\
+         <p class=\"error\" id=\"{sid}-error\" role=\"alert\"></p></div>",
+        id = c.id,
+        key = c.key,
+        label = c.label,
+        checked = if switch_on(v) { " checked" } else { "" },
+        note = esc(&switch_note(c.key.rsplit('.').next().unwrap_or(c.key), v)),
     )
 }
 
@@ -237,6 +341,7 @@ pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
     match what {
         NewElement::Device => {
             let names: Vec<String> = spec.devices.iter().map(|d| d.name.clone()).collect();
+            let s_path = format!("devices.{}.S", fresh("inv", &names));
             let to = buses.last().map(|b| b.0.clone()).unwrap_or_default();
             let presets: Vec<(String, String)> = ["paper-demo", "paper-literal", "hyb-pll-fig2"]
                 .iter()
@@ -251,7 +356,11 @@ pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
                 select("connect", "connected to", &buses, &to),
                 field("Zg", "through a line of X<sub>g</sub> (pu)", "0.05"),
                 field("Rg", "and R<sub>g</sub> (&Omega;)", "0.05"),
-                field("S", "Rating S (VA, the paper's inverter)", "1000"),
+                field(
+                    "S",
+                    &format!("Rating S ({}, the paper's inverter)", esc(&param_label(spec, &s_path).unit)),
+                    &fmt_num(param_label(spec, &s_path).shown_of(1000.0)),
+                ),
                 select("op.kind", "Operating point", &op_kinds(), "PQ"),
                 field("op.P", "P (pu of its rating; a SimplusGT device: of the system base)", "0"),
                 field("op.Q", "Q (pu; with P and Q)", "0"),
@@ -277,8 +386,8 @@ pub fn add_form(spec: &NetworkSpec, what: NewElement) -> String {
         NewElement::Bus => [
             "<h3>New floating bus</h3>".to_string(),
             field("name", "Name", &fresh("B", &bus_names)),
-            field("C", "Shunt C (F)", "1e-5"),
-            field("G", "Shunt G (S)", "0"),
+            unit_field(spec, "C", &format!("buses.{}.C", fresh("B", &bus_names)), "Shunt C", 1e-5),
+            unit_field(spec, "G", &format!("buses.{}.G", fresh("B", &bus_names)), "Shunt G", 0.0),
             select("connect", "connected to", &buses, &spec.grid.bus),
             field("Zg", "through a line of X<sub>g</sub> (pu)", "0.5"),
             field("Rg", "and R<sub>g</sub> (&Omega;)", "0.33"),
@@ -296,7 +405,8 @@ pub fn add_edit(
     value: impl Fn(&str) -> String,
 ) -> Result<(Edit, DiagramHit), EditError> {
     let name = value("name").trim().to_string();
-    let number = |key: &str, field: String| parse_number(&value(key), &field);
+    // Box `key` read in its shown unit as the SI value of `path`.
+    let number = |key: &str, path: String| read_field(spec, &path, &value(key));
     let taken: Vec<String> = spec.lines.iter().map(|l| l.name.clone()).collect();
     Ok(match what {
         NewElement::Device => {
@@ -308,12 +418,13 @@ pub fn add_edit(
             let connect = if exists {
                 None
             } else {
+                let line = fresh(&format!("L{bus}_"), &taken);
                 Some(NewLine {
-                    name: fresh(&format!("L{bus}_"), &taken),
+                    zg: number("Zg", format!("lines.{line}.Zg"))?,
+                    rg: number("Rg", format!("lines.{line}.Rg"))?,
+                    name: line,
                     from: bus.clone(),
                     to: value("connect"),
-                    zg: number("Zg", format!("devices.{name}.bus"))?,
-                    rg: number("Rg", format!("devices.{name}.bus"))?,
                 })
             };
             let device = NewDevice {
@@ -354,16 +465,17 @@ pub fn add_edit(
             (Edit::AddLine(line), DiagramHit::Line(name))
         }
         NewElement::Bus => {
+            let line = fresh(&format!("L{name}_"), &taken);
             let edit = Edit::AddBus {
                 name: name.clone(),
                 c: number("C", format!("buses.{name}.C"))?,
                 g: number("G", format!("buses.{name}.G"))?,
                 connect: Some(NewLine {
-                    name: fresh(&format!("L{name}_"), &taken),
+                    zg: number("Zg", format!("lines.{line}.Zg"))?,
+                    rg: number("Rg", format!("lines.{line}.Rg"))?,
+                    name: line,
                     from: name.clone(),
                     to: value("connect"),
-                    zg: number("Zg", format!("buses.{name}.Zg"))?,
-                    rg: number("Rg", format!("buses.{name}.Rg"))?,
                 }),
             };
             (edit, DiagramHit::Bus(name))
@@ -387,7 +499,7 @@ pub fn field_edit(
         DiagramHit::Bus(n) => ("buses", Element::Bus, n.clone()),
         DiagramHit::Grid => return None,
     };
-    let number = |k: &str| parse_number(&value(k), &format!("devices.{name}.{k}"));
+    let number = |k: &str| read_field(spec, &format!("devices.{name}.{k}"), &value(k));
     Some(match key {
         "" => return None,
         "in_service" => Ok(Edit::InService { element, name, on: checked }),
@@ -404,7 +516,11 @@ pub fn field_edit(
             };
             Ok(Edit::SetOp { device: name.clone(), op })
         }),
-        k => Ok(Edit::SetText { path: format!("{group}.{name}.{k}"), text: value(k) }),
+        // A number box (rating, shunt, line): read in the unit it shows.
+        k => {
+            let path = format!("{group}.{name}.{k}");
+            read_field(spec, &path, &value(k)).map(|value| Edit::Set { path, value })
+        }
     })
 }
 

@@ -125,6 +125,56 @@ pub fn param_label(spec: &NetworkSpec, path: &str) -> ParamLabel {
     }
 }
 
+/// The values the network editor's box for a parameter accepts, in the
+/// unit the page shows it in ([`ParamLabel::unit`]): `min..=max`, or above
+/// `min` when `min_open` (a reactance must be positive).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoxRange {
+    pub min: f64,
+    pub max: f64,
+    pub min_open: bool,
+}
+
+impl BoxRange {
+    /// Whether a value in the shown unit is accepted.
+    pub fn contains(&self, shown: f64) -> bool {
+        let above = if self.min_open { shown > self.min } else { shown >= self.min };
+        above && shown <= self.max
+    }
+
+    /// "0.1 to 1000 kVA", "above 0 and at most 100 pu".
+    pub fn text(&self, unit: &str) -> String {
+        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        let (lo, hi) = (round_sig(self.min, 6), round_sig(self.max, 6));
+        if self.min_open {
+            format!("above {lo} and at most {hi}{u}")
+        } else {
+            format!("{lo} to {hi}{u}")
+        }
+    }
+}
+
+const fn closed(min: f64, max: f64) -> BoxRange {
+    BoxRange { min, max, min_open: false }
+}
+
+/// The range of the editor's box for `path`, shown units (`None`: the
+/// core's own checks only). A rating is 0.1 to 1000 kVA on the page (the
+/// paper's inverters are 0.75 to 1.5 kVA; a file may hold up to the core's
+/// 1e10 VA); a shunt, a line's reactance and resistance have the core's
+/// limits (1 F, 1e6 S, 100 pu, 1e4 ohm) in the shown unit.
+pub fn box_range(path: &str) -> Option<BoxRange> {
+    let parts: Vec<&str> = path.splitn(3, '.').collect();
+    match parts.as_slice() {
+        ["devices", _, "S" | "S_ref"] => Some(closed(0.1, 1000.0)),
+        ["buses", _, "C"] => Some(closed(0.0, 1e6)),
+        ["buses", _, "G"] => Some(closed(0.0, 1e6)),
+        ["lines", _, "Zg"] => Some(BoxRange { min: 0.0, max: 100.0, min_open: true }),
+        ["lines", _, "Rg"] => Some(closed(0.0, 1e4)),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -159,6 +209,19 @@ mod tests {
                 assert!(l.per_si > 0.0 && l.per_si.is_finite());
             }
         }
+    }
+
+    #[test]
+    fn the_editor_boxes_accept_their_range_in_the_shown_unit() {
+        let s = box_range("devices.gfm.S").unwrap();
+        assert!(s.contains(0.1) && s.contains(1000.0) && !s.contains(0.05) && !s.contains(1500.0));
+        assert_eq!(s.text("kVA"), "0.1 to 1000 kVA");
+        let x = box_range("lines.L1.Zg").unwrap();
+        assert!(!x.contains(0.0) && x.contains(1e-6) && !x.contains(100.5));
+        assert_eq!(x.text("pu"), "above 0 and at most 100 pu");
+        // The core's 1 F, in the µF the box shows.
+        assert!(box_range("buses.B0.C").unwrap().contains(1e6) && !box_range("buses.B0.C").unwrap().contains(2e6));
+        assert!(box_range("devices.gfm.ctrl.kpv").is_none());
     }
 
     #[test]

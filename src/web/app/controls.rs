@@ -8,6 +8,7 @@ use super::{esc, fmt_num, hex, App};
 use crate::model::mode::Mode;
 use crate::page::catalogue::{Affects, ChoiceSpec, Group, NumSpec, Slider, CHOICES, NUMS};
 use crate::page::state::PAGE_PRESETS;
+use crate::page::switch::{switch_note, switch_on};
 use crate::plot::palette::mode_color;
 use crate::web::dom::el;
 use wasm_bindgen::prelude::*;
@@ -62,6 +63,17 @@ impl App {
         self.set_html("preset-note", crate::page::preset_notes::preset_note(&st.preset));
         for s in NUMS {
             let v = (s.get)(st);
+            if s.is_switch() {
+                // A check box: on for any value but 0, a note for a fraction.
+                if let Some(cb) = self.input(s.id) {
+                    cb.set_checked(switch_on(v));
+                }
+                self.set_text(&format!("{}-note", s.id), &switch_note(s.name, v));
+                if skip != Some(s.id) {
+                    self.show_error(s.id, "");
+                }
+                continue;
+            }
             if !s.unit.is_empty() {
                 if let Some(u) = self.doc.get_element_by_id(&format!("{}-unit", s.id)) {
                     u.set_inner_html(&format!("({})", s.unit_in(st)));
@@ -127,6 +139,9 @@ impl App {
 }
 
 fn control_html(s: &NumSpec) -> String {
+    if s.is_switch() {
+        return switch_html(s);
+    }
     let (min, max, step) = s.slider.attrs();
     let unit = if s.unit.is_empty() {
         String::new()
@@ -153,5 +168,21 @@ fn choice_html(c: &ChoiceSpec) -> String {
          <select id=\"{id}\">{opts}</select></div>",
         id = c.id,
         label = c.label
+    )
+}
+
+/// An on/off control ([`crate::page::switch`]): a check box `#{id}` with
+/// `role="switch"`, a note `#{id}-note` (a fraction from a file or link)
+/// and a message `#{id}-error`.
+fn switch_html(s: &NumSpec) -> String {
+    format!(
+        "<div class=\"ctl switch\" id=\"row-{id}\"><label class=\"switch-label\" for=\"{id}\">\
+         <input type=\"checkbox\" id=\"{id}\" role=\"switch\" aria-describedby=\"{id}-note {id}-error\">\
+         <span>{label} <small>({name}: on 1, off 0)</small></span></label>\
+         <p class=\"note\" id=\"{id}-note\" aria-live=\"polite\"></p>\
+         <p class=\"error\" id=\"{id}-error\" role=\"alert\" aria-live=\"polite\"></p></div>",
+        id = s.id,
+        label = s.label,
+        name = esc(s.name),
     )
 }

@@ -638,6 +638,9 @@ impl App {
         }
         let Some(b) = t.closest("[data-focus]").ok().flatten() else { return };
         let Some(id) = b.get_attribute("data-focus") else { return };
+        if self.toggle_switch(&id) {
+            return;
+        }
         let Some(n) = self.doc.get_element_by_id(&format!("{id}-number")) else { return };
         if let Ok(Some(d)) = n.closest("details") {
             let _ = d.set_attribute("open", "");

@@ -11,6 +11,7 @@ use crate::page::catalogue::{Affects, Slider, CHOICES, NUMS};
 use crate::page::input::parse_number;
 use crate::page::selection::{next_in_direction, pole_map_label, Direction};
 use crate::page::state::PageState;
+use crate::page::switch::{switch_note, switch_on, switch_value};
 use crate::web::canvas::forget_canvas_sizes;
 use crate::web::dom::{by_id, el, on, on_event};
 use num_complex::Complex64;
@@ -23,6 +24,12 @@ impl App {
     /// Attaches every event handler of the page to `app`.
     pub(super) fn wire(app: &Rc<App>, doc: &Document) -> Result<(), JsValue> {
         for (k, s) in NUMS.iter().enumerate() {
+            if s.is_switch() {
+                let cb: HtmlInputElement = by_id(doc, s.id)?;
+                let a = app.clone();
+                on(&cb, "change", move || a.on_switch(k))?;
+                continue;
+            }
             let slider: HtmlInputElement = by_id(doc, s.id)?;
             let a = app.clone();
             on(&slider, "input", move || a.on_slider(k))?;
@@ -117,6 +124,32 @@ impl App {
         self.apply(k, v);
     }
 
+    /// A switch's check box: 1 when checked, 0 when not; a refused value
+    /// puts the box back.
+    fn on_switch(&self, k: usize) {
+        let s = &NUMS[k];
+        let Some(cb) = self.input(s.id) else { return };
+        self.apply(k, switch_value(cb.checked()));
+        let v = (s.get)(&self.inner.borrow().st);
+        cb.set_checked(switch_on(v));
+        self.set_text(&format!("{}-note", s.id), &switch_note(s.name, v));
+    }
+
+    /// Toggles the switch of control `id` (a ranking row's action on a
+    /// switch); false when `id` is no switch of the page.
+    pub(super) fn toggle_switch(&self, id: &str) -> bool {
+        let Some(k) = NUMS.iter().position(|s| s.id == id && s.is_switch()) else { return false };
+        let Some(cb) = self.input(id) else { return false };
+        cb.set_checked(!switch_on((NUMS[k].get)(&self.inner.borrow().st)));
+        self.on_switch(k);
+        if let Ok(Some(d)) = cb.closest("details") {
+            let _ = d.set_attribute("open", "");
+        }
+        cb.scroll_into_view();
+        let _ = cb.focus();
+        true
+    }
+
     fn on_number(&self, k: usize) {
         let s = &NUMS[k];
         let Some(n) = self.input(&format!("{}-number", s.id)) else { return };
@@ -146,7 +179,7 @@ impl App {
             inner.st = st;
         }
         self.show_error(s.id, "");
-        if let Some(sl) = self.input(s.id) {
+        if let Some(sl) = self.input(s.id).filter(|_| !s.is_switch()) {
             // What a screen reader says: the value with its unit, not the slider position.
             let _ = sl.set_attribute("aria-valuetext", &s.value_text(&self.inner.borrow().st, v));
         }

@@ -9,9 +9,12 @@ use super::super::{fmt_num, js_text, App};
 use crate::page::network::a11y::{diagram_keys_html, diagram_targets, value_text};
 use crate::page::network::catalogue::{net_control, row_path};
 use crate::page::network::diagram_data::diagram_data;
-use crate::page::network::editor::{parse_number, Edit, EditError};
-use crate::page::network::editor_form::{add_edit, add_form, edit_form, error_field, field_edit, field_id, NewElement};
+use crate::page::network::editor::{Edit, EditError};
+use crate::page::network::editor_form::{
+    add_edit, add_form, edit_form, error_field, field_edit, field_id, read_row_box, NewElement,
+};
 use crate::page::network::readouts::top_element;
+use crate::page::switch::{is_switch_key, switch_note, switch_on, switch_value};
 use crate::plot::diagram::{draw_diagram, hit_test, DiagramHit, DiagramLayout, PowerUnits};
 use crate::web::canvas::draw_on;
 use crate::web::dom::{by_id, el, on, on_event};
@@ -256,6 +259,17 @@ impl App {
             };
             let path = row_path(c, name);
             let sid = format!("ed-g-{g}");
+            if is_switch_key(c.key) {
+                // A switch applies once, on its change: 1 checked, 0 not.
+                let Some(cb) = t.dyn_ref::<HtmlInputElement>().filter(|_| !live) else { return };
+                let value = switch_value(cb.checked());
+                let res = self.inner.borrow_mut().net.ed.apply(&Edit::Set { path: path.clone(), value });
+                let kept = self.inner.borrow().net.spec().get_param(&path).unwrap_or(value);
+                cb.set_checked(switch_on(kept));
+                self.set_text(&format!("{sid}-note"), &switch_note(c.key.rsplit('.').next().unwrap_or(c.key), kept));
+                self.net_after_edit_inline(res, &format!("{sid}-error"));
+                return;
+            }
             let v = if t.id() == sid {
                 // The slider: its position to a value, shown in the box.
                 let pos: f64 =
@@ -274,7 +288,8 @@ impl App {
                 if live {
                     return; // the box applies on change (Enter or leaving it)
                 }
-                let r = parse_number(&t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default(), &path);
+                let text = t.dyn_ref::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default();
+                let r = read_row_box(self.inner.borrow().net.spec(), c, name, &text);
                 if let (Ok(v), Some(s)) =
                     (&r, self.doc.get_element_by_id(&sid).and_then(|b| b.dyn_into::<HtmlInputElement>().ok()))
                 {
