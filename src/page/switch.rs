@@ -10,7 +10,6 @@
 //! 1 or 0. Nothing the user did not touch changes.
 
 use crate::analysis::sensitivity::SWITCH_KEYS;
-use crate::page::catalogue::round_sig;
 
 /// Whether device key `key` (`ctrl.vff`) is an on/off feature.
 pub fn is_switch_key(key: &str) -> bool {
@@ -37,10 +36,8 @@ pub fn switch_note(name: &str, v: f64) -> String {
     if v == 0.0 || v == 1.0 {
         return String::new();
     }
-    format!(
-        "{name} = {} (from a file or link): shown as on, and the model uses {0} as it is; a click sets 0 (off) or 1 (on).",
-        round_sig(v, 6)
-    )
+    // The number as the file has it (Display is the shortest exact form).
+    format!("{name} = {v} (from a file or link): shown as on, and the model uses {v} as it is; a click sets 0 (off) or 1 (on).")
 }
 
 #[cfg(test)]
