@@ -73,10 +73,16 @@ fn ranking_item(k: usize, r: &RankedRow) -> String {
         ),
         Advice::Switch => format!("<b>{label}</b>: switch, not continuous (on 1, off 0)"),
     };
+    // A switch's button toggles it (the page's switches are check boxes).
+    let title = if r.advice == Advice::Switch {
+        format!("turn {label} on or off")
+    } else {
+        format!("go to the {label} control")
+    };
     let body = match r.control {
-        Some(id) => format!(
-            "<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"go to the {label} control\">{text}</button>"
-        ),
+        Some(id) => {
+            format!("<button type=\"button\" class=\"sens-go\" data-focus=\"{id}\" title=\"{title}\">{text}</button>")
+        }
         None => format!("<span title=\"no control on this page\">{text}</span>"),
     };
     let detail =

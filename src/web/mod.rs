@@ -7,6 +7,8 @@
 //! - every numeric control of [`crate::page::catalogue::NUMS`] is a range input `#{id}` with
 //!   a text box `#{id}-number` and a message `#{id}-error` (built into the
 //!   group containers `#g-grid`, `#g-op`, ...); `#zg` and `#scr` are linked;
+//!   an on/off feature (`vff`, `dec`: [`crate::page::switch`]) is instead a
+//!   check box `#{id}` (`role="switch"`) with a note `#{id}-note`;
 //! - selects of [`crate::page::catalogue::CHOICES`] by id, mode check boxes `#show-gfm`,
 //!   `#show-gfl`, `#show-hyb-droop`, `#show-hyb-pll`, `#preset`,
 //!   `#full-view`;

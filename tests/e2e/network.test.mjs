@@ -231,14 +231,14 @@ async function main() {
       await page.selectOption('#net-preset', 'empty');
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '0');
       assert.match(await page.textContent('#net-readouts'), /no device/);
-      await addVia(page, '#net-add-bus', { name: 'B0', C: '1e-5', G: '0', connect: 'grid', Zg: '0.7', Rg: '0.33' });
+      await addVia(page, '#net-add-bus', { name: 'B0', C: '10', G: '0', connect: 'grid', Zg: '0.7', Rg: '0.33' });
       await page.waitForFunction(() => document.getElementById('net-edit-error').textContent === '');
-      await addVia(page, '#net-add-device', { name: 'gfl', mode: 'GFL', bus: 'B1', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1500', 'op.P': '0.5', 'op.Q': '0' });
+      await addVia(page, '#net-add-device', { name: 'gfl', mode: 'GFL', bus: 'B1', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1.5', 'op.P': '0.5', 'op.Q': '0' });
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '1');
       await settled(page);
       // The GFL plant alone on the weak feeder is unstable.
       assert.equal(await page.getAttribute('#net-readouts', 'data-stable'), 'false');
-      await addVia(page, '#net-add-device', { name: 'gfm', mode: 'GFM', bus: 'B2', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1000', 'op.P': '0', 'op.Q': '0' });
+      await addVia(page, '#net-add-device', { name: 'gfm', mode: 'GFM', bus: 'B2', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1', 'op.P': '0', 'op.Q': '0' });
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '2');
       await page.selectOption('#locus-param', 'devices.gfm.S');
       // The rating's boxes read kVA (the file holds VA).
@@ -261,7 +261,7 @@ async function main() {
     });
 
     await check('adding a device and moving one of its gains changes the poles', async () => {
-      await addVia(page, '#net-add-device', { name: 'hyb', mode: 'HYB_PLL', bus: 'B3', connect: 'B0', Zg: '0.1', Rg: '0.1', S: '500', 'op.P': '0.2', 'op.Q': '0' });
+      await addVia(page, '#net-add-device', { name: 'hyb', mode: 'HYB_PLL', bus: 'B3', connect: 'B0', Zg: '0.1', Rg: '0.1', S: '0.5', 'op.P': '0.2', 'op.Q': '0' });
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '3');
       const n3 = (await poles(page)).length;
       const before = JSON.stringify(await poles(page));
@@ -309,7 +309,7 @@ async function main() {
       assert.equal(await page.$eval('#ed-in-service', (c) => c.checked), true, 'the box shows the state kept');
       assert.equal(JSON.stringify(await poles(page)), good, 'an island keeps the last good network');
       // An infeasible operating point: far more power than the feeder carries.
-      await addVia(page, '#net-add-device', { name: 'big', mode: 'GFL', bus: 'B9', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1500', 'op.P': '6', 'op.Q': '0' });
+      await addVia(page, '#net-add-device', { name: 'big', mode: 'GFL', bus: 'B9', connect: 'B0', Zg: '0.05', Rg: '0.05', S: '1.5', 'op.P': '6', 'op.Q': '0' });
       await page.waitForFunction(() => {
         const t = document.getElementById('net-editor').textContent + document.getElementById('net-edit-error').textContent;
         return /power flow|operating point|infeasible|converge/i.test(t);
@@ -371,6 +371,57 @@ async function main() {
       await settled(page);
       d = await netMapDone(page);
       assert.equal(`${d.x}|${d.y}`, 'lines.Lfeed.SCR|devices.hpll.S');
+    });
+
+    await check('the editor speaks kVA and µF: a typed rating changes the poles, a bad one names the unit; vff is a switch', async () => {
+      await page.goto(`${origin}/index.html?view=network&net=net-feeder&sel=d:gfm`);
+      await settled(page);
+      await page.waitForSelector('#ed-S');
+      assert.equal(await page.textContent('label[for="ed-S"]'), 'Rating S (kVA)');
+      assert.equal(await page.inputValue('#ed-S'), '1', 'net-feeder\'s GFM is 1000 VA');
+      const before = JSON.stringify(await poles(page));
+      await setBox(page, '#ed-S', '2');
+      await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before);
+      await settled(page);
+      // The scenario holds VA: the exported file and the link say 2000.
+      const link = decodeURIComponent(page.url());
+      assert.match(link, /"S":2000\b|S[=:]2000\b|2000/, link);
+      // Out of range: refused, in kVA, the network kept.
+      const two = JSON.stringify(await poles(page));
+      await setBox(page, '#ed-S', '5000');
+      await page.waitForFunction(() => document.getElementById('ed-S-error').textContent.length > 0);
+      assert.match(await page.textContent('#ed-S-error'), /Rating S must be 0\.1 to 1000 kVA/);
+      assert.equal(JSON.stringify(await poles(page)), two);
+      // The bus's shunt in µF.
+      await page.goto(`${origin}/index.html?view=network&net=net-feeder&sel=b:B0`);
+      await settled(page);
+      await page.waitForSelector('#ed-C');
+      assert.equal(await page.textContent('label[for="ed-C"]'), 'Shunt C (µF)');
+      // The GFL unit's feed-forward is a switch: turning it off moves its poles.
+      await page.goto(`${origin}/index.html?view=network&net=net-feeder&sel=d:gfl`);
+      await settled(page);
+      const sw = '#ed-g-vff';
+      await page.waitForSelector(sw);
+      assert.equal(await page.$eval(sw, (c) => `${c.type}|${c.getAttribute('role')}`), 'checkbox|switch');
+      const on = await page.$eval(sw, (c) => c.checked);
+      const p0 = JSON.stringify(await poles(page));
+      await page.click(sw);
+      await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, p0);
+      assert.equal(await page.$eval(sw, (c) => c.checked), !on);
+      for (const [w, h] of [[1280, 800], [390, 844]]) {
+        const v = await launch(origin, { width: w, height: h });
+        try {
+          await v.page.goto(`${origin}/index.html?view=network&net=net-feeder&sel=d:gfm`);
+          await settled(v.page);
+          await v.page.locator('#net-editor').scrollIntoViewIfNeeded();
+          await v.page.screenshot({ path: path.join(OUT, `network-editor-gfm-${w}x${h}.png`) });
+          await v.page.locator('#ed-g-vff').scrollIntoViewIfNeeded();
+          await v.page.screenshot({ path: path.join(OUT, `network-editor-switch-${w}x${h}.png`) });
+          assert.deepEqual(v.problems, []);
+        } finally {
+          await v.close();
+        }
+      }
     });
 
     await check('screenshots at 1280x800 and 1920x1080', async () => {

@@ -403,6 +403,57 @@ async function main() {
       await p2.close();
     });
 
+    await check('vff and dec are switches: toggling vff moves the poles, the URL round-trips it, a fraction reads as on with a note', async () => {
+      await choosePreset('paper-demo');
+      for (const id of ['vff', 'dec']) {
+        assert.equal(await page.$eval(`#${id}`, (c) => `${c.type}|${c.getAttribute('role')}`), 'checkbox|switch', id);
+        assert.equal(await page.locator(`#${id}-number`).count(), 0, `${id}: no number box`);
+      }
+      assert.equal(await page.isChecked('#vff'), true, 'paper-demo has the feed-forward on');
+      const before = await attr('#pole-map', 'data-poles');
+      const openAdvanced = (p) => p.$eval('#vff', (c) => { c.closest('details').open = true; });
+      await openAdvanced(page);
+      await page.locator('#vff').scrollIntoViewIfNeeded();
+      await page.click('#vff');
+      await ready(page);
+      assert.equal(await page.isChecked('#vff'), false);
+      assert.notEqual(await attr('#pole-map', 'data-poles'), before, 'the feed-forward off moves the poles');
+      const url = page.url();
+      assert.match(url, /[?&]vff=0(&|$)/, url);
+      const off = await attr('#pole-map', 'data-poles');
+      const p2 = await context.newPage();
+      watch(p2);
+      await p2.goto(url);
+      await ready(p2);
+      assert.equal(await p2.isChecked('#vff'), false, 'the link keeps it off');
+      assert.equal(await p2.getAttribute('#pole-map', 'data-poles'), off);
+      // A fraction from a link: accepted and kept, shown as on, with a note.
+      await p2.goto(origin + '/?preset=paper-demo&vff=0.5');
+      await ready(p2);
+      assert.equal(await p2.isChecked('#vff'), true);
+      assert.match(await p2.textContent('#vff-note'), /vff = 0\.5 .*shown as on/);
+      assert.equal(await p2.textContent('#url-error'), '', 'a fraction is no error');
+      await openAdvanced(p2);
+      await p2.locator('#row-vff').scrollIntoViewIfNeeded();
+      await p2.screenshot({ path: path.join(OUT, 'switches-1280x800.png') });
+      await p2.click('#vff');
+      await ready(p2);
+      assert.match(p2.url(), /[?&]vff=0(&|$)/, 'a click sets 0');
+      assert.equal(await p2.textContent('#vff-note'), '');
+      await p2.close();
+      // The ranking's switch row (with the grid, ratings and switches
+      // shown) toggles its switch: on again, the poles are back.
+      await page.waitForSelector('#sens-all');
+      if (!(await page.isChecked('#sens-all'))) await page.click('#sens-all');
+      const row = '#pole-sens li[data-kind="switch"][data-control="vff"] button[data-focus]';
+      await page.waitForSelector(row);
+      await page.click(row);
+      await ready(page);
+      assert.equal(await page.isChecked('#vff'), true, 'the row toggled the switch');
+      assert.equal(await attr('#pole-map', 'data-poles'), before, 'on again: the poles are back');
+      if (await page.isChecked('#sens-all')) await page.click('#sens-all');
+    });
+
     await check('bad URL parameters give a message, never a crash', async () => {
       const p3 = await context.newPage();
       watch(p3);
