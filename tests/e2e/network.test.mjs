@@ -385,7 +385,7 @@ async function main() {
       await settled(page);
       // The scenario holds VA: the exported file and the link say 2000.
       const link = decodeURIComponent(page.url());
-      assert.match(link, /"S":2000\b|S[=:]2000\b|2000/, link);
+      assert.match(link, /[?&]set=([^&]*,)?devices\.gfm\.S:2e3(,|&|$)/, link);
       // Out of range: refused, in kVA, the network kept.
       const two = JSON.stringify(await poles(page));
       await setBox(page, '#ed-S', '5000');
@@ -413,6 +413,8 @@ async function main() {
         try {
           await v.page.goto(`${origin}/index.html?view=network&net=net-feeder&sel=d:gfm`);
           await settled(v.page);
+          // A phone keeps the controls, the editor among them, in a drawer.
+          if (await v.page.isVisible('#controls-toggle')) await v.page.click('#controls-toggle');
           await v.page.locator('#net-editor').scrollIntoViewIfNeeded();
           await v.page.screenshot({ path: path.join(OUT, `network-editor-gfm-${w}x${h}.png`) });
           await v.page.locator('#ed-g-vff').scrollIntoViewIfNeeded();

@@ -413,10 +413,16 @@ async function main() {
       const before = await attr('#pole-map', 'data-poles');
       const openAdvanced = (p) => p.$eval('#vff', (c) => { c.closest('details').open = true; });
       await openAdvanced(page);
-      await page.locator('#vff').scrollIntoViewIfNeeded();
-      await page.click('#vff');
+      // The ranking's switch row (the grid, ratings and switches shown)
+      // toggles its switch.
+      await page.waitForSelector('#sens-all');
+      if (!(await page.isChecked('#sens-all'))) await page.click('#sens-all');
+      const row = '#pole-sens li[data-kind="switch"][data-control="vff"] button[data-focus]';
+      await page.waitForSelector(row);
+      await page.click(row);
       await ready(page);
-      assert.equal(await page.isChecked('#vff'), false);
+      assert.equal(await page.isChecked('#vff'), false, 'the row toggled the switch');
+      if (await page.isChecked('#sens-all')) await page.click('#sens-all');
       assert.notEqual(await attr('#pole-map', 'data-poles'), before, 'the feed-forward off moves the poles');
       const url = page.url();
       assert.match(url, /[?&]vff=0(&|$)/, url);
@@ -441,17 +447,12 @@ async function main() {
       assert.match(p2.url(), /[?&]vff=0(&|$)/, 'a click sets 0');
       assert.equal(await p2.textContent('#vff-note'), '');
       await p2.close();
-      // The ranking's switch row (with the grid, ratings and switches
-      // shown) toggles its switch: on again, the poles are back.
-      await page.waitForSelector('#sens-all');
-      if (!(await page.isChecked('#sens-all'))) await page.click('#sens-all');
-      const row = '#pole-sens li[data-kind="switch"][data-control="vff"] button[data-focus]';
-      await page.waitForSelector(row);
-      await page.click(row);
+      // The box itself: on again, the poles are back.
+      await page.locator('#vff').scrollIntoViewIfNeeded();
+      await page.click('#vff');
       await ready(page);
-      assert.equal(await page.isChecked('#vff'), true, 'the row toggled the switch');
+      assert.equal(await page.isChecked('#vff'), true);
       assert.equal(await attr('#pole-map', 'data-poles'), before, 'on again: the poles are back');
-      if (await page.isChecked('#sens-all')) await page.click('#sens-all');
     });
 
     await check('bad URL parameters give a message, never a crash', async () => {
