@@ -263,3 +263,63 @@ fn a_line_path_reads_the_equivalent_of_the_other_form_and_round_trips() {
         assert!((x.0 - y.0).abs() + (x.1 - y.1).abs() <= 1e-9 * (1.0 + x.0.abs() + x.1.abs()), "{x:?} vs {y:?}");
     }
 }
+
+/// Two devices behind lines with an off-nominal ratio: `L1` has `T` at its
+/// device end, `Lf` at its grid end (the floating bus B0 is its to end).
+const RATIO: &str = r#"{
+  "base": {"Vg": 200, "Vg_kind": "ll_rms", "Sbase": 1500, "f0": 50},
+  "grid": {"bus": "grid", "V": 1.0},
+  "buses": [{"name": "B0", "C": 1e-5, "G": 1e-3}],
+  "devices": [
+    {"name": "gfm", "bus": "B1", "mode": "GFM", "preset": "paper-demo", "op": {"P": 0.5, "Q": 0.1}},
+    {"name": "gfl", "bus": "B2", "mode": "GFL", "preset": "paper-demo", "op": {"P": -0.3, "Q": 0.05}}
+  ],
+  "lines": [
+    {"name": "L1", "from": "B1", "to": "B0", "Zg": 0.1, "Rg": 0.1, "T": 1.05},
+    {"name": "L2", "from": "B2", "to": "B0", "Zg": 0.08, "Rg": 0.05},
+    {"name": "Lf", "from": "grid", "to": "B0", "Zg": 0.2, "Rg": 0.2, "T": 1.05}
+  ]}"#;
+
+#[test]
+fn a_line_with_an_off_nominal_ratio_gives_the_power_flows_injections_at_both_ends() {
+    let spec = parse(RATIO);
+    let np = NetworkParams::from_spec(&spec).unwrap();
+    let pf = power_flow(&np).unwrap();
+    let op = linearise_network(&spec).unwrap().op;
+    assert!(np.lines.iter().filter(|l| l.t == 1.05).count() == 2);
+    for l in &op.lines {
+        // What goes in at both ends is what the series branch consumes.
+        let (dp, dq) = (l.p_from + l.p_to - l.p_loss, l.q_from + l.q_to - l.q_loss);
+        assert!(dp.abs() < 1e-9 && dq.abs() < 1e-9, "{l:?}: {dp:e} {dq:e}");
+        assert!(l.p_loss > 0.0 && l.q_loss > 0.0, "{l:?}");
+    }
+    // Each bus sends into the network (pf.i_inj, pu of the system base)
+    // what goes into its lines' ends there plus what its shunt takes,
+    // (G - j w0 C) |v|^2.
+    let (zb, w0) = (np.base.zbase, np.base.w0);
+    for (k, bus) in np.buses.iter().enumerate() {
+        let injected = pf.v[k] * pf.i_inj[k].conj();
+        let shunt = Complex64::new(bus.g * zb, -w0 * bus.c * zb) * pf.v[k].norm_sqr();
+        let into_lines: Complex64 = op
+            .lines
+            .iter()
+            .map(|l| {
+                let from = if l.from == bus.name { Complex64::new(l.p_from, l.q_from) } else { 0.0.into() };
+                let to = if l.to == bus.name { Complex64::new(l.p_to, l.q_to) } else { 0.0.into() };
+                from + to
+            })
+            .sum();
+        assert!(
+            (injected - into_lines - shunt).norm() < 1e-9,
+            "bus {}: {injected} vs {into_lines} + {shunt}",
+            bus.name
+        );
+    }
+    // The devices' own readings (rated at the system base here) are the
+    // powers into their lines.
+    for (dev, line) in [("gfm", "L1"), ("gfl", "L2")] {
+        let d = op.devices.iter().find(|d| d.name == dev).unwrap();
+        let l = op.lines.iter().find(|l| l.name == line).unwrap();
+        assert!((d.terminal.p - l.p_from).abs() < 1e-9 && (d.terminal.q - l.q_from).abs() < 1e-9, "{d:?} {l:?}");
+    }
+}

@@ -7,7 +7,6 @@
 //! and `X i^2`).
 
 use crate::model::network::init::NetworkOperatingPoint;
-use crate::model::network::resolve::NetworkParams;
 use crate::model::network::NetworkSpec;
 use serde_json::{json, Value};
 
@@ -15,7 +14,6 @@ use serde_json::{json, Value};
 /// and device scalings stated.
 pub fn network_op_json(spec: &NetworkSpec, op: &NetworkOperatingPoint) -> Value {
     let mut out = json!(op);
-    let np = NetworkParams::from_spec(spec).ok();
     let sbase = spec.base.sbase;
     out["bases"] = json!({
         "system_S_VA": sbase,
@@ -44,24 +42,13 @@ pub fn network_op_json(spec: &NetworkSpec, op: &NetworkOperatingPoint) -> Value 
             m["base"] = json!("system");
         }
     }
-    if let (Some(Value::Array(lines)), Some(np)) = (out.get_mut("lines"), np.as_ref()) {
-        let b = &np.base;
+    if let Some(Value::Array(lines)) = out.get_mut("lines") {
         for l in lines.iter_mut() {
-            let Some(lp) = l["name"].as_str().and_then(|n| np.lines.iter().find(|x| x.name == n)) else { continue };
-            let (p_from, q_from, i) = (l["p_from"].as_f64(), l["q_from"].as_f64(), l["i"].as_f64());
-            let (Some(p_from), Some(q_from), Some(i)) = (p_from, q_from, i) else { continue };
-            // The series branch consumes R i^2 and X i^2 (the ratio's ideal
-            // transformer nothing): what goes in at `from` less that comes
-            // out at `to`, so the power into the line at `to` is minus it.
-            let (r_pu, x_pu) = (lp.line.rg / b.zbase, b.w0 * lp.line.lg / b.zbase);
-            let (p_loss, q_loss) = (r_pu * i * i, x_pu * i * i);
             l["base"] = json!("system");
-            l["from"] = json!(np.buses[lp.from].name);
-            l["to"] = json!(np.buses[lp.to].name);
-            l["p_to"] = json!(-(p_from - p_loss));
-            l["q_to"] = json!(-(q_from - q_loss));
-            l["p_loss"] = json!(p_loss);
-            l["q_loss"] = json!(q_loss);
+            let ratio = l["name"].as_str().and_then(|n| spec.line(n)).map(|l| l.ratio());
+            if let Some(t) = ratio.filter(|t| *t != 1.0) {
+                l["T"] = json!(t);
+            }
         }
     }
     out

@@ -109,7 +109,7 @@ fn kind_key(k: KnobKind) -> &'static str {
     match k {
         KnobKind::Gain => "gain",
         KnobKind::Filter => "filter",
-        KnobKind::SetPoint => "set-point",
+        KnobKind::SetPoint => "set_point",
         KnobKind::Grid => "grid",
         KnobKind::Rating => "rating",
         KnobKind::Switch => "switch",

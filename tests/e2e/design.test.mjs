@@ -300,7 +300,7 @@ async function main() {
       await page.waitForFunction(() => (document.getElementById('pole-sens').dataset.key || '').startsWith('GFL|'));
       // Design knobs only by default: no grid, rating or switch.
       const kinds = await page.$$eval('#pole-sens li', (l) => l.map((li) => li.dataset.kind));
-      assert.ok(kinds.length > 0 && kinds.every((k) => ['gain', 'filter', 'set-point'].includes(k)), kinds.join());
+      assert.ok(kinds.length > 0 && kinds.every((k) => ['gain', 'filter', 'set_point'].includes(k)), kinds.join());
       const li = await page.$eval('#pole-sens li:has(button.sens-try)', (li) => ({ ...li.dataset }));
       const slider0 = await page.inputValue(`#${li.control}`);
       const key0 = await page.getAttribute('#pole-sens', 'data-key');
@@ -327,7 +327,7 @@ async function main() {
       console.log(`  try it: ${li.control} -> ${li.to}: ${out.text.split('\n')[0]}`);
       // The toggle adds the grid, ratings and switches.
       await page.click('#sens-all');
-      await page.waitForFunction(() => [...document.querySelectorAll('#pole-sens li')].some((li) => !['gain', 'filter', 'set-point'].includes(li.dataset.kind)));
+      await page.waitForFunction(() => [...document.querySelectorAll('#pole-sens li')].some((li) => !['gain', 'filter', 'set_point'].includes(li.dataset.kind)));
     });
 
     await check('no console errors, failed or outside requests, HTTP errors', async () => {

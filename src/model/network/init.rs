@@ -52,16 +52,33 @@ pub struct BusOperatingPoint {
     pub angle: f64,
 }
 
-/// A line's steady state.
+/// A line's steady state. With an off-nominal ratio `T` at the from end
+/// (MODEL.md section 13) the from bus sends `i/T` into an ideal
+/// transformer whose far side is at `v_from/T`, so the power into the line
+/// there is `v_from conj(i/T)`; the to bus sends `-i`. What goes in at
+/// both ends is what the series branch consumes, `(R + jX) |i|^2`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LineOperatingPoint {
     pub name: String,
+    /// Its end buses' names.
+    pub from: String,
+    pub to: String,
     /// Active and reactive power into the line at its `from` end, pu of the
     /// system base.
     pub p_from: f64,
     pub q_from: f64,
-    /// Current magnitude, pu of the system base.
+    /// Active and reactive power into the line at its `to` end, pu of the
+    /// system base (negative where the line delivers power to that bus).
+    pub p_to: f64,
+    pub q_to: f64,
+    /// Magnitude of the series branch's current `i` (the current leaving
+    /// the to bus; the from bus sends `|i|/T`), pu of the system base.
     pub i: f64,
+    /// What the series branch consumes, `R |i|^2` and `X |i|^2` (the
+    /// ratio's ideal transformer takes nothing), pu of the system base:
+    /// `p_from + p_to` and `q_from + q_to`.
+    pub p_loss: f64,
+    pub q_loss: f64,
 }
 
 /// The solved network.
@@ -197,8 +214,23 @@ pub fn describe(sys: &NetworkSystem, x: &[f64], mismatch: f64, residual: f64) ->
         .map(|l| {
             let i = Complex64::new(x[l.offset], x[l.offset + 1]) / b.idq;
             let vf = Complex64::new(v[l.from][0], v[l.from][1]) / b.vdq;
-            let s = vf * i.conj();
-            LineOperatingPoint { name: l.name.clone(), p_from: s.re, q_from: s.im, i: i.norm() }
+            let vt = Complex64::new(v[l.to][0], v[l.to][1]) / b.vdq;
+            // The from bus sends i/T through the ratio (T real), the to bus -i.
+            let s_from = vf * (i / l.t).conj();
+            let s_to = vt * (-i).conj();
+            let loss = Complex64::new(l.line.rg, b.w0 * l.line.lg) / b.zbase * i.norm_sqr();
+            LineOperatingPoint {
+                name: l.name.clone(),
+                from: sys.buses[l.from].name.clone(),
+                to: sys.buses[l.to].name.clone(),
+                p_from: s_from.re,
+                q_from: s_from.im,
+                p_to: s_to.re,
+                q_to: s_to.im,
+                i: i.norm(),
+                p_loss: loss.re,
+                q_loss: loss.im,
+            }
         })
         .collect();
     let machines = sys
