@@ -117,3 +117,29 @@ fn robust_and_gnc_read_their_range_in_either_spelling() {
         g.iter().chain(&["--param", "lines.L1.Zg", "--from", "0.05", "--to", "0.1", "--n", "2"]).copied().collect();
     assert_eq!(hvc(&colon), hvc(&split));
 }
+
+#[test]
+fn sim_on_a_network_names_the_bases_of_its_operating_points_before_and_after_the_step() {
+    // net-feeder's step: lines.Lfeed.Zg 0.7 -> 0.75 pu at t = 1 s.
+    let v = hvc(&["sim", "--preset", "net-feeder", "--T", "1.2"]);
+    for (when, zg) in [("before", 0.7), ("after", 0.75)] {
+        let op = &v["report"][when];
+        assert_eq!(num(&op["bases"]["system_S_VA"]), 1500.0, "{when}: {}", op["bases"]);
+        let gfm = op["devices"].as_array().unwrap().iter().find(|d| d["name"] == "gfm").unwrap();
+        assert_eq!((gfm["base"].as_str(), num(&gfm["S_VA"]), num(&gfm["S_ref_VA"])), (Some("device"), 1000.0, 1500.0));
+        assert!(gfm["scaled"].as_str().unwrap().contains("scaled to its rating S = 1000 VA"), "{gfm}");
+        for l in op["lines"].as_array().unwrap() {
+            assert_eq!(l["base"], "system", "{l}");
+            let (pf, pt, pl) = (num(&l["p_from"]), num(&l["p_to"]), num(&l["p_loss"]));
+            assert!((pf + pt - pl).abs() < 1e-12, "{when}: {l}");
+        }
+        // The feeder's reactive loss is its reactance times i^2, at the
+        // reactance of that operating point (0.7 pu before, 0.75 after).
+        let feed = op["lines"].as_array().unwrap().iter().find(|l| l["name"] == "Lfeed").unwrap();
+        assert_eq!((feed["from"].as_str(), feed["to"].as_str()), (Some("B0"), Some("grid")));
+        let i = num(&feed["i"]);
+        assert!(i > 0.1 && (num(&feed["q_loss"]) - zg * i * i).abs() < 1e-9, "{when}: {feed}");
+    }
+    let single = hvc(&["sim", "--preset", "paper-demo", "--mode", "GFL", "--T", "1.2"]);
+    assert!(single["bases"]["operating_point"].as_str().unwrap().contains("system base"), "{}", single["bases"]);
+}

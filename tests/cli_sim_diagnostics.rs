@@ -105,6 +105,8 @@ fn reading(pencil: Option<f64>, fft: Option<f64>) -> OscillationReport {
         modes: vec![],
         pencil_rate_hz: 1000.0,
         window: [0.0, 1.0],
+        noise_floor: 1e-9,
+        below_noise: false,
     }
 }
 

@@ -62,6 +62,13 @@ pub struct OscillationReport {
     pub pencil_rate_hz: f64,
     /// Window analysed, s.
     pub window: [f64; 2],
+    /// The amplitude below which a fitted mode is numerical noise and is
+    /// not reported, signal units ([`NOISE_REL`] of the trace's scale).
+    pub noise_floor: f64,
+    /// The signal's deviation from its baseline never rises above
+    /// `noise_floor`: there is no oscillation above numerical noise to fit
+    /// (an undisturbed run), so `dominant`, `fft_peak_hz` and `modes` are empty.
+    pub below_noise: bool,
 }
 
 /// Largest number of samples handed to the pencil (it costs `O(N L^2)`).
@@ -73,6 +80,11 @@ const SV_REL: f64 = 1e-7;
 /// The window ends where the detrended signal has decayed below this
 /// fraction of its peak for good.
 const FLOOR: f64 = 1e-3;
+
+/// The fraction of a trace's scale below which an oscillation amplitude is
+/// numerical noise: round-off of an undisturbed run is ~1e-16 of the
+/// signal, the smallest step a user makes ~1e-6.
+pub const NOISE_REL: f64 = 1e-9;
 
 /// Fits `y` (uniform samples `dt` s apart) with at most `max_order`
 /// exponential modes; returns the continuous-time poles (1/s) and the
@@ -160,20 +172,48 @@ fn energy(c: Complex64, z: Complex64, n: usize) -> f64 {
 /// Reads the dominant oscillation of `y` (uniform samples `dt` s apart,
 /// starting at `t0` s) after removing `baseline` (or the mean). Modes below
 /// `f_min` Hz count as non-oscillatory; `f_min` is raised to 1.5 cycles per
-/// window if the window is short.
+/// window if the window is short. The trace's scale is its largest
+/// magnitude (see [`dominant_oscillation_at_scale`]).
 pub fn dominant_oscillation(y: &[f64], dt: f64, t0: f64, baseline: Option<f64>, f_min: f64) -> OscillationReport {
+    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    dominant_oscillation_at_scale(y, dt, t0, baseline, f_min, scale)
+}
+
+/// [`dominant_oscillation`] of a trace whose scale (signal units) is
+/// `scale`: a mode of amplitude below [`NOISE_REL`] of it is numerical
+/// noise and not reported, and a deviation from the baseline that never
+/// rises above that floor is no oscillation at all (`below_noise`).
+pub fn dominant_oscillation_at_scale(
+    y: &[f64],
+    dt: f64,
+    t0: f64,
+    baseline: Option<f64>,
+    f_min: f64,
+    scale: f64,
+) -> OscillationReport {
     let n = y.len();
     let window = [t0, t0 + dt * n.saturating_sub(1) as f64];
-    let empty =
-        |rate| OscillationReport { dominant: None, fft_peak_hz: None, modes: Vec::new(), pencil_rate_hz: rate, window };
+    let noise_floor = if scale.is_finite() { NOISE_REL * scale.abs() } else { 0.0 };
+    let empty = |rate, below_noise| OscillationReport {
+        dominant: None,
+        fft_peak_hz: None,
+        modes: Vec::new(),
+        pencil_rate_hz: rate,
+        window,
+        noise_floor,
+        below_noise,
+    };
     if n < 16 || !(dt > 0.0) || !y.iter().all(|v| v.is_finite()) {
-        return empty(0.0);
+        return empty(0.0, false);
     }
     let base = baseline.unwrap_or_else(|| y.iter().sum::<f64>() / n as f64);
     let mut yd: Vec<f64> = y.iter().map(|v| v - base).collect();
+    let peak = yd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if !(peak > noise_floor) {
+        return empty(0.0, true);
+    }
     // A decaying signal ends in integration noise: stop the window where it
     // has decayed below FLOOR of its peak for good.
-    let peak = yd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if let Some(last) = yd.iter().rposition(|v| v.abs() > FLOOR * peak) {
         yd.truncate((last + 1).max(16.min(n)));
     }
@@ -208,6 +248,11 @@ pub fn dominant_oscillation(y: &[f64], dt: f64, t0: f64, baseline: Option<f64>, 
         let physical = peak.is_finite() && peak <= 10.0 * ymax.max(f64::MIN_POSITIVE);
         let e = if physical && e.is_finite() { e } else { 0.0 };
         total += e;
+        // A mode no larger than round-off is not reported (its energy
+        // still counts in the total, so the shares stay honest).
+        if !(amp > noise_floor) {
+            continue;
+        }
         let fm = FittedMode { freq_hz: s.im / (2.0 * PI), sigma: s.re, amplitude: amp, energy_share: e };
         let oscillatory = physical && fm.freq_hz >= f_min && fm.freq_hz <= 0.9 * nyquist;
         modes.push((fm, oscillatory));
@@ -236,6 +281,8 @@ pub fn dominant_oscillation(y: &[f64], dt: f64, t0: f64, baseline: Option<f64>, 
         modes: modes.into_iter().map(|(m, _)| m).collect(),
         pencil_rate_hz: 1.0 / dtp,
         window,
+        noise_floor,
+        below_noise: false,
     }
 }
 

@@ -4,7 +4,10 @@
 //! rating `S_ref`, that it was scaled from it: MODEL.md section 12); buses,
 //! lines and SimplusGT machines are pu of the system base. Each line gives
 //! the power into it at both ends and what it consumes (its series `R i^2`
-//! and `X i^2`).
+//! and `X i^2`: [`NetworkOperatingPoint`] computes them, through a line's
+//! off-nominal ratio `T`, which is written when it is not 1). `hvc eig`
+//! and `hvc sim` (before and after the step) write their operating points
+//! through this one file.
 
 use crate::model::network::init::NetworkOperatingPoint;
 use crate::model::network::NetworkSpec;
@@ -13,7 +16,13 @@ use serde_json::{json, Value};
 /// `op` of `spec` as JSON with its bases named, line flows at both ends
 /// and device scalings stated.
 pub fn network_op_json(spec: &NetworkSpec, op: &NetworkOperatingPoint) -> Value {
-    let mut out = json!(op);
+    with_bases(spec, json!(op))
+}
+
+/// A serialised [`NetworkOperatingPoint`] of `spec` (as `hvc sim` holds
+/// it inside its report), with its bases named and device scalings stated
+/// as [`network_op_json`] writes them.
+pub fn with_bases(spec: &NetworkSpec, mut out: Value) -> Value {
     let sbase = spec.base.sbase;
     out["bases"] = json!({
         "system_S_VA": sbase,

@@ -9,16 +9,18 @@
 //! names each by its page control's label and unit and says which way
 //! damps the mode, clamped to the control's range.
 
-use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::input::load_network;
 use super::{load_scenario, Args, CliError};
+use crate::analysis::modal::{linearise, mode};
+use crate::analysis::network::linearise_network;
 use crate::analysis::sensitivity::{
     device_key, knob_kind, least_damped_sensitivities, scenario_least_damped_sensitivities, KnobKind, ModeSensitivity,
     RankedParam, SWITCH_KEYS,
 };
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::CtrlSpec;
-use crate::model::Mode;
+use crate::model::{Mode, Params, Scenario};
 use crate::page::catalogue::{param_by_path, round_sig, PARAM_CONTROLS};
 use crate::page::design::knob_label_with;
 use serde_json::{json, Value};
@@ -221,6 +223,28 @@ fn ranked_json(
     })
 }
 
+/// The leaders of each mode of `lambdas` (1/s): by device on a network,
+/// by state for a single device, the largest first (the modal analysis's
+/// participation factors, summing to 1); empty where it cannot be read.
+fn leaders(lambdas: &[[f64; 2]], network: Option<&NetworkSpec>, single: Option<&Scenario>) -> Vec<Vec<(String, f64)>> {
+    let at = |l: &[f64; 2]| num_complex::Complex64::new(l[0], l[1]);
+    let top = |v: Vec<(String, f64)>| v.into_iter().take(LEADERS).collect::<Vec<_>>();
+    let read: Option<Vec<Vec<(String, f64)>>> = match (network, single) {
+        (Some(spec), _) => linearise_network(spec)
+            .ok()
+            .map(|lin| lambdas.iter().map(|l| top(mode(&lin, at(l)).participation_by_device)).collect()),
+        (None, Some(sc)) => Params::from_scenario(sc)
+            .ok()
+            .and_then(|p| linearise(&p).ok())
+            .map(|lin| lambdas.iter().map(|l| top(mode(&lin, at(l)).participation)).collect()),
+        (None, None) => None,
+    };
+    read.unwrap_or_else(|| vec![vec![]; lambdas.len()])
+}
+
+/// How many leaders of a mode the output names.
+const LEADERS: usize = 4;
+
 fn mode_json(m: &ModeSensitivity, network: Option<&NetworkSpec>, single: Option<&CtrlSpec>) -> Value {
     let mut sens = json!(m.sensitivities);
     for (v, s) in sens.as_array_mut().into_iter().flatten().zip(&m.sensitivities) {
@@ -255,6 +279,8 @@ pub const HELP: CommandHelp = CommandHelp {
             "only these groups of parameters, comma-separated: ctrl (gains, delay, the vff/dec switches), filter, op (set-points), grid (lines, buses, grid.V), rating (S, S_ref, base); without it (or --all) the design knobs: ctrl without the switches, filter and op",
         ),
         Opt::switch("all", "every parameter: the design knobs, the grid, the ratings and the on/off switches"),
+        JSON,
+        TEXT,
     ],
     example: "hvc sensitivity --preset paper-demo --mode GFL --top 3",
 };
@@ -288,6 +314,18 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         m.skipped.retain(|s| !unused.contains(&s.param));
     }
     let ctrl = sc.as_ref().map(|s| &s.ctrl);
+    let lambdas: Vec<[f64; 2]> = modes.iter().map(|m| m.lambda).collect();
+    let led = leaders(&lambdas, spec.as_ref(), sc.as_ref());
+    let key = if spec.is_some() { "participation_by_device" } else { "participation" };
+    let modes_json: Vec<Value> = modes
+        .iter()
+        .zip(led)
+        .map(|(m, led)| {
+            let mut v = mode_json(m, spec.as_ref(), ctrl);
+            v[key] = json!(led);
+            v
+        })
+        .collect();
     Ok(json!({
         "network": spec.is_some(),
         "groups": scope.groups(),
@@ -299,6 +337,7 @@ pub fn run(argv: &[String]) -> Result<Value, CliError> {
         "switches_why": "on/off features (1 on, 0 off), marked \"continuous\": false: their derivative is that of a fractional feature, not of a small realisable change",
         "method": METHOD,
         "modes_chosen": "the K least-damped modes: one per conjugate pair (Im >= 0), damping ratio -Re/|lambda| ascending, ties by Re descending",
-        "modes": modes.iter().map(|m| mode_json(m, spec.as_ref(), ctrl)).collect::<Vec<_>>(),
+        "frequency_frame": "dq: f_hz is the damped frequency |Im lambda|/2pi in the rotating dq frame",
+        "modes": modes_json,
     }))
 }

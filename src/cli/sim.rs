@@ -66,6 +66,7 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
             let (spec, opts) = network_setup(spec, &args)?;
             let colour = |name: &str| (name.to_string(), device_colour(&spec, name));
             let mut out = answer(&spec, &opts, &args, json!({"network": true}), &colour)?;
+            name_network_bases(&spec, &opts.disturbance, &mut out);
             if let (Some(why), Some(slot)) = (islanded_by_trip(&spec, &opts), out.pointer_mut("/report/after_error")) {
                 if let Some(e) = slot.as_str() {
                     *slot = json!(format!("{e}: {why}"));
@@ -76,7 +77,34 @@ pub fn run(argv: &[String]) -> Result<serde_json::Value, CliError> {
         None => {
             let (mode, params, opts) = single_setup(&args)?;
             let colour = |_: &str| (mode.clone(), mode_color(&mode));
-            answer(&params, &opts, &args, json!({"mode": mode}), &colour)
+            let bases = json!({
+                "system_S_VA": params.base.sbase,
+                "operating_point": "pu of the device's rating, which is the system base Sbase (a single device)",
+            });
+            answer(&params, &opts, &args, json!({"mode": mode, "bases": bases}), &colour)
+        }
+    }
+}
+
+/// The network's operating points before and after the step written as
+/// `hvc eig` writes its one ([`super::bases`]): each number's base, each
+/// line's power at both ends and its loss, a scaled design stated; the
+/// point after the step against the network after it (the new parameter
+/// value, the tripped line out of service).
+fn name_network_bases(spec: &NetworkSpec, d: &Disturbance, out: &mut Value) {
+    let after = match d {
+        Disturbance::Param { path, to } => spec.with_param(path, *to).ok(),
+        Disturbance::Trip { line } => {
+            let mut s = spec.clone();
+            s.lines.iter_mut().filter(|l| &l.name == line).for_each(|l| l.in_service = false);
+            Some(s)
+        }
+        _ => Some(spec.clone()),
+    };
+    for (key, spec) in [("before", Some(spec)), ("after", after.as_ref())] {
+        let (Some(slot), Some(spec)) = (out.pointer_mut(&format!("/report/{key}")), spec) else { continue };
+        if !slot.is_null() {
+            *slot = super::bases::with_bases(spec, slot.take());
         }
     }
 }
@@ -335,7 +363,7 @@ impl SimOutput for InverterSystem {
             })),
             "fft_peak_hz": osc.fft_peak_hz.filter(|_| !diverged),
             "fft_peak_f_dq_hz": osc.fft_peak_hz.filter(|_| !diverged),
-            "oscillation_fit": fit_status(diverged),
+            "oscillation_fit": fit_status(diverged, osc.below_noise),
             "frequency_frame": FREQUENCY_FRAME,
             "diverged": diverged,
             "diverged_at": rep.diverged.as_ref().map(|d| d.t),
@@ -362,12 +390,19 @@ impl SimOutput for InverterSystem {
 pub const FREQUENCY_FRAME: &str =
     "dq: every Hz is the frequency in the rotating dq frame (a dq oscillation at f shows in the abc phase quantities at f0 - f and f0 + f)";
 
-/// Whether the oscillation was fitted: withheld on a diverged trace.
-fn fit_status(diverged: bool) -> &'static str {
+/// Whether the oscillation was fitted: withheld on a diverged trace, and
+/// nothing to fit where every trace stays within numerical noise of its
+/// steady value (`quiet`: an undisturbed run).
+fn fit_status(diverged: bool, quiet: bool) -> String {
     if diverged {
-        "withheld: the run diverged, and a runaway trace has no ringing mode to fit"
+        "withheld: the run diverged, and a runaway trace has no ringing mode to fit".into()
+    } else if quiet {
+        format!(
+            "no oscillation above numerical noise (P never leaves its steady value by more than {:e} of its scale)",
+            crate::analysis::oscillation::NOISE_REL
+        )
     } else {
-        "fitted (matrix pencil, FFT peak as a check)"
+        "fitted (matrix pencil, FFT peak as a check)".into()
     }
 }
 
@@ -448,7 +483,8 @@ impl SimOutput for NetworkSystem {
             o.insert("linear_rightmost_oscillatory".into(), json!(rep.linear.and_then(|l| l.least_damped_oscillatory)));
             o.insert("linear_rightmost_oscillatory_f_dq_hz".into(), json!(rep.linear.and_then(|l| l.freq_hz)));
             o.insert("linear_stable".into(), json!(rep.linear.map(|l| l.stable)));
-            o.insert("oscillation_fit".into(), json!(fit_status(diverged)));
+            let quiet = rep.oscillations.iter().all(|d| d.oscillation.below_noise);
+            o.insert("oscillation_fit".into(), json!(fit_status(diverged, quiet)));
             o.insert("frequency_frame".into(), json!(FREQUENCY_FRAME));
         }
         if let Some(Value::Array(oscs)) = report.get_mut("oscillations") {

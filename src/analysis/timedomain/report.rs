@@ -7,7 +7,7 @@ use super::divergence::Divergence;
 use super::run::{SimOptions, SimRun, Simulated};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::integrator::Stats;
-use crate::analysis::oscillation::{dominant_oscillation, OscillationReport};
+use crate::analysis::oscillation::{dominant_oscillation_at_scale, OscillationReport};
 use crate::model::system::InverterSystem;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -95,9 +95,15 @@ impl SimReport<InverterSystem> {
     }
 }
 
+/// The smallest scale of a device's P trace, pu of its rating: the noise
+/// floor of the oscillation fit is [`crate::analysis::oscillation::NOISE_REL`]
+/// of the trace's largest |P|, or of this where the trace stays below it.
+pub const P_SCALE_MIN: f64 = 1.0;
+
 /// Reads a finished run (see [`SimReport`]). The window for the oscillation
 /// starts 50 ms after the disturbance (or a quarter of what is left, if
-/// less), so the kHz transients of the switch have died out.
+/// less), so the kHz transients of the switch have died out; an oscillation
+/// below the noise floor (an undisturbed run's round-off) is not reported.
 pub fn analyse<S: Simulated>(run: &SimRun<S>, opts: &SimOptions) -> SimReport<S> {
     let (after, after_error, linear) = match run.post_system.equilibrium_near(&run.x0) {
         Ok((x, op)) => (Some(op), None, linear_prediction(&run.post_system, &x).ok()),
@@ -115,9 +121,12 @@ pub fn analyse<S: Simulated>(run: &SimRun<S>, opts: &SimOptions) -> SimReport<S>
         .map(|(k, name)| {
             let y: Vec<f64> = win.iter().map(|s| S::sample_p(s, k)).collect();
             let base = after.as_ref().map(|a| S::steady_p(a, k));
+            // P is pu of the device's rating: a device idling at P = 0 has
+            // the scale of its rating, so its round-off is not a mode.
+            let scale = y.iter().fold(P_SCALE_MIN, |m, v| m.max(v.abs()));
             DeviceOscillation {
                 device: name.clone(),
-                oscillation: dominant_oscillation(&y, opts.dt_out, t0, base, 0.2),
+                oscillation: dominant_oscillation_at_scale(&y, opts.dt_out, t0, base, 0.2, scale),
             }
         })
         .collect();
