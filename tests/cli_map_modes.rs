@@ -45,3 +45,30 @@ fn infeasible_map_cells_have_no_frequency_and_no_leader() {
         assert!(!v[k][0][0].is_null(), "{k} of a feasible cell");
     }
 }
+
+#[test]
+fn on_a_terminal_map_prints_a_summary_and_json_on_request() {
+    let args = ["--preset", "paper-demo", "--mode", "HYB_PLL", "--x", "Zg:0.3:0.7:3", "--y", "ctrl.kiv:38:1440:2"];
+    let printed = |extra: &[&str], terminal: bool| {
+        let argv: Vec<String> = args.iter().chain(extra).map(|s| s.to_string()).collect();
+        let mut out = Vec::new();
+        hvc::cli::run_to_output("map", &argv, &mut out, terminal).unwrap_or_else(|e| panic!("{e}"));
+        String::from_utf8(out).unwrap()
+    };
+    // --json is accepted and forces JSON on a terminal; a pipe gets JSON.
+    let piped = printed(&[], false);
+    assert_eq!(serde_json::from_str::<Value>(&piped).unwrap()["max_re"].as_array().map(Vec::len), Some(2));
+    assert!(printed(&["--json"], true) == piped, "--json on a terminal is not the JSON");
+    let text = printed(&[], true);
+    // The kiv = 38 row is stable, the kiv = 1440 row unstable (a kHz mode).
+    assert!(text.contains("3 of 6 cells stable, 3 unstable, 0 without an operating point"), "{text}");
+    let right = text.lines().find(|l| l.starts_with("rightmost cell (")).unwrap();
+    // The axes by their network paths, as the JSON names them.
+    assert!(right.contains("devices.inv.ctrl.kiv = 1440") && right.contains("led by inv (inv."), "{right}");
+    let hz: f64 = right.split("f = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!(hz > 1000.0, "{right}");
+    assert!(
+        text.contains("stable cells lie within lines.line.Zg in [0.3, 0.7], devices.inv.ctrl.kiv in [38, 38]"),
+        "{text}"
+    );
+}

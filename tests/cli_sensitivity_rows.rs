@@ -137,3 +137,75 @@ fn a_networks_knobs_are_named_by_their_device_and_control() {
     let r = rows.iter().find(|r| r["param"] == "devices.gfl.ctrl.kp_pll").expect("kp_pll of gfl ranked");
     assert_eq!(r["label"].as_str(), Some("gfl: PLL kp_pll"));
 }
+
+/// `hvc sensitivity ARGS` as printed, on a terminal (`terminal`) or a pipe.
+fn printed(args: &[&str], terminal: bool) -> String {
+    let argv: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let mut out = Vec::new();
+    hvc::cli::run_to_output("sensitivity", &argv, &mut out, terminal).unwrap_or_else(|e| panic!("{args:?}: {e}"));
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn on_a_terminal_sensitivity_prints_the_mode_and_its_ranked_knobs_and_json_on_request() {
+    let args = ["--preset", "net-feeder", "--top", "1"];
+    let v = sens(&args);
+    let m = &v["modes"][0];
+    // The mode's leaders are its participation by device, largest first.
+    let led = m["participation_by_device"].as_array().unwrap();
+    let shares: Vec<f64> = led.iter().map(|p| p[1].as_f64().unwrap()).collect();
+    assert!(!led.is_empty() && shares.windows(2).all(|w| w[0] >= w[1]) && shares[0] > 0.2, "{led:?}");
+    let text = printed(&args, true);
+    let head = format!(
+        "mode 1: lambda = {:.2} + {:.2}j 1/s, f = {:.2} Hz (dq frame), zeta = {:.4}; led by {} {:.0} %",
+        m["lambda"][0].as_f64().unwrap(),
+        m["lambda"][1].as_f64().unwrap(),
+        m["f_hz"].as_f64().unwrap(),
+        m["damping"].as_f64().unwrap(),
+        led[0][0].as_str().unwrap(),
+        100.0 * shares[0]
+    );
+    assert!(text.contains(&head), "{head}\nnot in\n{text}");
+    // The first knob: its control's label, value and unit, the direction
+    // and the predicted shift of Re, as the JSON ranks it.
+    let r = &m["ranking"][0];
+    let first = text.lines().find(|l| l.trim_start().starts_with("1. ")).unwrap();
+    assert!(
+        first.contains(r["label"].as_str().unwrap()) && first.contains(r["direction"].as_str().unwrap()),
+        "{first}"
+    );
+    assert!(first.contains(&format!("{:+.3} 1/s for +100 %", r["re_scaled"].as_f64().unwrap())), "{first}");
+    let unit = r["unit"].as_str().unwrap();
+    assert!(unit.is_empty() || first.contains(unit), "{first}");
+    // A pipe gets JSON; --json forces it on a terminal.
+    let piped = printed(&args, false);
+    let json: Value = serde_json::from_str(&piped).unwrap();
+    assert_eq!((&json["modes"][0]["ranking"][0]["param"], &json["groups"]), (&r["param"], &v["groups"]));
+    assert!(printed(&[&args[..], &["--json"]].concat(), true) == piped, "--json on a terminal is not the JSON");
+}
+
+#[test]
+fn the_knob_kind_is_spelt_set_point_in_the_json_and_the_pages_data_kind() {
+    use hvc::analysis::sensitivity::KnobKind;
+    use hvc::page::design_view::{Advice, RankedRow};
+    let v = sens(&["--preset", "paper-demo", "--mode", "GFL", "--top", "1", "--all"]);
+    assert_eq!(row(&ranking(&v), "op.P")["kind"], "set_point");
+    let kinds =
+        [KnobKind::Gain, KnobKind::Filter, KnobKind::SetPoint, KnobKind::Grid, KnobKind::Rating, KnobKind::Switch];
+    for kind in kinds {
+        let r = RankedRow {
+            param: "op.P".into(),
+            label: "P".into(),
+            unit: "pu".into(),
+            control: Some("p"),
+            kind,
+            value: 0.5,
+            re_scaled: -1.0,
+            d_lambda: [-2.0, 0.0],
+            advice: Advice::NoControl,
+        };
+        let json = serde_json::to_value(kind).unwrap();
+        let html = hvc::page::design_text::ranking_html("GFL", &[r]);
+        assert!(html.contains(&format!("data-kind=\"{}\"", json.as_str().unwrap())), "{json}: {html}");
+    }
+}

@@ -118,3 +118,49 @@ fn the_pencil_and_the_fft_disagree_beyond_ten_percent_only() {
     assert_eq!(pencil_fft_disagreement(&reading(None, Some(20.0))), None);
     assert_eq!(pencil_fft_disagreement(&reading(Some(20.0), None)), None);
 }
+
+#[test]
+fn an_undisturbed_run_reports_no_oscillation_above_numerical_noise() {
+    // paper-demo GFL with its grid "step" 0.7 -> 0.7 pu: nothing happens,
+    // and the round-off (~1e-16 pu) is not a growing mode.
+    let v = sim(&["--preset", "paper-demo", "--mode", "GFL", "--zg", "0.7", "--zg-to", "0.7", "--T", "1.5"]);
+    assert!(v["dominant"].is_null() && v["fft_peak_hz"].is_null(), "{}", v["dominant"]);
+    assert!(v["fitted_modes"].as_array().unwrap().is_empty(), "{}", v["fitted_modes"]);
+    assert!(v["oscillation_fit"].as_str().unwrap().starts_with("no oscillation above numerical noise"), "{v}");
+    // A real step keeps its fit.
+    let s = sim(&["--preset", "paper-demo", "--mode", "GFL", "--zg", "0.7", "--zg-to", "0.71", "--T", "1.5"]);
+    assert!(s["dominant"]["freq_hz"].as_f64().unwrap() > 1.0, "{}", s["dominant"]);
+    assert!(s["oscillation_fit"].as_str().unwrap().starts_with("fitted"));
+}
+
+#[test]
+fn on_a_terminal_sim_prints_its_operating_points_with_their_bases_and_line_ends() {
+    let args = ["--preset", "net-feeder", "--T", "1.2"];
+    let argv: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let mut out = Vec::new();
+    hvc::cli::run_to_output("sim", &argv, &mut out, true).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let v = sim(&args);
+    assert!(text.starts_with("network run: lines.Lfeed.Zg -> 0.75 at t = 1.000 s"), "{text}");
+    for when in ["before", "after"] {
+        let head = format!(
+            "operating point {when} the step (buses and lines pu of the system base 1500 VA; devices pu of their own rating):"
+        );
+        assert!(text.contains(&head), "{head} not in\n{text}");
+    }
+    assert!(text.contains("pu of its S = 1000 VA (design scaled from S_ref = 1500 VA)"), "{text}");
+    // The feeder after the step, at both ends with its loss, as the JSON has it.
+    let feed = v["report"]["after"]["lines"].as_array().unwrap().iter().find(|l| l["name"] == "Lfeed").unwrap().clone();
+    let line = format!(
+        "line Lfeed B0 -> grid: into it P = {:.4} at B0, {:.4} at grid",
+        feed["p_from"].as_f64().unwrap(),
+        feed["p_to"].as_f64().unwrap()
+    );
+    let after = text.split("operating point after the step").nth(1).unwrap();
+    assert!(after.contains(&line), "{line} not in\n{after}");
+    let osc = format!(
+        "oscillation of gfl.P: f = {:.2} Hz (dq frame)",
+        v["report"]["oscillations"][0]["oscillation"]["dominant"]["freq_hz"].as_f64().unwrap()
+    );
+    assert!(text.contains(&osc), "{osc} not in\n{text}");
+}

@@ -376,3 +376,24 @@ fn sim_command_prints_the_reading_and_writes_the_csv() {
         .collect();
     assert!(hvc::cli::run("sim", &argv).is_err());
 }
+
+#[test]
+fn an_oscillation_below_the_noise_floor_of_the_trace_is_not_reported() {
+    let dt = 1e-3;
+    let trace = |amp: f64| -> Vec<f64> {
+        (0..1500)
+            .map(|k| {
+                let t = k as f64 * dt;
+                0.5 + amp * (3.0 * t).exp() * (2.0 * PI * 20.0 * t).cos()
+            })
+            .collect()
+    };
+    // Round-off on a trace at 0.5: a "growing" 20 Hz wiggle of 1e-17.
+    let quiet = dominant_oscillation(&trace(1e-17), dt, 0.0, Some(0.5), 0.2);
+    assert!(quiet.below_noise && quiet.dominant.is_none() && quiet.fft_peak_hz.is_none(), "{quiet:?}");
+    assert!(quiet.modes.is_empty() && (quiet.noise_floor - 0.5 * hvc::analysis::oscillation::NOISE_REL).abs() < 1e-20);
+    // A small but real one, 1e-6 of the trace, is read.
+    let small = dominant_oscillation(&trace(1e-6), dt, 0.0, Some(0.5), 0.2);
+    let d = small.dominant.expect("a 1e-6 oscillation is above the floor");
+    assert!(!small.below_noise && (d.freq_hz - 20.0).abs() < 1e-3 && (d.sigma - 3.0).abs() < 1e-2, "{d:?}");
+}

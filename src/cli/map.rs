@@ -5,7 +5,7 @@
 //! that decides it and the device and state that lead the rightmost mode
 //! (the mode at a map's edge need not be the one ranked first elsewhere).
 
-use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::input::load_network;
 use super::range::{path_range, Points};
 use super::{Args, CliError};
@@ -65,6 +65,8 @@ pub const HELP: CommandHelp = CommandHelp {
             "OUT",
             "write the map (the page's stability map: max Re, the boundary, the file's point) as SVG to OUT",
         ),
+        JSON,
+        TEXT,
     ],
     example: "hvc map --preset paper-demo --mode GFL --x Zg:0.2:0.9:100 --y ctrl.kp_pll:0.1:1.0:100",
 };

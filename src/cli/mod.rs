@@ -20,6 +20,7 @@ pub mod sensitivity;
 pub mod sim;
 pub mod sweep;
 pub mod text;
+pub mod text_sim;
 
 use crate::model::error::ModelError;
 use crate::model::presets::preset;

@@ -6,7 +6,7 @@
 //! and its report are the one generic [`SimRun`] and [`SimReport`], and
 //! [`SimOutput`] says how each kind of system is written.
 
-use super::help::{CommandHelp, Opt, MODE, PRESET};
+use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::{load_scenario, parse_number, Args, CliError};
 use crate::analysis::oscillation::OscillationReport;
 use crate::analysis::timedomain::{
@@ -53,6 +53,8 @@ pub const HELP: CommandHelp = CommandHelp {
         Opt::value("tol", "X", "the integrator's relative tolerance"),
         Opt::value("csv", "OUT", "write the waveforms as CSV to OUT"),
         Opt::value("svg", "OUT", "write the plot of P over time (every device, the page's waveform plot) as SVG to OUT"),
+        JSON,
+        TEXT,
     ],
     example: "hvc sim --preset net-feeder --param devices.gfm.S --to 700 --t-step 1 --T 3",
 };

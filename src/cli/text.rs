@@ -2,13 +2,14 @@
 //! stays the default when stdout is not a terminal, and `--json` forces
 //! it): read off the command's own JSON answer, so the two cannot say
 //! different things. Every frequency is in the dq frame (a mode at f Hz
-//! in dq appears at 50 +- f Hz in the abc frame on a 50 Hz grid).
+//! in dq appears at 50 +- f Hz in the abc frame on a 50 Hz grid). `eig`,
+//! `critical`, `sensitivity` and `map` here, `sim` in [`super::text_sim`].
 
 use serde_json::Value;
 
 /// The commands with a text summary.
 pub fn has_summary(command: &str) -> bool {
-    matches!(command, "eig" | "critical")
+    matches!(command, "eig" | "critical" | "sensitivity" | "map" | "sim")
 }
 
 /// The text summary of `command`'s answer `v`, if it has one.
@@ -16,6 +17,9 @@ pub fn summary(command: &str, v: &Value) -> Option<String> {
     match command {
         "eig" => Some(eig(v)),
         "critical" => Some(critical(v)),
+        "sensitivity" => Some(sensitivity(v)),
+        "map" => Some(map(v)),
+        "sim" => Some(super::text_sim::sim(v)),
         _ => None,
     }
 }
@@ -27,7 +31,7 @@ fn leaders(m: &Value, network: bool) -> String {
     let list = m[key].as_array();
     list.map(|l| {
         l.iter()
-            .take(2)
+            .take(if network { 3 } else { 2 })
             .filter_map(|p| Some(format!("{} {:.0} %", p[0].as_str()?, 100.0 * p[1].as_f64()?)))
             .collect::<Vec<_>>()
             .join(", ")
@@ -107,5 +111,123 @@ fn critical(v: &Value) -> String {
         }
     }
     s.push_str("\n(JSON: --json)");
+    s
+}
+
+/// How many ranked knobs of a mode the sensitivity summary lists.
+const KNOBS_SHOWN: usize = 6;
+
+/// `hvc sensitivity`: per mode its eigenvalue, dq-frame frequency, damping
+/// and leaders, then the knobs ranked by how far they move its real part,
+/// each with its control's label, value and unit, the direction that damps
+/// the mode and the predicted shift of Re for a +100 % change.
+fn sensitivity(v: &Value) -> String {
+    let network = v["network"] == Value::Bool(true);
+    let groups: Vec<&str> = v["groups"].as_array().into_iter().flatten().filter_map(Value::as_str).collect();
+    let modes = v["modes"].as_array().map(Vec::as_slice).unwrap_or_default();
+    let mut s = format!(
+        "sensitivity of the {} least-damped mode{} to {} (groups {})",
+        modes.len(),
+        if modes.len() == 1 { "" } else { "s" },
+        if v["design_knobs_only"] == Value::Bool(true) { "the design knobs" } else { "the parameters" },
+        groups.join(", ")
+    );
+    for (k, m) in modes.iter().enumerate() {
+        let re = m["lambda"][0].as_f64().unwrap_or(f64::NAN);
+        let im = m["lambda"][1].as_f64().unwrap_or(f64::NAN);
+        s.push_str(&format!(
+            "\n\nmode {}: lambda = {re:.2} {} {:.2}j 1/s, f = {:.2} Hz (dq frame), zeta = {:.4}; led by {}",
+            k + 1,
+            if im < 0.0 { "-" } else { "+" },
+            im.abs(),
+            m["f_hz"].as_f64().unwrap_or(f64::NAN),
+            m["damping"].as_f64().unwrap_or(f64::NAN),
+            leaders(m, network)
+        ));
+        let ranking = m["ranking"].as_array().map(Vec::as_slice).unwrap_or_default();
+        for (i, r) in ranking.iter().take(KNOBS_SHOWN).enumerate() {
+            let unit = r["unit"].as_str().filter(|u| !u.is_empty()).map(|u| format!(" {u}")).unwrap_or_default();
+            let value = r["value"].as_f64().map(|x| format!("{}{unit}", crate::page::catalogue::round_sig(x, 4)));
+            s.push_str(&format!(
+                "\n  {}. {} = {}: {}; predicted shift of Re {:+.3} 1/s for +100 %",
+                i + 1,
+                r["label"].as_str().unwrap_or("?"),
+                value.unwrap_or_else(|| "?".into()),
+                r["direction"].as_str().unwrap_or("?"),
+                r["re_scaled"].as_f64().unwrap_or(f64::NAN)
+            ));
+        }
+        if ranking.len() > KNOBS_SHOWN {
+            s.push_str(&format!("\n  ({} more: --json)", ranking.len() - KNOBS_SHOWN));
+        }
+    }
+    if let Some(h) = v["hidden_unused"].as_array().filter(|h| !h.is_empty()) {
+        s.push_str(&format!("\n\n{} parameters the devices' modes do not use are left out (hidden_unused)", h.len()));
+    }
+    s.push_str("\n(JSON with every derivative: --json)");
+    s
+}
+
+/// Every cell of a map's `key` grid with its indices `(ix, iy)`, where it
+/// has a value.
+fn cells<'a>(v: &'a Value, key: &str) -> impl Iterator<Item = (usize, usize, f64)> + 'a {
+    let rows = v[key].as_array().map(Vec::as_slice).unwrap_or_default();
+    rows.iter().enumerate().flat_map(|(iy, row)| {
+        let row = row.as_array().map(Vec::as_slice).unwrap_or_default();
+        row.iter().enumerate().filter_map(move |(ix, c)| c.as_f64().map(|x| (ix, iy, x)))
+    })
+}
+
+/// `hvc map`: how much of the map is stable, the rightmost and the
+/// least-damped cell with the frequency and leader of the mode deciding
+/// each, and the box around the stable cells.
+fn map(v: &Value) -> String {
+    let (xp, yp) = (v["x_param"].as_str().unwrap_or("x"), v["y_param"].as_str().unwrap_or("y"));
+    let axis = |k: &str| -> Vec<f64> { v[k].as_array().into_iter().flatten().filter_map(Value::as_f64).collect() };
+    let (xs, ys) = (axis("x"), axis("y"));
+    let span = |a: &[f64]| {
+        format!("{}..{}, {} points", a.first().unwrap_or(&f64::NAN), a.last().unwrap_or(&f64::NAN), a.len())
+    };
+    let total = xs.len() * ys.len();
+    let re: Vec<(usize, usize, f64)> = cells(v, "max_re").collect();
+    let stable: Vec<&(usize, usize, f64)> = re.iter().filter(|c| c.2 < 0.0).collect();
+    let mut s = format!(
+        "map over {xp} ({}) and {yp} ({}): {} of {total} cells stable, {} unstable, {} without an operating point",
+        span(&xs),
+        span(&ys),
+        stable.len(),
+        re.len() - stable.len(),
+        total - re.len()
+    );
+    let at = |ix: usize, iy: usize| {
+        format!("{xp} = {}, {yp} = {}", xs.get(ix).unwrap_or(&f64::NAN), ys.get(iy).unwrap_or(&f64::NAN))
+    };
+    let cell = |key: &str, ix: usize, iy: usize| v[key][iy][ix].clone();
+    if let Some(&(ix, iy, r)) = re.iter().max_by(|a, b| a.2.total_cmp(&b.2)) {
+        s.push_str(&format!(
+            "\nrightmost cell ({}): max Re = {r:.3} 1/s, its mode at f = {:.2} Hz (dq frame), led by {} ({})",
+            at(ix, iy),
+            cell("max_re_hz", ix, iy).as_f64().unwrap_or(f64::NAN),
+            cell("leading_device", ix, iy).as_str().unwrap_or("?"),
+            cell("leading_state", ix, iy).as_str().unwrap_or("?")
+        ));
+    }
+    if let Some((ix, iy, z)) = cells(v, "min_damping").min_by(|a, b| a.2.total_cmp(&b.2)) {
+        s.push_str(&format!(
+            "\nleast-damped cell ({}): zeta = {z:.4} at f = {:.2} Hz (dq frame)",
+            at(ix, iy),
+            cell("min_damping_hz", ix, iy).as_f64().unwrap_or(f64::NAN)
+        ));
+    }
+    if !stable.is_empty() {
+        let bound = |f: &dyn Fn(&(usize, usize, f64)) -> f64| {
+            let vals: Vec<f64> = stable.iter().map(|c| f(c)).collect();
+            (vals.iter().copied().fold(f64::INFINITY, f64::min), vals.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+        };
+        let (x0, x1) = bound(&|c| xs.get(c.0).copied().unwrap_or(f64::NAN));
+        let (y0, y1) = bound(&|c| ys.get(c.1).copied().unwrap_or(f64::NAN));
+        s.push_str(&format!("\nstable cells lie within {xp} in [{x0}, {x1}], {yp} in [{y0}, {y1}]"));
+    }
+    s.push_str("\n(JSON with every cell: --json; the picture: --svg OUT)");
     s
 }
