@@ -170,13 +170,16 @@ fn on_a_terminal_sensitivity_prints_the_mode_and_its_ranked_knobs_and_json_on_re
     // and the predicted shift of Re, as the JSON ranks it.
     let r = &m["ranking"][0];
     let first = text.lines().find(|l| l.trim_start().starts_with("1. ")).unwrap();
-    assert!(
-        first.contains(r["label"].as_str().unwrap()) && first.contains(r["direction"].as_str().unwrap()),
-        "{first}"
+    let verb = if r["re_scaled"].as_f64().unwrap() < 0.0 { "raise" } else { "lower" };
+    assert!(r["direction"].as_str().unwrap().starts_with(verb), "{r}");
+    let knob = format!(
+        "1. {} = {} {}: {verb} it to damp this mode; predicted shift of Re {:+.3} 1/s for +100 %",
+        r["label"].as_str().unwrap(),
+        hvc::page::catalogue::round_sig(r["value"].as_f64().unwrap(), 4),
+        r["unit"].as_str().unwrap(),
+        r["re_scaled"].as_f64().unwrap()
     );
-    assert!(first.contains(&format!("{:+.3} 1/s for +100 %", r["re_scaled"].as_f64().unwrap())), "{first}");
-    let unit = r["unit"].as_str().unwrap();
-    assert!(unit.is_empty() || first.contains(unit), "{first}");
+    assert_eq!(first.trim(), knob);
     // A pipe gets JSON; --json forces it on a terminal.
     let piped = printed(&args, false);
     let json: Value = serde_json::from_str(&piped).unwrap();

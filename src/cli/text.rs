@@ -153,7 +153,7 @@ fn sensitivity(v: &Value) -> String {
                 i + 1,
                 r["label"].as_str().unwrap_or("?"),
                 value.unwrap_or_else(|| "?".into()),
-                r["direction"].as_str().unwrap_or("?"),
+                knob_action(r),
                 r["re_scaled"].as_f64().unwrap_or(f64::NAN)
             ));
         }
@@ -166,6 +166,22 @@ fn sensitivity(v: &Value) -> String {
     }
     s.push_str("\n(JSON with every derivative: --json)");
     s
+}
+
+/// What a ranked knob's row tells the designer (its `direction` without
+/// the label and value the summary line already shows).
+fn knob_action(r: &Value) -> String {
+    let re = r["re_scaled"].as_f64().unwrap_or(0.0);
+    let way = |raise: bool| if raise { "raise" } else { "lower" };
+    if r["continuous"] == Value::Bool(false) {
+        "switch (on 1, off 0), not continuous: no gradient step".into()
+    } else if re == 0.0 {
+        "does not move this mode".into()
+    } else if let Some(end) = r["at_limit"].as_str() {
+        format!("at its {end}: {} it would damp this mode", if re < 0.0 { "raising" } else { "lowering" })
+    } else {
+        format!("{} it to damp this mode", way(re < 0.0))
+    }
 }
 
 /// Every cell of a map's `key` grid with its indices `(ix, iy)`, where it
