@@ -186,7 +186,7 @@ fn a_network_device_is_the_device_without_the_line() {
         assert_eq!(d.n, single.dim() - 2, "{}: the device's own count", d.name);
         assert_eq!(d.n, d.sys.layout.n, "{}: n is the device's own layout", d.name);
         let want: Vec<String> = single.layout.names[..d.n].iter().map(|s| format!("{}.{s}", d.name)).collect();
-        assert_eq!(&net.names[d.offset..d.offset + d.n], &want[..], "{}: names and order", d.name);
+        assert_eq!(&net.names()[d.offset..d.offset + d.n], &want[..], "{}: names and order", d.name);
     }
     let xp: Vec<f64> = x.iter().enumerate().map(|(i, v)| v + 0.01 * net.scales[i] * (1.3 * i as f64).sin()).collect();
     let mut dx = vec![0.0; net.n];

@@ -113,7 +113,7 @@ fn matches_reference_on_network_presets() {
             assert_eq!(m, mode(&lin, l), "{label}: mode differs at {l}");
             let old = reference_participation(&lin.a_pu, l);
             for (name, p) in &m.participation {
-                let k = lin.system.names.iter().position(|s| s == name).unwrap();
+                let k = lin.system.names().iter().position(|s| s == name).unwrap();
                 assert!((p - old[k]).abs() <= TOL, "{label} {l} {name}");
             }
         }

@@ -446,7 +446,7 @@ impl Nominal {
             }
             None => None,
         };
-        Ok(Nominal { spec, names: lin.system.names, targets, s0, single })
+        Ok(Nominal { spec, names: lin.system.names().to_vec(), targets, s0, single })
     }
 
     /// The projections at `path = value`, operating point re-solved, and
@@ -466,8 +466,8 @@ impl Nominal {
         let spec = self.spec.with_param(path, value).map_err(SkipReason::Model)?;
         let np = NetworkParams::from_spec(&spec).map_err(SkipReason::Model)?;
         let (sys, x0, _) = solve_network(&np).map_err(SkipReason::Model)?;
-        if sys.names != self.names {
-            return Err(SkipReason::Structure { nominal: self.names.len(), perturbed: sys.names.len() });
+        if sys.names() != self.names {
+            return Err(SkipReason::Structure { nominal: self.names.len(), perturbed: sys.names().len() });
         }
         Ok((project(&sys, &x0, &self.targets), false))
     }

@@ -54,8 +54,14 @@ impl Mode {
 
     /// Looks a paper mode up by name (case-insensitive; `-` and `_` alike).
     pub fn from_name(name: &str) -> Option<Mode> {
-        let key = name.trim().to_ascii_uppercase().replace('-', "_");
-        Mode::PAPER.iter().find(|(n, _)| *n == key).map(|(_, m)| *m)
+        // Compared byte by byte (case-insensitive, '-' as '_'), without
+        // building the normalised key: every map cell parses its modes.
+        let key = name.trim().as_bytes();
+        let same = |n: &str| {
+            n.len() == key.len()
+                && n.bytes().zip(key).all(|(a, &b)| a == if b == b'-' { b'_' } else { b.to_ascii_uppercase() })
+        };
+        Mode::PAPER.iter().find(|(n, _)| same(n)).map(|(_, m)| *m)
     }
 
     /// Its place in [`Mode::PAPER`], if it is a paper mode.

@@ -350,27 +350,6 @@ impl Scenario {
 
     /// Checks every value against its documented range, naming the key.
     pub fn validate(&self) -> Result<(), ModelError> {
-        fn check(key: &str, v: f64, ok: bool, expected: &str) -> Result<(), ModelError> {
-            if v.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(ModelError::OutOfRange { key: key.into(), value: v, expected: expected.into() })
-            }
-        }
-        // The expected range is put in words only on failure: validation
-        // runs at every point of a parameter sweep.
-        fn pos(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
-            if v.is_finite() && v > 0.0 && v <= max {
-                return Ok(());
-            }
-            check(key, v, false, &format!("> 0 and <= {max}"))
-        }
-        fn nonneg(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
-            if v.is_finite() && (0.0..=max).contains(&v) {
-                return Ok(());
-            }
-            check(key, v, false, &format!(">= 0 and <= {max}"))
-        }
         if self.lg.is_none() {
             pos("Zg", self.zg, 100.0)?;
         }
@@ -381,9 +360,7 @@ impl Scenario {
         if let Some(r) = self.rg_pu {
             nonneg("Rg_pu", r, 100.0)?;
         }
-        pos("base.Vg", self.base.vg, 1e7)?;
-        pos("base.Sbase", self.base.sbase, 1e10)?;
-        pos("base.f0", self.base.f0, 1e4)?;
+        self.base.validate()?;
         pos("filter.Lf", self.filter.lf, 100.0)?;
         nonneg("filter.Rf", self.filter.rf, 1e4)?;
         pos("filter.Cf", self.filter.cf, 1.0)?;
@@ -436,4 +413,36 @@ impl Scenario {
         pos("sim.T", self.sim.t, 60.0)?;
         Ok(())
     }
+}
+
+impl BaseSpec {
+    /// Checks the base values against their documented ranges (the
+    /// `base.*` checks of [`Scenario::validate`]).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        pos("base.Vg", self.vg, 1e7)?;
+        pos("base.Sbase", self.sbase, 1e10)?;
+        pos("base.f0", self.f0, 1e4)
+    }
+}
+
+fn check(key: &str, v: f64, ok: bool, expected: &str) -> Result<(), ModelError> {
+    if v.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(ModelError::OutOfRange { key: key.into(), value: v, expected: expected.into() })
+    }
+}
+// The expected range is put in words only on failure: validation
+// runs at every point of a parameter sweep and every map cell.
+fn pos(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        return Ok(());
+    }
+    check(key, v, false, &format!("> 0 and <= {max}"))
+}
+fn nonneg(key: &str, v: f64, max: f64) -> Result<(), ModelError> {
+    if v.is_finite() && (0.0..=max).contains(&v) {
+        return Ok(());
+    }
+    check(key, v, false, &format!(">= 0 and <= {max}"))
 }

@@ -114,7 +114,7 @@ impl SmallSignalSystem for NetworkSystem {
     type OperatingPoint = NetworkOperatingPoint;
 
     fn state_names(&self) -> Cow<'_, [String]> {
-        Cow::Borrowed(&self.names)
+        Cow::Borrowed(self.names())
     }
 
     fn owners(&self) -> Cow<'_, [Owner]> {

@@ -86,7 +86,7 @@ pub fn solve_network(np: &NetworkParams) -> Result<(NetworkSystem, Vec<f64>, Net
     let (sys, x) = build(np, &pf);
     let (residual, worst) = network_residual(&sys, &x);
     if !(residual <= RESIDUAL_TOL) {
-        return Err(ModelError::Residual { max_scaled: residual, state: sys.names[worst].clone() });
+        return Err(ModelError::Residual { max_scaled: residual, state: sys.names()[worst].clone() });
     }
     let op = describe(&sys, &x, pf.mismatch, residual);
     Ok((sys, x, op))

@@ -18,6 +18,7 @@
 //! at `w0` and its angle is set by the slack's power-flow angle.
 
 use super::resolve::BusKind;
+use std::sync::OnceLock;
 use crate::model::apparatus::Machine;
 use crate::model::device::Device;
 use crate::model::params::Base;
@@ -107,8 +108,10 @@ pub struct NetworkSystem {
     pub lines: Vec<NetLine>,
     /// Number of states.
     pub n: usize,
-    /// State names (`inv1.i_ld`, `B0.v_D`, `L1.i_D`).
-    pub names: Vec<String>,
+    /// State names (`inv1.i_ld`, `B0.v_D`, `L1.i_D`), built on first
+    /// use ([`Self::names`]): a map cell never reads them, and formatting
+    /// them was a twentieth of its cost.
+    names: OnceLock<Vec<String>>,
     /// Owner of each state.
     pub owners: Vec<Owner>,
     /// Typical magnitude of each state (A, V, rad/s, rad, W; 1 for a pu
@@ -135,14 +138,12 @@ impl NetworkSystem {
         device_bus: Vec<usize>,
     ) -> NetworkSystem {
         let mut n = 0;
-        let mut state_names = vec![];
         let mut owners = vec![];
         let mut scales = vec![];
         let mut devs = vec![];
         for (k, (sys, name)) in devices.into_iter().zip(names).enumerate() {
             let nd = sys.layout.n;
-            for (state, scale) in sys.layout.names.iter().zip(sys.scales()) {
-                state_names.push(format!("{name}.{state}"));
+            for scale in sys.scales() {
                 owners.push(Owner::Device(k));
                 scales.push(scale);
             }
@@ -153,8 +154,7 @@ impl NetworkSystem {
         let mut machs = vec![];
         for (k, (name, bus, m)) in machines.into_iter().enumerate() {
             let nm = m.n();
-            for (state, scale) in m.names().iter().zip(m.scales()) {
-                state_names.push(format!("{name}.{state}"));
+            for scale in m.scales() {
                 owners.push(Owner::Device(first_machine_owner + k));
                 scales.push(scale);
             }
@@ -164,8 +164,7 @@ impl NetworkSystem {
         let mut buses = buses;
         for b in buses.iter_mut().filter(|b| b.kind == BusKind::Floating) {
             b.offset = Some(n);
-            for a in ["v_D", "v_Q"] {
-                state_names.push(format!("{}.{a}", b.name));
+            for _ in 0..2 {
                 owners.push(Owner::Network);
                 scales.push(base.vdq);
             }
@@ -173,8 +172,7 @@ impl NetworkSystem {
         }
         let mut net_lines = vec![];
         for (name, from, to, line, t) in lines {
-            for a in ["i_D", "i_Q"] {
-                state_names.push(format!("{name}.{a}"));
+            for _ in 0..2 {
                 owners.push(Owner::Network);
                 scales.push(base.idq);
             }
@@ -189,10 +187,32 @@ impl NetworkSystem {
             buses,
             lines: net_lines,
             n,
-            names: state_names,
+            names: OnceLock::new(),
             owners,
             scales,
         }
+    }
+
+    /// State names in state order (`inv1.i_ld`, `B0.v_D`, `L1.i_D`):
+    /// devices, machines, floating buses, lines, as [`Self::assemble`]
+    /// numbers them.
+    pub fn names(&self) -> &[String] {
+        self.names.get_or_init(|| {
+            let mut names = Vec::with_capacity(self.n);
+            for d in &self.devices {
+                names.extend(d.sys.layout.names.iter().map(|s| format!("{}.{s}", d.name)));
+            }
+            for m in &self.machines {
+                names.extend(m.m.names().iter().map(|s| format!("{}.{s}", m.name)));
+            }
+            for b in self.buses.iter().filter(|b| b.offset.is_some()) {
+                names.extend(["v_D", "v_Q"].map(|a| format!("{}.{a}", b.name)));
+            }
+            for l in &self.lines {
+                names.extend(["i_D", "i_Q"].map(|a| format!("{}.{a}", l.name)));
+            }
+            names
+        })
     }
 
     /// Bus voltages (grid frame, V) at state `x`.
