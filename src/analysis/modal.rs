@@ -145,15 +145,27 @@ pub struct Linearisation<S: SmallSignalSystem = InverterSystem> {
 /// Solves the operating point and linearises there.
 pub fn linearise<P: SystemParams>(params: &P) -> Result<Linearisation<P::System>, ModelError> {
     let (system, x0, op): (P::System, Vec<f64>, Operating<P>) = params.solve()?;
-    let a = jacobian(&system, &x0);
-    let a_pu = scale_to_pu(&a, &system.state_scales());
+    let mut a_pu = jacobian(&system, &x0);
+    scale_to_pu_in_place(&mut a_pu, &system.state_scales());
     Ok(Linearisation { a_pu, system, x0, op })
 }
 
 /// `D^-1 A D` for `D = diag(scales)`.
 pub fn scale_to_pu(a: &DMatrix<f64>, scales: &[f64]) -> DMatrix<f64> {
+    let mut b = a.clone();
+    scale_to_pu_in_place(&mut b, scales);
+    b
+}
+
+/// [`scale_to_pu`] without a second matrix: `a` becomes `D^-1 a D`
+/// (the same products in the same order, so bit for bit the same).
+pub fn scale_to_pu_in_place(a: &mut DMatrix<f64>, scales: &[f64]) {
     let n = a.nrows();
-    DMatrix::from_fn(n, n, |i, j| a[(i, j)] * scales[j] / scales[i])
+    for j in 0..n {
+        for i in 0..n {
+            a[(i, j)] = a[(i, j)] * scales[j] / scales[i];
+        }
+    }
 }
 
 /// Eigenvalues of the closed loop at `params` that stability is judged on

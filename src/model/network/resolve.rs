@@ -227,10 +227,10 @@ impl NetworkParams {
                 machines.push(MachineDeviceParams { name: d.name.clone(), bus, params, op: m.op });
                 continue;
             }
-            let key = format!("devices.{}", d.name);
             let mut sc = spec.device_scenario(d);
             scale_design(&mut sc.filter, &mut sc.ctrl, spec.rating_ref(d) / spec.rating(d));
-            let params = Params::from_scenario(&sc).map_err(|e| e.under(&key))?;
+            // The key is formatted only on failure (every map cell resolves).
+            let params = Params::from_scenario(&sc).map_err(|e| e.under(&format!("devices.{}", d.name)))?;
             buses[bus].kind = BusKind::Device(devices.len());
             devices.push(DeviceParams { name: d.name.clone(), bus, params });
         }
