@@ -12,9 +12,12 @@
 //! iteration per cell, the device and state that lead that mode (the CLI's
 //! `hvc map`).
 
-use super::modal::{mode, mode_reading, rightmost, spectrum};
-use super::network::modal::{linearise_network, network_eigenvalues};
-use crate::model::network::NetworkSpec;
+use super::eigen::eigenvalues;
+use super::linearise::jacobian;
+use super::modal::{mode, mode_reading, reference_index_at, rightmost, scale_to_pu_in_place, spectrum, Spectrum};
+use super::network::modal::linearise_network;
+use crate::model::network::init::solve_network_state;
+use crate::model::network::{NetworkParams, NetworkSpec};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -59,7 +62,21 @@ impl CellReading {
 /// The cell of `spec`: its reading, or `None` when it has no operating
 /// point or no eigenvalues.
 pub fn cell(spec: &NetworkSpec) -> Option<CellReading> {
-    CellReading::of(&network_eigenvalues(spec).ok()?)
+    CellReading::of(&cell_eigenvalues(spec)?)
+}
+
+/// The counted eigenvalues of `spec`, 1/s: those of
+/// [`super::network::modal::network_eigenvalues`] bit for bit (the same operating point,
+/// Jacobian, scaling and QR), without describing the operating point
+/// (names, powers, angles), which a cell never reads.
+fn cell_eigenvalues(spec: &NetworkSpec) -> Option<Vec<Complex64>> {
+    let np = NetworkParams::from_spec(spec).ok()?;
+    let (sys, x0, _) = solve_network_state(&np).ok()?;
+    let mut a_pu = jacobian(&sys, &x0);
+    scale_to_pu_in_place(&mut a_pu, &sys.scales);
+    let eigenvalues = eigenvalues(&a_pu).ok()?;
+    let reference = reference_index_at(&sys, &x0, &a_pu, &eigenvalues);
+    Some(Spectrum { eigenvalues, reference }.counted())
 }
 
 /// The map: `max_re[iy][ix]` at `(x.values[ix], y.values[iy])`.
@@ -182,7 +199,7 @@ fn stable_over(spec: &NetworkSpec, p_path: &str, vp: f64, over: &MapAxis) -> boo
     over.values.iter().all(|&q| {
         s.with_param(&over.path, q)
             .ok()
-            .and_then(|c| network_eigenvalues(&c).ok())
+            .and_then(|c| cell_eigenvalues(&c))
             .and_then(|e| rightmost(&e))
             .is_some_and(|r| r.re < 0.0)
     })

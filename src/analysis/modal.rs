@@ -73,9 +73,9 @@ impl Spectrum {
 
 /// The common rotation in the per-unit states of `lin.a_pu`, if the system
 /// has one.
-fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>> {
-    let r = lin.system.rotation(&lin.x0)?;
-    let scales = lin.system.state_scales();
+fn rotation_pu<S: SmallSignalSystem>(system: &S, x0: &[f64]) -> Option<Vec<f64>> {
+    let r = system.rotation(x0)?;
+    let scales = system.state_scales();
     Some(r.iter().zip(scales.iter()).map(|(r, s)| r / s).collect())
 }
 
@@ -85,7 +85,19 @@ fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>>
 /// unless another lies about as near, when the right eigenvectors of the
 /// near ones are compared with `r` (the best aligned, cosine above 0.9).
 pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Option<usize> {
-    reference_index_of(&lin.a_pu, &rotation_pu(lin)?, eigs)
+    reference_index_at(&lin.system, &lin.x0, &lin.a_pu, eigs)
+}
+
+/// [`reference_index`] from its parts: `system` at `x0`, its per-unit
+/// state matrix `a_pu` (for a caller that has no [`Linearisation`], a map
+/// cell that skips the operating point's description).
+pub fn reference_index_at<S: SmallSignalSystem>(
+    system: &S,
+    x0: &[f64],
+    a_pu: &DMatrix<f64>,
+    eigs: &[Complex64],
+) -> Option<usize> {
+    reference_index_of(a_pu, &rotation_pu(system, x0)?, eigs)
 }
 
 /// [`reference_index`] for a per-unit state matrix `a`, its eigenvalues

@@ -82,14 +82,30 @@ pub struct NetworkOperatingPoint {
 /// Builds the network's closed loop at its operating point: power flow,
 /// device initialisations, and the check `max |f(x0)|` of the whole chain.
 pub fn solve_network(np: &NetworkParams) -> Result<(NetworkSystem, Vec<f64>, NetworkOperatingPoint), ModelError> {
+    let (sys, x, solved) = solve_network_state(np)?;
+    let op = describe(&sys, &x, solved.mismatch, solved.residual);
+    Ok((sys, x, op))
+}
+
+/// How well a network's operating point holds: the power-flow mismatch
+/// (pu) and `max |f(x0)|` scaled as [`RESIDUAL_TOL`] is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solved {
+    pub mismatch: f64,
+    pub residual: f64,
+}
+
+/// [`solve_network`] without the operating point's description (names,
+/// powers, angles): the system and its equilibrium, checked the same way.
+/// What a map cell needs.
+pub fn solve_network_state(np: &NetworkParams) -> Result<(NetworkSystem, Vec<f64>, Solved), ModelError> {
     let pf = power_flow(np)?;
     let (sys, x) = build(np, &pf);
     let (residual, worst) = network_residual(&sys, &x);
     if !(residual <= RESIDUAL_TOL) {
         return Err(ModelError::Residual { max_scaled: residual, state: sys.names()[worst].clone() });
     }
-    let op = describe(&sys, &x, pf.mismatch, residual);
-    Ok((sys, x, op))
+    Ok((sys, x, Solved { mismatch: pf.mismatch, residual }))
 }
 
 /// The system and its equilibrium state from a solved power flow.

@@ -102,9 +102,12 @@ pub fn power_flow(np: &NetworkParams) -> Result<PowerFlow, ModelError> {
     // A flat start at the fixed voltage.
     let mut v = vec![v_fixed; nb];
     let m = unknown.len();
-    let residual = |v: &[Complex64]| -> (Vec<f64>, Vec<Complex64>) {
-        let i: Vec<Complex64> = (0..nb).map(|r| (0..nb).map(|c| y[(r, c)] * v[c]).sum()).collect();
-        let mut f = vec![0.0; 2 * m];
+    // Writes the mismatch `f` and the injected currents `i` at `v` into
+    // buffers the Newton loop reuses (no allocation per trial step).
+    let residual = |v: &[Complex64], f: &mut [f64], i: &mut [Complex64]| {
+        for (r, ir) in i.iter_mut().enumerate() {
+            *ir = (0..nb).map(|c| y[(r, c)] * v[c]).sum();
+        }
         for (u, &k) in unknown.iter().enumerate() {
             let s = v[k] * i[k].conj();
             match specs[u] {
@@ -118,11 +121,12 @@ pub fn power_flow(np: &NetworkParams) -> Result<PowerFlow, ModelError> {
                 }
             }
         }
-        (f, i)
     };
     let norm = |f: &[f64]| f.iter().fold(0.0f64, |a, b| if b.is_nan() { f64::NAN } else { a.max(b.abs()) });
-    let (mut f, mut i) = residual(&v);
+    let (mut f, mut i) = (vec![0.0; 2 * m], vec![Complex64::new(0.0, 0.0); nb]);
+    residual(&v, &mut f, &mut i);
     let mut r = norm(&f);
+    let (mut vt, mut ft, mut it) = (v.clone(), f.clone(), i.clone());
     let mut iterations = 0;
     let devices_at = |k: usize| match (np.buses[k].kind, np.buses[k].machine) {
         (BusKind::Device(d), _) => Some(np.devices[d].name.clone()),
@@ -175,14 +179,17 @@ pub fn power_flow(np: &NetworkParams) -> Result<PowerFlow, ModelError> {
         let mut lambda = 1.0;
         let mut improved = false;
         for _ in 0..30 {
-            let mut vt = v.clone();
+            vt.copy_from_slice(&v);
             for (u, &k) in unknown.iter().enumerate() {
                 vt[k] += Complex64::new(step[2 * u], step[2 * u + 1]) * lambda;
             }
-            let (ft, it) = residual(&vt);
+            residual(&vt, &mut ft, &mut it);
             let rt = norm(&ft);
             if rt < r {
-                (v, f, i, r) = (vt, ft, it, rt);
+                std::mem::swap(&mut v, &mut vt);
+                std::mem::swap(&mut f, &mut ft);
+                std::mem::swap(&mut i, &mut it);
+                r = rt;
                 improved = true;
                 break;
             }

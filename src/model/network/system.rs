@@ -217,9 +217,15 @@ impl NetworkSystem {
 
     /// Bus voltages (grid frame, V) at state `x`.
     pub fn bus_voltages<T: Scalar>(&self, x: &[T]) -> Vec<[T; 2]> {
-        self.buses
-            .iter()
-            .map(|b| match b.kind {
+        let mut v = vec![[T::cst(0.0), T::cst(0.0)]; self.buses.len()];
+        self.bus_voltages_into(x, &mut v);
+        v
+    }
+
+    /// [`Self::bus_voltages`] into `v` (one slot per bus).
+    fn bus_voltages_into<T: Scalar>(&self, x: &[T], v: &mut [[T; 2]]) {
+        for (slot, b) in v.iter_mut().zip(&self.buses) {
+            *slot = match b.kind {
                 BusKind::Grid => [T::cst(self.v_grid), T::cst(0.0)],
                 BusKind::Floating => {
                     let o = b.offset.expect("floating buses have states");
@@ -229,8 +235,8 @@ impl NetworkSystem {
                     let d = &self.devices[k];
                     d.sys.pcc_voltage_grid(&x[d.offset..d.offset + d.n])
                 }
-            })
-            .collect()
+            };
+        }
     }
 
     /// The current each bus sends into the network (lines leaving minus
@@ -238,6 +244,12 @@ impl NetworkSystem {
     /// frame, A; `None` for a bus with nothing attached.
     pub fn injections<T: Scalar>(&self, x: &[T], v: &[[T; 2]]) -> Vec<Option<[T; 2]>> {
         let mut inj: Vec<Option<[T; 2]>> = vec![None; self.buses.len()];
+        self.injections_into(x, v, &mut inj);
+        inj
+    }
+
+    /// [`Self::injections`] into `inj` (one slot per bus, all `None`).
+    fn injections_into<T: Scalar>(&self, x: &[T], v: &[[T; 2]], inj: &mut [Option<[T; 2]>]) {
         let add = |slot: &mut Option<[T; 2]>, i: [T; 2]| {
             *slot = Some(match *slot {
                 None => i,
@@ -262,7 +274,6 @@ impl NetworkSystem {
                 add(&mut inj[k], [v[k][0] * b.g, v[k][1] * b.g]);
             }
         }
-        inj
     }
 
     /// Every device's states with the current it sends into the network
@@ -348,12 +359,36 @@ impl NetworkSystem {
     /// bus, whose port input is that voltage. The bus's own states (its
     /// device's or its shunt C's) are then computed but meaningless.
     pub fn rhs_with<T: Scalar>(&self, x: &[T], dx: &mut [T], imposed: Option<(usize, [T; 2])>) {
+        // The bus voltages and injections of a network of up to
+        // STACK_BUSES buses live on the stack: f runs once per Jacobian
+        // column of every map cell, and two allocations per call were a
+        // tenth of a cell's cost.
+        const STACK_BUSES: usize = 16;
+        let nb = self.buses.len();
+        let zero = [T::cst(0.0), T::cst(0.0)];
+        if nb <= STACK_BUSES {
+            let (mut v, mut inj) = ([zero; STACK_BUSES], [None; STACK_BUSES]);
+            self.rhs_in(x, dx, imposed, &mut v[..nb], &mut inj[..nb]);
+        } else {
+            self.rhs_in(x, dx, imposed, &mut vec![zero; nb], &mut vec![None; nb]);
+        }
+    }
+
+    /// [`Self::rhs_with`] with its per-bus scratch given (`inj` all `None`).
+    fn rhs_in<T: Scalar>(
+        &self,
+        x: &[T],
+        dx: &mut [T],
+        imposed: Option<(usize, [T; 2])>,
+        v: &mut [[T; 2]],
+        inj: &mut [Option<[T; 2]>],
+    ) {
         let w0 = self.base.w0;
-        let mut v = self.bus_voltages(x);
+        self.bus_voltages_into(x, v);
         if let Some((b, vb)) = imposed {
             v[b] = vb;
         }
-        let inj = self.injections(x, &v);
+        self.injections_into(x, v, inj);
         let zero = [T::cst(0.0), T::cst(0.0)];
         for d in &self.devices {
             let ig = inj[d.bus].unwrap_or(zero);
