@@ -6,7 +6,8 @@
 //!
 //! Arguments: the points per side (default 20), then `ring` for net-ring
 //! over its feeder's Zg and the GFL's kp_pll, then `dump` to print every
-//! cell (to compare two builds' cells).
+//! cell (to compare two builds' cells), or `pattern` to print the state
+//! matrix's sparsity at the first cell instead.
 use hvc::analysis::map::{stability_map, MapAxis};
 use hvc::analysis::sweep::grid;
 use hvc::model::network::presets::network_preset;
@@ -21,7 +22,11 @@ fn main() {
     let ring = args.iter().any(|a| a == "ring");
     let dump = args.iter().any(|a| a == "dump");
     let (spec, x, y) = if ring {
-        (network_preset("net-ring").expect("net-ring"), ("lines.Lfeed.Zg", 0.1, 0.6), ("devices.gfl.ctrl.kp_pll", 0.1, 1.0))
+        (
+            network_preset("net-ring").expect("net-ring"),
+            ("lines.Lfeed.Zg", 0.1, 0.6),
+            ("devices.gfl.ctrl.kp_pll", 0.1, 1.0),
+        )
     } else {
         let sc = preset("paper-demo", Mode::GFL).expect("paper-demo GFL");
         (NetworkSpec::from_single(&Scenario { lg: None, ..sc }), ("Zg", 0.2, 0.9), ("ctrl.kp_pll", 0.1, 1.0))
@@ -52,7 +57,7 @@ fn main() {
     eprintln!("{} cells, {feasible} feasible", n * n);
 }
 
-#[allow(dead_code)]
+/// Prints the sparsity of the cell's per-unit state matrix, row by row.
 fn pattern(spec: &NetworkSpec) {
     let lin = hvc::analysis::network::modal::linearise_network(spec).unwrap();
     let names = hvc::model::SmallSignalSystem::state_names(&lin.system);

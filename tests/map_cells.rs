@@ -4,13 +4,15 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use hvc::analysis::eigen::eigenvalues_schur;
-use hvc::analysis::map::{cell, stability_map, stability_map_leading, MapAxis};
+use hvc::analysis::map::{cell, stability_map, stability_map_leading, CellReading, MapAxis};
 use hvc::analysis::modal::modes;
-use hvc::analysis::network::modal::linearise_network;
+use hvc::analysis::network::modal::{linearise_network, network_eigenvalues};
 use hvc::model::network::presets::network_preset;
 use hvc::model::network::NetworkSpec;
+use hvc::model::network::{solve_network, NetworkParams, Owner};
 use hvc::model::presets::preset;
 use hvc::model::Mode;
+use hvc::model::SmallSignalSystem;
 
 /// A fixed pseudo-random sequence in `[0, 1)` (so a failure repeats).
 struct Lcg(u64);
@@ -114,4 +116,61 @@ fn the_map_grids_are_its_cells_and_each_names_who_leads_its_rightmost_mode() {
     // its top the 25 Hz mode of the GFM and GFL units (the preset's text).
     assert!(m.feasible[0][0] && m.feasible[0][2]);
     assert!(m.max_re_hz[0][0] != m.max_re_hz[0][2]);
+}
+
+/// A cell skips describing the operating point (issue 20) but reads the
+/// very spectrum of the full linearisation: the same numbers bit for bit,
+/// on the single device, a network with an infinite bus and one without
+/// (whose reference mode the cell must leave out, as the analysis does).
+#[test]
+fn a_cell_reads_the_full_linearisation_s_spectrum_bit_for_bit_with_and_without_an_infinite_bus() {
+    let single = NetworkSpec::from_single(&preset("paper-demo", Mode::GFL).unwrap());
+    let cases = [
+        (single, "Zg", [0.1, 0.45, 0.9]),
+        (network_preset("net-ring").unwrap(), "lines.Lfeed.Zg", [0.08, 0.3, 0.62]),
+        (network_preset("simplus-4bus").unwrap(), "devices.GFM3.Dw", [0.05, 0.2, 0.3]),
+    ];
+    let mut with_reference = 0;
+    for (spec, path, values) in cases {
+        for v in values {
+            let s = spec.with_param(path, v).unwrap();
+            let full = network_eigenvalues(&s).unwrap();
+            let lin = linearise_network(&s).unwrap();
+            let all = hvc::analysis::modal::spectrum(&lin).unwrap();
+            with_reference += all.reference.is_some() as usize;
+            assert_eq!(cell(&s), CellReading::of(&full), "{path} = {v}");
+            assert_eq!(all.counted().len(), full.len());
+        }
+    }
+    assert_eq!(with_reference, 3, "simplus-4bus has its reference mode at every point");
+}
+
+/// The state names, now built on first use, are in state order: each
+/// state's name starts with its owner's (a device, a machine, a floating
+/// bus or a line), and they are as many as the states.
+#[test]
+fn network_state_names_built_on_demand_follow_the_state_order() {
+    for name in ["net-ring", "simplus-4bus", "net-feeder"] {
+        let spec = network_preset(name).unwrap();
+        let (sys, _, _) = solve_network(&NetworkParams::from_spec(&spec).unwrap()).unwrap();
+        let names = sys.names();
+        assert_eq!(names.len(), sys.n, "{name}");
+        let devices = sys.device_names();
+        for (k, owner) in sys.owners.iter().enumerate() {
+            let prefix = match owner {
+                Owner::Device(d) => devices[*d].clone(),
+                Owner::Network => names[k].split('.').next().unwrap().to_string(),
+            };
+            assert!(names[k].starts_with(&format!("{prefix}.")), "{name}: state {k} is {}", names[k]);
+        }
+        for b in sys.buses.iter().filter_map(|b| b.offset.map(|o| (o, &b.name))) {
+            assert_eq!(names[b.0], format!("{}.v_D", b.1), "{name}");
+        }
+        for l in &sys.lines {
+            assert_eq!(names[l.offset + 1], format!("{}.i_Q", l.name), "{name}");
+        }
+        for d in &sys.devices {
+            assert_eq!(names[d.offset], format!("{}.{}", d.name, d.sys.layout.names[0]), "{name}");
+        }
+    }
 }

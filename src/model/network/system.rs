@@ -18,13 +18,13 @@
 //! at `w0` and its angle is set by the slack's power-flow angle.
 
 use super::resolve::BusKind;
-use std::sync::OnceLock;
 use crate::model::apparatus::Machine;
 use crate::model::device::Device;
 use crate::model::params::Base;
 use crate::model::plant::{branch_rhs, GridLine};
 use crate::model::scalar::Scalar;
 use crate::model::Dynamics;
+use std::sync::OnceLock;
 
 /// A device placed in the network.
 #[derive(Clone, Debug, PartialEq)]

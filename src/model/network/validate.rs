@@ -84,17 +84,26 @@ impl NetworkSpec {
             // A machine's bus is a shunt bus and needs its C.
             if self.devices.iter().any(|d| d.bus == b.name && d.in_service && d.machine.is_none()) && b.has_c() {
                 let k = if b.in_pu() { "B_pu" } else { "C" };
-                return Err(ModelError::network(format!("{}.{k}", key()), P::ShuntCAtDeviceBus { bus: b.name.clone() }));
+                return Err(ModelError::network(
+                    format!("{}.{k}", key()),
+                    P::ShuntCAtDeviceBus { bus: b.name.clone() },
+                ));
             }
             if !has_device && !b.has_c() {
-                return Err(ModelError::network(format!("{}.C", key()), P::FloatingBusWithoutC { bus: b.name.clone() }));
+                return Err(ModelError::network(
+                    format!("{}.C", key()),
+                    P::FloatingBusWithoutC { bus: b.name.clone() },
+                ));
             }
         }
         let dq = self.devices.iter().find(|d| d.machine.is_none()).map(|d| d.ctrl.dq);
         for (i, d) in self.devices.iter().enumerate() {
             let key = || format!("devices.{}", d.name);
             if !grid.is_empty() && d.bus == grid {
-                return Err(ModelError::network(format!("{}.bus", key()), P::DeviceOnGridBus { grid: grid.to_string() }));
+                return Err(ModelError::network(
+                    format!("{}.bus", key()),
+                    P::DeviceOnGridBus { grid: grid.to_string() },
+                ));
             }
             name_ok(&|| format!("{}.bus", key()), &d.bus)?;
             // The device listed later is the one put on a taken bus: it is
@@ -159,7 +168,10 @@ impl NetworkSpec {
             }
             match (l.rg, l.rg_pu) {
                 (Some(_), Some(_)) => {
-                    return Err(ModelError::network(format!("{}.Rg_pu", key()), P::BothGiven { one: "Rg", other: "Rg_pu" }))
+                    return Err(ModelError::network(
+                        format!("{}.Rg_pu", key()),
+                        P::BothGiven { one: "Rg", other: "Rg_pu" },
+                    ))
                 }
                 (Some(r), None) => nonneg(&|| format!("{}.Rg", key()), r, 1e4)?,
                 (None, Some(r)) => nonneg(&|| format!("{}.Rg_pu", key()), r, 100.0)?,
