@@ -5,7 +5,8 @@
 //! network, so `Zg` and `ctrl.kpv` are paths like any other.
 //!
 //! A cell needs only the eigenvalues (the bounded Hessenberg QR of
-//! [`super::hqr`], through [`network_eigenvalues`]), never eigenvectors or
+//! [`super::hqr`], through `cell_eigenvalues`: the operating point and
+//! the Jacobian, never the point's description), never eigenvectors or
 //! participation: [`CellReading`] is read off the spectrum. Each cell also
 //! carries the frequency of the mode that decides it (issue 24 item 16),
 //! and [`stability_map_leading`] adds, at the price of one inverse
@@ -66,9 +67,9 @@ pub fn cell(spec: &NetworkSpec) -> Option<CellReading> {
 }
 
 /// The counted eigenvalues of `spec`, 1/s: those of
-/// [`super::network::modal::network_eigenvalues`] bit for bit (the same operating point,
-/// Jacobian, scaling and QR), without describing the operating point
-/// (names, powers, angles), which a cell never reads.
+/// [`super::network::modal::network_eigenvalues`] bit for bit (the same
+/// operating point, Jacobian, scaling and QR), without describing the
+/// operating point (names, powers, angles), which a cell never reads.
 fn cell_eigenvalues(spec: &NetworkSpec) -> Option<Vec<Complex64>> {
     let np = NetworkParams::from_spec(spec).ok()?;
     let (sys, x0, _) = solve_network_state(&np).ok()?;
