@@ -73,9 +73,9 @@ impl Spectrum {
 
 /// The common rotation in the per-unit states of `lin.a_pu`, if the system
 /// has one.
-fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>> {
-    let r = lin.system.rotation(&lin.x0)?;
-    let scales = lin.system.state_scales();
+fn rotation_pu<S: SmallSignalSystem>(system: &S, x0: &[f64]) -> Option<Vec<f64>> {
+    let r = system.rotation(x0)?;
+    let scales = system.state_scales();
     Some(r.iter().zip(scales.iter()).map(|(r, s)| r / s).collect())
 }
 
@@ -85,7 +85,19 @@ fn rotation_pu<S: SmallSignalSystem>(lin: &Linearisation<S>) -> Option<Vec<f64>>
 /// unless another lies about as near, when the right eigenvectors of the
 /// near ones are compared with `r` (the best aligned, cosine above 0.9).
 pub fn reference_index<S: SmallSignalSystem>(lin: &Linearisation<S>, eigs: &[Complex64]) -> Option<usize> {
-    reference_index_of(&lin.a_pu, &rotation_pu(lin)?, eigs)
+    reference_index_at(&lin.system, &lin.x0, &lin.a_pu, eigs)
+}
+
+/// [`reference_index`] from its parts: `system` at `x0`, its per-unit
+/// state matrix `a_pu` (for a caller that has no [`Linearisation`], a map
+/// cell that skips the operating point's description).
+pub fn reference_index_at<S: SmallSignalSystem>(
+    system: &S,
+    x0: &[f64],
+    a_pu: &DMatrix<f64>,
+    eigs: &[Complex64],
+) -> Option<usize> {
+    reference_index_of(a_pu, &rotation_pu(system, x0)?, eigs)
 }
 
 /// [`reference_index`] for a per-unit state matrix `a`, its eigenvalues
@@ -145,15 +157,27 @@ pub struct Linearisation<S: SmallSignalSystem = InverterSystem> {
 /// Solves the operating point and linearises there.
 pub fn linearise<P: SystemParams>(params: &P) -> Result<Linearisation<P::System>, ModelError> {
     let (system, x0, op): (P::System, Vec<f64>, Operating<P>) = params.solve()?;
-    let a = jacobian(&system, &x0);
-    let a_pu = scale_to_pu(&a, &system.state_scales());
+    let mut a_pu = jacobian(&system, &x0);
+    scale_to_pu_in_place(&mut a_pu, &system.state_scales());
     Ok(Linearisation { a_pu, system, x0, op })
 }
 
 /// `D^-1 A D` for `D = diag(scales)`.
 pub fn scale_to_pu(a: &DMatrix<f64>, scales: &[f64]) -> DMatrix<f64> {
+    let mut b = a.clone();
+    scale_to_pu_in_place(&mut b, scales);
+    b
+}
+
+/// [`scale_to_pu`] without a second matrix: `a` becomes `D^-1 a D`
+/// (the same products in the same order, so bit for bit the same).
+pub fn scale_to_pu_in_place(a: &mut DMatrix<f64>, scales: &[f64]) {
     let n = a.nrows();
-    DMatrix::from_fn(n, n, |i, j| a[(i, j)] * scales[j] / scales[i])
+    for j in 0..n {
+        for i in 0..n {
+            a[(i, j)] = a[(i, j)] * scales[j] / scales[i];
+        }
+    }
 }
 
 /// Eigenvalues of the closed loop at `params` that stability is judged on

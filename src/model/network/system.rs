@@ -24,6 +24,7 @@ use crate::model::params::Base;
 use crate::model::plant::{branch_rhs, GridLine};
 use crate::model::scalar::Scalar;
 use crate::model::Dynamics;
+use std::sync::OnceLock;
 
 /// A device placed in the network.
 #[derive(Clone, Debug, PartialEq)]
@@ -107,8 +108,10 @@ pub struct NetworkSystem {
     pub lines: Vec<NetLine>,
     /// Number of states.
     pub n: usize,
-    /// State names (`inv1.i_ld`, `B0.v_D`, `L1.i_D`).
-    pub names: Vec<String>,
+    /// State names (`inv1.i_ld`, `B0.v_D`, `L1.i_D`), built on first
+    /// use ([`Self::names`]): a map cell never reads them, and formatting
+    /// them was a twentieth of its cost.
+    names: OnceLock<Vec<String>>,
     /// Owner of each state.
     pub owners: Vec<Owner>,
     /// Typical magnitude of each state (A, V, rad/s, rad, W; 1 for a pu
@@ -135,14 +138,12 @@ impl NetworkSystem {
         device_bus: Vec<usize>,
     ) -> NetworkSystem {
         let mut n = 0;
-        let mut state_names = vec![];
         let mut owners = vec![];
         let mut scales = vec![];
         let mut devs = vec![];
         for (k, (sys, name)) in devices.into_iter().zip(names).enumerate() {
             let nd = sys.layout.n;
-            for (state, scale) in sys.layout.names.iter().zip(sys.scales()) {
-                state_names.push(format!("{name}.{state}"));
+            for scale in sys.scales() {
                 owners.push(Owner::Device(k));
                 scales.push(scale);
             }
@@ -153,8 +154,7 @@ impl NetworkSystem {
         let mut machs = vec![];
         for (k, (name, bus, m)) in machines.into_iter().enumerate() {
             let nm = m.n();
-            for (state, scale) in m.names().iter().zip(m.scales()) {
-                state_names.push(format!("{name}.{state}"));
+            for scale in m.scales() {
                 owners.push(Owner::Device(first_machine_owner + k));
                 scales.push(scale);
             }
@@ -164,8 +164,7 @@ impl NetworkSystem {
         let mut buses = buses;
         for b in buses.iter_mut().filter(|b| b.kind == BusKind::Floating) {
             b.offset = Some(n);
-            for a in ["v_D", "v_Q"] {
-                state_names.push(format!("{}.{a}", b.name));
+            for _ in 0..2 {
                 owners.push(Owner::Network);
                 scales.push(base.vdq);
             }
@@ -173,8 +172,7 @@ impl NetworkSystem {
         }
         let mut net_lines = vec![];
         for (name, from, to, line, t) in lines {
-            for a in ["i_D", "i_Q"] {
-                state_names.push(format!("{name}.{a}"));
+            for _ in 0..2 {
                 owners.push(Owner::Network);
                 scales.push(base.idq);
             }
@@ -189,17 +187,45 @@ impl NetworkSystem {
             buses,
             lines: net_lines,
             n,
-            names: state_names,
+            names: OnceLock::new(),
             owners,
             scales,
         }
     }
 
+    /// State names in state order (`inv1.i_ld`, `B0.v_D`, `L1.i_D`):
+    /// devices, machines, floating buses, lines, as [`Self::assemble`]
+    /// numbers them.
+    pub fn names(&self) -> &[String] {
+        self.names.get_or_init(|| {
+            let mut names = Vec::with_capacity(self.n);
+            for d in &self.devices {
+                names.extend(d.sys.layout.names.iter().map(|s| format!("{}.{s}", d.name)));
+            }
+            for m in &self.machines {
+                names.extend(m.m.names().iter().map(|s| format!("{}.{s}", m.name)));
+            }
+            for b in self.buses.iter().filter(|b| b.offset.is_some()) {
+                names.extend(["v_D", "v_Q"].map(|a| format!("{}.{a}", b.name)));
+            }
+            for l in &self.lines {
+                names.extend(["i_D", "i_Q"].map(|a| format!("{}.{a}", l.name)));
+            }
+            names
+        })
+    }
+
     /// Bus voltages (grid frame, V) at state `x`.
     pub fn bus_voltages<T: Scalar>(&self, x: &[T]) -> Vec<[T; 2]> {
-        self.buses
-            .iter()
-            .map(|b| match b.kind {
+        let mut v = vec![[T::cst(0.0), T::cst(0.0)]; self.buses.len()];
+        self.bus_voltages_into(x, &mut v);
+        v
+    }
+
+    /// [`Self::bus_voltages`] into `v` (one slot per bus).
+    fn bus_voltages_into<T: Scalar>(&self, x: &[T], v: &mut [[T; 2]]) {
+        for (slot, b) in v.iter_mut().zip(&self.buses) {
+            *slot = match b.kind {
                 BusKind::Grid => [T::cst(self.v_grid), T::cst(0.0)],
                 BusKind::Floating => {
                     let o = b.offset.expect("floating buses have states");
@@ -209,8 +235,8 @@ impl NetworkSystem {
                     let d = &self.devices[k];
                     d.sys.pcc_voltage_grid(&x[d.offset..d.offset + d.n])
                 }
-            })
-            .collect()
+            };
+        }
     }
 
     /// The current each bus sends into the network (lines leaving minus
@@ -218,6 +244,12 @@ impl NetworkSystem {
     /// frame, A; `None` for a bus with nothing attached.
     pub fn injections<T: Scalar>(&self, x: &[T], v: &[[T; 2]]) -> Vec<Option<[T; 2]>> {
         let mut inj: Vec<Option<[T; 2]>> = vec![None; self.buses.len()];
+        self.injections_into(x, v, &mut inj);
+        inj
+    }
+
+    /// [`Self::injections`] into `inj` (one slot per bus, all `None`).
+    fn injections_into<T: Scalar>(&self, x: &[T], v: &[[T; 2]], inj: &mut [Option<[T; 2]>]) {
         let add = |slot: &mut Option<[T; 2]>, i: [T; 2]| {
             *slot = Some(match *slot {
                 None => i,
@@ -242,7 +274,6 @@ impl NetworkSystem {
                 add(&mut inj[k], [v[k][0] * b.g, v[k][1] * b.g]);
             }
         }
-        inj
     }
 
     /// Every device's states with the current it sends into the network
@@ -328,12 +359,36 @@ impl NetworkSystem {
     /// bus, whose port input is that voltage. The bus's own states (its
     /// device's or its shunt C's) are then computed but meaningless.
     pub fn rhs_with<T: Scalar>(&self, x: &[T], dx: &mut [T], imposed: Option<(usize, [T; 2])>) {
+        // The bus voltages and injections of a network of up to
+        // STACK_BUSES buses live on the stack: f runs once per Jacobian
+        // column of every map cell, and two allocations per call were a
+        // tenth of a cell's cost.
+        const STACK_BUSES: usize = 16;
+        let nb = self.buses.len();
+        let zero = [T::cst(0.0), T::cst(0.0)];
+        if nb <= STACK_BUSES {
+            let (mut v, mut inj) = ([zero; STACK_BUSES], [None; STACK_BUSES]);
+            self.rhs_in(x, dx, imposed, &mut v[..nb], &mut inj[..nb]);
+        } else {
+            self.rhs_in(x, dx, imposed, &mut vec![zero; nb], &mut vec![None; nb]);
+        }
+    }
+
+    /// [`Self::rhs_with`] with its per-bus scratch given (`inj` all `None`).
+    fn rhs_in<T: Scalar>(
+        &self,
+        x: &[T],
+        dx: &mut [T],
+        imposed: Option<(usize, [T; 2])>,
+        v: &mut [[T; 2]],
+        inj: &mut [Option<[T; 2]>],
+    ) {
         let w0 = self.base.w0;
-        let mut v = self.bus_voltages(x);
+        self.bus_voltages_into(x, v);
         if let Some((b, vb)) = imposed {
             v[b] = vb;
         }
-        let inj = self.injections(x, &v);
+        self.injections_into(x, v, inj);
         let zero = [T::cst(0.0), T::cst(0.0)];
         for d in &self.devices {
             let ig = inj[d.bus].unwrap_or(zero);
