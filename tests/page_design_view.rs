@@ -4,12 +4,16 @@
 //! click.
 #![cfg(not(target_arch = "wasm32"))]
 
+use hvc::analysis::map::{stability_map_leading, MapAxis};
 use hvc::model::mode::Mode;
+use hvc::model::network::NetworkSpec;
 use hvc::page::catalogue::Affects;
 use hvc::page::compute::now;
 use hvc::page::design::{default_request, MapSlice};
+use hvc::page::design_text::{design_map_readout, mode_words};
 use hvc::page::design_view::{
-    pole_ranking, ranking_key, robust_request, row_crossings, set_controls, MapCells, MapChoice, MapSelect, TOP,
+    cell_under, pole_ranking, ranking_key, robust_request, row_crossings, set_controls, CellInfo, MapCells, MapChoice,
+    MapSelect, TOP,
 };
 use hvc::page::state::PageState;
 use hvc::plot::stability_map::{ColourBy, MapCell};
@@ -68,7 +72,7 @@ fn ranges_that_make_no_map_are_refused_and_the_request_kept() {
 }
 
 fn slice(coarse: bool, row0: usize, nx: usize, ny: usize, rows: &[Vec<Option<f64>>]) -> MapSlice {
-    MapSlice { coarse, row0, nx, ny, max_re: rows.to_vec(), min_damping: rows.to_vec() }
+    MapSlice { coarse, row0, nx, ny, max_re: rows.to_vec(), min_damping: rows.to_vec(), ..MapSlice::default() }
 }
 
 #[test]
@@ -210,4 +214,97 @@ fn a_restarted_map_over_the_same_axes_shows_the_old_cells_until_the_new_job_send
     m.restart(&other, "e");
     assert!(!m.held() && m.version > v);
     assert!(m.cells(&other).iter().flatten().all(|c| *c == MapCell::Pending));
+}
+
+/// The four-mode map over `req` as the worker computes it (every slice
+/// through the job's numbers), taken in as the page takes it.
+fn computed_map(st: &PageState, req: &hvc::page::design::MapRequest) -> MapCells {
+    let sc = req.scenario(st);
+    let mut m = MapCells::default();
+    m.restart(req, "k");
+    for k in 0..req.slices() {
+        m.take(1.0, MapSlice::decode(&req.run_slice(&sc, k).unwrap().encode()).unwrap());
+    }
+    m
+}
+
+#[test]
+fn the_readout_of_a_cell_gives_hvc_maps_deciding_mode_and_leader() {
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n, req.coarse) = (6, 4, 3);
+    // Zg up to 1.5 pu: the GFL has no operating point at the far end.
+    (req.x.from, req.x.to) = (0.2, 1.5);
+    let cells = computed_map(&st, &req);
+    let spec = NetworkSpec::from_single(&hvc::model::scenario::Scenario { lg: None, ..req.scenario(&st) });
+    let axis = |id: &str, v: Vec<f64>| {
+        let p = hvc::page::design::param_by_id(id).unwrap();
+        MapAxis { path: p.path.into(), values: v.iter().map(|&v| p.si_of(v)).collect() }
+    };
+    let (m, leading) = stability_map_leading(&spec, axis(&req.x.id, req.x.values()), axis(&req.y.id, req.y.values()));
+    let choice = MapChoice::default();
+    let (mut texts, mut infeasible, mut led) = (std::collections::BTreeSet::new(), 0, 0);
+    for iy in 0..4 {
+        for ix in 0..6 {
+            let r = design_map_readout(&st, &choice, &cells, &req, ix, iy).unwrap();
+            let x = format!("Zg = {} pu", hvc::page::catalogue::round_sig(req.x.values()[ix], 4));
+            assert!(r.text.starts_with(&x), "{}", r.text);
+            match (m.reading(ix, iy), &leading[iy][ix]) {
+                (Some(c), lead) => {
+                    assert_eq!(r.verdict, if c.max_re < 0.0 { "stable" } else { "unstable" });
+                    assert!(r.text.contains(&mode_words(c.max_re_hz, 50.0)), "{} vs {} Hz", r.text, c.max_re_hz);
+                    if let Some(l) = lead {
+                        let state = l.state.trim_start_matches("inv.");
+                        assert!(r.text.contains(&format!("led by GFL (state {state})")), "{}", r.text);
+                        led += 1;
+                    }
+                }
+                (None, _) => {
+                    assert_eq!(r.verdict, "infeasible");
+                    assert!(r.text.contains("infeasible: no operating point"), "{}", r.text);
+                    infeasible += 1;
+                }
+            }
+            texts.insert(r.text);
+        }
+    }
+    assert!(infeasible > 0 && led > 0, "{infeasible} infeasible, {led} led");
+    assert_eq!(texts.len(), 24, "every cell reads differently");
+    assert!(design_map_readout(&st, &choice, &cells, &req, 6, 0).is_none(), "off the grid");
+}
+
+#[test]
+fn a_cell_not_in_yet_reads_from_the_coarse_grid_or_as_pending() {
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n, req.coarse) = (5, 5, 2);
+    let sc = req.scenario(&st);
+    let mut m = MapCells::default();
+    m.restart(&req, "k");
+    assert_eq!(m.cell_at(&req, 1, 1), Some(CellInfo::Pending));
+    let r = design_map_readout(&st, &MapChoice::default(), &m, &req, 1, 1).unwrap();
+    assert!(r.text.ends_with("not computed yet.") && r.verdict == "pending", "{}", r.text);
+    m.take(1.0, req.run_slice(&sc, 0).unwrap());
+    assert!(matches!(m.cell_at(&req, 1, 1), Some(CellInfo::Value { coarse: true, .. })));
+    let r = design_map_readout(&st, &MapChoice::default(), &m, &req, 1, 1).unwrap();
+    assert!(r.text.contains("coarse grid"), "{}", r.text);
+    m.take(1.0, req.run_slice(&sc, 1).unwrap());
+    assert!(matches!(m.cell_at(&req, 1, 1), Some(CellInfo::Value { coarse: false, .. })));
+}
+
+#[test]
+fn a_dq_mode_shows_at_f0_minus_and_plus_its_frequency_in_abc() {
+    assert_eq!(mode_words(38.5, 50.0), "a 38.5 Hz mode (dq frame; 11.5 / 88.5 Hz in abc)");
+    assert_eq!(mode_words(133.0, 50.0), "a 133 Hz mode (dq frame; 83 / 183 Hz in abc)");
+    assert!(mode_words(0.0, 60.0).contains("non-oscillatory") && mode_words(0.0, 60.0).contains("60 Hz in abc"));
+}
+
+#[test]
+fn the_pointer_picks_the_cell_whose_value_is_nearest() {
+    let xs = [0.0, 1.0, 2.0];
+    let ys = [10.0, 5.0];
+    assert_eq!(cell_under(&xs, &ys, (0.49, 9.0)), Some((0, 0)));
+    assert_eq!(cell_under(&xs, &ys, (1.51, 7.4)), Some((2, 1)));
+    assert_eq!(cell_under(&xs, &ys, (2.01, 7.0)), None);
+    assert_eq!(cell_under(&xs, &ys, (f64::NAN, 7.0)), None);
 }

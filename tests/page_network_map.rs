@@ -6,17 +6,17 @@
 //! and the URL keeps the axes.
 #![cfg(not(target_arch = "wasm32"))]
 
-use hvc::analysis::map::stability_map;
+use hvc::analysis::map::{stability_map, stability_map_leading};
 use hvc::analysis::modal::rightmost;
 use hvc::analysis::network::modal::network_eigenvalues;
 use hvc::model::network::NetworkSpec;
 use hvc::page::design::MapSlice;
-use hvc::page::design_view::MapCells;
+use hvc::page::design_view::{CellInfo, MapCells};
 use hvc::page::jobs::{decode_map, Job, JobResult, JobSpec};
 use hvc::page::network::editor::Edit;
 use hvc::page::network::map_card::{
-    axis_value, click_edits, map_axes, net_boundary_sentence, net_map_plot, net_robust_sentence, NetAxis,
-    NetMapRequest, NetMapSelect, NetRobustRequest,
+    axis_value, click_edits, map_axes, net_boundary_sentence, net_map_plot, net_map_readout, net_robust_sentence,
+    NetAxis, NetMapChoice, NetMapRequest, NetMapSelect, NetRobustRequest,
 };
 use hvc::page::network::view::{page_from_query, NetView};
 use hvc::plot::stability_map::{ColourBy, MapCell};
@@ -289,4 +289,47 @@ fn the_network_map_runs_after_the_networks_run_and_bad_input_is_an_error_slice()
         JobResult::NetMap { error: Some(e) } => assert!(e.contains("lines.nope.Zg"), "{e}"),
         r => panic!("{r:?}"),
     }
+}
+
+#[test]
+fn the_network_maps_cells_carry_hvc_maps_frequencies_and_leaders_into_the_readout() {
+    let v = ring();
+    let x = NetAxis { path: "lines.Lfeed.Zg".into(), from: 0.05, to: 0.7, n: 7 };
+    let y = NetAxis { path: "devices.gfm.ctrl.kpv".into(), from: 0.01, to: 0.2, n: 3 };
+    let req = small(x.clone(), y.clone());
+    let mut cells = MapCells::default();
+    cells.restart(&req, "k");
+    for s in run_job(v.spec(), &req) {
+        cells.take(1.0, s);
+    }
+    let (m, leading) = stability_map_leading(v.spec(), x.axis(7), y.axis(3));
+    let choice = NetMapChoice::default();
+    let (mut infeasible, mut led, mut texts) = (0, 0, std::collections::BTreeSet::new());
+    for iy in 0..3 {
+        for ix in 0..7 {
+            let r = net_map_readout(&v, &choice, &cells, &req, ix, iy).unwrap();
+            assert!(r.text.starts_with("Line Lfeed: Xg = "), "{}", r.text);
+            match (cells.cell_at(&req, ix, iy).unwrap(), m.reading(ix, iy)) {
+                (CellInfo::Value { reading, leading: lead, coarse: false }, Some(c)) => {
+                    assert_eq!(reading, c, "cell {ix},{iy}");
+                    let want = leading[iy][ix].as_ref().map(|l| (l.device.clone(), l.state.clone()));
+                    assert_eq!(lead, want, "cell {ix},{iy}");
+                    if let Some((d, s)) = lead {
+                        let s = s.strip_prefix(&format!("{d}.")).unwrap_or(&s).to_string();
+                        assert!(r.text.contains(&format!("(state {s})")), "{}", r.text);
+                        led += 1;
+                    }
+                    assert_eq!(r.verdict, if c.max_re < 0.0 { "stable" } else { "unstable" });
+                }
+                (CellInfo::Infeasible, None) => {
+                    assert!(r.text.contains("infeasible: no operating point"), "{}", r.text);
+                    infeasible += 1;
+                }
+                (c, r) => panic!("cell {ix},{iy}: page {c:?}, map {r:?}"),
+            }
+            texts.insert(r.text);
+        }
+    }
+    assert!(infeasible > 0 && led > 0, "{infeasible} {led}");
+    assert_eq!(texts.len(), 21, "every cell reads differently");
 }

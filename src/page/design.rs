@@ -11,7 +11,7 @@
 pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 use super::state::PageState;
-use crate::analysis::map::{robust_range, stability_map, MapAxis};
+use crate::analysis::map::{robust_range, stability_map_leading, Leading, MapAxis, StabilityMap};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::{CtrlSpec, OpSpec, Scenario};
@@ -189,8 +189,11 @@ pub struct MapRequest {
 
 /// One slice of a map: rows `row0..row0 + rows` of a grid of `nx` x `ny`
 /// (`coarse`: the coarse grid), `max_re[r][ix]`, `min_damping[r][ix]`,
-/// `None` where infeasible.
-#[derive(Clone, Debug, PartialEq)]
+/// `None` where infeasible; per cell also the frequency of the mode that
+/// decides each (Hz, dq frame) and who leads the rightmost mode, as
+/// indices into `names` (device, state), all as `hvc map` gives them
+/// ([`stability_map_leading`]).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct MapSlice {
     pub coarse: bool,
     pub row0: usize,
@@ -198,6 +201,16 @@ pub struct MapSlice {
     pub ny: usize,
     pub max_re: Vec<Vec<Option<f64>>>,
     pub min_damping: Vec<Vec<Option<f64>>>,
+    /// Damped frequency of the rightmost eigenvalue, Hz (dq frame).
+    pub max_re_hz: Vec<Vec<Option<f64>>>,
+    /// Damped frequency of the least-damped eigenvalue, Hz (dq frame).
+    pub min_damping_hz: Vec<Vec<Option<f64>>>,
+    /// The device and the state with the largest participation in the
+    /// rightmost mode: indices into [`Self::names`] (`None`: infeasible,
+    /// or no eigenvectors).
+    pub leading: Vec<Vec<Option<(u32, u32)>>>,
+    /// The names `leading` points into (each once per slice).
+    pub names: Vec<String>,
 }
 
 impl MapRequest {
@@ -279,15 +292,8 @@ impl MapPlan {
     ) -> Result<MapSlice, String> {
         let has_coarse = self.coarse > 0;
         if has_coarse && k == 0 {
-            let m = stability_map(spec, x(self.coarse)?, y(self.coarse)?);
-            return Ok(MapSlice {
-                coarse: true,
-                row0: 0,
-                nx: self.coarse,
-                ny: self.coarse,
-                max_re: m.max_re,
-                min_damping: m.min_damping,
-            });
+            let (m, leading) = stability_map_leading(spec, x(self.coarse)?, y(self.coarse)?);
+            return Ok(MapSlice::of_map(true, 0, self.coarse, self.coarse, m, &leading));
         }
         let j = k - has_coarse as usize;
         let per = self.rows_per_slice.max(1);
@@ -298,22 +304,85 @@ impl MapPlan {
         let rows = per.min(self.ny - row0);
         let mut y = y(self.ny)?;
         y.values = y.values[row0..row0 + rows].to_vec();
-        let m = stability_map(spec, x(self.nx)?, y);
-        Ok(MapSlice { coarse: false, row0, nx: self.nx, ny: self.ny, max_re: m.max_re, min_damping: m.min_damping })
+        let (m, leading) = stability_map_leading(spec, x(self.nx)?, y);
+        Ok(MapSlice::of_map(false, row0, self.nx, self.ny, m, &leading))
     }
 }
 
+/// Numbers per cell in [`MapSlice::encode`]: max Re, min damping, their
+/// modes' frequencies, the leading device's and state's name indices.
+const PER_CELL: usize = 6;
+
 impl MapSlice {
-    /// As numbers: `[coarse, row0, rows, nx, ny]`, then per cell
-    /// `max_re, min_damping` (NaN: infeasible).
+    /// The slice of map `m` (rows `row0..` of an `nx` x `ny` grid) with
+    /// who leads each cell's rightmost mode, the names put in a table.
+    fn of_map(
+        coarse: bool,
+        row0: usize,
+        nx: usize,
+        ny: usize,
+        m: StabilityMap,
+        leading: &[Vec<Option<Leading>>],
+    ) -> MapSlice {
+        let mut names: Vec<String> = vec![];
+        let mut index = |name: &str| -> u32 {
+            let k = names.iter().position(|n| n == name).unwrap_or_else(|| {
+                names.push(name.to_string());
+                names.len() - 1
+            });
+            k as u32
+        };
+        let leading = leading
+            .iter()
+            .map(|row| row.iter().map(|l| l.as_ref().map(|l| (index(&l.device), index(&l.state)))).collect())
+            .collect();
+        MapSlice {
+            coarse,
+            row0,
+            nx,
+            ny,
+            max_re: m.max_re,
+            min_damping: m.min_damping,
+            max_re_hz: m.max_re_hz,
+            min_damping_hz: m.min_damping_hz,
+            leading,
+            names,
+        }
+    }
+
+    /// The leading device and state of cell `(ix, r)` (`r` a row of the
+    /// slice), by name.
+    pub fn leading_at(&self, ix: usize, r: usize) -> Option<(&str, &str)> {
+        let (d, s) = self.leading.get(r)?.get(ix).copied().flatten()?;
+        Some((self.names.get(d as usize)?, self.names.get(s as usize)?))
+    }
+
+    /// As numbers: `[coarse, row0, rows, nx, ny, names]`, each name as its
+    /// length and its characters' code points, then per cell `max_re,
+    /// min_damping, max_re_hz, min_damping_hz, device, state` (NaN:
+    /// infeasible, or no leader).
     pub fn encode(&self) -> Vec<f64> {
         let rows = self.max_re.len();
-        let mut d = Vec::with_capacity(5 + 2 * rows * self.nx);
+        let chars: usize = self.names.iter().map(|n| n.chars().count() + 1).sum();
+        let mut d = Vec::with_capacity(6 + chars + PER_CELL * rows * self.nx);
         d.extend_from_slice(&[self.coarse as u8 as f64, self.row0 as f64, rows as f64, self.nx as f64, self.ny as f64]);
-        for (r, dm) in self.max_re.iter().zip(&self.min_damping) {
+        d.push(self.names.len() as f64);
+        for n in &self.names {
+            d.push(n.chars().count() as f64);
+            d.extend(n.chars().map(|c| c as u32 as f64));
+        }
+        let at = |g: &Vec<Vec<Option<f64>>>, r: usize, ix: usize| {
+            g.get(r).and_then(|row| row.get(ix)).copied().flatten().unwrap_or(f64::NAN)
+        };
+        for r in 0..rows {
             for ix in 0..self.nx {
-                d.push(r.get(ix).copied().flatten().unwrap_or(f64::NAN));
-                d.push(dm.get(ix).copied().flatten().unwrap_or(f64::NAN));
+                d.push(at(&self.max_re, r, ix));
+                d.push(at(&self.min_damping, r, ix));
+                d.push(at(&self.max_re_hz, r, ix));
+                d.push(at(&self.min_damping_hz, r, ix));
+                let lead = self.leading.get(r).and_then(|row| row.get(ix)).copied().flatten();
+                d.push(lead.map_or(f64::NAN, |l| l.0 as f64));
+                d.push(lead.map_or(f64::NAN, |l| l.1 as f64));
             }
         }
         d
@@ -322,20 +391,33 @@ impl MapSlice {
     /// The slice from [`Self::encode`]'s numbers.
     pub fn decode(d: &[f64]) -> Result<MapSlice, String> {
         let bad = || "a malformed map slice from the worker".to_string();
-        let head = d.get(..5).ok_or_else(bad)?;
+        let head = d.get(..6).ok_or_else(bad)?;
         let (rows, nx, ny) = (head[2] as usize, head[3] as usize, head[4] as usize);
-        let body = d.get(5..).ok_or_else(bad)?;
-        if body.len() != 2 * rows * nx || nx == 0 || head[1] as usize + rows > ny {
+        let mut at = 6;
+        let mut names = Vec::new();
+        for _ in 0..head[5] as usize {
+            let len = *d.get(at).ok_or_else(bad)? as usize;
+            let code = d.get(at + 1..at + 1 + len).ok_or_else(bad)?;
+            names.push(code.iter().map(|&c| char::from_u32(c as u32)).collect::<Option<String>>().ok_or_else(bad)?);
+            at += 1 + len;
+        }
+        let body = d.get(at..).ok_or_else(bad)?;
+        if body.len() != PER_CELL * rows * nx || nx == 0 || head[1] as usize + rows > ny {
             return Err(bad());
         }
         let opt = |v: f64| (!v.is_nan()).then_some(v);
-        let mut max_re = Vec::with_capacity(rows);
-        let mut min_damping = Vec::with_capacity(rows);
-        for row in body.chunks_exact(2 * nx) {
-            max_re.push(row.chunks_exact(2).map(|c| opt(c[0])).collect());
-            min_damping.push(row.chunks_exact(2).map(|c| opt(c[1])).collect());
+        let index = |v: f64| (v >= 0.0 && (v as usize) < names.len()).then_some(v as u32);
+        let mut s = MapSlice { coarse: head[0] != 0.0, row0: head[1] as usize, nx, ny, ..MapSlice::default() };
+        for row in body.chunks_exact(PER_CELL * nx) {
+            let cells = || row.chunks_exact(PER_CELL);
+            s.max_re.push(cells().map(|c| opt(c[0])).collect());
+            s.min_damping.push(cells().map(|c| opt(c[1])).collect());
+            s.max_re_hz.push(cells().map(|c| opt(c[2])).collect());
+            s.min_damping_hz.push(cells().map(|c| opt(c[3])).collect());
+            s.leading.push(cells().map(|c| index(c[4]).zip(index(c[5]))).collect());
         }
-        Ok(MapSlice { coarse: head[0] != 0.0, row0: head[1] as usize, nx, ny, max_re, min_damping })
+        s.names = names;
+        Ok(s)
     }
 }
 

@@ -1,12 +1,13 @@
 //! What the four-mode view's design aids say and show, as text and plot
 //! data the browser layer only puts on screen: the selected pole's ranked
 //! parameters (HTML, with "try it" and its outcome), the robust range's
-//! sentence, the map card's axis options and the stability map's plot
-//! (titles, axes, cells, markers).
+//! sentence, the map card's axis options, the stability map's plot
+//! (titles, axes, cells, markers) and the readout of the cell under the
+//! pointer (both views' map cards).
 
 use super::catalogue::{param_by_id, round_sig};
 use super::design::{axis_params, robust_sentence, MapRequest};
-use super::design_view::{robust_request, Advice, MapCells, MapChoice, RankedRow, TryOutcome};
+use super::design_view::{robust_request, Advice, CellInfo, MapCells, MapChoice, RankedRow, TryOutcome};
 use super::html::{esc, plain_text};
 use super::state::PageState;
 use crate::analysis::sensitivity::KnobKind;
@@ -261,4 +262,141 @@ pub fn map_plot(st: &PageState, choice: &MapChoice, cells: &MapCells, req: &MapR
         previous: cells.previous_boundary(req),
         pixel_ratio: 1.0,
     }
+}
+
+/// One axis of the map cell under the pointer: the parameter's name as
+/// the card's axis names it, its unit (plain text, "" for none) and the
+/// cell's value, in that unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReadoutAxis {
+    pub name: String,
+    pub unit: String,
+    pub value: f64,
+}
+
+impl ReadoutAxis {
+    /// "Zg = 0.45 pu", "kp_pll = 0.62".
+    fn text(&self) -> String {
+        let v = round_sig(self.value, 4);
+        if self.unit.is_empty() {
+            format!("{} = {v}", self.name)
+        } else {
+            format!("{} = {v} {}", self.name, self.unit)
+        }
+    }
+}
+
+/// The readout of the map cell under the pointer (`#map-readout`,
+/// `#net-map-readout`): the sentence and the verdict (`stable`, `unstable`,
+/// `infeasible`, `pending`) the page puts in `data-verdict`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapReadout {
+    pub text: String,
+    pub verdict: &'static str,
+}
+
+/// A mode at `hz` (dq frame) in words, with where it shows in the abc
+/// frame of an `f0` grid (`|f0 - hz|` and `f0 + hz`): "a 38.5 Hz mode (dq
+/// frame; 11.5 / 88.5 Hz in abc)"; a real mode is "a non-oscillatory mode
+/// (0 Hz in dq, f0 in abc)".
+pub fn mode_words(hz: f64, f0: f64) -> String {
+    let f = |v: f64| round_sig(v, 3);
+    if !hz.is_finite() {
+        return "a mode of unknown frequency".into();
+    }
+    if hz < 1e-6 {
+        return format!("a non-oscillatory mode (0 Hz in the dq frame; {} Hz in abc)", f(f0));
+    }
+    if !(f0.is_finite() && f0 > 0.0) {
+        return format!("a {} Hz mode (dq frame)", f(hz));
+    }
+    format!("a {} Hz mode (dq frame; {} / {} Hz in abc)", f(hz), f((f0 - hz).abs()), f(f0 + hz))
+}
+
+/// Who leads a mode: the device as `device_name` names it and the state
+/// without the device's prefix ("GFL (state delta)"); the network's own
+/// states as "the network (state line.i_Q)".
+fn leader_words(device: &str, state: &str, device_name: &dyn Fn(&str) -> String) -> String {
+    let state = state.strip_prefix(device).and_then(|s| s.strip_prefix('.')).unwrap_or(state);
+    let who =
+        if device == crate::analysis::modal::NETWORK_OWNER { "the network".to_string() } else { device_name(device) };
+    format!("{who} (state {state})")
+}
+
+/// The readout of cell `info` at axes `x`, `y` of a map coloured by
+/// `colour_by`, on an `f0` Hz grid: both axis values, the metric, stable
+/// or unstable, and the mode that decides it with who leads the rightmost
+/// mode (`device_name` names a device of the leader); "infeasible: no
+/// operating point" where the cell has none. The leader is of the
+/// rightmost mode (as `hvc map` gives it): on a damping map it is said of
+/// the least-damped mode only when that is the rightmost one.
+pub fn map_readout(
+    x: &ReadoutAxis,
+    y: &ReadoutAxis,
+    info: &CellInfo,
+    colour_by: ColourBy,
+    f0: f64,
+    device_name: &dyn Fn(&str) -> String,
+) -> MapReadout {
+    let at = format!("{}, {}", x.text(), y.text());
+    let (reading, leading, coarse) = match info {
+        CellInfo::Pending => return MapReadout { text: format!("{at}: not computed yet."), verdict: "pending" },
+        CellInfo::Infeasible => {
+            return MapReadout { text: format!("{at}: infeasible: no operating point."), verdict: "infeasible" }
+        }
+        CellInfo::Value { reading, leading, coarse } => (reading, leading, *coarse),
+    };
+    let stable = reading.max_re < 0.0;
+    let verdict = if stable { "stable" } else { "unstable" };
+    let led = leading.as_ref().map(|(d, s)| leader_words(d, s, device_name));
+    let led_by = led.as_ref().map_or(String::new(), |l| format!(" led by {l}"));
+    let body = match colour_by {
+        ColourBy::MaxRe => format!(
+            "max Re = {} 1/s, {verdict}; decided by {}{led_by}",
+            signed(round_sig(reading.max_re, 3)),
+            mode_words(reading.max_re_hz, f0)
+        ),
+        ColourBy::MinDamping => {
+            let least = mode_words(reading.min_damping_hz, f0);
+            let same = (reading.min_damping_hz - reading.max_re_hz).abs() <= 1e-9 * reading.max_re_hz.abs().max(1.0);
+            let who = match (&led, same) {
+                (Some(_), true) => led_by,
+                (Some(l), false) => {
+                    format!("; the rightmost mode, {}, is led by {l}", mode_words(reading.max_re_hz, f0))
+                }
+                (None, _) => String::new(),
+            };
+            format!(
+                "min damping \u{3b6} = {}, {verdict} (max Re {} 1/s); least damped: {least}{who}",
+                round_sig(reading.min_damping, 3),
+                signed(round_sig(reading.max_re, 3))
+            )
+        }
+    };
+    let coarse = if coarse { " (coarse grid: this row is not in yet)" } else { "" };
+    MapReadout { text: format!("{at}: {body}{coarse}."), verdict }
+}
+
+/// The readout of the four-mode map's cell `(ix, iy)` of `req` as `cells`
+/// show it (`None` off the grid): the axes named as the card's selects
+/// name them, the device as the mode ("GFL").
+pub fn design_map_readout(
+    st: &PageState,
+    choice: &MapChoice,
+    cells: &MapCells,
+    req: &MapRequest,
+    ix: usize,
+    iy: usize,
+) -> Option<MapReadout> {
+    let info = cells.cell_at(req, ix, iy)?;
+    let axis = |id: &str, values: Vec<f64>, k: usize| -> Option<ReadoutAxis> {
+        let (name, unit) = param_by_id(id).map_or((id.to_string(), String::new()), |p| {
+            let n = p.num();
+            (n.name.to_string(), plain_text(n.unit_in(st)))
+        });
+        Some(ReadoutAxis { name, unit, value: *values.get(k)? })
+    };
+    let (x, y) = (axis(&req.x.id, req.x.values(), ix)?, axis(&req.y.id, req.y.values(), iy)?);
+    let mode = Mode::PAPER[req.mode.min(Mode::PAPER.len() - 1)].0;
+    Some(map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), st.sc.base.f0, &|_| mode.to_string()))
 }

@@ -18,6 +18,7 @@ use super::design::{
 };
 use super::state::PageState;
 use crate::analysis::eigen::eigenvalues;
+use crate::analysis::map::CellReading;
 use crate::analysis::modal::linearise;
 use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
 use crate::model::mode::Mode;
@@ -28,9 +29,34 @@ use num_complex::Complex64;
 /// Ranked parameters shown per pole.
 pub const TOP: usize = 6;
 
-/// One computed row of the full map: max Re (1/s) and min damping per cell
-/// (`None`: infeasible).
-pub type MapRow = (Vec<Option<f64>>, Vec<Option<f64>>);
+/// One computed row of the full map, per cell (`None`: infeasible): max Re
+/// (1/s), min damping, the frequencies of their modes (Hz, dq frame) and
+/// who leads the rightmost mode (indices into [`MapCells::names`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapRow {
+    pub max_re: Vec<Option<f64>>,
+    pub min_damping: Vec<Option<f64>>,
+    pub max_re_hz: Vec<Option<f64>>,
+    pub min_damping_hz: Vec<Option<f64>>,
+    pub leading: Vec<Option<(u32, u32)>>,
+}
+
+/// What a map cell under the pointer shows: not in yet, no operating
+/// point, or its reading.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CellInfo {
+    Pending,
+    Infeasible,
+    Value {
+        reading: CellReading,
+        /// The device and the state leading the rightmost mode (`None`:
+        /// no eigenvectors).
+        leading: Option<(String, String)>,
+        /// Whether the value is the coarse grid's nearest cell (the
+        /// cell's own row is not in yet).
+        coarse: bool,
+    },
+}
 
 /// One of the map card's selects.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -184,6 +210,9 @@ pub struct MapCells {
     /// Bumped whenever the cells change (the cached image).
     pub version: u64,
     pub prev: Vec<Option<MapRow>>,
+    /// The names the rows' `leading` points into (only ever added to, so
+    /// a held row's indices stay valid).
+    pub names: Vec<String>,
     prev_axes: String,
     /// The coarse grid and rows on screen when a new map over the same axes
     /// started: shown until the new job's first slice arrives (the old map
@@ -238,14 +267,65 @@ impl MapCells {
             self.coarse = Some(slice);
             return;
         }
+        let table: Vec<u32> = slice.names.iter().map(|n| self.name_index(n)).collect();
+        let remap = |l: Option<(u32, u32)>| {
+            let (d, s) = l?;
+            Some((*table.get(d as usize)?, *table.get(s as usize)?))
+        };
+        let mut hz = slice.max_re_hz.into_iter().zip(slice.min_damping_hz);
+        let mut leading = slice.leading.into_iter();
         for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
+            let (max_re_hz, min_damping_hz) = hz.next().unwrap_or_default();
+            let leading = leading.next().unwrap_or_default().into_iter().map(remap).collect();
             if let Some(slot) = self.rows.get_mut(slice.row0 + k) {
                 if slot.is_none() {
                     self.cells_done += r.len();
                 }
-                *slot = Some((r, z));
+                *slot = Some(MapRow { max_re: r, min_damping: z, max_re_hz, min_damping_hz, leading });
             }
         }
+    }
+
+    /// The index of `name` in [`Self::names`] (added if new).
+    fn name_index(&mut self, name: &str) -> u32 {
+        let k = self.names.iter().position(|n| n == name).unwrap_or_else(|| {
+            self.names.push(name.to_string());
+            self.names.len() - 1
+        });
+        k as u32
+    }
+
+    /// What cell `(ix, iy)` of `req`'s full grid shows: its row where
+    /// computed, the coarse grid's nearest cell elsewhere (of the held map
+    /// while there is one, as [`Self::cells`] draws); `None` off the grid.
+    pub fn cell_at(&self, req: &impl MapGrid, ix: usize, iy: usize) -> Option<CellInfo> {
+        let (nx, ny) = (req.xs().len(), req.ys().len());
+        if ix >= nx || iy >= ny {
+            return None;
+        }
+        let (coarse, rows) = match &self.held {
+            Some((c, r)) => (c, r),
+            None => (&self.coarse, &self.rows),
+        };
+        let get = |g: &[Option<f64>], k: usize| g.get(k).copied().flatten();
+        let info = |reading: Option<CellReading>, leading: Option<(&str, &str)>, coarse: bool| match reading {
+            Some(reading) => {
+                CellInfo::Value { reading, leading: leading.map(|(d, s)| (d.to_string(), s.to_string())), coarse }
+            }
+            None => CellInfo::Infeasible,
+        };
+        if let Some(r) = rows.get(iy).and_then(|r| r.as_ref()) {
+            let reading = reading_of([&r.max_re, &r.max_re_hz, &r.min_damping, &r.min_damping_hz].map(|g| get(g, ix)));
+            let names =
+                |(d, s): (u32, u32)| Some((self.names.get(d as usize)?.as_str(), self.names.get(s as usize)?.as_str()));
+            let leading = r.leading.get(ix).copied().flatten().and_then(names);
+            return Some(info(reading, leading, false));
+        }
+        let Some(c) = coarse else { return Some(CellInfo::Pending) };
+        let (cx, cy) = (nearest_index(ix, nx, c.nx), nearest_index(iy, ny, c.ny));
+        let at = |g: &[Vec<Option<f64>>]| g.get(cy).and_then(|r| get(r, cx));
+        let reading = reading_of([&c.max_re, &c.max_re_hz, &c.min_damping, &c.min_damping_hz].map(|g| at(g)));
+        Some(info(reading, c.leading_at(cx, cy), true))
     }
 
     /// Cells of the full grid of `req`.
@@ -258,13 +338,7 @@ impl MapCells {
     /// held map while there is one).
     pub fn cells(&self, req: &impl MapGrid) -> Vec<Vec<MapCell>> {
         let (nx, ny) = (req.xs().len(), req.ys().len());
-        let near = |i: usize, n: usize, c: usize| {
-            if n < 2 || c < 2 {
-                0
-            } else {
-                ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
-            }
-        };
+        let near = nearest_index;
         let cell = |r: Option<f64>, z: Option<f64>| match (r, z) {
             (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
             _ => MapCell::Infeasible,
@@ -275,7 +349,7 @@ impl MapCells {
         };
         (0..ny)
             .map(|iy| match rows.get(iy).and_then(|r| r.as_ref()) {
-                Some((r, z)) => (0..nx).map(|ix| cell(r[ix], z[ix])).collect(),
+                Some(r) => (0..nx).map(|ix| cell(r.max_re[ix], r.min_damping[ix])).collect(),
                 None => match coarse {
                     Some(c) => {
                         let cy = near(iy, ny, c.ny);
@@ -299,7 +373,7 @@ impl MapCells {
         if self.prev.len() != ys.len() {
             return vec![];
         }
-        zero_contour(&req.xs(), &ys, |ix, iy| self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten()))
+        zero_contour(&req.xs(), &ys, |ix, iy| self.prev[iy].as_ref().and_then(|r| r.max_re.get(ix).copied().flatten()))
     }
 
     /// `#map-boundary`: where the boundary crosses the row of the current
@@ -318,7 +392,7 @@ impl MapCells {
         let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
         let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
             let r = rows.get(iy)?.as_ref()?;
-            Some(row_crossings(&xs, &r.0))
+            Some(row_crossings(&xs, &r.max_re))
         };
         let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
         let f = |v: &[f64]| {
@@ -340,6 +414,35 @@ impl MapCells {
             _ => String::new(),
         })
     }
+}
+
+/// The cell of a `xs` x `ys` grid under the point `(x, y)` (the axes'
+/// units): the nearest grid value on each axis, as the map draws each
+/// cell from the midpoints to its neighbours; `None` outside the grid.
+pub fn cell_under(xs: &[f64], ys: &[f64], (x, y): (f64, f64)) -> Option<(usize, usize)> {
+    let near = |v: &[f64], p: f64| -> Option<usize> {
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| (a.min(u), b.max(u)));
+        if !(p.is_finite() && lo <= p && p <= hi) {
+            return None;
+        }
+        (0..v.len()).min_by(|&a, &b| (v[a] - p).abs().total_cmp(&(v[b] - p).abs()))
+    };
+    Some((near(xs, x)?, near(ys, y)?))
+}
+
+/// The coarse index nearest to index `i` of `n` points, on a grid of `c`.
+fn nearest_index(i: usize, n: usize, c: usize) -> usize {
+    if n < 2 || c < 2 {
+        0
+    } else {
+        ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
+    }
+}
+
+/// A cell's reading from its `[max_re, max_re_hz, min_damping,
+/// min_damping_hz]` (`None` unless all four are in).
+fn reading_of(v: [Option<f64>; 4]) -> Option<CellReading> {
+    Some(CellReading { max_re: v[0]?, max_re_hz: v[1]?, min_damping: v[2]?, min_damping_hz: v[3]? })
 }
 
 /// Where `max_re` changes sign along a row (linear between neighbours).

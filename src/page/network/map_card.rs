@@ -5,10 +5,10 @@
 //! [`crate::analysis::map::stability_map`], so the page's cells are
 //! `hvc map`'s), the user's choice kept valid as the network changes, the
 //! robust range of the y path over the x axis, the plot, the boundary
-//! line and the URL form `map=X:FROM:TO:N:Y:FROM:TO:N` (paths %-encoded).
+//! line, the readout of the cell under the pointer and the URL form `map=X:FROM:TO:N:Y:FROM:TO:N` (paths %-encoded).
 //! `web/app/net/map.rs` wires it to the card's controls and draws it.
 
-use super::catalogue::LocusParam;
+use super::catalogue::{device_kind_name, LocusParam};
 use super::editor::Edit;
 pub use super::map_request::{
     axis_target, axis_value, map_axes, NetAxis, NetMapChoice, NetMapRequest, NetRobustRequest, MAX_MAP_N,
@@ -17,6 +17,7 @@ use super::view::NetView;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
 use crate::page::design::MAP_N;
+use crate::page::design_text::{map_readout, MapReadout, ReadoutAxis};
 use crate::page::design_view::{row_crossings, MapCells};
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
 
@@ -200,7 +201,7 @@ pub fn net_boundary_sentence(view: &NetView, cells: &MapCells, req: &NetMapReque
     }
     let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
     let at = |rows: &[Option<crate::page::design_view::MapRow>]| -> Option<Vec<f64>> {
-        Some(row_crossings(&xs, &rows.get(iy)?.as_ref()?.0))
+        Some(row_crossings(&xs, &rows.get(iy)?.as_ref()?.max_re))
     };
     let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
     let f = |v: &[f64]| {
@@ -258,4 +259,33 @@ impl NetView {
         self.map = c;
         res
     }
+}
+
+/// The readout of the network map's cell `(ix, iy)` of `req` as `cells`
+/// show it (`None` off the grid): the axes named as the card's selects
+/// name them, a device by name and kind ("gfl (GFL)").
+pub fn net_map_readout(
+    view: &NetView,
+    choice: &NetMapChoice,
+    cells: &MapCells,
+    req: &NetMapRequest,
+    ix: usize,
+    iy: usize,
+) -> Option<MapReadout> {
+    let spec = view.spec();
+    let info = cells.cell_at(req, ix, iy)?;
+    let axes = map_axes(spec);
+    let axis = |a: &NetAxis, k: usize| -> Option<ReadoutAxis> {
+        let (name, unit) = axes
+            .iter()
+            .find(|p| p.path == a.path)
+            .map_or((a.path.clone(), String::new()), |p| (p.label.clone(), p.unit.clone()));
+        Some(ReadoutAxis { name, unit, value: *a.values().get(k)? })
+    };
+    let (x, y) = (axis(&req.x, ix)?, axis(&req.y, iy)?);
+    let device = |name: &str| match spec.device(name) {
+        Some(d) => format!("{name} ({})", device_kind_name(d)),
+        None => name.to_string(),
+    };
+    Some(map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), spec.base.f0, &device))
 }
