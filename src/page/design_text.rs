@@ -264,6 +264,9 @@ pub fn map_plot(st: &PageState, choice: &MapChoice, cells: &MapCells, req: &MapR
     }
 }
 
+/// What a map's readout says while no cell is under the pointer.
+pub const READOUT_HINT: &str = "Point at the map (or tap it) to read a cell.";
+
 /// One axis of the map cell under the pointer: the parameter's name as
 /// the card's axis names it, its unit (plain text, "" for none) and the
 /// cell's value, in that unit.
@@ -287,12 +290,54 @@ impl ReadoutAxis {
 }
 
 /// The readout of the map cell under the pointer (`#map-readout`,
-/// `#net-map-readout`): the sentence and the verdict (`stable`, `unstable`,
-/// `infeasible`, `pending`) the page puts in `data-verdict`.
+/// `#net-map-readout`): the sentence, the verdict (`stable`, `unstable`,
+/// `infeasible`, `pending`) and the data attributes the page puts on the
+/// readout for the tests: `data-cell` (`ix,iy`), `data-x`, `data-y` (the
+/// cell's values), `data-verdict`, and for a computed cell `data-max-re`
+/// (1/s), `data-zeta`, `data-hz` (the rightmost mode's, dq frame),
+/// `data-zeta-hz` (the least-damped mode's) and `data-lead`
+/// (`device|state`, empty without a leader).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapReadout {
     pub text: String,
     pub verdict: &'static str,
+    pub attrs: Vec<(&'static str, String)>,
+}
+
+/// Every data attribute a readout may carry (cleared before a new one).
+pub const READOUT_ATTRS: [&str; 9] = [
+    "data-cell",
+    "data-x",
+    "data-y",
+    "data-verdict",
+    "data-max-re",
+    "data-zeta",
+    "data-hz",
+    "data-zeta-hz",
+    "data-lead",
+];
+
+impl MapReadout {
+    /// The readout with the data attributes of cell `(ix, iy)` at
+    /// `(x, y)` showing `info`.
+    pub fn with_cell(mut self, (ix, iy): (usize, usize), (x, y): (f64, f64), info: &CellInfo) -> MapReadout {
+        self.attrs = vec![
+            ("data-cell", format!("{ix},{iy}")),
+            ("data-x", format!("{x}")),
+            ("data-y", format!("{y}")),
+            ("data-verdict", self.verdict.to_string()),
+        ];
+        if let CellInfo::Value { reading: r, leading, .. } = info {
+            self.attrs.extend([
+                ("data-max-re", format!("{}", r.max_re)),
+                ("data-zeta", format!("{}", r.min_damping)),
+                ("data-hz", format!("{}", r.max_re_hz)),
+                ("data-zeta-hz", format!("{}", r.min_damping_hz)),
+                ("data-lead", leading.as_ref().map_or(String::new(), |(d, s)| format!("{d}|{s}"))),
+            ]);
+        }
+        self
+    }
 }
 
 /// A mode at `hz` (dq frame) in words, with where it shows in the abc
@@ -340,9 +385,15 @@ pub fn map_readout(
 ) -> MapReadout {
     let at = format!("{}, {}", x.text(), y.text());
     let (reading, leading, coarse) = match info {
-        CellInfo::Pending => return MapReadout { text: format!("{at}: not computed yet."), verdict: "pending" },
+        CellInfo::Pending => {
+            return MapReadout { text: format!("{at}: not computed yet."), verdict: "pending", attrs: vec![] }
+        }
         CellInfo::Infeasible => {
-            return MapReadout { text: format!("{at}: infeasible: no operating point."), verdict: "infeasible" }
+            return MapReadout {
+                text: format!("{at}: infeasible: no operating point."),
+                verdict: "infeasible",
+                attrs: vec![],
+            }
         }
         CellInfo::Value { reading, leading, coarse } => (reading, leading, *coarse),
     };
@@ -374,7 +425,7 @@ pub fn map_readout(
         }
     };
     let coarse = if coarse { " (coarse grid: this row is not in yet)" } else { "" };
-    MapReadout { text: format!("{at}: {body}{coarse}."), verdict }
+    MapReadout { text: format!("{at}: {body}{coarse}."), verdict, attrs: vec![] }
 }
 
 /// The readout of the four-mode map's cell `(ix, iy)` of `req` as `cells`
@@ -398,5 +449,8 @@ pub fn design_map_readout(
     };
     let (x, y) = (axis(&req.x.id, req.x.values(), ix)?, axis(&req.y.id, req.y.values(), iy)?);
     let mode = Mode::PAPER[req.mode.min(Mode::PAPER.len() - 1)].0;
-    Some(map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), st.sc.base.f0, &|_| mode.to_string()))
+    let (vx, vy) = (x.value, y.value);
+    let r =
+        map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), st.sc.base.f0, &|_| mode.to_string());
+    Some(r.with_cell((ix, iy), (vx, vy), &info))
 }

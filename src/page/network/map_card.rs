@@ -287,5 +287,7 @@ pub fn net_map_readout(
         Some(d) => format!("{name} ({})", device_kind_name(d)),
         None => name.to_string(),
     };
-    Some(map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), spec.base.f0, &device))
+    let (vx, vy) = (x.value, y.value);
+    let r = map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), spec.base.f0, &device);
+    Some(r.with_cell((ix, iy), (vx, vy), &info))
 }

@@ -22,16 +22,16 @@
 //! (modes the step made unstable); `#map-robust` has
 //! `data-state` and `data-ranges` (JSON, control units).
 
-use super::map_image::MapImage;
+use super::map_image::{pointer_on, write_readout, MapImage};
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
 use crate::page::design_text::{
-    axis_label, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
+    axis_label, design_map_readout, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
 };
 use crate::page::design_view::{
-    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapSelect,
-    RankedRow, TryOutcome,
+    cell_under, map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice,
+    MapSelect, RankedRow, TryOutcome,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -41,7 +41,7 @@ use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 
 /// The state a "try it" outcome is of: the model and Zg (a step of Zg is
 /// a step too).
@@ -73,6 +73,11 @@ pub(super) struct DesignView {
     sens_pole: Option<(usize, Complex64)>,
     /// The last "try it": the state's [`try_key`] after it, and its outcome.
     last_try: Option<(String, TryOutcome)>,
+    /// The map cell read out (`#map-readout`), whether a tap chose it, and
+    /// the point tapped (what `#map-readout-set` sets).
+    hover: Option<(usize, usize)>,
+    touch: bool,
+    tapped: Option<(f64, f64)>,
 }
 
 impl App {
@@ -89,7 +94,15 @@ impl App {
             on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.on_map_range())?;
         }
         let a = app.clone();
-        on_event(&canvas, "pointerdown", move |e| a.on_map_click(e))?;
+        on_event(&canvas, "pointerdown", move |e| a.on_map_pointer(e, true))?;
+        let a = app.clone();
+        on_event(&canvas, "pointermove", move |e| a.on_map_pointer(e, false))?;
+        let a = app.clone();
+        on_event(&canvas, "pointerleave", move |e| a.on_map_leave(e))?;
+        if let Some(b) = doc.get_element_by_id("map-readout-set") {
+            let a = app.clone();
+            on(b.as_ref(), "click", move || a.on_map_readout_set())?;
+        }
         let a = app.clone();
         on_event(el(doc, "pole-sens")?.as_ref(), "click", move |e| a.on_sens_click(e))?;
         Ok(())
@@ -292,18 +305,73 @@ impl App {
         }
     }
 
-    /// A click on the map sets both controls to the point clicked.
-    fn on_map_click(&self, e: web_sys::Event) {
-        let (Some(canvas), Ok(me)) = (self.canvas("stability-map"), e.dyn_into::<MouseEvent>()) else { return };
-        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
-        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
+    /// The pointer on the map: moving reads the cell under it out
+    /// (nothing else is drawn); a mouse click also sets both controls to
+    /// the point clicked; a tap (touch, pen) only reads the cell out and
+    /// offers `#map-readout-set` to set the point.
+    fn on_map_pointer(&self, e: web_sys::Event, down: bool) {
+        let Some(canvas) = self.canvas("stability-map") else { return };
+        let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
+        if touch && !down {
+            // A finger's move is a scroll or a drag, not a hover.
+            return;
+        }
         let (frame, req) = {
             let inner = self.inner.borrow();
             (inner.design.image.frame, inner.design.choice.req.clone())
         };
         let (Some(frame), Some(req)) = (frame, req) else { return };
         let Some((x, y)) = frame.value_at(px, py) else { return };
-        self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        let cell = cell_under(&req.x.values(), &req.y.values(), (x, y));
+        let changed = {
+            let mut inner = self.inner.borrow_mut();
+            let d = &mut inner.design;
+            let changed = d.hover != cell || d.touch != touch;
+            (d.hover, d.touch, d.tapped) = (cell, touch, (touch && down).then_some((x, y)));
+            changed
+        };
+        if changed || down {
+            self.write_map_readout();
+        }
+        if down && !touch {
+            self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        }
+    }
+
+    /// The mouse left the map: the readout goes back to its hint (a tap's
+    /// readout stays: a finger lifted leaves too).
+    fn on_map_leave(&self, e: web_sys::Event) {
+        let Some(canvas) = self.canvas("stability-map") else { return };
+        if pointer_on(&canvas, &e).is_some_and(|p| p.1) {
+            return;
+        }
+        self.inner.borrow_mut().design.hover = None;
+        self.write_map_readout();
+    }
+
+    /// `#map-readout-set`: both controls set to the point tapped.
+    fn on_map_readout_set(&self) {
+        let (req, tapped) = {
+            let inner = self.inner.borrow();
+            (inner.design.choice.req.clone(), inner.design.tapped)
+        };
+        if let (Some(req), Some((x, y))) = (req, tapped) {
+            self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        }
+    }
+
+    /// `#map-readout`: the cell read out, as the cells on screen show it.
+    fn write_map_readout(&self) {
+        let (readout, touch) = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            let r = match (&d.choice.req, d.hover) {
+                (Some(req), Some((ix, iy))) => design_map_readout(&inner.st, &d.choice, &d.cells, req, ix, iy),
+                _ => None,
+            };
+            (r, d.touch)
+        };
+        write_readout(&self.doc, "map", readout.as_ref(), touch);
     }
 
     /// Sets controls by id (each value rounded to 4 significant digits and
@@ -377,6 +445,9 @@ impl App {
         }
         self.set_map_status(done, total);
         self.draw_map();
+        if self.inner.borrow().design.hover.is_some() {
+            self.write_map_readout();
+        }
     }
 
     pub(super) fn map_done(&self, ms: f64) {

@@ -85,3 +85,40 @@ impl MapImage {
         Ok(frame)
     }
 }
+
+/// Where pointer event `e` is on `canvas`, backend pixels, and whether a
+/// touch made it (a finger or a pen: read, don't set).
+pub(super) fn pointer_on(canvas: &HtmlCanvasElement, e: &web_sys::Event) -> Option<((f64, f64), bool)> {
+    let me = e.dyn_ref::<web_sys::MouseEvent>()?;
+    let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
+    // `pointerType` without web-sys's PointerEvent: "mouse", "touch", "pen".
+    let kind = js_sys::Reflect::get(e, &JsValue::from_str("pointerType")).ok().and_then(|v| v.as_string());
+    let touch = matches!(kind.as_deref(), Some("touch") | Some("pen"));
+    Some(((me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio), touch))
+}
+
+/// Writes a map cell's readout into `#{card}-readout` (its text into
+/// `#{card}-readout-text`, its data attributes on the readout; `None`:
+/// the hint, the attributes cleared) and shows `#{card}-readout-set`
+/// when `touch` (a tap reads a cell; the button sets the point).
+pub(super) fn write_readout(
+    doc: &Document,
+    card: &str,
+    readout: Option<&crate::page::design_text::MapReadout>,
+    touch: bool,
+) {
+    let Some(el) = doc.get_element_by_id(&format!("{card}-readout")) else { return };
+    if let Some(t) = doc.get_element_by_id(&format!("{card}-readout-text")) {
+        let text = readout.map_or(crate::page::design_text::READOUT_HINT, |r| r.text.as_str());
+        t.set_text_content(Some(text));
+    }
+    for a in crate::page::design_text::READOUT_ATTRS {
+        let _ = el.remove_attribute(a);
+    }
+    for (k, v) in readout.map_or(&[][..], |r| &r.attrs[..]) {
+        let _ = el.set_attribute(k, v);
+    }
+    if let Some(b) = doc.get_element_by_id(&format!("{card}-readout-set")) {
+        let _ = b.toggle_attribute_with_force("hidden", !(touch && readout.is_some()));
+    }
+}

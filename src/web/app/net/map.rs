@@ -15,22 +15,21 @@
 //! segments drawn), `data-frame` (plot area: pixels and ranges); on
 //! `#net-map-robust`: `data-state` and `data-ranges` (JSON).
 
-use super::super::map_image::MapImage;
+use super::super::map_image::{pointer_on, write_readout, MapImage};
 use super::super::{fmt_num, js_text, App};
-use crate::page::design_view::MapCells;
+use crate::page::design_view::{cell_under, MapCells};
 use crate::page::html::options;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::page::network::map_card::{
-    axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_robust_sentence, NetMapRequest,
-    NetMapSelect, NetRobustRequest,
+    axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_map_readout, net_robust_sentence,
+    NetMapRequest, NetMapSelect, NetRobustRequest,
 };
 use crate::page::network::view_controls::parse_value;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use crate::web::dom::{by_id, on, on_event, performance_now};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 
 /// The card on the page: the cells on screen and the request they are
 /// of, the job on its way, the cached image, the robust range's key.
@@ -42,6 +41,11 @@ pub(in crate::web::app) struct NetMapPage {
     pending: Option<(f64, NetMapRequest, String)>,
     image: MapImage,
     robust_key: String,
+    /// The map cell read out (`#net-map-readout`), whether a tap chose
+    /// it, and the point tapped (what `#net-map-readout-set` sets).
+    hover: Option<(usize, usize)>,
+    touch: bool,
+    tapped: Option<(f64, f64)>,
 }
 
 const CANVAS: &str = "net-stability-map";
@@ -61,7 +65,15 @@ impl App {
             on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.net_on_map_range())?;
         }
         let a = app.clone();
-        on_event(&canvas, "pointerdown", move |e| a.net_on_map_click(e))?;
+        on_event(&canvas, "pointerdown", move |e| a.net_on_map_pointer(e, true))?;
+        let a = app.clone();
+        on_event(&canvas, "pointermove", move |e| a.net_on_map_pointer(e, false))?;
+        let a = app.clone();
+        on_event(&canvas, "pointerleave", move |e| a.net_on_map_leave(e))?;
+        if let Some(b) = doc.get_element_by_id("net-map-readout-set") {
+            let a = app.clone();
+            on(b.as_ref(), "click", move || a.net_on_map_readout_set())?;
+        }
         Ok(())
     }
 
@@ -205,11 +217,16 @@ impl App {
         }
     }
 
-    /// A click on the map sets both paths to the point clicked.
-    fn net_on_map_click(&self, e: web_sys::Event) {
-        let (Some(canvas), Ok(me)) = (self.canvas(CANVAS), e.dyn_into::<MouseEvent>()) else { return };
-        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
-        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
+    /// The pointer on the map (as the four-mode card's): moving reads the
+    /// cell under it out; a mouse click also sets both paths to the point
+    /// clicked; a tap only reads the cell out and offers
+    /// `#net-map-readout-set`.
+    fn net_on_map_pointer(&self, e: web_sys::Event, down: bool) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
+        if touch && !down {
+            return;
+        }
         let (frame, req) = {
             let inner = self.inner.borrow();
             let m = &inner.net.map_card;
@@ -217,7 +234,46 @@ impl App {
         };
         let (Some(frame), Some(req)) = (frame, req) else { return };
         let Some((x, y)) = frame.value_at(px, py) else { return };
-        let res = self.inner.borrow_mut().net.ed.apply_all(&click_edits(&req, x, y));
+        let cell = cell_under(&req.x.values(), &req.y.values(), (x, y));
+        let changed = {
+            let mut inner = self.inner.borrow_mut();
+            let m = &mut inner.net.map_card;
+            let changed = m.hover != cell || m.touch != touch;
+            (m.hover, m.touch, m.tapped) = (cell, touch, (touch && down).then_some((x, y)));
+            changed
+        };
+        if changed || down {
+            self.net_write_map_readout();
+        }
+        if down && !touch {
+            self.net_set_map_point(&req, x, y);
+        }
+    }
+
+    /// The mouse left the map: the readout goes back to its hint.
+    fn net_on_map_leave(&self, e: web_sys::Event) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        if pointer_on(&canvas, &e).is_some_and(|p| p.1) {
+            return;
+        }
+        self.inner.borrow_mut().net.map_card.hover = None;
+        self.net_write_map_readout();
+    }
+
+    /// `#net-map-readout-set`: both paths set to the point tapped.
+    fn net_on_map_readout_set(&self) {
+        let (req, tapped) = {
+            let inner = self.inner.borrow();
+            (inner.net.map_card.shown.clone(), inner.net.map_card.tapped)
+        };
+        if let (Some(req), Some((x, y))) = (req, tapped) {
+            self.net_set_map_point(&req, x, y);
+        }
+    }
+
+    /// Both paths of `req` set to `(x, y)`.
+    fn net_set_map_point(&self, req: &NetMapRequest, x: f64, y: f64) {
+        let res = self.inner.borrow_mut().net.ed.apply_all(&click_edits(req, x, y));
         match res {
             Ok(()) => {
                 self.set_text("net-map-error", "");
@@ -226,6 +282,22 @@ impl App {
             }
             Err(e) => self.set_text("net-map-error", &format!("{}; the last good network is kept.", e.message)),
         }
+    }
+
+    /// `#net-map-readout`: the cell read out, as the cells on screen show
+    /// it.
+    fn net_write_map_readout(&self) {
+        let (readout, touch) = {
+            let inner = self.inner.borrow();
+            let n = &inner.net;
+            let m = &n.map_card;
+            let r = match (&m.shown, m.hover) {
+                (Some(req), Some((ix, iy))) => net_map_readout(&n.view, &n.map, &m.cells, req, ix, iy),
+                _ => None,
+            };
+            (r, m.touch)
+        };
+        write_readout(&self.doc, "net-map", readout.as_ref(), touch);
     }
 
     /// A fresh map slice of job `id` (for `key`): the first one of a new
@@ -263,6 +335,9 @@ impl App {
         }
         self.net_set_map_status(done, total);
         self.net_draw_map();
+        if self.inner.borrow().net.map_card.hover.is_some() {
+            self.net_write_map_readout();
+        }
     }
 
     /// The map job's last slice is in (`ms` from posting it).
