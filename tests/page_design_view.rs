@@ -229,6 +229,8 @@ fn computed_map(st: &PageState, req: &hvc::page::design::MapRequest) -> MapCells
 }
 
 #[test]
+// The loops index the page's cells and hvc map's grids together.
+#[allow(clippy::needless_range_loop)]
 fn the_readout_of_a_cell_gives_hvc_maps_deciding_mode_and_leader() {
     let st = PageState::default_page();
     let mut req = default_request(&st);

@@ -292,6 +292,8 @@ fn the_network_map_runs_after_the_networks_run_and_bad_input_is_an_error_slice()
 }
 
 #[test]
+// The loops index the page's cells and hvc map's grids together.
+#[allow(clippy::needless_range_loop)]
 fn the_network_maps_cells_carry_hvc_maps_frequencies_and_leaders_into_the_readout() {
     let v = ring();
     let x = NetAxis { path: "lines.Lfeed.Zg".into(), from: 0.05, to: 0.7, n: 7 };

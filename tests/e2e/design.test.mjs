@@ -15,12 +15,16 @@
 // moves, predicted and actual shift shown, the actual is the selected
 // pole; design knobs by default, the toggle adds the rest), with screenshots in
 // target/e2e/ (and docs/screenshots/design-aids-1280x800.png with
-// UPDATE_SCREENSHOTS=1); no console error, no request leaving the site.
+// UPDATE_SCREENSHOTS=1); hovering map cells reads each out as `hvc map`
+// computes it (deciding mode, Hz, leader), an infeasible cell says so, a
+// tap reads and its button sets the point; no console error, no request
+// leaving the site.
 
 import fs from 'node:fs';
 import path from 'node:path';
 import assert from 'node:assert/strict';
 import { serve, launch, ready, ROOT, DIST, checklist } from './lib.mjs';
+import { hoverMap, nativeMap, nativeCell, assertReadoutIsCell } from './map-hover.mjs';
 
 const OUT = path.join(ROOT, 'target', 'e2e');
 const SHOTS = path.join(ROOT, 'docs', 'screenshots');
@@ -116,6 +120,25 @@ async function main() {
     });
 
     let gflRanking;
+    await check('hovering two cells reads each out as hvc map computes it (mode, Hz, leader), and sets nothing', async () => {
+      const before = (await mapDone(page)).current;
+      const seen = [];
+      for (const [fx, fy] of [[0.2, 0.3], [0.85, 0.75]]) {
+        const r = await hoverMap(page, 'stability-map', 'map-readout', fx, fy);
+        const cell = nativeCell(['--preset', 'paper-demo', '--mode', 'GFL'], 'Zg', Number(r.x), 'ctrl.kp_pll', Number(r.y));
+        assertReadoutIsCell(r, cell, `cell ${r.cell}`);
+        assert.ok(r.text.startsWith(`Zg = ${Number(Number(r.x).toPrecision(4))} pu, kp_pll = `), r.text);
+        assert.ok(r.text.includes(`led by GFL (state ${cell.state.replace(/^inv\./, '')})`), r.text);
+        seen.push(r);
+      }
+      assert.notEqual(seen[0].cell, seen[1].cell);
+      assert.notEqual(seen[0].text, seen[1].text);
+      assert.equal((await mapData(page)).current, before, 'hovering sets no control');
+      await page.mouse.move(0, 0);
+      await page.waitForFunction(() => document.getElementById('map-readout').dataset.cell === undefined);
+      assert.match(await page.textContent('#map-readout'), /Point at the map/);
+    });
+
     await check("clicking GFL's critical pole ranks the parameters that move it, with the direction", async () => {
       const gfl = await poles(page, 'GFL');
       const crit = gfl.filter((p) => p[1] >= 0).sort((a, b) => b[0] - a[0])[0];
@@ -328,6 +351,42 @@ async function main() {
       // The toggle adds the grid, ratings and switches.
       await page.click('#sens-all');
       await page.waitForFunction(() => [...document.querySelectorAll('#pole-sens li')].some((li) => !['gain', 'filter', 'set-point'].includes(li.dataset.kind)));
+    });
+
+    await check('an infeasible cell reads "infeasible: no operating point"; a tap reads a cell and its button sets it', async () => {
+      await page.goto(origin + '/?preset=paper-demo');
+      await ready(page);
+      await mapDone(page);
+      await page.fill('#map-x-to', '1.5');
+      await page.dispatchEvent('#map-x-to', 'change');
+      let d = await mapDone(page);
+      assert.equal(d.xRange, '0.05,1.5');
+      const r = await hoverMap(page, 'stability-map', 'map-readout', 0.995, 0.5);
+      assert.equal(r.verdict, 'infeasible', r.text);
+      assert.match(r.text, /^Zg = 1\.5 pu, kp_pll = .*: infeasible: no operating point\.$/);
+      assert.equal(r.maxRe, undefined, 'an infeasible cell has no value');
+      const m = nativeMap(['--preset', 'paper-demo', '--mode', 'GFL', '--x', 'Zg:1.5:1.6:2', '--y', `ctrl.kp_pll:${r.y}:${Number(r.y) + 0.01}:2`]);
+      assert.equal(m.feasible[0][0], false, 'hvc map agrees: no operating point');
+      // A tap (touch) reads a cell out and does not set it; the button does.
+      const before = d.current;
+      await page.evaluate(() => {
+        const c = document.getElementById('stability-map');
+        const [x0, x1, y0, y1] = c.dataset.frame.split(',').map(Number);
+        const k = c.clientWidth / c.width;
+        const b = c.getBoundingClientRect();
+        const at = { clientX: b.left + (x0 + 0.3 * (x1 - x0)) * k, clientY: b.top + (y1 - 0.6 * (y1 - y0)) * k };
+        for (const type of ['pointerdown', 'pointerup', 'pointerleave']) {
+          c.dispatchEvent(new PointerEvent(type, { ...at, pointerType: 'touch', bubbles: true, isPrimary: true }));
+        }
+      });
+      await page.waitForFunction(() => !document.getElementById('map-readout-set').hidden);
+      const tapped = await page.evaluate(() => ({ ...document.getElementById('map-readout').dataset }));
+      assert.notEqual(tapped.verdict, 'infeasible');
+      assert.equal((await mapData(page)).current, before, 'a tap sets nothing');
+      await page.click('#map-readout-set');
+      await page.waitForFunction((c) => document.getElementById('stability-map').dataset.current !== c, before);
+      const [cx, cy] = (await mapData(page)).current.split(',').map(Number);
+      assert.ok(Math.abs(cx - Number(tapped.x)) < 0.01 && Math.abs(cy - Number(tapped.y)) < 0.01, `${cx},${cy} vs ${tapped.x},${tapped.y}`);
     });
 
     await check('no console errors, failed or outside requests, HTTP errors', async () => {

@@ -9,7 +9,8 @@
 // same view; adding a device and moving one of its gains moves the poles;
 // the poles shown equal `hvc eig` of the network the page exports; another
 // locus parameter redraws the loci; the stability map card maps net-ring
-// over two paths (coarse first, the old map kept, SCR, click, URL); bad edits (unknown bus, island,
+// over two paths (coarse first, the old map kept, SCR, click, URL) and
+// hovering its cells reads them out as `hvc map` computes them; bad edits (unknown bus, island,
 // letters, infeasible operating point) are explained next to their field and
 // the page keeps working; no console error, no request leaving the site.
 // Screenshots go to target/e2e/ (and docs/screenshots/ with
@@ -19,6 +20,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import assert from 'node:assert/strict';
 import { serve, launch, ROOT, DIST, checklist, nativeEig, assertSameEigs } from './lib.mjs';
+import { hoverMap, nativeMap, nativeCell, assertReadoutIsCell } from './map-hover.mjs';
 
 const OUT = path.join(ROOT, 'target', 'e2e');
 const SHOTS = path.join(ROOT, 'docs', 'screenshots');
@@ -371,6 +373,32 @@ async function main() {
       await settled(page);
       d = await netMapDone(page);
       assert.equal(`${d.x}|${d.y}`, 'lines.Lfeed.SCR|devices.hpll.S');
+    });
+
+    await check('hovering the network map reads two cells out as hvc map computes them; an infeasible cell says so', async () => {
+      // The map on screen: net-ring over the feed's SCR and hpll's rating.
+      const d = await netMapDone(page);
+      assert.equal(`${d.x}|${d.y}`, 'lines.Lfeed.SCR|devices.hpll.S');
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#net-export-json')]);
+      const file = path.join(OUT, 'network-map-hover.json');
+      await dl.saveAs(file);
+      const seen = [];
+      for (const [fx, fy] of [[0.6, 0.3], [0.9, 0.8]]) {
+        const r = await hoverMap(page, 'net-stability-map', 'net-map-readout', fx, fy);
+        assert.ok(r.text.startsWith('Line Lfeed: SCR = 1/Xg = '), r.text);
+        const cell = nativeCell([file], 'lines.Lfeed.Zg', 1 / Number(r.x), 'devices.hpll.S', Number(r.y));
+        assertReadoutIsCell(r, cell, `cell ${r.cell}`);
+        seen.push(r);
+      }
+      assert.notEqual(seen[0].cell, seen[1].cell);
+      assert.notEqual(seen[0].text, seen[1].text);
+      assert.equal((await netMap(page)).current, d.current, 'hovering sets nothing');
+      // SCR 1 is a feed of 1 pu: net-ring has no operating point there.
+      const r = await hoverMap(page, 'net-stability-map', 'net-map-readout', 0.002, 0.5);
+      assert.equal(r.verdict, 'infeasible', r.text);
+      assert.match(r.text, /: infeasible: no operating point\.$/);
+      const m = nativeMap([file, '--x', `lines.Lfeed.Zg:${1 / Number(r.x)}:${1 / Number(r.x) + 1e-3}:2`, '--y', `devices.hpll.S:${r.y}:${Number(r.y) + 1}:2`]);
+      assert.equal(m.feasible[0][0], false, 'hvc map agrees: no operating point');
     });
 
     await check('screenshots at 1280x800 and 1920x1080', async () => {
