@@ -363,12 +363,14 @@ async function main() {
       assert.equal(d.xRange, '0.05,1.5');
       const r = await hoverMap(page, 'stability-map', 'map-readout', 0.995, 0.5);
       assert.equal(r.verdict, 'infeasible', r.text);
-      assert.match(r.text, /^Zg = 1\.5 pu, kp_pll = .*: infeasible: no operating point\.$/);
+      assert.match(r.text, /^Zg = 1\.[45]\d* pu, kp_pll = .*: infeasible: no operating point\.$/);
       assert.equal(r.maxRe, undefined, 'an infeasible cell has no value');
-      const m = nativeMap(['--preset', 'paper-demo', '--mode', 'GFL', '--x', 'Zg:1.5:1.6:2', '--y', `ctrl.kp_pll:${r.y}:${Number(r.y) + 0.01}:2`]);
+      const m = nativeMap(['--preset', 'paper-demo', '--mode', 'GFL', '--x', `Zg:${r.x}:${Number(r.x) + 0.01}:2`, '--y', `ctrl.kp_pll:${r.y}:${Number(r.y) + 0.01}:2`]);
       assert.equal(m.feasible[0][0], false, 'hvc map agrees: no operating point');
       // A tap (touch) reads a cell out and does not set it; the button does.
       const before = d.current;
+      // No mouse over the map (its leaving would clear the readout).
+      await page.mouse.move(0, 0);
       await page.evaluate(() => {
         const c = document.getElementById('stability-map');
         const [x0, x1, y0, y1] = c.dataset.frame.split(',').map(Number);
@@ -383,7 +385,8 @@ async function main() {
       const tapped = await page.evaluate(() => ({ ...document.getElementById('map-readout').dataset }));
       assert.notEqual(tapped.verdict, 'infeasible');
       assert.equal((await mapData(page)).current, before, 'a tap sets nothing');
-      await page.click('#map-readout-set');
+      // The button pressed as a finger would (no mouse crossing the map).
+      await page.$eval('#map-readout-set', (b) => b.click());
       await page.waitForFunction((c) => document.getElementById('stability-map').dataset.current !== c, before);
       const [cx, cy] = (await mapData(page)).current.split(',').map(Number);
       assert.ok(Math.abs(cx - Number(tapped.x)) < 0.01 && Math.abs(cy - Number(tapped.y)) < 0.01, `${cx},${cy} vs ${tapped.x},${tapped.y}`);
