@@ -11,7 +11,7 @@
 pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 use super::state::PageState;
-use crate::analysis::map::{robust_range, stability_map_leading, Leading, MapAxis, StabilityMap};
+use crate::analysis::map::{robust_range, stability_map, stability_map_leading, Leading, MapAxis, StabilityMap};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::{CtrlSpec, OpSpec, Scenario};
@@ -192,7 +192,9 @@ pub struct MapRequest {
 /// `None` where infeasible; per cell also the frequency of the mode that
 /// decides each (Hz, dq frame) and who leads the rightmost mode, as
 /// indices into `names` (device, state), all as `hvc map` gives them
-/// ([`stability_map_leading`]).
+/// ([`stability_map_leading`]; the coarse grid, which must show at once,
+/// has no leaders: one inverse iteration per cell made a cell up to twice
+/// as dear).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MapSlice {
     pub coarse: bool,
@@ -292,8 +294,10 @@ impl MapPlan {
     ) -> Result<MapSlice, String> {
         let has_coarse = self.coarse > 0;
         if has_coarse && k == 0 {
-            let (m, leading) = stability_map_leading(spec, x(self.coarse)?, y(self.coarse)?);
-            return Ok(MapSlice::of_map(true, 0, self.coarse, self.coarse, m, &leading));
+            // Eigenvalues only: the coarse grid must show at once, and its
+            // cells stand in for others anyway (no leader).
+            let m = stability_map(spec, x(self.coarse)?, y(self.coarse)?);
+            return Ok(MapSlice::of_map(true, 0, self.coarse, self.coarse, m, &[]));
         }
         let j = k - has_coarse as usize;
         let per = self.rows_per_slice.max(1);
@@ -315,7 +319,8 @@ const PER_CELL: usize = 6;
 
 impl MapSlice {
     /// The slice of map `m` (rows `row0..` of an `nx` x `ny` grid) with
-    /// who leads each cell's rightmost mode, the names put in a table.
+    /// who leads each cell's rightmost mode (none where `leading` has no
+    /// entry), the names put in a table.
     fn of_map(
         coarse: bool,
         row0: usize,
@@ -332,9 +337,13 @@ impl MapSlice {
             });
             k as u32
         };
-        let leading = leading
-            .iter()
-            .map(|row| row.iter().map(|l| l.as_ref().map(|l| (index(&l.device), index(&l.state)))).collect())
+        let leading = (0..m.max_re.len())
+            .map(|r| {
+                let row = leading.get(r).map_or(&[][..], |row| &row[..]);
+                (0..nx)
+                    .map(|ix| row.get(ix).and_then(Option::as_ref).map(|l| (index(&l.device), index(&l.state))))
+                    .collect()
+            })
             .collect();
         MapSlice {
             coarse,

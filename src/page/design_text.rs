@@ -359,13 +359,13 @@ pub fn mode_words(hz: f64, f0: f64) -> String {
 }
 
 /// Who leads a mode: the device as `device_name` names it and the state
-/// without the device's prefix ("GFL (state delta)"); the network's own
-/// states as "the network (state line.i_Q)".
+/// without the device's prefix ("GFL, state delta"); the network's own
+/// states as "the network, state line.i_Q".
 fn leader_words(device: &str, state: &str, device_name: &dyn Fn(&str) -> String) -> String {
     let state = state.strip_prefix(device).and_then(|s| s.strip_prefix('.')).unwrap_or(state);
     let who =
         if device == crate::analysis::modal::NETWORK_OWNER { "the network".to_string() } else { device_name(device) };
-    format!("{who} (state {state})")
+    format!("{who}, state {state}")
 }
 
 /// The readout of cell `info` at axes `x`, `y` of a map coloured by
