@@ -382,14 +382,22 @@ impl MapCells {
     /// control).
     pub fn boundary_sentence(&self, st: &PageState, req: &MapRequest) -> Option<String> {
         let (Some(p), Some(px)) = (param_by_id(&req.y.id), param_by_id(&req.x.id)) else { return None };
-        let y = (p.num().get)(st);
-        let ys = req.y.values();
-        let xs = req.x.values();
-        let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
+        let row = BoundaryRow { y: (p.num().get)(st), y_range: (req.y.from, req.y.to), y_name: p.num().name };
+        Some(self.boundary_text(req, &row, px.num().name, &format!(" {}", px.num().unit_text)))
+    }
+
+    /// Where the boundary of the map over `req` crosses `row`, now and
+    /// before the last change, the x values named `x_name` and followed by
+    /// `x_unit` (as given: " pu", or ""): both views' boundary line ("" when
+    /// the row is off the map or not in yet).
+    pub fn boundary_text(&self, req: &impl MapGrid, row: &BoundaryRow, x_name: &str, x_unit: &str) -> String {
+        let (ys, xs) = (req.ys(), req.xs());
+        let (y, (from, to)) = (row.y, row.y_range);
+        let (lo, hi) = (from.min(to), from.max(to));
         if !(lo..=hi).contains(&y) || ys.len() < 2 {
-            return Some(String::new());
+            return String::new();
         }
-        let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
+        let iy = ((y - from) / (to - from) * (ys.len() - 1) as f64).round() as usize;
         let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
             let r = rows.get(iy)?.as_ref()?;
             Some(row_crossings(&xs, &r.max_re))
@@ -402,18 +410,28 @@ impl MapCells {
                 v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
             }
         };
-        let (yn, xn, xu) = (p.num().name, px.num().name, px.num().unit_text);
-        Some(match (at(&self.rows), at(&self.prev)) {
+        let yn = &row.y_name;
+        match (at(&self.rows), at(&self.prev)) {
             (Some(now), Some(before)) => format!(
-                "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
+                "Boundary at {yn} = {}: {x_name} = {}{x_unit} (before the last change: {}).",
                 num(ys[iy]),
                 f(&now),
                 f(&before)
             ),
-            (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {} {xu}.", num(ys[iy]), f(&now)),
+            (Some(now), None) => format!("Boundary at {yn} = {}: {x_name} = {}{x_unit}.", num(ys[iy]), f(&now)),
             _ => String::new(),
-        })
+        }
     }
+}
+
+/// The row a boundary line reads: the current value `y` of the map's y
+/// axis, the axis's range (its ends as the request gives them) and its
+/// name as the line says it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundaryRow<'a> {
+    pub y: f64,
+    pub y_range: (f64, f64),
+    pub y_name: &'a str,
 }
 
 /// The cell of a `xs` x `ys` grid under the point `(x, y)` (the axes'

@@ -18,7 +18,7 @@ use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
 use crate::page::design::MAP_N;
 use crate::page::design_text::{map_readout, MapReadout, ReadoutAxis};
-use crate::page::design_view::{row_crossings, MapCells};
+use crate::page::design_view::{BoundaryRow, MapCells};
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
 
 /// The sentence the card shows for a robust range: `p_label` over
@@ -194,31 +194,8 @@ pub fn net_map_plot(view: &NetView, choice: &NetMapChoice, cells: &MapCells, req
 pub fn net_boundary_sentence(view: &NetView, cells: &MapCells, req: &NetMapRequest) -> String {
     let spec = view.spec();
     let Some(y) = axis_value(spec, &req.y.path) else { return String::new() };
-    let (ys, xs) = (req.y.values(), req.x.values());
-    let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
-    if !(lo..=hi).contains(&y) || ys.len() < 2 {
-        return String::new();
-    }
-    let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
-    let at = |rows: &[Option<crate::page::design_view::MapRow>]| -> Option<Vec<f64>> {
-        Some(row_crossings(&xs, &rows.get(iy)?.as_ref()?.max_re))
-    };
-    let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
-    let f = |v: &[f64]| {
-        if v.is_empty() {
-            "none in the map's range".to_string()
-        } else {
-            v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
-        }
-    };
     let (yn, xn) = (axis_label(spec, &req.y.path), axis_label(spec, &req.x.path));
-    match (at(&cells.rows), at(&cells.prev)) {
-        (Some(now), Some(before)) => {
-            format!("Boundary at {yn} = {}: {xn} = {} (before the last change: {}).", num(ys[iy]), f(&now), f(&before))
-        }
-        (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {}.", num(ys[iy]), f(&now)),
-        _ => String::new(),
-    }
+    cells.boundary_text(req, &BoundaryRow { y, y_range: (req.y.from, req.y.to), y_name: &yn }, &xn, "")
 }
 
 /// The edits a click on the map at `(x, y)` asks for: both axis paths set
