@@ -13,7 +13,7 @@ use hvc::page::design::{default_request, MapSlice};
 use hvc::page::design_text::{design_map_readout, mode_words};
 use hvc::page::design_view::{
     cell_under, pole_ranking, ranking_key, robust_request, row_crossings, set_controls, CellInfo, MapCells, MapChoice,
-    MapSelect, TOP,
+    MapPointer, MapSelect, PointerAct, TOP,
 };
 use hvc::page::state::PageState;
 use hvc::plot::stability_map::{ColourBy, MapCell};
@@ -309,4 +309,29 @@ fn the_pointer_picks_the_cell_whose_value_is_nearest() {
     assert_eq!(cell_under(&xs, &ys, (1.51, 7.4)), Some((2, 1)));
     assert_eq!(cell_under(&xs, &ys, (2.01, 7.0)), None);
     assert_eq!(cell_under(&xs, &ys, (f64::NAN, 7.0)), None);
+}
+
+#[test]
+fn a_mouse_reads_and_clicks_set_a_tap_only_reads_and_a_finger_move_is_a_scroll() {
+    let (xs, ys) = ([0.0, 1.0, 2.0], [0.0, 1.0]);
+    let mut p = MapPointer::default();
+    // The mouse over a cell: read out, nothing set; the same cell again
+    // rewrites nothing (the pointer path does nothing per move).
+    assert_eq!(p.event(&xs, &ys, Some((0.9, 0.2)), false, false), PointerAct { rewrite: true, set: None });
+    assert_eq!(p.hover, Some((1, 0)));
+    assert_eq!(p.event(&xs, &ys, Some((1.1, 0.1)), false, false), PointerAct { rewrite: false, set: None });
+    // A click sets both axes at the point.
+    assert_eq!(p.event(&xs, &ys, Some((1.7, 0.9)), true, false).set, Some((1.7, 0.9)));
+    assert_eq!(p.tapped, None);
+    // Leaving with the mouse clears the readout.
+    assert!(p.leave(false) && p.hover.is_none());
+    // A finger's move is a scroll: nothing.
+    assert_eq!(p.event(&xs, &ys, Some((0.0, 0.0)), false, true), PointerAct::default());
+    // A tap reads the cell and keeps the point for the button; sets nothing.
+    assert_eq!(p.event(&xs, &ys, Some((2.0, 1.0)), true, true), PointerAct { rewrite: true, set: None });
+    assert_eq!((p.hover, p.tapped), (Some((2, 1)), Some((2.0, 1.0))));
+    // The finger lifted leaves the map: the tap's readout stays.
+    assert!(!p.leave(true) && p.hover == Some((2, 1)));
+    // Outside the plotting area: nothing.
+    assert_eq!(p.event(&xs, &ys, None, true, false), PointerAct::default());
 }

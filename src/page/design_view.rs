@@ -434,6 +434,49 @@ pub struct BoundaryRow<'a> {
     pub y_name: &'a str,
 }
 
+/// The pointer over a map card (both views): the cell read out, whether a
+/// tap chose it, and the point tapped. A mouse reads the cell it moves
+/// over and a click sets both axes there; a finger (or pen) only reads
+/// the cell it taps (its moves are scrolls), and the card's "set both
+/// parameters here" sets the point tapped.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MapPointer {
+    pub hover: Option<(usize, usize)>,
+    pub touch: bool,
+    pub tapped: Option<(f64, f64)>,
+}
+
+/// What a pointer event over a map asks of the page: rewrite the readout,
+/// set both axes to a point (the axes' units).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointerAct {
+    pub rewrite: bool,
+    pub set: Option<(f64, f64)>,
+}
+
+impl MapPointer {
+    /// A pointer event at `at` (the axes' units; `None` outside the
+    /// plotting area) over the grid `xs` x `ys`: `down` a press, `touch` a
+    /// finger or a pen.
+    pub fn event(&mut self, xs: &[f64], ys: &[f64], at: Option<(f64, f64)>, down: bool, touch: bool) -> PointerAct {
+        let Some(at) = at.filter(|_| down || !touch) else { return PointerAct::default() };
+        let cell = cell_under(xs, ys, at);
+        let changed = self.hover != cell || self.touch != touch;
+        *self = MapPointer { hover: cell, touch, tapped: (touch && down).then_some(at) };
+        PointerAct { rewrite: changed || down, set: (down && !touch).then_some(at) }
+    }
+
+    /// The pointer left the map; whether the readout must be rewritten (a
+    /// mouse's readout goes; a tap's stays, a lifted finger leaves too).
+    pub fn leave(&mut self, touch: bool) -> bool {
+        if touch || self.hover.is_none() {
+            return false;
+        }
+        self.hover = None;
+        true
+    }
+}
+
 /// The cell of a `xs` x `ys` grid under the point `(x, y)` (the axes'
 /// units): the nearest grid value on each axis, as the map draws each
 /// cell from the midpoints to its neighbours; `None` outside the grid.

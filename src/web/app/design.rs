@@ -30,7 +30,7 @@ use crate::page::design_text::{
     axis_label, design_map_readout, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
 };
 use crate::page::design_view::{
-    cell_under, map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice,
+    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapPointer,
     MapSelect, RankedRow, TryOutcome,
 };
 use crate::page::input::parse_number;
@@ -73,11 +73,9 @@ pub(super) struct DesignView {
     sens_pole: Option<(usize, Complex64)>,
     /// The last "try it": the state's [`try_key`] after it, and its outcome.
     last_try: Option<(String, TryOutcome)>,
-    /// The map cell read out (`#map-readout`), whether a tap chose it, and
+    /// The pointer over the map: the cell read out (`#map-readout`) and
     /// the point tapped (what `#map-readout-set` sets).
-    hover: Option<(usize, usize)>,
-    touch: bool,
-    tapped: Option<(f64, f64)>,
+    pointer: MapPointer,
 }
 
 impl App {
@@ -305,55 +303,40 @@ impl App {
         }
     }
 
-    /// The pointer on the map: moving reads the cell under it out
-    /// (nothing else is drawn); a mouse click also sets both controls to
-    /// the point clicked; a tap (touch, pen) only reads the cell out and
-    /// offers `#map-readout-set` to set the point.
+    /// The pointer on the map ([`MapPointer`]): moving reads the cell
+    /// under it out (nothing else is drawn); a mouse click also sets both
+    /// controls; a tap only reads the cell out.
     fn on_map_pointer(&self, e: web_sys::Event, down: bool) {
         let Some(canvas) = self.canvas("stability-map") else { return };
         let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
-        if touch && !down {
-            // A finger's move is a scroll or a drag, not a hover.
-            return;
-        }
-        let (frame, req) = {
-            let inner = self.inner.borrow();
-            (inner.design.image.frame, inner.design.choice.req.clone())
-        };
-        let (Some(frame), Some(req)) = (frame, req) else { return };
-        let Some((x, y)) = frame.value_at(px, py) else { return };
-        let cell = cell_under(&req.x.values(), &req.y.values(), (x, y));
-        let changed = {
+        let (act, req) = {
             let mut inner = self.inner.borrow_mut();
             let d = &mut inner.design;
-            let changed = d.hover != cell || d.touch != touch;
-            (d.hover, d.touch, d.tapped) = (cell, touch, (touch && down).then_some((x, y)));
-            changed
+            let (Some(frame), Some(req)) = (d.image.frame, d.choice.req.clone()) else { return };
+            (d.pointer.event(&req.x.values(), &req.y.values(), frame.value_at(px, py), down, touch), req)
         };
-        if changed || down {
+        if act.rewrite {
             self.write_map_readout();
         }
-        if down && !touch {
+        if let Some((x, y)) = act.set {
             self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
         }
     }
 
-    /// The mouse left the map: the readout goes back to its hint (a tap's
-    /// readout stays: a finger lifted leaves too).
+    /// The pointer left the map.
     fn on_map_leave(&self, e: web_sys::Event) {
         let Some(canvas) = self.canvas("stability-map") else { return };
-        if pointer_on(&canvas, &e).is_some_and(|p| p.1) {
-            return;
+        let touch = pointer_on(&canvas, &e).is_some_and(|p| p.1);
+        if self.inner.borrow_mut().design.pointer.leave(touch) {
+            self.write_map_readout();
         }
-        self.inner.borrow_mut().design.hover = None;
-        self.write_map_readout();
     }
 
     /// `#map-readout-set`: both controls set to the point tapped.
     fn on_map_readout_set(&self) {
         let (req, tapped) = {
             let inner = self.inner.borrow();
-            (inner.design.choice.req.clone(), inner.design.tapped)
+            (inner.design.choice.req.clone(), inner.design.pointer.tapped)
         };
         if let (Some(req), Some((x, y))) = (req, tapped) {
             self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
@@ -365,11 +348,11 @@ impl App {
         let (readout, touch) = {
             let inner = self.inner.borrow();
             let d = &inner.design;
-            let r = match (&d.choice.req, d.hover) {
+            let r = match (&d.choice.req, d.pointer.hover) {
                 (Some(req), Some((ix, iy))) => design_map_readout(&inner.st, &d.choice, &d.cells, req, ix, iy),
                 _ => None,
             };
-            (r, d.touch)
+            (r, d.pointer.touch)
         };
         write_readout(&self.doc, "map", readout.as_ref(), touch);
     }
@@ -445,7 +428,7 @@ impl App {
         }
         self.set_map_status(done, total);
         self.draw_map();
-        if self.inner.borrow().design.hover.is_some() {
+        if self.inner.borrow().design.pointer.hover.is_some() {
             self.write_map_readout();
         }
     }

@@ -17,7 +17,7 @@
 
 use super::super::map_image::{pointer_on, write_readout, MapImage};
 use super::super::{fmt_num, js_text, App};
-use crate::page::design_view::{cell_under, MapCells};
+use crate::page::design_view::{MapCells, MapPointer};
 use crate::page::html::options;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::page::network::map_card::{
@@ -41,11 +41,9 @@ pub(in crate::web::app) struct NetMapPage {
     pending: Option<(f64, NetMapRequest, String)>,
     image: MapImage,
     robust_key: String,
-    /// The map cell read out (`#net-map-readout`), whether a tap chose
-    /// it, and the point tapped (what `#net-map-readout-set` sets).
-    hover: Option<(usize, usize)>,
-    touch: bool,
-    tapped: Option<(f64, f64)>,
+    /// The pointer over the map: the cell read out (`#net-map-readout`)
+    /// and the point tapped (what `#net-map-readout-set` sets).
+    pointer: MapPointer,
 }
 
 const CANVAS: &str = "net-stability-map";
@@ -217,54 +215,38 @@ impl App {
         }
     }
 
-    /// The pointer on the map (as the four-mode card's): moving reads the
-    /// cell under it out; a mouse click also sets both paths to the point
-    /// clicked; a tap only reads the cell out and offers
-    /// `#net-map-readout-set`.
+    /// The pointer on the map ([`MapPointer`], as the four-mode card's).
     fn net_on_map_pointer(&self, e: web_sys::Event, down: bool) {
         let Some(canvas) = self.canvas(CANVAS) else { return };
         let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
-        if touch && !down {
-            return;
-        }
-        let (frame, req) = {
-            let inner = self.inner.borrow();
-            let m = &inner.net.map_card;
-            (m.image.frame, m.shown.clone())
-        };
-        let (Some(frame), Some(req)) = (frame, req) else { return };
-        let Some((x, y)) = frame.value_at(px, py) else { return };
-        let cell = cell_under(&req.x.values(), &req.y.values(), (x, y));
-        let changed = {
+        let (act, req) = {
             let mut inner = self.inner.borrow_mut();
             let m = &mut inner.net.map_card;
-            let changed = m.hover != cell || m.touch != touch;
-            (m.hover, m.touch, m.tapped) = (cell, touch, (touch && down).then_some((x, y)));
-            changed
+            let (Some(frame), Some(req)) = (m.image.frame, m.shown.clone()) else { return };
+            (m.pointer.event(&req.x.values(), &req.y.values(), frame.value_at(px, py), down, touch), req)
         };
-        if changed || down {
+        if act.rewrite {
             self.net_write_map_readout();
         }
-        if down && !touch {
+        if let Some((x, y)) = act.set {
             self.net_set_map_point(&req, x, y);
         }
     }
 
-    /// The mouse left the map: the readout goes back to its hint.
+    /// The pointer left the map.
     fn net_on_map_leave(&self, e: web_sys::Event) {
         let Some(canvas) = self.canvas(CANVAS) else { return };
-        if pointer_on(&canvas, &e).is_some_and(|p| p.1) {
-            return;
+        let touch = pointer_on(&canvas, &e).is_some_and(|p| p.1);
+        if self.inner.borrow_mut().net.map_card.pointer.leave(touch) {
+            self.net_write_map_readout();
         }
-        self.inner.borrow_mut().net.map_card.hover = None;
-        self.net_write_map_readout();
     }
 
     /// `#net-map-readout-set`: both paths set to the point tapped.
     fn net_on_map_readout_set(&self) {
         let (req, tapped) = {
             let inner = self.inner.borrow();
-            (inner.net.map_card.shown.clone(), inner.net.map_card.tapped)
+            (inner.net.map_card.shown.clone(), inner.net.map_card.pointer.tapped)
         };
         if let (Some(req), Some((x, y))) = (req, tapped) {
             self.net_set_map_point(&req, x, y);
@@ -291,11 +273,11 @@ impl App {
             let inner = self.inner.borrow();
             let n = &inner.net;
             let m = &n.map_card;
-            let r = match (&m.shown, m.hover) {
+            let r = match (&m.shown, m.pointer.hover) {
                 (Some(req), Some((ix, iy))) => net_map_readout(&n.view, &n.map, &m.cells, req, ix, iy),
                 _ => None,
             };
-            (r, m.touch)
+            (r, m.pointer.touch)
         };
         write_readout(&self.doc, "net-map", readout.as_ref(), touch);
     }
@@ -335,7 +317,7 @@ impl App {
         }
         self.net_set_map_status(done, total);
         self.net_draw_map();
-        if self.inner.borrow().net.map_card.hover.is_some() {
+        if self.inner.borrow().net.map_card.pointer.hover.is_some() {
             self.net_write_map_readout();
         }
     }
