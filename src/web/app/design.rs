@@ -20,7 +20,11 @@
 //! "try it" a `.sens-try-out` with `data-from`, `data-to`,
 //! `data-predicted`, `data-actual` (`re,im`, 1/s) and `data-unstable`
 //! (modes the step made unstable); `#map-robust` has
-//! `data-state` and `data-ranges` (JSON, control units).
+//! `data-state` and `data-ranges` (JSON, control units); `#map-readout`
+//! (the cell under the pointer, [`crate::page::design_text::MapReadout`])
+//! has `data-cell` (`ix,iy`), `data-x`, `data-y`, `data-verdict` and, for
+//! a computed cell, `data-max-re`, `data-zeta`, `data-hz`, `data-zeta-hz`,
+//! `data-lead` (`device|state`).
 
 use super::map_image::{pointer_on, write_readout, MapImage};
 use super::{fmt_num, App, Inner};

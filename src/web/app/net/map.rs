@@ -13,7 +13,10 @@
 //! posting the job), `data-x`, `data-y` (paths), `data-x-range`,
 //! `data-y-range`, `data-current` (`x,y`), `data-segments` (boundary
 //! segments drawn), `data-frame` (plot area: pixels and ranges); on
-//! `#net-map-robust`: `data-state` and `data-ranges` (JSON).
+//! `#net-map-robust`: `data-state` and `data-ranges` (JSON); on
+//! `#net-map-readout` (the cell under the pointer) the four-mode card's
+//! readout attributes (`data-cell`, `data-verdict`, `data-hz`,
+//! `data-lead`, ...).
 
 use super::super::map_image::{pointer_on, write_readout, MapImage};
 use super::super::{fmt_num, js_text, App};
