@@ -257,7 +257,7 @@ fn the_readout_of_a_cell_gives_hvc_maps_deciding_mode_and_leader() {
                     assert!(r.text.contains(&mode_words(c.max_re_hz, 50.0)), "{} vs {} Hz", r.text, c.max_re_hz);
                     if let Some(l) = lead {
                         let state = l.state.trim_start_matches("inv.");
-                        assert!(r.text.contains(&format!("led by GFL, state {state}")), "{}", r.text);
+                        assert!(r.text.contains(&format!("led by GFL, top state {state}")), "{}", r.text);
                         led += 1;
                     }
                 }

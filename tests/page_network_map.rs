@@ -318,7 +318,7 @@ fn the_network_maps_cells_carry_hvc_maps_frequencies_and_leaders_into_the_readou
                     assert_eq!(lead, want, "cell {ix},{iy}");
                     if let Some((d, s)) = lead {
                         let s = s.strip_prefix(&format!("{d}.")).unwrap_or(&s).to_string();
-                        assert!(r.text.contains(&format!(", state {s}")), "{}", r.text);
+                        assert!(r.text.contains(&format!(", top state {s}")), "{}", r.text);
                         led += 1;
                     }
                     assert_eq!(r.verdict, if c.max_re < 0.0 { "stable" } else { "unstable" });

@@ -358,14 +358,16 @@ pub fn mode_words(hz: f64, f0: f64) -> String {
     format!("a {} Hz mode (dq frame; {} / {} Hz in abc)", f(hz), f((f0 - hz).abs()), f(f0 + hz))
 }
 
-/// Who leads a mode: the device as `device_name` names it and the state
-/// without the device's prefix ("GFL, state delta"); the network's own
-/// states as "the network, state line.i_Q".
+/// Who leads a mode: the device with the largest summed participation as
+/// `device_name` names it, and the single state with the largest one,
+/// without the prefix when it is that device's ("GFL, top state delta";
+/// "GFL, top state line.i_Q" when a line state tops the list; "the
+/// network" for the network's own states).
 fn leader_words(device: &str, state: &str, device_name: &dyn Fn(&str) -> String) -> String {
     let state = state.strip_prefix(device).and_then(|s| s.strip_prefix('.')).unwrap_or(state);
     let who =
         if device == crate::analysis::modal::NETWORK_OWNER { "the network".to_string() } else { device_name(device) };
-    format!("{who}, state {state}")
+    format!("{who}, top state {state}")
 }
 
 /// The readout of cell `info` at axes `x`, `y` of a map coloured by

@@ -128,7 +128,7 @@ async function main() {
         const cell = nativeCell(['--preset', 'paper-demo', '--mode', 'GFL'], 'Zg', Number(r.x), 'ctrl.kp_pll', Number(r.y));
         assertReadoutIsCell(r, cell, `cell ${r.cell}`);
         assert.ok(r.text.startsWith(`Zg = ${Number(Number(r.x).toPrecision(4))} pu, kp_pll = `), r.text);
-        assert.ok(r.text.includes(`led by GFL, state ${cell.state.replace(/^inv\./, '')}`), r.text);
+        assert.ok(r.text.includes(`led by GFL, top state ${cell.state.replace(/^inv\./, '')}`), r.text);
         seen.push(r);
       }
       assert.notEqual(seen[0].cell, seen[1].cell);
