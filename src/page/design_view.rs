@@ -18,6 +18,7 @@ use super::design::{
 };
 use super::state::PageState;
 use crate::analysis::eigen::eigenvalues;
+use crate::analysis::map::CellReading;
 use crate::analysis::modal::linearise;
 use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
 use crate::model::mode::Mode;
@@ -28,9 +29,34 @@ use num_complex::Complex64;
 /// Ranked parameters shown per pole.
 pub const TOP: usize = 6;
 
-/// One computed row of the full map: max Re (1/s) and min damping per cell
-/// (`None`: infeasible).
-pub type MapRow = (Vec<Option<f64>>, Vec<Option<f64>>);
+/// One computed row of the full map, per cell (`None`: infeasible): max Re
+/// (1/s), min damping, the frequencies of their modes (Hz, dq frame) and
+/// who leads the rightmost mode (indices into [`MapCells::names`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapRow {
+    pub max_re: Vec<Option<f64>>,
+    pub min_damping: Vec<Option<f64>>,
+    pub max_re_hz: Vec<Option<f64>>,
+    pub min_damping_hz: Vec<Option<f64>>,
+    pub leading: Vec<Option<(u32, u32)>>,
+}
+
+/// What a map cell under the pointer shows: not in yet, no operating
+/// point, or its reading.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CellInfo {
+    Pending,
+    Infeasible,
+    Value {
+        reading: CellReading,
+        /// The device and the state leading the rightmost mode (`None`:
+        /// no eigenvectors).
+        leading: Option<(String, String)>,
+        /// Whether the value is the coarse grid's nearest cell (the
+        /// cell's own row is not in yet).
+        coarse: bool,
+    },
+}
 
 /// One of the map card's selects.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -184,6 +210,9 @@ pub struct MapCells {
     /// Bumped whenever the cells change (the cached image).
     pub version: u64,
     pub prev: Vec<Option<MapRow>>,
+    /// The names the rows' `leading` points into (only ever added to, so
+    /// a held row's indices stay valid).
+    pub names: Vec<String>,
     prev_axes: String,
     /// The coarse grid and rows on screen when a new map over the same axes
     /// started: shown until the new job's first slice arrives (the old map
@@ -238,14 +267,65 @@ impl MapCells {
             self.coarse = Some(slice);
             return;
         }
+        let table: Vec<u32> = slice.names.iter().map(|n| self.name_index(n)).collect();
+        let remap = |l: Option<(u32, u32)>| {
+            let (d, s) = l?;
+            Some((*table.get(d as usize)?, *table.get(s as usize)?))
+        };
+        let mut hz = slice.max_re_hz.into_iter().zip(slice.min_damping_hz);
+        let mut leading = slice.leading.into_iter();
         for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
+            let (max_re_hz, min_damping_hz) = hz.next().unwrap_or_default();
+            let leading = leading.next().unwrap_or_default().into_iter().map(remap).collect();
             if let Some(slot) = self.rows.get_mut(slice.row0 + k) {
                 if slot.is_none() {
                     self.cells_done += r.len();
                 }
-                *slot = Some((r, z));
+                *slot = Some(MapRow { max_re: r, min_damping: z, max_re_hz, min_damping_hz, leading });
             }
         }
+    }
+
+    /// The index of `name` in [`Self::names`] (added if new).
+    fn name_index(&mut self, name: &str) -> u32 {
+        let k = self.names.iter().position(|n| n == name).unwrap_or_else(|| {
+            self.names.push(name.to_string());
+            self.names.len() - 1
+        });
+        k as u32
+    }
+
+    /// What cell `(ix, iy)` of `req`'s full grid shows: its row where
+    /// computed, the coarse grid's nearest cell elsewhere (of the held map
+    /// while there is one, as [`Self::cells`] draws); `None` off the grid.
+    pub fn cell_at(&self, req: &impl MapGrid, ix: usize, iy: usize) -> Option<CellInfo> {
+        let (nx, ny) = (req.xs().len(), req.ys().len());
+        if ix >= nx || iy >= ny {
+            return None;
+        }
+        let (coarse, rows) = match &self.held {
+            Some((c, r)) => (c, r),
+            None => (&self.coarse, &self.rows),
+        };
+        let get = |g: &[Option<f64>], k: usize| g.get(k).copied().flatten();
+        let info = |reading: Option<CellReading>, leading: Option<(&str, &str)>, coarse: bool| match reading {
+            Some(reading) => {
+                CellInfo::Value { reading, leading: leading.map(|(d, s)| (d.to_string(), s.to_string())), coarse }
+            }
+            None => CellInfo::Infeasible,
+        };
+        if let Some(r) = rows.get(iy).and_then(|r| r.as_ref()) {
+            let reading = reading_of([&r.max_re, &r.max_re_hz, &r.min_damping, &r.min_damping_hz].map(|g| get(g, ix)));
+            let names =
+                |(d, s): (u32, u32)| Some((self.names.get(d as usize)?.as_str(), self.names.get(s as usize)?.as_str()));
+            let leading = r.leading.get(ix).copied().flatten().and_then(names);
+            return Some(info(reading, leading, false));
+        }
+        let Some(c) = coarse else { return Some(CellInfo::Pending) };
+        let (cx, cy) = (nearest_index(ix, nx, c.nx), nearest_index(iy, ny, c.ny));
+        let at = |g: &[Vec<Option<f64>>]| g.get(cy).and_then(|r| get(r, cx));
+        let reading = reading_of([&c.max_re, &c.max_re_hz, &c.min_damping, &c.min_damping_hz].map(|g| at(g)));
+        Some(info(reading, c.leading_at(cx, cy), true))
     }
 
     /// Cells of the full grid of `req`.
@@ -258,13 +338,7 @@ impl MapCells {
     /// held map while there is one).
     pub fn cells(&self, req: &impl MapGrid) -> Vec<Vec<MapCell>> {
         let (nx, ny) = (req.xs().len(), req.ys().len());
-        let near = |i: usize, n: usize, c: usize| {
-            if n < 2 || c < 2 {
-                0
-            } else {
-                ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
-            }
-        };
+        let near = nearest_index;
         let cell = |r: Option<f64>, z: Option<f64>| match (r, z) {
             (Some(max_re), Some(min_damping)) => MapCell::Value { max_re, min_damping },
             _ => MapCell::Infeasible,
@@ -275,7 +349,7 @@ impl MapCells {
         };
         (0..ny)
             .map(|iy| match rows.get(iy).and_then(|r| r.as_ref()) {
-                Some((r, z)) => (0..nx).map(|ix| cell(r[ix], z[ix])).collect(),
+                Some(r) => (0..nx).map(|ix| cell(r.max_re[ix], r.min_damping[ix])).collect(),
                 None => match coarse {
                     Some(c) => {
                         let cy = near(iy, ny, c.ny);
@@ -299,7 +373,7 @@ impl MapCells {
         if self.prev.len() != ys.len() {
             return vec![];
         }
-        zero_contour(&req.xs(), &ys, |ix, iy| self.prev[iy].as_ref().and_then(|r| r.0.get(ix).copied().flatten()))
+        zero_contour(&req.xs(), &ys, |ix, iy| self.prev[iy].as_ref().and_then(|r| r.max_re.get(ix).copied().flatten()))
     }
 
     /// `#map-boundary`: where the boundary crosses the row of the current
@@ -308,17 +382,25 @@ impl MapCells {
     /// control).
     pub fn boundary_sentence(&self, st: &PageState, req: &MapRequest) -> Option<String> {
         let (Some(p), Some(px)) = (param_by_id(&req.y.id), param_by_id(&req.x.id)) else { return None };
-        let y = (p.num().get)(st);
-        let ys = req.y.values();
-        let xs = req.x.values();
-        let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
+        let row = BoundaryRow { y: (p.num().get)(st), y_range: (req.y.from, req.y.to), y_name: p.num().name };
+        Some(self.boundary_text(req, &row, px.num().name, &format!(" {}", px.num().unit_text)))
+    }
+
+    /// Where the boundary of the map over `req` crosses `row`, now and
+    /// before the last change, the x values named `x_name` and followed by
+    /// `x_unit` (as given: " pu", or ""): both views' boundary line ("" when
+    /// the row is off the map or not in yet).
+    pub fn boundary_text(&self, req: &impl MapGrid, row: &BoundaryRow, x_name: &str, x_unit: &str) -> String {
+        let (ys, xs) = (req.ys(), req.xs());
+        let (y, (from, to)) = (row.y, row.y_range);
+        let (lo, hi) = (from.min(to), from.max(to));
         if !(lo..=hi).contains(&y) || ys.len() < 2 {
-            return Some(String::new());
+            return String::new();
         }
-        let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
+        let iy = ((y - from) / (to - from) * (ys.len() - 1) as f64).round() as usize;
         let at = |rows: &[Option<MapRow>]| -> Option<Vec<f64>> {
             let r = rows.get(iy)?.as_ref()?;
-            Some(row_crossings(&xs, &r.0))
+            Some(row_crossings(&xs, &r.max_re))
         };
         let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
         let f = |v: &[f64]| {
@@ -328,18 +410,100 @@ impl MapCells {
                 v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
             }
         };
-        let (yn, xn, xu) = (p.num().name, px.num().name, px.num().unit_text);
-        Some(match (at(&self.rows), at(&self.prev)) {
+        let yn = &row.y_name;
+        match (at(&self.rows), at(&self.prev)) {
             (Some(now), Some(before)) => format!(
-                "Boundary at {yn} = {}: {xn} = {} {xu} (before the last change: {}).",
+                "Boundary at {yn} = {}: {x_name} = {}{x_unit} (before the last change: {}).",
                 num(ys[iy]),
                 f(&now),
                 f(&before)
             ),
-            (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {} {xu}.", num(ys[iy]), f(&now)),
+            (Some(now), None) => format!("Boundary at {yn} = {}: {x_name} = {}{x_unit}.", num(ys[iy]), f(&now)),
             _ => String::new(),
-        })
+        }
     }
+}
+
+/// The row a boundary line reads: the current value `y` of the map's y
+/// axis, the axis's range (its ends as the request gives them) and its
+/// name as the line says it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundaryRow<'a> {
+    pub y: f64,
+    pub y_range: (f64, f64),
+    pub y_name: &'a str,
+}
+
+/// The pointer over a map card (both views): the cell read out, whether a
+/// tap chose it, and the point tapped. A mouse reads the cell it moves
+/// over and a click sets both axes there; a finger (or pen) only reads
+/// the cell it taps (its moves are scrolls), and the card's "set both
+/// parameters here" sets the point tapped.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MapPointer {
+    pub hover: Option<(usize, usize)>,
+    pub touch: bool,
+    pub tapped: Option<(f64, f64)>,
+}
+
+/// What a pointer event over a map asks of the page: rewrite the readout,
+/// set both axes to a point (the axes' units).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointerAct {
+    pub rewrite: bool,
+    pub set: Option<(f64, f64)>,
+}
+
+impl MapPointer {
+    /// A pointer event at `at` (the axes' units; `None` outside the
+    /// plotting area) over the grid `xs` x `ys`: `down` a press, `touch` a
+    /// finger or a pen.
+    pub fn event(&mut self, xs: &[f64], ys: &[f64], at: Option<(f64, f64)>, down: bool, touch: bool) -> PointerAct {
+        let Some(at) = at.filter(|_| down || !touch) else { return PointerAct::default() };
+        let cell = cell_under(xs, ys, at);
+        let changed = self.hover != cell || self.touch != touch;
+        *self = MapPointer { hover: cell, touch, tapped: (touch && down).then_some(at) };
+        PointerAct { rewrite: changed || down, set: (down && !touch).then_some(at) }
+    }
+
+    /// The pointer left the map; whether the readout must be rewritten (a
+    /// mouse's readout goes; a tap's stays, a lifted finger leaves too).
+    pub fn leave(&mut self, touch: bool) -> bool {
+        if touch || self.hover.is_none() {
+            return false;
+        }
+        self.hover = None;
+        true
+    }
+}
+
+/// The cell of a `xs` x `ys` grid under the point `(x, y)` (the axes'
+/// units): the nearest grid value on each axis, as the map draws each
+/// cell from the midpoints to its neighbours; `None` outside the grid.
+pub fn cell_under(xs: &[f64], ys: &[f64], (x, y): (f64, f64)) -> Option<(usize, usize)> {
+    let near = |v: &[f64], p: f64| -> Option<usize> {
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| (a.min(u), b.max(u)));
+        if !(p.is_finite() && lo <= p && p <= hi) {
+            return None;
+        }
+        (0..v.len()).min_by(|&a, &b| (v[a] - p).abs().total_cmp(&(v[b] - p).abs()))
+    };
+    Some((near(xs, x)?, near(ys, y)?))
+}
+
+/// The coarse index nearest to index `i` of `n` points, on a grid of `c`.
+fn nearest_index(i: usize, n: usize, c: usize) -> usize {
+    if n < 2 || c < 2 {
+        0
+    } else {
+        ((i as f64) * (c - 1) as f64 / (n - 1) as f64).round() as usize
+    }
+}
+
+/// A cell's reading from its `[max_re, max_re_hz, min_damping,
+/// min_damping_hz]` (`None` unless all four are in).
+fn reading_of(v: [Option<f64>; 4]) -> Option<CellReading> {
+    Some(CellReading { max_re: v[0]?, max_re_hz: v[1]?, min_damping: v[2]?, min_damping_hz: v[3]? })
 }
 
 /// Where `max_re` changes sign along a row (linear between neighbours).

@@ -1,6 +1,8 @@
 // Profiling aid (not a test): CPU profile of the main thread during a kpi drag
 // in the four-mode view; prints self time by function and the tracing split
-// (script / style / layout / paint). `node tests/e2e/prof-input.mjs [slider] [n]`.
+// (script / style / layout / paint). `node tests/e2e/prof-input.mjs [slider] [n]`;
+// QUERY="?view=network&net=net-ring" and slider `-` for the network view's first slider;
+// PROFDIST=dir serves another build (e.g. one with wasm names kept).
 import { serve, launch, ready, DIST } from './lib.mjs';
 const id = process.argv[2] || 'kpi';
 const N = Number(process.argv[3] || 200);
@@ -8,7 +10,7 @@ const server = await serve(process.env.PROFDIST || DIST);
 const origin = `http://127.0.0.1:${server.address().port}`;
 const { page, close } = await launch(origin, { width: 1280, height: 800 });
 try {
-  await page.goto(origin + '/?preset=paper-demo', { waitUntil: 'load' });
+  await page.goto(origin + '/' + (process.env.QUERY || '?preset=paper-demo'), { waitUntil: 'load' });
   await ready(page);
   await page.waitForFunction(() => document.body.dataset.worker === 'ready');
   await page.waitForTimeout(1500);
@@ -18,7 +20,7 @@ try {
   await cdp.send('Profiler.start');
   const times = await page.evaluate(({ id, N }) => new Promise((resolve) => {
     const out = []; let k = 0;
-    const el = document.getElementById(id);
+    const el = id === '-' ? [...document.querySelectorAll('#net-controls input[type=range]')].find((e) => e.offsetParent !== null) : document.getElementById(id);
     const max = Number(el.max), min = Number(el.min);
     const step = () => {
       if (k >= N) return resolve(out);

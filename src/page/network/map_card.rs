@@ -5,10 +5,10 @@
 //! [`crate::analysis::map::stability_map`], so the page's cells are
 //! `hvc map`'s), the user's choice kept valid as the network changes, the
 //! robust range of the y path over the x axis, the plot, the boundary
-//! line and the URL form `map=X:FROM:TO:N:Y:FROM:TO:N` (paths %-encoded).
+//! line, the readout of the cell under the pointer and the URL form `map=X:FROM:TO:N:Y:FROM:TO:N` (paths %-encoded).
 //! `web/app/net/map.rs` wires it to the card's controls and draws it.
 
-use super::catalogue::LocusParam;
+use super::catalogue::{device_kind_name, LocusParam};
 use super::editor::Edit;
 pub use super::map_request::{
     axis_target, axis_value, map_axes, NetAxis, NetMapChoice, NetMapRequest, NetRobustRequest, MAX_MAP_N,
@@ -17,7 +17,8 @@ use super::view::NetView;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
 use crate::page::design::MAP_N;
-use crate::page::design_view::{row_crossings, MapCells};
+use crate::page::design_text::{map_readout, MapReadout, ReadoutAxis};
+use crate::page::design_view::{BoundaryRow, MapCells};
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
 
 /// The sentence the card shows for a robust range: `p_label` over
@@ -193,31 +194,8 @@ pub fn net_map_plot(view: &NetView, choice: &NetMapChoice, cells: &MapCells, req
 pub fn net_boundary_sentence(view: &NetView, cells: &MapCells, req: &NetMapRequest) -> String {
     let spec = view.spec();
     let Some(y) = axis_value(spec, &req.y.path) else { return String::new() };
-    let (ys, xs) = (req.y.values(), req.x.values());
-    let (lo, hi) = (req.y.from.min(req.y.to), req.y.from.max(req.y.to));
-    if !(lo..=hi).contains(&y) || ys.len() < 2 {
-        return String::new();
-    }
-    let iy = ((y - req.y.from) / (req.y.to - req.y.from) * (ys.len() - 1) as f64).round() as usize;
-    let at = |rows: &[Option<crate::page::design_view::MapRow>]| -> Option<Vec<f64>> {
-        Some(row_crossings(&xs, &rows.get(iy)?.as_ref()?.0))
-    };
-    let num = |v: f64| format!("{}", round_sig(round_sig(v, 3), 6));
-    let f = |v: &[f64]| {
-        if v.is_empty() {
-            "none in the map's range".to_string()
-        } else {
-            v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
-        }
-    };
     let (yn, xn) = (axis_label(spec, &req.y.path), axis_label(spec, &req.x.path));
-    match (at(&cells.rows), at(&cells.prev)) {
-        (Some(now), Some(before)) => {
-            format!("Boundary at {yn} = {}: {xn} = {} (before the last change: {}).", num(ys[iy]), f(&now), f(&before))
-        }
-        (Some(now), None) => format!("Boundary at {yn} = {}: {xn} = {}.", num(ys[iy]), f(&now)),
-        _ => String::new(),
-    }
+    cells.boundary_text(req, &BoundaryRow { y, y_range: (req.y.from, req.y.to), y_name: &yn }, &xn, "")
 }
 
 /// The edits a click on the map at `(x, y)` asks for: both axis paths set
@@ -258,4 +236,35 @@ impl NetView {
         self.map = c;
         res
     }
+}
+
+/// The readout of the network map's cell `(ix, iy)` of `req` as `cells`
+/// show it (`None` off the grid): the axes named as the card's selects
+/// name them, a device by name and kind ("gfl (GFL)").
+pub fn net_map_readout(
+    view: &NetView,
+    choice: &NetMapChoice,
+    cells: &MapCells,
+    req: &NetMapRequest,
+    ix: usize,
+    iy: usize,
+) -> Option<MapReadout> {
+    let spec = view.spec();
+    let info = cells.cell_at(req, ix, iy)?;
+    let axes = map_axes(spec);
+    let axis = |a: &NetAxis, k: usize| -> Option<ReadoutAxis> {
+        let (name, unit) = axes
+            .iter()
+            .find(|p| p.path == a.path)
+            .map_or((a.path.clone(), String::new()), |p| (p.label.clone(), p.unit.clone()));
+        Some(ReadoutAxis { name, unit, value: *a.values().get(k)? })
+    };
+    let (x, y) = (axis(&req.x, ix)?, axis(&req.y, iy)?);
+    let device = |name: &str| match spec.device(name) {
+        Some(d) => format!("{name} ({})", device_kind_name(d)),
+        None => name.to_string(),
+    };
+    let (vx, vy) = (x.value, y.value);
+    let r = map_readout(&x, &y, &info, choice.colour_by.unwrap_or(ColourBy::MaxRe), spec.base.f0, &device);
+    Some(r.with_cell((ix, iy), (vx, vy), &info))
 }

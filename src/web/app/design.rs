@@ -20,18 +20,22 @@
 //! "try it" a `.sens-try-out` with `data-from`, `data-to`,
 //! `data-predicted`, `data-actual` (`re,im`, 1/s) and `data-unstable`
 //! (modes the step made unstable); `#map-robust` has
-//! `data-state` and `data-ranges` (JSON, control units).
+//! `data-state` and `data-ranges` (JSON, control units); `#map-readout`
+//! (the cell under the pointer, [`crate::page::design_text::MapReadout`])
+//! has `data-cell` (`ix,iy`), `data-x`, `data-y`, `data-verdict` and, for
+//! a computed cell, `data-max-re`, `data-zeta`, `data-hz`, `data-zeta-hz`,
+//! `data-lead` (`device|state`).
 
-use super::map_image::MapImage;
+use super::map_image::{pointer_on, write_readout, MapImage};
 use super::{fmt_num, App, Inner};
 use crate::model::mode::Mode;
 use crate::page::design::{param_by_id, MapRequest};
 use crate::page::design_text::{
-    axis_label, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
+    axis_label, design_map_readout, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
 };
 use crate::page::design_view::{
-    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapSelect,
-    RankedRow, TryOutcome,
+    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapPointer,
+    MapSelect, RankedRow, TryOutcome,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -41,7 +45,7 @@ use num_complex::Complex64;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 
 /// The state a "try it" outcome is of: the model and Zg (a step of Zg is
 /// a step too).
@@ -73,6 +77,9 @@ pub(super) struct DesignView {
     sens_pole: Option<(usize, Complex64)>,
     /// The last "try it": the state's [`try_key`] after it, and its outcome.
     last_try: Option<(String, TryOutcome)>,
+    /// The pointer over the map: the cell read out (`#map-readout`) and
+    /// the point tapped (what `#map-readout-set` sets).
+    pointer: MapPointer,
 }
 
 impl App {
@@ -89,7 +96,15 @@ impl App {
             on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.on_map_range())?;
         }
         let a = app.clone();
-        on_event(&canvas, "pointerdown", move |e| a.on_map_click(e))?;
+        on_event(&canvas, "pointerdown", move |e| a.on_map_pointer(e, true))?;
+        let a = app.clone();
+        on_event(&canvas, "pointermove", move |e| a.on_map_pointer(e, false))?;
+        let a = app.clone();
+        on_event(&canvas, "pointerleave", move |e| a.on_map_leave(e))?;
+        if let Some(b) = doc.get_element_by_id("map-readout-set") {
+            let a = app.clone();
+            on(b.as_ref(), "click", move || a.on_map_readout_set())?;
+        }
         let a = app.clone();
         on_event(el(doc, "pole-sens")?.as_ref(), "click", move |e| a.on_sens_click(e))?;
         Ok(())
@@ -290,18 +305,58 @@ impl App {
         }
     }
 
-    /// A click on the map sets both controls to the point clicked.
-    fn on_map_click(&self, e: web_sys::Event) {
-        let (Some(canvas), Ok(me)) = (self.canvas("stability-map"), e.dyn_into::<MouseEvent>()) else { return };
-        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
-        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
-        let (frame, req) = {
-            let inner = self.inner.borrow();
-            (inner.design.image.frame, inner.design.choice.req.clone())
+    /// The pointer on the map ([`MapPointer`]): moving reads the cell
+    /// under it out (nothing else is drawn); a mouse click also sets both
+    /// controls; a tap only reads the cell out.
+    fn on_map_pointer(&self, e: web_sys::Event, down: bool) {
+        let Some(canvas) = self.canvas("stability-map") else { return };
+        let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
+        let (act, req) = {
+            let mut inner = self.inner.borrow_mut();
+            let d = &mut inner.design;
+            let (Some(frame), Some(req)) = (d.image.frame, d.choice.req.clone()) else { return };
+            (d.pointer.event(&req.x.values(), &req.y.values(), frame.value_at(px, py), down, touch), req)
         };
-        let (Some(frame), Some(req)) = (frame, req) else { return };
-        let Some((x, y)) = frame.value_at(px, py) else { return };
-        self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        if act.rewrite {
+            self.write_map_readout();
+        }
+        if let Some((x, y)) = act.set {
+            self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        }
+    }
+
+    /// The pointer left the map.
+    fn on_map_leave(&self, e: web_sys::Event) {
+        let Some(canvas) = self.canvas("stability-map") else { return };
+        let touch = pointer_on(&canvas, &e).is_some_and(|p| p.1);
+        if self.inner.borrow_mut().design.pointer.leave(touch) {
+            self.write_map_readout();
+        }
+    }
+
+    /// `#map-readout-set`: both controls set to the point tapped.
+    fn on_map_readout_set(&self) {
+        let (req, tapped) = {
+            let inner = self.inner.borrow();
+            (inner.design.choice.req.clone(), inner.design.pointer.tapped)
+        };
+        if let (Some(req), Some((x, y))) = (req, tapped) {
+            self.set_controls(&[(&req.x.id, x), (&req.y.id, y)]);
+        }
+    }
+
+    /// `#map-readout`: the cell read out, as the cells on screen show it.
+    fn write_map_readout(&self) {
+        let (readout, touch) = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            let r = match (&d.choice.req, d.pointer.hover) {
+                (Some(req), Some((ix, iy))) => design_map_readout(&inner.st, &d.choice, &d.cells, req, ix, iy),
+                _ => None,
+            };
+            (r, d.pointer.touch)
+        };
+        write_readout(&self.doc, "map", readout.as_ref(), touch);
     }
 
     /// Sets controls by id (each value rounded to 4 significant digits and
@@ -375,6 +430,9 @@ impl App {
         }
         self.set_map_status(done, total);
         self.draw_map();
+        if self.inner.borrow().design.pointer.hover.is_some() {
+            self.write_map_readout();
+        }
     }
 
     pub(super) fn map_done(&self, ms: f64) {

@@ -13,24 +13,26 @@
 //! posting the job), `data-x`, `data-y` (paths), `data-x-range`,
 //! `data-y-range`, `data-current` (`x,y`), `data-segments` (boundary
 //! segments drawn), `data-frame` (plot area: pixels and ranges); on
-//! `#net-map-robust`: `data-state` and `data-ranges` (JSON).
+//! `#net-map-robust`: `data-state` and `data-ranges` (JSON); on
+//! `#net-map-readout` (the cell under the pointer) the four-mode card's
+//! readout attributes (`data-cell`, `data-verdict`, `data-hz`,
+//! `data-lead`, ...).
 
-use super::super::map_image::MapImage;
+use super::super::map_image::{pointer_on, write_readout, MapImage};
 use super::super::{fmt_num, js_text, App};
-use crate::page::design_view::MapCells;
+use crate::page::design_view::{MapCells, MapPointer};
 use crate::page::html::options;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::page::network::map_card::{
-    axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_robust_sentence, NetMapRequest,
-    NetMapSelect, NetRobustRequest,
+    axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_map_readout, net_robust_sentence,
+    NetMapRequest, NetMapSelect, NetRobustRequest,
 };
 use crate::page::network::view_controls::parse_value;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use crate::web::dom::{by_id, on, on_event, performance_now, set_options};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlInputElement, HtmlSelectElement, MouseEvent};
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 
 /// The card on the page: the cells on screen and the request they are
 /// of, the job on its way, the cached image, the robust range's key.
@@ -42,6 +44,9 @@ pub(in crate::web::app) struct NetMapPage {
     pending: Option<(f64, NetMapRequest, String)>,
     image: MapImage,
     robust_key: String,
+    /// The pointer over the map: the cell read out (`#net-map-readout`)
+    /// and the point tapped (what `#net-map-readout-set` sets).
+    pointer: MapPointer,
 }
 
 const CANVAS: &str = "net-stability-map";
@@ -61,7 +66,15 @@ impl App {
             on(by_id::<HtmlInputElement>(doc, id)?.as_ref(), "change", move || a.net_on_map_range())?;
         }
         let a = app.clone();
-        on_event(&canvas, "pointerdown", move |e| a.net_on_map_click(e))?;
+        on_event(&canvas, "pointerdown", move |e| a.net_on_map_pointer(e, true))?;
+        let a = app.clone();
+        on_event(&canvas, "pointermove", move |e| a.net_on_map_pointer(e, false))?;
+        let a = app.clone();
+        on_event(&canvas, "pointerleave", move |e| a.net_on_map_leave(e))?;
+        if let Some(b) = doc.get_element_by_id("net-map-readout-set") {
+            let a = app.clone();
+            on(b.as_ref(), "click", move || a.net_on_map_readout_set())?;
+        }
         Ok(())
     }
 
@@ -203,19 +216,47 @@ impl App {
         }
     }
 
-    /// A click on the map sets both paths to the point clicked.
-    fn net_on_map_click(&self, e: web_sys::Event) {
-        let (Some(canvas), Ok(me)) = (self.canvas(CANVAS), e.dyn_into::<MouseEvent>()) else { return };
-        let ratio = if canvas.client_width() > 0 { canvas.width() as f64 / canvas.client_width() as f64 } else { 1.0 };
-        let (px, py) = (me.offset_x() as f64 * ratio, me.offset_y() as f64 * ratio);
-        let (frame, req) = {
-            let inner = self.inner.borrow();
-            let m = &inner.net.map_card;
-            (m.image.frame, m.shown.clone())
+    /// The pointer on the map ([`MapPointer`], as the four-mode card's).
+    fn net_on_map_pointer(&self, e: web_sys::Event, down: bool) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        let Some(((px, py), touch)) = pointer_on(&canvas, &e) else { return };
+        let (act, req) = {
+            let mut inner = self.inner.borrow_mut();
+            let m = &mut inner.net.map_card;
+            let (Some(frame), Some(req)) = (m.image.frame, m.shown.clone()) else { return };
+            (m.pointer.event(&req.x.values(), &req.y.values(), frame.value_at(px, py), down, touch), req)
         };
-        let (Some(frame), Some(req)) = (frame, req) else { return };
-        let Some((x, y)) = frame.value_at(px, py) else { return };
-        let res = self.inner.borrow_mut().net.ed.apply_all(&click_edits(&req, x, y));
+        if act.rewrite {
+            self.net_write_map_readout();
+        }
+        if let Some((x, y)) = act.set {
+            self.net_set_map_point(&req, x, y);
+        }
+    }
+
+    /// The pointer left the map.
+    fn net_on_map_leave(&self, e: web_sys::Event) {
+        let Some(canvas) = self.canvas(CANVAS) else { return };
+        let touch = pointer_on(&canvas, &e).is_some_and(|p| p.1);
+        if self.inner.borrow_mut().net.map_card.pointer.leave(touch) {
+            self.net_write_map_readout();
+        }
+    }
+
+    /// `#net-map-readout-set`: both paths set to the point tapped.
+    fn net_on_map_readout_set(&self) {
+        let (req, tapped) = {
+            let inner = self.inner.borrow();
+            (inner.net.map_card.shown.clone(), inner.net.map_card.pointer.tapped)
+        };
+        if let (Some(req), Some((x, y))) = (req, tapped) {
+            self.net_set_map_point(&req, x, y);
+        }
+    }
+
+    /// Both paths of `req` set to `(x, y)`.
+    fn net_set_map_point(&self, req: &NetMapRequest, x: f64, y: f64) {
+        let res = self.inner.borrow_mut().net.ed.apply_all(&click_edits(req, x, y));
         match res {
             Ok(()) => {
                 self.set_text("net-map-error", "");
@@ -224,6 +265,22 @@ impl App {
             }
             Err(e) => self.set_text("net-map-error", &format!("{}; the last good network is kept.", e.message)),
         }
+    }
+
+    /// `#net-map-readout`: the cell read out, as the cells on screen show
+    /// it.
+    fn net_write_map_readout(&self) {
+        let (readout, touch) = {
+            let inner = self.inner.borrow();
+            let n = &inner.net;
+            let m = &n.map_card;
+            let r = match (&m.shown, m.pointer.hover) {
+                (Some(req), Some((ix, iy))) => net_map_readout(&n.view, &n.map, &m.cells, req, ix, iy),
+                _ => None,
+            };
+            (r, m.pointer.touch)
+        };
+        write_readout(&self.doc, "net-map", readout.as_ref(), touch);
     }
 
     /// A fresh map slice of job `id` (for `key`): the first one of a new
@@ -261,6 +318,9 @@ impl App {
         }
         self.net_set_map_status(done, total);
         self.net_draw_map();
+        if self.inner.borrow().net.map_card.pointer.hover.is_some() {
+            self.net_write_map_readout();
+        }
     }
 
     /// The map job's last slice is in (`ms` from posting it).
