@@ -242,10 +242,61 @@ fn range(v: &[f64]) -> (f64, f64) {
     }
 }
 
+/// An RGB bitmap drawn by the backend's `blit_bitmap` at `pos` (plotters'
+/// own `BitMapElement` needs its bitmap backend feature).
+struct CellBitmap {
+    pos: (i32, i32),
+    size: (u32, u32),
+    rgb: Vec<u8>,
+}
+
+impl<'a> plotters::element::PointCollection<'a, (i32, i32)> for &'a CellBitmap {
+    type Point = &'a (i32, i32);
+    type IntoIter = std::iter::Once<&'a (i32, i32)>;
+    fn point_iter(self) -> Self::IntoIter {
+        std::iter::once(&self.pos)
+    }
+}
+
+impl<DB: DrawingBackend> plotters::element::Drawable<DB> for CellBitmap {
+    fn draw<I: Iterator<Item = (i32, i32)>>(
+        &self,
+        mut points: I,
+        backend: &mut DB,
+        _: (u32, u32),
+    ) -> Result<(), plotters_backend::DrawingErrorKind<DB::ErrorType>> {
+        match points.next() {
+            Some(p) => backend.blit_bitmap(p, self.size, &self.rgb),
+            None => Ok(()),
+        }
+    }
+}
+
+/// How the cells reach the backend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CellsAs {
+    /// One filled rectangle per run of one shade along a row (SVG: a
+    /// vector image that scales).
+    Rects,
+    /// One bitmap of the plotting area (`blit_bitmap`): the page's canvas
+    /// backend puts it with one `putImageData`, where thousands of
+    /// rectangles cost a long task on every slice of a map.
+    Bitmap,
+}
+
 /// Draws `plot` onto `area`; returns where the grid is.
 pub fn draw_stability_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     plot: &StabilityMapPlot,
+) -> Result<MapFrame, PlotError> {
+    draw_stability_map_as(area, plot, CellsAs::Rects)
+}
+
+/// [`draw_stability_map`] with the cells drawn `cells_as`.
+pub fn draw_stability_map_as<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &StabilityMapPlot,
+    cells_as: CellsAs,
 ) -> Result<MapFrame, PlotError> {
     let k = if plot.pixel_ratio.is_finite() { plot.pixel_ratio.clamp(0.5, 4.0) } else { 1.0 };
     let px = |v: f64| (v * k).round().max(1.0) as u32;
@@ -325,11 +376,37 @@ pub fn draw_stability_map<DB: DrawingBackend>(
             }
         }
     }
-    let rects: Vec<_> = rects
-        .into_iter()
-        .map(|(colour, iy, x0, x1)| Rectangle::new([(x0, ey[iy]), (x1, ey[iy + 1])], colour.filled()))
-        .collect();
-    c.draw_series(rects).map_err(backend)?;
+    match cells_as {
+        CellsAs::Rects => {
+            let rects: Vec<_> = rects
+                .into_iter()
+                .map(|(colour, iy, x0, x1)| Rectangle::new([(x0, ey[iy]), (x1, ey[iy + 1])], colour.filled()))
+                .collect();
+            c.draw_series(rects).map_err(backend)?;
+        }
+        CellsAs::Bitmap => {
+            // The same runs, rasterised over the plotting area (backend
+            // pixels relative to its top left corner).
+            let (xr, yr) = c.plotting_area().get_pixel_range();
+            let (w, h) = ((xr.end - xr.start).max(0) as usize, (yr.end - yr.start).max(0) as usize);
+            let mut buf = vec![255u8; w * h * 3];
+            for (colour, iy, x0, x1) in rects {
+                let (ax, ay) = c.backend_coord(&(x0, ey[iy + 1]));
+                let (bx, by) = c.backend_coord(&(x1, ey[iy]));
+                let clamp = |v: i32, lo: i32, n: usize| (v - lo).clamp(0, n as i32) as usize;
+                let (px0, px1) = (clamp(ax.min(bx), xr.start, w), clamp(ax.max(bx), xr.start, w));
+                let (py0, py1) = (clamp(ay.min(by), yr.start, h), clamp(ay.max(by), yr.start, h));
+                for py in py0..py1 {
+                    for px in px0..px1 {
+                        let o = (py * w + px) * 3;
+                        buf[o..o + 3].copy_from_slice(&[colour.0, colour.1, colour.2]);
+                    }
+                }
+            }
+            let bitmap = CellBitmap { pos: (0, 0), size: (w as u32, h as u32), rgb: buf };
+            c.plotting_area().strip_coord_spec().draw(&bitmap).map_err(backend)?;
+        }
+    }
     c.draw_series(hatch.into_iter().map(|s| PathElement::new(s.to_vec(), HATCH.stroke_width(px(1.0)))))
         .map_err(backend)?;
     let seg = zero_contour(&plot.xs, &plot.ys, |ix, iy| plot.cells[iy][ix].max_re());
@@ -565,5 +642,99 @@ mod tests {
         let mut p = plot(|_, _| MapCell::Pending);
         p.xs[3] = f64::NAN;
         assert!(stability_map_svg(&p, 300, 200).is_err());
+    }
+
+    /// Records filled rectangles and bitmaps (what the cells become).
+    type Rects = Vec<((u8, u8, u8), (i32, i32), (i32, i32))>;
+    type Bitmap = Option<((i32, i32), (u32, u32), Vec<u8>)>;
+
+    #[derive(Clone, Default)]
+    struct Recorder {
+        rects: std::rc::Rc<std::cell::RefCell<Rects>>,
+        bitmap: std::rc::Rc<std::cell::RefCell<Bitmap>>,
+    }
+
+    impl DrawingBackend for Recorder {
+        type ErrorType = std::fmt::Error;
+        fn get_size(&self) -> (u32, u32) {
+            (640, 400)
+        }
+        fn ensure_prepared(&mut self) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            Ok(())
+        }
+        fn present(&mut self) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            Ok(())
+        }
+        fn draw_pixel(
+            &mut self,
+            _: (i32, i32),
+            _: plotters_backend::BackendColor,
+        ) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            Ok(())
+        }
+        fn draw_rect<S: plotters_backend::BackendStyle>(
+            &mut self,
+            a: (i32, i32),
+            b: (i32, i32),
+            style: &S,
+            fill: bool,
+        ) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            if fill {
+                self.rects.borrow_mut().push((style.color().rgb, a, b));
+            }
+            Ok(())
+        }
+        fn draw_text<S: plotters_backend::BackendTextStyle>(
+            &mut self,
+            _: &str,
+            _: &S,
+            _: (i32, i32),
+        ) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            Ok(())
+        }
+        fn blit_bitmap(
+            &mut self,
+            pos: (i32, i32),
+            size: (u32, u32),
+            src: &[u8],
+        ) -> Result<(), plotters_backend::DrawingErrorKind<std::fmt::Error>> {
+            *self.bitmap.borrow_mut() = Some((pos, size, src.to_vec()));
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn the_cells_as_one_bitmap_have_the_colours_of_the_cells_as_rectangles() {
+        let p = plot(|x, y| {
+            if x > 0.8 {
+                MapCell::Infeasible
+            } else {
+                MapCell::Value { max_re: 10.0 * (x - y), min_damping: 0.1 }
+            }
+        });
+        let a = Recorder::default();
+        let f = draw_stability_map_as(&a.clone().into_drawing_area(), &p, CellsAs::Rects).unwrap();
+        let rects = (f, a.rects.borrow().clone());
+        let b = Recorder::default();
+        let frame = draw_stability_map_as(&b.clone().into_drawing_area(), &p, CellsAs::Bitmap).unwrap();
+        assert_eq!(frame, rects.0, "the same frame either way");
+        let ((bx, by), (w, h), rgb) = b.bitmap.borrow().clone().expect("one bitmap");
+        let (fx, fy) = (frame.x_px, frame.y_px);
+        let inside = |(x, y): (i32, i32)| fx.0 <= x && x <= fx.1 && fy.0 <= y && y <= fy.1;
+        let cells: Vec<_> = rects
+            .1
+            .iter()
+            .filter(|(_, a, b)| inside(*a) && inside(*b) && (*a, *b) != ((fx.0, fy.0), (fx.1, fy.1)))
+            .collect();
+        assert!(cells.len() >= 20, "one rectangle or more per row: {}", cells.len());
+        let mut distinct = std::collections::BTreeSet::new();
+        for (c, a, b) in cells {
+            let (cx, cy) = ((a.0 + b.0) / 2 - bx, (a.1 + b.1) / 2 - by);
+            assert!(cx >= 0 && cy >= 0 && (cx as u32) < w && (cy as u32) < h, "({cx}, {cy}) in {w}x{h}");
+            let o = (cy as usize * w as usize + cx as usize) * 3;
+            assert_eq!((rgb[o], rgb[o + 1], rgb[o + 2]), *c, "pixel at the centre of a run of cells");
+            distinct.insert(*c);
+        }
+        assert!(distinct.len() > 5, "shades of both signs and the infeasible grey: {distinct:?}");
     }
 }

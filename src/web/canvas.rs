@@ -198,6 +198,29 @@ impl DrawingBackend for FastCanvas {
         (self.align, self.baseline) = ("", "");
         self.inner.draw_text(text, style, pos)
     }
+    /// One `putImageData` (plotters' default draws pixel by pixel).
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        (w, h): (u32, u32),
+        src: &[u8],
+    ) -> Result<(), DrawingErrorKind<CanvasErr>> {
+        let n = (w as usize) * (h as usize);
+        if w == 0 || h == 0 || src.len() < n * 3 {
+            return Ok(());
+        }
+        let mut rgba = Vec::with_capacity(n * 4);
+        for p in src[..n * 3].chunks_exact(3) {
+            rgba.extend_from_slice(&[p[0], p[1], p[2], 255]);
+        }
+        let put = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(&rgba), w, h)
+            .and_then(|img| self.ctx.put_image_data(&img, f64::from(pos.0), f64::from(pos.1)));
+        match put {
+            Ok(()) => Ok(()),
+            // Cannot happen with a valid size; plotters' pixel path then.
+            Err(_) => self.inner.blit_bitmap(pos, (w, h), src),
+        }
+    }
     fn estimate_text_size<S: BackendTextStyle>(
         &self,
         text: &str,

@@ -3,7 +3,7 @@
 //! image (redrawn only when what it shows changes), the marker over it, so
 //! moving a parameter redraws only the marker.
 
-use crate::plot::stability_map::{draw_stability_map, MapFrame, StabilityMapPlot};
+use crate::plot::stability_map::{draw_stability_map_as, CellsAs, MapFrame, StabilityMapPlot};
 use crate::web::canvas::{draw_raw, fit_canvas, plot_scale};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -53,7 +53,7 @@ impl MapImage {
             bg.set_width(w);
             bg.set_height(h);
             let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
-            self.frame = Some(draw_raw(&bg, ratio, |area, _| draw_stability_map(area, &p))?);
+            self.frame = Some(draw_raw(&bg, ratio, |area, _| draw_stability_map_as(area, &p, CellsAs::Bitmap))?);
             self.key = key;
         }
         let frame = self.frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
