@@ -13,7 +13,7 @@
 
 use super::legend::{draw_legend, Corner, LegendStyle, Swatch};
 use super::lines::{tick, LineSeries};
-use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, TEXT};
 use super::PlotError;
 use num_complex::Complex64;
 use plotters::coord::Shift;
@@ -210,13 +210,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &PanelSpec, 
                 rows.push((s.label.as_str(), Swatch::Line { color, width: style.stroke_width, len: px(18.0) }));
             }
             if p.legend && rows.iter().any(|r| !r.0.is_empty()) {
-                let style = LegendStyle {
-                    font: font(11.0).color(&TEXT),
-                    margin: px(6.0),
-                    swatch_width: 30,
-                    background: WHITE.mix(0.9).filled(),
-                    border: LEGEND_BORDER.into(),
-                };
+                let style = LegendStyle::boxed(11.0 * k, px(6.0), 0.9);
                 draw_legend(&c.plotting_area().strip_coord_spec(), &rows, Corner::UpperRight, &style)
                     .map_err(backend)?;
             }

@@ -12,6 +12,7 @@
 //! (`estimate_text_size`), which the page answers from the canvas's own
 //! cached `measureText`.
 
+use super::style::{LEGEND_BORDER, TEXT};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -121,6 +122,21 @@ pub struct LegendStyle<'a> {
     pub swatch_width: u32,
     pub background: ShapeStyle,
     pub border: ShapeStyle,
+}
+
+impl<'a> LegendStyle<'a> {
+    /// The plots' legend box: `font_px` text in the text colour, `margin`
+    /// inside, the 30 px swatch column plotters used, a white fill of
+    /// `opacity` and the light border.
+    pub fn boxed(font_px: f64, margin: u32, opacity: f64) -> LegendStyle<'a> {
+        LegendStyle {
+            font: ("sans-serif", font_px).into_font().color(&TEXT),
+            margin,
+            swatch_width: 30,
+            background: WHITE.mix(opacity).filled(),
+            border: LEGEND_BORDER.into(),
+        }
+    }
 }
 
 /// Row offsets and box size of a legend of rows with text sizes `sizes`

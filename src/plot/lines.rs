@@ -3,7 +3,7 @@
 //! waveforms; written once against plotters' `DrawingBackend`.
 
 use super::legend::{draw_legend, emptiest_corner, legend_size, Area, Corner, LegendStyle, Swatch};
-use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -182,13 +182,7 @@ pub fn draw_line_chart<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart:
                         (s.label.as_str(), Swatch::Line { color, width, len: px(18.0) })
                     })
                     .collect();
-                let style = LegendStyle {
-                    font: font(12.0).color(&TEXT),
-                    margin: px(8.0),
-                    swatch_width: 30,
-                    background: WHITE.mix(0.9).filled(),
-                    border: LEGEND_BORDER.into(),
-                };
+                let style = LegendStyle::boxed(12.0 * k, px(8.0), 0.9);
                 draw_legend(&c.plotting_area().strip_coord_spec(), &rows, corner, &style).map_err(backend)?;
             }
         }};

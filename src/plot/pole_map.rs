@@ -6,7 +6,7 @@
 //! to Hz happens here, once.
 
 use super::legend::{draw_legend, emptiest_corner, legend_size, Area, Corner, LegendStyle, Swatch};
-use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, LEGEND_BORDER, TEXT};
+use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, TEXT};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -575,13 +575,7 @@ fn draw_legend_here<'a, DB: DrawingBackend + 'a>(
     let size = legend_size(&labels, 13.0 * k);
     let prefer = [Corner::LowerLeft, Corner::UpperLeft, Corner::LowerRight, Corner::UpperRight];
     let corner = emptiest_corner(&curves, area, size, 8.0 * k, prefer);
-    let style = LegendStyle {
-        font: ("sans-serif", 13.0 * k).into_font().color(&TEXT),
-        margin: px(8.0),
-        swatch_width: 30,
-        background: WHITE.mix(0.92).filled(),
-        border: LEGEND_BORDER.into(),
-    };
+    let style = LegendStyle::boxed(13.0 * k, px(8.0), 0.92);
     draw_legend(&chart.plotting_area().strip_coord_spec(), rows, corner, &style).map_err(backend)?;
     Ok(())
 }
