@@ -509,6 +509,20 @@ pub fn robust_sentence(
             f(hi)
         );
     }
+    format!(
+        "{name} keeps {mode} stable for every Zg in {}..{} pu {}{unit}.",
+        f(lo),
+        f(hi),
+        robust_intervals(ranges, scan)
+    )
+}
+
+/// The intervals of a robust range in words, "from 0.1 (the scan's start)
+/// to 0.42 and from ...", an end marked where it is the scan's own
+/// (`scan` in either order); both views' robust sentences.
+pub fn robust_intervals(ranges: &[[f64; 2]], scan: (f64, f64)) -> String {
+    let f = |v: f64| format!("{}", super::catalogue::round_sig(v, 3));
+    let (s0, s1) = (scan.0.min(scan.1), scan.0.max(scan.1));
     let parts: Vec<String> = ranges
         .iter()
         .map(|[a, b]| {
@@ -517,7 +531,7 @@ pub fn robust_sentence(
             format!("from {}{open_a} to {}{open_b}", f(*a), f(*b))
         })
         .collect();
-    format!("{name} keeps {mode} stable for every Zg in {}..{} pu {}{unit}.", f(lo), f(hi), parts.join(" and "))
+    parts.join(" and ")
 }
 
 /// The map request the page starts with for `st`: the first shown mode

@@ -16,7 +16,7 @@ pub use super::map_request::{
 use super::view::NetView;
 use crate::model::network::NetworkSpec;
 use crate::page::catalogue::round_sig;
-use crate::page::design::MAP_N;
+use crate::page::design::{robust_intervals, MAP_N};
 use crate::page::design_text::{map_readout, MapReadout, ReadoutAxis};
 use crate::page::design_view::{BoundaryRow, MapCells};
 use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
@@ -36,19 +36,11 @@ pub fn net_robust_sentence(p_label: &str, over_label: &str, req: &NetRobustReque
             f(o1)
         );
     }
-    let parts: Vec<String> = ranges
-        .iter()
-        .map(|[a, b]| {
-            let open_a = if *a <= s0 { " (the scan's start)" } else { "" };
-            let open_b = if *b >= s1 { " (the scan's end)" } else { "" };
-            format!("from {}{open_a} to {}{open_b}", f(*a), f(*b))
-        })
-        .collect();
     format!(
         "Robust range: {p_label} keeps the network stable for every {over_label} in {}..{} {}.",
         f(o0),
         f(o1),
-        parts.join(" and ")
+        robust_intervals(ranges, (s0, s1))
     )
 }
 
