@@ -237,7 +237,7 @@ fn the_readout_of_a_cell_gives_hvc_maps_deciding_mode_and_leader() {
     (req.x.n, req.y.n, req.coarse) = (6, 4, 3);
     // Zg up to 1.5 pu: the GFL has no operating point at the far end.
     (req.x.from, req.x.to) = (0.2, 1.5);
-    let cells = computed_map(&st, &req);
+    let mut cells = computed_map(&st, &req);
     let spec = NetworkSpec::from_single(&hvc::model::scenario::Scenario { lg: None, ..req.scenario(&st) });
     let axis = |id: &str, v: Vec<f64>| {
         let p = hvc::page::design::param_by_id(id).unwrap();
@@ -248,7 +248,18 @@ fn the_readout_of_a_cell_gives_hvc_maps_deciding_mode_and_leader() {
     let (mut texts, mut infeasible, mut led) = (std::collections::BTreeSet::new(), 0, 0);
     for iy in 0..4 {
         for ix in 0..6 {
+            // The leader is found for the cell under the pointer, on demand.
+            if cells.leader_wanted(ix, iy) {
+                let before = design_map_readout(&st, &choice, &cells, &req, ix, iy).unwrap();
+                assert!(!before.text.contains("led by"), "{}", before.text);
+                assert!(!before.attrs.iter().any(|(k, _)| *k == "data-lead"), "no data-lead while it is found");
+                cells.set_leader(1.0, (ix, iy), req.leader(&st, ix, iy));
+                assert!(!cells.leader_wanted(ix, iy));
+            }
             let r = design_map_readout(&st, &choice, &cells, &req, ix, iy).unwrap();
+            if r.verdict != "infeasible" {
+                assert!(r.attrs.iter().any(|(k, _)| *k == "data-lead"), "data-lead once found: {:?}", r.attrs);
+            }
             let x = format!("Zg = {} pu", hvc::page::catalogue::round_sig(req.x.values()[ix], 4));
             assert!(r.text.starts_with(&x), "{}", r.text);
             match (m.reading(ix, iy), &leading[iy][ix]) {

@@ -9,7 +9,7 @@ use hvc::page::compute::locus;
 use hvc::page::jobs::{
     decode_locus, decode_map, FromWorker, Job, JobKind, JobResult, JobSpec, Share, SliceHead, ToWorker,
 };
-use hvc::page::queue::{JobQueue, Posted};
+use hvc::page::queue::{HelperHold, JobQueue, Posted};
 use hvc::page::run::{decode_td, TdHead, SAMPLE_F64};
 use hvc::page::state::PageState;
 use std::cell::Cell;
@@ -360,4 +360,28 @@ fn a_network_map_runs_in_slices_of_one_row_and_a_locus_asked_for_meanwhile_goes_
     q.push(job(2.0, JobSpec::NetLoci { path: "lines.Lfeed.Zg".into(), from: 0.1, to: 0.6, n: 5 }, &[&ring]));
     let next = q.run_slice(ticking()).slice.expect("a slice");
     assert_eq!(next.head.id, 2.0, "the locus runs before the map's next row");
+}
+
+#[test]
+fn a_held_queue_runs_no_slice_until_the_hold_ends_and_a_later_hold_extends_it() {
+    let mut q = JobQueue::default();
+    q.push(job(1.0, JobSpec::Map { req: small_map() }, &["GFL"]));
+    q.hold(100.0);
+    q.hold(60.0); // an earlier end does not shorten it
+    assert_eq!(q.held_for(40.0), Some(60.0));
+    assert_eq!(q.held_for(100.0), None);
+    q.hold(250.0);
+    assert_eq!(q.held_for(200.0), Some(50.0));
+    // The worker pumps only when not held; the job is still there to run.
+    assert!(!q.is_empty());
+    assert!(q.run_slice(ticking()).slice.is_some());
+}
+
+#[test]
+fn the_helpers_are_told_to_hold_on_an_input_at_most_every_50_ms() {
+    let mut h = HelperHold::default();
+    let sent: Vec<bool> = [0.0, 16.0, 33.0, 50.0, 66.0, 99.0, 100.0, 400.0].iter().map(|&t| h.on_input(t)).collect();
+    assert_eq!(sent, [true, false, false, true, false, false, true, true]);
+    // A drag's gaps are far shorter than a hold: it holds throughout.
+    assert!(HelperHold::HOLD_MS > 2.0 * HelperHold::EVERY_MS);
 }

@@ -309,10 +309,14 @@ fn the_network_maps_cells_carry_hvc_maps_frequencies_and_leaders_into_the_readou
     let (mut infeasible, mut led, mut texts) = (0, 0, std::collections::BTreeSet::new());
     for iy in 0..3 {
         for ix in 0..7 {
+            // The leader is found for the cell under the pointer, on demand.
+            if cells.leader_wanted(ix, iy) {
+                cells.set_leader(1.0, (ix, iy), req.leader(v.spec(), ix, iy));
+            }
             let r = net_map_readout(&v, &choice, &cells, &req, ix, iy).unwrap();
             assert!(r.text.starts_with("Line Lfeed: Xg = "), "{}", r.text);
             match (cells.cell_at(&req, ix, iy).unwrap(), m.reading(ix, iy)) {
-                (CellInfo::Value { reading, leading: lead, coarse: false }, Some(c)) => {
+                (CellInfo::Value { reading, leading: lead, coarse: false, finding_leader: false }, Some(c)) => {
                     assert_eq!(reading, c, "cell {ix},{iy}");
                     let want = leading[iy][ix].as_ref().map(|l| (l.device.clone(), l.state.clone()));
                     assert_eq!(lead, want, "cell {ix},{iy}");

@@ -11,7 +11,7 @@
 //! carries the frequency of the mode that decides it (issue 24 item 16),
 //! and [`stability_map_leading`] adds, at the price of one inverse
 //! iteration per cell, the device and state that lead that mode (the CLI's
-//! `hvc map`).
+//! `hvc map`); [`leader_at`] finds them for one cell (the page's readout).
 
 use super::eigen::eigenvalues;
 use super::linearise::jacobian;
@@ -180,6 +180,16 @@ fn cell_leading(spec: &NetworkSpec) -> Option<(CellReading, Option<Leading>)> {
         _ => None,
     };
     Some((reading, leading))
+}
+
+/// Who leads the rightmost mode of cell `(ix, iy)` of the map of `spec`
+/// over `x` and `y` (`None` off the grid, infeasible, or no
+/// eigenvectors): that cell of [`stability_map_leading`], the paths set in
+/// the same order, computed alone (the page asks it of the cell under the
+/// pointer, so that a map's cells need the eigenvalues only).
+pub fn leader_at(spec: &NetworkSpec, x: &MapAxis, y: &MapAxis, ix: usize, iy: usize) -> Option<Leading> {
+    let row = spec.with_param(&y.path, *y.values.get(iy)?).ok()?;
+    cell_leading(&row.with_param(&x.path, *x.values.get(ix)?).ok()?)?.1
 }
 
 /// [`stability_map`] with, per feasible cell, who leads its rightmost

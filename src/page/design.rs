@@ -11,7 +11,7 @@
 pub use super::catalogue::{param_by_id, param_by_path, ParamControl};
 use super::catalogue::{Group, NumSpec, Slider, PARAM_CONTROLS};
 use super::state::PageState;
-use crate::analysis::map::{robust_range, stability_map, stability_map_leading, Leading, MapAxis, StabilityMap};
+use crate::analysis::map::{leader_at, robust_range, stability_map, Leading, MapAxis, StabilityMap};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
 use crate::model::scenario::{CtrlSpec, OpSpec, Scenario};
@@ -189,12 +189,11 @@ pub struct MapRequest {
 
 /// One slice of a map: rows `row0..row0 + rows` of a grid of `nx` x `ny`
 /// (`coarse`: the coarse grid), `max_re[r][ix]`, `min_damping[r][ix]`,
-/// `None` where infeasible; per cell also the frequency of the mode that
-/// decides each (Hz, dq frame) and who leads the rightmost mode, as
-/// indices into `names` (device, state), all as `hvc map` gives them
-/// ([`stability_map_leading`]; the coarse grid, which must show at once,
-/// has no leaders: one inverse iteration per cell made a cell up to twice
-/// as dear).
+/// `None` where infeasible, and per cell the frequency of the mode that
+/// decides each (Hz, dq frame), all as `hvc map` gives them. Eigenvalues
+/// only: who leads a cell's mode is found for the cell under the pointer
+/// alone ([`leader_at`]; one inverse iteration per cell made a 100x100
+/// map 15-30 % dearer).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MapSlice {
     pub coarse: bool,
@@ -207,12 +206,6 @@ pub struct MapSlice {
     pub max_re_hz: Vec<Vec<Option<f64>>>,
     /// Damped frequency of the least-damped eigenvalue, Hz (dq frame).
     pub min_damping_hz: Vec<Vec<Option<f64>>>,
-    /// The device and the state with the largest participation in the
-    /// rightmost mode: indices into [`Self::names`] (`None`: infeasible,
-    /// or no eigenvectors).
-    pub leading: Vec<Vec<Option<(u32, u32)>>>,
-    /// The names `leading` points into (each once per slice).
-    pub names: Vec<String>,
 }
 
 impl MapRequest {
@@ -259,9 +252,20 @@ impl MapRequest {
     /// Runs slice `k` for scenario `sc` (the mode's scenario).
     pub fn run_slice(&self, sc: &Scenario, k: usize) -> Result<MapSlice, String> {
         self.check()?;
-        let spec = NetworkSpec::from_single(&Scenario { lg: None, ..sc.clone() });
         let plan = MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice };
-        plan.run_slice(&spec, |n| self.x.axis(n), |n| self.y.axis(n), k)
+        plan.run_slice(&Self::spec(sc), |n| self.x.axis(n), |n| self.y.axis(n), k)
+    }
+
+    /// The network a map of scenario `sc` is of (its one device).
+    fn spec(sc: &Scenario) -> NetworkSpec {
+        NetworkSpec::from_single(&Scenario { lg: None, ..sc.clone() })
+    }
+
+    /// Who leads the rightmost mode of cell `(ix, iy)` of the full grid of
+    /// this map of `st` ([`leader_at`]).
+    pub fn leader(&self, st: &PageState, ix: usize, iy: usize) -> Option<Leading> {
+        self.check().ok()?;
+        leader_at(&Self::spec(&self.scenario(st)), &self.x.axis(self.x.n).ok()?, &self.y.axis(self.y.n).ok()?, ix, iy)
     }
 }
 
@@ -294,10 +298,8 @@ impl MapPlan {
     ) -> Result<MapSlice, String> {
         let has_coarse = self.coarse > 0;
         if has_coarse && k == 0 {
-            // Eigenvalues only: the coarse grid must show at once, and its
-            // cells stand in for others anyway (no leader).
             let m = stability_map(spec, x(self.coarse)?, y(self.coarse)?);
-            return Ok(MapSlice::of_map(true, 0, self.coarse, self.coarse, m, &[]));
+            return Ok(MapSlice::of_map(true, 0, self.coarse, self.coarse, m));
         }
         let j = k - has_coarse as usize;
         let per = self.rows_per_slice.max(1);
@@ -308,43 +310,20 @@ impl MapPlan {
         let rows = per.min(self.ny - row0);
         let mut y = y(self.ny)?;
         y.values = y.values[row0..row0 + rows].to_vec();
-        let (m, leading) = stability_map_leading(spec, x(self.nx)?, y);
-        Ok(MapSlice::of_map(false, row0, self.nx, self.ny, m, &leading))
+        Ok(MapSlice::of_map(false, row0, self.nx, self.ny, stability_map(spec, x(self.nx)?, y)))
     }
 }
 
-/// Numbers per cell in [`MapSlice::encode`]: max Re, min damping, their
-/// modes' frequencies, the leading device's and state's name indices.
-const PER_CELL: usize = 6;
+/// Numbers per cell in [`MapSlice::encode`]: max Re, min damping and
+/// their modes' frequencies.
+const PER_CELL: usize = 4;
+
+/// Numbers before the cells in [`MapSlice::encode`].
+const HEAD: usize = 5;
 
 impl MapSlice {
-    /// The slice of map `m` (rows `row0..` of an `nx` x `ny` grid) with
-    /// who leads each cell's rightmost mode (none where `leading` has no
-    /// entry), the names put in a table.
-    fn of_map(
-        coarse: bool,
-        row0: usize,
-        nx: usize,
-        ny: usize,
-        m: StabilityMap,
-        leading: &[Vec<Option<Leading>>],
-    ) -> MapSlice {
-        let mut names: Vec<String> = vec![];
-        let mut index = |name: &str| -> u32 {
-            let k = names.iter().position(|n| n == name).unwrap_or_else(|| {
-                names.push(name.to_string());
-                names.len() - 1
-            });
-            k as u32
-        };
-        let leading = (0..m.max_re.len())
-            .map(|r| {
-                let row = leading.get(r).map_or(&[][..], |row| &row[..]);
-                (0..nx)
-                    .map(|ix| row.get(ix).and_then(Option::as_ref).map(|l| (index(&l.device), index(&l.state))))
-                    .collect()
-            })
-            .collect();
+    /// The slice of map `m` (rows `row0..` of an `nx` x `ny` grid).
+    fn of_map(coarse: bool, row0: usize, nx: usize, ny: usize, m: StabilityMap) -> MapSlice {
         MapSlice {
             coarse,
             row0,
@@ -354,44 +333,23 @@ impl MapSlice {
             min_damping: m.min_damping,
             max_re_hz: m.max_re_hz,
             min_damping_hz: m.min_damping_hz,
-            leading,
-            names,
         }
     }
 
-    /// The leading device and state of cell `(ix, r)` (`r` a row of the
-    /// slice), by name.
-    pub fn leading_at(&self, ix: usize, r: usize) -> Option<(&str, &str)> {
-        let (d, s) = self.leading.get(r)?.get(ix).copied().flatten()?;
-        Some((self.names.get(d as usize)?, self.names.get(s as usize)?))
-    }
-
-    /// As numbers: `[coarse, row0, rows, nx, ny, names]`, each name as its
-    /// length and its characters' code points, then per cell `max_re,
-    /// min_damping, max_re_hz, min_damping_hz, device, state` (NaN:
-    /// infeasible, or no leader).
+    /// As numbers: `[coarse, row0, rows, nx, ny]`, then per cell `max_re,
+    /// min_damping, max_re_hz, min_damping_hz` (NaN: infeasible).
     pub fn encode(&self) -> Vec<f64> {
         let rows = self.max_re.len();
-        let chars: usize = self.names.iter().map(|n| n.chars().count() + 1).sum();
-        let mut d = Vec::with_capacity(6 + chars + PER_CELL * rows * self.nx);
+        let mut d = Vec::with_capacity(HEAD + PER_CELL * rows * self.nx);
         d.extend_from_slice(&[self.coarse as u8 as f64, self.row0 as f64, rows as f64, self.nx as f64, self.ny as f64]);
-        d.push(self.names.len() as f64);
-        for n in &self.names {
-            d.push(n.chars().count() as f64);
-            d.extend(n.chars().map(|c| c as u32 as f64));
-        }
         let at = |g: &Vec<Vec<Option<f64>>>, r: usize, ix: usize| {
             g.get(r).and_then(|row| row.get(ix)).copied().flatten().unwrap_or(f64::NAN)
         };
         for r in 0..rows {
             for ix in 0..self.nx {
-                d.push(at(&self.max_re, r, ix));
-                d.push(at(&self.min_damping, r, ix));
-                d.push(at(&self.max_re_hz, r, ix));
-                d.push(at(&self.min_damping_hz, r, ix));
-                let lead = self.leading.get(r).and_then(|row| row.get(ix)).copied().flatten();
-                d.push(lead.map_or(f64::NAN, |l| l.0 as f64));
-                d.push(lead.map_or(f64::NAN, |l| l.1 as f64));
+                for g in [&self.max_re, &self.min_damping, &self.max_re_hz, &self.min_damping_hz] {
+                    d.push(at(g, r, ix));
+                }
             }
         }
         d
@@ -400,22 +358,13 @@ impl MapSlice {
     /// The slice from [`Self::encode`]'s numbers.
     pub fn decode(d: &[f64]) -> Result<MapSlice, String> {
         let bad = || "a malformed map slice from the worker".to_string();
-        let head = d.get(..6).ok_or_else(bad)?;
+        let head = d.get(..HEAD).ok_or_else(bad)?;
         let (rows, nx, ny) = (head[2] as usize, head[3] as usize, head[4] as usize);
-        let mut at = 6;
-        let mut names = Vec::new();
-        for _ in 0..head[5] as usize {
-            let len = *d.get(at).ok_or_else(bad)? as usize;
-            let code = d.get(at + 1..at + 1 + len).ok_or_else(bad)?;
-            names.push(code.iter().map(|&c| char::from_u32(c as u32)).collect::<Option<String>>().ok_or_else(bad)?);
-            at += 1 + len;
-        }
-        let body = d.get(at..).ok_or_else(bad)?;
+        let body = &d[HEAD..];
         if body.len() != PER_CELL * rows * nx || nx == 0 || head[1] as usize + rows > ny {
             return Err(bad());
         }
         let opt = |v: f64| (!v.is_nan()).then_some(v);
-        let index = |v: f64| (v >= 0.0 && (v as usize) < names.len()).then_some(v as u32);
         let mut s = MapSlice { coarse: head[0] != 0.0, row0: head[1] as usize, nx, ny, ..MapSlice::default() };
         for row in body.chunks_exact(PER_CELL * nx) {
             let cells = || row.chunks_exact(PER_CELL);
@@ -423,9 +372,7 @@ impl MapSlice {
             s.min_damping.push(cells().map(|c| opt(c[1])).collect());
             s.max_re_hz.push(cells().map(|c| opt(c[2])).collect());
             s.min_damping_hz.push(cells().map(|c| opt(c[3])).collect());
-            s.leading.push(cells().map(|c| index(c[4]).zip(index(c[5]))).collect());
         }
-        s.names = names;
         Ok(s)
     }
 }

@@ -301,8 +301,9 @@ impl ReadoutAxis {
 /// readout for the tests: `data-cell` (`ix,iy`), `data-x`, `data-y` (the
 /// cell's values), `data-verdict`, and for a computed cell `data-max-re`
 /// (1/s), `data-zeta`, `data-hz` (the rightmost mode's, dq frame),
-/// `data-zeta-hz` (the least-damped mode's) and `data-lead`
-/// (`device|state`, empty without a leader).
+/// `data-zeta-hz` (the least-damped mode's) and, once it is known,
+/// `data-lead` (`device|state`, empty without a leader; absent while the
+/// page is still finding it).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapReadout {
     pub text: String,
@@ -333,14 +334,16 @@ impl MapReadout {
             ("data-y", format!("{y}")),
             ("data-verdict", self.verdict.to_string()),
         ];
-        if let CellInfo::Value { reading: r, leading, .. } = info {
+        if let CellInfo::Value { reading: r, leading, finding_leader, .. } = info {
             self.attrs.extend([
                 ("data-max-re", format!("{}", r.max_re)),
                 ("data-zeta", format!("{}", r.min_damping)),
                 ("data-hz", format!("{}", r.max_re_hz)),
                 ("data-zeta-hz", format!("{}", r.min_damping_hz)),
-                ("data-lead", leading.as_ref().map_or(String::new(), |(d, s)| format!("{d}|{s}"))),
             ]);
+            if !finding_leader {
+                self.attrs.push(("data-lead", leading.as_ref().map_or(String::new(), |(d, s)| format!("{d}|{s}"))));
+            }
         }
         self
     }
@@ -403,7 +406,7 @@ pub fn map_readout(
                 attrs: vec![],
             }
         }
-        CellInfo::Value { reading, leading, coarse } => (reading, leading, *coarse),
+        CellInfo::Value { reading, leading, coarse, .. } => (reading, leading, *coarse),
     };
     let stable = reading.max_re < 0.0;
     let verdict = if stable { "stable" } else { "unstable" };

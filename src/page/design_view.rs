@@ -18,7 +18,7 @@ use super::design::{
 };
 use super::state::PageState;
 use crate::analysis::eigen::eigenvalues;
-use crate::analysis::map::CellReading;
+use crate::analysis::map::{CellReading, Leading};
 use crate::analysis::modal::linearise;
 use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
 use crate::model::mode::Mode;
@@ -30,15 +30,24 @@ use num_complex::Complex64;
 pub const TOP: usize = 6;
 
 /// One computed row of the full map, per cell (`None`: infeasible): max Re
-/// (1/s), min damping, the frequencies of their modes (Hz, dq frame) and
-/// who leads the rightmost mode (indices into [`MapCells::names`]).
+/// (1/s), min damping and the frequencies of their modes (Hz, dq frame).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MapRow {
     pub max_re: Vec<Option<f64>>,
     pub min_damping: Vec<Option<f64>>,
     pub max_re_hz: Vec<Option<f64>>,
     pub min_damping_hz: Vec<Option<f64>>,
-    pub leading: Vec<Option<(u32, u32)>>,
+}
+
+/// Who leads the rightmost mode of one cell of a job's full grid (the cell
+/// under the pointer, found on demand: [`crate::analysis::map::leader_at`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CellLeader {
+    /// The job whose cells it is of.
+    pub job: f64,
+    pub cell: (usize, usize),
+    /// The device and the state (`None`: no eigenvectors).
+    pub leading: Option<(String, String)>,
 }
 
 /// What a map cell under the pointer shows: not in yet, no operating
@@ -50,11 +59,14 @@ pub enum CellInfo {
     Value {
         reading: CellReading,
         /// The device and the state leading the rightmost mode (`None`:
-        /// no eigenvectors).
+        /// not found yet, or no eigenvectors; the coarse grid's never).
         leading: Option<(String, String)>,
         /// Whether the value is the coarse grid's nearest cell (the
         /// cell's own row is not in yet).
         coarse: bool,
+        /// Whether the leader is still to be found (a computed cell the
+        /// page has not asked [`MapCells::set_leader`] of yet).
+        finding_leader: bool,
     },
 }
 
@@ -210,9 +222,9 @@ pub struct MapCells {
     /// Bumped whenever the cells change (the cached image).
     pub version: u64,
     pub prev: Vec<Option<MapRow>>,
-    /// The names the rows' `leading` points into (only ever added to, so
-    /// a held row's indices stay valid).
-    pub names: Vec<String>,
+    /// Who leads the rightmost mode of the last cell asked for
+    /// ([`Self::leader_wanted`]).
+    pub leader: Option<CellLeader>,
     prev_axes: String,
     /// The coarse grid and rows on screen when a new map over the same axes
     /// started: shown until the new job's first slice arrives (the old map
@@ -267,32 +279,37 @@ impl MapCells {
             self.coarse = Some(slice);
             return;
         }
-        let table: Vec<u32> = slice.names.iter().map(|n| self.name_index(n)).collect();
-        let remap = |l: Option<(u32, u32)>| {
-            let (d, s) = l?;
-            Some((*table.get(d as usize)?, *table.get(s as usize)?))
-        };
         let mut hz = slice.max_re_hz.into_iter().zip(slice.min_damping_hz);
-        let mut leading = slice.leading.into_iter();
         for (k, (r, z)) in slice.max_re.into_iter().zip(slice.min_damping).enumerate() {
             let (max_re_hz, min_damping_hz) = hz.next().unwrap_or_default();
-            let leading = leading.next().unwrap_or_default().into_iter().map(remap).collect();
             if let Some(slot) = self.rows.get_mut(slice.row0 + k) {
                 if slot.is_none() {
                     self.cells_done += r.len();
                 }
-                *slot = Some(MapRow { max_re: r, min_damping: z, max_re_hz, min_damping_hz, leading });
+                *slot = Some(MapRow { max_re: r, min_damping: z, max_re_hz, min_damping_hz });
             }
         }
     }
 
-    /// The index of `name` in [`Self::names`] (added if new).
-    fn name_index(&mut self, name: &str) -> u32 {
-        let k = self.names.iter().position(|n| n == name).unwrap_or_else(|| {
-            self.names.push(name.to_string());
-            self.names.len() - 1
-        });
-        k as u32
+    /// Whether the page should find who leads cell `(ix, iy)`'s rightmost
+    /// mode: the cell is a computed, feasible cell of the job on screen (not
+    /// held, not the coarse grid's stand-in) whose leader is not known yet.
+    pub fn leader_wanted(&self, ix: usize, iy: usize) -> bool {
+        let computed = self.held.is_none()
+            && self
+                .rows
+                .get(iy)
+                .and_then(|r| r.as_ref())
+                .is_some_and(|r| r.max_re.get(ix).copied().flatten().is_some());
+        computed && !self.leader.as_ref().is_some_and(|l| l.job == self.job && l.cell == (ix, iy))
+    }
+
+    /// Who leads cell `(ix, iy)`'s rightmost mode, found for job `job`
+    /// (dropped if the job on screen is another by now).
+    pub fn set_leader(&mut self, job: f64, cell: (usize, usize), leading: Option<Leading>) {
+        if job == self.job && self.held.is_none() {
+            self.leader = Some(CellLeader { job, cell, leading: leading.map(|l| (l.device, l.state)) });
+        }
     }
 
     /// What cell `(ix, iy)` of `req`'s full grid shows: its row where
@@ -309,23 +326,29 @@ impl MapCells {
         };
         let get = |g: &[Option<f64>], k: usize| g.get(k).copied().flatten();
         let info = |reading: Option<CellReading>, leading: Option<(&str, &str)>, coarse: bool| match reading {
-            Some(reading) => {
-                CellInfo::Value { reading, leading: leading.map(|(d, s)| (d.to_string(), s.to_string())), coarse }
-            }
+            Some(reading) => CellInfo::Value {
+                reading,
+                leading: leading.map(|(d, s)| (d.to_string(), s.to_string())),
+                coarse,
+                finding_leader: !coarse && self.leader_wanted(ix, iy),
+            },
             None => CellInfo::Infeasible,
         };
         if let Some(r) = rows.get(iy).and_then(|r| r.as_ref()) {
             let reading = reading_of([&r.max_re, &r.max_re_hz, &r.min_damping, &r.min_damping_hz].map(|g| get(g, ix)));
-            let names =
-                |(d, s): (u32, u32)| Some((self.names.get(d as usize)?.as_str(), self.names.get(s as usize)?.as_str()));
-            let leading = r.leading.get(ix).copied().flatten().and_then(names);
+            let leading = self
+                .leader
+                .as_ref()
+                .filter(|l| self.held.is_none() && l.job == self.job && l.cell == (ix, iy))
+                .and_then(|l| l.leading.as_ref())
+                .map(|(d, s)| (d.as_str(), s.as_str()));
             return Some(info(reading, leading, false));
         }
         let Some(c) = coarse else { return Some(CellInfo::Pending) };
         let (cx, cy) = (nearest_index(ix, nx, c.nx), nearest_index(iy, ny, c.ny));
         let at = |g: &[Vec<Option<f64>>]| g.get(cy).and_then(|r| get(r, cx));
         let reading = reading_of([&c.max_re, &c.max_re_hz, &c.min_damping, &c.min_damping_hz].map(|g| at(g)));
-        Some(info(reading, c.leading_at(cx, cy), true))
+        Some(info(reading, None, true))
     }
 
     /// Cells of the full grid of `req`.

@@ -325,6 +325,9 @@ pub enum ToWorker {
     Job(Job),
     /// Drop every job of `kind` up to `id` (nothing shows it any more).
     Cancel { kind: JobKind, id: f64 },
+    /// Run no slice for `ms` from now (a pool helper while the user moves
+    /// a control: [`crate::page::queue::JobQueue::hold`]).
+    Hold { ms: f64 },
 }
 
 /// A message from the worker to the page (a [`FromWorker::Result`] comes

@@ -16,6 +16,7 @@ pub mod html;
 pub mod input;
 pub mod jobs;
 pub mod lesson;
+pub mod map_redraw;
 pub mod network;
 pub mod preset_notes;
 pub mod queue;

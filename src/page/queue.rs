@@ -21,6 +21,9 @@ pub struct JobQueue {
     /// Per kind, the id below which jobs are dropped (the newest job's id,
     /// or just above a cancelled one).
     latest: BTreeMap<JobKind, f64>,
+    /// No slice runs before this time (ms on the queue's clock): see
+    /// [`Self::hold`].
+    held_until: f64,
 }
 
 /// What one [`JobQueue::run_slice`] did.
@@ -46,6 +49,20 @@ impl JobQueue {
     pub fn cancel(&mut self, kind: JobKind, id: f64) {
         let l = self.latest.entry(kind).or_insert(f64::NEG_INFINITY);
         *l = l.max(id + 0.5);
+    }
+
+    /// Runs no slice before `until` (ms on the queue's clock; a later hold
+    /// extends it). The page holds its pool's helpers while the user moves
+    /// a control: two workers computing a map beside the page's main thread
+    /// on two cores doubled the inputs' time (measured: kpi drag p95 13.5
+    /// -> 38.5 ms), so the map's other parts wait for the moves to stop.
+    pub fn hold(&mut self, until: f64) {
+        self.held_until = self.held_until.max(until);
+    }
+
+    /// How much longer the queue is held at `now`, ms (`None`: it is not).
+    pub fn held_for(&self, now: f64) -> Option<f64> {
+        (now < self.held_until).then(|| self.held_until - now)
     }
 
     /// Whether no job waits.
@@ -80,6 +97,33 @@ impl JobQueue {
             self.jobs.insert(0, job);
         }
         Pumped { cancelled, slice, done }
+    }
+}
+
+/// When the page tells its pool's helpers to hold ([`JobQueue::hold`]):
+/// on every input, for [`Self::HOLD_MS`] from it, but not more often than
+/// every [`Self::EVERY_MS`] (a drag at 60 inputs a second sends one in
+/// three).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HelperHold {
+    last_sent: Option<f64>,
+}
+
+impl HelperHold {
+    /// How long a hold lasts after the input that sent it, ms: the gap
+    /// between a drag's inputs (16 ms a frame) and then some, so that a
+    /// drag holds throughout while a lone move costs the map little.
+    pub const HOLD_MS: f64 = 150.0;
+    /// Least time between two holds sent, ms.
+    pub const EVERY_MS: f64 = 50.0;
+
+    /// An input at `now` (ms): whether to send a hold of [`Self::HOLD_MS`].
+    pub fn on_input(&mut self, now: f64) -> bool {
+        let due = self.last_sent.is_none_or(|t| now - t >= Self::EVERY_MS);
+        if due {
+            self.last_sent = Some(now);
+        }
+        due
     }
 }
 

@@ -248,6 +248,7 @@ impl App {
 
     /// [`Self::recompute`], with the loci computed here when `sync_loci`.
     fn recompute_with(&self, affects: Affects, sync_loci: bool) {
+        self.hold_helpers();
         let t0 = performance_now();
         if matches!(affects, Affects::Zg | Affects::Model) {
             let mut inner = self.inner.borrow_mut();

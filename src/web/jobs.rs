@@ -97,9 +97,12 @@ impl MapParts {
 
 pub struct Offload {
     pub backend: Backend,
-    /// The pool's other workers (`min(hardwareConcurrency - 1, 8) - 1` of
+    /// The pool's other workers (`min(hardwareConcurrency, 8) - 1` of
     /// them), sharing the first one's compiled module.
     pub helpers: Vec<Helper>,
+    /// When the helpers are last told to hold (while the user moves a
+    /// control).
+    pub hold: crate::page::queue::HelperHold,
     /// How the current map job was split over the pool.
     pub map_parts: MapParts,
     /// Map rows that came before their job's coarse grid (job id, slice).
@@ -116,6 +119,7 @@ impl Default for Offload {
         Offload {
             backend: Backend::Starting(None),
             helpers: Vec::new(),
+            hold: Default::default(),
             map_parts: MapParts::default(),
             early_map: Vec::new(),
             posted: Posted::default(),

@@ -59,18 +59,20 @@ fn on_message(data: JsValue) {
     match read_to_worker(data) {
         Ok(ToWorker::Job(job)) => STATE.with(|s| s.borrow_mut().queue.push(job)),
         Ok(ToWorker::Cancel { kind, id }) => STATE.with(|s| s.borrow_mut().queue.cancel(kind, id)),
+        Ok(ToWorker::Hold { ms }) => STATE.with(|s| s.borrow_mut().queue.hold(now() + ms.clamp(0.0, 1000.0))),
         Err(error) => return post(&FromWorker::Rejected { error }, &[]),
     }
-    schedule();
+    schedule(0);
 }
 
-fn schedule() {
+/// Pumps again in `ms` (unless a pump is already set).
+fn schedule(ms: i32) {
     let Some(s) = scope() else { return };
     if STATE.with(|q| std::mem::replace(&mut q.borrow_mut().scheduled, true)) {
         return;
     }
     let cb = Closure::once_into_js(pump);
-    let _ = s.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), 0);
+    let _ = s.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), ms);
 }
 
 /// The worker's own wasm memory, bytes (the page shows it for the long-use
@@ -89,8 +91,15 @@ fn pump() {
     let pumped = STATE.with(|s| {
         let mut s = s.borrow_mut();
         s.scheduled = false;
-        s.queue.run_slice(now)
+        match s.queue.held_for(now()) {
+            Some(ms) => Err(ms),
+            None => Ok(s.queue.run_slice(now)),
+        }
     });
+    let pumped = match pumped {
+        Ok(p) => p,
+        Err(held_ms) => return schedule(held_ms.ceil() as i32),
+    };
     for c in &pumped.cancelled {
         post(c, &[]);
     }
@@ -104,6 +113,6 @@ fn pump() {
         post(&done, &[]);
     }
     if STATE.with(|s| !s.borrow().queue.is_empty()) {
-        schedule();
+        schedule(0);
     }
 }

@@ -294,7 +294,9 @@ async function oneRun(origin) {
   }
 }
 
-const server = await serve(DIST);
+// DIST=dir serves another build (a baseline to alternate with).
+const dist = process.env.DIST || DIST;
+const server = await serve(dist);
 const origin = `http://127.0.0.1:${server.address().port}`;
 try {
   const runs = [];
@@ -303,8 +305,8 @@ try {
     runs.push(await oneRun(origin));
     console.error(`[bench] run ${k + 1} of ${RUNS} in ${((Date.now() - t0) / 1000).toFixed(0)} s, load ${os.loadavg()[0].toFixed(2)}`);
   }
-  const wasm = fs.readdirSync(DIST).find((f) => f.endsWith('.wasm'));
-  const raw = fs.readFileSync(path.join(DIST, wasm));
+  const wasm = fs.readdirSync(dist).find((f) => f.endsWith('.wasm'));
+  const raw = fs.readFileSync(path.join(dist, wasm));
   const gz = zlib.gzipSync(raw, { level: 9 });
   // One line per figure: median and p95 of each run.
   const pick = (f) => runs.map((r) => { const s = f(r); return s ? `${s.median.toFixed(1)}/${s.p95.toFixed(1)}` : '-'; }).join('  ');

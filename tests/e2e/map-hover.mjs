@@ -7,8 +7,8 @@ import assert from 'node:assert/strict';
 import { ROOT } from './lib.mjs';
 
 /** Moves the mouse over `#canvas` at fractions (fx, fy) of its plotting
- *  area (fy from the bottom) and returns the readout `#readout` then shows:
- *  its data attributes and text. */
+ *  area (fy from the bottom) and returns the readout `#readout` shows once
+ *  it is complete: its data attributes and text. */
 export async function hoverMap(page, canvas, readout, fx, fy) {
   await page.locator(`#${canvas}`).scrollIntoViewIfNeeded();
   const before = await page.getAttribute(`#${readout}`, 'data-cell');
@@ -20,9 +20,11 @@ export async function hoverMap(page, canvas, readout, fx, fy) {
     return { x: r.left + (x0 + fx * (x1 - x0)) * k, y: r.top + (y1 - fy * (y1 - y0)) * k };
   }, [canvas, fx, fy]);
   await page.mouse.move(at.x, at.y);
+  // A computed cell's leader is found once the pointer rests on it
+  // (`data-lead` appears then).
   await page.waitForFunction(([id, b]) => {
-    const c = document.getElementById(id).dataset.cell;
-    return c !== undefined && c !== b;
+    const d = document.getElementById(id).dataset;
+    return d.cell !== undefined && d.cell !== b && (d.verdict === 'infeasible' || d.verdict === 'pending' || d.lead !== undefined);
   }, [readout, before]);
   return page.evaluate((id) => {
     const r = document.getElementById(id);

@@ -5,7 +5,7 @@
 
 use super::catalogue::{known_from_catalogue, locus_params, LocusParam, SliderRange};
 use super::url::{pct_decode, pct_encode};
-use crate::analysis::map::{robust_range, MapAxis};
+use crate::analysis::map::{leader_at, robust_range, Leading, MapAxis};
 use crate::analysis::sweep::grid;
 use crate::model::network::NetworkSpec;
 use crate::page::design::{MapPlan, MapSlice, ROBUST_OVER, ROBUST_SCAN};
@@ -153,6 +153,13 @@ impl NetMapRequest {
     pub fn run_slice(&self, spec: &NetworkSpec, k: usize) -> Result<MapSlice, String> {
         self.check(spec)?;
         self.plan().run_slice(spec, |n| Ok(self.x.axis(n)), |n| Ok(self.y.axis(n)), k)
+    }
+
+    /// Who leads the rightmost mode of cell `(ix, iy)` of the full grid of
+    /// this map of `spec` ([`leader_at`]).
+    pub fn leader(&self, spec: &NetworkSpec, ix: usize, iy: usize) -> Option<Leading> {
+        self.check(spec).ok()?;
+        leader_at(spec, &self.x.axis(self.x.n), &self.y.axis(self.y.n), ix, iy)
     }
 
     /// What the map depends on: the network with both axis paths blanked

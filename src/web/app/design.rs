@@ -24,6 +24,7 @@
 //! (the cell under the pointer, [`crate::page::design_text::MapReadout`])
 //! has `data-cell` (`ix,iy`), `data-x`, `data-y`, `data-verdict` and, for
 //! a computed cell, `data-max-re`, `data-zeta`, `data-hz`, `data-zeta-hz`,
+//! and, once found (the pointer rests [`LEADER_AFTER_MS`] on the cell),
 //! `data-lead` (`device|state`).
 
 use super::map_image::{pointer_on, write_readout, MapImage};
@@ -39,6 +40,7 @@ use crate::page::design_view::{
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
+use crate::page::map_redraw::{MapRedraw, Redraw};
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell, StabilityMapPlot};
 use crate::web::dom::{by_id, el, on, on_event, performance_now, set_options};
 use num_complex::Complex64;
@@ -80,7 +82,16 @@ pub(super) struct DesignView {
     /// The pointer over the map: the cell read out (`#map-readout`) and
     /// the point tapped (what `#map-readout-set` sets).
     pointer: MapPointer,
+    /// When the card redraws while slices come in.
+    redraw: MapRedraw,
+    /// A timer is set to find the leader of the cell under the pointer.
+    leader_timer: bool,
 }
+
+/// How long the pointer rests on a cell before the page finds who leads
+/// its mode (one eigen-decomposition with eigenvectors on the main thread:
+/// ~1 ms for one inverter, more for a network), ms.
+pub(super) const LEADER_AFTER_MS: i32 = 40;
 
 impl App {
     /// Fills the map card's selects and attaches its handlers.
@@ -357,6 +368,40 @@ impl App {
             (r, d.pointer.touch)
         };
         write_readout(&self.doc, "map", readout.as_ref(), touch);
+        let wanted = {
+            let mut inner = self.inner.borrow_mut();
+            let d = &mut inner.design;
+            let wanted = d.pointer.hover.is_some_and(|(ix, iy)| d.cells.leader_wanted(ix, iy));
+            wanted && !std::mem::replace(&mut d.leader_timer, true)
+        };
+        if wanted {
+            crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
+                if let Some(app) = App::global() {
+                    app.find_map_leader();
+                }
+            });
+        }
+    }
+
+    /// Finds who leads the mode of the cell under the pointer (if it is
+    /// still wanted) and reads the cell out again.
+    fn find_map_leader(&self) {
+        let found = {
+            let mut inner = self.inner.borrow_mut();
+            let Inner { st, design: d, .. } = &mut *inner;
+            d.leader_timer = false;
+            match (&d.choice.req, d.pointer.hover) {
+                (Some(req), Some((ix, iy))) if d.cells.leader_wanted(ix, iy) => {
+                    let leading = req.leader(st, ix, iy);
+                    d.cells.set_leader(d.cells.job, (ix, iy), leading);
+                    true
+                }
+                _ => false,
+            }
+        };
+        if found {
+            self.write_map_readout();
+        }
     }
 
     /// Sets controls by id (each value rounded to 4 significant digits and
@@ -392,7 +437,7 @@ impl App {
             Err(e) => return self.set_text("map-error", &e),
         };
         let coarse = slice.coarse;
-        let (coarse_ms, done, total) = {
+        let (coarse_ms, done, first) = {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::Map).map_or(f64::NAN, |c| c.posted_at);
             let wants_coarse = inner.design.choice.req.as_ref().is_some_and(|r| r.coarse > 0);
@@ -416,8 +461,9 @@ impl App {
                 });
             }
             let d = &mut inner.design;
+            let first = coarse || d.cells.job != id;
             d.cells.take(id, slice);
-            (coarse.then(|| performance_now() - posted), d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
+            (coarse.then(|| performance_now() - posted), d.cells.cells_done, first)
         };
         if let Some(c) = &canvas {
             let _ = c.set_attribute("data-state", "running");
@@ -428,6 +474,27 @@ impl App {
                 let _ = c.set_attribute("data-coarse-ms", &format!("{ms:.1}"));
             }
         }
+        let redraw = self.inner.borrow_mut().design.redraw.on_slice(performance_now(), first);
+        match redraw {
+            Redraw::Now => self.draw_map_slices(),
+            Redraw::After(ms) => crate::web::dom::set_timeout(ms, || {
+                let Some(app) = App::global() else { return };
+                if app.inner.borrow_mut().design.redraw.on_timer() {
+                    app.draw_map_slices();
+                }
+            }),
+            Redraw::Waiting => {}
+        }
+    }
+
+    /// The card as the cells now are: the map, its progress and the
+    /// readout of the cell under the pointer.
+    fn draw_map_slices(&self) {
+        let (done, total) = {
+            let inner = self.inner.borrow();
+            let d = &inner.design;
+            (d.cells.cells_done, d.cells.total(d.choice.req.as_ref()))
+        };
         self.set_map_status(done, total);
         self.draw_map();
         if self.inner.borrow().design.pointer.hover.is_some() {
@@ -436,6 +503,9 @@ impl App {
     }
 
     pub(super) fn map_done(&self, ms: f64) {
+        if self.inner.borrow().design.redraw.on_done() {
+            self.draw_map_slices();
+        }
         if let Some(c) = self.canvas("stability-map") {
             let _ = c.set_attribute("data-state", "done");
             let _ = c.set_attribute("data-full-ms", &format!("{ms:.1}"));
@@ -565,6 +635,7 @@ impl App {
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
         let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
         drop(inner);
+        self.inner.borrow_mut().design.redraw.drawn(performance_now());
         self.write_boundary_line();
     }
 

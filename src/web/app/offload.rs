@@ -16,7 +16,7 @@
 //! browser), the same jobs run on the page in timer slices ([`Backend::Inline`]).
 //!
 //! **A pool.** Beside that first worker the page makes
-//! `min(navigator.hardwareConcurrency - 1, 8) - 1` helpers from the same script
+//! `min(navigator.hardwareConcurrency, 8) - 1` helpers from the same script
 //! and the same compiled module (no second fetch or compile). A map job is
 //! split over the first worker and the ready helpers ([`Share`]: the coarse
 //! grid on the first worker, the slices of rows dealt out so that the parts
@@ -24,7 +24,10 @@
 //! only: the interactive jobs (loci, runs, rankings, robust ranges) stay on
 //! the first worker, whose queue runs them ahead of its map slices. A newer
 //! map job or a cancel reaches every worker; a helper that fails hands its
-//! unfinished part to the first worker.
+//! unfinished part to the first worker. While the user moves a control
+//! the helpers hold ([`App::hold_helpers`]): the main thread keeps a core.
+//! So a map uses every core at rest, and the inputs are as fast while a
+//! map computes as with one worker.
 //!
 //! **Staleness.** Every job has an id (increasing) and the key of the state
 //! it is for (`PageState::model_key` for loci; the whole scenario and the
@@ -44,6 +47,7 @@
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
 use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, Share, SliceHead, ToWorker};
+use crate::page::queue::HelperHold;
 use crate::page::run::{decode_td, TdResult};
 use crate::web::dom::{performance_now, set_timeout};
 use crate::web::jobs::{read_from_worker, to_worker};
@@ -63,10 +67,11 @@ const MAX_WORKERS: usize = 8;
 /// is given up (the map goes ahead without it), ms.
 const HELPER_WAIT_MS: i32 = 2000;
 
-/// Workers in the pool: `min(navigator.hardwareConcurrency - 1, 8)`, at
-/// least 1: one core stays with the page's main thread (on this 2-core
-/// machine a second map worker left the full map no faster, 591 against
-/// 605 ms, and doubled the inputs' p95 while a map computed).
+/// Workers in the pool: `min(navigator.hardwareConcurrency, 8)`, at least
+/// 1. On this 2-core machine a second worker takes the 100x100 map from
+/// 326 to 173 ms (medians; it did not pay while every slice redrew the
+/// map: [`crate::page::map_redraw`]); the inputs keep their core because
+/// the helpers hold while the user moves a control ([`App::hold_helpers`]).
 fn pool_size() -> usize {
     let cores = js_sys::Reflect::get(&js_sys::global(), &"navigator".into())
         .and_then(|n| js_sys::Reflect::get(&n, &"hardwareConcurrency".into()))
@@ -74,7 +79,7 @@ fn pool_size() -> usize {
         .and_then(|c| c.as_f64())
         .filter(|c| c.is_finite() && *c >= 1.0)
         .map_or(1, |c| c as usize);
-    cores.saturating_sub(1).clamp(1, MAX_WORKERS)
+    cores.clamp(1, MAX_WORKERS)
 }
 
 /// Runs after the glue in the worker: the first message brings the module.
@@ -330,6 +335,20 @@ impl App {
         let id = job.id;
         self.submit(job);
         id
+    }
+
+    /// The user moved a control: the pool's helpers hold their map parts
+    /// for [`HelperHold::HOLD_MS`] (the first worker, which runs the loci
+    /// and runs the inputs ask for, goes on).
+    pub(super) fn hold_helpers(&self) {
+        let mut inner = self.inner.borrow_mut();
+        let off = &mut inner.off;
+        if off.helpers.is_empty() || !off.hold.on_input(performance_now()) {
+            return;
+        }
+        for h in off.helpers.iter().filter(|h| h.ready) {
+            post_to(&h.worker, &ToWorker::Hold { ms: HelperHold::HOLD_MS });
+        }
     }
 
     /// Tells the worker the current job of `kind` is no longer wanted.

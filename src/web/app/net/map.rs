@@ -18,11 +18,13 @@
 //! readout attributes (`data-cell`, `data-verdict`, `data-hz`,
 //! `data-lead`, ...).
 
+use super::super::design::LEADER_AFTER_MS;
 use super::super::map_image::{pointer_on, write_readout, MapImage};
 use super::super::{fmt_num, js_text, App};
 use crate::page::design_view::{MapCells, MapPointer};
 use crate::page::html::options;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
+use crate::page::map_redraw::{MapRedraw, Redraw};
 use crate::page::network::map_card::{
     axis_label, axis_options, click_edits, net_boundary_sentence, net_map_plot, net_map_readout, net_robust_sentence,
     NetMapRequest, NetMapSelect, NetRobustRequest,
@@ -47,6 +49,10 @@ pub(in crate::web::app) struct NetMapPage {
     /// The pointer over the map: the cell read out (`#net-map-readout`)
     /// and the point tapped (what `#net-map-readout-set` sets).
     pointer: MapPointer,
+    /// When the card redraws while slices come in.
+    redraw: MapRedraw,
+    /// A timer is set to find the leader of the cell under the pointer.
+    leader_timer: bool,
 }
 
 const CANVAS: &str = "net-stability-map";
@@ -281,6 +287,41 @@ impl App {
             (r, m.pointer.touch)
         };
         write_readout(&self.doc, "net-map", readout.as_ref(), touch);
+        let wanted = {
+            let mut inner = self.inner.borrow_mut();
+            let m = &mut inner.net.map_card;
+            let wanted = m.pointer.hover.is_some_and(|(ix, iy)| m.cells.leader_wanted(ix, iy));
+            wanted && !std::mem::replace(&mut m.leader_timer, true)
+        };
+        if wanted {
+            crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
+                if let Some(app) = App::global() {
+                    app.net_find_map_leader();
+                }
+            });
+        }
+    }
+
+    /// Finds who leads the mode of the cell under the pointer (if it is
+    /// still wanted) and reads the cell out again.
+    fn net_find_map_leader(&self) {
+        let found = {
+            let mut inner = self.inner.borrow_mut();
+            let n = &mut inner.net;
+            let m = &mut n.map_card;
+            m.leader_timer = false;
+            match (&m.shown, m.pointer.hover) {
+                (Some(req), Some((ix, iy))) if m.cells.leader_wanted(ix, iy) => {
+                    let leading = req.leader(n.view.spec(), ix, iy);
+                    m.cells.set_leader(m.cells.job, (ix, iy), leading);
+                    true
+                }
+                _ => false,
+            }
+        };
+        if found {
+            self.net_write_map_readout();
+        }
     }
 
     /// A fresh map slice of job `id` (for `key`): the first one of a new
@@ -297,17 +338,18 @@ impl App {
             Err(e) => return self.set_text("net-map-error", &e),
         };
         let coarse = slice.coarse;
-        let (coarse_ms, done, total) = {
+        let (coarse_ms, done, total, first) = {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::NetMap).map_or(f64::NAN, |c| c.posted_at);
             let m = &mut inner.net.map_card;
+            let first = coarse || m.cells.job != id;
             if m.cells.job != id {
                 let Some((_, req, _)) = m.pending.take().filter(|p| p.0 == id) else { return };
                 m.cells.restart(&req, &key);
                 m.shown = Some(req);
             }
             m.cells.take(id, slice);
-            (coarse.then(|| performance_now() - posted), m.cells.cells_done, m.cells.total(m.shown.as_ref()))
+            (coarse.then(|| performance_now() - posted), m.cells.cells_done, m.cells.total(m.shown.as_ref()), first)
         };
         let _ = canvas.set_attribute("data-state", "running");
         let _ = canvas.set_attribute("data-job", &id.to_string());
@@ -316,6 +358,30 @@ impl App {
         if let Some(ms) = coarse_ms {
             let _ = canvas.set_attribute("data-coarse-ms", &format!("{ms:.1}"));
         }
+        let redraw = self.inner.borrow_mut().net.map_card.redraw.on_slice(performance_now(), first);
+        match redraw {
+            Redraw::Now => self.net_draw_map_slices(done, total),
+            Redraw::After(ms) => crate::web::dom::set_timeout(ms, || {
+                let Some(app) = App::global() else { return };
+                if app.inner.borrow_mut().net.map_card.redraw.on_timer() {
+                    let (done, total) = app.net_map_count();
+                    app.net_draw_map_slices(done, total);
+                }
+            }),
+            Redraw::Waiting => {}
+        }
+    }
+
+    /// Cells of the map on screen computed, and in all.
+    fn net_map_count(&self) -> (usize, usize) {
+        let inner = self.inner.borrow();
+        let m = &inner.net.map_card;
+        (m.cells.cells_done, m.cells.total(m.shown.as_ref()))
+    }
+
+    /// The card as the cells now are (`done` of `total` computed): the
+    /// map, its progress and the readout of the cell under the pointer.
+    fn net_draw_map_slices(&self, done: usize, total: usize) {
         self.net_set_map_status(done, total);
         self.net_draw_map();
         if self.inner.borrow().net.map_card.pointer.hover.is_some() {
@@ -325,15 +391,15 @@ impl App {
 
     /// The map job's last slice is in (`ms` from posting it).
     pub(in crate::web::app) fn net_map_done(&self, ms: f64) {
+        if self.inner.borrow().net.map_card.redraw.on_done() {
+            let (done, total) = self.net_map_count();
+            self.net_draw_map_slices(done, total);
+        }
         if let Some(c) = self.canvas(CANVAS) {
             let _ = c.set_attribute("data-state", "done");
             let _ = c.set_attribute("data-full-ms", &format!("{ms:.1}"));
         }
-        let (done, total) = {
-            let inner = self.inner.borrow();
-            let m = &inner.net.map_card;
-            (m.cells.cells_done, m.cells.total(m.shown.as_ref()))
-        };
+        let (done, total) = self.net_map_count();
         self.write_map_finished("net-map", done, total, ms);
     }
 
@@ -418,5 +484,6 @@ impl App {
         }
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
         self.set_text("net-map-boundary", &sentence);
+        self.inner.borrow_mut().net.map_card.redraw.drawn(performance_now());
     }
 }

@@ -114,6 +114,7 @@ impl App {
     /// Recomputes the network view (the loci too when `model` changed) and
     /// redraws; the run follows once the input settles.
     pub(super) fn net_recompute(&self, model: bool) {
+        self.hold_helpers();
         let t0 = performance_now();
         self.inner.borrow_mut().net.compute_now(performance_now);
         let t1 = performance_now();
