@@ -3,10 +3,13 @@
 // time, the longest main-thread task meanwhile (Long Tasks API) and the
 // pool's size. Serves dist/ (build it first: `. scripts/env.sh; trunk build --release`).
 //   node tests/e2e/bench-map.mjs
+// NET=net-ring (a network preset) times the network view's map card instead
+// (its y range's end changed by a small step each run; RUNS default 3 there).
 import { serve, launch, ready } from './lib.mjs';
 import os from 'node:os';
 
-const RUNS = Number(process.env.RUNS || 9);
+const NET = process.env.NET || '';
+const RUNS = Number(process.env.RUNS || (NET ? 3 : 9));
 // DIST=dir serves another build (a baseline).
 const server = await serve(process.env.DIST || undefined);
 const origin = `http://127.0.0.1:${server.address().port}`;
@@ -19,22 +22,24 @@ await page.addInitScript(() => {
   } catch { /* no Long Tasks API */ }
 });
 try {
-  await page.goto(origin + '/?preset=paper-demo', { waitUntil: 'load' });
+  await page.goto(origin + (NET ? `/?view=network&net=${encodeURIComponent(NET)}` : '/?preset=paper-demo'), { waitUntil: 'load' });
   await ready(page);
   await page.waitForFunction(() => document.body.dataset.worker === 'ready');
-  const r = await page.evaluate(async (runs) => {
+  const r = await page.evaluate(async ({ runs, net }) => {
     const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 2); });
-    const m = document.getElementById('stability-map');
-    const pole = document.getElementById('pole-map'), td = document.getElementById('waveforms');
+    const m = document.getElementById(net ? 'net-stability-map' : 'stability-map');
+    const pole = document.getElementById(net ? 'net-pole-map' : 'pole-map'), td = document.getElementById('waveforms');
     const idle = () => m.dataset.state === 'done' && m.dataset.job === m.dataset.posted
-      && pole.dataset.lociState === 'done' && td.dataset.state === 'done';
+      && pole.dataset.lociState === 'done' && (net || td.dataset.state === 'done');
     await wait(idle);
+    const yTo = document.getElementById(net ? 'net-map-y-to' : 'map-y-to');
+    const y0 = Number(yTo.value);
     const out = [];
     for (let k = 0; k < runs; k++) {
       window.__longTasks.length = 0;
       const t0 = performance.now();
-      const i = document.getElementById('map-y-to');
-      i.value = String(0.8 + 0.01 * (k % 2 ? 1 : 2) + 0.001 * k);
+      const i = yTo;
+      i.value = net ? String(y0 * (1 - 0.01 * (1 + (k % 2)) - 0.001 * k)) : String(0.8 + 0.01 * (k % 2 ? 1 : 2) + 0.001 * k);
       i.dispatchEvent(new Event('change', { bubbles: true }));
       const id = m.dataset.posted;
       await wait(() => m.dataset.job === id && m.dataset.coarse === 'true');
@@ -45,10 +50,10 @@ try {
       await wait(idle);
     }
     return { out, workers: document.body.dataset.workers, cores: navigator.hardwareConcurrency };
-  }, RUNS);
+  }, { runs: RUNS, net: NET });
   const med = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor(s.length / 2)]; };
   console.log(JSON.stringify({
-    workers: r.workers, hardwareConcurrency: r.cores, load: os.loadavg().map((x) => x.toFixed(1)).join(' '),
+    view: NET ? `network ${NET}` : 'four-mode paper-demo', workers: r.workers, hardwareConcurrency: r.cores, load: os.loadavg().map((x) => x.toFixed(1)).join(' '),
     full_ms: r.out.map((x) => x.fullMs.toFixed(0)).join(' '), full_median_ms: med(r.out.map((x) => x.fullMs)),
     coarse_median_ms: med(r.out.map((x) => x.coarse)), longest_task_ms: Math.max(...r.out.map((x) => x.longest)),
     cells: r.out[0].cells,

@@ -326,6 +326,22 @@ impl NetworkSpec {
 
     /// Reads a path (a line given by `Lg` reads its `Zg` in pu and back).
     pub fn get_param(&self, path: &str) -> Result<f64, ModelError> {
+        self.read_param(path).map_err(|e| {
+            let (probe, candidates) = self.path_candidates(path);
+            with_suggestion(e, &probe, candidates)
+        })
+    }
+
+    /// [`Self::get_param`] without the error: `None` where `path` is not a
+    /// parameter of this network. For comparing two networks path by path
+    /// (the URL's overrides), where a path one of them lacks is expected
+    /// and a "did you mean" over every path (edit distances) cost the
+    /// network view's URL 40 ms.
+    pub fn param_value(&self, path: &str) -> Option<f64> {
+        self.read_param(path).ok()
+    }
+
+    fn read_param(&self, path: &str) -> Result<f64, ModelError> {
         let full = network_path(path);
         if let ["lines", name, "Zg"] = full.splitn(3, '.').collect::<Vec<_>>().as_slice() {
             if let Some(l) = self.line(name) {
@@ -336,10 +352,7 @@ impl NetworkSpec {
             }
         }
         let mut c = self.clone();
-        c.param_mut(path).map(|v| *v).map_err(|e| {
-            let (probe, candidates) = self.path_candidates(path);
-            with_suggestion(e, &probe, candidates)
-        })
+        c.param_mut(path).map(|v| *v)
     }
 
     /// The paths a mistyped `path` may have meant, in the form it was given

@@ -162,8 +162,8 @@ type Overrides = (Vec<(String, f64)>, Vec<(String, bool)>);
 fn overrides(base: &NetworkSpec, spec: &NetworkSpec) -> Option<Overrides> {
     let mut sets = vec![];
     for p in spec.param_paths() {
-        let v = spec.get_param(&p).ok()?;
-        if base.get_param(&p).ok().map(f64::to_bits) != Some(v.to_bits()) {
+        let v = spec.param_value(&p)?;
+        if base.param_value(&p).map(f64::to_bits) != Some(v.to_bits()) {
             sets.push((p, v));
         }
     }
@@ -282,8 +282,8 @@ pub fn encode(state: &NetUrlState) -> String {
                     .param_paths()
                     .into_iter()
                     .filter_map(|p| {
-                        let v = spec.get_param(&p).ok()?;
-                        (r.get_param(&p).ok().map(f64::to_bits) != Some(v.to_bits())).then_some((p, v))
+                        let v = spec.param_value(&p)?;
+                        (r.param_value(&p).map(f64::to_bits) != Some(v.to_bits())).then_some((p, v))
                     })
                     .collect();
                 if !fix.is_empty() {
