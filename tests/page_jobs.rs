@@ -382,6 +382,4 @@ fn the_helpers_are_told_to_hold_on_an_input_at_most_every_50_ms() {
     let mut h = HelperHold::default();
     let sent: Vec<bool> = [0.0, 16.0, 33.0, 50.0, 66.0, 99.0, 100.0, 400.0].iter().map(|&t| h.on_input(t)).collect();
     assert_eq!(sent, [true, false, false, true, false, false, true, true]);
-    // A drag's gaps are far shorter than a hold: it holds throughout.
-    assert!(HelperHold::HOLD_MS > 2.0 * HelperHold::EVERY_MS);
 }

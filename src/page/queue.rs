@@ -62,7 +62,7 @@ impl JobQueue {
 
     /// How much longer the queue is held at `now`, ms (`None`: it is not).
     pub fn held_for(&self, now: f64) -> Option<f64> {
-        (now < self.held_until).then(|| self.held_until - now)
+        (now < self.held_until).then_some(self.held_until - now)
     }
 
     /// Whether no job waits.

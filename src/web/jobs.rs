@@ -103,6 +103,8 @@ pub struct Offload {
     /// When the helpers are last told to hold (while the user moves a
     /// control).
     pub hold: crate::page::queue::HelperHold,
+    /// Slices the helpers answered (`body[data-helper-slices]`).
+    pub helper_slices: u64,
     /// How the current map job was split over the pool.
     pub map_parts: MapParts,
     /// Map rows that came before their job's coarse grid (job id, slice).
@@ -120,6 +122,7 @@ impl Default for Offload {
             backend: Backend::Starting(None),
             helpers: Vec::new(),
             hold: Default::default(),
+            helper_slices: 0,
             map_parts: MapParts::default(),
             early_map: Vec::new(),
             posted: Posted::default(),

@@ -4,6 +4,8 @@
 // read, no element added to the page to measure text: plotters' own legend
 // did that three times per legend row), must not rebuild a select's options
 // that did not change, and sets each canvas's font only when it changes.
+// And the map pool: a drag holds the helper workers (they compute no map
+// slice while controls move) and the map is shared out again at rest.
 //
 //   node tests/e2e/input-path.test.mjs      (after `trunk build --release`)
 
@@ -81,6 +83,38 @@ try {
       assert.ok(r.fonts / r.n <= 40, `${(r.fonts / r.n).toFixed(1)} font assignments per input`);
     });
   }
+
+  await check('the map pool: helpers compute no map slice during a drag, and share the map at rest', async () => {
+    const workers = Number(await page.getAttribute('body', 'data-workers'));
+    if (!(workers > 1)) return console.log(`  (one worker here: no helper to hold)`);
+    const slices = () => page.evaluate(() => Number(document.body.dataset.helperSlices || 0));
+    const idle = () => page.waitForFunction(() => {
+      const m = document.getElementById('stability-map');
+      return m.dataset.state === 'done' && m.dataset.job === m.dataset.posted;
+    }, null, { timeout: 60000 });
+    await idle();
+    const before = await slices();
+    // 90 frames of kpi moves (each restarts the map): the helpers hold from the first one.
+    const drag = page.evaluate(() => new Promise((resolve) => {
+      let k = 0; const seen = [];
+      const step = () => {
+        if (k >= 90) return resolve(seen);
+        const el = document.getElementById('kpi');
+        el.value = String(300 + 4 * k++);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        seen.push(Number(document.body.dataset.helperSlices || 0));
+        requestAnimationFrame(step);
+      };
+      requestAnimationFrame(step);
+    }));
+    const seen = await drag;
+    // A slice under way when a hold arrives may still come, and a frame
+    // slower than the hold (150 ms) on a loaded machine lets one through;
+    // a helper that does not hold answers a slice every few ms.
+    assert.ok(seen[seen.length - 1] - seen[2] <= 5, `helper slices during the drag: ${seen[2]} -> ${seen[seen.length - 1]}`);
+    await idle();
+    assert.ok((await slices()) > seen[seen.length - 1], `the helpers took their part of the map at rest (${before} -> ${await slices()})`);
+  });
 
   await page.goto(origin + '/?view=network&net=net-ring', { waitUntil: 'load' });
   await ready(page);

@@ -68,10 +68,11 @@ const MAX_WORKERS: usize = 8;
 const HELPER_WAIT_MS: i32 = 2000;
 
 /// Workers in the pool: `min(navigator.hardwareConcurrency, 8)`, at least
-/// 1. On this 2-core machine a second worker takes the 100x100 map from
-/// 326 to 173 ms (medians; it did not pay while every slice redrew the
-/// map: [`crate::page::map_redraw`]); the inputs keep their core because
-/// the helpers hold while the user moves a control ([`App::hold_helpers`]).
+/// one. On the 2-core test machine a second worker takes the 100x100 map
+/// from 326 to 173 ms (medians; it did not pay while every slice redrew
+/// the map: [`crate::page::map_redraw`]); the inputs keep their core
+/// because the helpers hold while the user moves a control
+/// ([`App::hold_helpers`]).
 fn pool_size() -> usize {
     let cores = js_sys::Reflect::get(&js_sys::global(), &"navigator".into())
         .and_then(|n| js_sys::Reflect::get(&n, &"hardwareConcurrency".into()))
@@ -240,7 +241,20 @@ impl App {
             FromWorker::Failed { error } => self.helper_failed(i, &format!("could not start: {error}")),
             FromWorker::Cancelled { .. } => {}
             FromWorker::Done { kind, id, key, .. } => self.on_done(kind, id, key, None, Some(i)),
-            m => self.on_job_message(m, data),
+            m => {
+                if matches!(m, FromWorker::Result(_)) {
+                    // Counted for the tests: a drag must hold the helpers.
+                    let n = {
+                        let mut inner = self.inner.borrow_mut();
+                        inner.off.helper_slices += 1;
+                        inner.off.helper_slices
+                    };
+                    if let Some(b) = self.doc.body() {
+                        let _ = b.set_attribute("data-helper-slices", &n.to_string());
+                    }
+                }
+                self.on_job_message(m, data)
+            }
         }
     }
 
