@@ -142,6 +142,28 @@ impl Group {
     ];
 }
 
+/// The texts a numeric control shows for a state, as the page writes
+/// them: equal for two states, the control needs no rewrite (a preset
+/// change rewrites only the controls it changes: each write costs the page
+/// a style recalculation of that control).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControlShown {
+    /// The number box's text (`{id}-number`; empty for a switch).
+    pub number: String,
+    /// The slider's `value`: its position (the value itself on a linear
+    /// slider, 0..1000 on a log one; empty for a switch).
+    pub slider: String,
+    /// The slider's `aria-valuetext` ([`NumSpec::value_text`]; empty for a
+    /// switch).
+    pub value_text: String,
+    /// The unit beside the box, HTML without the parentheses
+    /// ([`NumSpec::unit_in`]; empty for a dimensionless control or a switch).
+    pub unit: &'static str,
+    /// A switch's check box state and note
+    /// ([`crate::page::switch::switch_note`]).
+    pub switch: Option<(bool, String)>,
+}
+
 /// A numeric control: slider plus number box.
 #[derive(Clone, Copy, Debug)]
 pub struct NumSpec {
@@ -210,6 +232,30 @@ impl NumSpec {
             num
         } else {
             format!("{num} {unit}")
+        }
+    }
+
+    /// What this control shows in state `st` ([`ControlShown`]): the page
+    /// writes a control only where this differs from what it shows.
+    pub fn shown(&self, st: &PageState) -> ControlShown {
+        let v = (self.get)(st);
+        if self.is_switch() {
+            let on = crate::page::switch::switch_on(v);
+            return ControlShown {
+                number: String::new(),
+                slider: String::new(),
+                value_text: String::new(),
+                unit: "",
+                switch: Some((on, crate::page::switch::switch_note(self.name, v))),
+            };
+        }
+        ControlShown {
+            // As `html::fmt_num` writes them (which reads this module).
+            number: format!("{}", round_sig(v, 6)),
+            slider: format!("{}", round_sig(self.slider.pos_of(v), 6)),
+            value_text: self.value_text(st, v),
+            unit: if self.unit.is_empty() { "" } else { self.unit_in(st) },
+            switch: None,
         }
     }
 }

@@ -15,8 +15,10 @@
 //! `data-perf-compute` (`now+bode`, `loci` (posting the loci job), `map`
 //! (asking for the map and drawing its marker), ms) and `data-perf-draw`
 //! (`select`, `pole`, `sens` (the ranking), `info`, `bode`,
-//! `readouts`, `snapshot`, ms), beside `data-compute-ms`, `data-draw-ms`
-//! and `data-sync-ms`.
+//! `readouts`, `snapshot`, `controls` (rewriting the controls after a
+//! preset or a choice), ms), beside `data-compute-ms`, `data-draw-ms`
+//! and `data-sync-ms`. The canvases are drawn before any text is written
+//! (see [`App::update`]).
 
 mod bode;
 mod controls;
@@ -36,6 +38,8 @@ use crate::analysis::admittance::{log_grid, AdmittancePoint};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
 use crate::page::catalogue::Affects;
+#[cfg(doc)]
+use crate::page::catalogue::NUMS;
 use crate::page::compute::{admittance, locus, now, Locus, Now};
 use crate::page::html::{esc, fmt_num, hex};
 use crate::page::readouts::say_once;
@@ -97,6 +101,14 @@ struct Inner {
     design: design::DesignView,
     /// The open lesson (`?lesson=NAME`), if any.
     lesson: Option<lesson::LessonPage>,
+    /// The unit each numeric control shows (HTML, by [`NUMS`] index; empty
+    /// until the first refresh) and the preset note shown: written only
+    /// when they change (reading them back would not compare: the page
+    /// serialises `&Omega;` as the character).
+    units_shown: Vec<&'static str>,
+    preset_note_shown: Option<&'static str>,
+    /// What [`App::put_html`] last wrote, by element id.
+    html_shown: std::collections::HashMap<&'static str, String>,
 }
 
 impl Inner {
@@ -109,6 +121,17 @@ impl Inner {
             _ => e.to_string(),
         }
     }
+}
+
+/// What each canvas of a synchronous redraw took, ms.
+#[derive(Clone, Copy)]
+struct CanvasTimes {
+    /// Keeping the selected pole on its mode.
+    select: f64,
+    pole: f64,
+    /// The participation bars (part of the pole reading, `info`).
+    bars: f64,
+    bode: f64,
 }
 
 pub struct App {
@@ -180,6 +203,9 @@ impl App {
                 view_network: false,
                 design: Default::default(),
                 lesson: None,
+                units_shown: Vec::new(),
+                preset_note_shown: None,
+                html_shown: Default::default(),
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
@@ -227,9 +253,13 @@ impl App {
         self.doc.get_element_by_id(id).and_then(|e| e.dyn_into().ok())
     }
 
+    /// Sets `#id`'s text, unless it is that text already (a write
+    /// invalidates style even when nothing changes).
     fn set_text(&self, id: &str, text: &str) {
         if let Some(e) = self.doc.get_element_by_id(id) {
-            e.set_text_content(Some(text));
+            if e.child_element_count() > 0 || e.text_content().unwrap_or_default() != text {
+                e.set_text_content(Some(text));
+            }
         }
     }
 
@@ -237,6 +267,18 @@ impl App {
         if let Some(e) = self.doc.get_element_by_id(id) {
             e.set_inner_html(html);
         }
+    }
+
+    /// [`Self::set_html`] unless `html` is what this function last wrote
+    /// there: for the elements only the page writes (the readouts, the
+    /// pole reading), which a redraw often leaves as they were.
+    fn put_html(&self, id: &'static str, html: String) {
+        let mut inner = self.inner.borrow_mut();
+        if inner.html_shown.get(id) == Some(&html) {
+            return;
+        }
+        self.set_html(id, &html);
+        inner.html_shown.insert(id, html);
     }
 
     /// Recomputes what `affects` invalidates for every shown mode, then
@@ -248,6 +290,22 @@ impl App {
 
     /// [`Self::recompute`], with the loci computed here when `sync_loci`.
     fn recompute_with(&self, affects: Affects, sync_loci: bool) {
+        self.update(affects, sync_loci, false)
+    }
+
+    /// [`Self::recompute`] after the state was replaced (a preset, a
+    /// choice): every control is refreshed too
+    /// ([`Self::refresh_controls`], timed as `controls` in the split).
+    fn recompute_and_refresh(&self, affects: Affects) {
+        self.update(affects, false, true)
+    }
+
+    /// The synchronous update: recompute, the canvases, the jobs, then the
+    /// text. The canvases are drawn before any element of the page is
+    /// rewritten: canvas text brings the page's style up to date first
+    /// (`fillText`, `font`), so text written before them would have its
+    /// style recalculated inside this handler and again for the frame.
+    fn update(&self, affects: Affects, sync_loci: bool, controls: bool) {
         let t0 = performance_now();
         if matches!(affects, Affects::Zg | Affects::Model) {
             let mut inner = self.inner.borrow_mut();
@@ -273,6 +331,8 @@ impl App {
             }
         }
         let tc = performance_now();
+        let drawn = (affects != Affects::TimeDomain).then(|| self.draw_canvases());
+        let tj = performance_now();
         if affects == Affects::Model && !sync_loci {
             self.request_loci();
         }
@@ -281,17 +341,21 @@ impl App {
             self.request_map();
         }
         let t1 = performance_now();
+        if controls {
+            self.refresh_controls(None);
+        }
+        let tctl = performance_now();
         if let Some(body) = self.doc.body() {
             let _ = body.set_attribute(
                 "data-perf-compute",
-                &format!("now+bode {:.2} loci {:.2} map {:.2}", tc - t0, tl - tc, t1 - tl),
+                &format!("now+bode {:.2} loci {:.2} map {:.2}", tc - t0, tl - tj, t1 - tl),
             );
         }
-        if affects != Affects::TimeDomain {
-            self.redraw_sync();
+        if let Some(times) = drawn {
+            self.write_texts(times, tctl - t1);
         }
         if let Some(body) = self.doc.body() {
-            let _ = body.set_attribute("data-compute-ms", &format!("{:.3}", t1 - t0));
+            let _ = body.set_attribute("data-compute-ms", &format!("{:.3}", (tc - t0) + (t1 - tj)));
         }
         let ms = performance_now() - t0;
         if let Some(body) = self.doc.body() {
@@ -304,48 +368,64 @@ impl App {
         self.draw_td();
     }
 
+    /// Redraws the synchronous plots and rewrites the text beside them.
     fn redraw_sync(&self) {
-        let t = [performance_now(), 0.0, 0.0, 0.0, 0.0];
-        let mut t = t;
+        let times = self.draw_canvases();
+        self.write_texts(times, 0.0);
+    }
+
+    /// The canvases of [`Self::redraw_sync`] (after the selection follows
+    /// the poles): the pole map, the selected pole's participation bars
+    /// and the Bode plot; what each took.
+    fn draw_canvases(&self) -> CanvasTimes {
+        let t0 = performance_now();
         self.keep_selection();
         let ts = performance_now();
-        self.draw_pole_map();
-        t[1] = performance_now();
+        self.paint_pole_map();
+        let tp = performance_now();
+        self.draw_pole_bars();
+        let tb = performance_now();
+        self.draw_bode();
+        let t1 = performance_now();
+        CanvasTimes { select: ts - t0, pole: tp - ts, bars: tb - tp, bode: t1 - tb }
+    }
+
+    /// The text of [`Self::redraw_sync`]: the ranking, the pole reading,
+    /// the readouts and the `data-*` snapshot, then where the time went
+    /// (`data-draw-ms`, `data-perf-draw`; `controls`: the refresh of the
+    /// controls done before, ms).
+    fn write_texts(&self, c: CanvasTimes, controls: f64) {
+        let t0 = performance_now();
         self.draw_pole_sens();
         let tsens = performance_now();
-        self.draw_pole_reading();
-        t[2] = performance_now();
-        self.draw_bode();
-        t[3] = performance_now();
+        self.write_pole_reading();
+        let ti = performance_now();
         self.write_readouts();
-        t[4] = performance_now();
+        let tr = performance_now();
+        self.inner.borrow_mut().drawn.pole_draws += 1;
+        self.write_snapshot();
+        let tsnap = performance_now();
+        let (sens, info, readouts) = (tsens - t0, c.bars + (ti - tsens), tr - ti);
         if let Some(body) = self.doc.body() {
             let _ = body.set_attribute(
                 "data-draw-ms",
                 &format!(
                     "pole {:.2} pf {:.2} bode {:.2} readouts {:.2}",
-                    t[1] - t[0],
-                    t[2] - t[1],
-                    t[3] - t[2],
-                    t[4] - t[3]
+                    c.select + c.pole,
+                    sens + info,
+                    c.bode,
+                    readouts
                 ),
             );
-        }
-        self.inner.borrow_mut().drawn.pole_draws += 1;
-        self.write_snapshot();
-        let tsnap = performance_now();
-        if let Some(body) = self.doc.body() {
             let _ = body.set_attribute(
                 "data-perf-draw",
                 &format!(
-                    "select {:.2} pole {:.2} sens {:.2} info {:.2} bode {:.2} readouts {:.2} snapshot {:.2}",
-                    ts - t[0],
-                    t[1] - ts,
-                    tsens - t[1],
-                    t[2] - tsens,
-                    t[3] - t[2],
-                    t[4] - t[3],
-                    tsnap - t[4]
+                    "select {:.2} pole {:.2} sens {sens:.2} info {info:.2} bode {:.2} readouts {readouts:.2} snapshot {:.2} \
+                     controls {controls:.2}",
+                    c.select,
+                    c.pole,
+                    c.bode,
+                    tsnap - tr
                 ),
             );
         }

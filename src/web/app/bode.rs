@@ -88,6 +88,7 @@ impl App {
         (mag, phase, errors.join(" "))
     }
 
+    /// Draws the Bode plot (the `data-*` snapshot is the caller's).
     pub(super) fn draw_bode(&self) {
         let (mag, phase, errors) = self.bode_series();
         let which = self.inner.borrow().st.bode.clone();
@@ -108,6 +109,5 @@ impl App {
             inner.drawn.bode_points = n;
             inner.drawn.bode_draws += 1;
         }
-        self.write_snapshot();
     }
 }

@@ -4,16 +4,15 @@
 //! them. Kept apart from the event handlers so the page contract's ids live
 //! in one place.
 
-use super::{esc, fmt_num, hex, App};
+use super::{esc, hex, App};
 use crate::model::mode::Mode;
 use crate::page::catalogue::{Affects, ChoiceSpec, Group, NumSpec, Slider, CHOICES, NUMS};
 use crate::page::state::PAGE_PRESETS;
-use crate::page::switch::{switch_note, switch_on};
 use crate::plot::palette::mode_color;
 use crate::web::dom::el;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlSelectElement};
+use web_sys::{Document, Element, HtmlInputElement, HtmlSelectElement};
 
 impl App {
     /// Builds the controls into the page's containers (`#g-grid`, ...), the
@@ -49,89 +48,125 @@ impl App {
         Ok(())
     }
 
+    /// Sets control `id`'s message (empty: none) and its number box's
+    /// `aria-invalid`, each only if it changes.
     pub(super) fn show_error(&self, id: &str, msg: &str) {
-        self.set_text(&format!("{id}-error"), msg);
+        if let Some(e) = self.doc.get_element_by_id(&format!("{id}-error")) {
+            put_text(&e, msg);
+        }
         if let Some(n) = self.input(&format!("{id}-number")) {
-            let _ = n.set_attribute("aria-invalid", if msg.is_empty() { "false" } else { "true" });
+            put_attr(&n, "aria-invalid", if msg.is_empty() { "false" } else { "true" });
         }
     }
 
-    /// Writes the state into every control (all, or all but `skip`).
+    /// Writes the state into every control (all, or all but `skip`). Only
+    /// what differs from what a control shows is written
+    /// ([`crate::page::catalogue::ControlShown`]): a preset that changes a
+    /// few parameters rewrites those controls, not the page's sixty (every
+    /// write invalidates style, which the next canvas text then recomputes).
     pub(super) fn refresh_controls(&self, skip: Option<&str>) {
-        let inner = self.inner.borrow();
+        let mut guard = self.inner.borrow_mut();
+        let inner = &mut *guard;
         let st = &inner.st;
-        self.set_html("preset-note", crate::page::preset_notes::preset_note(&st.preset));
-        for s in NUMS {
-            let v = (s.get)(st);
-            if s.is_switch() {
+        let note = crate::page::preset_notes::preset_note(&st.preset);
+        if inner.preset_note_shown != Some(note) {
+            self.set_html("preset-note", note);
+            inner.preset_note_shown = Some(note);
+        }
+        if inner.units_shown.len() != NUMS.len() {
+            // What `build_controls` wrote.
+            inner.units_shown = NUMS.iter().map(|s| s.unit).collect();
+        }
+        for (k, s) in NUMS.iter().enumerate() {
+            let shown = s.shown(st);
+            if let Some((on, note)) = &shown.switch {
                 // A check box: on for any value but 0, a note for a fraction.
                 if let Some(cb) = self.input(s.id) {
-                    cb.set_checked(switch_on(v));
+                    if cb.checked() != *on {
+                        cb.set_checked(*on);
+                    }
                 }
-                self.set_text(&format!("{}-note", s.id), &switch_note(s.name, v));
+                if let Some(e) = self.doc.get_element_by_id(&format!("{}-note", s.id)) {
+                    put_text(&e, note);
+                }
                 if skip != Some(s.id) {
                     self.show_error(s.id, "");
                 }
                 continue;
             }
-            if !s.unit.is_empty() {
+            if inner.units_shown[k] != shown.unit {
                 if let Some(u) = self.doc.get_element_by_id(&format!("{}-unit", s.id)) {
-                    u.set_inner_html(&format!("({})", s.unit_in(st)));
+                    u.set_inner_html(&format!("({})", shown.unit));
+                    inner.units_shown[k] = shown.unit;
                 }
             }
             if skip != Some(s.id) {
                 if let Some(n) = self.input(&format!("{}-number", s.id)) {
-                    n.set_value(&fmt_num(v));
+                    put_value(&n, &shown.number);
                 }
                 self.show_error(s.id, "");
             }
             if let Some(sl) = self.input(s.id) {
                 if skip != Some(s.id) || matches!(s.slider, Slider::Log { .. }) {
-                    sl.set_value(&fmt_num(s.slider.pos_of(v)));
+                    put_value(&sl, &shown.slider);
                 }
-                let _ = sl.set_attribute("aria-valuetext", &s.value_text(st, v));
+                put_attr(&sl, "aria-valuetext", &shown.value_text);
             }
         }
         for c in CHOICES {
             if let Some(sel) = self.doc.get_element_by_id(c.id).and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) {
-                sel.set_value(&(c.get)(st));
+                let v = (c.get)(st);
+                if sel.value() != v {
+                    sel.set_value(&v);
+                }
             }
         }
         for (i, (n, _)) in Mode::PAPER.iter().enumerate() {
             if let Some(cb) = self.input(&format!("show-{}", n.to_ascii_lowercase().replace('_', "-"))) {
-                cb.set_checked(st.shown[i]);
+                if cb.checked() != st.shown[i] {
+                    cb.set_checked(st.shown[i]);
+                }
             }
         }
         if let Some(cb) = self.input("full-view") {
-            cb.set_checked(st.full_view);
+            if cb.checked() != st.full_view {
+                cb.set_checked(st.full_view);
+            }
         }
         if let Some(sel) = self.doc.get_element_by_id("preset").and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) {
-            sel.set_value(&st.preset);
+            if sel.value() != st.preset {
+                sel.set_value(&st.preset);
+            }
         }
         // Only the operating-point quantity in use is shown; Td only with a delay.
         for (id, hide) in [("row-q", st.op_v), ("row-v", !st.op_v)] {
             if let Some(e) = self.doc.get_element_by_id(id) {
-                let _ = e.toggle_attribute_with_force("hidden", hide);
+                if e.has_attribute("hidden") != hide {
+                    let _ = e.toggle_attribute_with_force("hidden", hide);
+                }
             }
         }
         let no_delay = st.sc.delay.kind == crate::model::options::DelayKind::None;
         for id in ["td", "td-number"] {
             if let Some(e) = self.input(id) {
-                e.set_disabled(no_delay);
+                if e.disabled() != no_delay {
+                    e.set_disabled(no_delay);
+                }
             }
         }
     }
 
+    /// Writes Zg or SCR (the one not typed into: `from`) from the state.
     pub(super) fn refresh_linked(&self, from: &str) {
         let inner = self.inner.borrow();
         for s in NUMS.iter().filter(|s| (s.id == "zg" || s.id == "scr") && s.id != from) {
-            let v = (s.get)(&inner.st);
+            let shown = s.shown(&inner.st);
             if let Some(n) = self.input(&format!("{}-number", s.id)) {
-                n.set_value(&fmt_num(v));
+                put_value(&n, &shown.number);
             }
             if let Some(sl) = self.input(s.id) {
-                sl.set_value(&fmt_num(s.slider.pos_of(v)));
-                let _ = sl.set_attribute("aria-valuetext", &s.value_text(&inner.st, v));
+                put_value(&sl, &shown.slider);
+                put_attr(&sl, "aria-valuetext", &shown.value_text);
             }
             self.show_error(s.id, "");
         }
@@ -185,4 +220,26 @@ fn switch_html(s: &NumSpec) -> String {
         label = s.label,
         name = esc(s.name),
     )
+}
+
+/// Sets `input`'s value to `v` unless it already is: a write costs a style
+/// recalculation even when nothing changes.
+fn put_value(input: &HtmlInputElement, v: &str) {
+    if input.value() != v {
+        input.set_value(v);
+    }
+}
+
+/// Sets `e`'s text to `text` unless it already is.
+fn put_text(e: &Element, text: &str) {
+    if e.text_content().unwrap_or_default() != text {
+        e.set_text_content(Some(text));
+    }
+}
+
+/// Sets attribute `name` of `e` to `v` unless it already is.
+fn put_attr(e: &Element, name: &str, v: &str) {
+    if e.get_attribute(name).as_deref() != Some(v) {
+        let _ = e.set_attribute(name, v);
+    }
 }

@@ -197,8 +197,7 @@ impl App {
             return;
         };
         (c.set)(&mut self.inner.borrow_mut().st, &sel.value());
-        self.refresh_controls(None);
-        self.recompute(c.affects);
+        self.recompute_and_refresh(c.affects);
         self.schedule_deferred();
     }
 
@@ -232,8 +231,7 @@ impl App {
             Err(msg) => return self.set_text("preset-error", &msg),
         }
         self.set_text("preset-error", "");
-        self.refresh_controls(None);
-        self.recompute(Affects::Model);
+        self.recompute_and_refresh(Affects::Model);
         self.schedule_deferred();
     }
 

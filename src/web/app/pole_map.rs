@@ -5,6 +5,7 @@
 //! selected pole's reading and participation bars (`#pf-chart`).
 
 use super::{fmt_num, hex, js_text, App};
+use crate::analysis::modal::ModeInfo;
 use crate::model::mode::Mode;
 use crate::page::selection::{follow, other_pole_note, Selection};
 use crate::page::snapshot::PF_BARS;
@@ -34,7 +35,14 @@ impl App {
         inner.pole_picked = sel.is_some_and(|s| s.picked);
     }
 
+    /// Draws the pole map and writes the `data-*` snapshot.
     pub(super) fn draw_pole_map(&self) {
+        self.paint_pole_map();
+        self.write_snapshot();
+    }
+
+    /// Draws the pole map (the snapshot is the caller's).
+    pub(super) fn paint_pole_map(&self) {
         let mut guard = self.inner.borrow_mut();
         let inner = &mut *guard;
         let st = &inner.st;
@@ -132,8 +140,6 @@ impl App {
                 self.set_text("pole-error", &format!("The pole map could not be drawn: {}.", js_text(&e)))
             }
         }
-        drop(guard);
-        self.write_snapshot();
     }
 
     /// The selected pole: its ranked parameters, reading and participation
@@ -146,47 +152,64 @@ impl App {
     /// The selected pole's reading and participation bars (and the pole
     /// map's accessible name, which says which pole is selected).
     pub(super) fn draw_pole_reading(&self) {
-        self.pole_label();
+        self.write_pole_reading();
+        self.draw_pole_bars();
+    }
+
+    /// The selected pole's mode, if it still has one at this operating
+    /// point: its index, reading and the note on another unstable pole.
+    fn selected_mode(&self) -> Option<(usize, ModeInfo, Option<String>)> {
         let inner = self.inner.borrow();
-        let info = inner.selected.and_then(|(i, z)| {
-            let Some(Ok(n)) = &inner.slots[i].now else { return None };
-            Some((i, n.nearest(z)?.clone(), other_pole_note(n, z)))
-        });
-        let (bars, title, color) = match &info {
+        let (i, z) = inner.selected?;
+        let Some(Ok(n)) = &inner.slots[i].now else { return None };
+        Some((i, n.nearest(z)?.clone(), other_pole_note(n, z)))
+    }
+
+    /// The selected pole's reading (`#pole-info`) and the pole map's
+    /// accessible name.
+    pub(super) fn write_pole_reading(&self) {
+        self.pole_label();
+        let html = match self.selected_mode() {
             Some((i, m, note)) => {
-                let name = Mode::PAPER[*i].0;
+                let name = Mode::PAPER[i].0;
                 let [re, im] = m.eigenvalue;
                 let pm = if im.abs() > 0.0 { format!(" &plusmn; j{:.1}", im.abs()) } else { String::new() };
                 let verdict = if re < 0.0 { "stable" } else { "<b class=\"bad\">unstable</b>" };
                 let note = note
                     .as_ref()
                     .map_or(String::new(), |t| format!("<p class=\"bad\" id=\"pole-other-unstable\">{t}</p>"));
-                self.set_html(
-                    "pole-info",
-                    &format!(
-                        "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>{note}\
-                         <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
-                         <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f}</dd>\
-                         <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
-                         <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>",
-                        c = hex(mode_color(name)),
-                        f = crate::page::readouts::hz_dq_abc(m.freq_hz, inner.st.sc.base.f0),
-                        fn_ = m.natural_hz,
-                        z = m.damping,
-                    ),
-                );
+                let f0 = self.inner.borrow().st.sc.base.f0;
+                format!(
+                    "<p><span class=\"swatch\" style=\"background:{c}\"></span><b>{name}</b> pole, {verdict}</p>{note}\
+                     <dl class=\"params\"><dt>&lambda;</dt><dd>{re:.2}{pm} 1/s</dd>\
+                     <dt>damped frequency |Im&nbsp;&lambda;|/2&pi;</dt><dd>{f}</dd>\
+                     <dt>natural frequency |&lambda;|/2&pi;</dt><dd>{fn_:.2} Hz</dd>\
+                     <dt>damping ratio &zeta;</dt><dd>{z:.4}</dd></dl>",
+                    c = hex(mode_color(name)),
+                    f = crate::page::readouts::hz_dq_abc(m.freq_hz, f0),
+                    fn_ = m.natural_hz,
+                    z = m.damping,
+                )
+            }
+            None => "<p class=\"help\">Point at or click a pole on the map.</p>".to_string(),
+        };
+        self.put_html("pole-info", html);
+    }
+
+    /// The selected pole's participation bars (`#pf-chart`), redrawn only
+    /// when what they show changes.
+    pub(super) fn draw_pole_bars(&self) {
+        let (bars, title, color) = match self.selected_mode() {
+            Some((i, m, _)) => {
+                let name = Mode::PAPER[i].0;
                 let bars: Vec<(String, f64)> = m.participation.iter().take(PF_BARS).cloned().collect();
                 (bars, format!("{name}: participation at {:.2} Hz", m.freq_hz), mode_color(name))
             }
-            None => {
-                self.set_html("pole-info", "<p class=\"help\">Point at or click a pole on the map.</p>");
-                (vec![], String::new(), GRID)
-            }
+            None => (vec![], String::new(), GRID),
         };
         // The chart shows two decimals: redraw only when those change.
         let shown: Vec<String> = bars.iter().map(|(n, v)| format!("{n}:{v:.2}")).collect();
         let key = format!("{title}|{}", shown.join(","));
-        drop(inner);
         if self.inner.borrow().pf_key == key {
             return;
         }

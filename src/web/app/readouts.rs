@@ -28,7 +28,7 @@ impl App {
         if rows.is_empty() {
             rows = "<tr><td colspan=\"6\" class=\"help\">No mode shown: tick one under &ldquo;Modes shown&rdquo;.</td></tr>".into();
         }
-        self.set_html("readouts-body", &rows);
+        self.put_html("readouts-body", rows);
         self.set_text("readouts-zg", &format!("{} pu ({})", fmt_num(zg), scr_text(zg, rg)));
         let op_text: Vec<String> =
             r.said.iter().map(|(who, msg)| format!("{who} at Zg = {} pu: {msg}.", fmt_num(zg))).collect();
