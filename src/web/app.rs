@@ -101,11 +101,10 @@ struct Inner {
     design: design::DesignView,
     /// The open lesson (`?lesson=NAME`), if any.
     lesson: Option<lesson::LessonPage>,
-    /// The unit each numeric control shows (HTML, by [`NUMS`] index; empty
-    /// until the first refresh) and the preset note shown: written only
-    /// when they change (reading them back would not compare: the page
-    /// serialises `&Omega;` as the character).
-    units_shown: Vec<&'static str>,
+    /// The numeric controls' elements and what was last written into
+    /// them (by [`NUMS`] index; empty until the first refresh), and the
+    /// preset note shown: written only when they change.
+    controls: Vec<controls::ControlEls>,
     preset_note_shown: Option<&'static str>,
     /// What [`App::put_html`] last wrote, by element id.
     html_shown: std::collections::HashMap<&'static str, String>,
@@ -203,7 +202,7 @@ impl App {
                 view_network: false,
                 design: Default::default(),
                 lesson: None,
-                units_shown: Vec::new(),
+                controls: Vec::new(),
                 preset_note_shown: None,
                 html_shown: Default::default(),
             }),

@@ -6,7 +6,7 @@
 
 use super::{esc, hex, App};
 use crate::model::mode::Mode;
-use crate::page::catalogue::{Affects, ChoiceSpec, Group, NumSpec, Slider, CHOICES, NUMS};
+use crate::page::catalogue::{Affects, ChoiceSpec, ControlShown, Group, NumSpec, Slider, CHOICES, NUMS};
 use crate::page::state::PAGE_PRESETS;
 use crate::plot::palette::mode_color;
 use crate::web::dom::el;
@@ -49,8 +49,14 @@ impl App {
     }
 
     /// Sets control `id`'s message (empty: none) and its number box's
-    /// `aria-invalid`, each only if it changes.
+    /// `aria-invalid`, each only if it changes. A message makes what the
+    /// control shows unknown to [`Self::refresh_controls`] (it looks again).
     pub(super) fn show_error(&self, id: &str, msg: &str) {
+        if !msg.is_empty() {
+            if let Some(k) = NUMS.iter().position(|s| s.id == id) {
+                self.forget_shown(k);
+            }
+        }
         if let Some(e) = self.doc.get_element_by_id(&format!("{id}-error")) {
             put_text(&e, msg);
         }
@@ -59,11 +65,22 @@ impl App {
         }
     }
 
+    /// Control `k` ([`NUMS`]) was edited on the page (or its message set):
+    /// the next [`Self::refresh_controls`] compares it with the page
+    /// instead of with what it last wrote.
+    pub(super) fn forget_shown(&self, k: usize) {
+        if let Some(c) = self.inner.borrow_mut().controls.get_mut(k) {
+            c.shown = None;
+        }
+    }
+
     /// Writes the state into every control (all, or all but `skip`). Only
     /// what differs from what a control shows is written
-    /// ([`crate::page::catalogue::ControlShown`]): a preset that changes a
-    /// few parameters rewrites those controls, not the page's sixty (every
-    /// write invalidates style, which the next canvas text then recomputes).
+    /// ([`crate::page::catalogue::ControlShown`], against what this last
+    /// wrote, or against the page for a control edited since): a preset
+    /// that changes a few parameters rewrites those controls, not the
+    /// page's sixty (every write invalidates style, which the next canvas
+    /// text then recomputes).
     pub(super) fn refresh_controls(&self, skip: Option<&str>) {
         let mut guard = self.inner.borrow_mut();
         let inner = &mut *guard;
@@ -73,45 +90,14 @@ impl App {
             self.set_html("preset-note", note);
             inner.preset_note_shown = Some(note);
         }
-        if inner.units_shown.len() != NUMS.len() {
-            // What `build_controls` wrote.
-            inner.units_shown = NUMS.iter().map(|s| s.unit).collect();
+        if inner.controls.len() != NUMS.len() {
+            inner.controls = NUMS.iter().map(|s| ControlEls::of(&self.doc, s)).collect();
         }
-        for (k, s) in NUMS.iter().enumerate() {
+        for (s, c) in NUMS.iter().zip(inner.controls.iter_mut()) {
             let shown = s.shown(st);
-            if let Some((on, note)) = &shown.switch {
-                // A check box: on for any value but 0, a note for a fraction.
-                if let Some(cb) = self.input(s.id) {
-                    if cb.checked() != *on {
-                        cb.set_checked(*on);
-                    }
-                }
-                if let Some(e) = self.doc.get_element_by_id(&format!("{}-note", s.id)) {
-                    put_text(&e, note);
-                }
-                if skip != Some(s.id) {
-                    self.show_error(s.id, "");
-                }
-                continue;
-            }
-            if inner.units_shown[k] != shown.unit {
-                if let Some(u) = self.doc.get_element_by_id(&format!("{}-unit", s.id)) {
-                    u.set_inner_html(&format!("({})", shown.unit));
-                    inner.units_shown[k] = shown.unit;
-                }
-            }
-            if skip != Some(s.id) {
-                if let Some(n) = self.input(&format!("{}-number", s.id)) {
-                    put_value(&n, &shown.number);
-                }
-                self.show_error(s.id, "");
-            }
-            if let Some(sl) = self.input(s.id) {
-                if skip != Some(s.id) || matches!(s.slider, Slider::Log { .. }) {
-                    put_value(&sl, &shown.slider);
-                }
-                put_attr(&sl, "aria-valuetext", &shown.value_text);
-            }
+            let skipped = skip == Some(s.id);
+            c.write(&shown, skipped, matches!(s.slider, Slider::Log { .. }));
+            c.shown = (!skipped).then_some(shown);
         }
         for c in CHOICES {
             if let Some(sel) = self.doc.get_element_by_id(c.id).and_then(|e| e.dyn_into::<HtmlSelectElement>().ok()) {
@@ -158,6 +144,9 @@ impl App {
 
     /// Writes Zg or SCR (the one not typed into: `from`) from the state.
     pub(super) fn refresh_linked(&self, from: &str) {
+        for k in (0..NUMS.len()).filter(|&k| NUMS[k].id == "zg" || NUMS[k].id == "scr") {
+            self.forget_shown(k);
+        }
         let inner = self.inner.borrow();
         for s in NUMS.iter().filter(|s| (s.id == "zg" || s.id == "scr") && s.id != from) {
             let shown = s.shown(&inner.st);
@@ -169,6 +158,89 @@ impl App {
                 put_attr(&sl, "aria-valuetext", &shown.value_text);
             }
             self.show_error(s.id, "");
+        }
+    }
+}
+
+/// One numeric control's elements (looked up once) and what
+/// [`App::refresh_controls`] last wrote into them.
+pub(super) struct ControlEls {
+    /// The slider, or a switch's check box.
+    slider: Option<HtmlInputElement>,
+    number: Option<HtmlInputElement>,
+    error: Option<Element>,
+    unit: Option<Element>,
+    note: Option<Element>,
+    /// The unit HTML in `unit` (the page serialises `&Omega;` as the
+    /// character, so it is not read back).
+    unit_shown: &'static str,
+    /// What was last written (`None`: unknown, compare with the page).
+    shown: Option<ControlShown>,
+}
+
+impl ControlEls {
+    /// Control `s`'s elements as [`App::build_controls`] made them.
+    fn of(doc: &Document, s: &NumSpec) -> ControlEls {
+        let input = |id: &str| doc.get_element_by_id(id).and_then(|e| e.dyn_into::<HtmlInputElement>().ok());
+        ControlEls {
+            slider: input(s.id),
+            number: input(&format!("{}-number", s.id)),
+            error: doc.get_element_by_id(&format!("{}-error", s.id)),
+            unit: doc.get_element_by_id(&format!("{}-unit", s.id)),
+            note: doc.get_element_by_id(&format!("{}-note", s.id)),
+            unit_shown: s.unit,
+            shown: None,
+        }
+    }
+
+    /// Writes `new` where it differs from what the control shows: from
+    /// what was last written when known, else from the page. `skipped`:
+    /// the control being typed into (its number box and message stay, a
+    /// log slider still follows); `log`: the control has a log slider.
+    fn write(&mut self, new: &ControlShown, skipped: bool, log: bool) {
+        let old = self.shown.as_ref();
+        let differs = |f: fn(&ControlShown) -> &str| old.is_none_or(|o| f(o) != f(new));
+        if let Some((on, note)) = &new.switch {
+            // A check box: on for any value but 0, a note for a fraction.
+            if old.is_none_or(|o| o.switch != new.switch) {
+                if let Some(cb) = &self.slider {
+                    if cb.checked() != *on {
+                        cb.set_checked(*on);
+                    }
+                }
+                if let Some(e) = &self.note {
+                    put_text(e, note);
+                }
+            }
+        } else {
+            if self.unit_shown != new.unit {
+                if let Some(u) = &self.unit {
+                    u.set_inner_html(&format!("({})", new.unit));
+                    self.unit_shown = new.unit;
+                }
+            }
+            if !skipped && differs(|c| &c.number) {
+                if let Some(n) = &self.number {
+                    put_value(n, &new.number);
+                }
+            }
+            if let Some(sl) = &self.slider {
+                if (!skipped || log) && differs(|c| &c.slider) {
+                    put_value(sl, &new.slider);
+                }
+                if differs(|c| &c.value_text) {
+                    put_attr(sl, "aria-valuetext", &new.value_text);
+                }
+            }
+        }
+        // A message is set only by an edit, which makes `shown` unknown.
+        if !skipped && old.is_none() {
+            if let Some(e) = &self.error {
+                put_text(e, "");
+            }
+            if let Some(n) = &self.number {
+                put_attr(n, "aria-invalid", "false");
+            }
         }
     }
 }

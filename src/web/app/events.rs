@@ -111,6 +111,8 @@ impl App {
     }
 
     fn on_slider(&self, k: usize) {
+        // The page now shows what the user did, not what was last written.
+        self.forget_shown(k);
         let s = &NUMS[k];
         let Some(sl) = self.input(s.id) else { return };
         let pos: f64 = sl.value().parse().unwrap_or(0.0);
@@ -127,6 +129,8 @@ impl App {
     /// A switch's check box: 1 when checked, 0 when not; a refused value
     /// puts the box back.
     fn on_switch(&self, k: usize) {
+        // The page now shows what the user did, not what was last written.
+        self.forget_shown(k);
         let s = &NUMS[k];
         let Some(cb) = self.input(s.id) else { return };
         self.apply(k, switch_value(cb.checked()));
@@ -151,6 +155,8 @@ impl App {
     }
 
     fn on_number(&self, k: usize) {
+        // The page now shows what the user did, not what was last written.
+        self.forget_shown(k);
         let s = &NUMS[k];
         let Some(n) = self.input(&format!("{}-number", s.id)) else { return };
         match parse_number(&n.value(), s) {
