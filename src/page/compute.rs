@@ -144,3 +144,113 @@ pub fn admittance(params: &Params, freqs: &[f64]) -> Result<(Vec<AdmittancePoint
     let zbase = dev.base().zbase;
     Ok((dev.curve(freqs).map_err(|e| e.to_string())?, zbase))
 }
+
+/// The last few results of an exact computation, by key (most recent
+/// first, at most `cap`): the page keeps each mode's reading and
+/// admittance by the scenario they are of, so a state seen again (a preset
+/// picked again, a slider dragged back over the positions it passed)
+/// takes them from here instead of recomputing.
+#[derive(Clone, Debug)]
+pub struct Recent<V> {
+    cap: usize,
+    entries: std::collections::VecDeque<(String, V)>,
+}
+
+impl<V: Clone> Recent<V> {
+    /// An empty cache of at most `cap` entries (0: it keeps nothing).
+    pub fn new(cap: usize) -> Self {
+        Recent { cap, entries: std::collections::VecDeque::with_capacity(cap) }
+    }
+
+    /// The value for `key`: the cached one (made the most recent), or
+    /// `make()`'s, cached (the oldest dropped beyond the capacity).
+    pub fn get_or_make(&mut self, key: &str, make: impl FnOnce() -> V) -> V {
+        if let Some(k) = self.entries.iter().position(|(ek, _)| ek == key) {
+            if let Some(e) = self.entries.remove(k) {
+                let v = e.1.clone();
+                self.entries.push_front(e);
+                return v;
+            }
+        }
+        let v = make();
+        if self.cap > 0 {
+            self.entries.truncate(self.cap - 1);
+            self.entries.push_front((key.to_string(), v.clone()));
+        }
+        v
+    }
+
+    /// How many entries it holds.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether it holds none.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Recent;
+    use std::cell::Cell;
+
+    #[test]
+    fn a_key_seen_again_is_not_recomputed_and_the_oldest_goes_first() {
+        let made = Cell::new(0);
+        let mut r = Recent::new(2);
+        let mut get = |r: &mut Recent<String>, k: &str| {
+            r.get_or_make(k, || {
+                made.set(made.get() + 1);
+                format!("value of {k}")
+            })
+        };
+        assert_eq!(get(&mut r, "a"), "value of a");
+        assert_eq!(get(&mut r, "b"), "value of b");
+        assert_eq!(made.get(), 2);
+        // "a" again: from the cache, and now the most recent.
+        assert_eq!(get(&mut r, "a"), "value of a");
+        assert_eq!(made.get(), 2);
+        // A third key drops the least recent ("b"), not "a".
+        get(&mut r, "c");
+        assert_eq!((made.get(), r.len()), (3, 2));
+        get(&mut r, "a");
+        assert_eq!(made.get(), 3, "a was kept");
+        get(&mut r, "b");
+        assert_eq!(made.get(), 4, "b was dropped and is made again");
+    }
+
+    #[test]
+    fn a_cache_of_no_entries_makes_every_value() {
+        let mut r: Recent<u32> = Recent::new(0);
+        let mut n = 0;
+        for _ in 0..3 {
+            r.get_or_make("k", || {
+                n += 1;
+                n
+            });
+        }
+        assert_eq!(n, 3);
+        assert!(r.is_empty());
+    }
+
+    #[test]
+    fn the_readings_of_one_mode_at_equal_parameters_are_equal() {
+        // What the page's cache relies on: the reading and the curve are
+        // functions of the parameters alone.
+        use crate::model::mode::Mode;
+        use crate::model::params::Params;
+        use crate::page::state::PageState;
+        let st = PageState::from_preset("paper-demo").unwrap();
+        let p = Params::from_scenario(&st.scenario(Mode::GFL)).unwrap();
+        let q = Params::from_scenario(&st.clone().scenario(Mode::GFL)).unwrap();
+        assert_eq!(format!("{p:?}"), format!("{q:?}"));
+        let (a, b) = (super::now(&p).unwrap(), super::now(&q).unwrap());
+        assert_eq!(a.eigs, b.eigs);
+        let mut r = st.clone();
+        r.sc.zg += 1e-9;
+        let p2 = Params::from_scenario(&r.scenario(Mode::GFL)).unwrap();
+        assert_ne!(format!("{p:?}"), format!("{p2:?}"), "the key tells a Zg apart by 1e-9 pu");
+    }
+}

@@ -40,7 +40,7 @@ use crate::model::params::Params;
 use crate::page::catalogue::Affects;
 #[cfg(doc)]
 use crate::page::catalogue::NUMS;
-use crate::page::compute::{admittance, locus, now, Locus, Now};
+use crate::page::compute::{admittance, locus, now, Locus, Now, Recent};
 use crate::page::html::{esc, fmt_num, hex};
 use crate::page::readouts::say_once;
 use crate::page::run::TdResult;
@@ -57,6 +57,14 @@ use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 
 /// Frequencies of the Bode plot: 300 log-spaced, 1 Hz to 5 kHz (dq frame).
 const BODE_POINTS: usize = 300;
+
+/// How many (mode, parameters) readings and admittance curves the page
+/// keeps (about 60 KB each): the four modes of the last few states.
+const RECENT_RESULTS: usize = 16;
+
+/// One mode's reading and admittance curve (with `Zbase`, ohm) at one set
+/// of parameters; the errors are sentences.
+type Reading = (Result<Now, String>, Result<(Vec<AdmittancePoint>, f64), String>);
 
 /// Per-mode results.
 #[derive(Default)]
@@ -106,6 +114,9 @@ struct Inner {
     /// preset note shown: written only when they change.
     controls: Vec<controls::ControlEls>,
     preset_note_shown: Option<&'static str>,
+    /// The last readings and admittance curves, by the parameters they are
+    /// of ([`RECENT_RESULTS`] of them).
+    recent: Recent<Reading>,
     /// What [`App::put_html`] last wrote, by element id.
     html_shown: std::collections::HashMap<&'static str, String>,
 }
@@ -205,6 +216,7 @@ impl App {
                 controls: Vec::new(),
                 preset_note_shown: None,
                 html_shown: Default::default(),
+                recent: Recent::new(RECENT_RESULTS),
             }),
         });
         APP.with(|a| *a.borrow_mut() = Some(app.clone()));
@@ -325,8 +337,15 @@ impl App {
                     slot.key = key.clone();
                     inner.loci_gen += 1;
                 }
-                slot.now = Some(params.as_ref().map_err(|e| e.clone()).and_then(now));
-                slot.bode = Some(params.as_ref().map_err(|e| e.clone()).and_then(|p| admittance(p, &inner.freqs)));
+                // By the parameters, all the reading and the curve are of
+                // (`Debug` writes every number exactly).
+                let freqs = &inner.freqs;
+                let (n, b) = match &params {
+                    Ok(p) => inner.recent.get_or_make(&format!("{p:?}"), || (now(p), admittance(p, freqs))),
+                    Err(e) => (Err(e.clone()), Err(e.clone())),
+                };
+                slot.now = Some(n);
+                slot.bode = Some(b);
             }
         }
         let tc = performance_now();

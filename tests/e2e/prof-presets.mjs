@@ -5,6 +5,8 @@
 // p95 of every part of `data-perf-compute` and `data-perf-draw`) and self time
 // by function. `node tests/e2e/prof-presets.mjs [n]` (default 50 changes);
 // PROFDIST=dir serves another build (e.g. one with wasm names kept);
+// SETTLE=1 waits for the worker (loci, map, runs) to finish before each
+// change, to see what contention with it costs;
 // NOPROF=1 plays without the profiler (the sampling slows every change);
 // TRACE=1 records a timeline trace instead and prints the browser's own work
 // inside the change handlers (forced style recalcs and layouts, HTML parsing)
@@ -87,7 +89,12 @@ try {
     await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
     await cdp.send('Profiler.start');
   }
-  const runs = await page.evaluate((N) => new Promise((resolve) => {
+  const settle = !!process.env.SETTLE;
+  const runs = await page.evaluate(({ N, settle }) => new Promise((resolve) => {
+    const idle = () => document.getElementById('pole-map').dataset.lociState === 'done'
+      && document.getElementById('waveforms').dataset.state === 'done'
+      && document.getElementById('stability-map').dataset.state !== 'pending'
+      && document.getElementById('stability-map').dataset.state !== 'running';
     const sel = document.getElementById('preset');
     const names = [...sel.options].map((o) => o.value).filter((v) => v !== 'custom');
     const out = [];
@@ -102,10 +109,13 @@ try {
       const ms = performance.now() - t0;
       const b = document.body.dataset;
       out.push({ ms, preset: sel.value, comp: b.perfCompute || '', draw: b.perfDraw || '' });
-      requestAnimationFrame(step);
+      if (!settle) return requestAnimationFrame(step);
+      const t1 = performance.now();
+      const wait = () => (idle() || performance.now() - t1 > 10000 ? requestAnimationFrame(step) : setTimeout(wait, 20));
+      setTimeout(wait, 200);
     };
     requestAnimationFrame(step);
-  }), N);
+  }), { N, settle });
   console.log(`change ms: ${stats(runs.map((r) => r.ms))}`);
   // Each split part: "name value name value ...".
   const parts = new Map();
@@ -118,6 +128,11 @@ try {
       }
     }
   }
+  // What the split does not name: the handler outside the recompute and
+  // redraw (the preset read, the deferred run's scheduling, the split's own
+  // writes).
+  parts.set('(other)', runs.map((r) => r.ms - [r.comp, r.draw].flatMap((s) => s.split(' ').filter((_, i) => i % 2)).reduce((a, b) => a + Number(b), 0)));
+  parts.set('(sum)', runs.map((r) => [r.comp, r.draw].flatMap((s) => s.split(' ').filter((_, i) => i % 2)).reduce((a, b) => a + Number(b), 0)));
   for (const [k, v] of parts) console.log(`  ${k.padEnd(10)} ${stats(v)}`);
   const slow = [...runs].sort((a, b) => b.ms - a.ms).slice(0, 5);
   for (const r of slow) console.log(`  slow: ${r.ms.toFixed(1)} ms ${r.preset}: ${r.comp} | ${r.draw}`);
