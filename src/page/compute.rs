@@ -200,7 +200,7 @@ mod tests {
     fn a_key_seen_again_is_not_recomputed_and_the_oldest_goes_first() {
         let made = Cell::new(0);
         let mut r = Recent::new(2);
-        let mut get = |r: &mut Recent<String>, k: &str| {
+        let get = |r: &mut Recent<String>, k: &str| {
             r.get_or_make(k, || {
                 made.set(made.get() + 1);
                 format!("value of {k}")

@@ -8,8 +8,9 @@
 // SETTLE=1 waits for the worker (loci, map, runs) to finish before each
 // change, to see what contention with it costs;
 // NOPROF=1 plays without the profiler (the sampling slows every change);
-// TRACE=1 records a timeline trace instead and prints the browser's own work
-// inside the change handlers (forced style recalcs and layouts, HTML parsing)
+// TRACE=1 records a timeline trace instead and prints the change handlers'
+// thread (CPU) time, robust to a busy machine, and the browser's own work
+// inside them (forced style recalcs and layouts, HTML parsing)
 // by event name; WRITES=1 counts the DOM writes in the change handlers by element
 // and kind (innerHTML, textContent, attributes, values, canvas text, fonts, images, strokes; with their time);
 // with the profiler, CALLERS=name prints where the time under a function came
@@ -161,6 +162,10 @@ try {
       byName.set(e.name, v);
     }
     const handlers = spans.reduce((a, [x, y]) => a + (y - x) / 1000, 0);
+    // Thread time (`tdur`): what the handler ran on the CPU, without the time
+    // it waited for one (the machine's other work, the worker).
+    const cpu = within.filter((e) => e.tdur !== undefined).map((e) => e.tdur / 1000);
+    if (cpu.length) console.log(`change handlers' thread time ms: ${stats(cpu)}; wall: ${stats(within.map((e) => e.dur / 1000))}`);
     console.log(`${within.length} change handlers, ${handlers.toFixed(0)} ms; inside them (ms, count; nested events counted in each):`);
     for (const [k, v] of [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 25)) {
       console.log(`${v.ms.toFixed(1).padStart(8)} ms ${String(v.n).padStart(6)}  ${k}`);
