@@ -139,6 +139,18 @@ try {
   for (const r of slow) console.log(`  slow: ${r.ms.toFixed(1)} ms ${r.preset}: ${r.comp} | ${r.draw}`);
   if (process.env.WRITES) {
     const w = await page.evaluate(() => [...window.__writes.entries()]);
+    const kinds = new Map();
+    for (const [k, v] of w) {
+      const kind = k.split(' #')[0];
+      const t = kinds.get(kind) || { n: 0, ms: 0 };
+      t.n += v.n;
+      t.ms += v.ms;
+      kinds.set(kind, t);
+    }
+    console.log(`by kind, per change (count, ms), of ${N} changes:`);
+    for (const [k, v] of [...kinds.entries()].sort((a, b) => b[1].ms - a[1].ms)) {
+      console.log(`${(v.n / N).toFixed(1).padStart(7)} ${(v.ms / N).toFixed(3).padStart(8)} ms  ${k}`);
+    }
     console.log(`DOM writes per change (count, ms), of ${N} changes:`);
     for (const [k, v] of w.sort((a, b) => b[1].ms - a[1].ms || b[1].n - a[1].n).slice(0, 60)) {
       console.log(`${(v.n / N).toFixed(1).padStart(7)} ${(v.ms / N).toFixed(3).padStart(8)} ms  ${k}`);
