@@ -59,7 +59,8 @@ use web_sys::{Document, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 const BODE_POINTS: usize = 300;
 
 /// How many (mode, parameters) readings and admittance curves the page
-/// keeps (about 60 KB each): the four modes of the last few states.
+/// keeps: the four modes of the last few states (about 100 KB each, the
+/// page's wasm memory 1.5-2 MB larger once full).
 const RECENT_RESULTS: usize = 16;
 
 /// One mode's reading and admittance curve (with `Zbase`, ohm) at one set
