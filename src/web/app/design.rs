@@ -193,7 +193,18 @@ impl App {
             self.set_map_status(0, req.x.n * req.y.n);
         }
         self.request_robust(&req);
-        self.draw_map();
+        // A map over new axes has nothing to show until its coarse grid
+        // comes (tens of ms): the old map stays on screen until then, not a
+        // blank one, and the input (a preset moving the Zg sweep) does not
+        // pay for drawing it. Over the same axes the held cells and the
+        // moved marker are drawn from the cache.
+        let blank = {
+            let d = &self.inner.borrow().design;
+            !same && !d.cells.held() && d.image.frame.is_some()
+        };
+        if !blank {
+            self.draw_map();
+        }
     }
 
     fn request_robust(&self, req: &MapRequest) {
