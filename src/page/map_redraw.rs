@@ -8,7 +8,9 @@
 //! on two cores that is time taken from the workers. So the first slice of
 //! a job (the coarse grid: what must show at once) and the job's end draw
 //! at once; the rows in between are drawn at most every
-//! [`MapRedraw::EVERY_MS`].
+//! [`MapRedraw::EVERY_MS`], or ten times the last draw's time if that is
+//! longer (a network map's draw takes longer: the card keeps its share of
+//! the main thread under a tenth).
 
 /// What to do with a slice that just went into the cells.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,8 +26,9 @@ pub enum Redraw {
 /// The redraw state of one map card.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MapRedraw {
-    /// When the card was last drawn, ms (`performance.now()`).
-    last: Option<f64>,
+    /// When the card was last drawn, ms (`performance.now()`), and how
+    /// long it was till the next draw may come.
+    last: Option<(f64, f64)>,
     /// Cells came in that are not drawn yet.
     pending: bool,
     /// A timer is set.
@@ -41,7 +44,7 @@ impl MapRedraw {
     /// first (the coarse grid, or the first rows of a job without one).
     pub fn on_slice(&mut self, now: f64, first: bool) -> Redraw {
         self.pending = true;
-        let due = self.last.map_or(0.0, |t| t + Self::EVERY_MS - now);
+        let due = self.last.map_or(0.0, |(t, gap)| t + gap - now);
         if first || due <= 0.0 {
             return Redraw::Now;
         }
@@ -62,9 +65,11 @@ impl MapRedraw {
         self.pending
     }
 
-    /// The card was drawn at `now` (whatever asked for it).
-    pub fn drawn(&mut self, now: f64) {
-        self.last = Some(now);
+    /// The card was drawn (whatever asked for it), finishing at `now`
+    /// after `took` ms.
+    pub fn drawn(&mut self, now: f64, took: f64) {
+        let gap = if took.is_finite() { Self::EVERY_MS.max(10.0 * took) } else { Self::EVERY_MS };
+        self.last = Some((now, gap));
         self.pending = false;
     }
 }
@@ -77,30 +82,42 @@ mod tests {
     fn the_first_slice_draws_at_once_and_rows_at_most_every_interval() {
         let mut r = MapRedraw::default();
         assert_eq!(r.on_slice(1000.0, true), Redraw::Now);
-        r.drawn(1000.0);
+        r.drawn(1000.0, 2.0);
         // A row 3 ms later waits for the rest of the interval; more rows
         // while the timer is set add nothing.
         assert_eq!(r.on_slice(1003.0, false), Redraw::After(97));
         assert_eq!(r.on_slice(1006.0, false), Redraw::Waiting);
         assert!(r.on_timer());
-        r.drawn(1100.0);
+        r.drawn(1100.0, 2.0);
         // A timer with nothing new to draw does nothing.
         assert_eq!(r.on_slice(1150.0, false), Redraw::After(50));
-        r.drawn(1160.0); // something else drew the card meanwhile
+        r.drawn(1160.0, 2.0); // something else drew the card meanwhile
         assert!(!r.on_timer());
         // A row after a long quiet draws at once.
         assert_eq!(r.on_slice(1400.0, false), Redraw::Now);
     }
 
     #[test]
+    fn a_dear_draw_spaces_the_next_ones_out() {
+        let mut r = MapRedraw::default();
+        assert_eq!(r.on_slice(0.0, true), Redraw::Now);
+        r.drawn(30.0, 30.0);
+        // Ten times 30 ms: the next draw is due at 330 ms.
+        assert_eq!(r.on_slice(40.0, false), Redraw::After(290));
+        assert!(r.on_timer());
+        r.drawn(331.0, 5.0);
+        assert_eq!(r.on_slice(400.0, false), Redraw::After(31));
+    }
+
+    #[test]
     fn the_end_of_a_job_draws_what_is_waiting() {
         let mut r = MapRedraw::default();
         assert_eq!(r.on_slice(0.0, true), Redraw::Now);
-        r.drawn(0.0);
+        r.drawn(0.0, 2.0);
         assert!(!r.on_done());
         assert_eq!(r.on_slice(5.0, false), Redraw::After(95));
         assert!(r.on_done());
-        r.drawn(6.0);
+        r.drawn(6.0, 2.0);
         assert!(!r.on_timer(), "the end drew it");
     }
 }

@@ -581,6 +581,7 @@ impl App {
     /// Draws the map on screen: full rows where computed, the coarse grid
     /// (nearest cell) elsewhere, pending where neither is in.
     pub(super) fn draw_map(&self) {
+        let t_start = performance_now();
         let Some(canvas) = self.canvas("stability-map") else { return };
         let (plot, segments) = {
             let mut inner = self.inner.borrow_mut();
@@ -646,7 +647,8 @@ impl App {
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
         let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
         drop(inner);
-        self.inner.borrow_mut().design.redraw.drawn(performance_now());
+        let now = performance_now();
+        self.inner.borrow_mut().design.redraw.drawn(now, now - t_start);
         self.write_boundary_line();
     }
 

@@ -436,6 +436,7 @@ impl App {
     /// newest request's empty grid before any map came in) and its
     /// boundary line.
     pub(in crate::web::app) fn net_draw_map(&self) {
+        let t_start = performance_now();
         let Some(canvas) = self.canvas(CANVAS) else { return };
         if !self.inner.borrow().view_network {
             return;
@@ -484,6 +485,7 @@ impl App {
         }
         let _ = canvas.set_attribute("data-segments", &segments.to_string());
         self.set_text("net-map-boundary", &sentence);
-        self.inner.borrow_mut().net.map_card.redraw.drawn(performance_now());
+        let now = performance_now();
+        self.inner.borrow_mut().net.map_card.redraw.drawn(now, now - t_start);
     }
 }
