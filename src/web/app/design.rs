@@ -459,18 +459,6 @@ impl App {
                 inner.off.early_map.push((id, slice));
                 return;
             }
-            if coarse && !inner.off.early_map.is_empty() {
-                // The waiting rows go in on the next task, after the coarse
-                // grid has been drawn on its own.
-                crate::web::dom::set_timeout(0, move || {
-                    let Some(app) = App::global() else { return };
-                    let early: Vec<_> = std::mem::take(&mut app.inner.borrow_mut().off.early_map);
-                    let fresh = app.inner.borrow().off.posted.current(JobKind::Map).is_some_and(|c| c.job.id == id);
-                    for (_, s) in early.into_iter().filter(|(j, _)| fresh && *j == id) {
-                        app.map_result(id, None, &s.encode());
-                    }
-                });
-            }
             let d = &mut inner.design;
             let first = coarse || d.cells.job != id;
             d.cells.take(id, slice);
@@ -486,6 +474,20 @@ impl App {
             }
         }
         let redraw = self.inner.borrow_mut().design.redraw.on_slice(performance_now(), first);
+        if coarse {
+            // The rows that waited for the coarse grid go in now, in this
+            // task, and are drawn with it (the coarse slice always draws at
+            // once). On a later task they could come after the job's last
+            // `done` and set the card running again (seen in WebKit: a map
+            // that never said done).
+            let early: Vec<_> = std::mem::take(&mut self.inner.borrow_mut().off.early_map);
+            for (_, s) in early.into_iter().filter(|(j, _)| *j == id) {
+                self.inner.borrow_mut().design.cells.take(id, s);
+            }
+            if let Some(c) = &canvas {
+                let _ = c.set_attribute("data-cells-done", &self.inner.borrow().design.cells.cells_done.to_string());
+            }
+        }
         match redraw {
             Redraw::Now => self.draw_map_slices(),
             Redraw::After(ms) => crate::web::dom::set_timeout(ms, || {
