@@ -474,19 +474,15 @@ impl App {
             }
         }
         let redraw = self.inner.borrow_mut().design.redraw.on_slice(performance_now(), first);
-        if coarse {
-            // The rows that waited for the coarse grid go in now, in this
-            // task, and are drawn with it (the coarse slice always draws at
-            // once). On a later task they could come after the job's last
-            // `done` and set the card running again (seen in WebKit: a map
-            // that never said done).
-            let early: Vec<_> = std::mem::take(&mut self.inner.borrow_mut().off.early_map);
-            for (_, s) in early.into_iter().filter(|(j, _)| *j == id) {
-                self.inner.borrow_mut().design.cells.take(id, s);
-            }
-            if let Some(c) = &canvas {
-                let _ = c.set_attribute("data-cells-done", &self.inner.borrow().design.cells.cells_done.to_string());
-            }
+        if coarse && !self.inner.borrow().off.early_map.is_empty() {
+            // The rows that waited go in on the next task, after the coarse
+            // grid has been drawn on its own (or sooner, if the job's end
+            // comes first: `map_done` flushes them).
+            crate::web::dom::set_timeout(0, move || {
+                if let Some(app) = App::global() {
+                    app.flush_early_map(id);
+                }
+            });
         }
         match redraw {
             Redraw::Now => self.draw_map_slices(),
@@ -515,7 +511,24 @@ impl App {
         }
     }
 
+    /// The rows of job `id` that came before its coarse grid, into the
+    /// cells (once: taken from the queue).
+    fn flush_early_map(&self, id: f64) {
+        let early: Vec<_> = std::mem::take(&mut self.inner.borrow_mut().off.early_map);
+        let fresh = self.inner.borrow().off.posted.current(JobKind::Map).is_some_and(|c| c.job.id == id);
+        for (_, s) in early.into_iter().filter(|(j, _)| fresh && *j == id) {
+            self.map_result(id, None, &s.encode());
+        }
+    }
+
     pub(super) fn map_done(&self, ms: f64) {
+        // Rows still waiting for a task go in first: after `done` they
+        // would set the card running again (seen in WebKit: a map that
+        // never said done).
+        let id = self.inner.borrow().off.posted.current(JobKind::Map).map(|c| c.job.id);
+        if let Some(id) = id {
+            self.flush_early_map(id);
+        }
         if self.inner.borrow().design.redraw.on_done() {
             self.draw_map_slices();
         }
