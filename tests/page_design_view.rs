@@ -346,3 +346,22 @@ fn a_mouse_reads_and_clicks_set_a_tap_only_reads_and_a_finger_move_is_a_scroll()
     // Outside the plotting area: nothing.
     assert_eq!(p.event(&xs, &ys, None, true, false), PointerAct::default());
 }
+
+#[test]
+fn the_page_asks_one_leader_at_a_time_and_only_for_a_computed_cell_still_under_the_pointer() {
+    let st = PageState::default_page();
+    let mut req = default_request(&st);
+    (req.x.n, req.y.n, req.coarse) = (4, 3, 2);
+    let mut cells = computed_map(&st, &req);
+    assert!(!cells.ask_leader(None), "no pointer, no leader");
+    assert!(cells.ask_leader(Some((1, 1))), "a computed cell: set a timer");
+    assert!(!cells.ask_leader(Some((2, 1))), "one timer at a time");
+    // The timer fires with the pointer moved on: the cell now under it.
+    assert_eq!(cells.leader_due(Some((2, 1))), Some((2, 1)));
+    cells.set_leader(1.0, (2, 1), req.leader(&st, 2, 1));
+    assert!(!cells.ask_leader(Some((2, 1))), "found: nothing to ask");
+    assert_eq!(cells.leader_due(Some((2, 1))), None);
+    assert!(cells.ask_leader(Some((0, 0))), "another cell asks again");
+    assert_eq!(cells.leader_due(None), None, "the pointer left");
+    assert!(!cells.ask_leader(Some((5, 0))), "off the grid");
+}

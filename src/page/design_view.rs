@@ -225,6 +225,8 @@ pub struct MapCells {
     /// Who leads the rightmost mode of the last cell asked for
     /// ([`Self::leader_wanted`]).
     pub leader: Option<CellLeader>,
+    /// The page has a timer set to find a leader ([`Self::ask_leader`]).
+    leader_asked: bool,
     prev_axes: String,
     /// The coarse grid and rows on screen when a new map over the same axes
     /// started: shown until the new job's first slice arrives (the old map
@@ -310,6 +312,22 @@ impl MapCells {
         if job == self.job && self.held.is_none() {
             self.leader = Some(CellLeader { job, cell, leading: leading.map(|l| (l.device, l.state)) });
         }
+    }
+
+    /// The readout of `hover` (the cell under the pointer) was written:
+    /// whether the page should set a timer to find its leader (it is
+    /// wanted and no timer is set; from now on one is).
+    pub fn ask_leader(&mut self, hover: Option<(usize, usize)>) -> bool {
+        let wanted = hover.is_some_and(|(ix, iy)| self.leader_wanted(ix, iy));
+        wanted && !std::mem::replace(&mut self.leader_asked, true)
+    }
+
+    /// The page's timer fired with the pointer over `hover`: the cell whose
+    /// leader to find now, if it is still wanted (the pointer may have
+    /// moved on, the map restarted).
+    pub fn leader_due(&mut self, hover: Option<(usize, usize)>) -> Option<(usize, usize)> {
+        self.leader_asked = false;
+        hover.filter(|&(ix, iy)| self.leader_wanted(ix, iy))
     }
 
     /// What cell `(ix, iy)` of `req`'s full grid shows: its row where

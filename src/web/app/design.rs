@@ -84,8 +84,6 @@ pub(super) struct DesignView {
     pointer: MapPointer,
     /// When the card redraws while slices come in.
     redraw: MapRedraw,
-    /// A timer is set to find the leader of the cell under the pointer.
-    leader_timer: bool,
 }
 
 /// How long the pointer rests on a cell before the page finds who leads
@@ -379,13 +377,11 @@ impl App {
             (r, d.pointer.touch)
         };
         write_readout(&self.doc, "map", readout.as_ref(), touch);
-        let wanted = {
-            let mut inner = self.inner.borrow_mut();
-            let d = &mut inner.design;
-            let wanted = d.pointer.hover.is_some_and(|(ix, iy)| d.cells.leader_wanted(ix, iy));
-            wanted && !std::mem::replace(&mut d.leader_timer, true)
+        let ask = {
+            let d = &mut self.inner.borrow_mut().design;
+            d.cells.ask_leader(d.pointer.hover)
         };
-        if wanted {
+        if ask {
             crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
                 if let Some(app) = App::global() {
                     app.find_map_leader();
@@ -400,9 +396,8 @@ impl App {
         let found = {
             let mut inner = self.inner.borrow_mut();
             let Inner { st, design: d, .. } = &mut *inner;
-            d.leader_timer = false;
-            match (&d.choice.req, d.pointer.hover) {
-                (Some(req), Some((ix, iy))) if d.cells.leader_wanted(ix, iy) => {
+            match (&d.choice.req, d.cells.leader_due(d.pointer.hover)) {
+                (Some(req), Some((ix, iy))) => {
                     let leading = req.leader(st, ix, iy);
                     d.cells.set_leader(d.cells.job, (ix, iy), leading);
                     true

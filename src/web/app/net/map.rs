@@ -51,8 +51,6 @@ pub(in crate::web::app) struct NetMapPage {
     pointer: MapPointer,
     /// When the card redraws while slices come in.
     redraw: MapRedraw,
-    /// A timer is set to find the leader of the cell under the pointer.
-    leader_timer: bool,
 }
 
 const CANVAS: &str = "net-stability-map";
@@ -287,13 +285,11 @@ impl App {
             (r, m.pointer.touch)
         };
         write_readout(&self.doc, "net-map", readout.as_ref(), touch);
-        let wanted = {
-            let mut inner = self.inner.borrow_mut();
-            let m = &mut inner.net.map_card;
-            let wanted = m.pointer.hover.is_some_and(|(ix, iy)| m.cells.leader_wanted(ix, iy));
-            wanted && !std::mem::replace(&mut m.leader_timer, true)
+        let ask = {
+            let m = &mut self.inner.borrow_mut().net.map_card;
+            m.cells.ask_leader(m.pointer.hover)
         };
-        if wanted {
+        if ask {
             crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
                 if let Some(app) = App::global() {
                     app.net_find_map_leader();
@@ -309,9 +305,8 @@ impl App {
             let mut inner = self.inner.borrow_mut();
             let n = &mut inner.net;
             let m = &mut n.map_card;
-            m.leader_timer = false;
-            match (&m.shown, m.pointer.hover) {
-                (Some(req), Some((ix, iy))) if m.cells.leader_wanted(ix, iy) => {
+            match (&m.shown, m.cells.leader_due(m.pointer.hover)) {
+                (Some(req), Some((ix, iy))) => {
                     let leading = req.leader(n.view.spec(), ix, iy);
                     m.cells.set_leader(m.cells.job, (ix, iy), leading);
                     true
