@@ -34,6 +34,13 @@ pub struct FastCanvas {
     font: RefCell<String>,
     align: &'static str,
     baseline: &'static str,
+    /// The stroke and fill colours and line width last set by this backend
+    /// (`None`: unknown). Plotters' canvas backend sets them for every
+    /// element, and each colour is a CSS string the browser parses again: a
+    /// redraw of the page sets some four hundred, nearly all the same few.
+    stroke: Option<BackendColor>,
+    fill: Option<BackendColor>,
+    line_width: Option<u32>,
 }
 
 impl FastCanvas {
@@ -45,7 +52,46 @@ impl FastCanvas {
         let font = RefCell::new(ctx.font());
         let align = ["start", "end", "center"].into_iter().find(|a| *a == ctx.text_align()).unwrap_or("");
         let baseline = ["top", "middle", "bottom"].into_iter().find(|b| *b == ctx.text_baseline()).unwrap_or("");
-        Some(FastCanvas { inner: CanvasBackend::with_canvas_object(canvas.clone())?, ctx, font, align, baseline })
+        Some(FastCanvas {
+            inner: CanvasBackend::with_canvas_object(canvas.clone())?,
+            ctx,
+            font,
+            align,
+            baseline,
+            stroke: None,
+            fill: None,
+            line_width: None,
+        })
+    }
+
+    /// Sets the stroke colour and width unless they are already set.
+    fn set_line_style<S: BackendStyle>(&mut self, style: &S) {
+        let color = style.color();
+        if !same_color(self.stroke, color) {
+            self.ctx.set_stroke_style_str(&css_color(color));
+            self.stroke = Some(color);
+        }
+        let width = style.stroke_width();
+        if self.line_width != Some(width) {
+            self.ctx.set_line_width(f64::from(width));
+            self.line_width = Some(width);
+        }
+    }
+
+    /// Sets the fill colour unless it is already set.
+    fn set_fill(&mut self, color: BackendColor) {
+        if !same_color(self.fill, color) {
+            self.ctx.set_fill_style_str(&css_color(color));
+            self.fill = Some(color);
+        }
+    }
+
+    /// Forgets every cached piece of context state (after a `restore`,
+    /// which puts back the state of its `save`, not what was set since).
+    fn forget_state(&mut self) {
+        self.font.borrow_mut().clear();
+        (self.align, self.baseline) = ("", "");
+        (self.stroke, self.fill, self.line_width) = (None, None, None);
     }
 
     /// `fillText` with the state set only where it changed (see the type).
@@ -87,18 +133,15 @@ impl FastCanvas {
                 self.ctx.set_text_align(align);
                 self.align = align;
             }
-            let color = style.color();
-            let (r, g, b) = color.rgb;
-            self.ctx.set_fill_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+            self.set_fill(style.color());
             self.set_font(&css_font(style));
             self.ctx.fill_text(text, x, y)
         })();
         if rotated {
             // `restore` puts back the state of `save`, not what was set
-            // since: forget it, the next text sets it again.
+            // since: forget it, the next element sets it again.
             self.ctx.restore();
-            self.font.borrow_mut().clear();
-            (self.align, self.baseline) = ("", "");
+            self.forget_state();
         }
         drawn
     }
@@ -113,6 +156,33 @@ impl FastCanvas {
             last.push_str(font);
         }
     }
+}
+
+/// Whether the cached colour `set` is `color`.
+fn same_color(set: Option<BackendColor>, color: BackendColor) -> bool {
+    set.is_some_and(|c| c.rgb == color.rgb && c.alpha == color.alpha)
+}
+
+/// A colour as CSS, as plotters' canvas backend writes it.
+fn css_color(color: BackendColor) -> String {
+    let (r, g, b) = color.rgb;
+    format!("rgba({r},{g},{b},{})", color.alpha)
+}
+
+/// Moves a vertical or horizontal line onto the pixel's centre so it is
+/// crisp, as plotters' canvas backend does.
+fn fine_hor_ver_lines(from: BackendCoord, to: BackendCoord) -> ((f64, f64), (f64, f64)) {
+    let mut from = (f64::from(from.0), f64::from(from.1));
+    let mut to = (f64::from(to.0), f64::from(to.1));
+    if from.0 == to.0 {
+        from.0 -= 0.5;
+        to.0 -= 0.5;
+    }
+    if from.1 == to.1 {
+        from.1 -= 0.5;
+        to.1 -= 0.5;
+    }
+    (from, to)
 }
 
 /// The CSS font of a plotters text style, written as browsers serialise
@@ -138,15 +208,31 @@ impl DrawingBackend for FastCanvas {
         self.inner.present()
     }
     fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.draw_pixel(point, color)
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        self.set_fill(color);
+        self.ctx.fill_rect(f64::from(point.0), f64::from(point.1), 1.0, 1.0);
+        Ok(())
     }
+    // The elements below draw as plotters' canvas backend does, with the
+    // colours and width set only where they change.
     fn draw_line<S: BackendStyle>(
         &mut self,
         from: BackendCoord,
         to: BackendCoord,
         style: &S,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.draw_line(from, to, style)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let (from, to) = fine_hor_ver_lines(from, to);
+        self.set_line_style(style);
+        self.ctx.begin_path();
+        self.ctx.move_to(from.0, from.1);
+        self.ctx.line_to(to.0, to.1);
+        self.ctx.stroke();
+        Ok(())
     }
     fn draw_rect<S: BackendStyle>(
         &mut self,
@@ -155,14 +241,39 @@ impl DrawingBackend for FastCanvas {
         style: &S,
         fill: bool,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let (x, y) = (f64::from(upper_left.0), f64::from(upper_left.1));
+        let (w, h) = (f64::from(bottom_right.0 - upper_left.0), f64::from(bottom_right.1 - upper_left.1));
+        if fill {
+            self.set_fill(style.color());
+            self.ctx.fill_rect(x, y, w, h);
+        } else {
+            self.set_line_style(style);
+            self.ctx.stroke_rect(x, y, w, h);
+        }
+        Ok(())
     }
     fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
         &mut self,
         path: I,
         style: &S,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.draw_path(path, style)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let mut path = path.into_iter();
+        self.ctx.begin_path();
+        if let Some(start) = path.next() {
+            self.set_line_style(style);
+            self.ctx.move_to(f64::from(start.0), f64::from(start.1));
+            for next in path {
+                self.ctx.line_to(f64::from(next.0), f64::from(next.1));
+            }
+        }
+        self.ctx.stroke();
+        Ok(())
     }
     fn draw_circle<S: BackendStyle>(
         &mut self,
@@ -171,14 +282,49 @@ impl DrawingBackend for FastCanvas {
         style: &S,
         fill: bool,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.draw_circle(center, radius, style, fill)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        if fill {
+            self.set_fill(style.color());
+        } else {
+            self.set_line_style(style);
+        }
+        self.ctx.begin_path();
+        let (x, y) = (f64::from(center.0), f64::from(center.1));
+        if self.ctx.arc(x, y, f64::from(radius), 0.0, std::f64::consts::TAU).is_err() {
+            // Cannot happen with a finite centre and radius: plotters' own
+            // path, which turns the exception into its error type.
+            self.forget_state();
+            return self.inner.draw_circle(center, radius, style, fill);
+        }
+        if fill {
+            self.ctx.fill();
+        } else {
+            self.ctx.stroke();
+        }
+        Ok(())
     }
     fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
         &mut self,
         vert: I,
         style: &S,
     ) -> Result<(), DrawingErrorKind<CanvasErr>> {
-        self.inner.fill_polygon(vert, style)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let mut path = vert.into_iter();
+        self.ctx.begin_path();
+        if let Some(start) = path.next() {
+            self.set_fill(style.color());
+            self.ctx.move_to(f64::from(start.0), f64::from(start.1));
+            for next in path {
+                self.ctx.line_to(f64::from(next.0), f64::from(next.1));
+            }
+            self.ctx.close_path();
+        }
+        self.ctx.fill();
+        Ok(())
     }
     fn draw_text<S: BackendTextStyle>(
         &mut self,
@@ -194,8 +340,7 @@ impl DrawingBackend for FastCanvas {
         }
         // The context threw (it does not in practice): plotters' own path,
         // which turns the exception into its error type.
-        self.font.borrow_mut().clear();
-        (self.align, self.baseline) = ("", "");
+        self.forget_state();
         self.inner.draw_text(text, style, pos)
     }
     /// One `putImageData` (plotters' default draws pixel by pixel).
@@ -217,8 +362,12 @@ impl DrawingBackend for FastCanvas {
             .and_then(|img| self.ctx.put_image_data(&img, f64::from(pos.0), f64::from(pos.1)));
         match put {
             Ok(()) => Ok(()),
-            // Cannot happen with a valid size; plotters' pixel path then.
-            Err(_) => self.inner.blit_bitmap(pos, (w, h), src),
+            // Cannot happen with a valid size; plotters' pixel path then
+            // (which sets the fill colour behind this backend's back).
+            Err(_) => {
+                self.forget_state();
+                self.inner.blit_bitmap(pos, (w, h), src)
+            }
         }
     }
     fn estimate_text_size<S: BackendTextStyle>(

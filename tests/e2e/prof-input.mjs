@@ -2,7 +2,9 @@
 // in the four-mode view; prints self time by function and the tracing split
 // (script / style / layout / paint). `node tests/e2e/prof-input.mjs [slider] [n]`;
 // QUERY="?view=network&net=net-ring" and slider `-` for the network view's first slider;
-// PROFDIST=dir serves another build (e.g. one with wasm names kept).
+// PROFDIST=dir serves another build (e.g. one with wasm names kept);
+// JUMPS=1 jumps to random positions (bench.mjs's fixed sequence) instead of
+// dragging; it prints the page's own split of the five slowest inputs.
 import { serve, launch, ready, DIST } from './lib.mjs';
 const id = process.argv[2] || 'kpi';
 const N = Number(process.argv[3] || 200);
@@ -18,20 +20,28 @@ try {
   await cdp.send('Profiler.enable');
   await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
   await cdp.send('Profiler.start');
-  const times = await page.evaluate(({ id, N }) => new Promise((resolve) => {
+  const jumps = !!process.env.JUMPS;
+  const times = await page.evaluate(({ id, N, jumps }) => new Promise((resolve) => {
     const out = []; let k = 0;
+    let x = 12345;
+    const rnd = () => { x = (Math.imul(x, 1664525) + 1013904223) >>> 0; return x / 2 ** 32; };
+    window.__slow = [];
     const el = id === '-' ? [...document.querySelectorAll('#net-controls input[type=range]')].find((e) => e.offsetParent !== null) : document.getElementById(id);
     const max = Number(el.max), min = Number(el.min);
     const step = () => {
       if (k >= N) return resolve(out);
       const t0 = performance.now();
-      el.value = String(min + (max - min) * (k++ / N));
+      el.value = String(min + (max - min) * (jumps ? rnd() : k / N));
+      k++;
       el.dispatchEvent(new Event('input', { bubbles: true }));
-      out.push(performance.now() - t0);
+      const ms = performance.now() - t0;
+      out.push(ms);
+      const b = document.body.dataset;
+      window.__slow.push({ ms, value: el.value, comp: b.perfCompute || '', draw: b.perfDraw || '' });
       requestAnimationFrame(step);
     };
     requestAnimationFrame(step);
-  }), { id, N });
+  }), { id, N, jumps });
   const { profile } = await cdp.send('Profiler.stop');
   const s = [...times].sort((a, b) => a - b);
   console.log(`input ms: median ${s[s.length >> 1].toFixed(1)} p95 ${s[Math.ceil(0.95 * s.length) - 1].toFixed(1)}`);
@@ -48,4 +58,6 @@ try {
   for (const [k, v] of [...self.entries()].sort((a, b) => b[1] - a[1]).slice(0, 45)) console.log(`${v.toFixed(1).padStart(8)} ms  ${(100 * v / total).toFixed(1).padStart(5)} %  ${k.slice(0, 110)}`);
   const attrs = await page.evaluate(() => ({ draw: document.body.dataset.perfDraw, comp: document.body.dataset.perfCompute, sync: document.body.dataset.syncMs }));
   console.log(attrs);
+  const slow = (await page.evaluate(() => window.__slow)).sort((a, b) => b.ms - a.ms).slice(0, 5);
+  for (const r of slow) console.log(`  slow: ${r.ms.toFixed(1)} ms at ${r.value}: ${r.comp} | ${r.draw}`);
 } finally { await close(); server.close(); }

@@ -9,14 +9,23 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlCanvasElement};
 
-/// One card's cached map image and the frame of the map on screen.
+/// One card's cached map images and the frame of the map on screen.
 #[derive(Default)]
 pub(super) struct MapImage {
-    /// What the cached image shows, and the image.
-    key: String,
-    bg: Option<HtmlCanvasElement>,
+    /// The last two images drawn, the newer first: a parameter moving the
+    /// current point on and off the map (a Zg jump past the map's range)
+    /// switches between two images that differ only in the legend's "now"
+    /// entry, and each switch would otherwise redraw the whole map.
+    cached: Vec<CachedImage>,
     /// Where the map's plotting area is (for clicks), once drawn.
     pub frame: Option<MapFrame>,
+}
+
+/// An off-screen image of a map without its marker, and what it shows.
+struct CachedImage {
+    key: String,
+    canvas: HtmlCanvasElement,
+    frame: MapFrame,
 }
 
 impl MapImage {
@@ -41,28 +50,39 @@ impl MapImage {
             _ => false,
         };
         let key = format!("{cells}|{w}x{h}|{ratio}|{:?}|{on_map}", plot.colour_by);
-        let bg = match &self.bg {
-            Some(b) => b.clone(),
+        let frame = match self.cached.iter().position(|c| c.key == key) {
+            Some(i) => {
+                let c = self.cached.remove(i);
+                let frame = c.frame;
+                self.cached.insert(0, c);
+                frame
+            }
             None => {
-                let b: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
-                self.bg = Some(b.clone());
-                b
+                // Reuse the older image's canvas once two are held.
+                let canvas_bg = match self.cached.len() {
+                    n if n >= 2 => self.cached.pop().map(|c| c.canvas),
+                    _ => None,
+                };
+                let bg: HtmlCanvasElement = match canvas_bg {
+                    Some(b) => b,
+                    None => doc.create_element("canvas")?.dyn_into()?,
+                };
+                bg.set_width(w);
+                bg.set_height(h);
+                let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
+                let frame = draw_raw(&bg, ratio, |area, _| draw_stability_map_as(area, &p, CellsAs::Bitmap))?;
+                self.cached.insert(0, CachedImage { key, canvas: bg, frame });
+                frame
             }
         };
-        if self.key != key || self.frame.is_none() {
-            bg.set_width(w);
-            bg.set_height(h);
-            let p = StabilityMapPlot { pixel_ratio: ratio, current_legend_only: true, ..plot.clone() };
-            self.frame = Some(draw_raw(&bg, ratio, |area, _| draw_stability_map_as(area, &p, CellsAs::Bitmap))?);
-            self.key = key;
-        }
-        let frame = self.frame.ok_or_else(|| JsValue::from_str("no map frame"))?;
+        self.frame = Some(frame);
+        let bg = &self.cached[0].canvas;
         let ctx = canvas
             .get_context("2d")?
             .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
             .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?;
         ctx.clear_rect(0.0, 0.0, w as f64, h as f64);
-        ctx.draw_image_with_html_canvas_element(&bg, 0.0, 0.0)?;
+        ctx.draw_image_with_html_canvas_element(bg, 0.0, 0.0)?;
         if let Some((x, y)) = plot.current.filter(|&c| inside(&frame, c)) {
             let px =
                 frame.x_px.0 as f64 + (x - frame.x.0) / (frame.x.1 - frame.x.0) * (frame.x_px.1 - frame.x_px.0) as f64;
