@@ -339,3 +339,28 @@ fn the_network_maps_cells_carry_hvc_maps_frequencies_and_leaders_into_the_readou
     assert!(infeasible > 0 && led > 0, "{infeasible} {led}");
     assert_eq!(texts.len(), 21, "every cell reads differently");
 }
+
+/// The map each network preset opens with has a y axis that moves the
+/// spectrum: its two ends give different eigenvalues (net-ring's first
+/// gain path is its GFL unit's `kpv`, which no GFL loop reads, so a map
+/// over it would be flat along y).
+#[test]
+fn every_preset_opens_its_map_over_a_y_path_that_acts() {
+    for p in hvc::model::network::presets::NETWORK_PRESETS {
+        let (mut v, errors) = NetView::from_query(&format!("net={}", p.name));
+        assert!(errors.is_empty(), "{errors:?}");
+        let req = v.map_request_now().unwrap();
+        let ends: Vec<Vec<(f64, f64)>> = [req.y.from, req.y.to]
+            .iter()
+            .map(|&y| {
+                let s = v.spec().with_param(&req.y.path, y).unwrap();
+                let mut e: Vec<(f64, f64)> = network_eigenvalues(&s).unwrap().iter().map(|z| (z.re, z.im)).collect();
+                e.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                e
+            })
+            .collect();
+        let moved =
+            ends[0].iter().zip(&ends[1]).map(|(a, b)| (a.0 - b.0).abs() + (a.1 - b.1).abs()).fold(0.0, f64::max);
+        assert!(moved > 1e-3, "{}: y = {} moves no eigenvalue ({moved:e})", p.name, req.y.path);
+    }
+}

@@ -182,6 +182,23 @@ try {
     for (const [k, v] of [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 25)) {
       console.log(`${v.ms.toFixed(1).padStart(8)} ms ${String(v.n).padStart(6)}  ${k}`);
     }
+    // Where the forced style recalcs and layouts came from: the JS frames
+    // the trace records with them (the wasm function that read layout).
+    const forced = new Map();
+    for (const e of events) {
+      if (e.tid !== tid || !['UpdateLayoutTree', 'Layout'].includes(e.name) || !inside(e)) continue;
+      const st = e.args?.beginData?.stackTrace || e.args?.data?.stackTrace;
+      const where = st ? st.slice(0, 3).map((f) => f.functionName || '?').join(' < ') : '(no stack)';
+      const k = `${e.name}: ${where}`;
+      const v = forced.get(k) || { ms: 0, n: 0 };
+      v.ms += (e.dur || 0) / 1000;
+      v.n += 1;
+      forced.set(k, v);
+    }
+    if (forced.size) console.log('forced style and layout, by the JS that asked:');
+    for (const [k, v] of [...forced.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 12)) {
+      console.log(`${v.ms.toFixed(1).padStart(8)} ms ${String(v.n).padStart(6)}  ${k.slice(0, 200)}`);
+    }
   }
   if (prof) {
     const { profile } = await cdp.send('Profiler.stop');

@@ -68,9 +68,21 @@ fn axis_for(view: &NetView, path: &str) -> Option<NetAxis> {
     })
 }
 
+/// Whether `path` acts in `spec`: an inverter's gain only where the
+/// device's mode has the loop it belongs to (a GFL unit has no voltage
+/// loop, so its `ctrl.kpv` moves nothing); every other path does.
+fn acts(spec: &NetworkSpec, path: &str) -> bool {
+    let mut parts = path.splitn(3, '.');
+    let (Some("devices"), Some(name), Some(key)) = (parts.next(), parts.next(), parts.next()) else { return true };
+    match (spec.device(name), crate::page::catalogue::param_by_path(key)) {
+        (Some(d), Some(p)) if d.machine.is_none() => p.num().group.applies_to(d.mode),
+        _ => true,
+    }
+}
+
 /// The y axis the card starts with: the first device gain of the network
-/// (a PLL's proportional gain or a voltage loop's, else any gain), else
-/// any other path than `x`.
+/// that acts (a PLL's proportional gain or a voltage loop's, else any
+/// gain), else any other path than `x`.
 fn default_y(view: &NetView, x: &str) -> Option<NetAxis> {
     let axes = map_axes(view.spec());
     let xt = axis_target(x).0;
@@ -78,8 +90,9 @@ fn default_y(view: &NetView, x: &str) -> Option<NetAxis> {
     let pick = axes
         .iter()
         .filter(other)
+        .filter(|p| acts(view.spec(), &p.path))
         .find(|p| p.path.ends_with(".ctrl.kp_pll") || p.path.ends_with(".ctrl.kpv"))
-        .or_else(|| axes.iter().filter(other).find(|p| p.path.contains(".ctrl.")))
+        .or_else(|| axes.iter().filter(other).find(|p| p.path.contains(".ctrl.") && acts(view.spec(), &p.path)))
         .or_else(|| axes.iter().find(other))?;
     axis_for(view, &pick.path)
 }
