@@ -351,7 +351,25 @@ impl NetworkSpec {
                 }
             }
         }
-        let mut c = self.clone();
+        // `param_mut` may fill in a line's or device's missing field as it
+        // walks, so it walks a copy: of the one element the path names
+        // (with the base and grid), not the whole network, which a read
+        // per menu entry (`map_axes`) would clone dozens of times.
+        let mut c = NetworkSpec {
+            base: self.base.clone(),
+            grid: self.grid.clone(),
+            buses: vec![],
+            devices: vec![],
+            lines: vec![],
+            step: None,
+            sim: self.sim.clone(),
+        };
+        match full.splitn(3, '.').collect::<Vec<_>>().as_slice() {
+            ["devices", name, _] => c.devices.extend(self.devices.iter().filter(|d| d.name == *name).cloned()),
+            ["lines", name, _] => c.lines.extend(self.lines.iter().filter(|l| l.name == *name).cloned()),
+            ["buses", name, _] => c.buses.extend(self.buses.iter().filter(|b| b.name == *name).cloned()),
+            _ => {}
+        }
         c.param_mut(path).map(|v| *v)
     }
 
