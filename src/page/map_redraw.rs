@@ -8,9 +8,10 @@
 //! on two cores that is time taken from the workers. So the first slice of
 //! a job (the coarse grid: what must show at once) and the job's end draw
 //! at once; the rows in between are drawn at most every
-//! [`MapRedraw::EVERY_MS`], or ten times the last draw's time if that is
-//! longer (a network map's draw takes longer: the card keeps its share of
-//! the main thread under a tenth).
+//! [`MapRedraw::EVERY_MS`], or [`MapRedraw::SHARE`] times the last draw's
+//! time if that is longer (a network map's draw takes 10-20 ms: the card
+//! keeps its share of the main thread under a twentieth, which on two
+//! cores is time the workers get).
 
 /// What to do with a slice that just went into the cells.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,6 +40,10 @@ impl MapRedraw {
     /// Rows coming in are drawn at most this often, ms (ten times a second:
     /// the rows still visibly sweep over the map).
     pub const EVERY_MS: f64 = 100.0;
+    /// The gap after a draw is at least this many times the draw's time.
+    /// (Ten let a net-ring map's main thread draw for ~0.5 s of its ~3.6 s,
+    /// a CPU profile showed, while two workers needed both cores.)
+    pub const SHARE: f64 = 20.0;
 
     /// A slice went into the cells at `now`; `first` when it is its job's
     /// first (the coarse grid, or the first rows of a job without one).
@@ -68,7 +73,7 @@ impl MapRedraw {
     /// The card was drawn (whatever asked for it), finishing at `now`
     /// after `took` ms.
     pub fn drawn(&mut self, now: f64, took: f64) {
-        let gap = if took.is_finite() { Self::EVERY_MS.max(10.0 * took) } else { Self::EVERY_MS };
+        let gap = if took.is_finite() { Self::EVERY_MS.max(Self::SHARE * took) } else { Self::EVERY_MS };
         self.last = Some((now, gap));
         self.pending = false;
     }
@@ -102,11 +107,11 @@ mod tests {
         let mut r = MapRedraw::default();
         assert_eq!(r.on_slice(0.0, true), Redraw::Now);
         r.drawn(30.0, 30.0);
-        // Ten times 30 ms: the next draw is due at 330 ms.
-        assert_eq!(r.on_slice(40.0, false), Redraw::After(290));
+        // Twenty times 30 ms: the next draw is due at 630 ms.
+        assert_eq!(r.on_slice(40.0, false), Redraw::After(590));
         assert!(r.on_timer());
-        r.drawn(331.0, 5.0);
-        assert_eq!(r.on_slice(400.0, false), Redraw::After(31));
+        r.drawn(631.0, 5.0);
+        assert_eq!(r.on_slice(700.0, false), Redraw::After(31));
     }
 
     #[test]

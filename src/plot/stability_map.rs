@@ -71,6 +71,8 @@ pub struct MapFrame {
     pub y_px: (i32, i32),
     pub x: (f64, f64),
     pub y: (f64, f64),
+    /// Segments of the stability boundary (max Re = 0) drawn.
+    pub segments: usize,
 }
 
 impl MapFrame {
@@ -159,6 +161,9 @@ struct Scale {
     pos: f64,
     v0: f64,
     log: bool,
+    /// `g(neg)` and `g(pos)`, once (`t` runs for every cell of every draw).
+    g_neg: f64,
+    g_pos: f64,
 }
 
 impl Scale {
@@ -173,7 +178,9 @@ impl Scale {
         }
         let big = neg.max(pos);
         let v0 = if log { (big / 50.0).max(0.05) } else { 1.0 };
-        Scale { neg: neg.max(1e-9), pos: pos.max(1e-9), v0, log }
+        let mut s = Scale { neg: neg.max(1e-9), pos: pos.max(1e-9), v0, log, g_neg: 1.0, g_pos: 1.0 };
+        (s.g_neg, s.g_pos) = (s.g(s.neg), s.g(s.pos));
+        s
     }
     fn g(&self, v: f64) -> f64 {
         if self.log {
@@ -192,17 +199,17 @@ impl Scale {
     /// Value -> `[-1, 1]`.
     fn t(&self, v: f64) -> f64 {
         if v < 0.0 {
-            -self.g(-v) / self.g(self.neg)
+            -self.g(-v) / self.g_neg
         } else {
-            self.g(v) / self.g(self.pos)
+            self.g(v) / self.g_pos
         }
     }
     /// `[-1, 1]` -> value.
     fn v(&self, t: f64) -> f64 {
         if t < 0.0 {
-            -self.ginv(-t * self.g(self.neg))
+            -self.ginv(-t * self.g_neg)
         } else {
-            self.ginv(t * self.g(self.pos))
+            self.ginv(t * self.g_pos)
         }
     }
 }
@@ -432,7 +439,7 @@ pub fn draw_stability_map_as<DB: DrawingBackend>(
         }
     }
     let (xp, yp) = c.plotting_area().get_pixel_range();
-    let frame = MapFrame { x_px: (xp.start, xp.end), y_px: (yp.start, yp.end), x: xr, y: yr };
+    let frame = MapFrame { x_px: (xp.start, xp.end), y_px: (yp.start, yp.end), x: xr, y: yr, segments: seg.len() };
 
     // Legend: the colour bar, then the swatches.
     let lx = px(8.0) as i32;

@@ -5,6 +5,10 @@
 //   node tests/e2e/bench-map.mjs
 // NET=net-ring (a network preset) times the network view's map card instead
 // (its y range's end changed by a small step each run; RUNS default 3 there).
+// TRACE=1 records a timeline trace over the runs and prints each thread's CPU
+// time (its tasks' thread time, robust to a busy machine): the workers' sum
+// per cell is what a cell costs in wasm, the main thread's what the page
+// spends drawing and receiving the slices.
 import { serve, launch, ready } from './lib.mjs';
 import os from 'node:os';
 
@@ -25,6 +29,22 @@ try {
   await page.goto(origin + (NET ? `/?view=network&net=${encodeURIComponent(NET)}` : '/?preset=paper-demo'), { waitUntil: 'load' });
   await ready(page);
   await page.waitForFunction(() => document.body.dataset.worker === 'ready');
+  const trace = !!process.env.TRACE;
+  if (trace) {
+    // The page's first map and loci before the trace starts.
+    await page.waitForFunction((net) => {
+      const m = document.getElementById(net ? 'net-stability-map' : 'stability-map');
+      const pole = document.getElementById(net ? 'net-pole-map' : 'pole-map'), td = document.getElementById('waveforms');
+      return m.dataset.state === 'done' && m.dataset.job === m.dataset.posted
+        && pole.dataset.lociState === 'done' && (net || td.dataset.state === 'done');
+    }, NET, { timeout: 60000, polling: 20 });
+  }
+  const cdp = trace ? await page.context().newCDPSession(page) : null;
+  const events = [];
+  if (trace) {
+    cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
+    await cdp.send('Tracing.start', { categories: 'toplevel,disabled-by-default-devtools.timeline,__metadata', transferMode: 'ReportEvents' });
+  }
   const r = await page.evaluate(async ({ runs, net }) => {
     const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 2); });
     const m = document.getElementById(net ? 'net-stability-map' : 'stability-map');
@@ -58,6 +78,25 @@ try {
     coarse_median_ms: med(r.out.map((x) => x.coarse)), longest_task_ms: Math.max(...r.out.map((x) => x.longest)),
     cells: r.out[0].cells,
   }, null, 1));
+  if (trace) {
+    const done = new Promise((res) => cdp.once('Tracing.tracingComplete', res));
+    await cdp.send('Tracing.end');
+    await done;
+    const names = new Map();
+    for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
+    // Top-level tasks only (nested ones are inside them).
+    const cpu = new Map();
+    for (const e of events) {
+      if (e.ph !== 'X' || e.tdur === undefined || !['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
+      const k = `${e.pid}:${e.tid}`;
+      cpu.set(k, (cpu.get(k) || 0) + e.tdur / 1000);
+    }
+    const rows = [...cpu.entries()].map(([k, ms]) => [names.get(k) || k, ms]).filter(([, ms]) => ms > 20).sort((a, b) => b[1] - a[1]);
+    const cells = r.out.reduce((a, x) => a + x.cells, 0);
+    const workers = rows.filter(([n]) => /Worker/.test(n)).reduce((a, [, ms]) => a + ms, 0);
+    console.log(`thread CPU over ${r.out.length} maps (${cells} cells, coarse passes besides): ` + rows.map(([n, ms]) => `${n} ${ms.toFixed(0)} ms`).join('; '));
+    console.log(`workers' CPU per cell: ${(1000 * workers / cells).toFixed(1)} us`);
+  }
   if (problems.length) console.log('problems:', problems);
 } finally {
   await close();

@@ -41,7 +41,7 @@ use crate::page::design_view::{
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
 use crate::page::map_redraw::{MapRedraw, Redraw};
-use crate::plot::stability_map::{zero_contour, ColourBy, MapCell, StabilityMapPlot};
+use crate::plot::stability_map::{ColourBy, StabilityMapPlot};
 use crate::web::dom::{by_id, el, on, on_event, performance_now, set_options};
 use num_complex::Complex64;
 use std::rc::Rc;
@@ -66,7 +66,7 @@ pub(super) struct DesignView {
     /// The map's plot (every cell) and boundary segment count as last
     /// built, with what they were built from: an input that changes neither
     /// the cells nor the axes only moves the marker, so it reuses them.
-    plot_cache: Option<(String, std::rc::Rc<StabilityMapPlot>, usize)>,
+    plot_cache: Option<(String, std::rc::Rc<StabilityMapPlot>)>,
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
@@ -593,7 +593,7 @@ impl App {
     pub(super) fn draw_map(&self) {
         let t_start = performance_now();
         let Some(canvas) = self.canvas("stability-map") else { return };
-        let (plot, segments) = {
+        let plot = {
             let mut inner = self.inner.borrow_mut();
             let Inner { st, design: d, .. } = &mut *inner;
             let Some(req) = &d.choice.req else { return };
@@ -607,21 +607,16 @@ impl App {
                 axis_label(st, &req.x.id),
                 axis_label(st, &req.y.id)
             );
-            match d.plot_cache.as_ref().filter(|(k, ..)| *k == key) {
-                Some((_, plot, segments)) => {
+            match d.plot_cache.as_ref().filter(|(k, _)| *k == key) {
+                Some((_, plot)) => {
                     let mut plot = StabilityMapPlot::clone(plot);
                     plot.current = Some(map_current(st, req));
-                    (plot, *segments)
+                    plot
                 }
                 None => {
                     let plot = map_plot(st, &d.choice, &d.cells, req);
-                    let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
-                        MapCell::Value { max_re, .. } => Some(max_re),
-                        _ => None,
-                    })
-                    .len();
-                    d.plot_cache = Some((key, std::rc::Rc::new(plot.clone()), segments));
-                    (plot, segments)
+                    d.plot_cache = Some((key, std::rc::Rc::new(plot.clone())));
+                    plot
                 }
             }
         };
@@ -639,6 +634,7 @@ impl App {
                     f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
                 );
                 let _ = canvas.set_attribute("data-frame", &v);
+                let _ = canvas.set_attribute("data-segments", &f.segments.to_string());
             }
             Err(e) => self.set_text("map-error", &format!("The map could not be drawn: {}.", super::js_text(&e))),
         }
@@ -654,7 +650,6 @@ impl App {
         if let Some((x, y)) = plot.current {
             let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
         }
-        let _ = canvas.set_attribute("data-segments", &segments.to_string());
         let _ = canvas.set_attribute("data-draw-ms", &format!("{:.1}", performance_now() - t0));
         drop(inner);
         let now = performance_now();

@@ -30,7 +30,7 @@ use crate::page::network::map_card::{
     NetMapRequest, NetMapSelect, NetRobustRequest,
 };
 use crate::page::network::view_controls::parse_value;
-use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
+use crate::plot::stability_map::ColourBy;
 use crate::web::dom::{by_id, on, on_event, performance_now, set_options};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -448,11 +448,6 @@ impl App {
             })
         };
         let Some((req, plot, sentence)) = drawn else { return };
-        let segments = zero_contour(&plot.xs, &plot.ys, |ix, iy| match plot.cells[iy][ix] {
-            MapCell::Value { max_re, .. } => Some(max_re),
-            _ => None,
-        })
-        .len();
         let res = {
             let mut inner = self.inner.borrow_mut();
             let m = &mut inner.net.map_card;
@@ -467,6 +462,7 @@ impl App {
                     f.x_px.0, f.x_px.1, f.y_px.0, f.y_px.1, f.x.0, f.x.1, f.y.0, f.y.1
                 );
                 let _ = canvas.set_attribute("data-frame", &v);
+                let _ = canvas.set_attribute("data-segments", &f.segments.to_string());
             }
             Err(e) => self.set_text("net-map-error", &format!("The map could not be drawn: {}.", js_text(&e))),
         }
@@ -478,7 +474,6 @@ impl App {
         if let Some((x, y)) = plot.current {
             let _ = canvas.set_attribute("data-current", &format!("{},{}", fmt_num(x), fmt_num(y)));
         }
-        let _ = canvas.set_attribute("data-segments", &segments.to_string());
         self.set_text("net-map-boundary", &sentence);
         let now = performance_now();
         self.inner.borrow_mut().net.map_card.redraw.drawn(now, now - t_start);
