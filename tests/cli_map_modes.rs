@@ -72,3 +72,30 @@ fn on_a_terminal_map_prints_a_summary_and_json_on_request() {
         "{text}"
     );
 }
+
+/// `hvc robust` on a terminal: the verdict and each interval as the JSON
+/// gives them; `--json` forces the JSON. GFL's PLL gain has a window that
+/// keeps paper-demo stable over Zg 0.1..0.4 (too slow a PLL and too fast
+/// a one both lose it), inside the scan.
+#[test]
+fn on_a_terminal_robust_prints_its_verdict_and_intervals() {
+    let args =
+        ["--preset", "paper-demo", "--mode", "GFL", "--param", "ctrl.kp_pll:0.05:2:40", "--over", "Zg:0.1:0.4:20"];
+    let printed = |extra: &[&str], terminal: bool| {
+        let argv: Vec<String> = args.iter().chain(extra).map(|s| s.to_string()).collect();
+        let mut out = Vec::new();
+        hvc::cli::run_to_output("robust", &argv, &mut out, terminal).unwrap_or_else(|e| panic!("{e}"));
+        String::from_utf8(out).unwrap()
+    };
+    let piped = printed(&[], false);
+    let v: Value = serde_json::from_str(&piped).unwrap();
+    assert_eq!(printed(&["--json"], true), piped);
+    let ranges = v["robust_ranges"].as_array().unwrap();
+    assert_eq!(ranges.len(), 1, "{v}");
+    let (lo, hi) = (ranges[0][0].as_f64().unwrap(), ranges[0][1].as_f64().unwrap());
+    assert!(0.05 < lo && lo < hi && hi < 2.0, "{v}");
+    let text = printed(&[], true);
+    assert!(text.starts_with("robust range of devices.inv.ctrl.kp_pll (scanned 0.05..2) over lines.line.Zg = 0.1..0.4 (20 points): stable on part of the scan"), "{text}");
+    assert!(text.contains(&format!("is in {lo:.6}..{hi:.6}")), "{text}");
+    assert!(!text.contains("end of the scan"), "{text}");
+}

@@ -123,6 +123,8 @@ pub const ROBUST_HELP: CommandHelp = CommandHelp {
         Opt::value("to", "B", "--param PATH: the last value"),
         Opt::value("n", "N", "--param PATH: the number of points (2..=1000)"),
         Opt::value("over", "PATH:C:D:M", "the parameter that must be covered, in M points"),
+        JSON,
+        TEXT,
     ],
     example: "hvc robust --preset paper-demo --mode GFL --param ctrl.kpi:2:30:29 --over Zg:0.1:0.77:30",
 };

@@ -9,7 +9,7 @@ use serde_json::Value;
 
 /// The commands with a text summary.
 pub fn has_summary(command: &str) -> bool {
-    matches!(command, "eig" | "critical" | "sensitivity" | "map" | "sim")
+    matches!(command, "eig" | "critical" | "sensitivity" | "map" | "sim" | "robust")
 }
 
 /// The text summary of `command`'s answer `v`, if it has one.
@@ -20,6 +20,7 @@ pub fn summary(command: &str, v: &Value) -> Option<String> {
         "sensitivity" => Some(sensitivity(v)),
         "map" => Some(map(v)),
         "sim" => Some(super::text_sim::sim(v)),
+        "robust" => Some(robust(v)),
         _ => None,
     }
 }
@@ -197,6 +198,27 @@ fn cells<'a>(v: &'a Value, key: &str) -> impl Iterator<Item = (usize, usize, f64
 /// `hvc map`: how much of the map is stable, the rightmost and the
 /// least-damped cell with the frequency and leader of the mode deciding
 /// each, and the box around the stable cells.
+/// `hvc robust`: the verdict, then each interval of the parameter that
+/// keeps the system stable over the whole range of the other.
+fn robust(v: &Value) -> String {
+    let num = |x: &Value| x.as_f64().unwrap_or(f64::NAN);
+    let pair = |k: &str| (num(&v[k][0]), num(&v[k][1]));
+    let (p, over) = (v["param"].as_str().unwrap_or("param"), v["over"].as_str().unwrap_or("over"));
+    let ((a, b), (c, d)) = (pair("scan"), pair("over_range"));
+    let mut s = format!(
+        "robust range of {p} (scanned {a}..{b}) over {over} = {c}..{d} ({} points): {}",
+        num(&v["over_points"]),
+        v["verdict"].as_str().unwrap_or("?")
+    );
+    for r in v["robust_ranges"].as_array().into_iter().flatten() {
+        let (lo, hi) = (num(&r[0]), num(&r[1]));
+        let at_end = lo == a || lo == b || hi == a || hi == b;
+        let note = if at_end { " (it reaches an end of the scan and may go on beyond it)" } else { "" };
+        s.push_str(&format!("\n  stable for every {over} when {p} is in {lo:.6}..{hi:.6}{note}"));
+    }
+    s
+}
+
 fn map(v: &Value) -> String {
     let (xp, yp) = (v["x_param"].as_str().unwrap_or("x"), v["y_param"].as_str().unwrap_or("y"));
     let axis = |k: &str| -> Vec<f64> { v[k].as_array().into_iter().flatten().filter_map(Value::as_f64).collect() };
