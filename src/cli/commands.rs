@@ -52,8 +52,8 @@ pub fn overview() -> String {
     }
     s.push_str(
         "\nFILE is a scenario JSON file (MODEL.md section 9), a network file (section 12), a SimplusGT UserData\n\
-         file (section 13), or - for stdin. Output is JSON on stdout, except that eig, critical, sim,\n\
-         map, robust and sensitivity print a text summary on a terminal (--json forces JSON, --text the\n\
+         file (section 13), or - for stdin. Output is JSON on stdout, except that eig, critical, sweep,\n\
+         sim, map, robust and sensitivity print a text summary on a terminal (--json forces JSON, --text the\n\
          summary); errors are one line on stderr with exit status 2.",
     );
     s

@@ -243,13 +243,14 @@ pub fn run_to_output(
     terminal: bool,
 ) -> Result<(), CliError> {
     let io = |e: std::io::Error| CliError(format!("cannot write the output: {e}"));
-    if command == "sweep" {
+    let flag = |f: &str| argv.iter().any(|a| a == f);
+    let wants_text = text::has_summary(command) && (flag("--text") || (terminal && !flag("--json")));
+    if command == "sweep" && !wants_text {
+        // Streamed: a long sweep's JSON is large.
         sweep::run_sweep_to(argv, out)?;
         return writeln!(out).map_err(io);
     }
     let v = run(command, argv)?;
-    let flag = |f: &str| argv.iter().any(|a| a == f);
-    let wants_text = text::has_summary(command) && (flag("--text") || (terminal && !flag("--json")));
     if let Some(s) = wants_text.then(|| text::summary(command, &v)).flatten() {
         return writeln!(out, "{s}").map_err(io);
     }

@@ -48,7 +48,9 @@ pub const HELP: CommandHelp = CommandHelp {
     summary: "Eigenvalues at every point of a range, and the critical value where stability changes (over a path: every crossing, with the devices that lead it).",
     options: walk_options!(
         Opt::switch("branches", "also the eigenvalues tracked point to point as branches"),
-        Opt::value("svg", "OUT", "write the pole map (the page's: loci over the range, the poles at both ends) as SVG to OUT")
+        Opt::value("svg", "OUT", "write the pole map (the page's: loci over the range, the poles at both ends) as SVG to OUT"),
+        JSON,
+        TEXT
     ),
     example: "hvc sweep --preset paper-demo --mode GFM --zg 0.2:0.14:100",
 };

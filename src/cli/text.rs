@@ -9,7 +9,7 @@ use serde_json::Value;
 
 /// The commands with a text summary.
 pub fn has_summary(command: &str) -> bool {
-    matches!(command, "eig" | "critical" | "sensitivity" | "map" | "sim" | "robust")
+    matches!(command, "eig" | "critical" | "sensitivity" | "map" | "sim" | "robust" | "sweep")
 }
 
 /// The text summary of `command`'s answer `v`, if it has one.
@@ -21,6 +21,7 @@ pub fn summary(command: &str, v: &Value) -> Option<String> {
         "map" => Some(map(v)),
         "sim" => Some(super::text_sim::sim(v)),
         "robust" => Some(robust(v)),
+        "sweep" => Some(sweep(v)),
         _ => None,
     }
 }
@@ -198,6 +199,88 @@ fn cells<'a>(v: &'a Value, key: &str) -> impl Iterator<Item = (usize, usize, f64
 /// `hvc map`: how much of the map is stable, the rightmost and the
 /// least-damped cell with the frequency and leader of the mode deciding
 /// each, and the box around the stable cells.
+/// `hvc sweep`: the range and how much of it is stable (the runs of
+/// stable points), the rightmost real part at both ends and at its worst,
+/// then every crossing of the imaginary axis with its frequency and
+/// leaders (a path sweep lists them all; a Zg sweep its critical value).
+fn sweep(v: &Value) -> String {
+    let param = v["param"].as_str();
+    let key = if param.is_some() { "value" } else { "zg" };
+    let name = param.unwrap_or("Zg (pu)");
+    let points = v["points"].as_array().map(Vec::as_slice).unwrap_or_default();
+    let at = |p: &Value| short(p[key].as_f64().unwrap_or(f64::NAN));
+    let (first, last) = (points.first().map_or(f64::NAN, at), points.last().map_or(f64::NAN, at));
+    let stable = points.iter().filter(|p| p["stable"] == Value::Bool(true)).count();
+    let without = points.iter().filter(|p| p["max_re"].is_null()).count();
+    let mode = v["mode"].as_str().map(|m| format!(" of {m}")).unwrap_or_default();
+    let mut s = format!(
+        "sweep{mode} over {name} from {first} to {last}, {} points: {stable} stable, {} unstable, {without} without an operating point",
+        points.len(),
+        points.len() - stable - without
+    );
+    // The runs of consecutive stable points, by their end values.
+    let mut runs: Vec<(f64, f64)> = vec![];
+    let mut open: Option<(f64, f64)> = None;
+    for p in points {
+        match (p["stable"] == Value::Bool(true), open.as_mut()) {
+            (true, Some(r)) => r.1 = at(p),
+            (true, None) => open = Some((at(p), at(p))),
+            (false, _) => runs.extend(open.take()),
+        }
+    }
+    runs.extend(open);
+    if !runs.is_empty() && stable < points.len() {
+        let list: Vec<String> = runs.iter().map(|(a, b)| format!("{a}..{b}")).collect();
+        s.push_str(&format!("\nstable at the points of {name} in {}", list.join(", ")));
+    }
+    let re = |p: &Value| p["max_re"].as_f64();
+    if let Some((p, r)) = points.iter().filter_map(|p| re(p).map(|r| (p, r))).max_by(|a, b| a.1.total_cmp(&b.1)) {
+        let end = |p: Option<&Value>| p.and_then(re).map_or("-".to_string(), |r| format!("{r:.3}"));
+        s.push_str(&format!(
+            "\nmax Re: {} 1/s at the first point, {} at the last, largest {r:.3} at {name} = {}",
+            end(points.first()),
+            end(points.last()),
+            at(p)
+        ));
+    }
+    let crossings: Vec<&Value> = match v["crossings"].as_array() {
+        Some(c) => c.iter().collect(),
+        None => std::iter::once(&v["critical"]).filter(|c| !c.is_null()).collect(),
+    };
+    if crossings.is_empty() {
+        s.push_str("\nno crossing of the imaginary axis in the range");
+    }
+    for c in crossings {
+        let x = c["value"].as_f64().or_else(|| c["zg"].as_f64()).unwrap_or(f64::NAN);
+        let how = if c["loses_stability"] == Value::Bool(true) { "loses" } else { "regains" };
+        let leaders = c["participation_by_device"]
+            .as_array()
+            .or_else(|| c["states"].as_array())
+            .map(|l| l.iter().take(3).filter_map(|p| p[0].as_str().map(str::to_string)).collect::<Vec<_>>().join(", "))
+            .filter(|l| !l.is_empty())
+            .map(|l| format!("; led by {l}"))
+            .unwrap_or_default();
+        s.push_str(&format!(
+            "\n{how} stability at {name} = {x:.5}: eigenvalue {:.3} {:+.3}j 1/s, f = {:.2} Hz (dq frame){leaders}",
+            c["eigenvalue"][0].as_f64().unwrap_or(f64::NAN),
+            c["eigenvalue"][1].as_f64().unwrap_or(f64::NAN),
+            c["freq_hz"].as_f64().unwrap_or(f64::NAN)
+        ));
+    }
+    s.push_str("\n(every point's eigenvalues: --json)");
+    s
+}
+
+/// `v` to six significant digits, as a short number (0.7, not
+/// 0.7000000000000001: a grid point's sum of steps).
+fn short(v: f64) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let p = 10f64.powi(5 - v.abs().log10().floor() as i32);
+    (v * p).round() / p
+}
+
 /// `hvc robust`: the verdict, then each interval of the parameter that
 /// keeps the system stable over the whole range of the other.
 fn robust(v: &Value) -> String {
