@@ -249,6 +249,9 @@ fn sweep(v: &Value) -> String {
     };
     if crossings.is_empty() {
         s.push_str("\nno crossing of the imaginary axis in the range");
+        if let Some(verdict) = v["verdict"].as_str() {
+            s.push_str(&format!(": {verdict}"));
+        }
     }
     for c in crossings {
         let x = c["value"].as_f64().or_else(|| c["zg"].as_f64()).unwrap_or(f64::NAN);
