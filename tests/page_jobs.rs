@@ -383,3 +383,44 @@ fn the_helpers_are_told_to_hold_on_an_input_at_most_every_50_ms() {
     let sent: Vec<bool> = [0.0, 16.0, 33.0, 50.0, 66.0, 99.0, 100.0, 400.0].iter().map(|&t| h.on_input(t)).collect();
     assert_eq!(sent, [true, false, false, true, false, false, true, true]);
 }
+
+/// While the user moves a control the first worker holds its map and
+/// robust parts but goes on with the loci: under the hold only loci slices
+/// run; with nothing else left the queue says how long it waits; at the
+/// hold's end the map runs.
+#[test]
+fn a_background_hold_lets_the_loci_run_and_keeps_the_map_waiting() {
+    let gfl = gfl_json();
+    let mut q = JobQueue::default();
+    q.push(job(1.0, JobSpec::Map { req: small_map() }, &[&gfl]));
+    q.push(job(2.0, JobSpec::Loci { from: 0.1, to: 0.9, n: 5 }, &[&gfl]));
+    q.hold_background(1000.0);
+    assert_eq!(q.held_for(10.0), None, "the loci may run");
+    let clock = ticking();
+    // The map is job 1, the loci job 2.
+    let mut ran = vec![];
+    while q.held_for(10.0).is_none() {
+        match q.run_slice(&clock).slice {
+            Some(s) => ran.push(s.head.id),
+            None => break,
+        }
+    }
+    assert!(!ran.is_empty() && ran.iter().all(|&id| id == 2.0), "{ran:?}");
+    assert!(!q.is_empty(), "the map still waits");
+    assert_eq!(q.held_for(10.0), Some(990.0));
+    assert_eq!(q.held_for(1000.0), None);
+    // The whole-queue hold of a helper still holds everything.
+    q.hold(1500.0);
+    assert_eq!(q.held_for(1200.0), Some(300.0));
+    let late = || 2000.0;
+    assert_eq!(q.run_slice(late).slice.map(|s| s.head.id), Some(1.0));
+}
+
+/// A lone input does not hold the first worker's map (it comes at once);
+/// an input less than the hold's length after the one before does.
+#[test]
+fn only_a_run_of_inputs_holds_the_first_workers_map() {
+    let mut h = HelperHold::default();
+    let runs: Vec<bool> = [0.0, 16.0, 33.0, 400.0, 600.0, 700.0].iter().map(|&t| h.continues_a_run(t)).collect();
+    assert_eq!(runs, [false, true, true, false, false, true]);
+}

@@ -82,6 +82,14 @@ impl JobKind {
         }
     }
 
+    /// Whether the kind waits while the user moves a control
+    /// ([`crate::page::queue::JobQueue::hold_background`]): the maps and
+    /// robust ranges, which take hundreds of ms and are restarted by the
+    /// next move anyway; loci, runs and rankings do not wait.
+    pub fn waits_for_input(self) -> bool {
+        matches!(self, JobKind::Map | JobKind::Robust | JobKind::NetMap | JobKind::NetRobust)
+    }
+
     /// The kind's name on the wire (`net-loci`, ...).
     pub fn name(self) -> &'static str {
         match self {
@@ -326,8 +334,14 @@ pub enum ToWorker {
     /// Drop every job of `kind` up to `id` (nothing shows it any more).
     Cancel { kind: JobKind, id: f64 },
     /// Run no slice for `ms` from now (a pool helper while the user moves
-    /// a control: [`crate::page::queue::JobQueue::hold`]).
-    Hold { ms: f64 },
+    /// a control: [`crate::page::queue::JobQueue::hold`]); with
+    /// `background_only`, no slice of a map or robust range (the first
+    /// worker: [`crate::page::queue::JobQueue::hold_background`]).
+    Hold {
+        ms: f64,
+        #[serde(default)]
+        background_only: bool,
+    },
 }
 
 /// A message from the worker to the page (a [`FromWorker::Result`] comes

@@ -24,6 +24,10 @@ pub struct JobQueue {
     /// No slice runs before this time (ms on the queue's clock): see
     /// [`Self::hold`].
     held_until: f64,
+    /// No slice of a kind that waits for the input to stop
+    /// ([`JobKind::waits_for_input`]) runs before this time: see
+    /// [`Self::hold_background`].
+    background_held_until: f64,
 }
 
 /// What one [`JobQueue::run_slice`] did.
@@ -60,9 +64,31 @@ impl JobQueue {
         self.held_until = self.held_until.max(until);
     }
 
-    /// How much longer the queue is held at `now`, ms (`None`: it is not).
+    /// Runs no slice of a map or robust range (the kinds that
+    /// [`JobKind::waits_for_input`]) before `until`; loci and runs go on.
+    /// The page's first worker holds so during a run of inputs
+    /// ([`HelperHold::continues_a_run`]): its map part beside the loci, the
+    /// page and the browser's compositor asked more of two cores than they
+    /// have (a trace of fifty preset changes, one a frame: the workers' CPU
+    /// 1.3 s of 2 s, 0.25 s with the hold).
+    pub fn hold_background(&mut self, until: f64) {
+        self.background_held_until = self.background_held_until.max(until);
+    }
+
+    /// Whether the background hold lets `job` run a slice at `now` (the
+    /// whole-queue hold is the pump's to check, through [`Self::held_for`]).
+    fn may_run(&self, job: &Job, now: f64) -> bool {
+        now >= self.background_held_until || !job.kind().waits_for_input()
+    }
+
+    /// How much longer the queue is held at `now`, ms (`None`: it is not,
+    /// or a job it holds no more is waiting).
     pub fn held_for(&self, now: f64) -> Option<f64> {
-        (now < self.held_until).then_some(self.held_until - now)
+        if now < self.held_until {
+            return Some(self.held_until - now);
+        }
+        let only_background = !self.jobs.is_empty() && self.jobs.iter().all(|j| !self.may_run(j, now));
+        only_background.then_some(self.background_held_until - now)
     }
 
     /// Whether no job waits.
@@ -80,7 +106,9 @@ impl JobQueue {
         self.jobs = keep;
         let cancelled =
             gone.into_iter().map(|j| FromWorker::Cancelled { kind: j.kind(), id: j.id, key: j.key }).collect();
-        let Some(best) = (0..self.jobs.len()).min_by_key(|&i| self.jobs[i].kind().rank()) else {
+        let t = now();
+        let runnable = (0..self.jobs.len()).filter(|&i| self.may_run(&self.jobs[i], t));
+        let Some(best) = runnable.min_by_key(|&i| self.jobs[i].kind().rank()) else {
             return Pumped { cancelled, ..Default::default() };
         };
         let mut job = self.jobs.remove(best);
@@ -107,6 +135,8 @@ impl JobQueue {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct HelperHold {
     last_sent: Option<f64>,
+    /// When the last input came, ms.
+    last_input: Option<f64>,
 }
 
 impl HelperHold {
@@ -116,6 +146,17 @@ impl HelperHold {
     pub const HOLD_MS: f64 = 150.0;
     /// Least time between two holds sent, ms.
     pub const EVERY_MS: f64 = 50.0;
+
+    /// An input at `now` (ms): whether it continues a run of inputs (the
+    /// one before came less than [`Self::HOLD_MS`] ago: a drag, keys held,
+    /// presets stepped through). Only then does the first worker hold its
+    /// map and robust parts ([`JobQueue::hold_background`]): a lone move
+    /// gets its map at once, a drag leaves the cores to the page.
+    pub fn continues_a_run(&mut self, now: f64) -> bool {
+        let run = self.last_input.is_some_and(|t| now - t < Self::HOLD_MS);
+        self.last_input = Some(now);
+        run
+    }
 
     /// An input at `now` (ms): whether to send a hold of [`Self::HOLD_MS`].
     pub fn on_input(&mut self, now: f64) -> bool {

@@ -59,7 +59,15 @@ fn on_message(data: JsValue) {
     match read_to_worker(data) {
         Ok(ToWorker::Job(job)) => STATE.with(|s| s.borrow_mut().queue.push(job)),
         Ok(ToWorker::Cancel { kind, id }) => STATE.with(|s| s.borrow_mut().queue.cancel(kind, id)),
-        Ok(ToWorker::Hold { ms }) => STATE.with(|s| s.borrow_mut().queue.hold(now() + ms.clamp(0.0, 1000.0))),
+        Ok(ToWorker::Hold { ms, background_only }) => STATE.with(|s| {
+            let until = now() + ms.clamp(0.0, 1000.0);
+            let mut s = s.borrow_mut();
+            if background_only {
+                s.queue.hold_background(until)
+            } else {
+                s.queue.hold(until)
+            }
+        }),
         Err(error) => return post(&FromWorker::Rejected { error }, &[]),
     }
     schedule(0);

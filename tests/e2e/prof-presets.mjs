@@ -83,7 +83,7 @@ try {
   const events = [];
   if (trace) {
     cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
-    await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline', transferMode: 'ReportEvents' });
+    await cdp.send('Tracing.start', { categories: 'toplevel,devtools.timeline,disabled-by-default-devtools.timeline,__metadata,v8.execute,blink,cc', transferMode: 'ReportEvents' });
   }
   if (prof) {
     await cdp.send('Profiler.enable');
@@ -168,8 +168,9 @@ try {
     const byName = new Map();
     for (const e of events) {
       if (e.tid !== tid || e.ph !== 'X' || !e.dur || e.name === 'EventDispatch' || !inside(e)) continue;
-      const v = byName.get(e.name) || { ms: 0, n: 0 };
+      const v = byName.get(e.name) || { ms: 0, n: 0, cpu: 0 };
       v.ms += e.dur / 1000;
+      v.cpu += (e.tdur ?? e.dur) / 1000;
       v.n += 1;
       byName.set(e.name, v);
     }
@@ -180,8 +181,21 @@ try {
     if (cpu.length) console.log(`change handlers' thread time ms: ${stats(cpu)}; wall: ${stats(within.map((e) => e.dur / 1000))}`);
     console.log(`${within.length} change handlers, ${handlers.toFixed(0)} ms; inside them (ms, count; nested events counted in each):`);
     for (const [k, v] of [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 25)) {
-      console.log(`${v.ms.toFixed(1).padStart(8)} ms ${String(v.n).padStart(6)}  ${k}`);
+      console.log(`${v.ms.toFixed(1).padStart(8)} ms (CPU ${v.cpu.toFixed(1).padStart(6)}) ${String(v.n).padStart(6)}  ${k}`);
     }
+    // Every thread's CPU over the changes (its top-level tasks' thread
+    // time): what the page competes with for the machine's cores.
+    const names = new Map();
+    for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
+    const t0 = spans[0]?.[0] ?? 0, t1 = spans[spans.length - 1]?.[1] ?? 0;
+    const threadCpu = new Map();
+    for (const e of events) {
+      if (e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
+      if (!['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
+      const k = names.get(`${e.pid}:${e.tid}`) || `${e.pid}:${e.tid}`;
+      threadCpu.set(k, (threadCpu.get(k) || 0) + e.tdur / 1000);
+    }
+    console.log(`threads' CPU over the ${((t1 - t0) / 1000).toFixed(0)} ms of changes: ` + [...threadCpu.entries()].filter(([, ms]) => ms > 5).sort((a, b) => b[1] - a[1]).map(([k, ms]) => `${k} ${ms.toFixed(0)}`).join('; '));
     // Where the forced style recalcs and layouts came from: the JS frames
     // the trace records with them (the wasm function that read layout).
     const forced = new Map();

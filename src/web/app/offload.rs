@@ -351,17 +351,24 @@ impl App {
         id
     }
 
-    /// The user moved a control: the pool's helpers hold their map parts
-    /// for [`HelperHold::HOLD_MS`] (the first worker, which runs the loci
-    /// and runs the inputs ask for, goes on).
+    /// The user moved a control: for [`HelperHold::HOLD_MS`] the pool's
+    /// helpers hold their map parts, and, when the move continues a run of
+    /// inputs, the first worker its map and robust parts while it goes on
+    /// with the loci (the runs wait for the input to stop anyway).
     pub(super) fn hold_helpers(&self) {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
-        if off.helpers.is_empty() || !off.hold.on_input(performance_now()) {
+        let Backend::Worker(first) = &off.backend else { return };
+        let now = performance_now();
+        let run = off.hold.continues_a_run(now);
+        if !off.hold.on_input(now) {
             return;
         }
+        if run {
+            post_to(first, &ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: true });
+        }
         for h in off.helpers.iter().filter(|h| h.ready) {
-            post_to(&h.worker, &ToWorker::Hold { ms: HelperHold::HOLD_MS });
+            post_to(&h.worker, &ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: false });
         }
     }
 
