@@ -46,13 +46,22 @@ pub fn balance(a: &mut [f64], n: usize) -> Vec<f64> {
     for _ in 0..100 {
         let mut done = true;
         for i in 0..n {
+            // Off-diagonal row and column norms, summed in the order of j
+            // on either side of the diagonal (no branch in the loops).
+            let row = &a[i * n..i * n + n];
             let mut r = 0.0;
+            for v in &row[..i] {
+                r += v.abs();
+            }
+            for v in &row[i + 1..] {
+                r += v.abs();
+            }
             let mut c = 0.0;
-            for j in 0..n {
-                if j != i {
-                    c += a[j * n + i].abs();
-                    r += a[i * n + j].abs();
-                }
+            for j in 0..i {
+                c += a[j * n + i].abs();
+            }
+            for j in i + 1..n {
+                c += a[j * n + i].abs();
             }
             if c == 0.0 || r == 0.0 {
                 continue;

@@ -15,7 +15,8 @@ pub const MAX_SWEEPS_PER_EIGENVALUE: usize = 30;
 /// Reduces the row-major `n x n` matrix `a` to upper Hessenberg form in
 /// place (eigenvalues preserved; entries below the subdiagonal zeroed).
 pub fn hessenberg(a: &mut [f64], n: usize) {
-    let mut ys: Vec<f64> = Vec::with_capacity(n);
+    let mut ys: Vec<(usize, f64)> = Vec::with_capacity(n);
+    let mut dense: Vec<f64> = Vec::with_capacity(n);
     for m in 1..n.saturating_sub(1) {
         // Pivot: the largest entry of column m-1 at or below row m.
         let mut x: f64 = 0.0;
@@ -40,34 +41,72 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
             // sum_i y_i a[:, i], one dot product per row (contiguous too).
             // Left and right multiplications commute, so this is the same
             // transform as interleaving them, at a fraction of the strided
-            // memory traffic.
-            let mut any = false;
+            // memory traffic. A state matrix is sparse, so many multipliers
+            // are zero: the dot products skip them (the same sums, without
+            // their zero terms).
+            ys.clear();
             for i in (m + 1)..n {
-                let mut y = a[i * n + m - 1];
+                let y = std::mem::replace(&mut a[i * n + m - 1], 0.0);
                 if y != 0.0 {
-                    y /= x;
-                    any = true;
-                    a[i * n + m - 1] = y;
+                    let y = y / x;
                     let (top, rest) = a.split_at_mut(i * n);
                     let row_m = &top[m * n + m..m * n + n];
                     for (t, &r) in rest[m..n].iter_mut().zip(row_m) {
                         *t -= y * r;
                     }
-                } else {
-                    a[i * n + m - 1] = 0.0;
+                    ys.push((i, y));
                 }
             }
-            if any {
-                ys.clear();
-                ys.extend((m + 1..n).map(|i| std::mem::replace(&mut a[i * n + m - 1], 0.0)));
-                for j in 0..n {
-                    let row = &a[j * n + m + 1..j * n + n];
-                    let acc: f64 = row.iter().zip(&ys).map(|(r, y)| r * y).sum();
-                    a[j * n + m] += acc;
-                }
-            }
+            column_update(a, n, m, &ys, &mut dense);
         }
     }
+}
+
+/// Column `m` of `a` gains `sum_i y_i a[:, i]` over the nonzero
+/// multipliers `ys` (`(i, y_i)`, `i > m`, increasing), every row's sum in
+/// the order of `i`; `dense` is scratch space.
+fn column_update(a: &mut [f64], n: usize, m: usize, ys: &[(usize, f64)], dense: &mut Vec<f64>) {
+    if ys.is_empty() {
+        return;
+    }
+    if 3 * ys.len() > 2 * (n - m - 1) {
+        // Dense enough: a plain dot product over the row's tail (a zero
+        // multiplier adds a zero term).
+        dense.clear();
+        dense.resize(n - m - 1, 0.0);
+        for &(i, y) in ys {
+            dense[i - m - 1] = y;
+        }
+        for row in a.chunks_exact_mut(n) {
+            row[m] += dot(&row[m + 1..], dense);
+        }
+    } else {
+        for row in a.chunks_exact_mut(n) {
+            let acc: f64 = ys.iter().map(|&(i, y)| row[i] * y).sum();
+            row[m] += acc;
+        }
+    }
+}
+
+/// `sum_i u_i v_i` over the shorter length, in four interleaved partial
+/// sums (independent, so they run in SIMD lanes; the same order on every
+/// target).
+#[inline]
+fn dot(u: &[f64], v: &[f64]) -> f64 {
+    let len = u.len().min(v.len());
+    let (u, v) = (&u[..len], &v[..len]);
+    let mut acc = [0.0f64; 4];
+    let ((uc, ur), (vc, vr)) = (u.as_chunks::<4>(), v.as_chunks::<4>());
+    for (x, y) in uc.iter().zip(vc) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let mut tail = 0.0;
+    for (x, y) in ur.iter().zip(vr) {
+        tail += x * y;
+    }
+    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + tail
 }
 
 #[inline]
@@ -82,6 +121,13 @@ fn sign(a: f64, b: f64) -> f64 {
 /// All eigenvalues of the upper Hessenberg row-major `n x n` matrix `a`
 /// (destroyed). `None` if the iteration cap is hit.
 pub fn hessenberg_eigenvalues(a: &mut [f64], n: usize) -> Option<Vec<Complex64>> {
+    hessenberg_eigenvalues_counted(a, n).map(|(e, _)| e)
+}
+
+/// [`hessenberg_eigenvalues`] and the number of double-shift QR sweeps it
+/// took (the work is about that many passes over the active block).
+pub fn hessenberg_eigenvalues_counted(a: &mut [f64], n: usize) -> Option<(Vec<Complex64>, usize)> {
+    let mut sweeps = 0;
     let at = |a: &[f64], i: usize, j: usize| a[i * n + j];
     let mut out = vec![Complex64::new(0.0, 0.0); n];
     let mut anorm = 0.0;
@@ -151,6 +197,7 @@ pub fn hessenberg_eigenvalues(a: &mut [f64], n: usize) -> Option<Vec<Complex64>>
                 w = -0.4375 * s * s;
             }
             its += 1;
+            sweeps += 1;
             // Form the double shift; look for two consecutive small
             // subdiagonal elements.
             let mut m = nu - 2;
@@ -250,5 +297,5 @@ pub fn hessenberg_eigenvalues(a: &mut [f64], n: usize) -> Option<Vec<Complex64>>
             }
         }
     }
-    Some(out)
+    Some((out, sweeps))
 }
