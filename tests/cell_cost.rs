@@ -3,7 +3,8 @@
 //! uses agrees with nalgebra's Schur form on the cells the page maps.
 #![cfg(not(target_arch = "wasm32"))]
 
-use hvc::analysis::eigen::{eigenvalues, eigenvalues_schur};
+use hvc::analysis::eigen::{balance, eigenvalues, eigenvalues_schur};
+use hvc::analysis::hqr::{hessenberg, hessenberg_eigenvalues_counted};
 use hvc::analysis::linearise::{jacobian, jacobian_by_columns};
 use hvc::analysis::modal::scale_to_pu_in_place;
 use hvc::model::network::init::solve_network_state;
@@ -93,5 +94,26 @@ fn cell_eigenvalues_agree_with_nalgebra_schur_on_ring_cells_and_single_inverter_
         for zg in [0.15, 0.5, 0.9] {
             assert_agrees_with_schur(&spec.with_param("Zg", zg).unwrap(), &format!("{mode:?} at Zg {zg}"));
         }
+    }
+}
+
+/// The Francis QR deflates about one eigenvalue per sweep on a ring cell
+/// (71 sweeps for 54 eigenvalues measured; EISPACK allows 30 each): a
+/// deflation test that never fires, or shifts that stall, would need many
+/// more.
+#[test]
+fn ring_cells_converge_in_about_one_qr_sweep_per_eigenvalue() {
+    let ring = network_preset("net-ring").unwrap();
+    for (zg, kp) in [(0.1, 0.1), (0.35, 0.55), (0.6, 1.0)] {
+        let s = ring.with_param("lines.Lfeed.Zg", zg).unwrap().with_param("devices.gfl.ctrl.kp_pll", kp).unwrap();
+        let (a, _) = both_jacobians(&s).unwrap();
+        let n = a.nrows();
+        // The buffer eigen::eigenvalues builds: A^T row-major, balanced.
+        let mut buf = a.as_slice().to_vec();
+        balance(&mut buf, n);
+        hessenberg(&mut buf, n);
+        let (eigs, sweeps) = hessenberg_eigenvalues_counted(&mut buf, n).unwrap();
+        assert_eq!(eigs, eigenvalues(&a).unwrap(), "the counted QR is the QR a cell runs");
+        assert!(sweeps <= 3 * n / 2, "Zg {zg}, kp_pll {kp}: {sweeps} sweeps for {n} eigenvalues");
     }
 }
