@@ -6,6 +6,12 @@
 //! roughly doubles the work, and it iterates without bound unless asked. A
 //! sweep needs only the eigenvalues, thousands of times, so this routine does
 //! just that (about 10 n^3 flops in total), with a hard iteration cap.
+//!
+//! A stability map's cell is mostly this routine (issue 20): net-ring's 54
+//! states take about 71 sweeps (1.3 per eigenvalue; see
+//! [`hessenberg_eigenvalues_counted`]), so the work is the bulge chase's
+//! row and column updates, which are already the minimum for eigenvalues
+//! only (the active block's columns `k..=nu`, rows `l..=k+3`).
 
 use num_complex::Complex64;
 
@@ -41,9 +47,8 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
             // sum_i y_i a[:, i], one dot product per row (contiguous too).
             // Left and right multiplications commute, so this is the same
             // transform as interleaving them, at a fraction of the strided
-            // memory traffic. A state matrix is sparse, so many multipliers
-            // are zero: the dot products skip them (the same sums, without
-            // their zero terms).
+            // memory traffic. A state matrix is sparse, so in the first
+            // columns many multipliers are zero: only the others are kept.
             ys.clear();
             for i in (m + 1)..n {
                 let y = std::mem::replace(&mut a[i * n + m - 1], 0.0);
@@ -63,15 +68,15 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
 }
 
 /// Column `m` of `a` gains `sum_i y_i a[:, i]` over the nonzero
-/// multipliers `ys` (`(i, y_i)`, `i > m`, increasing), every row's sum in
-/// the order of `i`; `dense` is scratch space.
+/// multipliers `ys` (`(i, y_i)`, `i > m`, increasing); `dense` is scratch
+/// space. Few multipliers: each row's sum over them alone, in the order of
+/// `i`; more: a [`dot`] over the row's whole tail (zeros included), which
+/// runs in SIMD lanes.
 fn column_update(a: &mut [f64], n: usize, m: usize, ys: &[(usize, f64)], dense: &mut Vec<f64>) {
     if ys.is_empty() {
         return;
     }
     if 3 * ys.len() > 2 * (n - m - 1) {
-        // Dense enough: a plain dot product over the row's tail (a zero
-        // multiplier adds a zero term).
         dense.clear();
         dense.resize(n - m - 1, 0.0);
         for &(i, y) in ys {

@@ -4,7 +4,7 @@
 //! its bus's), so the columns are perturbed in groups (Curtis, Powell and
 //! Reid): columns no row reads together share one evaluation of `f`. Which
 //! rows read which states is not guessed from values: `f` itself is run
-//! once on [`Traced`] numbers, which carry the set of states each value
+//! once on `Traced` numbers, which carry the set of states each value
 //! was computed from. A row of a group then sees one perturbed state only,
 //! so it computes exactly what perturbing that state alone computes: the
 //! grouped Jacobian is the column-by-column one bit for bit.
@@ -20,7 +20,7 @@ const H: f64 = 1e-30;
 
 /// Below this many states the tracing run and the grouping cost more than
 /// the evaluations they save (a single inverter has 12 states; a
-/// three-device ring 54, grouped into 11 evaluations).
+/// three-device ring 54, grouped into 10 evaluations and the tracing run).
 const GROUPED_FROM: usize = 24;
 
 /// `A[i][j] = d f_i / d x_j` at `x0`, exact to rounding (the same numbers
