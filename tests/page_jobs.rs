@@ -423,4 +423,11 @@ fn only_a_run_of_inputs_holds_the_first_workers_map() {
     let mut h = HelperHold::default();
     let runs: Vec<bool> = [0.0, 16.0, 33.0, 400.0, 600.0, 700.0].iter().map(|&t| h.continues_a_run(t)).collect();
     assert_eq!(runs, [false, true, true, false, false, true]);
+    // The page's map waits while the run goes on: the run ends 150 ms
+    // after its last input.
+    assert!(h.in_run());
+    assert_eq!(h.quiet_for(750.0), Some(100.0));
+    assert_eq!(h.quiet_for(850.0), None);
+    h.continues_a_run(2000.0);
+    assert!(!h.in_run(), "a lone input");
 }

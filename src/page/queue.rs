@@ -137,6 +137,8 @@ pub struct HelperHold {
     last_sent: Option<f64>,
     /// When the last input came, ms.
     last_input: Option<f64>,
+    /// Whether that input continued a run ([`Self::continues_a_run`]).
+    in_run: bool,
 }
 
 impl HelperHold {
@@ -155,7 +157,23 @@ impl HelperHold {
     pub fn continues_a_run(&mut self, now: f64) -> bool {
         let run = self.last_input.is_some_and(|t| now - t < Self::HOLD_MS);
         self.last_input = Some(now);
+        self.in_run = run;
         run
+    }
+
+    /// Whether the latest input continued a run: the page then waits to
+    /// post the map and robust jobs it calls for until the run ends
+    /// ([`Self::quiet_for`]), since the workers would hold them anyway and
+    /// the next input supersedes them.
+    pub fn in_run(&self) -> bool {
+        self.in_run
+    }
+
+    /// How long until the run of inputs counts as ended at `now`, ms
+    /// (`None`: it has: no input for [`Self::HOLD_MS`]).
+    pub fn quiet_for(&self, now: f64) -> Option<f64> {
+        let left = self.last_input.map_or(0.0, |t| t + Self::HOLD_MS - now);
+        (left > 0.0).then_some(left)
     }
 
     /// An input at `now` (ms): whether to send a hold of [`Self::HOLD_MS`].

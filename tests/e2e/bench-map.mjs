@@ -43,7 +43,7 @@ try {
   const events = [];
   if (trace) {
     cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
-    await cdp.send('Tracing.start', { categories: 'toplevel,disabled-by-default-devtools.timeline,__metadata', transferMode: 'ReportEvents' });
+    await cdp.send('Tracing.start', { categories: 'toplevel,devtools.timeline,disabled-by-default-devtools.timeline,__metadata', transferMode: 'ReportEvents' });
   }
   const r = await page.evaluate(async ({ runs, net }) => {
     const wait = (f) => new Promise((res) => { const iv = setInterval(() => { if (f()) { clearInterval(iv); res(); } }, 2); });
@@ -96,6 +96,19 @@ try {
     const workers = rows.filter(([n]) => /Worker/.test(n)).reduce((a, [, ms]) => a + ms, 0);
     console.log(`thread CPU over ${r.out.length} maps (${cells} cells, coarse passes besides): ` + rows.map(([n, ms]) => `${n} ${ms.toFixed(0)} ms`).join('; '));
     console.log(`workers' CPU per cell: ${(1000 * workers / cells).toFixed(1)} us`);
+    // The main thread's CPU by what the browser was doing (nested events
+    // are counted in each).
+    const main = [...names.entries()].find(([, n]) => n === 'CrRendererMain')?.[0];
+    const byName = new Map();
+    for (const e of events) {
+      if (`${e.pid}:${e.tid}` !== main || e.ph !== 'X' || e.tdur === undefined) continue;
+      const v = byName.get(e.name) || { ms: 0, n: 0 };
+      v.ms += e.tdur / 1000;
+      v.n += 1;
+      byName.set(e.name, v);
+    }
+    console.log('main thread CPU by event (ms, count): ' + [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 14)
+      .map(([k, v]) => `${k} ${v.ms.toFixed(0)} (${v.n})`).join('; '));
   }
   if (problems.length) console.log('problems:', problems);
 } finally {

@@ -183,6 +183,13 @@ try {
     for (const [k, v] of [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 25)) {
       console.log(`${v.ms.toFixed(1).padStart(8)} ms (CPU ${v.cpu.toFixed(1).padStart(6)}) ${String(v.n).padStart(6)}  ${k}`);
     }
+    // The slowest handlers: their wall and CPU time and the browser's
+    // events over 1 ms inside them.
+    for (const h of [...within].sort((a, b) => b.dur - a.dur).slice(0, 5)) {
+      const inner = events.filter((e) => e.tid === tid && e.ph === 'X' && e.dur > 1000 && e !== h && e.ts >= h.ts && e.ts < h.ts + h.dur);
+      console.log(`  slow handler ${(h.dur / 1000).toFixed(1)} ms (CPU ${((h.tdur ?? 0) / 1000).toFixed(1)}): ` +
+        inner.map((e) => `${e.name} ${(e.dur / 1000).toFixed(1)}/${((e.tdur ?? e.dur) / 1000).toFixed(1)}`).join(', '));
+    }
     // Every thread's CPU over the changes (its top-level tasks' thread
     // time): what the page competes with for the machine's cores.
     const names = new Map();

@@ -84,6 +84,12 @@ pub(super) struct DesignView {
     pointer: MapPointer,
     /// When the card redraws while slices come in.
     redraw: MapRedraw,
+    /// The map job the state calls for waits for the run of inputs to end
+    /// ([`crate::page::queue::HelperHold::in_run`]; the robust range's
+    /// does too, [`App::request_robust`] finds it missing then), and
+    /// whether a timer to post them is set.
+    map_waiting: bool,
+    posts_timer: bool,
 }
 
 /// How long the pointer rests on a cell before the page finds who leads
@@ -180,17 +186,26 @@ impl App {
             let inner = self.inner.borrow();
             inner.design.cells.key == key || inner.off.posted.current(JobKind::Map).is_some_and(|c| c.job.key == key)
         };
+        // During a run of inputs (a drag, presets stepped through) the jobs
+        // wait for its end: the workers hold them anyway, the next input
+        // supersedes them, and posting them cost every input of the run.
+        let wait = self.inner.borrow().off.hold.in_run();
         if !same {
             self.inner.borrow_mut().design.cells.restart(&req, &key);
-            let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.to_json())]);
-            let _ = canvas.set_attribute("data-posted", &id.to_string());
-            let _ = canvas.set_attribute("data-job", "");
             let _ = canvas.set_attribute("data-state", "pending");
             let _ = canvas.set_attribute("data-cells-done", "0");
             let _ = canvas.set_attribute("data-coarse", "false");
             self.set_map_status(0, req.x.n * req.y.n);
+            if wait {
+                self.cancel_job(JobKind::Map);
+                self.inner.borrow_mut().design.map_waiting = true;
+                self.post_jobs_later();
+            } else {
+                self.inner.borrow_mut().design.map_waiting = false;
+                self.post_map(&canvas, &req, key, &sc);
+            }
         }
-        self.request_robust(&req);
+        self.request_robust(&req, wait);
         // A map over new axes has nothing to show until its coarse grid
         // comes (tens of ms): the old map stays on screen until then, not a
         // blank one, and the input (a preset moving the Zg sweep) does not
@@ -205,7 +220,69 @@ impl App {
         }
     }
 
-    fn request_robust(&self, req: &MapRequest) {
+    /// Posts the map job for `req` (under `key`) and marks the card pending.
+    fn post_map(
+        &self,
+        canvas: &web_sys::HtmlCanvasElement,
+        req: &MapRequest,
+        key: String,
+        sc: &crate::model::scenario::Scenario,
+    ) {
+        let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.to_json())]);
+        let _ = canvas.set_attribute("data-posted", &id.to_string());
+        let _ = canvas.set_attribute("data-job", "");
+    }
+
+    /// Sets the timer that posts the map and robust jobs once the run of
+    /// inputs has ended (unless it is set).
+    fn post_jobs_later(&self) {
+        if !std::mem::replace(&mut self.inner.borrow_mut().design.posts_timer, true) {
+            Self::post_jobs_in(crate::page::queue::HelperHold::HOLD_MS);
+        }
+    }
+
+    fn post_jobs_in(ms: f64) {
+        crate::web::dom::set_timeout(ms.ceil() as i32, || {
+            if let Some(app) = App::global() {
+                app.post_waiting_jobs();
+            }
+        });
+    }
+
+    /// The timer of [`Self::post_jobs_later`]: once no input came for the
+    /// hold's time, the map (if it waits) and the robust range the state
+    /// calls for now.
+    fn post_waiting_jobs(&self) {
+        if let Some(ms) = self.inner.borrow().off.hold.quiet_for(performance_now()) {
+            return Self::post_jobs_in(ms);
+        }
+        let map_waiting = {
+            let d = &mut self.inner.borrow_mut().design;
+            d.posts_timer = false;
+            std::mem::replace(&mut d.map_waiting, false)
+        };
+        let Some(canvas) = self.canvas("stability-map") else { return };
+        let (req, key, sc) = {
+            let mut inner = self.inner.borrow_mut();
+            let req = Self::map_request_now(&mut inner);
+            (req.clone(), req.key(&inner.st), req.scenario(&inner.st))
+        };
+        if req.check().is_err() {
+            return;
+        }
+        if map_waiting {
+            if self.inner.borrow().design.cells.key != key {
+                self.inner.borrow_mut().design.cells.restart(&req, &key);
+            }
+            self.post_map(&canvas, &req, key, &sc);
+        }
+        self.request_robust(&req, false);
+    }
+
+    /// Asks for the robust range the state calls for unless it is on
+    /// screen or on its way; `wait`: during a run of inputs, later
+    /// ([`Self::post_jobs_later`]).
+    fn request_robust(&self, req: &MapRequest, wait: bool) {
         let (rr, key, sc) = {
             let inner = self.inner.borrow();
             let rr = robust_request(&inner.st, req);
@@ -219,6 +296,10 @@ impl App {
         };
         if same {
             return;
+        }
+        if wait {
+            self.cancel_job(JobKind::Robust);
+            return self.post_jobs_later();
         }
         self.inner.borrow_mut().design.robust_key = String::new();
         let target = el(&self.doc, "map-robust");
