@@ -12,12 +12,15 @@ use crate::page::queue::JobQueue;
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
+use web_sys::{DedicatedWorkerGlobalScope, MessageChannel, MessageEvent, MessagePort};
 
 #[derive(Default)]
 struct State {
     queue: JobQueue,
     scheduled: bool,
+    /// The port whose message runs the next slice at once (see
+    /// [`schedule`]).
+    wake: Option<MessagePort>,
 }
 
 thread_local! {
@@ -51,6 +54,17 @@ pub fn hvc_worker_main() -> Result<(), JsValue> {
     let cb = Closure::<dyn FnMut(MessageEvent)>::new(|e: MessageEvent| on_message(e.data()));
     scope.set_onmessage(Some(cb.as_ref().unchecked_ref()));
     cb.forget();
+    // The next slice runs on a message to ourselves, not a zero timeout:
+    // browsers clamp chained timeouts to 4 ms from the fifth on, an idle
+    // gap after every slice (a network map row is ~60 ms: 6 % of its time;
+    // the four-mode map's slices are shorter). Messages from the page
+    // (cancel, hold, a newer job) queued meanwhile still run first.
+    if let Ok(ch) = MessageChannel::new() {
+        let wake = Closure::<dyn FnMut(MessageEvent)>::new(|_: MessageEvent| pump());
+        ch.port1().set_onmessage(Some(wake.as_ref().unchecked_ref()));
+        wake.forget();
+        STATE.with(|s| s.borrow_mut().wake = Some(ch.port2()));
+    }
     post(&FromWorker::Ready, &[]);
     Ok(())
 }
@@ -78,6 +92,12 @@ fn schedule(ms: i32) {
     let Some(s) = scope() else { return };
     if STATE.with(|q| std::mem::replace(&mut q.borrow_mut().scheduled, true)) {
         return;
+    }
+    let wake = if ms <= 0 { STATE.with(|q| q.borrow().wake.clone()) } else { None };
+    if let Some(port) = wake {
+        if port.post_message(&JsValue::from(0)).is_ok() {
+            return;
+        }
     }
     let cb = Closure::once_into_js(pump);
     let _ = s.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), ms);
