@@ -26,6 +26,11 @@ cargo clippy --all-targets -- -D warnings
 step "cargo clippy, wasm32, all targets, -D warnings"
 cargo clippy --all-targets "${WASM[@]}" -- -D warnings
 
+# Doc links that point at private or missing items are warnings rustdoc
+# prints and nobody reads; they fail here.
+step "cargo doc, the library, -D warnings"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib
+
 step "cargo test, native"
 cargo test --no-fail-fast
 

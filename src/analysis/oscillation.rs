@@ -393,7 +393,7 @@ const ENVELOPE_FLAT: f64 = 0.10;
 
 /// Reads whether `y` (uniform samples `dt` s apart, the first at `t0` s)
 /// ends in a sustained oscillation at `freq_hz`: over its last half (at
-/// least [`ENVELOPE_CHUNKS`] periods), cut into [`ENVELOPE_CHUNKS`] or more
+/// least `ENVELOPE_CHUNKS` periods), cut into `ENVELOPE_CHUNKS` or more
 /// chunks of whole periods, the amplitude of each chunk (half its
 /// peak-to-peak swing) is fitted by an exponential; the oscillation is
 /// sustained when the fitted envelope changes by less than 10 % over the

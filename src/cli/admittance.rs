@@ -1,6 +1,6 @@
 //! `hvc admittance`: the port admittance of the device at the PCC (or, at
 //! a bus of any system, of the device there and of the rest of the system)
-//! over a list or log range of dq-frame frequencies. One path: [`Port`]
+//! over a list or log range of dq-frame frequencies. One path: `Port`
 //! says where the port is cut and how its curve is written.
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};

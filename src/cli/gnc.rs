@@ -1,7 +1,7 @@
 //! `hvc gnc`: the generalised Nyquist verdict next to the eigenvalue
 //! verdict, of the single device at its PCC (loop `L = Z Zg^-1`, at one Zg
 //! or over `--zg`) or of any system cut at a bus (`L = Z_device Y_rest`, at
-//! one point or over `--param`). One path: [`LoopCut`] says where the loop
+//! one point or over `--param`). One path: `LoopCut` says where the loop
 //! is cut and how the answer is written.
 
 use super::help::{CommandHelp, Opt, MODE, PRESET};

@@ -4,7 +4,7 @@
 //! prediction, and the waveforms as CSV on request. One path for the single
 //! device and networks: the options are set up per kind of input, the run
 //! and its report are the one generic [`SimRun`] and [`SimReport`], and
-//! [`SimOutput`] says how each kind of system is written.
+//! `SimOutput` says how each kind of system is written.
 
 use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};
 use super::{load_scenario, parse_number, Args, CliError};

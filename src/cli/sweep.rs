@@ -2,7 +2,7 @@
 //! SCR (`--scr`, SCR = 1/Zg), or any system over a parameter path
 //! (`--param PATH --from A --to B [--n N]`: a network, or a single-device
 //! file read as its one-device network). One path per command, generic over
-//! what is walked ([`Walk`]: the sweep model and how its points and
+//! what is walked (`Walk`: the sweep model and how its points and
 //! crossings are written).
 
 use super::help::{CommandHelp, Opt, JSON, MODE, PRESET, TEXT};

@@ -1,4 +1,4 @@
-//! The conventions a scenario chooses among (MODEL.md's [OPEN] options),
+//! The conventions a scenario chooses among (MODEL.md's \[OPEN\] options),
 //! as enums: validation is deserialisation (an unknown value is an error
 //! naming the key and listing the variants), matches are exhaustive, and
 //! the page builds its selects from [`Choice::CHOICES`].

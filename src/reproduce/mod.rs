@@ -2,7 +2,7 @@
 //! under each preset, a verdict and the figures, written as
 //! `REPRODUCTION.md` plus SVG files. What is claimed ([`table`]) is kept apart
 //! from what is computed ([`evidence`]), how it is judged ([`verdict`]) and
-//! how it is written ([`render`]); the paper's numbers live in the table
+//! how it is written (`render`); the paper's numbers live in the table
 //! only. Every other number comes from the code when it runs. `--check`
 //! regenerates in memory and compares.
 
@@ -19,7 +19,7 @@ pub struct Reproduction {
     /// `REPRODUCTION.md`.
     pub markdown: String,
     /// `(path relative to the document, text)`: the SVG figures and the
-    /// appendix on HYB_PLL's cures ([`render::APPENDIX`]).
+    /// appendix on HYB_PLL's cures (`render::APPENDIX`).
     pub linked: Vec<(String, String)>,
 }
 

@@ -1,7 +1,7 @@
 //! What the paper claims: one row per claim, with the figure, the mode, the
 //! sweep or step, the paper's value, the tolerance and the kind of check.
 //! The paper's numbers live here and nowhere else in `reproduce`; the
-//! evidence ([`super::evidence`]) and the Markdown ([`super::render`]) are
+//! evidence ([`super::evidence`]) and the Markdown (`super::render`) are
 //! driven by these rows.
 
 /// A grid step as the paper describes it.

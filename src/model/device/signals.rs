@@ -23,7 +23,7 @@ pub struct Setpoints {
 
 /// The signals the parts exchange during one evaluation of `f`, all in
 /// the controller frame. Each is written by one part, before the parts
-/// that read it run (the order of [`InverterParts::rhs`]).
+/// that read it run (the order of [`super::InverterParts::rhs`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Signals<T> {
     /// Inductor current `i_l` (A) and capacitor voltage `v_c` (V): the

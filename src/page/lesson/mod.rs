@@ -1,4 +1,4 @@
-//! Guided lessons (issue 22): the lesson file ([`format`]), its errors
+//! Guided lessons (issue 22): the lesson file ([`format`](mod@self::format)), its errors
 //! ([`error`]), the check of its claims by the native core ([`check`]) and
 //! the built-in lessons, compiled in so the single-file page carries them;
 //! the page's player as plain Rust ([`player`]).

@@ -9,7 +9,7 @@
 //! delay come from the single-device catalogue ([`param_by_path`]: `Lf` in
 //! mH, `Cf` in µF, `Td` in µs, a gain in pu when the device's loop says
 //! so), SimplusGT's parameters, line ratios and pu shunts from
-//! [`NET_CONTROLS`]; a rating reads in kVA and a bus's SI shunt `C` in µF.
+//! [`super::catalogue::NET_CONTROLS`]; a rating reads in kVA and a bus's SI shunt `C` in µF.
 //! The file, the URL and the CLI keep SI values: only what is shown is
 //! scaled (`shown = per_si * file value`).
 

@@ -1,7 +1,7 @@
 //! The network view's stability map card (issue 20), without the browser:
 //! the map over any two parameter paths of the network (the locus menu's
 //! paths, plus each line's SCR = 1/Xg where its Xg is), its request and
-//! slices (the four-mode map's [`MapPlan`] and [`MapSlice`], cells from
+//! slices (the four-mode map's [`MapPlan`](crate::page::design::MapPlan) and [`MapSlice`](crate::page::design::MapSlice), cells from
 //! [`crate::analysis::map::stability_map`], so the page's cells are
 //! `hvc map`'s), the user's choice kept valid as the network changes, the
 //! robust range of the y path over the x axis, the plot, the boundary
@@ -100,7 +100,7 @@ fn default_y(view: &NetView, x: &str) -> Option<NetAxis> {
 impl NetMapChoice {
     /// The request `view` calls for: the user's axes while the network has
     /// them, else x over the locus parameter and its range and y over
-    /// [`default_y`]; `None` when the network has fewer than two paths.
+    /// `default_y`; `None` when the network has fewer than two paths.
     /// Remembered as the request from now on.
     pub fn request_now(&mut self, view: &NetView) -> Option<NetMapRequest> {
         let spec = view.spec();
