@@ -208,7 +208,9 @@ fn sweep(v: &Value) -> String {
     let key = if param.is_some() { "value" } else { "zg" };
     let name = param.unwrap_or("Zg (pu)");
     let points = v["points"].as_array().map(Vec::as_slice).unwrap_or_default();
-    let at = |p: &Value| short(p[key].as_f64().unwrap_or(f64::NAN));
+    // Six significant digits: 0.7, not 0.7000000000000001 (a grid point's
+    // sum of steps).
+    let at = |p: &Value| crate::page::catalogue::round_sig(p[key].as_f64().unwrap_or(f64::NAN), 6);
     let (first, last) = (points.first().map_or(f64::NAN, at), points.last().map_or(f64::NAN, at));
     let stable = points.iter().filter(|p| p["stable"] == Value::Bool(true)).count();
     let without = points.iter().filter(|p| p["max_re"].is_null()).count();
@@ -272,16 +274,6 @@ fn sweep(v: &Value) -> String {
     }
     s.push_str("\n(every point's eigenvalues: --json)");
     s
-}
-
-/// `v` to six significant digits, as a short number (0.7, not
-/// 0.7000000000000001: a grid point's sum of steps).
-fn short(v: f64) -> f64 {
-    if v == 0.0 || !v.is_finite() {
-        return v;
-    }
-    let p = 10f64.powi(5 - v.abs().log10().floor() as i32);
-    (v * p).round() / p
 }
 
 /// `hvc robust`: the verdict, then each interval of the parameter that

@@ -128,10 +128,12 @@ impl JobQueue {
     }
 }
 
-/// When the page tells its pool's helpers to hold ([`JobQueue::hold`]):
-/// on every input, for [`Self::HOLD_MS`] from it, but not more often than
-/// every [`Self::EVERY_MS`] (a drag at 60 inputs a second sends one in
-/// three).
+/// When the page tells its workers to hold: the helpers wholly
+/// ([`JobQueue::hold`]) on every input, the first worker its maps
+/// ([`JobQueue::hold_background`]) on an input that continues a run, each
+/// for [`Self::HOLD_MS`] from it but not more often than every
+/// [`Self::EVERY_MS`] (a drag at 60 inputs a second sends one in three);
+/// and whether the inputs are in a run now (the page's map posts wait).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct HelperHold {
     last_sent: Option<f64>,

@@ -167,6 +167,16 @@ impl App {
         APP.with(|a| a.borrow().clone())
     }
 
+    /// Runs `f` on the mounted app after `ms` (on a later task; nothing if
+    /// the app is gone by then).
+    fn later(ms: i32, f: impl FnOnce(&App) + 'static) {
+        crate::web::dom::set_timeout(ms, move || {
+            if let Some(app) = App::global() {
+                f(&app);
+            }
+        });
+    }
+
     /// Builds the controls into the page's containers, attaches every event
     /// handler, restores the state from the URL and draws.
     pub fn mount(doc: &Document) -> Result<(), JsValue> {

@@ -63,9 +63,9 @@ pub(super) struct DesignView {
     cells: MapCells,
     /// The map's cached image and frame.
     image: MapImage,
-    /// The map's plot (every cell) and boundary segment count as last
-    /// built, with what they were built from: an input that changes neither
-    /// the cells nor the axes only moves the marker, so it reuses them.
+    /// The map's plot (every cell) as last built, with what it was built
+    /// from: an input that changes neither the cells nor the axes only
+    /// moves the marker, so it reuses it.
     plot_cache: Option<(String, std::rc::Rc<StabilityMapPlot>)>,
     robust_key: String,
     /// The ranking on screen: its key.
@@ -153,6 +153,14 @@ impl App {
         design.choice.request_now(st)
     }
 
+    /// The map request the state calls for now, its key and its scenario.
+    fn map_job_now(&self) -> (MapRequest, String, crate::model::scenario::Scenario) {
+        let mut inner = self.inner.borrow_mut();
+        let req = Self::map_request_now(&mut inner);
+        let (key, sc) = (req.key(&inner.st), req.scenario(&inner.st));
+        (req, key, sc)
+    }
+
     /// The key the page's state has now for the map (`robust`: its robust
     /// range).
     pub(super) fn design_key_now(&self, inner: &Inner, robust: bool) -> String {
@@ -168,11 +176,7 @@ impl App {
     /// for, unless the one on screen or on its way is for it.
     pub(super) fn request_map(&self) {
         let Some(canvas) = self.canvas("stability-map") else { return };
-        let (req, key, sc) = {
-            let mut inner = self.inner.borrow_mut();
-            let req = Self::map_request_now(&mut inner);
-            (req.clone(), req.key(&inner.st), req.scenario(&inner.st))
-        };
+        let (req, key, sc) = self.map_job_now();
         self.write_map_controls(&req);
         if let Err(e) = req.check() {
             self.set_text("map-error", &e);
@@ -242,11 +246,7 @@ impl App {
     }
 
     fn post_jobs_in(ms: f64) {
-        crate::web::dom::set_timeout(ms.ceil() as i32, || {
-            if let Some(app) = App::global() {
-                app.post_waiting_jobs();
-            }
-        });
+        App::later(ms.ceil() as i32, |app| app.post_waiting_jobs());
     }
 
     /// The timer of [`Self::post_jobs_later`]: once no input came for the
@@ -262,11 +262,7 @@ impl App {
             std::mem::replace(&mut d.map_waiting, false)
         };
         let Some(canvas) = self.canvas("stability-map") else { return };
-        let (req, key, sc) = {
-            let mut inner = self.inner.borrow_mut();
-            let req = Self::map_request_now(&mut inner);
-            (req.clone(), req.key(&inner.st), req.scenario(&inner.st))
-        };
+        let (req, key, sc) = self.map_job_now();
         if req.check().is_err() {
             return;
         }
@@ -463,11 +459,7 @@ impl App {
             d.cells.ask_leader(d.pointer.hover)
         };
         if ask {
-            crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
-                if let Some(app) = App::global() {
-                    app.find_map_leader();
-                }
-            });
+            App::later(LEADER_AFTER_MS, |app| app.find_map_leader());
         }
     }
 
@@ -554,16 +546,11 @@ impl App {
             // The rows that waited go in on the next task, after the coarse
             // grid has been drawn on its own (or sooner, if the job's end
             // comes first: `map_done` flushes them).
-            crate::web::dom::set_timeout(0, move || {
-                if let Some(app) = App::global() {
-                    app.flush_early_map(id);
-                }
-            });
+            App::later(0, move |app| app.flush_early_map(id));
         }
         match redraw {
             Redraw::Now => self.draw_map_slices(),
-            Redraw::After(ms) => crate::web::dom::set_timeout(ms, || {
-                let Some(app) = App::global() else { return };
+            Redraw::After(ms) => App::later(ms, |app| {
                 if app.inner.borrow_mut().design.redraw.on_timer() {
                     app.draw_map_slices();
                 }

@@ -10,7 +10,7 @@ use super::App;
 use crate::page::catalogue::Affects;
 use crate::page::lesson::player::IMPORT_OPTION;
 use crate::page::lesson::{self, check_step, ClaimCheck, LessonLink, Move, Player};
-use crate::web::dom::{el, on, on_event, set_timeout};
+use crate::web::dom::{el, on, on_event};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -259,8 +259,7 @@ impl App {
         if step.claim.is_none() {
             return;
         }
-        set_timeout(0, move || {
-            let Some(app) = App::global() else { return };
+        App::later(0, move |app| {
             if app.inner.borrow().lesson.as_ref().is_none_or(|lp| lp.gen != gen) {
                 return;
             }

@@ -415,11 +415,7 @@ impl App {
                 off.inline.push(job);
                 if !std::mem::replace(&mut off.inline_scheduled, true) {
                     drop(inner);
-                    set_timeout(0, || {
-                        if let Some(app) = App::global() {
-                            app.inline_slice();
-                        }
-                    });
+                    App::later(0, |app| app.inline_slice());
                 }
             }
         }
@@ -449,11 +445,7 @@ impl App {
             more
         };
         if more {
-            set_timeout(0, || {
-                if let Some(app) = App::global() {
-                    app.inline_slice();
-                }
-            });
+            App::later(0, |app| app.inline_slice());
         }
     }
 
@@ -500,8 +492,7 @@ impl App {
                     }
                 }
                 if !settled {
-                    set_timeout(HELPER_WAIT_MS, || {
-                        let Some(app) = App::global() else { return };
+                    App::later(HELPER_WAIT_MS, |app| {
                         let late: Vec<usize> = {
                             let inner = app.inner.borrow();
                             let h = &inner.off.helpers;
@@ -671,8 +662,7 @@ impl App {
     /// Shows `#{status}` once job `id` of `kind` has run for
     /// [`PROGRESS_AFTER_MS`] (the progress of a long job).
     pub(super) fn show_progress_later(&self, kind: JobKind, id: f64, status: &'static str) {
-        set_timeout(PROGRESS_AFTER_MS, move || {
-            let Some(app) = App::global() else { return };
+        App::later(PROGRESS_AFTER_MS, move |app| {
             let running = app.inner.borrow().off.posted.running(kind, id);
             if running {
                 if let Some(s) = app.doc.get_element_by_id(status) {

@@ -11,7 +11,7 @@ use crate::plot::lines::LineSeries;
 use crate::plot::palette::mode_color;
 use crate::plot::waveforms::{draw_waveforms, shown_range, TraceScale, Waveforms};
 use crate::web::canvas::draw_on;
-use crate::web::dom::{by_id, on, set_timeout};
+use crate::web::dom::{by_id, on};
 use plotters::prelude::*;
 use std::f64::consts::PI;
 use std::rc::Rc;
@@ -36,8 +36,7 @@ impl App {
         self.cancel_job(crate::page::jobs::JobKind::Td);
         self.set_text("td-status", "waiting for input to settle\u{2026}");
         let _ = self.td.set_attribute("data-state", "pending");
-        set_timeout(DEFER_MS, move || {
-            let Some(app) = App::global() else { return };
+        App::later(DEFER_MS, move |app| {
             if app.inner.borrow().defer_gen != gen {
                 return;
             }

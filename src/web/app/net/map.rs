@@ -290,11 +290,7 @@ impl App {
             m.cells.ask_leader(m.pointer.hover)
         };
         if ask {
-            crate::web::dom::set_timeout(LEADER_AFTER_MS, || {
-                if let Some(app) = App::global() {
-                    app.net_find_map_leader();
-                }
-            });
+            App::later(LEADER_AFTER_MS, |app| app.net_find_map_leader());
         }
     }
 
@@ -356,8 +352,7 @@ impl App {
         let redraw = self.inner.borrow_mut().net.map_card.redraw.on_slice(performance_now(), first);
         match redraw {
             Redraw::Now => self.net_draw_map_slices(done, total),
-            Redraw::After(ms) => crate::web::dom::set_timeout(ms, || {
-                let Some(app) = App::global() else { return };
+            Redraw::After(ms) => App::later(ms, |app| {
                 if app.inner.borrow_mut().net.map_card.redraw.on_timer() {
                     let (done, total) = app.net_map_count();
                     app.net_draw_map_slices(done, total);

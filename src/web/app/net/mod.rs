@@ -30,7 +30,7 @@ use crate::page::network::view::NET_LOCUS_POINTS;
 pub use crate::page::network::view::{page_from_query as from_query, NetView};
 use crate::page::run::TdResult;
 use crate::plot::pole_map::PlotFrame;
-use crate::web::dom::{performance_now, set_timeout};
+use crate::web::dom::performance_now;
 use std::ops::{Deref, DerefMut};
 use std::rc::Rc;
 use wasm_bindgen::JsValue;
@@ -130,8 +130,7 @@ impl App {
             inner.net.bode_gen += 1;
             inner.net.bode_gen
         };
-        set_timeout(0, move || {
-            let Some(app) = App::global() else { return };
+        App::later(0, move |app| {
             if app.inner.borrow().net.bode_gen != gen {
                 return;
             }
@@ -228,8 +227,7 @@ impl App {
         if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
             let _ = c.set_attribute("data-state", "pending");
         }
-        set_timeout(DEFER_MS, move || {
-            let Some(app) = App::global() else { return };
+        App::later(DEFER_MS, move |app| {
             if app.inner.borrow().net.defer_gen != gen {
                 return;
             }
