@@ -209,9 +209,14 @@ pub struct MapSlice {
 }
 
 impl MapRequest {
+    /// How the map is cut into slices.
+    pub fn plan(&self) -> MapPlan {
+        MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice }
+    }
+
     /// Slices in all: the coarse grid, then the full grid's rows.
     pub fn slices(&self) -> usize {
-        MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice }.slices()
+        self.plan().slices()
     }
 
     /// The key of a map of `st`'s mode `self.mode`: the scenario with both
@@ -252,8 +257,7 @@ impl MapRequest {
     /// Runs slice `k` for scenario `sc` (the mode's scenario).
     pub fn run_slice(&self, sc: &Scenario, k: usize) -> Result<MapSlice, String> {
         self.check()?;
-        let plan = MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice };
-        plan.run_slice(&Self::spec(sc), |n| self.x.axis(n), |n| self.y.axis(n), k)
+        self.plan().run_slice(&Self::spec(sc), |n| self.x.axis(n), |n| self.y.axis(n), k)
     }
 
     /// The network a map of scenario `sc` is of (its one device).
@@ -285,6 +289,18 @@ impl MapPlan {
     /// Slices in all: the coarse grid, then the full grid's rows.
     pub fn slices(&self) -> usize {
         (self.coarse > 0) as usize + self.ny.div_ceil(self.rows_per_slice.max(1))
+    }
+
+    /// Cells slice `k` computes (the coarse grid's, or its rows'): what
+    /// it costs, to deal the slices over a pool of workers evenly.
+    pub fn cells(&self, k: usize) -> usize {
+        let has_coarse = self.coarse > 0;
+        if has_coarse && k == 0 {
+            return self.coarse * self.coarse;
+        }
+        let per = self.rows_per_slice.max(1);
+        let j = k - has_coarse as usize;
+        per.min(self.ny.saturating_sub(j * per)) * self.nx
     }
 
     /// Slice `k` of the map of `spec`; `x(n)` and `y(n)` give an axis

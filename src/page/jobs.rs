@@ -90,6 +90,13 @@ impl JobKind {
         matches!(self, JobKind::Map | JobKind::Robust | JobKind::NetMap | JobKind::NetRobust)
     }
 
+    /// Whether a job of the kind is split over the pool's workers (the
+    /// maps: thousands of independent cells; everything else runs on the
+    /// first worker).
+    pub fn on_pool(self) -> bool {
+        matches!(self, JobKind::Map | JobKind::NetMap)
+    }
+
     /// The kind's name on the wire (`net-loci`, ...).
     pub fn name(self) -> &'static str {
         match self {
@@ -382,19 +389,12 @@ impl Job {
     /// The relative cost of each slice of the whole job (cells, for a map).
     fn weights(&self) -> Vec<f64> {
         let n = self.all_slices();
-        match &self.spec {
-            JobSpec::Map { req } if req.coarse > 0 => (0..n)
-                .map(|k| {
-                    if k == 0 {
-                        (req.coarse * req.coarse) as f64
-                    } else {
-                        let per = req.rows_per_slice.max(1);
-                        (per.min(req.y.n.saturating_sub((k - 1) * per)) * req.x.n) as f64
-                    }
-                })
-                .collect(),
-            _ => vec![1.0; n],
-        }
+        let plan = match &self.spec {
+            JobSpec::Map { req } => req.plan(),
+            JobSpec::NetMap { req } => req.plan(),
+            _ => return vec![1.0; n],
+        };
+        (0..n).map(|k| plan.cells(k) as f64).collect()
     }
 
     /// The slices of the whole job this share runs, in order.

@@ -18,6 +18,7 @@ pub mod jobs;
 pub mod lesson;
 pub mod map_redraw;
 pub mod network;
+pub mod pool;
 pub mod preset_notes;
 pub mod queue;
 pub mod readouts;

@@ -6,7 +6,8 @@
 //! transferred, not copied. The worker's bootstrap (in `app/offload.rs`)
 //! writes its one message, `failed`, in the same form.
 
-use crate::page::jobs::{FromWorker, Job, ToWorker};
+use crate::page::jobs::{FromWorker, ToWorker};
+pub use crate::page::pool::{EarlyRows, MapParts, PoolSplits};
 use crate::page::queue::{JobQueue, Posted};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
@@ -73,28 +74,6 @@ pub struct Helper {
     pub failed: bool,
 }
 
-/// The parts of the map job under way: its id, and per part the job copy
-/// and the helper it went to (`None`: the first worker), done or not.
-#[derive(Default)]
-pub struct MapParts {
-    pub id: f64,
-    pub parts: Vec<(Job, Option<usize>, bool)>,
-}
-
-impl MapParts {
-    /// A part of job `id` said done on helper `from` (`None`: the first
-    /// worker); whether every part is now done.
-    pub fn done(&mut self, id: f64, from: Option<usize>) -> bool {
-        if id != self.id {
-            return true;
-        }
-        if let Some(p) = self.parts.iter_mut().find(|p| p.1 == from && !p.2) {
-            p.2 = true;
-        }
-        self.parts.iter().all(|p| p.2)
-    }
-}
-
 pub struct Offload {
     pub backend: Backend,
     /// The pool's other workers (`min(hardwareConcurrency, 8) - 1` of
@@ -105,10 +84,10 @@ pub struct Offload {
     pub hold: crate::page::queue::HelperHold,
     /// Slices the helpers answered (`body[data-helper-slices]`).
     pub helper_slices: u64,
-    /// How the current map job was split over the pool.
-    pub map_parts: MapParts,
-    /// Map rows that came before their job's coarse grid (job id, slice).
-    pub early_map: Vec<(f64, crate::page::design::MapSlice)>,
+    /// How the current map jobs were split over the pool.
+    pub map_parts: PoolSplits,
+    /// Map rows that came before their job's coarse grid.
+    pub early_map: EarlyRows,
     /// The page's current job of each kind, and the counters.
     pub posted: Posted,
     /// Jobs waiting to run on the page ([`Backend::Inline`]).
@@ -123,8 +102,8 @@ impl Default for Offload {
             helpers: Vec::new(),
             hold: Default::default(),
             helper_slices: 0,
-            map_parts: MapParts::default(),
-            early_map: Vec::new(),
+            map_parts: PoolSplits::default(),
+            early_map: EarlyRows::default(),
             posted: Posted::default(),
             inline: JobQueue::default(),
             inline_scheduled: false,

@@ -18,6 +18,12 @@ const RUNS = Number(process.env.RUNS || (NET ? 3 : 9));
 const server = await serve(process.env.DIST || undefined);
 const origin = `http://127.0.0.1:${server.address().port}`;
 const { page, problems, close } = await launch(origin, { width: 1280, height: 800 });
+// CORES=n makes the page see n cores (its pool's size), to compare.
+if (process.env.CORES) {
+  await page.addInitScript((n) => {
+    Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n });
+  }, Number(process.env.CORES));
+}
 await page.addInitScript(() => {
   window.__longTasks = [];
   try {
@@ -85,16 +91,32 @@ try {
     const names = new Map();
     for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
     // Top-level tasks only (nested ones are inside them).
-    const cpu = new Map();
+    // A task often shows as both `ThreadControllerImpl::RunTask` and a
+    // `RunTask` inside it: count only the outermost of nested ones.
+    const cpu = new Map(), wall = new Map();
+    const byThread = new Map();
     for (const e of events) {
       if (e.ph !== 'X' || e.tdur === undefined || !['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
       const k = `${e.pid}:${e.tid}`;
-      cpu.set(k, (cpu.get(k) || 0) + e.tdur / 1000);
+      if (!byThread.has(k)) byThread.set(k, []);
+      byThread.get(k).push(e);
     }
-    const rows = [...cpu.entries()].map(([k, ms]) => [names.get(k) || k, ms]).filter(([, ms]) => ms > 20).sort((a, b) => b[1] - a[1]);
+    for (const [k, es] of byThread) {
+      es.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
+      let end = -Infinity;
+      for (const e of es) {
+        if (e.ts < end) continue;
+        end = e.ts + e.dur;
+        cpu.set(k, (cpu.get(k) || 0) + e.tdur / 1000);
+        wall.set(k, (wall.get(k) || 0) + e.dur / 1000);
+      }
+    }
+    const rows = [...cpu.entries()].map(([k, ms]) => [`${names.get(k) || "?"} ${k}`, ms]).filter(([n, ms]) => ms > 20 || /Worker/.test(n)).sort((a, b) => b[1] - a[1]);
     const cells = r.out.reduce((a, x) => a + x.cells, 0);
     const workers = rows.filter(([n]) => /Worker/.test(n)).reduce((a, [, ms]) => a + ms, 0);
     console.log(`thread CPU over ${r.out.length} maps (${cells} cells, coarse passes besides): ` + rows.map(([n, ms]) => `${n} ${ms.toFixed(0)} ms`).join('; '));
+    console.log('the same threads\' busy wall time (tasks, not CPU): ' + [...wall.entries()].map(([k, ms]) => [names.get(k) || k, ms])
+      .filter(([, ms]) => ms > 20).sort((a, b) => b[1] - a[1]).map(([n, ms]) => `${n} ${ms.toFixed(0)} ms`).join('; '));
     console.log(`workers' CPU per cell: ${(1000 * workers / cells).toFixed(1)} us`);
     // The main thread's CPU by what the browser was doing (nested events
     // are counted in each).

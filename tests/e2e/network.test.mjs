@@ -339,6 +339,8 @@ async function main() {
       assert.equal(d.cellsDone, '10000');
       assert.ok(Number(d.segments) > 0, 'net-ring has a boundary over its feed');
       const first = d;
+      const helperSlices = () => page.evaluate(() => Number(document.body.dataset.helperSlices || 0));
+      const [workers, slices0] = [Number(await page.getAttribute('body', 'data-workers')), await helperSlices()];
       // Another y path: the old map stays on screen until the new one's first cells.
       await page.selectOption('#net-map-y', 'devices.hpll.S');
       await page.waitForFunction((p) => document.getElementById('net-stability-map').dataset.posted !== p, first.posted);
@@ -346,6 +348,12 @@ async function main() {
       assert.ok(during.job === first.job || during.job === during.posted, 'a map is on screen while the next computes');
       d = await netMapDone(page);
       assert.equal(d.y, 'devices.hpll.S');
+      if (workers > 1) {
+        // The pool's helpers compute their share of the rows (the network
+        // map once ran on the first worker alone).
+        const rows = (await helperSlices()) - slices0;
+        assert.ok(rows >= 100 / workers / 2, `the helpers sent ${rows} of the 100 rows (${workers} workers)`);
+      }
       console.log(`  net-ring 100x100 map: coarse ${d.coarseMs} ms, full ${d.fullMs} ms`);
       assert.ok(Number(d.coarseMs) < Number(d.fullMs));
       assert.ok(Number(d.fullMs) < 20000, `the full map took ${d.fullMs} ms`);

@@ -131,7 +131,8 @@ impl NetMapRequest {
         NetMapRequest { x, y, coarse: NET_COARSE_N, rows_per_slice: NET_ROWS_PER_SLICE }
     }
 
-    fn plan(&self) -> MapPlan {
+    /// How the map is cut into slices.
+    pub fn plan(&self) -> MapPlan {
         MapPlan { nx: self.x.n, ny: self.y.n, coarse: self.coarse, rows_per_slice: self.rows_per_slice }
     }
 

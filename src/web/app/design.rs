@@ -523,8 +523,7 @@ impl App {
             // Rows a helper worker sent before the first worker's coarse
             // grid wait for it: the coarse grid is what shows first.
             if !coarse && wants_coarse && (inner.design.cells.coarse.is_none() || inner.design.cells.job != id) {
-                inner.off.early_map.retain(|(j, _)| *j == id);
-                inner.off.early_map.push((id, slice));
+                inner.off.early_map.keep(JobKind::Map, id, slice);
                 return;
             }
             let d = &mut inner.design;
@@ -542,7 +541,7 @@ impl App {
             }
         }
         let redraw = self.inner.borrow_mut().design.redraw.on_slice(performance_now(), first);
-        if coarse && !self.inner.borrow().off.early_map.is_empty() {
+        if coarse && self.inner.borrow().off.early_map.any(JobKind::Map) {
             // The rows that waited go in on the next task, after the coarse
             // grid has been drawn on its own (or sooner, if the job's end
             // comes first: `map_done` flushes them).
@@ -577,9 +576,9 @@ impl App {
     /// The rows of job `id` that came before its coarse grid, into the
     /// cells (once: taken from the queue).
     fn flush_early_map(&self, id: f64) {
-        let early: Vec<_> = std::mem::take(&mut self.inner.borrow_mut().off.early_map);
+        let early = self.inner.borrow_mut().off.early_map.take(JobKind::Map, id);
         let fresh = self.inner.borrow().off.posted.current(JobKind::Map).is_some_and(|c| c.job.id == id);
-        for (_, s) in early.into_iter().filter(|(j, _)| fresh && *j == id) {
+        for s in early.into_iter().filter(|_| fresh) {
             self.map_result(id, None, &s.encode());
         }
     }

@@ -46,7 +46,7 @@
 
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
-use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, Share, SliceHead, ToWorker};
+use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
 use crate::page::queue::HelperHold;
 use crate::page::run::{decode_td, TdResult};
 use crate::web::dom::{performance_now, set_timeout};
@@ -273,7 +273,7 @@ impl App {
             h.ready = false;
             h.worker.terminate();
             if let Backend::Worker(w) = &off.backend {
-                for part in off.map_parts.parts.iter_mut().filter(|p| p.1 == Some(i) && !p.2) {
+                for part in off.map_parts.parts_mut().filter(|p| p.1 == Some(i) && !p.2) {
                     part.1 = None;
                     post_to(w, &ToWorker::Job(part.0.clone()));
                 }
@@ -282,20 +282,24 @@ impl App {
         self.pool_settled();
     }
 
-    /// Once every helper has answered (ready or failed), the map job that
-    /// waited for the pool goes out.
+    /// Once every helper has answered (ready or failed), the map jobs that
+    /// waited for the pool go out.
     fn pool_settled(&self) {
-        let job = {
+        let jobs: Vec<Job> = {
             let inner = self.inner.borrow();
             let off = &inner.off;
             let settled = off.helpers.iter().all(|h| h.ready || h.failed);
-            let current = off.posted.current(JobKind::Map).filter(|c| !c.done).map(|c| c.job.clone());
-            match (settled, &off.backend, current) {
-                (true, Backend::Worker(_), Some(j)) if off.map_parts.id != j.id => Some(j),
-                _ => None,
+            if !settled || !matches!(off.backend, Backend::Worker(_)) {
+                return;
             }
+            JobKind::ALL
+                .into_iter()
+                .filter(|k| k.on_pool())
+                .filter_map(|k| off.posted.current(k).filter(|c| !c.done).map(|c| c.job.clone()))
+                .filter(|j| off.map_parts.of(j.kind()).is_none_or(|p| p.id != j.id))
+                .collect()
         };
-        if let Some(j) = job {
+        for j in jobs {
             self.submit(j);
         }
     }
@@ -311,7 +315,7 @@ impl App {
             for h in off.helpers.drain(..) {
                 h.worker.terminate();
             }
-            off.map_parts = MapParts::default();
+            off.map_parts.clear();
             off.backend = Backend::Inline(why.to_string());
             off.posted.unfinished()
         };
@@ -380,7 +384,7 @@ impl App {
         match &off.backend {
             Backend::Worker(w) => {
                 post_to(w, &ToWorker::Cancel { kind, id });
-                if kind == JobKind::Map {
+                if kind.on_pool() {
                     for h in off.helpers.iter().filter(|h| h.ready) {
                         post_to(&h.worker, &ToWorker::Cancel { kind, id });
                     }
@@ -395,18 +399,14 @@ impl App {
         let mut inner = self.inner.borrow_mut();
         let off = &mut inner.off;
         match &off.backend {
-            Backend::Worker(w) if job.kind() == JobKind::Map => {
+            Backend::Worker(w) if job.kind().on_pool() => {
                 // Split over the first worker and the ready helpers.
                 let ready: Vec<usize> = (0..off.helpers.len()).filter(|&i| off.helpers[i].ready).collect();
-                let parts = 1 + ready.len();
-                let mut split = MapParts { id: job.id, parts: Vec::with_capacity(parts) };
-                for part in 0..parts {
-                    let j = Job { share: Share { part, parts }, ..job.clone() };
-                    let to = part.checked_sub(1).map(|h| ready[h]);
+                let split = MapParts::split(&job, &ready);
+                for (j, to, _) in &split.parts {
                     post_to(to.map_or(w, |h| &off.helpers[h].worker), &ToWorker::Job(j.clone()));
-                    split.parts.push((j, to, false));
                 }
-                off.map_parts = split;
+                off.map_parts.set(job.kind(), split);
             }
             Backend::Worker(w) => post_to(w, &ToWorker::Job(job)),
             // Posted when the worker is ready (the newest of each kind).
@@ -487,7 +487,7 @@ impl App {
                 let settled = self.inner.borrow().off.helpers.iter().all(|h| h.ready || h.failed);
                 for j in jobs {
                     // A map waits (briefly) for the pool to be ready.
-                    if settled || j.kind() != JobKind::Map {
+                    if settled || !j.kind().on_pool() {
                         self.submit(j);
                     }
                 }
@@ -526,7 +526,7 @@ impl App {
         if let (Some(mem), Some(b)) = (memory, self.doc.body()) {
             let _ = b.set_attribute("data-worker-memory", &mem.to_string());
         }
-        if kind == JobKind::Map && !self.inner.borrow_mut().off.map_parts.done(id, from) {
+        if kind.on_pool() && !self.inner.borrow_mut().off.map_parts.done(kind, id, from) {
             return;
         }
         if self.fresh(kind, id, &key, false) {

@@ -333,6 +333,19 @@ impl App {
             let mut inner = self.inner.borrow_mut();
             let posted = inner.off.posted.current(JobKind::NetMap).map_or(f64::NAN, |c| c.posted_at);
             let m = &mut inner.net.map_card;
+            // Rows a helper worker sent before the first worker's coarse
+            // grid wait for it: the coarse grid is what shows first (and
+            // the old map stays until then).
+            let wants_coarse = if m.cells.job == id {
+                m.cells.coarse.is_none() && m.shown.as_ref().is_some_and(|r| r.coarse > 0)
+            } else {
+                m.pending.as_ref().is_some_and(|p| p.0 == id && p.1.coarse > 0)
+            };
+            if !coarse && wants_coarse {
+                inner.off.early_map.keep(JobKind::NetMap, id, slice);
+                return;
+            }
+            let m = &mut inner.net.map_card;
             let first = coarse || m.cells.job != id;
             if m.cells.job != id {
                 let Some((_, req, _)) = m.pending.take().filter(|p| p.0 == id) else { return };
@@ -350,6 +363,12 @@ impl App {
             let _ = canvas.set_attribute("data-coarse-ms", &format!("{ms:.1}"));
         }
         let redraw = self.inner.borrow_mut().net.map_card.redraw.on_slice(performance_now(), first);
+        if coarse && self.inner.borrow().off.early_map.any(JobKind::NetMap) {
+            // The rows that waited go in on the next task, after the coarse
+            // grid has been drawn on its own (or at the job's end, if that
+            // comes first).
+            App::later(0, move |app| app.net_flush_early_map(id));
+        }
         match redraw {
             Redraw::Now => self.net_draw_map_slices(done, total),
             Redraw::After(ms) => App::later(ms, |app| {
@@ -379,8 +398,28 @@ impl App {
         }
     }
 
+    /// The rows of job `id` that came before its coarse grid, into the
+    /// cells (once: taken from the queue).
+    fn net_flush_early_map(&self, id: f64) {
+        let early = self.inner.borrow_mut().off.early_map.take(JobKind::NetMap, id);
+        let (fresh, key) = {
+            let inner = self.inner.borrow();
+            let c = inner.off.posted.current(JobKind::NetMap);
+            (c.is_some_and(|c| c.job.id == id), c.map(|c| c.job.key.clone()).unwrap_or_default())
+        };
+        for s in early.into_iter().filter(|_| fresh) {
+            self.net_map_result(id, key.clone(), None, &s.encode());
+        }
+    }
+
     /// The map job's last slice is in (`ms` from posting it).
     pub(in crate::web::app) fn net_map_done(&self, ms: f64) {
+        // Rows still waiting for a task go in first (after `done` they
+        // would set the card running again).
+        let id = self.inner.borrow().off.posted.current(JobKind::NetMap).map(|c| c.job.id);
+        if let Some(id) = id {
+            self.net_flush_early_map(id);
+        }
         if self.inner.borrow().net.map_card.redraw.on_done() {
             let (done, total) = self.net_map_count();
             self.net_draw_map_slices(done, total);
