@@ -89,6 +89,47 @@ fn priorities_order_loci_before_maps_before_time_domain() {
     assert!(q.run_slice(ticking()).slice.is_none());
 }
 
+/// The selected pole's ranking is one short slice: it runs before a loci
+/// job even when that one is under way, so the table follows a gain drag
+/// whose every move supersedes the loci.
+#[test]
+fn the_rankings_slice_goes_before_a_loci_job_under_way() {
+    assert!(JobKind::Sens.rank() < JobKind::Loci.rank());
+    let mut q = JobQueue::default();
+    q.push(job(1.0, JobSpec::Loci { from: 0.1, to: 0.9, n: 5 }, &["x", "y", "z"]));
+    assert_eq!(q.run_slice(ticking()).slice.unwrap().head.id, 1.0, "the loci job is under way");
+    q.push(job(2.0, JobSpec::Sens { re: -1.0, im: 2.0 }, &["x"]));
+    assert_eq!(q.run_slice(ticking()).slice.unwrap().head.id, 2.0);
+    assert_eq!(q.run_slice(ticking()).slice.unwrap().head.id, 1.0);
+}
+
+/// The worker's numbers make the rows the page's synchronous ranking does:
+/// the same parameters, order, values and shifts, with or without the
+/// grid, ratings and switches.
+#[test]
+fn a_sens_job_gives_the_numbers_of_the_pages_ranking() {
+    use hvc::page::design_view::{pole_ranking_in, ranking_rows};
+    let st = PageState::default_page();
+    let n =
+        hvc::page::compute::now(&hvc::model::params::Params::from_scenario(&st.scenario(Mode::GFL)).unwrap()).unwrap();
+    let z = n.modes[0].eigenvalue;
+    let z = num_complex::Complex64::new(z[0], z[1]);
+    let gfl = Mode::PAPER.iter().position(|m| m.1 == Mode::GFL).unwrap();
+    let mut j = job(1.0, JobSpec::Sens { re: z.re, im: z.im }, &[&gfl_json()]);
+    let s = j.step(ticking()).unwrap();
+    assert!(j.finished(), "one slice");
+    let JobResult::Sens { sens: Ok(m) } = s.head.result else { panic!("{:?}", s.head.result) };
+    assert!(m.ranked.len() > 10, "{} parameters", m.ranked.len());
+    assert!(m.ranked.windows(2).all(|w| w[0].re_scaled.abs() >= w[1].re_scaled.abs()), "largest first");
+    for all in [false, true] {
+        let (rows, top) = ranking_rows(&st, &m, all);
+        let (want, want_top) = pole_ranking_in(&st, gfl, z, all).unwrap();
+        assert!(!rows.is_empty());
+        assert_eq!(top, want_top);
+        assert_eq!(rows, want, "all = {all}");
+    }
+}
+
 #[test]
 fn a_newer_job_of_the_same_kind_supersedes_an_older_one() {
     let mut q = JobQueue::default();
@@ -240,6 +281,7 @@ fn bad_input_answers_with_a_sentence_for_every_kind() {
         JobSpec::NetTd,
         JobSpec::Map { req },
         JobSpec::NetSens { re: -1.0, im: 1.0 },
+        JobSpec::Sens { re: -1.0, im: 1.0 },
     ];
     for spec in specs {
         let kind = spec.kind();
@@ -255,6 +297,7 @@ fn bad_input_answers_with_a_sentence_for_every_kind() {
             | JobResult::NetMap { error }
             | JobResult::NetRobust { error } => error,
             JobResult::NetSens { ranking } => ranking.err(),
+            JobResult::Sens { sens } => sens.err(),
         };
         assert!(error.is_some_and(|e| !e.is_empty()), "{kind:?}");
         assert!(s.data.is_empty(), "{kind:?}");

@@ -23,8 +23,10 @@ use crate::analysis::modal::linearise;
 use crate::analysis::sensitivity::{knob_kind, scenario_sensitivities, KnobKind};
 use crate::model::mode::Mode;
 use crate::model::params::Params;
+use crate::model::scenario::Scenario;
 use crate::plot::stability_map::{zero_contour, ColourBy, MapCell};
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 /// Ranked parameters shown per pole.
 pub const TOP: usize = 6;
@@ -665,13 +667,56 @@ pub fn pole_ranking_in(
     all: bool,
 ) -> Result<(Vec<RankedRow>, Option<String>), String> {
     let sc = st.scenario(Mode::PAPER.get(mode).ok_or("no such mode")?.1);
-    let res = scenario_sensitivities(&sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
+    Ok(ranking_rows(st, &pole_sens(&sc, z)?, all))
+}
+
+/// The numbers a ranking is made of: every parameter's sensitivity of one
+/// eigenvalue, largest `|Re(p dlambda/dp)|` first. The page's worker
+/// computes them (`JobSpec::Sens`: a Jacobian per parameter, 1-14 ms) and
+/// the page makes the rows ([`ranking_rows`]), so an input's handler does
+/// not wait for them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoleSens {
+    pub ranked: Vec<SensRow>,
+}
+
+/// One parameter's sensitivity, as [`PoleSens`] carries it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SensRow {
+    pub param: String,
+    /// `Re(p d lambda / dp)`, 1/s.
+    pub re_scaled: f64,
+    /// The parameter's value, SI.
+    pub value: f64,
+    /// `d lambda / dp`, `[re, im]`, 1/s per SI unit.
+    pub d_lambda: [f64; 2],
+}
+
+/// The sensitivities of scenario `sc`'s eigenvalue nearest `z` (either
+/// half-plane: the upper one is taken).
+pub fn pole_sens(sc: &Scenario, z: Complex64) -> Result<PoleSens, String> {
+    let res = scenario_sensitivities(sc, &[Complex64::new(z.re, z.im.abs())]).map_err(|e| e.to_string())?;
     let m = res.first().ok_or_else(|| "no mode near this pole".to_string())?;
-    let ranked: Vec<_> = m
+    let ranked = m
         .ranked()
         .into_iter()
-        .filter(|r| r.re_scaled.is_finite() && (all || knob_kind(&r.param).is_design()))
+        .map(|r| {
+            let s = m.sensitivities.iter().find(|s| s.param == r.param);
+            SensRow {
+                value: s.map_or(f64::NAN, |s| s.value),
+                d_lambda: s.map_or([f64::NAN; 2], |s| s.d_lambda),
+                param: r.param,
+                re_scaled: r.re_scaled,
+            }
+        })
         .collect();
+    Ok(PoleSens { ranked })
+}
+
+/// The ranking's rows from its numbers `m` (see [`pole_ranking_in`]).
+pub fn ranking_rows(st: &PageState, m: &PoleSens, all: bool) -> (Vec<RankedRow>, Option<String>) {
+    let ranked: Vec<&SensRow> =
+        m.ranked.iter().filter(|r| r.re_scaled.is_finite() && (all || knob_kind(&r.param).is_design())).collect();
     let top = ranked.first().map(|r| r.param.clone());
     let big = ranked.first().map_or(0.0, |r| r.re_scaled.abs());
     let ranked = ranked
@@ -681,20 +726,29 @@ pub fn pole_ranking_in(
         .map(|r| {
             let kind = knob_kind(&r.param);
             let (label, unit, control) = knob_label(st, &r.param);
-            let s = m.sensitivities.iter().find(|s| s.param == r.param);
             let p = control.and_then(param_by_id);
             let per = p.map_or(1.0, |p| p.per_si);
-            let d_lambda = s.map_or([f64::NAN; 2], |s| [s.d_lambda[0] / per, s.d_lambda[1] / per]);
+            let d_lambda = [r.d_lambda[0] / per, r.d_lambda[1] / per];
             // The value as the control shows it (its own rounding).
             let value = match p {
                 Some(p) => (p.num().get)(st),
-                None => s.map_or(f64::NAN, |s| s.value),
+                None => r.value,
             };
             let advice = advice(st, kind, control, r.re_scaled < 0.0);
-            RankedRow { param: r.param, label, unit, control, kind, value, re_scaled: r.re_scaled, d_lambda, advice }
+            RankedRow {
+                param: r.param.clone(),
+                label,
+                unit,
+                control,
+                kind,
+                value,
+                re_scaled: r.re_scaled,
+                d_lambda,
+                advice,
+            }
         })
         .collect();
-    Ok((ranked, top))
+    (ranked, top)
 }
 
 /// A mode a "try it" step made unstable.

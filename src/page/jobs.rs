@@ -25,6 +25,7 @@
 
 use super::compute::{locus, locus_model, Crossing, Locus};
 use super::design::{MapRequest, MapSlice, RobustRequest};
+use super::design_view::{pole_sens, PoleSens};
 use super::network::map_request::{NetMapRequest, NetRobustRequest};
 use super::run::{run_network, run_scenario, TdHead};
 use crate::analysis::network::modal::PathModel;
@@ -53,11 +54,14 @@ pub enum JobKind {
     NetSens,
     NetMap,
     NetRobust,
+    /// The parameters ranked for the four-mode view's selected pole.
+    Sens,
 }
 
 impl JobKind {
     /// Every kind.
-    pub const ALL: [JobKind; 9] = [
+    pub const ALL: [JobKind; 10] = [
+        JobKind::Sens,
         JobKind::Loci,
         JobKind::Td,
         JobKind::NetLoci,
@@ -70,15 +74,18 @@ impl JobKind {
     ];
 
     /// Priority: lower runs first. What the user is looking at first: the
-    /// loci (the pole map), then maps, robust ranges and rankings, the
-    /// time-domain runs, and last the network's map and robust range (a
-    /// network map takes seconds: it must not hold up the network's run).
+    /// selected pole's ranking (one slice of a few ms, so it follows a drag
+    /// that keeps superseding the loci), the loci (the pole map), then
+    /// maps, robust ranges and the network's rankings, the time-domain
+    /// runs, and last the network's map and robust range (a network map
+    /// takes seconds: it must not hold up the network's run).
     pub fn rank(self) -> u8 {
         match self {
-            JobKind::Loci | JobKind::NetLoci => 0,
-            JobKind::Map | JobKind::Robust | JobKind::NetSens => 1,
-            JobKind::Td | JobKind::NetTd => 2,
-            JobKind::NetMap | JobKind::NetRobust => 3,
+            JobKind::Sens => 0,
+            JobKind::Loci | JobKind::NetLoci => 1,
+            JobKind::Map | JobKind::Robust | JobKind::NetSens => 2,
+            JobKind::Td | JobKind::NetTd => 3,
+            JobKind::NetMap | JobKind::NetRobust => 4,
         }
     }
 
@@ -109,6 +116,7 @@ impl JobKind {
             JobKind::NetSens => "net-sens",
             JobKind::NetMap => "net-map",
             JobKind::NetRobust => "net-robust",
+            JobKind::Sens => "sens",
         }
     }
 }
@@ -137,6 +145,9 @@ pub enum JobSpec {
     NetMap { req: NetMapRequest },
     /// A robust range over the job's one network.
     NetRobust { req: NetRobustRequest },
+    /// The sensitivities of the job's one scenario's eigenvalue nearest
+    /// `re + j im` (1/s, rad/s), for the four-mode view's ranking.
+    Sens { re: f64, im: f64 },
 }
 
 impl JobSpec {
@@ -152,6 +163,7 @@ impl JobSpec {
             JobSpec::NetSens { .. } => JobKind::NetSens,
             JobSpec::NetMap { .. } => JobKind::NetMap,
             JobSpec::NetRobust { .. } => JobKind::NetRobust,
+            JobSpec::Sens { .. } => JobKind::Sens,
         }
     }
 }
@@ -291,6 +303,10 @@ pub enum JobResult {
     NetRobust {
         error: Option<String>,
     },
+    /// The selected pole's sensitivities, or why not.
+    Sens {
+        sens: Outcome<PoleSens>,
+    },
 }
 
 impl JobResult {
@@ -306,6 +322,7 @@ impl JobResult {
             JobResult::NetSens { .. } => JobKind::NetSens,
             JobResult::NetMap { .. } => JobKind::NetMap,
             JobResult::NetRobust { .. } => JobKind::NetRobust,
+            JobResult::Sens { .. } => JobKind::Sens,
         }
     }
 }
@@ -472,6 +489,12 @@ impl Job {
             }
             JobSpec::NetSens { re, im } => {
                 (JobResult::NetSens { ranking: net_sens(&json, Complex64::new(*re, *im)) }, Vec::new())
+            }
+            JobSpec::Sens { re, im } => {
+                let sens = Scenario::from_json(&json)
+                    .map_err(|e| e.to_string())
+                    .and_then(|sc| pole_sens(&sc, Complex64::new(*re, *im)));
+                (JobResult::Sens { sens }, Vec::new())
             }
             JobSpec::NetMap { req } => {
                 match NetworkSpec::from_json(&json).map_err(|e| e.to_string()).and_then(|s| req.run_slice(&s, k)) {

@@ -35,8 +35,8 @@ use crate::page::design_text::{
     axis_label, design_map_readout, map_options, map_plot, ranking_error_html, ranking_html_in, robust_text, try_html,
 };
 use crate::page::design_view::{
-    map_current, pole_ranking_in, ranking_key, robust_request, set_controls, try_step, MapCells, MapChoice, MapPointer,
-    MapSelect, RankedRow, TryOutcome,
+    map_current, ranking_key, ranking_rows, robust_request, set_controls, try_step, MapCells, MapChoice, MapPointer,
+    MapSelect, PoleSens, RankedRow, TryOutcome,
 };
 use crate::page::input::parse_number;
 use crate::page::jobs::{decode_map, decode_robust, JobKind, JobSpec};
@@ -70,6 +70,8 @@ pub(super) struct DesignView {
     robust_key: String,
     /// The ranking on screen: its key.
     sens_key: String,
+    /// The worker's last sensitivities, with their [`ranking_key`].
+    sens_numbers: Option<(String, PoleSens)>,
     /// Whether the ranking shows the grid, ratings and switches too
     /// (`#sens-all`).
     sens_all: bool,
@@ -752,26 +754,75 @@ impl App {
             );
             let _ = self.pole.set_attribute("data-frame", &v);
         }
-        let (key, i, z, all) = {
+        let (rkey, i, z, all) = {
             let inner = self.inner.borrow();
             let Some((i, z)) = inner.selected else {
                 drop(inner);
                 self.inner.borrow_mut().design.sens_key.clear();
+                self.cancel_job(JobKind::Sens);
                 target.set_inner_html("");
                 let _ = target.set_attribute("data-key", "");
+                let _ = target.set_attribute("data-state", "done");
                 return;
             };
             let all = inner.design.sens_all;
-            let key = format!("{}|{all}", ranking_key(&inner.st, i, z));
-            if key == inner.design.sens_key {
+            let rkey = ranking_key(&inner.st, i, z);
+            if format!("{rkey}|{all}") == inner.design.sens_key {
                 return;
             }
-            (key, i, Complex64::new(z.re, z.im.abs()), all)
+            (rkey, i, Complex64::new(z.re, z.im.abs()), all)
         };
+        // The numbers come from the worker (a Jacobian per parameter: 1-14
+        // ms, too long for an input's handler); the table on screen stays
+        // until they are in. Numbers already in for this pole (the
+        // `#sens-all` toggle) only make new rows.
+        let cached = {
+            let inner = self.inner.borrow();
+            inner.design.sens_numbers.as_ref().filter(|(k, _)| *k == rkey).map(|(_, m)| m.clone())
+        };
+        if let Some(m) = cached {
+            return self.show_ranking(rkey, i, z, all, Ok(m), None);
+        }
+        let (on_its_way, json) = {
+            let inner = self.inner.borrow();
+            (
+                inner.off.posted.on_its_way(JobKind::Sens, &rkey),
+                Mode::PAPER.get(i).map(|m| inner.st.scenario(m.1).to_json()).unwrap_or_default(),
+            )
+        };
+        if !on_its_way {
+            self.post_job(rkey, JobSpec::Sens { re: z.re, im: z.im }, vec![(i, json)]);
+        }
+        let _ = target.set_attribute("data-state", "pending");
+    }
+
+    /// The worker's sensitivities for the selected pole (fresh: `key` is
+    /// the selection's [`ranking_key`] now), into the ranking.
+    pub(super) fn sens_result(&self, key: String, sens: Result<PoleSens, String>, ms: f64) {
+        let (sel, all) = {
+            let mut inner = self.inner.borrow_mut();
+            if let Ok(m) = &sens {
+                inner.design.sens_numbers = Some((key.clone(), m.clone()));
+            }
+            (inner.selected, inner.design.sens_all)
+        };
+        let Some((i, z)) = sel else { return };
+        self.show_ranking(key, i, Complex64::new(z.re, z.im.abs()), all, sens, Some(ms));
+    }
+
+    /// The ranking of mode `i`'s pole `z` (`Im >= 0`) from its numbers, on
+    /// screen (`ms`: the worker's time for them, when they are new).
+    fn show_ranking(
+        &self,
+        rkey: String,
+        i: usize,
+        z: Complex64,
+        all: bool,
+        res: Result<PoleSens, String>,
+        ms: Option<f64>,
+    ) {
+        let Some(target) = self.doc.get_element_by_id("pole-sens") else { return };
         let name = Mode::PAPER[i].0;
-        let t0 = performance_now();
-        let res = pole_ranking_in(&self.inner.borrow().st, i, z, all);
-        let ms = performance_now() - t0;
         // The last "try it", while the model is the one it made and this
         // is the pole it moved.
         let tried = {
@@ -786,16 +837,20 @@ impl App {
                 .map(|(_, o)| try_html(o))
                 .unwrap_or_default()
         };
+        let res = res.map(|m| ranking_rows(&self.inner.borrow().st, &m, all));
         let (html, top, rows) = match res {
             Err(e) => (ranking_error_html(&e), None, vec![]),
             Ok((rows, top)) => (format!("{tried}{}", ranking_html_in(name, &rows, all)), top, rows),
         };
         target.set_inner_html(&html);
         let _ = target.set_attribute("data-key", &format!("{name}|{:.6}|{:.6}", z.re, z.im));
-        let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
+        if let Some(ms) = ms {
+            let _ = target.set_attribute("data-ms", &format!("{ms:.2}"));
+        }
         let _ = target.set_attribute("data-top", &top.unwrap_or_default());
+        let _ = target.set_attribute("data-state", "done");
         let mut inner = self.inner.borrow_mut();
-        inner.design.sens_key = key;
+        inner.design.sens_key = format!("{rkey}|{all}");
         inner.design.sens_rows = rows;
         inner.design.sens_pole = Some((i, z));
     }

@@ -468,6 +468,9 @@ impl App {
                 drop(inner);
                 self.net_map_key_now(true)
             }
+            JobKind::Sens => {
+                inner.selected.map(|(i, z)| crate::page::design_view::ranking_key(&inner.st, i, z)).unwrap_or_default()
+            }
         }
     }
 
@@ -575,6 +578,7 @@ impl App {
             JobResult::Robust { error } => self.robust_result(error, &data),
             JobResult::NetMap { error } => self.net_map_result(id, key, error, &data),
             JobResult::NetRobust { error } => self.net_robust_result(key, error, &data),
+            JobResult::Sens { sens } => self.sens_result(key, sens, ms),
         }
     }
 
@@ -644,7 +648,7 @@ impl App {
             JobKind::NetSens => self.net_sens_done(ms),
             JobKind::Map => self.map_done(ms),
             // A robust range is one slice: its result says it all.
-            JobKind::Robust | JobKind::NetRobust => {}
+            JobKind::Robust | JobKind::NetRobust | JobKind::Sens => {}
             JobKind::NetMap => self.net_map_done(ms),
         }
     }
