@@ -348,6 +348,13 @@ impl Scenario {
         serde_json::to_string_pretty(self).expect("a scenario always serialises")
     }
 
+    /// The same JSON on one line: for the page's keys and job payloads,
+    /// which are made on every input and never read by a person (about half
+    /// the length of [`Self::to_json`]'s, and quicker to make and compare).
+    pub fn compact_json(&self) -> String {
+        serde_json::to_string(self).expect("a scenario always serialises")
+    }
+
     /// Checks every value against its documented range, naming the key.
     pub fn validate(&self) -> Result<(), ModelError> {
         if self.lg.is_none() {

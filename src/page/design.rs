@@ -234,7 +234,7 @@ impl MapRequest {
         }
         sc.step = Default::default();
         sc.sim = Default::default();
-        format!("map|{}|{}", sc.to_json(), serde_json::to_string(self).unwrap_or_default())
+        format!("map|{}|{}", sc.compact_json(), serde_json::to_string(self).unwrap_or_default())
     }
 
     /// The scenario the map is of.
@@ -420,7 +420,7 @@ impl RobustRequest {
         }
         sc.step = Default::default();
         sc.sim = Default::default();
-        format!("robust|{}|{}", sc.to_json(), serde_json::to_string(self).unwrap_or_default())
+        format!("robust|{}|{}", sc.compact_json(), serde_json::to_string(self).unwrap_or_default())
     }
 
     /// The intervals of `p` (control units) that keep the scenario stable

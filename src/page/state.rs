@@ -148,6 +148,6 @@ impl PageState {
         sc.zg = 1.0;
         sc.step = Default::default();
         sc.sim = Default::default();
-        format!("{}|{}|{}", sc.to_json(), self.sweep.0, self.sweep.1)
+        format!("{}|{}|{}", sc.compact_json(), self.sweep.0, self.sweep.1)
     }
 }

@@ -345,6 +345,13 @@ impl NetworkSpec {
         serde_json::to_string_pretty(self).expect("a network always serialises")
     }
 
+    /// The same JSON on one line: for the page's keys and job payloads,
+    /// which are made on every input and never read by a person (about half
+    /// the length of [`Self::to_json`]'s, and quicker to make and compare).
+    pub fn compact_json(&self) -> String {
+        serde_json::to_string(self).expect("a network always serialises")
+    }
+
     /// The slack device, if any (a machine with `op {V, theta}`): then the
     /// network has no infinite bus.
     pub fn slack(&self) -> Option<&DeviceSpec> {

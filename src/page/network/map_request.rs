@@ -196,7 +196,7 @@ fn blanked<const N: usize>(spec: &NetworkSpec, axes: [&str; N]) -> String {
             *v = 0.0;
         }
     }
-    s.to_json()
+    s.compact_json()
 }
 
 /// The robust range of the map's y path over its x axis: the intervals of

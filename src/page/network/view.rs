@@ -210,19 +210,19 @@ impl NetView {
         if let Ok(v) = s.param_mut(&self.path) {
             *v = 0.0;
         }
-        format!("{}|{}|{}|{}", s.to_json(), self.path, self.range.0, self.range.1)
+        format!("{}|{}|{}|{}", s.compact_json(), self.path, self.range.0, self.range.1)
     }
 
     /// What a run depends on: the whole network and its step.
     pub fn td_key(&self) -> String {
-        self.spec_with_step().to_json()
+        self.spec_with_step().compact_json()
     }
 
     /// What the ranking of the selected pole depends on: the network and
     /// the pole.
     pub fn sens_key(&self) -> String {
         match self.selected {
-            Some(z) => format!("{}|{:.9e}|{:.9e}", self.spec().to_json(), z.re, z.im.abs()),
+            Some(z) => format!("{}|{:.9e}|{:.9e}", self.spec().compact_json(), z.re, z.im.abs()),
             None => String::new(),
         }
     }

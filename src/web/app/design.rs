@@ -234,7 +234,7 @@ impl App {
         key: String,
         sc: &crate::model::scenario::Scenario,
     ) {
-        let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.to_json())]);
+        let id = self.post_job(key, JobSpec::Map { req: req.clone() }, vec![(req.mode, sc.compact_json())]);
         let _ = canvas.set_attribute("data-posted", &id.to_string());
         let _ = canvas.set_attribute("data-job", "");
     }
@@ -314,7 +314,7 @@ impl App {
             let _ = t.set_attribute("data-state", "pending");
         }
         let mode = rr.mode;
-        self.post_job(key, JobSpec::Robust { req: rr }, vec![(mode, sc.to_json())]);
+        self.post_job(key, JobSpec::Robust { req: rr }, vec![(mode, sc.compact_json())]);
     }
 
     /// Writes the request into the map card's selects and boxes.
@@ -787,7 +787,7 @@ impl App {
             let inner = self.inner.borrow();
             (
                 inner.off.posted.on_its_way(JobKind::Sens, &rkey),
-                Mode::PAPER.get(i).map(|m| inner.st.scenario(m.1).to_json()).unwrap_or_default(),
+                Mode::PAPER.get(i).map(|m| inner.st.scenario(m.1).compact_json()).unwrap_or_default(),
             )
         };
         if !on_its_way {

@@ -41,7 +41,7 @@ impl App {
         let spec = net.spec().clone();
         let op = net.ed.operating_point().cloned();
         let (w, h) = (canvas.client_width(), canvas.client_height());
-        let key = format!("{}|{:?}|{highlight:?}|{w}x{h}", spec.to_json(), op.as_ref().map(|o| format!("{o:?}")));
+        let key = format!("{}|{:?}|{highlight:?}|{w}x{h}", spec.compact_json(), op.as_ref().map(|o| format!("{o:?}")));
         if key == net.diagram_key {
             return;
         }

@@ -109,7 +109,7 @@ impl App {
         let (checked, key, json) = {
             let inner = self.inner.borrow();
             let spec = inner.net.spec();
-            (req.check(spec), req.key(spec), spec.to_json())
+            (req.check(spec), req.key(spec), spec.compact_json())
         };
         if let Err(e) = checked {
             self.set_text("net-map-error", &e);

@@ -200,7 +200,7 @@ impl App {
             }
             let mut s = n.spec().clone();
             s.step = None;
-            (key, s.to_json(), n.path.clone(), n.range)
+            (key, s.compact_json(), n.path.clone(), n.range)
         };
         let id = self.post_job(
             key,
@@ -251,7 +251,7 @@ impl App {
         }
         self.inner.borrow_mut().net.td = None;
         self.net_draw_td();
-        let json = self.inner.borrow().net.spec_with_step().to_json();
+        let json = self.inner.borrow().net.spec_with_step().compact_json();
         self.set_text("net-td-status", "running\u{2026}");
         if let Some(c) = self.doc.get_element_by_id("net-waveforms") {
             let _ = c.set_attribute("data-state", "running");
@@ -301,7 +301,7 @@ impl App {
             if inner.off.posted.on_its_way(JobKind::NetSens, &key) {
                 return;
             }
-            (key, n.spec().to_json(), z)
+            (key, n.spec().compact_json(), z)
         };
         if let Some(e) = self.doc.get_element_by_id("net-pole-sens") {
             let _ = e.set_attribute("data-state", "pending");
