@@ -329,11 +329,18 @@ impl App {
         ] {
             if let Some(s) = self.select(id) {
                 set_options(&s, html);
-                s.set_value(&value);
+                // Setting a select's value makes it look its options up
+                // (on every input of the page): only when it changes.
+                if s.value() != value {
+                    s.set_value(&value);
+                }
             }
         }
         if let Some(s) = self.select("map-metric") {
-            s.set_value(if inner.design.choice.colour_by == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
+            let v = if inner.design.choice.colour_by == Some(ColourBy::MinDamping) { "zeta" } else { "re" };
+            if s.value() != v {
+                s.set_value(v);
+            }
         }
         for (id, v) in
             [("map-x-from", req.x.from), ("map-x-to", req.x.to), ("map-y-from", req.y.from), ("map-y-to", req.y.to)]

@@ -164,11 +164,16 @@ impl App {
             if let Some(s) = self.select(id) {
                 let html = options(&opts, value);
                 set_options(&s, &html);
-                s.set_value(value);
+                if s.value() != *value {
+                    s.set_value(value);
+                }
             }
         }
         if let Some(s) = self.select("net-map-metric") {
-            s.set_value(if colour == Some(ColourBy::MinDamping) { "zeta" } else { "re" });
+            let v = if colour == Some(ColourBy::MinDamping) { "zeta" } else { "re" };
+            if s.value() != v {
+                s.set_value(v);
+            }
         }
         let active = self.doc.active_element().map(|a| a.id());
         for (id, v) in [
