@@ -474,3 +474,21 @@ fn only_a_run_of_inputs_holds_the_first_workers_map() {
     h.continues_a_run(2000.0);
     assert!(!h.in_run(), "a lone input");
 }
+
+/// One input's messages for a worker go in one `postMessage`: a batch
+/// keeps their order through the wire and back, a lone message is sent as
+/// itself, and nested batches flatten.
+#[test]
+fn a_batch_of_messages_keeps_their_order_on_the_wire() {
+    let hold = ToWorker::Hold { ms: 150.0, background_only: true };
+    let loci = ToWorker::Job(job(3.0, JobSpec::Loci { from: 0.1, to: 0.9, n: 5 }, &["x"]));
+    let cancel = ToWorker::Cancel { kind: JobKind::Map, id: 2.0 };
+    assert_eq!(ToWorker::batch(vec![]), None);
+    assert_eq!(ToWorker::batch(vec![cancel.clone()]), Some(cancel.clone()));
+    let b = ToWorker::batch(vec![hold.clone(), loci.clone(), cancel.clone()]).unwrap();
+    let wire: ToWorker = serde_json::from_str(&serde_json::to_string(&b).unwrap()).unwrap();
+    assert_eq!(wire.unbatch(), vec![hold.clone(), loci.clone(), cancel.clone()]);
+    let nested =
+        ToWorker::Batch { all: vec![hold.clone(), ToWorker::Batch { all: vec![loci.clone(), cancel.clone()] }] };
+    assert_eq!(nested.unbatch(), vec![hold, loci, cancel]);
+}

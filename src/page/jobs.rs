@@ -366,6 +366,30 @@ pub enum ToWorker {
         #[serde(default)]
         background_only: bool,
     },
+    /// These messages, in order: what the page had for this worker after
+    /// one input (a hold, a loci job, a ranking job...), in one
+    /// `postMessage`, so that the worker is woken once per input, not once
+    /// per message.
+    Batch { all: Vec<ToWorker> },
+}
+
+impl ToWorker {
+    /// `msgs` as one message (the one itself when alone).
+    pub fn batch(mut msgs: Vec<ToWorker>) -> Option<ToWorker> {
+        match msgs.len() {
+            0 => None,
+            1 => msgs.pop(),
+            _ => Some(ToWorker::Batch { all: msgs }),
+        }
+    }
+
+    /// The messages this one carries, in order (a batch's, flattened).
+    pub fn unbatch(self) -> Vec<ToWorker> {
+        match self {
+            ToWorker::Batch { all } => all.into_iter().flat_map(ToWorker::unbatch).collect(),
+            m => vec![m],
+        }
+    }
 }
 
 /// A message from the worker to the page (a [`FromWorker::Result`] comes

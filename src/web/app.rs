@@ -391,6 +391,9 @@ impl App {
         if let Some(body) = self.doc.body() {
             let _ = body.set_attribute("data-sync-ms", &format!("{ms:.3}"));
         }
+        // The jobs this input asked for, one message per worker, before
+        // the handler returns (its time includes them).
+        offload::flush_posts();
     }
 
     fn redraw_all(&self) {

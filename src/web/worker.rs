@@ -70,19 +70,25 @@ pub fn hvc_worker_main() -> Result<(), JsValue> {
 }
 
 fn on_message(data: JsValue) {
-    match read_to_worker(data) {
-        Ok(ToWorker::Job(job)) => STATE.with(|s| s.borrow_mut().queue.push(job)),
-        Ok(ToWorker::Cancel { kind, id }) => STATE.with(|s| s.borrow_mut().queue.cancel(kind, id)),
-        Ok(ToWorker::Hold { ms, background_only }) => STATE.with(|s| {
-            let until = now() + ms.clamp(0.0, 1000.0);
-            let mut s = s.borrow_mut();
-            if background_only {
-                s.queue.hold_background(until)
-            } else {
-                s.queue.hold(until)
-            }
-        }),
+    let msgs = match read_to_worker(data) {
+        Ok(m) => m.unbatch(),
         Err(error) => return post(&FromWorker::Rejected { error }, &[]),
+    };
+    for m in msgs {
+        match m {
+            ToWorker::Job(job) => STATE.with(|s| s.borrow_mut().queue.push(job)),
+            ToWorker::Cancel { kind, id } => STATE.with(|s| s.borrow_mut().queue.cancel(kind, id)),
+            ToWorker::Hold { ms, background_only } => STATE.with(|s| {
+                let until = now() + ms.clamp(0.0, 1000.0);
+                let mut s = s.borrow_mut();
+                if background_only {
+                    s.queue.hold_background(until)
+                } else {
+                    s.queue.hold(until)
+                }
+            }),
+            ToWorker::Batch { .. } => {} // flattened by `unbatch`
+        }
     }
     schedule(0);
 }

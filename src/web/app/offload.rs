@@ -803,13 +803,49 @@ fn make_worker(url: &str, helper: Option<usize>) -> Result<Worker, JsValue> {
     Ok(w)
 }
 
-/// Posts `m` to the worker.
+thread_local! {
+    /// Messages for the workers not yet posted, per worker in order
+    /// ([`post_to`], [`flush_posts`]).
+    static OUTBOX: std::cell::RefCell<Vec<(Worker, Vec<ToWorker>)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Queues `m` for worker `w`; the queue goes out at the end of the input
+/// being handled ([`flush_posts`], called by `App::update`) or, for the
+/// other callers, at the end of the current task (a microtask). One input
+/// used to post three or four messages to the first worker (a hold, the
+/// loci, the ranking, cancels), each waking it; each `postMessage` then
+/// took 0-2.5 ms of the handler's wall time on the 2-core machine.
 fn post_to(w: &Worker, m: &ToWorker) {
-    match to_worker(m) {
-        Ok(v) => {
-            let _ = w.post_message(&v);
+    let first = OUTBOX.with(|o| {
+        let mut o = o.borrow_mut();
+        let first = o.is_empty();
+        match o.iter_mut().find(|(x, _)| x == w) {
+            Some((_, msgs)) => msgs.push(m.clone()),
+            None => o.push((w.clone(), vec![m.clone()])),
         }
-        Err(e) => web_sys::console::warn_1(&format!("HVC explorer: a job could not be posted: {e}").into()),
+        first
+    });
+    if first {
+        let flush = Closure::once_into_js(flush_posts);
+        match web_sys::window() {
+            Some(w) => w.queue_microtask(flush.unchecked_ref()),
+            None => flush_posts(),
+        }
+    }
+}
+
+/// Posts every queued message: one `postMessage` per worker
+/// ([`ToWorker::batch`]).
+pub(super) fn flush_posts() {
+    let out = OUTBOX.with(|o| std::mem::take(&mut *o.borrow_mut()));
+    for (w, msgs) in out {
+        let Some(m) = ToWorker::batch(msgs) else { continue };
+        match to_worker(&m) {
+            Ok(v) => {
+                let _ = w.post_message(&v);
+            }
+            Err(e) => web_sys::console::warn_1(&format!("HVC explorer: a job could not be posted: {e}").into()),
+        }
     }
 }
 

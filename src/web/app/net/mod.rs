@@ -149,6 +149,8 @@ impl App {
             let _ = body.set_attribute("data-net-sync-ms", &format!("{:.3}", performance_now() - t0));
         }
         self.net_schedule_deferred();
+        // The jobs this input asked for, one message per worker.
+        super::offload::flush_posts();
     }
 
     pub(super) fn net_redraw(&self) {
