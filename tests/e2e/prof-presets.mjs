@@ -195,13 +195,39 @@ try {
     const names = new Map();
     for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
     const t0 = spans[0]?.[0] ?? 0, t1 = spans[spans.length - 1]?.[1] ?? 0;
-    const threadCpu = new Map();
+    // A task shows as `ThreadControllerImpl::RunTask` with a `RunTask`
+    // inside: only the outermost of nested events is counted.
+    const threadCpu = new Map(), tasks = new Map();
     for (const e of events) {
       if (e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
       if (!['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
-      const k = names.get(`${e.pid}:${e.tid}`) || `${e.pid}:${e.tid}`;
-      threadCpu.set(k, (threadCpu.get(k) || 0) + e.tdur / 1000);
+      const k = `${e.pid}:${e.tid}`;
+      if (!tasks.has(k)) tasks.set(k, []);
+      tasks.get(k).push(e);
     }
+    for (const [tid, es] of tasks) {
+      es.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
+      let end = -Infinity;
+      const k = `${names.get(tid) || '?'} ${tid}`;
+      for (const e of es) {
+        if (e.ts < end) continue;
+        end = e.ts + e.dur;
+        threadCpu.set(k, (threadCpu.get(k) || 0) + e.tdur / 1000);
+      }
+    }
+    // The main thread's CPU over the changes by what it was doing (nested
+    // events count in each): the handlers, and what runs between them.
+    const mainTid = [...names.entries()].find(([, n]) => n === 'CrRendererMain')?.[0];
+    const mainByName = new Map();
+    for (const e of events) {
+      if (`${e.pid}:${e.tid}` !== mainTid || e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
+      const v = mainByName.get(e.name) || { ms: 0, n: 0 };
+      v.ms += e.tdur / 1000;
+      v.n += 1;
+      mainByName.set(e.name, v);
+    }
+    console.log('main thread CPU by event over the changes (ms, count): ' + [...mainByName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 16)
+      .map(([k, v]) => `${k} ${v.ms.toFixed(0)} (${v.n})`).join('; '));
     console.log(`threads' CPU over the ${((t1 - t0) / 1000).toFixed(0)} ms of changes: ` + [...threadCpu.entries()].filter(([, ms]) => ms > 5).sort((a, b) => b[1] - a[1]).map(([k, ms]) => `${k} ${ms.toFixed(0)}`).join('; '));
     // Where the forced style recalcs and layouts came from: the JS frames
     // the trace records with them (the wasm function that read layout).
