@@ -9,7 +9,7 @@
 // time (its tasks' thread time, robust to a busy machine): the workers' sum
 // per cell is what a cell costs in wasm, the main thread's what the page
 // spends drawing and receiving the slices.
-import { serve, launch, ready } from './lib.mjs';
+import { serve, launch, ready, threadTasks } from './lib.mjs';
 import os from 'node:os';
 
 const NET = process.env.NET || '';
@@ -91,26 +91,8 @@ try {
     const names = new Map();
     for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
     // Top-level tasks only (nested ones are inside them).
-    // A task often shows as both `ThreadControllerImpl::RunTask` and a
-    // `RunTask` inside it: count only the outermost of nested ones.
-    const cpu = new Map(), wall = new Map();
-    const byThread = new Map();
-    for (const e of events) {
-      if (e.ph !== 'X' || e.tdur === undefined || !['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
-      const k = `${e.pid}:${e.tid}`;
-      if (!byThread.has(k)) byThread.set(k, []);
-      byThread.get(k).push(e);
-    }
-    for (const [k, es] of byThread) {
-      es.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
-      let end = -Infinity;
-      for (const e of es) {
-        if (e.ts < end) continue;
-        end = e.ts + e.dur;
-        cpu.set(k, (cpu.get(k) || 0) + e.tdur / 1000);
-        wall.set(k, (wall.get(k) || 0) + e.dur / 1000);
-      }
-    }
+    const tasks = threadTasks(events);
+    const cpu = new Map([...tasks].map(([k, t]) => [k, t.cpu])), wall = new Map([...tasks].map(([k, t]) => [k, t.wall]));
     const rows = [...cpu.entries()].map(([k, ms]) => [`${names.get(k) || "?"} ${k}`, ms]).filter(([n, ms]) => ms > 20 || /Worker/.test(n)).sort((a, b) => b[1] - a[1]);
     const cells = r.out.reduce((a, x) => a + x.cells, 0);
     const workers = rows.filter(([n]) => /Worker/.test(n)).reduce((a, [, ms]) => a + ms, 0);

@@ -141,3 +141,38 @@ export function assertSameEigs(page, native, tol, what) {
     free[best] = false;
   }
 }
+
+/**
+ * Every thread's busy time in a Chromium timeline trace (`events`, with
+ * `thread_name` metadata): per `pid:tid`, the CPU (`tdur`) and wall (`dur`)
+ * ms of its tasks that start in [t0, t1] (trace microseconds). A task shows
+ * as `ThreadControllerImpl::RunTask` with a `RunTask` inside it: only the
+ * outermost of nested ones is counted (counting both doubled every number).
+ */
+export function threadTasks(events, t0 = -Infinity, t1 = Infinity) {
+  const names = new Map();
+  for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
+  const byThread = new Map();
+  for (const e of events) {
+    if (e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
+    if (!['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
+    const k = `${e.pid}:${e.tid}`;
+    if (!byThread.has(k)) byThread.set(k, []);
+    byThread.get(k).push(e);
+  }
+  const out = new Map();
+  for (const [k, es] of byThread) {
+    es.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
+    let end = -Infinity;
+    const t = { name: names.get(k) || '?', cpu: 0, wall: 0 };
+    for (const e of es) {
+      if (e.ts < end) continue;
+      end = e.ts + e.dur;
+      t.cpu += e.tdur / 1000;
+      t.wall += e.dur / 1000;
+    }
+    out.set(k, t);
+  }
+  return out;
+}
+

@@ -15,7 +15,7 @@
 // and kind (innerHTML, textContent, attributes, values, canvas text, fonts, images, strokes; with their time);
 // with the profiler, CALLERS=name prints where the time under a function came
 // from and CALLEES=name what it went to.
-import { serve, launch, ready, DIST } from './lib.mjs';
+import { serve, launch, ready, DIST, threadTasks } from './lib.mjs';
 const N = Number(process.argv[2] || 50);
 const server = await serve(process.env.PROFDIST || DIST);
 const origin = `http://127.0.0.1:${server.address().port}`;
@@ -195,26 +195,7 @@ try {
     const names = new Map();
     for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
     const t0 = spans[0]?.[0] ?? 0, t1 = spans[spans.length - 1]?.[1] ?? 0;
-    // A task shows as `ThreadControllerImpl::RunTask` with a `RunTask`
-    // inside: only the outermost of nested events is counted.
-    const threadCpu = new Map(), tasks = new Map();
-    for (const e of events) {
-      if (e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
-      if (!['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
-      const k = `${e.pid}:${e.tid}`;
-      if (!tasks.has(k)) tasks.set(k, []);
-      tasks.get(k).push(e);
-    }
-    for (const [tid, es] of tasks) {
-      es.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
-      let end = -Infinity;
-      const k = `${names.get(tid) || '?'} ${tid}`;
-      for (const e of es) {
-        if (e.ts < end) continue;
-        end = e.ts + e.dur;
-        threadCpu.set(k, (threadCpu.get(k) || 0) + e.tdur / 1000);
-      }
-    }
+    const threadCpu = new Map([...threadTasks(events, t0, t1)].map(([k, t]) => [`${t.name} ${k}`, t.cpu]));
     // The main thread's CPU over the changes by what it was doing (nested
     // events count in each): the handlers, and what runs between them.
     const mainTid = [...names.entries()].find(([, n]) => n === 'CrRendererMain')?.[0];
