@@ -9,7 +9,7 @@
 // time (its tasks' thread time, robust to a busy machine): the workers' sum
 // per cell is what a cell costs in wasm, the main thread's what the page
 // spends drawing and receiving the slices.
-import { serve, launch, ready, threadTasks } from './lib.mjs';
+import { serve, launch, ready, threadTasks, mainThreadByEvent } from './lib.mjs';
 import os from 'node:os';
 
 const NET = process.env.NET || '';
@@ -102,17 +102,7 @@ try {
     console.log(`workers' CPU per cell: ${(1000 * workers / cells).toFixed(1)} us`);
     // The main thread's CPU by what the browser was doing (nested events
     // are counted in each).
-    const main = [...names.entries()].find(([, n]) => n === 'CrRendererMain')?.[0];
-    const byName = new Map();
-    for (const e of events) {
-      if (`${e.pid}:${e.tid}` !== main || e.ph !== 'X' || e.tdur === undefined) continue;
-      const v = byName.get(e.name) || { ms: 0, n: 0 };
-      v.ms += e.tdur / 1000;
-      v.n += 1;
-      byName.set(e.name, v);
-    }
-    console.log('main thread CPU by event (ms, count): ' + [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 14)
-      .map(([k, v]) => `${k} ${v.ms.toFixed(0)} (${v.n})`).join('; '));
+    console.log('main thread CPU by event (ms, count): ' + mainThreadByEvent(events));
   }
   if (problems.length) console.log('problems:', problems);
 } finally {

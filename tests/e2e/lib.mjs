@@ -176,3 +176,21 @@ export function threadTasks(events, t0 = -Infinity, t1 = Infinity) {
   return out;
 }
 
+/**
+ * The renderer main thread's CPU in a timeline trace by event name, as
+ * `"name ms (count)"` for the top `top` (nested events count in each;
+ * events starting in [t0, t1], trace microseconds).
+ */
+export function mainThreadByEvent(events, top = 14, t0 = -Infinity, t1 = Infinity) {
+  const main = events.find((e) => e.ph === 'M' && e.name === 'thread_name' && e.args.name === 'CrRendererMain');
+  const byName = new Map();
+  for (const e of events) {
+    if (!main || e.pid !== main.pid || e.tid !== main.tid || e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
+    const v = byName.get(e.name) || { ms: 0, n: 0 };
+    v.ms += e.tdur / 1000;
+    v.n += 1;
+    byName.set(e.name, v);
+  }
+  return [...byName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, top).map(([k, v]) => `${k} ${v.ms.toFixed(0)} (${v.n})`).join('; ');
+}
+

@@ -15,7 +15,7 @@
 // and kind (innerHTML, textContent, attributes, values, canvas text, fonts, images, strokes; with their time);
 // with the profiler, CALLERS=name prints where the time under a function came
 // from and CALLEES=name what it went to.
-import { serve, launch, ready, DIST, threadTasks } from './lib.mjs';
+import { serve, launch, ready, DIST, threadTasks, mainThreadByEvent } from './lib.mjs';
 const N = Number(process.argv[2] || 50);
 const server = await serve(process.env.PROFDIST || DIST);
 const origin = `http://127.0.0.1:${server.address().port}`;
@@ -198,17 +198,7 @@ try {
     const threadCpu = new Map([...threadTasks(events, t0, t1)].map(([k, t]) => [`${t.name} ${k}`, t.cpu]));
     // The main thread's CPU over the changes by what it was doing (nested
     // events count in each): the handlers, and what runs between them.
-    const mainTid = [...names.entries()].find(([, n]) => n === 'CrRendererMain')?.[0];
-    const mainByName = new Map();
-    for (const e of events) {
-      if (`${e.pid}:${e.tid}` !== mainTid || e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
-      const v = mainByName.get(e.name) || { ms: 0, n: 0 };
-      v.ms += e.tdur / 1000;
-      v.n += 1;
-      mainByName.set(e.name, v);
-    }
-    console.log('main thread CPU by event over the changes (ms, count): ' + [...mainByName.entries()].sort((a, b) => b[1].ms - a[1].ms).slice(0, 16)
-      .map(([k, v]) => `${k} ${v.ms.toFixed(0)} (${v.n})`).join('; '));
+    console.log('main thread CPU by event over the changes (ms, count): ' + mainThreadByEvent(events, 16, t0, t1));
     console.log(`threads' CPU over the ${((t1 - t0) / 1000).toFixed(0)} ms of changes: ` + [...threadCpu.entries()].filter(([, ms]) => ms > 5).sort((a, b) => b[1] - a[1]).map(([k, ms]) => `${k} ${ms.toFixed(0)}`).join('; '));
     // Where the forced style recalcs and layouts came from: the JS frames
     // the trace records with them (the wasm function that read layout).
