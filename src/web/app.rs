@@ -167,6 +167,16 @@ impl App {
         APP.with(|a| a.borrow().clone())
     }
 
+    /// `f` with the app, in a task of its own as soon as possible
+    /// ([`crate::web::dom::next_task`]: no 4 ms timer clamp).
+    fn next_task(f: impl FnOnce(&App) + 'static) {
+        crate::web::dom::next_task(move || {
+            if let Some(app) = App::global() {
+                f(&app);
+            }
+        });
+    }
+
     /// Runs `f` on the mounted app after `ms` (on a later task; nothing if
     /// the app is gone by then).
     fn later(ms: i32, f: impl FnOnce(&App) + 'static) {

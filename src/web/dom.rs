@@ -39,6 +39,45 @@ pub fn set_timeout(ms: i32, f: impl FnOnce() + 'static) {
     }
 }
 
+/// The page's channel to itself for [`next_task`], and the callbacks
+/// waiting for their message (one message each, run in order).
+type TaskChannel = (web_sys::MessagePort, std::collections::VecDeque<Box<dyn FnOnce()>>);
+
+thread_local! {
+    static NEXT_TASK: std::cell::RefCell<Option<TaskChannel>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f` in a task of its own, as soon as the page's queued tasks allow:
+/// a message the page posts to itself. Not `setTimeout(0)`, which browsers
+/// clamp to 4 ms from the fifth nested call on (an idle gap after every
+/// slice of the page's own job pump when no worker can be made).
+pub fn next_task(f: impl FnOnce() + 'static) {
+    let mut f: Option<Box<dyn FnOnce()>> = Some(Box::new(f));
+    NEXT_TASK.with(|n| {
+        let mut n = n.borrow_mut();
+        if n.is_none() {
+            let ch = web_sys::MessageChannel::new().ok()?;
+            let run = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(|_: web_sys::MessageEvent| {
+                let f = NEXT_TASK.with(|n| n.borrow_mut().as_mut().and_then(|(_, q)| q.pop_front()));
+                if let Some(f) = f {
+                    f();
+                }
+            });
+            ch.port1().set_onmessage(Some(run.as_ref().unchecked_ref()));
+            run.forget();
+            *n = Some((ch.port2(), Default::default()));
+        }
+        let (port, queue) = n.as_mut()?;
+        port.post_message(&JsValue::from(0)).ok()?;
+        queue.push_back(f.take()?);
+        Some(())
+    });
+    // No channel: a zero timeout does the same, later.
+    if let Some(f) = f {
+        set_timeout(0, f);
+    }
+}
+
 /// `performance.now()`, ms (0 where there is none).
 pub fn performance_now() -> f64 {
     web_sys::window().and_then(|w| w.performance()).map(|p| p.now()).unwrap_or(0.0)

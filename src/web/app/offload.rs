@@ -415,7 +415,7 @@ impl App {
                 off.inline.push(job);
                 if !std::mem::replace(&mut off.inline_scheduled, true) {
                     drop(inner);
-                    App::later(0, |app| app.inline_slice());
+                    App::next_task(|app| app.inline_slice());
                 }
             }
         }
@@ -445,7 +445,7 @@ impl App {
             more
         };
         if more {
-            App::later(0, |app| app.inline_slice());
+            App::next_task(|app| app.inline_slice());
         }
     }
 
