@@ -7,7 +7,7 @@
 //! writes its one message, `failed`, in the same form.
 
 use crate::page::jobs::{FromWorker, ToWorker};
-pub use crate::page::pool::{EarlyRows, MapParts, PoolSplits};
+use crate::page::pool::{EarlyRows, PoolSplits};
 use crate::page::queue::{JobQueue, Posted};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;

@@ -790,14 +790,12 @@ impl App {
         if let Some(m) = cached {
             return self.show_ranking(rkey, i, z, all, Ok(m), None);
         }
-        let (on_its_way, json) = {
+        let json = {
             let inner = self.inner.borrow();
-            (
-                inner.off.posted.on_its_way(JobKind::Sens, &rkey),
-                Mode::PAPER.get(i).map(|m| inner.st.scenario(m.1).compact_json()).unwrap_or_default(),
-            )
+            (!inner.off.posted.on_its_way(JobKind::Sens, &rkey))
+                .then(|| Mode::PAPER.get(i).map(|m| inner.st.scenario(m.1).compact_json()).unwrap_or_default())
         };
-        if !on_its_way {
+        if let Some(json) = json {
             self.post_job(rkey, JobSpec::Sens { re: z.re, im: z.im }, vec![(i, json)]);
         }
         let _ = target.set_attribute("data-state", "pending");

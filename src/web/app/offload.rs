@@ -47,11 +47,12 @@
 use super::{fmt_num, App};
 use crate::model::mode::Mode;
 use crate::page::jobs::{decode_locus, FromWorker, Job, JobKind, JobResult, JobSpec, SliceHead, ToWorker};
+use crate::page::pool::MapParts;
 use crate::page::queue::HelperHold;
 use crate::page::run::{decode_td, TdResult};
 use crate::web::dom::{performance_now, set_timeout};
 use crate::web::jobs::{read_from_worker, to_worker};
-use crate::web::jobs::{Backend, Helper, MapParts};
+use crate::web::jobs::{Backend, Helper};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -275,7 +276,7 @@ impl App {
             if let Backend::Worker(w) = &off.backend {
                 for part in off.map_parts.parts_mut().filter(|p| p.1 == Some(i) && !p.2) {
                     part.1 = None;
-                    post_to(w, &ToWorker::Job(part.0.clone()));
+                    post_to(w, ToWorker::Job(part.0.clone()));
                 }
             }
         }
@@ -369,10 +370,10 @@ impl App {
             return;
         }
         if run {
-            post_to(first, &ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: true });
+            post_to(first, ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: true });
         }
         for h in off.helpers.iter().filter(|h| h.ready) {
-            post_to(&h.worker, &ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: false });
+            post_to(&h.worker, ToWorker::Hold { ms: HelperHold::HOLD_MS, background_only: false });
         }
     }
 
@@ -383,10 +384,10 @@ impl App {
         let Some(id) = off.posted.cancel(kind) else { return };
         match &off.backend {
             Backend::Worker(w) => {
-                post_to(w, &ToWorker::Cancel { kind, id });
+                post_to(w, ToWorker::Cancel { kind, id });
                 if kind.on_pool() {
                     for h in off.helpers.iter().filter(|h| h.ready) {
-                        post_to(&h.worker, &ToWorker::Cancel { kind, id });
+                        post_to(&h.worker, ToWorker::Cancel { kind, id });
                     }
                 }
             }
@@ -404,11 +405,11 @@ impl App {
                 let ready: Vec<usize> = (0..off.helpers.len()).filter(|&i| off.helpers[i].ready).collect();
                 let split = MapParts::split(&job, &ready);
                 for (j, to, _) in &split.parts {
-                    post_to(to.map_or(w, |h| &off.helpers[h].worker), &ToWorker::Job(j.clone()));
+                    post_to(to.map_or(w, |h| &off.helpers[h].worker), ToWorker::Job(j.clone()));
                 }
                 off.map_parts.set(job.kind(), split);
             }
-            Backend::Worker(w) => post_to(w, &ToWorker::Job(job)),
+            Backend::Worker(w) => post_to(w, ToWorker::Job(job)),
             // Posted when the worker is ready (the newest of each kind).
             Backend::Starting(_) => {}
             Backend::Inline(_) => {
@@ -815,13 +816,13 @@ thread_local! {
 /// used to post three or four messages to the first worker (a hold, the
 /// loci, the ranking, cancels), each waking it; each `postMessage` then
 /// took 0-2.5 ms of the handler's wall time on the 2-core machine.
-fn post_to(w: &Worker, m: &ToWorker) {
+fn post_to(w: &Worker, m: ToWorker) {
     let first = OUTBOX.with(|o| {
         let mut o = o.borrow_mut();
         let first = o.is_empty();
         match o.iter_mut().find(|(x, _)| x == w) {
-            Some((_, msgs)) => msgs.push(m.clone()),
-            None => o.push((w.clone(), vec![m.clone()])),
+            Some((_, msgs)) => msgs.push(m),
+            None => o.push((w.clone(), vec![m])),
         }
         first
     });
