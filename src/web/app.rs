@@ -192,6 +192,11 @@ impl App {
     pub fn mount(doc: &Document) -> Result<(), JsValue> {
         // Controls from the tables.
         Self::build_controls(doc)?;
+        // Each select and text box its own form, for the browser's autofill.
+        if let Some(root) = doc.document_element() {
+            crate::web::forms::own_forms(doc, &root)?;
+        }
+        crate::web::forms::keep_forms_unsent(doc)?;
 
         let mut search = web_sys::window().and_then(|w| w.location().search().ok()).unwrap_or_default();
         // A lesson link opens its step's state, read as a link to it would be.

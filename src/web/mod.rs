@@ -30,7 +30,11 @@
 //!   `data-worker` (starting / ready / inline: the jobs run on the page,
 //!   `data-worker-why` says why), `data-stale-dropped`,
 //!   `data-jobs-cancelled`, `data-job-results` (counters); tests may set
-//!   `data-test-worker-delay` (ms per job slice: a slow worker).
+//!   `data-test-worker-delay` (ms per job slice: a slow worker);
+//! - every select and text box with an id has an empty form of its own,
+//!   `form="own-form-{id}"`, kept in a hidden `#own-forms` ([`forms`]: the
+//!   browser's autofill then reads one field, not the page's hundred);
+//!   no form is ever submitted.
 //!
 //! - the network view (`#view` = `network`, `body[data-view]`): `#net-preset`,
 //!   `#locus-param`, `#net-value` (+ `-number`), `#net-from`, `#net-to`,
@@ -51,6 +55,7 @@
 mod app;
 mod canvas;
 mod dom;
+mod forms;
 mod jobs;
 mod worker;
 

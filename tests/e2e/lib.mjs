@@ -148,14 +148,22 @@ export function assertSameEigs(page, native, tol, what) {
  * ms of its tasks that start in [t0, t1] (trace microseconds). A task shows
  * as `ThreadControllerImpl::RunTask` with a `RunTask` inside it: only the
  * outermost of nested ones is counted (counting both doubled every number).
+ * Thread-pool tasks (`ThreadPool_RunTask`) count too: the browser
+ * process's pool is where Chromium's autofill parsed the page's forms, half
+ * a core during a preset storm that no renderer thread showed. Names are
+ * `process/thread` (every process has a `ThreadPoolForegroundWorker`).
  */
 export function threadTasks(events, t0 = -Infinity, t1 = Infinity) {
+  const procs = new Map();
+  for (const e of events) if (e.ph === 'M' && e.name === 'process_name') procs.set(e.pid, e.args.name);
   const names = new Map();
-  for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
+  for (const e of events) {
+    if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, `${procs.get(e.pid) || e.pid}/${e.args.name}`);
+  }
   const byThread = new Map();
   for (const e of events) {
     if (e.ph !== 'X' || e.tdur === undefined || e.ts < t0 || e.ts > t1) continue;
-    if (!['ThreadControllerImpl::RunTask', 'RunTask'].includes(e.name)) continue;
+    if (!['ThreadControllerImpl::RunTask', 'RunTask', 'ThreadPool_RunTask'].includes(e.name)) continue;
     const k = `${e.pid}:${e.tid}`;
     if (!byThread.has(k)) byThread.set(k, []);
     byThread.get(k).push(e);

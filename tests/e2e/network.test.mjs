@@ -267,6 +267,11 @@ async function main() {
       await page.waitForFunction(() => document.getElementById('diagram').dataset.devices === '3');
       const n3 = (await poles(page)).length;
       const before = JSON.stringify(await poles(page));
+      // The editor's boxes and selects, built after the page, each have a
+      // form of their own too (src/web/forms.rs).
+      const shared = await page.evaluate(() => [...document.querySelectorAll('#net-editor select, #net-editor input[type=text]')]
+        .filter((e) => !e.form || e.form.elements.length !== 1).map((e) => e.id));
+      assert.deepEqual(shared, [], 'editor fields sharing a form or with none');
       // The editor of the new device is open: move its kpv slider.
       await page.$eval('#ed-g-kpv', (s) => { s.value = String(Math.min(+s.max, +s.value + 80)); s.dispatchEvent(new Event('input', { bubbles: true })); });
       await page.waitForFunction((b) => document.getElementById('net-pole-map').dataset.poles !== b, before);

@@ -128,6 +128,24 @@ async function main() {
       assert.equal(await page.inputValue('#zg-number'), '0.5');
     });
 
+    // Chromium's autofill re-reads a changed select's whole form (all the
+    // page's formless controls when it has none): 40 ms of browser CPU per
+    // preset change when every control was formless (src/web/forms.rs).
+    await check('each select and text box is the only field of its form; Enter in a box submits nothing', async () => {
+      const lonely = () => page.evaluate(() => [...document.querySelectorAll('select, input[type=text], input:not([type]), textarea')]
+        .filter((e) => !e.form || e.form.elements.length !== 1 || e.form.elements[0] !== e)
+        .map((e) => e.id || e.outerHTML.slice(0, 80)));
+      assert.deepEqual(await lonely(), [], 'fields sharing a form or with none');
+      const n = await page.evaluate(() => document.querySelectorAll('#own-forms form').length);
+      assert.ok(n >= 30, `${n} forms`);
+      await page.evaluate(() => { window.__sameDocument = true; });
+      await page.fill('#zg-number', '0.55');
+      await page.press('#zg-number', 'Enter');
+      await page.waitForTimeout(200);
+      assert.equal(await page.evaluate(() => window.__sameDocument), true, 'Enter did not reload the page');
+      assert.equal(await attr('#pole-map', 'data-zg'), '0.55');
+    });
+
     await check('a gain moves the loci and the boundary', async () => {
       const r0 = (await rows()).GFL.critZg;
       const loci = await snapshot('pole-map');

@@ -177,6 +177,7 @@ impl App {
         self.set_html("net-editor", html);
         if let Some(e) = self.doc.get_element_by_id("net-editor") {
             let _ = e.set_attribute("data-form", form);
+            let _ = crate::web::forms::own_forms(&self.doc, &e);
         }
         self.set_text("net-edit-error", "");
     }
