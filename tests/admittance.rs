@@ -214,3 +214,41 @@ fn bad_frequencies_and_grids_are_typed_errors() {
     far.op = OpSpec::PQ { p: 0.9, q: 0.0 };
     assert!(matches!(device_admittance(&far), Err(AdmittanceError::Model(_))));
 }
+
+/// The Schur path of `PortModel::impedance` (block back substitution) and
+/// the Hessenberg path it replaced agree for every mode of every preset
+/// over 200 frequencies of either sign, and the presets do take the Schur
+/// path (else the speed-up is not there).
+#[test]
+fn schur_and_hessenberg_solves_agree_on_every_preset() {
+    // Not 0 Hz: a device with an integrator in its droop or PLL has a pole
+    // there, and |Z| ~ 1e16 is rounding on either path.
+    let freqs = symmetric_log_grid(0.01, 20_000.0, 100).unwrap();
+    let mut checked = 0;
+    for name in hvc::model::presets::PRESETS.map(|p| p.name) {
+        for (label, mode) in Mode::PAPER {
+            for zg in [0.05, 0.3, 0.8] {
+                let params = Params::from_scenario(&preset(name, mode).unwrap()).unwrap().with_zg(zg);
+                let Ok(dev) = device_admittance(&params) else { continue };
+                checked += 1;
+                let name = format!("{name} {label} Zg {zg} pu");
+                check_schur(&dev.port, &freqs, &name);
+            }
+        }
+    }
+    assert!(checked >= 30, "{checked} models checked");
+}
+
+/// `port`'s Schur path against its Hessenberg path over `freqs`.
+fn check_schur(port: &PortModel, freqs: &[f64], name: &str) {
+    assert!(port.has_schur(), "{name}: no Schur form");
+    let slow = port.clone().hessenberg_only();
+    let (mut w1, mut w2) = (Workspace::default(), Workspace::default());
+    for &f in freqs {
+        let s = Complex64::new(0.0, 2.0 * PI * f);
+        let (a, b) = (port.impedance(s, &mut w1).unwrap(), slow.impedance(s, &mut w2).unwrap());
+        let scale = b.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let err = (a - b).iter().map(|v| v.norm()).fold(0.0, f64::max);
+        assert!(err <= 1e-9 * scale, "{name} at {f} Hz: {err:e} vs |Z| {scale:e}");
+    }
+}

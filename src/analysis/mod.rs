@@ -15,6 +15,7 @@ pub mod network;
 pub mod passive;
 pub mod port;
 pub mod scan;
+pub mod schur_solve;
 pub mod sensitivity;
 pub mod sweep;
 // Time domain: integrator, equilibrium after a step, runs, oscillation reading.

@@ -9,11 +9,15 @@
 //! *into* the device, `-i`) the port impedance is
 //! `Z(s) = -C (sI - A)^-1 B`.
 //!
-//! Speed: `A` is balanced and reduced to upper Hessenberg form `H = Q^T A Q`
-//! once; each frequency then needs one `O(n^2)` Hessenberg solve of
-//! `(sI - H) X = Q^T B` instead of an `O(n^3)` LU.
+//! Speed: `A` is balanced and reduced to real Schur form `T = Q^T A Q`
+//! once; each frequency then needs one block back substitution of
+//! `(sI - T) X = Q^T B` ([`super::schur_solve`], about `n^2` operations)
+//! instead of an `O(n^3)` LU. Where the Schur iteration does not converge,
+//! the upper Hessenberg form `H` is used instead (one `O(n^2)` Hessenberg
+//! solve per frequency, about three times the work).
 
 use super::eigen::balance;
+use super::schur_solve::QuasiTriangular;
 use crate::model::Scalar;
 use nalgebra::{DMatrix, Matrix2};
 use num_complex::Complex64;
@@ -77,6 +81,9 @@ pub struct PortModel {
     b: Vec<f64>,
     /// `C D Q`, row-major `2 x n`.
     c: Vec<f64>,
+    /// The real Schur form of the balanced `D^-1 A D` with its `B` and `C`
+    /// (`Q_s^T D^-1 B`, `C D Q_s`, row-major), when it was found.
+    schur: Option<(QuasiTriangular, Vec<f64>, Vec<f64>)>,
     /// The scaled state matrix `D^-1 A D` (same eigenvalues as `A`), 1/s.
     pub a_scaled: DMatrix<f64>,
 }
@@ -147,6 +154,7 @@ impl PortModel {
                 sc[(k, i)] *= db[i];
             }
         }
+        let schur = schur_form(&sa, &sb, &sc);
         let (q, hm) = nalgebra::linalg::Hessenberg::new(sa).unpack();
         let bq = q.transpose() * sb;
         let cq = sc * q;
@@ -158,7 +166,19 @@ impl PortModel {
         }
         let b = (0..n).flat_map(|i| [bq[(i, 0)], bq[(i, 1)]]).collect();
         let c = (0..2).flat_map(|k| (0..n).map(move |j| (k, j))).map(|(k, j)| cq[(k, j)]).collect();
-        PortModel { n, h, b, c, a_scaled }
+        PortModel { n, h, b, c, schur, a_scaled }
+    }
+
+    /// Whether the fast Schur path is used (else the Hessenberg one).
+    pub fn has_schur(&self) -> bool {
+        self.schur.is_some()
+    }
+
+    /// The same model without its Schur form: every evaluation takes the
+    /// Hessenberg path (the reference the Schur path is tested against).
+    pub fn hessenberg_only(mut self) -> PortModel {
+        self.schur = None;
+        self
     }
 
     /// Number of states.
@@ -168,6 +188,17 @@ impl PortModel {
 
     /// `Z(s) = -C (sI - A)^-1 B` (ohm for SI inputs), `s` in 1/s.
     pub fn impedance(&self, s: Complex64, ws: &mut Workspace) -> Result<Matrix2<Complex64>, PortError> {
+        let Some((t, b, c)) = &self.schur else { return self.impedance_hessenberg(s, ws) };
+        ws.x.clear();
+        ws.x.extend(b.iter().map(|&v| Complex64::new(v, 0.0)));
+        if !t.solve(s, &mut ws.x) {
+            return Err(PortError::Singular { s: [s.re, s.im] });
+        }
+        output(&ws.x, c, self.n, s)
+    }
+
+    /// [`Self::impedance`] by a Hessenberg solve.
+    fn impedance_hessenberg(&self, s: Complex64, ws: &mut Workspace) -> Result<Matrix2<Complex64>, PortError> {
         let n = self.n;
         let err = PortError::Singular { s: [s.re, s.im] };
         ws.m.clear();
@@ -217,26 +248,56 @@ impl PortModel {
             x[2 * k] = s0 / piv;
             x[2 * k + 1] = s1 / piv;
         }
-        let mut z = Matrix2::zeros();
-        for r in 0..2 {
-            for k in 0..2 {
-                let mut acc = Complex64::new(0.0, 0.0);
-                for j in 0..n {
-                    acc += x[2 * j + k] * self.c[r * n + j];
-                }
-                z[(r, k)] = -acc;
-            }
-        }
-        if z.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {
-            return Err(err);
-        }
-        Ok(z)
+        output(x, &self.c, n, s)
     }
 
     /// `Y(s) = Z(s)^-1` (S for SI inputs).
     pub fn admittance(&self, s: Complex64, ws: &mut Workspace) -> Result<Matrix2<Complex64>, PortError> {
         inverse2(&self.impedance(s, ws)?).ok_or(PortError::Singular { s: [s.re, s.im] })
     }
+}
+
+/// `Z = -C X` for `X` (row-major `n x 2`) and `C` (row-major `2 x n`);
+/// singular at `s` if not finite.
+fn output(x: &[Complex64], c: &[f64], n: usize, s: Complex64) -> Result<Matrix2<Complex64>, PortError> {
+    let mut z = Matrix2::zeros();
+    for r in 0..2 {
+        for k in 0..2 {
+            let mut acc = Complex64::new(0.0, 0.0);
+            for j in 0..n {
+                acc += x[2 * j + k] * c[r * n + j];
+            }
+            z[(r, k)] = -acc;
+        }
+    }
+    if z.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {
+        return Err(PortError::Singular { s: [s.re, s.im] });
+    }
+    Ok(z)
+}
+
+/// Up to this many states the Schur form is computed: its QR iteration
+/// costs a few times the Hessenberg reduction (`O(n^3)` both), which a
+/// single curve of a few hundred frequencies repays many times over for a
+/// device (15-20 states) but not for a large network's rest.
+const SCHUR_MAX_STATES: usize = 40;
+
+/// The real Schur form of `a` with `b` and `c` carried along, `None` if
+/// the model is larger than [`SCHUR_MAX_STATES`], the iteration does not
+/// converge within `30 n` steps (LAPACK's budget) or its `T` is not
+/// quasi-triangular.
+fn schur_form(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> Option<(QuasiTriangular, Vec<f64>, Vec<f64>)> {
+    let n = a.nrows();
+    if n == 0 || n > SCHUR_MAX_STATES || a.iter().chain(b.iter()).chain(c.iter()).any(|v| !v.is_finite()) {
+        return None;
+    }
+    let (q, t) = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 30 * n)?.unpack();
+    let t = QuasiTriangular::new(&t)?;
+    let bq = q.transpose() * b;
+    let cq = c * q;
+    let b = (0..n).flat_map(|i| [bq[(i, 0)], bq[(i, 1)]]).collect();
+    let c = (0..2).flat_map(|k| (0..n).map(move |j| (k, j))).map(|(k, j)| cq[(k, j)]).collect();
+    Some((t, b, c))
 }
 
 /// Scratch space for [`PortModel::impedance`], reused across frequencies.

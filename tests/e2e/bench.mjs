@@ -32,7 +32,9 @@
 //    reported it), DOM nodes and event listeners
 //    (CDP, after a forced GC) before and after;
 //  - navigation start -> first complete draw, and to the runs done;
-//  - the wasm size, raw and gzip.
+//  - the wasm size, raw and gzip;
+//  - before and after each run, a fixed CPU loop in node (calibration_ms):
+//    how fast the machine was then.
 
 import { serve, launch, ready, DIST } from './lib.mjs';
 import fs from 'node:fs';
@@ -294,16 +296,36 @@ async function oneRun(origin) {
   }
 }
 
+/** The machine's speed just now: the median time (ms) of a fixed CPU loop
+ * in node, five times. This VM's speed varies by half within minutes; a
+ * run with a slower calibration is a slower machine, not a slower page. */
+function calibrate() {
+  const t = [];
+  for (let k = 0; k < 5; k++) {
+    const t0 = performance.now();
+    let x = 0;
+    for (let i = 1; i < 5e6; i++) x += Math.sqrt(i) / i;
+    if (x < 0) console.log(x);
+    t.push(performance.now() - t0);
+  }
+  return Number(t.sort((a, b) => a - b)[2].toFixed(2));
+}
+
 // DIST=dir serves another build (a baseline to alternate with).
 const dist = process.env.DIST || DIST;
 const server = await serve(dist);
 const origin = `http://127.0.0.1:${server.address().port}`;
 try {
   const runs = [];
+  calibrate(); // its first call warms node's JIT up
   for (let k = 0; k < RUNS; k++) {
     const t0 = Date.now();
-    runs.push(await oneRun(origin));
-    console.error(`[bench] run ${k + 1} of ${RUNS} in ${((Date.now() - t0) / 1000).toFixed(0)} s, load ${os.loadavg()[0].toFixed(2)}`);
+    const before = calibrate();
+    const run = await oneRun(origin);
+    run.calibration_ms = { before, after: calibrate() };
+    runs.push(run);
+    console.error(`[bench] run ${k + 1} of ${RUNS} in ${((Date.now() - t0) / 1000).toFixed(0)} s, load ${os.loadavg()[0].toFixed(2)}, ` +
+      `calibration ${run.calibration_ms.before} -> ${run.calibration_ms.after} ms`);
   }
   const wasm = fs.readdirSync(dist).find((f) => f.endsWith('.wasm'));
   const raw = fs.readFileSync(path.join(dist, wasm));
