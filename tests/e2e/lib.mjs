@@ -61,7 +61,9 @@ export async function launch(origin, {
     hasTouch,
     acceptDownloads: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
+      '--disable-component-update', '--disable-sync', '--no-first-run',
+      // Profiling experiments only (e.g. `--js-flags=--no-wasm-deopt`); never set by the tests.
+      ...(process.env.HVC_CHROMIUM_ARGS ? process.env.HVC_CHROMIUM_ARGS.split(' ') : [])],
   });
   await context.route('**/*', (route) => {
     const u = route.request().url();
