@@ -88,9 +88,6 @@ struct Inner {
     /// The user clicked the selected pole (it stays on its mode as the
     /// model changes); otherwise the selection follows the deciding pole.
     pole_picked: bool,
-    /// A mode's new locus waits for the next animation frame to be painted
-    /// (with the readouts): [`App::repaint_pole_map_soon`].
-    pole_repaint_queued: bool,
     frame: Option<PlotFrame>,
     /// The pole map's view while it follows the poles (kept while they fit).
     held_view: Option<crate::plot::pole_map::PoleMapRanges>,
@@ -229,7 +226,6 @@ impl App {
                 slots: Default::default(),
                 selected: None,
                 pole_picked: false,
-                pole_repaint_queued: false,
                 frame: None,
                 held_view: None,
                 drawn: ModesDrawn::default(),

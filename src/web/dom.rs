@@ -39,22 +39,6 @@ pub fn set_timeout(ms: i32, f: impl FnOnce() + 'static) {
     }
 }
 
-/// Runs `f` before the next repaint (`requestAnimationFrame`), or at once
-/// where there is no window to ask.
-pub fn next_frame(f: impl FnOnce() + 'static) {
-    let cb = Closure::once_into_js(f);
-    match web_sys::window() {
-        Some(w) => {
-            let _ = w.request_animation_frame(cb.unchecked_ref());
-        }
-        None => {
-            if let Some(f) = cb.dyn_ref::<js_sys::Function>() {
-                let _ = f.call0(&JsValue::NULL);
-            }
-        }
-    }
-}
-
 /// The page's channel to itself for [`next_task`], and the callbacks
 /// waiting for their message (one message each, run in order).
 type TaskChannel = (web_sys::MessagePort, std::collections::VecDeque<Box<dyn FnOnce()>>);

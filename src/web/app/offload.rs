@@ -609,32 +609,8 @@ impl App {
         };
         let _ = self.pole.set_attribute("data-loci-jobs", &jobs.join(","));
         self.set_loci_progress(k, n);
-        self.repaint_pole_map_soon();
-    }
-
-    /// Paints the pole map and the readouts on the next animation frame.
-    /// A loci job's four modes often arrive within one frame, and each
-    /// paint redraws the cached background with every locus: in a run of
-    /// preset changes that was 10 ms of every change's frame, four paints
-    /// of which the screen showed one.
-    fn repaint_pole_map_soon(&self) {
-        if std::mem::replace(&mut self.inner.borrow_mut().pole_repaint_queued, true) {
-            return;
-        }
-        crate::web::dom::next_frame(|| {
-            if let Some(app) = App::global() {
-                app.flush_pole_repaint();
-            }
-        });
-    }
-
-    /// The queued repaint of [`Self::repaint_pole_map_soon`], now (nothing
-    /// if none is queued).
-    fn flush_pole_repaint(&self) {
-        if std::mem::take(&mut self.inner.borrow_mut().pole_repaint_queued) {
-            self.draw_pole_map();
-            self.write_readouts();
-        }
+        self.draw_pole_map();
+        self.write_readouts();
     }
 
     /// A mode's fresh run (slice `k` of `n`).
@@ -658,8 +634,6 @@ impl App {
         let Some((ms, n, id)) = self.inner.borrow_mut().off.posted.finish(kind, performance_now()) else { return };
         match kind {
             JobKind::Loci => {
-                // The last mode's locus is on screen before the job says done.
-                self.flush_pole_repaint();
                 if let Some(s) = self.doc.get_element_by_id("loci-status") {
                     let _ = s.toggle_attribute_with_force("hidden", true);
                 }
