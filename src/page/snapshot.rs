@@ -21,6 +21,9 @@ pub struct ModesDrawn {
     /// The Bode plot's redraws and points per curve.
     pub bode_draws: u64,
     pub bode_points: usize,
+    /// Redraws of the Bode plot's frame (axes, grid, ticks); the others
+    /// copy it from its cache.
+    pub bode_frame_draws: u64,
     /// Redraws of the waveforms.
     pub td_draws: u64,
 }
@@ -77,6 +80,7 @@ impl PageSnapshot {
             ("pf-chart", "data-bars", bars.to_string()),
             ("bode", "data-points", drawn.bode_points.to_string()),
             ("bode", "data-draws", drawn.bode_draws.to_string()),
+            ("bode", "data-frame-draws", drawn.bode_frame_draws.to_string()),
             ("waveforms", "data-draws", drawn.td_draws.to_string()),
         ];
         PageSnapshot { attrs }

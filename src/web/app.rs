@@ -97,6 +97,8 @@ struct Inner {
     loci_gen: u64,
     /// What the cached background shows.
     bg_key: String,
+    /// What the Bode plot's cached frame shows.
+    bode_frame_key: String,
     /// Last participation chart drawn (skip identical redraws).
     pf_key: String,
     defer_gen: u64,
@@ -153,6 +155,8 @@ pub struct App {
     pf: HtmlCanvasElement,
     /// Off-screen canvas holding the pole map's background (axes, loci).
     pole_bg: HtmlCanvasElement,
+    /// Off-screen canvas holding the Bode plot's frame (axes, grid, ticks).
+    bode_frame: HtmlCanvasElement,
     inner: RefCell<Inner>,
 }
 
@@ -221,6 +225,7 @@ impl App {
             td: by_id(doc, "waveforms")?,
             pf: by_id(doc, "pf-chart")?,
             pole_bg: doc.create_element("canvas")?.dyn_into()?,
+            bode_frame: doc.create_element("canvas")?.dyn_into()?,
             inner: RefCell::new(Inner {
                 st,
                 slots: Default::default(),
@@ -231,6 +236,7 @@ impl App {
                 drawn: ModesDrawn::default(),
                 loci_gen: 0,
                 bg_key: String::new(),
+                bode_frame_key: String::new(),
                 pf_key: String::new(),
                 defer_gen: 0,
                 off: Offload::default(),

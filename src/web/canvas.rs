@@ -493,6 +493,17 @@ pub fn draw_raw<R>(
     draw(&area, ratio).map_err(|e| JsValue::from_str(&e.to_string()))
 }
 
+/// Copies all of `from` onto `to` at its origin (a cached layer under what
+/// is drawn next).
+pub fn copy_canvas(to: &HtmlCanvasElement, from: &HtmlCanvasElement) -> Result<(), JsValue> {
+    to.get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))
+        .and_then(|ctx| ctx.draw_image_with_html_canvas_element(from, 0.0, 0.0))
+}
+
 /// Sizes `canvas` by `devicePixelRatio` and draws the pole map of `data`.
 pub fn draw_pole_map_on_canvas(canvas: &HtmlCanvasElement, data: &PoleMapData) -> Result<(), JsValue> {
     draw_on(canvas, |area, ratio| {

@@ -119,6 +119,27 @@ async function main() {
       assert.match(await page.textContent('#readouts-zg'), /0\.8 pu/);
     });
 
+    await check('a small #zg move redraws the Bode curves over its cached frame, the same picture as a fresh frame', async () => {
+      const frames = async () => Number(await attr('#bode', 'data-frame-draws'));
+      const draws = async () => Number(await attr('#bode', 'data-draws'));
+      await setSlider('zg', '0.801');
+      const [f0, d0, moved] = [await frames(), await draws(), await snapshot('bode')];
+      await setSlider('zg', '0.8');
+      assert.ok((await draws()) > d0, 'the Bode plot was redrawn');
+      assert.equal(await frames(), f0, 'its frame came from the cache (the snapped axes did not change)');
+      const cached = await snapshot('bode');
+      assert.notEqual(cached, moved, 'the curves moved');
+      // Another entry changes the axis title: a new frame; back again, the
+      // frame is drawn anew and the picture must be the cached one's.
+      await page.selectOption('#bode-entry', 'dq');
+      assert.ok((await frames()) > f0, 'a new frame for Y dq');
+      await page.selectOption('#bode-entry', 'dd');
+      await ready(page);
+      assert.equal(await snapshot('bode'), cached, 'cached frame + curves = fresh frame + curves');
+      const p = await ink('bode');
+      assert.ok(p.n > 2000 && p.colour > 200, `axes and coloured curves: ${JSON.stringify(p)}`);
+    });
+
     await check('the keyboard and the SCR box move Zg too', async () => {
       await page.focus('#zg');
       await page.keyboard.press('ArrowRight');

@@ -4,9 +4,9 @@
 
 use super::{fmt_num, js_text, say_once, App};
 use crate::analysis::admittance::complex_vector;
-use crate::plot::lines::{draw_bode, LineSeries};
+use crate::plot::lines::{draw_bode_with, BodeRanges, ChartLayers, LineSeries};
 use crate::plot::palette::{mode_color, GRID};
-use crate::web::canvas::draw_on;
+use crate::web::canvas::{copy_canvas, draw_raw, fit_canvas, plot_scale};
 use nalgebra::Matrix2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -88,7 +88,9 @@ impl App {
         (mag, phase, errors.join(" "))
     }
 
-    /// Draws the Bode plot (the `data-*` snapshot is the caller's).
+    /// Draws the Bode plot (the `data-*` snapshot is the caller's): its
+    /// frame from the cache while the snapped axes stay the same (a drag
+    /// moves the curves, rarely the axes), then the curves over it.
     pub(super) fn draw_bode(&self) {
         let (mag, phase, errors) = self.bode_series();
         let which = self.inner.borrow().st.bode.clone();
@@ -98,10 +100,38 @@ impl App {
             w => format!("Y{w}"),
         };
         let n = mag.iter().map(|s| s.points.len()).max().unwrap_or(0);
-        let res = draw_on(&self.bode, |area, ratio| draw_bode(area, &sym, mag, phase, ratio));
+        let ranges = BodeRanges::of(&mag, &phase);
+        let ratio = fit_canvas(&self.bode) * plot_scale();
+        let (w, h) = (self.bode.width(), self.bode.height());
+        let key = format!("{ranges:?}|{w}x{h}|{ratio}|{sym}");
+        let res = if ranges.is_none() {
+            // No curve: the frame says so.
+            self.inner.borrow_mut().bode_frame_key.clear();
+            draw_raw(&self.bode, ratio, |area, r| draw_bode_with(area, &sym, mag, phase, r, None, ChartLayers::All))
+        } else {
+            let mut res = Ok(());
+            if key != self.inner.borrow().bode_frame_key {
+                self.bode_frame.set_width(w);
+                self.bode_frame.set_height(h);
+                res = draw_raw(&self.bode_frame, ratio, |area, r| {
+                    draw_bode_with(area, &sym, Vec::new(), Vec::new(), r, ranges, ChartLayers::Frame)
+                });
+                let mut inner = self.inner.borrow_mut();
+                inner.bode_frame_key = if res.is_ok() { key } else { String::new() };
+                inner.drawn.bode_frame_draws += 1;
+            }
+            res.and_then(|_| copy_canvas(&self.bode, &self.bode_frame)).and_then(|_| {
+                draw_raw(&self.bode, ratio, |area, r| {
+                    draw_bode_with(area, &sym, mag, phase, r, ranges, ChartLayers::Curves)
+                })
+            })
+        };
         let msg = match res {
             Ok(()) => errors,
-            Err(e) => format!("The Bode plot could not be drawn: {}. {errors}", js_text(&e)),
+            Err(e) => {
+                self.inner.borrow_mut().bode_frame_key.clear();
+                format!("The Bode plot could not be drawn: {}. {errors}", js_text(&e))
+            }
         };
         self.set_text("bode-error", &msg);
         {

@@ -15,9 +15,8 @@ use crate::plot::pole_map::{
     draw_pole_map_with, ranges_for, PlotFrame, PoleLocus, PoleMapData, PoleMapExtras, PoleMapLayers, PoleMapRanges,
     PoleSeries,
 };
-use crate::web::canvas::{draw_on, draw_raw, fit_canvas, plot_scale};
+use crate::web::canvas::{copy_canvas, draw_on, draw_raw, fit_canvas, plot_scale};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 impl App {
     /// Keeps a pole the user clicked on its mode, moved to the nearest pole
@@ -116,19 +115,11 @@ impl App {
             inner.bg_key = if res.is_ok() { key } else { String::new() };
         }
         if res.is_ok() {
-            res = self
-                .pole
-                .get_context("2d")
-                .ok()
-                .flatten()
-                .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
-                .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))
-                .and_then(|ctx| ctx.draw_image_with_html_canvas_element(&self.pole_bg, 0.0, 0.0))
-                .and_then(|_| {
-                    extras.layers = PoleMapLayers::Foreground;
-                    extras.loci = loci;
-                    draw_raw(&self.pole, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
-                });
+            res = copy_canvas(&self.pole, &self.pole_bg).and_then(|_| {
+                extras.layers = PoleMapLayers::Foreground;
+                extras.loci = loci;
+                draw_raw(&self.pole, ratio, |area, _| draw_pole_map_with(area, &data, &extras))
+            });
         }
         match res {
             Ok(frame) => {
