@@ -15,7 +15,8 @@ import { serve, launch } from './lib.mjs';
 const rounds = +(process.argv[2] || 3);
 const net = process.env.NET || 'net-ring';
 const q = (a, p) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
-const server = await serve();
+// DIST=dir serves another build (a baseline to alternate with).
+const server = await serve(process.env.DIST || undefined);
 const origin = `http://127.0.0.1:${server.address().port}`;
 const out = [];
 for (let r = 0; r < rounds; r++) {
