@@ -40,13 +40,18 @@ pub struct LineChart {
 }
 
 /// Data range of the finite points (x, y), padded a little for y.
-fn ranges(chart: &LineChart) -> Option<((f64, f64), (f64, f64))> {
+fn ranges(chart: &LineChart) -> Option<ChartRanges> {
+    series_ranges(&chart.series, chart.x_log, chart.y_log)
+}
+
+/// [`ranges`] of `series` on axes `x_log`, `y_log`.
+fn series_ranges(series: &[LineSeries], x_log: bool, y_log: bool) -> Option<ChartRanges> {
     let ok = |v: f64, log: bool| v.is_finite() && (!log || v > 0.0);
     let mut xr = (f64::INFINITY, f64::NEG_INFINITY);
     let mut yr = (f64::INFINITY, f64::NEG_INFINITY);
-    for s in &chart.series {
+    for s in series {
         for &(x, y) in &s.points {
-            if ok(x, chart.x_log) && ok(y, chart.y_log) {
+            if ok(x, x_log) && ok(y, y_log) {
                 xr = (xr.0.min(x), xr.1.max(x));
                 yr = (yr.0.min(y), yr.1.max(y));
             }
@@ -56,9 +61,9 @@ fn ranges(chart: &LineChart) -> Option<((f64, f64), (f64, f64))> {
         return None;
     }
     if xr.0 == xr.1 {
-        xr = if chart.x_log { (xr.0 / 2.0, xr.0 * 2.0) } else { (xr.0 - 1.0, xr.0 + 1.0) };
+        xr = if x_log { (xr.0 / 2.0, xr.0 * 2.0) } else { (xr.0 - 1.0, xr.0 + 1.0) };
     }
-    if chart.y_log {
+    if y_log {
         if yr.0 == yr.1 {
             yr = (yr.0 / 2.0, yr.0 * 2.0);
         }
@@ -257,17 +262,8 @@ pub struct BodeRanges {
 impl BodeRanges {
     /// The snapped ranges of `mag` and `phase` (as [`draw_bode`] takes them).
     pub fn of(mag: &[LineSeries], phase: &[LineSeries]) -> Option<BodeRanges> {
-        let fit = |series: &[LineSeries], y_log: bool| {
-            ranges(&LineChart {
-                title: String::new(),
-                x_label: String::new(),
-                y_label: String::new(),
-                x_log: true,
-                y_log,
-                series: series.to_vec(),
-                pixel_ratio: 1.0,
-            })
-        };
+        // Both halves share the x axis; the series are only read.
+        let fit = |series: &[LineSeries], y_log: bool| series_ranges(series, true, y_log);
         let (f, (m0, m1)) = fit(mag, true)?;
         let phase = match fit(phase, false) {
             Some((_, (p0, p1))) => {
