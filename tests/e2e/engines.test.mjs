@@ -23,31 +23,58 @@ if (!ENGINES.includes(engine)) {
 }
 const SITE = path.join(ROOT, 'site', 'hvc-explorer.html');
 const OUT = path.join(ROOT, 'target', 'e2e');
-const { check, finish } = checklist();
+const { finish, report } = checklist();
+
+/** Runs `block(s, check)` in a fresh session of the engine opened with
+ *  `opts`, then screenshots to `shot`. The results are held until the
+ *  session ends. If the driver saw the browser's web process crash
+ *  (WebKitGTK 2.50's JavaScriptCore segfaults now and then, see
+ *  drivers.mjs WORKAROUNDS), the session's results are dropped, said so,
+ *  and the whole block runs once more in a new session; a second crash
+ *  fails. Any other failure counts at once. */
+async function session(opts, block, shot) {
+  for (let attempt = 1; ; attempt++) {
+    const s = await openEngine(engine, opts);
+    const held = [];
+    const check = async (name, fn) => {
+      const t = Date.now();
+      try { await fn(); held.push([name, Date.now() - t, null]); } catch (e) { held.push([name, Date.now() - t, e]); }
+    };
+    try {
+      await block(s, check);
+      await s.screenshot(shot);
+    } catch (e) {
+      held.push([`${engine}: the session ran to its end`, 0, e]);
+    }
+    const crashed = s.crashes ? s.crashes() : [];
+    const failed = held.filter(([, , e]) => e);
+    if (failed.length && s.diagnostics) {
+      console.log(`# ${engine}: the driver's log after a failure:\n${(s.diagnostics() || '(empty)').replace(/^/gm, '#   ')}`);
+    }
+    await s.close();
+    if (crashed.length && attempt === 1) {
+      console.log(`# ${engine}: the browser's web process crashed in this session (${crashed.length}x); `
+        + `its ${held.length} results are dropped (${failed.length} failed: ${failed.map(([n]) => n).join('; ')}) and it runs again once`);
+      continue;
+    }
+    for (const [name, ms, e] of held) report(name, ms, e);
+    return;
+  }
+}
 
 async function main() {
   assert.ok(fs.existsSync(SITE), 'site/hvc-explorer.html missing: run ./scripts/build-site.sh first');
   fs.mkdirSync(OUT, { recursive: true });
   const url = pathToFileURL(SITE).href;
   const t0 = Date.now();
-  let s = await openEngine(engine, { width: 1280, height: 800 });
-  try {
-    await siteChecklist(s, url, check);
-    await s.screenshot(path.join(OUT, `engine-${engine}-network.png`));
-  } finally {
-    await s.close();
-  }
+  await session({ width: 1280, height: 800 }, (s, check) => siteChecklist(s, url, check),
+    path.join(OUT, `engine-${engine}-network.png`));
   for (const screen of [
     { name: '390x844', width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true },
     { name: '1280x800', width: 1280, height: 800, deviceScaleFactor: 1 },
   ]) {
-    s = await openEngine(engine, screen);
-    try {
-      await screenChecklist(s, url, screen, check);
-      await s.screenshot(path.join(OUT, `engine-${engine}-${screen.name}.png`));
-    } finally {
-      await s.close();
-    }
+    await session(screen, (s, check) => screenChecklist(s, url, screen, check),
+      path.join(OUT, `engine-${engine}-${screen.name}.png`));
   }
   console.log(`# ${engine}: ${((Date.now() - t0) / 1000).toFixed(0)} s for the checklist`);
   finish(`engines e2e (${engine})`);

@@ -99,21 +99,27 @@ export async function ready(page, timeout = 30000) {
 }
 
 /** A TAP-like checklist: `check(name, fn)` runs one check and prints
- *  `ok`/`not ok` with its time; `finish(label)` prints the count and exits
- *  non-zero on any failure. */
+ *  `ok`/`not ok` with its time; `report(name, ms, err)` records a result
+ *  run elsewhere; `finish(label)` prints the count and exits non-zero on
+ *  any failure. */
 export function checklist() {
   const results = [];
+  /** Records (and prints) one result: `err` null when it passed. */
+  const report = (name, ms, err) => {
+    results.push([!err, name]);
+    if (!err) console.log(`ok - ${name} (${ms} ms)`);
+    else console.log(`not ok - ${name}\n  ${String(err.stack || err).replace(/\n/g, '\n  ')}`);
+  };
   const check = async (name, fn) => {
     const t = Date.now();
-    try { await fn(); results.push([true, name]); console.log(`ok - ${name} (${Date.now() - t} ms)`); }
-    catch (e) { results.push([false, name]); console.log(`not ok - ${name}\n  ${String(e.stack || e).replace(/\n/g, '\n  ')}`); }
+    try { await fn(); report(name, Date.now() - t, null); } catch (e) { report(name, Date.now() - t, e); }
   };
   const finish = (label) => {
     const failed = results.filter(([ok]) => !ok).length;
     console.log(`\n${label}: ${results.length - failed} passed, ${failed} failed`);
     process.exit(failed ? 1 : 0);
   };
-  return { check, finish };
+  return { check, finish, report };
 }
 
 /** Native eigenvalues of a scenario or network file, from the CLI

@@ -52,7 +52,12 @@ export const WORKAROUNDS = {
     // WebKitGTK has no headless mode: the browser runs under Xvfb. The
     // MiniBrowser's window cannot be made narrower than its toolbar (about
     // 450 px): the phone layout is checked at the narrowest viewport it
-    // gives, and at 390 px in Chromium and Firefox.
+    // gives, and at 390 px in Chromium and Firefox. WebKitGTK 2.50.6's web
+    // process segfaults now and then inside JavaScriptCore (the same
+    // instruction every time, kernel log; about one checklist run in five
+    // here, always just after a load): the MiniBrowser logs "WebProcess
+    // CRASHED" (`crashes()`), the session is lost, and engines.test.mjs
+    // runs that session's checks again once, saying so.
     caps: { touch: false, errorsAtLoad: false, narrowestViewport: 450 },
   },
 };
@@ -161,7 +166,9 @@ async function webkit({ width, height }) {
   const port = await freePort();
   const driver = spawn('WebKitWebDriver', [`--port=${port}`], { stdio: ['ignore', 'ignore', 'pipe'], detached: true });
   let stderr = '';
-  driver.stderr.on('data', (d) => { stderr += d; });
+  // The driver's stderr carries the MiniBrowser's too: kept (its tail) so
+  // that a session that dies mid-check can say why (`s.diagnostics()`).
+  driver.stderr.on('data', (d) => { stderr = (stderr + d).slice(-20000); });
   const stopDriver = () => { try { process.kill(-driver.pid, 'SIGTERM'); } catch { /* gone */ } };
   for (let i = 0; ; i++) {
     const up = await new Promise((r) => { const c = net.connect(port, '127.0.0.1', () => { c.end(); r(true); }); c.on('error', () => r(false)); });
@@ -206,6 +213,8 @@ async function webkit({ width, height }) {
     screenshot: async (file) => fs.writeFileSync(file, Buffer.from(await wd.takeScreenshot(), 'base64')),
     close: async () => { await collect(); await wd.quit().catch(() => {}); stopDriver(); },
     collect,
+    diagnostics: () => stderr.trim().split('\n').slice(-40).join('\n'),
+    crashes: () => stderr.split('\n').filter((l) => /WebProcess CRASHED/.test(l)),
     raw: wd,
     ev,
   };
