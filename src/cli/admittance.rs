@@ -290,7 +290,7 @@ fn write_two_sided_svg(
             }
         };
     let plot = TwoSidedBode {
-        title: format!("Ydq+ at {bus} (pu of the system base): f < 0 left, mirrored; f > 0 right"),
+        title: format!("Ydq+ at {bus}, pu of the system base"),
         symbol: "Ydq+".into(),
         curves: vec![
             curve(format!("machine at {bus} alone"), (0, 114, 178), false, &|p| p.device),

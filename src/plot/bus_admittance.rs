@@ -12,7 +12,7 @@
 //! (in `|f|`, pu and degrees) so the tests can check them.
 
 use super::legend::{draw_legend, Corner, LegendStyle, Swatch};
-use super::lines::{tick, LineSeries};
+use super::lines::{step_125, tick, LineSeries};
 use super::style::{backend, AXIS, GRID_BOLD, GRID_LIGHT, TEXT};
 use super::PlotError;
 use num_complex::Complex64;
@@ -122,6 +122,19 @@ fn span(series: &[&[LineSeries]], pick: impl Fn(&(f64, f64)) -> f64, log: bool) 
         }
     }
     (r.0 <= r.1).then_some(r)
+}
+
+/// The plotted `|Y|` and phase ranges of data spanning `mag` (pu, > 0)
+/// and `phase` (degrees, unwrapped): padded, then widened to 1-2-5 steps
+/// and to multiples of 45 degrees, as the one-sided Bode plot's
+/// ([`super::lines::BodeRanges`]), so the axes hold while a slider moves
+/// the curves a little. The phase is not clamped to +-180 (it is unwrapped).
+fn snapped(mag: (f64, f64), phase: (f64, f64)) -> ((f64, f64), (f64, f64)) {
+    let my = if mag.0 == mag.1 { (mag.0 / 2.0, mag.0 * 2.0) } else { (mag.0 / 1.3, mag.1 * 1.3) };
+    let pspan = (phase.1 - phase.0).max(10.0);
+    let (p0, p1) = (phase.0 - 0.06 * pspan, phase.0 + 1.06 * pspan);
+    let (p0, p1) = ((p0 / 45.0).floor() * 45.0, (p1 / 45.0).ceil() * 45.0);
+    ((step_125(my.0, false), step_125(my.1, true)), (p0, p1.max(p0 + 45.0)))
 }
 
 /// How one panel maps `|f|` to its axis: `log10 |f|` (positive side) or
@@ -247,9 +260,7 @@ pub fn draw_two_sided_bode<DB: DrawingBackend>(
         return area.present().map_err(backend);
     };
     let (lx0, lx1) = (fx.0.log10(), fx.1.log10().max(fx.0.log10() + 1e-3));
-    let my = if my.0 == my.1 { (my.0 / 2.0, my.0 * 2.0) } else { (my.0 / 1.3, my.1 * 1.3) };
-    let pspan = (py.1 - py.0).max(10.0);
-    let py = (py.0 - 0.06 * pspan, py.0 + 1.06 * pspan);
+    let (my, py) = snapped(my, py);
     let (_, h) = area.dim_in_pixel();
     let title_h = ((22.0 * k).round() as u32).min(h / 4);
     // The legend in a strip under the panels (one row a curve), where it
@@ -333,6 +344,25 @@ mod tests {
         let p = panels(&curve(vec![(1.0, at(170.0)), (2.0, at(-170.0)), (3.0, at(-150.0))]));
         let ph: Vec<f64> = p.pos_phase[0].points.iter().map(|q| q.1).collect();
         assert!((ph[1] - 190.0).abs() < 1e-9 && (ph[2] - 210.0).abs() < 1e-9, "{ph:?}");
+    }
+
+    #[test]
+    fn the_axes_snap_to_125_steps_and_45_degrees_and_hold_under_a_small_change() {
+        let on_125 = |v: f64| {
+            let m = v / 10f64.powf(v.log10().floor());
+            [1.0, 2.0, 5.0, 10.0].iter().any(|s| (m - s).abs() < 1e-9)
+        };
+        let (my, py) = snapped((0.031, 7.4), (-197.0, 23.0));
+        assert!(on_125(my.0) && on_125(my.1), "{my:?}");
+        assert!(my.0 <= 0.031 / 1.3 && my.1 >= 7.4 * 1.3, "{my:?} holds the padded data");
+        assert_eq!(py, (-225.0, 45.0), "unwrapped phase, not clamped to +-180");
+        // A 2 % change and a 3-degree shift: the same axes.
+        assert_eq!(snapped((0.031 * 1.02, 7.4 * 0.98), (-194.0, 20.0)), (my, py));
+        // A factor of 4: the magnitude axis moves.
+        assert_ne!(snapped((0.031, 7.4 * 4.0), (-197.0, 23.0)).0, my);
+        // A flat phase still gets a span.
+        let (_, flat) = snapped((1.0, 1.0), (90.0, 90.0));
+        assert!(flat.1 - flat.0 >= 45.0 && flat.0 <= 90.0 && flat.1 >= 90.0, "{flat:?}");
     }
 
     #[test]

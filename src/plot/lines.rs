@@ -277,7 +277,7 @@ impl BodeRanges {
 
 /// The nearest of 1, 2, 5 times a power of ten at or beyond `v` (> 0):
 /// above it when `up`, below it otherwise.
-fn step_125(v: f64, up: bool) -> f64 {
+pub(crate) fn step_125(v: f64, up: bool) -> f64 {
     let decade = 10f64.powf(v.log10().floor());
     let ladder = [1.0, 2.0, 5.0, 10.0].map(|s| s * decade);
     // A value on a step stays on it (log10 of a power of ten can round).

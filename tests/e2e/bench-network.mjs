@@ -28,12 +28,13 @@ for (let r = 0; r < rounds; r++) {
     const sleep = (ms) => new Promise((f) => setTimeout(f, ms));
     const sl = document.getElementById('net-value');
     const lo = +sl.min, hi = +sl.max;
-    const sync = [], bode = [];
+    const sync = [], bode = [], bodeParts = [];
     for (let k = 0; k < 60; k++) {
       sl.value = String(lo + (hi - lo) * (0.2 + 0.02 * (k % 30))); sl.dispatchEvent(new Event('input', { bubbles: true }));
       sync.push(+document.body.dataset.netSyncMs);
       await sleep(20);
       bode.push(+document.body.dataset.netBodeMs);
+      bodeParts.push(document.body.dataset.netBodeParts || '');
     }
     // A model change (a gain of gfm) makes new loci; watch long tasks.
     const long = [];
@@ -52,10 +53,13 @@ for (let r = 0; r < rounds; r++) {
       loci.push(+d.lociMs);
     }
     obs.disconnect();
-    return { bg: document.getElementById("net-pole-map").dataset.bgDraws, sync, bode, loci, long, parts: document.body.dataset.netComputeParts, draw: document.body.dataset.netDrawMs };
+    return { bg: document.getElementById("net-pole-map").dataset.bgDraws, sync, bode, loci, long, parts: document.body.dataset.netComputeParts, draw: document.body.dataset.netDrawMs, bodeParts };
   });
   out.push(res);
-  console.log(`${net} round ${r + 1}: slider sync median ${q(res.sync, 0.5)} ms, p95 ${q(res.sync, 0.95)} ms; admittances next task median ${q(res.bode, 0.5)} ms;`
+  // The next task's parts ("compute 3.1 bode 2.0 ..."), median of each.
+  const partNames = (res.bodeParts[0] || '').split(' ').filter((_, i) => i % 2 === 0);
+  const partMedians = partNames.map((n, i) => `${n} ${q(res.bodeParts.map((p) => +p.split(' ')[2 * i + 1]), 0.5)}`).join(' ');
+  console.log(`${net} round ${r + 1}: slider sync median ${q(res.sync, 0.5)} ms, p95 ${q(res.sync, 0.95)} ms; admittances next task median ${q(res.bode, 0.5)} ms (${partMedians});`
     + ` locus in the worker median ${q(res.loci, 0.5)} ms (max ${Math.max(...res.loci)}); longest main-thread task while it ran ${Math.max(0, ...res.long)} ms;`
     + ` bg draws ${res.bg}; last split: ${res.parts}; ${res.draw}; problems ${JSON.stringify(problems)}`);
   await close();

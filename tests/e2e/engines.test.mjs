@@ -21,7 +21,8 @@ if (!ENGINES.includes(engine)) {
   console.error(`usage: node tests/e2e/engines.test.mjs ${ENGINES.join('|')}`);
   process.exit(2);
 }
-const SITE = path.join(ROOT, 'site', 'hvc-explorer.html');
+// SITE=file.html checks another build of the one-file page (an A/B).
+const SITE = process.env.SITE ? path.resolve(process.env.SITE) : path.join(ROOT, 'site', 'hvc-explorer.html');
 const OUT = path.join(ROOT, 'target', 'e2e');
 const { finish, report } = checklist();
 

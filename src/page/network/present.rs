@@ -320,7 +320,8 @@ pub fn bus_admittance_plot(net: &NetView) -> Option<(TwoSidedBode, String)> {
         dashed: true,
         points: pts.iter().map(|p| (p.f_hz, p.closed_loop)).collect(),
     });
-    let title = format!("Ydq+ at {bus} (pu of the system base): f < 0 left, mirrored; f > 0 right");
+    // Short enough for a phone-wide card; the x axes say which side is which.
+    let title = format!("Ydq+ at {bus}, pu of the system base");
     Some((TwoSidedBode { title, symbol: "Ydq+".into(), curves, pixel_ratio: 1.0 }, note))
 }
 

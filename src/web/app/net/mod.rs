@@ -134,13 +134,27 @@ impl App {
             if app.inner.borrow().net.bode_gen != gen {
                 return;
             }
-            let t = performance_now();
+            let mut t = [performance_now(); 5];
             app.inner.borrow_mut().net.compute_bode();
+            t[1] = performance_now();
             app.net_draw_bode();
+            t[2] = performance_now();
             app.net_draw_diagram();
+            t[3] = performance_now();
             app.net_draw_map();
+            t[4] = performance_now();
             if let Some(body) = app.doc.body() {
-                let _ = body.set_attribute("data-net-bode-ms", &format!("{:.3}", performance_now() - t));
+                let _ = body.set_attribute("data-net-bode-ms", &format!("{:.3}", t[4] - t[0]));
+                let _ = body.set_attribute(
+                    "data-net-bode-parts",
+                    &format!(
+                        "compute {:.2} bode {:.2} diagram {:.2} map {:.2}",
+                        t[1] - t[0],
+                        t[2] - t[1],
+                        t[3] - t[2],
+                        t[4] - t[3]
+                    ),
+                );
             }
         });
         if let Some(body) = self.doc.body() {
