@@ -28,11 +28,11 @@ const { finish, report } = checklist();
 
 /** Runs `block(s, check)` in a fresh session of the engine opened with
  *  `opts`, then screenshots to `shot`. The results are held until the
- *  session ends. If the driver saw the browser's web process crash
- *  (WebKitGTK 2.50's JavaScriptCore segfaults now and then, see
- *  drivers.mjs WORKAROUNDS), the session's results are dropped, said so,
- *  and the whole block runs once more in a new session; a second crash
- *  fails. Any other failure counts at once. */
+ *  session ends. If the engine showed its own fault (WebKitGTK 2.50: see
+ *  `engineFaults` in drivers.mjs WORKAROUNDS), the session's results are
+ *  dropped, said so with the fault's words, and the whole block runs once
+ *  more in a new session; a second fault fails. Any other failure counts
+ *  at once. */
 async function session(opts, block, shot) {
   for (let attempt = 1; ; attempt++) {
     const s = await openEngine(engine, opts);
@@ -47,14 +47,14 @@ async function session(opts, block, shot) {
     } catch (e) {
       held.push([`${engine}: the session ran to its end`, 0, e]);
     }
-    const crashed = s.crashes ? s.crashes() : [];
     const failed = held.filter(([, , e]) => e);
     if (failed.length && s.diagnostics) {
       console.log(`# ${engine}: the driver's log after a failure:\n${(s.diagnostics() || '(empty)').replace(/^/gm, '#   ')}`);
     }
     await s.close();
-    if (crashed.length && attempt === 1) {
-      console.log(`# ${engine}: the browser's web process crashed in this session (${crashed.length}x); `
+    const faults = s.engineFaults ? s.engineFaults() : [];
+    if (faults.length && attempt === 1) {
+      console.log(`# ${engine}: the engine's own fault in this session (${faults.map((f) => f.trim().slice(0, 160)).join(' | ')}); `
         + `its ${held.length} results are dropped (${failed.length} failed: ${failed.map(([n]) => n).join('; ')}) and it runs again once`);
       continue;
     }

@@ -52,12 +52,18 @@ export const WORKAROUNDS = {
     // WebKitGTK has no headless mode: the browser runs under Xvfb. The
     // MiniBrowser's window cannot be made narrower than its toolbar (about
     // 450 px): the phone layout is checked at the narrowest viewport it
-    // gives, and at 390 px in Chromium and Firefox. WebKitGTK 2.50.6's web
-    // process segfaults now and then inside JavaScriptCore (the same
-    // instruction every time, kernel log; about one checklist run in five
-    // here, always just after a load): the MiniBrowser logs "WebProcess
-    // CRASHED" (`crashes()`), the session is lost, and engines.test.mjs
-    // runs that session's checks again once, saying so.
+    // gives, and at 390 px in Chromium and Firefox.
+    // The engine's fault: in WebKitGTK 2.50.6 (JavaScriptCore) only, and
+    // only now and then (3 of 20 checklist runs here on 2026-12-18, in
+    // bursts; once in CI), a second or so after the network view loads:
+    // a "RuntimeError: Out of bounds memory access" page error from the
+    // wasm module, or a segfault of the web process in libjavascriptcoregtk (the kernel log
+    // gives the same instruction and the same low 32 bits of the address,
+    // 0x46505845, each time, on the main thread or a worker's) after which
+    // the MiniBrowser logs "WebProcess CRASHED" and the session is gone.
+    // The module has no `unsafe` code and this never shows in Chromium or
+    // Firefox. `engineFaults()` lists both signs; engines.test.mjs then
+    // runs that session once more, saying so, and a second fault fails.
     caps: { touch: false, errorsAtLoad: false, narrowestViewport: 450 },
   },
 };
@@ -214,7 +220,11 @@ async function webkit({ width, height }) {
     close: async () => { await collect(); await wd.quit().catch(() => {}); stopDriver(); },
     collect,
     diagnostics: () => stderr.trim().split('\n').slice(-40).join('\n'),
-    crashes: () => stderr.split('\n').filter((l) => /WebProcess CRASHED/.test(l)),
+    // What WORKAROUNDS.webkit calls the engine's fault: read after close().
+    engineFaults: () => [
+      ...stderr.split('\n').filter((l) => /WebProcess CRASHED/.test(l)),
+      ...problems.filter((p) => /RuntimeError: Out of bounds memory access/.test(p)),
+    ],
     raw: wd,
     ev,
   };
