@@ -57,10 +57,11 @@ export const WORKAROUNDS = {
     // only now and then (3 of 20 checklist runs here on 2026-12-18, in
     // bursts; once in CI), a second or so after the network view loads:
     // a "RuntimeError: Out of bounds memory access" page error from the
-    // wasm module, or a segfault of the web process in libjavascriptcoregtk (the kernel log
-    // gives the same instruction and the same low 32 bits of the address,
-    // 0x46505845, each time, on the main thread or a worker's) after which
-    // the MiniBrowser logs "WebProcess CRASHED" and the session is gone.
+    // wasm module, or a segfault of the web process in libjavascriptcoregtk
+    // (the kernel log gives the same instruction and the same low 32 bits
+    // of the address, 0x46505845, each time, on the main thread or a
+    // worker's), after which the MiniBrowser logs "WebProcess CRASHED" and
+    // the session is gone.
     // The module has no `unsafe` code and this never shows in Chromium or
     // Firefox. `engineFaults()` lists both signs; engines.test.mjs then
     // runs that session once more, saying so, and a second fault fails.
