@@ -63,12 +63,32 @@ pub use canvas::{draw_on, draw_pole_map_on_canvas, fit_canvas, forget_canvas_siz
 
 use wasm_bindgen::prelude::*;
 
+/// A panic stops the module for good (wasm32 aborts), so the page says so
+/// in words where a user sees it (`#fatal`) and keeps the message in
+/// `<body data-panic>` (a test harness that cannot hear the console reads
+/// it there), besides the console's stack (console_error_panic_hook).
+/// Nothing here may panic again: every DOM call's failure is ignored.
+fn on_panic(info: &std::panic::PanicHookInfo) {
+    console_error_panic_hook::hook(info);
+    let msg = info.to_string();
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else { return };
+    if let Some(body) = doc.body() {
+        let _ = body.set_attribute("data-panic", &msg);
+    }
+    if let Some(p) = doc.get_element_by_id("fatal") {
+        p.set_text_content(Some(&format!(
+            "The page stopped on an internal error and no longer answers: {msg}. Reload the page to start again (the address holds your settings); please report this message."
+        )));
+        let _ = p.remove_attribute("hidden");
+    }
+}
+
 /// Entry point, run once when the module loads. Wires up the page if it has
 /// the controls (`#g-grid`); does nothing elsewhere (e.g. under the
 /// wasm-bindgen-test harness).
 #[wasm_bindgen(start)]
 pub fn start() -> Result<(), JsValue> {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(on_panic));
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return Ok(());
     };

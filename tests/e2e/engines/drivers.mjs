@@ -54,17 +54,20 @@ export const WORKAROUNDS = {
     // 450 px): the phone layout is checked at the narrowest viewport it
     // gives, and at 390 px in Chromium and Firefox.
     // The engine's fault: in WebKitGTK 2.50.6 (JavaScriptCore) only, and
-    // only now and then (3 of 20 checklist runs here on 2026-12-18, in
-    // bursts; once in CI), a second or so after the network view loads:
+    // only now and then (5 of 30 checklist runs here on 2026-12-18, in
+    // bursts; once in CI), a second or so after a page loads:
     // a "RuntimeError: Out of bounds memory access" page error from the
-    // wasm module, or a segfault of the web process in libjavascriptcoregtk
+    // wasm module (or its "Unreachable code should not be executed" trap
+    // with no Rust panic before it, or an opaque "Script error."), or a
+    // segfault of the web process in libjavascriptcoregtk
     // (the kernel log gives the same instruction and the same low 32 bits
     // of the address, 0x46505845, each time, on the main thread or a
     // worker's), after which the MiniBrowser logs "WebProcess CRASHED" and
     // the session is gone.
     // The module has no `unsafe` code and this never shows in Chromium or
-    // Firefox. `engineFaults()` lists both signs; engines.test.mjs then
-    // runs that session once more, saying so, and a second fault fails.
+    // Firefox. `engineFaults()` lists these signs (a trap after a panic the
+    // page recorded is not one); engines.test.mjs then runs that session
+    // once more, saying so, and a second fault fails.
     caps: { touch: false, errorsAtLoad: false, narrowestViewport: 450 },
   },
 };
@@ -193,7 +196,12 @@ async function webkit({ width, height }) {
   const problems = [];
   const ev = async (fn, arg) => wd.executeScript(`return (${fn.toString()}).call(null, arguments[0]);`, arg === undefined ? null : arg);
   const collect = async () => {
-    const got = await wd.executeScript('const p = window.__hvcProblems || []; window.__hvcProblems = []; return p;').catch(() => []);
+    // The page keeps a panic's message in <body data-panic> (its console
+    // line may come before the recorder): taken once per page.
+    const got = await wd.executeScript(`const p = window.__hvcProblems || []; window.__hvcProblems = [];
+      const b = document.body;
+      if (b && b.dataset.panic && !window.__hvcPanicTaken) { window.__hvcPanicTaken = true; p.push('page panic: ' + b.dataset.panic); }
+      return p;`).catch(() => []);
     problems.push(...got);
   };
   // Size the window so that the viewport (not the window) is width x height.
@@ -222,10 +230,12 @@ async function webkit({ width, height }) {
     collect,
     diagnostics: () => stderr.trim().split('\n').slice(-40).join('\n'),
     // What WORKAROUNDS.webkit calls the engine's fault: read after close().
-    engineFaults: () => [
-      ...stderr.split('\n').filter((l) => /WebProcess CRASHED/.test(l)),
-      ...problems.filter((p) => /RuntimeError: Out of bounds memory access/.test(p)),
-    ],
+    // A trap after a Rust panic is the page's own failure, not a fault.
+    engineFaults: () => {
+      const ours = problems.some((p) => /^page panic: |panicked at /.test(p));
+      const traps = problems.filter((p) => /RuntimeError: Out of bounds memory access|Unreachable code should not be executed|^page error: Script error\.$/.test(p));
+      return [...stderr.split('\n').filter((l) => /WebProcess CRASHED/.test(l)), ...(ours ? [] : traps)];
+    },
     raw: wd,
     ev,
   };
